@@ -1,0 +1,41 @@
+"""The state that rasterisation and the per-fragment operations read.
+
+The context builds one of these per batch (``Context.raster_state()``) from the GL
+state; the rasterisation kernels (``pipeline/raster.py``) and the fragment operations
+(``pipeline/fragment.py``) read nothing else.  Enum-valued fields hold the GL enum
+values (e.g. ``depth_func = GL_LESS = 0x0201``), so no translation table is needed.
+
+Coordinates handed to the rasteriser are *gallium* window coordinates, as llvmpipe
+sees them for OSMesa's window-system framebuffer: x to the right, y **downwards**
+(``y_gallium = fb_height - y_gl``), pixel (X, Y) with its centre at (X + 0.5, Y + 0.5),
+row 0 of the colour buffer is the top row.  See the Mesa reference, section 4.2.
+"""
+from dataclasses import dataclass, field
+
+
+@dataclass
+class RasterState:
+    # --- primitive stage -------------------------------------------------------
+    flat: bool = False              # glShadeModel(GL_FLAT): constant colour from the provoking vertex
+    two_side: bool = False          # lighting on and GL_LIGHT_MODEL_TWO_SIDE: back colours for back faces
+    front_ccw: bool = True          # glFrontFace(GL_CCW)
+    cull_front: bool = False        # GL_CULL_FACE on and glCullFace FRONT or FRONT_AND_BACK
+    cull_back: bool = False         # GL_CULL_FACE on and glCullFace BACK or FRONT_AND_BACK
+    separate_specular: bool = False  # lighting on and GL_SEPARATE_SPECULAR_COLOR: colour = col0 + col1.rgb
+    point_size: float = 1.0
+    line_width: float = 1.0
+    # --- per-fragment operations (GL 1.5 spec section 4.1, in this order) ---
+    scissor_test: bool = False
+    scissor: tuple = (0, 0, 0, 0)   # x, y, width, height in GL window coordinates (y up)
+    alpha_test: bool = False
+    alpha_func: int = 0x0207        # GL_ALWAYS
+    alpha_ref: float = 0.0          # already clamped to [0, 1]
+    depth_test: bool = False
+    depth_func: int = 0x0201        # GL_LESS
+    depth_mask: bool = True
+    blend: bool = False
+    blend_src: int = 1              # GL_ONE
+    blend_dst: int = 0              # GL_ZERO
+    color_mask: tuple = (True, True, True, True)
+    fog: bool = False               # reserved for fog (legacy-programs issue)
+    fog_params: tuple = field(default_factory=tuple)
