@@ -15,3 +15,51 @@ class Framebuffer:
         self.height = int(height)
         self.color = np.zeros((self.height, self.width, 4), np.uint8)
         self.depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
+
+    def clear(self, color_rgba_or_None, depth_or_None, scissor_or_None, color_mask):
+        """glClear of the colour and/or depth buffer inside the scissor box (GL window
+        coordinates, y up), honouring the colour mask.  (The caller passes no depth when
+        glDepthMask is off: GL does not clear a write-masked depth buffer.)
+
+        Mesa's state tracker (st_cb_clear.c st_Clear) clears the whole buffer directly
+        unless the scissor cuts it, in which case it draws a quad (clear_with_quad); the
+        two paths round the depth differently (see ``clear_depth_z24``).
+        """
+        x0, y0, x1, y1 = 0, 0, self.width, self.height
+        if scissor_or_None is not None:
+            sx, sy, sw, sh = (int(v) for v in scissor_or_None)
+            x0, x1 = max(x0, sx), min(x1, sx + sw)
+            y0, y1 = max(y0, self.height - (sy + sh)), min(y1, self.height - sy)
+        if x0 >= x1 or y0 >= y1:
+            return
+        if color_rgba_or_None is not None:
+            packed = clear_color_u8(color_rgba_or_None)
+            for ch in range(4):
+                if color_mask[ch]:
+                    self.color[y0:y1, x0:x1, ch] = packed[ch]
+        if depth_or_None is not None:
+            whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
+            self.depth[y0:y1, x0:x1] = clear_depth_z24(depth_or_None, with_quad=not whole)
+
+
+def clear_color_u8(rgba):
+    """Both clear paths give round_half_even(fl32(c) * 255) per channel, c clamped to
+    [0, 1] (verified against llvmpipe on all 255 ties (k + 0.5) / 255)."""
+    c = np.clip(np.asarray(rgba, np.float32), np.float32(0), np.float32(1))
+    return np.rint(c * np.float32(255)).astype(np.uint8)
+
+
+def clear_depth_z24(z, with_quad=False):
+    """Z24 value of a depth clear (z is GLclampd, a double).
+
+    * whole buffer: pipe->clear -> util_pack_z (u_pack_color.h): ``lrint(z * 0xffffff)``
+      in double;
+    * scissored: clear_with_quad draws at NDC z = (float)(z * 2 - 1); the viewport gives
+      fl32(z_ndc * 0.5 + 0.5) and the fragment depth round_half_even(fl32(z_w * 16777215)).
+    """
+    z = min(max(float(z), 0.0), 1.0)
+    if not with_quad:
+        return np.uint32(np.rint(z * 16777215.0))
+    f32 = np.float32
+    z_win = f32(f32(f32(z * 2.0 - 1.0) * f32(0.5)) + f32(0.5))
+    return np.uint32(np.rint(f32(z_win * f32(16777215))))

@@ -1,0 +1,65 @@
+"""``from pyfixedgl.GL import *``: PyOpenGL's GL namespace, served by pyfixedgl.
+
+The same names, enum values, aliases and calling conventions as ``OpenGL.GL``.
+``ERROR_CHECKING`` (default True) is PyOpenGL's switch: when on, a call that records a
+GL error raises ``GLError``; when off, the error waits for ``glGetError``.
+"""
+import ctypes
+import sys as _sys
+import types as _types
+
+from ..constants import *  # noqa: F401,F403
+from ..errors import GLError, Error, NullFunctionError, ErrorChecking as _ErrorChecking
+from ..api.begin_end import *  # noqa: F401,F403
+from ..api.transform import *  # noqa: F401,F403
+from ..api.lighting import *  # noqa: F401,F403
+from ..api.state import *  # noqa: F401,F403
+from ..api.query import *  # noqa: F401,F403
+from ..api import begin_end as _be, transform as _tr, lighting as _li, state as _st, query as _q
+
+# the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
+GLfloat = ctypes.c_float
+GLdouble = ctypes.c_double
+GLint = ctypes.c_int
+GLuint = ctypes.c_uint
+GLshort = ctypes.c_short
+GLushort = ctypes.c_ushort
+GLbyte = ctypes.c_byte
+GLubyte = ctypes.c_ubyte
+GLboolean = ctypes.c_ubyte
+GLenum = ctypes.c_uint
+GLbitfield = ctypes.c_uint
+GLsizei = ctypes.c_int
+GLclampf = ctypes.c_float
+GLclampd = ctypes.c_double
+GLvoid = None
+GLfloat_2, GLfloat_3, GLfloat_4 = GLfloat * 2, GLfloat * 3, GLfloat * 4
+GLdouble_2, GLdouble_3, GLdouble_4 = GLdouble * 2, GLdouble * 3, GLdouble * 4
+GLint_2, GLint_3, GLint_4 = GLint * 2, GLint * 3, GLint * 4
+GLubyte_3 = GLubyte * 3
+
+
+def _public(mod):
+    return [n for n in dir(mod) if n.startswith("gl") and callable(getattr(mod, n))]
+
+
+__all__ = sorted(set(
+    [n for n in dir(_sys.modules["pyfixedgl.constants"]) if n.startswith("GL_")]
+    + _public(_be) + _public(_tr) + _public(_li) + _public(_st) + _public(_q)
+    + ["GLError", "Error", "NullFunctionError", "GLfloat", "GLdouble", "GLint", "GLuint", "GLshort",
+       "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
+       "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
+       "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
+
+
+class _GLModule(_types.ModuleType):
+    @property
+    def ERROR_CHECKING(self):
+        return _ErrorChecking.enabled
+
+    @ERROR_CHECKING.setter
+    def ERROR_CHECKING(self, value):
+        _ErrorChecking.enabled = bool(value)
+
+
+_sys.modules[__name__].__class__ = _GLModule

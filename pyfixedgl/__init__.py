@@ -1,0 +1,13 @@
+"""pyfixedgl: fixed-function OpenGL 1.x in Python over a Numba software pipeline.
+
+    import pyfixedgl
+    from pyfixedgl.GL import *
+    ctx = pyfixedgl.Context(400, 400)      # made current on creation
+    ... GL calls ...
+    ctx.save("out.png")                     # or ctx.pixels() -> (h, w, 4) uint8, top row first
+"""
+from .context import Context, current
+from .errors import GLError
+
+__version__ = "0.1.0"
+__all__ = ["Context", "current", "GLError", "__version__"]

@@ -1,0 +1,37 @@
+"""What every entry point shares: the current context and GL error reporting."""
+from .. import constants as C
+from .. import context as _context
+from ..errors import ErrorChecking, GLError
+
+
+def ctx():
+    c = _context._current
+    if c is None:
+        raise GLError(err=C.GL_INVALID_OPERATION, baseOperation="(no current context)",
+                      description=b"no current pyfixedgl context: create pyfixedgl.Context(w, h)")
+    return c
+
+
+def gl_error(c, err, func, args=()):
+    """Record ``err`` (the command is ignored by the caller) and, as PyOpenGL does with
+    error checking on, raise GLError naming the function -- except inside glBegin/glEnd,
+    where PyOpenGL's check is suspended until glEnd."""
+    c.record_error(err)
+    if ErrorChecking.enabled and not c.in_begin_end:
+        check(c, func, args)
+
+
+def check(c, func, args=()):
+    """PyOpenGL's post-call glGetError: consume the pending error and raise it."""
+    err = c.error
+    if err != C.GL_NO_ERROR:
+        c.error = C.GL_NO_ERROR
+        raise GLError(err=err, baseOperation=func, cArguments=tuple(args), pyArgs=tuple(args))
+
+
+def outside_begin_end(c, func, args=()):
+    """ASSERT_OUTSIDE_BEGIN_END: True when the command may run; else GL_INVALID_OPERATION."""
+    if c.in_begin_end:
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+        return False
+    return True

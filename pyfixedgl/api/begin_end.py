@@ -1,0 +1,223 @@
+"""Immediate mode (GL 1.5 spec 2.6-2.7): glBegin/glEnd, vertices and current attributes.
+
+glVertex appends to plain Python lists (no object per vertex, no validation: that
+waits for glEnd); glEnd turns the lists into numpy arrays and hands them to
+``pipeline/draw.py``.  A glMaterial inside Begin/End adds a material snapshot that the
+following vertices index (Mesa stores such materials as per-vertex attributes).
+"""
+import numpy as np
+
+from .. import constants as C
+from .. import context as _context
+from ..pipeline import draw as _draw
+from ._common import ctx, gl_error, check, outside_begin_end
+from .._coerce import as_array
+
+PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.GL_TRIANGLES,
+                   C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
+
+
+class Batch:
+    __slots__ = ("mode", "pos", "nrm", "col", "mat", "mats", "color_varies")
+
+    def __init__(self, mode, material):
+        self.mode = mode
+        self.pos = []
+        self.nrm = []
+        self.col = []
+        self.mat = []
+        self.mats = [material.copy()]
+        self.color_varies = False
+
+
+def glBegin(mode):
+    c = ctx()
+    if c.in_begin_end:
+        return gl_error(c, C.GL_INVALID_OPERATION, glBegin, (mode,))
+    if mode not in PRIMITIVE_MODES:
+        return gl_error(c, C.GL_INVALID_ENUM, glBegin, (mode,))
+    c.in_begin_end = True
+    c.batch = Batch(mode, c.material)
+
+
+def glEnd():
+    c = ctx()
+    if not c.in_begin_end:
+        return gl_error(c, C.GL_INVALID_OPERATION, glEnd)
+    b = c.batch
+    c.in_begin_end = False
+    c.batch = None
+    if b.pos:
+        pos = np.array(b.pos, np.float32).reshape(-1, 4)
+        nrm = np.array(b.nrm, np.float32).reshape(-1, 3)
+        col = np.array(b.col, np.float32).reshape(-1, 4)
+        mat_index = np.array(b.mat, np.int32)
+        mats = np.stack(b.mats) if len(b.mats) > 1 else b.mats[0][None]
+        if len(b.mats) > 1 and mat_index.max() == mat_index.min():
+            mats = mats[mat_index[:1]]
+            mat_index = np.zeros_like(mat_index)
+        _draw.draw(c, b.mode, pos, nrm, col, mat_index, mats, b.color_varies)
+        if b.color_varies and c.color_material:
+            c.apply_color_material(np.array(c.current_color, np.float32))
+    # PyOpenGL checks for errors after glEnd: errors made inside Begin/End surface here
+    from ..errors import ErrorChecking
+    if ErrorChecking.enabled:
+        check(c, glEnd)
+
+
+def _vertex(x, y, z, w):
+    c = _context._current
+    b = c.batch
+    if b is None:
+        return  # outside Begin/End: undefined in GL 1.x, Mesa ignores it
+    b.pos.extend((x, y, z, w))
+    b.nrm.append(c.current_normal)
+    b.col.append(c.current_color)
+    b.mat.append(len(b.mats) - 1)
+
+
+def glVertex2f(x, y): _vertex(x, y, 0.0, 1.0)
+def glVertex3f(x, y, z): _vertex(x, y, z, 1.0)
+def glVertex4f(x, y, z, w): _vertex(x, y, z, w)
+
+
+def glVertex2fv(v):
+    a = as_array(v, np.float64); _vertex(a[0], a[1], 0.0, 1.0)
+
+
+def glVertex3fv(v):
+    a = as_array(v, np.float64); _vertex(a[0], a[1], a[2], 1.0)
+
+
+def glVertex4fv(v):
+    a = as_array(v, np.float64); _vertex(a[0], a[1], a[2], a[3])
+
+
+def glVertex(*args):
+    """PyOpenGL's glVertex: dispatch on the number of arguments (or one sequence)."""
+    if len(args) == 1:
+        args = tuple(as_array(args[0], np.float64))
+    if len(args) == 2:
+        _vertex(args[0], args[1], 0.0, 1.0)
+    elif len(args) == 3:
+        _vertex(args[0], args[1], args[2], 1.0)
+    else:
+        _vertex(*args[:4])
+
+
+def glNormal3f(x, y, z):
+    _context._current.current_normal = (x, y, z)
+
+
+def glNormal3fv(v):
+    a = as_array(v, np.float64)
+    _context._current.current_normal = (a[0], a[1], a[2])
+
+
+def glNormal(*args):
+    if len(args) == 1:
+        args = tuple(as_array(args[0], np.float64))
+    glNormal3f(*args[:3])
+
+
+def _ub(v): return float(np.float32(v) / np.float32(255.0))          # UBYTE_TO_FLOAT: i / 255.0F
+def _b(v): return float(np.float32(2 * int(v) + 1) / np.float32(255.0))   # BYTE_TO_FLOAT (GL 1.x rule)
+def _us(v): return float(np.float32(v) / np.float32(65535.0))
+def _s(v): return float(np.float32(2 * int(v) + 1) / np.float32(65535.0))
+def _ui(v): return float(np.float64(v) / 4294967295.0)
+def _i(v): return float((2.0 * int(v) + 1.0) / 4294967295.0)
+
+
+def _set_color(r, g, b, a):
+    c = _context._current
+    c.current_color = (r, g, b, a)
+    if c.batch is not None:
+        c.batch.color_varies = True
+    elif c.color_material:
+        c.apply_color_material(np.array((r, g, b, a), np.float32))
+
+
+def glColor3f(r, g, b): _set_color(r, g, b, 1.0)
+def glColor4f(r, g, b, a): _set_color(r, g, b, a)
+def glColor3ub(r, g, b): _set_color(_ub(r), _ub(g), _ub(b), 1.0)
+def glColor4ub(r, g, b, a): _set_color(_ub(r), _ub(g), _ub(b), _ub(a))
+def glColor3b(r, g, b): _set_color(_b(r), _b(g), _b(b), 1.0)
+def glColor4b(r, g, b, a): _set_color(_b(r), _b(g), _b(b), _b(a))
+def glColor3us(r, g, b): _set_color(_us(r), _us(g), _us(b), 1.0)
+def glColor4us(r, g, b, a): _set_color(_us(r), _us(g), _us(b), _us(a))
+def glColor3s(r, g, b): _set_color(_s(r), _s(g), _s(b), 1.0)
+def glColor4s(r, g, b, a): _set_color(_s(r), _s(g), _s(b), _s(a))
+def glColor3ui(r, g, b): _set_color(_ui(r), _ui(g), _ui(b), 1.0)
+def glColor4ui(r, g, b, a): _set_color(_ui(r), _ui(g), _ui(b), _ui(a))
+def glColor3i(r, g, b): _set_color(_i(r), _i(g), _i(b), 1.0)
+def glColor4i(r, g, b, a): _set_color(_i(r), _i(g), _i(b), _i(a))
+
+
+def glColor3fv(v):
+    a = as_array(v, np.float64); _set_color(a[0], a[1], a[2], 1.0)
+
+
+def glColor4fv(v):
+    a = as_array(v, np.float64); _set_color(a[0], a[1], a[2], a[3])
+
+
+def glColor3ubv(v):
+    a = as_array(v, np.int64); glColor3ub(*a[:3])
+
+
+def glColor4ubv(v):
+    a = as_array(v, np.int64); glColor4ub(*a[:4])
+
+
+def glColor(*args):
+    """PyOpenGL's glColor: 3 or 4 floats, or one sequence of them."""
+    if len(args) == 1:
+        args = tuple(as_array(args[0], np.float64))
+    if len(args) == 3:
+        _set_color(args[0], args[1], args[2], 1.0)
+    else:
+        _set_color(*args[:4])
+
+
+def glTexCoord2f(s, t):
+    _context._current.current_texcoord = (s, t, 0.0, 1.0)
+
+
+def glTexCoord2fv(v):
+    a = as_array(v, np.float64); glTexCoord2f(a[0], a[1])
+
+
+def glRectf(x1, y1, x2, y2):
+    """Mesa's _mesa_Rectf: a GL_QUADS Begin/End with four glVertex2f."""
+    c = ctx()
+    if not outside_begin_end(c, glRectf, (x1, y1, x2, y2)):
+        return
+    glBegin(C.GL_QUADS)
+    _vertex(x1, y1, 0.0, 1.0); _vertex(x2, y1, 0.0, 1.0)
+    _vertex(x2, y2, 0.0, 1.0); _vertex(x1, y2, 0.0, 1.0)
+    glEnd()
+
+
+def glRectfv(v1, v2):
+    a = as_array(v1, np.float64); b = as_array(v2, np.float64)
+    glRectf(a[0], a[1], b[0], b[1])
+
+
+# type variants: GL converts every vertex/normal component to float (vbo stores floats)
+glVertex2d = glVertex2i = glVertex2s = glVertex2f
+glVertex3d = glVertex3i = glVertex3s = glVertex3f
+glVertex4d = glVertex4i = glVertex4s = glVertex4f
+glVertex2dv = glVertex2iv = glVertex2sv = glVertex2fv
+glVertex3dv = glVertex3iv = glVertex3sv = glVertex3fv
+glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
+glNormal3d = glNormal3f
+glNormal3dv = glNormal3fv
+glColor3d = glColor3f
+glColor4d = glColor4f
+glColor3dv = glColor3fv
+glColor4dv = glColor4fv
+glTexCoord2d = glTexCoord2f
+glTexCoord2dv = glTexCoord2fv
+glTexCoord = glTexCoord2d
+glRectd = glRecti = glRects = glRectf
+glRectdv = glRectiv = glRectsv = glRectfv

@@ -1,0 +1,231 @@
+"""Lighting state (GL 1.5 spec 2.14): glLight, glMaterial, glLightModel, glColorMaterial.
+
+Validation as Mesa's ``src/mesa/main/light.c``; positions and spot directions are taken
+to eye space with the modelview current at the call (TRANSFORM_POINT / TRANSFORM_DIRECTION,
+left-to-right float sums).  The lighting equation itself is in ``pipeline/vertex.py``.
+"""
+import warnings
+
+import numpy as np
+
+from .. import constants as C
+from ..pipeline import vertex as V
+from .._coerce import as_array, as_float4, scalar
+from ._common import ctx, gl_error, outside_begin_end
+
+f32 = np.float32
+_COLOR_PNAMES = {C.GL_AMBIENT: "ambient", C.GL_DIFFUSE: "diffuse", C.GL_SPECULAR: "specular"}
+_SCALAR_LIGHT_PNAMES = (C.GL_SPOT_EXPONENT, C.GL_SPOT_CUTOFF, C.GL_CONSTANT_ATTENUATION,
+                        C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION)
+_MATERIAL_ATTRS = {C.GL_AMBIENT: (V.M_AMB,), C.GL_DIFFUSE: (V.M_DIF,), C.GL_SPECULAR: (V.M_SPEC,),
+                   C.GL_EMISSION: (V.M_EMIS,), C.GL_SHININESS: (V.M_SHIN,),
+                   C.GL_AMBIENT_AND_DIFFUSE: (V.M_AMB, V.M_DIF)}
+_FACES = {C.GL_FRONT: (0,), C.GL_BACK: (1,), C.GL_FRONT_AND_BACK: (0, 1)}
+_warned_position3 = False
+
+
+def _light(c, light, func, args):
+    i = light - C.GL_LIGHT0 if isinstance(light, (int, np.integer)) else -1
+    if not 0 <= i < 8:
+        gl_error(c, C.GL_INVALID_ENUM, func, args)
+        return None
+    return c.lights[i]
+
+
+def _set_light(func, light, pname, params, scalar_only):
+    c = ctx()
+    args = (light, pname, params)
+    if not outside_begin_end(c, func, args):
+        return
+    l = _light(c, light, func, args)
+    if l is None:
+        return
+    p = as_array(params, np.float32)
+    if p.size == 0:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if scalar_only and pname not in _SCALAR_LIGHT_PNAMES:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    m = c.modelview.m
+    if pname in _COLOR_PNAMES:
+        setattr(l, _COLOR_PNAMES[pname], as_float4(p, (0.0, 0.0, 0.0, 1.0)))
+    elif pname == C.GL_POSITION:
+        if p.size == 3:
+            _warn_position3()
+        P = as_float4(p, (0.0, 0.0, 0.0, 0.0))   # a 3-element position: w = 0 (see README)
+        l.eye_position = np.array([m[j] * P[0] + m[4 + j] * P[1] + m[8 + j] * P[2] + m[12 + j] * P[3]
+                                   for j in range(4)], f32)
+    elif pname == C.GL_SPOT_DIRECTION:
+        d = as_float4(p, (0.0, 0.0, 0.0, 0.0))
+        l.spot_direction = np.array([d[0] * m[j] + d[1] * m[4 + j] + d[2] * m[8 + j] for j in range(3)], f32)
+    elif pname == C.GL_SPOT_EXPONENT:
+        if p[0] < 0.0 or p[0] > 128.0:
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        l.spot_exponent = f32(p[0])
+    elif pname == C.GL_SPOT_CUTOFF:
+        if (p[0] < 0.0 or p[0] > 90.0) and p[0] != 180.0:
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        l.spot_cutoff = f32(p[0])
+    elif pname in (C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION):
+        if p[0] < 0.0:
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        l.attenuation[pname - C.GL_CONSTANT_ATTENUATION] = p[0]
+    else:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+
+
+def _warn_position3():
+    global _warned_position3
+    if not _warned_position3:
+        _warned_position3 = True
+        warnings.warn("glLightfv(GL_POSITION) given 3 values: pyfixedgl takes w = 0, a directional "
+                      "light (what PyOpenGL + Mesa were seen to do; real GL reads past the array)",
+                      stacklevel=3)
+
+
+def glLightfv(light, pname, params): _set_light(glLightfv, light, pname, params, False)
+def glLightf(light, pname, param): _set_light(glLightf, light, pname, param, True)
+
+
+def glLightiv(light, pname, params):
+    _set_light(glLightiv, light, pname, as_array(params, np.float64), False)
+
+
+def glLighti(light, pname, param): _set_light(glLighti, light, pname, param, True)
+
+
+def glGetLightfv(light, pname):
+    c = ctx()
+    l = _light(c, light, glGetLightfv, (light, pname))
+    if l is None:
+        return None
+    if pname in _COLOR_PNAMES:
+        return getattr(l, _COLOR_PNAMES[pname]).astype(np.float32)
+    if pname == C.GL_POSITION:
+        return l.eye_position.astype(np.float32)
+    if pname == C.GL_SPOT_DIRECTION:
+        return l.spot_direction.astype(np.float32)
+    if pname == C.GL_SPOT_EXPONENT:
+        return np.array([l.spot_exponent], np.float32)
+    if pname == C.GL_SPOT_CUTOFF:
+        return np.array([l.spot_cutoff], np.float32)
+    if pname in (C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION):
+        return np.array([l.attenuation[pname - C.GL_CONSTANT_ATTENUATION]], np.float32)
+    gl_error(c, C.GL_INVALID_ENUM, glGetLightfv, (light, pname))
+
+
+def _set_material(func, face, pname, params, scalar_only):
+    c = ctx()
+    args = (face, pname, params)
+    if face not in _FACES:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    if pname not in _MATERIAL_ATTRS or (scalar_only and pname != C.GL_SHININESS):
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    p = as_array(params, np.float32)
+    if p.size == 0:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if pname == C.GL_SHININESS:
+        if p[0] < 0.0 or p[0] > 128.0:
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        value = np.array([p[0], 0, 0, 0], f32)
+    else:
+        value = as_float4(p, (0.0, 0.0, 0.0, 1.0))
+    # vbo: attributes tracked by GL_COLOR_MATERIAL ignore glMaterial
+    tracked = c.color_material_mask() if c.color_material else 0
+    tracked_faces = c.color_material_faces() if tracked else 0
+    b = c.batch
+    if b is not None:
+        b.mats.append(c.material.copy())
+        mat = b.mats[-1]
+    for f in _FACES[face]:
+        for attr in _MATERIAL_ATTRS[pname]:
+            if tracked & (1 << attr) and tracked_faces & (1 << f):
+                continue
+            c.material[f, attr] = value
+            if b is not None:
+                mat[f, attr] = value
+
+
+def glMaterialfv(face, pname, params): _set_material(glMaterialfv, face, pname, params, False)
+def glMaterialf(face, pname, param): _set_material(glMaterialf, face, pname, param, True)
+def glMaterialiv(face, pname, params): _set_material(glMaterialiv, face, pname, params, False)
+def glMateriali(face, pname, param): _set_material(glMateriali, face, pname, param, True)
+
+
+def glMaterial(face, pname, *args):
+    """PyOpenGL's glMaterial: f for one number, fv otherwise."""
+    if len(args) == 1:
+        return glMaterialfv(face, pname, args[0])
+    return glMaterialfv(face, pname, args)
+
+
+def glGetMaterialfv(face, pname):
+    c = ctx()
+    if face not in (C.GL_FRONT, C.GL_BACK) or pname not in _MATERIAL_ATTRS \
+            or pname == C.GL_AMBIENT_AND_DIFFUSE:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetMaterialfv, (face, pname))
+    f = 0 if face == C.GL_FRONT else 1
+    attr = _MATERIAL_ATTRS[pname][0]
+    v = c.material[f, attr].astype(np.float32)
+    return v[:1].copy() if pname == C.GL_SHININESS else v
+
+
+def _set_light_model(func, pname, params):
+    c = ctx()
+    args = (pname, params)
+    if not outside_begin_end(c, func, args):
+        return
+    p = as_array(params, np.float32)
+    if p.size == 0:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if pname == C.GL_LIGHT_MODEL_AMBIENT:
+        c.light_model_ambient = as_float4(p, (0.0, 0.0, 0.0, 1.0))
+    elif pname == C.GL_LIGHT_MODEL_LOCAL_VIEWER:
+        c.light_model_local_viewer = bool(p[0] != 0.0)
+    elif pname == C.GL_LIGHT_MODEL_TWO_SIDE:
+        c.light_model_two_side = bool(p[0] != 0.0)
+    elif pname == C.GL_LIGHT_MODEL_COLOR_CONTROL:
+        v = int(p[0])
+        if v not in (C.GL_SINGLE_COLOR, C.GL_SEPARATE_SPECULAR_COLOR):
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        c.light_model_color_control = v
+    else:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+
+
+def glLightModelfv(pname, params): _set_light_model(glLightModelfv, pname, params)
+def glLightModelf(pname, param): _set_light_model(glLightModelf, pname, param)
+
+
+def glLightModeliv(pname, params):
+    _set_light_model(glLightModeliv, pname, as_array(params, np.float64))
+
+
+def glLightModeli(pname, param): _set_light_model(glLightModeli, pname, param)
+
+
+def glColorMaterial(face, mode):
+    c = ctx()
+    args = (face, mode)
+    if not outside_begin_end(c, glColorMaterial, args):
+        return
+    if face not in _FACES or mode not in _MATERIAL_ATTRS or mode == C.GL_SHININESS:
+        return gl_error(c, C.GL_INVALID_ENUM, glColorMaterial, args)
+    c.color_material_face = face
+    c.color_material_mode = mode
+    if c.color_material:
+        c.apply_color_material(np.array(c.current_color, np.float32))
+
+
+def glShadeModel(mode):
+    c = ctx()
+    if not outside_begin_end(c, glShadeModel, (mode,)):
+        return
+    if mode not in (C.GL_FLAT, C.GL_SMOOTH):
+        return gl_error(c, C.GL_INVALID_ENUM, glShadeModel, (mode,))
+    c.shade_model = mode
+
+
+glLight = glLightfv
+glLightModel = glLightModelfv
+glGetLight = glGetLightfv
+glGetMaterial = glGetMaterialfv

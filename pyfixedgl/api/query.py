@@ -1,0 +1,182 @@
+"""State queries (GL 1.5 spec 6): glGet*, glGetError, glGetString, glReadPixels.
+
+Returns as PyOpenGL: glGet*v give numpy arrays (a scalar state gives a 0-d-like scalar
+as PyOpenGL does for size-1 queries), glGetString bytes, glReadPixels bytes for
+GL_UNSIGNED_BYTE and a (height, width, components) float32 array for GL_FLOAT.
+"""
+import numpy as np
+
+from .. import constants as C
+from ._common import ctx, gl_error, outside_begin_end
+from .state import _CAP_ATTRS, glIsEnabled
+
+VENDOR = b"pyfixedgl"
+RENDERER = b"pyfixedgl Numba software rasterizer (llvmpipe-exact)"
+VERSION = b"1.5 pyfixedgl 0.1.0"
+
+
+def _mat(c, mode):
+    return c.stacks[mode][-1].m.astype(np.float64)
+
+
+# pname -> (function of the context giving a sequence of numbers, is_color)
+_GETTERS = {
+    C.GL_MODELVIEW_MATRIX: lambda c: _mat(c, C.GL_MODELVIEW),
+    C.GL_PROJECTION_MATRIX: lambda c: _mat(c, C.GL_PROJECTION),
+    C.GL_TEXTURE_MATRIX: lambda c: _mat(c, C.GL_TEXTURE),
+    C.GL_MATRIX_MODE: lambda c: [c.matrix_mode],
+    C.GL_MODELVIEW_STACK_DEPTH: lambda c: [len(c.stacks[C.GL_MODELVIEW])],
+    C.GL_PROJECTION_STACK_DEPTH: lambda c: [len(c.stacks[C.GL_PROJECTION])],
+    C.GL_TEXTURE_STACK_DEPTH: lambda c: [len(c.stacks[C.GL_TEXTURE])],
+    C.GL_MAX_MODELVIEW_STACK_DEPTH: lambda c: [32],
+    C.GL_MAX_PROJECTION_STACK_DEPTH: lambda c: [32],
+    C.GL_MAX_TEXTURE_STACK_DEPTH: lambda c: [10],
+    C.GL_MAX_LIGHTS: lambda c: [8],
+    C.GL_MAX_CLIP_PLANES: lambda c: [8],
+    C.GL_MAX_VIEWPORT_DIMS: lambda c: [16384, 16384],
+    C.GL_SUBPIXEL_BITS: lambda c: [8],
+    C.GL_VIEWPORT: lambda c: list(c.viewport),
+    C.GL_DEPTH_RANGE: lambda c: list(c.depth_range),
+    C.GL_CURRENT_COLOR: lambda c: list(c.current_color),
+    C.GL_CURRENT_NORMAL: lambda c: list(c.current_normal),
+    C.GL_CURRENT_TEXTURE_COORDS: lambda c: list(c.current_texcoord),
+    C.GL_SHADE_MODEL: lambda c: [c.shade_model],
+    C.GL_LIGHT_MODEL_AMBIENT: lambda c: list(c.light_model_ambient),
+    C.GL_LIGHT_MODEL_LOCAL_VIEWER: lambda c: [int(c.light_model_local_viewer)],
+    C.GL_LIGHT_MODEL_TWO_SIDE: lambda c: [int(c.light_model_two_side)],
+    C.GL_LIGHT_MODEL_COLOR_CONTROL: lambda c: [c.light_model_color_control],
+    C.GL_COLOR_MATERIAL_FACE: lambda c: [c.color_material_face],
+    C.GL_COLOR_MATERIAL_PARAMETER: lambda c: [c.color_material_mode],
+    C.GL_POINT_SIZE: lambda c: [c.point_size],
+    C.GL_LINE_WIDTH: lambda c: [c.line_width],
+    C.GL_CULL_FACE_MODE: lambda c: [c.cull_face_mode],
+    C.GL_FRONT_FACE: lambda c: [c.front_face],
+    C.GL_POLYGON_MODE: lambda c: list(c.polygon_mode),
+    C.GL_SCISSOR_BOX: lambda c: list(c.scissor_box),
+    C.GL_ALPHA_TEST_FUNC: lambda c: [c.alpha_func],
+    C.GL_ALPHA_TEST_REF: lambda c: [c.alpha_ref],
+    C.GL_DEPTH_FUNC: lambda c: [c.depth_func],
+    C.GL_DEPTH_WRITEMASK: lambda c: [int(c.depth_mask)],
+    C.GL_DEPTH_CLEAR_VALUE: lambda c: [c.clear_depth],
+    C.GL_BLEND_SRC: lambda c: [c.blend_src],
+    C.GL_BLEND_DST: lambda c: [c.blend_dst],
+    C.GL_COLOR_WRITEMASK: lambda c: [int(v) for v in c.color_mask],
+    C.GL_COLOR_CLEAR_VALUE: lambda c: list(c.clear_color),
+    C.GL_PACK_ALIGNMENT: lambda c: [c.pack_alignment],
+    C.GL_UNPACK_ALIGNMENT: lambda c: [c.unpack_alignment],
+    C.GL_RED_BITS: lambda c: [8], C.GL_GREEN_BITS: lambda c: [8], C.GL_BLUE_BITS: lambda c: [8],
+    C.GL_ALPHA_BITS: lambda c: [8], C.GL_DEPTH_BITS: lambda c: [24], C.GL_STENCIL_BITS: lambda c: [8],
+    C.GL_DOUBLEBUFFER: lambda c: [0], C.GL_RGBA_MODE: lambda c: [1],
+}
+_COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
+
+
+def _values(func, pname):
+    c = ctx()
+    if not outside_begin_end(c, func, (pname,)):
+        return None
+    if pname in _GETTERS:
+        return np.asarray(_GETTERS[pname](c), np.float64)
+    if pname in _CAP_ATTRS or C.GL_LIGHT0 <= pname < C.GL_LIGHT0 + 8 \
+            or C.GL_CLIP_PLANE0 <= pname < C.GL_CLIP_PLANE0 + 8:
+        return np.array([float(glIsEnabled(pname))])
+    gl_error(c, C.GL_INVALID_ENUM, func, (pname,))
+    return None
+
+
+def _shape(v):
+    return v[0] if v.size == 1 else v
+
+
+def glGetDoublev(pname):
+    v = _values(glGetDoublev, pname)
+    return None if v is None else _shape(v.astype(np.float64))
+
+
+def glGetFloatv(pname):
+    v = _values(glGetFloatv, pname)
+    return None if v is None else _shape(v.astype(np.float32))
+
+
+def glGetIntegerv(pname):
+    v = _values(glGetIntegerv, pname)
+    if v is None:
+        return None
+    if pname in _COLOR_PNAMES:
+        # spec 6.1.2: colours map linearly, 1.0 -> the most positive integer
+        v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
+    return _shape(np.round(v).astype(np.int32))
+
+
+def glGetBooleanv(pname):
+    v = _values(glGetBooleanv, pname)
+    return None if v is None else _shape(v != 0)
+
+
+glGetFloat = glGetFloatv
+glGetDouble = glGetDoublev
+glGetInteger = glGetIntegerv
+glGetBoolean = glGetBooleanv
+
+
+def glGetError():
+    c = ctx()
+    err = c.error
+    c.error = C.GL_NO_ERROR
+    return err
+
+
+def glGetString(name):
+    c = ctx()
+    table = {C.GL_VENDOR: VENDOR, C.GL_RENDERER: RENDERER, C.GL_VERSION: VERSION, C.GL_EXTENSIONS: b""}
+    if name not in table:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetString, (name,))
+    return table[name]
+
+
+_FORMATS = {C.GL_RGBA: [0, 1, 2, 3], C.GL_RGB: [0, 1, 2], C.GL_RED: [0], C.GL_GREEN: [1],
+            C.GL_BLUE: [2], C.GL_ALPHA: [3], C.GL_LUMINANCE: [0]}
+
+
+def glReadPixels(x, y, width, height, format, type, array=None):
+    c = ctx()
+    args = (x, y, width, height, format, type)
+    if not outside_begin_end(c, glReadPixels, args):
+        return None
+    if width < 0 or height < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glReadPixels, args)
+    if format == C.GL_DEPTH_COMPONENT:
+        return _read_depth(c, x, y, width, height, type, args)
+    if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
+        return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
+    fb = c.fb
+    # GL rows are bottom-up; the colour buffer is stored top row first
+    out = np.zeros((height, width, 4), np.uint8)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
+    if x1 > x0 and y1 > y0:
+        rows = fb.color[fb.height - y1:fb.height - y0][::-1]
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = rows[:, x0:x1]
+    px = out[:, :, _FORMATS[format]]
+    if type == C.GL_FLOAT:
+        return px.astype(np.float32) / np.float32(255.0)
+    comps = px.shape[2]
+    row = width * comps
+    pad = (-row) % c.pack_alignment
+    if pad:
+        px = np.concatenate([px.reshape(height, row), np.zeros((height, pad), np.uint8)], axis=1)
+    return px.tobytes()
+
+
+def _read_depth(c, x, y, width, height, type, args):
+    fb = c.fb
+    d = np.zeros((height, width), np.uint32)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
+    if x1 > x0 and y1 > y0:
+        d[y0 - y:y1 - y, x0 - x:x1 - x] = fb.depth[fb.height - y1:fb.height - y0][::-1][:, x0:x1]
+    if type == C.GL_FLOAT:
+        return (d.astype(np.float64) / 16777215.0).astype(np.float32)
+    if type == C.GL_UNSIGNED_INT:
+        return (d.astype(np.uint64) << 8 | (d.astype(np.uint64) >> 16)).astype(np.uint32)
+    return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)

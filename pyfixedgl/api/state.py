@@ -1,0 +1,216 @@
+"""Enables and rasterisation / per-fragment state (GL 1.5 spec 3, 4), glClear, glFlush."""
+import numpy as np
+
+from .. import constants as C
+from .._coerce import as_array
+from ._common import ctx, gl_error, outside_begin_end
+
+# glEnable capabilities that map onto a context attribute
+_CAP_ATTRS = {
+    C.GL_LIGHTING: "lighting", C.GL_NORMALIZE: "normalize", C.GL_RESCALE_NORMAL: "rescale_normal",
+    C.GL_COLOR_MATERIAL: "color_material", C.GL_CULL_FACE: "cull_face", C.GL_DEPTH_TEST: "depth_test",
+    C.GL_BLEND: "blend", C.GL_ALPHA_TEST: "alpha_test", C.GL_SCISSOR_TEST: "scissor_test",
+}
+# capabilities GL 1.x knows that do not change pixels here yet (state is kept and queried)
+_OTHER_CAPS = (
+    C.GL_DITHER, C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_LINE_STIPPLE,
+    C.GL_POLYGON_STIPPLE, C.GL_POLYGON_OFFSET_FILL, C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT,
+    C.GL_FOG, C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_STENCIL_TEST, C.GL_COLOR_LOGIC_OP,
+    C.GL_INDEX_LOGIC_OP, C.GL_AUTO_NORMAL, C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_VERTEX_3,
+    C.GL_MAP2_VERTEX_4, C.GL_MAP1_COLOR_4, C.GL_MAP2_COLOR_4, C.GL_MAP1_NORMAL, C.GL_MAP2_NORMAL,
+    C.GL_MAP1_TEXTURE_COORD_1, C.GL_MAP1_TEXTURE_COORD_2, C.GL_MAP1_TEXTURE_COORD_3,
+    C.GL_MAP1_TEXTURE_COORD_4, C.GL_MAP2_TEXTURE_COORD_1, C.GL_MAP2_TEXTURE_COORD_2,
+    C.GL_MAP2_TEXTURE_COORD_3, C.GL_MAP2_TEXTURE_COORD_4, C.GL_MAP1_INDEX, C.GL_MAP2_INDEX,
+    C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q, C.GL_MULTISAMPLE,
+    C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE, C.GL_COLOR_SUM,
+)
+_CLIENT_STATES = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY,
+                  C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY)
+_COMPARE_FUNCS = (C.GL_NEVER, C.GL_LESS, C.GL_EQUAL, C.GL_LEQUAL, C.GL_GREATER, C.GL_NOTEQUAL,
+                  C.GL_GEQUAL, C.GL_ALWAYS)
+_BLEND_SRC = (C.GL_ZERO, C.GL_ONE, C.GL_DST_COLOR, C.GL_ONE_MINUS_DST_COLOR, C.GL_SRC_ALPHA,
+              C.GL_ONE_MINUS_SRC_ALPHA, C.GL_DST_ALPHA, C.GL_ONE_MINUS_DST_ALPHA, C.GL_SRC_ALPHA_SATURATE,
+              C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR)
+_BLEND_DST = _BLEND_SRC
+
+
+def _set_cap(func, cap, value):
+    c = ctx()
+    if not outside_begin_end(c, func, (cap,)):
+        return
+    if cap in _CAP_ATTRS:
+        setattr(c, _CAP_ATTRS[cap], value)
+        if cap == C.GL_COLOR_MATERIAL and value:
+            c.apply_color_material(np.array(c.current_color, np.float32))   # enable.c
+    elif C.GL_LIGHT0 <= cap < C.GL_LIGHT0 + 8:
+        c.lights[cap - C.GL_LIGHT0].enabled = value
+    elif C.GL_CLIP_PLANE0 <= cap < C.GL_CLIP_PLANE0 + 8:
+        c.clip_plane_enabled[cap - C.GL_CLIP_PLANE0] = value
+    elif cap in _OTHER_CAPS:
+        c.caps[cap] = value
+    else:
+        gl_error(c, C.GL_INVALID_ENUM, func, (cap,))
+
+
+def glEnable(cap): _set_cap(glEnable, cap, True)
+def glDisable(cap): _set_cap(glDisable, cap, False)
+
+
+def glIsEnabled(cap):
+    c = ctx()
+    if cap in _CAP_ATTRS:
+        return bool(getattr(c, _CAP_ATTRS[cap]))
+    if C.GL_LIGHT0 <= cap < C.GL_LIGHT0 + 8:
+        return c.lights[cap - C.GL_LIGHT0].enabled
+    if C.GL_CLIP_PLANE0 <= cap < C.GL_CLIP_PLANE0 + 8:
+        return c.clip_plane_enabled[cap - C.GL_CLIP_PLANE0]
+    if cap in _OTHER_CAPS:
+        return bool(c.caps.get(cap, cap in (C.GL_DITHER, C.GL_MULTISAMPLE)))
+    if cap in _CLIENT_STATES:
+        return bool(getattr(c, "client_state", {}).get(cap, False))
+    gl_error(c, C.GL_INVALID_ENUM, glIsEnabled, (cap,))
+    return False
+
+
+def _simple(func, args, check, apply):
+    c = ctx()
+    if not outside_begin_end(c, func, args):
+        return
+    err = check(*args)
+    if err:
+        return gl_error(c, err, func, args)
+    apply(c, *args)
+
+
+def glDepthFunc(func):
+    _simple(glDepthFunc, (func,), lambda f: 0 if f in _COMPARE_FUNCS else C.GL_INVALID_ENUM,
+            lambda c, f: setattr(c, "depth_func", f))
+
+
+def glAlphaFunc(func, ref):
+    def apply(c, f, r):
+        c.alpha_func = f
+        c.alpha_ref = float(np.float32(min(max(float(r), 0.0), 1.0)))
+    _simple(glAlphaFunc, (func, ref), lambda f, r: 0 if f in _COMPARE_FUNCS else C.GL_INVALID_ENUM, apply)
+
+
+def glDepthMask(flag):
+    _simple(glDepthMask, (flag,), lambda f: 0, lambda c, f: setattr(c, "depth_mask", bool(f)))
+
+
+def glBlendFunc(sfactor, dfactor):
+    def apply(c, s, d):
+        c.blend_src, c.blend_dst = s, d
+    _simple(glBlendFunc, (sfactor, dfactor),
+            lambda s, d: 0 if (s in _BLEND_SRC and d in _BLEND_DST) else C.GL_INVALID_ENUM, apply)
+
+
+def glColorMask(r, g, b, a):
+    _simple(glColorMask, (r, g, b, a), lambda *v: 0,
+            lambda c, *v: setattr(c, "color_mask", tuple(bool(x) for x in v)))
+
+
+def glScissor(x, y, width, height):
+    _simple(glScissor, (x, y, width, height), lambda x, y, w, h: C.GL_INVALID_VALUE if (w < 0 or h < 0) else 0,
+            lambda c, *v: setattr(c, "scissor_box", tuple(int(t) for t in v)))
+
+
+def glClearColor(r, g, b, a):
+    _simple(glClearColor, (r, g, b, a), lambda *v: 0,
+            lambda c, *v: setattr(c, "clear_color", tuple(float(np.float32(t)) for t in v)))
+
+
+def glClearDepth(depth):
+    _simple(glClearDepth, (depth,), lambda d: 0,
+            lambda c, d: setattr(c, "clear_depth", min(max(float(d), 0.0), 1.0)))
+
+
+def glCullFace(mode):
+    _simple(glCullFace, (mode,),
+            lambda m: 0 if m in (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK) else C.GL_INVALID_ENUM,
+            lambda c, m: setattr(c, "cull_face_mode", m))
+
+
+def glFrontFace(mode):
+    _simple(glFrontFace, (mode,), lambda m: 0 if m in (C.GL_CW, C.GL_CCW) else C.GL_INVALID_ENUM,
+            lambda c, m: setattr(c, "front_face", m))
+
+
+def glPolygonMode(face, mode):
+    def apply(c, f, m):
+        if f in (C.GL_FRONT, C.GL_FRONT_AND_BACK):
+            c.polygon_mode[0] = m
+        if f in (C.GL_BACK, C.GL_FRONT_AND_BACK):
+            c.polygon_mode[1] = m
+
+    def check(f, m):
+        if f not in (C.GL_FRONT, C.GL_BACK, C.GL_FRONT_AND_BACK) or m not in (C.GL_POINT, C.GL_LINE, C.GL_FILL):
+            return C.GL_INVALID_ENUM
+        return 0
+    _simple(glPolygonMode, (face, mode), check, apply)
+
+
+def glPointSize(size):
+    _simple(glPointSize, (size,), lambda s: C.GL_INVALID_VALUE if s <= 0 else 0,
+            lambda c, s: setattr(c, "point_size", float(np.float32(s))))
+
+
+def glLineWidth(width):
+    _simple(glLineWidth, (width,), lambda w: C.GL_INVALID_VALUE if w <= 0 else 0,
+            lambda c, w: setattr(c, "line_width", float(np.float32(w))))
+
+
+_HINT_TARGETS = (C.GL_PERSPECTIVE_CORRECTION_HINT, C.GL_POINT_SMOOTH_HINT, C.GL_LINE_SMOOTH_HINT,
+                 C.GL_POLYGON_SMOOTH_HINT, C.GL_FOG_HINT)
+
+
+def glHint(target, mode):
+    _simple(glHint, (target, mode),
+            lambda t, m: C.GL_INVALID_ENUM if (t not in _HINT_TARGETS or
+                                               m not in (C.GL_FASTEST, C.GL_NICEST, C.GL_DONT_CARE)) else 0,
+            lambda c, t, m: c.hints.__setitem__(t, m))
+
+
+def glPixelStorei(pname, param):
+    def check(p, v):
+        if p not in (C.GL_PACK_ALIGNMENT, C.GL_UNPACK_ALIGNMENT):
+            return 0 if p in (C.GL_PACK_ROW_LENGTH, C.GL_UNPACK_ROW_LENGTH, C.GL_PACK_SWAP_BYTES,
+                              C.GL_UNPACK_SWAP_BYTES, C.GL_PACK_LSB_FIRST, C.GL_UNPACK_LSB_FIRST,
+                              C.GL_PACK_SKIP_ROWS, C.GL_PACK_SKIP_PIXELS, C.GL_UNPACK_SKIP_ROWS,
+                              C.GL_UNPACK_SKIP_PIXELS) else C.GL_INVALID_ENUM
+        return 0 if int(v) in (1, 2, 4, 8) else C.GL_INVALID_VALUE
+
+    def apply(c, p, v):
+        if p == C.GL_PACK_ALIGNMENT:
+            c.pack_alignment = int(v)
+        elif p == C.GL_UNPACK_ALIGNMENT:
+            c.unpack_alignment = int(v)
+    _simple(glPixelStorei, (pname, param), check, apply)
+
+
+glPixelStoref = glPixelStorei
+
+
+def glClear(mask):
+    c = ctx()
+    if not outside_begin_end(c, glClear, (mask,)):
+        return
+    allowed = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
+    if int(mask) & ~allowed:
+        return gl_error(c, C.GL_INVALID_VALUE, glClear, (mask,))
+    color = c.clear_color if mask & C.GL_COLOR_BUFFER_BIT else None
+    if color is not None:
+        color = tuple(min(max(v, 0.0), 1.0) for v in color)
+    depth = c.clear_depth if mask & C.GL_DEPTH_BUFFER_BIT and c.depth_mask else None
+    scissor = tuple(c.scissor_box) if c.scissor_test else None
+    if color is None and depth is None:
+        return
+    c.fb.clear(color, depth, scissor, c.color_mask)
+
+
+def glFlush():
+    ctx()
+
+
+def glFinish():
+    ctx()

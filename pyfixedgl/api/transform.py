@@ -1,0 +1,159 @@
+"""Coordinate transformations (GL 1.5 spec 2.11): matrix stacks, viewport, clip planes.
+
+The matrices are built by ``pyfixedgl.matrix`` exactly as Mesa's m_matrix.c builds them;
+double-precision entry points convert their arguments to float first, as Mesa does.
+"""
+import numpy as np
+
+from .. import constants as C
+from ..matrix import Matrix
+from .._coerce import as_array
+from ._common import ctx, gl_error, outside_begin_end
+
+MATRIX_MODES = (C.GL_MODELVIEW, C.GL_PROJECTION, C.GL_TEXTURE)
+
+
+def glMatrixMode(mode):
+    c = ctx()
+    if not outside_begin_end(c, glMatrixMode, (mode,)):
+        return
+    if mode not in MATRIX_MODES:
+        return gl_error(c, C.GL_INVALID_ENUM, glMatrixMode, (mode,))
+    c.matrix_mode = mode
+
+
+def _current(func, args):
+    c = ctx()
+    if not outside_begin_end(c, func, args):
+        return None
+    return c.current_matrix
+
+
+def glLoadIdentity():
+    m = _current(glLoadIdentity, ())
+    if m is not None:
+        m.set_identity()
+
+
+def glLoadMatrixf(m16):
+    m = _current(glLoadMatrixf, (m16,))
+    if m is not None:
+        m.load(as_array(m16, np.float32)[:16])
+
+
+def glMultMatrixf(m16):
+    m = _current(glMultMatrixf, (m16,))
+    if m is not None:
+        m.mul_floats(as_array(m16, np.float32)[:16])
+
+
+def glRotatef(angle, x, y, z):
+    m = _current(glRotatef, (angle, x, y, z))
+    if m is not None:
+        m.rotate(angle, x, y, z)
+
+
+def glTranslatef(x, y, z):
+    m = _current(glTranslatef, (x, y, z))
+    if m is not None:
+        m.translate(x, y, z)
+
+
+def glScalef(x, y, z):
+    m = _current(glScalef, (x, y, z))
+    if m is not None:
+        m.scale(x, y, z)
+
+
+def glFrustum(left, right, bottom, top, near, far):
+    args = (left, right, bottom, top, near, far)
+    m = _current(glFrustum, args)
+    if m is None:
+        return
+    # matrix.c: the double arguments are cast to float before the checks
+    l, r, b, t, n, f = (np.float32(v) for v in args)
+    if n <= 0.0 or f <= 0.0 or n == f or l == r or t == b:
+        return gl_error(ctx(), C.GL_INVALID_VALUE, glFrustum, args)
+    m.frustum(l, r, b, t, n, f)
+
+
+def glOrtho(left, right, bottom, top, near, far):
+    args = (left, right, bottom, top, near, far)
+    m = _current(glOrtho, args)
+    if m is None:
+        return
+    l, r, b, t, n, f = (np.float32(v) for v in args)
+    if l == r or b == t or n == f:
+        return gl_error(ctx(), C.GL_INVALID_VALUE, glOrtho, args)
+    m.ortho(l, r, b, t, n, f)
+
+
+def glPushMatrix():
+    c = ctx()
+    if not outside_begin_end(c, glPushMatrix):
+        return
+    stack = c.stacks[c.matrix_mode]
+    if len(stack) >= c.stack_depth_max[c.matrix_mode]:
+        return gl_error(c, C.GL_STACK_OVERFLOW, glPushMatrix)
+    stack.append(stack[-1].copy())
+
+
+def glPopMatrix():
+    c = ctx()
+    if not outside_begin_end(c, glPopMatrix):
+        return
+    stack = c.stacks[c.matrix_mode]
+    if len(stack) <= 1:
+        return gl_error(c, C.GL_STACK_UNDERFLOW, glPopMatrix)
+    stack.pop()
+
+
+def glViewport(x, y, width, height):
+    c = ctx()
+    if not outside_begin_end(c, glViewport, (x, y, width, height)):
+        return
+    if width < 0 or height < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glViewport, (x, y, width, height))
+    # Mesa clamps to MAX_VIEWPORT_WIDTH/HEIGHT (16384)
+    c.viewport = (int(x), int(y), min(int(width), 16384), min(int(height), 16384))
+
+
+def glDepthRange(near, far):
+    c = ctx()
+    if not outside_begin_end(c, glDepthRange, (near, far)):
+        return
+    c.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+
+
+def glClipPlane(plane, equation):
+    c = ctx()
+    if not outside_begin_end(c, glClipPlane, (plane, equation)):
+        return
+    p = plane - C.GL_CLIP_PLANE0
+    if not 0 <= p < 8:
+        return gl_error(c, C.GL_INVALID_ENUM, glClipPlane, (plane, equation))
+    eq = as_array(equation, np.float32)[:4]
+    # _mesa_ClipPlane: the plane is stored in eye space, eq * inverse(modelview)
+    inv = c.modelview.inv
+    c.clip_planes[p] = [eq[0] * inv[4 * j] + eq[1] * inv[4 * j + 1] + eq[2] * inv[4 * j + 2]
+                        + eq[3] * inv[4 * j + 3] for j in range(4)]
+
+
+def glGetClipPlane(plane):
+    c = ctx()
+    p = plane - C.GL_CLIP_PLANE0
+    if not 0 <= p < 8:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetClipPlane, (plane,))
+    return c.clip_planes[p].astype(np.float64)
+
+
+def glRotated(angle, x, y, z): glRotatef(np.float32(angle), np.float32(x), np.float32(y), np.float32(z))
+def glTranslated(x, y, z): glTranslatef(np.float32(x), np.float32(y), np.float32(z))
+def glScaled(x, y, z): glScalef(np.float32(x), np.float32(y), np.float32(z))
+
+
+glLoadMatrixd = glLoadMatrixf
+glMultMatrixd = glMultMatrixf
+glRotate = glRotated
+glTranslate = glTranslated
+glScale = glScaled

@@ -1,0 +1,340 @@
+"""The GL context: plain data, as the GL specification's state tables list it.
+
+One context is current at a time (``make_current``).  API entry points change this
+state; ``pipeline/draw.py`` reads it when a batch is drawn.  Derived state that Mesa
+computes on the CPU (light positions in eye or object space, half vectors, the normal
+scale, the MVP product) is computed here, in float32 with Mesa's order (reference 2.2).
+"""
+import math
+
+import numpy as np
+
+from . import constants as C
+from .framebuffer import Framebuffer
+from .matrix import Matrix, cosf, multiply, sqrtf
+from .pipeline import vertex as V
+from .pipeline.raster_state import RasterState
+
+f32 = np.float32
+MAX_LIGHTS = 8
+MAX_CLIP_PLANES = 8           # Mesa's MAX_CLIP_PLANES
+MAX_MODELVIEW_STACK_DEPTH = 32
+MAX_PROJECTION_STACK_DEPTH = 32
+MAX_TEXTURE_STACK_DEPTH = 10
+
+_current = None
+
+
+def current():
+    return _current
+
+
+def _normalize3(v):
+    """NORMALIZE_3FV (macros.h): len = x*x+y*y+z*z; if len: v *= 1/sqrtf(len)."""
+    v = np.asarray(v, np.float32).copy()
+    ln = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+    if ln != 0.0:
+        ln = f32(1.0) / sqrtf(ln)
+        v[:3] = v[:3] * ln
+    return v
+
+
+class Light:
+    def __init__(self, index):
+        one = index == 0
+        self.ambient = np.array([0, 0, 0, 1], f32)
+        self.diffuse = np.array([1, 1, 1, 1] if one else [0, 0, 0, 1], f32)
+        self.specular = np.array([1, 1, 1, 1] if one else [0, 0, 0, 1], f32)
+        self.eye_position = np.array([0, 0, 1, 0], f32)
+        self.spot_direction = np.array([0, 0, -1], f32)   # eye space
+        self.spot_exponent = f32(0.0)
+        self.spot_cutoff = f32(180.0)
+        self.attenuation = np.array([1, 0, 0], f32)       # constant, linear, quadratic
+        self.enabled = False
+
+    def copy(self):
+        c = Light.__new__(Light)
+        c.__dict__ = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
+        return c
+
+
+def default_material():
+    """float32 (2 faces, 5 attributes, 4): ambient, diffuse, specular, emission, shininess."""
+    m = np.zeros((2, 5, 4), f32)
+    m[:, V.M_AMB] = (0.2, 0.2, 0.2, 1.0)
+    m[:, V.M_DIF] = (0.8, 0.8, 0.8, 1.0)
+    m[:, V.M_SPEC] = (0.0, 0.0, 0.0, 1.0)
+    m[:, V.M_EMIS] = (0.0, 0.0, 0.0, 1.0)
+    return m
+
+
+class Context:
+    """An offscreen RGBA8 + 24-bit depth GL context, made current on creation."""
+
+    def __init__(self, width=256, height=256, mode="mesa"):
+        if mode not in ("mesa", "exact", "fast"):
+            raise ValueError("mode must be 'mesa', 'exact' or 'fast'")
+        self.mode = mode
+        self.width, self.height = int(width), int(height)
+        self.fb = Framebuffer(self.width, self.height)
+        self.error = C.GL_NO_ERROR
+        # transform state (spec 2.11)
+        self.matrix_mode = C.GL_MODELVIEW
+        self.stacks = {C.GL_MODELVIEW: [Matrix()], C.GL_PROJECTION: [Matrix()], C.GL_TEXTURE: [Matrix()]}
+        self.stack_depth_max = {C.GL_MODELVIEW: MAX_MODELVIEW_STACK_DEPTH,
+                                C.GL_PROJECTION: MAX_PROJECTION_STACK_DEPTH,
+                                C.GL_TEXTURE: MAX_TEXTURE_STACK_DEPTH}
+        self.viewport = (0, 0, self.width, self.height)
+        self.depth_range = (0.0, 1.0)
+        self.normalize = False
+        self.rescale_normal = False
+        self.clip_planes = np.zeros((MAX_CLIP_PLANES, 4), np.float64)  # eye space, GLdouble as given
+        self.clip_plane_enabled = [False] * MAX_CLIP_PLANES
+        # current vertex attributes (spec 2.7)
+        self.current_color = (1.0, 1.0, 1.0, 1.0)
+        self.current_normal = (0.0, 0.0, 1.0)
+        self.current_texcoord = (0.0, 0.0, 0.0, 1.0)
+        # lighting (spec 2.14)
+        self.lighting = False
+        self.lights = [Light(i) for i in range(MAX_LIGHTS)]
+        self.material = default_material()
+        self.light_model_ambient = np.array([0.2, 0.2, 0.2, 1.0], f32)
+        self.light_model_local_viewer = False
+        self.light_model_two_side = False
+        self.light_model_color_control = C.GL_SINGLE_COLOR
+        self.color_material = False
+        self.color_material_face = C.GL_FRONT_AND_BACK
+        self.color_material_mode = C.GL_AMBIENT_AND_DIFFUSE
+        self.shade_model = C.GL_SMOOTH
+        # rasterisation (spec 3)
+        self.point_size = 1.0
+        self.line_width = 1.0
+        self.cull_face = False
+        self.cull_face_mode = C.GL_BACK
+        self.front_face = C.GL_CCW
+        self.polygon_mode = [C.GL_FILL, C.GL_FILL]  # front, back
+        self.caps = {}   # other glEnable-able capabilities that have no effect yet
+        # per-fragment operations (spec 4.1)
+        self.scissor_test = False
+        self.scissor_box = (0, 0, self.width, self.height)
+        self.alpha_test = False
+        self.alpha_func = C.GL_ALWAYS
+        self.alpha_ref = 0.0
+        self.depth_test = False
+        self.depth_func = C.GL_LESS
+        self.depth_mask = True
+        self.blend = False
+        self.blend_src = C.GL_ONE
+        self.blend_dst = C.GL_ZERO
+        self.color_mask = (True, True, True, True)
+        self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_depth = 1.0
+        self.pack_alignment = 4
+        self.unpack_alignment = 4
+        self.hints = {}
+        # glBegin/glEnd
+        self.in_begin_end = False
+        self.batch = None
+        self.make_current()
+
+    # --- public API ----------------------------------------------------------------
+    def make_current(self):
+        global _current
+        _current = self
+        return self
+
+    def pixels(self):
+        """(height, width, 4) uint8 RGBA, top row first."""
+        return self.fb.color.copy()
+
+    def save(self, path):
+        from PIL import Image
+        Image.fromarray(self.pixels(), "RGBA").save(path)
+
+    # --- state helpers -----------------------------------------------------------------
+    def record_error(self, err):
+        if self.error == C.GL_NO_ERROR:
+            self.error = err
+
+    @property
+    def modelview(self):
+        return self.stacks[C.GL_MODELVIEW][-1]
+
+    @property
+    def projection(self):
+        return self.stacks[C.GL_PROJECTION][-1]
+
+    @property
+    def current_matrix(self):
+        return self.stacks[self.matrix_mode][-1]
+
+    def two_side_lighting(self):
+        return self.lighting and self.light_model_two_side
+
+    def separate_specular(self):
+        return self.lighting and self.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
+
+    def enabled_lights(self):
+        return [l for l in self.lights if l.enabled]
+
+    def color_material_mask(self):
+        if not self.color_material:
+            return 0
+        return {C.GL_AMBIENT: V.CM_AMBIENT, C.GL_DIFFUSE: V.CM_DIFFUSE, C.GL_SPECULAR: V.CM_SPECULAR,
+                C.GL_EMISSION: V.CM_EMISSION,
+                C.GL_AMBIENT_AND_DIFFUSE: V.CM_AMBIENT | V.CM_DIFFUSE}[self.color_material_mode]
+
+    def color_material_faces(self):
+        return {C.GL_FRONT: 1, C.GL_BACK: 2, C.GL_FRONT_AND_BACK: 3}[self.color_material_face]
+
+    def apply_color_material(self, color):
+        """_mesa_update_color_material: the tracked attributes take the colour, permanently."""
+        mask = self.color_material_mask()
+        faces = self.color_material_faces()
+        for attr in (V.M_AMB, V.M_DIF, V.M_SPEC, V.M_EMIS):
+            if mask & (1 << attr):
+                for face in (0, 1):
+                    if faces & (1 << face):
+                        self.material[face, attr] = color
+
+    def need_eye_coords(self):
+        """ctx->_NeedEyeCoords (light.c: _mesa_update_tnl_spaces, reference 2.1)."""
+        if not self.lighting:
+            return not self.modelview.is_length_preserving()
+        for l in self.enabled_lights():
+            if l.eye_position[3] != 0.0 or l.spot_cutoff != 180.0:
+                return True
+        if self.light_model_local_viewer or self.separate_specular():
+            return True
+        return not self.modelview.is_length_preserving()
+
+    def raster_state(self):
+        cull = self.cull_face
+        rs = RasterState(
+            flat=self.shade_model == C.GL_FLAT,
+            two_side=self.two_side_lighting(),
+            front_ccw=self.front_face == C.GL_CCW,
+            cull_front=cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
+            cull_back=cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
+            separate_specular=self.separate_specular(),
+            point_size=float(self.point_size), line_width=float(self.line_width),
+            scissor_test=self.scissor_test, scissor=tuple(self.scissor_box),
+            alpha_test=self.alpha_test, alpha_func=self.alpha_func,
+            alpha_ref=float(min(max(self.alpha_ref, 0.0), 1.0)),
+            depth_test=self.depth_test, depth_func=self.depth_func, depth_mask=self.depth_mask,
+            blend=self.blend, blend_src=self.blend_src, blend_dst=self.blend_dst,
+            color_mask=tuple(self.color_mask))
+        return rs
+
+    # --- derived transform state ---------------------------------------------------------
+    def viewport_xform(self):
+        """_mesa_get_viewport_xform, then st's y flip for the window-system framebuffer."""
+        x, y, w, h = self.viewport
+        n, f = self.depth_range
+        scale = np.array([w / 2.0, -(h / 2.0), 0.5 * (f - n)], np.float32)
+        trans = np.array([x + w / 2.0, self.height - (y + h / 2.0), 0.5 * (n + f)], np.float32)
+        return scale, trans
+
+    def mvp(self):
+        return multiply(self.projection, self.modelview).m
+
+    def user_clip_planes(self):
+        """Enabled planes in clip space: _ClipUserPlane = EyeUserPlane * inverse(P)."""
+        out = []
+        pinv = self.projection.inv
+        for p in range(MAX_CLIP_PLANES):
+            if self.clip_plane_enabled[p]:
+                e = self.clip_planes[p].astype(np.float32)
+                out.append([e[0] * pinv[4 * j] + e[1] * pinv[4 * j + 1] + e[2] * pinv[4 * j + 2]
+                            + e[3] * pinv[4 * j + 3] for j in range(4)])
+        return np.array(out, np.float32).reshape(-1, 4)
+
+    def vertex_setup(self, mats, per_vertex_material, color_varies):
+        """(key, lights array, invt, normal_scale, lm_ambient) for the vertex kernel."""
+        lighting = self.lighting
+        need_eye = self.need_eye_coords() if lighting else False
+        mv = self.modelview
+        lights = np.zeros((MAX_LIGHTS, 32), np.float32)
+        kinds = []
+        normal_mode = 0
+        normal_scale = f32(1.0)
+        invt = mv.inv
+        cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
+        if lighting:
+            two_side = self.light_model_two_side
+            front_shin = mats[:, 0, V.M_SHIN, 0]
+            back_shin = mats[:, 1, V.M_SHIN, 0]
+            shin_nonzero = bool(per_vertex_material or np.any(front_shin != 0.0)
+                                or (two_side and np.any(back_shin != 0.0)))
+            if need_eye:
+                eye_z = np.array([0, 0, 1], f32)
+            else:
+                m = mv.m
+                eye_z = np.array([m[2], m[6], m[10]], f32)   # TRANSFORM_NORMAL(eye_z, MV)
+            for l in self.enabled_lights():
+                i = len(kinds)
+                kind = 0
+                if need_eye:
+                    p = l.eye_position.copy()
+                else:
+                    q, P = mv.inv, l.eye_position
+                    p = np.array([q[0] * P[0] + q[4] * P[1] + q[8] * P[2] + q[12] * P[3],
+                                  q[1] * P[0] + q[5] * P[1] + q[9] * P[2] + q[13] * P[3],
+                                  q[2] * P[0] + q[6] * P[1] + q[10] * P[2] + q[14] * P[3],
+                                  q[3] * P[0] + q[7] * P[1] + q[11] * P[2] + q[15] * P[3]], f32)
+                if p[3] != 0.0 and l.eye_position[3] != 0.0:
+                    kind |= V.POSITIONAL
+                    winv = f32(1.0) / p[3]
+                    p[:3] = p[:3] * winv
+                    lights[i, V.L_POS:V.L_POS + 3] = p[:3]
+                else:
+                    vp = _normalize3(p[:3])
+                    lights[i, V.L_POS:V.L_POS + 3] = vp
+                    h = _normalize3(vp + eye_z)
+                    lights[i, V.L_HALF:V.L_HALF + 3] = h
+                if l.spot_cutoff != 180.0:
+                    kind |= V.SPOT
+                    if need_eye:
+                        sd = _normalize3(l.spot_direction)
+                    else:
+                        d = _normalize3(l.spot_direction); m = mv.m
+                        sd = np.array([d[0] * m[0] + d[1] * m[1] + d[2] * m[2],
+                                       d[0] * m[4] + d[1] * m[5] + d[2] * m[6],
+                                       d[0] * m[8] + d[1] * m[9] + d[2] * m[10]], f32)
+                    sd = _normalize3(sd)
+                    lights[i, V.L_SPOTDIR:V.L_SPOTDIR + 3] = sd
+                    # _CosCutoff = cosf(SpotCutoff * M_PI / 180.0), the argument in double
+                    cc = cosf(float(l.spot_cutoff) * math.pi / 180.0)
+                    lights[i, V.L_COSCUT] = max(cc, f32(0.0))
+                    lights[i, V.L_SPOTEXP] = l.spot_exponent
+                if tuple(l.attenuation) != (1.0, 0.0, 0.0):
+                    kind |= V.ATTENUATED
+                lights[i, V.L_ATTEN:V.L_ATTEN + 3] = l.attenuation
+                lights[i, V.L_AMB:V.L_AMB + 4] = l.ambient
+                lights[i, V.L_DIF:V.L_DIF + 4] = l.diffuse
+                lights[i, V.L_SPEC:V.L_SPEC + 4] = l.specular
+                spec_nonzero = np.any(l.specular[:3] != 0.0) and (
+                    (cm_mask & V.CM_SPECULAR) or np.any(mats[:, :2 if two_side else 1, V.M_SPEC, :3] != 0.0))
+                if spec_nonzero:
+                    kind |= V.SPECULAR
+                if shin_nonzero:
+                    kind |= V.SHININESS
+                kinds.append(kind)
+            if self.normalize:
+                normal_mode = 1
+            elif need_eye == self.rescale_normal:
+                normal_mode = 2
+                if need_eye and not mv.is_length_preserving():
+                    inv = mv.inv
+                    f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]
+                    if f < f32(1e-12):
+                        f = f32(1.0)
+                    normal_scale = f32(1.0) / sqrtf(f)
+                if normal_scale == 1.0:
+                    normal_mode = 0   # multiplying by 1.0 is exact: skip it
+        # the normal matrix: rows of (MV^-1)^T are the columns of MV^-1
+        key = (bool(lighting), bool(need_eye), normal_mode, bool(lighting and self.light_model_two_side),
+               bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer),
+               tuple(kinds), cm_mask, self.color_material_faces() if cm_mask else 0,
+               sum(self.clip_plane_enabled))
+        return key, lights[:max(len(kinds), 1)], invt, normal_scale, self.light_model_ambient

@@ -1,0 +1,154 @@
+"""Per-fragment operations, as llvmpipe does them for an R8G8B8A8_UNORM colour buffer
+and a Z24 depth buffer (GL 1.5 spec section 4.1 order: scissor, alpha, depth, blend,
+colour mask).  The scissor is applied by the rasteriser (llvmpipe folds it into the draw
+region, lp_setup_tri.c ``draw_regions``).
+
+Every function here is a Numba kernel helper; ``make_fragment_op`` builds the per-state
+fragment function (alpha test / depth test / blend on or off are closure constants, so a
+disabled stage costs nothing).
+
+Numerics (Mesa reference 7.4 and the llvmpipe sources cited per function):
+* the fragment colour is clamped to [0, 1] before anything else (st's
+  ``nir_lower_clamp_color_outputs``);
+* the alpha test compares in the colour buffer's precision: alpha and reference are both
+  converted to 8 bits by lp_build_clamped_float_to_unsigned_norm's magic-number path and
+  compared as integers (lp_bld_alpha.c lp_build_alpha_test, rgba8 formats);
+* float -> unorm8 is ``round_half_even(fl32(c * 255))`` (lp_bld_conv.c);
+* blending runs on the 8-bit values (lp_bld_blend_aos.c + lp_bld_blend.c ``lp_build_blend``:
+  ``src*sf`` and ``dst*df`` each with ``lp_build_mul_norm``, then a saturating add);
+* depth is ``round_half_even(fl32(clamp(z) * 16777215))`` compared as unsigned integers.
+"""
+import numpy as np
+from numba import njit
+
+GL_ZERO, GL_ONE = 0, 1
+GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR = 0x0300, 0x0301
+GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = 0x0302, 0x0303
+GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA = 0x0304, 0x0305
+GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR = 0x0306, 0x0307
+GL_SRC_ALPHA_SATURATE = 0x0308
+
+_F255 = np.float32(255.0)
+_Z24_MAX = np.float32(16777215.0)
+_ZERO = np.float32(0.0)
+_ONE = np.float32(1.0)
+
+
+@njit(cache=True)
+def clamp01(c):
+    """fsat lowered as fmin(fmax(c, 0), 1) (lp_screen.c lower_fsat; Mesa ref 7.4)."""
+    return min(max(c, _ZERO), _ONE)
+
+
+@njit(cache=True)
+def float_to_unorm8(c):
+    """lp_bld_conv.c lp_build_conv float->unorm8: iround(min(1, c) * 255), cvtps2dq = RNE."""
+    return np.int32(np.rint(np.float32(min(c, _ONE) * _F255)))
+
+
+_SCALE8 = np.float32(255.0 / 256.0)
+_BIAS8 = np.float32(32768.0)
+_F256 = np.float32(256.0)
+
+
+@njit(cache=True)
+def float_to_unorm8_magic(c):
+    """lp_bld_conv.c lp_build_clamped_float_to_unsigned_norm, dst_width 8 <= mantissa:
+    the low 8 mantissa bits of fl32(fl32(c * 255/256) + 2^15).  (The subtraction below is
+    exact, so it reads those bits.)"""
+    s = np.float32(np.float32(c * _SCALE8) + _BIAS8)
+    return np.int32(np.float32(s - _BIAS8) * _F256)
+
+
+@njit(cache=True)
+def float_to_z24(z):
+    """lp_bld_depth.c: z clamped to [0, 1], then lp_build_clamped_float_to_unsigned_norm."""
+    return np.uint32(np.rint(np.float32(clamp01(z) * _Z24_MAX)))
+
+
+@njit(cache=True)
+def compare_passes(func, a, b):
+    """GL compare func (GL_NEVER..GL_ALWAYS = 0x200..0x207): the low three bits are
+    'pass if less', 'pass if equal', 'pass if greater'."""
+    f = func - 0x200
+    return ((f & 1) != 0 and a < b) or ((f & 2) != 0 and a == b) or ((f & 4) != 0 and a > b)
+
+
+@njit(cache=True)
+def mul_norm8(a, b):
+    """lp_bld_arit.c lp_build_mul_norm, 8-bit in 16-bit lanes: (t + (t >> 8) + 0x80) >> 8."""
+    t = a * b
+    return (t + (t >> 8) + 0x80) >> 8
+
+
+@njit(cache=True)
+def blend_factor(factor, ch, src, dst):
+    """lp_bld_blend_aos.c lp_build_blend_factor_unswizzled + the AAAA swizzle for the
+    alpha factors; lp_build_comp(x) = 255 - x for unorm8."""
+    if factor == GL_ZERO:
+        return 0
+    if factor == GL_ONE:
+        return 255
+    if factor == GL_SRC_COLOR:
+        return src[ch]
+    if factor == GL_ONE_MINUS_SRC_COLOR:
+        return 255 - src[ch]
+    if factor == GL_DST_COLOR:
+        return dst[ch]
+    if factor == GL_ONE_MINUS_DST_COLOR:
+        return 255 - dst[ch]
+    if factor == GL_SRC_ALPHA:
+        return src[3]
+    if factor == GL_ONE_MINUS_SRC_ALPHA:
+        return 255 - src[3]
+    if factor == GL_DST_ALPHA:
+        return dst[3]
+    if factor == GL_ONE_MINUS_DST_ALPHA:
+        return 255 - dst[3]
+    if factor == GL_SRC_ALPHA_SATURATE:   # rgb: min(As, 1 - Ad); alpha: one
+        return 255 if ch == 3 else min(src[3], 255 - dst[3])
+    return 0
+
+
+@njit(cache=True)
+def blend_channel(ch, src, dst, sfactor, dfactor):
+    """lp_bld_blend.c lp_build_blend, unorm path: mul, mul, saturating PIPE_BLEND_ADD.
+    (glBlendFunc gives rgb and alpha factors that are equal per side, so
+    lp_build_blend_aos's rgb_alpha_same shortcut -- which needs src == dst factors -- only
+    meets equal factors, where no lerp/float rewrite applies to unorm.)"""
+    s = mul_norm8(src[ch], blend_factor(sfactor, ch, src, dst))
+    d = mul_norm8(dst[ch], blend_factor(dfactor, ch, src, dst))
+    return min(s + d, 255)
+
+
+def make_fragment_op(alpha_test, depth_test, blend):
+    """The fragment function for one state key: (alpha_test, depth_test, blend) are
+    compile-time constants of the returned kernel helper.
+
+    ``op(color, depth, X, Y, r, g, b, a, z, depth_func, depth_write, alpha_func,
+    alpha_ref, sfactor, dfactor, cmask)``: r,g,b,a already clamped floats.
+    """
+    @njit(cache=True)
+    def fragment_op(color, depth, X, Y, r, g, b, a, z, depth_func, depth_write,
+                    alpha_func, alpha_ref, sfactor, dfactor, cmask):
+        if alpha_test:
+            if not compare_passes(alpha_func, float_to_unorm8_magic(a),
+                                  float_to_unorm8_magic(clamp01(alpha_ref))):
+                return
+        if depth_test:
+            zf = float_to_z24(z)
+            if not compare_passes(depth_func, zf, depth[Y, X]):
+                return
+            if depth_write:
+                depth[Y, X] = zf
+        src = (float_to_unorm8(r), float_to_unorm8(g), float_to_unorm8(b), float_to_unorm8(a))
+        dst = (np.int32(color[Y, X, 0]), np.int32(color[Y, X, 1]),
+               np.int32(color[Y, X, 2]), np.int32(color[Y, X, 3]))
+        for ch in range(4):
+            if cmask[ch]:
+                if blend:
+                    color[Y, X, ch] = blend_channel(ch, src, dst, sfactor, dfactor)
+                else:
+                    color[Y, X, ch] = src[ch]
+
+    return fragment_op

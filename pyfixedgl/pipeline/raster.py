@@ -1,0 +1,509 @@
+"""Rasterisation as llvmpipe does it: fixed-point setup, edge planes, the bottom-left fill
+rule, setup coefficients and per-pixel fma interpolation (Mesa reference sections 6-8).
+
+Every primitive (triangle, line, point) becomes one *raster record*:
+* ``planes[k, i] = (c, dcdx, dcdy)`` for 4 edge planes (int64, dcdx/dcdy scaled by
+  FIXED_ONE): pixel (X, Y) (gallium coordinates, y down) is inside when
+  ``c - dcdx*X + dcdy*Y > 0`` for every plane (lp_rast_tri_tmp.h: mask on ``c - 1 >= 0``);
+  a triangle's 4th plane is always true;
+* ``box[k] = (x0, y0, x1, y1)``: llvmpipe's inclusive bounding box, intersected with the
+  draw region (framebuffer and scissor);
+* ``coef[k, j, a]``: a0 / dadx / dady of attribute ``a`` in ATTR order: z, w (= 1/w_clip),
+  primary rgba, secondary rgb. Perspective attributes are premultiplied by w
+  (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.
+
+Setup runs in Numba kernels over the whole batch; shading runs in one kernel per state key
+(``_shade_kernel``), looping primitives in order for every pixel of a band of rows.
+"""
+import numpy as np
+from numba import njit, types
+from numba.extending import intrinsic
+from llvmlite import ir
+
+from . import fragment
+
+FIXED_ORDER = 8
+FIXED_ONE = 1 << FIXED_ORDER
+NATTR = 9                      # z, w, r, g, b, a, sr, sg, sb
+A_Z, A_W, A_COL = 0, 1, 2
+_ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
+
+_HALF = np.float32(0.5)
+_F0 = np.float32(0.0)
+_F1 = np.float32(1.0)
+_F256 = np.float32(FIXED_ONE)
+
+
+# ---------------------------------------------------------------------------------------
+# float32 helpers with llvmpipe's rounding
+# ---------------------------------------------------------------------------------------
+
+@intrinsic
+def fma32(typingctx, a, b, c):
+    """Fused a*b + c in float32: llvm.fmuladd is fused on FMA CPUs (Mesa ref 3.1, 7.2)."""
+    sig = types.float32(types.float32, types.float32, types.float32)
+
+    def codegen(context, builder, signature, args):
+        f32 = ir.FloatType()
+        fn = builder.module.declare_intrinsic("llvm.fma", [f32], ir.FunctionType(f32, [f32] * 3))
+        return builder.call(fn, args)
+    return sig, codegen
+
+
+@njit(cache=True)
+def snap_rne(v):
+    """lp_setup_tri.c calc_fixed_position (SSE): cvtps2dq((v - 0.5f) * 256), round half even."""
+    return np.int64(np.rint(np.float32(np.float32(v - _HALF) * _F256)))
+
+
+@njit(cache=True)
+def util_iround(f):
+    """u_math.h util_iround on x86-64: (int)(f + 0.5f), half away from zero, float add."""
+    if f >= _F0:
+        return np.int64(np.float32(f + _HALF))     # int() truncates toward zero
+    return np.int64(np.float32(f - _HALF))
+
+
+@njit(cache=True)
+def subpixel_snap(v):
+    """lp_setup_line.c / lp_setup_point.c subpixel_snap: util_iround(FIXED_ONE * v)."""
+    return util_iround(np.float32(_F256 * v))
+
+
+@njit(cache=True)
+def set_plane(planes, k, i, x0, y0, x1, y1):
+    """One edge plane from fixed-point (x0, y0) to (x1, y1), with the bottom-left fill
+    rule bias (lp_setup_tri.c do_triangle_ccw, bottom_edge_rule = 1)."""
+    dcdx = y0 - y1
+    dcdy = x0 - x1
+    c = dcdx * x0 - dcdy * y0
+    if dcdx < 0 or (dcdx == 0 and dcdy < 0):
+        c += 1
+    planes[k, i, 0] = c
+    planes[k, i, 1] = dcdx << FIXED_ORDER
+    planes[k, i, 2] = dcdy << FIXED_ORDER
+
+
+@njit(cache=True)
+def set_box(box, k, x0, y0, x1, y1, region):
+    """Intersect the inclusive bbox with the draw region; False when nothing is left."""
+    box[k, 0] = max(x0, region[0])
+    box[k, 1] = max(y0, region[1])
+    box[k, 2] = min(x1, region[2])
+    box[k, 3] = min(y1, region[3])
+    return box[k, 0] <= box[k, 2] and box[k, 1] <= box[k, 3]
+
+
+# ---------------------------------------------------------------------------------------
+# triangles (lp_setup_tri.c, lp_state_setup.c)
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True)
+def vertex_attrs(win, col, v, out):
+    """Attribute values of vertex v in ATTR order (colours not yet premultiplied)."""
+    out[A_Z] = win[v, 2]
+    out[A_W] = win[v, 3]
+    for j in range(7):
+        out[A_COL + j] = col[v, j]
+
+
+@njit(cache=True)
+def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
+    """lp_state_setup.c init_args / calc_coef4: float positions, separate mul/sub/add;
+    colours perspective (premultiplied by w) or, when flat, constants of v2."""
+    x0c = np.float32(win[v0, 0] - _HALF)
+    y0c = np.float32(win[v0, 1] - _HALF)
+    dx01 = np.float32(win[v0, 0] - win[v1, 0])
+    dy01 = np.float32(win[v0, 1] - win[v1, 1])
+    dx20 = np.float32(win[v2, 0] - win[v0, 0])
+    dy20 = np.float32(win[v2, 1] - win[v0, 1])
+    ooa = np.float32(_F1 / np.float32(np.float32(dx01 * dy20) - np.float32(dy01 * dx20)))
+    dx20o, dy20o = np.float32(dx20 * ooa), np.float32(dy20 * ooa)
+    dx01o, dy01o = np.float32(dx01 * ooa), np.float32(dy01 * ooa)
+    for j in range(NATTR):
+        if flat and j >= A_COL:
+            coef[k, 0, j] = a[2, j]
+            coef[k, 1, j] = _F0
+            coef[k, 2, j] = _F0
+            continue
+        a0, a1, a2 = a[0, j], a[1, j], a[2, j]
+        if j >= A_COL:   # apply_perspective_corr
+            a0 = np.float32(a0 * win[v0, 3])
+            a1 = np.float32(a1 * win[v1, 3])
+            a2 = np.float32(a2 * win[v2, 3])
+        da01 = np.float32(a0 - a1)
+        da20 = np.float32(a2 - a0)
+        dadx = np.float32(np.float32(da01 * dy20o) - np.float32(da20 * dy01o))
+        dady = np.float32(np.float32(da20 * dx01o) - np.float32(da01 * dx20o))
+        coef[k, 0, j] = np.float32(a0 - np.float32(np.float32(dadx * x0c) + np.float32(dady * y0c)))
+        coef[k, 1, j] = dadx
+        coef[k, 2, j] = dady
+
+
+@njit(cache=True)
+def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
+                    region, planes, box, coef):
+    """lp_setup_tri.c triangle_both/ccw/cw: area sign in 24.8 fixed point, zero area
+    dropped, CW reordered to (v1, v0, v2), facing/culling from that sign, two-sided colour
+    chosen by it (lp_state_setup.c lp_twoside).  Returns the number of records."""
+    n = 0
+    a = np.empty((3, NATTR), np.float32)
+    for t in range(tris.shape[0]):
+        v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
+        x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
+        x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
+        x2, y2 = snap_rne(win[v2, 0]), snap_rne(win[v2, 1])
+        area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
+        if area == 0:
+            continue
+        front = front_ccw if area > 0 else not front_ccw
+        if (front and cull_front) or (not front and cull_back):
+            continue
+        if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
+            v0, v1 = v1, v0
+            x0, y0, x1, y1 = x1, y1, x0, y0
+        if not set_box(box, n, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
+                       (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
+            continue
+        set_plane(planes, n, 0, x0, y0, x1, y1)
+        set_plane(planes, n, 1, x1, y1, x2, y2)
+        set_plane(planes, n, 2, x2, y2, x0, y0)
+        planes[n, 3, 0], planes[n, 3, 1], planes[n, 3, 2] = _ALWAYS_PLANE
+        src = bcol if (two_side and not front) else col
+        vertex_attrs(win, src, v0, a[0])
+        vertex_attrs(win, src, v1, a[1])
+        vertex_attrs(win, src, v2, a[2])
+        triangle_coefs(win, a, v0, v1, v2, flat, coef, n)
+        n += 1
+    return n
+
+
+# ---------------------------------------------------------------------------------------
+# lines (lp_setup_line.c try_setup_line, non-rectangular: no MSAA, no line smooth)
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True)
+def fracf(f):
+    return np.float32(f - np.float32(np.floor(f)))
+
+
+@njit(cache=True)
+def sign(x):
+    return x >= _F0
+
+
+@njit(cache=True)
+def diamond_x_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1y, p2y):
+    """Diamond-exit tests of an x-major line's start and end (try_setup_line)."""
+    dydx = np.float32(dy / dx)
+    if abs(x1diff) + abs(y1diff) < _HALF:
+        draw_start = True
+    elif sign(x1diff) == sign(-dx):
+        draw_start = False
+    elif sign(-y1diff) != sign(dy):
+        draw_start = True
+    else:
+        t = np.float32(fracf(p1y) + np.float32(x1diff * dydx))
+        draw_start = _F0 < t < _F1
+    if abs(x2diff) + abs(y2diff) < _HALF:
+        draw_end = False
+    elif sign(x2diff) != sign(-dx):
+        draw_end = False
+    elif sign(-y2diff) == sign(dy):
+        draw_end = True
+    else:
+        t = np.float32(fracf(p2y) + np.float32(x2diff * dydx))
+        draw_end = _F0 < t < _F1
+    return draw_start, draw_end
+
+
+@njit(cache=True)
+def diamond_y_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1x, p2x):
+    """Diamond-exit tests of a y-major line (note the end test's ``>= 0``)."""
+    dxdy = np.float32(dx / dy)
+    if abs(x1diff) + abs(y1diff) < _HALF:
+        draw_start = True
+    elif sign(-y1diff) == sign(dy):
+        draw_start = False
+    elif sign(x1diff) != sign(-dx):
+        draw_start = True
+    else:
+        t = np.float32(fracf(p1x) + np.float32(y1diff * dxdy))
+        draw_start = _F0 < t < _F1
+    if abs(x2diff) + abs(y2diff) < _HALF:
+        draw_end = False
+    elif sign(-y2diff) != sign(dy):
+        draw_end = False
+    elif sign(x2diff) == sign(-dx):
+        draw_end = True
+    else:
+        t = np.float32(fracf(p2x) + np.float32(y2diff * dxdy))
+        draw_end = _F0 <= t < _F1
+    return draw_start, draw_end
+
+
+@njit(cache=True)
+def line_corners(win, v1, v2, fixed_width, xs, ys):
+    """Fixed-point corners of the line parallelogram; returns (info_dx, info_dy), the
+    interpolation direction after the 'preferred wide-lines formula'."""
+    p1x, p1y, p2x, p2y = win[v1, 0], win[v1, 1], win[v2, 0], win[v2, 1]
+    dx = np.float32(p1x - p2x)
+    dy = np.float32(p1y - p2y)
+    x1diff = np.float32(np.float32(p1x - np.float32(np.floor(p1x))) - _HALF)
+    y1diff = np.float32(np.float32(p1y - np.float32(np.floor(p1y))) - _HALF)
+    x2diff = np.float32(np.float32(p2x - np.float32(np.floor(p2x))) - _HALF)
+    y2diff = np.float32(np.float32(p2y - np.float32(np.floor(p2y))) - _HALF)
+    xo = yo = xo_end = yo_end = _F0
+    half_w = fixed_width // 2
+    if abs(dx) >= abs(dy):   # x-major
+        dydx = np.float32(dy / dx)
+        if y2diff == -_HALF and dy < _F0:
+            y2diff = _HALF
+        draw_start, draw_end = diamond_x_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1y, p2y)
+        info_dx, info_dy = np.float32(dx * np.float32(_F1 + np.float32(dydx * dydx))), _F0
+        if dx < _F0:
+            p1x, p1y, p2x, p2y = p2x, p2y, p1x, p1y
+            if (x1diff <= _F0) != draw_start:
+                xo_end = np.float32(-x1diff - _HALF)
+                yo_end = np.float32(xo_end * dydx)
+            if (x2diff > _F0) != draw_end:
+                xo = np.float32(-x2diff - _HALF)
+                yo = np.float32(xo * dydx)
+        else:
+            if (x1diff > _F0) != draw_start:
+                xo = np.float32(-x1diff + _HALF)
+                yo = np.float32(xo * dydx)
+            if (x2diff <= _F0) != draw_end:
+                xo_end = np.float32(-x2diff + _HALF)
+                yo_end = np.float32(xo_end * dydx)
+        wx, wy = 0, half_w
+    else:                    # y-major
+        dxdy = np.float32(dx / dy)
+        if x2diff == -_HALF and dx < _F0:
+            x2diff = _HALF
+        draw_start, draw_end = diamond_y_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1x, p2x)
+        info_dx, info_dy = _F0, np.float32(dy * np.float32(_F1 + np.float32(dxdy * dxdy)))
+        if dy > _F0:
+            p1x, p1y, p2x, p2y = p2x, p2y, p1x, p1y
+            if (y1diff >= _F0) != draw_start:     # bottom_edge_rule
+                yo_end = np.float32(-y1diff + _HALF)
+                xo_end = np.float32(yo_end * dxdy)
+            if (y2diff < _F0) != draw_end:
+                yo = np.float32(-y2diff + _HALF)
+                xo = np.float32(yo * dxdy)
+        else:
+            if (y1diff < _F0) != draw_start:
+                yo = np.float32(-y1diff - _HALF)
+                xo = np.float32(yo * dxdy)
+            if (y2diff >= _F0) != draw_end:
+                yo_end = np.float32(-y2diff - _HALF)
+                xo_end = np.float32(yo_end * dxdy)
+        wx, wy = half_w, 0
+    sx1 = subpixel_snap(np.float32(np.float32(p1x + xo) - _HALF))
+    sy1 = subpixel_snap(np.float32(np.float32(p1y + yo) - _HALF))
+    sx2 = subpixel_snap(np.float32(np.float32(p2x + xo_end) - _HALF))
+    sy2 = subpixel_snap(np.float32(np.float32(p2y + yo_end) - _HALF))
+    xs[0], xs[1], xs[2], xs[3] = sx1 - wx, sx2 - wx, sx2 + wx, sx1 + wx
+    ys[0], ys[1], ys[2], ys[3] = sy1 - wy, sy2 - wy, sy2 + wy, sy1 + wy
+    return info_dx, info_dy
+
+
+@njit(cache=True)
+def line_coefs(win, col, v1, v2, info_dx, info_dy, ooa, flat, coef, k):
+    """lp_setup_line.c linear_coef / perspective_coef / constant_coef (v2 provokes)."""
+    x1c = np.float32(win[v1, 0] - _HALF)
+    y1c = np.float32(win[v1, 1] - _HALF)
+    for j in range(NATTR):
+        if j == A_Z or j == A_W:
+            a1, a2 = win[v1, 2 + j], win[v2, 2 + j]
+        elif flat:
+            coef[k, 0, j], coef[k, 1, j], coef[k, 2, j] = col[v2, j - A_COL], _F0, _F0
+            continue
+        else:
+            a1 = np.float32(col[v1, j - A_COL] * win[v1, 3])
+            a2 = np.float32(col[v2, j - A_COL] * win[v2, 3])
+        da21 = np.float32(a1 - a2)
+        dadx = np.float32(np.float32(da21 * info_dx) * ooa)
+        dady = np.float32(np.float32(da21 * info_dy) * ooa)
+        coef[k, 0, j] = np.float32(a1 - np.float32(np.float32(dadx * x1c) + np.float32(dady * y1c)))
+        coef[k, 1, j] = dadx
+        coef[k, 2, j] = dady
+
+
+@njit(cache=True)
+def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
+    fixed_width = util_iround(max(_F1, line_width)) * FIXED_ONE
+    xs = np.empty(4, np.int64)
+    ys = np.empty(4, np.int64)
+    n = 0
+    for s in range(segs.shape[0]):
+        v1, v2 = segs[s, 0], segs[s, 1]
+        dx = np.float32(win[v1, 0] - win[v2, 0])
+        dy = np.float32(win[v1, 1] - win[v2, 1])
+        area = np.float32(np.float32(dx * dx) + np.float32(dy * dy))
+        if area == _F0:
+            continue
+        info_dx, info_dy = line_corners(win, v1, v2, fixed_width, xs, ys)
+        if not set_box(box, n, (xs.min() + FIXED_ONE - 1) >> FIXED_ORDER,
+                       (ys.min() + FIXED_ONE) >> FIXED_ORDER,
+                       ((xs.max() + FIXED_ONE - 1) >> FIXED_ORDER) - 1,
+                       ((ys.max() + FIXED_ONE) >> FIXED_ORDER) - 1, region):
+            continue
+        for i in range(4):
+            set_plane(planes, n, i, xs[i], ys[i], xs[(i + 1) % 4], ys[(i + 1) % 4])
+        line_coefs(win, col, v1, v2, info_dx, info_dy, np.float32(_F1 / area), flat, coef, n)
+        n += 1
+    return n
+
+
+# ---------------------------------------------------------------------------------------
+# points (lp_setup_point.c, legacy GL points: no sprites, no MSAA)
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True)
+def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
+    """GL 2.1 3.3.1 via try_setup_point: integer size, odd sizes centred on the pixel of
+    the snapped position, even sizes on the nearest pixel corner.  Colours: constant
+    coefficients, premultiplied by w when perspective (point_persp_coeff)."""
+    fixed_width = max(FIXED_ONE, (subpixel_snap(point_size) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
+    int_width = fixed_width >> FIXED_ORDER
+    n = 0
+    for p in range(pts.shape[0]):
+        v = pts[p]
+        x0 = subpixel_snap(win[v, 0])
+        y0 = subpixel_snap(win[v, 1]) - 1              # adj: bottom_edge_rule
+        if int_width == 1:
+            bx0, by0 = x0 >> FIXED_ORDER, y0 >> FIXED_ORDER
+        elif int_width & 1:
+            bx0 = (x0 >> FIXED_ORDER) - (int_width - 1) // 2
+            by0 = (y0 >> FIXED_ORDER) - (int_width - 1) // 2
+        else:
+            bx0 = ((x0 + FIXED_ONE // 2) >> FIXED_ORDER) - int_width // 2
+            by0 = ((y0 + FIXED_ONE // 2) >> FIXED_ORDER) - int_width // 2
+        if not set_box(box, n, bx0, by0, bx0 + int_width - 1, by0 + int_width - 1, region):
+            continue
+        for i in range(4):
+            planes[n, i, 0], planes[n, i, 1], planes[n, i, 2] = _ALWAYS_PLANE
+        for j in range(NATTR):
+            if j == A_Z or j == A_W:
+                a = win[v, 2 + j]
+            elif flat:
+                a = col[v, j - A_COL]
+            else:
+                a = np.float32(col[v, j - A_COL] * win[v, 3])
+            coef[n, 0, j], coef[n, 1, j], coef[n, 2, j] = a, _F0, _F0
+        n += 1
+    return n
+
+
+# ---------------------------------------------------------------------------------------
+# shading: coverage, interpolation (lp_bld_interp.c), fragment operations
+# ---------------------------------------------------------------------------------------
+
+_shade_kernels = {}
+
+
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend):
+    """The per-pixel kernel for one state key (closure constants, memoised)."""
+    key = (flat, separate_specular, alpha_test, depth_test, blend)
+    if key in _shade_kernels:
+        return _shade_kernels[key]
+    fragment_op = fragment.make_fragment_op(alpha_test, depth_test, blend)
+
+    @njit(cache=True)
+    def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
+              alpha_func, alpha_ref, sfactor, dfactor, cmask):
+        val = np.empty(NATTR, np.float32)
+        for k in range(n):
+            for Y in range(max(box[k, 1], row0), min(box[k, 3] + 1, row1)):
+                for X in range(box[k, 0], box[k, 2] + 1):
+                    inside = True
+                    for i in range(4):
+                        if planes[k, i, 0] - planes[k, i, 1] * X + planes[k, i, 2] * Y <= 0:
+                            inside = False
+                            break
+                    if not inside:
+                        continue
+                    # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0))
+                    px, py = np.float32(X), np.float32(Y)
+                    for j in range(NATTR):
+                        val[j] = fma32(coef[k, 2, j], py, fma32(coef[k, 1, j], px, coef[k, 0, j]))
+                    if not flat:   # LP_INTERP_PERSPECTIVE: a * (1 / w)
+                        oow = np.float32(_F1 / val[A_W])
+                        for j in range(A_COL, NATTR):
+                            val[j] = np.float32(val[j] * oow)
+                    r, g, b, a = val[2], val[3], val[4], val[5]
+                    if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
+                        r = np.float32(r + val[6])
+                        g = np.float32(g + val[7])
+                        b = np.float32(b + val[8])
+                    fragment_op(color, depth, X, Y, fragment.clamp01(r), fragment.clamp01(g),
+                                fragment.clamp01(b), fragment.clamp01(a), val[A_Z],
+                                depth_func, depth_write, alpha_func, alpha_ref,
+                                sfactor, dfactor, cmask)
+
+    _shade_kernels[key] = shade
+    return shade
+
+
+def draw_region(fb, rs):
+    """Framebuffer intersected with the scissor, inclusive, gallium rows (y down)."""
+    x0, y0, x1, y1 = 0, 0, fb.width - 1, fb.height - 1
+    if rs.scissor_test:
+        sx, sy, sw, sh = (int(v) for v in rs.scissor)
+        x0, x1 = max(x0, sx), min(x1, sx + sw - 1)
+        y0, y1 = max(y0, fb.height - (sy + sh)), min(y1, fb.height - sy - 1)
+    return np.array([x0, y0, x1, y1], np.int64)
+
+
+def _shade(fb, rs, planes, box, coef, n, flat):
+    if n == 0:
+        return
+    kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
+                           bool(rs.depth_test), bool(rs.blend))
+    kernel(fb.color, fb.depth, planes, box, coef, n, 0, fb.height,
+           int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
+           np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
+           np.array(rs.color_mask, np.bool_))
+
+
+def _records(m):
+    return (np.empty((m, 4, 3), np.int64), np.empty((m, 4), np.int64),
+            np.empty((m, 3, NATTR), np.float32))
+
+
+def _prepare(win, col):
+    win = np.ascontiguousarray(win, np.float32)
+    col = np.ascontiguousarray(col, np.float32)
+    return win, col
+
+
+def draw_triangles(fb, rs, win, col, bcol, tris):
+    win, col = _prepare(win, col)
+    tris = np.ascontiguousarray(tris, np.int32).reshape(-1, 3)
+    two_side = bool(rs.two_side) and bcol is not None
+    bcol = np.ascontiguousarray(bcol, np.float32) if two_side else col
+    planes, box, coef = _records(len(tris))
+    n = setup_triangles(win, col, bcol, two_side, tris, bool(rs.flat), bool(rs.front_ccw),
+                        bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
+                        planes, box, coef)
+    _shade(fb, rs, planes, box, coef, n, rs.flat)
+
+
+def draw_lines(fb, rs, win, col, bcol, segs):
+    """Points and lines are never culled and always use the front colours."""
+    win, col = _prepare(win, col)
+    segs = np.ascontiguousarray(segs, np.int32).reshape(-1, 2)
+    planes, box, coef = _records(len(segs))
+    n = setup_lines(win, col, segs, bool(rs.flat), np.float32(rs.line_width),
+                    draw_region(fb, rs), planes, box, coef)
+    _shade(fb, rs, planes, box, coef, n, rs.flat)
+
+
+def draw_points(fb, rs, win, col, bcol, pts):
+    win, col = _prepare(win, col)
+    pts = np.ascontiguousarray(pts, np.int32).ravel()
+    planes, box, coef = _records(len(pts))
+    n = setup_points(win, col, pts, bool(rs.flat), np.float32(rs.point_size),
+                     draw_region(fb, rs), planes, box, coef)
+    _shade(fb, rs, planes, box, coef, n, rs.flat)

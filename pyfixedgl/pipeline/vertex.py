@@ -1,0 +1,240 @@
+"""Vertex stage: transform, normal transform, lighting, clip test, viewport.
+
+This is what Mesa's fixed-function vertex program (``src/mesa/main/ffvertex_prog.c``)
+computes, run the way llvmpipe's draw module runs it (``draw_llvm.c``: the same JIT
+function shades, clip-tests and applies the viewport).  Mesa reference, sections 2-4.
+
+The kernel is specialised on a *state key* (as ffvertex_prog's ``state_key``), built by
+``vertex_key()`` from the context:
+
+======================  ===================================================================
+key field               selects
+======================  ===================================================================
+``lighting``            lighting code at all; off: the vertex colour is passed through
+``need_eye``            eye-space (transform normals, eye position) or object-space lighting
+``normal_mode``         0 raw normals, 1 GL_NORMALIZE, 2 multiply by the normal scale
+``two_side``            back-face colours (BFC0/BFC1)
+``separate_specular``   specular into COL1 instead of COL0
+``local_viewer``        per-vertex eye vector in the half vector
+``light_kinds``         one int per enabled light (ascending index): bit 0 positional,
+                        bit 1 spot, bit 2 distance attenuation, bit 3 specular not zero,
+                        bit 4 shininess not zero (LIT path instead of the degenerate one)
+``color_material``      attribute mask tracked from the vertex colour (0: none)
+``cm_faces``            faces colour material applies to (1 front, 2 back)
+``user_planes``         number of enabled user clip planes (their clip-space equations)
+======================  ===================================================================
+
+A directional light costs no divide or sqrt per vertex, a light without spot or
+attenuation none of that math, a zero specular product no ``pow``.  Loops over
+``light_kinds`` run over a compile-time tuple, so LLVM unrolls them and drops the
+branches that the key rules out.
+"""
+import numpy as np
+from numba import njit
+
+from .arith import F, ONE, ZERO, dp3, rsq, lp_pow, fma
+
+POSITIONAL, SPOT, ATTENUATED, SPECULAR, SHININESS = 1, 2, 4, 8, 16
+CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION = 1, 2, 4, 8
+# packed light record (float32[32]), filled by context.lighting_arrays()
+L_POS, L_HALF, L_SPOTDIR, L_COSCUT, L_SPOTEXP, L_ATTEN, L_AMB, L_DIF, L_SPEC = 0, 4, 8, 11, 12, 13, 16, 20, 24
+# material record (float32[5,4]) per face: ambient, diffuse, specular, emission, shininess
+M_AMB, M_DIF, M_SPEC, M_EMIS, M_SHIN = 0, 1, 2, 3, 4
+
+_kernels = {}
+
+
+def transform_kernel(key):
+    """The vertex kernel for ``key`` (a tuple of the fields above), compiled once and cached on disk."""
+    k = _kernels.get(key)
+    if k is None:
+        k = _kernels[key] = _make_kernel(*key)
+    return k
+
+
+def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
+                 light_kinds, color_material, cm_faces, user_planes):
+    NL = len(light_kinds)
+    KINDS = light_kinds if NL else (0,)
+    NEED_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
+    NFACES = 2 if two_side else 1
+
+    @njit(cache=True, inline="always")
+    def mat_attr(mats, mi, face, attr, color, c):
+        """Material attribute ``attr`` of ``face``: from the vertex colour when tracked."""
+        cmface = 1 if face == 0 else 2
+        if color_material & (1 << attr) and cm_faces & cmface:
+            return color[c]
+        return mats[mi, face, attr, c]
+
+    @njit(cache=True, inline="always")
+    def light_side(sign, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+                   mats, mi, face, color, base, out):
+        """Add one light's ambient, diffuse and specular terms into out[base:base+3] (COL0) and
+        out[base+4:base+7] (COL1) for one face. ``sign`` is -1 for the back face."""
+        shin_nonzero = kind & SHININESS
+        ndotl = sign * dp3(nx, ny, nz, vpx, vpy, vpz)
+        if shin_nonzero:
+            ndoth = sign * dp3(nx, ny, nz, hx, hy, hz)
+            expo = mats[mi, face, M_SHIN, 0]
+        else:
+            ndoth = ndotl       # dots.xyzw = N.L (ffvertex_prog: no half vector needed)
+            expo = ndotl
+        # LIT (prog_to_nir.c ptn_lit) or the degenerate form (emit_degenerate_lit)
+        if has_att or shin_nonzero:
+            diff = ndotl if ndotl > ZERO else ZERO
+            spec = ZERO
+            if ndotl > ZERO and (kind & SPECULAR):
+                e = expo
+                if e > F(128.0):
+                    e = F(128.0)
+                if e < F(-128.0):
+                    e = F(-128.0)
+                spec = lp_pow(ndoth if ndoth > ZERO else ZERO, e)
+            if has_att:
+                diff = diff * att
+                spec = spec * att
+        else:
+            diff = ndotl if ndotl > ZERO else ZERO
+            spec = ONE if ZERO < ndotl else ZERO
+        sb = base + 4 if separate_specular else base
+        for c in range(3):
+            amb = lights[li, L_AMB + c] * mat_attr(mats, mi, face, M_AMB, color, c)
+            if has_att:
+                out[base + c] = att * amb + out[base + c]
+            else:
+                out[base + c] = amb + out[base + c]
+            out[base + c] = diff * (lights[li, L_DIF + c] * mat_attr(mats, mi, face, M_DIF, color, c)) + out[base + c]
+        if kind & SPECULAR:
+            for c in range(3):
+                out[sb + c] = spec * (lights[li, L_SPEC + c] * mat_attr(mats, mi, face, M_SPEC, color, c)) + out[sb + c]
+
+    @njit(cache=True)
+    def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
+               planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back):
+        n = pos.shape[0]
+        for i in range(n):
+            x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
+            # hpos = MAD(w,c3, MAD(z,c2, MAD(y,c1, x*c0))) with c_i the columns of P*MV
+            cx = ((x * mvp[0] + y * mvp[4]) + z * mvp[8]) + w * mvp[12]
+            cy = ((x * mvp[1] + y * mvp[5]) + z * mvp[9]) + w * mvp[13]
+            cz = ((x * mvp[2] + y * mvp[6]) + z * mvp[10]) + w * mvp[14]
+            cw = ((x * mvp[3] + y * mvp[7]) + z * mvp[11]) + w * mvp[15]
+            clip[i, 0] = cx; clip[i, 1] = cy; clip[i, 2] = cz; clip[i, 3] = cw
+            # clip test (draw_llvm.c generate_clipmask): inclusive -w <= x <= w
+            m = 0
+            if cx > cw: m |= 1
+            if ZERO > cx + cw: m |= 2
+            if cy > cw: m |= 4
+            if ZERO > cy + cw: m |= 8
+            if ZERO > cz + cw: m |= 16
+            if cz > cw: m |= 32
+            for p in range(user_planes):
+                d = cx * planes[p, 0] + cy * planes[p, 1] + cz * planes[p, 2] + cw * planes[p, 3]
+                if ZERO > d:
+                    m |= 64 << p
+            clipmask[i] = m
+            # viewport (draw_llvm.c generate_viewport): fma(pos * (1/w), scale, translate)
+            oow = ONE / cw
+            win[i, 0] = fma(cx * oow, vp_scale[0], vp_trans[0])
+            win[i, 1] = fma(cy * oow, vp_scale[1], vp_trans[1])
+            win[i, 2] = fma(cz * oow, vp_scale[2], vp_trans[2])
+            win[i, 3] = oow
+
+            if not lighting:
+                for c in range(4):
+                    v = col[i, c]
+                    out_front[i, c] = min(max(v, ZERO), ONE)
+                out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = ONE
+                continue
+
+            # eye-space vertex position, needed for positional lights and the local viewer
+            vx = ZERO; vy = ZERO; vz = ZERO
+            if NEED_V:
+                vx = ((x * mv[0] + y * mv[4]) + z * mv[8]) + w * mv[12]
+                vy = ((x * mv[1] + y * mv[5]) + z * mv[9]) + w * mv[13]
+                vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
+            # normal (ffvertex_prog.c get_transformed_normal)
+            nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
+            if need_eye:
+                tx = dp3(nx, ny, nz, invt[0], invt[1], invt[2])
+                ty = dp3(nx, ny, nz, invt[4], invt[5], invt[6])
+                tz = dp3(nx, ny, nz, invt[8], invt[9], invt[10])
+                nx = tx; ny = ty; nz = tz
+            if normal_mode == 1:
+                r = rsq(dp3(nx, ny, nz, nx, ny, nz))
+                nx = nx * r; ny = ny * r; nz = nz * r
+            elif normal_mode == 2:
+                nx = nx * normal_scale; ny = ny * normal_scale; nz = nz * normal_scale
+            # eye vector for the local viewer: normalize(V)
+            ex = ZERO; ey = ZERO; ez = ZERO
+            if local_viewer:
+                r = rsq(dp3(vx, vy, vz, vx, vy, vz))
+                ex = vx * r; ey = vy * r; ez = vz * r
+
+            mi = mat_index[i]
+            colr = col[i]
+            # scene colour: lm_ambient*mat_ambient + mat_emission, alpha = diffuse alpha
+            for face in range(NFACES):
+                out = out_front if face == 0 else out_back
+                for c in range(3):
+                    out[i, c] = lm_ambient[c] * mat_attr(mats, mi, face, M_AMB, colr, c) + \
+                        mat_attr(mats, mi, face, M_EMIS, colr, c)
+                out[i, 3] = mat_attr(mats, mi, face, M_DIF, colr, 3)
+                out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
+
+            for li in range(NL):
+                kind = KINDS[li]
+                if kind & POSITIONAL:
+                    vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
+                    d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
+                    dist = rsq(d2)
+                    vpx = vpx * dist; vpy = vpy * dist; vpz = vpz * dist
+                else:
+                    vpx = lights[li, L_POS]; vpy = lights[li, L_POS + 1]; vpz = lights[li, L_POS + 2]
+                    d2 = ZERO; dist = ZERO
+                # attenuation (calculate_light_attenuation)
+                att = ONE
+                has_att = False
+                if kind & SPOT:
+                    s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
+                            lights[li, L_SPOTDIR + 2])
+                    slt = ONE if lights[li, L_COSCUT] < s else ZERO
+                    att = slt * lp_pow(abs(s), lights[li, L_SPOTEXP])
+                    has_att = True
+                if (kind & ATTENUATED) and (kind & POSITIONAL):
+                    # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
+                    a = abs(d2)
+                    d = np.sqrt(a)
+                    den = (lights[li, L_ATTEN + 2] * a + lights[li, L_ATTEN + 1] * d) + \
+                        lights[li, L_ATTEN] * (dist * d)
+                    if has_att:
+                        att = (ONE / den) * att
+                    else:
+                        att = ONE / den
+                    has_att = True
+                # half vector
+                hx = ZERO; hy = ZERO; hz = ZERO
+                if kind & SHININESS:
+                    if local_viewer:
+                        hx = vpx - ex; hy = vpy - ey; hz = vpz - ez
+                        r = rsq(dp3(hx, hy, hz, hx, hy, hz))
+                        hx = hx * r; hy = hy * r; hz = hz * r
+                    elif not (kind & POSITIONAL):
+                        hx = lights[li, L_HALF]; hy = lights[li, L_HALF + 1]; hz = lights[li, L_HALF + 2]
+                    else:
+                        hx = vpx; hy = vpy; hz = vpz + ONE
+                        r = rsq(dp3(hx, hy, hz, hx, hy, hz))
+                        hx = hx * r; hy = hy * r; hz = hz * r
+                light_side(ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+                           mats, mi, 0, colr, 0, out_front[i])
+                if two_side:
+                    light_side(F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
+                               li, mats, mi, 1, colr, 0, out_back[i])
+            # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
+            for face in range(NFACES):
+                out = out_front if face == 0 else out_back
+                for c in range(8):
+                    v = out[i, c]
+                    out[i, c] = min(max(v, ZERO), ONE)
+    return kernel

@@ -1,0 +1,123 @@
+"""Rasterisation (pipeline/raster.py) against real Mesa llvmpipe, pixel for pixel.
+
+Expected images come from Mesa at test time (tests/_mesa_window_space.py runs OSMesa in a
+subprocess); when Mesa cannot render, these tests fail.  Colour and Z24 depth of every
+pixel are compared.
+"""
+import numpy as np
+
+from _mesa_window_space import case, compare, draw_op, random_vertices
+
+GRIDS = (None, 1, 2, 4, 256)   # None: arbitrary floats; k: window positions on a 1/k grid
+
+
+def assert_identical(cases, label):
+    total, diff, details, renderer = compare(cases)
+    print("%s: %d pixels compared (%d drawn by Mesa), %d different (%s)"
+          % (label, total, details[-1][1], diff, renderer))
+    assert "llvmpipe" in renderer
+    assert diff == 0, details[:10]
+
+
+def test_triangles_coverage_and_smooth_colours():
+    rng = np.random.default_rng(10)
+    cases = []
+    for grid in GRIDS:
+        for persp in (False, True):
+            cases.append(case(40, 30, draw_op(rng, "triangles",
+                                             random_vertices(rng, 40, 30, 24, grid, persp))))
+    # tiny triangles: all vertices inside a 3x3 pixel patch, many exact ties
+    for grid in (2, 4, 256):
+        verts = []
+        for _ in range(40):
+            cx, cy = rng.uniform(2, 38), rng.uniform(2, 28)
+            for _ in range(3):
+                xw = round((cx + rng.uniform(-1.5, 1.5)) * grid) / grid
+                yw = round((cy + rng.uniform(-1.5, 1.5)) * grid) / grid
+                verts.append([2 * xw / 40 - 1, 2 * yw / 30 - 1, 0.0, 1.0])
+        cases.append(case(40, 30, draw_op(rng, "triangles", verts)))
+    # large triangles across a bigger window
+    cases.append(case(160, 120, draw_op(rng, "triangles",
+                                        random_vertices(rng, 160, 120, 9, None, True))))
+    assert_identical(cases, "triangles")
+
+
+def test_triangles_flat_uses_last_vertex():
+    rng = np.random.default_rng(11)
+    cases = [case(32, 24, draw_op(rng, "triangles", random_vertices(rng, 32, 24, 18, g, p),
+                                  {"flat": True}))
+             for g in (None, 2) for p in (False, True)]
+    assert_identical(cases, "flat triangles")
+
+
+def test_two_sided_culling_and_front_face():
+    rng = np.random.default_rng(12)
+    cases = []
+    for front_ccw in (True, False):
+        for cull in (None, "front", "back", "both"):
+            for flat in (False, True):
+                st = {"two_side": True, "front_ccw": front_ccw, "cull": cull, "flat": flat}
+                cases.append(case(32, 24, draw_op(rng, "triangles",
+                                                 random_vertices(rng, 32, 24, 18, 4), st,
+                                                 back=True)))
+        # culling without lighting
+        cases.append(case(32, 24, draw_op(rng, "triangles", random_vertices(rng, 32, 24, 18),
+                                         {"front_ccw": front_ccw, "cull": "back"})))
+    assert_identical(cases, "two-sided / culling")
+
+
+def test_separate_specular_sum_is_clamped():
+    rng = np.random.default_rng(13)
+    cases = [case(32, 24, draw_op(rng, "triangles", random_vertices(rng, 32, 24, 18, None, p),
+                                  {"separate_specular": True, "flat": f, "two_side": t},
+                                  back=t, secondary=True))
+             for p in (False, True) for f in (False, True) for t in (False, True)]
+    assert_identical(cases, "separate specular")
+
+
+def _octant_segments(rng, W, H, n, grid):
+    """Segments in all eight octants plus axis-aligned and diagonal ones."""
+    verts = []
+    for k in range(n):
+        x0, y0 = rng.uniform(4, W - 4), rng.uniform(4, H - 4)
+        ang = k * (2 * np.pi / n) + rng.uniform(-0.1, 0.1)
+        if k % 8 == 0:
+            ang = (k // 8 % 8) * np.pi / 4      # exact axis / diagonal directions
+        length = rng.uniform(0.3, 12)
+        x1 = min(max(x0 + length * np.cos(ang), 0.5), W - 0.5)
+        y1 = min(max(y0 + length * np.sin(ang), 0.5), H - 0.5)
+        for xw, yw in ((x0, y0), (x1, y1)):
+            if grid:
+                xw, yw = round(xw * grid) / grid, round(yw * grid) / grid
+            verts.append([2 * xw / W - 1, 2 * yw / H - 1, float(rng.uniform(-0.9, 0.9)), 1.0])
+    return verts
+
+
+def test_lines_all_octants_widths_and_ties():
+    rng = np.random.default_rng(14)
+    cases = []
+    for width in (1.0, 2.0, 3.0, 1.5):
+        for grid in (None, 1, 2, 4):
+            cases.append(case(40, 30, draw_op(rng, "lines", _octant_segments(rng, 40, 30, 32, grid),
+                                             {"line_width": width})))
+    cases.append(case(40, 30, draw_op(rng, "lines", _octant_segments(rng, 40, 30, 32, None),
+                                     {"flat": True})))
+    cases.append(case(40, 30, draw_op(rng, "lines", random_vertices(rng, 40, 30, 40, None, True))))
+    # lines are never culled and never use back colours
+    cases.append(case(40, 30, draw_op(rng, "lines", _octant_segments(rng, 40, 30, 16, 2),
+                                     {"cull": "both", "two_side": True}, back=True)))
+    assert_identical(cases, "lines")
+
+
+def test_points_sizes_and_ties():
+    rng = np.random.default_rng(15)
+    cases = []
+    for size in (1.0, 2.0, 3.0, 4.0, 1.5, 2.5):
+        for grid in (None, 1, 2, 4):
+            cases.append(case(32, 24, draw_op(rng, "points",
+                                             random_vertices(rng, 32, 24, 24, grid, margin=0.5),
+                                             {"point_size": size})))
+    cases.append(case(32, 24, draw_op(rng, "points", random_vertices(rng, 32, 24, 24, None, True, 0.5))))
+    cases.append(case(32, 24, draw_op(rng, "points", random_vertices(rng, 32, 24, 24, 2, margin=0.5),
+                                     {"flat": True, "cull": "both"})))
+    assert_identical(cases, "points")
