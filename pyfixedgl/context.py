@@ -135,6 +135,10 @@ class Context:
         # glBegin/glEnd
         self.in_begin_end = False
         self.batch = None
+        # vbo_exec: ended Begin/End batches wait here until a state change flushes them, and
+        # consecutive POINTS/LINES/TRIANGLES/QUADS batches merge into one draw (vbo_merge_draws)
+        self.pending = None
+        self.vertex_format = set()    # attributes in vbo's current vertex format
         self.make_current()
 
     # --- public API ----------------------------------------------------------------
@@ -145,7 +149,18 @@ class Context:
 
     def pixels(self):
         """(height, width, 4) uint8 RGBA, top row first."""
+        self.flush_vertices()
         return self.fb.color.copy()
+
+    def flush_vertices(self, reset_format=True):
+        """FLUSH_VERTICES: draw the buffered batch; a state change also resets vbo's format."""
+        b = self.pending
+        if b is not None:
+            self.pending = None
+            from .api.begin_end import draw_batch
+            draw_batch(self, b)
+        if reset_format:
+            self.vertex_format = set()
 
     def save(self, path):
         from PIL import Image

@@ -73,6 +73,19 @@ try:
             pytest.fail(str(exc), pytrace=False)
         yield server
         server.stop()
+
+    def pyfixedgl_gl_or_skip(names):
+        """pyfixedgl.GL with a current 64x64 context, or skip naming what it lacks."""
+        try:
+            import pyfixedgl
+            from pyfixedgl import GL
+        except Exception as exc:                     # the lead's GL is not there yet
+            pytest.skip('pyfixedgl.GL not importable yet: %s' % exc)
+        missing = [n for n in names if not hasattr(GL, n)]
+        if missing:
+            pytest.skip('pyfixedgl.GL lacks %s' % ', '.join(missing))
+        pyfixedgl.Context(64, 64)
+        return GL
 except ImportError:                                  # the subprocess side needs no pytest
     pass
 
@@ -240,7 +253,7 @@ def _main():
                             fn = _real_unproject4
                         value = fn(*args)
                         out.append(repr(tuple(value) if isinstance(value, tuple) else value))
-                    except ValueError as exc:
+                    except ValueError:
                         out.append('ValueError')
                 results[cid] = {'real': out[0], 'mine': out[1]}
         except Exception as exc:                      # report, keep going

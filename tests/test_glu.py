@@ -8,7 +8,7 @@ import itertools
 import pytest
 
 import pyfixedgl.GLU as G
-from _glut_reference import run_cases, xvfb_server  # noqa: F401  (fixture)
+from _glut_reference import pyfixedgl_gl_or_skip, run_cases, xvfb_server  # noqa: F401
 
 GL_MODELVIEW, GL_PROJECTION = 0x1700, 0x1701
 NORMALS = {'smooth': G.GLU_SMOOTH, 'flat': G.GLU_FLAT, 'none': G.GLU_NONE}
@@ -142,3 +142,28 @@ def test_invalid_arguments_report_through_callback():
     G.gluQuadricDrawStyle(q, 1234)
     assert errors == [G.GLU_INVALID_VALUE] * 3 + [G.GLU_INVALID_ENUM]
     assert calls == [] and q.drawStyle == G.GLU_FILL
+
+
+GL_FUNCTIONS_USED = ('glBegin', 'glEnd', 'glNormal3f', 'glTexCoord2f', 'glVertex3f',
+                     'glMultMatrixd', 'glMultMatrixf', 'glTranslated', 'glTranslatef', 'glScalef',
+                     'glOrtho', 'glGetDoublev', 'glGetIntegerv')
+
+
+def test_draws_through_pyfixedgl_if_available():
+    GL = pyfixedgl_gl_or_skip(GL_FUNCTIONS_USED)
+    q = G.gluNewQuadric()
+    for normals, style, tex in itertools.product(NORMALS.values(), STYLES.values(), (0, 1)):
+        G.gluQuadricNormals(q, normals)
+        G.gluQuadricDrawStyle(q, style)
+        G.gluQuadricTexture(q, tex)
+        for name, args in QUADRICS:
+            getattr(G, name)(q, *args)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    G.gluPerspective(45.0, 1.0, 0.5, 10.0)
+    G.gluPickMatrix(30.0, 30.0, 4.0, 4.0, [0, 0, 64, 64])
+    G.gluOrtho2D(0.0, 1.0, 0.0, 1.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    G.gluLookAt(1.0, 2.0, 3.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    win = G.gluProject(0.1, 0.2, 0.3)
+    obj = G.gluUnProject(*win)
+    assert all(abs(a - b) < 1e-3 for a, b in zip(obj, (0.1, 0.2, 0.3)))

@@ -8,7 +8,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from _glut_reference import run_cases, xvfb_server  # noqa: F401  (fixture)
+from _glut_reference import pyfixedgl_gl_or_skip, run_cases, xvfb_server  # noqa: F401
 from pyfixedgl.GLUT import shapes, teapot_data
 
 SHAPE_CASES = [
@@ -99,13 +99,12 @@ def test_degenerate_arguments_draw_nothing():
     assert rec.calls == []
 
 
+# What the shapes call on the GL namespace (freeglut's GL 1.1 client-array path).
+GL_FUNCTIONS_USED = ('glEnableClientState', 'glDisableClientState', 'glVertexPointer',
+                     'glNormalPointer', 'glTexCoordPointer', 'glDrawArrays', 'glDrawElements')
+
+
 def test_draws_through_pyfixedgl_if_available():
-    try:
-        import pyfixedgl
-        from pyfixedgl import GL  # noqa: F401
-        ctx = pyfixedgl.Context(64, 64)
-    except Exception as exc:                          # the lead's GL is not there yet
-        pytest.skip('pyfixedgl.GL not importable yet: %s' % exc)
+    pyfixedgl_gl_or_skip(GL_FUNCTIONS_USED)
     for name, args in SHAPE_CASES:
         getattr(shapes, name)(*args)
-    del ctx

@@ -93,12 +93,17 @@ QUAD_GRID = [[(x + dx, y + dy) for dx, dy in ((0, 0), (0.5, 0.05), (0.55, 0.6), 
 CLIPPED_QUAD = [(0.5, 0.55), (1.3, 0.6), (1.25, 1.2), (0.45, 0.95)]   # crosses x = 1 and y = 1
 
 
-def _quads(extra, same_batch):
+def _quads(extra, same_batch, between=None):
+    """The quad grid, plus ``extra`` in the same glBegin/glEnd or in the next one (with
+    ``between(gl)`` called in between).  Mesa merges consecutive glBegin/glEnd pairs of the
+    same mode into one draw until a state change, and the draw is what gets clipped."""
     def draw(gl):
         clear(gl, depth=False)
         ortho(gl)
         quads = QUAD_GRID + ([extra] if extra and same_batch else [])
         draw_mode(gl, "QUADS", [v for q in quads for v in q])
+        if between:
+            between(gl)
         if extra and not same_batch:
             draw_mode(gl, "QUADS", extra)
     return draw
@@ -107,6 +112,8 @@ def _quads(extra, same_batch):
 scene(96, 96, name="quads_batch_unclipped")(_quads(None, True))
 scene(96, 96, name="quads_batch_one_clipped")(_quads(CLIPPED_QUAD, True))
 scene(96, 96, name="quads_clipped_separate_batch")(_quads(CLIPPED_QUAD, False))
+scene(96, 96, name="quads_clipped_batch_after_state_change")(
+    _quads(CLIPPED_QUAD, False, lambda gl: gl.glPointSize(3.0)))
 
 
 @scene(width=96, height=96)

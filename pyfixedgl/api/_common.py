@@ -30,8 +30,12 @@ def check(c, func, args=()):
 
 
 def outside_begin_end(c, func, args=()):
-    """ASSERT_OUTSIDE_BEGIN_END: True when the command may run; else GL_INVALID_OPERATION."""
+    """ASSERT_OUTSIDE_BEGIN_END + FLUSH_VERTICES: True when the command may run (after the
+    buffered vertices are drawn with the state they were given under); inside glBegin/glEnd
+    GL_INVALID_OPERATION."""
     if c.in_begin_end:
         gl_error(c, C.GL_INVALID_OPERATION, func, args)
         return False
+    if c.pending is not None:
+        c.flush_vertices()
     return True

@@ -40,6 +40,19 @@ def glBegin(mode):
     c.batch = Batch(mode, c.material)
 
 
+# vbo_merge_draws: modes whose consecutive batches merge, and the vertex count that
+# makes a batch a whole number of primitives
+_MERGEABLE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
+
+
+def _merge(a, b):
+    """Append batch ``b`` to the pending batch ``a`` (one draw, as vbo's merged prim)."""
+    off = len(a.mats)
+    a.pos.extend(b.pos); a.nrm.extend(b.nrm); a.col.extend(b.col)
+    a.mat.extend([m + off for m in b.mat]); a.mats.extend(b.mats)
+    a.color_varies = a.color_varies or b.color_varies
+
+
 def glEnd():
     c = ctx()
     if not c.in_begin_end:
@@ -48,21 +61,32 @@ def glEnd():
     c.in_begin_end = False
     c.batch = None
     if b.pos:
-        pos = np.array(b.pos, np.float32).reshape(-1, 4)
-        nrm = np.array(b.nrm, np.float32).reshape(-1, 3)
-        col = np.array(b.col, np.float32).reshape(-1, 4)
-        mat_index = np.array(b.mat, np.int32)
-        mats = np.stack(b.mats) if len(b.mats) > 1 else b.mats[0][None]
-        if len(b.mats) > 1 and mat_index.max() == mat_index.min():
-            mats = mats[mat_index[:1]]
-            mat_index = np.zeros_like(mat_index)
-        _draw.draw(c, b.mode, pos, nrm, col, mat_index, mats, b.color_varies)
-        if b.color_varies and c.color_material:
-            c.apply_color_material(np.array(c.current_color, np.float32))
+        p = c.pending
+        unit = _MERGEABLE.get(b.mode)
+        if p is not None and p.mode == b.mode and unit and (len(p.pos) // 4) % unit == 0:
+            _merge(p, b)
+        else:
+            c.flush_vertices(reset_format=False)
+            c.pending = b
+        if b.color_varies:
+            c.vertex_format.add("color")
     # PyOpenGL checks for errors after glEnd: errors made inside Begin/End surface here
     from ..errors import ErrorChecking
     if ErrorChecking.enabled:
         check(c, glEnd)
+
+
+def draw_batch(c, b):
+    """Hand a finished batch to the pipeline as numpy arrays."""
+    pos = np.array(b.pos, np.float32).reshape(-1, 4)
+    nrm = np.array(b.nrm, np.float32).reshape(-1, 3)
+    col = np.array(b.col, np.float32).reshape(-1, 4)
+    mat_index = np.array(b.mat, np.int32)
+    mats = np.stack(b.mats) if len(b.mats) > 1 else b.mats[0][None]
+    if len(b.mats) > 1 and mat_index.max() == mat_index.min():
+        mats = mats[mat_index[:1]]
+        mat_index = np.zeros_like(mat_index)
+    _draw.draw(c, b.mode, pos, nrm, col, mat_index, mats, b.color_varies)
 
 
 def _vertex(x, y, z, w):
@@ -130,11 +154,17 @@ def _i(v): return float((2.0 * int(v) + 1.0) / 4294967295.0)
 
 def _set_color(r, g, b, a):
     c = _context._current
-    c.current_color = (r, g, b, a)
     if c.batch is not None:
         c.batch.color_varies = True
-    elif c.color_material:
-        c.apply_color_material(np.array((r, g, b, a), np.float32))
+    else:
+        if c.pending is not None and "color" not in c.vertex_format:
+            # vbo_exec_fixup_vertex: a new attribute upgrades the vertex format, which
+            # first draws the buffered vertices
+            c.flush_vertices(reset_format=False)
+        c.vertex_format.add("color")
+        if c.color_material:
+            c.apply_color_material(np.array((r, g, b, a), np.float32))
+    c.current_color = (r, g, b, a)
 
 
 def glColor3f(r, g, b): _set_color(r, g, b, 1.0)

@@ -218,6 +218,8 @@ def glColorMaterial(face, mode):
 
 def glShadeModel(mode):
     c = ctx()
+    if c.shade_model == mode and not c.in_begin_end:
+        return          # light.c: same model, no flush
     if not outside_begin_end(c, glShadeModel, (mode,)):
         return
     if mode not in (C.GL_FLAT, C.GL_SMOOTH):

@@ -36,8 +36,11 @@ _BLEND_DST = _BLEND_SRC
 
 def _set_cap(func, cap, value):
     c = ctx()
-    if not outside_begin_end(c, func, (cap,)):
-        return
+    if c.in_begin_end:
+        return gl_error(c, C.GL_INVALID_OPERATION, func, (cap,))
+    if _cap_known(cap) and _cap_value(c, cap) == value:
+        return          # enable.c: no change, no FLUSH_VERTICES (buffered batches keep merging)
+    outside_begin_end(c, func, (cap,))
     if cap in _CAP_ATTRS:
         setattr(c, _CAP_ATTRS[cap], value)
         if cap == C.GL_COLOR_MATERIAL and value:
@@ -56,8 +59,17 @@ def glEnable(cap): _set_cap(glEnable, cap, True)
 def glDisable(cap): _set_cap(glDisable, cap, False)
 
 
+def _cap_known(cap):
+    return (cap in _CAP_ATTRS or C.GL_LIGHT0 <= cap < C.GL_LIGHT0 + 8
+            or C.GL_CLIP_PLANE0 <= cap < C.GL_CLIP_PLANE0 + 8 or cap in _OTHER_CAPS)
+
+
 def glIsEnabled(cap):
     c = ctx()
+    return _cap_value(c, cap)
+
+
+def _cap_value(c, cap):
     if cap in _CAP_ATTRS:
         return bool(getattr(c, _CAP_ATTRS[cap]))
     if C.GL_LIGHT0 <= cap < C.GL_LIGHT0 + 8:
@@ -209,8 +221,10 @@ def glClear(mask):
 
 
 def glFlush():
-    ctx()
+    c = ctx()
+    outside_begin_end(c, glFlush)
 
 
 def glFinish():
-    ctx()
+    c = ctx()
+    outside_begin_end(c, glFinish)

@@ -15,6 +15,8 @@ MATRIX_MODES = (C.GL_MODELVIEW, C.GL_PROJECTION, C.GL_TEXTURE)
 
 def glMatrixMode(mode):
     c = ctx()
+    if c.matrix_mode == mode and not c.in_begin_end:
+        return          # matrix.c: same mode, no flush
     if not outside_begin_end(c, glMatrixMode, (mode,)):
         return
     if mode not in MATRIX_MODES:

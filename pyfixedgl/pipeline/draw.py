@@ -53,7 +53,10 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         used = mask[idx] if len(idx) else mask[:0]
     else:
         used = mask
-    pipeline_path = bool(used.any())
+    # draw_pt_fetch_shade_pipeline_llvm.c: any clipped vertex, or an unfilled polygon mode
+    # (lp_state_rasterizer.c need_pipeline), sends the whole batch down the draw pipeline
+    unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) and mode not in POINT_MODES + LINE_MODES
+    pipeline_path = bool(used.any()) or unfilled
 
     def split(a):
         return (a[:, :8], a[:, 8:]) if two else (a, None)
