@@ -15,7 +15,10 @@ from ..api.transform import *  # noqa: F401,F403
 from ..api.lighting import *  # noqa: F401,F403
 from ..api.state import *  # noqa: F401,F403
 from ..api.query import *  # noqa: F401,F403
+from ..api.arrays import *  # noqa: F401,F403
+from ..api.lists import *  # noqa: F401,F403
 from ..api import begin_end as _be, transform as _tr, lighting as _li, state as _st, query as _q
+from ..api import arrays as _ar, lists as _ls
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -45,11 +48,39 @@ def _public(mod):
 
 __all__ = sorted(set(
     [n for n in dir(_sys.modules["pyfixedgl.constants"]) if n.startswith("GL_")]
-    + _public(_be) + _public(_tr) + _public(_li) + _public(_st) + _public(_q)
+    + _public(_be) + _public(_tr) + _public(_li) + _public(_st) + _public(_q) + _public(_ar) + _public(_ls)
     + ["GLError", "Error", "NullFunctionError", "GLfloat", "GLdouble", "GLint", "GLuint", "GLshort",
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
+
+
+# Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
+# list management, pixel reads) or that record themselves (vertices and their
+# attributes, vertex-array draws): every other gl* command is wrapped to be recorded.
+_NOT_COMPILED = {
+    "glBegin", "glEnd", "glArrayElement", "glDrawArrays", "glDrawElements", "glGenLists", "glNewList",
+    "glEndList", "glDeleteLists", "glIsList", "glIsEnabled", "glGetError", "glGetString", "glReadPixels",
+    "glFinish", "glFlush", "glPixelStorei", "glPixelStoref", "glEnableClientState", "glDisableClientState",
+    "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glInterleavedArrays",
+    "glVertexPointerf", "glNormalPointerf", "glColorPointerf",
+}
+_FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
+
+
+def _wrap_compiled(namespace):
+    wrapped = {}
+    for name in __all__:
+        fn = namespace.get(name)
+        if (not name.startswith("gl") or not callable(fn) or name in _NOT_COMPILED
+                or (name.startswith(_FAST_PREFIXES) and not name.startswith("glColorMaterial"))):
+            continue
+        if id(fn) not in wrapped:
+            wrapped[id(fn)] = compiled(fn)
+        namespace[name] = wrapped[id(fn)]
+
+
+_wrap_compiled(globals())
 
 
 class _GLModule(_types.ModuleType):

@@ -60,6 +60,11 @@ def glEnd():
     b = c.batch
     c.in_begin_end = False
     c.batch = None
+    if b.pos and getattr(c, "list_ops", None) is not None:
+        from .lists import record_primitive
+        record_primitive(c, Primitive.from_batch(b))
+        if not c.list_execute:
+            b.pos = []
     if b.pos:
         p = c.pending
         unit = _MERGEABLE.get(b.mode)
@@ -76,17 +81,59 @@ def glEnd():
         check(c, glEnd)
 
 
+class Primitive:
+    """A finished batch as numpy arrays: what the pipeline draws and display lists keep.
+
+    ``mats`` holds the material snapshots the vertices index (``mat_index``); snapshot 0
+    is the material at glBegin, so a display list can rebase the snapshots on the
+    material current at replay (only what glMaterial changed inside Begin/End stays)."""
+    __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices")
+
+    def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
+                 indices=None):
+        self.mode, self.pos, self.nrm, self.col = mode, pos, nrm, col
+        self.color_varies = color_varies
+        self.mats = material[None].copy() if mats is None else mats
+        self.mat_index = np.zeros(len(pos), np.int32) if mat_index is None else mat_index
+        self.indices = indices
+
+    @classmethod
+    def from_batch(cls, b):
+        mat_index = np.array(b.mat, np.int32)
+        mats = np.stack(b.mats)
+        if len(mats) > 1 and mat_index.max() == mat_index.min():
+            mats = mats[mat_index[:1]]
+            mat_index = np.zeros_like(mat_index)
+        return cls(b.mode, np.array(b.pos, np.float32).reshape(-1, 4), np.array(b.nrm, np.float32).reshape(-1, 3),
+                   np.array(b.col, np.float32).reshape(-1, 4), b.color_varies, None, mat_index, mats)
+
+    def rebased(self, material):
+        """The snapshots with the attributes unchanged since glBegin taken from ``material``."""
+        if len(self.mats) == 1:
+            return material[None]
+        changed = self.mats != self.mats[:1]
+        return np.where(changed, self.mats, material[None])
+
+    def draw(self, c, material=None):
+        mats = self.mats if material is None else self.rebased(material)
+        _draw.draw(c, self.mode, self.pos, self.nrm, self.col, self.mat_index, mats, self.color_varies,
+                   self.indices)
+
+
 def draw_batch(c, b):
-    """Hand a finished batch to the pipeline as numpy arrays."""
-    pos = np.array(b.pos, np.float32).reshape(-1, 4)
-    nrm = np.array(b.nrm, np.float32).reshape(-1, 3)
-    col = np.array(b.col, np.float32).reshape(-1, 4)
-    mat_index = np.array(b.mat, np.int32)
-    mats = np.stack(b.mats) if len(b.mats) > 1 else b.mats[0][None]
-    if len(b.mats) > 1 and mat_index.max() == mat_index.min():
-        mats = mats[mat_index[:1]]
-        mat_index = np.zeros_like(mat_index)
-    _draw.draw(c, b.mode, pos, nrm, col, mat_index, mats, b.color_varies)
+    """Hand a finished immediate-mode batch to the pipeline as numpy arrays."""
+    Primitive.from_batch(b).draw(c)
+
+
+def submit(c, prim):
+    """A vertex-array draw: into the display list being compiled, and/or drawn now."""
+    lst = getattr(c, "list_ops", None)
+    if lst is not None:
+        from .lists import record_primitive
+        record_primitive(c, prim)
+        if not c.list_execute:
+            return
+    prim.draw(c)
 
 
 def _vertex(x, y, z, w):

@@ -1,0 +1,242 @@
+"""Vertex arrays (GL 1.5 spec 2.8): client state, pointers, glDrawArrays/glDrawElements.
+
+The arrays are read once per draw into numpy arrays and go to the pipeline as one batch
+(or into the display list being compiled).  As in llvmpipe, glDrawArrays takes the
+non-indexed setup path (smooth quads split 0-2) and glDrawElements the indexed one.
+"""
+import ctypes
+
+import numpy as np
+
+from .. import constants as C
+from .. import context as _context
+from .._coerce import as_array
+from ._common import ctx, gl_error, outside_begin_end
+from . import begin_end as _be
+
+_DTYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
+           C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
+           C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64}
+_ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_TEXTURE_COORD_ARRAY,
+           C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY)
+
+
+class ArrayPointer:
+    """One client array: ``size`` components of ``type`` every ``stride`` bytes."""
+    __slots__ = ("size", "type", "stride", "data", "offset")
+
+    def __init__(self, size, type_, stride, data, offset=0):
+        self.size, self.type, self.stride, self.data, self.offset = size, type_, stride, data, offset
+
+    def fetch(self, first, count):
+        """(count, size) array of the elements first..first+count-1, in the array's own type."""
+        dt = np.dtype(_DTYPES[self.type])
+        stride = self.stride or dt.itemsize * self.size
+        raw = self.data
+        need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
+        if need > raw.size:
+            raise IndexError("vertex array too short")
+        view = np.lib.stride_tricks.as_strided(
+            raw[self.offset + first * stride:].view(np.uint8),
+            shape=(count, self.size * dt.itemsize), strides=(stride, 1))
+        return np.ascontiguousarray(view).view(dt).reshape(count, self.size)
+
+
+def _state(c):
+    if not hasattr(c, "client_state"):
+        c.client_state = {a: False for a in _ARRAYS}
+        c.pointers = {}
+    return c
+
+
+def _raw_bytes(pointer, dtype):
+    """The bytes GL would read from ``pointer`` (numpy array, list, ctypes array or bytes)."""
+    if isinstance(pointer, (bytes, bytearray)):
+        return np.frombuffer(pointer, np.uint8)
+    if isinstance(pointer, np.ndarray):
+        a = pointer if pointer.dtype == dtype else pointer.astype(dtype)
+        return np.ascontiguousarray(a).reshape(-1).view(np.uint8)
+    if isinstance(pointer, ctypes.Array):
+        return np.frombuffer(bytes(pointer), np.uint8)
+    return np.ascontiguousarray(np.asarray(pointer, dtype=dtype)).reshape(-1).view(np.uint8)
+
+
+def _client(func, cap, value):
+    c = _state(ctx())
+    if cap not in _ARRAYS:
+        return gl_error(c, C.GL_INVALID_ENUM, func, (cap,))
+    c.client_state[cap] = value
+
+
+def glEnableClientState(cap): _client(glEnableClientState, cap, True)
+def glDisableClientState(cap): _client(glDisableClientState, cap, False)
+
+
+def _pointer(func, which, size, type_, stride, pointer, sizes, types):
+    c = _state(ctx())
+    args = (size, type_, stride, pointer)
+    if type_ not in types:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    if size not in sizes or stride < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if pointer is None:
+        c.pointers.pop(which, None)
+        return
+    c.pointers[which] = ArrayPointer(size, type_, stride, _raw_bytes(pointer, _DTYPES[type_]))
+
+
+_NUM = (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)
+
+
+def glVertexPointer(size, type, stride, pointer):
+    _pointer(glVertexPointer, C.GL_VERTEX_ARRAY, size, type, stride, pointer, (2, 3, 4), _NUM)
+
+
+def glNormalPointer(type, stride, pointer):
+    _pointer(glNormalPointer, C.GL_NORMAL_ARRAY, 3, type, stride, pointer, (3,), (C.GL_BYTE,) + _NUM)
+
+
+def glColorPointer(size, type, stride, pointer):
+    _pointer(glColorPointer, C.GL_COLOR_ARRAY, size, type, stride, pointer, (3, 4), tuple(_DTYPES))
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    _pointer(glTexCoordPointer, C.GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer, (1, 2, 3, 4), _NUM)
+
+
+def _normalized(a, type_):
+    """Integer colours/normals to float as Mesa's vertex fetch does (unorm/snorm)."""
+    if type_ == C.GL_UNSIGNED_BYTE:
+        return a.astype(np.float32) / np.float32(255.0)
+    if type_ == C.GL_UNSIGNED_SHORT:
+        return a.astype(np.float32) / np.float32(65535.0)
+    if type_ == C.GL_UNSIGNED_INT:
+        return (a.astype(np.float64) / 4294967295.0).astype(np.float32)
+    if type_ == C.GL_BYTE:
+        return np.maximum(a.astype(np.float32) / np.float32(127.0), np.float32(-1.0))
+    if type_ == C.GL_SHORT:
+        return np.maximum(a.astype(np.float32) / np.float32(32767.0), np.float32(-1.0))
+    if type_ == C.GL_INT:
+        return np.maximum((a.astype(np.float64) / 2147483647.0).astype(np.float32), np.float32(-1.0))
+    return a.astype(np.float32)
+
+
+def gather(c, first, count):
+    """(pos, nrm, col, color_varies) for elements first..first+count-1 of the enabled arrays."""
+    cs, ptr = c.client_state, c.pointers
+    v = ptr[C.GL_VERTEX_ARRAY]
+    raw = v.fetch(first, count).astype(np.float32)
+    pos = np.zeros((count, 4), np.float32)
+    pos[:, 3] = 1.0
+    pos[:, :v.size] = raw
+    if cs[C.GL_NORMAL_ARRAY] and C.GL_NORMAL_ARRAY in ptr:
+        n = ptr[C.GL_NORMAL_ARRAY]
+        nrm = _normalized(n.fetch(first, count), n.type) if n.type in (C.GL_BYTE, C.GL_SHORT, C.GL_INT) \
+            else n.fetch(first, count).astype(np.float32)
+    else:
+        nrm = np.broadcast_to(np.array(c.current_normal, np.float32), (count, 3)).copy()
+    color_varies = bool(cs[C.GL_COLOR_ARRAY] and C.GL_COLOR_ARRAY in ptr)
+    if color_varies:
+        p = ptr[C.GL_COLOR_ARRAY]
+        col = np.zeros((count, 4), np.float32)
+        col[:, 3] = 1.0
+        col[:, :p.size] = _normalized(p.fetch(first, count), p.type)
+    else:
+        col = np.broadcast_to(np.array(c.current_color, np.float32), (count, 4)).copy()
+    return pos, nrm, col, color_varies
+
+
+def _ready(c, func, args, mode):
+    if not outside_begin_end(c, func, args):
+        return False
+    if mode not in _be.PRIMITIVE_MODES:
+        gl_error(c, C.GL_INVALID_ENUM, func, args)
+        return False
+    _state(c)
+    return c.client_state[C.GL_VERTEX_ARRAY] and C.GL_VERTEX_ARRAY in c.pointers
+
+
+def glDrawArrays(mode, first, count):
+    c = ctx()
+    args = (mode, first, count)
+    if count < 0 or first < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glDrawArrays, args)
+    if not _ready(c, glDrawArrays, args, mode) or count == 0:
+        return
+    pos, nrm, col, varies = gather(c, first, count)
+    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material))
+
+
+def glDrawElements(mode, count, type, indices):
+    c = ctx()
+    args = (mode, count, type, indices)
+    if count < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glDrawElements, args)
+    if type not in (C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT):
+        return gl_error(c, C.GL_INVALID_ENUM, glDrawElements, args)
+    if not _ready(c, glDrawElements, args, mode) or count == 0:
+        return
+    idx = np.frombuffer(_raw_bytes(indices, _DTYPES[type]).tobytes(), _DTYPES[type])[:count].astype(np.int64)
+    lo, hi = int(idx.min()), int(idx.max())
+    pos, nrm, col, varies = gather(c, lo, hi - lo + 1)
+    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material,
+                                indices=(idx - lo).astype(np.int32)))
+
+
+def glArrayElement(i):
+    """Inside glBegin/glEnd: the current attributes and a vertex from element ``i``."""
+    c = _state(ctx())
+    pos, nrm, col, varies = gather(c, int(i), 1)
+    if c.client_state[C.GL_NORMAL_ARRAY] and C.GL_NORMAL_ARRAY in c.pointers:
+        c.current_normal = tuple(float(x) for x in nrm[0])
+    if varies:
+        _be._set_color(*(float(x) for x in col[0]))
+    _be._vertex(*(float(x) for x in pos[0]))
+
+
+# glInterleavedArrays formats: (texcoord size, colour (size, type), normal?, vertex size)
+_INTERLEAVED = {
+    C.GL_V2F: (0, None, False, 2), C.GL_V3F: (0, None, False, 3),
+    C.GL_C4UB_V2F: (0, (4, C.GL_UNSIGNED_BYTE), False, 2), C.GL_C4UB_V3F: (0, (4, C.GL_UNSIGNED_BYTE), False, 3),
+    C.GL_C3F_V3F: (0, (3, C.GL_FLOAT), False, 3), C.GL_N3F_V3F: (0, None, True, 3),
+    C.GL_C4F_N3F_V3F: (0, (4, C.GL_FLOAT), True, 3), C.GL_T2F_V3F: (2, None, False, 3),
+    C.GL_T4F_V4F: (4, None, False, 4), C.GL_T2F_C4UB_V3F: (2, (4, C.GL_UNSIGNED_BYTE), False, 3),
+    C.GL_T2F_C3F_V3F: (2, (3, C.GL_FLOAT), False, 3), C.GL_T2F_N3F_V3F: (2, None, True, 3),
+    C.GL_T2F_C4F_N3F_V3F: (2, (4, C.GL_FLOAT), True, 3), C.GL_T4F_C4F_N3F_V4F: (4, (4, C.GL_FLOAT), True, 4),
+}
+
+
+def glInterleavedArrays(format, stride, pointer):
+    c = _state(ctx())
+    args = (format, stride, pointer)
+    if format not in _INTERLEAVED:
+        return gl_error(c, C.GL_INVALID_ENUM, glInterleavedArrays, args)
+    if stride < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glInterleavedArrays, args)
+    tsize, color, normal, vsize = _INTERLEAVED[format]
+    csize = 0 if color is None else (4 if color[1] == C.GL_UNSIGNED_BYTE else 4 * color[0])
+    total = 4 * tsize + csize + (12 if normal else 0) + 4 * vsize
+    stride = stride or total
+    raw = _raw_bytes(pointer, np.float32)
+    cs, ptr = c.client_state, c.pointers
+    offset = 0
+    cs[C.GL_TEXTURE_COORD_ARRAY] = bool(tsize)
+    if tsize:
+        ptr[C.GL_TEXTURE_COORD_ARRAY] = ArrayPointer(tsize, C.GL_FLOAT, stride, raw, offset)
+        offset += 4 * tsize
+    cs[C.GL_COLOR_ARRAY] = color is not None
+    if color is not None:
+        ptr[C.GL_COLOR_ARRAY] = ArrayPointer(color[0], color[1], stride, raw, offset)
+        offset += csize
+    cs[C.GL_NORMAL_ARRAY] = normal
+    if normal:
+        ptr[C.GL_NORMAL_ARRAY] = ArrayPointer(3, C.GL_FLOAT, stride, raw, offset)
+        offset += 12
+    cs[C.GL_VERTEX_ARRAY] = True
+    ptr[C.GL_VERTEX_ARRAY] = ArrayPointer(vsize, C.GL_FLOAT, stride, raw, offset)
+    cs[C.GL_INDEX_ARRAY] = cs[C.GL_EDGE_FLAG_ARRAY] = False
+
+
+glVertexPointerf = lambda pointer: glVertexPointer(np.asarray(pointer).shape[-1], C.GL_FLOAT, 0, pointer)
+glNormalPointerf = lambda pointer: glNormalPointer(C.GL_FLOAT, 0, pointer)
+glColorPointerf = lambda pointer: glColorPointer(np.asarray(pointer).shape[-1], C.GL_FLOAT, 0, pointer)

@@ -1,0 +1,205 @@
+"""Display lists (GL 1.5 spec 5.4).
+
+While a list is being compiled, every GL command that display lists store is recorded
+as ``(function, args)``; vertex data (glBegin/glEnd batches, glDrawArrays/Elements) is
+recorded as ready numpy ``Primitive`` batches, merged as Mesa's vbo_save merges
+consecutive primitives, so replaying a list costs no Python per vertex.  Changes of the
+current colour/normal outside Begin/End are recorded lazily, as one "current" op before
+the next recorded command.  In GL_COMPILE mode nothing executes: the current
+attributes and material are restored at glEndList.
+"""
+import functools
+
+import numpy as np
+
+from .. import constants as C
+from .. import context as _context
+from .._coerce import as_array
+from ._common import ctx, gl_error, outside_begin_end
+
+MAX_LIST_NESTING = 64      # Mesa's MAX_LIST_NESTING
+_MERGEABLE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
+
+
+def _store(c):
+    if not hasattr(c, "display_lists"):
+        c.display_lists = {}
+        c.list_base = 0
+        c.list_ops = None
+        c.list_execute = False
+        c.list_nesting = 0
+    return c
+
+
+def compiled(fn):
+    """Wrap a GL command so that it is recorded while a display list is compiled."""
+    @functools.wraps(fn)
+    def command(*args):
+        c = _context._current
+        if c is not None and getattr(c, "list_ops", None) is not None and c.batch is None:
+            _sync_current(c)
+            c.list_ops.append(("call", fn, args))
+            if not c.list_execute:
+                return None
+        return fn(*args)
+    command.__wrapped_gl__ = fn
+    return command
+
+
+def _current_tuple(c):
+    return (c.current_color, c.current_normal, c.current_texcoord)
+
+
+def _sync_current(c):
+    cur = _current_tuple(c)
+    if cur != c.list_last_current:
+        c.list_ops.append(("current", cur))
+        c.list_last_current = cur
+
+
+def record_primitive(c, prim):
+    """Append a batch to the list being compiled, merging with the previous one like vbo_save."""
+    ops = c.list_ops
+    if ops and ops[-1][0] == "prim" and _current_tuple(c) == c.list_last_current:
+        last = ops[-1][1]
+        unit = _MERGEABLE.get(prim.mode)
+        if (last.mode == prim.mode and unit and last.indices is None and prim.indices is None
+                and len(last.pos) % unit == 0):
+            from .begin_end import Primitive
+            off = len(last.mats)
+            ops[-1] = ("prim", Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
+                                         np.concatenate([last.nrm, prim.nrm]),
+                                         np.concatenate([last.col, prim.col]),
+                                         last.color_varies or prim.color_varies, None,
+                                         np.concatenate([last.mat_index, prim.mat_index + off]),
+                                         np.concatenate([last.mats, prim.mats])))
+            c.list_post_current = None
+            return
+    ops.append(("prim", prim))
+
+
+def glGenLists(range_):
+    c = _store(ctx())
+    if range_ < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glGenLists, (range_,)) or 0
+    if range_ == 0 or not outside_begin_end(c, glGenLists, (range_,)):
+        return 0
+    first = 1
+    while any((first + k) in c.display_lists for k in range(range_)):
+        first += 1
+    for k in range(range_):
+        c.display_lists[first + k] = []
+    return first
+
+
+def glNewList(list_, mode):
+    c = _store(ctx())
+    args = (list_, mode)
+    if not outside_begin_end(c, glNewList, args):
+        return
+    if list_ == 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glNewList, args)
+    if mode not in (C.GL_COMPILE, C.GL_COMPILE_AND_EXECUTE):
+        return gl_error(c, C.GL_INVALID_ENUM, glNewList, args)
+    if c.list_ops is not None:
+        return gl_error(c, C.GL_INVALID_OPERATION, glNewList, args)
+    c.list_ops = []
+    c.list_id = int(list_)
+    c.list_execute = mode == C.GL_COMPILE_AND_EXECUTE
+    c.list_last_current = _current_tuple(c)
+    c.list_saved = (_current_tuple(c), c.material.copy())
+
+
+def glEndList():
+    c = _store(ctx())
+    if c.in_begin_end or c.list_ops is None:
+        return gl_error(c, C.GL_INVALID_OPERATION, glEndList)
+    _sync_current(c)
+    c.display_lists[c.list_id] = c.list_ops
+    c.list_ops = None
+    if not c.list_execute:
+        (c.current_color, c.current_normal, c.current_texcoord), c.material = c.list_saved
+    c.list_execute = False
+
+
+def glCallList(list_):
+    c = _store(ctx())
+    if not outside_begin_end(c, glCallList, (list_,)):
+        return
+    _execute(c, int(list_))
+
+
+def _execute(c, list_):
+    ops = c.display_lists.get(list_)
+    if not ops or c.list_nesting >= MAX_LIST_NESTING:
+        return
+    from .begin_end import _set_color
+    c.list_nesting += 1
+    try:
+        for op in ops:
+            kind = op[0]
+            if kind == "prim":
+                c.flush_vertices()
+                prim = op[1]
+                prim.draw(c, material=c.material)
+                if len(prim.mats) > 1:
+                    last = prim.rebased(c.material)[prim.mat_index[-1]]
+                    c.material[...] = last
+            elif kind == "current":
+                color, normal, tex = op[1]
+                _set_color(*color)
+                c.current_normal = normal
+                c.current_texcoord = tex
+            else:
+                op[1](*op[2])
+    finally:
+        c.list_nesting -= 1
+
+
+_CALL_TYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
+               C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
+               C.GL_FLOAT: np.float32}
+
+
+def glCallLists(n, type_, lists=None):
+    """glCallLists(n, type, lists); PyOpenGL also accepts glCallLists(lists)."""
+    c = _store(ctx())
+    if lists is None:          # PyOpenGL's one-argument form
+        lists, n, type_ = n, None, C.GL_UNSIGNED_INT
+    if isinstance(lists, str):
+        lists = lists.encode("latin-1")
+    if isinstance(lists, (bytes, bytearray)):
+        ids = np.frombuffer(bytes(lists), np.uint8) if type_ in (C.GL_UNSIGNED_BYTE, C.GL_BYTE, None) \
+            else np.frombuffer(bytes(lists), _CALL_TYPES.get(type_, np.uint8))
+    else:
+        if type_ not in _CALL_TYPES:
+            return gl_error(c, C.GL_INVALID_ENUM, glCallLists, (n, type_, lists))
+        ids = as_array(lists, _CALL_TYPES[type_])
+    if n is not None:
+        if n < 0:
+            return gl_error(c, C.GL_INVALID_VALUE, glCallLists, (n, type_, lists))
+        ids = ids[:n]
+    if not outside_begin_end(c, glCallLists, (n, type_, lists)):
+        return
+    for i in ids:
+        _execute(c, int(i) + c.list_base)
+
+
+def glListBase(base):
+    c = _store(ctx())
+    if outside_begin_end(c, glListBase, (base,)):
+        c.list_base = int(base)
+
+
+def glDeleteLists(list_, range_):
+    c = _store(ctx())
+    if range_ < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glDeleteLists, (list_, range_))
+    if outside_begin_end(c, glDeleteLists, (list_, range_)):
+        for k in range(int(list_), int(list_) + int(range_)):
+            c.display_lists.pop(k, None)
+
+
+def glIsList(list_):
+    c = _store(ctx())
+    return int(list_) in c.display_lists and bool(c.display_lists[int(list_)] is not None)
