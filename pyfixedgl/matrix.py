@@ -64,7 +64,7 @@ def test_flags(flags, mask):
 
 
 # --- kernels (float32, Mesa's order: left-to-right sums, no FMA) ------------------------
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def matmul4(a, b):
     """P = A * B, all 16 entries (m_matrix.c: matmul4)."""
     p = np.empty(16, np.float32)
@@ -75,7 +75,7 @@ def matmul4(a, b):
     return p
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def matmul34(a, b):
     """P = A * B for matrices whose bottom row is (0,0,0,1) (m_matrix.c: matmul34)."""
     p = np.empty(16, np.float32)
@@ -88,7 +88,7 @@ def matmul34(a, b):
     return p
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def invert_general(m):
     """Gaussian elimination with partial pivoting (util_invert_mat4x4). Returns (ok, inv)."""
     w = np.zeros((4, 8), np.float32)
@@ -122,7 +122,7 @@ def invert_general(m):
     return True, out
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def invert_3d_general(m):
     """Cofactor inverse of the upper 3x3 with Mesa's split determinant (invert_matrix_3d_general)."""
     out = np.eye(4, dtype=np.float32).reshape(16).copy()

@@ -28,23 +28,23 @@ ZERO = F(0.0)
 ONE = F(1.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def fma(a, b, c):
     """Fused multiply-add of float32 values: the float32 product is exact in float64."""
     return F(np.float64(a) * np.float64(b) + np.float64(c))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def dp3(ax, ay, az, bx, by, bz):
     return (az * bz + ay * by) + ax * bx
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def rsq(x):
     return ONE / np.sqrt(abs(x))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _log2_safe(x):
     # lp_build_log2_approx with handle_edge_cases: exponent field + polynomial of y = (m-1)/(m+1)
     if x < ZERO or x != x:
@@ -66,7 +66,7 @@ def _log2_safe(x):
     return fma(y, p, logexp)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _exp2(x):
     # lp_build_exp2: clamp to [-126.99999, 128], 2^floor(x) from exponent bits times a polynomial
     if x > F(128.0):
@@ -82,7 +82,7 @@ def _exp2(x):
     return expipart * fma(odd, fp, even)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def lp_pow(x, y):
     """llvmpipe's pow: exp2(log2_safe(x) * y), and exactly 0 when x == 0."""
     if x == ZERO:

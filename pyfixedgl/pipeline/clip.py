@@ -21,12 +21,12 @@ FRUSTUM = np.array([[-1, 0, 0, 1], [1, 0, 0, 1], [0, -1, 0, 1], [0, 1, 0, 1],
 MAX_POLY = 2 * (6 + 8) + 1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _dot4(v, p):
     return v[0] * p[0] + v[1] * p[1] + v[2] * p[2] + v[3] * p[3]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _interp(t, out_i, in_i, clip, attr, win, n_v, vp_scale, vp_trans):
     # LINTERP(t, out, in) = out + t * (in - out), for the clip position and every attribute
     for c in range(4):
@@ -39,7 +39,7 @@ def _interp(t, out_i, in_i, clip, attr, win, n_v, vp_scale, vp_trans):
     win[n_v, 3] = oow
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
     """Clip ``tris`` (m,3). Returns (tris, edges, clip, attr, win) with new vertices appended."""
     m = tris.shape[0]
@@ -141,7 +141,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
     return out_t[:nt], out_e[:nt], clip[:nv], attr[:nv], win[:nv]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
     """draw_pipe_clip.c do_clip_line: parametric clipping of each segment."""
     m = segs.shape[0]

@@ -34,13 +34,13 @@ _ZERO = np.float32(0.0)
 _ONE = np.float32(1.0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def clamp01(c):
     """fsat lowered as fmin(fmax(c, 0), 1) (lp_screen.c lower_fsat; Mesa ref 7.4)."""
     return min(max(c, _ZERO), _ONE)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def float_to_unorm8(c):
     """lp_bld_conv.c lp_build_conv float->unorm8: iround(min(1, c) * 255), cvtps2dq = RNE."""
     return np.int32(np.rint(np.float32(min(c, _ONE) * _F255)))
@@ -51,7 +51,7 @@ _BIAS8 = np.float32(32768.0)
 _F256 = np.float32(256.0)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def float_to_unorm8_magic(c):
     """lp_bld_conv.c lp_build_clamped_float_to_unsigned_norm, dst_width 8 <= mantissa:
     the low 8 mantissa bits of fl32(fl32(c * 255/256) + 2^15).  (The subtraction below is
@@ -60,13 +60,13 @@ def float_to_unorm8_magic(c):
     return np.int32(np.float32(s - _BIAS8) * _F256)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def float_to_z24(z):
     """lp_bld_depth.c: z clamped to [0, 1], then lp_build_clamped_float_to_unsigned_norm."""
     return np.uint32(np.rint(np.float32(clamp01(z) * _Z24_MAX)))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def compare_passes(func, a, b):
     """GL compare func (GL_NEVER..GL_ALWAYS = 0x200..0x207): the low three bits are
     'pass if less', 'pass if equal', 'pass if greater'."""
@@ -74,14 +74,14 @@ def compare_passes(func, a, b):
     return ((f & 1) != 0 and a < b) or ((f & 2) != 0 and a == b) or ((f & 4) != 0 and a > b)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def mul_norm8(a, b):
     """lp_bld_arit.c lp_build_mul_norm, 8-bit in 16-bit lanes: (t + (t >> 8) + 0x80) >> 8."""
     t = a * b
     return (t + (t >> 8) + 0x80) >> 8
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def blend_factor(factor, ch, src, dst):
     """lp_bld_blend_aos.c lp_build_blend_factor_unswizzled + the AAAA swizzle for the
     alpha factors; lp_build_comp(x) = 255 - x for unorm8."""
@@ -110,7 +110,7 @@ def blend_factor(factor, ch, src, dst):
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def blend_channel(ch, src, dst, sfactor, dfactor):
     """lp_bld_blend.c lp_build_blend, unorm path: mul, mul, saturating PIPE_BLEND_ADD.
     (glBlendFunc gives rgb and alpha factors that are equal per side, so
@@ -128,7 +128,7 @@ def make_fragment_op(alpha_test, depth_test, blend):
     ``op(color, depth, X, Y, r, g, b, a, z, depth_func, depth_write, alpha_func,
     alpha_ref, sfactor, dfactor, cmask)``: r,g,b,a already clamped floats.
     """
-    @njit(cache=True)
+    @njit(cache=True, error_model="numpy")
     def fragment_op(color, depth, X, Y, r, g, b, a, z, depth_func, depth_write,
                     alpha_func, alpha_ref, sfactor, dfactor, cmask):
         if alpha_test:

@@ -50,13 +50,13 @@ def fma32(typingctx, a, b, c):
     return sig, codegen
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def snap_rne(v):
     """lp_setup_tri.c calc_fixed_position (SSE): cvtps2dq((v - 0.5f) * 256), round half even."""
     return np.int64(np.rint(np.float32(np.float32(v - _HALF) * _F256)))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def util_iround(f):
     """u_math.h util_iround on x86-64: (int)(f + 0.5f), half away from zero, float add."""
     if f >= _F0:
@@ -64,13 +64,13 @@ def util_iround(f):
     return np.int64(np.float32(f - _HALF))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def subpixel_snap(v):
     """lp_setup_line.c / lp_setup_point.c subpixel_snap: util_iround(FIXED_ONE * v)."""
     return util_iround(np.float32(_F256 * v))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def set_plane(planes, k, i, x0, y0, x1, y1):
     """One edge plane from fixed-point (x0, y0) to (x1, y1), with the bottom-left fill
     rule bias (lp_setup_tri.c do_triangle_ccw, bottom_edge_rule = 1)."""
@@ -84,7 +84,7 @@ def set_plane(planes, k, i, x0, y0, x1, y1):
     planes[k, i, 2] = dcdy << FIXED_ORDER
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def set_box(box, k, x0, y0, x1, y1, region):
     """Intersect the inclusive bbox with the draw region; False when nothing is left."""
     box[k, 0] = max(x0, region[0])
@@ -98,7 +98,7 @@ def set_box(box, k, x0, y0, x1, y1, region):
 # triangles (lp_setup_tri.c, lp_state_setup.c)
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def vertex_attrs(win, col, v, out):
     """Attribute values of vertex v in ATTR order (colours not yet premultiplied)."""
     out[A_Z] = win[v, 2]
@@ -107,7 +107,7 @@ def vertex_attrs(win, col, v, out):
         out[A_COL + j] = col[v, j]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
     """lp_state_setup.c init_args / calc_coef4: float positions, separate mul/sub/add;
     colours perspective (premultiplied by w) or, when flat, constants of v2."""
@@ -140,7 +140,7 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
         coef[k, 2, j] = dady
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
                     region, planes, box, coef):
     """lp_setup_tri.c triangle_both/ccw/cw: area sign in 24.8 fixed point, zero area
@@ -182,17 +182,17 @@ def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
 # lines (lp_setup_line.c try_setup_line, non-rectangular: no MSAA, no line smooth)
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def fracf(f):
     return np.float32(f - np.float32(np.floor(f)))
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def sign(x):
     return x >= _F0
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def diamond_x_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1y, p2y):
     """Diamond-exit tests of an x-major line's start and end (try_setup_line)."""
     dydx = np.float32(dy / dx)
@@ -217,7 +217,7 @@ def diamond_x_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1y, p2y):
     return draw_start, draw_end
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def diamond_y_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1x, p2x):
     """Diamond-exit tests of a y-major line (note the end test's ``>= 0``)."""
     dxdy = np.float32(dx / dy)
@@ -242,7 +242,7 @@ def diamond_y_major(dx, dy, x1diff, y1diff, x2diff, y2diff, p1x, p2x):
     return draw_start, draw_end
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def line_corners(win, v1, v2, fixed_width, xs, ys):
     """Fixed-point corners of the line parallelogram; returns (info_dx, info_dy), the
     interpolation direction after the 'preferred wide-lines formula'."""
@@ -308,7 +308,7 @@ def line_corners(win, v1, v2, fixed_width, xs, ys):
     return info_dx, info_dy
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def line_coefs(win, col, v1, v2, info_dx, info_dy, ooa, flat, coef, k):
     """lp_setup_line.c linear_coef / perspective_coef / constant_coef (v2 provokes)."""
     x1c = np.float32(win[v1, 0] - _HALF)
@@ -330,7 +330,7 @@ def line_coefs(win, col, v1, v2, info_dx, info_dy, ooa, flat, coef, k):
         coef[k, 2, j] = dady
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
     fixed_width = util_iround(max(_F1, line_width)) * FIXED_ONE
     xs = np.empty(4, np.int64)
@@ -360,7 +360,7 @@ def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
 # points (lp_setup_point.c, legacy GL points: no sprites, no MSAA)
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
     """GL 2.1 3.3.1 via try_setup_point: integer size, odd sizes centred on the pixel of
     the snapped position, even sizes on the nearest pixel corner.  Colours: constant
@@ -410,7 +410,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend):
         return _shade_kernels[key]
     fragment_op = fragment.make_fragment_op(alpha_test, depth_test, blend)
 
-    @njit(cache=True)
+    @njit(cache=True, error_model="numpy")
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, sfactor, dfactor, cmask):
         val = np.empty(NATTR, np.float32)

@@ -59,7 +59,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     NEED_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
     NFACES = 2 if two_side else 1
 
-    @njit(cache=True, inline="always")
+    @njit(cache=True, error_model="numpy", inline="always")
     def mat_attr(mats, mi, face, attr, color, c):
         """Material attribute ``attr`` of ``face``: from the vertex colour when tracked."""
         cmface = 1 if face == 0 else 2
@@ -67,7 +67,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             return color[c]
         return mats[mi, face, attr, c]
 
-    @njit(cache=True, inline="always")
+    @njit(cache=True, error_model="numpy", inline="always")
     def light_side(sign, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
                    mats, mi, face, color, base, out):
         """Add one light's ambient, diffuse and specular terms into out[base:base+3] (COL0) and
@@ -109,7 +109,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             for c in range(3):
                 out[sb + c] = spec * (lights[li, L_SPEC + c] * mat_attr(mats, mi, face, M_SPEC, color, c)) + out[sb + c]
 
-    @njit(cache=True)
+    @njit(cache=True, error_model="numpy")
     def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
                planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back):
         n = pos.shape[0]
