@@ -132,6 +132,8 @@ class Context:
         self.pack_alignment = 4
         self.unpack_alignment = 4
         self.hints = {}
+        from .api.fog import FogState
+        self.fog = FogState()           # glFog state (api/fog.py); GL_FOG itself is in caps
         # glBegin/glEnd
         self.in_begin_end = False
         self.batch = None
@@ -239,6 +241,8 @@ class Context:
             depth_test=self.depth_test, depth_func=self.depth_func, depth_mask=self.depth_mask,
             blend=self.blend, blend_src=self.blend_src, blend_dst=self.blend_dst,
             color_mask=tuple(self.color_mask))
+        from .api.fog import raster_fog
+        rs.fog, rs.fog_params = raster_fog(self)   # fragment fog mode (0 off) and parameters
         return rs
 
     # --- derived transform state ---------------------------------------------------------
@@ -348,8 +352,9 @@ class Context:
                 if normal_scale == 1.0:
                     normal_mode = 0   # multiplying by 1.0 is exact: skip it
         # the normal matrix: rows of (MV^-1)^T are the columns of MV^-1
+        from .api.fog import vertex_mode as fog_vertex_mode   # the fog coordinate (key field fog)
         key = (bool(lighting), bool(need_eye), normal_mode, bool(lighting and self.light_model_two_side),
                bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer),
                tuple(kinds), cm_mask, self.color_material_faces() if cm_mask else 0,
-               sum(self.clip_plane_enabled))
+               sum(self.clip_plane_enabled), fog_vertex_mode(self))
         return key, lights[:max(len(kinds), 1)], invt, normal_scale, self.light_model_ambient

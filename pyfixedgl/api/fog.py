@@ -137,7 +137,7 @@ def _fog(func, pname, params, ints):
 
 
 def glFogf(pname, param): _fog(glFogf, pname, [param], False)
-def glFogi(pname, param): _fog(glFogi, pname, [param], False)
+def glFogi(pname, param): _fog(glFogi, pname, [param], True)
 def glFogfv(pname, params): _fog(glFogfv, pname, params, False)
 def glFogiv(pname, params): _fog(glFogiv, pname, params, True)
 

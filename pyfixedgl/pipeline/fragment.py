@@ -21,6 +21,8 @@ Numerics (Mesa reference 7.4 and the llvmpipe sources cited per function):
 import numpy as np
 from numba import njit
 
+from .arith import _exp2 as exp2      # lp_build_exp2 (fog factors)
+
 GL_ZERO, GL_ONE = 0, 1
 GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR = 0x0300, 0x0301
 GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = 0x0302, 0x0303
@@ -119,6 +121,27 @@ def blend_channel(ch, src, dst, sfactor, dfactor):
     s = mul_norm8(src[ch], blend_factor(sfactor, ch, src, dst))
     d = mul_norm8(dst[ch], blend_factor(dfactor, ch, src, dst))
     return min(s + d, 255)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def fog_blend(mode, z, r, g, b, p):
+    """ff_fragment_shader.cpp emit_fog_instructions on the unclamped colour.  ``p`` =
+    STATE_FOG_PARAMS_OPTIMIZED (p0..p3) + fog colour rgb; ``mode`` 1 LINEAR ``z*p0 + p1``,
+    2 EXP ``exp2(-(z*p2))``, 3 EXP2 ``exp2(-(t*t))`` with ``t = z*p3`` (lp_build_exp2;
+    no FMA: llvmpipe lowers ffma); then f = saturate(f) and
+    ``rgb = fogcolor*(1-f) + rgb*f`` (two products and a sum)."""
+    if mode == 1:
+        f = np.float32(np.float32(z * p[0]) + p[1])
+    elif mode == 2:
+        f = exp2(-np.float32(z * p[2]))
+    else:
+        t = np.float32(z * p[3])
+        f = exp2(-np.float32(t * t))
+    f = clamp01(f)
+    omf = np.float32(_ONE - f)
+    return (np.float32(np.float32(p[4] * omf) + np.float32(r * f)),
+            np.float32(np.float32(p[5] * omf) + np.float32(g * f)),
+            np.float32(np.float32(p[6] * omf) + np.float32(b * f)))
 
 
 def make_fragment_op(alpha_test, depth_test, blend):

@@ -9,8 +9,9 @@ Every primitive (triangle, line, point) becomes one *raster record*:
 * ``box[k] = (x0, y0, x1, y1)``: llvmpipe's inclusive bounding box, intersected with the
   draw region (framebuffer and scissor);
 * ``coef[k, j, a]``: a0 / dadx / dady of attribute ``a`` in ATTR order: z, w (= 1/w_clip),
-  primary rgba, secondary rgb. Perspective attributes are premultiplied by w
-  (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.
+  primary rgba, secondary rgb, fog coordinate. Perspective attributes are premultiplied by w
+  (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.  The fog
+  coordinate is a generic varying: perspective even when the colours are flat.
 
 Setup runs in Numba kernels over the whole batch; shading runs in one kernel per state key
 (``_shade_kernel``), looping primitives in order for every pixel of a band of rows.
@@ -24,8 +25,8 @@ from . import fragment
 
 FIXED_ORDER = 8
 FIXED_ONE = 1 << FIXED_ORDER
-NATTR = 9                      # z, w, r, g, b, a, sr, sg, sb
-A_Z, A_W, A_COL = 0, 1, 2
+NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
+A_Z, A_W, A_COL, A_FOG = 0, 1, 2, 9
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 
 _HALF = np.float32(0.5)
@@ -103,7 +104,7 @@ def vertex_attrs(win, col, v, out):
     """Attribute values of vertex v in ATTR order (colours not yet premultiplied)."""
     out[A_Z] = win[v, 2]
     out[A_W] = win[v, 3]
-    for j in range(7):
+    for j in range(8):
         out[A_COL + j] = col[v, j]
 
 
@@ -121,7 +122,7 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
     dx20o, dy20o = np.float32(dx20 * ooa), np.float32(dy20 * ooa)
     dx01o, dy01o = np.float32(dx01 * ooa), np.float32(dy01 * ooa)
     for j in range(NATTR):
-        if flat and j >= A_COL:
+        if flat and A_COL <= j < A_FOG:
             coef[k, 0, j] = a[2, j]
             coef[k, 1, j] = _F0
             coef[k, 2, j] = _F0
@@ -316,7 +317,7 @@ def line_coefs(win, col, v1, v2, info_dx, info_dy, ooa, flat, coef, k):
     for j in range(NATTR):
         if j == A_Z or j == A_W:
             a1, a2 = win[v1, 2 + j], win[v2, 2 + j]
-        elif flat:
+        elif flat and j < A_FOG:
             coef[k, 0, j], coef[k, 1, j], coef[k, 2, j] = col[v2, j - A_COL], _F0, _F0
             continue
         else:
@@ -387,7 +388,7 @@ def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
         for j in range(NATTR):
             if j == A_Z or j == A_W:
                 a = win[v, 2 + j]
-            elif flat:
+            elif flat and j < A_FOG:
                 a = col[v, j - A_COL]
             else:
                 a = np.float32(col[v, j - A_COL] * win[v, 3])
@@ -403,16 +404,18 @@ def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
 _shade_kernels = {}
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend):
-    """The per-pixel kernel for one state key (closure constants, memoised)."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend)
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0):
+    """The per-pixel kernel for one state key (closure constants, memoised).
+    ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2)."""
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog)
     if key in _shade_kernels:
         return _shade_kernels[key]
     fragment_op = fragment.make_fragment_op(alpha_test, depth_test, blend)
+    NA = NATTR if fog else A_FOG          # interpolate the fog coordinate only when fogging
 
     @njit(cache=True, error_model="numpy")
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
-              alpha_func, alpha_ref, sfactor, dfactor, cmask):
+              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp):
         val = np.empty(NATTR, np.float32)
         for k in range(n):
             for Y in range(max(box[k, 1], row0), min(box[k, 3] + 1, row1)):
@@ -426,17 +429,19 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend):
                         continue
                     # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0))
                     px, py = np.float32(X), np.float32(Y)
-                    for j in range(NATTR):
+                    for j in range(NA):
                         val[j] = fma32(coef[k, 2, j], py, fma32(coef[k, 1, j], px, coef[k, 0, j]))
-                    if not flat:   # LP_INTERP_PERSPECTIVE: a * (1 / w)
+                    if not flat or fog:   # LP_INTERP_PERSPECTIVE: a * (1 / w)
                         oow = np.float32(_F1 / val[A_W])
-                        for j in range(A_COL, NATTR):
+                        for j in range(A_FOG if flat else A_COL, NA):
                             val[j] = np.float32(val[j] * oow)
                     r, g, b, a = val[2], val[3], val[4], val[5]
                     if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
                         r = np.float32(r + val[6])
                         g = np.float32(g + val[7])
                         b = np.float32(b + val[8])
+                    if fog:                 # emit_fog_instructions, before the clamp
+                        r, g, b = fragment.fog_blend(fog, val[A_FOG], r, g, b, fogp)
                     fragment_op(color, depth, X, Y, fragment.clamp01(r), fragment.clamp01(g),
                                 fragment.clamp01(b), fragment.clamp01(a), val[A_Z],
                                 depth_func, depth_write, alpha_func, alpha_ref,
@@ -459,12 +464,16 @@ def draw_region(fb, rs):
 def _shade(fb, rs, planes, box, coef, n, flat):
     if n == 0:
         return
+    fog = int(rs.fog or 0)
     kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
-                           bool(rs.depth_test), bool(rs.blend))
+                           bool(rs.depth_test), bool(rs.blend), fog)
+    fogp = np.zeros(7, np.float32)
+    if fog:
+        fogp[:] = rs.fog_params
     kernel(fb.color, fb.depth, planes, box, coef, n, 0, fb.height,
            int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
            np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
-           np.array(rs.color_mask, np.bool_))
+           np.array(rs.color_mask, np.bool_), fogp)
 
 
 def _records(m):

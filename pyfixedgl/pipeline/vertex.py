@@ -22,6 +22,8 @@ key field               selects
 ``color_material``      attribute mask tracked from the vertex colour (0: none)
 ``cm_faces``            faces colour material applies to (1 front, 2 back)
 ``user_planes``         number of enabled user clip planes (their clip-space equations)
+``fog``                 fog coordinate written to out[i, 7] (ffvertex_prog.c build_fog):
+                        0 none (out[i, 7] = 1), 1 |z_eye|, 2 z_eye, 3 sqrt(|eye.eye|)
 ======================  ===================================================================
 
 A directional light costs no divide or sqrt per vertex, a light without spot or
@@ -53,10 +55,13 @@ def transform_kernel(key):
 
 
 def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
-                 light_kinds, color_material, cm_faces, user_planes):
+                 light_kinds, color_material, cm_faces, user_planes, fog=0):
     NL = len(light_kinds)
     KINDS = light_kinds if NL else (0,)
-    NEED_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
+    # get_eye_position (MUL/MAD chain): for lighting, and for the radial fog distance;
+    # the plane fog distances reuse its z, else get_eye_position_z's DP4 (w, z, y, x order)
+    LIT_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
+    NEED_V = LIT_V or fog == 3
     NFACES = 2 if two_side else 1
 
     @njit(cache=True, error_model="numpy", inline="always")
@@ -141,19 +146,26 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             win[i, 2] = fma(cz * oow, vp_scale[2], vp_trans[2])
             win[i, 3] = oow
 
-            if not lighting:
-                for c in range(4):
-                    v = col[i, c]
-                    out_front[i, c] = min(max(v, ZERO), ONE)
-                out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = ONE
-                continue
-
-            # eye-space vertex position, needed for positional lights and the local viewer
+            # eye-space vertex position, needed for positional lights, the local viewer, radial fog
             vx = ZERO; vy = ZERO; vz = ZERO
             if NEED_V:
                 vx = ((x * mv[0] + y * mv[4]) + z * mv[8]) + w * mv[12]
                 vy = ((x * mv[1] + y * mv[5]) + z * mv[9]) + w * mv[13]
                 vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
+            # fog coordinate (build_fog); out[i, 7] is not a colour, so it is not clamped
+            fogc = ONE
+            if fog == 3:
+                fogc = np.sqrt(abs(dp3(vx, vy, vz, vx, vy, vz)))   # NIR: rcp(rsq(a)) -> sqrt(a)
+            elif fog:
+                ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
+                fogc = abs(ez) if fog == 1 else ez
+
+            if not lighting:
+                for c in range(4):
+                    v = col[i, c]
+                    out_front[i, c] = min(max(v, ZERO), ONE)
+                out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
+                continue
             # normal (ffvertex_prog.c get_transformed_normal)
             nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
             if need_eye:
@@ -234,7 +246,8 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
             for face in range(NFACES):
                 out = out_front if face == 0 else out_back
-                for c in range(8):
+                for c in range(7):
                     v = out[i, c]
                     out[i, c] = min(max(v, ZERO), ONE)
+                out[i, 7] = fogc
     return kernel
