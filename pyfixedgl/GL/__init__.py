@@ -19,6 +19,11 @@ from ..api.arrays import *  # noqa: F401,F403
 from ..api.lists import *  # noqa: F401,F403
 from ..api import begin_end as _be, transform as _tr, lighting as _li, state as _st, query as _q
 from ..api import arrays as _ar, lists as _ls
+from ..api.fog import *  # noqa: F401,F403
+from ..api import fog as _fog
+from ..api.attrib import *  # noqa: F401,F403
+from ..api.evaluators import *  # noqa: F401,F403
+from ..api import attrib as _atb, evaluators as _ev
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -49,6 +54,7 @@ def _public(mod):
 __all__ = sorted(set(
     [n for n in dir(_sys.modules["pyfixedgl.constants"]) if n.startswith("GL_")]
     + _public(_be) + _public(_tr) + _public(_li) + _public(_st) + _public(_q) + _public(_ar) + _public(_ls)
+    + _public(_fog) + _public(_atb) + _public(_ev) + ["GL_FOG_DISTANCE_MODE_NV", "GL_EYE_RADIAL_NV", "GL_EYE_PLANE_ABSOLUTE_NV"]
     + ["GLError", "Error", "NullFunctionError", "GLfloat", "GLdouble", "GLint", "GLuint", "GLshort",
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
@@ -65,6 +71,7 @@ _NOT_COMPILED = {
     "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glInterleavedArrays",
     "glVertexPointerf", "glNormalPointerf", "glColorPointerf",
 }
+_NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 
 

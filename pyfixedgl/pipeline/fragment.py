@@ -3,9 +3,9 @@ and a Z24 depth buffer (GL 1.5 spec section 4.1 order: scissor, alpha, depth, bl
 colour mask).  The scissor is applied by the rasteriser (llvmpipe folds it into the draw
 region, lp_setup_tri.c ``draw_regions``).
 
-Every function here is a Numba kernel helper; ``make_fragment_op`` builds the per-state
-fragment function (alpha test / depth test / blend on or off are closure constants, so a
-disabled stage costs nothing).
+Every function here is a Numba kernel helper; ``fragment_op`` takes alpha test / depth
+test / blend on or off as arguments that the shading kernel passes from its state key
+(closure constants, folded after inlining), so a disabled stage costs nothing.
 
 Numerics (Mesa reference 7.4 and the llvmpipe sources cited per function):
 * the fragment colour is clamped to [0, 1] before anything else (st's
@@ -144,34 +144,28 @@ def fog_blend(mode, z, r, g, b, p):
             np.float32(np.float32(p[6] * omf) + np.float32(b * f)))
 
 
-def make_fragment_op(alpha_test, depth_test, blend):
-    """The fragment function for one state key: (alpha_test, depth_test, blend) are
-    compile-time constants of the returned kernel helper.
-
-    ``op(color, depth, X, Y, r, g, b, a, z, depth_func, depth_write, alpha_func,
-    alpha_ref, sfactor, dfactor, cmask)``: r,g,b,a already clamped floats.
-    """
-    @njit(cache=True, error_model="numpy")
-    def fragment_op(color, depth, X, Y, r, g, b, a, z, depth_func, depth_write,
-                    alpha_func, alpha_ref, sfactor, dfactor, cmask):
-        if alpha_test:
-            if not compare_passes(alpha_func, float_to_unorm8_magic(a),
-                                  float_to_unorm8_magic(clamp01(alpha_ref))):
-                return
-        if depth_test:
-            zf = float_to_z24(z)
-            if not compare_passes(depth_func, zf, depth[Y, X]):
-                return
-            if depth_write:
-                depth[Y, X] = zf
-        src = (float_to_unorm8(r), float_to_unorm8(g), float_to_unorm8(b), float_to_unorm8(a))
-        dst = (np.int32(color[Y, X, 0]), np.int32(color[Y, X, 1]),
-               np.int32(color[Y, X, 2]), np.int32(color[Y, X, 3]))
-        for ch in range(4):
-            if cmask[ch]:
-                if blend:
-                    color[Y, X, ch] = blend_channel(ch, src, dst, sfactor, dfactor)
-                else:
-                    color[Y, X, ch] = src[ch]
-
-    return fragment_op
+@njit(cache=True, error_model="numpy", inline="always")
+def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z, depth_func,
+                depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask):
+    """The per-fragment operations for one fragment; ``alpha_test``, ``depth_test`` and
+    ``blend`` are the shading kernel's key constants (folded once inlined).
+    r,g,b,a are already clamped floats."""
+    if alpha_test:
+        if not compare_passes(alpha_func, float_to_unorm8_magic(a),
+                              float_to_unorm8_magic(clamp01(alpha_ref))):
+            return
+    if depth_test:
+        zf = float_to_z24(z)
+        if not compare_passes(depth_func, zf, depth[Y, X]):
+            return
+        if depth_write:
+            depth[Y, X] = zf
+    src = (float_to_unorm8(r), float_to_unorm8(g), float_to_unorm8(b), float_to_unorm8(a))
+    dst = (np.int32(color[Y, X, 0]), np.int32(color[Y, X, 1]),
+           np.int32(color[Y, X, 2]), np.int32(color[Y, X, 3]))
+    for ch in range(4):
+        if cmask[ch]:
+            if blend:
+                color[Y, X, ch] = blend_channel(ch, src, dst, sfactor, dfactor)
+            else:
+                color[Y, X, ch] = src[ch]

@@ -410,7 +410,6 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
     key = (flat, separate_specular, alpha_test, depth_test, blend, fog)
     if key in _shade_kernels:
         return _shade_kernels[key]
-    fragment_op = fragment.make_fragment_op(alpha_test, depth_test, blend)
     NA = NATTR if fog else A_FOG          # interpolate the fog coordinate only when fogging
 
     @njit(cache=True, error_model="numpy")
@@ -442,7 +441,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
                         b = np.float32(b + val[8])
                     if fog:                 # emit_fog_instructions, before the clamp
                         r, g, b = fragment.fog_blend(fog, val[A_FOG], r, g, b, fogp)
-                    fragment_op(color, depth, X, Y, fragment.clamp01(r), fragment.clamp01(g),
+                    fragment.fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, fragment.clamp01(r), fragment.clamp01(g),
                                 fragment.clamp01(b), fragment.clamp01(a), val[A_Z],
                                 depth_func, depth_write, alpha_func, alpha_ref,
                                 sfactor, dfactor, cmask)

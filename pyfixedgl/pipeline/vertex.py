@@ -46,6 +46,61 @@ M_AMB, M_DIF, M_SPEC, M_EMIS, M_SHIN = 0, 1, 2, 3, 4
 _kernels = {}
 
 
+# Helpers take the key's constants as arguments (the kernel passes its closure constants,
+# which LLVM folds after inlining): a kernel whose closure held other dispatchers would
+# miss Numba's disk cache in every new process.
+@njit(cache=True, error_model="numpy", inline="always")
+def mat_attr(color_material, cm_faces, mats, mi, face, attr, color, c):
+    """Material attribute ``attr`` of ``face``: from the vertex colour when tracked."""
+    cmface = 1 if face == 0 else 2
+    if color_material & (1 << attr) and cm_faces & cmface:
+        return color[c]
+    return mats[mi, face, attr, c]
+
+@njit(cache=True, error_model="numpy", inline="always")
+def light_side(color_material, cm_faces, separate_specular, sign, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+               mats, mi, face, color, base, out):
+    """Add one light's ambient, diffuse and specular terms into out[base:base+3] (COL0) and
+    out[base+4:base+7] (COL1) for one face. ``sign`` is -1 for the back face."""
+    shin_nonzero = kind & SHININESS
+    ndotl = sign * dp3(nx, ny, nz, vpx, vpy, vpz)
+    if shin_nonzero:
+        ndoth = sign * dp3(nx, ny, nz, hx, hy, hz)
+        expo = mats[mi, face, M_SHIN, 0]
+    else:
+        ndoth = ndotl       # dots.xyzw = N.L (ffvertex_prog: no half vector needed)
+        expo = ndotl
+    # LIT (prog_to_nir.c ptn_lit) or the degenerate form (emit_degenerate_lit)
+    if has_att or shin_nonzero:
+        diff = ndotl if ndotl > ZERO else ZERO
+        spec = ZERO
+        if ndotl > ZERO and (kind & SPECULAR):
+            e = expo
+            if e > F(128.0):
+                e = F(128.0)
+            if e < F(-128.0):
+                e = F(-128.0)
+            spec = lp_pow(ndoth if ndoth > ZERO else ZERO, e)
+        if has_att:
+            diff = diff * att
+            spec = spec * att
+    else:
+        diff = ndotl if ndotl > ZERO else ZERO
+        spec = ONE if ZERO < ndotl else ZERO
+    sb = base + 4 if separate_specular else base
+    for c in range(3):
+        amb = lights[li, L_AMB + c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, color, c)
+        if has_att:
+            out[base + c] = att * amb + out[base + c]
+        else:
+            out[base + c] = amb + out[base + c]
+        out[base + c] = diff * (lights[li, L_DIF + c] * mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, color, c)) + out[base + c]
+    if kind & SPECULAR:
+        for c in range(3):
+            out[sb + c] = spec * (lights[li, L_SPEC + c] * mat_attr(color_material, cm_faces, mats, mi, face, M_SPEC, color, c)) + out[sb + c]
+
+
+
 def transform_kernel(key):
     """The vertex kernel for ``key`` (a tuple of the fields above), compiled once and cached on disk."""
     k = _kernels.get(key)
@@ -63,56 +118,6 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     LIT_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
     NEED_V = LIT_V or fog == 3
     NFACES = 2 if two_side else 1
-
-    @njit(cache=True, error_model="numpy", inline="always")
-    def mat_attr(mats, mi, face, attr, color, c):
-        """Material attribute ``attr`` of ``face``: from the vertex colour when tracked."""
-        cmface = 1 if face == 0 else 2
-        if color_material & (1 << attr) and cm_faces & cmface:
-            return color[c]
-        return mats[mi, face, attr, c]
-
-    @njit(cache=True, error_model="numpy", inline="always")
-    def light_side(sign, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
-                   mats, mi, face, color, base, out):
-        """Add one light's ambient, diffuse and specular terms into out[base:base+3] (COL0) and
-        out[base+4:base+7] (COL1) for one face. ``sign`` is -1 for the back face."""
-        shin_nonzero = kind & SHININESS
-        ndotl = sign * dp3(nx, ny, nz, vpx, vpy, vpz)
-        if shin_nonzero:
-            ndoth = sign * dp3(nx, ny, nz, hx, hy, hz)
-            expo = mats[mi, face, M_SHIN, 0]
-        else:
-            ndoth = ndotl       # dots.xyzw = N.L (ffvertex_prog: no half vector needed)
-            expo = ndotl
-        # LIT (prog_to_nir.c ptn_lit) or the degenerate form (emit_degenerate_lit)
-        if has_att or shin_nonzero:
-            diff = ndotl if ndotl > ZERO else ZERO
-            spec = ZERO
-            if ndotl > ZERO and (kind & SPECULAR):
-                e = expo
-                if e > F(128.0):
-                    e = F(128.0)
-                if e < F(-128.0):
-                    e = F(-128.0)
-                spec = lp_pow(ndoth if ndoth > ZERO else ZERO, e)
-            if has_att:
-                diff = diff * att
-                spec = spec * att
-        else:
-            diff = ndotl if ndotl > ZERO else ZERO
-            spec = ONE if ZERO < ndotl else ZERO
-        sb = base + 4 if separate_specular else base
-        for c in range(3):
-            amb = lights[li, L_AMB + c] * mat_attr(mats, mi, face, M_AMB, color, c)
-            if has_att:
-                out[base + c] = att * amb + out[base + c]
-            else:
-                out[base + c] = amb + out[base + c]
-            out[base + c] = diff * (lights[li, L_DIF + c] * mat_attr(mats, mi, face, M_DIF, color, c)) + out[base + c]
-        if kind & SPECULAR:
-            for c in range(3):
-                out[sb + c] = spec * (lights[li, L_SPEC + c] * mat_attr(mats, mi, face, M_SPEC, color, c)) + out[sb + c]
 
     @njit(cache=True, error_model="numpy")
     def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
@@ -190,9 +195,9 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             for face in range(NFACES):
                 out = out_front if face == 0 else out_back
                 for c in range(3):
-                    out[i, c] = lm_ambient[c] * mat_attr(mats, mi, face, M_AMB, colr, c) + \
-                        mat_attr(mats, mi, face, M_EMIS, colr, c)
-                out[i, 3] = mat_attr(mats, mi, face, M_DIF, colr, 3)
+                    out[i, c] = lm_ambient[c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, colr, c) + \
+                        mat_attr(color_material, cm_faces, mats, mi, face, M_EMIS, colr, c)
+                out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
                 out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
 
             for li in range(NL):
@@ -238,10 +243,10 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                         hx = vpx; hy = vpy; hz = vpz + ONE
                         r = rsq(dp3(hx, hy, hz, hx, hy, hz))
                         hx = hx * r; hy = hy * r; hz = hz * r
-                light_side(ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+                light_side(color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
                            mats, mi, 0, colr, 0, out_front[i])
                 if two_side:
-                    light_side(F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
+                    light_side(color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
                                li, mats, mi, 1, colr, 0, out_back[i])
             # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
             for face in range(NFACES):

@@ -1,0 +1,831 @@
+"""Benchmark: pyfixedgl (each mode) against PyOpenGL + OSMesa (llvmpipe, softpipe).
+
+    python -m conformance.bench            # the full set (several minutes)
+    python -m conformance.bench --quick    # the quick set (about a minute)
+    python -m conformance.bench --scenes lightmaterial teapot_list --backends pyfixedgl-mesa llvmpipe
+
+Every renderer runs in its own subprocess, one after the other (never two timed processes
+at once): pyfixedgl with ``pyfixedgl.Context(w, h, mode)``, Mesa through PyOpenGL with
+``PYOPENGL_PLATFORM=osmesa`` (and ``GALLIUM_DRIVER=softpipe`` for softpipe), the context
+made by ``conformance.mesa._make_current``.  The scenes are ``conformance.bench_scenes``:
+``draw(gl, glu, glut)`` functions, the same code on every renderer.
+
+Per scene and renderer (a fresh process per scene in the full set; one process per renderer
+in the quick set, so its first-frame figures are "first frame of that scene in the process"):
+- warm frame time: the median of the frames after the first (``draw`` + ``glFinish``), run
+  until both a minimum number of frames and a minimum time are reached;
+- first frame: in a fresh process with the Numba cache warm (default cache) and with an empty
+  one (``NUMBA_CACHE_DIR`` a new temporary directory), also from process start to first PNG;
+- peak memory (``ru_maxrss`` of the process);
+- error of the last frame against llvmpipe and against pyfixedgl ``exact`` (``compare.py``:
+  % exact pixels, max LSB, mean absolute difference).
+Then a micro-benchmark (a glNormal3f + glVertex3f pair inside glBegin/glEnd, in us) and
+scaling runs (time against triangles, pixels, lights, with fitted slopes).
+
+Output in ``conformance/bench-results/`` (or ``--out``): ``bench.json``, ``bench.md`` and PNG
+plots (matplotlib is not required: the plots are drawn with Pillow).  Progress goes to stderr.
+"""
+import argparse
+import json
+import math
+import os
+import platform
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+OUT = Path(__file__).resolve().parent / "bench-results"
+PYFIXEDGL_MODES = ("mesa", "exact", "fast")
+BACKENDS = tuple(f"pyfixedgl-{m}" for m in PYFIXEDGL_MODES) + ("llvmpipe", "softpipe")
+REFERENCE = "llvmpipe"
+EXACT = "pyfixedgl-exact"
+OURS = "pyfixedgl-mesa"
+
+# frames: (min warm frames, min warm seconds, max warm frames)
+FULL = dict(frames=(5, 1.5, 300), scaling_frames=(3, 0.4, 50), micro=(30_000, 9))
+QUICK = dict(frames=(3, 0.3, 60), scaling_frames=(2, 0.15, 20), micro=(20_000, 5))
+
+
+def log(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
+# =========================================================================== worker side
+class _BoundShapes:
+    """``pyfixedgl.GLUT.shapes`` with ``gl=`` fixed: freeglut's geometry through any GL."""
+
+    def __init__(self, gl_module):
+        from pyfixedgl.GLUT import shapes
+        self._shapes, self._gl = shapes, gl_module
+
+    def __getattr__(self, name):
+        func = getattr(self._shapes, name)
+        gl = self._gl
+
+        def bound(*args, **kw):
+            kw.setdefault("gl", gl)
+            return func(*args, **kw)
+        setattr(self, name, bound)
+        return bound
+
+
+class _Renderer:
+    """A context of one backend: ``new(w, h)`` -> (gl, glu, glut); finish(); image()."""
+
+    def __init__(self, backend):
+        self.backend = backend
+        if backend.startswith("pyfixedgl-"):
+            import pyfixedgl
+            import pyfixedgl.GL as GL
+            import pyfixedgl.GLU as GLU
+            self._pyfixedgl, self.GL, self.GLU = pyfixedgl, GL, GLU
+            self.mode = backend.split("-", 1)[1]
+            self.version = f"pyfixedgl {pyfixedgl.__version__} mode={self.mode}"
+        else:
+            assert os.environ.get("PYOPENGL_PLATFORM") == "osmesa"
+            from OpenGL import GL, GLU, arrays, osmesa
+            import OpenGL
+            self.GL, self.GLU, self._arrays, self._osmesa = GL, GLU, arrays, osmesa
+            self._ctx = None
+            self.error_checking = bool(OpenGL.ERROR_CHECKING)
+        self.glut = _BoundShapes(self.GL)
+
+    def new(self, width, height):
+        from conformance.scenes import GLNamespace
+        self.width, self.height = width, height
+        if self.backend.startswith("pyfixedgl-"):
+            self.ctx = self._pyfixedgl.Context(width, height, mode=self.mode)
+        else:
+            from conformance.mesa import _make_current
+            self.close()
+            self._ctx, self._buf = _make_current(self._osmesa, self._arrays, self.GL,
+                                                 width, height)
+            self.version = (f"{self.GL.glGetString(self.GL.GL_RENDERER).decode()} / "
+                            f"{self.GL.glGetString(self.GL.GL_VERSION).decode()}")
+        return GLNamespace(self.GL), self.GLU, self.glut
+
+    def finish(self):
+        self.GL.glFinish()
+
+    def image(self):
+        if self.backend.startswith("pyfixedgl-"):
+            return np.asarray(self.ctx.pixels(), np.uint8)
+        GL = self.GL
+        data = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        return np.frombuffer(data, np.uint8).reshape(self.height, self.width, 4)[::-1].copy()
+
+    def close(self):
+        if getattr(self, "_ctx", None) is not None:
+            self._osmesa.OSMesaDestroyContext(self._ctx)
+            self._ctx = None
+
+
+def _peak_mb():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _run_scene(renderer, run, frames, spawn_time, image_path=None, png_path=None):
+    from conformance import bench_scenes
+    sc = bench_scenes.SCENES[run["scene"]]
+    width, height = run.get("width", sc.width), run.get("height", sc.height)
+    params = dict(sc.params, **run.get("params", {}))
+    draw = sc.factory(width, height, **params)
+    res = {"scene": sc.name, "width": width, "height": height, "params": params}
+    t = time.perf_counter()
+    gl, glu, glut = renderer.new(width, height)
+    draw(gl, glu, glut)
+    renderer.finish()
+    res["first_frame_s"] = time.perf_counter() - t
+    res["spawn_to_first_frame_s"] = time.time() - spawn_time
+    if png_path:
+        from PIL import Image
+        Image.fromarray(renderer.image(), "RGBA").save(png_path)
+        res["spawn_to_first_png_s"] = time.time() - spawn_time
+    min_frames, min_time, max_frames = frames
+    times = []
+    start = time.perf_counter()
+    while len(times) < max_frames and (len(times) < min_frames
+                                       or time.perf_counter() - start < min_time):
+        t = time.perf_counter()
+        draw(gl, glu, glut)
+        renderer.finish()
+        times.append(time.perf_counter() - t)
+    if times:
+        res.update(warm_median_ms=1e3 * float(np.median(times)),
+                   warm_min_ms=1e3 * float(np.min(times)),
+                   warm_mean_ms=1e3 * float(np.mean(times)), warm_frames=len(times))
+    if image_path:
+        np.savez(image_path, image=renderer.image(), background=gl.background())
+    res["peak_rss_mb"] = _peak_mb()
+    return res
+
+
+def _micro(renderer, n_pairs, repeats):
+    """us per glNormal3f + glVertex3f pair inside glBegin(GL_TRIANGLES)/glEnd."""
+    gl, _glu, _glut = renderer.new(64, 64)
+    GL = renderer.GL
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    tri = [(0.0, 0.0, 1.0, 0.0, 0.0, 0.0), (0.0, 0.6, 0.8, 0.01, 0.0, 0.0),
+           (0.6, 0.0, 0.8, 0.0, 0.01, 0.0)]
+    data = [tri[i % 3] for i in range(n_pairs - n_pairs % 3)]
+    begin, end, normal, vertex = GL.glBegin, GL.glEnd, GL.glNormal3f, GL.glVertex3f
+    loop, total, empty = [], [], []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        begin(GL.GL_TRIANGLES)
+        t1 = time.perf_counter()
+        for nx, ny, nz, x, y, z in data:
+            normal(nx, ny, nz)
+            vertex(x, y, z)
+        t2 = time.perf_counter()
+        end()
+        GL.glFinish()
+        t3 = time.perf_counter()
+        for nx, ny, nz, x, y, z in data:
+            pass
+        t4 = time.perf_counter()
+        loop.append((t2 - t1) / len(data))
+        total.append((t3 - t0) / len(data))
+        empty.append((t4 - t3) / len(data))
+    us = lambda v: 1e6 * float(np.median(v))          # noqa: E731
+    return {"pairs": len(data), "repeats": repeats, "pair_us": us(loop),
+            "pair_us_incl_end_finish": us(total), "empty_loop_us": us(empty),
+            "pair_us_minus_loop": us(loop) - us(empty), "pair_us_best": 1e6 * min(loop)}
+
+
+def worker(spec_path):
+    spec = json.loads(Path(spec_path).read_text())
+    spawn = spec["spawn_time"]
+    out = {"backend": spec["backend"], "results": [], "errors": []}
+    t = time.perf_counter()
+    try:
+        renderer = _Renderer(spec["backend"])
+    except Exception as exc:                                     # noqa: BLE001
+        out["unavailable"] = f"{type(exc).__name__}: {exc}"
+        Path(spec["out"]).write_text(json.dumps(out))
+        return 0
+    out["import_s"] = time.perf_counter() - t
+    for run in spec["runs"]:
+        try:
+            if run.get("micro"):
+                res = _micro(renderer, *run["micro"])
+            else:
+                res = _run_scene(renderer, run, tuple(run["frames"]), spawn,
+                                 run.get("image"), run.get("png"))
+            res["tag"] = run.get("tag")
+            out["results"].append(res)
+        except Exception:                                        # noqa: BLE001
+            out["errors"].append({"tag": run.get("tag"), "scene": run.get("scene"),
+                                  "trace": traceback.format_exc()})
+    out["version"] = getattr(renderer, "version", "")
+    out["error_checking"] = getattr(renderer, "error_checking", None)
+    out["peak_rss_mb"] = _peak_mb()
+    renderer.close()
+    Path(spec["out"]).write_text(json.dumps(out))
+    return 0
+
+
+# =========================================================================== parent side
+def _env(backend, numba_cache=None):
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
+    env.pop("GALLIUM_DRIVER", None)
+    if backend in ("llvmpipe", "softpipe"):
+        env["PYOPENGL_PLATFORM"] = "osmesa"
+        if backend == "softpipe":
+            env["GALLIUM_DRIVER"] = "softpipe"
+    if numba_cache:
+        env["NUMBA_CACHE_DIR"] = numba_cache
+    return env
+
+
+def spawn(backend, runs, numba_cache=None, timeout=1800):
+    """Run ``runs`` in one fresh subprocess of ``backend``; the worker's result dict."""
+    with tempfile.TemporaryDirectory(prefix="bench-") as tmp:
+        spec = {"backend": backend, "runs": runs, "out": str(Path(tmp) / "out.json")}
+        path = Path(tmp) / "spec.json"
+        spec["spawn_time"] = time.time()
+        path.write_text(json.dumps(spec))
+        cmd = [sys.executable, "-m", "conformance.bench", "--worker", str(path)]
+        try:
+            proc = subprocess.run(cmd, env=_env(backend, numba_cache), cwd=ROOT,
+                                  capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return {"backend": backend, "results": [], "errors": [],
+                    "failed": f"timed out after {timeout} s"}
+        if not Path(spec["out"]).exists():
+            return {"backend": backend, "results": [], "errors": [],
+                    "failed": f"exit {proc.returncode}: {proc.stderr[-2000:]}"}
+        res = json.loads(Path(spec["out"]).read_text())
+        res["wall_s"] = time.time() - spec["spawn_time"]
+        return res
+
+
+def _cmp_dict(ref, cand):
+    from conformance.compare import compare
+    c = compare(ref[0], cand[0], ref[1])
+    return {"pct_exact": c.pct_exact, "max_lsb": c.max_diff, "mean_abs": c.mean_abs,
+            "pct_over_1": c.pct_over_1, "coverage_diff": c.coverage_diff}
+
+
+def _load_image(path):
+    try:
+        with np.load(path) as f:
+            return f["image"], f["background"]
+    except (OSError, KeyError, ValueError):
+        return None
+
+
+def _progress(i, n, t0, what):
+    el = time.time() - t0
+    log(f"[{i}/{n} {el:6.1f}s] {what}")
+
+
+def _describe(res):
+    if res is None:
+        return "failed"
+    s = f"warm {res.get('warm_median_ms', float('nan')):8.2f} ms ({res.get('warm_frames', 0)} fr)"
+    return s + f", first {res['first_frame_s']:.2f} s, peak {res['peak_rss_mb']:.0f} MB"
+
+
+def run_scenes(names, backends, frames, shared, img_dir, steps):
+    """{scene: {backend: result}} plus errors; images in ``img_dir``."""
+    from conformance import bench_scenes
+    out = {n: {} for n in names}
+    errors = []
+    order = [b for b in backends if b == OURS] + [b for b in backends if b != OURS]
+    if shared:          # one process per backend, every scene in it
+        for b in order:
+            runs = [dict(scene=n, frames=frames, tag=n, image=str(img_dir / f"{n}.{b}.npz"))
+                    for n in names]
+            steps.tick(f"{b}: {len(names)} scenes in one process")
+            res = spawn(b, runs)
+            _collect(res, b, out, errors)
+            for n in names:
+                log(f"      {n:20s} {b:16s} {_describe(out[n].get(b))}")
+    else:               # a fresh process per scene and backend, scene-major
+        for n in names:
+            for b in order:
+                steps.tick(f"{n} on {b}")
+                res = spawn(b, [dict(scene=n, frames=frames, tag=n,
+                                     image=str(img_dir / f"{n}.{b}.npz"))])
+                _collect(res, b, out, errors)
+                log(f"      {_describe(out[n].get(b))}")
+    for n in names:
+        imgs = {b: _load_image(img_dir / f"{n}.{b}.npz") for b in backends}
+        sc = bench_scenes.SCENES[n]
+        for b, r in out[n].items():
+            r["triangles"] = sc.triangles(r["params"]) if sc.triangles else None
+            for ref_name, key in ((REFERENCE, "vs_llvmpipe"), (EXACT, "vs_exact")):
+                if imgs.get(ref_name) is not None and imgs.get(b) is not None:
+                    r[key] = _cmp_dict(imgs[ref_name], imgs[b])
+    return out, errors
+
+
+def _collect(res, backend, out, errors):
+    if res.get("unavailable") or res.get("failed"):
+        errors.append({"backend": backend, "error": res.get("unavailable") or res["failed"]})
+        return
+    for r in res["results"]:
+        r["import_s"] = res.get("import_s")
+        r["version"] = res.get("version")
+        if res.get("error_checking") is not None:
+            r["pyopengl_error_checking"] = res["error_checking"]
+        if len(res["results"]) == 1:
+            r["process_wall_s"] = res.get("wall_s")
+        out.setdefault(r["tag"], {})[backend] = r
+    for e in res["errors"]:
+        errors.append(dict(e, backend=backend))
+        log(f"      ERROR {backend} {e.get('scene')}: {e['trace'].splitlines()[-1]}")
+
+
+def run_cold(names, steps, tmp_root):
+    """First frame of pyfixedgl mesa in a fresh process: warm cache, then an empty one."""
+    out = {}
+    for n in names:
+        rec = {}
+        for label in ("warm_cache", "empty_cache"):
+            steps.tick(f"cold start {n} ({label.replace('_', ' ')})")
+            cache = tempfile.mkdtemp(prefix="numba-empty-", dir=tmp_root) \
+                if label == "empty_cache" else None
+            png = str(Path(tmp_root) / f"{n}.{label}.png")
+            res = spawn(OURS, [dict(scene=n, frames=(0, 0.0, 0), tag=n, png=png)],
+                        numba_cache=cache)
+            if res.get("results"):
+                r = res["results"][0]
+                rec[label] = {"import_s": res.get("import_s"),
+                              "first_frame_s": r["first_frame_s"],
+                              "spawn_to_first_frame_s": r["spawn_to_first_frame_s"],
+                              "spawn_to_first_png_s": r.get("spawn_to_first_png_s"),
+                              "process_wall_s": res.get("wall_s")}
+                log(f"      first frame {r['first_frame_s']:.2f} s, process start -> PNG "
+                    f"{r.get('spawn_to_first_png_s', float('nan')):.2f} s")
+            else:
+                rec[label] = {"error": res.get("failed") or str(res.get("errors"))[-2000:]}
+                log(f"      failed: {rec[label]['error'][-300:]}")
+        out[n] = rec
+    return out
+
+
+def run_micro(backends, n_pairs, repeats, steps):
+    out = {}
+    for b in backends:
+        steps.tick(f"micro-benchmark on {b}")
+        res = spawn(b, [dict(micro=(n_pairs, repeats), tag="micro")])
+        if res.get("results"):
+            out[b] = res["results"][0]
+            log(f"      {out[b]['pair_us']:.3f} us per glNormal3f+glVertex3f pair "
+                f"({out[b]['pair_us_incl_end_finish']:.3f} us with glEnd+glFinish)")
+        else:
+            out[b] = {"error": res.get("failed") or res.get("unavailable") or str(res["errors"])}
+    return out
+
+
+def fit(xs, ys, kind):
+    """Slopes of a scaling curve: linear least squares (+ R^2) and the log-log exponent."""
+    x, y = np.asarray(xs, float), np.asarray(ys, float)
+    ok = np.isfinite(y) & (y > 0)
+    x, y = x[ok], y[ok]
+    if len(x) < 2:
+        return {}
+    b, a = np.polyfit(x, y, 1)
+    pred = a + b * x
+    ss = float(np.sum((y - y.mean()) ** 2))
+    r2 = 1.0 - float(np.sum((y - pred) ** 2)) / ss if ss > 0 else 1.0
+    res = {"linear_ms_per_unit": float(b), "linear_intercept_ms": float(a), "linear_r2": r2}
+    if kind != "lights" and np.all(x > 0):
+        res["loglog_exponent"] = float(np.polyfit(np.log(x), np.log(y), 1)[0])
+        top = slice(len(x) // 2, None)          # upper half: where fixed costs no longer rule
+        if len(x[top]) >= 2:
+            res["loglog_exponent_upper_half"] = float(
+                np.polyfit(np.log(x[top]), np.log(y[top]), 1)[0])
+    return res
+
+
+def run_scaling(kinds, backends, quick, frames, steps):
+    from conformance import bench_scenes as bs
+    out = {}
+    for kind in kinds:
+        scene, param, full_vals, quick_vals, label = bs.SCALING[kind]
+        values = quick_vals if quick else full_vals
+        curves = {}
+        for b in backends:
+            steps.tick(f"scaling {kind} on {b}: {values}")
+            runs = []
+            for v in values:
+                name, w, h, params = bs.scaling_run(kind, v)
+                runs.append(dict(scene=name, width=w, height=h, params=params,
+                                 frames=frames, tag=str(v)))
+            res = spawn(b, runs)
+            pts = []
+            for v in values:
+                r = next((r for r in res.get("results", []) if r["tag"] == str(v)), None)
+                x = (v * v if param == "size" else
+                     bs.SCENES[scene].triangles(r["params"]) if (r and kind == "triangles")
+                     else v)
+                pts.append([x, r.get("warm_median_ms") if r else None])
+            curves[b] = {"points": pts, "fit": fit(*zip(*[(x, y if y is not None else np.nan)
+                                                         for x, y in pts]), kind)}
+            log("      " + ", ".join(f"{x:g}: {y:.2f} ms" if y else f"{x:g}: failed"
+                                     for x, y in pts))
+        out[kind] = {"scene": scene, "param": param, "x": label, "curves": curves}
+    return out
+
+
+class _Steps:
+    def __init__(self, total):
+        self.i, self.total, self.t0 = 0, total, time.time()
+
+    def tick(self, what):
+        self.i += 1
+        _progress(self.i, self.total, self.t0, what)
+
+
+# =========================================================================== plots (Pillow)
+_COLORS = {"pyfixedgl-mesa": (31, 119, 180), "pyfixedgl-exact": (44, 160, 44),
+           "pyfixedgl-fast": (148, 103, 189), "llvmpipe": (214, 39, 40),
+           "softpipe": (255, 127, 14)}
+
+
+def _font(size=13):
+    from PIL import ImageFont
+    try:
+        return ImageFont.load_default(size)
+    except TypeError:                                   # Pillow < 10.1
+        return ImageFont.load_default()
+
+
+def _nice_ticks(lo, hi, n=5):
+    if hi <= lo:
+        hi = lo + 1.0
+    step = 10 ** math.floor(math.log10((hi - lo) / n))
+    for m in (1, 2, 5, 10):
+        if (hi - lo) / (step * m) <= n:
+            step *= m
+            break
+    start = math.ceil(lo / step) * step
+    return [start + i * step for i in range(int((hi - start) / step + 1e-9) + 1)]
+
+
+def _fmt(v):
+    if v == 0:
+        return "0"
+    a = abs(v)
+    if a >= 1e6:
+        return f"{v / 1e6:g}M"
+    if a >= 1e3:
+        return f"{v / 1e3:g}k"
+    return f"{v:g}"
+
+
+class Plot:
+    """A minimal line/scatter plot on a Pillow image: log or linear axes, legend."""
+
+    def __init__(self, draw, box, title, xlabel, ylabel, xlog=False, ylog=False):
+        self.d, self.box = draw, box
+        self.title, self.xlabel, self.ylabel = title, xlabel, ylabel
+        self.xlog, self.ylog = xlog, ylog
+        self.series = []
+
+    def add(self, name, xs, ys, color, line=True, label=None):
+        pts = [(x, y) for x, y in zip(xs, ys) if y is not None and np.isfinite(y)
+               and (not self.xlog or x > 0) and (not self.ylog or y > 0)]
+        self.series.append((label or name, pts, color, line))
+
+    def _range(self, vals, log_):
+        vals = [v for v in vals if np.isfinite(v) and (v > 0 or not log_)]
+        lo, hi = (min(vals), max(vals)) if vals else ((1.0, 10.0) if log_ else (0.0, 1.0))
+        if log_:
+            lo, hi = math.floor(math.log10(lo)), math.ceil(math.log10(hi))
+            return (lo, hi if hi > lo else lo + 1)
+        if lo == hi:
+            lo, hi = lo - 1.0, hi + 1.0
+        pad = 0.05 * (hi - lo)
+        return (min(0.0, lo) if lo >= 0 and lo < 0.3 * hi else lo - pad, hi + pad)
+
+    def render(self):
+        d, (x0, y0, x1, y1) = self.d, self.box
+        font, small = _font(14), _font(11)
+        left, right, top, bottom = x0 + 62, x1 - 10, y0 + 26, y1 - 40
+        xs = [p[0] for _, pts, _, _ in self.series for p in pts]
+        ys = [p[1] for _, pts, _, _ in self.series for p in pts]
+        xr, yr = self._range(xs, self.xlog), self._range(ys, self.ylog)
+
+        def tx(v):
+            v = math.log10(v) if self.xlog else v
+            return left + (v - xr[0]) / (xr[1] - xr[0]) * (right - left)
+
+        def ty(v):
+            v = math.log10(v) if self.ylog else v
+            return bottom - (v - yr[0]) / (yr[1] - yr[0]) * (bottom - top)
+
+        d.rectangle([left, top, right, bottom], outline=(0, 0, 0), fill=(255, 255, 255))
+        d.text(((x0 + x1) / 2, y0 + 4), self.title, fill=(0, 0, 0), font=font, anchor="ma")
+        d.text(((left + right) / 2, y1 - 4), self.xlabel, fill=(0, 0, 0), font=small,
+               anchor="md")
+        d.text((x0 + 2, top - 14), self.ylabel, fill=(0, 0, 0), font=small)
+        for axis, rng, log_ in (("x", xr, self.xlog), ("y", yr, self.ylog)):
+            ticks = ([10.0 ** e for e in range(int(rng[0]), int(rng[1]) + 1)] if log_
+                     else _nice_ticks(*rng))
+            for t in ticks:
+                if axis == "x":
+                    px = tx(t)
+                    d.line([px, top, px, bottom], fill=(225, 225, 225))
+                    d.line([px, bottom, px, bottom + 4], fill=(0, 0, 0))
+                    d.text((px, bottom + 6), _fmt(t), fill=(0, 0, 0), font=small, anchor="ma")
+                else:
+                    py = ty(t)
+                    d.line([left, py, right, py], fill=(225, 225, 225))
+                    d.line([left - 4, py, left, py], fill=(0, 0, 0))
+                    d.text((left - 6, py), _fmt(t), fill=(0, 0, 0), font=small, anchor="rm")
+        d.rectangle([left, top, right, bottom], outline=(0, 0, 0))
+        for name, pts, color, line in self.series:
+            pix = [(tx(x), ty(y)) for x, y in sorted(pts) if line] or \
+                  [(tx(x), ty(y)) for x, y in pts]
+            if line and len(pix) > 1:
+                d.line(pix, fill=color, width=2)
+            for px, py in pix:
+                d.ellipse([px - 3.5, py - 3.5, px + 3.5, py + 3.5], fill=color)
+        ly = top + 6
+        for name, pts, color, line in self.series:
+            d.rectangle([left + 8, ly + 2, left + 18, ly + 12], fill=color)
+            d.text((left + 22, ly), name, fill=(0, 0, 0), font=small)
+            ly += 15
+
+
+def _canvas(n_panels, cols, pw=460, ph=330):
+    from PIL import Image, ImageDraw
+    rows = (n_panels + cols - 1) // cols
+    img = Image.new("RGB", (cols * pw, rows * ph), (246, 246, 246))
+    boxes = [((i % cols) * pw + 4, (i // cols) * ph + 4, (i % cols + 1) * pw - 4,
+              (i // cols + 1) * ph - 4) for i in range(n_panels)]
+    return img, ImageDraw.Draw(img), boxes
+
+
+def plot_time_vs_error(scenes, path):
+    names = list(scenes)
+    img, draw, boxes = _canvas(len(names), 3)
+    for name, box in zip(names, boxes):
+        p = Plot(draw, box, name, "% pixels not exact vs llvmpipe", "warm ms", ylog=True)
+        for b, r in scenes[name].items():
+            err = r.get("vs_llvmpipe")
+            if err is None or r.get("warm_median_ms") is None:
+                continue
+            p.add(b, [100.0 - err["pct_exact"]], [r["warm_median_ms"]], _COLORS.get(b, (0, 0, 0)),
+                  line=False)
+        p.render()
+    img.save(path)
+
+
+def plot_scaling(kind, data, path):
+    from PIL import Image, ImageDraw
+    img = Image.new("RGB", (720, 480), (246, 246, 246))
+    draw = ImageDraw.Draw(img)
+    log_ = kind != "lights"
+    p = Plot(draw, (4, 4, 716, 476),
+             f"frame time against {data['x']} ({data['scene']})",
+             data["x"] + (" (log)" if log_ else ""), "warm ms" + (" (log)" if log_ else ""),
+             xlog=log_, ylog=log_)
+    for b, c in data["curves"].items():
+        f = c["fit"]
+        if log_:
+            slope = (f"exp {f.get('loglog_exponent_upper_half', float('nan')):.2f}, "
+                     f"{1e6 * f.get('linear_ms_per_unit', float('nan')):.3g} ns/unit, "
+                     f"R2 {f.get('linear_r2', float('nan')):.3f}")
+        else:
+            slope = (f"{f.get('linear_ms_per_unit', float('nan')):.3f} ms/light, "
+                     f"R2 {f.get('linear_r2', float('nan')):.3f}")
+        xs, ys = zip(*c["points"]) if c["points"] else ((), ())
+        p.add(b, xs, ys, _COLORS.get(b, (0, 0, 0)), label=f"{b}: {slope}")
+    p.render()
+    img.save(path)
+
+
+# =========================================================================== report
+def _f(v, fmt="{:.2f}"):
+    return "–" if v is None or (isinstance(v, float) and not np.isfinite(v)) else fmt.format(v)
+
+
+def _err(e):
+    if not e:
+        return "–"
+    return f"{e['pct_exact']:.2f} / {e['max_lsb']} / {e['mean_abs']:.3f}"
+
+
+def goals(report):
+    """The issue's 'done when' checks, each (text, value, passed or None)."""
+    out = []
+    from conformance import bench_scenes
+    for name, rs in report["scenes"].items():
+        ours, ref = rs.get(OURS, {}), rs.get(REFERENCE, {})
+        if ours.get("warm_median_ms") and ref.get("warm_median_ms"):
+            ratio = ours["warm_median_ms"] / ref["warm_median_ms"]
+            limit = 0.5 if bench_scenes.SCENES[name].immediate else 1.0
+            out.append((f"{name}: mesa mode <= {limit}x llvmpipe", f"{ratio:.2f}x",
+                        ratio <= limit))
+    m = report.get("micro", {}).get(OURS, {})
+    if "pair_us" in m:
+        out.append(("glNormal3f + glVertex3f pair <= 0.5 us", f"{m['pair_us']:.3f} us",
+                    m["pair_us"] <= 0.5))
+    cold = report.get("cold_start", {}).get("lightmaterial", {})
+    for label, limit in (("warm_cache", 2.0), ("empty_cache", 30.0)):
+        v = cold.get(label, {}).get("spawn_to_first_png_s")
+        if v is not None:
+            out.append((f"lightmaterial: process start -> first PNG, {label.replace('_', ' ')} "
+                        f"<= {limit:g} s (own worker; `python -m pyfixedgl run` not timed)",
+                        f"{v:.2f} s", v <= limit))
+    for kind in ("triangles", "pixels"):
+        c = report.get("scaling", {}).get(kind, {}).get("curves", {}).get(OURS)
+        if c and c["fit"]:
+            e = c["fit"].get("loglog_exponent_upper_half")
+            r2 = c["fit"].get("linear_r2")
+            out.append((f"cost linear in {kind} (upper-half log-log exponent 0.8..1.2, "
+                        f"linear R2 >= 0.98)", f"exp {_f(e)}, R2 {_f(r2, '{:.3f}')}",
+                        e is not None and 0.8 <= e <= 1.2 and r2 >= 0.98))
+    return out
+
+
+def markdown(report):
+    meta = report["meta"]
+    lines = [f"# pyfixedgl benchmark ({'quick' if meta['quick'] else 'full'} set)", "",
+             f"{meta['date']}, {meta['machine']}, {meta['cpus']} CPUs, Python {meta['python']}, "
+             f"load average {meta['load_start']} at start, {meta['load_end']} at end. "
+             f"Mesa: {meta.get('mesa_version', '?')}. PyOpenGL error checking "
+             f"{meta.get('pyopengl_error_checking')} (its default).", "",
+             "Warm = median frame time (draw + glFinish) after the first frame. First frame "
+             + ("= that scene's first frame in a process shared by all scenes of the renderer "
+                "(quick set)" if meta["quick"] else "= in a fresh process per scene")
+             + "; *empty cache* = pyfixedgl mesa in a fresh process with an empty "
+             "NUMBA_CACHE_DIR. Errors are % exact pixels / max LSB / mean abs, of the last "
+             "frame. × llvmpipe = warm time over llvmpipe's.", "",
+             "| scene | renderer | warm ms | fps | × llvmpipe | first frame s | "
+             "first frame s, empty cache | peak MB | vs llvmpipe | vs exact |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---|---|"]
+    cold = report.get("cold_start", {})
+    for name, rs in report["scenes"].items():
+        ref = rs.get(REFERENCE, {}).get("warm_median_ms")
+        for b in meta["backends"]:
+            r = rs.get(b)
+            if r is None:
+                lines.append(f"| {name} | {b} | failed | | | | | | | |")
+                continue
+            w = r.get("warm_median_ms")
+            empty = (cold.get(name, {}).get("empty_cache", {}).get("first_frame_s")
+                     if b == OURS else None)
+            first = r.get("first_frame_s")
+            if b == OURS and cold.get(name, {}).get("warm_cache", {}).get("first_frame_s"):
+                first = cold[name]["warm_cache"]["first_frame_s"]
+            lines.append(
+                f"| {name} | {b} | {_f(w)} | {_f(1e3 / w if w else None, '{:.1f}')} | "
+                f"{_f(w / ref if w and ref else None)} | {_f(first)} | {_f(empty)} | "
+                f"{_f(r.get('peak_rss_mb'), '{:.0f}')} | {_err(r.get('vs_llvmpipe'))} | "
+                f"{_err(r.get('vs_exact'))} |")
+    lines += ["", "## Micro-benchmark: glNormal3f + glVertex3f inside glBegin/glEnd", "",
+              "| renderer | µs per pair (loop) | minus empty loop | incl. glEnd + glFinish | best |",
+              "|---|---:|---:|---:|---:|"]
+    for b, m in report.get("micro", {}).items():
+        if "pair_us" in m:
+            lines.append(f"| {b} | {m['pair_us']:.3f} | {m['pair_us_minus_loop']:.3f} | "
+                         f"{m['pair_us_incl_end_finish']:.3f} | {m['pair_us_best']:.3f} |")
+        else:
+            lines.append(f"| {b} | failed | | | |")
+    if cold:
+        lines += ["", "## Cold start: pyfixedgl mesa, fresh process", "",
+                  "| scene | cache | import s | first frame s | process start → first frame s | "
+                  "→ first PNG s |", "|---|---|---:|---:|---:|---:|"]
+        for name, rec in cold.items():
+            for label, c in rec.items():
+                lines.append(f"| {name} | {label.replace('_', ' ')} | {_f(c.get('import_s'))} | "
+                             f"{_f(c.get('first_frame_s'))} | "
+                             f"{_f(c.get('spawn_to_first_frame_s'))} | "
+                             f"{_f(c.get('spawn_to_first_png_s'))} |")
+    if report.get("scaling"):
+        lines += ["", "## Scaling", "",
+                  "Linear fit t = a + b·x (b per triangle / per pixel / per light) and, for "
+                  "triangles and pixels, the log-log exponent over all points and over the "
+                  "upper half (1 = linear).", "",
+                  "| against | renderer | points (x: ms) | b | a ms | R² | exponent | "
+                  "exponent, upper half |", "|---|---|---|---:|---:|---:|---:|---:|"]
+        for kind, data in report["scaling"].items():
+            unit = {"triangles": 1e6, "pixels": 1e6, "lights": 1.0}[kind]
+            uname = {"triangles": "ns/tri", "pixels": "ns/px", "lights": "ms/light"}[kind]
+            for b, c in data["curves"].items():
+                f = c["fit"]
+                pts = ", ".join(f"{_fmt(x)}: {_f(y)}" for x, y in c["points"])
+                lines.append(
+                    f"| {kind} | {b} | {pts} | "
+                    f"{_f(f.get('linear_ms_per_unit', None) and f['linear_ms_per_unit'] * unit, '{:.3g}')} "
+                    f"{uname} | {_f(f.get('linear_intercept_ms'))} | "
+                    f"{_f(f.get('linear_r2'), '{:.3f}')} | {_f(f.get('loglog_exponent'))} | "
+                    f"{_f(f.get('loglog_exponent_upper_half'))} |")
+    lines += ["", "## Done when", "", "| goal | measured | met |", "|---|---|---|"]
+    for text, value, ok in goals(report):
+        lines.append(f"| {text} | {value} | {'yes' if ok else 'no' if ok is False else '?'} |")
+    if report.get("errors"):
+        lines += ["", "## Errors", ""]
+        for e in report["errors"]:
+            msg = (e.get("error") or e.get("trace", "")).strip().splitlines()
+            lines.append(f"- {e.get('backend')} {e.get('scene', '')}: "
+                         f"{msg[-1] if msg else '?'}")
+    plots = report.get("plots", [])
+    if plots:
+        lines += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots]
+    return "\n".join(lines) + "\n"
+
+
+# =========================================================================== main
+def main(argv=None):
+    from conformance import bench_scenes
+    p = argparse.ArgumentParser(prog="python -m conformance.bench", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--worker", help=argparse.SUPPRESS)
+    p.add_argument("--quick", action="store_true", help="the quick set (about a minute)")
+    p.add_argument("--scenes", nargs="*", help="scene names (default: the set's scenes)")
+    p.add_argument("--backends", nargs="*", choices=BACKENDS, help="default: all five")
+    p.add_argument("--frames", type=int, help="minimum warm frames (and no minimum time)")
+    p.add_argument("--no-scaling", action="store_true")
+    p.add_argument("--no-micro", action="store_true")
+    p.add_argument("--no-cold", action="store_true", help="skip the cold-start runs")
+    p.add_argument("--shared", action="store_true", default=None,
+                   help="one process per renderer for all scenes (default in --quick)")
+    p.add_argument("--out", type=Path, default=OUT, help=f"output directory ({OUT})")
+    args = p.parse_args(argv)
+    if args.worker:
+        return worker(args.worker)
+
+    cfg = QUICK if args.quick else FULL
+    names = args.scenes or [n for n, s in bench_scenes.SCENES.items() if s.quick]
+    unknown = set(names) - set(bench_scenes.SCENES)
+    if unknown:
+        p.error(f"unknown scenes: {sorted(unknown)}; known: {sorted(bench_scenes.SCENES)}")
+    backends = args.backends or list(BACKENDS)
+    frames = cfg["frames"] if args.frames is None else (args.frames, 0.0, args.frames)
+    shared = args.quick if args.shared is None else args.shared
+    scaling_kinds = [] if args.no_scaling else list(bench_scenes.SCALING)
+    scaling_backends = [b for b in (OURS, REFERENCE, "softpipe") if b in backends]
+    cold_names = [] if args.no_cold or OURS not in backends else (
+        ["lightmaterial"] if args.quick and "lightmaterial" in names else
+        names if not args.quick else names[:1])
+    micro_backends = [] if args.no_micro else [b for b in (OURS, REFERENCE) if b in backends]
+
+    total = ((len(backends) if shared else len(names) * len(backends)) + 2 * len(cold_names)
+             + len(micro_backends) + len(scaling_kinds) * len(scaling_backends))
+    steps = _Steps(total)
+    args.out.mkdir(parents=True, exist_ok=True)
+    meta = {"date": time.strftime("%Y-%m-%d %H:%M:%S"), "quick": args.quick,
+            "machine": f"{platform.machine()} {platform.system()} {platform.release()}",
+            "cpus": os.cpu_count(), "python": platform.python_version(),
+            "load_start": " ".join(f"{v:.2f}" for v in os.getloadavg()),
+            "backends": backends, "frames": frames, "shared_process": shared,
+            "argv": sys.argv[1:] if argv is None else list(argv)}
+    log(f"bench: {len(names)} scenes x {len(backends)} renderers, "
+        f"{'shared' if shared else 'fresh'} processes, frames {frames}; {total} steps")
+    with tempfile.TemporaryDirectory(prefix="bench-images-") as tmp:
+        img_dir = Path(tmp)
+        scenes, errors = run_scenes(names, backends, frames, shared, img_dir, steps)
+        cold = run_cold(cold_names, steps, tmp) if cold_names else {}
+    micro = run_micro(micro_backends, *cfg["micro"], steps) if micro_backends else {}
+    scaling = run_scaling(scaling_kinds, scaling_backends, args.quick,
+                          cfg["scaling_frames"] if args.frames is None else frames, steps)
+    meta["load_end"] = " ".join(f"{v:.2f}" for v in os.getloadavg())
+    meta["wall_s"] = time.time() - steps.t0
+    for rs in scenes.values():
+        for b, r in rs.items():
+            if b == REFERENCE and r.get("version"):
+                meta["mesa_version"] = r["version"]
+            if "pyopengl_error_checking" in r:
+                meta["pyopengl_error_checking"] = r["pyopengl_error_checking"]
+    report = {"meta": meta, "scenes": scenes, "cold_start": cold, "micro": micro,
+              "scaling": scaling, "errors": errors,
+              "scene_info": {n: {"description": bench_scenes.SCENES[n].description,
+                                 "immediate": bench_scenes.SCENES[n].immediate}
+                             for n in names}}
+    plots = []
+    try:
+        plot_time_vs_error(scenes, args.out / "time_vs_error.png")
+        plots.append("time_vs_error.png")
+        for kind, data in scaling.items():
+            plot_scaling(kind, data, args.out / f"scaling_{kind}.png")
+            plots.append(f"scaling_{kind}.png")
+    except Exception:                                            # noqa: BLE001
+        log("plotting failed:\n" + traceback.format_exc())
+    report["plots"] = plots
+    report["goals"] = [{"goal": g, "measured": v, "met": ok} for g, v, ok in goals(report)]
+    (args.out / "bench.json").write_text(json.dumps(report, indent=1))
+    md = markdown(report)
+    (args.out / "bench.md").write_text(md)
+    log(f"bench: done in {meta['wall_s']:.0f} s -> {args.out / 'bench.md'}")
+    print(md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
