@@ -87,7 +87,6 @@ class _Renderer:
             import pyfixedgl.GLU as GLU
             self._pyfixedgl, self.GL, self.GLU = pyfixedgl, GL, GLU
             self.mode = backend.split("-", 1)[1]
-            self.version = f"pyfixedgl {pyfixedgl.__version__} mode={self.mode}"
         else:
             assert os.environ.get("PYOPENGL_PLATFORM") == "osmesa"
             from OpenGL import GL, GLU, arrays, osmesa
@@ -99,6 +98,8 @@ class _Renderer:
 
     def new(self, width, height):
         from conformance.scenes import GLNamespace
+        if hasattr(self, "_pyfixedgl"):
+            self.version = f"pyfixedgl {self._pyfixedgl.__version__} mode={self.mode}"
         self.width, self.height = width, height
         if self.backend.startswith("pyfixedgl-"):
             self.ctx = self._pyfixedgl.Context(width, height, mode=self.mode)
@@ -202,33 +203,40 @@ def _micro(renderer, n_pairs, repeats):
 
 
 def worker(spec_path):
+    """Run the spec's runs in this process; a run's "backend" may name another pyfixedgl
+    mode than the process's (the quick set draws every mode in one process)."""
     spec = json.loads(Path(spec_path).read_text())
-    spawn = spec["spawn_time"]
-    out = {"backend": spec["backend"], "results": [], "errors": []}
-    t = time.perf_counter()
-    try:
-        renderer = _Renderer(spec["backend"])
-    except Exception as exc:                                     # noqa: BLE001
-        out["unavailable"] = f"{type(exc).__name__}: {exc}"
-        Path(spec["out"]).write_text(json.dumps(out))
-        return 0
-    out["import_s"] = time.perf_counter() - t
+    spawn_time = spec["spawn_time"]
+    out = {"backend": spec["backend"], "results": [], "errors": [], "versions": {}}
+    renderers = {}
     for run in spec["runs"]:
+        backend = run.get("backend", spec["backend"])
+        try:
+            if backend not in renderers:
+                t = time.perf_counter()
+                renderers[backend] = _Renderer(backend)
+                out.setdefault("import_s", time.perf_counter() - t)
+            renderer = renderers[backend]
+        except Exception as exc:                                 # noqa: BLE001
+            out["unavailable"] = f"{type(exc).__name__}: {exc}"
+            break
         try:
             if run.get("micro"):
                 res = _micro(renderer, *run["micro"])
             else:
-                res = _run_scene(renderer, run, tuple(run["frames"]), spawn,
+                res = _run_scene(renderer, run, tuple(run["frames"]), spawn_time,
                                  run.get("image"), run.get("png"))
-            res["tag"] = run.get("tag")
+            res["tag"], res["backend"] = run.get("tag"), backend
+            res["version"] = getattr(renderer, "version", "")
+            if getattr(renderer, "error_checking", None) is not None:
+                res["pyopengl_error_checking"] = renderer.error_checking
             out["results"].append(res)
         except Exception:                                        # noqa: BLE001
             out["errors"].append({"tag": run.get("tag"), "scene": run.get("scene"),
-                                  "trace": traceback.format_exc()})
-    out["version"] = getattr(renderer, "version", "")
-    out["error_checking"] = getattr(renderer, "error_checking", None)
+                                  "backend": backend, "trace": traceback.format_exc()})
     out["peak_rss_mb"] = _peak_mb()
-    renderer.close()
+    for r in renderers.values():
+        r.close()
     Path(spec["out"]).write_text(json.dumps(out))
     return 0
 
@@ -302,22 +310,24 @@ def run_scenes(names, backends, frames, shared, img_dir, steps):
     out = {n: {} for n in names}
     errors = []
     order = [b for b in backends if b == OURS] + [b for b in backends if b != OURS]
-    if shared:          # one process per backend, every scene in it
+    if shared:          # one process per renderer (all pyfixedgl modes in one), every scene
+        groups = {}
         for b in order:
-            runs = [dict(scene=n, frames=frames, tag=n, image=str(img_dir / f"{n}.{b}.npz"))
-                    for n in names]
-            steps.tick(f"{b}: {len(names)} scenes in one process")
-            res = spawn(b, runs)
-            _collect(res, b, out, errors)
+            groups.setdefault("pyfixedgl" if b.startswith("pyfixedgl-") else b, []).append(b)
+        for group, members in groups.items():
+            runs = [dict(scene=n, frames=frames, tag=n, backend=b,
+                         image=str(img_dir / f"{n}.{b}.npz")) for n in names for b in members]
+            steps.tick(f"{', '.join(members)}: {len(names)} scenes in one process")
+            _collect(spawn(members[0], runs), out, errors)
             for n in names:
-                log(f"      {n:20s} {b:16s} {_describe(out[n].get(b))}")
-    else:               # a fresh process per scene and backend, scene-major
+                for b in members:
+                    log(f"      {n:20s} {b:16s} {_describe(out[n].get(b))}")
+    else:               # a fresh process per scene and renderer, scene-major
         for n in names:
             for b in order:
                 steps.tick(f"{n} on {b}")
-                res = spawn(b, [dict(scene=n, frames=frames, tag=n,
-                                     image=str(img_dir / f"{n}.{b}.npz"))])
-                _collect(res, b, out, errors)
+                _collect(spawn(b, [dict(scene=n, frames=frames, tag=n,
+                                        image=str(img_dir / f"{n}.{b}.npz"))]), out, errors)
                 log(f"      {_describe(out[n].get(b))}")
     for n in names:
         imgs = {b: _load_image(img_dir / f"{n}.{b}.npz") for b in backends}
@@ -330,21 +340,19 @@ def run_scenes(names, backends, frames, shared, img_dir, steps):
     return out, errors
 
 
-def _collect(res, backend, out, errors):
+def _collect(res, out, errors):
     if res.get("unavailable") or res.get("failed"):
-        errors.append({"backend": backend, "error": res.get("unavailable") or res["failed"]})
-        return
+        errors.append({"backend": res["backend"],
+                       "error": res.get("unavailable") or res["failed"]})
+        log(f"      ERROR {res['backend']}: {errors[-1]['error'][-400:]}")
     for r in res["results"]:
         r["import_s"] = res.get("import_s")
-        r["version"] = res.get("version")
-        if res.get("error_checking") is not None:
-            r["pyopengl_error_checking"] = res["error_checking"]
         if len(res["results"]) == 1:
             r["process_wall_s"] = res.get("wall_s")
-        out.setdefault(r["tag"], {})[backend] = r
+        out.setdefault(r["tag"], {})[r["backend"]] = r
     for e in res["errors"]:
-        errors.append(dict(e, backend=backend))
-        log(f"      ERROR {backend} {e.get('scene')}: {e['trace'].splitlines()[-1]}")
+        errors.append(e)
+        log(f"      ERROR {e['backend']} {e.get('scene')}: {e['trace'].splitlines()[-1]}")
 
 
 def run_cold(names, steps, tmp_root):
@@ -662,7 +670,8 @@ def markdown(report):
              f"{meta.get('pyopengl_error_checking')} (its default).", "",
              "Warm = median frame time (draw + glFinish) after the first frame. First frame "
              + ("= that scene's first frame in a process shared by all scenes of the renderer "
-                "(quick set)" if meta["quick"] else "= in a fresh process per scene")
+                "(pyfixedgl mesa's first frame column comes from the cold-start runs where "
+                "there are any)" if meta["shared_process"] else "= in a fresh process per scene")
              + "; *empty cache* = pyfixedgl mesa in a fresh process with an empty "
              "NUMBA_CACHE_DIR. Errors are % exact pixels / max LSB / mean abs, of the last "
              "frame. × llvmpipe = warm time over llvmpipe's.", "",
@@ -688,9 +697,10 @@ def markdown(report):
                 f"{_f(w / ref if w and ref else None)} | {_f(first)} | {_f(empty)} | "
                 f"{_f(r.get('peak_rss_mb'), '{:.0f}')} | {_err(r.get('vs_llvmpipe'))} | "
                 f"{_err(r.get('vs_exact'))} |")
-    lines += ["", "## Micro-benchmark: glNormal3f + glVertex3f inside glBegin/glEnd", "",
-              "| renderer | µs per pair (loop) | minus empty loop | incl. glEnd + glFinish | best |",
-              "|---|---:|---:|---:|---:|"]
+    if report.get("micro"):
+        lines += ["", "## Micro-benchmark: glNormal3f + glVertex3f inside glBegin/glEnd", "",
+                  "| renderer | µs per pair (loop) | minus empty loop | incl. glEnd + glFinish "
+                  "| best |", "|---|---:|---:|---:|---:|"]
     for b, m in report.get("micro", {}).items():
         if "pair_us" in m:
             lines.append(f"| {b} | {m['pair_us']:.3f} | {m['pair_us_minus_loop']:.3f} | "
@@ -771,12 +781,16 @@ def main(argv=None):
     shared = args.quick if args.shared is None else args.shared
     scaling_kinds = [] if args.no_scaling else list(bench_scenes.SCALING)
     scaling_backends = [b for b in (OURS, REFERENCE, "softpipe") if b in backends]
-    cold_names = [] if args.no_cold or OURS not in backends else (
-        ["lightmaterial"] if args.quick and "lightmaterial" in names else
-        names if not args.quick else names[:1])
+    if args.no_cold or OURS not in backends:
+        cold_names = []
+    elif args.quick:            # the quick set: the lightmaterial demo only
+        cold_names = ["lightmaterial"] if "lightmaterial" in names else names[:1]
+    else:
+        cold_names = list(names)
     micro_backends = [] if args.no_micro else [b for b in (OURS, REFERENCE) if b in backends]
 
-    total = ((len(backends) if shared else len(names) * len(backends)) + 2 * len(cold_names)
+    n_groups = len({"pyfixedgl" if b.startswith("pyfixedgl-") else b for b in backends})
+    total = ((n_groups if shared else len(names) * len(backends)) + 2 * len(cold_names)
              + len(micro_backends) + len(scaling_kinds) * len(scaling_backends))
     steps = _Steps(total)
     args.out.mkdir(parents=True, exist_ok=True)

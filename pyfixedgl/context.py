@@ -146,7 +146,9 @@ class Context:
     # --- public API ----------------------------------------------------------------
     def make_current(self):
         global _current
+        from .api import begin_end
         _current = self
+        begin_end._CUR = self
         return self
 
     def pixels(self):

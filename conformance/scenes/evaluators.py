@@ -36,6 +36,7 @@ def _lit_patch(gl, w, h, pts, target=None, grid=(16, 16), mesh=None, u=(0.0, 1.0
     gl.glRotatef(20.0, 0.0, 0.0, 1.0)
     light(gl, 0, position=(0.3, 0.5, 1.0, 0.0), specular=(1.0, 1.0, 1.0, 1.0))
     gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+    gl.glFrontFace(gl.GL_CW)      # EvalMesh2's strips wind clockwise around du x dv
     material(gl, diffuse=(0.8, 0.5, 0.2, 1.0), specular=(0.5, 0.5, 0.5, 1.0), shininess=30.0)
     material(gl, gl.GL_BACK, diffuse=(0.2, 0.5, 0.8, 1.0))
     target = gl.GL_MAP2_VERTEX_3 if target is None else target

@@ -17,17 +17,26 @@ PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.G
                    C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
 
 
-class Batch:
-    __slots__ = ("mode", "pos", "nrm", "col", "mat", "mats", "color_varies")
+_CUR = None      # the current Context (set by Context.make_current): one global lookup per call
 
-    def __init__(self, mode, material):
+
+class Batch:
+    """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), a
+    normal per vertex, and the colour and material as *runs* (first vertex, value), since
+    they change far less often than vertices."""
+    __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies")
+
+    def __init__(self, mode, material, color):
         self.mode = mode
         self.pos = []
         self.nrm = []
-        self.col = []
-        self.mat = []
+        self.col_runs = [(0, color)]
+        self.mat_runs = [(0, 0)]
         self.mats = [material.copy()]
         self.color_varies = False
+
+    def vertex_count(self):
+        return len(self.pos) >> 2
 
 
 def glBegin(mode):
@@ -37,7 +46,7 @@ def glBegin(mode):
     if mode not in PRIMITIVE_MODES:
         return gl_error(c, C.GL_INVALID_ENUM, glBegin, (mode,))
     c.in_begin_end = True
-    c.batch = Batch(mode, c.material)
+    c.batch = Batch(mode, c.material, c.current_color)
 
 
 # vbo_merge_draws: modes whose consecutive batches merge, and the vertex count that
@@ -47,10 +56,18 @@ _MERGEABLE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
 
 def _merge(a, b):
     """Append batch ``b`` to the pending batch ``a`` (one draw, as vbo's merged prim)."""
-    off = len(a.mats)
-    a.pos.extend(b.pos); a.nrm.extend(b.nrm); a.col.extend(b.col)
-    a.mat.extend([m + off for m in b.mat]); a.mats.extend(b.mats)
+    n, off = a.vertex_count(), len(a.mats)
+    a.pos.extend(b.pos); a.nrm.extend(b.nrm)
+    a.col_runs.extend((s + n, v) for s, v in b.col_runs)
+    a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
+    a.mats.extend(b.mats)
     a.color_varies = a.color_varies or b.color_varies
+
+
+def _expand(runs, n):
+    """Per-vertex values from (first vertex, value) runs."""
+    starts = np.array([s for s, _ in runs] + [n])
+    return np.repeat(np.array([v for _, v in runs]), np.diff(starts), axis=0)
 
 
 def glEnd():
@@ -99,13 +116,15 @@ class Primitive:
 
     @classmethod
     def from_batch(cls, b):
-        mat_index = np.array(b.mat, np.int32)
+        n = b.vertex_count()
         mats = np.stack(b.mats)
+        mat_index = _expand(b.mat_runs, n).astype(np.int32)
         if len(mats) > 1 and mat_index.max() == mat_index.min():
             mats = mats[mat_index[:1]]
             mat_index = np.zeros_like(mat_index)
+        col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
         return cls(b.mode, np.array(b.pos, np.float32).reshape(-1, 4), np.array(b.nrm, np.float32).reshape(-1, 3),
-                   np.array(b.col, np.float32).reshape(-1, 4), b.color_varies, None, mat_index, mats)
+                   col, b.color_varies, None, mat_index, mats)
 
     def rebased(self, material):
         """The snapshots with the attributes unchanged since glBegin taken from ``material``."""
@@ -137,19 +156,44 @@ def submit(c, prim):
 
 
 def _vertex(x, y, z, w):
-    c = _context._current
-    b = c.batch
-    if b is None:
-        return  # outside Begin/End: undefined in GL 1.x, Mesa ignores it
-    b.pos.extend((x, y, z, w))
-    b.nrm.append(c.current_normal)
-    b.col.append(c.current_color)
-    b.mat.append(len(b.mats) - 1)
+    c = _CUR
+    try:
+        b = c.batch
+        b.pos.extend((x, y, z, w))
+        b.nrm.append(c.current_normal)
+    except AttributeError:
+        pass    # outside Begin/End: undefined in GL 1.x, Mesa ignores it
 
 
-def glVertex2f(x, y): _vertex(x, y, 0.0, 1.0)
-def glVertex3f(x, y, z): _vertex(x, y, z, 1.0)
-def glVertex4f(x, y, z, w): _vertex(x, y, z, w)
+# glVertex*: the hot path of immediate mode; each is written out (no inner call)
+def glVertex2f(x, y):
+    c = _CUR
+    try:
+        b = c.batch
+        b.pos.extend((x, y, 0.0, 1.0))
+        b.nrm.append(c.current_normal)
+    except AttributeError:
+        pass
+
+
+def glVertex3f(x, y, z):
+    c = _CUR
+    try:
+        b = c.batch
+        b.pos.extend((x, y, z, 1.0))
+        b.nrm.append(c.current_normal)
+    except AttributeError:
+        pass
+
+
+def glVertex4f(x, y, z, w):
+    c = _CUR
+    try:
+        b = c.batch
+        b.pos.extend((x, y, z, w))
+        b.nrm.append(c.current_normal)
+    except AttributeError:
+        pass
 
 
 def glVertex2fv(v):
@@ -157,7 +201,8 @@ def glVertex2fv(v):
 
 
 def glVertex3fv(v):
-    a = as_array(v, np.float64); _vertex(a[0], a[1], a[2], 1.0)
+    x, y, z = v[0], v[1], v[2]
+    _vertex(x, y, z, 1.0)
 
 
 def glVertex4fv(v):
@@ -177,12 +222,11 @@ def glVertex(*args):
 
 
 def glNormal3f(x, y, z):
-    _context._current.current_normal = (x, y, z)
+    _CUR.current_normal = (x, y, z)
 
 
 def glNormal3fv(v):
-    a = as_array(v, np.float64)
-    _context._current.current_normal = (a[0], a[1], a[2])
+    _CUR.current_normal = (v[0], v[1], v[2])
 
 
 def glNormal(*args):
@@ -200,9 +244,11 @@ def _i(v): return float((2.0 * int(v) + 1.0) / 4294967295.0)
 
 
 def _set_color(r, g, b, a):
-    c = _context._current
-    if c.batch is not None:
-        c.batch.color_varies = True
+    c = _CUR
+    bt = c.batch
+    if bt is not None:
+        bt.color_varies = True
+        bt.col_runs.append((len(bt.pos) >> 2, (r, g, b, a)))
     else:
         if c.pending is not None and "color" not in c.vertex_format:
             # vbo_exec_fixup_vertex: a new attribute upgrades the vertex format, which
@@ -257,7 +303,7 @@ def glColor(*args):
 
 
 def glTexCoord2f(s, t):
-    _context._current.current_texcoord = (s, t, 0.0, 1.0)
+    _CUR.current_texcoord = (s, t, 0.0, 1.0)
 
 
 def glTexCoord2fv(v):

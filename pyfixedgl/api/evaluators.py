@@ -12,9 +12,8 @@ de Casteljau normal).  Evaluated attributes belong to that vertex only: Mesa sav
 current attributes before each EvalCoord and restores them after.  The arithmetic is in
 ``pipeline/evaluate.py``.
 
-Evaluated vertices go straight into the current glBegin/glEnd batch (the lists that
-``api/begin_end.py`` fills), so EvalMesh draws whole batches without a Python call per
-vertex.  Texture-coordinate and index maps are validated and stored (and queried), but
+A glEvalMesh evaluates all its vertices in one kernel call per map; they enter the
+glBegin/glEnd batch through ``api/begin_end.py``'s glColor4f/glNormal3f/glVertex4f.  Texture-coordinate and index maps are validated and stored (and queried), but
 pyfixedgl does not texture, so they change no pixel.  GL_AUTO_NORMAL with a map order
 of 1 in u or v (Mesa reads outside the control net there) gives the normal (0, 0, 0).
 """
@@ -219,10 +218,21 @@ def _evaluate(c, us, vs=None):
         nrm = normals
     else:
         run(vmap, pos)
-    b.pos.extend(pos.ravel().tolist())
-    b.nrm.extend([c.current_normal] * n if nrm is None else [tuple(r) for r in nrm.tolist()])
-    b.col.extend([c.current_color] * n if col is None else [tuple(r) for r in col.tolist()])
-    b.mat.extend([len(b.mats) - 1] * n)
+    # through begin_end's own entry points; the current colour and normal are put back
+    # afterwards (vbo_exec_EvalCoord saves and restores the current vertex)
+    saved_color, saved_normal = c.current_color, c.current_normal
+    pos = pos.tolist()
+    nrm = None if nrm is None else nrm.tolist()
+    col = None if col is None else col.tolist()
+    for k in range(n):
+        if col is not None:
+            _be.glColor4f(*col[k])
+        if nrm is not None:
+            _be.glNormal3f(*nrm[k])
+        _be.glVertex4f(*pos[k])
+    if col is not None:
+        _be.glColor4f(*saved_color)
+    c.current_normal = saved_normal
 
 
 def glEvalCoord1f(u):

@@ -135,6 +135,7 @@ def _set_material(func, face, pname, params, scalar_only):
     b = c.batch
     if b is not None:
         b.mats.append(c.material.copy())
+        b.mat_runs.append((b.vertex_count(), len(b.mats) - 1))
         mat = b.mats[-1]
     for f in _FACES[face]:
         for attr in _MATERIAL_ATTRS[pname]:

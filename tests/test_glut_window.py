@@ -1,0 +1,182 @@
+"""pyfixedgl.GLUT's windows, callbacks, main loop and fonts, used directly (no runner)."""
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from pyfixedgl import GLUT as G
+from pyfixedgl.GL import glClear, glClearColor, GL_COLOR_BUFFER_BIT, glGetFloatv, GL_MODELVIEW_MATRIX
+from pyfixedgl.compat import session as S
+
+
+@pytest.fixture
+def glut(tmp_path):
+    """A fresh GLUT and session writing to tmp_path; glutMainLoop returns instead of exiting."""
+    s = S.begin_session(S.Session(frames=5, out=tmp_path))
+    G.reset()
+    G.glutSetOption(G.GLUT_ACTION_ON_WINDOW_CLOSE, G.GLUT_ACTION_GLUTMAINLOOP_RETURNS)
+    yield s
+    G.reset()
+    S.end_session()
+
+
+def window(w=24, h=16, mode=None):
+    G.glutInit()
+    G.glutInitDisplayMode(G.GLUT_DOUBLE | G.GLUT_RGB if mode is None else mode)
+    G.glutInitWindowSize(w, h)
+    return G.glutCreateWindow(b"t")
+
+
+def clear_and_swap(value=0.5):
+    glClearColor(value, 0, 0, 1)
+    glClear(GL_COLOR_BUFFER_BIT)
+    G.glutSwapBuffers()
+
+
+def test_glutinit_argv_forms():
+    assert G.glutInit() == [b"foo"]
+    assert G.glutInit(["prog", "-geometry", "50x40+3+4", "-iconic", "a"]) == [b"prog", b"a"]
+    assert G.glutGet(G.GLUT_INIT_WINDOW_WIDTH) == 50 and G.glutGet(G.GLUT_INIT_WINDOW_Y) == 4
+    assert G.glutInit("prog", "b") == [b"prog", b"b"]
+    G.reset()
+
+
+def test_order_reshape_visibility_display_then_idle(glut):
+    log = []
+    window()
+    G.glutReshapeFunc(lambda w, h: log.append(("reshape", w, h)))
+    G.glutVisibilityFunc(lambda v: log.append(("visible", v)))
+    G.glutDisplayFunc(lambda: (log.append("display"), clear_and_swap()))
+    G.glutIdleFunc(lambda: (log.append("idle"), G.glutPostRedisplay()))
+    glut.max_frames = 2
+    G.glutMainLoop()
+    assert log == [("reshape", 24, 16), ("visible", G.GLUT_VISIBLE), "display", "idle", "display"]
+    assert len(glut.paths) == 2
+
+
+def test_glutget_and_window_management(glut):
+    first = window(30, 20)
+    assert G.glutGet(G.GLUT_WINDOW_WIDTH) == 30 and G.glutGet(G.GLUT_WINDOW_HEIGHT) == 20
+    assert G.glutGet(G.GLUT_WINDOW_DOUBLEBUFFER) == 1 and G.glutGet(G.GLUT_SCREEN_WIDTH) > 0
+    assert G.glutGet(G.GLUT_ELAPSED_TIME) == 0
+    second = window(10, 10)
+    assert G.glutGetWindow() == second != first
+    G.glutSetWindow(first)
+    assert G.glutGetWindow() == first and G.glutGet(G.GLUT_WINDOW_WIDTH) == 30
+    G.glutReshapeWindow(12, 8)
+    assert G.glutGet(G.GLUT_WINDOW_WIDTH) == 12
+    G.glutFullScreen()
+    G.glutSetWindowTitle("x")
+    G.glutDestroyWindow(second)
+    assert G.glutGetWindow() == first
+
+
+def test_reshape_window_resizes_frames(glut):
+    window(20, 10)
+    n = []
+
+    def display():
+        clear_and_swap()
+        n.append(1)
+        if len(n) == 1:
+            G.glutReshapeWindow(8, 6)
+    G.glutDisplayFunc(display)
+    glut.max_frames = 2
+    G.glutMainLoop()
+    from PIL import Image
+    assert [Image.open(p).size for p in glut.paths] == [(20, 10), (8, 6)]
+
+
+def test_timers_fire_in_deadline_order_on_virtual_clock(glut):
+    fired = []
+    window()
+    G.glutDisplayFunc(clear_and_swap)
+
+    def timer(v):
+        fired.append((v, G.glutGet(G.GLUT_ELAPSED_TIME)))
+        if len(fired) == 3:
+            G.glutLeaveMainLoop()
+    G.glutTimerFunc(500, timer, 2)
+    G.glutTimerFunc(250, timer, 1)
+    G.glutTimerFunc(1000, timer, 3)
+    G.glutMainLoop()
+    assert fired == [(1, 250), (2, 500), (3, 1000)]
+    assert len(glut.paths) == 1        # nothing asked for a redisplay
+
+
+def test_keys_pressed_while_a_still_program_waits(glut):
+    glut.keys = S.parse_keys("5:x,9:KEY_F1")
+    got = []
+    window()
+    G.glutDisplayFunc(clear_and_swap)
+    G.glutKeyboardFunc(lambda k, x, y: (got.append(k), G.glutPostRedisplay()))
+    G.glutSpecialFunc(lambda k, x, y: (got.append(k), G.glutPostRedisplay()))
+    G.glutMainLoop()
+    assert got == [b"x", G.GLUT_KEY_F1] and len(glut.paths) == 3
+
+
+def test_no_display_callback_is_freeglut_error(glut, capsys):
+    window()
+    with pytest.raises(SystemExit) as e:
+        G.glutMainLoop()
+    assert e.value.code == 1 and "No display callback" in capsys.readouterr().err
+
+
+def test_frame_past_the_last_raises_stoprun(glut):
+    glut.max_frames = 1
+    window()
+    clear_and_swap()
+    with pytest.raises(S.StopRun):
+        clear_and_swap()
+
+
+def test_fonts_advance_without_drawing(glut):
+    window()
+    assert G.glutBitmapWidth(G.GLUT_BITMAP_8_BY_13, ord("A")) == 8
+    assert G.glutBitmapLength(G.GLUT_BITMAP_9_BY_15, b"abc\nde") == 27
+    assert G.glutBitmapHeight(G.GLUT_BITMAP_HELVETICA_18) == 23
+    before = np.array(glGetFloatv(GL_MODELVIEW_MATRIX)).ravel()
+    G.glutBitmapCharacter(G.GLUT_BITMAP_HELVETICA_12, ord("x"))
+    G.glutBitmapString(G.GLUT_BITMAP_TIMES_ROMAN_24, "hello")
+    G.glutStrokeCharacter(G.GLUT_STROKE_MONO_ROMAN, ord("A"))
+    after = np.array(glGetFloatv(GL_MODELVIEW_MATRIX)).ravel()
+    assert after[12] == pytest.approx(before[12] + 104.762, abs=1e-3)
+    with pytest.raises(ValueError):
+        G.glutBitmapCharacter(G.GLUT_STROKE_ROMAN, 65)
+
+
+def test_shapes_are_reexported():
+    from pyfixedgl.GLUT import shapes
+    for name in shapes.__all__:
+        assert getattr(G, name) is getattr(shapes, name)
+    assert "glutSolidTeapot" in G.__all__ and "GLUT_KEY_LEFT" in G.__all__
+
+
+def test_plain_python_script_writes_frames(tmp_path):
+    """Without the runner: ./frames, one frame unless PYFIXEDGL_FRAMES says more, status 0."""
+    (tmp_path / "plain.py").write_text(textwrap.dedent("""
+        import sys
+        from pyfixedgl.GL import *
+        from pyfixedgl.GLUT import *
+        glutInit(sys.argv)
+        glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+        glutInitWindowSize(16, 16)
+        glutCreateWindow(b"plain")
+        glutDisplayFunc(lambda: (glClear(GL_COLOR_BUFFER_BIT), glutSwapBuffers()))
+        glutIdleFunc(glutPostRedisplay)
+        glutMainLoop()
+    """))
+    env = dict(os.environ, DISPLAY="")
+    env.pop("PYFIXEDGL_FRAMES", None)
+    p = subprocess.run([sys.executable, "plain.py"], cwd=tmp_path, env=env, capture_output=True,
+                       text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert [f.name for f in (tmp_path / "frames").iterdir()] == ["frame_0000.png"]
+    env["PYFIXEDGL_FRAMES"] = "3"
+    p = subprocess.run([sys.executable, "plain.py"], cwd=tmp_path, env=env, capture_output=True,
+                       text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert len(list((tmp_path / "frames").iterdir())) == 3
