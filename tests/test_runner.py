@@ -388,3 +388,46 @@ def test_demo_lightmaterial(tmp_path):
     assert a.shape == (480, 640, 4)
     assert not np.array_equal(a, b)                   # the point light moves
     assert c.astype(int).sum() < b.astype(int).sum()  # the key light switched off
+
+
+MESA_DEMO = '''
+import importlib.util, sys
+import numpy as np
+from OpenGL import GL, arrays, osmesa
+from pyfixedgl.GLUT import shapes
+demo_path, w, h, teapots, out = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4] == "1", sys.argv[5]
+ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+buf = arrays.GLubyteArray.zeros((h, w, 4))
+assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
+spec = importlib.util.spec_from_file_location("demo", demo_path)
+demo = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(demo)
+# no GLUT window on OSMesa: time 0, swap = finish, freeglut's teapot through PyOpenGL
+demo.glutGet = lambda what: 0
+demo.glutSwapBuffers = GL.glFinish
+demo.glutSolidTeapot = lambda size: shapes.glutSolidTeapot(size, gl=GL)
+demo.teapots = teapots
+demo.init(); demo.reshape(w, h); demo.display()
+px = GL.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+np.save(out, np.frombuffer(px, np.uint8).reshape(h, w, 4)[::-1])
+'''
+
+
+@pytest.mark.parametrize("teapots", [False, True], ids=["spheres", "teapots"])
+def test_demo_frame_matches_mesa(tmp_path, teapots):
+    """The demo's first frame against llvmpipe (PyOpenGL + OSMesa) drawing its display()."""
+    pytest.importorskip("OpenGL")
+    demo = ROOT / "demos" / "lightmaterial.py"
+    (tmp_path / "mesa_demo.py").write_text(MESA_DEMO)
+    env = dict(os.environ, PYOPENGL_PLATFORM="osmesa", PYTHONPATH=str(ROOT))
+    p = subprocess.run([sys.executable, "mesa_demo.py", str(demo), "160", "120", str(int(teapots)),
+                        "mesa.npy"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    if p.returncode != 0:
+        pytest.skip(f"Mesa (OSMesa + PyOpenGL) unavailable: {p.stderr.strip().splitlines()[-1:]}")
+    mesa = np.load(tmp_path / "mesa.npy")
+    r = run(demo, out=tmp_path / "ours", size=(160, 120), keys="0:t" if teapots else "")
+    assert r.status == 0
+    ours = frames(r)[0]
+    diff = np.abs(mesa.astype(int) - ours.astype(int)).max(axis=2)
+    assert (diff == 0).mean() >= 0.999 and diff.max() <= 1, (
+        f"exact {(diff == 0).mean():.4%}, max {diff.max()} LSB")

@@ -235,12 +235,16 @@ def glNormal(*args):
     glNormal3f(*args[:3])
 
 
-def _ub(v): return float(np.float32(v) / np.float32(255.0))          # UBYTE_TO_FLOAT: i / 255.0F
-def _b(v): return float(np.float32(2 * int(v) + 1) / np.float32(255.0))   # BYTE_TO_FLOAT (GL 1.x rule)
-def _us(v): return float(np.float32(v) / np.float32(65535.0))
-def _s(v): return float(np.float32(2 * int(v) + 1) / np.float32(65535.0))
-def _ui(v): return float(np.float64(v) / 4294967295.0)
-def _i(v): return float((2.0 * int(v) + 1.0) / 4294967295.0)
+# Mesa's macros.h conversions of integer colour and normal components to float
+_F = np.float32
+
+
+def _ub(v): return float(_F(int(v)) / _F(255.0))                                  # UBYTE_TO_FLOAT
+def _b(v): return float((_F(2.0) * _F(int(v)) + _F(1.0)) * (_F(1.0) / _F(255.0)))   # BYTE_TO_FLOAT
+def _us(v): return float(_F(int(v)) * (_F(1.0) / _F(65535.0)))                      # USHORT_TO_FLOAT
+def _s(v): return float((_F(2.0) * _F(int(v)) + _F(1.0)) * (_F(1.0) / _F(65535.0)))  # SHORT_TO_FLOAT
+def _ui(v): return float(_F(int(v) * (1.0 / 4294967295.0)))                         # UINT_TO_FLOAT
+def _i(v): return float(_F((2.0 * int(v) + 1.0) * (1.0 / 4294967294.0)))            # INT_TO_FLOAT
 
 
 def _set_color(r, g, b, a):
@@ -284,12 +288,31 @@ def glColor4fv(v):
     a = as_array(v, np.float64); _set_color(a[0], a[1], a[2], a[3])
 
 
-def glColor3ubv(v):
-    a = as_array(v, np.int64); glColor3ub(*a[:3])
+def _vector_form(f, n, dtype=np.float64):
+    """The ``...v`` form of ``f``: take the first ``n`` components of one sequence."""
+    def fv(v):
+        f(*as_array(v, dtype)[:n])
+    fv.__name__ = f.__name__ + "v"
+    fv.__doc__ = f"{f.__name__} with a sequence argument."
+    return fv
 
 
-def glColor4ubv(v):
-    a = as_array(v, np.int64); glColor4ub(*a[:4])
+glColor3ubv, glColor4ubv = _vector_form(glColor3ub, 3, np.int64), _vector_form(glColor4ub, 4, np.int64)
+glColor3bv, glColor4bv = _vector_form(glColor3b, 3, np.int64), _vector_form(glColor4b, 4, np.int64)
+glColor3usv, glColor4usv = _vector_form(glColor3us, 3, np.int64), _vector_form(glColor4us, 4, np.int64)
+glColor3sv, glColor4sv = _vector_form(glColor3s, 3, np.int64), _vector_form(glColor4s, 4, np.int64)
+glColor3uiv, glColor4uiv = _vector_form(glColor3ui, 3, np.int64), _vector_form(glColor4ui, 4, np.int64)
+glColor3iv, glColor4iv = _vector_form(glColor3i, 3, np.int64), _vector_form(glColor4i, 4, np.int64)
+
+
+def glNormal3b(x, y, z): glNormal3f(_b(x), _b(y), _b(z))
+def glNormal3s(x, y, z): glNormal3f(_s(x), _s(y), _s(z))
+def glNormal3i(x, y, z): glNormal3f(_i(x), _i(y), _i(z))
+
+
+glNormal3bv = _vector_form(glNormal3b, 3, np.int64)
+glNormal3sv = _vector_form(glNormal3s, 3, np.int64)
+glNormal3iv = _vector_form(glNormal3i, 3, np.int64)
 
 
 def glColor(*args):
