@@ -143,7 +143,8 @@ def _parser():
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser(
         "run", help="run an unchanged PyOpenGL (GLUT or pygame) program and write its frames",
-        description=__doc__.split("\n\n", 1)[1], formatter_class=argparse.RawDescriptionHelpFormatter)
+        description=__doc__.split("\n\n", 1)[1], formatter_class=argparse.RawDescriptionHelpFormatter,
+        allow_abbrev=False)
     r.add_argument("--frames", type=int, default=None, metavar="N",
                    help="end the run after N frames (default 1; 0 = no limit)")
     r.add_argument("--out", default=None, metavar="DIR",

@@ -141,6 +141,9 @@ class Context:
         # consecutive POINTS/LINES/TRIANGLES/QUADS batches merge into one draw (vbo_merge_draws)
         self.pending = None
         self.vertex_format = set()    # attributes in vbo's current vertex format
+        # derived state (pipeline/draw.py) is recomputed only when state_serial moves
+        self.state_serial = 0
+        self.derived_cache = None
         self.make_current()
 
     # --- public API ----------------------------------------------------------------
@@ -208,6 +211,7 @@ class Context:
 
     def apply_color_material(self, color):
         """_mesa_update_color_material: the tracked attributes take the colour, permanently."""
+        self.state_serial += 1
         mask = self.color_material_mask()
         faces = self.color_material_faces()
         for attr in (V.M_AMB, V.M_DIF, V.M_SPEC, V.M_EMIS):

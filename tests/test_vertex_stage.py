@@ -77,6 +77,12 @@ def spec_lighting(cfg, V, N, color):
             f = (ndotl > 0).astype(np.float64)
             with np.errstate(divide="ignore", invalid="ignore"):
                 specf = f * np.where(mat["shin"] == 0, 1.0, ndoth ** mat["shin"])
+                if mat["shin"] == 0 and (P[3] != 0 and tuple(L["atten"]) != (1, 0, 0) or L["cutoff"] != 180):
+                    # Mesa, not the spec: with shininess 0 ffvertex_prog.c puts N.L in every
+                    # component of LIT's operand, so an attenuated (or spot) light gets a
+                    # specular factor (N.L)^(N.L) instead of 1 (checked against Mesa in
+                    # test_robust_inputs_against_mesa[shininess0_attenuated_separate])
+                    specf = f * np.maximum(ndotl, 0.0) ** np.maximum(ndotl, 0.0)
             k = (att * spot)[:, None]
             a = mat["amb"][:, :3] * L["amb"][:3]
             dterm = np.maximum(ndotl, 0.0)[:, None] * mat["dif"][:, :3] * L["dif"][:3]
@@ -164,8 +170,7 @@ def state_ops(cfg, modelview):
         face = {(0,): "GL_FRONT", (1,): "GL_BACK", (0, 1): "GL_FRONT_AND_BACK"}[tuple(faces)]
         mode = {("amb", "dif"): "GL_AMBIENT_AND_DIFFUSE", ("dif",): "GL_DIFFUSE", ("amb",): "GL_AMBIENT",
                 ("spec",): "GL_SPECULAR", ("emis",): "GL_EMISSION"}[tuple(attrs)]
-        ops += [["glColorMaterial", face, mode], ["glEnable", "GL_COLOR_MATERIAL")] if False else \
-            [["glColorMaterial", face, mode], ["glEnable", "GL_COLOR_MATERIAL"]]
+        ops += [["glColorMaterial", face, mode], ["glEnable", "GL_COLOR_MATERIAL"]]
     if cfg["normalize"]:
         ops.append(["glEnable", "GL_NORMALIZE"])
     ops.append(["glLoadMatrixf", [float(x) for x in np.asarray(modelview, np.float32).T.reshape(16)]])
@@ -366,7 +371,15 @@ def _lit_state(normalize):
 
 _ODD_NORMALS = [[0.0, 0.0, 0.0], ["nan", 0.0, 1.0], ["inf", 0.0, 0.0], [1e30, 1e30, 1e30], [1e-30, 0.0, 1e-30],
                 [0.0, 0.0, -1.0], [0.0, 0.0, 1.0], ["-inf", "inf", 0.0]]
+_S0_STATE = [["glEnable", "GL_LIGHTING"], ["glEnable", "GL_LIGHT0"],
+             ["glLightfv", "GL_LIGHT0", "GL_POSITION", [8.0, 8.0, 4.0, 1.0]],
+             ["glLightf", "GL_LIGHT0", "GL_CONSTANT_ATTENUATION", 0.5],
+             ["glLightModeli", "GL_LIGHT_MODEL_COLOR_CONTROL", "GL_SEPARATE_SPECULAR_COLOR"],
+             ["glMaterialfv", "GL_FRONT", "GL_SPECULAR", [0.4, 0.3, 0.2, 1.0]],
+             ["glMaterialf", "GL_FRONT", "GL_SHININESS", 0.0]]
+_S0_NORMALS = _unit(np.random.default_rng(5).normal(size=(64, 3)) + [0, 0, 1.5]).tolist()
 ROBUST_CASES = {
+    "shininess0_attenuated_separate": _S0_STATE + _points(_S0_NORMALS),
     "zero_and_odd_normals": _lit_state(False) + _points(_ODD_NORMALS),
     "zero_and_odd_normals_normalize": _lit_state(True) + _points(_ODD_NORMALS),
     "nan_inf_vertices_points": [["glBegin", "GL_POINTS"], ["glVertex3f", "nan", 3.5, 0.0],

@@ -29,7 +29,7 @@ def check(c, func, args=()):
         raise GLError(err=err, baseOperation=func, cArguments=tuple(args), pyArgs=tuple(args))
 
 
-def outside_begin_end(c, func, args=()):
+def outside_begin_end(c, func, args=(), changes_state=True):
     """ASSERT_OUTSIDE_BEGIN_END + FLUSH_VERTICES: True when the command may run (after the
     buffered vertices are drawn with the state they were given under); inside glBegin/glEnd
     GL_INVALID_OPERATION."""
@@ -38,4 +38,6 @@ def outside_begin_end(c, func, args=()):
         return False
     if c.pending is not None:
         c.flush_vertices()
+    if changes_state:
+        c.state_serial += 1
     return True

@@ -147,7 +147,7 @@ def gather(c, first, count):
 
 
 def _ready(c, func, args, mode):
-    if not outside_begin_end(c, func, args):
+    if not outside_begin_end(c, func, args, changes_state=False):
         return False
     if mode not in _be.PRIMITIVE_MODES:
         gl_error(c, C.GL_INVALID_ENUM, func, args)

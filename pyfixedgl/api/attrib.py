@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
-from . import query as _query
+from . import evaluators as _evaluators, query as _query
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -65,8 +65,7 @@ def _get(c, name):
     if name == "light_enables":
         return [l.enabled for l in c.lights]
     if name == "eval_grid":
-        ev = getattr(c, "evaluators", None)
-        return None if ev is None else ev.grid_state()
+        return _evaluators.state(c).grid_state()
     return copy.deepcopy(getattr(c, name, _MISSING))
 
 
@@ -75,8 +74,7 @@ def _set(c, name, value):
         for l, e in zip(c.lights, value):
             l.enabled = e
     elif name == "eval_grid":
-        if value is not None:
-            c.evaluators.set_grid_state(value)
+        _evaluators.state(c).set_grid_state(value)
     elif name == "color_material":
         if value and not c.color_material:      # enable.c: enabling tracks the current colour
             c.color_material = True

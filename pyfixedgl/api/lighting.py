@@ -133,7 +133,13 @@ def _set_material(func, face, pname, params, scalar_only):
     tracked = c.color_material_mask() if c.color_material else 0
     tracked_faces = c.color_material_faces() if tracked else 0
     b = c.batch
-    if b is not None:
+    if b is None:
+        # outside Begin/End a material change is a state change: buffered batches are drawn
+        # with the material they had, and derived state is recomputed
+        if c.pending is not None:
+            c.flush_vertices()
+        c.state_serial += 1
+    else:
         b.mats.append(c.material.copy())
         b.mat_runs.append((b.vertex_count(), len(b.mats) - 1))
         mat = b.mats[-1]

@@ -82,7 +82,7 @@ def glGenLists(range_):
     c = _store(ctx())
     if range_ < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glGenLists, (range_,)) or 0
-    if range_ == 0 or not outside_begin_end(c, glGenLists, (range_,)):
+    if range_ == 0 or not outside_begin_end(c, glGenLists, (range_,), changes_state=False):
         return 0
     first = 1
     while any((first + k) in c.display_lists for k in range(range_)):
@@ -124,7 +124,7 @@ def glEndList():
 
 def glCallList(list_):
     c = _store(ctx())
-    if not outside_begin_end(c, glCallList, (list_,)):
+    if not outside_begin_end(c, glCallList, (list_,), changes_state=False):
         return
     _execute(c, int(list_))
 
@@ -179,7 +179,7 @@ def glCallLists(n, type_, lists=None):
         if n < 0:
             return gl_error(c, C.GL_INVALID_VALUE, glCallLists, (n, type_, lists))
         ids = ids[:n]
-    if not outside_begin_end(c, glCallLists, (n, type_, lists)):
+    if not outside_begin_end(c, glCallLists, (n, type_, lists), changes_state=False):
         return
     for i in ids:
         _execute(c, int(i) + c.list_base)

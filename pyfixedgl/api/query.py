@@ -73,7 +73,7 @@ _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_
 
 def _values(func, pname):
     c = ctx()
-    if not outside_begin_end(c, func, (pname,)):
+    if not outside_begin_end(c, func, (pname,), changes_state=False):
         return None
     if pname in _GETTERS:
         return np.asarray(_GETTERS[pname](c), np.float64)
@@ -141,7 +141,7 @@ _FORMATS = {C.GL_RGBA: [0, 1, 2, 3], C.GL_RGB: [0, 1, 2], C.GL_RED: [0], C.GL_GR
 def glReadPixels(x, y, width, height, format, type, array=None):
     c = ctx()
     args = (x, y, width, height, format, type)
-    if not outside_begin_end(c, glReadPixels, args):
+    if not outside_begin_end(c, glReadPixels, args, changes_state=False):
         return None
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glReadPixels, args)

@@ -205,7 +205,7 @@ glPixelStoref = glPixelStorei
 
 def glClear(mask):
     c = ctx()
-    if not outside_begin_end(c, glClear, (mask,)):
+    if not outside_begin_end(c, glClear, (mask,), changes_state=False):
         return
     allowed = C.GL_COLOR_BUFFER_BIT | C.GL_DEPTH_BUFFER_BIT | C.GL_STENCIL_BUFFER_BIT | C.GL_ACCUM_BUFFER_BIT
     if int(mask) & ~allowed:
@@ -222,9 +222,9 @@ def glClear(mask):
 
 def glFlush():
     c = ctx()
-    outside_begin_end(c, glFlush)
+    outside_begin_end(c, glFlush, changes_state=False)
 
 
 def glFinish():
     c = ctx()
-    outside_begin_end(c, glFinish)
+    outside_begin_end(c, glFinish, changes_state=False)

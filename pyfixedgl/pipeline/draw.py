@@ -5,6 +5,8 @@ vertex data as numpy arrays.  Mirrors llvmpipe's draw module: every vertex is sh
 clip-tested and viewport-transformed once; if *any* vertex of the batch has a clip bit
 set the batch takes the pipeline path (which changes the quad split, reference 5).
 """
+import dataclasses
+
 import numpy as np
 
 from .. import constants as C
@@ -15,18 +17,34 @@ POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
 
 
-def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
-    """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes."""
+def _derived_state(ctx, mats, color_varies):
+    """Everything the vertex stage derives from the GL state on the CPU (Mesa's
+    _mesa_update_state), computed again only after a state change: ``ctx.state_serial``
+    moves at every FLUSH_VERTICES point, so a run of draws with unchanged state (the
+    strips of a GLUT sphere, a display list's batches) pays for it once."""
     per_vertex_material = len(mats) > 1
+    cache_key = (ctx.state_serial, color_varies)
+    cached = ctx.derived_cache
+    if not per_vertex_material and cached is not None and cached[0] == cache_key:
+        return cached[1]
     key, lights, invt, nscale, lm_amb = ctx.vertex_setup(mats, per_vertex_material, color_varies)
-    kern = transform_kernel(key)
-    n = len(pos)
-    mvp = ctx.mvp()
-    mv = ctx.modelview.m
     planes = ctx.user_clip_planes()
     if len(planes) == 0:
         planes = np.zeros((1, 4), np.float32)
     scale, trans = ctx.viewport_xform()
+    derived = (key, transform_kernel(key), lights, invt, nscale, lm_amb, ctx.mvp(), ctx.modelview.m,
+               planes, scale, trans, ctx.raster_state())
+    if not per_vertex_material:
+        ctx.derived_cache = (cache_key, derived)
+    return derived
+
+
+def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
+    """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
+    two-sidedness and the raster state."""
+    key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
+        _derived_state(ctx, mats, color_varies)
+    n = len(pos)
     clip_pos = np.empty((n, 4), np.float32)
     win = np.empty((n, 4), np.float32)
     mask = np.empty(n, np.int32)
@@ -36,7 +54,7 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
     back = attr[:, 8:] if two else front
     kern(pos, nrm, col, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
          scale, trans, clip_pos, win, mask, front, back)
-    return clip_pos, win, mask, attr, scale, trans, planes, two
+    return clip_pos, win, mask, attr, scale, trans, planes, two, rs
 
 
 def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None):
@@ -44,9 +62,8 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     n = len(pos)
     if n == 0:
         return
-    clip_pos, win, mask, attr, scale, trans, planes, two = shade(ctx, pos, nrm, col, mat_index, mats,
-                                                                  color_varies)
-    rs = ctx.raster_state()
+    clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(ctx, pos, nrm, col, mat_index, mats,
+                                                                      color_varies)
     fb = ctx.fb
     idx = np.arange(n, dtype=np.int32) if indices is None else indices.astype(np.int32)
     if indices is not None:
@@ -100,7 +117,6 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
     if b is not None:
         # twoside stage: back-facing triangles take the back colours
         col = f.copy()
-        back_idx = np.unique(tris[keep & ~front].reshape(-1))
         # vertices shared by front and back triangles need their own copies
         tris = tris.copy()
         extra = []
@@ -118,9 +134,7 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
             col = np.vstack([col, b[extra]])
             win = np.vstack([win, win[extra]])
     front_mode, back_mode = ctx.polygon_mode
-    rs_lines = rs
-    rs_lines.cull_front = rs_lines.cull_back = False
-    rs_lines.two_side = False
+    rs_lines = dataclasses.replace(rs, cull_front=False, cull_back=False, two_side=False)
     segs, pts = [], []
     for k in np.nonzero(keep)[0]:
         pm = front_mode if front[k] else back_mode
