@@ -22,7 +22,7 @@ in the quick set, so its first-frame figures are "first frame of that scene in t
 Then a micro-benchmark (a glNormal3f + glVertex3f pair inside glBegin/glEnd, in us) and
 scaling runs (time against triangles, pixels, lights, with fitted slopes).
 
-Output in ``conformance/bench-results/`` (or ``--out``): ``bench.json``, ``bench.md`` and PNG
+Output in ``conformance/bench-results/`` (``bench-results/quick/`` for --quick; or ``--out``): ``bench.json``, ``bench.md`` and PNG
 plots (matplotlib is not required: the plots are drawn with Pillow).  Progress goes to stderr.
 """
 import argparse
@@ -398,7 +398,14 @@ def run_micro(backends, n_pairs, repeats, steps):
 
 
 def fit(xs, ys, kind):
-    """Slopes of a scaling curve: linear least squares (+ R^2) and the log-log exponent."""
+    """Slopes of a scaling curve.
+
+    - linear least squares t = a + b*x, with R^2;
+    - for triangles and pixels also the log-log exponent (over all points and over the
+      upper half), and ``power_exponent``: the k of the best fit t = a + b*x**k (k on a
+      0.3..2 grid, a and b by least squares), i.e. the growth once the fixed cost a is
+      taken out (1 = linear).
+    """
     x, y = np.asarray(xs, float), np.asarray(ys, float)
     ok = np.isfinite(y) & (y > 0)
     x, y = x[ok], y[ok]
@@ -415,6 +422,16 @@ def fit(xs, ys, kind):
         if len(x[top]) >= 2:
             res["loglog_exponent_upper_half"] = float(
                 np.polyfit(np.log(x[top]), np.log(y[top]), 1)[0])
+        if len(x) >= 3:
+            xn = x / x.max()
+            best = None
+            for k in np.arange(0.3, 2.0001, 0.01):
+                A = np.stack([np.ones_like(xn), xn ** k], 1)
+                coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+                err = float(np.sum((A @ coef - y) ** 2))
+                if best is None or err < best[0]:
+                    best = (err, float(k))
+            res["power_exponent"] = best[1]
     return res
 
 
@@ -446,6 +463,19 @@ def run_scaling(kinds, backends, quick, frames, steps):
                                      for x, y in pts))
         out[kind] = {"scene": scene, "param": param, "x": label, "curves": curves}
     return out
+
+
+def _git_state():
+    """HEAD and whether pyfixedgl/ has uncommitted changes (read-only git calls)."""
+    def git(*a):
+        try:
+            return subprocess.run(["git", *a], cwd=ROOT, capture_output=True, text=True,
+                                  timeout=20).stdout.strip()
+        except (OSError, subprocess.SubprocessError):
+            return ""
+    dirty = git("status", "--porcelain", "--", "pyfixedgl")
+    return {"head": git("rev-parse", "--short", "HEAD"),
+            "pyfixedgl_dirty": [l[3:] for l in dirty.splitlines()]}
 
 
 class _Steps:
@@ -497,8 +527,9 @@ def _fmt(v):
 class Plot:
     """A minimal line/scatter plot on a Pillow image: log or linear axes, legend."""
 
-    def __init__(self, draw, box, title, xlabel, ylabel, xlog=False, ylog=False):
-        self.d, self.box = draw, box
+    def __init__(self, draw, box, title, xlabel, ylabel, xlog=False, ylog=False,
+                 legend="left"):
+        self.d, self.box, self.legend = draw, box, legend
         self.title, self.xlabel, self.ylabel = title, xlabel, ylabel
         self.xlog, self.ylog = xlog, ylog
         self.series = []
@@ -563,9 +594,11 @@ class Plot:
             for px, py in pix:
                 d.ellipse([px - 3.5, py - 3.5, px + 3.5, py + 3.5], fill=color)
         ly = top + 6
+        lx = left + 8 if self.legend == "left" else right - 8 - max(
+            [d.textlength(n, font=small) for n, *_ in self.series] + [0]) - 14
         for name, pts, color, line in self.series:
-            d.rectangle([left + 8, ly + 2, left + 18, ly + 12], fill=color)
-            d.text((left + 22, ly), name, fill=(0, 0, 0), font=small)
+            d.rectangle([lx, ly + 2, lx + 10, ly + 12], fill=color)
+            d.text((lx + 14, ly), name, fill=(0, 0, 0), font=small)
             ly += 15
 
 
@@ -582,7 +615,8 @@ def plot_time_vs_error(scenes, path):
     names = list(scenes)
     img, draw, boxes = _canvas(len(names), 3)
     for name, box in zip(names, boxes):
-        p = Plot(draw, box, name, "% pixels not exact vs llvmpipe", "warm ms", ylog=True)
+        p = Plot(draw, box, name, "% pixels not exact vs llvmpipe", "warm ms", ylog=True,
+                 legend="right")
         for b, r in scenes[name].items():
             err = r.get("vs_llvmpipe")
             if err is None or r.get("warm_median_ms") is None:
@@ -605,7 +639,7 @@ def plot_scaling(kind, data, path):
     for b, c in data["curves"].items():
         f = c["fit"]
         if log_:
-            slope = (f"exp {f.get('loglog_exponent_upper_half', float('nan')):.2f}, "
+            slope = (f"k {f.get('power_exponent', float('nan')):.2f}, "
                      f"{1e6 * f.get('linear_ms_per_unit', float('nan')):.3g} ns/unit, "
                      f"R2 {f.get('linear_r2', float('nan')):.3f}")
         else:
@@ -653,11 +687,10 @@ def goals(report):
     for kind in ("triangles", "pixels"):
         c = report.get("scaling", {}).get(kind, {}).get("curves", {}).get(OURS)
         if c and c["fit"]:
-            e = c["fit"].get("loglog_exponent_upper_half")
-            r2 = c["fit"].get("linear_r2")
-            out.append((f"cost linear in {kind} (upper-half log-log exponent 0.8..1.2, "
-                        f"linear R2 >= 0.98)", f"exp {_f(e)}, R2 {_f(r2, '{:.3f}')}",
-                        e is not None and 0.8 <= e <= 1.2 and r2 >= 0.98))
+            k, r2 = c["fit"].get("power_exponent"), c["fit"].get("linear_r2")
+            out.append((f"cost linear in {kind}: t = a + b*x^k with k in 0.85..1.15, "
+                        f"linear fit R2 >= 0.98", f"k {_f(k)}, R2 {_f(r2, '{:.3f}')}",
+                        k is not None and 0.85 <= k <= 1.15 and r2 >= 0.98))
     return out
 
 
@@ -666,6 +699,9 @@ def markdown(report):
     lines = [f"# pyfixedgl benchmark ({'quick' if meta['quick'] else 'full'} set)", "",
              f"{meta['date']}, {meta['machine']}, {meta['cpus']} CPUs, Python {meta['python']}, "
              f"load average {meta['load_start']} at start, {meta['load_end']} at end. "
+             f"Commit {meta['git']['head']}"
+             + (f" with uncommitted changes in {', '.join(meta['git']['pyfixedgl_dirty'])}"
+                if meta["git"]["pyfixedgl_dirty"] else "") + ". "
              f"Mesa: {meta.get('mesa_version', '?')}. PyOpenGL error checking "
              f"{meta.get('pyopengl_error_checking')} (its default).", "",
              "Warm = median frame time (draw + glFinish) after the first frame. First frame "
@@ -673,18 +709,18 @@ def markdown(report):
                 "(pyfixedgl mesa's first frame column comes from the cold-start runs where "
                 "there are any)" if meta["shared_process"] else "= in a fresh process per scene")
              + "; *empty cache* = pyfixedgl mesa in a fresh process with an empty "
-             "NUMBA_CACHE_DIR. Errors are % exact pixels / max LSB / mean abs, of the last "
+             "NUMBA_CACHE_DIR. Min = the fastest warm frame (less disturbed by other load on the machine). Errors are % exact pixels / max LSB / mean abs, of the last "
              "frame. × llvmpipe = warm time over llvmpipe's.", "",
-             "| scene | renderer | warm ms | fps | × llvmpipe | first frame s | "
+             "| scene | renderer | warm ms | min ms | fps | × llvmpipe | first frame s | "
              "first frame s, empty cache | peak MB | vs llvmpipe | vs exact |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---|---|"]
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
     cold = report.get("cold_start", {})
     for name, rs in report["scenes"].items():
         ref = rs.get(REFERENCE, {}).get("warm_median_ms")
         for b in meta["backends"]:
             r = rs.get(b)
             if r is None:
-                lines.append(f"| {name} | {b} | failed | | | | | | | |")
+                lines.append(f"| {name} | {b} | failed | | | | | | | | |")
                 continue
             w = r.get("warm_median_ms")
             empty = (cold.get(name, {}).get("empty_cache", {}).get("first_frame_s")
@@ -693,7 +729,8 @@ def markdown(report):
             if b == OURS and cold.get(name, {}).get("warm_cache", {}).get("first_frame_s"):
                 first = cold[name]["warm_cache"]["first_frame_s"]
             lines.append(
-                f"| {name} | {b} | {_f(w)} | {_f(1e3 / w if w else None, '{:.1f}')} | "
+                f"| {name} | {b} | {_f(w)} | {_f(r.get('warm_min_ms'))} | "
+                f"{_f(1e3 / w if w else None, '{:.1f}')} | "
                 f"{_f(w / ref if w and ref else None)} | {_f(first)} | {_f(empty)} | "
                 f"{_f(r.get('peak_rss_mb'), '{:.0f}')} | {_err(r.get('vs_llvmpipe'))} | "
                 f"{_err(r.get('vs_exact'))} |")
@@ -720,10 +757,12 @@ def markdown(report):
     if report.get("scaling"):
         lines += ["", "## Scaling", "",
                   "Linear fit t = a + b·x (b per triangle / per pixel / per light) and, for "
-                  "triangles and pixels, the log-log exponent over all points and over the "
-                  "upper half (1 = linear).", "",
-                  "| against | renderer | points (x: ms) | b | a ms | R² | exponent | "
-                  "exponent, upper half |", "|---|---|---|---:|---:|---:|---:|---:|"]
+                  "triangles and pixels, the exponent k of the best fit t = a + b·x^k (the "
+                  "growth with the fixed cost a taken out; 1 = linear) and the plain log-log "
+                  "exponents over all points and over the upper half.", "",
+                  "| against | renderer | points (x: ms) | b | a ms | R² | k in a + b·x^k | "
+                  "log-log exponent | log-log, upper half |",
+                  "|---|---|---|---:|---:|---:|---:|---:|---:|"]
         for kind, data in report["scaling"].items():
             unit = {"triangles": 1e6, "pixels": 1e6, "lights": 1.0}[kind]
             uname = {"triangles": "ns/tri", "pixels": "ns/px", "lights": "ms/light"}[kind]
@@ -734,7 +773,8 @@ def markdown(report):
                     f"| {kind} | {b} | {pts} | "
                     f"{_f(f.get('linear_ms_per_unit', None) and f['linear_ms_per_unit'] * unit, '{:.3g}')} "
                     f"{uname} | {_f(f.get('linear_intercept_ms'))} | "
-                    f"{_f(f.get('linear_r2'), '{:.3f}')} | {_f(f.get('loglog_exponent'))} | "
+                    f"{_f(f.get('linear_r2'), '{:.3f}')} | {_f(f.get('power_exponent'))} | "
+                    f"{_f(f.get('loglog_exponent'))} | "
                     f"{_f(f.get('loglog_exponent_upper_half'))} |")
     lines += ["", "## Done when", "", "| goal | measured | met |", "|---|---|---|"]
     for text, value, ok in goals(report):
@@ -766,12 +806,14 @@ def main(argv=None):
     p.add_argument("--no-cold", action="store_true", help="skip the cold-start runs")
     p.add_argument("--shared", action="store_true", default=None,
                    help="one process per renderer for all scenes (default in --quick)")
-    p.add_argument("--out", type=Path, default=OUT, help=f"output directory ({OUT})")
+    p.add_argument("--out", type=Path, help=f"output directory (default {OUT}, "
+                   f"{OUT / 'quick'} with --quick)")
     args = p.parse_args(argv)
     if args.worker:
         return worker(args.worker)
 
     cfg = QUICK if args.quick else FULL
+    args.out = args.out or (OUT / "quick" if args.quick else OUT)
     names = args.scenes or [n for n, s in bench_scenes.SCENES.items() if s.quick]
     unknown = set(names) - set(bench_scenes.SCENES)
     if unknown:
@@ -799,6 +841,7 @@ def main(argv=None):
             "cpus": os.cpu_count(), "python": platform.python_version(),
             "load_start": " ".join(f"{v:.2f}" for v in os.getloadavg()),
             "backends": backends, "frames": frames, "shared_process": shared,
+            "git": _git_state(),
             "argv": sys.argv[1:] if argv is None else list(argv)}
     log(f"bench: {len(names)} scenes x {len(backends)} renderers, "
         f"{'shared' if shared else 'fresh'} processes, frames {frames}; {total} steps")

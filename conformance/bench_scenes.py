@@ -187,25 +187,30 @@ def _set_light(gl, index, params):
     gl.glEnable(lt)
 
 
+def _eight_lights_setup(gl, glu, width, height, n_lights):
+    """Scene 2's state: camera, light model, the first ``n_lights`` lights, material."""
+    _clear(gl, (0.05, 0.05, 0.1, 0.0))
+    _camera(gl, glu, width, height)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, gl.GL_TRUE)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0.1, 0.1, 0.1, 1.0])
+    for i in range(n_lights):
+        _set_light(gl, i, _EIGHT_LIGHTS[i])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, [0.3, 0.3, 0.3, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [0.7, 0.7, 0.7, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [0.9, 0.9, 0.9, 1.0])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, [0.02, 0.02, 0.05, 1.0])
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 30.0)
+    gl.glEnable(gl.GL_LIGHTING)
+
+
 @bench_scene(400, 400, immediate=True, slices=96, stacks=64, n_lights=8,
              triangles=lambda p: 2 * p["slices"] * p["stacks"])
 def eight_lights(width, height, slices, stacks, n_lights):
     """Eight mixed lights (spot, attenuation, local viewer, separate specular), 96x64 sphere."""
     def draw(gl, glu, glut):
         strips = once(gl, "sphere", lambda: sphere_strips(1.4, slices, stacks))
-        _clear(gl, (0.05, 0.05, 0.1, 0.0))
-        _camera(gl, glu, width, height)
-        gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, gl.GL_TRUE)
-        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
-        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, [0.1, 0.1, 0.1, 1.0])
-        for i in range(n_lights):
-            _set_light(gl, i, _EIGHT_LIGHTS[i])
-        gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, [0.3, 0.3, 0.3, 1.0])
-        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, [0.7, 0.7, 0.7, 1.0])
-        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [0.9, 0.9, 0.9, 1.0])
-        gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, [0.02, 0.02, 0.05, 1.0])
-        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 30.0)
-        gl.glEnable(gl.GL_LIGHTING)
+        _eight_lights_setup(gl, glu, width, height, n_lights)
         draw_strips(gl, strips)
     return draw
 
@@ -476,16 +481,28 @@ def tiny(width, height):
     return draw
 
 
+@bench_scene(400, 400, quick=False, n_triangles=256_000, n_lights=8, triangles=_mesh_triangles)
+def lights_mesh(width, height, n_triangles, n_lights):
+    """Scene 2's lights and material on an indexed sphere through glDrawElements (the lights curve)."""
+    def draw(gl, glu, glut):
+        mesh = once(gl, "mesh", lambda: sphere_mesh(n_triangles, 1.4))
+        _eight_lights_setup(gl, glu, width, height, n_lights)
+        gl.glEnable(gl.GL_CULL_FACE)
+        _mesh_draw(gl, mesh)
+        gl.glDisable(gl.GL_CULL_FACE)
+    return draw
+
+
 SCALING = {
     # name: (scene, parameter varied, full values, quick values, x label)
     "triangles": ("mesh_1m", "n_triangles",
                   [1_000, 4_000, 16_000, 64_000, 256_000, 1_000_000],
                   [1_000, 4_000, 16_000, 64_000], "triangles"),
     "pixels": ("fill_depth", "size", [128, 256, 512, 1024, 2048], [128, 256, 512], "pixels"),
-    "lights": ("eight_lights", "n_lights", list(range(9)), [0, 2, 4, 8], "lights"),
+    "lights": ("lights_mesh", "n_lights", list(range(9)), [0, 2, 4, 8], "lights"),
 }
 SCALING_SIZES = {"triangles": (256, 256)}
-SCALING_PARAMS = {"lights": dict(slices=48, stacks=32)}   # a lighter sphere, same lights
+SCALING_PARAMS = {}         # kind -> parameters overriding the scene's defaults
 
 
 def scaling_run(kind, value):

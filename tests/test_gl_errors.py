@@ -255,6 +255,31 @@ def run_on_mesa(cases):
     return out["results"]
 
 
+def run_drawings(size, prefix, cases):
+    """{name: ops} -> {name: (Mesa results, pyfixedgl results)} of ``prefix + ops`` followed
+    by ["?err"], ["?pixels"], in a fresh ``size`` context each (one Mesa subprocess)."""
+    progs = [{"size": list(size), "ops": prefix + ops + [["?err"], ["?pixels"]]} for ops in cases.values()]
+    return dict(zip(cases, zip(run_on_mesa(progs), run_on_ours(progs))))
+
+
+def assert_same_drawing(mesa, ours, size, name, lsb=1):
+    """Results of a program from ``draw_programs``: no exception in pyfixedgl, the same GL
+    error, the same pixels drawn (non-zero, on a zero clear), colours within ``lsb``."""
+    assert not [r for r in ours if "exc" in r], [r for r in ours if "exc" in r]
+    assert ours[-2] == mesa[-2], f"{name}: GL error: Mesa {mesa[-2]}, ours {ours[-2]}"
+    w, h = size
+    m = np.array(mesa[-1]["pixels"], np.int32).reshape(h, w, 4)
+    o = np.array(ours[-1]["pixels"], np.int32).reshape(h, w, 4)
+    m_drawn, o_drawn = m.any(axis=2), o.any(axis=2)
+    for what, sel in (("pyfixedgl drew pixels Mesa did not", o_drawn & ~m_drawn),
+                      ("Mesa drew pixels pyfixedgl did not", m_drawn & ~o_drawn)):
+        xy = np.argwhere(sel)[:, ::-1]
+        assert not len(xy), f"{name}: {what}: {len(xy)}, e.g. (x, y) {xy[:8].tolist()}"
+    bad = o_drawn & m_drawn & (np.abs(o - m).max(axis=2) > lsb)
+    assert not bad.any(), (f"{name}: colours differ by more than {lsb} LSB at (x, y) "
+                           f"{np.argwhere(bad)[:, ::-1].tolist()}: Mesa {m[bad].tolist()}, ours {o[bad].tolist()}")
+
+
 # =======================================================================================
 # Error cases: (name, setup ops, groups of bad ops); each group is followed by ?err ?state
 # =======================================================================================

@@ -221,11 +221,10 @@ def test_translate_after_projection_updates_the_bottom_row(mode):
     bottom row changes (glFrustum then glTranslatef in GL_PROJECTION mode)."""
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
-    proj = (getattr(GL, "glFrustum" if mode == "frustum" else "glOrtho"))(-1, 1, -1, 1, 1, 3)
+    getattr(GL, "glFrustum" if mode == "frustum" else "glOrtho")(-1, 1, -1, 1, 1, 3)
     GL.glTranslatef(0.5, -0.25, -2.0)
     P = (spec_frustum if mode == "frustum" else spec_ortho)(-1, 1, -1, 1, 1, 3)
     close(read(GL.GL_PROJECTION_MATRIX), P @ spec_translate(0.5, -0.25, -2.0), 4.0)
-    assert proj is None
 
 
 @pytest.mark.parametrize("mode", ["frustum", "ortho"])

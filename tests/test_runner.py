@@ -37,6 +37,8 @@ def draw():
     glColor3f(0, 1, 0); glVertex2f(0.8, -0.8)
     glColor3f(0, 0, 1); glVertex2f(0.0, 0.8)
     glEnd()
+def display():
+    draw(); glutSwapBuffers()
 def window(mode=GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH, title=b"test"):
     glutInit(sys.argv)
     glutInitDisplayMode(mode)
@@ -55,6 +57,14 @@ def frames(result):
     return [np.asarray(Image.open(p)) for p in result.paths]
 
 
+def assert_animated(result, n):
+    """A clean run of n frames, each different from the one before."""
+    assert result.status == 0 and len(result.paths) == n
+    imgs = frames(result)
+    assert all(not np.array_equal(a, b) for a, b in zip(imgs, imgs[1:]))
+    return imgs
+
+
 def run_in(tmp_path, body, **kw):
     kw.setdefault("out", tmp_path / "frames")
     return run(script(tmp_path, body), **kw)
@@ -69,8 +79,6 @@ def cli(tmp_path, *args, env=None):
 def test_display_only_one_frame(tmp_path):
     r = run_in(tmp_path, GLUT_SCENE + """
 window()
-def display():
-    draw(); glutSwapBuffers()
 glutDisplayFunc(display)
 glutMainLoop()
 print("not reached: freeglut's glutMainLoop exits")
@@ -86,8 +94,6 @@ print("not reached: freeglut's glutMainLoop exits")
 def test_still_picture_ends_before_n_frames(tmp_path):
     r = run_in(tmp_path, GLUT_SCENE + """
 window()
-def display():
-    draw(); glutSwapBuffers()
 glutDisplayFunc(display)
 glutMainLoop()
 """, frames=5)
@@ -97,8 +103,6 @@ glutMainLoop()
 def test_idle_animation_three_distinct_frames(tmp_path):
     r = run_in(tmp_path, GLUT_SCENE + """
 window()
-def display():
-    draw(); glutSwapBuffers()
 def idle():
     global angle
     angle += 20.0
@@ -107,9 +111,7 @@ glutDisplayFunc(display)
 glutIdleFunc(idle)
 glutMainLoop()
 """, frames=3)
-    assert r.status == 0 and len(r.paths) == 3
-    a, b, c = frames(r)
-    assert not np.array_equal(a, b) and not np.array_equal(b, c)
+    assert_animated(r, 3)
 
 
 def test_display_as_idle_and_virtual_time(tmp_path):
@@ -138,8 +140,6 @@ glutMainLoop()
 def test_timer_animation(tmp_path):
     r = run_in(tmp_path, GLUT_SCENE + """
 window()
-def display():
-    draw(); glutSwapBuffers()
 def tick(value):
     global angle
     angle += 30.0 * value
@@ -149,17 +149,13 @@ glutDisplayFunc(display)
 glutTimerFunc(100, tick, 1)
 glutMainLoop()
 """, frames=3)
-    assert r.status == 0 and len(r.paths) == 3
-    a, b, c = frames(r)
-    assert not np.array_equal(a, b) and not np.array_equal(b, c)
+    assert_animated(r, 3)
 
 
 def test_keyboard_and_special_keys(tmp_path):
     r = run_in(tmp_path, GLUT_SCENE + """
 log = []
 window()
-def display():
-    draw(); glutSwapBuffers()
 def key(k, x, y):
     global angle
     log.append(k)
@@ -174,19 +170,14 @@ def special(k, x, y):
 glutDisplayFunc(display)
 glutKeyboardFunc(key)
 glutSpecialFunc(special)
-import atexit
 glutMainLoop()
 """, frames=4, keys="1:a,2:KEY_LEFT,3:COMMA")
-    assert r.status == 0 and len(r.paths) == 4
-    a, b, c, d = frames(r)
-    assert not np.array_equal(a, b) and not np.array_equal(b, c) and not np.array_equal(c, d)
+    assert_animated(r, 4)
 
 
 def test_system_exit_in_callback_ends_cleanly(tmp_path):
     r = run_in(tmp_path, GLUT_SCENE + """
 window()
-def display():
-    draw(); glutSwapBuffers()
 def key(k, x, y):
     if k == b'\\x1b':
         sys.exit()
@@ -228,9 +219,7 @@ glutDisplayFunc(display)
 glutIdleFunc(idle)
 glutMainLoop()
 """, frames=2)
-    assert r.status == 0 and len(r.paths) == 2
-    a, b = frames(r)
-    assert not np.array_equal(a, b)
+    assert_animated(r, 2)
 
 
 def test_error_checking_flag(tmp_path):
@@ -335,10 +324,7 @@ while True:
     clock.tick(60)
     pygame.time.wait(10)
 """, frames=4, keys="1:KEY_LEFT,2:a")
-    assert r.status == 0 and len(r.paths) == 4
-    imgs = frames(r)
-    assert imgs[0].shape == (30, 40, 4)
-    assert all(not np.array_equal(imgs[i], imgs[i + 1]) for i in range(3))
+    assert assert_animated(r, 4)[0].shape == (30, 40, 4)
 
 
 def test_cli_error_exit_status_and_traceback(tmp_path):
@@ -360,8 +346,6 @@ glutMainLoop()
 def test_cli_os_exit_and_default_out(tmp_path):
     script(tmp_path, GLUT_SCENE + """
 window()
-def display():
-    draw(); glutSwapBuffers()
 def key(k, x, y):
     import os
     os._exit(3)

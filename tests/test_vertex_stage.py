@@ -20,7 +20,7 @@ import pyfixedgl
 from pyfixedgl import GL
 from pyfixedgl.pipeline import draw
 
-from test_gl_errors import _run_op, run_on_mesa, run_on_ours
+from test_gl_errors import _run_op, assert_same_drawing, run_drawings
 from test_matrix import failures_of, spec_rotate, spec_scale, spec_translate
 
 SEED_BASE = 20240611
@@ -394,25 +394,9 @@ ROBUST_CASES = {
 
 @pytest.fixture(scope="module")
 def robust():
-    cases = [{"size": [W_R, H_R], "ops": _ORTHO + ops + [["?err"], ["?pixels"]]} for ops in ROBUST_CASES.values()]
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_drawings((W_R, H_R), _ORTHO, ROBUST_CASES)
 
 
 @pytest.mark.parametrize("name", list(ROBUST_CASES))
 def test_robust_inputs_against_mesa(robust, name):
-    k = list(ROBUST_CASES).index(name)
-    mesa, ours = robust[0][k], robust[1][k]
-    assert not [r for r in ours if "exc" in r], [r for r in ours if "exc" in r]
-    assert ours[-2] == mesa[-2], "GL error differs"
-    m = np.array(mesa[-1]["pixels"], np.int32).reshape(H_R, W_R, 4)
-    o = np.array(ours[-1]["pixels"], np.int32).reshape(H_R, W_R, 4)
-    m_drawn, o_drawn = m.any(axis=2), o.any(axis=2)
-    extra = np.argwhere(o_drawn & ~m_drawn)
-    assert not len(extra), f"{name}: pyfixedgl wrote pixels (x, y) Mesa did not: {extra[:, ::-1].tolist()}"
-    both = o_drawn & m_drawn
-    diff = np.abs(o - m).max(axis=2)
-    bad = np.argwhere(both & (diff > 1))
-    assert not len(bad), (f"{name}: colours differ by more than 1 LSB at (x, y) {bad[:, ::-1].tolist()}: "
-                          f"Mesa {m[both & (diff > 1)].tolist()}, ours {o[both & (diff > 1)].tolist()}")
-    missing = np.argwhere(m_drawn & ~o_drawn)
-    assert not len(missing), f"{name}: Mesa drew (x, y) {missing[:, ::-1].tolist()}, pyfixedgl did not"
+    assert_same_drawing(*robust[name], (W_R, H_R), name)

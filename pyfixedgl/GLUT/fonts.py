@@ -62,6 +62,19 @@ def _line_length(f, text):
     return max(sum(_advance(f, c) for c in line) for line in bytes(_codes(text)).split(b"\n"))
 
 
+def _walk(f, string, move):
+    """move(dx, dy) by each character's advance; a newline goes back to the line start and
+    down one line, as freeglut's glutBitmapString/glutStrokeString do."""
+    x = 0.0
+    for code in _codes(string):
+        if code == 10:
+            move(-x, -float(f.height))
+            x = 0.0
+        else:
+            move(float(_advance(f, code)), 0.0)
+            x += _advance(f, code)
+
+
 def _char_width(f, character):
     return sum(_advance(f, c) for c in _codes(character)[:1])
 
@@ -83,14 +96,7 @@ def glutBitmapString(font, string):
     f = _font(font, stroke=False)
     gl = _gl()
     if hasattr(gl, "glBitmap"):
-        x = 0.0
-        for code in _codes(string):
-            if code == 10:                    # freeglut: a newline returns to the line start
-                gl.glBitmap(0, 0, 0.0, 0.0, -x, -float(f.height), None)
-                x = 0.0
-            else:
-                gl.glBitmap(0, 0, 0.0, 0.0, float(_advance(f, code)), 0.0, None)
-                x += _advance(f, code)
+        _walk(f, string, lambda dx, dy: gl.glBitmap(0, 0, 0.0, 0.0, dx, dy, None))
 
 
 def glutBitmapWidth(font, character):
@@ -114,14 +120,7 @@ def glutStrokeCharacter(font, character):
 def glutStrokeString(font, string):
     f = _font(font, stroke=True)
     gl = _gl()
-    x = 0.0
-    for code in _codes(string):
-        if code == 10:
-            gl.glTranslatef(-x, -f.height, 0.0)
-            x = 0.0
-        else:
-            gl.glTranslatef(float(_advance(f, code)), 0.0, 0.0)
-            x += _advance(f, code)
+    _walk(f, string, lambda dx, dy: gl.glTranslatef(dx, dy, 0.0))
 
 
 def glutStrokeWidth(font, character):

@@ -125,6 +125,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
         if flat and inl[0] != tris[k, 2]:
             # copy the provoking vertex's (constant) colours to a duplicate of v[0]
             clip[nv] = clip[inl[0]]; win[nv] = win[inl[0]]; attr[nv] = attr[tris[k, 2]]
+            attr[nv, 7::8] = attr[inl[0], 7::8]   # the fog coordinate is not a flat attribute
             inl[0] = nv; nv += 1
         for i in range(2, cnt):
             out_t[nt, 0] = inl[i - 1]; out_t[nt, 1] = inl[i]; out_t[nt, 2] = inl[0]
@@ -189,7 +190,9 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
         if a:
             _interp(t0, i0, i1, clip, attr, win, nv, vp_scale, vp_trans)
             if flat:
+                fogc = attr[nv, 7::8].copy()   # the fog coordinate is not a flat attribute
                 attr[nv] = attr[i1]   # copy_flat: constant colours from the provoking (second) vertex
+                attr[nv, 7::8] = fogc
             j0 = nv; nv += 1
         if b:
             _interp(t1, i1, i0, clip, attr, win, nv, vp_scale, vp_trans)
