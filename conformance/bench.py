@@ -356,10 +356,14 @@ def _collect(res, out, errors):
 
 
 def run_cold(names, steps, tmp_root):
-    """First frame of pyfixedgl mesa in a fresh process: warm cache, then an empty one."""
+    """First frame of pyfixedgl mesa in a fresh process: warm cache (after an untimed priming
+    process), then an empty one."""
     out = {}
     for n in names:
         rec = {}
+        # prime: a fresh process draws the scene once, so the warm-cache run below finds
+        # every kernel it needs in the cache even if pyfixedgl's sources changed meanwhile
+        spawn(OURS, [dict(scene=n, frames=(0, 0.0, 0), tag=n)])
         for label in ("warm_cache", "empty_cache"):
             steps.tick(f"cold start {n} ({label.replace('_', ' ')})")
             cache = tempfile.mkdtemp(prefix="numba-empty-", dir=tmp_root) \
@@ -670,9 +674,10 @@ def goals(report):
         ours, ref = rs.get(OURS, {}), rs.get(REFERENCE, {})
         if ours.get("warm_median_ms") and ref.get("warm_median_ms"):
             ratio = ours["warm_median_ms"] / ref["warm_median_ms"]
+            ratio_min = ours["warm_min_ms"] / ref["warm_min_ms"]
             limit = 0.5 if bench_scenes.SCENES[name].immediate else 1.0
-            out.append((f"{name}: mesa mode <= {limit}x llvmpipe", f"{ratio:.2f}x",
-                        ratio <= limit))
+            out.append((f"{name}: mesa mode <= {limit}x llvmpipe (medians; fastest frames "
+                        f"in brackets)", f"{ratio:.2f}x ({ratio_min:.2f}x)", ratio <= limit))
     m = report.get("micro", {}).get(OURS, {})
     if "pair_us" in m:
         out.append(("glNormal3f + glVertex3f pair <= 0.5 us", f"{m['pair_us']:.3f} us",
@@ -710,17 +715,19 @@ def markdown(report):
                 "there are any)" if meta["shared_process"] else "= in a fresh process per scene")
              + "; *empty cache* = pyfixedgl mesa in a fresh process with an empty "
              "NUMBA_CACHE_DIR. Min = the fastest warm frame (less disturbed by other load on the machine). Errors are % exact pixels / max LSB / mean abs, of the last "
-             "frame. × llvmpipe = warm time over llvmpipe's.", "",
-             "| scene | renderer | warm ms | min ms | fps | × llvmpipe | first frame s | "
-             "first frame s, empty cache | peak MB | vs llvmpipe | vs exact |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+             "frame. × llvmpipe = warm time over llvmpipe's (median over median, and min over "
+             "min).", "",
+             "| scene | renderer | warm ms | min ms | fps | × llvmpipe | × llvmpipe (min) | "
+             "first frame s | first frame s, empty cache | peak MB | vs llvmpipe | vs exact |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"]
     cold = report.get("cold_start", {})
     for name, rs in report["scenes"].items():
         ref = rs.get(REFERENCE, {}).get("warm_median_ms")
+        ref_min = rs.get(REFERENCE, {}).get("warm_min_ms")
         for b in meta["backends"]:
             r = rs.get(b)
             if r is None:
-                lines.append(f"| {name} | {b} | failed | | | | | | | | |")
+                lines.append(f"| {name} | {b} | failed | | | | | | | | | |")
                 continue
             w = r.get("warm_median_ms")
             empty = (cold.get(name, {}).get("empty_cache", {}).get("first_frame_s")
@@ -731,7 +738,9 @@ def markdown(report):
             lines.append(
                 f"| {name} | {b} | {_f(w)} | {_f(r.get('warm_min_ms'))} | "
                 f"{_f(1e3 / w if w else None, '{:.1f}')} | "
-                f"{_f(w / ref if w and ref else None)} | {_f(first)} | {_f(empty)} | "
+                f"{_f(w / ref if w and ref else None)} | "
+                f"{_f(r['warm_min_ms'] / ref_min if w and ref_min else None)} | "
+                f"{_f(first)} | {_f(empty)} | "
                 f"{_f(r.get('peak_rss_mb'), '{:.0f}')} | {_err(r.get('vs_llvmpipe'))} | "
                 f"{_err(r.get('vs_exact'))} |")
     if report.get("micro"):

@@ -253,7 +253,7 @@ class Matrix:
     def translate(self, x, y, z):
         x, y, z = f32(x), f32(y), f32(z)
         m = self.m
-        for i in range(3):
+        for i in range(4):   # all four rows: the bottom row matters for a projective matrix
             m[12 + i] = m[i] * x + m[4 + i] * y + m[8 + i] * z + m[12 + i]
         self.flags |= FLAG_TRANSLATION
         self._changed()
@@ -261,7 +261,7 @@ class Matrix:
     def scale(self, x, y, z):
         x, y, z = f32(x), f32(y), f32(z)
         m = self.m
-        for i in range(3):
+        for i in range(4):
             m[i] *= x; m[4 + i] *= y; m[8 + i] *= z
         if abs(x - y) < f32(1e-8) and abs(x - z) < f32(1e-8):
             self.flags |= FLAG_UNIFORM_SCALE

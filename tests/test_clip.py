@@ -135,8 +135,8 @@ def test_flat_clipped_polygon_keeps_the_provoking_colour():
         A = rng.normal(size=(8, 4))
         tris, edges, clip, attr, win = run_clip(v, flat=True, A=A)
         prov = (v.astype(np.float64) @ A.T)[2]
-        for t in tris:
-            np.testing.assert_allclose(attr[t[2]], prov, rtol=1e-5, atol=1e-5)
+        for t in tris:      # colours (0-6) are flat; attribute 7 (the fog coordinate) is not
+            np.testing.assert_allclose(attr[t[2], :7], prov[:7], rtol=1e-5, atol=1e-5)
 
 
 def test_edge_flags_mark_only_original_edges():

@@ -40,11 +40,9 @@ def _set_light(func, light, pname, params, scalar_only):
     l = _light(c, light, func, args)
     if l is None:
         return
-    p = as_array(params, np.float32)
+    p = _params(params, scalar_only)
     if p.size == 0:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
-    if scalar_only and pname not in _SCALAR_LIGHT_PNAMES:
-        return gl_error(c, C.GL_INVALID_ENUM, func, args)
     m = c.modelview.m
     if pname in _COLOR_PNAMES:
         setattr(l, _COLOR_PNAMES[pname], as_float4(p, (0.0, 0.0, 0.0, 1.0)))
@@ -71,6 +69,15 @@ def _set_light(func, light, pname, params, scalar_only):
         l.attenuation[pname - C.GL_CONSTANT_ATTENUATION] = p[0]
     else:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
+
+
+def _params(params, scalar_only):
+    """The float parameters; the scalar entry points (glLightf, glMaterialf, glLightModelf)
+    pass (param, 0, 0, 0), as Mesa's _mesa_Lightf/_mesa_Materialf do, whatever the pname."""
+    p = as_array(params, np.float32)
+    if scalar_only and p.size:
+        return np.array([p[0], 0.0, 0.0, 0.0], np.float32)
+    return p
 
 
 def _warn_position3():
@@ -104,12 +111,13 @@ def glGetLightfv(light, pname):
         return l.eye_position.astype(np.float32)
     if pname == C.GL_SPOT_DIRECTION:
         return l.spot_direction.astype(np.float32)
+    # one-value queries come back as a float32 scalar, as PyOpenGL returns them
     if pname == C.GL_SPOT_EXPONENT:
-        return np.array([l.spot_exponent], np.float32)
+        return np.float32(l.spot_exponent)
     if pname == C.GL_SPOT_CUTOFF:
-        return np.array([l.spot_cutoff], np.float32)
+        return np.float32(l.spot_cutoff)
     if pname in (C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION):
-        return np.array([l.attenuation[pname - C.GL_CONSTANT_ATTENUATION]], np.float32)
+        return np.float32(l.attenuation[pname - C.GL_CONSTANT_ATTENUATION])
     gl_error(c, C.GL_INVALID_ENUM, glGetLightfv, (light, pname))
 
 
@@ -118,9 +126,9 @@ def _set_material(func, face, pname, params, scalar_only):
     args = (face, pname, params)
     if face not in _FACES:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
-    if pname not in _MATERIAL_ATTRS or (scalar_only and pname != C.GL_SHININESS):
+    if pname not in _MATERIAL_ATTRS:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
-    p = as_array(params, np.float32)
+    p = _params(params, scalar_only)
     if p.size == 0:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     if pname == C.GL_SHININESS:
@@ -173,15 +181,15 @@ def glGetMaterialfv(face, pname):
     f = 0 if face == C.GL_FRONT else 1
     attr = _MATERIAL_ATTRS[pname][0]
     v = c.material[f, attr].astype(np.float32)
-    return v[:1].copy() if pname == C.GL_SHININESS else v
+    return np.float32(v[0]) if pname == C.GL_SHININESS else v
 
 
-def _set_light_model(func, pname, params):
+def _set_light_model(func, pname, params, scalar_only=False):
     c = ctx()
     args = (pname, params)
     if not outside_begin_end(c, func, args):
         return
-    p = as_array(params, np.float32)
+    p = _params(params, scalar_only)
     if p.size == 0:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     if pname == C.GL_LIGHT_MODEL_AMBIENT:
@@ -191,23 +199,26 @@ def _set_light_model(func, pname, params):
     elif pname == C.GL_LIGHT_MODEL_TWO_SIDE:
         c.light_model_two_side = bool(p[0] != 0.0)
     elif pname == C.GL_LIGHT_MODEL_COLOR_CONTROL:
-        v = int(p[0])
-        if v not in (C.GL_SINGLE_COLOR, C.GL_SEPARATE_SPECULAR_COLOR):
+        # light.c compares the float exactly: params[0] == (GLfloat) GL_SINGLE_COLOR
+        if p[0] == np.float32(C.GL_SINGLE_COLOR):
+            c.light_model_color_control = C.GL_SINGLE_COLOR
+        elif p[0] == np.float32(C.GL_SEPARATE_SPECULAR_COLOR):
+            c.light_model_color_control = C.GL_SEPARATE_SPECULAR_COLOR
+        else:
             return gl_error(c, C.GL_INVALID_ENUM, func, args)
-        c.light_model_color_control = v
     else:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
 
 
 def glLightModelfv(pname, params): _set_light_model(glLightModelfv, pname, params)
-def glLightModelf(pname, param): _set_light_model(glLightModelf, pname, param)
+def glLightModelf(pname, param): _set_light_model(glLightModelf, pname, param, True)
 
 
 def glLightModeliv(pname, params):
     _set_light_model(glLightModeliv, pname, as_array(params, np.float64))
 
 
-def glLightModeli(pname, param): _set_light_model(glLightModeli, pname, param)
+def glLightModeli(pname, param): _set_light_model(glLightModeli, pname, param, True)
 
 
 def glColorMaterial(face, mode):

@@ -16,7 +16,7 @@ VERSION = b"1.5 pyfixedgl 0.1.0"
 
 
 def _mat(c, mode):
-    return c.stacks[mode][-1].m.astype(np.float64)
+    return c.stacks[mode][-1].m.astype(np.float64).reshape(4, 4)   # PyOpenGL returns (4, 4)
 
 
 # pname -> (function of the context giving a sequence of numbers, is_color)
@@ -110,7 +110,7 @@ def glGetIntegerv(pname):
 
 def glGetBooleanv(pname):
     v = _values(glGetBooleanv, pname)
-    return None if v is None else _shape(v != 0)
+    return None if v is None else _shape((v != 0).astype(np.uint8))   # PyOpenGL: GLboolean = uint8
 
 
 glGetFloat = glGetFloatv
@@ -121,6 +121,10 @@ glGetBoolean = glGetBooleanv
 
 def glGetError():
     c = ctx()
+    if c.in_begin_end:
+        # not allowed inside Begin/End: returns 0 and records GL_INVALID_OPERATION (Mesa)
+        c.record_error(C.GL_INVALID_OPERATION)
+        return C.GL_NO_ERROR
     err = c.error
     c.error = C.GL_NO_ERROR
     return err
@@ -149,6 +153,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         return _read_depth(c, x, y, width, height, type, args)
     if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
+    # PyOpenGL's glReadPixels sets GL_PACK_ALIGNMENT to 1 before reading (and leaves it so)
+    c.pack_alignment = 1
     fb = c.fb
     # GL rows are bottom-up; the colour buffer is stored top row first
     out = np.zeros((height, width, 4), np.uint8)
@@ -159,7 +165,9 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         out[y0 - y:y1 - y, x0 - x:x1 - x] = rows[:, x0:x1]
     px = out[:, :, _FORMATS[format]]
     if type == C.GL_FLOAT:
-        return px.astype(np.float32) / np.float32(255.0)
+        # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components)
+        comps = px.shape[2]
+        return (px.astype(np.float32) / np.float32(255.0)).reshape(width, height, comps)
     comps = px.shape[2]
     row = width * comps
     pad = (-row) % c.pack_alignment

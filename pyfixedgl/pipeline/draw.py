@@ -11,7 +11,11 @@ import numpy as np
 
 from .. import constants as C
 from . import assemble, clip, raster
-from .vertex import transform_kernel
+from .vertex import EXACT, MODES, transform_kernel
+
+# batches at least this large are shaded with the parallel vertex kernel (both cores);
+# below it the thread start-up costs more than it saves
+PARALLEL_MIN_VERTICES = 20000
 
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
@@ -32,7 +36,13 @@ def _derived_state(ctx, mats, color_varies):
     if len(planes) == 0:
         planes = np.zeros((1, 4), np.float32)
     scale, trans = ctx.viewport_xform()
-    derived = (key, transform_kernel(key), lights, invt, nscale, lm_amb, ctx.mvp(), ctx.modelview.m,
+    mode = MODES[ctx.mode]
+    mvp, mv = ctx.mvp(), ctx.modelview.m
+    if mode == EXACT:
+        # the GL formula in float64 (matrices as built, then promoted)
+        lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans = (
+            np.asarray(a, np.float64) for a in (lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans))
+    derived = (key + (mode,), None, lights, invt, nscale, lm_amb, mvp, mv,
                planes, scale, trans, ctx.raster_state())
     if not per_vertex_material:
         ctx.derived_cache = (cache_key, derived)
@@ -42,9 +52,12 @@ def _derived_state(ctx, mats, color_varies):
 def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
     two-sidedness and the raster state."""
-    key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
+    key, _, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
         _derived_state(ctx, mats, color_varies)
     n = len(pos)
+    kern = transform_kernel(key + (n >= PARALLEL_MIN_VERTICES,))
+    if key[-1] == EXACT:
+        pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
     clip_pos = np.empty((n, 4), np.float32)
     win = np.empty((n, 4), np.float32)
     mask = np.empty(n, np.int32)
@@ -79,7 +92,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         return (a[:, :8], a[:, 8:]) if two else (a, None)
 
     if mode in POINT_MODES:
-        pts = idx[mask[idx] == 0]      # clip_point: any clip bit drops the point
+        pts = idx[(mask[idx] == 0) & np.isfinite(win[idx, :2]).all(axis=1)]   # clip_point
         f, b = split(attr)
         raster.draw_points(fb, rs, win, f, b, pts)
         return
@@ -88,6 +101,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         if pipeline_path:
             segs, clip_pos, attr, win = clip.clip_lines(segs, mask, clip_pos, attr, win, planes, scale, trans,
                                                          rs.flat)
+        segs = segs[np.isfinite(win[:, :2]).all(axis=1)[segs].all(axis=1)]
         f, b = split(attr)
         raster.draw_lines(fb, rs, win, f, b, segs)
         return
@@ -98,6 +112,10 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     if pipeline_path:
         tris, edges, clip_pos, attr, win = clip.clip_triangles(tris, edges, mask, clip_pos, attr, win, planes,
                                                                 scale, trans, rs.flat)
+    finite = np.isfinite(win[:, :2]).all(axis=1)
+    if not finite.all():
+        keep = finite[tris].all(axis=1)       # a NaN or infinite window position draws nothing
+        tris, edges = tris[keep], edges[keep]
     f, b = split(attr)
     front_mode, back_mode = ctx.polygon_mode
     if front_mode == C.GL_FILL and back_mode == C.GL_FILL:

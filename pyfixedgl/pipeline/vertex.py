@@ -35,6 +35,7 @@ import numpy as np
 from numba import njit
 
 from .arith import F, ONE, ZERO, dp3, rsq, lp_pow, fma
+from numba import prange
 
 POSITIONAL, SPOT, ATTENUATED, SPECULAR, SHININESS = 1, 2, 4, 8, 16
 CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION = 1, 2, 4, 8
@@ -58,7 +59,37 @@ def mat_attr(color_material, cm_faces, mats, mi, face, attr, color, c):
     return mats[mi, face, attr, c]
 
 @njit(cache=True, error_model="numpy", inline="always")
-def light_side(color_material, cm_faces, separate_specular, sign, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+def clamp01(v):
+    """do_clamp_vertex_color (lp_build_clamp): [0, 1]; a NaN comes out as 1, as on llvmpipe."""
+    return ZERO if v < ZERO else (v if v < ONE else ONE)
+
+
+# arithmetic modes (design.md section 4)
+MESA, EXACT, FAST = 0, 1, 2
+MODES = {"mesa": MESA, "exact": EXACT, "fast": FAST}
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def mode_pow(mode, x, y):
+    """POW: llvmpipe's polynomial (mesa), the C library's (fast), or the GL formula's
+    with 0^0 = 1 in float64 (exact)."""
+    if mode == MESA:
+        return lp_pow(x, y)
+    if x == 0.0 and y == 0.0:
+        return x * ZERO + ONE
+    return x ** y
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def mode_fma(mode, a, b, c):
+    """The viewport's fused multiply-add (llvm.fmuladd on an FMA host) or a plain one."""
+    if mode == MESA:
+        return fma(a, b, c)
+    return a * b + c
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def light_side(mode, color_material, cm_faces, separate_specular, sign, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
                mats, mi, face, color, base, out):
     """Add one light's ambient, diffuse and specular terms into out[base:base+3] (COL0) and
     out[base+4:base+7] (COL1) for one face. ``sign`` is -1 for the back face."""
@@ -70,8 +101,9 @@ def light_side(color_material, cm_faces, separate_specular, sign, nx, ny, nz, vp
     else:
         ndoth = ndotl       # dots.xyzw = N.L (ffvertex_prog: no half vector needed)
         expo = ndotl
-    # LIT (prog_to_nir.c ptn_lit) or the degenerate form (emit_degenerate_lit)
-    if has_att or shin_nonzero:
+    # LIT (prog_to_nir.c ptn_lit) or the degenerate form (emit_degenerate_lit); Mesa's
+    # LIT with attenuation and shininess 0 gives (N.L)^(N.L), the GL formula 0^0 = 1
+    if shin_nonzero or (has_att and mode != EXACT):
         diff = ndotl if ndotl > ZERO else ZERO
         spec = ZERO
         if ndotl > ZERO and (kind & SPECULAR):
@@ -80,13 +112,16 @@ def light_side(color_material, cm_faces, separate_specular, sign, nx, ny, nz, vp
                 e = F(128.0)
             if e < F(-128.0):
                 e = F(-128.0)
-            spec = lp_pow(ndoth if ndoth > ZERO else ZERO, e)
+            spec = mode_pow(mode, ndoth if ndoth > ZERO else ZERO, e)
         if has_att:
             diff = diff * att
             spec = spec * att
     else:
         diff = ndotl if ndotl > ZERO else ZERO
         spec = ONE if ZERO < ndotl else ZERO
+        if has_att:
+            diff = diff * att
+            spec = spec * att
     sb = base + 4 if separate_specular else base
     for c in range(3):
         amb = lights[li, L_AMB + c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, color, c)
@@ -110,7 +145,8 @@ def transform_kernel(key):
 
 
 def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
-                 light_kinds, color_material, cm_faces, user_planes, fog=0):
+                 light_kinds, color_material, cm_faces, user_planes, fog=0, mode=MESA, parallel=False):
+    MODE = mode
     NL = len(light_kinds)
     KINDS = light_kinds if NL else (0,)
     # get_eye_position (MUL/MAD chain): for lighting, and for the radial fog distance;
@@ -119,11 +155,12 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     NEED_V = LIT_V or fog == 3
     NFACES = 2 if two_side else 1
 
-    @njit(cache=True, error_model="numpy")
+    # vertices are independent: a large batch is shaded on all cores (same results)
+    @njit(cache=True, error_model="numpy", parallel=parallel)
     def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
                planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back):
         n = pos.shape[0]
-        for i in range(n):
+        for i in prange(n):
             x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
             # hpos = MAD(w,c3, MAD(z,c2, MAD(y,c1, x*c0))) with c_i the columns of P*MV
             cx = ((x * mvp[0] + y * mvp[4]) + z * mvp[8]) + w * mvp[12]
@@ -146,9 +183,9 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             clipmask[i] = m
             # viewport (draw_llvm.c generate_viewport): fma(pos * (1/w), scale, translate)
             oow = ONE / cw
-            win[i, 0] = fma(cx * oow, vp_scale[0], vp_trans[0])
-            win[i, 1] = fma(cy * oow, vp_scale[1], vp_trans[1])
-            win[i, 2] = fma(cz * oow, vp_scale[2], vp_trans[2])
+            win[i, 0] = mode_fma(MODE, cx * oow, vp_scale[0], vp_trans[0])
+            win[i, 1] = mode_fma(MODE, cy * oow, vp_scale[1], vp_trans[1])
+            win[i, 2] = mode_fma(MODE, cz * oow, vp_scale[2], vp_trans[2])
             win[i, 3] = oow
 
             # eye-space vertex position, needed for positional lights, the local viewer, radial fog
@@ -168,7 +205,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
             if not lighting:
                 for c in range(4):
                     v = col[i, c]
-                    out_front[i, c] = min(max(v, ZERO), ONE)
+                    out_front[i, c] = clamp01(v)
                 out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
                 continue
             # normal (ffvertex_prog.c get_transformed_normal)
@@ -217,7 +254,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
                             lights[li, L_SPOTDIR + 2])
                     slt = ONE if lights[li, L_COSCUT] < s else ZERO
-                    att = slt * lp_pow(abs(s), lights[li, L_SPOTEXP])
+                    att = slt * mode_pow(MODE, abs(s), lights[li, L_SPOTEXP])
                     has_att = True
                 if (kind & ATTENUATED) and (kind & POSITIONAL):
                     # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
@@ -243,16 +280,16 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                         hx = vpx; hy = vpy; hz = vpz + ONE
                         r = rsq(dp3(hx, hy, hz, hx, hy, hz))
                         hx = hx * r; hy = hy * r; hz = hz * r
-                light_side(color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+                light_side(MODE, color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
                            mats, mi, 0, colr, 0, out_front[i])
                 if two_side:
-                    light_side(color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
+                    light_side(MODE, color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
                                li, mats, mi, 1, colr, 0, out_back[i])
             # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
             for face in range(NFACES):
                 out = out_front if face == 0 else out_back
                 for c in range(7):
                     v = out[i, c]
-                    out[i, c] = min(max(v, ZERO), ONE)
+                    out[i, c] = clamp01(v)
                 out[i, 7] = fogc
     return kernel
