@@ -352,7 +352,7 @@ def _collect(res, out, errors):
         out.setdefault(r["tag"], {})[r["backend"]] = r
     for e in res["errors"]:
         errors.append(e)
-        log(f"      ERROR {e['backend']} {e.get('scene')}: {e['trace'].splitlines()[-1]}")
+        log(f"      ERROR {e['backend']} {e.get('scene')}: {_error_summary(e['trace'])}")
 
 
 def run_cold(names, steps, tmp_root):
@@ -474,12 +474,12 @@ def _git_state():
     def git(*a):
         try:
             return subprocess.run(["git", *a], cwd=ROOT, capture_output=True, text=True,
-                                  timeout=20).stdout.strip()
+                                  timeout=20).stdout
         except (OSError, subprocess.SubprocessError):
             return ""
     dirty = git("status", "--porcelain", "--", "pyfixedgl")
-    return {"head": git("rev-parse", "--short", "HEAD"),
-            "pyfixedgl_dirty": [l[3:] for l in dirty.splitlines()]}
+    return {"head": git("rev-parse", "--short", "HEAD").strip(),
+            "pyfixedgl_dirty": [l[3:] for l in dirty.splitlines() if len(l) > 3]}
 
 
 class _Steps:
@@ -643,8 +643,9 @@ def plot_scaling(kind, data, path):
     for b, c in data["curves"].items():
         f = c["fit"]
         if log_:
+            unit = "ns/tri" if kind == "triangles" else "ns/px"
             slope = (f"k {f.get('power_exponent', float('nan')):.2f}, "
-                     f"{1e6 * f.get('linear_ms_per_unit', float('nan')):.3g} ns/unit, "
+                     f"{1e6 * f.get('linear_ms_per_unit', float('nan')):.3g} {unit}, "
                      f"R2 {f.get('linear_r2', float('nan')):.3f}")
         else:
             slope = (f"{f.get('linear_ms_per_unit', float('nan')):.3f} ms/light, "
@@ -699,6 +700,16 @@ def goals(report):
     return out
 
 
+def _error_summary(text):
+    """The exception line of a traceback (and the line after it), without ANSI colours."""
+    import re
+    lines = [l.strip() for l in re.sub(r"\x1b\[[0-9;]*m", "", text).splitlines() if l.strip()]
+    for i in range(len(lines) - 1, -1, -1):
+        if re.match(r"^[\w.]*(Error|Exception)\b.*:", lines[i]):
+            return " ".join(lines[i:i + 2])[:400].replace("|", "\\|")
+    return (lines[-1] if lines else "?")[:400].replace("|", "\\|")
+
+
 def markdown(report):
     meta = report["meta"]
     lines = [f"# pyfixedgl benchmark ({'quick' if meta['quick'] else 'full'} set)", "",
@@ -707,8 +718,8 @@ def markdown(report):
              f"Commit {meta['git']['head']}"
              + (f" with uncommitted changes in {', '.join(meta['git']['pyfixedgl_dirty'])}"
                 if meta["git"]["pyfixedgl_dirty"] else "") + ". "
-             f"Mesa: {meta.get('mesa_version', '?')}. PyOpenGL error checking "
-             f"{meta.get('pyopengl_error_checking')} (its default).", "",
+             f"Mesa: {meta.get('mesa_version', 'not run')}. PyOpenGL error checking "
+             f"{meta.get('pyopengl_error_checking', 'n/a')} (its default).", "",
              "Warm = median frame time (draw + glFinish) after the first frame. First frame "
              + ("= that scene's first frame in a process shared by all scenes of the renderer "
                 "(pyfixedgl mesa's first frame column comes from the cold-start runs where "
@@ -743,6 +754,15 @@ def markdown(report):
                 f"{_f(first)} | {_f(empty)} | "
                 f"{_f(r.get('peak_rss_mb'), '{:.0f}')} | {_err(r.get('vs_llvmpipe'))} | "
                 f"{_err(r.get('vs_exact'))} |")
+    info = report.get("scene_info", {})
+    if info:
+        lines += ["", "Scenes (* = immediate mode, goal <= 0.5x llvmpipe):", ""]
+        for name, i in info.items():
+            r = next(iter(report["scenes"].get(name, {}).values()), {})
+            size = f"{r['width']}x{r['height']}" if "width" in r else ""
+            tris = f", {r['triangles']:,} triangles" if r.get("triangles") else ""
+            lines.append(f"- `{name}`{' *' if i['immediate'] else ''}: {i['description']} "
+                         f"({size}{tris})")
     if report.get("micro"):
         lines += ["", "## Micro-benchmark: glNormal3f + glVertex3f inside glBegin/glEnd", "",
                   "| renderer | µs per pair (loop) | minus empty loop | incl. glEnd + glFinish "
@@ -791,13 +811,31 @@ def markdown(report):
     if report.get("errors"):
         lines += ["", "## Errors", ""]
         for e in report["errors"]:
-            msg = (e.get("error") or e.get("trace", "")).strip().splitlines()
-            lines.append(f"- {e.get('backend')} {e.get('scene', '')}: "
-                         f"{msg[-1] if msg else '?'}")
+            lines.append(f"- {e.get('backend')} {e.get('scene') or ''}: "
+                         f"{_error_summary(e.get('error') or e.get('trace', ''))}")
     plots = report.get("plots", [])
     if plots:
         lines += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots]
     return "\n".join(lines) + "\n"
+
+
+def write_outputs(report, out):
+    """Plots, the goals, bench.json and bench.md in ``out``; returns the Markdown."""
+    plots = []
+    try:
+        plot_time_vs_error(report["scenes"], out / "time_vs_error.png")
+        plots.append("time_vs_error.png")
+        for kind, data in report.get("scaling", {}).items():
+            plot_scaling(kind, data, out / f"scaling_{kind}.png")
+            plots.append(f"scaling_{kind}.png")
+    except Exception:                                            # noqa: BLE001
+        log("plotting failed:\n" + traceback.format_exc())
+    report["plots"] = plots
+    report["goals"] = [{"goal": g, "measured": v, "met": ok} for g, v, ok in goals(report)]
+    (out / "bench.json").write_text(json.dumps(report, indent=1))
+    md = markdown(report)
+    (out / "bench.md").write_text(md)
+    return md
 
 
 # =========================================================================== main
@@ -806,6 +844,8 @@ def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m conformance.bench", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--worker", help=argparse.SUPPRESS)
+    p.add_argument("--from-json", type=Path, metavar="JSON",
+                   help="only redraw the plots and bench.md of a saved bench.json (in its folder)")
     p.add_argument("--quick", action="store_true", help="the quick set (about a minute)")
     p.add_argument("--scenes", nargs="*", help="scene names (default: the set's scenes)")
     p.add_argument("--backends", nargs="*", choices=BACKENDS, help="default: all five")
@@ -820,6 +860,9 @@ def main(argv=None):
     args = p.parse_args(argv)
     if args.worker:
         return worker(args.worker)
+    if args.from_json:
+        print(write_outputs(json.loads(args.from_json.read_text()), args.from_json.parent))
+        return 0
 
     cfg = QUICK if args.quick else FULL
     args.out = args.out or (OUT / "quick" if args.quick else OUT)
@@ -874,20 +917,7 @@ def main(argv=None):
               "scene_info": {n: {"description": bench_scenes.SCENES[n].description,
                                  "immediate": bench_scenes.SCENES[n].immediate}
                              for n in names}}
-    plots = []
-    try:
-        plot_time_vs_error(scenes, args.out / "time_vs_error.png")
-        plots.append("time_vs_error.png")
-        for kind, data in scaling.items():
-            plot_scaling(kind, data, args.out / f"scaling_{kind}.png")
-            plots.append(f"scaling_{kind}.png")
-    except Exception:                                            # noqa: BLE001
-        log("plotting failed:\n" + traceback.format_exc())
-    report["plots"] = plots
-    report["goals"] = [{"goal": g, "measured": v, "met": ok} for g, v, ok in goals(report)]
-    (args.out / "bench.json").write_text(json.dumps(report, indent=1))
-    md = markdown(report)
-    (args.out / "bench.md").write_text(md)
+    md = write_outputs(report, args.out)
     log(f"bench: done in {meta['wall_s']:.0f} s -> {args.out / 'bench.md'}")
     print(md)
     return 0

@@ -134,6 +134,10 @@ class Context:
         self.hints = {}
         from .api.fog import FogState
         self.fog = FogState()           # glFog state (api/fog.py); GL_FOG itself is in caps
+        from .api.pixels import RasterPosState, UnpackState
+        self.raster_pos = RasterPosState()   # glRasterPos/glWindowPos/glBitmap (api/pixels.py)
+        self.unpack_store = UnpackState()    # GL_UNPACK_* but the alignment (api/pixels.py)
+        self.pixel_zoom = (1.0, 1.0)         # glPixelZoom
         # glBegin/glEnd
         self.in_begin_end = False
         self.batch = None

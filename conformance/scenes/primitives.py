@@ -163,3 +163,35 @@ scene(96, 96, name="polygon_mode_line")(_polygon_mode("LINE", "LINE"))
 scene(96, 96, name="polygon_mode_point")(_polygon_mode("POINT", "POINT", point_size=3.0))
 scene(96, 96, name="polygon_mode_fill_front_line_back")(_polygon_mode("FILL", "LINE",
                                                                       line_width=2.0))
+
+
+# ------------------------------------------------------------------ strips buffered together
+STRIP_A = [(-0.9, -0.6), (-0.9, 0.6), (-0.3, -0.55), (-0.35, 0.65), (0.2, -0.5), (0.15, 0.7)]
+STRIP_CLIPPED = [(0.3, -0.5), (0.35, 0.6), (0.8, -0.45), (0.85, 0.55), (1.3, -0.4), (1.25, 0.5)]
+
+
+def _strips(in_list):
+    """Quads and strips in separate glBegin/glEnd pairs with no state change between them
+    (vbo buffers them as one vertex buffer of several primitives, not merged across the
+    strip): the clipped quads take the pipeline path, the unclipped ones must not."""
+    def draw(gl):
+        clear(gl, depth=False)
+        ortho(gl)
+        if in_list:
+            lst = gl.glGenLists(1)
+            gl.glNewList(lst, gl.GL_COMPILE)
+        draw_mode(gl, "QUADS", [v for q in QUAD_GRID[:3] for v in q])   # unclipped: split 0-2
+        draw_mode(gl, "QUAD_STRIP", STRIP_A)
+        draw_mode(gl, "QUADS", CLIPPED_QUAD)          # its own draw: only it is split 1-3
+        draw_mode(gl, "QUAD_STRIP", STRIP_CLIPPED)
+        draw_mode(gl, "TRIANGLE_STRIP", [(x, y - 0.3) for x, y in STRIP_A])
+        draw_mode(gl, "LINE_STRIP", [(x, y + 0.2) for x, y in STRIP_CLIPPED])
+        draw_mode(gl, "QUAD_STRIP", [(x + 0.1, y * 0.5) for x, y in STRIP_A])
+        if in_list:
+            gl.glEndList()
+            gl.glCallList(lst)
+    return draw
+
+
+scene(96, 96, name="strips_buffered_one_clipped")(_strips(False))
+scene(96, 96, name="strips_display_list_one_clipped")(_strips(True))

@@ -24,6 +24,8 @@ from ..api import fog as _fog
 from ..api.attrib import *  # noqa: F401,F403
 from ..api.evaluators import *  # noqa: F401,F403
 from ..api import attrib as _atb, evaluators as _ev
+from ..api.pixels import *  # noqa: F401,F403
+from ..api import pixels as _px
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -59,6 +61,7 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
+__all__ = sorted(set(__all__ + _public(_px)))
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -72,6 +75,7 @@ _NOT_COMPILED = {
     "glVertexPointerf", "glNormalPointerf", "glColorPointerf",
 }
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
+_NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf"))   # record themselves (api/pixels.py)
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 
 

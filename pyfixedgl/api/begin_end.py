@@ -24,10 +24,11 @@ class Batch:
     """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), a
     normal per vertex, and the colour and material as *runs* (first vertex, value), since
     they change far less often than vertices."""
-    __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies")
+    __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims")
 
     def __init__(self, mode, material, color):
         self.mode = mode
+        self.prims = None     # [(mode, first, count)] once ended
         self.pos = []
         self.nrm = []
         self.col_runs = [(0, color)]
@@ -54,9 +55,24 @@ def glBegin(mode):
 _MERGEABLE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
 
 
+def add_prim(prims, mode, first, count):
+    """vbo_exec_End / vbo_save: append a primitive to a vertex buffer's list, merged into
+    the previous one when vbo_merge_draws allows (same independent-primitive mode, the
+    previous one whole)."""
+    if prims:
+        lm, lf, lc = prims[-1]
+        unit = _MERGEABLE.get(mode)
+        if lm == mode and unit and lc % unit == 0 and lf + lc == first:
+            prims[-1] = (lm, lf, lc + count)
+            return
+    prims.append((mode, first, count))
+
+
 def _merge(a, b):
-    """Append batch ``b`` to the pending batch ``a`` (one draw, as vbo's merged prim)."""
+    """Append batch ``b`` to the pending batch ``a``: vbo buffers the vertices of
+    consecutive glBegin/glEnd pairs until a state change, then draws them in one go."""
     n, off = a.vertex_count(), len(a.mats)
+    add_prim(a.prims, b.mode, n, b.vertex_count())
     a.pos.extend(b.pos); a.nrm.extend(b.nrm)
     a.col_runs.extend((s + n, v) for s, v in b.col_runs)
     a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
@@ -79,16 +95,16 @@ def glEnd():
     c.batch = None
     if b.pos and getattr(c, "list_ops", None) is not None:
         from .lists import record_primitive
+        b.prims = [(b.mode, 0, b.vertex_count())]
         record_primitive(c, Primitive.from_batch(b))
         if not c.list_execute:
             b.pos = []
     if b.pos:
         p = c.pending
-        unit = _MERGEABLE.get(b.mode)
-        if p is not None and p.mode == b.mode and unit and (len(p.pos) // 4) % unit == 0:
+        if p is not None:        # no state change since it was buffered (that would flush)
             _merge(p, b)
         else:
-            c.flush_vertices(reset_format=False)
+            b.prims = [(b.mode, 0, b.vertex_count())]
             c.pending = b
         if b.color_varies:
             c.vertex_format.add("color")
@@ -104,11 +120,14 @@ class Primitive:
     ``mats`` holds the material snapshots the vertices index (``mat_index``); snapshot 0
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
-    __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices")
+    __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
+                 "cache")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
-                 indices=None):
+                 indices=None, prims=None):
         self.mode, self.pos, self.nrm, self.col = mode, pos, nrm, col
+        self.prims = prims if prims is not None else [(mode, 0, len(pos))]
+        self.cache = {}       # assembled index lists, reused when a display list replays
         self.color_varies = color_varies
         self.mats = material[None].copy() if mats is None else mats
         self.mat_index = np.zeros(len(pos), np.int32) if mat_index is None else mat_index
@@ -124,7 +143,7 @@ class Primitive:
             mat_index = np.zeros_like(mat_index)
         col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
         return cls(b.mode, np.array(b.pos, np.float32).reshape(-1, 4), np.array(b.nrm, np.float32).reshape(-1, 3),
-                   col, b.color_varies, None, mat_index, mats)
+                   col, b.color_varies, None, mat_index, mats, prims=b.prims)
 
     def rebased(self, material):
         """The snapshots with the attributes unchanged since glBegin taken from ``material``."""
@@ -134,9 +153,12 @@ class Primitive:
         return np.where(changed, self.mats, material[None])
 
     def draw(self, c, material=None):
+        """Draw now; ``material`` (display-list replay) rebases the snapshots, and the
+        replay draws indexed, as Mesa's compiled vertex lists do."""
         mats = self.mats if material is None else self.rebased(material)
         _draw.draw(c, self.mode, self.pos, self.nrm, self.col, self.mat_index, mats, self.color_varies,
-                   self.indices)
+                   self.indices, self.prims if self.indices is None else None, self.cache,
+                   indexed=material is not None)
 
 
 def draw_batch(c, b):

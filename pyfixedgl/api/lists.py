@@ -18,7 +18,6 @@ from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 
 MAX_LIST_NESTING = 64      # Mesa's MAX_LIST_NESTING
-_MERGEABLE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
 
 
 def _store(c):
@@ -58,22 +57,24 @@ def _sync_current(c):
 
 
 def record_primitive(c, prim):
-    """Append a batch to the list being compiled, merging with the previous one like vbo_save."""
+    """Append a batch to the list being compiled.  Consecutive batches with nothing
+    recorded between them share one vertex list, as in Mesa's vbo_save (merged where
+    vbo_merge_draws allows), so a replay shades them in one pass."""
     ops = c.list_ops
     if ops and ops[-1][0] == "prim" and _current_tuple(c) == c.list_last_current:
         last = ops[-1][1]
-        unit = _MERGEABLE.get(prim.mode)
-        if (last.mode == prim.mode and unit and last.indices is None and prim.indices is None
-                and len(last.pos) % unit == 0):
-            from .begin_end import Primitive
-            off = len(last.mats)
+        if last.indices is None and prim.indices is None:
+            from .begin_end import Primitive, add_prim
+            n, off = len(last.pos), len(last.mats)
+            prims = list(last.prims)
+            for mode, first, count in prim.prims:
+                add_prim(prims, mode, first + n, count)
             ops[-1] = ("prim", Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
                                          np.concatenate([last.nrm, prim.nrm]),
                                          np.concatenate([last.col, prim.col]),
                                          last.color_varies or prim.color_varies, None,
                                          np.concatenate([last.mat_index, prim.mat_index + off]),
-                                         np.concatenate([last.mats, prim.mats])))
-            c.list_post_current = None
+                                         np.concatenate([last.mats, prim.mats]), prims=prims))
             return
     ops.append(("prim", prim))
 

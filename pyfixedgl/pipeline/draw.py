@@ -70,53 +70,120 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
     return clip_pos, win, mask, attr, scale, trans, planes, two, rs
 
 
-def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None):
-    """Draw ``mode`` from per-vertex arrays; ``indices`` (int32) for indexed draws."""
+class _Stream:
+    """The shaded vertices of one draw; clipping appends new vertices to them."""
+    __slots__ = ("clip", "win", "mask", "attr", "two")
+
+    def __init__(self, clip_pos, win, mask, attr, two):
+        self.clip, self.win, self.mask, self.attr, self.two = clip_pos, win, mask, attr, two
+
+    def colors(self):
+        a = self.attr
+        return (a[:, :8], a[:, 8:]) if self.two else (a, None)
+
+
+def _kind(mode):
+    return 0 if mode in POINT_MODES else (1 if mode in LINE_MODES else 2)
+
+
+def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None, prims=None,
+         cache=None, indexed=False):
+    """Draw from per-vertex arrays.
+
+    ``indices`` (int32) for an indexed draw of ``mode``; ``prims`` a sequence of
+    (mode, first, count) sub-primitives sharing the vertex arrays (a display list's
+    vertex list): the vertices are shaded once for all of them, and each sub-primitive
+    decides its own clipped/unclipped path as a separate draw would.  ``cache`` (a dict)
+    keeps assembled index lists between replays.  ``indexed``: the vertices are drawn as
+    an indexed draw, as Mesa's vbo_save compiles display lists (compile_vertex_list builds
+    an index buffer), which splits quads as lp_setup_draw_elements does."""
     n = len(pos)
     if n == 0:
         return
     clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(ctx, pos, nrm, col, mat_index, mats,
                                                                       color_varies)
+    s = _Stream(clip_pos, win, mask, attr, two)
+    if prims is None:
+        prims = ((mode, 0, n),)
+    # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
+    # together, in order
+    k = 0
+    while k < len(prims):
+        j = k
+        while j + 1 < len(prims) and _kind(prims[j + 1][0]) == _kind(prims[k][0]):
+            j += 1
+        _draw_group(ctx, rs, s, prims[k:j + 1], indices, planes, scale, trans, cache, indexed)
+        k = j + 1
+
+
+def _pipeline_flags(ctx, s, group, indices):
+    """draw_pt_fetch_shade_pipeline_llvm.c: a draw takes the pipeline path when any of its
+    vertices is clipped, or (triangles) when a polygon mode is not GL_FILL."""
+    unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL)
+    flags = []
+    for mode, first, count in group:
+        used = s.mask[indices] if indices is not None else s.mask[first:first + count]
+        flags.append(bool(used.any()) or (unfilled and _kind(mode) == 2))
+    return tuple(flags)
+
+
+def _assemble(group, indices, flat, flags, cache, indexed=False):
+    key = (group[0][1], flat, flags)      # groups of one primitive are told apart by their start
+    if cache is not None and key in cache:
+        return cache[key]
+    parts, edges = [], []
+    for (mode, first, count), pipeline in zip(group, flags):
+        kind = _kind(mode)
+        if kind == 0:
+            p = np.arange(first, first + count, dtype=np.int32) if indices is None else indices
+        elif kind == 1:
+            idx = np.arange(first, first + count, dtype=np.int32) if indices is None else indices
+            p = idx[assemble.lines(mode, len(idx))]
+        else:
+            if indices is None:
+                p, e = assemble.triangles(mode, count, flat, pipeline, indexed)
+                p = p + np.int32(first)
+            else:
+                p, e = assemble.index_triangles(mode, indices, flat, pipeline)
+            edges.append(e)
+        parts.append(p)
+    out = (np.concatenate(parts), np.concatenate(edges) if edges else None)
+    if cache is not None:
+        cache[key] = out
+    return out
+
+
+def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed=False):
     fb = ctx.fb
-    idx = np.arange(n, dtype=np.int32) if indices is None else indices.astype(np.int32)
-    if indices is not None:
-        used = mask[idx] if len(idx) else mask[:0]
-    else:
-        used = mask
-    # draw_pt_fetch_shade_pipeline_llvm.c: any clipped vertex, or an unfilled polygon mode
-    # (lp_state_rasterizer.c need_pipeline), sends the whole batch down the draw pipeline
-    unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) and mode not in POINT_MODES + LINE_MODES
-    pipeline_path = bool(used.any()) or unfilled
-
-    def split(a):
-        return (a[:, :8], a[:, 8:]) if two else (a, None)
-
-    if mode in POINT_MODES:
-        pts = idx[(mask[idx] == 0) & np.isfinite(win[idx, :2]).all(axis=1)]   # clip_point
-        f, b = split(attr)
-        raster.draw_points(fb, rs, win, f, b, pts)
+    kind = _kind(group[0][0])
+    flags = _pipeline_flags(ctx, s, group, indices)
+    prims, edges = _assemble(group, indices, rs.flat, flags, cache, indexed)
+    if kind == 0:
+        pts = prims[(s.mask[prims] == 0) & np.isfinite(s.win[prims, :2]).all(axis=1)]   # clip_point
+        f, b = s.colors()
+        raster.draw_points(fb, rs, s.win, f, b, pts)
         return
-    if mode in LINE_MODES:
-        segs = idx[assemble.lines(mode, len(idx))]
-        if pipeline_path:
-            segs, clip_pos, attr, win = clip.clip_lines(segs, mask, clip_pos, attr, win, planes, scale, trans,
-                                                         rs.flat)
-        segs = segs[np.isfinite(win[:, :2]).all(axis=1)[segs].all(axis=1)]
-        f, b = split(attr)
-        raster.draw_lines(fb, rs, win, f, b, segs)
+    if kind == 1:
+        segs = prims
+        if any(flags):
+            segs, s.clip, s.attr, s.win = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win, planes, scale,
+                                                           trans, rs.flat)
+        segs = segs[np.isfinite(s.win[:, :2]).all(axis=1)[segs].all(axis=1)]
+        f, b = s.colors()
+        raster.draw_lines(fb, rs, s.win, f, b, segs)
         return
-    if indices is None:
-        tris, edges = assemble.triangles(mode, n, rs.flat, pipeline_path)
-    else:
-        tris, edges = assemble.index_triangles(mode, idx, rs.flat, pipeline_path)
-    if pipeline_path:
-        tris, edges, clip_pos, attr, win = clip.clip_triangles(tris, edges, mask, clip_pos, attr, win, planes,
-                                                                scale, trans, rs.flat)
+    tris = prims
+    if any(flags):
+        # the clipper passes unclipped triangles through untouched, so one call serves all
+        tris, edges, s.clip, s.attr, s.win = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr, s.win,
+                                                                  planes, scale, trans, rs.flat)
+        s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
+    win = s.win
     finite = np.isfinite(win[:, :2]).all(axis=1)
     if not finite.all():
         keep = finite[tris].all(axis=1)       # a NaN or infinite window position draws nothing
         tris, edges = tris[keep], edges[keep]
-    f, b = split(attr)
+    f, b = s.colors()
     front_mode, back_mode = ctx.polygon_mode
     if front_mode == C.GL_FILL and back_mode == C.GL_FILL:
         raster.draw_triangles(fb, rs, win, f, b, tris)

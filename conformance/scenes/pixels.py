@@ -1,0 +1,315 @@
+"""Pixel rectangles: glRasterPos / glWindowPos, glBitmap and glDrawPixels, with the
+unpack state, the raster position's transform, clipping and lighting, pixel zoom and the
+per-fragment operations that apply to them."""
+import numpy as np
+
+from conformance.scenes import scene
+from conformance.scenes._common import clear, frustum, light, material, pixel_ortho
+
+W = H = 64
+RNG_SEED = 7
+
+
+def _pattern(width, height, seed, align=1):
+    """A bitmap of ``width`` x ``height`` bits, rows padded to ``align`` bytes."""
+    rng = np.random.default_rng(seed)
+    row = -(-((width + 7) // 8) // align) * align
+    return rng.integers(0, 256, size=row * height, dtype=np.uint8)
+
+
+def _glyph_grid(gl, xorigs, yorigs, positions):
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    k = 0
+    for (x, y) in positions:
+        gl.glColor3f(0.2 + 0.1 * (k % 7), 1.0 - 0.08 * (k % 9), 0.3 + 0.05 * (k % 5))
+        gl.glRasterPos2f(x, y)
+        xo, yo = xorigs[k % len(xorigs)], yorigs[k % len(yorigs)]
+        gl.glBitmap(7, 6, xo, yo, 0.0, 0.0, _pattern(7, 6, k))
+        k += 1
+
+
+@scene(width=W, height=H)
+def bitmap_origins_and_ties(gl):
+    """Bitmaps at fractional raster positions and origins: ifloor(x + 1e-4 - xorig)."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    fracs = (0.0, 0.25, 0.5, 0.99995, 0.99999, 0.7)
+    pos = [(2 + 10 * i + fracs[i], 2 + 10 * j + fracs[j]) for i in range(6) for j in range(6)]
+    _glyph_grid(gl, (0.0, 0.5, 1.0, -0.75, 0.00005, 2.25), (0.0, -0.5, 0.25, 1.0), pos)
+
+
+@scene(width=W, height=H)
+def bitmap_advance_string(gl):
+    """A run of glyphs drawn with one glRasterPos and the advances (fractional too),
+    including a newline-like negative move, glWindowPos and a colour change mid-run."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glColor3f(1.0, 0.9, 0.2)
+    gl.glRasterPos2i(1, 50)
+    for k in range(9):
+        gl.glBitmap(6, 9, 0.0, 2.0, 6.5, 0.0, _pattern(6, 9, 100 + k))
+    gl.glBitmap(0, 0, 0.0, 0.0, -58.5, -12.0, None)     # back to the line start, down
+    for k in range(9):
+        if k == 4:
+            gl.glColor3f(0.2, 0.8, 1.0)                  # no effect until the next RasterPos
+        gl.glBitmap(6, 9, 0.0, 2.0, 6.0, 0.25, _pattern(6, 9, 200 + k))
+    gl.glColor3f(0.9, 0.3, 0.6)
+    gl.glWindowPos2f(3.6, 10.4)
+    for k in range(6):
+        gl.glBitmap(9, 7, 0.5, 0.0, 10.0, 0.0, _pattern(9, 7, 300 + k))
+
+
+@scene(width=W, height=H)
+def bitmap_unpack_modes(gl):
+    """GL_UNPACK_ALIGNMENT 1/2/4/8, LSB_FIRST, ROW_LENGTH, SKIP_PIXELS, SKIP_ROWS."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    cases = [dict(align=1), dict(align=2), dict(align=4), dict(align=8), dict(align=1, lsb=1),
+             dict(align=4, lsb=1), dict(align=1, row=19), dict(align=2, row=13, skip_pixels=5),
+             dict(align=4, skip_rows=3), dict(align=1, skip_pixels=11, skip_rows=2, lsb=1),
+             dict(align=8, row=21, skip_pixels=3, skip_rows=1), dict(align=2, lsb=1, row=10)]
+    for k, cs in enumerate(cases):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, cs["align"])
+        gl.glPixelStorei(gl.GL_UNPACK_LSB_FIRST, cs.get("lsb", 0))
+        gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, cs.get("row", 0))
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, cs.get("skip_pixels", 0))
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, cs.get("skip_rows", 0))
+        gl.glColor3f(0.3 + 0.05 * k, 0.9 - 0.05 * k, 0.5)
+        gl.glRasterPos2i(2 + 15 * (k % 4), 2 + 20 * (k // 4))
+        gl.glBitmap(11, 14, 0.0, 0.0, 0.0, 0.0, _pattern(24, 20, 400 + k, 8))
+    for pname in (gl.GL_UNPACK_LSB_FIRST, gl.GL_UNPACK_ROW_LENGTH, gl.GL_UNPACK_SKIP_PIXELS,
+                  gl.GL_UNPACK_SKIP_ROWS):
+        gl.glPixelStorei(pname, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+
+
+@scene(width=W, height=H)
+def bitmap_clipping_and_validity(gl):
+    """A raster position outside the view volume is invalid: glBitmap draws nothing and
+    does not move it; a valid one near the edge draws a bitmap partly off the window;
+    glWindowPos is always valid, even off the window."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    bits = _pattern(16, 16, 500)
+    gl.glColor3f(1.0, 0.4, 0.1)
+    gl.glRasterPos2f(60.0, 60.0)
+    gl.glBitmap(16, 16, 0.0, 0.0, 10.0, 0.0, bits)    # partly outside on the right/top
+    gl.glBitmap(16, 16, 0.0, 0.0, 0.0, 0.0, bits)     # raster x = 70: still valid
+    gl.glRasterPos2f(-0.5, 30.0)                       # outside: invalid
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glBitmap(16, 16, 0.0, 0.0, 20.0, 0.0, bits)
+    gl.glRasterPos2f(64.0, 20.0)                       # x == w: inside (inclusive)
+    gl.glBitmap(16, 16, 20.0, 0.0, 0.0, 0.0, bits)
+    gl.glRasterPos3f(20.0, 20.0, 1.5)                  # beyond far: invalid
+    gl.glBitmap(16, 16, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glColor3f(0.3, 0.6, 1.0)
+    gl.glWindowPos2i(-6, -5)
+    gl.glBitmap(16, 16, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(30, 30, 9, 7)
+    gl.glWindowPos2i(27, 28)
+    gl.glBitmap(16, 16, 0.0, 0.0, 0.0, 0.0, _pattern(16, 16, 501))
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+
+
+@scene(width=W, height=H)
+def bitmap_depth_blend_alpha(gl):
+    """Bitmaps go through the depth test at the raster z (and write it), blending with the
+    raster colour's alpha, the alpha test and the colour mask."""
+    clear(gl)
+    pixel_ortho(gl, W, H)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.4, 0.4, 0.4)
+    for x, y in ((8, 8), (56, 8), (56, 56), (8, 56)):
+        gl.glVertex3f(x, y, 0.0)               # window z 0.5
+    gl.glEnd()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    bits = _pattern(20, 20, 600)
+    gl.glColor3f(1.0, 0.2, 0.2)
+    gl.glRasterPos3f(4.0, 4.0, 0.5)            # in front (window z 0.25)
+    gl.glBitmap(20, 20, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glColor3f(0.2, 1.0, 0.2)
+    gl.glRasterPos3f(40.0, 4.0, -0.5)          # behind (window z 0.75)
+    gl.glBitmap(20, 20, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glDepthFunc(gl.GL_EQUAL)
+    gl.glColor3f(0.2, 0.2, 1.0)
+    gl.glRasterPos3f(40.0, 40.0, 0.0)          # equal to the quad: passes
+    gl.glBitmap(20, 20, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glColor4f(1.0, 1.0, 0.0, 0.37)
+    gl.glRasterPos3f(4.0, 40.0, 0.9)
+    gl.glBitmap(20, 20, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    gl.glColor4f(1.0, 0.0, 1.0, 0.4)           # rejected
+    gl.glRasterPos3f(24.0, 24.0, 0.95)
+    gl.glBitmap(20, 20, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glColorMask(True, False, True, True)
+    gl.glColor4f(0.8, 0.8, 0.8, 1.0)
+    gl.glRasterPos3f(24.0, 2.0, 0.95)
+    gl.glBitmap(20, 10, 0.0, 0.0, 0.0, 0.0, bits)
+    gl.glColorMask(True, True, True, True)
+    # the depth written by the red bitmap hides this quad where its bits were set
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.0, 0.8, 0.8)
+    for x, y in ((2, 2), (30, 2), (30, 30), (2, 30)):
+        gl.glVertex3f(x, y, 0.2)
+    gl.glEnd()
+
+
+def _lit_raster_scene(gl, setup):
+    clear(gl)
+    frustum(gl, -0.6, 0.6, -0.6, 0.6, 1.0, 10.0)
+    gl.glTranslatef(0.1, -0.05, -3.0)
+    gl.glRotatef(23.0, 0.3, 1.0, 0.2)
+    gl.glEnable(gl.GL_LIGHTING)
+    setup(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    bits = np.full(4 * 5, 0xff, np.uint8)        # 5x5 solid blocks
+    k = 0
+    for i in range(7):
+        for j in range(7):
+            x, y = -0.9 + 0.3 * i, -0.9 + 0.3 * j
+            z = 0.25 * np.sin(1.7 * i + 0.9 * j)
+            n = (np.sin(0.8 * i), np.cos(0.6 * j), 0.7 + 0.2 * np.sin(i * j))
+            gl.glNormal3f(*n)
+            gl.glColor4f(0.3 + 0.1 * (k % 7), 0.8 - 0.1 * (k % 5), 0.5, 0.9)
+            gl.glRasterPos3f(x, y, z)
+            gl.glBitmap(5, 5, 2.0, 2.0, 0.0, 0.0, bits)
+            k += 1
+
+
+@scene(width=W, height=H)
+def rasterpos_lit_directional(gl):
+    """The raster colour is lit like a vertex (Mesa's shade_rastpos on the CPU: powf)."""
+    def setup(gl):
+        light(gl, 0, position=(0.4, 0.7, 1.0, 0.0), diffuse=(0.9, 0.8, 0.7, 1.0),
+              specular=(1.0, 1.0, 1.0, 1.0), ambient=(0.1, 0.1, 0.15, 1.0))
+        material(gl, ambient=(0.3, 0.2, 0.2, 1.0), diffuse=(0.7, 0.5, 0.3, 0.8),
+                 specular=(0.8, 0.8, 0.8, 1.0), shininess=37.3)
+    _lit_raster_scene(gl, setup)
+
+
+@scene(width=W, height=H)
+def rasterpos_lit_spot_local(gl):
+    """Positional attenuated spot light, local viewer, colour material, two lights."""
+    def setup(gl):
+        light(gl, 0, position=(0.5, 0.5, 2.0, 1.0), diffuse=(1.0, 0.9, 0.6, 1.0),
+              specular=(0.9, 0.9, 0.9, 1.0), spot_direction=(-0.2, -0.2, -1.0),
+              spot_cutoff=40.0, spot_exponent=3.5, linear_attenuation=0.2)
+        light(gl, 1, position=(-1.0, 0.3, 0.5, 0.0), diffuse=(0.2, 0.3, 0.8, 1.0),
+              specular=(0.3, 0.3, 0.3, 1.0))
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+        material(gl, specular=(0.6, 0.6, 0.6, 1.0), shininess=12.0, emission=(0.05, 0.0, 0.05, 1.0))
+        gl.glColorMaterial(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT_AND_DIFFUSE)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    _lit_raster_scene(gl, setup)
+
+
+@scene(width=W, height=H)
+def rasterpos_perspective_unlit(gl):
+    """Raster positions through a perspective projection (P * (MV * v)), unlit colours,
+    raster positions behind the eye / beyond near are invalid, user clip plane."""
+    clear(gl)
+    frustum(gl, -0.5, 0.45, -0.4, 0.55, 1.0, 6.0)
+    gl.glTranslatef(-0.13, 0.07, -2.5)
+    gl.glRotatef(31.0, 1.0, 0.4, 0.1)
+    gl.glScalef(1.1, 0.9, 1.2)
+    eq = np.array([0.3, -1.0, 0.0, 0.6], np.float64)
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, eq)
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    bits = _pattern(3, 3, 700)
+    rng = np.random.default_rng(RNG_SEED)
+    for k in range(160):
+        x, y, z = rng.uniform(-1.2, 1.2, 3)
+        gl.glColor3f(*rng.uniform(0.2, 1.0, 3))
+        gl.glRasterPos3f(x, y, z)
+        gl.glBitmap(3, 3, 1.0, 1.0, 0.0, 0.0, bits)
+    gl.glDisable(gl.GL_CLIP_PLANE0)
+
+
+def _image(w, h, comps, seed, dtype=np.uint8):
+    rng = np.random.default_rng(seed)
+    if dtype == np.uint8:
+        return rng.integers(0, 256, size=(h, w, comps), dtype=np.uint8)
+    return rng.uniform(-0.2, 1.2, size=(h, w, comps)).astype(np.float32)
+
+
+@scene(width=W, height=H)
+def drawpixels_formats(gl):
+    """RGBA/RGB/LUMINANCE as unsigned bytes and floats (out-of-range floats clamp),
+    GL_UNPACK_ALIGNMENT 4 with rows that need padding, fractional raster positions
+    (lroundf)."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2f(1.5, 1.49)
+    gl.glDrawPixels(13, 11, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _image(13, 11, 4, 1))
+    gl.glRasterPos2f(17.4, 2.5)
+    gl.glDrawPixels(13, 11, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _image(13, 11, 3, 2))
+    gl.glRasterPos2f(33.0, 2.0)
+    gl.glDrawPixels(13, 11, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, _image(13, 11, 1, 3))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)   # 13*3 bytes rows padded to 40
+    gl.glRasterPos2i(48, 2)
+    data = np.zeros(40 * 11, np.uint8)
+    data[:] = np.random.default_rng(4).integers(0, 256, size=data.size)
+    gl.glDrawPixels(13, 11, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, data)
+    gl.glRasterPos2i(2, 20)
+    gl.glDrawPixels(13, 11, gl.GL_RGBA, gl.GL_FLOAT, _image(13, 11, 4, 5, np.float32))
+    gl.glRasterPos2i(18, 20)
+    gl.glDrawPixels(13, 11, gl.GL_RGB, gl.GL_FLOAT, _image(13, 11, 3, 6, np.float32))
+    gl.glRasterPos2i(34, 20)
+    gl.glDrawPixels(13, 11, gl.GL_LUMINANCE, gl.GL_FLOAT, _image(13, 11, 1, 7, np.float32))
+    # every unorm8 tie (k + 0.5) / 255 as a float pixel: round half to even
+    ties = ((np.arange(256, dtype=np.float64) + 0.5) / 255.0).astype(np.float32)
+    gl.glRasterPos2i(0, 36)
+    gl.glDrawPixels(16, 16, gl.GL_LUMINANCE, gl.GL_FLOAT, ties.reshape(16, 16))
+    gl.glRasterPos2i(20, 36)
+    rgba = np.stack([ties, ties[::-1], np.roll(ties, 77), np.full(256, 0.5, np.float32)], -1)
+    gl.glDrawPixels(16, 16, gl.GL_RGBA, gl.GL_FLOAT, rgba.reshape(16, 16, 4))
+    gl.glWindowPos2i(56, 58)                        # partly off the window
+    gl.glDrawPixels(13, 11, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _image(13, 11, 4, 8))
+
+
+@scene(width=W, height=H)
+def drawpixels_zoom_and_fragment_ops(gl):
+    """glPixelZoom 2, 3x1, -1 (mirrored), with the depth test at the raster z, blending,
+    the scissor test and an invalid raster position."""
+    clear(gl)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.3, 0.3, 0.35)
+    for x, y in ((20, 20), (44, 20), (44, 44), (20, 44)):
+        gl.glVertex3f(x, y, 0.0)
+    gl.glEnd()
+    img = _image(9, 7, 4, 10)
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glRasterPos3f(2.0, 2.0, -0.5)           # behind the quad
+    gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(3.0, 1.0)
+    gl.glRasterPos3f(30.0, 30.0, 0.5)          # in front
+    gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(-1.0, -1.0)
+    gl.glRasterPos3f(60.0, 16.0, 0.5)
+    gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glRasterPos3f(14.0, 40.0, 0.9)
+    gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_FLOAT, _image(9, 7, 4, 11, np.float32))
+    gl.glDisable(gl.GL_BLEND)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(4, 52, 5, 4)
+    gl.glRasterPos3f(2.0, 50.0, 0.9)
+    gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glRasterPos3f(-3.0, 50.0, 0.9)          # invalid: nothing
+    gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)

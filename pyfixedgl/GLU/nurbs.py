@@ -1,0 +1,1123 @@
+"""GLU NURBS curves and surfaces, call for call as libGLU 9.0 (SGI libnurbs) draws them.
+
+What libGLU does, and so what this module does, in GLU_NURBS_RENDERER mode:
+
+* gluNurbsSurface/gluNurbsCurve only record; the work happens at gluEndSurface /
+  gluEndCurve.  With GLU_AUTO_LOAD_MATRIX (default) the modelview, projection and
+  viewport are read then (glGetFloatv/glGetIntegerv).
+* The B-spline is converted to Bezier patches by knot insertion (libnurbs'
+  tobezier: Boehm insertion run from the last breakpoint backwards, one
+  parametric direction after the other, float arithmetic).
+* Sampling: the Bezier control points are mapped by the sampling matrix (the
+  combined modelview*projection, x and y scaled by half the viewport size) and
+  projected; the largest first-partial "velocities" give the step sizes:
+  GLU_PATH_LENGTH  step = tolerance / (2 * velocity)  (tolerance default 50 px),
+  GLU_DOMAIN_DISTANCE  steps = GLU_U_STEP / GLU_V_STEP per unit parameter.
+* Output for one surface: glPushAttrib(GL_EVAL_BIT), glGetIntegerv(GL_POLYGON_MODE),
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL or GL_LINE); per Bezier patch
+  glMap2f + glEnable(map); then
+  - domain distance (untrimmed, not GLU_OUTLINE_PATCH): glMapGrid2d + glEvalMesh2
+    over the whole patch;
+  - path length: the patch border is split into pieces (pwl arcs), the interior
+    into a grid; triangle fans between the border and the outermost grid lines
+    are drawn with glEvalCoord2f (top, bottom, left, right), the inner grid with
+    glMapGrid2d + glEvalMesh2;
+  then glPopAttrib and glPolygonMode(GL_FRONT, ...), glPolygonMode(GL_BACK, ...)
+  with the saved modes.
+* A curve: glPushAttrib(GL_EVAL_BIT); per Bezier segment glMap1f + glEnable,
+  glMapGrid1f(n, u0, u1) + glEvalMesh1(GL_LINE, 0, n); glPopAttrib.
+
+REAL is float in libnurbs, so all of this is float32 arithmetic in the same
+order (numpy float32 scalars); the values that reach GL are the same floats.
+
+Not reproduced (see gluNurbsUnsupported): trimming curves (gluBeginTrim ...
+gluEndTrim are accepted and the trim is ignored), surfaces whose path-length
+sampling asks for subdivision (step below range/GLU_U_STEP), culling, and the
+GLU_NURBS_TESSELLATOR callback mode.  Those still draw, tessellated as if no
+subdivision were needed, and set ``nurb.unsupported`` to the reason.
+"""
+import numpy as np
+
+from ._constants import (GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_SAMPLING_TOLERANCE,
+                         GLU_DISPLAY_MODE, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
+                         GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, GLU_NURBS_RENDERER,
+                         GLU_NURBS_TESSELLATOR, GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR,
+                         GLU_DOMAIN_DISTANCE, GLU_OBJECT_PARAMETRIC_ERROR,
+                         GLU_OBJECT_PATH_LENGTH, GLU_FILL, GLU_OUTLINE_POLYGON,
+                         GLU_OUTLINE_PATCH, GLU_ERROR, GLU_INVALID_ENUM, GLU_INVALID_VALUE,
+                         GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3, GLU_NURBS_ERROR1)
+
+__all__ = ['GLUnurbs', 'GLUnurbsObj', 'gluNewNurbsRenderer', 'gluDeleteNurbsRenderer',
+           'gluNurbsProperty', 'gluGetNurbsProperty', 'gluNurbsCallback',
+           'gluNurbsCallbackData', 'gluNurbsCallbackDataEXT', 'gluLoadSamplingMatrices',
+           'gluBeginSurface', 'gluEndSurface', 'gluNurbsSurface', 'gluBeginCurve',
+           'gluEndCurve', 'gluNurbsCurve', 'gluBeginTrim', 'gluEndTrim', 'gluPwlCurve']
+
+f32 = np.float32
+ZERO32, ONE32 = f32(0.0), f32(1.0)
+
+# GL enums used here
+GL_LINE_STRIP, GL_TRIANGLE_FAN, GL_QUAD_STRIP = 0x0003, 0x0006, 0x0008
+GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
+GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
+GL_EVAL_BIT = 0x00010000
+GL_POLYGON_MODE, GL_VIEWPORT = 0x0B40, 0x0BA2
+GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX = 0x0BA6, 0x0BA7
+GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4 = 0x0D97, 0x0D98
+GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4 = 0x0DB7, 0x0DB8
+# map type -> (rational, ncoords), glrenderer.cc's defineMap table
+_MAPS = {
+    0x0DB2: (0, 3), 0x0D92: (0, 3),                 # MAP2/MAP1_NORMAL
+    0x0DB3: (0, 1), 0x0D93: (0, 1),                 # TEXTURE_COORD_1
+    0x0DB4: (0, 2), 0x0D94: (0, 2),                 # TEXTURE_COORD_2
+    0x0DB5: (0, 3), 0x0D95: (0, 3),                 # TEXTURE_COORD_3
+    0x0DB6: (1, 4), 0x0D96: (1, 4),                 # TEXTURE_COORD_4
+    0x0DB8: (1, 4), 0x0D98: (1, 4),                 # VERTEX_4
+    0x0DB7: (0, 3), 0x0D97: (0, 3),                 # VERTEX_3
+    0x0DB0: (0, 4), 0x0D90: (0, 4),                 # COLOR_4
+    0x0DB1: (0, 1), 0x0D91: (0, 1),                 # INDEX
+}
+_SAMPLED = (GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4)
+MAXORDER = 24
+KNOT_TOLERANCE = 1.0e-5
+MAX_SUBDIVISIONS = 6
+
+
+def _namespace(gl):
+    if gl is None:
+        from pyfixedgl import GL as gl
+    return gl
+
+
+# ----------------------------------------------------------------------------- state
+class GLUnurbs:
+    """A NURBS renderer: properties, matrices, and what Begin/End has recorded."""
+
+    def __init__(self):
+        self.display = GLU_FILL
+        self.autoload = True
+        self.culling = False
+        self.sampling = GLU_PATH_LENGTH
+        self.domain_distance = False       # sticky: libGLU never clears it again
+        self.tolerance = f32(50.0)
+        self.parametric_tolerance = f32(0.5)
+        self.s_steps = f32(100.0)
+        self.t_steps = f32(100.0)
+        self.mode = GLU_NURBS_RENDERER
+        self.smat = np.eye(4, dtype=f32)
+        self.cmat = np.eye(4, dtype=f32)
+        self.error_callback = None
+        self.user_data = None
+        self.unsupported = None
+        self._surface = None
+        self._curve = None
+        self._trim = None
+
+    def _error(self, code):
+        if self.error_callback is not None:
+            self.error_callback(code)
+
+    def _nurbs_error(self, n):
+        self._error(GLU_NURBS_ERROR1 - 1 + n)
+
+    def _unsupported(self, why):
+        self.unsupported = why
+
+
+GLUnurbsObj = GLUnurbs
+
+
+def gluNewNurbsRenderer():
+    return GLUnurbs()
+
+
+def gluDeleteNurbsRenderer(nurb):
+    pass
+
+
+def gluNurbsCallback(nurb, which, function=None):
+    if which == GLU_ERROR:
+        nurb.error_callback = function
+    elif which in (100164, 100165, 100166, 100167, 100168, 100169,
+                   100170, 100171, 100172, 100173, 100174, 100175):
+        nurb._unsupported('GLU_NURBS_TESSELLATOR callbacks are not implemented')
+    else:
+        nurb._error(GLU_INVALID_ENUM)
+
+
+def gluNurbsCallbackData(nurb, userData):
+    nurb.user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+def gluNurbsProperty(nurb, property, value):
+    value = float(value)
+    if property == GLU_AUTO_LOAD_MATRIX:
+        nurb.autoload = value != 0.0
+    elif property == GLU_CULLING:
+        nurb.culling = value != 0.0
+    elif property == GLU_SAMPLING_METHOD:
+        if value == GLU_PATH_LENGTH or value == GLU_PARAMETRIC_ERROR:
+            nurb.sampling = int(value)
+        elif value == GLU_DOMAIN_DISTANCE:
+            nurb.sampling = GLU_DOMAIN_DISTANCE
+            nurb.domain_distance = True
+        elif value in (GLU_OBJECT_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH):
+            nurb.sampling = int(value)
+            nurb.autoload = False
+            nurb.smat = np.eye(4, dtype=f32)
+        else:
+            nurb._error(GLU_INVALID_VALUE)
+    elif property == GLU_SAMPLING_TOLERANCE:
+        nurb.tolerance = f32(value)
+    elif property == GLU_PARAMETRIC_TOLERANCE:
+        nurb.parametric_tolerance = f32(value)
+    elif property == GLU_DISPLAY_MODE:
+        if value in (GLU_FILL, GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH):
+            nurb.display = int(value)
+        else:
+            nurb._error(GLU_INVALID_VALUE)
+    elif property == GLU_U_STEP:
+        nurb.s_steps = f32(value)
+    elif property == GLU_V_STEP:
+        nurb.t_steps = f32(value)
+    elif property == GLU_NURBS_MODE:
+        if value == GLU_NURBS_RENDERER or value == GLU_NURBS_TESSELLATOR:
+            nurb.mode = int(value)
+            if value == GLU_NURBS_TESSELLATOR:
+                nurb._unsupported('GLU_NURBS_TESSELLATOR mode is not implemented')
+        else:
+            nurb._error(GLU_INVALID_ENUM)
+    else:
+        nurb._error(GLU_INVALID_ENUM)
+
+
+def gluGetNurbsProperty(nurb, property, data=None):
+    table = {
+        GLU_AUTO_LOAD_MATRIX: float(nurb.autoload), GLU_CULLING: float(nurb.culling),
+        GLU_SAMPLING_METHOD: float(nurb.sampling), GLU_SAMPLING_TOLERANCE: float(nurb.tolerance),
+        GLU_PARAMETRIC_TOLERANCE: float(nurb.parametric_tolerance),
+        GLU_DISPLAY_MODE: float(nurb.display), GLU_U_STEP: float(nurb.s_steps),
+        GLU_V_STEP: float(nurb.t_steps), GLU_NURBS_MODE: float(nurb.mode),
+    }
+    if property not in table:
+        nurb._error(GLU_INVALID_ENUM)
+        return None
+    if data is not None:
+        data[0] = table[property]
+    return table[property]
+
+
+def _product(model, proj):
+    """glrenderer.cc multmatrix4d: model rows times proj, float, left to right."""
+    m1 = np.asarray(model, f32).reshape(4, 4)
+    m2 = np.asarray(proj, f32).reshape(4, 4)
+    out = np.empty((4, 4), f32)
+    for i in range(4):
+        for j in range(4):
+            out[i, j] = m1[i, 0] * m2[0, j] + m1[i, 1] * m2[1, j] + m1[i, 2] * m2[2, j] \
+                + m1[i, 3] * m2[3, j]
+    return out
+
+
+def _load(nurb, vmat, viewport):
+    nurb.cmat = vmat.copy()
+    xsize = f32(0.5 * float(f32(viewport[2])))
+    ysize = f32(0.5 * float(f32(viewport[3])))
+    s = vmat.copy()
+    s[:, 0] = vmat[:, 0] * xsize
+    s[:, 1] = vmat[:, 1] * ysize
+    s[:, 2] = ZERO32
+    nurb.smat = s
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view):
+    _load(nurb, _product(model, perspective), [int(v) for v in np.asarray(view).ravel()[:4]])
+
+
+def _autoload(nurb, gl):
+    if nurb.autoload:
+        m1 = np.asarray(gl.glGetFloatv(GL_MODELVIEW_MATRIX), f32).reshape(4, 4)
+        m2 = np.asarray(gl.glGetFloatv(GL_PROJECTION_MATRIX), f32).reshape(4, 4)
+        vp = [int(v) for v in np.asarray(gl.glGetIntegerv(GL_VIEWPORT)).ravel()[:4]]
+        _load(nurb, _product(m1, m2), vp)
+
+
+# ----------------------------------------------------------------------------- begin/end
+def gluBeginSurface(nurb):
+    nurb._surface = []
+
+
+def gluNurbsSurface(nurb, *args):
+    """PyOpenGL form ``gluNurbsSurface(nurb, sKnots, tKnots, control[s][t][dim], type)``,
+    or C's ``(nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control,
+    sOrder, tOrder, type)`` (strides in floats)."""
+    if len(args) == 4:
+        sknots, tknots, control, type_ = args
+        ctl = np.asarray(control, f32)
+        if ctl.ndim != 3:
+            raise ValueError('Need a 3-dimensional control array')
+        sknots = np.asarray(sknots, f32).ravel()
+        tknots = np.asarray(tknots, f32).ravel()
+        sorder, torder = len(sknots) - ctl.shape[0], len(tknots) - ctl.shape[1]
+    else:
+        _sc, sknots, _tc, tknots, sstride, tstride, control, sorder, torder, type_ = args
+        sknots = np.asarray(sknots, f32).ravel()[:int(_sc)]
+        tknots = np.asarray(tknots, f32).ravel()[:int(_tc)]
+        ns, nt = len(sknots) - int(sorder), len(tknots) - int(torder)
+        dim = _MAPS.get(int(type_), (0, 3))[1]
+        flat = np.asarray(control, f32).ravel()
+        ctl = np.empty((ns, nt, dim), f32)
+        for i in range(ns):
+            for j in range(nt):
+                o = i * int(sstride) + j * int(tstride)
+                ctl[i, j] = flat[o:o + dim]
+    if nurb._surface is None:
+        nurb._nurbs_error(27 - 1)        # gluBeginSurface() must precede ...
+        return
+    if nurb._trim is not None:
+        return
+    nurb._surface.append((sknots, tknots, ctl, int(sorder), int(torder), int(type_)))
+
+
+def gluEndSurface(nurb, gl=None):
+    surfaces, nurb._surface = nurb._surface, None
+    if surfaces is None:
+        nurb._nurbs_error(13)
+        return
+    gl = _namespace(gl)
+    _autoload(nurb, gl)
+    _draw_surface(nurb, surfaces, gl)
+
+
+def gluBeginTrim(nurb):
+    nurb._trim = []
+
+
+def gluPwlCurve(nurb, *args):
+    if nurb._trim is not None:
+        nurb._trim.append(('pwl', args))
+
+
+def gluEndTrim(nurb):
+    if nurb._trim:
+        nurb._unsupported('trimming curves are ignored (surface drawn untrimmed)')
+    nurb._trim = None
+
+
+def gluBeginCurve(nurb):
+    nurb._curve = []
+
+
+def gluNurbsCurve(nurb, *args):
+    """PyOpenGL form ``gluNurbsCurve(nurb, knots, control[n][dim], type)``, or C's
+    ``(nurb, knotCount, knots, stride, control, order, type)``."""
+    if len(args) == 3:
+        knots, control, type_ = args
+        ctl = np.asarray(control, f32)
+        if ctl.ndim != 2:
+            raise ValueError('Need a 2-dimensional control array')
+        knots = np.asarray(knots, f32).ravel()
+        order = len(knots) - ctl.shape[0]
+    else:
+        count, knots, stride, control, order, type_ = args
+        knots = np.asarray(knots, f32).ravel()[:int(count)]
+        n = len(knots) - int(order)
+        dim = 2 if int(type_) == GLU_MAP1_TRIM_2 else 3 if int(type_) == GLU_MAP1_TRIM_3 \
+            else _MAPS.get(int(type_), (0, 3))[1]
+        flat = np.asarray(control, f32).ravel()
+        ctl = np.stack([flat[i * int(stride):i * int(stride) + dim] for i in range(n)])
+    if int(type_) in (GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3):
+        if nurb._trim is not None:
+            nurb._trim.append(('nurbs', args))
+        return
+    if nurb._curve is None:
+        nurb._nurbs_error(6)
+        return
+    nurb._curve.append((knots, ctl, int(order), int(type_)))
+
+
+def gluEndCurve(nurb, gl=None):
+    curves, nurb._curve = nurb._curve, None
+    if curves is None:
+        nurb._nurbs_error(7)
+        return
+    gl = _namespace(gl)
+    _autoload(nurb, gl)
+    _draw_curve(nurb, curves, gl)
+
+
+# ----------------------------------------------------------------------------- knots
+def _identical(x, y):
+    return float(f32(x - y)) < KNOT_TOLERANCE
+
+
+def _check_knots(nurb, knots, order, ncoefs):
+    """A subset of knotvector.cc validate(): returns False (after the error) if bad."""
+    if order < 1 or order > MAXORDER:
+        nurb._nurbs_error(1)
+        return False
+    if len(knots) < 2 * order:
+        nurb._nurbs_error(2)
+        return False
+    for i in range(1, len(knots)):
+        if knots[i] < knots[i - 1]:
+            nurb._nurbs_error(4)
+            return False
+    if _identical(knots[len(knots) - order], knots[order - 1]):
+        nurb._nurbs_error(3)
+        return False
+    return ncoefs == len(knots) - order
+
+
+class _Knotspec:
+    """One parametric direction of tobezier.cc: breakpoints, factors, layout."""
+
+    def __init__(self, knots, order):
+        k = np.asarray(knots, f32)
+        n = len(k)
+        self.order = order
+        # klast: after the run of knots equal to K[n-order]
+        klast = n - order
+        kval = k[klast]
+        while klast != n and _identical(k[klast], kval):
+            klast += 1
+        kfirst = order - 1
+        kval = k[kfirst]
+        while kfirst != n and _identical(k[kfirst], kval):
+            kfirst += 1
+        j = kfirst - 1
+        while j >= 0 and _identical(kval, k[j]):
+            j -= 1
+        j += 1
+        # breakpoints: [value, multi, def]
+        bpts = [[kval, kfirst - j, 0]]
+        for kr in range(kfirst, klast):
+            if _identical(k[kr], bpts[-1][0]):
+                bpts[-1][1] += 1
+            else:
+                bpts[-1][2] = order - bpts[-1][1]
+                bpts.append([k[kr], 1, 0])
+        bpts[-1][2] = order - bpts[-1][1]
+        self.bpts = bpts
+        outk = [k[i] for i in range(kfirst - order, klast + bpts[-1][2])]
+        self.factors = self._factors(outk)
+        self.preoffset = kfirst - order
+        nseg = len(bpts) - 1
+        self.postwidth = nseg * order
+        self.prewidth = len(outk) - order
+        self.postoffset = bpts[0][2] - 1 if bpts[0][2] > 1 else 0
+        self.breakpoints = [b[0] for b in bpts]
+        self.size = max(self.prewidth, self.postwidth + self.postoffset)
+
+    def _factors(self, outk):
+        order, out = self.order, []
+        mid = (len(outk) - 1) - order + self.bpts[-1][1]
+        for value, multi, deficit in reversed(self.bpts):
+            mid -= multi
+            d = deficit - 1
+            if d <= 0:
+                continue
+            kf = (mid - d) + (order - 1)
+            for kl in range(kf + d, kf, -1):
+                kh = mid
+                for kt in range(kl, kf, -1):
+                    out.append(f32(value - outk[kh]) / f32(outk[kt] - outk[kh]))
+                    kh -= 1
+                outk[kl] = value
+        return out
+
+    def insert(self, line):
+        """Convert one line of control points (rows of ``line``) to Bezier, in place."""
+        fac = iter(self.factors)
+
+        def blend(p1, p2):
+            a = next(fac)
+            b = f32(ONE32 - a)
+            line[p1] = a * line[p1] + b * line[p2]
+
+        src = self.prewidth - 1
+        dst = self.postwidth + self.postoffset - 1
+        bpts = self.bpts
+        deficit = bpts[-1][2]
+        pend = src - deficit
+        while pend != src:
+            p1, p2 = src, src - 1
+            while p2 != pend:
+                blend(p1, p2)
+                p1, p2 = p2, p2 - 1
+            pend += 1
+        for value, multi, deficit in reversed(bpts[:-1]):
+            for _ in range(multi):
+                line[dst] = line[src]
+                dst -= 1
+                src -= 1
+            pend = src - deficit
+            while src != pend:
+                line[dst] = line[src]
+                p1, p2 = src, src - 1
+                while p2 != pend:
+                    blend(p1, p2)
+                    p1, p2 = p2, p2 - 1
+                pend += 1
+                dst -= 1
+
+
+class _Quilt:
+    """Bezier form of one NURBS map: breakpoints per direction and control points
+    ``pts[s][t][coord]`` (s only for curves), offset to the first Bezier point."""
+
+    def __init__(self, type_, specs, pts):
+        self.type = type_
+        self.rational, self.ncoords = _MAPS.get(type_, (0, pts.shape[-1]))
+        self.specs = specs
+        self.pts = pts
+
+    def breakpoints(self, i):
+        return self.specs[i].breakpoints
+
+    def segment(self, i, lo, hi):
+        """Index of the span [b_j, b_j+1] holding [lo, hi] (Quilt::select)."""
+        b = self.specs[i].breakpoints
+        for j in range(len(b) - 2, -1, -1):
+            if b[j] <= lo and hi <= b[j + 1]:
+                return j
+        return 0
+
+    def patch(self, js):
+        """Control points of Bezier segment/patch ``js`` (one index per direction)."""
+        sl = tuple(slice(sp.postoffset + j * sp.order, sp.postoffset + (j + 1) * sp.order)
+                   for sp, j in zip(self.specs, js))
+        return self.pts[sl]
+
+
+def _to_bezier(knot_list, orders, ctl, type_):
+    specs = [_Knotspec(k, o) for k, o in zip(knot_list, orders)]
+    dims = len(specs)
+    shape = tuple(sp.size for sp in specs) + (ctl.shape[-1],)
+    buf = np.zeros(shape, f32)
+    if dims == 1:
+        s0 = specs[0]
+        buf[:s0.prewidth] = ctl[s0.preoffset:s0.preoffset + s0.prewidth]
+        s0.insert(buf)
+    else:
+        s0, t0 = specs
+        buf[:s0.prewidth, :t0.prewidth] = ctl[s0.preoffset:s0.preoffset + s0.prewidth,
+                                              t0.preoffset:t0.preoffset + t0.prewidth]
+        for j in range(t0.prewidth):              # s first, over untransformed t
+            col = buf[:, j].copy()
+            s0.insert(col)
+            buf[:, j] = col
+        for i in range(s0.postoffset, s0.postoffset + s0.postwidth):
+            row = buf[i].copy()
+            t0.insert(row)
+            buf[i] = row
+    return _Quilt(type_, specs, buf)
+
+
+def _range(quilts, i):
+    """Quilt::getRange: common parameter range and the sorted, tapered breakpoints."""
+    lo = max(q.breakpoints(i)[0] for q in quilts)
+    hi = min(q.breakpoints(i)[-1] for q in quilts)
+    pts = sorted(set(float(b) for q in quilts for b in q.breakpoints(i)))
+    pts = [f32(p) for p in pts]
+    start = next(k for k, p in enumerate(pts) if p == lo)
+    end = max(k for k, p in enumerate(pts) if p == hi)
+    return lo, hi, pts[start:end + 1]
+
+
+# ----------------------------------------------------------------------------- sampling
+def _xform(mat, p, rational):
+    """Mapdesc::xformRational / xformNonrational for 3- or 4-coordinate points."""
+    x, y, z = p[0], p[1], p[2]
+    w = p[3] if rational else None
+    out = np.empty(4, f32)
+    for j in range(4):
+        acc = x * mat[0, j] + y * mat[1, j] + z * mat[2, j]
+        out[j] = acc + (w * mat[3, j] if rational else mat[3, j])
+    return out
+
+
+def _sign(x):
+    return 1 if x > 0 else (-1 if x < 0 else 0)
+
+
+def _project(spts):
+    """Mapdesc::project over an array [..., 4] -> [..., 3], or None across infinity."""
+    flat = spts.reshape(-1, 4)
+    s = _sign(flat[0, 3])
+    out = np.empty((len(flat), 3), f32)
+    for n, p in enumerate(flat):
+        if _sign(p[3]) != s:
+            return None
+        out[n] = [p[0] / p[3], p[1] / p[3], p[2] / p[3]]
+    return out.reshape(spts.shape[:-1] + (3,))
+
+
+def _velocity2(tmp, spartial, tpartial, srange, trange, side):
+    """Mapdesc::calcPartialVelocity for a patch: (max magnitude, side maxima)."""
+    t = tmp.copy()
+    nrows, ncols = t.shape[0], t.shape[1]
+    for _ in range(spartial):
+        for i in range(nrows - 1):
+            t[i] = t[i + 1] - t[i]
+    rows = nrows - spartial
+    for _ in range(tpartial):
+        for j in range(ncols - 1):
+            t[:rows, j] = t[:rows, j + 1] - t[:rows, j]
+    cols = ncols - tpartial
+    mag = np.zeros((rows, cols), f32)
+    best = ZERO32
+    for i in range(rows):
+        for j in range(cols):
+            m = ZERO32
+            for k in range(3):
+                m = m + t[i, j, k] * t[i, j, k]
+            mag[i, j] = m
+            if m > best:
+                best = m
+    fac = ONE32
+    invs, invt = f32(1.0 / float(srange)), f32(1.0 / float(trange))
+    for s in range(nrows - 1, nrows - 1 - spartial, -1):
+        fac = fac * (f32(s) * invs)
+    for s in range(ncols - 1, ncols - 1 - tpartial, -1):
+        fac = fac * (f32(s) * invt)
+    dist = [ZERO32, ZERO32]
+    if side == 0:
+        for i in range(rows):
+            if mag[i, 0] > dist[0]:
+                dist[0] = mag[i, 0]
+            if mag[i, cols - 1] > dist[1]:
+                dist[1] = mag[i, cols - 1]
+    else:
+        for j in range(cols):
+            if mag[0, j] > dist[0]:
+                dist[0] = mag[0, j]
+            if mag[rows - 1, j] > dist[1]:
+                dist[1] = mag[rows - 1, j]
+    dist = [fac * np.sqrt(dist[0]), fac * np.sqrt(dist[1])]
+    return fac * np.sqrt(best), dist
+
+
+def _velocity1(tmp, partial, rng):
+    t = tmp.copy()
+    n = len(t)
+    for p in range(partial):
+        for j in range(n - p - 1):
+            t[j] = t[j + 1] - t[j]
+    best = ZERO32
+    for j in range(n - partial):
+        m = ZERO32
+        for k in range(3):
+            m = m + t[j, k] * t[j, k]
+        if m > best:
+            best = m
+    fac = ONE32
+    invt = f32(1.0 / float(rng))
+    for s in range(n - 1, n - 1 - partial, -1):
+        fac = fac * (f32(s) * invt)
+    return fac * np.sqrt(best)
+
+
+class _Spec:
+    """Patchspec: step sizes in one direction."""
+
+    def __init__(self, rng):
+        self.range = rng
+        self.step = self.side0 = self.side1 = rng
+        self.minstep = ZERO32
+        self.needs = False
+
+    def single(self):
+        self.step = self.side0 = self.side1 = abs(self.range)
+
+    def steps(self, maxrate):
+        st = self.range / maxrate if maxrate >= 1.0 else self.range
+        self.step = self.side0 = self.side1 = self.minstep = abs(f32(st))
+
+
+def _patch_steps(nurb, quilt, cpts, srange, trange):
+    """Patch::getstepsize for one quilt's Bezier patch; returns (_Spec s, _Spec t)."""
+    ps, pt = _Spec(srange), _Spec(trange)
+    sampled = quilt.type in _SAMPLED
+    maxs, maxt = nurb.s_steps, nurb.t_steps
+    method = nurb.sampling if sampled else None
+    if method == GLU_DOMAIN_DISTANCE:
+        ps.steps(maxs * srange)
+        pt.steps(maxt * trange)
+    elif not sampled:
+        ps.single()
+        pt.single()
+    else:
+        rational = quilt.rational
+        spts = np.empty(cpts.shape[:2] + (4,), f32)
+        for i in range(cpts.shape[0]):
+            for j in range(cpts.shape[1]):
+                spts[i, j] = _xform(nurb.smat, cpts[i, j], rational)
+        tmp = _project(spts)
+        if tmp is None:
+            ps.steps(maxs)
+            pt.steps(maxt)
+        else:
+            t1 = nurb.tolerance
+            ps.minstep = f32(srange / maxs) if maxs > 0.0 else ZERO32
+            pt.minstep = f32(trange / maxt) if maxt > 0.0 else ZERO32
+            if method in (GLU_PATH_LENGTH, GLU_OBJECT_PATH_LENGTH):
+                _path_length(ps, pt, tmp, t1, srange, trange)
+            else:
+                nurb._unsupported('GLU_PARAMETRIC_ERROR sampling is not implemented')
+                _path_length(ps, pt, tmp, t1, srange, trange)
+    ps.needs = ps.step < ps.minstep
+    pt.needs = pt.step < pt.minstep
+    return ps, pt
+
+
+def _path_length(ps, pt, tmp, t1, srange, trange):
+    ms, msv = _velocity2(tmp, 1, 0, srange, trange, 0)
+    mt, mtv = _velocity2(tmp, 0, 1, srange, trange, 1)
+
+    def side(v, rng):
+        return f32(t1 / v) if v * rng > t1 else rng
+
+    if ms != 0.0 and mt != 0.0:
+        ds = f32(t1 / (f32(2.0) * ms))
+        dt = f32(t1 / (f32(2.0) * mt))
+        ps.step = ds if ds < srange else srange
+        ps.side0, ps.side1 = side(msv[0], srange), side(msv[1], srange)
+        pt.step = dt if dt < trange else trange
+        pt.side0, pt.side1 = side(mtv[0], trange), side(mtv[1], trange)
+    elif ms != 0.0:
+        ps.step = f32(t1 / ms) if t1 < ms * srange else srange
+        ps.side0, ps.side1 = side(msv[0], srange), side(msv[1], srange)
+        pt.single()
+    elif mt != 0.0:
+        ps.single()
+        pt.step = f32(t1 / mt) if t1 < mt * trange else trange
+        pt.side0, pt.side1 = side(mtv[0], trange), side(mtv[1], trange)
+    else:
+        ps.single()
+        pt.single()
+
+
+# ----------------------------------------------------------------------------- surfaces
+class _Out:
+    """The GL calls, made through a namespace."""
+
+    def __init__(self, gl):
+        self.gl = gl
+
+    def fan(self, coords):
+        gl = self.gl
+        gl.glBegin(GL_TRIANGLE_FAN)
+        for u, v in coords:
+            gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
+    def strip(self, mode, coords):
+        gl = self.gl
+        gl.glBegin(mode)
+        for u, v in coords:
+            gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
+    def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        grid = getattr(self.gl, 'glMapGrid2d', None) or self.gl.glMapGrid2f
+        grid(int(nu), float(u0), float(u1), int(nv), float(v0), float(v1))
+        self.gl.glEvalMesh2(mode, 0, int(nu), 0, int(nv))
+
+
+def _eval_ustrip(out, upper, v_upper, lower, v_lower):
+    """glsurfeval.cc evalUStrip: fans between two rows of u values (left to right)."""
+    n_upper, n_lower = len(upper), len(lower)
+    if upper[0] <= lower[0]:
+        i, j, left = 1, 0, (upper[0], v_upper)
+    else:
+        i, j, left = 0, 1, (lower[0], v_lower)
+    while True:
+        if i >= n_upper:
+            if j < n_lower - 1:
+                out.fan([left] + [(lower[k], v_lower) for k in range(j, n_lower)])
+            break
+        if j >= n_lower:
+            if i < n_upper - 1:
+                out.fan([left] + [(upper[k], v_upper) for k in range(n_upper - 1, i - 1, -1)])
+            break
+        if upper[i] <= lower[j]:
+            k = i
+            while k < n_upper and not upper[k] > lower[j]:
+                k += 1
+            k -= 1
+            out.fan([(lower[j], v_lower)] + [(upper[m], v_upper) for m in range(k, i - 1, -1)]
+                    + [left])
+            i = k + 1
+            left = (upper[k], v_upper)
+        else:
+            coords = [(upper[i], v_upper), left]
+            k = j
+            while k < n_lower and not lower[k] >= upper[i]:
+                coords.append((lower[k], v_lower))
+                k += 1
+            out.fan(coords)
+            j = k
+            left = (lower[j - 1], v_lower)
+
+
+def _eval_vstrip(out, left_vals, u_left, right_vals, u_right):
+    """glsurfeval.cc evalVStrip: fans between two columns of v values (bottom to top)."""
+    n_left, n_right = len(left_vals), len(right_vals)
+    if left_vals[0] <= right_vals[0]:
+        i, j, bot = 1, 0, (u_left, left_vals[0])
+    else:
+        i, j, bot = 0, 1, (u_right, right_vals[0])
+    while True:
+        if i >= n_left:
+            if j < n_right - 1:
+                out.fan([bot] + [(u_right, right_vals[k]) for k in range(j, n_right)])
+            break
+        if j >= n_right:
+            if i < n_left - 1:
+                out.fan([bot] + [(u_left, left_vals[k]) for k in range(n_left - 1, i - 1, -1)])
+            break
+        if left_vals[i] <= right_vals[j]:
+            k = i
+            while k < n_left and not left_vals[k] > right_vals[j]:
+                k += 1
+            k -= 1
+            out.fan([(u_right, right_vals[j])] + [(u_left, left_vals[m]) for m in range(k, i - 1, -1)]
+                    + [bot])
+            i = k + 1
+            bot = (u_left, left_vals[k])
+        else:
+            coords = [(u_left, left_vals[i]), bot]
+            k = j
+            while k < n_right and not right_vals[k] >= left_vals[i]:
+                coords.append((u_right, right_vals[k]))
+                k += 1
+            out.fan(coords)
+            j = k
+            bot = (u_right, right_vals[j - 1])
+
+
+def _steps(large, small, rate):
+    return max(1, 1 + int(f32(large - small) / rate))
+
+
+def _border(s0, s1, t0, t1, rrate, trate, lrate, brate):
+    """The four pwl sides of a patch (arctess.cc pwl_bottom/right/top/left): lists of
+    (s, t) in loop order: bottom s0->s1, right t0->t1, top s1->s0, left t1->t0."""
+    n = _steps(s1, s0, brate)
+    step = f32(s1 - s0) / f32(n)
+    bottom, s = [], s0
+    for _ in range(n):
+        bottom.append((s, t0))
+        s = s + step
+    bottom.append((s1, t0))
+    n = _steps(t1, t0, rrate)
+    step = f32(t1 - t0) / f32(n)
+    right, t = [], t0
+    for _ in range(n):
+        right.append((s1, t))
+        t = t + step
+    right.append((s1, t1))
+    n = _steps(s1, s0, trate)
+    step = f32(s1 - s0) / f32(n)
+    top, s = [None] * (n + 1), s0
+    for i in range(n, 0, -1):
+        top[i] = (s, t1)
+        s = s + step
+    top[0] = (s1, t1)
+    n = _steps(t1, t0, lrate)
+    step = f32(t1 - t0) / f32(n)
+    left, t = [None] * (n + 1), t0
+    for i in range(n, 0, -1):
+        left[i] = (s0, t)
+        t = t + step
+    left[0] = (s0, t1)
+    return bottom, right, top, left
+
+
+def _rect_gen(out, sides, n_ulines, n_vlines, mesh_mode):
+    """slicer.cc triangulateRectGen: border fans, then the inner grid as a mesh."""
+    bottom, right, top, left = sides
+    s0, s1 = left[0][0], right[0][0]
+    t0, t1 = bottom[0][1], top[0][1]
+    u_step = f32(s1 - s0) / f32(f32(n_ulines) + ONE32)
+    v_step = f32(t1 - t0) / f32(f32(n_vlines) + ONE32)
+    u_val, t = [], s0 + u_step
+    for _ in range(n_ulines):
+        u_val.append(t)
+        t = t + u_step
+    v_val, t = [], t0 + v_step
+    for _ in range(n_vlines):
+        v_val.append(t)
+        t = t + v_step
+    _eval_ustrip(out, [p[0] for p in reversed(top)], top[0][1], u_val, v_val[-1])
+    _eval_ustrip(out, u_val, v_val[0], [p[0] for p in bottom], bottom[0][1])
+    _eval_vstrip(out, [p[1] for p in reversed(left)], left[0][0], v_val, u_val[0])
+    _eval_vstrip(out, v_val, u_val[-1], [p[1] for p in right], right[0][0])
+    if n_ulines > 1 and n_vlines > 1:
+        out.grid2(n_ulines - 1, u_val[0], u_val[-1], n_vlines - 1, v_val[-1], v_val[0],
+                  mesh_mode)
+
+
+def _rect_aux(out, top, bot, left, right):
+    """slicer.cc triangulateRectAux for a coarse rectangle (arguments may be rotated)."""
+    d = len(left) // 2
+    if len(top) == 2:
+        out.fan([top[0]] + list(left) + [bot[i] for i in range(1, len(bot) - 1)])
+        out.fan([bot[-2]] + list(right))
+        return
+    if len(bot) == 2:
+        out.fan([bot[0]] + list(right) + [top[i] for i in range(1, len(top) - 1)])
+        out.fan([top[-2]] + list(left))
+        return
+    out.fan([top[-2]] + [left[i] for i in range(d + 1)])
+    out.fan([bot[1], top[-2]] + [left[i] for i in range(d, len(left))])
+    d = len(right) // 2
+    if d < len(right) - 1:
+        out.fan([top[1]] + [right[i] for i in range(d, len(right))])
+    out.fan([bot[-2]] + [right[i] for i in range(d + 1)] + [top[1]])
+    topd_left, topd_right = len(top) - 2, 1
+    botd_left, botd_right = 1, len(bot) - 2
+    if len(top) < len(bot):
+        delta = len(bot) - len(top)
+        u = delta // 2
+        botd_left = 1 + u
+        botd_right = len(bot) - 2 - (delta - u)
+        if botd_left > 1:
+            out.fan([top[-2]] + [bot[i] for i in range(1, botd_left + 1)])
+        if botd_right < len(bot) - 2:
+            out.fan([top[1]] + [bot[i] for i in range(botd_right, len(bot) - 1)])
+    elif len(top) > len(bot):
+        delta = len(top) - len(bot)
+        u = delta // 2
+        topd_left = len(top) - 2 - u
+        topd_right = 1 + delta - u
+        if topd_left < len(top) - 2:
+            out.fan([bot[1]] + [top[i] for i in range(topd_left, len(top) - 1)])
+        if topd_right > 1:
+            out.fan([bot[-2]] + [top[i] for i in range(1, topd_right + 1)])
+    if topd_left <= topd_right:
+        return
+    coords, j = [], botd_left
+    for i in range(topd_left, topd_right - 1, -1):
+        coords += [top[i], bot[j]]
+        j += 1
+    out.strip(GL_QUAD_STRIP, coords)
+
+
+def _rect(out, sides, tb_or_lr):
+    bottom, right, top, left = sides
+    if tb_or_lr == 1:
+        _rect_aux(out, top, bottom, left, right)
+    elif tb_or_lr == -1:
+        _rect_aux(out, left, right, bottom, top)
+    elif len(top) + len(bottom) < len(left) + len(right):
+        _rect_aux(out, left, right, bottom, top)
+    else:
+        _rect_aux(out, top, bottom, left, right)
+
+
+def _slice(out, sides, du, dv, ulinear, vlinear, mesh_mode):
+    """slicer.cc slice_new for an untrimmed rectangle."""
+    bottom, right, top, left = sides
+    tails = [bottom[0], right[0], top[0], left[0]]
+    u_min = min(p[0] for p in tails)
+    u_max = max(p[0] for p in tails)
+    v_min = min(p[1] for p in tails)
+    v_max = max(p[1] for p in tails)
+    if u_max == u_min:
+        return
+    mydu, mydv = abs(du), abs(dv)
+    n_u = 2 if mydu > f32(u_max - u_min) else 3 + int(f32(u_max - u_min) / mydu)
+    n_v = 2 if mydv >= f32(v_max - v_min) else 2 + int(f32(v_max - v_min) / mydv)
+    if n_u <= 2 or n_v <= 2:
+        _rect(out, sides, 1 if vlinear else (-1 if ulinear else 0))
+    else:
+        _rect_gen(out, sides, n_u - 2, n_v - 2, mesh_mode)
+
+
+def _outline(out, sides):
+    """GLU_OUTLINE_PATCH: each pwl side as a line strip, points reversed."""
+    bottom, right, top, left = sides
+    for side in (bottom, left, top, right):
+        out.strip(GL_LINE_STRIP, list(reversed(side)))
+
+
+def _draw_surface(nurb, surfaces, gl):
+    quilts = []
+    for sknots, tknots, ctl, sorder, torder, type_ in surfaces:
+        if type_ not in _MAPS:
+            nurb._nurbs_error(35)
+            return
+        if not (_check_knots(nurb, sknots, sorder, ctl.shape[0])
+                and _check_knots(nurb, tknots, torder, ctl.shape[1])):
+            return
+        quilts.insert(0, _to_bezier([sknots, tknots], [sorder, torder], ctl, type_))
+    if not quilts:
+        return
+    if nurb.culling:
+        nurb._unsupported('GLU_CULLING is not implemented (nothing is culled)')
+    s_lo, s_hi, sb = _range(quilts, 0)
+    t_lo, t_hi, tb = _range(quilts, 1)
+    optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH
+    wire = nurb.display != GLU_FILL
+    mesh_mode = GL_LINE if wire else GL_FILL
+    out = _Out(gl)
+    gl.glPushAttrib(GL_EVAL_BIT)
+    saved = [int(m) for m in np.asarray(gl.glGetIntegerv(GL_POLYGON_MODE)).ravel()[:2]]
+    gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE if wire else GL_FILL)
+    for i in range(len(sb) - 1):
+        for j in range(len(tb) - 1):
+            a, b = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            patches = []
+            for q in quilts:
+                js = (q.segment(0, a[0], b[0]), q.segment(1, a[1], b[1]))
+                cp = q.patch(js)
+                qa = (q.breakpoints(0)[js[0]], q.breakpoints(1)[js[1]])
+                qb = (q.breakpoints(0)[js[0] + 1], q.breakpoints(1)[js[1] + 1])
+                if qa != a or qb != b:
+                    nurb._unsupported('maps with different breakpoints are not implemented')
+                gl.glMap2f(q.type, float(qa[0]), float(qb[0]), float(qa[1]), float(qb[1]),
+                           np.ascontiguousarray(cp[:, :, :q.ncoords]))
+                gl.glEnable(q.type)
+                patches.append((q, cp))
+            srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
+            if optimize:
+                nu = int(nurb.s_steps * srange)
+                nv = int(nurb.t_steps * trange)
+                out.grid2(max(nu, 1), a[0], b[0], max(nv, 1), b[1], a[1], mesh_mode)
+                continue
+            _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode)
+    gl.glPopAttrib()
+    gl.glPolygonMode(GL_FRONT, saved[0])
+    gl.glPolygonMode(GL_BACK, saved[1])
+
+
+def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode):
+    ps, pt = _Spec(srange), _Spec(trange)
+    need = False
+    for q, cp in patches:
+        qs, qt = _patch_steps(nurb, q, cp, srange, trange)
+        ps.step = min(ps.step, qs.step, key=float)
+        ps.side0 = min(ps.side0, qs.side0, key=float)
+        ps.side1 = min(ps.side1, qs.side1, key=float)
+        pt.step = min(pt.step, qt.step, key=float)
+        pt.side0 = min(pt.side0, qt.side0, key=float)
+        pt.side1 = min(pt.side1, qt.side1, key=float)
+        need = need or qs.needs          # Patchlist only looks at s (libnurbs bug)
+    if need and MAX_SUBDIVISIONS > 0:
+        nurb._unsupported('sampling subdivision of a patch is not implemented '
+                          '(step below range/GLU_U_STEP)')
+    sides = _border(a[0], b[0], a[1], b[1], pt.side1, ps.side1, pt.side0, ps.side0)
+    if nurb.display == GLU_OUTLINE_PATCH:
+        _outline(out, sides)
+        return
+    q0 = patches[0][0] if patches else None
+    ulinear = q0 is not None and all(q.specs[0].order == 2 for q, _ in patches[:1])
+    vlinear = q0 is not None and all(q.specs[1].order == 2 for q, _ in patches[:1])
+    _slice(out, sides, ps.step, pt.step, ulinear, vlinear, mesh_mode)
+
+
+# ----------------------------------------------------------------------------- curves
+def _subdivide1(pts, d):
+    """Mapdesc::subdivide for a curve: returns (lower, upper) control points."""
+    src = pts.copy()
+    mv = f32(ONE32 - d)
+    n = len(src)
+    lower = np.empty_like(src)
+    for k in range(n):
+        lower[k] = src[0]
+        for q in range(n - 1 - k):
+            src[q] = mv * src[q] + d * src[q + 1]
+    return lower, src
+
+
+def _curve_steps(nurb, quilt, spts, rng):
+    """Curve::getstepsize + clamp: (stepsize, needs subdivision)."""
+    sampled = quilt.type in _SAMPLED
+    maxrate = nurb.s_steps
+    method = nurb.sampling if sampled else None
+
+    def setstep(m):
+        st = f32(rng / m) if m >= 1.0 else rng
+        return st, st
+
+    if method == GLU_DOMAIN_DISTANCE:
+        step, minstep = setstep(maxrate * rng)
+    elif not sampled:
+        step, minstep = rng, ZERO32     # needsSampling off: range, nothing to subdivide
+    else:
+        tmp = _project(spts) if spts is not None else None
+        if tmp is None:
+            step, minstep = setstep(maxrate)
+        else:
+            d = _velocity1(tmp, 1, rng)
+            step = f32(nurb.tolerance / d) if d > 0.0 else rng
+            minstep = f32(rng / maxrate) if maxrate > 0.0 else ZERO32
+            if method not in (GLU_PATH_LENGTH, GLU_OBJECT_PATH_LENGTH):
+                nurb._unsupported('GLU_PARAMETRIC_ERROR sampling is not implemented')
+    if step < minstep:
+        step = f32(ZERO32 * minstep)    # Curve::clamp with clampfactor 0
+    return step, step < minstep
+
+
+def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
+    rng = f32(r1 - r0)
+    step, need = rng, False
+    for q, spts in curves:
+        st, nd = _curve_steps(nurb, q, spts, rng)
+        step = min(step, st, key=float)
+        if nd:
+            need = True
+            break
+    if need and subdivisions > 0:
+        mid = f32((r0 + r1) * f32(0.5))
+        d = f32(f32(mid - r0) / rng)
+        lower, upper = [], []
+        for q, spts in curves:
+            if spts is None:
+                lower.append((q, None))
+                upper.append((q, None))
+            else:
+                lo, up = _subdivide1(spts, d)
+                lower.append((q, lo))
+                upper.append((q, up))
+        _curve_split(nurb, out_gl, lower, r0, mid, subdivisions - 1)
+        _curve_split(nurb, out_gl, upper, mid, r1, subdivisions - 1)
+        return
+    nu = 1 + int(f32(rng / step))
+    out_gl.glMapGrid1f(nu, float(r0), float(r1))
+    out_gl.glEvalMesh1(GL_LINE, 0, nu)
+
+
+def _draw_curve(nurb, curves, gl):
+    quilts = []
+    for knots, ctl, order, type_ in curves:
+        if type_ not in _MAPS:
+            nurb._nurbs_error(35)
+            return
+        if not _check_knots(nurb, knots, order, ctl.shape[0]):
+            return
+        quilts.insert(0, _to_bezier([knots], [order], ctl, type_))
+    if not quilts:
+        return
+    lo, hi, bpts = _range(quilts, 0)
+    gl.glPushAttrib(GL_EVAL_BIT)
+    for i in range(len(bpts) - 1):
+        a, b = bpts[i], bpts[i + 1]
+        segs = []
+        for q in quilts:
+            j = q.segment(0, a, b)
+            cp = q.patch((j,))
+            gl.glMap1f(q.type, float(q.breakpoints(0)[j]), float(q.breakpoints(0)[j + 1]),
+                       np.ascontiguousarray(cp[:, :q.ncoords]))
+            gl.glEnable(q.type)
+            spts = None
+            if q.type in _SAMPLED:
+                spts = np.stack([_xform(nurb.smat, p, q.rational) for p in cp])
+            segs.append((q, spts))
+        _curve_split(nurb, gl, segs, a, b, MAX_SUBDIVISIONS)
+    gl.glPopAttrib()

@@ -1,0 +1,549 @@
+"""The raster position and pixel rectangles (GL 1.5 spec 2.13, 3.6, 3.7):
+glRasterPos*, glWindowPos* (GL 1.4), glBitmap, glDrawPixels, glPixelZoom, and the
+GL_UNPACK_* pixel-store state glBitmap/glDrawPixels read.
+
+How Mesa 22.3 (st/mesa + llvmpipe) does it, checked against libosmesa6 22.3.6:
+
+* glRasterPos with fixed-function vertex processing takes the *CPU* path
+  (st_cb_rasterpos.c st_RasterPos -> main/rastpos.c _mesa_RasterPos), not the vertex
+  shader: ``eye = MV * v``, ``clip = P * eye`` (two products, not ``(P*MV) * v``), clip
+  tests ``-w <= x, y, z <= w`` (x/y inclusive, z near/far separately), user planes
+  ``dot < 0`` clipped, ``ndc = clip * (1/w)``, window = ``ndc * scale + translate`` of the
+  unflipped viewport transform (GL window coordinates, y up); distance
+  ``sqrtf(eye . eye)``; colour from ``shade_rastpos`` (C float, libm ``powf``, front
+  material only, the *object* position as the vertex) when lighting is on, else the
+  current colour as is.  200/200 random raster positions matched this model bit for bit;
+  the vertex-program model ``(P*MV) * v`` matched 104/200.
+* glWindowPos: ``z = clamp(z) * (far - near) + near``, colour = clamped current colour,
+  distance 0, always valid.
+* glBitmap (main/drawpix.c): nothing when the raster position is invalid; the image's
+  lower-left corner is ``(ifloor(rx + 1e-4f - xorig), ifloor(ry + 1e-4f - yorig))``; then
+  the raster position moves by (xmove, ymove).  st_cb_bitmap.c draws the set bits as a
+  textured quad at the raster z with the raster colour, through the current scissor,
+  alpha test, depth test, blending and colour mask (st_cb_bitmap.c setup_render_state
+  saves only the rasteriser, shaders, samplers and viewport).
+* glDrawPixels: the image's lower-left corner is ``lroundf`` of the raster position,
+  the quad spans ``width * zoom_x`` by ``height * zoom_y``; bytes become an RGBA8
+  texture and floats an RGBA32F one (st_cb_drawpixels.c internal_format), missing
+  components are 0 (rgb) and 1 (alpha), luminance is replicated; per-fragment
+  operations as for glBitmap.
+* Unpacking (main/image.c _mesa_expand_bitmap, _mesa_image_address): row length
+  (GL_UNPACK_ROW_LENGTH or the width), skip pixels/rows, alignment, LSB first for bitmaps.
+
+Not modelled: fog, texturing and separate specular on pixel rectangles, pixel transfer
+(glPixelTransfer, maps), glCopyPixels, the bitmap cache's merging of overlapping
+bitmaps (Mesa draws bits that several cached glBitmap calls set once; we draw them once
+per call, which differs only under blending or a depth test that fails on equality).
+"""
+import dataclasses
+import math
+
+import numpy as np
+
+from .. import constants as C
+from .._coerce import as_array
+from ..matrix import cosf, sqrtf
+from ..pipeline import pixels as _px
+from . import attrib as _attrib
+from . import query as _query
+from . import state as _state
+from ._common import ctx, gl_error, outside_begin_end
+
+f32 = np.float32
+_EPS = f32(0.0001)
+
+
+# --------------------------------------------------------------------------- state
+class RasterPosState:
+    """ctx->Current.RasterPos* (main/rastpos.c _mesa_init_rastpos)."""
+
+    def __init__(self):
+        self.position = np.array([0, 0, 0, 1], f32)
+        self.valid = True
+        self.color = np.array([1, 1, 1, 1], f32)
+        self.secondary = np.array([0, 0, 0, 1], f32)
+        self.distance = f32(0.0)
+        self.texcoord = np.array([0, 0, 0, 1], f32)
+
+
+@dataclasses.dataclass(frozen=True)
+class UnpackState:
+    """GL_UNPACK_* besides the alignment (kept on Context.unpack_alignment), and
+    glPixelZoom; immutable so that glPushClientAttrib's copy is a snapshot."""
+    swap_bytes: bool = False
+    lsb_first: bool = False
+    row_length: int = 0
+    skip_rows: int = 0
+    skip_pixels: int = 0
+
+
+_UNPACK_FIELDS = {C.GL_UNPACK_SWAP_BYTES: "swap_bytes", C.GL_UNPACK_LSB_FIRST: "lsb_first",
+                  C.GL_UNPACK_ROW_LENGTH: "row_length", C.GL_UNPACK_SKIP_ROWS: "skip_rows",
+                  C.GL_UNPACK_SKIP_PIXELS: "skip_pixels"}
+
+
+def _rp(c):
+    return c.raster_pos
+
+
+# --------------------------------------------------------------------------- float helpers
+def _tp(m, v):
+    """TRANSFORM_POINT (m_xform.h): column-major m times v, C float, left to right."""
+    return np.array([f32(f32(f32(f32(m[i] * v[0]) + f32(m[4 + i] * v[1])) + f32(m[8 + i] * v[2]))
+                         + f32(m[12 + i] * v[3])) for i in range(4)], f32)
+
+
+def _dot3(a, b):
+    return f32(f32(f32(a[0] * b[0]) + f32(a[1] * b[1])) + f32(a[2] * b[2]))
+
+
+def _normalize3(v):
+    """NORMALIZE_3FV (macros.h): len = x*x+y*y+z*z; if len: v *= 1/sqrtf(len)."""
+    v = np.array(v[:3], f32)
+    ln = _dot3(v, v)
+    if ln != 0.0:
+        v = v * (f32(1.0) / sqrtf(ln))
+    return v
+
+
+def _transform_normal(n, m):
+    """TRANSFORM_NORMAL(TO, N, MAT): TO[i] = N . (MAT[4i], MAT[4i+1], MAT[4i+2])."""
+    return np.array([_dot3(n, m[4 * i:4 * i + 3]) for i in range(3)], f32)
+
+
+def _powf(x, y):
+    with np.errstate(all="ignore"):
+        return f32(np.power(f32(x), f32(y)))
+
+
+# --------------------------------------------------------------------------- raster position
+def _viewport_xform(c):
+    """_mesa_get_viewport_xform without st's y flip (GL window coordinates)."""
+    x, y, w, h = c.viewport
+    n, fr = c.depth_range
+    hw, hh = f32(f32(0.5) * f32(w)), f32(f32(0.5) * f32(h))
+    scale = np.array([hw, hh, 0.5 * (fr - n)], f32)
+    trans = np.array([f32(hw + f32(x)), f32(hh + f32(y)), 0.5 * (n + fr)], f32)
+    return scale, trans
+
+
+def _shade_rastpos(c, vertex, normal):
+    """main/rastpos.c shade_rastpos: front material, C float, powf."""
+    mat = c.material[0]
+    from ..pipeline import vertex as V
+    amb, dif, spec, emis = mat[V.M_AMB], mat[V.M_DIF], mat[V.M_SPEC], mat[V.M_EMIS]
+    shine = mat[V.M_SHIN][0]
+    base = (emis[:3] + amb[:3] * c.light_model_ambient[:3]).astype(f32)   # _BaseColor[0]
+    diffuse = np.array([*base, min(max(dif[3], f32(0)), f32(1))], f32)
+    specular = np.array([0, 0, 0, 1], f32)
+    need_eye = c.need_eye_coords()
+    mv = c.modelview
+    if need_eye:
+        eye_z = np.array([0, 0, 1], f32)
+    else:
+        m = mv.m
+        eye_z = np.array([m[2], m[6], m[10]], f32)
+    separate = c.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
+    vertex = np.asarray(vertex, f32)
+    for l in c.lights:
+        if not l.enabled:
+            continue
+        mat_amb = (l.ambient[:3] * amb[:3]).astype(f32)
+        mat_dif = (l.diffuse[:3] * dif[:3]).astype(f32)
+        mat_spec = (l.specular[:3] * spec[:3]).astype(f32)
+        pos = l.eye_position.copy() if need_eye else _tp(mv.inv, l.eye_position)
+        positional = l.eye_position[3] != 0.0
+        spot = l.spot_cutoff != 180.0
+        cos_cut = max(f32(cosf(float(l.spot_cutoff) * math.pi / 180.0)), f32(0.0))
+        if spot:
+            if need_eye:
+                sd = _normalize3(l.spot_direction)
+            else:
+                sd = _transform_normal(_normalize3(l.spot_direction), mv.m)
+            sd = _normalize3(sd)
+        if not positional:
+            VP = _normalize3(pos)
+            h_inf = _normalize3((VP + eye_z).astype(f32))
+            att = f32(1.0)
+            if spot:
+                pv = -_dot3(VP, sd)
+                att = _powf(pv, l.spot_exponent) if pv > cos_cut else f32(0.0)
+        else:
+            winv = f32(1.0) / pos[3]
+            p3 = (pos[:3] * winv).astype(f32)
+            VP = (p3 - vertex[:3]).astype(f32)
+            d = sqrtf(_dot3(VP, VP))
+            if d > f32(1.0e-6):
+                VP = (VP * (f32(1.0) / d)).astype(f32)
+            k0, k1, k2 = (f32(a) for a in l.attenuation)
+            att = f32(f32(1.0) / f32(k0 + f32(d * f32(k1 + f32(d * k2)))))
+            if spot:
+                pv = -_dot3(VP, sd)
+                if pv < cos_cut:
+                    continue
+                att = f32(att * _powf(pv, l.spot_exponent))
+        if att < f32(1e-3):
+            continue
+        n_dot_vp = _dot3(normal, VP)
+        if n_dot_vp < 0.0:
+            diffuse[:3] = diffuse[:3] + (att * mat_amb).astype(f32)
+            continue
+        contrib = (mat_amb + (n_dot_vp * mat_dif).astype(f32)).astype(f32)
+        spec_contrib = np.zeros(3, f32)
+        if c.light_model_local_viewer:
+            v = _normalize3(vertex[:3])
+            h = _normalize3((VP - v).astype(f32))
+        elif positional:
+            h = _normalize3((VP + eye_z).astype(f32))
+        else:
+            h = h_inf
+        n_dot_h = _dot3(normal, h)
+        if n_dot_h > 0.0:
+            coef = _powf(n_dot_h, shine)
+            if coef > f32(1.0e-10):
+                if separate:
+                    spec_contrib = (spec_contrib + (coef * mat_spec).astype(f32)).astype(f32)
+                else:
+                    contrib = (contrib + (coef * mat_spec).astype(f32)).astype(f32)
+        diffuse[:3] = diffuse[:3] + (att * contrib).astype(f32)
+        specular[:3] = specular[:3] + (att * spec_contrib).astype(f32)
+    return np.clip(diffuse, 0, 1).astype(f32), np.clip(specular, 0, 1).astype(f32)
+
+
+def _set_raster_pos(func, x, y, z, w):
+    c = ctx()
+    args = (x, y, z, w)
+    if not outside_begin_end(c, func, args, changes_state=False):
+        return
+    v = np.array([x, y, z, w], f32)
+    rp = _rp(c)
+    eye = _tp(c.modelview.m, v)
+    clip = _tp(c.projection.m, eye)
+    cx, cy, cz, cw = clip
+    if cz < -cw or cz > cw or cx > cw or cx < -cw or cy > cw or cy < -cw:
+        rp.valid = False
+        return
+    planes = c.user_clip_planes()
+    for p in planes:
+        dot = f32(f32(f32(f32(cx * p[0]) + f32(cy * p[1])) + f32(cz * p[2])) + f32(cw * p[3]))
+        if dot < 0.0:
+            rp.valid = False
+            return
+    d = f32(1.0) if cw == 0.0 else f32(f32(1.0) / cw)
+    ndc = (clip[:3] * d).astype(f32)
+    scale, trans = _viewport_xform(c)
+    rp.position = np.array([*(ndc * scale + trans).astype(f32), cw], f32)
+    rp.distance = sqrtf(_dot3(eye, eye))
+    if c.lighting:
+        objn = np.array(c.current_normal, f32)
+        norm = _transform_normal(objn, c.modelview.inv) if c.need_eye_coords() else objn
+        rp.color, rp.secondary = _shade_rastpos(c, v, norm)
+    else:
+        rp.color = np.array(c.current_color, f32)
+        rp.secondary = np.array([0, 0, 0, 1], f32)
+    rp.texcoord = _tp(c.stacks[C.GL_TEXTURE][-1].m, np.array(c.current_texcoord, f32))
+    rp.valid = True
+
+
+def _set_window_pos(func, x, y, z):
+    c = ctx()
+    if not outside_begin_end(c, func, (x, y, z), changes_state=False):
+        return
+    n, fr = c.depth_range
+    zc = min(max(float(f32(z)), 0.0), 1.0)
+    rp = _rp(c)
+    rp.position = np.array([f32(x), f32(y), f32(zc * (fr - n) + n), 1.0], f32)
+    rp.valid = True
+    rp.distance = f32(0.0)
+    rp.color = np.clip(np.array(c.current_color, f32), 0, 1).astype(f32)
+    rp.secondary = np.array([0, 0, 0, 1], f32)
+    rp.texcoord = np.array(c.current_texcoord, f32)
+
+
+def _v(a, n):
+    return [float(t) for t in as_array(a, np.float64)[:n]]
+
+
+def glRasterPos2f(x, y): _set_raster_pos(glRasterPos2f, x, y, 0.0, 1.0)
+def glRasterPos3f(x, y, z): _set_raster_pos(glRasterPos3f, x, y, z, 1.0)
+def glRasterPos4f(x, y, z, w): _set_raster_pos(glRasterPos4f, x, y, z, w)
+def glRasterPos2fv(v): glRasterPos2f(*_v(v, 2))
+def glRasterPos3fv(v): glRasterPos3f(*_v(v, 3))
+def glRasterPos4fv(v): glRasterPos4f(*_v(v, 4))
+
+
+def _int_args(*a):
+    return [float(int(t)) for t in a]
+
+
+def glRasterPos2i(x, y): _set_raster_pos(glRasterPos2i, *_int_args(x, y), 0.0, 1.0)
+def glRasterPos3i(x, y, z): _set_raster_pos(glRasterPos3i, *_int_args(x, y, z), 1.0)
+def glRasterPos4i(x, y, z, w): _set_raster_pos(glRasterPos4i, *_int_args(x, y, z, w))
+
+
+glRasterPos2d, glRasterPos3d, glRasterPos4d = glRasterPos2f, glRasterPos3f, glRasterPos4f
+glRasterPos2s, glRasterPos3s, glRasterPos4s = glRasterPos2i, glRasterPos3i, glRasterPos4i
+glRasterPos2dv, glRasterPos3dv, glRasterPos4dv = glRasterPos2fv, glRasterPos3fv, glRasterPos4fv
+
+
+def glRasterPos2iv(v): glRasterPos2i(*[int(t) for t in as_array(v, np.int64)[:2]])
+def glRasterPos3iv(v): glRasterPos3i(*[int(t) for t in as_array(v, np.int64)[:3]])
+def glRasterPos4iv(v): glRasterPos4i(*[int(t) for t in as_array(v, np.int64)[:4]])
+
+
+glRasterPos2sv, glRasterPos3sv, glRasterPos4sv = glRasterPos2iv, glRasterPos3iv, glRasterPos4iv
+
+
+def glRasterPos(*args):
+    """PyOpenGL's dispatcher: by the number of arguments (or of the one sequence)."""
+    if len(args) == 1:
+        args = _v(args[0], 4)
+    {2: glRasterPos2f, 3: glRasterPos3f, 4: glRasterPos4f}[len(args)](*args)
+
+
+def glWindowPos2f(x, y): _set_window_pos(glWindowPos2f, x, y, 0.0)
+def glWindowPos3f(x, y, z): _set_window_pos(glWindowPos3f, x, y, z)
+def glWindowPos2i(x, y): _set_window_pos(glWindowPos2i, *_int_args(x, y), 0.0)
+def glWindowPos3i(x, y, z): _set_window_pos(glWindowPos3i, *_int_args(x, y, z))
+def glWindowPos2fv(v): glWindowPos2f(*_v(v, 2))
+def glWindowPos3fv(v): glWindowPos3f(*_v(v, 3))
+def glWindowPos2iv(v): glWindowPos2i(*[int(t) for t in as_array(v, np.int64)[:2]])
+def glWindowPos3iv(v): glWindowPos3i(*[int(t) for t in as_array(v, np.int64)[:3]])
+
+
+glWindowPos2d, glWindowPos3d, glWindowPos2s, glWindowPos3s = glWindowPos2f, glWindowPos3f, glWindowPos2i, glWindowPos3i
+glWindowPos2dv, glWindowPos3dv = glWindowPos2fv, glWindowPos3fv
+glWindowPos2sv, glWindowPos3sv = glWindowPos2iv, glWindowPos3iv
+
+
+# --------------------------------------------------------------------------- pixel store
+def glPixelStorei(pname, param):
+    """state.glPixelStorei (validation, alignments), plus the GL_UNPACK_* fields that
+    glBitmap/glDrawPixels read."""
+    c = ctx()
+    before = c.error
+    _state.glPixelStorei(pname, param)
+    if c.error != before and c.error != 0:
+        return
+    field = _UNPACK_FIELDS.get(pname)
+    if field is not None and not c.in_begin_end:
+        v = bool(param) if field in ("swap_bytes", "lsb_first") else int(param)
+        if not isinstance(v, bool) and v < 0:
+            return gl_error(c, C.GL_INVALID_VALUE, glPixelStorei, (pname, param))
+        c.unpack_store = dataclasses.replace(c.unpack_store, **{field: v})
+
+
+glPixelStoref = glPixelStorei
+
+
+def glPixelZoom(xfactor, yfactor):
+    c = ctx()
+    if outside_begin_end(c, glPixelZoom, (xfactor, yfactor)):
+        c.pixel_zoom = (float(f32(xfactor)), float(f32(yfactor)))
+
+
+# --------------------------------------------------------------------------- unpacking
+def _raw_bytes(data, dtype=np.uint8):
+    if data is None:
+        return None
+    if isinstance(data, str):
+        data = data.encode("latin-1")
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return np.frombuffer(bytes(data), np.uint8)
+    arr = np.ascontiguousarray(as_array(data, dtype))
+    return arr.view(np.uint8).reshape(-1)
+
+
+def unpack_bitmap(c, width, height, data):
+    """(height, width) bool, bottom row first (_mesa_expand_bitmap)."""
+    u = c.unpack_store
+    raw = _raw_bytes(data, np.uint8)
+    row_len = u.row_length if u.row_length > 0 else width
+    align = c.unpack_alignment
+    stride = -(-((row_len + 7) // 8) // align) * align
+    start = u.skip_rows * stride + u.skip_pixels // 8
+    need = start + (height - 1) * stride + (((u.skip_pixels & 7) + width + 7) // 8)
+    buf = np.zeros(max(need, 0), np.uint8)
+    if raw is not None:
+        buf[:min(len(raw), len(buf))] = raw[:len(buf)]
+    rows = np.stack([buf[start + r * stride: start + r * stride + ((u.skip_pixels & 7) + width + 7) // 8]
+                     for r in range(height)])
+    bits = np.unpackbits(rows, axis=1, bitorder="little" if u.lsb_first else "big")
+    off = u.skip_pixels & 7
+    return bits[:, off:off + width].astype(np.bool_)
+
+
+_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_FLOAT: np.float32, C.GL_BYTE: np.int8,
+          C.GL_UNSIGNED_SHORT: np.uint16, C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32,
+          C.GL_INT: np.int32}
+_FORMATS = {C.GL_RGBA: 4, C.GL_RGB: 3, C.GL_LUMINANCE: 1, C.GL_LUMINANCE_ALPHA: 2,
+            C.GL_RED: 1, C.GL_GREEN: 1, C.GL_BLUE: 1, C.GL_ALPHA: 1}
+
+
+def unpack_image(c, width, height, format, type, data):
+    """(height, width, 4) float32 RGBA in [0, 1], bottom row first: the texel values the
+    drawpixels texture holds (unorm bytes as b/255, floats as given, then clamped by
+    the fragment colour clamp)."""
+    u = c.unpack_store
+    dt = np.dtype(_TYPES[type])
+    comps = _FORMATS[format]
+    raw = _raw_bytes(data, dt)
+    row_len = u.row_length if u.row_length > 0 else width
+    elem = dt.itemsize
+    row_bytes = row_len * comps * elem
+    align = max(c.unpack_alignment, elem) if elem < c.unpack_alignment else elem
+    stride = -(-row_bytes // align) * align
+    start = u.skip_rows * stride + u.skip_pixels * comps * elem
+    need = start + (height - 1) * stride + width * comps * elem
+    buf = np.zeros(max(need, 0), np.uint8)
+    if raw is not None:
+        buf[:min(len(raw), len(buf))] = raw[:len(buf)]
+    rows = np.stack([buf[start + r * stride: start + r * stride + width * comps * elem]
+                     for r in range(height)])
+    vals = rows.view(dt.newbyteorder(">") if (u.swap_bytes and elem > 1) else dt).reshape(height, width, comps)
+    if type == C.GL_FLOAT:
+        v = vals.astype(f32)
+    elif type == C.GL_UNSIGNED_BYTE:
+        v = (vals.astype(f32) / f32(255.0)).astype(f32)
+    else:
+        info = np.iinfo(dt)
+        v = (vals.astype(np.float64) / float(info.max)).astype(f32)
+    out = np.zeros((height, width, 4), f32)
+    out[..., 3] = 1.0
+    if format == C.GL_RGBA:
+        out[...] = v
+    elif format == C.GL_RGB:
+        out[..., :3] = v
+    elif format == C.GL_LUMINANCE:
+        out[..., :3] = v[..., :1]
+    elif format == C.GL_LUMINANCE_ALPHA:
+        out[..., :3] = v[..., :1]
+        out[..., 3] = v[..., 1]
+    elif format == C.GL_ALPHA:
+        out[..., :3] = 0.0
+        out[..., 3] = v[..., 0]
+    else:
+        out[..., {C.GL_RED: 0, C.GL_GREEN: 1, C.GL_BLUE: 2}[format]] = v[..., 0]
+    with np.errstate(invalid="ignore"):
+        return np.clip(out, f32(0), f32(1)).astype(f32)
+
+
+# --------------------------------------------------------------------------- drawing
+def _list_compiling(c):
+    return getattr(c, "list_ops", None) is not None and c.batch is None
+
+
+def _record(c, fn, args):
+    """Display lists store glBitmap/glDrawPixels with the image already unpacked
+    (dlist.c save_Bitmap / save_DrawPixels unpack at compile time)."""
+    from . import lists as _lists
+    _lists._sync_current(c)
+    c.list_ops.append(("call", fn, args))
+    return c.list_execute
+
+
+def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap=None):
+    c = ctx()
+    args = (width, height, xorig, yorig, xmove, ymove)
+    if width < 0 or height < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glBitmap, args)
+    mask = unpack_bitmap(c, int(width), int(height), bitmap) if width > 0 and height > 0 else None
+    if _list_compiling(c) and not _record(c, _bitmap, (int(width), int(height), xorig, yorig, xmove, ymove, mask)):
+        return
+    if not outside_begin_end(c, glBitmap, args, changes_state=False):
+        return
+    _bitmap(int(width), int(height), xorig, yorig, xmove, ymove, mask)
+
+
+def _bitmap(width, height, xorig, yorig, xmove, ymove, mask):
+    c = ctx()
+    rp = _rp(c)
+    if not rp.valid:
+        return
+    if mask is not None:
+        x = math.floor(f32(f32(rp.position[0] + _EPS) - f32(xorig)))
+        y = math.floor(f32(f32(rp.position[1] + _EPS) - f32(yorig)))
+        rs = c.raster_state()
+        const = np.clip(rp.color, 0, 1).astype(f32)
+        _px.draw_rect(c.fb, rs, x, y, width, height, 1.0, 1.0, rp.position[2], mask=mask, const=const)
+    p = rp.position.copy()
+    p[0] = f32(p[0] + f32(xmove))
+    p[1] = f32(p[1] + f32(ymove))
+    rp.position = p
+
+
+def glDrawPixels(width, height, format, type, pixels):
+    c = ctx()
+    args = (width, height, format, type)
+    # PyOpenGL's image input converter resets the *pack* state first (images.py)
+    c.pack_alignment = 1
+    if width < 0 or height < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glDrawPixels, args)
+    if format not in _FORMATS or type not in _TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
+    img = unpack_image(c, int(width), int(height), format, type, pixels) if width and height else None
+    if _list_compiling(c) and not _record(c, _draw_pixels, (int(width), int(height), img)):
+        return
+    if not outside_begin_end(c, glDrawPixels, args, changes_state=False):
+        return
+    _draw_pixels(int(width), int(height), img)
+
+
+def _draw_pixels(width, height, img):
+    c = ctx()
+    rp = _rp(c)
+    if not rp.valid or img is None:
+        return
+    # lroundf: half away from zero
+    x = int(math.copysign(math.floor(abs(float(rp.position[0])) + 0.5), float(rp.position[0])))
+    y = int(math.copysign(math.floor(abs(float(rp.position[1])) + 0.5), float(rp.position[1])))
+    zx, zy = c.pixel_zoom
+    _px.draw_rect(c.fb, c.raster_state(), x, y, width, height, zx, zy, rp.position[2], image=img)
+
+
+def glDrawPixelsub(format, pixels):
+    a = np.asarray(pixels)
+    return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_UNSIGNED_BYTE, a)
+
+
+def glDrawPixelsf(format, pixels):
+    a = np.asarray(pixels, np.float32)
+    return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_FLOAT, a)
+
+
+# --------------------------------------------------------------------------- queries
+def _color_query(v):
+    return [float(t) for t in v]
+
+
+_query._GETTERS.update({
+    C.GL_CURRENT_RASTER_POSITION: lambda c: _color_query(c.raster_pos.position),
+    C.GL_CURRENT_RASTER_POSITION_VALID: lambda c: [int(c.raster_pos.valid)],
+    C.GL_CURRENT_RASTER_COLOR: lambda c: _color_query(c.raster_pos.color),
+    C.GL_CURRENT_RASTER_DISTANCE: lambda c: [float(c.raster_pos.distance)],
+    C.GL_CURRENT_RASTER_TEXTURE_COORDS: lambda c: _color_query(c.raster_pos.texcoord),
+    C.GL_CURRENT_RASTER_INDEX: lambda c: [1],
+    C.GL_ZOOM_X: lambda c: [c.pixel_zoom[0]],
+    C.GL_ZOOM_Y: lambda c: [c.pixel_zoom[1]],
+    C.GL_UNPACK_SWAP_BYTES: lambda c: [int(c.unpack_store.swap_bytes)],
+    C.GL_UNPACK_LSB_FIRST: lambda c: [int(c.unpack_store.lsb_first)],
+    C.GL_UNPACK_ROW_LENGTH: lambda c: [c.unpack_store.row_length],
+    C.GL_UNPACK_SKIP_ROWS: lambda c: [c.unpack_store.skip_rows],
+    C.GL_UNPACK_SKIP_PIXELS: lambda c: [c.unpack_store.skip_pixels],
+})
+# glGetIntegerv maps colours linearly (1.0 -> INT_MAX)
+_query._COLOR_PNAMES = tuple(_query._COLOR_PNAMES) + (C.GL_CURRENT_RASTER_COLOR,)
+
+# attribute groups (attrib.c): the raster position is GL_CURRENT_BIT, the zoom
+# GL_PIXEL_MODE_BIT, the unpack state GL_CLIENT_PIXEL_STORE_BIT
+_cur_attrs, _cur_caps = _attrib.GROUPS[C.GL_CURRENT_BIT]
+if "raster_pos" not in _cur_attrs:
+    _attrib.GROUPS[C.GL_CURRENT_BIT] = (tuple(_cur_attrs) + ("raster_pos",), _cur_caps)
+_pm_attrs, _pm_caps = _attrib.GROUPS.get(C.GL_PIXEL_MODE_BIT, ((), ()))
+if "pixel_zoom" not in _pm_attrs:
+    _attrib.GROUPS[C.GL_PIXEL_MODE_BIT] = (tuple(_pm_attrs) + ("pixel_zoom",), _pm_caps)
+if "unpack_store" not in _attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]:
+    _attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT] = (
+        tuple(_attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]) + ("unpack_store",))
+
+__all__ = [n for n in dir() if n.startswith("gl") and callable(globals()[n])]
