@@ -46,6 +46,9 @@ def glBegin(mode):
         return gl_error(c, C.GL_INVALID_OPERATION, glBegin, (mode,))
     if mode not in PRIMITIVE_MODES:
         return gl_error(c, C.GL_INVALID_ENUM, glBegin, (mode,))
+    if getattr(c, "list_ops", None) is not None:
+        from .lists import _sync_current
+        _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
     c.batch = Batch(mode, c.material, c.current_color)
 
@@ -96,7 +99,9 @@ def glEnd():
     if b.pos and getattr(c, "list_ops", None) is not None:
         from .lists import record_primitive
         b.prims = [(b.mode, 0, b.vertex_count())]
-        record_primitive(c, Primitive.from_batch(b))
+        prim = Primitive.from_batch(b)
+        prim.end_current = (c.current_color, c.current_normal, c.current_texcoord)
+        record_primitive(c, prim)
         if not c.list_execute:
             b.pos = []
     if b.pos:
@@ -121,13 +126,14 @@ class Primitive:
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
-                 "cache")
+                 "cache", "end_current")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
                  indices=None, prims=None):
         self.mode, self.pos, self.nrm, self.col = mode, pos, nrm, col
         self.prims = prims if prims is not None else [(mode, 0, len(pos))]
         self.cache = {}       # assembled index lists, reused when a display list replays
+        self.end_current = None   # current colour/normal/texcoord after the batch (display lists)
         self.color_varies = color_varies
         self.mats = material[None].copy() if mats is None else mats
         self.mat_index = np.zeros(len(pos), np.int32) if mat_index is None else mat_index

@@ -61,7 +61,8 @@ def record_primitive(c, prim):
     recorded between them share one vertex list, as in Mesa's vbo_save (merged where
     vbo_merge_draws allows), so a replay shades them in one pass."""
     ops = c.list_ops
-    if ops and ops[-1][0] == "prim" and _current_tuple(c) == c.list_last_current:
+    c.list_last_current = _current_tuple(c)
+    if ops and ops[-1][0] == "prim":
         last = ops[-1][1]
         if last.indices is None and prim.indices is None:
             from .begin_end import Primitive, add_prim
@@ -69,12 +70,13 @@ def record_primitive(c, prim):
             prims = list(last.prims)
             for mode, first, count in prim.prims:
                 add_prim(prims, mode, first + n, count)
-            ops[-1] = ("prim", Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
-                                         np.concatenate([last.nrm, prim.nrm]),
-                                         np.concatenate([last.col, prim.col]),
-                                         last.color_varies or prim.color_varies, None,
-                                         np.concatenate([last.mat_index, prim.mat_index + off]),
-                                         np.concatenate([last.mats, prim.mats]), prims=prims))
+            merged = Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
+                               np.concatenate([last.nrm, prim.nrm]), np.concatenate([last.col, prim.col]),
+                               last.color_varies or prim.color_varies, None,
+                               np.concatenate([last.mat_index, prim.mat_index + off]),
+                               np.concatenate([last.mats, prim.mats]), prims=prims)
+            merged.end_current = prim.end_current
+            ops[-1] = ("prim", merged)
             return
     ops.append(("prim", prim))
 
@@ -146,6 +148,12 @@ def _execute(c, list_):
                 if len(prim.mats) > 1:
                     last = prim.rebased(c.material)[prim.mat_index[-1]]
                     c.material[...] = last
+                if prim.end_current is not None:
+                    # vbo_save playback copies the last vertex's attributes to current
+                    color, normal, tex = prim.end_current
+                    if prim.color_varies:
+                        _set_color(*color)
+                    c.current_normal, c.current_texcoord = normal, tex
             elif kind == "current":
                 color, normal, tex = op[1]
                 _set_color(*color)
