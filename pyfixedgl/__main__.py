@@ -175,6 +175,10 @@ def _parse(argv):
 
 
 def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["compare"]:                 # pyfixedgl against Mesa: pyfixedgl/compare.py
+        from .compare import main as compare_main
+        return compare_main(argv[1:])
     opts = _parse(argv)
     live = bool(os.environ.get("DISPLAY")) and opts.out is None
     frames = opts.frames if opts.frames is not None else (0 if live else 1)

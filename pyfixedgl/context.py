@@ -166,6 +166,9 @@ class Context:
     def flush_vertices(self, reset_format=True):
         """FLUSH_VERTICES: draw the buffered batch; a state change also resets vbo's format."""
         b = self.pending
+        if getattr(self, "_bitmap_cache", None) is not None and not self._bitmap_cache.empty:
+            from .api.pixels import flush_bitmap_cache   # a draw flushes glBitmap's cache first
+            flush_bitmap_cache(self)
         if b is not None:
             self.pending = None
             from .api.begin_end import draw_batch
@@ -238,7 +241,7 @@ class Context:
     def raster_state(self):
         cull = self.cull_face
         rs = RasterState(
-            flat=self.shade_model == C.GL_FLAT,
+            flat=self.shade_model == C.GL_FLAT, assemble_flat=self.shade_model == C.GL_FLAT,
             two_side=self.two_side_lighting(),
             front_ccw=self.front_face == C.GL_CCW,
             cull_front=cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),

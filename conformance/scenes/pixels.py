@@ -313,3 +313,32 @@ def drawpixels_zoom_and_fragment_ops(gl):
     gl.glDisable(gl.GL_SCISSOR_TEST)
     gl.glRasterPos3f(-3.0, 50.0, 0.9)          # invalid: nothing
     gl.glDrawPixels(9, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+
+
+@scene(width=W, height=H)
+def bitmap_cache_overlap_and_deferred(gl):
+    """Mesa's bitmap cache: overlapping bitmaps of one run are merged (blended once),
+    and the run is drawn later with the state of the last glBitmap call, here after
+    the depth test and blending were changed and geometry is drawn."""
+    clear(gl)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE)
+    gl.glColor4f(0.6, 0.3, 0.2, 0.5)
+    gl.glRasterPos2i(4, 4)
+    for k in range(8):                               # each overlaps the previous by 5 columns
+        gl.glBitmap(12, 12, 0.0, 0.0, 7.0, 1.0, _pattern(12, 12, 800 + k))
+    gl.glDisable(gl.GL_BLEND)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(0.9, 0.9, 0.2)
+    gl.glRasterPos3f(6.0, 40.0, 0.8)                 # "HUD text" drawn without depth test...
+    for k in range(6):
+        gl.glBitmap(8, 13, 0.0, 0.0, 8.0, 0.0, _pattern(8, 13, 900 + k))
+    gl.glEnable(gl.GL_DEPTH_TEST)                    # ... then the scene with it on
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(0.2, 0.5, 0.9)
+    gl.glVertex3f(2.0, 30.0, 0.5)
+    gl.glVertex3f(60.0, 34.0, 0.5)
+    gl.glVertex3f(30.0, 62.0, 0.5)
+    gl.glEnd()

@@ -59,7 +59,7 @@ ZERO32, ONE32 = f32(0.0), f32(1.0)
 # GL enums used here
 GL_LINE_STRIP, GL_TRIANGLE_FAN, GL_QUAD_STRIP = 0x0003, 0x0006, 0x0008
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
-GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
+GL_LINE, GL_FILL = 0x1B01, 0x1B02
 GL_EVAL_BIT = 0x00010000
 GL_POLYGON_MODE, GL_VIEWPORT = 0x0B40, 0x0BA2
 GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX = 0x0BA6, 0x0BA7
@@ -253,9 +253,10 @@ def gluBeginSurface(nurb):
 def gluNurbsSurface(nurb, *args):
     """PyOpenGL form ``gluNurbsSurface(nurb, sKnots, tKnots, control[s][t][dim], type)``,
     or C's ``(nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control,
-    sOrder, tOrder, type)`` (strides in floats)."""
-    if len(args) == 4:
-        sknots, tknots, control, type_ = args
+    sOrder, tOrder, type)`` (strides in floats).  ``(nurb, sKnots, tKnots, control, sOrder,
+    tOrder, type)`` is accepted too; the orders follow from the shapes."""
+    if len(args) in (4, 6):             # (..., control, [sOrder, tOrder,] type)
+        sknots, tknots, control, type_ = args[0], args[1], args[2], args[-1]
         ctl = np.asarray(control, f32)
         if ctl.ndim != 3:
             raise ValueError('Need a 3-dimensional control array')
@@ -314,8 +315,8 @@ def gluBeginCurve(nurb):
 def gluNurbsCurve(nurb, *args):
     """PyOpenGL form ``gluNurbsCurve(nurb, knots, control[n][dim], type)``, or C's
     ``(nurb, knotCount, knots, stride, control, order, type)``."""
-    if len(args) == 3:
-        knots, control, type_ = args
+    if len(args) in (3, 4):             # (knots, control, [order,] type)
+        knots, control, type_ = args[0], args[1], args[-1]
         ctl = np.asarray(control, f32)
         if ctl.ndim != 2:
             raise ValueError('Need a 2-dimensional control array')
@@ -728,8 +729,22 @@ class _Out:
         self.gl.glEvalMesh2(mode, 0, int(nu), 0, int(nv))
 
 
-def _eval_ustrip(out, upper, v_upper, lower, v_lower):
-    """glsurfeval.cc evalUStrip: fans between two rows of u values (left to right)."""
+class _Swapped:
+    """An output that emits fans with (u, v) exchanged."""
+
+    def __init__(self, out):
+        self.out = out
+
+    def fan(self, coords):
+        self.out.fan([(b, a) for a, b in coords])
+
+
+def _eval_ustrip(out, upper, v_upper, lower, v_lower, swap=False):
+    """glsurfeval.cc evalUStrip: fans between two rows of u values (left to right).
+    With ``swap`` the coordinates are emitted as (v, u): that is evalVStrip, whose
+    columns of v values play the rows' part."""
+    if swap:
+        out = _Swapped(out)
     n_upper, n_lower = len(upper), len(lower)
     if upper[0] <= lower[0]:
         i, j, left = 1, 0, (upper[0], v_upper)
@@ -766,38 +781,7 @@ def _eval_ustrip(out, upper, v_upper, lower, v_lower):
 
 def _eval_vstrip(out, left_vals, u_left, right_vals, u_right):
     """glsurfeval.cc evalVStrip: fans between two columns of v values (bottom to top)."""
-    n_left, n_right = len(left_vals), len(right_vals)
-    if left_vals[0] <= right_vals[0]:
-        i, j, bot = 1, 0, (u_left, left_vals[0])
-    else:
-        i, j, bot = 0, 1, (u_right, right_vals[0])
-    while True:
-        if i >= n_left:
-            if j < n_right - 1:
-                out.fan([bot] + [(u_right, right_vals[k]) for k in range(j, n_right)])
-            break
-        if j >= n_right:
-            if i < n_left - 1:
-                out.fan([bot] + [(u_left, left_vals[k]) for k in range(n_left - 1, i - 1, -1)])
-            break
-        if left_vals[i] <= right_vals[j]:
-            k = i
-            while k < n_left and not left_vals[k] > right_vals[j]:
-                k += 1
-            k -= 1
-            out.fan([(u_right, right_vals[j])] + [(u_left, left_vals[m]) for m in range(k, i - 1, -1)]
-                    + [bot])
-            i = k + 1
-            bot = (u_left, left_vals[k])
-        else:
-            coords = [(u_left, left_vals[i]), bot]
-            k = j
-            while k < n_right and not right_vals[k] >= left_vals[i]:
-                coords.append((u_right, right_vals[k]))
-                k += 1
-            out.fan(coords)
-            j = k
-            bot = (u_right, right_vals[j - 1])
+    _eval_ustrip(out, left_vals, u_left, right_vals, u_right, swap=True)
 
 
 def _steps(large, small, rate):
@@ -940,9 +924,10 @@ def _slice(out, sides, du, dv, ulinear, vlinear, mesh_mode):
 
 
 def _outline(out, sides):
-    """GLU_OUTLINE_PATCH: each pwl side as a line strip, points reversed."""
+    """GLU_OUTLINE_PATCH: each pwl side as a line strip, points reversed, going round
+    the loop backwards from the left side (Subdivider::outline)."""
     bottom, right, top, left = sides
-    for side in (bottom, left, top, right):
+    for side in (left, top, right, bottom):
         out.strip(GL_LINE_STRIP, list(reversed(side)))
 
 

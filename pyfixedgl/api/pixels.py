@@ -448,14 +448,87 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap=None):
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glBitmap, args)
     mask = unpack_bitmap(c, int(width), int(height), bitmap) if width > 0 and height > 0 else None
-    if _list_compiling(c) and not _record(c, _bitmap, (int(width), int(height), xorig, yorig, xmove, ymove, mask)):
+    if _list_compiling(c) and not _record(c, _bitmap, (int(width), int(height), xorig, yorig, xmove,
+                                                        ymove, mask, True)):
         return
     if not outside_begin_end(c, glBitmap, args, changes_state=False):
         return
     _bitmap(int(width), int(height), xorig, yorig, xmove, ymove, mask)
 
 
-def _bitmap(width, height, xorig, yorig, xmove, ymove, mask):
+class BitmapCache:
+    """st_cb_bitmap.c's bitmap cache: glBitmap calls accumulate into a 512 x 32 mask and
+    are drawn as one quad when the cache is flushed: by the next glBitmap that does not
+    fit or changes colour, z or the scissor enable, and before draws, glClear,
+    glReadPixels, glDrawPixels, glFinish/glFlush and the frame read -- but not by state
+    changes.  Every flush happens before the flushing command validates its state, so the
+    quad is drawn with the per-fragment state of the *last glBitmap call* (verified
+    against llvmpipe: bitmap_depth_blend_alpha)."""
+    W, H = 512, 32
+    Z_EPSILON = 1e-06
+
+    def __init__(self):
+        self.empty = True
+        self.mask = np.zeros((self.H, self.W), np.bool_)
+        self.xpos = self.ypos = 0
+        self.zpos = f32(0.0)
+        self.color = None
+        self.scissor_enabled = False
+
+
+def _cache(c):
+    cache = getattr(c, "_bitmap_cache", None)
+    if cache is None:
+        cache = c._bitmap_cache = BitmapCache()
+    return cache
+
+
+def validate(c):
+    """st_validate_state: the per-fragment state a later cache flush draws with."""
+    rs = c.raster_state()
+    c._bitmap_validated = rs
+    return rs
+
+
+def flush_bitmap_cache(c, rs=None):
+    """st_flush_bitmap_cache; ``rs`` the validated state (default: the last validated)."""
+    cache = getattr(c, "_bitmap_cache", None)
+    if cache is None or cache.empty:
+        return
+    if rs is None:
+        rs = getattr(c, "_bitmap_validated", None) or validate(c)
+    rs = dataclasses.replace(rs, scissor_test=cache.scissor_enabled)
+    mask, cache.mask = cache.mask, np.zeros((cache.H, cache.W), np.bool_)
+    cache.empty = True
+    _px.draw_rect(c.fb, rs, cache.xpos, cache.ypos, cache.W, cache.H, 1.0, 1.0, cache.zpos,
+                  mask=mask, const=np.clip(cache.color, 0, 1).astype(f32))
+
+
+def _accumulate(c, rs, x, y, width, height, mask):
+    """accum_bitmap: False when the bitmap is too big for the cache."""
+    cache = _cache(c)
+    if width > cache.W or height > cache.H:
+        return False
+    rp = _rp(c)
+    z = rp.position[2]
+    scissor = bool(c.scissor_test)
+    if not cache.empty:
+        px, py = x - cache.xpos, y - cache.ypos
+        if (px < 0 or px + width > cache.W or py < 0 or py + height > cache.H
+                or not np.array_equal(rp.color, cache.color) or scissor != cache.scissor_enabled
+                or abs(float(f32(z - cache.zpos))) > cache.Z_EPSILON):
+            flush_bitmap_cache(c, rs)
+    if cache.empty:
+        px, py = 0, (cache.H - height) // 2
+        cache.xpos, cache.ypos, cache.zpos = x, y - py, z
+        cache.empty = False
+        cache.color = rp.color.copy()
+        cache.scissor_enabled = scissor
+    cache.mask[py:py + height, px:px + width] |= mask
+    return True
+
+
+def _bitmap(width, height, xorig, yorig, xmove, ymove, mask, from_list=False):
     c = ctx()
     rp = _rp(c)
     if not rp.valid:
@@ -463,9 +536,13 @@ def _bitmap(width, height, xorig, yorig, xmove, ymove, mask):
     if mask is not None:
         x = math.floor(f32(f32(rp.position[0] + _EPS) - f32(xorig)))
         y = math.floor(f32(f32(rp.position[1] + _EPS) - f32(yorig)))
-        rs = c.raster_state()
-        const = np.clip(rp.color, 0, 1).astype(f32)
-        _px.draw_rect(c.fb, rs, x, y, width, height, 1.0, 1.0, rp.position[2], mask=mask, const=const)
+        if from_list:                 # a list's bitmap is a texture: flush, then draw now
+            flush_bitmap_cache(c)
+        rs = validate(c)
+        if from_list or not _accumulate(c, rs, x, y, width, height, mask):
+            const = np.clip(rp.color, 0, 1).astype(f32)
+            _px.draw_rect(c.fb, rs, x, y, width, height, 1.0, 1.0, rp.position[2], mask=mask,
+                          const=const)
     p = rp.position.copy()
     p[0] = f32(p[0] + f32(xmove))
     p[1] = f32(p[1] + f32(ymove))
@@ -497,8 +574,9 @@ def _draw_pixels(width, height, img):
     # lroundf: half away from zero
     x = int(math.copysign(math.floor(abs(float(rp.position[0])) + 0.5), float(rp.position[0])))
     y = int(math.copysign(math.floor(abs(float(rp.position[1])) + 0.5), float(rp.position[1])))
+    flush_bitmap_cache(c)
     zx, zy = c.pixel_zoom
-    _px.draw_rect(c.fb, c.raster_state(), x, y, width, height, zx, zy, rp.position[2], image=img)
+    _px.draw_rect(c.fb, validate(c), x, y, width, height, zx, zy, rp.position[2], image=img)
 
 
 def glDrawPixelsub(format, pixels):
@@ -509,6 +587,34 @@ def glDrawPixelsub(format, pixels):
 def glDrawPixelsf(format, pixels):
     a = np.asarray(pixels, np.float32)
     return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_FLOAT, a)
+
+
+# --------------------------------------------------------------------------- cache flushes
+def _flushing(fn):
+    """``fn`` with the bitmap cache flushed first (st_Clear, st_ReadPixels, st_glFlush,
+    prepare_draw: before they validate, so with the state of the last glBitmap)."""
+    def command(*args, **kw):
+        c = ctx()
+        if getattr(c, "_bitmap_cache", None) is not None and not c._bitmap_cache.empty \
+                and not c.in_begin_end and not _list_compiling(c):
+            flush_bitmap_cache(c)
+        return fn(*args, **kw)
+    command.__name__ = command.__qualname__ = fn.__name__
+    command.__doc__ = fn.__doc__
+    command.__wrapped__ = fn
+    return command
+
+
+def _flush_wrappers():
+    from . import arrays as _arrays, lists as _lists
+    return {n: _flushing(getattr(mod, n))
+            for mod, names in ((_state, ("glClear", "glFinish", "glFlush")), (_query, ("glReadPixels",)),
+                               (_arrays, ("glDrawArrays", "glDrawElements")),
+                               (_lists, ("glCallList", "glCallLists")))
+            for n in names}
+
+
+globals().update(_flush_wrappers())
 
 
 # --------------------------------------------------------------------------- queries

@@ -103,6 +103,11 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(ctx, pos, nrm, col, mat_index, mats,
                                                                       color_varies)
     s = _Stream(clip_pos, win, mask, attr, two)
+    if not ctx.lighting and not color_varies and not rs.flat:
+        # ff_fragment_shader.cpp filter_fp_input_mask: with lighting off and no per-vertex
+        # colour the fragment shader reads the current colour as a constant, so nothing is
+        # interpolated (the quad split still follows the shade model)
+        rs = _constant_color_state(rs)
     if prims is None:
         prims = ((mode, 0, n),)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
@@ -114,6 +119,20 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
             j += 1
         _draw_group(ctx, rs, s, prims[k:j + 1], indices, planes, scale, trans, cache, indexed)
         k = j + 1
+
+
+_constant_states = {}
+
+
+def _constant_color_state(rs):
+    """``rs`` with constant colour interpolation; the assembly keeps reading rs.flat."""
+    key = id(rs)
+    hit = _constant_states.get(key)
+    if hit is None or hit[0] is not rs:
+        if len(_constant_states) > 64:
+            _constant_states.clear()
+        hit = _constant_states[key] = (rs, dataclasses.replace(rs, flat=True, assemble_flat=rs.flat))
+    return hit[1]
 
 
 def _pipeline_flags(ctx, s, group, indices):
@@ -157,7 +176,7 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
     fb = ctx.fb
     kind = _kind(group[0][0])
     flags = _pipeline_flags(ctx, s, group, indices)
-    prims, edges = _assemble(group, indices, rs.flat, flags, cache, indexed)
+    prims, edges = _assemble(group, indices, rs.assemble_flat, flags, cache, indexed)
     if kind == 0:
         pts = prims[(s.mask[prims] == 0) & np.isfinite(s.win[prims, :2]).all(axis=1)]   # clip_point
         f, b = s.colors()

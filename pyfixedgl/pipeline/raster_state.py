@@ -16,7 +16,8 @@ from dataclasses import dataclass, field
 @dataclass
 class RasterState:
     # --- primitive stage -------------------------------------------------------
-    flat: bool = False              # glShadeModel(GL_FLAT): constant colour from the provoking vertex
+    flat: bool = False              # colours constant over a primitive, from the provoking vertex
+    assemble_flat: bool = False     # glShadeModel(GL_FLAT) as primitive assembly sees it (quad split)
     two_side: bool = False          # lighting on and GL_LIGHT_MODEL_TWO_SIDE: back colours for back faces
     front_ccw: bool = True          # glFrontFace(GL_CCW)
     cull_front: bool = False        # GL_CULL_FACE on and glCullFace FRONT or FRONT_AND_BACK

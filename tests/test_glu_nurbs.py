@@ -1,0 +1,215 @@
+"""GLU NURBS against real libGLU 9.0 on Mesa.
+
+One subprocess (PYOPENGL_PLATFORM=osmesa, an OSMesa RGBA context with a 24-bit depth
+buffer) draws every case twice through the same Mesa: with the real libGLU
+(OpenGL.GLU.gluNurbsSurface ...) and with pyfixedgl.GLU.nurbs making its GL calls
+through PyOpenGL's OpenGL.GL.  Same GL calls with the same floats => same pixels, so
+those must be identical.  Then pyfixedgl itself draws the case (pyfixedgl.GL) and is
+held to the conformance thresholds against the real libGLU image.
+
+Run as a script (``python test_glu_nurbs.py OUT.npz``) it is the subprocess.
+"""
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+EXACT_MIN_PCT, OVER_1_MAX_PCT = 99.9, 0.05        # conformance/compare.py
+
+GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD = 100203, 100204, 100205
+GLU_U_STEP, GLU_V_STEP = 100206, 100207
+GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH, GLU_DOMAIN_DISTANCE = 100240, 100241, 100217
+GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP1_VERTEX_3 = 0x0DB7, 0x0DB8, 0x0D97
+
+# -- geometry -----------------------------------------------------------------------------
+HILL = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
+         for v in range(4)] for u in range(4)]          # Red Book surface.c
+K8 = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+NET = [[[1.28 * (u - 2.5), 1.6 * (v - 2), math.sin(u * 1.3) * math.cos(v * 0.9)]
+        for v in range(5)] for u in range(6)]           # needs knot insertion
+NET_SK, NET_TK = list(range(10)), [0, 0, 0, 1, 2, 3, 3, 3]
+_W = math.sqrt(0.5)
+_CIRCLE = [(1, 0, 1), (_W, _W, _W), (0, 1, 1), (-_W, _W, _W), (-1, 0, 1), (-_W, -_W, _W),
+           (0, -1, 1), (_W, -_W, _W), (1, 0, 1)]
+CIRCLE_K = [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4]
+TORUS = [[[cu * (1.2 * wv + 0.45 * cv) * wu, su * (1.2 * wv + 0.45 * cv) * wu, 0.45 * sv * wu,
+           wu * wv] for (cv, sv, wv) in _CIRCLE] for (cu, su, wu) in _CIRCLE]
+CURVE = [[-2, -1, 0], [-1, 1.5, 0], [0, -1.5, 0.3], [1, 1.2, 0], [2, -0.8, 0]]
+CURVE_K = [0, 0, 0, 0, 0.4, 1, 1, 1, 1]
+
+HILL_VIEW = dict(size=(200, 200), rot=330.0, scale=0.5)
+TORUS_VIEW = dict(size=(200, 160), rot=300.0, scale=1.0)
+CURVE_VIEW = dict(size=(200, 200), rot=0.0, scale=1.0)
+
+
+def _surf(view, ctl, sk, tk, type_, props):
+    return dict(view, kind='surface', ctl=ctl, sk=sk, tk=tk, type=type_, props=props)
+
+
+def _curve(props):
+    return dict(CURVE_VIEW, kind='curve', ctl=CURVE, sk=CURVE_K, type=GL_MAP1_VERTEX_3,
+                props=props)
+
+
+SUBDIVISION = ('libGLU splits this patch (path-length step below range/GLU_U_STEP) and '
+               're-samples the halves; pyfixedgl.GLU.nurbs draws it unsplit (hill, '
+               'tolerance 5: libGLU halves v at 0.5 and samples u at 1/35 on the cut)')
+CASES = {
+    'hill-tol25': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 25.0)]),
+    'hill-default': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, []),
+    'hill-tol200': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 200.0)]),
+    'hill-tol5': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 5.0)]),
+    'hill-outline-polygon': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                  [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)]),
+    'hill-outline-patch': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                [(GLU_SAMPLING_TOLERANCE, 25.0), (GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)]),
+    'hill-domain-7x13': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                              [(GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE), (GLU_U_STEP, 7),
+                               (GLU_V_STEP, 13)]),
+    'bspline-knot-insertion': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
+                                    [(GLU_SAMPLING_TOLERANCE, 25.0)]),
+    'torus-rational-tol25': _surf(TORUS_VIEW, TORUS, CIRCLE_K, CIRCLE_K, GL_MAP2_VERTEX_4,
+                                  [(GLU_SAMPLING_TOLERANCE, 25.0)]),
+    'torus-rational-default': _surf(TORUS_VIEW, TORUS, CIRCLE_K, CIRCLE_K, GL_MAP2_VERTEX_4, []),
+    'torus-domain-4x6': _surf(TORUS_VIEW, TORUS, CIRCLE_K, CIRCLE_K, GL_MAP2_VERTEX_4,
+                              [(GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE), (GLU_U_STEP, 4),
+                               (GLU_V_STEP, 6)]),
+    'curve-default': _curve([]),
+    'curve-tol5': _curve([(GLU_SAMPLING_TOLERANCE, 5.0)]),
+    'curve-subdivided': _curve([(GLU_SAMPLING_TOLERANCE, 0.5)]),
+}
+XFAIL = {'hill-tol5': SUBDIVISION}
+
+
+def draw(GL, glu, case, gl_arg):
+    """The scene: surface.c's lights and view; ``gl_arg`` is passed to gluEnd* (None for
+    the real libGLU)."""
+    w, h = case['size']
+    GL.glViewport(0, 0, w, h)
+    GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    glu.gluPerspective(45.0, w / h, 3.0, 8.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -5.0)
+    GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
+    GL.glScalef(case['scale'], case['scale'], case['scale'])
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    nurb = glu.gluNewNurbsRenderer()
+    for prop, value in case['props']:
+        glu.gluNurbsProperty(nurb, prop, float(value))
+    end = (lambda f: f(nurb)) if gl_arg is None else (lambda f: f(nurb, gl_arg))
+    ctl = np.array(case['ctl'], np.float32)
+    if case['kind'] == 'surface':
+        GL.glMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE, [0.7, 0.7, 0.7, 1.0])
+        GL.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+        GL.glMaterialfv(GL.GL_FRONT, GL.GL_SHININESS, [100.0])
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glEnable(GL.GL_AUTO_NORMAL)
+        GL.glEnable(GL.GL_NORMALIZE)
+        glu.gluBeginSurface(nurb)
+        glu.gluNurbsSurface(nurb, case['sk'], case['tk'], ctl, case['type'])
+        end(glu.gluEndSurface)
+    else:
+        GL.glColor3f(1.0, 0.8, 0.2)
+        glu.gluBeginCurve(nurb)
+        glu.gluNurbsCurve(nurb, case['sk'], ctl, case['type'])
+        end(glu.gluEndCurve)
+    glu.gluDeleteNurbsRenderer(nurb)
+    GL.glFinish()
+
+
+# -- the Mesa subprocess ------------------------------------------------------------------
+def _worker(out_path):
+    assert os.environ.get('PYOPENGL_PLATFORM') == 'osmesa'
+    from OpenGL import GL, GLU, arrays, osmesa
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    import pyfixedgl.GLU.nurbs as mine
+
+    class Mine:                          # our NURBS, PyOpenGL's GL and gluPerspective
+        gluPerspective = staticmethod(GLU.gluPerspective)
+
+        def __getattr__(self, name):
+            return getattr(mine, name)
+
+    images = {}
+    for name, case in CASES.items():
+        for tag, glu, gl_arg in (('real', GLU, None), ('mine', Mine(), GL)):
+            w, h = case['size']
+            ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+            buf = arrays.GLubyteArray.zeros((h, w, 4))
+            assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
+            draw(GL, glu, case, gl_arg)
+            data = GL.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+            images[f'{tag}:{name}'] = np.frombuffer(data, np.uint8).reshape(h, w, 4)[::-1].copy()
+            osmesa.OSMesaDestroyContext(ctx)
+    np.savez(out_path, **images)
+
+
+@pytest.fixture(scope='module')
+def mesa(tmp_path_factory):
+    out = tmp_path_factory.mktemp('nurbs') / 'mesa.npz'
+    env = dict(os.environ, PYOPENGL_PLATFORM='osmesa')
+    proc = subprocess.run([sys.executable, __file__, str(out)], env=env, capture_output=True,
+                          text=True, timeout=600)
+    assert proc.returncode == 0, ('Mesa/PyOpenGL reference failed (needs libosmesa6, '
+                                  'libglu1-mesa and PyOpenGL):\n' + proc.stderr[-3000:])
+    with np.load(out) as f:
+        return {k: f[k] for k in f.files}
+
+
+def _params():
+    return [pytest.param(n, marks=[pytest.mark.xfail(strict=True, reason=XFAIL[n])]
+                         if n in XFAIL else []) for n in CASES]
+
+
+def _stats(ref, img):
+    d = np.abs(ref.astype(np.int16) - img.astype(np.int16)).max(axis=-1)
+    return 100.0 * np.count_nonzero(d == 0) / d.size, 100.0 * np.count_nonzero(d > 1) / d.size
+
+
+@pytest.mark.parametrize('name', _params())
+def test_same_gl_calls_same_pixels_as_libglu(mesa, name):
+    """pyfixedgl.GLU.nurbs through PyOpenGL+Mesa vs libGLU through the same Mesa."""
+    real, ours = mesa[f'real:{name}'], mesa[f'mine:{name}']
+    assert np.count_nonzero(real[..., :3]) > 0, 'libGLU drew nothing'
+    exact, _ = _stats(real, ours)
+    assert np.array_equal(real, ours), f'{100 - exact:.3f} % of pixels differ'
+
+
+@pytest.mark.parametrize('name', _params())
+def test_pyfixedgl_matches_libglu_on_mesa(mesa, name):
+    """pyfixedgl end to end (its GL, its GLU NURBS) vs libGLU on Mesa."""
+    import pyfixedgl
+    import pyfixedgl.GL as GL
+    import pyfixedgl.GLU as GLU
+    case = CASES[name]
+    ctx = pyfixedgl.Context(*case['size'])
+    draw(GL, GLU, case, GL)
+    image = np.asarray(ctx.pixels(), np.uint8)
+    exact, over1 = _stats(mesa[f'real:{name}'], image)
+    assert exact >= EXACT_MIN_PCT and over1 <= OVER_1_MAX_PCT, \
+        f'{exact:.3f} % exact, {over1:.3f} % off by > 1 LSB'
+
+
+def test_properties_and_errors():
+    import pyfixedgl.GLU as GLU
+    errors = []
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsCallback(nurb, GLU.GLU_ERROR, errors.append)
+    GLU.gluNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE, 25.0)
+    assert GLU.gluGetNurbsProperty(nurb, GLU.GLU_SAMPLING_TOLERANCE) == 25.0
+    GLU.gluNurbsProperty(nurb, GLU.GLU_DISPLAY_MODE, 12345)
+    GLU.gluNurbsProperty(nurb, 4242, 1.0)
+    assert errors == [GLU.GLU_INVALID_VALUE, GLU.GLU_INVALID_ENUM]
+
+
+if __name__ == '__main__':
+    _worker(sys.argv[1])

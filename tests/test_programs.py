@@ -1,0 +1,82 @@
+"""Whole lecture programs (conformance/programs/) run unchanged on pyfixedgl and on real Mesa
+(PyOpenGL + freeglut / pygame over Mesa's GLX, llvmpipe, under Xvfb), frame by frame.
+
+Each captured frame may have at most 0.1 % of its pixels off by more than 1 LSB (RGB), and
+both runs must take the same frames and exit with status 0.  The Mesa frames are rendered
+once for the whole corpus (one Xvfb, parallel subprocesses) and cached in
+conformance/.mesa-cache/programs/ (``python -m conformance.whole_program --refresh``
+re-renders them).  Without Xvfb / freeglut / PyOpenGL / pygame these tests fail, naming
+what to install.
+"""
+import pytest
+
+from conformance import whole_program as wp
+from pyfixedgl.compare import OVER_1_MAX_PCT, compare_run, run_ours, write_report
+
+PROGRAMS = wp.corpus()
+
+# Known pyfixedgl defects, each found by one of these programs and checked with a minimal
+# script on both sides (see conformance/programs/README.md).
+KNOWN = {
+    "quadrics": "display lists: a list with no glColor replays with the colour current at "
+                "glNewList time, not at glCallList time (glColor3f(0,1,1); glCallList(gluDisk "
+                "list) draws white (255,255,255) instead of cyan (0,255,255))",
+    "time_animation": "GL_COLOR_MATERIAL: glColor3f inside glBegin/glEnd does not update the "
+                      "tracked material (after glEnd, glGetMaterialfv(GL_FRONT, GL_DIFFUSE) "
+                      "stays (1,1,1,1), Mesa gives the last colour), so the next lit shape "
+                      "without colours is white instead of the last glColor",
+    "colormat": "GL_COLOR_MATERIAL: glEnable(GL_COLOR_MATERIAL) copies the current colour into "
+                "the material at once; Mesa 22.3 does not (only glColor*/glColorMaterial do): "
+                "after glMaterialfv(DIFFUSE, 0.5) + glEnable, Mesa's diffuse is 0.5, ours 1.0",
+    "pygame_pyramid": "glPolygonMode(GL_LINE): edges introduced by clipping are drawn (a "
+                      "line along the right window edge, column x=199, where the floor quad "
+                      "crosses the clip volume); Mesa draws no clip-generated edges",
+}
+
+
+def test_corpus_size():
+    assert len(PROGRAMS) >= 20
+    assert any(p.uses_pygame for p in PROGRAMS) and any(not p.uses_pygame for p in PROGRAMS)
+
+
+@pytest.fixture(scope="module")
+def mesa_frames():
+    try:
+        return wp.render(PROGRAMS)
+    except wp.MesaUnavailable as e:
+        pytest.fail(str(e), pytrace=False)
+
+
+def _param(prog):
+    marks = [pytest.mark.xfail(strict=True, reason=KNOWN[prog.name])] if prog.name in KNOWN else []
+    return pytest.param(prog, id=prog.name, marks=marks)
+
+
+@pytest.mark.parametrize("prog", [_param(p) for p in PROGRAMS])
+def test_program_matches_mesa(prog, mesa_frames, tmp_path):
+    mesa = mesa_frames[prog.name]
+    assert len(mesa.frames) == prog.frames, (
+        f"Mesa took {len(mesa.frames)} of {prog.frames} frames (status {mesa.status}):\n"
+        f"{mesa.stderr}")
+    ours, status = run_ours(prog, tmp_path)
+    res = compare_run(prog.name, mesa, ours, status)
+    if not res.ok:
+        page = write_report(res, wp.HERE / "out" / "programs" / prog.name)
+        pytest.fail(f"{prog.name}: {res.summary()}\n" + "\n".join(res.problems)
+                    + f"\nreport: {page}", pytrace=False)
+    assert all(c.pct_over_1 <= OVER_1_MAX_PCT for c in res.comparisons)
+
+
+def test_missing_xvfb_names_the_packages(monkeypatch):
+    monkeypatch.setattr(wp.shutil, "which", lambda name: None)
+    with pytest.raises(wp.MesaUnavailable, match="apt-get install .*xvfb libglut3.12"):
+        wp.render(PROGRAMS[:1], cache="off")
+
+
+def test_compare_command_writes_report(tmp_path, mesa_frames):
+    from pyfixedgl.compare import main
+    script = wp.PROGRAMS / "smooth_triangle.py"
+    assert main(["--out", str(tmp_path / "report"), str(script)]) == 0
+    page = (tmp_path / "report" / "index.html").read_text()
+    assert "% exact" in page and "mesa_0000.png" in page
+    assert (tmp_path / "report" / "heatmap_0000.png").is_file()
