@@ -89,7 +89,7 @@ def _check_triangle(seed, with_user_plane=False):
     if with_user_plane:
         up = np.array([list(rng.normal(size=3)) + [rng.uniform(-0.5, 0.5)]], np.float32)
     A = rng.normal(size=(8, 4))
-    tris, edges, clip, attr, win = run_clip(v, up, A=A)
+    tris, edges, clip, attr, win, _ = run_clip(v, up, A=A)
     planes = list(FRUSTUM) + [p.astype(np.float64) for p in up]
     exact = exact_clip([x.astype(np.float64) for x in v], planes)
     area_ours = sum(ndc_area([clip[i].astype(np.float64) for i in t]) for t in tris)
@@ -121,7 +121,7 @@ def test_triangles_with_a_user_plane_match_exact_polygon_clip():
 
 def test_unclipped_and_rejected_triangles():
     inside = np.array([[0.1, 0.1, 0.1, 1], [0.5, 0.1, 0, 1], [0.2, 0.6, -0.3, 1]], np.float32)
-    tris, edges, clip, attr, win = run_clip(inside)
+    tris, edges, clip, attr, win, _ = run_clip(inside)
     assert tris.tolist() == [[0, 1, 2]] and edges.tolist() == [7] and len(clip) == 3
     outside = inside + np.float32([3, 0, 0, 0])       # all right of x = w
     tris, *_ = run_clip(outside)
@@ -133,7 +133,7 @@ def test_flat_clipped_polygon_keeps_the_provoking_colour():
     for _ in range(50):
         v = _tri(rng)
         A = rng.normal(size=(8, 4))
-        tris, edges, clip, attr, win = run_clip(v, flat=True, A=A)
+        tris, edges, clip, attr, win, _ = run_clip(v, flat=True, A=A)
         prov = (v.astype(np.float64) @ A.T)[2]
         for t in tris:      # colours (0-6) are flat; attribute 7 (the fog coordinate) is not
             np.testing.assert_allclose(attr[t[2], :7], prov[:7], rtol=1e-5, atol=1e-5)
@@ -143,7 +143,7 @@ def test_edge_flags_mark_only_original_edges():
     """A triangle cut by x = w becomes a quad emitted as a fan of two triangles: the fan's
     interior diagonal is not a polygon edge, so neither triangle flags it."""
     v = np.array([[-0.5, -0.5, 0, 1], [2.0, -0.5, 0, 1], [-0.5, 0.5, 0, 1]], np.float32)
-    tris, edges, clip, attr, win = run_clip(v)
+    tris, edges, clip, attr, win, _ = run_clip(v)
     assert len(tris) == 2                              # a quad as a fan of 2
     # the diagonal of the fan (v[2], v[0]) of the first triangle / (v[0], v[1]) of the second
     assert not (edges[0] & 2) and not (edges[1] & 4)
@@ -195,7 +195,7 @@ def test_nonfinite_and_huge_coordinates_never_crash_or_escape():
         c = rng.integers(0, 4)
         v[k, c] = ODD[rng.integers(0, len(ODD))]
         with np.errstate(all="ignore"):
-            tris, edges, clip, attr, win = run_clip(v, A=np.ones((8, 4)))
+            tris, edges, clip, attr, win, _ = run_clip(v, A=np.ones((8, 4)))
         new = np.unique(tris.reshape(-1))
         new = new[new >= 3]
         if len(new):
@@ -213,7 +213,7 @@ def test_nonfinite_and_huge_coordinates_never_crash_or_escape():
 ])
 def test_degenerate_triangles(v):
     with np.errstate(all="ignore"):
-        tris, edges, clip, attr, win = run_clip(np.array(v, np.float32))
+        tris, edges, clip, attr, win, _ = run_clip(np.array(v, np.float32))
     used = np.unique(tris.reshape(-1))
     c = clip[used].astype(np.float64)
     for p in FRUSTUM:

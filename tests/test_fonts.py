@@ -51,18 +51,34 @@ def _cases():
     return cases
 
 
+def _glut_float(GLUT, name):
+    """PyOpenGL lacks glutStrokeWidthf/glutStrokeLengthf: take freeglut's through ctypes."""
+    if hasattr(GLUT, name):
+        return getattr(GLUT, name)
+    import ctypes
+    from OpenGL.platform import PLATFORM
+    fn = getattr(PLATFORM.GLUT, name)
+    fn.restype = ctypes.c_float
+    fn.argtypes = [ctypes.c_void_p, ctypes.c_int if name == "glutStrokeWidthf" else ctypes.c_char_p]
+    return lambda font, arg: fn(ctypes.cast(font, ctypes.c_void_p),
+                                arg if isinstance(arg, int) else bytes(arg).split(b"\0")[0])
+
+
 def run_case(GL, GLUT, case):
     """Draw (or measure) one case with the given GL/GLUT namespaces."""
     font = getattr(GLUT, case["font"])
     text = case["text"].encode("latin-1")
     kind = case["kind"]
+    if kind.endswith("metrics"):       # PyOpenGL's glut*Length want an unsigned char array
+        import ctypes
+        text = (ctypes.c_ubyte * (len(text) + 1)).from_buffer_copy(text + b"\0")
     if kind == "bitmap_metrics":
         return [GLUT.glutBitmapWidth(font, c) for c in range(0, 256)] + [
             GLUT.glutBitmapLength(font, text), GLUT.glutBitmapHeight(font)]
     if kind == "stroke_metrics":
         return [GLUT.glutStrokeWidth(font, c) for c in range(0, 128)] + [
-            float(GLUT.glutStrokeWidthf(font, c)) for c in range(0, 128)] + [
-            GLUT.glutStrokeLength(font, text), float(GLUT.glutStrokeLengthf(font, text)),
+            float(_glut_float(GLUT, "glutStrokeWidthf")(font, c)) for c in range(0, 128)] + [
+            GLUT.glutStrokeLength(font, text), float(_glut_float(GLUT, "glutStrokeLengthf")(font, text)),
             float(GLUT.glutStrokeHeight(font))]
     GL.glViewport(0, 0, SIZE, SIZE)
     GL.glClearColor(0.1, 0.15, 0.25, 1.0)
@@ -163,7 +179,8 @@ try:
             return
         img = np.frombuffer(base64.b64decode(ref["image"]), np.uint8).reshape(SIZE, SIZE, 3)
         drawn = (img != img[0, 0]).any(-1).sum()
-        assert drawn > 50, "nothing drawn"
+        if "control" not in cid:        # proportional fonts have empty control glyphs
+            assert drawn > 50, "nothing drawn"
         diff = (img != mine).any(-1)
         assert diff.sum() == 0, "%d of %d drawn pixels differ, first at %s" % (
             diff.sum(), drawn, tuple(np.argwhere(diff)[0]))

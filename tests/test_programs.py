@@ -17,21 +17,10 @@ PROGRAMS = wp.corpus()
 
 # Known pyfixedgl defects, each found by one of these programs and checked with a minimal
 # script on both sides (see conformance/programs/README.md).
-KNOWN = {
-    "quadrics": "display lists: a list with no glColor replays with the colour current at "
-                "glNewList time, not at glCallList time (glColor3f(0,1,1); glCallList(gluDisk "
-                "list) draws white (255,255,255) instead of cyan (0,255,255))",
-    "time_animation": "GL_COLOR_MATERIAL: glColor3f inside glBegin/glEnd does not update the "
-                      "tracked material (after glEnd, glGetMaterialfv(GL_FRONT, GL_DIFFUSE) "
-                      "stays (1,1,1,1), Mesa gives the last colour), so the next lit shape "
-                      "without colours is white instead of the last glColor",
-    "colormat": "GL_COLOR_MATERIAL: glEnable(GL_COLOR_MATERIAL) copies the current colour into "
-                "the material at once; Mesa 22.3 does not (only glColor*/glColorMaterial do): "
-                "after glMaterialfv(DIFFUSE, 0.5) + glEnable, Mesa's diffuse is 0.5, ours 1.0",
-    "pygame_pyramid": "glPolygonMode(GL_LINE): edges introduced by clipping are drawn (a "
-                      "line along the right window edge, column x=199, where the floor quad "
-                      "crosses the clip volume); Mesa draws no clip-generated edges",
-}
+# Programs that do not match Mesa yet, each with the precise reason (none at present:
+# the four found while writing the corpus -- display-list colours, colour material after
+# Begin/End, glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
+KNOWN = {}
 
 
 def test_corpus_size():

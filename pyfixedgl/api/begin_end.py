@@ -24,11 +24,13 @@ class Batch:
     """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), a
     normal per vertex, and the colour and material as *runs* (first vertex, value), since
     they change far less often than vertices."""
-    __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims")
+    __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
+                 "begin_normal")
 
     def __init__(self, mode, material, color):
         self.mode = mode
         self.prims = None     # [(mode, first, count)] once ended
+        self.begin_normal = None
         self.pos = []
         self.nrm = []
         self.col_runs = [(0, color)]
@@ -51,6 +53,7 @@ def glBegin(mode):
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
     c.batch = Batch(mode, c.material, c.current_color)
+    c.batch.begin_normal = c.current_normal
 
 
 # vbo_merge_draws: modes whose consecutive batches merge, and the vertex count that
@@ -101,6 +104,10 @@ def glEnd():
         b.prims = [(b.mode, 0, b.vertex_count())]
         prim = Primitive.from_batch(b)
         prim.end_current = (c.current_color, c.current_normal, c.current_texcoord)
+        # vbo_save keeps only the attributes given inside Begin/End: the others are read
+        # from the current values when the list is called
+        bn = b.begin_normal
+        prim.normal_varies = any(nv is not bn for nv in b.nrm)
         record_primitive(c, prim)
         if not c.list_execute:
             b.pos = []
@@ -113,6 +120,10 @@ def glEnd():
             c.pending = b
         if b.color_varies:
             c.vertex_format.add("color")
+    if b.color_varies and c.color_material:
+        # vbo_exec_copy_to_current: the last colour becomes current and, with colour
+        # material on, the tracked material attributes
+        c.apply_color_material(np.array(c.current_color, np.float32))
     # PyOpenGL checks for errors after glEnd: errors made inside Begin/End surface here
     from ..errors import ErrorChecking
     if ErrorChecking.enabled:
@@ -126,7 +137,7 @@ class Primitive:
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
-                 "cache", "end_current")
+                 "cache", "end_current", "normal_varies")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
                  indices=None, prims=None):
@@ -134,6 +145,7 @@ class Primitive:
         self.prims = prims if prims is not None else [(mode, 0, len(pos))]
         self.cache = {}       # assembled index lists, reused when a display list replays
         self.end_current = None   # current colour/normal/texcoord after the batch (display lists)
+        self.normal_varies = True
         self.color_varies = color_varies
         self.mats = material[None].copy() if mats is None else mats
         self.mat_index = np.zeros(len(pos), np.int32) if mat_index is None else mat_index
@@ -162,7 +174,16 @@ class Primitive:
         """Draw now; ``material`` (display-list replay) rebases the snapshots, and the
         replay draws indexed, as Mesa's compiled vertex lists do."""
         mats = self.mats if material is None else self.rebased(material)
-        _draw.draw(c, self.mode, self.pos, self.nrm, self.col, self.mat_index, mats, self.color_varies,
+        nrm, col = self.nrm, self.col
+        if material is not None:
+            n = len(self.pos)
+            if not self.color_varies:
+                col = np.empty((n, 4), np.float32)
+                col[:] = c.current_color
+            if not self.normal_varies:
+                nrm = np.empty((n, 3), np.float32)
+                nrm[:] = c.current_normal
+        _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
                    self.indices, self.prims if self.indices is None else None, self.cache,
                    indexed=material is not None)
 

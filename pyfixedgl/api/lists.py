@@ -76,6 +76,11 @@ def record_primitive(c, prim):
                                np.concatenate([last.mat_index, prim.mat_index + off]),
                                np.concatenate([last.mats, prim.mats]), prims=prims)
             merged.end_current = prim.end_current
+            merged.normal_varies = last.normal_varies or prim.normal_varies
+            if not merged.normal_varies and last.nrm[:1].tolist() != prim.nrm[:1].tolist():
+                merged.normal_varies = True   # constant within each batch, but not the same
+            if not merged.color_varies and last.col[:1].tolist() != prim.col[:1].tolist():
+                merged.color_varies = True
             ops[-1] = ("prim", merged)
             return
     ops.append(("prim", prim))

@@ -120,7 +120,7 @@ def _powf(x, y):
 def _viewport_xform(c):
     """_mesa_get_viewport_xform without st's y flip (GL window coordinates)."""
     x, y, w, h = c.viewport
-    n, fr = c.depth_range
+    n, fr = (float(f32(v)) for v in c.depth_range)   # GLfloat state, used as double
     hw, hh = f32(f32(0.5) * f32(w)), f32(f32(0.5) * f32(h))
     scale = np.array([hw, hh, 0.5 * (fr - n)], f32)
     trans = np.array([f32(hw + f32(x)), f32(hh + f32(y)), 0.5 * (n + fr)], f32)
@@ -249,10 +249,10 @@ def _set_window_pos(func, x, y, z):
     c = ctx()
     if not outside_begin_end(c, func, (x, y, z), changes_state=False):
         return
-    n, fr = c.depth_range
-    zc = min(max(float(f32(z)), 0.0), 1.0)
+    n, fr = (f32(v) for v in c.depth_range)           # ViewportArray[0].Near/Far are GLfloat
+    zc = min(max(f32(z), f32(0.0)), f32(1.0))
     rp = _rp(c)
-    rp.position = np.array([f32(x), f32(y), f32(zc * (fr - n) + n), 1.0], f32)
+    rp.position = np.array([f32(x), f32(y), f32(f32(zc * f32(fr - n)) + n), 1.0], f32)
     rp.valid = True
     rp.distance = f32(0.0)
     rp.color = np.clip(np.array(c.current_color, f32), 0, 1).astype(f32)

@@ -41,7 +41,11 @@ def _interp(t, out_i, in_i, clip, attr, win, n_v, vp_scale, vp_trans):
 
 @njit(cache=True, error_model="numpy")
 def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
-    """Clip ``tris`` (m,3). Returns (tris, edges, clip, attr, win) with new vertices appended."""
+    """Clip ``tris`` (m,3). Returns (tris, edges, clip, attr, win, vertex_edgeflag) with new
+    vertices appended.  A new vertex on a frustum plane gets edgeflag false, one on a
+    user plane true, one coming back in its predecessor's (draw_pipe_clip.c): the unfilled
+    stage draws an edge only where the triangle's edge bit and its first vertex's flag
+    are both set."""
     m = tris.shape[0]
     n = clip_in.shape[0]
     n_clipped = 0
@@ -53,6 +57,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
     clip = np.empty((cap_v, 4), np.float32); clip[:n] = clip_in
     attr = np.empty((cap_v, attr_in.shape[1]), np.float32); attr[:n] = attr_in
     win = np.empty((cap_v, 4), np.float32); win[:n] = win_in
+    vflag = np.ones(cap_v, np.bool_)
     out_t = np.empty((m + n_clipped * MAX_POLY, 3), np.int32)
     out_e = np.empty(m + n_clipped * MAX_POLY, np.int8)
     nt = 0
@@ -107,12 +112,14 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
                         else:
                             _interp(-dprev / denom, vprev, v, clip, attr, win, nv, vp_scale, vp_trans)
                         oute[oc] = True if user else eprev
+                        vflag[nv] = user
                     else:             # coming back in
                         if -dprev < d:
                             _interp(-dprev / denom, vprev, v, clip, attr, win, nv, vp_scale, vp_trans)
                         else:
                             _interp(d / denom, v, vprev, clip, attr, win, nv, vp_scale, vp_trans)
                         oute[oc] = eprev
+                        vflag[nv] = vflag[vprev]
                     outl[oc] = nv; oc += 1; nv += 1
                 vprev = v; eprev = e; dprev = d
             if not ok:
@@ -126,6 +133,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
             # copy the provoking vertex's (constant) colours to a duplicate of v[0]
             clip[nv] = clip[inl[0]]; win[nv] = win[inl[0]]; attr[nv] = attr[tris[k, 2]]
             attr[nv, 7::8] = attr[inl[0], 7::8]   # the fog coordinate is not a flat attribute
+            vflag[nv] = vflag[inl[0]]
             inl[0] = nv; nv += 1
         for i in range(2, cnt):
             out_t[nt, 0] = inl[i - 1]; out_t[nt, 1] = inl[i]; out_t[nt, 2] = inl[0]
@@ -139,7 +147,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
                 e |= 4          # edge (v[0], v[1])
             out_e[nt] = e
             nt += 1
-    return out_t[:nt], out_e[:nt], clip[:nv], attr[:nv], win[:nv]
+    return out_t[:nt], out_e[:nt], clip[:nv], attr[:nv], win[:nv], vflag[:nv]
 
 
 @njit(cache=True, error_model="numpy")

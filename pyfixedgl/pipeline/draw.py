@@ -121,6 +121,11 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         k = j + 1
 
 
+def _clip_params(planes, scale, trans):
+    """The clipper works in C float whatever the arithmetic mode (draw_pipe_clip.c)."""
+    return (np.asarray(planes, np.float32), np.asarray(scale, np.float32), np.asarray(trans, np.float32))
+
+
 _constant_states = {}
 
 
@@ -185,8 +190,8 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
     if kind == 1:
         segs = prims
         if any(flags):
-            segs, s.clip, s.attr, s.win = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win, planes, scale,
-                                                           trans, rs.flat)
+            segs, s.clip, s.attr, s.win = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
+                                                           *_clip_params(planes, scale, trans), rs.flat)
         segs = segs[np.isfinite(s.win[:, :2]).all(axis=1)[segs].all(axis=1)]
         f, b = s.colors()
         raster.draw_lines(fb, rs, s.win, f, b, segs)
@@ -194,8 +199,10 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
     tris = prims
     if any(flags):
         # the clipper passes unclipped triangles through untouched, so one call serves all
-        tris, edges, s.clip, s.attr, s.win = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr, s.win,
-                                                                  planes, scale, trans, rs.flat)
+        tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr,
+                                                                         s.win, *_clip_params(planes, scale, trans), rs.flat)
+        # an edge is drawn only if its first vertex's edge flag is set too
+        edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4).astype(np.int8)
         s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
     win = s.win
     finite = np.isfinite(win[:, :2]).all(axis=1)
