@@ -148,6 +148,7 @@ class Context:
         # derived state (pipeline/draw.py) is recomputed only when state_serial moves
         self.state_serial = 0
         self.derived_cache = None
+        self.pending_material = {}     # (face, attribute) -> value of glMaterial since FLUSH_CURRENT
         self.make_current()
 
     # --- public API ----------------------------------------------------------------
@@ -226,6 +227,16 @@ class Context:
                 for face in (0, 1):
                     if faces & (1 << face):
                         self.material[face, attr] = color
+        # A glMaterial made outside Begin/End waits in vbo as a current attribute until the
+        # next FLUSH_CURRENT (a draw, a glGet), where it is applied after the colour: so it
+        # wins over a colour-material copy made in between (red book colormat.c's order:
+        # glMaterial, glColorMaterial, glEnable(GL_COLOR_MATERIAL); checked on libosmesa6)
+        for (face, attr), value in self.pending_material.items():
+            self.material[face, attr] = value
+
+    def flush_current(self):
+        """FLUSH_CURRENT: pending glMaterial values are now the material's for good."""
+        self.pending_material.clear()
 
     def need_eye_coords(self):
         """ctx->_NeedEyeCoords (light.c: _mesa_update_tnl_spaces, reference 2.1)."""

@@ -57,6 +57,7 @@ STATE_QUERIES = [
     ("glGetLightfv", "GL_LIGHT0", "GL_POSITION"), ("glGetLightfv", "GL_LIGHT0", "GL_DIFFUSE"),
     ("glGetLightfv", "GL_LIGHT0", "GL_CONSTANT_ATTENUATION"),
     ("glGetMaterialfv", "GL_FRONT", "GL_SHININESS"),
+    ("glGetMaterialfv", "GL_FRONT", "GL_AMBIENT"), ("glGetMaterialfv", "GL_FRONT", "GL_DIFFUSE"),
     ("glIsEnabled", "GL_LIGHTING"), ("glIsEnabled", "GL_CLIP_PLANE0"),
     ("glGetClipPlane", "GL_CLIP_PLANE0"),
 ]
@@ -307,7 +308,10 @@ ERROR_CASES = [
     ("shininess_128_ok", [], [[["glMaterialf", "GL_FRONT", "GL_SHININESS", 128.0]]]),
     ("material_bad_face", [], [[["glMaterialfv", 0x1234, "GL_SHININESS", [5.0]]]]),
     ("material_bad_pname", [], [[["glMaterialfv", "GL_FRONT", 0x1234, [5.0]]]]),
-    ("materialf_with_vector_pname", [], [[["glMaterialf", "GL_FRONT", "GL_DIFFUSE", 0.5]]]),
+    # accepted (no error); Mesa then reads the 3 floats after the scalar, undefined, so the
+    # diffuse colour is set again before the state is compared
+    ("materialf_with_vector_pname", [], [[["glMaterialf", "GL_FRONT", "GL_DIFFUSE", 0.5],
+                                          ["glMaterialfv", "GL_FRONT", "GL_DIFFUSE", [0.8, 0.8, 0.8, 1.0]]]]),
     ("enable_bad_cap", [], [[["glEnable", 0x1234]], [["glDisable", 0x1234]]]),
     ("is_enabled_bad_cap", [], [[["glIsEnabled", 0x1234]]]),
     ("modelview_push_33", [["glPushMatrix"]] * 30,
@@ -319,6 +323,17 @@ ERROR_CASES = [
     ("texture_push_11", [["glMatrixMode", "GL_TEXTURE"]] + [["glPushMatrix"]] * 8,
      [[["glPushMatrix"]], [["glPushMatrix"]], [["glPushMatrix"]]]),
     ("end_without_begin", [], [[["glEnd"]]]),
+    # colour material: glEnable copies the current colour; a glMaterial still pending in vbo
+    # (no draw or glGet since) is applied after it and wins (red book colormat.c's order)
+    ("color_material_enable_copies", [], [[["glEnable", "GL_COLOR_MATERIAL"]]]),
+    ("color_material_color_then_enable", [], [[["glColor3f", 0.3, 0.6, 0.9]],
+                                              [["glEnable", "GL_COLOR_MATERIAL"]]]),
+    ("color_material_pending_material_wins", [],
+     [[["glMaterialfv", "GL_FRONT", "GL_DIFFUSE", [0.5, 0.5, 0.5, 1.0]],
+       ["glColorMaterial", "GL_FRONT", "GL_DIFFUSE"], ["glEnable", "GL_COLOR_MATERIAL"]],
+      [["glColor3f", 0.9, 0.1, 0.5]]]),
+    ("color_material_follows_begin_end_colour", [["glEnable", "GL_COLOR_MATERIAL"]],
+     [[["glBegin", "GL_POINTS"], ["glColor3f", 0.9, 0.1, 0.5], ["glVertex2f", 0.0, 0.0], ["glEnd"]]]),
     ("begin_inside_begin", [], [[["glBegin", "GL_POINTS"], ["glBegin", "GL_TRIANGLES"], ["glEnd"]]]),
     ("begin_bad_mode", [], [[["glBegin", 0x1234]], [["glEnd"]]]),
     ("lightfv_inside_begin_end", [], [[["glBegin", "GL_POINTS"], ["glLightfv", "GL_LIGHT0", "GL_DIFFUSE",

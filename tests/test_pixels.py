@@ -43,6 +43,10 @@ def script_transform(GL, out):
     _get(GL, out, "2i")
     GL.glRasterPos3dv([0.1, 0.2, 0.3])
     _get(GL, out, "3dv")
+    GL.glDepthRange(0.1, 0.65)
+    for k in range(10):
+        GL.glRasterPos3f(*[float(v) for v in rng.uniform(-2, 2, 3)])
+        _get(GL, out, "range%d" % k)
 
 
 def script_window_pos_and_bitmap_moves(GL, out):

@@ -87,9 +87,6 @@ def _gl():
     return GL
 
 
-_UNPACK_DEFAULTS = None
-
-
 def _unpack_for_fonts(gl):
     for pname, value in ((gl.GL_UNPACK_SWAP_BYTES, 0), (gl.GL_UNPACK_LSB_FIRST, 0),
                          (gl.GL_UNPACK_ROW_LENGTH, 0), (gl.GL_UNPACK_SKIP_ROWS, 0),

@@ -76,7 +76,10 @@ def _set(c, name, value):
     elif name == "eval_grid":
         _evaluators.state(c).set_grid_state(value)
     elif name == "color_material":
-        c.color_material = value    # as glEnable: no copy of the current colour (Mesa 22.3)
+        if value and not c.color_material:      # enable.c: enabling tracks the current colour
+            c.color_material = True
+            c.apply_color_material(np.array(c.current_color, np.float32))
+        c.color_material = value
     elif value is not _MISSING:
         setattr(c, name, value)
 

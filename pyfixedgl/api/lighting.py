@@ -158,6 +158,8 @@ def _set_material(func, face, pname, params, scalar_only):
             c.material[f, attr] = value
             if b is not None:
                 mat[f, attr] = value
+            else:
+                c.pending_material[(f, attr)] = value
 
 
 def glMaterialfv(face, pname, params): _set_material(glMaterialfv, face, pname, params, False)
@@ -175,6 +177,7 @@ def glMaterial(face, pname, *args):
 
 def glGetMaterialfv(face, pname):
     c = ctx()
+    c.flush_current()
     if face not in (C.GL_FRONT, C.GL_BACK) or pname not in _MATERIAL_ATTRS \
             or pname == C.GL_AMBIENT_AND_DIFFUSE:
         return gl_error(c, C.GL_INVALID_ENUM, glGetMaterialfv, (face, pname))

@@ -30,10 +30,13 @@ How Mesa 22.3 (st/mesa + llvmpipe) does it, checked against libosmesa6 22.3.6:
 * Unpacking (main/image.c _mesa_expand_bitmap, _mesa_image_address): row length
   (GL_UNPACK_ROW_LENGTH or the width), skip pixels/rows, alignment, LSB first for bitmaps.
 
+* Mesa's bitmap cache (st_cb_bitmap.c) is modelled (``BitmapCache``): runs of small
+  glBitmaps merge and are drawn later with the state of the last glBitmap call.
+  Display lists store glBitmap/glDrawPixels with the image unpacked at compile time.
+
 Not modelled: fog, texturing and separate specular on pixel rectangles, pixel transfer
-(glPixelTransfer, maps), glCopyPixels, the bitmap cache's merging of overlapping
-bitmaps (Mesa draws bits that several cached glBitmap calls set once; we draw them once
-per call, which differs only under blending or a depth test that fails on equality).
+(glPixelTransfer, maps), glCopyPixels, GL_UNPACK_SWAP_BYTES for glBitmap (no effect on
+bytes anyway), feedback/selection.
 """
 import dataclasses
 import math
@@ -68,8 +71,8 @@ class RasterPosState:
 
 @dataclasses.dataclass(frozen=True)
 class UnpackState:
-    """GL_UNPACK_* besides the alignment (kept on Context.unpack_alignment), and
-    glPixelZoom; immutable so that glPushClientAttrib's copy is a snapshot."""
+    """GL_UNPACK_* besides the alignment (kept on Context.unpack_alignment); immutable so
+    that glPushClientAttrib's (shallow) copy is a snapshot."""
     swap_bytes: bool = False
     lsb_first: bool = False
     row_length: int = 0

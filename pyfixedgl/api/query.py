@@ -73,6 +73,7 @@ _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_
 
 def _values(func, pname):
     c = ctx()
+    c.flush_current()
     if not outside_begin_end(c, func, (pname,), changes_state=False):
         return None
     if pname in _GETTERS:

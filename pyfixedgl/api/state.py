@@ -42,9 +42,9 @@ def _set_cap(func, cap, value):
         return          # enable.c: no change, no FLUSH_VERTICES (buffered batches keep merging)
     outside_begin_end(c, func, (cap,))
     if cap in _CAP_ATTRS:
-        # GL_COLOR_MATERIAL: Mesa 22.3 does not copy the current colour into the material
-        # here (checked against libosmesa6); only glColor and glColorMaterial do
         setattr(c, _CAP_ATTRS[cap], value)
+        if cap == C.GL_COLOR_MATERIAL and value:
+            c.apply_color_material(np.array(c.current_color, np.float32))   # enable.c
     elif C.GL_LIGHT0 <= cap < C.GL_LIGHT0 + 8:
         c.lights[cap - C.GL_LIGHT0].enabled = value
     elif C.GL_CLIP_PLANE0 <= cap < C.GL_CLIP_PLANE0 + 8:

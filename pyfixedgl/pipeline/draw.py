@@ -98,6 +98,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     an indexed draw, as Mesa's vbo_save compiles display lists (compile_vertex_list builds
     an index buffer), which splits quads as lp_setup_draw_elements does."""
     n = len(pos)
+    ctx.flush_current()        # vbo_exec_vtx_flush copies the current attributes
     if n == 0:
         return
     clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(ctx, pos, nrm, col, mat_index, mats,

@@ -17,7 +17,8 @@ Setup runs in Numba kernels over the whole batch; shading runs in one kernel per
 (``_shade_kernel``), looping primitives in order for every pixel of a band of rows.
 """
 import numpy as np
-from numba import njit, types
+import numba
+from numba import njit, prange, types
 from numba.extending import intrinsic
 from llvmlite import ir
 
@@ -402,49 +403,75 @@ def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
 # ---------------------------------------------------------------------------------------
 
 _shade_kernels = {}
+# primitives whose bounding boxes add up to this many pixels are shaded on all cores
+PARALLEL_MIN_PIXELS = 16384
+_THREADS = numba.config.NUMBA_NUM_THREADS
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0):
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, parallel=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
-    ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2)."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog)
+    ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
+    ``parallel``: rows are shared out between the cores in interleaved bands; every band
+    walks the primitives in order, so each pixel sees them in GL order (same output)."""
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, parallel)
     if key in _shade_kernels:
         return _shade_kernels[key]
     NA = NATTR if fog else A_FOG          # interpolate the fog coordinate only when fogging
+    # without an alpha test nothing before the depth test can kill a fragment, so the depth
+    # test runs first and a hidden fragment costs no colour interpolation (same result)
+    EARLY_Z = depth_test and not alpha_test
 
-    @njit(cache=True, error_model="numpy")
+    @njit(cache=True, error_model="numpy", parallel=parallel)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
-              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp):
-        val = np.empty(NATTR, np.float32)
-        for k in range(n):
-            for Y in range(max(box[k, 1], row0), min(box[k, 3] + 1, row1)):
-                for X in range(box[k, 0], box[k, 2] + 1):
-                    inside = True
+              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, nbands):
+        for band in prange(nbands):
+            val = np.empty(NATTR, np.float32)
+            for k in range(n):
+                y0 = max(box[k, 1], row0)
+                y0 += (band - y0) % nbands
+                for Y in range(y0, min(box[k, 3] + 1, row1), nbands):
+                    # the span of this row inside all four edges: c - dcdx*X + dcdy*Y > 0
+                    # solved for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0)
+                    xlo = box[k, 0]
+                    xhi = box[k, 2]
                     for i in range(4):
-                        if planes[k, i, 0] - planes[k, i, 1] * X + planes[k, i, 2] * Y <= 0:
-                            inside = False
-                            break
-                    if not inside:
-                        continue
-                    # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0))
-                    px, py = np.float32(X), np.float32(Y)
-                    for j in range(NA):
-                        val[j] = fma32(coef[k, 2, j], py, fma32(coef[k, 1, j], px, coef[k, 0, j]))
-                    if not flat or fog:   # LP_INTERP_PERSPECTIVE: a * (1 / w)
-                        oow = np.float32(_F1 / val[A_W])
-                        for j in range(A_FOG if flat else A_COL, NA):
-                            val[j] = np.float32(val[j] * oow)
-                    r, g, b, a = val[2], val[3], val[4], val[5]
-                    if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
-                        r = np.float32(r + val[6])
-                        g = np.float32(g + val[7])
-                        b = np.float32(b + val[8])
-                    if fog:                 # emit_fog_instructions, before the clamp
-                        r, g, b = fragment.fog_blend(fog, val[A_FOG], r, g, b, fogp)
-                    fragment.fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, fragment.clamp01(r), fragment.clamp01(g),
-                                fragment.clamp01(b), fragment.clamp01(a), val[A_Z],
-                                depth_func, depth_write, alpha_func, alpha_ref,
-                                sfactor, dfactor, cmask)
+                        c = planes[k, i, 0] + planes[k, i, 2] * Y
+                        dcdx = planes[k, i, 1]
+                        if dcdx > 0:
+                            xhi = min(xhi, (c - 1) // dcdx)
+                        elif dcdx < 0:
+                            xlo = max(xlo, -((c - 1) // (-dcdx)))
+                        elif c <= 0:
+                            xhi = xlo - 1
+                    py = np.float32(Y)
+                    for X in range(xlo, xhi + 1):
+                        # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0))
+                        px = np.float32(X)
+                        if EARLY_Z:
+                            z = fma32(coef[k, 2, A_Z], py, fma32(coef[k, 1, A_Z], px, coef[k, 0, A_Z]))
+                            zf = fragment.float_to_z24(z)
+                            if not fragment.compare_passes(depth_func, zf, depth[Y, X]):
+                                continue
+                            if depth_write:
+                                depth[Y, X] = zf
+                        for j in range(NA):
+                            val[j] = fma32(coef[k, 2, j], py, fma32(coef[k, 1, j], px, coef[k, 0, j]))
+                        if not flat or fog:   # LP_INTERP_PERSPECTIVE: a * (1 / w)
+                            oow = np.float32(_F1 / val[A_W])
+                            for j in range(A_FOG if flat else A_COL, NA):
+                                val[j] = np.float32(val[j] * oow)
+                        r, g, b, a = val[2], val[3], val[4], val[5]
+                        if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
+                            r = np.float32(r + val[6])
+                            g = np.float32(g + val[7])
+                            b = np.float32(b + val[8])
+                        if fog:                 # emit_fog_instructions, before the clamp
+                            r, g, b = fragment.fog_blend(fog, val[A_FOG], r, g, b, fogp)
+                        fragment.fragment_op(alpha_test, depth_test and not EARLY_Z, blend, color, depth, X, Y,
+                                             fragment.clamp01(r), fragment.clamp01(g),
+                                             fragment.clamp01(b), fragment.clamp01(a), val[A_Z],
+                                             depth_func, depth_write, alpha_func, alpha_ref,
+                                             sfactor, dfactor, cmask)
 
     _shade_kernels[key] = shade
     return shade
@@ -464,15 +491,18 @@ def _shade(fb, rs, planes, box, coef, n, flat):
     if n == 0:
         return
     fog = int(rs.fog or 0)
+    b = box[:n]
+    work = int(((b[:, 2] - b[:, 0] + 1) * (b[:, 3] - b[:, 1] + 1)).sum())
+    parallel = work >= PARALLEL_MIN_PIXELS and _THREADS > 1
     kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
-                           bool(rs.depth_test), bool(rs.blend), fog)
+                           bool(rs.depth_test), bool(rs.blend), fog, parallel)
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
     kernel(fb.color, fb.depth, planes, box, coef, n, 0, fb.height,
            int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
            np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
-           np.array(rs.color_mask, np.bool_), fogp)
+           np.array(rs.color_mask, np.bool_), fogp, _THREADS if parallel else 1)
 
 
 def _records(m):
