@@ -165,6 +165,9 @@ class Matrix:
         self._inv = None
 
     def copy(self):
+        """_math_matrix_push_copy: the source is made canonical first (type, flags and
+        inverse up to date), so both copies share the analysis instead of redoing it."""
+        self.inv
         c = Matrix(self.m.copy(), self.flags)
         c._dirty_flags, c._type, c._inv = self._dirty_flags, self._type, self._inv
         return c
