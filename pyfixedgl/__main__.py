@@ -159,6 +159,10 @@ def _parser():
     r.add_argument("args", nargs="*", metavar="ARGS",
                    help="the script's arguments; options above may come before or after SCRIPT, "
                         "and everything after '--' goes to the script")
+    # listed for --help; main() hands "compare ..." to pyfixedgl/compare.py's own parser
+    sub.add_parser("compare", add_help=False,
+                   help="run SCRIPT on pyfixedgl and on Mesa and write an HTML report of the "
+                        "differences (see: python -m pyfixedgl compare --help)")
     return p
 
 

@@ -14,8 +14,8 @@ PYFIXEDGL_OUT, PYFIXEDGL_SIZE, PYFIXEDGL_KEYS, PYFIXEDGL_MODE).  Time is virtual
 frame is 1/60 s, and GLUT_ELAPSED_TIME and glutTimerFunc follow that clock.
 
 Keyboard callbacks get ``bytes`` (as PyOpenGL gives on Python 3), special callbacks
-GLUT_KEY_* ints.  The solids and wires are freeglut's (``pyfixedgl.GLUT.shapes``); fonts
-are accepted and advance, but are not drawn yet (``pyfixedgl.GLUT.fonts``).
+GLUT_KEY_* ints.  The solids and wires are freeglut's (``pyfixedgl.GLUT.shapes``), and so
+are the bitmap and stroke fonts, drawn with glBitmap and line strips (``pyfixedgl.GLUT.fonts``).
 """
 from ._constants import *             # noqa: F401,F403
 from . import _constants
