@@ -75,15 +75,12 @@ try:
         server.stop()
 
     def pyfixedgl_gl_or_skip(names):
-        """pyfixedgl.GL with a current 64x64 context, or skip naming what it lacks."""
-        try:
-            import pyfixedgl
-            from pyfixedgl import GL
-        except Exception as exc:                     # the lead's GL is not there yet
-            pytest.skip('pyfixedgl.GL not importable yet: %s' % exc)
+        """pyfixedgl.GL with a current 64x64 context; fails naming what it lacks."""
+        import pyfixedgl
+        from pyfixedgl import GL
         missing = [n for n in names if not hasattr(GL, n)]
         if missing:
-            pytest.skip('pyfixedgl.GL lacks %s' % ', '.join(missing))
+            pytest.fail('pyfixedgl.GL lacks %s' % ', '.join(missing))
         pyfixedgl.Context(64, 64)
         return GL
 except ImportError:                                  # the subprocess side needs no pytest

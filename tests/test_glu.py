@@ -121,7 +121,7 @@ def test_call_matches_libglu(reference, cid):
 
 
 def test_constants_match_pyopengl():
-    raw = pytest.importorskip('OpenGL.raw.GLU')
+    import OpenGL.raw.GLU as raw
     names = [n for n in dir(raw) if n.startswith('GLU_')]
     assert names
     for n in names:

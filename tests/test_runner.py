@@ -279,13 +279,12 @@ glutMainLoop()
 
 
 def test_missing_function_names_itself(tmp_path):
+    # glAccum: a GL 1.0 function pyfixedgl does not implement (no accumulation buffer)
     r = run_in(tmp_path, GLUT_HEAD + """
-assert not bool(glDrawPixels)
-glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, b'1234')
+assert not bool(glAccum)
+glAccum(GL_ACCUM, 0.5)
 """)
-    if not r.missing:
-        pytest.skip("pyfixedgl.GL has glDrawPixels now")
-    assert r.status == 1 and r.missing == {"glDrawPixels"}
+    assert r.status == 1 and r.missing == {"glAccum"}
 
 
 def test_pygame_loop(tmp_path):
@@ -400,14 +399,14 @@ np.save(out, np.frombuffer(px, np.uint8).reshape(h, w, 4)[::-1])
 @pytest.mark.parametrize("teapots", [False, True], ids=["spheres", "teapots"])
 def test_demo_frame_matches_mesa(tmp_path, teapots):
     """The demo's first frame against llvmpipe (PyOpenGL + OSMesa) drawing its display()."""
-    pytest.importorskip("OpenGL")
     demo = ROOT / "demos" / "lightmaterial.py"
     (tmp_path / "mesa_demo.py").write_text(MESA_DEMO)
     env = dict(os.environ, PYOPENGL_PLATFORM="osmesa", PYTHONPATH=str(ROOT))
     p = subprocess.run([sys.executable, "mesa_demo.py", str(demo), "160", "120", str(int(teapots)),
                         "mesa.npy"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
-    if p.returncode != 0:
-        pytest.skip(f"Mesa (OSMesa + PyOpenGL) unavailable: {p.stderr.strip().splitlines()[-1:]}")
+    if p.returncode != 0:   # the reference must be there: fail, naming what to install
+        pytest.fail("Mesa (OSMesa + PyOpenGL) unavailable: `apt-get install libosmesa6`, "
+                    f"`pip install PyOpenGL`: {p.stderr.strip().splitlines()[-1:]}")
     mesa = np.load(tmp_path / "mesa.npy")
     r = run(demo, out=tmp_path / "ours", size=(160, 120), keys="0:t" if teapots else "")
     assert r.status == 0

@@ -95,7 +95,7 @@ def test_env_error_checking(shim, monkeypatch):
 
 
 def test_uninstall_restores_real_pyopengl():
-    pytest.importorskip("OpenGL")          # real PyOpenGL, imported (not its GL) before the shim
+    import OpenGL                          # real PyOpenGL (a test dependency), before the shim
     real = sys.modules["OpenGL"]
     S.begin_session(S.Session(out=None))
     opengl_shim.install()
@@ -107,9 +107,12 @@ def test_uninstall_restores_real_pyopengl():
     assert OpenGL is real
 
 
-def test_fake_pygame_events_keys_and_clock(shim):
-    if pygame_shim.PygameFinder().real is not None:
-        pytest.skip("real pygame installed: the shim patches it instead")
+def test_fake_pygame_events_keys_and_clock(shim, monkeypatch):
+    # the built-in stand-in, even where the real pygame is installed (CI installs it)
+    pygame_shim.uninstall()
+    monkeypatch.setenv("PYFIXEDGL_FAKE_PYGAME", "1")
+    pygame_shim.install()
+    assert not any(getattr(f, "real", None) for f in sys.meta_path if isinstance(f, pygame_shim.PygameFinder))
     import pygame
     from pygame.locals import DOUBLEBUF, OPENGL, QUIT, KEYDOWN, KEYUP, K_a, K_LEFT
     shim.keys = S.parse_keys("0:a,1:KEY_LEFT")

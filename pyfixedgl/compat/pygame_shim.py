@@ -335,7 +335,9 @@ class _PatchingLoader(importlib.abc.Loader):
 
 class PygameFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     def __init__(self):
-        self.real = importlib.machinery.PathFinder.find_spec(PREFIX)
+        # PYFIXEDGL_FAKE_PYGAME=1: use the built-in stand-in even when pygame is installed
+        forced = os.environ.get("PYFIXEDGL_FAKE_PYGAME", "") not in ("", "0")
+        self.real = None if forced else importlib.machinery.PathFinder.find_spec(PREFIX)
         self.fake = None if self.real else build_fake()
 
     def find_spec(self, fullname, path=None, target=None):
