@@ -197,9 +197,48 @@ def _micro(renderer, n_pairs, repeats):
         total.append((t3 - t0) / len(data))
         empty.append((t4 - t3) / len(data))
     us = lambda v: 1e6 * float(np.median(v))          # noqa: E731
-    return {"pairs": len(data), "repeats": repeats, "pair_us": us(loop),
-            "pair_us_incl_end_finish": us(total), "empty_loop_us": us(empty),
-            "pair_us_minus_loop": us(loop) - us(empty), "pair_us_best": 1e6 * min(loop)}
+    out = {"pairs": len(data), "repeats": repeats, "pair_us": us(loop),
+           "pair_us_incl_end_finish": us(total), "empty_loop_us": us(empty),
+           "pair_us_minus_loop": us(loop) - us(empty), "pair_us_best": 1e6 * min(loop)}
+    out.update(_dlist_vs_immediate(GL))
+    return out
+
+
+def _dlist_vs_immediate(GL, n=40, calls=100):
+    """The same lit sphere (n quad strips of 2(n+1) vertices) drawn ``calls`` times in
+    immediate mode and as ``calls`` glCallList of one display list: time of each, in ms."""
+    th = np.linspace(0.0, np.pi, n + 1)
+    ph = np.linspace(0.0, 2 * np.pi, n + 1)
+    strips = [[(float(np.sin(t) * np.cos(p)), float(np.sin(t) * np.sin(p)), float(np.cos(t)))
+               for p in ph for t in (th[i], th[i + 1])] for i in range(n)]
+
+    def geometry():
+        for strip in strips:
+            GL.glBegin(GL.GL_QUAD_STRIP)
+            for x, y, z in strip:
+                GL.glNormal3f(x, y, z)
+                GL.glVertex3f(0.3 * x, 0.3 * y, 0.3 * z)
+            GL.glEnd()
+    geometry()
+    GL.glFinish()
+    t0 = time.perf_counter()
+    for _ in range(calls):
+        geometry()
+    GL.glFinish()
+    t1 = time.perf_counter()
+    lst = GL.glGenLists(1)
+    GL.glNewList(lst, GL.GL_COMPILE)
+    geometry()
+    GL.glEndList()
+    GL.glCallList(lst)
+    GL.glFinish()
+    t2 = time.perf_counter()
+    for _ in range(calls):
+        GL.glCallList(lst)
+    GL.glFinish()
+    t3 = time.perf_counter()
+    return {"immediate_x100_ms": 1e3 * (t1 - t0), "dlist_x100_ms": 1e3 * (t3 - t2),
+            "dlist_ratio": (t3 - t2) / (t1 - t0)}
 
 
 def worker(spec_path):
@@ -773,6 +812,16 @@ def markdown(report):
                          f"{m['pair_us_incl_end_finish']:.3f} | {m['pair_us_best']:.3f} |")
         else:
             lines.append(f"| {b} | failed | | | |")
+    if any("dlist_ratio" in m for m in report.get("micro", {}).values()):
+        lines += ["", "## Display list replay against immediate mode", "",
+                  "A 40x40 lit quad-strip sphere drawn 100 times in immediate mode, and as 100 "
+                  "glCallList of one display list (goal: the list costs < 10 % of immediate mode).",
+                  "", "| renderer | immediate x100 ms | display list x100 ms | ratio |",
+                  "|---|---:|---:|---:|"]
+        for b, m in report.get("micro", {}).items():
+            if "dlist_ratio" in m:
+                lines.append(f"| {b} | {m['immediate_x100_ms']:.1f} | {m['dlist_x100_ms']:.1f} | "
+                             f"{m['dlist_ratio']:.3f} |")
     if cold:
         lines += ["", "## Cold start: pyfixedgl mesa, fresh process", "",
                   "| scene | cache | import s | first frame s | process start → first frame s | "
