@@ -10,7 +10,9 @@ All functions take and return float32; Numba keeps float32 arithmetic in float32
 long as no float64 constant is mixed in, hence the ``F(...)`` constants.
 """
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 F = np.float32
 
@@ -28,10 +30,20 @@ ZERO = F(0.0)
 ONE = F(1.0)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def fma(a, b, c):
-    """Fused multiply-add of float32 values: the float32 product is exact in float64."""
-    return F(np.float64(a) * np.float64(b) + np.float64(c))
+@intrinsic
+def fma32(typingctx, a, b, c):
+    """Fused a*b + c in float32 (one rounding): llvm.fmuladd is fused on FMA CPUs, as in
+    gallivm's polynomials and lp_bld_interp's interpolation (Mesa ref 3.1, 7.2)."""
+    sig = types.float32(types.float32, types.float32, types.float32)
+
+    def codegen(context, builder, signature, args):
+        f32 = ir.FloatType()
+        fn = builder.module.declare_intrinsic("llvm.fma", [f32], ir.FunctionType(f32, [f32] * 3))
+        return builder.call(fn, args)
+    return sig, codegen
+
+
+fma = fma32      # the vertex stage's fused MADs (lp_bld_arit.c lp_build_fmuladd)
 
 
 @njit(cache=True, error_model="numpy", inline="always")

@@ -6,6 +6,7 @@ clip-tested and viewport-transformed once; if *any* vertex of the batch has a cl
 set the batch takes the pipeline path (which changes the quad split, reference 5).
 """
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -144,12 +145,26 @@ def _constant_color_state(rs):
 def _pipeline_flags(ctx, s, group, indices):
     """draw_pt_fetch_shade_pipeline_llvm.c: a draw takes the pipeline path when any of its
     vertices is clipped, or (triangles) when a polygon mode is not GL_FILL."""
-    unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL)
-    flags = []
-    for mode, first, count in group:
-        used = s.mask[indices] if indices is not None else s.mask[first:first + count]
-        flags.append(bool(used.any()) or (unfilled and _kind(mode) == 2))
-    return tuple(flags)
+    unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) and _kind(group[0][0]) == 2
+    if indices is not None:
+        return (bool(s.mask[indices].any()) or unfilled,)
+    if unfilled:
+        return (True,) * len(group)
+    if len(group) == 1:
+        mode, first, count = group[0]
+        return (bool(s.mask[first:first + count].any()),)
+    starts = np.fromiter((first for _, first, _ in group), np.int64, len(group))
+    clipped = np.logical_or.reduceat(s.mask != 0, starts)   # every primitive has vertices
+    return tuple(clipped.tolist())
+
+
+@functools.lru_cache(maxsize=4096)
+def _triangles(mode, count, flat, pipeline, indexed):
+    """assemble.triangles for one primitive, remembered: strips and quads of one size recur."""
+    t, e = assemble.triangles(mode, count, flat, pipeline, indexed)
+    t.flags.writeable = False
+    e.flags.writeable = False
+    return t, e
 
 
 def _assemble(group, indices, flat, flags, cache, indexed=False):
@@ -166,7 +181,7 @@ def _assemble(group, indices, flat, flags, cache, indexed=False):
             p = idx[assemble.lines(mode, len(idx))]
         else:
             if indices is None:
-                p, e = assemble.triangles(mode, count, flat, pipeline, indexed)
+                p, e = _triangles(mode, count, flat, pipeline, indexed)
                 p = p + np.int32(first)
             else:
                 p, e = assemble.index_triangles(mode, indices, flat, pipeline)

@@ -19,10 +19,9 @@ Setup runs in Numba kernels over the whole batch; shading runs in one kernel per
 import numpy as np
 import numba
 from numba import njit, prange, types
-from numba.extending import intrinsic
-from llvmlite import ir
 
 from . import fragment
+from .arith import fma32
 
 FIXED_ORDER = 8
 FIXED_ONE = 1 << FIXED_ORDER
@@ -39,18 +38,6 @@ _F256 = np.float32(FIXED_ONE)
 # ---------------------------------------------------------------------------------------
 # float32 helpers with llvmpipe's rounding
 # ---------------------------------------------------------------------------------------
-
-@intrinsic
-def fma32(typingctx, a, b, c):
-    """Fused a*b + c in float32: llvm.fmuladd is fused on FMA CPUs (Mesa ref 3.1, 7.2)."""
-    sig = types.float32(types.float32, types.float32, types.float32)
-
-    def codegen(context, builder, signature, args):
-        f32 = ir.FloatType()
-        fn = builder.module.declare_intrinsic("llvm.fma", [f32], ir.FunctionType(f32, [f32] * 3))
-        return builder.call(fn, args)
-    return sig, codegen
-
 
 @njit(cache=True, error_model="numpy")
 def snap_rne(v):
@@ -142,42 +129,69 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
         coef[k, 2, j] = dady
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front, cull_back,
+                   region, planes, box, coef, slot, a):
+    """lp_setup_tri.c triangle_both/ccw/cw for triangle ``t``: area sign in 24.8 fixed
+    point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that sign,
+    two-sided colour chosen by it (lp_state_setup.c lp_twoside).  Writes record ``slot``;
+    returns False when the triangle draws nothing."""
+    v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
+    x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
+    x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
+    x2, y2 = snap_rne(win[v2, 0]), snap_rne(win[v2, 1])
+    area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
+    if area == 0:
+        return False
+    front = front_ccw if area > 0 else not front_ccw
+    if (front and cull_front) or (not front and cull_back):
+        return False
+    if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
+        v0, v1 = v1, v0
+        x0, y0, x1, y1 = x1, y1, x0, y0
+    if not set_box(box, slot, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
+                   (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
+        return False
+    set_plane(planes, slot, 0, x0, y0, x1, y1)
+    set_plane(planes, slot, 1, x1, y1, x2, y2)
+    set_plane(planes, slot, 2, x2, y2, x0, y0)
+    planes[slot, 3, 0], planes[slot, 3, 1], planes[slot, 3, 2] = _ALWAYS_PLANE
+    src = bcol if (two_side and not front) else col
+    vertex_attrs(win, src, v0, a[0])
+    vertex_attrs(win, src, v1, a[1])
+    vertex_attrs(win, src, v2, a[2])
+    triangle_coefs(win, a, v0, v1, v2, flat, coef, slot)
+    return True
+
+
 @njit(cache=True, error_model="numpy")
 def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
                     region, planes, box, coef):
-    """lp_setup_tri.c triangle_both/ccw/cw: area sign in 24.8 fixed point, zero area
-    dropped, CW reordered to (v1, v0, v2), facing/culling from that sign, two-sided colour
-    chosen by it (lp_state_setup.c lp_twoside).  Returns the number of records."""
+    """Set up every triangle, compacting the records. Returns the number of records."""
     n = 0
     a = np.empty((3, NATTR), np.float32)
     for t in range(tris.shape[0]):
-        v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
-        x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
-        x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
-        x2, y2 = snap_rne(win[v2, 0]), snap_rne(win[v2, 1])
-        area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
-        if area == 0:
-            continue
-        front = front_ccw if area > 0 else not front_ccw
-        if (front and cull_front) or (not front and cull_back):
-            continue
-        if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
-            v0, v1 = v1, v0
-            x0, y0, x1, y1 = x1, y1, x0, y0
-        if not set_box(box, n, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
-                       (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
-            continue
-        set_plane(planes, n, 0, x0, y0, x1, y1)
-        set_plane(planes, n, 1, x1, y1, x2, y2)
-        set_plane(planes, n, 2, x2, y2, x0, y0)
-        planes[n, 3, 0], planes[n, 3, 1], planes[n, 3, 2] = _ALWAYS_PLANE
-        src = bcol if (two_side and not front) else col
-        vertex_attrs(win, src, v0, a[0])
-        vertex_attrs(win, src, v1, a[1])
-        vertex_attrs(win, src, v2, a[2])
-        triangle_coefs(win, a, v0, v1, v2, flat, coef, n)
-        n += 1
+        if setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front,
+                          cull_back, region, planes, box, coef, n, a):
+            n += 1
     return n
+
+
+@njit(cache=True, error_model="numpy", parallel=True)
+def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
+                             cull_back, region, planes, box, coef):
+    """The same on all cores for a large batch: record t for triangle t, and a triangle
+    that draws nothing gets an empty box (the shading loop then does nothing for it).
+    Records stay in triangle order, so the pixels are the same."""
+    m = tris.shape[0]
+    chunks = 64
+    for c in prange(chunks):
+        a = np.empty((3, NATTR), np.float32)
+        for t in range(c * m // chunks, (c + 1) * m // chunks):
+            if not setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front,
+                                  cull_back, region, planes, box, coef, t, a):
+                box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
+    return m
 
 
 # ---------------------------------------------------------------------------------------
@@ -405,6 +419,8 @@ def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
 _shade_kernels = {}
 # primitives whose bounding boxes add up to this many pixels are shaded on all cores
 PARALLEL_MIN_PIXELS = 16384
+# batches of at least this many triangles are set up on all cores
+PARALLEL_MIN_TRIANGLES = 20000
 _THREADS = numba.config.NUMBA_NUM_THREADS
 
 
@@ -522,9 +538,10 @@ def draw_triangles(fb, rs, win, col, bcol, tris):
     two_side = bool(rs.two_side) and bcol is not None
     bcol = np.ascontiguousarray(bcol, np.float32) if two_side else col
     planes, box, coef = _records(len(tris))
-    n = setup_triangles(win, col, bcol, two_side, tris, bool(rs.flat), bool(rs.front_ccw),
-                        bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
-                        planes, box, coef)
+    setup = setup_triangles_parallel if len(tris) >= PARALLEL_MIN_TRIANGLES and _THREADS > 1 \
+        else setup_triangles
+    n = setup(win, col, bcol, two_side, tris, bool(rs.flat), bool(rs.front_ccw),
+              bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
 
 

@@ -207,89 +207,89 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     v = col[i, c]
                     out_front[i, c] = clamp01(v)
                 out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
-                continue
-            # normal (ffvertex_prog.c get_transformed_normal)
-            nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
-            if need_eye:
-                tx = dp3(nx, ny, nz, invt[0], invt[1], invt[2])
-                ty = dp3(nx, ny, nz, invt[4], invt[5], invt[6])
-                tz = dp3(nx, ny, nz, invt[8], invt[9], invt[10])
-                nx = tx; ny = ty; nz = tz
-            if normal_mode == 1:
-                r = rsq(dp3(nx, ny, nz, nx, ny, nz))
-                nx = nx * r; ny = ny * r; nz = nz * r
-            elif normal_mode == 2:
-                nx = nx * normal_scale; ny = ny * normal_scale; nz = nz * normal_scale
-            # eye vector for the local viewer: normalize(V)
-            ex = ZERO; ey = ZERO; ez = ZERO
-            if local_viewer:
-                r = rsq(dp3(vx, vy, vz, vx, vy, vz))
-                ex = vx * r; ey = vy * r; ez = vz * r
+            else:   # (an if/else, not continue: a prange body must not skip iterations)
+                # normal (ffvertex_prog.c get_transformed_normal)
+                nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
+                if need_eye:
+                    tx = dp3(nx, ny, nz, invt[0], invt[1], invt[2])
+                    ty = dp3(nx, ny, nz, invt[4], invt[5], invt[6])
+                    tz = dp3(nx, ny, nz, invt[8], invt[9], invt[10])
+                    nx = tx; ny = ty; nz = tz
+                if normal_mode == 1:
+                    r = rsq(dp3(nx, ny, nz, nx, ny, nz))
+                    nx = nx * r; ny = ny * r; nz = nz * r
+                elif normal_mode == 2:
+                    nx = nx * normal_scale; ny = ny * normal_scale; nz = nz * normal_scale
+                # eye vector for the local viewer: normalize(V)
+                ex = ZERO; ey = ZERO; ez = ZERO
+                if local_viewer:
+                    r = rsq(dp3(vx, vy, vz, vx, vy, vz))
+                    ex = vx * r; ey = vy * r; ez = vz * r
 
-            mi = mat_index[i]
-            colr = col[i]
-            # scene colour: lm_ambient*mat_ambient + mat_emission, alpha = diffuse alpha
-            for face in range(NFACES):
-                out = out_front if face == 0 else out_back
-                for c in range(3):
-                    out[i, c] = lm_ambient[c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, colr, c) + \
-                        mat_attr(color_material, cm_faces, mats, mi, face, M_EMIS, colr, c)
-                out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
-                out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
+                mi = mat_index[i]
+                colr = col[i]
+                # scene colour: lm_ambient*mat_ambient + mat_emission, alpha = diffuse alpha
+                for face in range(NFACES):
+                    out = out_front if face == 0 else out_back
+                    for c in range(3):
+                        out[i, c] = lm_ambient[c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, colr, c) + \
+                            mat_attr(color_material, cm_faces, mats, mi, face, M_EMIS, colr, c)
+                    out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
+                    out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
 
-            for li in range(NL):
-                kind = KINDS[li]
-                if kind & POSITIONAL:
-                    vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
-                    d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
-                    dist = rsq(d2)
-                    vpx = vpx * dist; vpy = vpy * dist; vpz = vpz * dist
-                else:
-                    vpx = lights[li, L_POS]; vpy = lights[li, L_POS + 1]; vpz = lights[li, L_POS + 2]
-                    d2 = ZERO; dist = ZERO
-                # attenuation (calculate_light_attenuation)
-                att = ONE
-                has_att = False
-                if kind & SPOT:
-                    s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
-                            lights[li, L_SPOTDIR + 2])
-                    slt = ONE if lights[li, L_COSCUT] < s else ZERO
-                    att = slt * mode_pow(MODE, abs(s), lights[li, L_SPOTEXP])
-                    has_att = True
-                if (kind & ATTENUATED) and (kind & POSITIONAL):
-                    # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
-                    a = abs(d2)
-                    d = np.sqrt(a)
-                    den = (lights[li, L_ATTEN + 2] * a + lights[li, L_ATTEN + 1] * d) + \
-                        lights[li, L_ATTEN] * (dist * d)
-                    if has_att:
-                        att = (ONE / den) * att
+                for li in range(NL):
+                    kind = KINDS[li]
+                    if kind & POSITIONAL:
+                        vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
+                        d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
+                        dist = rsq(d2)
+                        vpx = vpx * dist; vpy = vpy * dist; vpz = vpz * dist
                     else:
-                        att = ONE / den
-                    has_att = True
-                # half vector
-                hx = ZERO; hy = ZERO; hz = ZERO
-                if kind & SHININESS:
-                    if local_viewer:
-                        hx = vpx - ex; hy = vpy - ey; hz = vpz - ez
-                        r = rsq(dp3(hx, hy, hz, hx, hy, hz))
-                        hx = hx * r; hy = hy * r; hz = hz * r
-                    elif not (kind & POSITIONAL):
-                        hx = lights[li, L_HALF]; hy = lights[li, L_HALF + 1]; hz = lights[li, L_HALF + 2]
-                    else:
-                        hx = vpx; hy = vpy; hz = vpz + ONE
-                        r = rsq(dp3(hx, hy, hz, hx, hy, hz))
-                        hx = hx * r; hy = hy * r; hz = hz * r
-                light_side(MODE, color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
-                           mats, mi, 0, colr, 0, out_front[i])
-                if two_side:
-                    light_side(MODE, color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
-                               li, mats, mi, 1, colr, 0, out_back[i])
-            # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
-            for face in range(NFACES):
-                out = out_front if face == 0 else out_back
-                for c in range(7):
-                    v = out[i, c]
-                    out[i, c] = clamp01(v)
-                out[i, 7] = fogc
+                        vpx = lights[li, L_POS]; vpy = lights[li, L_POS + 1]; vpz = lights[li, L_POS + 2]
+                        d2 = ZERO; dist = ZERO
+                    # attenuation (calculate_light_attenuation)
+                    att = ONE
+                    has_att = False
+                    if kind & SPOT:
+                        s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
+                                lights[li, L_SPOTDIR + 2])
+                        slt = ONE if lights[li, L_COSCUT] < s else ZERO
+                        att = slt * mode_pow(MODE, abs(s), lights[li, L_SPOTEXP])
+                        has_att = True
+                    if (kind & ATTENUATED) and (kind & POSITIONAL):
+                        # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
+                        a = abs(d2)
+                        d = np.sqrt(a)
+                        den = (lights[li, L_ATTEN + 2] * a + lights[li, L_ATTEN + 1] * d) + \
+                            lights[li, L_ATTEN] * (dist * d)
+                        if has_att:
+                            att = (ONE / den) * att
+                        else:
+                            att = ONE / den
+                        has_att = True
+                    # half vector
+                    hx = ZERO; hy = ZERO; hz = ZERO
+                    if kind & SHININESS:
+                        if local_viewer:
+                            hx = vpx - ex; hy = vpy - ey; hz = vpz - ez
+                            r = rsq(dp3(hx, hy, hz, hx, hy, hz))
+                            hx = hx * r; hy = hy * r; hz = hz * r
+                        elif not (kind & POSITIONAL):
+                            hx = lights[li, L_HALF]; hy = lights[li, L_HALF + 1]; hz = lights[li, L_HALF + 2]
+                        else:
+                            hx = vpx; hy = vpy; hz = vpz + ONE
+                            r = rsq(dp3(hx, hy, hz, hx, hy, hz))
+                            hx = hx * r; hy = hy * r; hz = hz * r
+                    light_side(MODE, color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+                               mats, mi, 0, colr, 0, out_front[i])
+                    if two_side:
+                        light_side(MODE, color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
+                                   li, mats, mi, 1, colr, 0, out_back[i])
+                # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
+                for face in range(NFACES):
+                    out = out_front if face == 0 else out_back
+                    for c in range(7):
+                        v = out[i, c]
+                        out[i, c] = clamp01(v)
+                    out[i, 7] = fogc
     return kernel
