@@ -46,6 +46,26 @@ def fma32(typingctx, a, b, c):
 fma = fma32      # the vertex stage's fused MADs (lp_bld_arit.c lp_build_fmuladd)
 
 
+@intrinsic
+def float_bits(typingctx, x):
+    """The IEEE bits of a float32 as an int32 (LLVMBuildBitCast), without a temporary array."""
+    sig = types.int32(types.float32)
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.IntType(32))
+    return sig, codegen
+
+
+@intrinsic
+def bits_float(typingctx, i):
+    """The float32 whose IEEE bits are the int32 ``i``."""
+    sig = types.float32(types.int32)
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.FloatType())
+    return sig, codegen
+
+
 @njit(cache=True, error_model="numpy", inline="always")
 def dp3(ax, ay, az, bx, by, bz):
     return (az * bz + ay * by) + ax * bx
@@ -65,9 +85,9 @@ def _log2_safe(x):
         return F(-np.inf)
     if x == F(np.inf):
         return F(np.inf)
-    bits = np.array([x], np.float32).view(np.int32)[0]
+    bits = float_bits(x)
     logexp = F(((bits >> 23) & 0xFF) - 127)
-    mant = np.array([(bits & 0x007FFFFF) | 0x3F800000], np.int32).view(np.float32)[0]
+    mant = bits_float(np.int32((bits & 0x007FFFFF) | 0x3F800000))
     y = (mant - ONE) / (mant + ONE)
     z = y * y
     # lp_build_polynomial: even and odd halves in z^2, each a chain of fused MADs
@@ -87,7 +107,7 @@ def _exp2(x):
         x = F(-126.99999)
     ip = np.floor(x)
     fp = x - ip
-    expipart = np.array([(np.int32(ip) + 127) << 23], np.int32).view(np.float32)[0]
+    expipart = bits_float(np.int32((np.int32(ip) + 127) << 23))
     f2 = fp * fp
     even = fma(f2, fma(f2, EXP2_C4, EXP2_C2), EXP2_C0)
     odd = fma(f2, fma(f2, EXP2_C5, EXP2_C3), EXP2_C1)
