@@ -440,6 +440,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     @njit(cache=True, error_model="numpy", parallel=parallel)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, nbands):
+        # ``parallel`` referenced here so that it is a closure variable: Numba's disk cache
+        # keys closures by their values, and the serial and parallel variants must differ
+        nbands = nbands if parallel or not parallel else 1
         for band in prange(nbands):
             val = np.empty(NATTR, np.float32)
             for k in range(n):

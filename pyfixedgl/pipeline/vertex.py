@@ -159,7 +159,10 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     @njit(cache=True, error_model="numpy", parallel=parallel)
     def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
                planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back):
-        n = pos.shape[0]
+        # ``parallel`` must be a closure variable of the kernel: Numba's disk cache tells
+        # variants apart by their closure values only (else the serial and the parallel
+        # variant would load each other's machine code)
+        n = pos.shape[0] if parallel or not parallel else 0
         for i in prange(n):
             x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
             # hpos = MAD(w,c3, MAD(z,c2, MAD(y,c1, x*c0))) with c_i the columns of P*MV
