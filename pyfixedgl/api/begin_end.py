@@ -86,6 +86,25 @@ def _merge(a, b):
     a.color_varies = a.color_varies or b.color_varies
 
 
+def unique_materials(mats, mat_index):
+    """Drop repeated material snapshots (merged batches each bring one): a batch whose
+    vertices all have the material of glBegin is not a per-vertex-material batch, which
+    matters to the lighting key (ffvertex_prog's material_shininess_is_zero).  Snapshots
+    keep their order of first appearance, so snapshot 0 stays the material at glBegin
+    (display lists rebase on it)."""
+    if len(mats) == 1:
+        return mats, mat_index
+    _, first, inverse = np.unique(mats.reshape(len(mats), -1), axis=0, return_index=True,
+                                  return_inverse=True)
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    index = rank[inverse.reshape(-1)][mat_index].astype(np.int32)
+    if index.max() == 0:
+        return mats[:1], np.zeros_like(index)
+    return mats[first[order]], index
+
+
 def _expand(runs, n):
     """Per-vertex values from (first vertex, value) runs."""
     starts = np.array([s for s, _ in runs] + [n])
@@ -154,11 +173,7 @@ class Primitive:
     @classmethod
     def from_batch(cls, b):
         n = b.vertex_count()
-        mats = np.stack(b.mats)
-        mat_index = _expand(b.mat_runs, n).astype(np.int32)
-        if len(mats) > 1 and mat_index.max() == mat_index.min():
-            mats = mats[mat_index[:1]]
-            mat_index = np.zeros_like(mat_index)
+        mats, mat_index = unique_materials(np.stack(b.mats), _expand(b.mat_runs, n).astype(np.int32))
         col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
         return cls(b.mode, np.array(b.pos, np.float32).reshape(-1, 4), np.array(b.nrm, np.float32).reshape(-1, 3),
                    col, b.color_varies, None, mat_index, mats, prims=b.prims)

@@ -65,16 +65,16 @@ def record_primitive(c, prim):
     if ops and ops[-1][0] == "prim":
         last = ops[-1][1]
         if last.indices is None and prim.indices is None:
-            from .begin_end import Primitive, add_prim
+            from .begin_end import Primitive, add_prim, unique_materials
             n, off = len(last.pos), len(last.mats)
             prims = list(last.prims)
             for mode, first, count in prim.prims:
                 add_prim(prims, mode, first + n, count)
+            mats, mat_index = unique_materials(np.concatenate([last.mats, prim.mats]),
+                                               np.concatenate([last.mat_index, prim.mat_index + off]))
             merged = Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
                                np.concatenate([last.nrm, prim.nrm]), np.concatenate([last.col, prim.col]),
-                               last.color_varies or prim.color_varies, None,
-                               np.concatenate([last.mat_index, prim.mat_index + off]),
-                               np.concatenate([last.mats, prim.mats]), prims=prims)
+                               last.color_varies or prim.color_varies, None, mat_index, mats, prims=prims)
             merged.end_current = prim.end_current
             merged.normal_varies = last.normal_varies or prim.normal_varies
             if not merged.normal_varies and last.nrm[:1].tolist() != prim.nrm[:1].tolist():
