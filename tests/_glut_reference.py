@@ -15,10 +15,8 @@ Case kinds:
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
-import time
 
 DEBIAN_PACKAGES = 'xvfb libglut3.12 libglu1-mesa (and python3-opengl / pip PyOpenGL)'
 SIZE = 160
@@ -26,40 +24,11 @@ SIZE = 160
 
 # -- pytest side ----------------------------------------------------------------
 
-def _free_display():
-    for n in range(90, 200):
-        if not os.path.exists('/tmp/.X11-unix/X%d' % n) and not os.path.exists('/tmp/.X%d-lock' % n):
-            return n
-    raise RuntimeError('no free X display number')
-
-
-class Xvfb:
-    """An Xvfb server on a free display, for the lifetime of the object."""
-
-    def __init__(self):
-        exe = shutil.which('Xvfb')
-        if exe is None:
-            raise RuntimeError('Xvfb not found: install the Debian packages ' + DEBIAN_PACKAGES)
-        self.display = _free_display()
-        self.proc = subprocess.Popen([exe, ':%d' % self.display, '-screen', '0', '1024x768x24',
-                                      '-nolisten', 'tcp'],
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        for _ in range(100):
-            if os.path.exists('/tmp/.X11-unix/X%d' % self.display):
-                return
-            if self.proc.poll() is not None:
-                break
-            time.sleep(0.05)
-        self.stop()
-        raise RuntimeError('Xvfb did not start on :%d' % self.display)
-
-    def stop(self):
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
+# The X server: the same helper the whole-program reference uses (one free display,
+# 1280x1024x24, stopped when done); it raises MesaUnavailable naming what to install.
+def Xvfb():
+    from conformance.whole_program import Xvfb as _Xvfb
+    return _Xvfb()
 
 
 try:

@@ -9,8 +9,6 @@ import ctypes
 import numpy as np
 
 from .. import constants as C
-from .. import context as _context
-from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 from . import begin_end as _be
 

@@ -8,7 +8,6 @@ following vertices index (Mesa stores such materials as per-vertex attributes).
 import numpy as np
 
 from .. import constants as C
-from .. import context as _context
 from ..pipeline import draw as _draw
 from ._common import ctx, gl_error, check, outside_begin_end
 from .._coerce import as_array

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import constants as C
 from ..pipeline import vertex as V
-from .._coerce import as_array, as_float4, scalar
+from .._coerce import as_array, as_float4
 from ._common import ctx, gl_error, outside_begin_end
 
 f32 = np.float32

@@ -2,7 +2,6 @@
 import numpy as np
 
 from .. import constants as C
-from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 
 # glEnable capabilities that map onto a context attribute

@@ -6,7 +6,6 @@ double-precision entry points convert their arguments to float first, as Mesa do
 import numpy as np
 
 from .. import constants as C
-from ..matrix import Matrix
 from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 

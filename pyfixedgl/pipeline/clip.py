@@ -13,7 +13,7 @@ flat shading.
 import numpy as np
 from numba import njit
 
-from .arith import F, ZERO, ONE
+from .arith import ZERO, ONE
 
 # draw_context.c: the six frustum planes
 FRUSTUM = np.array([[-1, 0, 0, 1], [1, 0, 0, 1], [0, -1, 0, 1], [0, 1, 0, 1],

@@ -18,7 +18,7 @@ Setup runs in Numba kernels over the whole batch; shading runs in one kernel per
 """
 import numpy as np
 import numba
-from numba import njit, prange, types
+from numba import njit, prange
 
 from . import fragment
 from .arith import fma32
