@@ -6,6 +6,7 @@
     ... GL calls ...
     ctx.save("out.png")                     # or ctx.pixels() -> (h, w, 4) uint8, top row first
 """
+from . import _vector_width  # noqa: F401  (before Numba is imported)
 from .context import Context, current
 from .errors import GLError
 

@@ -39,6 +39,27 @@ def _normalize3(v):
     return v
 
 
+def _normalize3s(x, y, z):
+    """NORMALIZE_3FV on three float32 scalars (the same operations as ``_normalize3``
+    without building arrays: the light loop runs once per draw)."""
+    ln = x * x + y * y + z * z
+    if ln != 0.0:
+        ln = f32(1.0) / sqrtf(ln)
+        return x * ln, y * ln, z * ln
+    return x, y, z
+
+
+def _any_nonzero(a):
+    """Any entry != 0 (a float32 array); a Python loop beats np.any on a handful."""
+    for v in a.ravel().tolist():
+        if v != 0.0:
+            return True
+    return False
+
+
+_raster_states = {}   # RasterState by the GL state it is made of (Context.raster_state)
+
+
 class Light:
     def __init__(self, index):
         one = index == 0
@@ -238,11 +259,12 @@ class Context:
         """FLUSH_CURRENT: pending glMaterial values are now the material's for good."""
         self.pending_material.clear()
 
-    def need_eye_coords(self):
-        """ctx->_NeedEyeCoords (light.c: _mesa_update_tnl_spaces, reference 2.1)."""
+    def need_eye_coords(self, enabled=None):
+        """ctx->_NeedEyeCoords (light.c: _mesa_update_tnl_spaces, reference 2.1);
+        ``enabled``: the enabled lights when the caller has them already."""
         if not self.lighting:
             return not self.modelview.is_length_preserving()
-        for l in self.enabled_lights():
+        for l in (self.enabled_lights() if enabled is None else enabled):
             if l.eye_position[3] != 0.0 or l.spot_cutoff != 180.0:
                 return True
         if self.light_model_local_viewer or self.separate_specular():
@@ -250,23 +272,26 @@ class Context:
         return not self.modelview.is_length_preserving()
 
     def raster_state(self):
+        """The RasterState of the current GL state; equal states share one (immutable by
+        convention) object, so a draw after a matrix or material change does not build
+        it again."""
         cull = self.cull_face
-        rs = RasterState(
-            flat=self.shade_model == C.GL_FLAT, assemble_flat=self.shade_model == C.GL_FLAT,
-            two_side=self.two_side_lighting(),
-            front_ccw=self.front_face == C.GL_CCW,
-            cull_front=cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
-            cull_back=cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
-            separate_specular=self.separate_specular(),
-            point_size=float(self.point_size), line_width=float(self.line_width),
-            scissor_test=self.scissor_test, scissor=tuple(self.scissor_box),
-            alpha_test=self.alpha_test, alpha_func=self.alpha_func,
-            alpha_ref=float(min(max(self.alpha_ref, 0.0), 1.0)),
-            depth_test=self.depth_test, depth_func=self.depth_func, depth_mask=self.depth_mask,
-            blend=self.blend, blend_src=self.blend_src, blend_dst=self.blend_dst,
-            color_mask=tuple(self.color_mask))
-        from .api.fog import raster_fog
-        rs.fog, rs.fog_params = raster_fog(self)   # fragment fog mode (0 off) and parameters
+        fog_mode, fog_params = _fog.raster_fog(self)   # fragment fog mode (0 off) and parameters
+        fields = (self.shade_model == C.GL_FLAT, self.two_side_lighting(), self.front_face == C.GL_CCW,
+                  cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
+                  cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
+                  self.separate_specular(), float(self.point_size), float(self.line_width),
+                  self.scissor_test, tuple(self.scissor_box), self.alpha_test, self.alpha_func,
+                  float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
+                  self.depth_mask, self.blend, self.blend_src, self.blend_dst,
+                  tuple(self.color_mask), fog_mode, fog_params)
+        rs = _raster_states.get(fields)
+        if rs is None:
+            if len(_raster_states) > 256:
+                _raster_states.clear()
+            flat = fields[0]
+            rs = _raster_states[fields] = RasterState(
+                flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params)
         return rs
 
     # --- derived transform state ---------------------------------------------------------
@@ -295,9 +320,10 @@ class Context:
     def vertex_setup(self, mats, per_vertex_material, color_varies):
         """(key, lights array, invt, normal_scale, lm_ambient) for the vertex kernel."""
         lighting = self.lighting
-        need_eye = self.need_eye_coords() if lighting else False
+        enabled = self.enabled_lights() if lighting else []
+        need_eye = self.need_eye_coords(enabled) if lighting else False
         mv = self.modelview
-        lights = np.zeros((MAX_LIGHTS, 32), np.float32)
+        lights = np.zeros((max(len(enabled), 1), 32), np.float32)
         kinds = []
         normal_mode = 0
         normal_scale = f32(1.0)
@@ -305,16 +331,15 @@ class Context:
         cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
         if lighting:
             two_side = self.light_model_two_side
-            front_shin = mats[:, 0, V.M_SHIN, 0]
-            back_shin = mats[:, 1, V.M_SHIN, 0]
-            shin_nonzero = bool(per_vertex_material or np.any(front_shin != 0.0)
-                                or (two_side and np.any(back_shin != 0.0)))
+            shin_nonzero = bool(per_vertex_material or _any_nonzero(mats[:, 0, V.M_SHIN, 0])
+                                or (two_side and _any_nonzero(mats[:, 1, V.M_SHIN, 0])))
+            mat_spec_nonzero = _any_nonzero(mats[:, :2 if two_side else 1, V.M_SPEC, :3])
             if need_eye:
                 eye_z = np.array([0, 0, 1], f32)
             else:
                 m = mv.m
                 eye_z = np.array([m[2], m[6], m[10]], f32)   # TRANSFORM_NORMAL(eye_z, MV)
-            for l in self.enabled_lights():
+            for l in enabled:
                 i = len(kinds)
                 kind = 0
                 if need_eye:
@@ -331,10 +356,10 @@ class Context:
                     p[:3] = p[:3] * winv
                     lights[i, V.L_POS:V.L_POS + 3] = p[:3]
                 else:
-                    vp = _normalize3(p[:3])
-                    lights[i, V.L_POS:V.L_POS + 3] = vp
-                    h = _normalize3(vp + eye_z)
-                    lights[i, V.L_HALF:V.L_HALF + 3] = h
+                    vx, vy, vz = _normalize3s(p[0], p[1], p[2])
+                    lights[i, V.L_POS:V.L_POS + 3] = vx, vy, vz
+                    lights[i, V.L_HALF:V.L_HALF + 3] = _normalize3s(vx + eye_z[0], vy + eye_z[1],
+                                                                    vz + eye_z[2])
                 if l.spot_cutoff != 180.0:
                     kind |= V.SPOT
                     if need_eye:
@@ -350,14 +375,14 @@ class Context:
                     cc = cosf(float(l.spot_cutoff) * math.pi / 180.0)
                     lights[i, V.L_COSCUT] = max(cc, f32(0.0))
                     lights[i, V.L_SPOTEXP] = l.spot_exponent
-                if tuple(l.attenuation) != (1.0, 0.0, 0.0):
+                if l.attenuation.tolist() != [1.0, 0.0, 0.0]:
                     kind |= V.ATTENUATED
                 lights[i, V.L_ATTEN:V.L_ATTEN + 3] = l.attenuation
                 lights[i, V.L_AMB:V.L_AMB + 4] = l.ambient
                 lights[i, V.L_DIF:V.L_DIF + 4] = l.diffuse
                 lights[i, V.L_SPEC:V.L_SPEC + 4] = l.specular
-                spec_nonzero = np.any(l.specular[:3] != 0.0) and (
-                    (cm_mask & V.CM_SPECULAR) or np.any(mats[:, :2 if two_side else 1, V.M_SPEC, :3] != 0.0))
+                spec_nonzero = _any_nonzero(l.specular[:3]) and (
+                    (cm_mask & V.CM_SPECULAR) or mat_spec_nonzero)
                 if spec_nonzero:
                     kind |= V.SPECULAR
                 if shin_nonzero:
@@ -376,9 +401,11 @@ class Context:
                 if normal_scale == 1.0:
                     normal_mode = 0   # multiplying by 1.0 is exact: skip it
         # the normal matrix: rows of (MV^-1)^T are the columns of MV^-1
-        from .api.fog import vertex_mode as fog_vertex_mode   # the fog coordinate (key field fog)
         key = (bool(lighting), bool(need_eye), normal_mode, bool(lighting and self.light_model_two_side),
                bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer),
                tuple(kinds), cm_mask, self.color_material_faces() if cm_mask else 0,
-               sum(self.clip_plane_enabled), fog_vertex_mode(self))
-        return key, lights[:max(len(kinds), 1)], invt, normal_scale, self.light_model_ambient
+               sum(self.clip_plane_enabled), _fog.vertex_mode(self))   # fog: the fog coordinate
+        return key, lights, invt, normal_scale, self.light_model_ambient
+
+
+from .api import fog as _fog   # noqa: E402  (api modules import this one)

@@ -15,6 +15,9 @@ class Framebuffer:
         self.height = int(height)
         self.color = np.zeros((self.height, self.width, 4), np.uint8)
         self.depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
+        # the same memory as one uint32 per pixel (R in the low byte): the shading kernel
+        # loads and stores whole pixels
+        self.color32 = self.color.view(np.uint32).reshape(self.height, self.width)
 
     def clear(self, color_rgba_or_None, depth_or_None, scissor_or_None, color_mask):
         """glClear of the colour and/or depth buffer inside the scissor box (GL window

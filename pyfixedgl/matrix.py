@@ -153,6 +153,101 @@ def invert_3d_general(m):
     return True, out
 
 
+@njit(cache=True, error_model="numpy")
+def rotation(x, y, z, s, c):
+    """The matrix of _math_matrix_rotate (float32 arguments, s = sinf, c = cosf): the
+    axis-aligned shortcuts, else the normalised-axis formula.  Returns (ok, m); not ok
+    when the axis is shorter than 1e-4 (Mesa leaves the matrix as it is)."""
+    m = np.eye(4, dtype=np.float32).reshape(16).copy()
+    optimized = False
+    if x == 0.0:
+        if y == 0.0:
+            if z != 0.0:
+                optimized = True
+                m[0] = c; m[5] = c
+                if z < 0.0:
+                    m[4] = s; m[1] = -s
+                else:
+                    m[4] = -s; m[1] = s
+        elif z == 0.0:
+            optimized = True
+            m[0] = c; m[10] = c
+            if y < 0.0:
+                m[8] = -s; m[2] = s
+            else:
+                m[8] = s; m[2] = -s
+    elif y == 0.0:
+        if z == 0.0:
+            optimized = True
+            m[5] = c; m[10] = c
+            if x < 0.0:
+                m[9] = s; m[6] = -s
+            else:
+                m[9] = -s; m[6] = s
+    if not optimized:
+        mag = np.sqrt(x * x + y * y + z * z)
+        if mag <= np.float32(1.0e-4):
+            return False, m
+        x = x / mag; y = y / mag; z = z / mag
+        xx = x * x; yy = y * y; zz = z * z
+        xy = x * y; yz = y * z; zx = z * x
+        xs = x * s; ys = y * s; zs = z * s
+        one_c = np.float32(1.0) - c
+        # m[4 * col + row]
+        m[0] = (one_c * xx) + c; m[4] = (one_c * xy) - zs; m[8] = (one_c * zx) + ys
+        m[1] = (one_c * xy) + zs; m[5] = (one_c * yy) + c; m[9] = (one_c * yz) - xs
+        m[2] = (one_c * zx) - ys; m[6] = (one_c * yz) + xs; m[10] = (one_c * zz) + c
+    return True, m
+
+
+@njit(cache=True, error_model="numpy")
+def translate_in_place(m, x, y, z):
+    """_math_matrix_translate: all four rows (the bottom row matters when projective)."""
+    for i in range(4):
+        m[12 + i] = m[i] * x + m[4 + i] * y + m[8 + i] * z + m[12 + i]
+
+
+@njit(cache=True, error_model="numpy")
+def invert_3d_angle_preserving(m, uniform_scale, rotation, translation):
+    """invert_matrix_3d for flags inside ANGLE_PRESERVING: transpose (scaled by 1/|row|^2
+    with a uniform scale), or a pure translation. Returns (ok, inv)."""
+    out = np.eye(4, dtype=np.float32).reshape(16).copy()
+    if uniform_scale:
+        scale = m[0] * m[0] + m[4] * m[4] + m[8] * m[8]
+        if scale == 0.0:
+            return False, out
+        scale = np.float32(1.0) / scale
+        for r in range(3):
+            for c in range(3):
+                out[4 * c + r] = scale * m[4 * r + c]
+    elif rotation:
+        for r in range(3):
+            for c in range(3):
+                out[4 * c + r] = m[4 * r + c]
+    else:  # pure translation
+        out[12] = -m[12]; out[13] = -m[13]; out[14] = -m[14]
+        return True, out
+    if translation:
+        for r in range(3):
+            out[12 + r] = -(m[12] * out[r] + m[13] * out[4 + r] + m[14] * out[8 + r])
+    return True, out
+
+
+@njit(cache=True, error_model="numpy")
+def invert_no_rot(m, dims, translation):
+    """invert_matrix_3d_no_rot / invert_matrix_2d_no_rot. Returns (ok, inv)."""
+    out = np.eye(4, dtype=np.float32).reshape(16).copy()
+    for i in range(dims):
+        if m[5 * i] == 0.0:
+            return False, out
+    for i in range(dims):
+        out[5 * i] = np.float32(1.0) / m[5 * i]
+    if translation:
+        for i in range(dims):
+            out[12 + i] = -(m[12 + i] * out[5 * i])
+    return True, out
+
+
 class Matrix:
     """Mesa's GLmatrix: ``m`` (float32[16], column-major), ``flags``, lazily ``type`` and ``inv``."""
     __slots__ = ("m", "flags", "_dirty_flags", "_type", "_inv")
@@ -210,54 +305,14 @@ class Matrix:
         # s = sinf(angle * M_PI / 180.0): the argument is computed in double
         rad = float(angle) * math.pi / 180.0
         s = sinf(rad); c = cosf(rad)
-        m = np.eye(4, dtype=np.float32).reshape(16).copy()
-
-        def M(r, col, v):
-            m[4 * col + r] = v
-        optimized = False
-        if x == 0.0:
-            if y == 0.0:
-                if z != 0.0:
-                    optimized = True
-                    M(0, 0, c); M(1, 1, c)
-                    if z < 0.0:
-                        M(0, 1, s); M(1, 0, -s)
-                    else:
-                        M(0, 1, -s); M(1, 0, s)
-            elif z == 0.0:
-                optimized = True
-                M(0, 0, c); M(2, 2, c)
-                if y < 0.0:
-                    M(0, 2, -s); M(2, 0, s)
-                else:
-                    M(0, 2, s); M(2, 0, -s)
-        elif y == 0.0:
-            if z == 0.0:
-                optimized = True
-                M(1, 1, c); M(2, 2, c)
-                if x < 0.0:
-                    M(1, 2, s); M(2, 1, -s)
-                else:
-                    M(1, 2, -s); M(2, 1, s)
-        if not optimized:
-            mag = sqrtf(x * x + y * y + z * z)
-            if mag <= f32(1.0e-4):
-                return  # no rotation, leave the matrix as it is
-            x = x / mag; y = y / mag; z = z / mag
-            xx = x * x; yy = y * y; zz = z * z
-            xy = x * y; yz = y * z; zx = z * x
-            xs = x * s; ys = y * s; zs = z * s
-            one_c = f32(1.0) - c
-            M(0, 0, (one_c * xx) + c); M(0, 1, (one_c * xy) - zs); M(0, 2, (one_c * zx) + ys)
-            M(1, 0, (one_c * xy) + zs); M(1, 1, (one_c * yy) + c); M(1, 2, (one_c * yz) - xs)
-            M(2, 0, (one_c * zx) - ys); M(2, 1, (one_c * yz) + xs); M(2, 2, (one_c * zz) + c)
+        ok, m = rotation(x, y, z, s, c)
+        if not ok:
+            return  # no rotation, leave the matrix as it is
         self._multf(m, FLAG_ROTATION)
 
     def translate(self, x, y, z):
         x, y, z = f32(x), f32(y), f32(z)
-        m = self.m
-        for i in range(4):   # all four rows: the bottom row matters for a projective matrix
-            m[12 + i] = m[i] * x + m[4 + i] * y + m[8 + i] * z + m[12 + i]
+        translate_in_place(self.m, x, y, z)
         self.flags |= FLAG_TRANSLATION
         self._changed()
 
@@ -423,38 +478,11 @@ class Matrix:
         m, fl = self.m, self.flags
         if not test_flags(fl, FLAGS_ANGLE_PRESERVING):
             return invert_3d_general(m)
-        out = np.eye(4, dtype=np.float32).reshape(16).copy()
-        if fl & FLAG_UNIFORM_SCALE:
-            scale = m[0] * m[0] + m[4] * m[4] + m[8] * m[8]
-            if scale == 0.0:
-                return False, out
-            scale = f32(1.0) / scale
-            for r in range(3):
-                for c in range(3):
-                    out[4 * c + r] = scale * m[4 * r + c]
-        elif fl & FLAG_ROTATION:
-            for r in range(3):
-                for c in range(3):
-                    out[4 * c + r] = m[4 * r + c]
-        else:  # pure translation
-            out[12] = -m[12]; out[13] = -m[13]; out[14] = -m[14]
-            return True, out
-        if fl & FLAG_TRANSLATION:
-            for r in range(3):
-                out[12 + r] = -(m[12] * out[r] + m[13] * out[4 + r] + m[14] * out[8 + r])
-        return True, out
+        return invert_3d_angle_preserving(m, bool(fl & FLAG_UNIFORM_SCALE), bool(fl & FLAG_ROTATION),
+                                          bool(fl & FLAG_TRANSLATION))
 
     def _invert_no_rot(self, dims):
-        m = self.m
-        out = np.eye(4, dtype=np.float32).reshape(16).copy()
-        if any(m[5 * i] == 0.0 for i in range(dims)):
-            return False, out
-        for i in range(dims):
-            out[5 * i] = f32(1.0) / m[5 * i]
-        if self.flags & FLAG_TRANSLATION:
-            for i in range(dims):
-                out[12 + i] = -(m[12 + i] * out[5 * i])
-        return True, out
+        return invert_no_rot(self.m, dims, bool(self.flags & FLAG_TRANSLATION))
 
 
 def multiply(a, b):

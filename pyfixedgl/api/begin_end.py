@@ -11,6 +11,7 @@ from .. import constants as C
 from ..pipeline import draw as _draw
 from ._common import ctx, gl_error, check, outside_begin_end
 from .._coerce import as_array
+from ..errors import ErrorChecking
 
 PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.GL_TRIANGLES,
                    C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
@@ -143,7 +144,6 @@ def glEnd():
         # material on, the tracked material attributes
         c.apply_color_material(np.array(c.current_color, np.float32))
     # PyOpenGL checks for errors after glEnd: errors made inside Begin/End surface here
-    from ..errors import ErrorChecking
     if ErrorChecking.enabled:
         check(c, glEnd)
 
@@ -172,8 +172,15 @@ class Primitive:
     @classmethod
     def from_batch(cls, b):
         n = b.vertex_count()
-        mats, mat_index = unique_materials(np.stack(b.mats), _expand(b.mat_runs, n).astype(np.int32))
-        col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
+        if len(b.mats) == 1:          # one material for the whole batch: no index to build
+            mats, mat_index = b.mats[0][None], np.zeros(n, np.int32)
+        else:
+            mats, mat_index = unique_materials(np.stack(b.mats), _expand(b.mat_runs, n).astype(np.int32))
+        if len(b.col_runs) == 1:
+            col = np.empty((n, 4), np.float32)
+            col[:] = b.col_runs[0][1]
+        else:
+            col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
         return cls(b.mode, np.array(b.pos, np.float32).reshape(-1, 4), np.array(b.nrm, np.float32).reshape(-1, 3),
                    col, b.color_varies, None, mat_index, mats, prims=b.prims)
 

@@ -9,6 +9,7 @@ import dataclasses
 import functools
 
 import numpy as np
+from numba import njit
 
 from .. import constants as C
 from . import assemble, clip, raster
@@ -83,6 +84,26 @@ class _Stream:
         return (a[:, :8], a[:, 8:]) if self.two else (a, None)
 
 
+# Small reductions a draw needs, as Numba calls: on a 24-vertex cube a numpy expression
+# costs more in call overhead than the work itself.
+@njit(cache=True)
+def any_set(mask, first, count):
+    """Is any clip bit set among vertices first .. first + count - 1?"""
+    for i in range(first, first + count):
+        if mask[i] != 0:
+            return True
+    return False
+
+
+@njit(cache=True)
+def all_finite_xy(win):
+    """Are all window x, y finite (no NaN or infinity)?"""
+    for i in range(win.shape[0]):
+        if not (np.isfinite(win[i, 0]) and np.isfinite(win[i, 1])):
+            return False
+    return True
+
+
 def _kind(mode):
     return 0 if mode in POINT_MODES else (1 if mode in LINE_MODES else 2)
 
@@ -152,7 +173,7 @@ def _pipeline_flags(ctx, s, group, indices):
         return (True,) * len(group)
     if len(group) == 1:
         mode, first, count = group[0]
-        return (bool(s.mask[first:first + count].any()),)
+        return (any_set(s.mask, first, count),)
     starts = np.fromiter((first for _, first, _ in group), np.int64, len(group))
     clipped = np.logical_or.reduceat(s.mask != 0, starts)   # every primitive has vertices
     return tuple(clipped.tolist())
@@ -182,12 +203,15 @@ def _assemble(group, indices, flat, flags, cache, indexed=False):
         else:
             if indices is None:
                 p, e = _triangles(mode, count, flat, pipeline, indexed)
-                p = p + np.int32(first)
+                p = p + np.int32(first)     # (also a writable copy of the cached list)
             else:
                 p, e = assemble.index_triangles(mode, indices, flat, pipeline)
             edges.append(e)
         parts.append(p)
-    out = (np.concatenate(parts), np.concatenate(edges) if edges else None)
+    if len(parts) == 1:
+        out = (parts[0], edges[0].copy() if edges else None)   # writable, as Numba expects
+    else:
+        out = (np.concatenate(parts), np.concatenate(edges) if edges else None)
     if cache is not None:
         cache[key] = out
     return out
@@ -221,8 +245,8 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4).astype(np.int8)
         s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
     win = s.win
-    finite = np.isfinite(win[:, :2]).all(axis=1)
-    if not finite.all():
+    if not all_finite_xy(win):
+        finite = np.isfinite(win[:, :2]).all(axis=1)
         keep = finite[tris].all(axis=1)       # a NaN or infinite window position draws nothing
         tris, edges = tris[keep], edges[keep]
     f, b = s.colors()

@@ -18,6 +18,8 @@ Numerics (Mesa reference 7.4 and the llvmpipe sources cited per function):
   ``src*sf`` and ``dst*df`` each with ``lp_build_mul_norm``, then a saturating add);
 * depth is ``round_half_even(fl32(clamp(z) * 16777215))`` compared as unsigned integers.
 """
+import functools
+
 import numpy as np
 from numba import njit
 
@@ -169,3 +171,87 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
                 color[Y, X, ch] = blend_channel(ch, src, dst, sfactor, dfactor)
             else:
                 color[Y, X, ch] = src[ch]
+
+
+# ---------------------------------------------------------------------------------------
+# The same operations on packed pixels, without branches, for the shading kernel's span
+# loop: a fragment's colour is one uint32 (R in the low byte, as RGBA8 lies in memory on a
+# little-endian machine) and every test is a mask, so LLVM can run a whole span in SIMD
+# lanes (as llvmpipe runs 4x4 blocks).  The results are those of ``fragment_op`` bit for bit.
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True, error_model="numpy", inline="always")
+def compare_bits(func):
+    """GL compare func -> its (less, equal, greater) bits, hoisted out of the span loop."""
+    f = func - 0x200
+    return (f & 1) != 0, (f & 2) != 0, (f & 4) != 0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def compare_mask(lt, eq, gt, a, b):
+    """``compare_passes`` on hoisted bits: pure bit operations (vector selects)."""
+    return (lt & (a < b)) | (eq & (a == b)) | (gt & (a > b))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def pack_unorm8(r, g, b, a):
+    """float_to_unorm8 of four clamped channels, packed; each channel keeps its low byte
+    only, as the byte store of ``fragment_op`` does."""
+    return (np.uint32(float_to_unorm8(r) & 0xFF) | (np.uint32(float_to_unorm8(g) & 0xFF) << 8)
+            | (np.uint32(float_to_unorm8(b) & 0xFF) << 16) | (np.uint32(float_to_unorm8(a) & 0xFF) << 24))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def factor_masks(factor, alpha_channel):
+    """``blend_factor`` as masks, hoisted out of the span loop: the factor is
+    ``(sc & m0 | dc & m1 | sa & m2 | da & m3 | min(sa, 255 - da) & m4) ^ inv`` (every term
+    is 0..255, so ``^ 255`` is ``255 - x``): the same table without a branch per fragment."""
+    m0 = m1 = m2 = m3 = m4 = inv = 0
+    if factor == GL_ONE or (factor == GL_SRC_ALPHA_SATURATE and alpha_channel):
+        inv = 255
+    elif factor == GL_SRC_COLOR or factor == GL_ONE_MINUS_SRC_COLOR:
+        m0 = -1
+    elif factor == GL_DST_COLOR or factor == GL_ONE_MINUS_DST_COLOR:
+        m1 = -1
+    elif factor == GL_SRC_ALPHA or factor == GL_ONE_MINUS_SRC_ALPHA:
+        m2 = -1
+    elif factor == GL_DST_ALPHA or factor == GL_ONE_MINUS_DST_ALPHA:
+        m3 = -1
+    elif factor == GL_SRC_ALPHA_SATURATE:
+        m4 = -1
+    if factor in (GL_ONE_MINUS_SRC_COLOR, GL_ONE_MINUS_DST_COLOR, GL_ONE_MINUS_SRC_ALPHA,
+                  GL_ONE_MINUS_DST_ALPHA):
+        inv = 255
+    return (np.int32(m0), np.int32(m1), np.int32(m2), np.int32(m3), np.int32(m4), np.int32(inv))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _masked_factor(m, sc, dc, sa, da, sat):
+    return ((sc & m[0]) | (dc & m[1]) | (sa & m[2]) | (da & m[3]) | (sat & m[4])) ^ m[5]
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _blend8(shift, src, dst, sa, da, sat, sm, dm):
+    sc = np.int32((src >> shift) & 0xFF)
+    dc = np.int32((dst >> shift) & 0xFF)
+    s = mul_norm8(sc, _masked_factor(sm, sc, dc, sa, da, sat))
+    d = mul_norm8(dc, _masked_factor(dm, sc, dc, sa, da, sat))
+    return np.uint32(min(s + d, 255)) << shift
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def blend_packed(src, dst, s_rgb, d_rgb, s_alpha, d_alpha):
+    """``blend_channel`` for all four channels of packed pixels; the factor masks come
+    from ``factor_masks`` (rgb and alpha channel, source and destination)."""
+    sa = np.int32(src >> 24)
+    da = np.int32(dst >> 24)
+    sat = min(sa, 255 - da)
+    return (_blend8(0, src, dst, sa, da, sat, s_rgb, d_rgb) | _blend8(8, src, dst, sa, da, sat, s_rgb, d_rgb)
+            | _blend8(16, src, dst, sa, da, sat, s_rgb, d_rgb)
+            | _blend8(24, src, dst, sa, da, sat, s_alpha, d_alpha))
+
+
+@functools.lru_cache(maxsize=16)
+def color_mask_bits(mask):
+    """glColorMask (a tuple) as the uint32 of the bytes it lets through."""
+    return np.uint32(sum(0xFF << (8 * i) for i in range(4) if mask[i]))

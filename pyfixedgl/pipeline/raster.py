@@ -20,6 +20,7 @@ import numpy as np
 import numba
 from numba import njit, prange
 
+from .. import _vector_width
 from . import fragment
 from .arith import fma32
 
@@ -422,20 +423,36 @@ PARALLEL_MIN_PIXELS = 16384
 # batches of at least this many triangles are set up on all cores
 PARALLEL_MIN_TRIANGLES = 20000
 _THREADS = numba.config.NUMBA_NUM_THREADS
+# spans are shaded in whole vectors of this many pixels (8 float32 lanes with AVX2, 16
+# with AVX-512: see pyfixedgl/_vector_width.py)
+LANES = _vector_width.LANES
+
+
+@njit(cache=True, error_model="numpy")
+def box_pixels(box, n):
+    """The pixels inside the first n bounding boxes (what decides serial or parallel)."""
+    total = 0
+    for k in range(n):
+        total += max(box[k, 2] - box[k, 0] + 1, 0) * max(box[k, 3] - box[k, 1] + 1, 0)
+    return total
 
 
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, parallel=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
     ``parallel``: rows are shared out between the cores in interleaved bands; every band
-    walks the primitives in order, so each pixel sees them in GL order (same output)."""
+    walks the primitives in order, so each pixel sees them in GL order (same output).
+
+    The span loop has no branches: every fragment of the span is interpolated, the alpha
+    and depth tests give a mask, and the colour and depth stores write the old value where
+    the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
+    llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
+    the scalar code's, so the pixels are the same."""
     key = (flat, separate_specular, alpha_test, depth_test, blend, fog, parallel)
     if key in _shade_kernels:
         return _shade_kernels[key]
-    NA = NATTR if fog else A_FOG          # interpolate the fog coordinate only when fogging
-    # without an alpha test nothing before the depth test can kill a fragment, so the depth
-    # test runs first and a hidden fragment costs no colour interpolation (same result)
-    EARLY_Z = depth_test and not alpha_test
+    PERSPECTIVE = not flat            # colours divided by the interpolated w
+    NEED_W = PERSPECTIVE or fog != 0  # the fog coordinate is perspective even when flat
 
     @njit(cache=True, error_model="numpy", parallel=parallel)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
@@ -443,54 +460,125 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
         # ``parallel`` referenced here so that it is a closure variable: Numba's disk cache
         # keys closures by their values, and the serial and parallel variants must differ
         nbands = nbands if parallel or not parallel else 1
+        zlt, zeq, zgt = fragment.compare_bits(depth_func)
+        alt, aeq, agt = fragment.compare_bits(alpha_func)
+        ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
+        keep = ~cmask
+        width = color.shape[1]
+        s_rgb, d_rgb = fragment.factor_masks(sfactor, False), fragment.factor_masks(dfactor, False)
+        s_alpha, d_alpha = fragment.factor_masks(sfactor, True), fragment.factor_masks(dfactor, True)
         for band in prange(nbands):
-            val = np.empty(NATTR, np.float32)
+            quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
+            rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
+            step_quot = np.zeros(4, np.int64)     # and the divisor |dcdx|
+            step_rem = np.zeros(4, np.int64)
+            divisor = np.ones(4, np.int64)
             for k in range(n):
+                # the primitive's coefficients as scalars (loop invariants in registers)
+                z0, zx, zy = coef[k, 0, A_Z], coef[k, 1, A_Z], coef[k, 2, A_Z]
+                w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
+                r0, rx, ry = coef[k, 0, A_COL], coef[k, 1, A_COL], coef[k, 2, A_COL]
+                g0, gx, gy = coef[k, 0, A_COL + 1], coef[k, 1, A_COL + 1], coef[k, 2, A_COL + 1]
+                b0, bx, by = coef[k, 0, A_COL + 2], coef[k, 1, A_COL + 2], coef[k, 2, A_COL + 2]
+                a0, ax, ay = coef[k, 0, A_COL + 3], coef[k, 1, A_COL + 3], coef[k, 2, A_COL + 3]
+                s0, sx, sy = coef[k, 0, A_COL + 4], coef[k, 1, A_COL + 4], coef[k, 2, A_COL + 4]
+                t0, tx, ty = coef[k, 0, A_COL + 5], coef[k, 1, A_COL + 5], coef[k, 2, A_COL + 5]
+                u0, ux, uy = coef[k, 0, A_COL + 6], coef[k, 1, A_COL + 6], coef[k, 2, A_COL + 6]
+                f0, fx, fy = coef[k, 0, A_FOG], coef[k, 1, A_FOG], coef[k, 2, A_FOG]
                 y0 = max(box[k, 1], row0)
                 y0 += (band - y0) % nbands
+                # The span of a row inside all four edges: c - dcdx*X + dcdy*Y > 0 solved
+                # for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0), i.e.
+                # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
+                # dcdx < 0).  The floor quotient is carried from row to row as quotient and
+                # remainder (one division per edge per primitive, not per row).
+                for i in range(4):
+                    dcdx = planes[k, i, 1]
+                    if dcdx != 0:
+                        den = dcdx if dcdx > 0 else -dcdx
+                        v = planes[k, i, 0] + planes[k, i, 2] * y0 - 1
+                        quot[i] = v // den
+                        rem[i] = v - quot[i] * den
+                        step = planes[k, i, 2] * nbands
+                        step_quot[i] = step // den
+                        step_rem[i] = step - step_quot[i] * den
+                        divisor[i] = den
                 for Y in range(y0, min(box[k, 3] + 1, row1), nbands):
-                    # the span of this row inside all four edges: c - dcdx*X + dcdy*Y > 0
-                    # solved for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0)
                     xlo = box[k, 0]
                     xhi = box[k, 2]
                     for i in range(4):
-                        c = planes[k, i, 0] + planes[k, i, 2] * Y
                         dcdx = planes[k, i, 1]
                         if dcdx > 0:
-                            xhi = min(xhi, (c - 1) // dcdx)
+                            xhi = min(xhi, quot[i])
                         elif dcdx < 0:
-                            xlo = max(xlo, -((c - 1) // (-dcdx)))
-                        elif c <= 0:
+                            xlo = max(xlo, -quot[i])
+                        elif planes[k, i, 0] + planes[k, i, 2] * Y <= 0:
                             xhi = xlo - 1
+                        if dcdx != 0:     # on to row Y + nbands
+                            quot[i] += step_quot[i]
+                            rem[i] += step_rem[i]
+                            if rem[i] >= divisor[i]:
+                                rem[i] -= divisor[i]
+                                quot[i] += 1
                     py = np.float32(Y)
-                    for X in range(xlo, xhi + 1):
-                        # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0))
+                    if xhi < xlo:
+                        continue
+                    # The span as slices indexed from 0 (no negative-index wrap-around in the
+                    # addresses: consecutive vector loads and stores), widened to whole
+                    # vectors of LANES pixels inside the row so that no pixel runs in the
+                    # slow scalar remainder loop; the pixels outside [xlo, xhi] are masked
+                    # off (they store back what they load).
+                    x0 = xlo
+                    x1 = xhi + 1 + ((xlo - xhi - 1) & (LANES - 1))
+                    if x1 > width:
+                        x0 = max(x0 - (x1 - width), 0)
+                        x1 = width
+                    cspan = color[Y, x0:x1]
+                    dspan = depth[Y, x0:x1]
+                    for i in range(cspan.shape[0]):
+                        X = x0 + i
                         px = np.float32(X)
-                        if EARLY_Z:
-                            z = fma32(coef[k, 2, A_Z], py, fma32(coef[k, 1, A_Z], px, coef[k, 0, A_Z]))
-                            zf = fragment.float_to_z24(z)
-                            if not fragment.compare_passes(depth_func, zf, depth[Y, X]):
-                                continue
-                            if depth_write:
-                                depth[Y, X] = zf
-                        for j in range(NA):
-                            val[j] = fma32(coef[k, 2, j], py, fma32(coef[k, 1, j], px, coef[k, 0, j]))
-                        if not flat or fog:   # LP_INTERP_PERSPECTIVE: a * (1 / w)
-                            oow = np.float32(_F1 / val[A_W])
-                            for j in range(A_FOG if flat else A_COL, NA):
-                                val[j] = np.float32(val[j] * oow)
-                        r, g, b, a = val[2], val[3], val[4], val[5]
+                        # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0)); flat
+                        # colours have zero gradients, so they are a0 (up to the sign of a
+                        # zero, which the conversion to unorm8 does not see)
+                        if NEED_W:      # LP_INTERP_PERSPECTIVE: a * (1 / w)
+                            oow = np.float32(_F1 / fma32(wy, py, fma32(wx, px, w0)))
+                        if PERSPECTIVE:
+                            r = np.float32(fma32(ry, py, fma32(rx, px, r0)) * oow)
+                            g = np.float32(fma32(gy, py, fma32(gx, px, g0)) * oow)
+                            b = np.float32(fma32(by, py, fma32(bx, px, b0)) * oow)
+                            a = np.float32(fma32(ay, py, fma32(ax, px, a0)) * oow)
+                        else:
+                            r, g, b, a = r0, g0, b0, a0
                         if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
-                            r = np.float32(r + val[6])
-                            g = np.float32(g + val[7])
-                            b = np.float32(b + val[8])
+                            if PERSPECTIVE:
+                                r = np.float32(r + np.float32(fma32(sy, py, fma32(sx, px, s0)) * oow))
+                                g = np.float32(g + np.float32(fma32(ty, py, fma32(tx, px, t0)) * oow))
+                                b = np.float32(b + np.float32(fma32(uy, py, fma32(ux, px, u0)) * oow))
+                            else:
+                                r = np.float32(r + s0)
+                                g = np.float32(g + t0)
+                                b = np.float32(b + u0)
                         if fog:                 # emit_fog_instructions, before the clamp
-                            r, g, b = fragment.fog_blend(fog, val[A_FOG], r, g, b, fogp)
-                        fragment.fragment_op(alpha_test, depth_test and not EARLY_Z, blend, color, depth, X, Y,
-                                             fragment.clamp01(r), fragment.clamp01(g),
-                                             fragment.clamp01(b), fragment.clamp01(a), val[A_Z],
-                                             depth_func, depth_write, alpha_func, alpha_ref,
-                                             sfactor, dfactor, cmask)
+                            fc = np.float32(fma32(fy, py, fma32(fx, px, f0)) * oow)
+                            r, g, b = fragment.fog_blend(fog, fc, r, g, b, fogp)
+                        r, g = fragment.clamp01(r), fragment.clamp01(g)
+                        b, a = fragment.clamp01(b), fragment.clamp01(a)
+                        ok = (X >= xlo) & (X <= xhi)
+                        if alpha_test:
+                            ok = ok & fragment.compare_mask(alt, aeq, agt, fragment.float_to_unorm8_magic(a), ref8)
+                        if depth_test:
+                            zf = fragment.float_to_z24(fma32(zy, py, fma32(zx, px, z0)))
+                            d = dspan[i]
+                            ok = ok & fragment.compare_mask(zlt, zeq, zgt, zf, d)
+                            if depth_write:
+                                dspan[i] = zf if ok else d
+                        dst = cspan[i]
+                        out = fragment.pack_unorm8(r, g, b, a)
+                        if blend:
+                            out = fragment.blend_packed(out, dst, s_rgb, d_rgb, s_alpha, d_alpha)
+                        out = (out & cmask) | (dst & keep)
+                        cspan[i] = out if ok else dst
 
     _shade_kernels[key] = shade
     return shade
@@ -510,18 +598,16 @@ def _shade(fb, rs, planes, box, coef, n, flat):
     if n == 0:
         return
     fog = int(rs.fog or 0)
-    b = box[:n]
-    work = int(((b[:, 2] - b[:, 0] + 1) * (b[:, 3] - b[:, 1] + 1)).sum())
-    parallel = work >= PARALLEL_MIN_PIXELS and _THREADS > 1
+    parallel = _THREADS > 1 and box_pixels(box, n) >= PARALLEL_MIN_PIXELS
     kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
                            bool(rs.depth_test), bool(rs.blend), fog, parallel)
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
-    kernel(fb.color, fb.depth, planes, box, coef, n, 0, fb.height,
+    kernel(fb.color32, fb.depth, planes, box, coef, n, 0, fb.height,
            int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
            np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
-           np.array(rs.color_mask, np.bool_), fogp, _THREADS if parallel else 1)
+           fragment.color_mask_bits(rs.color_mask), fogp, _THREADS if parallel else 1)
 
 
 def _records(m):
