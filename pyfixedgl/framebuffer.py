@@ -37,9 +37,12 @@ class Framebuffer:
             return
         if color_rgba_or_None is not None:
             packed = clear_color_u8(color_rgba_or_None)
-            for ch in range(4):
-                if color_mask[ch]:
-                    self.color[y0:y1, x0:x1, ch] = packed[ch]
+            if all(color_mask):     # whole pixels at once
+                self.color32[y0:y1, x0:x1] = packed.view(np.uint32)[0]
+            else:
+                for ch in range(4):
+                    if color_mask[ch]:
+                        self.color[y0:y1, x0:x1, ch] = packed[ch]
         if depth_or_None is not None:
             whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
             self.depth[y0:y1, x0:x1] = clear_depth_z24(depth_or_None, with_quad=not whole)

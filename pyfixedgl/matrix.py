@@ -154,6 +154,16 @@ def invert_3d_general(m):
 
 
 @njit(cache=True, error_model="numpy")
+def _axis_rotation(m, i, j, s, c, negative):
+    """A rotation about one axis: rows/columns i, j get cos on the diagonal and the sine,
+    negated about a negative axis (m[4 * col + row])."""
+    m[5 * i] = c
+    m[5 * j] = c
+    m[4 * j + i] = s if negative else -s
+    m[4 * i + j] = -s if negative else s
+
+
+@njit(cache=True, error_model="numpy")
 def rotation(x, y, z, s, c):
     """The matrix of _math_matrix_rotate (float32 arguments, s = sinf, c = cosf): the
     axis-aligned shortcuts, else the normalised-axis formula.  Returns (ok, m); not ok
@@ -164,26 +174,14 @@ def rotation(x, y, z, s, c):
         if y == 0.0:
             if z != 0.0:
                 optimized = True
-                m[0] = c; m[5] = c
-                if z < 0.0:
-                    m[4] = s; m[1] = -s
-                else:
-                    m[4] = -s; m[1] = s
+                _axis_rotation(m, 0, 1, s, c, z < 0.0)
         elif z == 0.0:
             optimized = True
-            m[0] = c; m[10] = c
-            if y < 0.0:
-                m[8] = -s; m[2] = s
-            else:
-                m[8] = s; m[2] = -s
+            _axis_rotation(m, 2, 0, s, c, y < 0.0)
     elif y == 0.0:
         if z == 0.0:
             optimized = True
-            m[5] = c; m[10] = c
-            if x < 0.0:
-                m[9] = s; m[6] = -s
-            else:
-                m[9] = -s; m[6] = s
+            _axis_rotation(m, 1, 2, s, c, x < 0.0)
     if not optimized:
         mag = np.sqrt(x * x + y * y + z * z)
         if mag <= np.float32(1.0e-4):

@@ -42,6 +42,25 @@ def test_triangles_coverage_and_smooth_colours():
     assert_identical(cases, "triangles")
 
 
+def test_spans_at_window_edges_and_windows_narrower_than_a_vector():
+    """The shading kernel widens spans to whole vectors of pixels (raster.LANES) inside
+    the row: spans at the right edge are widened to the left, and a window narrower than
+    a vector cannot be widened at all.  Both must leave every other pixel untouched."""
+    rng = np.random.default_rng(19)
+    cases = []
+    for w, h in ((1, 3), (5, 4), (13, 9), (16, 5), (17, 6), (33, 7)):
+        for persp in (False, True):
+            # random triangles, then two covering the window corner to corner: spans
+            # from the left edge to the right edge
+            verts = random_vertices(rng, w, h, 12, None, persp)
+            z = [float(v) for v in rng.uniform(-0.9, 0.9, 4)]
+            verts += [[-1, -1, z[0], 1], [1, -1, z[1], 1], [1, 1, z[2], 1],
+                      [-1, -1, z[0], 1], [1, 1, z[2], 1], [-1, 1, z[3], 1]]
+            cases.append(case(w, h, draw_op(rng, "triangles", verts, {"depth": [0x0203]})))
+            cases.append(case(w, h, draw_op(rng, "triangles", verts, {"blend": [0x0302, 0x0303]})))
+    assert_identical(cases, "window edges")
+
+
 def test_triangles_flat_uses_last_vertex():
     rng = np.random.default_rng(11)
     cases = [case(32, 24, draw_op(rng, "triangles", random_vertices(rng, 32, 24, 18, g, p),

@@ -174,11 +174,12 @@ def glDrawElements(mode, count, type, indices):
         return gl_error(c, C.GL_INVALID_ENUM, glDrawElements, args)
     if not _ready(c, glDrawElements, args, mode) or count == 0:
         return
-    idx = np.frombuffer(_raw_bytes(indices, _DTYPES[type]).tobytes(), _DTYPES[type])[:count].astype(np.int64)
+    idx = _raw_bytes(indices, _DTYPES[type]).view(_DTYPES[type])[:count]
     lo, hi = int(idx.min()), int(idx.max())
     pos, nrm, col, varies = gather(c, lo, hi - lo + 1)
-    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material,
-                                indices=(idx - lo).astype(np.int32)))
+    # (one copy: the caller may change its array after the call, a display list keeps it)
+    rebased = idx.astype(np.int32) if lo == 0 else (idx.astype(np.int64) - lo).astype(np.int32)
+    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=rebased))
 
 
 def glArrayElement(i):

@@ -89,6 +89,9 @@ def lines(mode, n):
 
 def index_triangles(mode, idx, flat, pipeline):
     """Triangles for an index list (glDrawElements): assembled on positions, then mapped."""
+    if mode == C.GL_TRIANGLES:     # the list itself, three at a time
+        n = len(idx) - len(idx) % 3
+        return idx[:n].reshape(-1, 3), np.full(n // 3, ALL_EDGES, np.int8)
     t, e = triangles(mode, len(idx), flat, pipeline, indexed=True)
     return idx[t], e
 

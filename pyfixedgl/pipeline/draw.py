@@ -96,6 +96,15 @@ def any_set(mask, first, count):
 
 
 @njit(cache=True)
+def any_indexed(mask, indices):
+    """Is any clip bit set among the vertices an index list uses?"""
+    for i in range(indices.shape[0]):
+        if mask[indices[i]] != 0:
+            return True
+    return False
+
+
+@njit(cache=True)
 def all_finite_xy(win):
     """Are all window x, y finite (no NaN or infinity)?"""
     for i in range(win.shape[0]):
@@ -168,7 +177,7 @@ def _pipeline_flags(ctx, s, group, indices):
     vertices is clipped, or (triangles) when a polygon mode is not GL_FILL."""
     unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) and _kind(group[0][0]) == 2
     if indices is not None:
-        return (bool(s.mask[indices].any()) or unfilled,)
+        return (any_indexed(s.mask, indices) or unfilled,)
     if unfilled:
         return (True,) * len(group)
     if len(group) == 1:

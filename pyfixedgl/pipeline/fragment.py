@@ -225,18 +225,28 @@ def factor_masks(factor, alpha_channel):
     return (np.int32(m0), np.int32(m1), np.int32(m2), np.int32(m3), np.int32(m4), np.int32(inv))
 
 
+# Numba widens int32 arithmetic to int64; every step below is cast back to int32 so that
+# LLVM keeps the blend in 32-bit lanes (the values never exceed 16 bits).
 @njit(cache=True, error_model="numpy", inline="always")
 def _masked_factor(m, sc, dc, sa, da, sat):
-    return ((sc & m[0]) | (dc & m[1]) | (sa & m[2]) | (da & m[3]) | (sat & m[4])) ^ m[5]
+    return np.int32(np.int32(np.int32(sc & m[0]) | np.int32(dc & m[1]) | np.int32(sa & m[2])
+                             | np.int32(da & m[3]) | np.int32(sat & m[4])) ^ m[5])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _mul_norm8_i32(a, b):
+    """``mul_norm8`` in int32 arithmetic."""
+    t = np.int32(a * b)
+    return np.int32(np.int32(np.int32(t + np.int32(t >> 8)) + np.int32(0x80)) >> 8)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _blend8(shift, src, dst, sa, da, sat, sm, dm):
     sc = np.int32((src >> shift) & 0xFF)
     dc = np.int32((dst >> shift) & 0xFF)
-    s = mul_norm8(sc, _masked_factor(sm, sc, dc, sa, da, sat))
-    d = mul_norm8(dc, _masked_factor(dm, sc, dc, sa, da, sat))
-    return np.uint32(min(s + d, 255)) << shift
+    s = _mul_norm8_i32(sc, _masked_factor(sm, sc, dc, sa, da, sat))
+    d = _mul_norm8_i32(dc, _masked_factor(dm, sc, dc, sa, da, sat))
+    return np.uint32(np.uint32(min(np.int32(s + d), np.int32(255))) << shift)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -245,7 +255,7 @@ def blend_packed(src, dst, s_rgb, d_rgb, s_alpha, d_alpha):
     from ``factor_masks`` (rgb and alpha channel, source and destination)."""
     sa = np.int32(src >> 24)
     da = np.int32(dst >> 24)
-    sat = min(sa, 255 - da)
+    sat = min(sa, np.int32(255 - da))
     return (_blend8(0, src, dst, sa, da, sat, s_rgb, d_rgb) | _blend8(8, src, dst, sa, da, sat, s_rgb, d_rgb)
             | _blend8(16, src, dst, sa, da, sat, s_rgb, d_rgb)
             | _blend8(24, src, dst, sa, da, sat, s_alpha, d_alpha))

@@ -98,9 +98,11 @@ def vertex_attrs(win, col, v, out):
 
 
 @njit(cache=True, error_model="numpy")
-def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
+def triangle_coefs(win, a, v0, v1, v2, flat, coef, k, na):
     """lp_state_setup.c init_args / calc_coef4: float positions, separate mul/sub/add;
-    colours perspective (premultiplied by w) or, when flat, constants of v2."""
+    colours perspective (premultiplied by w) or, when flat, constants of v2.  Only the
+    first ``na`` attributes are set up (the shading kernel reads no others: no secondary
+    colour without separate specular, no fog coordinate without fog)."""
     x0c = np.float32(win[v0, 0] - _HALF)
     y0c = np.float32(win[v0, 1] - _HALF)
     dx01 = np.float32(win[v0, 0] - win[v1, 0])
@@ -110,7 +112,7 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
     ooa = np.float32(_F1 / np.float32(np.float32(dx01 * dy20) - np.float32(dy01 * dx20)))
     dx20o, dy20o = np.float32(dx20 * ooa), np.float32(dy20 * ooa)
     dx01o, dy01o = np.float32(dx01 * ooa), np.float32(dy01 * ooa)
-    for j in range(NATTR):
+    for j in range(na):
         if flat and A_COL <= j < A_FOG:
             coef[k, 0, j] = a[2, j]
             coef[k, 1, j] = _F0
@@ -132,7 +134,7 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front, cull_back,
-                   region, planes, box, coef, slot, a):
+                   region, planes, box, coef, slot, a, na):
     """lp_setup_tri.c triangle_both/ccw/cw for triangle ``t``: area sign in 24.8 fixed
     point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that sign,
     two-sided colour chosen by it (lp_state_setup.c lp_twoside).  Writes record ``slot``;
@@ -161,26 +163,26 @@ def setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_fron
     vertex_attrs(win, src, v0, a[0])
     vertex_attrs(win, src, v1, a[1])
     vertex_attrs(win, src, v2, a[2])
-    triangle_coefs(win, a, v0, v1, v2, flat, coef, slot)
+    triangle_coefs(win, a, v0, v1, v2, flat, coef, slot, na)
     return True
 
 
 @njit(cache=True, error_model="numpy")
 def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
-                    region, planes, box, coef):
+                    region, planes, box, coef, na):
     """Set up every triangle, compacting the records. Returns the number of records."""
     n = 0
     a = np.empty((3, NATTR), np.float32)
     for t in range(tris.shape[0]):
         if setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front,
-                          cull_back, region, planes, box, coef, n, a):
+                          cull_back, region, planes, box, coef, n, a, na):
             n += 1
     return n
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
-                             cull_back, region, planes, box, coef):
+                             cull_back, region, planes, box, coef, na):
     """The same on all cores for a large batch: record t for triangle t, and a triangle
     that draws nothing gets an empty box (the shading loop then does nothing for it).
     Records stay in triangle order, so the pixels are the same."""
@@ -190,7 +192,7 @@ def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cu
         a = np.empty((3, NATTR), np.float32)
         for t in range(c * m // chunks, (c + 1) * m // chunks):
             if not setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front,
-                                  cull_back, region, planes, box, coef, t, a):
+                                  cull_back, region, planes, box, coef, t, a, na):
                 box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
     return m
 
@@ -426,6 +428,13 @@ _THREADS = numba.config.NUMBA_NUM_THREADS
 # spans are shaded in whole vectors of this many pixels (8 float32 lanes with AVX2, 16
 # with AVX-512: see pyfixedgl/_vector_width.py)
 LANES = _vector_width.LANES
+# glBlendFunc pairs compiled into their own shading kernels (the ones lecture code uses:
+# transparency, additive glow, both); others share one kernel reading the factors
+COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_SRC_ALPHA),
+                                  (fragment.GL_ONE, fragment.GL_ONE),
+                                  (fragment.GL_SRC_ALPHA, fragment.GL_ONE)})
+# the parallel shading kernel deals rows out to the cores in blocks of 2**BAND_SHIFT rows
+BAND_SHIFT = 4
 
 
 @njit(cache=True, error_model="numpy")
@@ -439,9 +448,15 @@ def box_pixels(box, n):
 
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, parallel=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
+    ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
+    llvmpipe compiles the blend state into its fragment function, so that the factor
+    selection folds away) for the pairs in COMPILED_BLEND_FUNCS, (-1, -1) for any other
+    pair, whose factors are then read at run time (one kernel serves them all, so that a
+    program trying many pairs does not compile one kernel each).
     ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
-    ``parallel``: rows are shared out between the cores in interleaved bands; every band
-    walks the primitives in order, so each pixel sees them in GL order (same output).
+    ``parallel``: rows are shared out between the cores in interleaved blocks of
+    2**BAND_SHIFT rows (a small primitive is then mostly one core's); every core walks the
+    primitives in order, so each pixel sees them in GL order (same output).
 
     The span loop has no branches: every fragment of the span is interpolated, the alpha
     and depth tests give a mask, and the colour and depth stores write the old value where
@@ -451,6 +466,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     key = (flat, separate_specular, alpha_test, depth_test, blend, fog, parallel)
     if key in _shade_kernels:
         return _shade_kernels[key]
+    SFACTOR, DFACTOR = blend if blend else (1, 0)
+    blend = bool(blend)
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     NEED_W = PERSPECTIVE or fog != 0  # the fog coordinate is perspective even when flat
 
@@ -465,8 +482,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
         keep = ~cmask
         width = color.shape[1]
-        s_rgb, d_rgb = fragment.factor_masks(sfactor, False), fragment.factor_masks(dfactor, False)
-        s_alpha, d_alpha = fragment.factor_masks(sfactor, True), fragment.factor_masks(dfactor, True)
+        sf = SFACTOR if SFACTOR >= 0 else sfactor     # compiled in, or read at run time
+        df = DFACTOR if DFACTOR >= 0 else dfactor
+        s_rgb, d_rgb = fragment.factor_masks(sf, False), fragment.factor_masks(df, False)
+        s_alpha, d_alpha = fragment.factor_masks(sf, True), fragment.factor_masks(df, True)
         for band in prange(nbands):
             quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
             rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
@@ -474,6 +493,13 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
             step_rem = np.zeros(4, np.int64)
             divisor = np.ones(4, np.int64)
             for k in range(n):
+                y0 = max(box[k, 1], row0)
+                yend = min(box[k, 3] + 1, row1)
+                if y0 >= yend or box[k, 0] > box[k, 2]:
+                    continue      # nothing to draw (or a primitive setup dropped)
+                if nbands > 1 and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT) \
+                        and (y0 >> BAND_SHIFT) % nbands != band:
+                    continue      # all its rows in another band's block
                 # the primitive's coefficients as scalars (loop invariants in registers)
                 z0, zx, zy = coef[k, 0, A_Z], coef[k, 1, A_Z], coef[k, 2, A_Z]
                 w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
@@ -485,43 +511,55 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 t0, tx, ty = coef[k, 0, A_COL + 5], coef[k, 1, A_COL + 5], coef[k, 2, A_COL + 5]
                 u0, ux, uy = coef[k, 0, A_COL + 6], coef[k, 1, A_COL + 6], coef[k, 2, A_COL + 6]
                 f0, fx, fy = coef[k, 0, A_FOG], coef[k, 1, A_FOG], coef[k, 2, A_FOG]
-                y0 = max(box[k, 1], row0)
-                y0 += (band - y0) % nbands
                 # The span of a row inside all four edges: c - dcdx*X + dcdy*Y > 0 solved
                 # for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0), i.e.
                 # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
                 # dcdx < 0).  The floor quotient is carried from row to row as quotient and
-                # remainder (one division per edge per primitive, not per row).
+                # remainder (two divisions per edge per primitive, not one per row) when
+                # the primitive has more than a few rows.
+                incremental = yend - y0 > 3
                 for i in range(4):
                     dcdx = planes[k, i, 1]
-                    if dcdx != 0:
+                    if incremental and dcdx != 0:
                         den = dcdx if dcdx > 0 else -dcdx
                         v = planes[k, i, 0] + planes[k, i, 2] * y0 - 1
                         quot[i] = v // den
                         rem[i] = v - quot[i] * den
-                        step = planes[k, i, 2] * nbands
+                        step = planes[k, i, 2]
                         step_quot[i] = step // den
                         step_rem[i] = step - step_quot[i] * den
                         divisor[i] = den
-                for Y in range(y0, min(box[k, 3] + 1, row1), nbands):
+                for Y in range(y0, yend):
+                    mine = nbands == 1 or (Y >> BAND_SHIFT) % nbands == band
                     xlo = box[k, 0]
                     xhi = box[k, 2]
                     for i in range(4):
                         dcdx = planes[k, i, 1]
+                        if not incremental:
+                            if not mine:
+                                continue
+                            c = planes[k, i, 0] + planes[k, i, 2] * Y
+                            if dcdx > 0:
+                                xhi = min(xhi, (c - 1) // dcdx)
+                            elif dcdx < 0:
+                                xlo = max(xlo, -((c - 1) // (-dcdx)))
+                            elif c <= 0:
+                                xhi = xlo - 1
+                            continue
                         if dcdx > 0:
                             xhi = min(xhi, quot[i])
                         elif dcdx < 0:
                             xlo = max(xlo, -quot[i])
                         elif planes[k, i, 0] + planes[k, i, 2] * Y <= 0:
                             xhi = xlo - 1
-                        if dcdx != 0:     # on to row Y + nbands
+                        if dcdx != 0:     # on to row Y + 1
                             quot[i] += step_quot[i]
                             rem[i] += step_rem[i]
                             if rem[i] >= divisor[i]:
                                 rem[i] -= divisor[i]
                                 quot[i] += 1
                     py = np.float32(Y)
-                    if xhi < xlo:
+                    if xhi < xlo or not mine:
                         continue
                     # The span as slices indexed from 0 (no negative-index wrap-around in the
                     # addresses: consecutive vector loads and stores), widened to whole
@@ -599,8 +637,13 @@ def _shade(fb, rs, planes, box, coef, n, flat):
         return
     fog = int(rs.fog or 0)
     parallel = _THREADS > 1 and box_pixels(box, n) >= PARALLEL_MIN_PIXELS
+    blend = False
+    if rs.blend:
+        blend = (int(rs.blend_src), int(rs.blend_dst))
+        if blend not in COMPILED_BLEND_FUNCS:
+            blend = (-1, -1)
     kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
-                           bool(rs.depth_test), bool(rs.blend), fog, parallel)
+                           bool(rs.depth_test), blend, fog, parallel)
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
@@ -610,9 +653,22 @@ def _shade(fb, rs, planes, box, coef, n, flat):
            fragment.color_mask_bits(rs.color_mask), fogp, _THREADS if parallel else 1)
 
 
+_record_pool = [None]    # raster records kept between draws (setup fills them, shading reads)
+_POOL_MAX = 1 << 22       # records worth keeping (about 1 GB would be too much to hold on to)
+
+
 def _records(m):
-    return (np.empty((m, 4, 3), np.int64), np.empty((m, 4), np.int64),
-            np.empty((m, 3, NATTR), np.float32))
+    """Records for m primitives: views of buffers kept between draws, so that a large
+    draw does not page-fault fresh memory in every frame (draws run one at a time)."""
+    pool = _record_pool[0]
+    if pool is None or len(pool[1]) < m:
+        if m > _POOL_MAX:
+            return (np.empty((m, 4, 3), np.int64), np.empty((m, 4), np.int64),
+                    np.empty((m, 3, NATTR), np.float32))
+        size = max(m, 1024)
+        pool = _record_pool[0] = (np.empty((size, 4, 3), np.int64), np.empty((size, 4), np.int64),
+                                  np.empty((size, 3, NATTR), np.float32))
+    return pool[0][:m], pool[1][:m], pool[2][:m]
 
 
 def _prepare(win, col):
@@ -630,7 +686,8 @@ def draw_triangles(fb, rs, win, col, bcol, tris):
     setup = setup_triangles_parallel if len(tris) >= PARALLEL_MIN_TRIANGLES and _THREADS > 1 \
         else setup_triangles
     n = setup(win, col, bcol, two_side, tris, bool(rs.flat), bool(rs.front_ccw),
-              bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs), planes, box, coef)
+              bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs), planes, box, coef,
+              NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4))
     _shade(fb, rs, planes, box, coef, n, rs.flat)
 
 
