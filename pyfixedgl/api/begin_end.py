@@ -5,6 +5,8 @@ waits for glEnd); glEnd turns the lists into numpy arrays and hands them to
 ``pipeline/draw.py``.  A glMaterial inside Begin/End adds a material snapshot that the
 following vertices index (Mesa stores such materials as per-vertex attributes).
 """
+import itertools
+
 import numpy as np
 
 from .. import constants as C
@@ -181,8 +183,11 @@ class Primitive:
             col[:] = b.col_runs[0][1]
         else:
             col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
-        return cls(b.mode, np.array(b.pos, np.float32).reshape(-1, 4), np.array(b.nrm, np.float32).reshape(-1, 3),
-                   col, b.color_varies, None, mat_index, mats, prims=b.prims)
+        # np.fromiter converts each Python float to float32 as np.array does, at half the
+        # cost on a list of tuples
+        pos = np.fromiter(b.pos, np.float32, 4 * n).reshape(-1, 4)
+        nrm = np.fromiter(itertools.chain.from_iterable(b.nrm), np.float32, 3 * n).reshape(-1, 3)
+        return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims)
 
     def rebased(self, material):
         """The snapshots with the attributes unchanged since glBegin taken from ``material``."""
