@@ -29,24 +29,21 @@ def current():
     return _current
 
 
-def _normalize3(v):
-    """NORMALIZE_3FV (macros.h): len = x*x+y*y+z*z; if len: v *= 1/sqrtf(len)."""
-    v = np.asarray(v, np.float32).copy()
-    ln = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
-    if ln != 0.0:
-        ln = f32(1.0) / sqrtf(ln)
-        v[:3] = v[:3] * ln
-    return v
-
-
 def _normalize3s(x, y, z):
-    """NORMALIZE_3FV on three float32 scalars (the same operations as ``_normalize3``
-    without building arrays: the light loop runs once per draw)."""
+    """NORMALIZE_3FV (macros.h) on three float32 scalars: len = x*x+y*y+z*z; if len:
+    v *= 1/sqrtf(len)."""
     ln = x * x + y * y + z * z
     if ln != 0.0:
         ln = f32(1.0) / sqrtf(ln)
         return x * ln, y * ln, z * ln
     return x, y, z
+
+
+def _normalize3(v):
+    """``_normalize3s`` on the first three entries of a copy of ``v`` (float32)."""
+    v = np.asarray(v, np.float32).copy()
+    v[:3] = _normalize3s(v[0], v[1], v[2])
+    return v
 
 
 def _any_nonzero(a):
