@@ -535,29 +535,25 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     xhi = box[k, 2]
                     for i in range(4):
                         dcdx = planes[k, i, 1]
-                        if not incremental:
-                            if not mine:
-                                continue
-                            c = planes[k, i, 0] + planes[k, i, 2] * Y
-                            if dcdx > 0:
-                                xhi = min(xhi, (c - 1) // dcdx)
-                            elif dcdx < 0:
-                                xlo = max(xlo, -((c - 1) // (-dcdx)))
-                            elif c <= 0:
+                        if dcdx == 0:
+                            if planes[k, i, 0] + planes[k, i, 2] * Y <= 0:
                                 xhi = xlo - 1
                             continue
-                        if dcdx > 0:
-                            xhi = min(xhi, quot[i])
-                        elif dcdx < 0:
-                            xlo = max(xlo, -quot[i])
-                        elif planes[k, i, 0] + planes[k, i, 2] * Y <= 0:
-                            xhi = xlo - 1
-                        if dcdx != 0:     # on to row Y + 1
-                            quot[i] += step_quot[i]
+                        if incremental:
+                            q = quot[i]
+                            quot[i] += step_quot[i]     # on to row Y + 1
                             rem[i] += step_rem[i]
                             if rem[i] >= divisor[i]:
                                 rem[i] -= divisor[i]
                                 quot[i] += 1
+                        elif mine:
+                            q = (planes[k, i, 0] + planes[k, i, 2] * Y - 1) // (dcdx if dcdx > 0 else -dcdx)
+                        else:
+                            continue
+                        if dcdx > 0:
+                            xhi = min(xhi, q)
+                        else:
+                            xlo = max(xlo, -q)
                     py = np.float32(Y)
                     if xhi < xlo or not mine:
                         continue
