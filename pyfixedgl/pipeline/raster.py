@@ -40,13 +40,13 @@ _F256 = np.float32(FIXED_ONE)
 # float32 helpers with llvmpipe's rounding
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def snap_rne(v):
     """lp_setup_tri.c calc_fixed_position (SSE): cvtps2dq((v - 0.5f) * 256), round half even."""
     return np.int64(np.rint(np.float32(np.float32(v - _HALF) * _F256)))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def util_iround(f):
     """u_math.h util_iround on x86-64: (int)(f + 0.5f), half away from zero, float add."""
     if f >= _F0:
@@ -54,13 +54,13 @@ def util_iround(f):
     return np.int64(np.float32(f - _HALF))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def subpixel_snap(v):
     """lp_setup_line.c / lp_setup_point.c subpixel_snap: util_iround(FIXED_ONE * v)."""
     return util_iround(np.float32(_F256 * v))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def set_plane(planes, k, i, x0, y0, x1, y1):
     """One edge plane from fixed-point (x0, y0) to (x1, y1), with the bottom-left fill
     rule bias (lp_setup_tri.c do_triangle_ccw, bottom_edge_rule = 1)."""
@@ -74,7 +74,7 @@ def set_plane(planes, k, i, x0, y0, x1, y1):
     planes[k, i, 2] = dcdy << FIXED_ORDER
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def set_box(box, k, x0, y0, x1, y1, region):
     """Intersect the inclusive bbox with the draw region; False when nothing is left."""
     box[k, 0] = max(x0, region[0])
@@ -88,21 +88,24 @@ def set_box(box, k, x0, y0, x1, y1, region):
 # triangles (lp_setup_tri.c, lp_state_setup.c)
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy")
-def vertex_attrs(win, col, v, out):
-    """Attribute values of vertex v in ATTR order (colours not yet premultiplied)."""
-    out[A_Z] = win[v, 2]
-    out[A_W] = win[v, 3]
-    for j in range(8):
-        out[A_COL + j] = col[v, j]
+@njit(cache=True, error_model="numpy", inline="always")
+def vertex_attr(win, col, v, j):
+    """Attribute j of vertex v in ATTR order (colours not yet premultiplied)."""
+    if j == A_Z:
+        return win[v, 2]
+    if j == A_W:
+        return win[v, 3]
+    return col[v, j - A_COL]
 
 
-@njit(cache=True, error_model="numpy")
-def triangle_coefs(win, a, v0, v1, v2, flat, coef, k, na):
+@njit(cache=True, error_model="numpy", inline="always")
+def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
     """lp_state_setup.c init_args / calc_coef4: float positions, separate mul/sub/add;
     colours perspective (premultiplied by w) or, when flat, constants of v2.  Only the
     first ``na`` attributes are set up (the shading kernel reads no others: no secondary
-    colour without separate specular, no fog coordinate without fog)."""
+    colour without separate specular, no fog coordinate without fog).  Inlined, reading
+    the vertex arrays directly: a helper call per vertex, or a scratch array, cost more
+    than the arithmetic."""
     x0c = np.float32(win[v0, 0] - _HALF)
     y0c = np.float32(win[v0, 1] - _HALF)
     dx01 = np.float32(win[v0, 0] - win[v1, 0])
@@ -112,17 +115,18 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k, na):
     ooa = np.float32(_F1 / np.float32(np.float32(dx01 * dy20) - np.float32(dy01 * dx20)))
     dx20o, dy20o = np.float32(dx20 * ooa), np.float32(dy20 * ooa)
     dx01o, dy01o = np.float32(dx01 * ooa), np.float32(dy01 * ooa)
+    w0, w1, w2 = win[v0, 3], win[v1, 3], win[v2, 3]
     for j in range(na):
         if flat and A_COL <= j < A_FOG:
-            coef[k, 0, j] = a[2, j]
+            coef[k, 0, j] = vertex_attr(win, col, v2, j)
             coef[k, 1, j] = _F0
             coef[k, 2, j] = _F0
             continue
-        a0, a1, a2 = a[0, j], a[1, j], a[2, j]
+        a0, a1, a2 = vertex_attr(win, col, v0, j), vertex_attr(win, col, v1, j), vertex_attr(win, col, v2, j)
         if j >= A_COL:   # apply_perspective_corr
-            a0 = np.float32(a0 * win[v0, 3])
-            a1 = np.float32(a1 * win[v1, 3])
-            a2 = np.float32(a2 * win[v2, 3])
+            a0 = np.float32(a0 * w0)
+            a1 = np.float32(a1 * w1)
+            a2 = np.float32(a2 * w2)
         da01 = np.float32(a0 - a1)
         da20 = np.float32(a2 - a0)
         dadx = np.float32(np.float32(da01 * dy20o) - np.float32(da20 * dy01o))
@@ -132,52 +136,54 @@ def triangle_coefs(win, a, v0, v1, v2, flat, coef, k, na):
         coef[k, 2, j] = dady
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front, cull_back,
-                   region, planes, box, coef, slot, a, na):
-    """lp_setup_tri.c triangle_both/ccw/cw for triangle ``t``: area sign in 24.8 fixed
-    point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that sign,
-    two-sided colour chosen by it (lp_state_setup.c lp_twoside).  Writes record ``slot``;
-    returns False when the triangle draws nothing."""
-    v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
-    x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
-    x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
-    x2, y2 = snap_rne(win[v2, 0]), snap_rne(win[v2, 1])
-    area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
-    if area == 0:
-        return False
-    front = front_ccw if area > 0 else not front_ccw
-    if (front and cull_front) or (not front and cull_back):
-        return False
-    if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
-        v0, v1 = v1, v0
-        x0, y0, x1, y1 = x1, y1, x0, y0
-    if not set_box(box, slot, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
-                   (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
-        return False
-    set_plane(planes, slot, 0, x0, y0, x1, y1)
-    set_plane(planes, slot, 1, x1, y1, x2, y2)
-    set_plane(planes, slot, 2, x2, y2, x0, y0)
-    planes[slot, 3, 0], planes[slot, 3, 1], planes[slot, 3, 2] = _ALWAYS_PLANE
-    src = bcol if (two_side and not front) else col
-    vertex_attrs(win, src, v0, a[0])
-    vertex_attrs(win, src, v1, a[1])
-    vertex_attrs(win, src, v2, a[2])
-    triangle_coefs(win, a, v0, v1, v2, flat, coef, slot, na)
-    return True
+@njit(cache=True, error_model="numpy")
+def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw, cull_front,
+                         cull_back, region, planes, box, coef, na, compact):
+    """lp_setup_tri.c triangle_both/ccw/cw for triangles t0 .. t1 - 1: area sign in 24.8
+    fixed point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that
+    sign, two-sided colour chosen by it (lp_state_setup.c lp_twoside).  ``compact``: the
+    records of the triangles that draw something go to 0, 1, ... (returns how many);
+    otherwise triangle t writes record t, an empty box when it draws nothing.
+    (One loop with the setup written out: as an inlined per-triangle helper returning
+    early, Numba's code was half as fast.)"""
+    n = 0
+    for t in range(t0, t1):
+        slot = n if compact else t
+        if not compact:
+            box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
+        v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
+        x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
+        x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
+        x2, y2 = snap_rne(win[v2, 0]), snap_rne(win[v2, 1])
+        area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1)
+        if area == 0:
+            continue
+        front = front_ccw if area > 0 else not front_ccw
+        if (front and cull_front) or (not front and cull_back):
+            continue
+        if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
+            v0, v1 = v1, v0
+            x0, y0, x1, y1 = x1, y1, x0, y0
+        if not set_box(box, slot, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
+                       (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
+            if not compact:
+                box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
+            continue
+        set_plane(planes, slot, 0, x0, y0, x1, y1)
+        set_plane(planes, slot, 1, x1, y1, x2, y2)
+        set_plane(planes, slot, 2, x2, y2, x0, y0)
+        planes[slot, 3, 0], planes[slot, 3, 1], planes[slot, 3, 2] = _ALWAYS_PLANE
+        triangle_coefs(win, bcol if (two_side and not front) else col, v0, v1, v2, flat, coef, slot, na)
+        n += 1
+    return n
 
 
 @njit(cache=True, error_model="numpy")
 def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
                     region, planes, box, coef, na):
     """Set up every triangle, compacting the records. Returns the number of records."""
-    n = 0
-    a = np.empty((3, NATTR), np.float32)
-    for t in range(tris.shape[0]):
-        if setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front,
-                          cull_back, region, planes, box, coef, n, a, na):
-            n += 1
-    return n
+    return setup_triangle_range(win, col, bcol, two_side, tris, 0, tris.shape[0], flat, front_ccw,
+                                cull_front, cull_back, region, planes, box, coef, na, True)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
@@ -189,11 +195,8 @@ def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cu
     m = tris.shape[0]
     chunks = 64
     for c in prange(chunks):
-        a = np.empty((3, NATTR), np.float32)
-        for t in range(c * m // chunks, (c + 1) * m // chunks):
-            if not setup_triangle(win, col, bcol, two_side, tris, t, flat, front_ccw, cull_front,
-                                  cull_back, region, planes, box, coef, t, a, na):
-                box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
+        setup_triangle_range(win, col, bcol, two_side, tris, c * m // chunks, (c + 1) * m // chunks,
+                             flat, front_ccw, cull_front, cull_back, region, planes, box, coef, na, False)
     return m
 
 
