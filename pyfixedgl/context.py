@@ -46,14 +46,6 @@ def _normalize3(v):
     return v
 
 
-def _any_nonzero(a):
-    """Any entry != 0 (a float32 array); a Python loop beats np.any on a handful."""
-    for v in a.ravel().tolist():
-        if v != 0.0:
-            return True
-    return False
-
-
 _raster_states = {}   # RasterState by the GL state it is made of (Context.raster_state)
 
 
@@ -69,6 +61,30 @@ class Light:
         self.spot_cutoff = f32(180.0)
         self.attenuation = np.array([1, 0, 0], f32)       # constant, linear, quadratic
         self.enabled = False
+
+    def __setattr__(self, name, value):
+        object.__setattr__(self, name, value)
+        if name != "_packed":
+            object.__setattr__(self, "_packed", None)    # (the arrays are replaced, never written)
+
+    def packed(self):
+        """The light's state as vertex.light_records() reads it (float32[LIGHT_PARAMS]),
+        kept until an attribute is set; _CosCutoff = cosf(SpotCutoff * M_PI / 180.0), the
+        argument in double, clamped at 0."""
+        p = self._packed
+        if p is None:
+            p = np.zeros(V.LIGHT_PARAMS, f32)
+            p[V.P_POS:V.P_POS + 4] = self.eye_position
+            p[V.P_SPOTDIR:V.P_SPOTDIR + 3] = self.spot_direction
+            p[V.P_CUTOFF] = self.spot_cutoff
+            p[V.P_SPOTEXP] = self.spot_exponent
+            p[V.P_ATTEN:V.P_ATTEN + 3] = self.attenuation
+            p[V.P_AMB:V.P_AMB + 4] = self.ambient
+            p[V.P_DIF:V.P_DIF + 4] = self.diffuse
+            p[V.P_SPEC:V.P_SPEC + 4] = self.specular
+            p[V.P_COSCUT] = max(cosf(float(self.spot_cutoff) * math.pi / 180.0), f32(0.0))
+            object.__setattr__(self, "_packed", p)
+        return p
 
     def copy(self):
         c = Light.__new__(Light)
@@ -321,70 +337,19 @@ class Context:
         need_eye = self.need_eye_coords(enabled) if lighting else False
         mv = self.modelview
         lights = np.zeros((max(len(enabled), 1), 32), np.float32)
-        kinds = []
+        kinds = ()
         normal_mode = 0
         normal_scale = f32(1.0)
         invt = mv.inv
         cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
         if lighting:
-            two_side = self.light_model_two_side
-            shin_nonzero = bool(per_vertex_material or _any_nonzero(mats[:, 0, V.M_SHIN, 0])
-                                or (two_side and _any_nonzero(mats[:, 1, V.M_SHIN, 0])))
-            mat_spec_nonzero = _any_nonzero(mats[:, :2 if two_side else 1, V.M_SPEC, :3])
-            if need_eye:
-                eye_z = np.array([0, 0, 1], f32)
-            else:
-                m = mv.m
-                eye_z = np.array([m[2], m[6], m[10]], f32)   # TRANSFORM_NORMAL(eye_z, MV)
-            for l in enabled:
-                i = len(kinds)
-                kind = 0
-                if need_eye:
-                    p = l.eye_position.copy()
-                else:
-                    q, P = mv.inv, l.eye_position
-                    p = np.array([q[0] * P[0] + q[4] * P[1] + q[8] * P[2] + q[12] * P[3],
-                                  q[1] * P[0] + q[5] * P[1] + q[9] * P[2] + q[13] * P[3],
-                                  q[2] * P[0] + q[6] * P[1] + q[10] * P[2] + q[14] * P[3],
-                                  q[3] * P[0] + q[7] * P[1] + q[11] * P[2] + q[15] * P[3]], f32)
-                if p[3] != 0.0 and l.eye_position[3] != 0.0:
-                    kind |= V.POSITIONAL
-                    winv = f32(1.0) / p[3]
-                    p[:3] = p[:3] * winv
-                    lights[i, V.L_POS:V.L_POS + 3] = p[:3]
-                else:
-                    vx, vy, vz = _normalize3s(p[0], p[1], p[2])
-                    lights[i, V.L_POS:V.L_POS + 3] = vx, vy, vz
-                    lights[i, V.L_HALF:V.L_HALF + 3] = _normalize3s(vx + eye_z[0], vy + eye_z[1],
-                                                                    vz + eye_z[2])
-                if l.spot_cutoff != 180.0:
-                    kind |= V.SPOT
-                    if need_eye:
-                        sd = _normalize3(l.spot_direction)
-                    else:
-                        d = _normalize3(l.spot_direction); m = mv.m
-                        sd = np.array([d[0] * m[0] + d[1] * m[1] + d[2] * m[2],
-                                       d[0] * m[4] + d[1] * m[5] + d[2] * m[6],
-                                       d[0] * m[8] + d[1] * m[9] + d[2] * m[10]], f32)
-                    sd = _normalize3(sd)
-                    lights[i, V.L_SPOTDIR:V.L_SPOTDIR + 3] = sd
-                    # _CosCutoff = cosf(SpotCutoff * M_PI / 180.0), the argument in double
-                    cc = cosf(float(l.spot_cutoff) * math.pi / 180.0)
-                    lights[i, V.L_COSCUT] = max(cc, f32(0.0))
-                    lights[i, V.L_SPOTEXP] = l.spot_exponent
-                if l.attenuation.tolist() != [1.0, 0.0, 0.0]:
-                    kind |= V.ATTENUATED
-                lights[i, V.L_ATTEN:V.L_ATTEN + 3] = l.attenuation
-                lights[i, V.L_AMB:V.L_AMB + 4] = l.ambient
-                lights[i, V.L_DIF:V.L_DIF + 4] = l.diffuse
-                lights[i, V.L_SPEC:V.L_SPEC + 4] = l.specular
-                spec_nonzero = _any_nonzero(l.specular[:3]) and (
-                    (cm_mask & V.CM_SPECULAR) or mat_spec_nonzero)
-                if spec_nonzero:
-                    kind |= V.SPECULAR
-                if shin_nonzero:
-                    kind |= V.SHININESS
-                kinds.append(kind)
+            if enabled:
+                params = np.stack([l.packed() for l in enabled]) if len(enabled) > 1 \
+                    else enabled[0].packed()[None]
+                kind_bits = np.zeros(len(enabled), np.int64)
+                V.light_records(params, need_eye, mv.m, invt, mats, bool(self.light_model_two_side),
+                                bool(per_vertex_material), bool(cm_mask & V.CM_SPECULAR), lights, kind_bits)
+                kinds = tuple(kind_bits.tolist())
             if self.normalize:
                 normal_mode = 1
             elif need_eye == self.rescale_normal:

@@ -10,14 +10,45 @@ import numpy as np
 
 
 class Framebuffer:
+    """The buffers are reached through ``color``, ``color32`` and ``depth``, which first
+    rasterise the triangle draws still queued (``pending``, pipeline/raster.py
+    TriangleQueue): small draws are rasterised together, and whoever reads or writes the
+    pixels sees every draw made before."""
+
     def __init__(self, width, height):
         self.width = int(width)
         self.height = int(height)
-        self.color = np.zeros((self.height, self.width, 4), np.uint8)
-        self.depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
+        self._color = np.zeros((self.height, self.width, 4), np.uint8)
+        self._depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
         # the same memory as one uint32 per pixel (R in the low byte): the shading kernel
         # loads and stores whole pixels
-        self.color32 = self.color.view(np.uint32).reshape(self.height, self.width)
+        self._color32 = self._color.view(np.uint32).reshape(self.height, self.width)
+        self.pending = None
+
+    def flush(self):
+        """Rasterise the queued draws now."""
+        q = self.pending
+        if q is not None:
+            self.pending = None
+            q.flush(self)
+
+    @property
+    def color(self):
+        if self.pending is not None:
+            self.flush()
+        return self._color
+
+    @property
+    def color32(self):
+        if self.pending is not None:
+            self.flush()
+        return self._color32
+
+    @property
+    def depth(self):
+        if self.pending is not None:
+            self.flush()
+        return self._depth
 
     def clear(self, color_rgba_or_None, depth_or_None, scissor_or_None, color_mask):
         """glClear of the colour and/or depth buffer inside the scissor box (GL window

@@ -87,3 +87,69 @@ def triangles_subpixel_snapping(gl):
         gl.glColor3f(*color(k + 2))
         gl.glVertex2f(x + 2.5 + 3 * t, y + 12.5 - 1 / 512)
     gl.glEnd()
+
+
+@scene(width=64, height=64)
+def small_draws_interleaved(gl):
+    """Many small triangle draws (which pyfixedgl queues and rasterises together) with a
+    colour change between each, interleaved with lines, points, a glBitmap, a glDrawPixels,
+    a scissored clear and glReadPixels read-backs whose values steer later colours: every
+    operation sees exactly the draws made before it."""
+    import numpy as np
+    clear(gl)
+    pixel_ortho(gl, 64, 64)
+
+    def tri(k, x, y, z=0.0):
+        gl.glColor3f(*color(k))
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex3f(x, y, z)
+        gl.glVertex3f(x + 9.3, y + 1.7, z)
+        gl.glVertex3f(x + 3.1, y + 8.6, z)
+        gl.glEnd()
+
+    def read(x, y):
+        data = gl.glReadPixels(x, y, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        raw = data if isinstance(data, (bytes, bytearray)) else np.asarray(data).tobytes()
+        return np.frombuffer(raw, np.uint8)[:4].astype(float) / 255.0
+
+    for k in range(24):
+        tri(k, 2.5 + 7.0 * (k % 8), 2.5 + 7.0 * (k // 8), 0.1 * (k % 3) - 0.1)
+    line_colour = read(5, 5) + read(12, 19)      # (read while the draws are queued)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(*(0.5 * line_colour[:3]))
+    gl.glVertex2f(0.5, 12.5)
+    gl.glVertex2f(63.5, 20.5)
+    gl.glEnd()
+    for k in range(24, 32):
+        tri(k, 4.5 + 7.0 * (k % 8), 1.0 + 7.0 * (k // 8), 0.5)
+    gl.glPointSize(3.0)
+    gl.glBegin(gl.GL_POINTS)
+    for k in range(6):
+        gl.glColor3f(*color(k + 5))
+        gl.glVertex2f(5.5 + 9.0 * k, 30.5)
+    gl.glEnd()
+    tri(40, 20.0, 27.0, -0.5)
+    gl.glColor3f(0.9, 0.9, 0.2)
+    gl.glRasterPos2f(30.0, 25.0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, bytes([0x81, 0x42, 0x24, 0x18, 0x18, 0x24, 0x42, 0x81]))
+    tri(41, 31.0, 26.0, -0.6)
+    gl.glRasterPos2f(44.0, 24.0)
+    gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(0, 256, 4)))
+    tri(42, 45.0, 23.0, -0.7)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(8, 8, 10, 10)
+    gl.glClearColor(0.3, 0.0, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    # read-backs in the middle of the frame choose the colours of the last row of triangles
+    tri(43, 1.0, 36.0, 0.3)
+    for k in range(8):
+        r, g, b, _ = read(5 + 7 * k, 5 + 7 * (k % 4)) if k else read(3, 38)
+        gl.glColor3f(g, b, r)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(1.0 + 7.5 * k, 40.0)
+        gl.glVertex2f(8.0 + 7.5 * k, 41.0)
+        gl.glVertex2f(3.0 + 7.5 * k, 50.0)
+        gl.glEnd()
+        tri(k + 50, 2.0 + 7.5 * k, 52.0, -0.2)

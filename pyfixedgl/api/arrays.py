@@ -7,6 +7,7 @@ non-indexed setup path (smooth quads split 0-2) and glDrawElements the indexed o
 import ctypes
 
 import numpy as np
+from numba import njit
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
@@ -26,6 +27,20 @@ class ArrayPointer:
     def __init__(self, size, type_, stride, data, offset=0):
         self.size, self.type, self.stride, self.data, self.offset = size, type_, stride, data, offset
 
+    def items(self, first, count):
+        """(items, begin, step): the array as a 1-D array of its type, where element i of
+        first..first+count-1 starts at items[begin + i * step]; None when the bytes are not
+        aligned for the type (or the array is too short: fetch raises)."""
+        dt = np.dtype(_DTYPES[self.type])
+        stride = self.stride or dt.itemsize * self.size
+        raw = self.data
+        start = self.offset + first * stride
+        need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
+        if need > raw.size or not count or start % dt.itemsize or stride % dt.itemsize \
+                or raw.ctypes.data % dt.itemsize:
+            return None
+        return raw[:(raw.size // dt.itemsize) * dt.itemsize].view(dt), start // dt.itemsize, stride // dt.itemsize
+
     def fetch(self, first, count):
         """(count, size) array of the elements first..first+count-1, in the array's own type."""
         dt = np.dtype(_DTYPES[self.type])
@@ -34,10 +49,35 @@ class ArrayPointer:
         need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
         if need > raw.size:
             raise IndexError("vertex array too short")
+        start = self.offset + first * stride
         view = np.lib.stride_tricks.as_strided(
-            raw[self.offset + first * stride:].view(np.uint8),
-            shape=(count, self.size * dt.itemsize), strides=(stride, 1))
+            raw[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
         return np.ascontiguousarray(view).view(dt).reshape(count, self.size)
+
+    def fetch_float(self, first, count, width, fill):
+        """(count, width) float32: the elements as floats (no normalisation), padded with
+        ``fill``."""
+        out = np.empty((count, width), np.float32)
+        it = self.items(first, count)
+        if it is None:
+            out[:, self.size:] = fill[self.size:]
+            out[:, :self.size] = self.fetch(first, count)
+        else:
+            fetch_float(it[0], it[1], it[2], self.size, count, out, fill)
+        return out
+
+
+@njit(cache=True)
+def fetch_float(items, begin, step, size, count, out, fill):
+    """Vertex fetch (draw_pt_fetch.c) of float components: element i is items[begin + i *
+    step:][:size], converted to float32 into out[i, :size]; the remaining columns of out
+    take ``fill`` (GL's (0, 0, 0, 1) defaults).  One pass, where numpy copies a 2- or
+    3-wide strided column in many short steps."""
+    width = out.shape[1]
+    for i in range(count):
+        base = begin + i * step
+        for j in range(width):      # (one loop over the row: LLVM unrolls it)
+            out[i, j] = np.float32(items[base + j]) if j < size else fill[j]
 
 
 def _state(c):
@@ -119,26 +159,28 @@ def _normalized(a, type_):
     return a.astype(np.float32)
 
 
+_DEFAULT_XYZW = np.array([0.0, 0.0, 0.0, 1.0], np.float32)
+
+
 def gather(c, first, count):
     """(pos, nrm, col, color_varies) for elements first..first+count-1 of the enabled arrays."""
     cs, ptr = c.client_state, c.pointers
-    v = ptr[C.GL_VERTEX_ARRAY]
-    raw = v.fetch(first, count).astype(np.float32)
-    pos = np.zeros((count, 4), np.float32)
-    pos[:, 3] = 1.0
-    pos[:, :v.size] = raw
+    pos = ptr[C.GL_VERTEX_ARRAY].fetch_float(first, count, 4, _DEFAULT_XYZW)
     if cs[C.GL_NORMAL_ARRAY] and C.GL_NORMAL_ARRAY in ptr:
         n = ptr[C.GL_NORMAL_ARRAY]
         nrm = _normalized(n.fetch(first, count), n.type) if n.type in (C.GL_BYTE, C.GL_SHORT, C.GL_INT) \
-            else n.fetch(first, count).astype(np.float32)
+            else n.fetch_float(first, count, 3, _DEFAULT_XYZW)
     else:
         nrm = np.broadcast_to(np.array(c.current_normal, np.float32), (count, 3)).copy()
     color_varies = bool(cs[C.GL_COLOR_ARRAY] and C.GL_COLOR_ARRAY in ptr)
     if color_varies:
         p = ptr[C.GL_COLOR_ARRAY]
-        col = np.zeros((count, 4), np.float32)
-        col[:, 3] = 1.0
-        col[:, :p.size] = _normalized(p.fetch(first, count), p.type)
+        if p.type in (C.GL_FLOAT, C.GL_DOUBLE):
+            col = p.fetch_float(first, count, 4, _DEFAULT_XYZW)
+        else:
+            col = np.empty((count, 4), np.float32)
+            col[:, 3] = 1.0
+            col[:, :p.size] = _normalized(p.fetch(first, count), p.type)
     else:
         col = np.broadcast_to(np.array(c.current_color, np.float32), (count, 4)).copy()
     return pos, nrm, col, color_varies

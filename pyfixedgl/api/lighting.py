@@ -66,7 +66,9 @@ def _set_light(func, light, pname, params, scalar_only):
     elif pname in (C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION):
         if p[0] < 0.0:
             return gl_error(c, C.GL_INVALID_VALUE, func, args)
-        l.attenuation[pname - C.GL_CONSTANT_ATTENUATION] = p[0]
+        att = l.attenuation.copy()       # (a new array: Light.packed() sees the change)
+        att[pname - C.GL_CONSTANT_ATTENUATION] = p[0]
+        l.attenuation = att
     else:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
 

@@ -221,9 +221,11 @@ def glClear(mask):
 
 def glFlush():
     c = ctx()
-    outside_begin_end(c, glFlush, changes_state=False)
+    if outside_begin_end(c, glFlush, changes_state=False):
+        c.fb.flush()        # the triangle draws queued for rasterisation (pipeline/raster.py)
 
 
 def glFinish():
     c = ctx()
-    outside_begin_end(c, glFinish, changes_state=False)
+    if outside_begin_end(c, glFinish, changes_state=False):
+        c.fb.flush()

@@ -440,6 +440,21 @@ COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_
 BAND_SHIFT = 4
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def floor_div(v, den):
+    """v // den for int64 v, den > 0 with |v| < 2**53 (the edge values of a 2048-pixel
+    framebuffer in 24.8 fixed point are below 2**42): the float64 quotient is within one
+    of the floor, and the remainder corrects it -- several times faster than a 64-bit
+    integer division, which a small triangle needs on every row of every edge."""
+    q = np.int64(np.floor(np.float64(v) / np.float64(den)))
+    r = v - q * den
+    if r < 0:
+        q -= 1
+    elif r >= den:
+        q += 1
+    return q
+
+
 @njit(cache=True, error_model="numpy")
 def box_pixels(box, n):
     """The pixels inside the first n bounding boxes (what decides serial or parallel)."""
@@ -526,10 +541,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     if incremental and dcdx != 0:
                         den = dcdx if dcdx > 0 else -dcdx
                         v = planes[k, i, 0] + planes[k, i, 2] * y0 - 1
-                        quot[i] = v // den
+                        quot[i] = floor_div(v, den)
                         rem[i] = v - quot[i] * den
                         step = planes[k, i, 2]
-                        step_quot[i] = step // den
+                        step_quot[i] = floor_div(step, den)
                         step_rem[i] = step - step_quot[i] * den
                         divisor[i] = den
                 for Y in range(y0, yend):
@@ -550,7 +565,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 rem[i] -= divisor[i]
                                 quot[i] += 1
                         elif mine:
-                            q = (planes[k, i, 0] + planes[k, i, 2] * Y - 1) // (dcdx if dcdx > 0 else -dcdx)
+                            q = floor_div(planes[k, i, 0] + planes[k, i, 2] * Y - 1, dcdx if dcdx > 0 else -dcdx)
                         else:
                             continue
                         if dcdx > 0:
@@ -656,9 +671,11 @@ _record_pool = [None]    # raster records kept between draws (setup fills them, 
 _POOL_MAX = 1 << 22       # records worth keeping (about 1 GB would be too much to hold on to)
 
 
-def _records(m):
+def _records(fb, m):
     """Records for m primitives: views of buffers kept between draws, so that a large
-    draw does not page-fault fresh memory in every frame (draws run one at a time)."""
+    draw does not page-fault fresh memory in every frame (draws run one at a time: the
+    draws queued on ``fb`` are rasterised first, as they use the same buffers)."""
+    fb.flush()
     pool = _record_pool[0]
     if pool is None or len(pool[1]) < m:
         if m > _POOL_MAX:
@@ -676,12 +693,63 @@ def _prepare(win, col):
     return win, col
 
 
+# Draws of fewer triangles than this wait on the framebuffer (TriangleQueue) to be
+# rasterised with the following draws of the same raster state: 200 small objects then
+# cost one setup and one shading call, not 200 of each
+QUEUE_MAX_TRIANGLES = 4096
+
+
+class TriangleQueue:
+    """Triangle draws of one raster state, in order, not yet rasterised.
+
+    Rasterising them as one batch gives the same pixels as one draw after the other:
+    setup is per triangle, and the shading kernels visit the primitives in order for
+    every pixel (as one large draw does).  The framebuffer flushes the queue before its
+    buffers are used by anything else (framebuffer.py); a draw of another raster state,
+    or a large draw, flushes it first (draw_triangles)."""
+    __slots__ = ("rs", "parts", "triangles")
+
+    def __init__(self, rs):
+        self.rs, self.parts, self.triangles = rs, [], 0
+
+    def flush(self, fb):
+        parts = self.parts
+        if len(parts) == 1:
+            win, col, bcol, tris = parts[0]
+        else:
+            base = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
+            win = np.concatenate([p[0] for p in parts])
+            col = np.concatenate([p[1] for p in parts])
+            bcol = None if parts[0][2] is None else np.concatenate([p[2] for p in parts])
+            tris = np.concatenate([p[3] + np.int32(b) for p, b in zip(parts, base.tolist())])
+        _draw_triangles_now(fb, self.rs, win, col, bcol, tris)
+
+
 def draw_triangles(fb, rs, win, col, bcol, tris):
+    """Rasterise triangles ``tris`` (indices into win/col/bcol), now or queued."""
     win, col = _prepare(win, col)
     tris = np.ascontiguousarray(tris, np.int32).reshape(-1, 3)
-    two_side = bool(rs.two_side) and bcol is not None
-    bcol = np.ascontiguousarray(bcol, np.float32) if two_side else col
-    planes, box, coef = _records(len(tris))
+    if rs.two_side:     # (no back colours given: the back faces take the front ones)
+        bcol = col if bcol is None else np.ascontiguousarray(bcol, np.float32)
+    else:
+        bcol = None
+    q = fb.pending
+    if q is not None and (q.rs is not rs or q.triangles + len(tris) > QUEUE_MAX_TRIANGLES):
+        fb.flush()
+        q = None
+    if len(tris) >= QUEUE_MAX_TRIANGLES:
+        _draw_triangles_now(fb, rs, win, col, bcol, tris)
+        return
+    if q is None:
+        q = fb.pending = TriangleQueue(rs)
+    q.parts.append((win, col, bcol, tris))
+    q.triangles += len(tris)
+
+
+def _draw_triangles_now(fb, rs, win, col, bcol, tris):
+    two_side = bcol is not None
+    bcol = bcol if two_side else col
+    planes, box, coef = _records(fb, len(tris))
     setup = setup_triangles_parallel if len(tris) >= PARALLEL_MIN_TRIANGLES and _THREADS > 1 \
         else setup_triangles
     n = setup(win, col, bcol, two_side, tris, bool(rs.flat), bool(rs.front_ccw),
@@ -694,7 +762,7 @@ def draw_lines(fb, rs, win, col, bcol, segs):
     """Points and lines are never culled and always use the front colours."""
     win, col = _prepare(win, col)
     segs = np.ascontiguousarray(segs, np.int32).reshape(-1, 2)
-    planes, box, coef = _records(len(segs))
+    planes, box, coef = _records(fb, len(segs))
     n = setup_lines(win, col, segs, bool(rs.flat), np.float32(rs.line_width),
                     draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
@@ -703,7 +771,7 @@ def draw_lines(fb, rs, win, col, bcol, segs):
 def draw_points(fb, rs, win, col, bcol, pts):
     win, col = _prepare(win, col)
     pts = np.ascontiguousarray(pts, np.int32).ravel()
-    planes, box, coef = _records(len(pts))
+    planes, box, coef = _records(fb, len(pts))
     n = setup_points(win, col, pts, bool(rs.flat), np.float32(rs.point_size),
                      draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)

@@ -39,12 +39,99 @@ from numba import prange
 
 POSITIONAL, SPOT, ATTENUATED, SPECULAR, SHININESS = 1, 2, 4, 8, 16
 CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION = 1, 2, 4, 8
-# packed light record (float32[32]), filled by context.lighting_arrays()
+# packed light record (float32[32]) the kernel reads, filled by light_records()
 L_POS, L_HALF, L_SPOTDIR, L_COSCUT, L_SPOTEXP, L_ATTEN, L_AMB, L_DIF, L_SPEC = 0, 4, 8, 11, 12, 13, 16, 20, 24
 # material record (float32[5,4]) per face: ambient, diffuse, specular, emission, shininess
 M_AMB, M_DIF, M_SPEC, M_EMIS, M_SHIN = 0, 1, 2, 3, 4
+# a light's GL state as light_records() takes it (float32[28], context.Light.packed())
+P_POS, P_SPOTDIR, P_CUTOFF, P_SPOTEXP, P_ATTEN, P_AMB, P_DIF, P_SPEC, P_COSCUT = 0, 4, 7, 8, 9, 12, 16, 20, 24
+LIGHT_PARAMS = 28
 
 _kernels = {}
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def normalize3(x, y, z):
+    """NORMALIZE_3FV (macros.h): len = x*x+y*y+z*z; if len: v *= 1/sqrtf(len)."""
+    ln = x * x + y * y + z * z
+    if ln != ZERO:
+        ln = ONE / np.sqrt(ln)
+        return x * ln, y * ln, z * ln
+    return x, y, z
+
+
+@njit(cache=True, error_model="numpy")
+def light_records(params, need_eye, mv, mv_inv, mats, two_side, per_vertex_material, cm_specular,
+                  lights, kinds):
+    """What Mesa derives from the light state before a draw (light.c
+    _mesa_update_lighting / compute_light_positions), in float32 with its order, for the
+    enabled lights ``params`` (rows of LIGHT_PARAMS): the kernel's light records
+    ``lights`` (L_* fields) and each light's kind bits ``kinds``.
+
+    Positions and spot directions are in eye space, or (``need_eye`` false) taken to
+    object space by the modelview (``mv`` and its inverse, column-major float32[16]);
+    directional lights get their half vector with the eye direction (0, 0, 1) or its
+    object-space image.  ``cm_specular``: colour material tracks the specular colour."""
+    lights[:] = ZERO
+    nf = 2 if two_side else 1
+    shin_nonzero = per_vertex_material
+    spec_nonzero = False
+    for mi in range(mats.shape[0]):
+        for f in range(nf):
+            if mats[mi, f, M_SHIN, 0] != ZERO:
+                shin_nonzero = True
+            for ch in range(3):
+                if mats[mi, f, M_SPEC, ch] != ZERO:
+                    spec_nonzero = True
+    if need_eye:
+        ezx, ezy, ezz = ZERO, ZERO, ONE
+    else:
+        ezx, ezy, ezz = mv[2], mv[6], mv[10]        # TRANSFORM_NORMAL(eye_z, MV)
+    for i in range(params.shape[0]):
+        P = params[i]
+        kind = 0
+        if need_eye:
+            px, py, pz, pw = P[P_POS], P[P_POS + 1], P[P_POS + 2], P[P_POS + 3]
+        else:
+            q = mv_inv
+            px = q[0] * P[0] + q[4] * P[1] + q[8] * P[2] + q[12] * P[3]
+            py = q[1] * P[0] + q[5] * P[1] + q[9] * P[2] + q[13] * P[3]
+            pz = q[2] * P[0] + q[6] * P[1] + q[10] * P[2] + q[14] * P[3]
+            pw = q[3] * P[0] + q[7] * P[1] + q[11] * P[2] + q[15] * P[3]
+        if pw != ZERO and P[P_POS + 3] != ZERO:
+            kind |= POSITIONAL
+            winv = ONE / pw
+            lights[i, L_POS], lights[i, L_POS + 1], lights[i, L_POS + 2] = px * winv, py * winv, pz * winv
+        else:
+            vx, vy, vz = normalize3(px, py, pz)
+            lights[i, L_POS], lights[i, L_POS + 1], lights[i, L_POS + 2] = vx, vy, vz
+            hx, hy, hz = normalize3(vx + ezx, vy + ezy, vz + ezz)
+            lights[i, L_HALF], lights[i, L_HALF + 1], lights[i, L_HALF + 2] = hx, hy, hz
+        if P[P_CUTOFF] != F(180.0):
+            kind |= SPOT
+            dx, dy, dz = normalize3(P[P_SPOTDIR], P[P_SPOTDIR + 1], P[P_SPOTDIR + 2])
+            if not need_eye:
+                m = mv
+                dx, dy, dz = (dx * m[0] + dy * m[1] + dz * m[2], dx * m[4] + dy * m[5] + dz * m[6],
+                              dx * m[8] + dy * m[9] + dz * m[10])
+            dx, dy, dz = normalize3(dx, dy, dz)
+            lights[i, L_SPOTDIR], lights[i, L_SPOTDIR + 1], lights[i, L_SPOTDIR + 2] = dx, dy, dz
+            lights[i, L_COSCUT] = P[P_COSCUT]
+            lights[i, L_SPOTEXP] = P[P_SPOTEXP]
+        if P[P_ATTEN] != ONE or P[P_ATTEN + 1] != ZERO or P[P_ATTEN + 2] != ZERO:
+            kind |= ATTENUATED
+        for c in range(3):
+            lights[i, L_ATTEN + c] = P[P_ATTEN + c]
+        for c in range(4):
+            lights[i, L_AMB + c] = P[P_AMB + c]
+            lights[i, L_DIF + c] = P[P_DIF + c]
+            lights[i, L_SPEC + c] = P[P_SPEC + c]
+        if (P[P_SPEC] != ZERO or P[P_SPEC + 1] != ZERO or P[P_SPEC + 2] != ZERO) and (
+                cm_specular or spec_nonzero):
+            kind |= SPECULAR
+        if shin_nonzero:
+            kind |= SHININESS
+        kinds[i] = kind
 
 
 # Helpers take the key's constants as arguments (the kernel passes its closure constants,
