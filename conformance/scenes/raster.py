@@ -153,3 +153,58 @@ def small_draws_interleaved(gl):
         gl.glVertex2f(3.0 + 7.5 * k, 50.0)
         gl.glEnd()
         tri(k + 50, 2.0 + 7.5 * k, 52.0, -0.2)
+
+
+def _sphere_arrays(slices, stacks, radius):
+    """Positions, unit normals and GL_TRIANGLES indices of a latitude-longitude sphere."""
+    import numpy as np
+    th = np.linspace(0.0, np.pi, stacks + 1)
+    ph = np.linspace(0.0, 2.0 * np.pi, slices + 1)
+    t, p = np.meshgrid(th, ph, indexing="ij")
+    nrm = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1).reshape(-1, 3)
+    row = slices + 1
+    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
+    a = (i * row + j).ravel()
+    quads = np.stack([a, a + row, a + row + 1, a, a + row + 1, a + 1], -1).reshape(-1, 3)
+    return (radius * nrm).astype(np.float32), nrm.astype(np.float32), quads.astype(np.uint32)
+
+
+@scene(width=320, height=240)
+def large_batches_parallel(gl):
+    """Draws big enough for pyfixedgl's parallel paths (vertex stage from 20 000 vertices,
+    triangle setup from 20 000 triangles, shading from 16 384 bounding-box pixels, with
+    the rows dealt out to the threads in blocks): a lit, depth-tested 28 800-triangle
+    sphere through glDrawElements, a large blended strip over it, a second sphere
+    behind, smooth and flat."""
+    from conformance.scenes._common import light, lit_view, material
+    lit_view(gl, 320, 240, distance=4.0)
+    light(gl, 0, position=(2.0, 3.0, 4.0, 1.0), diffuse=(1.0, 0.95, 0.9, 1.0),
+          specular=(1.0, 1.0, 1.0, 1.0), linear_attenuation=0.05)
+    light(gl, 1, position=(-1.0, -0.5, 1.0, 0.0), diffuse=(0.2, 0.3, 0.6, 1.0))
+    material(gl, ambient=(0.2, 0.1, 0.1, 1.0), diffuse=(0.8, 0.5, 0.3, 1.0),
+             specular=(0.6, 0.6, 0.6, 1.0), shininess=40.0)
+    pos, nrm, idx = _sphere_arrays(160, 90, 1.3)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, pos)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
+    gl.glDrawElements(gl.GL_TRIANGLES, idx.size, gl.GL_UNSIGNED_INT, idx)
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glTranslatef(1.2, 0.6, -2.5)
+    gl.glDrawElements(gl.GL_TRIANGLES, idx.size, gl.GL_UNSIGNED_INT, idx)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -3.0)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for k in range(9):
+        x = -1.6 + 0.4 * k
+        gl.glColor4f(0.2 + 0.1 * k, 0.9 - 0.1 * k, 0.5, 0.35 + 0.05 * k)
+        gl.glVertex3f(x, -0.9 + 0.1 * k, 0.3)
+        gl.glVertex3f(x + 0.1, 0.7 + 0.05 * k, -0.2)
+    gl.glEnd()
+    gl.glDisable(gl.GL_BLEND)

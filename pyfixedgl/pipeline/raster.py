@@ -438,6 +438,7 @@ COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_
                                   (fragment.GL_SRC_ALPHA, fragment.GL_ONE)})
 # the parallel shading kernel deals rows out to the cores in blocks of 2**BAND_SHIFT rows
 BAND_SHIFT = 4
+BAND_MASK = (1 << BAND_SHIFT) - 1
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -534,21 +535,25 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
                 # dcdx < 0).  The floor quotient is carried from row to row as quotient and
                 # remainder (two divisions per edge per primitive, not one per row) when
-                # the primitive has more than a few rows.
+                # the primitive has more than a few rows.  With the rows shared out, a
+                # thread visits only its own blocks of rows, starting the quotients again
+                # at each.
                 incremental = yend - y0 > 3
-                for i in range(4):
-                    dcdx = planes[k, i, 1]
-                    if incremental and dcdx != 0:
-                        den = dcdx if dcdx > 0 else -dcdx
-                        v = planes[k, i, 0] + planes[k, i, 2] * y0 - 1
-                        quot[i] = floor_div(v, den)
-                        rem[i] = v - quot[i] * den
-                        step = planes[k, i, 2]
-                        step_quot[i] = floor_div(step, den)
-                        step_rem[i] = step - step_quot[i] * den
-                        divisor[i] = den
                 for Y in range(y0, yend):
-                    mine = nbands == 1 or (Y >> BAND_SHIFT) % nbands == band
+                    if nbands > 1 and (Y >> BAND_SHIFT) % nbands != band:
+                        continue      # another thread's row
+                    if incremental and (Y == y0 or (nbands > 1 and (Y & BAND_MASK) == 0)):
+                        for i in range(4):
+                            dcdx = planes[k, i, 1]
+                            if dcdx != 0:
+                                den = dcdx if dcdx > 0 else -dcdx
+                                v = planes[k, i, 0] + planes[k, i, 2] * Y - 1
+                                quot[i] = floor_div(v, den)
+                                rem[i] = v - quot[i] * den
+                                step = planes[k, i, 2]
+                                step_quot[i] = floor_div(step, den)
+                                step_rem[i] = step - step_quot[i] * den
+                                divisor[i] = den
                     xlo = box[k, 0]
                     xhi = box[k, 2]
                     for i in range(4):
@@ -564,16 +569,14 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             if rem[i] >= divisor[i]:
                                 rem[i] -= divisor[i]
                                 quot[i] += 1
-                        elif mine:
-                            q = floor_div(planes[k, i, 0] + planes[k, i, 2] * Y - 1, dcdx if dcdx > 0 else -dcdx)
                         else:
-                            continue
+                            q = floor_div(planes[k, i, 0] + planes[k, i, 2] * Y - 1, dcdx if dcdx > 0 else -dcdx)
                         if dcdx > 0:
                             xhi = min(xhi, q)
                         else:
                             xlo = max(xlo, -q)
                     py = np.float32(Y)
-                    if xhi < xlo or not mine:
+                    if xhi < xlo:
                         continue
                     # The span as slices indexed from 0 (no negative-index wrap-around in the
                     # addresses: consecutive vector loads and stores), widened to whole
