@@ -46,6 +46,7 @@ def _normalize3(v):
     return v
 
 
+_NO_PLANES = np.zeros((0, 4), np.float32)
 _raster_states = {}   # RasterState by the GL state it is made of (Context.raster_state)
 
 
@@ -182,6 +183,7 @@ class Context:
         # derived state (pipeline/draw.py) is recomputed only when state_serial moves
         self.state_serial = 0
         self.derived_cache = None
+        self._viewport_cache = None
         self.pending_material = {}     # (face, attribute) -> value of glMaterial since FLUSH_CURRENT
         self.make_current()
 
@@ -309,18 +311,27 @@ class Context:
 
     # --- derived transform state ---------------------------------------------------------
     def viewport_xform(self):
-        """_mesa_get_viewport_xform, then st's y flip for the window-system framebuffer."""
+        """_mesa_get_viewport_xform, then st's y flip for the window-system framebuffer
+        (the arrays are kept while the viewport, depth range and height stay the same;
+        nothing writes them)."""
+        key = (self.viewport, self.depth_range, self.height)
+        hit = self._viewport_cache
+        if hit is not None and hit[0] == key:
+            return hit[1]
         x, y, w, h = self.viewport
         n, f = self.depth_range
         scale = np.array([w / 2.0, -(h / 2.0), 0.5 * (f - n)], np.float32)
         trans = np.array([x + w / 2.0, self.height - (y + h / 2.0), 0.5 * (n + f)], np.float32)
+        self._viewport_cache = (key, (scale, trans))
         return scale, trans
 
     def mvp(self):
-        return multiply(self.projection, self.modelview).m
+        return multiply(self.projection, self.modelview, matrix=False)
 
     def user_clip_planes(self):
         """Enabled planes in clip space: _ClipUserPlane = EyeUserPlane * inverse(P)."""
+        if not any(self.clip_plane_enabled):
+            return _NO_PLANES
         out = []
         pinv = self.projection.inv
         for p in range(MAX_CLIP_PLANES):

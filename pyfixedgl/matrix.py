@@ -483,11 +483,10 @@ class Matrix:
         return invert_no_rot(self.m, dims, bool(self.flags & FLAG_TRANSLATION))
 
 
-def multiply(a, b):
-    """``a * b`` as _math_matrix_mul_matrix: matmul34 when both are 3D, else matmul4."""
-    flags = a.flags | b.flags
+def multiply(a, b, matrix=True):
+    """``a * b`` as _math_matrix_mul_matrix: matmul34 when both are 3D, else matmul4;
+    a Matrix, or (``matrix`` false) only its 16 floats."""
     a.type; b.type
     flags = a.flags | b.flags
-    if test_flags(flags, FLAGS_3D):
-        return Matrix(matmul34(a.m, b.m), flags)
-    return Matrix(matmul4(a.m, b.m), flags)
+    m = matmul34(a.m, b.m) if test_flags(flags, FLAGS_3D) else matmul4(a.m, b.m)
+    return Matrix(m, flags) if matrix else m
