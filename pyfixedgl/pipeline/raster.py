@@ -40,13 +40,13 @@ _F256 = np.float32(FIXED_ONE)
 # float32 helpers with llvmpipe's rounding
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def snap_rne(v):
     """lp_setup_tri.c calc_fixed_position (SSE): cvtps2dq((v - 0.5f) * 256), round half even."""
     return np.int64(np.rint(np.float32(np.float32(v - _HALF) * _F256)))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def util_iround(f):
     """u_math.h util_iround on x86-64: (int)(f + 0.5f), half away from zero, float add."""
     if f >= _F0:
@@ -54,13 +54,13 @@ def util_iround(f):
     return np.int64(np.float32(f - _HALF))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def subpixel_snap(v):
     """lp_setup_line.c / lp_setup_point.c subpixel_snap: util_iround(FIXED_ONE * v)."""
     return util_iround(np.float32(_F256 * v))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def set_plane(planes, k, i, x0, y0, x1, y1):
     """One edge plane from fixed-point (x0, y0) to (x1, y1), with the bottom-left fill
     rule bias (lp_setup_tri.c do_triangle_ccw, bottom_edge_rule = 1)."""
@@ -74,7 +74,7 @@ def set_plane(planes, k, i, x0, y0, x1, y1):
     planes[k, i, 2] = dcdy << FIXED_ORDER
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def set_box(box, k, x0, y0, x1, y1, region):
     """Intersect the inclusive bbox with the draw region; False when nothing is left."""
     box[k, 0] = max(x0, region[0])
@@ -149,7 +149,7 @@ def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw
     n = 0
     for t in range(t0, t1):
         slot = n if compact else t
-        if not compact:
+        if not compact:     # an empty box until the triangle is known to draw something
             box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
         v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
         x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
@@ -166,9 +166,7 @@ def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw
             x0, y0, x1, y1 = x1, y1, x0, y0
         if not set_box(box, slot, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
                        (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
-            if not compact:
-                box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
-            continue
+            continue      # (the box set_box left is empty: shading skips the record)
         set_plane(planes, slot, 0, x0, y0, x1, y1)
         set_plane(planes, slot, 1, x1, y1, x2, y2)
         set_plane(planes, slot, 2, x2, y2, x0, y0)
