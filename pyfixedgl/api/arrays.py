@@ -27,31 +27,31 @@ class ArrayPointer:
     def __init__(self, size, type_, stride, data, offset=0):
         self.size, self.type, self.stride, self.data, self.offset = size, type_, stride, data, offset
 
+    def _layout(self, first, count):
+        """(dtype, start byte of element ``first``, stride) of elements first..first+count-1;
+        IndexError when the array is too short for them."""
+        dt = np.dtype(_DTYPES[self.type])
+        stride = self.stride or dt.itemsize * self.size
+        need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
+        if need > self.data.size:
+            raise IndexError("vertex array too short")
+        return dt, self.offset + first * stride, stride
+
     def items(self, first, count):
         """(items, begin, step): the array as a 1-D array of its type, where element i of
         first..first+count-1 starts at items[begin + i * step]; None when the bytes are not
-        aligned for the type (or the array is too short: fetch raises)."""
-        dt = np.dtype(_DTYPES[self.type])
-        stride = self.stride or dt.itemsize * self.size
+        aligned for the type."""
+        dt, start, stride = self._layout(first, count)
         raw = self.data
-        start = self.offset + first * stride
-        need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
-        if need > raw.size or not count or start % dt.itemsize or stride % dt.itemsize \
-                or raw.ctypes.data % dt.itemsize:
+        if not count or start % dt.itemsize or stride % dt.itemsize or raw.ctypes.data % dt.itemsize:
             return None
         return raw[:(raw.size // dt.itemsize) * dt.itemsize].view(dt), start // dt.itemsize, stride // dt.itemsize
 
     def fetch(self, first, count):
         """(count, size) array of the elements first..first+count-1, in the array's own type."""
-        dt = np.dtype(_DTYPES[self.type])
-        stride = self.stride or dt.itemsize * self.size
-        raw = self.data
-        need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
-        if need > raw.size:
-            raise IndexError("vertex array too short")
-        start = self.offset + first * stride
+        dt, start, stride = self._layout(first, count)
         view = np.lib.stride_tricks.as_strided(
-            raw[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
+            self.data[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
         return np.ascontiguousarray(view).view(dt).reshape(count, self.size)
 
     def fetch_float(self, first, count, width, fill):
@@ -63,12 +63,12 @@ class ArrayPointer:
             out[:, self.size:] = fill[self.size:]
             out[:, :self.size] = self.fetch(first, count)
         else:
-            fetch_float(it[0], it[1], it[2], self.size, count, out, fill)
+            fetch_rows(it[0], it[1], it[2], self.size, count, out, fill)
         return out
 
 
 @njit(cache=True)
-def fetch_float(items, begin, step, size, count, out, fill):
+def fetch_rows(items, begin, step, size, count, out, fill):
     """Vertex fetch (draw_pt_fetch.c) of float components: element i is items[begin + i *
     step:][:size], converted to float32 into out[i, :size]; the remaining columns of out
     take ``fill`` (GL's (0, 0, 0, 1) defaults).  One pass, where numpy copies a 2- or
