@@ -47,6 +47,7 @@ def _normalize3(v):
 
 
 _NO_PLANES = np.zeros((0, 4), np.float32)
+_NO_LIGHTS = np.zeros((1, 32), np.float32)    # the kernel's light table with no light enabled
 _raster_states = {}   # RasterState by the GL state it is made of (Context.raster_state)
 
 
@@ -347,7 +348,7 @@ class Context:
         enabled = self.enabled_lights() if lighting else []
         need_eye = self.need_eye_coords(enabled) if lighting else False
         mv = self.modelview
-        lights = np.zeros((max(len(enabled), 1), 32), np.float32)
+        lights = _NO_LIGHTS       # (light_records fills a fresh array when lights are on)
         kinds = ()
         normal_mode = 0
         normal_scale = f32(1.0)
@@ -358,6 +359,7 @@ class Context:
                 params = np.stack([l.packed() for l in enabled]) if len(enabled) > 1 \
                     else enabled[0].packed()[None]
                 kind_bits = np.zeros(len(enabled), np.int64)
+                lights = np.empty((len(enabled), 32), np.float32)
                 V.light_records(params, need_eye, mv.m, invt, mats, bool(self.light_model_two_side),
                                 bool(per_vertex_material), bool(cm_mask & V.CM_SPECULAR), lights, kind_bits)
                 kinds = tuple(kind_bits.tolist())
