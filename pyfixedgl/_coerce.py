@@ -24,6 +24,14 @@ def scalar(x):
 
 def as_array(x, dtype=np.float32):
     """A flat numpy array of ``dtype`` from any of PyOpenGL's accepted forms."""
+    t = type(x)
+    if (t is tuple or t is list) and (dtype is np.float32 or dtype is np.float64):
+        # the common case (a tuple or list of numbers) at half np.asarray's cost; nested or
+        # odd sequences fall through to np.asarray, which gives the same result or error
+        try:
+            return np.fromiter(x, dtype, len(x))
+        except (TypeError, ValueError):
+            pass
     if isinstance(x, np.ndarray):
         return x.astype(dtype, copy=False).reshape(-1)
     if isinstance(x, _CTYPES_SCALARS):
@@ -38,6 +46,8 @@ def as_array(x, dtype=np.float32):
 def as_float4(x, pad=(0.0, 0.0, 0.0, 1.0)):
     """Up to four floats, missing components filled from ``pad``."""
     a = as_array(x, np.float32)
+    if a.size >= 4:
+        return a[:4].copy()     # (a copy: ``a`` may be the caller's array)
     out = np.array(pad, np.float32)
     n = min(4, a.size)
     out[:n] = a[:n]

@@ -200,9 +200,32 @@ def rotation(x, y, z, s, c):
 
 @njit(cache=True, error_model="numpy")
 def translate_in_place(m, x, y, z):
-    """_math_matrix_translate: all four rows (the bottom row matters when projective)."""
+    """_math_matrix_translate: all four rows (the bottom row matters when projective).
+    ``x, y, z`` arrive as Python floats (cheaper to pass than numpy scalars) and are made
+    GLfloat here, as _mesa_Translatef receives them."""
+    x = np.float32(x); y = np.float32(y); z = np.float32(z)
     for i in range(4):
         m[12 + i] = m[i] * x + m[4 + i] * y + m[8 + i] * z + m[12 + i]
+
+
+@njit(cache=True, error_model="numpy")
+def rotate_in_place(m, affine, angle, x, y, z):
+    """_mesa_Rotatef -> _math_matrix_rotate -> _math_matrix_mul_floats, in one call.
+
+    The arguments arrive as Python floats and are made GLfloat here; s = sinf(angle *
+    M_PI / 180.0) with the product in double, as m_matrix.c writes it.  Numba's float32
+    math.sin/math.cos call the C library's sinf/cosf (tests/test_matrix.py checks them bit
+    for bit against libm through ctypes).  ``affine``: the flags after the rotation are
+    inside MAT_FLAGS_3D, so matmul34 (else matmul4).  Returns False, leaving ``m`` as it
+    is, for an axis shorter than 1e-4."""
+    a = np.float32(angle)
+    rad = np.float32(np.float64(a) * math.pi / 180.0)
+    ok, r = rotation(np.float32(x), np.float32(y), np.float32(z), math.sin(rad), math.cos(rad))
+    if not ok:
+        return False
+    p = matmul34(m, r) if affine else matmul4(m, r)
+    m[:] = p
+    return True
 
 
 @njit(cache=True, error_model="numpy")
@@ -299,18 +322,14 @@ class Matrix:
         self._changed()
 
     def rotate(self, angle, x, y, z):
-        angle, x, y, z = f32(angle), f32(x), f32(y), f32(z)
-        # s = sinf(angle * M_PI / 180.0): the argument is computed in double
-        rad = float(angle) * math.pi / 180.0
-        s = sinf(rad); c = cosf(rad)
-        ok, m = rotation(x, y, z, s, c)
-        if not ok:
-            return  # no rotation, leave the matrix as it is
-        self._multf(m, FLAG_ROTATION)
+        flags = self.flags | FLAG_ROTATION
+        if rotate_in_place(self.m, test_flags(flags, FLAGS_3D), float(angle), float(x), float(y), float(z)):
+            self.flags = flags
+            self._changed()
+        # (else no rotation: the matrix stays as it is)
 
     def translate(self, x, y, z):
-        x, y, z = f32(x), f32(y), f32(z)
-        translate_in_place(self.m, x, y, z)
+        translate_in_place(self.m, float(x), float(y), float(z))
         self.flags |= FLAG_TRANSLATION
         self._changed()
 

@@ -340,3 +340,88 @@ def test_stacks_are_separate_per_mode():
     assert GL.glGetIntegerv(GL.GL_MODELVIEW_STACK_DEPTH) == 1
     close(read(GL.GL_PROJECTION_MATRIX), spec_ortho(-1, 1, -1, 1, -1, 1), 1.0, rtol=0)
     close(read(), spec_translate(5, 0, 0), 1.0, rtol=0)
+
+
+# --------------------------------------------------------------------------- Mesa, bit for bit
+def test_numba_sin_cos_are_the_c_librarys():
+    """rotate_in_place computes sinf/cosf in Numba; m_matrix.c calls the C library's.
+    Numba's float32 math.sin/cos must be those, bit for bit, on the angles lecture code
+    uses (whole and fractional degrees, animation counters) and on arbitrary floats."""
+    import ctypes
+    import ctypes.util
+    from numba import njit
+
+    libm = ctypes.CDLL(ctypes.util.find_library("m") or "libm.so.6")
+    for name in ("sinf", "cosf"):
+        getattr(libm, name).restype = ctypes.c_float
+        getattr(libm, name).argtypes = [ctypes.c_float]
+
+    @njit
+    def numba_sin_cos(x, s, c):
+        for i in range(x.shape[0]):
+            s[i] = math.sin(x[i]); c[i] = math.cos(x[i])
+
+    rng = np.random.default_rng(7)
+    deg = np.concatenate([np.arange(-1440, 1440.25, 0.25), rng.uniform(-1e5, 1e5, 4000)]).astype(np.float32)
+    raw = rng.integers(0, 2 ** 32, 4000, dtype=np.uint64).astype(np.uint32).view(np.float32)
+    x = np.concatenate([(deg.astype(np.float64) * math.pi / 180.0).astype(np.float32),
+                        raw[np.isfinite(raw)]])
+    s, c = np.empty_like(x), np.empty_like(x)
+    numba_sin_cos(x, s, c)
+    ref_s = np.array([libm.sinf(float(v)) for v in x], np.float32)
+    ref_c = np.array([libm.cosf(float(v)) for v in x], np.float32)
+    assert np.array_equal(s.view(np.uint32), ref_s.view(np.uint32))
+    assert np.array_equal(c.view(np.uint32), ref_c.view(np.uint32))
+
+
+def _builder_programs():
+    """Call programs (test_gl_errors' format) of the matrix builders, reading the modelview
+    after every call: the rotations a lecture program's loop makes (7 * i degrees about
+    (1, 1, 0)), the axis shortcuts, negative and unnormalised axes, a too-short axis, and
+    products of rotations with translations, scales and glMultMatrixf."""
+    rng = np.random.default_rng(11)
+    read = ["=glGetFloatv", "GL_MODELVIEW_MATRIX"]
+    progs = []
+    ops = [["glMatrixMode", "GL_MODELVIEW"]]
+    for i in range(0, 200, 7):
+        ops += [["glPushMatrix"], ["glTranslatef", -2.0 + 4.0 * (i % 20) / 19.0, 0.3, 0.0],
+                ["glRotatef", 7.0 * i, 1.0, 1.0, 0.0], read, ["glPopMatrix"]]
+    progs.append({"size": [4, 4], "ops": ops})
+    axes = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (-1, 0, 0), (0, -2, 0), (0, 0, -3), (0, 0, 0), (1e-5, 0, 1e-5),
+            (0.3, -1.0, 0.2), (1, 2, 3), (0, 1, 1), (1, 0, 1)]
+    ops = [["glMatrixMode", "GL_MODELVIEW"]]
+    for ax in axes:
+        for angle in (30.0, -135.0, 0.1, 1e3 + 0.5, 33.3):
+            ops += [["glRotatef", angle, *ax], read]
+    progs.append({"size": [4, 4], "ops": ops})
+    for _ in range(6):
+        ops = [["glMatrixMode", "GL_MODELVIEW"]]
+        for _ in range(12):
+            k = rng.integers(5)
+            if k == 0:
+                ops.append(["glRotatef", float(rng.uniform(-400, 400)), *map(float, rng.uniform(-3, 3, 3))])
+            elif k == 1:
+                ops.append(["glTranslatef", *map(float, rng.uniform(-5, 5, 3))])
+            elif k == 2:
+                ops.append(["glScalef", *map(float, rng.uniform(-2, 2, 3))])
+            elif k == 3:
+                ops.append(["glMultMatrixf", [float(v) for v in rng.uniform(-1, 1, 16)]])
+            else:
+                ops.append(["glRotated", float(rng.uniform(-90, 90)), 0.0, 0.0, float(rng.uniform(-1, 1))])
+            ops.append(read)
+        progs.append({"size": [4, 4], "ops": ops})
+    return progs
+
+
+def test_matrix_builders_match_mesa_bit_for_bit():
+    from test_gl_errors import run_on_mesa, run_on_ours
+
+    progs = _builder_programs()
+    mesa, ours = run_on_mesa(progs), run_on_ours(progs)
+    reads = 0
+    for p, (m, o) in enumerate(zip(mesa, ours)):
+        for k, (a, b) in enumerate(zip(m, o)):
+            assert a == b, (f"program {p}, op {k} {progs[p]['ops'][k]}: Mesa {a} ours {b}; "
+                            f"after {progs[p]['ops'][max(0, k - 2):k]}")
+            reads += "value" in a
+    assert reads > 150
