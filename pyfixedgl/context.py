@@ -48,6 +48,7 @@ def _normalize3(v):
 
 _NO_PLANES = np.zeros((0, 4), np.float32)
 _NO_LIGHTS = np.zeros((1, 32), np.float32)    # the kernel's light table with no light enabled
+_IDENTITY16 = np.eye(4, dtype=np.float32).reshape(16)   # the normal matrix an unlit draw passes (unread)
 _raster_states = {}   # RasterState by the GL state it is made of (Context.raster_state)
 
 
@@ -181,9 +182,15 @@ class Context:
         # consecutive POINTS/LINES/TRIANGLES/QUADS batches merge into one draw (vbo_merge_draws)
         self.pending = None
         self.vertex_format = set()    # attributes in vbo's current vertex format
-        # derived state (pipeline/draw.py) is recomputed only when state_serial moves
+        # derived state (pipeline/draw.py) is recomputed only when state_serial moves (any
+        # state change); base_serial moves at every change but those of the modelview
+        # matrix and the material (Mesa's _NEW_MODELVIEW / material updates), which leave
+        # most of it as it was: 200 objects, each with its own matrix and glMaterial, then
+        # rebuild only the matrix- and material-dependent part
         self.state_serial = 0
+        self.base_serial = 0
         self.derived_cache = None
+        self.base_cache = None
         self._viewport_cache = None
         self.pending_material = {}     # (face, attribute) -> value of glMaterial since FLUSH_CURRENT
         self.make_current()
@@ -209,8 +216,7 @@ class Context:
             flush_bitmap_cache(self)
         if b is not None:
             self.pending = None
-            from .api.begin_end import draw_batch
-            draw_batch(self, b)
+            _begin_end.draw_batch(self, b)
         if reset_format:
             self.vertex_format = set()
 
@@ -256,7 +262,7 @@ class Context:
 
     def apply_color_material(self, color):
         """_mesa_update_color_material: the tracked attributes take the colour, permanently."""
-        self.state_serial += 1
+        self.state_serial += 1       # (a material change only: base_serial stays)
         mask = self.color_material_mask()
         faces = self.color_material_faces()
         for attr in (V.M_AMB, V.M_DIF, V.M_SPEC, V.M_EMIS):
@@ -342,45 +348,67 @@ class Context:
                             + e[3] * pinv[4 * j + 3] for j in range(4)])
         return np.array(out, np.float32).reshape(-1, 4)
 
-    def vertex_setup(self, mats, per_vertex_material, color_varies):
-        """(key, lights array, invt, normal_scale, lm_ambient) for the vertex kernel."""
+    def vertex_setup_base(self, color_varies):
+        """The part of the vertex stage's setup that neither the modelview nor the material
+        changes: (lighting, need_eye or None when it depends on the modelview, packed
+        parameters of the enabled lights (None without), normal handling (0 none, 1
+        GL_NORMALIZE, 2 GL_RESCALE_NORMAL), colour material mask, two-sidedness, and the
+        parts of the state key around the modelview- and material-dependent entries)."""
         lighting = self.lighting
         enabled = self.enabled_lights() if lighting else []
-        need_eye = self.need_eye_coords(enabled) if lighting else False
+        need_eye = False
+        params = None
+        normal = 0
+        cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
+        if lighting:
+            # need_eye_coords without the modelview's part
+            need_eye = None
+            if self.light_model_local_viewer or self.separate_specular() or any(
+                    l.eye_position[3] != 0.0 or l.spot_cutoff != 180.0 for l in enabled):
+                need_eye = True
+            if enabled:
+                params = np.stack([l.packed() for l in enabled]) if len(enabled) > 1 \
+                    else enabled[0].packed()[None]
+            normal = 1 if self.normalize else (2 if self.rescale_normal else 0)
+        two_side = bool(lighting and self.light_model_two_side)
+        key_head = (bool(lighting),)
+        key_mid = (two_side, bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer))
+        key_tail = (cm_mask, self.color_material_faces() if cm_mask else 0, sum(self.clip_plane_enabled),
+                    _fog.vertex_mode(self))   # fog: the fog coordinate
+        return lighting, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail
+
+    def vertex_setup(self, mats, per_vertex_material, base):
+        """(key, lights array, invt, normal_scale) for the vertex kernel, from
+        ``base`` (vertex_setup_base) and the modelview and material."""
+        lighting, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail = base
         mv = self.modelview
+        if need_eye is None:
+            need_eye = not mv.is_length_preserving()
         lights = _NO_LIGHTS       # (light_records fills a fresh array when lights are on)
         kinds = ()
         normal_mode = 0
         normal_scale = f32(1.0)
-        invt = mv.inv
-        cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
-        if lighting:
-            if enabled:
-                params = np.stack([l.packed() for l in enabled]) if len(enabled) > 1 \
-                    else enabled[0].packed()[None]
-                kind_bits = np.zeros(len(enabled), np.int64)
-                lights = np.empty((len(enabled), 32), np.float32)
-                V.light_records(params, need_eye, mv.m, invt, mats, bool(self.light_model_two_side),
-                                bool(per_vertex_material), bool(cm_mask & V.CM_SPECULAR), lights, kind_bits)
-                kinds = tuple(kind_bits.tolist())
-            if self.normalize:
-                normal_mode = 1
-            elif need_eye == self.rescale_normal:
-                normal_mode = 2
-                if need_eye and not mv.is_length_preserving():
-                    inv = mv.inv
-                    f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]
-                    if f < f32(1e-12):
-                        f = f32(1.0)
-                    normal_scale = f32(1.0) / sqrtf(f)
-                if normal_scale == 1.0:
-                    normal_mode = 0   # multiplying by 1.0 is exact: skip it
-        # the normal matrix: rows of (MV^-1)^T are the columns of MV^-1
-        key = (bool(lighting), bool(need_eye), normal_mode, bool(lighting and self.light_model_two_side),
-               bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer),
-               tuple(kinds), cm_mask, self.color_material_faces() if cm_mask else 0,
-               sum(self.clip_plane_enabled), _fog.vertex_mode(self))   # fog: the fog coordinate
-        return key, lights, invt, normal_scale, self.light_model_ambient
+        # the normal matrix (rows of (MV^-1)^T are the columns of MV^-1): only lighting
+        # reads it, so an unlit draw does not invert its modelview
+        invt = mv.inv if lighting else _IDENTITY16
+        if params is not None:
+            kind_bits = np.zeros(len(params), np.int64)
+            lights = np.empty((len(params), 32), np.float32)
+            V.light_records(params, need_eye, mv.m, invt, mats, two_side,
+                            bool(per_vertex_material), bool(cm_mask & V.CM_SPECULAR), lights, kind_bits)
+            kinds = tuple(kind_bits.tolist())
+        if normal == 1:
+            normal_mode = 1
+        elif normal == 2 and need_eye and not mv.is_length_preserving():
+            # GL_RESCALE_NORMAL acts on eye-space normals only (a length-preserving
+            # modelview scales by 1.0: multiplying by 1.0 is exact, so it is skipped)
+            f = invt[2] * invt[2] + invt[6] * invt[6] + invt[10] * invt[10]
+            if f < f32(1e-12):
+                f = f32(1.0)
+            normal_scale = f32(1.0) / sqrtf(f)
+            normal_mode = 0 if normal_scale == 1.0 else 2
+        key = key_head + (bool(need_eye), normal_mode) + key_mid + (kinds,) + key_tail
+        return key, lights, invt, normal_scale
 
 
-from .api import fog as _fog   # noqa: E402  (api modules import this one)
+from .api import fog as _fog, begin_end as _begin_end   # noqa: E402  (api modules import this one)

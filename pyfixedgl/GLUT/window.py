@@ -50,6 +50,8 @@ class Window:
         ctx.flush_vertices()
         ctx.width, ctx.height = self.width, self.height = int(w), int(h)
         ctx.fb = Framebuffer(self.width, self.height)
+        ctx.state_serial += 1      # the viewport transform's y flip follows the height
+        ctx.base_serial += 1
         self.needs_reshape = self.needs_display = True
 
 

@@ -29,10 +29,15 @@ def check(c, func, args=()):
         raise GLError(err=err, baseOperation=func, cArguments=tuple(args), pyArgs=tuple(args))
 
 
+# ``changes_state`` of a command that changes only the modelview matrix
+MODELVIEW_ONLY = "modelview"
+
+
 def outside_begin_end(c, func, args=(), changes_state=True):
     """ASSERT_OUTSIDE_BEGIN_END + FLUSH_VERTICES: True when the command may run (after the
     buffered vertices are drawn with the state they were given under); inside glBegin/glEnd
-    GL_INVALID_OPERATION."""
+    GL_INVALID_OPERATION.  ``changes_state``: False, True, or MODELVIEW_ONLY (the derived
+    state then keeps what does not depend on the modelview: context.py base_serial)."""
     if c.in_begin_end:
         gl_error(c, C.GL_INVALID_OPERATION, func, args)
         return False
@@ -40,4 +45,6 @@ def outside_begin_end(c, func, args=(), changes_state=True):
         c.flush_vertices()
     if changes_state:
         c.state_serial += 1
+        if changes_state is not MODELVIEW_ONLY:
+            c.base_serial += 1
     return True

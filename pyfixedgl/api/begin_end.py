@@ -5,7 +5,6 @@ waits for glEnd); glEnd turns the lists into numpy arrays and hands them to
 ``pipeline/draw.py``.  A glMaterial inside Begin/End adds a material snapshot that the
 following vertices index (Mesa stores such materials as per-vertex attributes).
 """
-import itertools
 
 import numpy as np
 
@@ -23,9 +22,10 @@ _CUR = None      # the current Context (set by Context.make_current): one global
 
 
 class Batch:
-    """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), a
-    normal per vertex, and the colour and material as *runs* (first vertex, value), since
-    they change far less often than vertices."""
+    """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), the
+    normal of each vertex as a flat list (3 floats a vertex: one conversion to float32 at
+    glEnd, no per-normal tuple to unpack), and the colour and material as *runs* (first
+    vertex, value), since they change far less often than vertices."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
                  "begin_normal")
 
@@ -54,8 +54,25 @@ def glBegin(mode):
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
-    c.batch = Batch(mode, c.material, c.current_color)
-    c.batch.begin_normal = c.current_normal
+    b = c.batch = Batch(mode, c.material, c.current_color)
+    b.begin_normal = c.current_normal
+    if getattr(c, "list_ops", None) is not None:
+        b.nrm = _NormalObjects()
+
+
+class _NormalObjects(list):
+    """A batch's normal list while a display list is compiled: it also keeps the normal
+    objects the vertices took, so that glEnd can tell whether glNormal was called inside
+    Begin/End (the list then keeps its normals) even when the value was the same."""
+    __slots__ = ("objects",)
+
+    def __init__(self):
+        super().__init__()
+        self.objects = []
+
+    def extend(self, normal):
+        self.objects.append(normal)
+        list.extend(self, normal)
 
 
 # vbo_merge_draws: modes whose consecutive batches merge, and the vertex count that
@@ -128,7 +145,7 @@ def glEnd():
         # vbo_save keeps only the attributes given inside Begin/End: the others are read
         # from the current values when the list is called
         bn = b.begin_normal
-        prim.normal_varies = any(nv is not bn for nv in b.nrm)
+        prim.normal_varies = any(nv is not bn for nv in b.nrm.objects)
         record_primitive(c, prim)
         if not c.list_execute:
             b.pos = []
@@ -186,7 +203,7 @@ class Primitive:
         # np.fromiter converts each Python float to float32 as np.array does, at half the
         # cost on a list of tuples
         pos = np.fromiter(b.pos, np.float32, 4 * n).reshape(-1, 4)
-        nrm = np.fromiter(itertools.chain.from_iterable(b.nrm), np.float32, 3 * n).reshape(-1, 3)
+        nrm = np.fromiter(b.nrm, np.float32, 3 * n).reshape(-1, 3)
         return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims)
 
     def rebased(self, material):
@@ -235,7 +252,7 @@ def _vertex(x, y, z, w):
     try:
         b = c.batch
         b.pos.extend((x, y, z, w))
-        b.nrm.append(c.current_normal)
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass    # outside Begin/End: undefined in GL 1.x, Mesa ignores it
 
@@ -246,7 +263,7 @@ def glVertex2f(x, y):
     try:
         b = c.batch
         b.pos.extend((x, y, 0.0, 1.0))
-        b.nrm.append(c.current_normal)
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass
 
@@ -256,7 +273,7 @@ def glVertex3f(x, y, z):
     try:
         b = c.batch
         b.pos.extend((x, y, z, 1.0))
-        b.nrm.append(c.current_normal)
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass
 
@@ -266,7 +283,7 @@ def glVertex4f(x, y, z, w):
     try:
         b = c.batch
         b.pos.extend((x, y, z, w))
-        b.nrm.append(c.current_normal)
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass
 

@@ -7,7 +7,7 @@ import numpy as np
 
 from .. import constants as C
 from .._coerce import as_array
-from ._common import ctx, gl_error, outside_begin_end
+from ._common import MODELVIEW_ONLY, ctx, gl_error, outside_begin_end
 
 MATRIX_MODES = (C.GL_MODELVIEW, C.GL_PROJECTION, C.GL_TEXTURE)
 
@@ -23,9 +23,15 @@ def glMatrixMode(mode):
     c.matrix_mode = mode
 
 
+def _changes(c):
+    """What a matrix command changes: only the modelview, or the projection or texture
+    matrix (which the clip planes' clip-space form depends on)."""
+    return MODELVIEW_ONLY if c.matrix_mode == C.GL_MODELVIEW else True
+
+
 def _current(func, args):
     c = ctx()
-    if not outside_begin_end(c, func, args):
+    if not outside_begin_end(c, func, args, _changes(c)):
         return None
     return c.current_matrix
 
@@ -91,7 +97,7 @@ def glOrtho(left, right, bottom, top, near, far):
 
 def glPushMatrix():
     c = ctx()
-    if not outside_begin_end(c, glPushMatrix):
+    if not outside_begin_end(c, glPushMatrix, (), _changes(c)):
         return
     stack = c.stacks[c.matrix_mode]
     if len(stack) >= c.stack_depth_max[c.matrix_mode]:
@@ -101,7 +107,7 @@ def glPushMatrix():
 
 def glPopMatrix():
     c = ctx()
-    if not outside_begin_end(c, glPopMatrix):
+    if not outside_begin_end(c, glPopMatrix, (), _changes(c)):
         return
     stack = c.stacks[c.matrix_mode]
     if len(stack) <= 1:

@@ -27,25 +27,35 @@ def _derived_state(ctx, mats, color_varies):
     """Everything the vertex stage derives from the GL state on the CPU (Mesa's
     _mesa_update_state), computed again only after a state change: ``ctx.state_serial``
     moves at every FLUSH_VERTICES point, so a run of draws with unchanged state (the
-    strips of a GLUT sphere, a display list's batches) pays for it once."""
+    strips of a GLUT sphere, a display list's batches) pays for it once.  After a change
+    of only the modelview or the material (``ctx.base_serial`` unmoved) the rest -- the
+    enabled lights, the raster state, the clip planes, the viewport -- is kept."""
     per_vertex_material = len(mats) > 1
     cache_key = (ctx.state_serial, color_varies)
     cached = ctx.derived_cache
     if not per_vertex_material and cached is not None and cached[0] == cache_key:
         return cached[1]
-    key, lights, invt, nscale, lm_amb = ctx.vertex_setup(mats, per_vertex_material, color_varies)
-    planes = ctx.user_clip_planes()
-    if len(planes) == 0:
-        planes = np.zeros((1, 4), np.float32)
-    scale, trans = ctx.viewport_xform()
-    mode = MODES[ctx.mode]
+    base_key = (ctx.base_serial, color_varies)
+    base = ctx.base_cache
+    if base is None or base[0] != base_key:
+        planes = ctx.user_clip_planes()
+        if len(planes) == 0:
+            planes = np.zeros((1, 4), np.float32)
+        scale, trans = ctx.viewport_xform()
+        mode = MODES[ctx.mode]
+        lm_amb = ctx.light_model_ambient
+        if mode == EXACT:
+            planes, scale, trans, lm_amb = (np.asarray(a, np.float64) for a in (planes, scale, trans, lm_amb))
+        base = ctx.base_cache = (base_key, ctx.vertex_setup_base(color_varies), planes, scale, trans, mode,
+                                 lm_amb, ctx.raster_state())
+    _, setup, planes, scale, trans, mode, lm_amb, rs = base
+    key, lights, invt, nscale = ctx.vertex_setup(mats, per_vertex_material, setup)
     mvp, mv = ctx.mvp(), ctx.modelview.m
     if mode == EXACT:
         # the GL formula in float64 (matrices as built, then promoted)
-        lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans = (
-            np.asarray(a, np.float64) for a in (lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans))
+        lights, invt, nscale, mvp, mv = (np.asarray(a, np.float64) for a in (lights, invt, nscale, mvp, mv))
     derived = (key + (mode,), None, lights, invt, nscale, lm_amb, mvp, mv,
-               planes, scale, trans, ctx.raster_state())
+               planes, scale, trans, rs)
     if not per_vertex_material:
         ctx.derived_cache = (cache_key, derived)
     return derived
@@ -189,9 +199,11 @@ def _pipeline_flags(ctx, s, group, indices):
 
 
 @functools.lru_cache(maxsize=4096)
-def _triangles(mode, count, flat, pipeline, indexed):
-    """assemble.triangles for one primitive, remembered: strips and quads of one size recur."""
+def _triangles(mode, first, count, flat, pipeline, indexed):
+    """assemble.triangles for one primitive starting at vertex ``first``, remembered:
+    strips and quads of one size recur (read-only: callers take copies)."""
     t, e = assemble.triangles(mode, count, flat, pipeline, indexed)
+    t += np.int32(first)
     t.flags.writeable = False
     e.flags.writeable = False
     return t, e
@@ -211,8 +223,8 @@ def _assemble(group, indices, flat, flags, cache, indexed=False):
             p = idx[assemble.lines(mode, len(idx))]
         else:
             if indices is None:
-                p, e = _triangles(mode, count, flat, pipeline, indexed)
-                p = p + np.int32(first)     # (also a writable copy of the cached list)
+                p, e = _triangles(mode, first, count, flat, pipeline, indexed)
+                p = p.copy()     # (writable, as Numba expects)
             else:
                 p, e = assemble.index_triangles(mode, indices, flat, pipeline)
             edges.append(e)
