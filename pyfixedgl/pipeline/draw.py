@@ -12,11 +12,11 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from . import assemble, clip, raster
+from . import assemble, clip, raster, threads
 from .vertex import EXACT, MODES, transform_kernel
 
-# batches at least this large are shaded with the parallel vertex kernel (both cores);
-# below it the thread start-up costs more than it saves
+# batches at least this large are shaded in parts on all cores (pipeline/threads.py);
+# below it handing the parts out costs more than it saves
 PARALLEL_MIN_VERTICES = 20000
 
 POINT_MODES = (C.GL_POINTS,)
@@ -54,7 +54,8 @@ def _derived_state(ctx, mats, color_varies):
     if mode == EXACT:
         # the GL formula in float64 (matrices as built, then promoted)
         lights, invt, nscale, mvp, mv = (np.asarray(a, np.float64) for a in (lights, invt, nscale, mvp, mv))
-    derived = (key + (mode,), None, lights, invt, nscale, lm_amb, mvp, mv,
+    key = key + (mode,)
+    derived = (key, transform_kernel(key), lights, invt, nscale, lm_amb, mvp, mv,
                planes, scale, trans, rs)
     if not per_vertex_material:
         ctx.derived_cache = (cache_key, derived)
@@ -64,10 +65,9 @@ def _derived_state(ctx, mats, color_varies):
 def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
     two-sidedness and the raster state."""
-    key, _, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
+    key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
         _derived_state(ctx, mats, color_varies)
     n = len(pos)
-    kern = transform_kernel(key + (n >= PARALLEL_MIN_VERTICES,))
     if key[-1] == EXACT:
         pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
     clip_pos = np.empty((n, 4), np.float32)
@@ -77,8 +77,17 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
     attr = np.empty((n, 16 if two else 8), np.float32)
     front = attr[:, :8]
     back = attr[:, 8:] if two else front
-    kern(pos, nrm, col, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
-         scale, trans, clip_pos, win, mask, front, back)
+    if n >= PARALLEL_MIN_VERTICES and threads.THREADS > 1:
+        cut = threads.bounds(n, threads.THREADS)
+
+        def part(k):
+            p = slice(cut[k], cut[k + 1])
+            kern(pos[p], nrm[p], col[p], mat_index[p], mats, lm_amb, lights, mvp, mv, invt, nscale,
+                 planes, scale, trans, clip_pos[p], win[p], mask[p], front[p], back[p])
+        threads.run_parts(part)
+    else:
+        kern(pos, nrm, col, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
+             scale, trans, clip_pos, win, mask, front, back)
     return clip_pos, win, mask, attr, scale, trans, planes, two, rs
 
 

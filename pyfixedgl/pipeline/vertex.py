@@ -35,7 +35,6 @@ import numpy as np
 from numba import njit
 
 from .arith import F, ONE, ZERO, dp3, rsq, lp_pow, fma
-from numba import prange
 
 POSITIONAL, SPOT, ATTENUATED, SPECULAR, SHININESS = 1, 2, 4, 8, 16
 CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION = 1, 2, 4, 8
@@ -232,7 +231,7 @@ def transform_kernel(key):
 
 
 def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
-                 light_kinds, color_material, cm_faces, user_planes, fog=0, mode=MESA, parallel=False):
+                 light_kinds, color_material, cm_faces, user_planes, fog=0, mode=MESA):
     MODE = mode
     NL = len(light_kinds)
     KINDS = light_kinds if NL else (0,)
@@ -242,15 +241,13 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     NEED_V = LIT_V or fog == 3
     NFACES = 2 if two_side else 1
 
-    # vertices are independent: a large batch is shaded on all cores (same results)
-    @njit(cache=True, error_model="numpy", parallel=parallel)
+    # vertices are independent: a large batch is shaded in parts on all cores, each part
+    # by this kernel on its own thread (nogil: pipeline/threads.py), with the same results
+    @njit(cache=True, error_model="numpy", nogil=True)
     def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
                planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back):
-        # ``parallel`` must be a closure variable of the kernel: Numba's disk cache tells
-        # variants apart by their closure values only (else the serial and the parallel
-        # variant would load each other's machine code)
-        n = pos.shape[0] if parallel or not parallel else 0
-        for i in prange(n):
+        n = pos.shape[0]
+        for i in range(n):
             x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
             # hpos = MAD(w,c3, MAD(z,c2, MAD(y,c1, x*c0))) with c_i the columns of P*MV
             cx = ((x * mvp[0] + y * mvp[4]) + z * mvp[8]) + w * mvp[12]
@@ -297,7 +294,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     v = col[i, c]
                     out_front[i, c] = clamp01(v)
                 out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
-            else:   # (an if/else, not continue: a prange body must not skip iterations)
+            else:
                 # normal (ffvertex_prog.c get_transformed_normal)
                 nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
                 if need_eye:

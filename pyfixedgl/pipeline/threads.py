@@ -1,0 +1,44 @@
+"""Both cores for large batches: a serial Numba kernel, compiled with ``nogil=True``, run
+on disjoint parts of the work from Python threads.
+
+Numba's ``parallel=True`` would do the same, but each parallel variant is a second
+compilation of the whole kernel (about twice the serial one's time), paid at a program's
+first large draw when the kernel cache is empty; a nogil kernel called on parts reuses
+the serial machine code.  The parts write disjoint outputs (vertex ranges), and each
+element is computed by the same code as in one call, so the results are the same.
+"""
+import concurrent.futures
+
+import numba
+
+# as many as Numba would use (NUMBA_NUM_THREADS, the number of CPUs unless set)
+THREADS = max(1, int(numba.config.NUMBA_NUM_THREADS))
+
+_pool = None
+
+
+def _executor():
+    global _pool
+    if _pool is None:
+        _pool = concurrent.futures.ThreadPoolExecutor(max_workers=THREADS - 1,
+                                                      thread_name_prefix="pyfixedgl")
+    return _pool
+
+
+def bounds(n, parts):
+    """``parts`` + 1 split points of range(n) into near-equal parts."""
+    return [n * k // parts for k in range(parts + 1)]
+
+
+def run_parts(call, parts=THREADS):
+    """call(k) for k in range(parts): part 0 on this thread, the others on the pool
+    (waited for; the first exception is raised again here)."""
+    if parts <= 1:
+        call(0)
+        return
+    futures = [_executor().submit(call, k) for k in range(1, parts)]
+    try:
+        call(0)
+    finally:
+        for f in futures:
+            f.result()
