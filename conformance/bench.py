@@ -423,7 +423,43 @@ def run_cold(names, steps, tmp_root):
                 rec[label] = {"error": res.get("failed") or str(res.get("errors"))[-2000:]}
                 log(f"      failed: {rec[label]['error'][-300:]}")
         out[n] = rec
+    if "lightmaterial" in names:
+        out["runner:demos/lightmaterial.py"] = run_cold_runner(steps, tmp_root)
     return out
+
+
+RUNNER_DEMO = ROOT / "demos" / "lightmaterial.py"
+
+
+def _time_runner(numba_cache, tmp_root):
+    """``python -m pyfixedgl run --out DIR demos/lightmaterial.py`` in a fresh process:
+    seconds from the spawn to the first PNG's last write, and to the process's exit."""
+    out = Path(tempfile.mkdtemp(prefix="run-", dir=tmp_root))
+    t = time.time()
+    cmd = [sys.executable, "-m", "pyfixedgl", "run", "--out", str(out), str(RUNNER_DEMO)]
+    try:
+        proc = subprocess.run(cmd, env=_env(OURS, numba_cache), cwd=ROOT, capture_output=True,
+                              text=True, timeout=1800)
+    except subprocess.TimeoutExpired:
+        return {"error": "timed out"}
+    png = out / "frame_0000.png"
+    if proc.returncode != 0 or not png.exists():
+        return {"error": f"exit {proc.returncode}: {proc.stderr[-2000:]}"}
+    return {"spawn_to_first_png_s": png.stat().st_mtime - t, "process_wall_s": time.time() - t}
+
+
+def run_cold_runner(steps, tmp_root):
+    """The issue's cold-start figure itself: the runner on the lightmaterial demo, with a
+    warm kernel cache (after an untimed priming run) and with an empty one."""
+    _time_runner(None, tmp_root)          # prime the default cache for this demo
+    rec = {}
+    for label in ("warm_cache", "empty_cache"):
+        steps.tick(f"cold start: python -m pyfixedgl run demos/lightmaterial.py ({label.replace('_', ' ')})")
+        cache = tempfile.mkdtemp(prefix="numba-empty-", dir=tmp_root) if label == "empty_cache" else None
+        rec[label] = r = _time_runner(cache, tmp_root)
+        log(f"      process start -> PNG {r.get('spawn_to_first_png_s', float('nan')):.2f} s"
+            if "error" not in r else f"      failed: {r['error'][-300:]}")
+    return rec
 
 
 def run_micro(backends, n_pairs, repeats, steps):
@@ -722,13 +758,12 @@ def goals(report):
     if "pair_us" in m:
         out.append(("glNormal3f + glVertex3f pair <= 0.5 us", f"{m['pair_us']:.3f} us",
                     m["pair_us"] <= 0.5))
-    cold = report.get("cold_start", {}).get("lightmaterial", {})
+    cold = report.get("cold_start", {}).get("runner:demos/lightmaterial.py", {})
     for label, limit in (("warm_cache", 2.0), ("empty_cache", 30.0)):
         v = cold.get(label, {}).get("spawn_to_first_png_s")
         if v is not None:
-            out.append((f"lightmaterial: process start -> first PNG, {label.replace('_', ' ')} "
-                        f"<= {limit:g} s (own worker; `python -m pyfixedgl run` not timed)",
-                        f"{v:.2f} s", v <= limit))
+            out.append((f"`python -m pyfixedgl run demos/lightmaterial.py`: process start -> "
+                        f"first PNG, {label.replace('_', ' ')} <= {limit:g} s", f"{v:.2f} s", v <= limit))
     for kind in ("triangles", "pixels"):
         c = report.get("scaling", {}).get(kind, {}).get("curves", {}).get(OURS)
         if c and c["fit"]:
@@ -934,6 +969,7 @@ def main(argv=None):
 
     n_groups = len({"pyfixedgl" if b.startswith("pyfixedgl-") else b for b in backends})
     total = ((n_groups if shared else len(names) * len(backends)) + 2 * len(cold_names)
+             + (2 if "lightmaterial" in cold_names else 0)
              + len(micro_backends) + len(scaling_kinds) * len(scaling_backends))
     steps = _Steps(total)
     args.out.mkdir(parents=True, exist_ok=True)

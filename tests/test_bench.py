@@ -49,3 +49,10 @@ def test_bench_smoke(tmp_path, monkeypatch):
     assert "| tiny | pyfixedgl-mesa |" in md and "## Done when" in md
     for png in report["plots"]:
         assert (tmp_path / png).stat().st_size > 0
+
+
+def test_runner_cold_start_is_timed_to_the_first_png(tmp_path):
+    """The cold-start figure of the issue is the runner's own: spawn -> frame_0000.png."""
+    r = bench._time_runner(None, str(tmp_path))
+    assert "error" not in r, r.get("error")
+    assert 0 < r["spawn_to_first_png_s"] <= r["process_wall_s"]

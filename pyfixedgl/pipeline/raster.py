@@ -21,7 +21,7 @@ import numba
 from numba import njit, prange
 
 from .. import _vector_width
-from . import fragment
+from . import fragment, threads
 from .arith import fma32
 
 FIXED_ORDER = 8
@@ -136,7 +136,7 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
         coef[k, 2, j] = dady
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", nogil=True)
 def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw, cull_front,
                          cull_back, region, planes, box, coef, na, compact):
     """lp_setup_tri.c triangle_both/ccw/cw for triangles t0 .. t1 - 1: area sign in 24.8
@@ -174,28 +174,6 @@ def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw
         triangle_coefs(win, bcol if (two_side and not front) else col, v0, v1, v2, flat, coef, slot, na)
         n += 1
     return n
-
-
-@njit(cache=True, error_model="numpy")
-def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
-                    region, planes, box, coef, na):
-    """Set up every triangle, compacting the records. Returns the number of records."""
-    return setup_triangle_range(win, col, bcol, two_side, tris, 0, tris.shape[0], flat, front_ccw,
-                                cull_front, cull_back, region, planes, box, coef, na, True)
-
-
-@njit(cache=True, error_model="numpy", parallel=True)
-def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
-                             cull_back, region, planes, box, coef, na):
-    """The same on all cores for a large batch: record t for triangle t, and a triangle
-    that draws nothing gets an empty box (the shading loop then does nothing for it).
-    Records stay in triangle order, so the pixels are the same."""
-    m = tris.shape[0]
-    chunks = 64
-    for c in prange(chunks):
-        setup_triangle_range(win, col, bcol, two_side, tris, c * m // chunks, (c + 1) * m // chunks,
-                             flat, front_ccw, cull_front, cull_back, region, planes, box, coef, na, False)
-    return m
 
 
 # ---------------------------------------------------------------------------------------
@@ -750,12 +728,20 @@ def draw_triangles(fb, rs, win, col, bcol, tris):
 def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     two_side = bcol is not None
     bcol = bcol if two_side else col
-    planes, box, coef = _records(fb, len(tris))
-    setup = setup_triangles_parallel if len(tris) >= PARALLEL_MIN_TRIANGLES and _THREADS > 1 \
-        else setup_triangles
-    n = setup(win, col, bcol, two_side, tris, bool(rs.flat), bool(rs.front_ccw),
-              bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs), planes, box, coef,
-              NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4))
+    m = len(tris)
+    planes, box, coef = _records(fb, m)
+    state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
+             planes, box, coef, NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4))
+    if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
+        # a large batch is set up in parts on all cores: record t for triangle t, an empty
+        # box when it draws nothing (the shading loop skips it), so the records stay in
+        # triangle order and the pixels are the same
+        cut = threads.bounds(m, threads.THREADS)
+        threads.run_parts(lambda k: setup_triangle_range(win, col, bcol, two_side, tris, cut[k], cut[k + 1],
+                                                         *state, False))
+        n = m
+    else:     # the records of the triangles that draw something, compacted
+        n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state, True)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
 
 
