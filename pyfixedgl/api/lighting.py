@@ -137,6 +137,8 @@ def _set_material(func, face, pname, params, scalar_only):
         if p[0] < 0.0 or p[0] > 128.0:
             return gl_error(c, C.GL_INVALID_VALUE, func, args)
         value = np.array([p[0], 0, 0, 0], f32)
+    elif p.size == 4 and p.base is None:
+        value = p       # a fresh array of its own (not a view of the caller's): kept as is
     else:
         value = as_float4(p, (0.0, 0.0, 0.0, 1.0))
     # vbo: attributes tracked by GL_COLOR_MATERIAL ignore glMaterial
