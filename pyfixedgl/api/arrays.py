@@ -160,6 +160,24 @@ def _normalized(a, type_):
 
 
 _DEFAULT_XYZW = np.array([0.0, 0.0, 0.0, 1.0], np.float32)
+_constant_rows = {}     # (value, count) -> the last such array (see _constant)
+
+
+def _constant(value, count, size):
+    """``count`` rows of the current normal or colour ``value`` (a disabled array): the
+    same array again for the next draw of that many with that value, since nothing writes
+    to a primitive's attribute arrays (the vertex stage reads them, clipping and display
+    lists copy), so a large mesh drawn every frame does not fill megabytes again.  (Not
+    flagged read-only: Numba would compile the kernels again for read-only arrays.)"""
+    key = (value, count, size)
+    a = _constant_rows.get(key)
+    if a is None:
+        if len(_constant_rows) >= 4:
+            _constant_rows.clear()
+        a = np.empty((count, size), np.float32)
+        a[:] = np.array(value, np.float32)
+        _constant_rows[key] = a
+    return a
 
 
 def gather(c, first, count):
@@ -171,7 +189,7 @@ def gather(c, first, count):
         nrm = _normalized(n.fetch(first, count), n.type) if n.type in (C.GL_BYTE, C.GL_SHORT, C.GL_INT) \
             else n.fetch_float(first, count, 3, _DEFAULT_XYZW)
     else:
-        nrm = np.broadcast_to(np.array(c.current_normal, np.float32), (count, 3)).copy()
+        nrm = _constant(c.current_normal, count, 3)
     color_varies = bool(cs[C.GL_COLOR_ARRAY] and C.GL_COLOR_ARRAY in ptr)
     if color_varies:
         p = ptr[C.GL_COLOR_ARRAY]
@@ -182,7 +200,7 @@ def gather(c, first, count):
             col[:, 3] = 1.0
             col[:, :p.size] = _normalized(p.fetch(first, count), p.type)
     else:
-        col = np.broadcast_to(np.array(c.current_color, np.float32), (count, 4)).copy()
+        col = _constant(c.current_color, count, 4)
     return pos, nrm, col, color_varies
 
 

@@ -196,7 +196,8 @@ def _pipeline_flags(ctx, s, group, indices):
     vertices is clipped, or (triangles) when a polygon mode is not GL_FILL."""
     unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) and _kind(group[0][0]) == 2
     if indices is not None:
-        return (any_indexed(s.mask, indices) or unfilled,)
+        # (the index pass only when some vertex is clipped at all: the vertices are fewer)
+        return ((any_set(s.mask, 0, len(s.mask)) and any_indexed(s.mask, indices)) or unfilled,)
     if unfilled:
         return (True,) * len(group)
     if len(group) == 1:
