@@ -140,3 +140,49 @@ def test_points_sizes_and_ties():
     cases.append(case(32, 24, draw_op(rng, "points", random_vertices(rng, 32, 24, 24, 2, margin=0.5),
                                      {"flat": True, "cull": "both"})))
     assert_identical(cases, "points")
+
+
+def _big_lit_mesh():
+    """A lit, depth-tested sphere mesh of 24 000 vertices and 47 000 triangles covering
+    most of a 256x256 window: large enough for every part-on-each-core path."""
+    import pyfixedgl
+    from pyfixedgl import GL
+    ctx = pyfixedgl.Context(256, 256)
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 200), np.linspace(0.05, np.pi - 0.05, 120))
+    pos = np.stack([np.sin(v) * np.cos(u), np.cos(v), np.sin(v) * np.sin(u)], -1).reshape(-1, 3)
+    pos = (0.9 * pos).astype(np.float32)
+    i = np.arange(119 * 199).reshape(119, 199) + np.arange(119)[:, None]
+    quads = np.stack([i, i + 1, i + 201, i, i + 201, i + 200], -1).reshape(-1).astype(np.uint32)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 2.0, 3.0, 1.0])
+    GL.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+    GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 30.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+    GL.glVertexPointer(3, GL.GL_FLOAT, 0, pos)
+    GL.glNormalPointer(GL.GL_FLOAT, 0, pos)
+    GL.glDrawElements(GL.GL_TRIANGLES, len(quads), GL.GL_UNSIGNED_INT, quads)
+    return ctx.pixels(), ctx.fb.depth.copy()
+
+
+def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
+    """The vertex stage, triangle setup and shading of a large draw run in parts on all
+    cores (pipeline/threads.py); the pixels and depths must be those of single calls."""
+    from pyfixedgl.pipeline import draw, raster, threads
+    calls = []
+    real = threads.run_parts
+    monkeypatch.setattr(threads, "THREADS", 2)     # (also on a one-core machine)
+    monkeypatch.setattr(threads, "run_parts", lambda call, parts=None: (calls.append(call), real(call, parts)))
+    parallel = _big_lit_mesh()
+    assert len(calls) >= 3       # vertex stage, setup and shading each went in parts
+    for name, mod in (("PARALLEL_MIN_VERTICES", draw), ("PARALLEL_MIN_TRIANGLES", raster),
+                      ("PARALLEL_MIN_PIXELS", raster)):
+        monkeypatch.setattr(mod, name, 10 ** 12)
+    calls.clear()
+    serial = _big_lit_mesh()
+    assert not calls
+    assert np.count_nonzero(serial[0][..., :3]) > 10000
+    assert np.array_equal(parallel[0], serial[0]) and np.array_equal(parallel[1], serial[1])

@@ -17,8 +17,7 @@ Setup runs in Numba kernels over the whole batch; shading runs in one kernel per
 (``_shade_kernel``), looping primitives in order for every pixel of a band of rows.
 """
 import numpy as np
-import numba
-from numba import njit, prange
+from numba import njit
 
 from .. import _vector_width
 from . import fragment, threads
@@ -403,7 +402,6 @@ _shade_kernels = {}
 PARALLEL_MIN_PIXELS = 16384
 # batches of at least this many triangles are set up on all cores
 PARALLEL_MIN_TRIANGLES = 20000
-_THREADS = numba.config.NUMBA_NUM_THREADS
 # spans are shaded in whole vectors of this many pixels (8 float32 lanes with AVX2, 16
 # with AVX-512: see pyfixedgl/_vector_width.py)
 LANES = _vector_width.LANES
@@ -433,15 +431,18 @@ def floor_div(v, den):
 
 
 @njit(cache=True, error_model="numpy")
-def box_pixels(box, n):
-    """The pixels inside the first n bounding boxes (what decides serial or parallel)."""
+def box_pixels(box, n, enough):
+    """The pixels inside the first n bounding boxes (what decides serial or parallel),
+    counted until there are ``enough``."""
     total = 0
     for k in range(n):
         total += max(box[k, 2] - box[k, 0] + 1, 0) * max(box[k, 3] - box[k, 1] + 1, 0)
+        if total >= enough:
+            break
     return total
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, parallel=False):
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -449,16 +450,17 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     pair, whose factors are then read at run time (one kernel serves them all, so that a
     program trying many pairs does not compile one kernel each).
     ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
-    ``parallel``: rows are shared out between the cores in interleaved blocks of
-    2**BAND_SHIFT rows (a small primitive is then mostly one core's); every core walks the
-    primitives in order, so each pixel sees them in GL order (same output).
+    On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
+    ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
+    thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
+    call walks the primitives in order, so each pixel sees them in GL order (same output).
 
     The span loop has no branches: every fragment of the span is interpolated, the alpha
     and depth tests give a mask, and the colour and depth stores write the old value where
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, parallel)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
@@ -466,12 +468,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     NEED_W = PERSPECTIVE or fog != 0  # the fog coordinate is perspective even when flat
 
-    @njit(cache=True, error_model="numpy", parallel=parallel)
+    @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
-              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, nbands):
-        # ``parallel`` referenced here so that it is a closure variable: Numba's disk cache
-        # keys closures by their values, and the serial and parallel variants must differ
-        nbands = nbands if parallel or not parallel else 1
+              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, nbands, band_first, band_end):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -481,7 +480,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
         df = DFACTOR if DFACTOR >= 0 else dfactor
         s_rgb, d_rgb = fragment.factor_masks(sf, False), fragment.factor_masks(df, False)
         s_alpha, d_alpha = fragment.factor_masks(sf, True), fragment.factor_masks(df, True)
-        for band in prange(nbands):
+        for band in range(band_first, band_end):
             quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
             rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
             step_quot = np.zeros(4, np.int64)     # and the divisor |dcdx|
@@ -629,21 +628,26 @@ def _shade(fb, rs, planes, box, coef, n, flat):
     if n == 0:
         return
     fog = int(rs.fog or 0)
-    parallel = _THREADS > 1 and box_pixels(box, n) >= PARALLEL_MIN_PIXELS
+    parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
     blend = False
     if rs.blend:
         blend = (int(rs.blend_src), int(rs.blend_dst))
         if blend not in COMPILED_BLEND_FUNCS:
             blend = (-1, -1)
     kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
-                           bool(rs.depth_test), blend, fog, parallel)
+                           bool(rs.depth_test), blend, fog)
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
-    kernel(fb.color32, fb.depth, planes, box, coef, n, 0, fb.height,
-           int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
-           np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
-           fragment.color_mask_bits(rs.color_mask), fogp, _THREADS if parallel else 1)
+    args = (fb.color32, fb.depth, planes, box, coef, n, 0, fb.height,
+            int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
+            np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
+            fragment.color_mask_bits(rs.color_mask), fogp)
+    if parallel:
+        nbands = threads.THREADS
+        threads.run_parts(lambda k: kernel(*args, nbands, k, k + 1), nbands)
+    else:
+        kernel(*args, 1, 0, 1)
 
 
 _record_pool = [None]    # raster records kept between draws (setup fills them, shading reads)

@@ -20,7 +20,7 @@ _pool = None
 def _executor():
     global _pool
     if _pool is None:
-        _pool = concurrent.futures.ThreadPoolExecutor(max_workers=THREADS - 1,
+        _pool = concurrent.futures.ThreadPoolExecutor(max_workers=max(1, THREADS - 1),
                                                       thread_name_prefix="pyfixedgl")
     return _pool
 
@@ -30,9 +30,10 @@ def bounds(n, parts):
     return [n * k // parts for k in range(parts + 1)]
 
 
-def run_parts(call, parts=THREADS):
-    """call(k) for k in range(parts): part 0 on this thread, the others on the pool
-    (waited for; the first exception is raised again here)."""
+def run_parts(call, parts=None):
+    """call(k) for k in range(parts) (default THREADS): part 0 on this thread, the
+    others on the pool (waited for; the first exception is raised again here)."""
+    parts = THREADS if parts is None else parts
     if parts <= 1:
         call(0)
         return
