@@ -64,6 +64,15 @@ def test_flags(flags, mask):
 
 
 # --- kernels (float32, Mesa's order: left-to-right sums, no FMA) ------------------------
+@njit(cache=True)
+def identity16():
+    """A fresh identity matrix (np.eye is slow to compile in Numba: every kernel below
+    that starts from one would pay for it)."""
+    m = np.zeros(16, np.float32)
+    m[0] = 1.0; m[5] = 1.0; m[10] = 1.0; m[15] = 1.0
+    return m
+
+
 @njit(cache=True, error_model="numpy")
 def matmul4(a, b):
     """P = A * B, all 16 entries (m_matrix.c: matmul4)."""
@@ -106,7 +115,7 @@ def invert_general(m):
         order[col], order[best] = order[best], order[col]
         piv = w[order[col], col]
         if piv == 0.0:
-            return False, np.eye(4, dtype=np.float32).reshape(16)
+            return False, identity16()
         for r in range(col + 1, 4):
             f = w[order[r], col] / piv
             for c in range(col + 1, 8):
@@ -125,7 +134,7 @@ def invert_general(m):
 @njit(cache=True, error_model="numpy")
 def invert_3d_general(m):
     """Cofactor inverse of the upper 3x3 with Mesa's split determinant (invert_matrix_3d_general)."""
-    out = np.eye(4, dtype=np.float32).reshape(16).copy()
+    out = identity16()
     pos = np.float32(0.0); neg = np.float32(0.0)
     terms = (m[0] * m[5] * m[10], m[1] * m[6] * m[8], m[2] * m[4] * m[9],
              -m[2] * m[5] * m[8], -m[1] * m[4] * m[10], -m[0] * m[6] * m[9])
@@ -168,7 +177,7 @@ def rotation(x, y, z, s, c):
     """The matrix of _math_matrix_rotate (float32 arguments, s = sinf, c = cosf): the
     axis-aligned shortcuts, else the normalised-axis formula.  Returns (ok, m); not ok
     when the axis is shorter than 1e-4 (Mesa leaves the matrix as it is)."""
-    m = np.eye(4, dtype=np.float32).reshape(16).copy()
+    m = identity16()
     optimized = False
     if x == 0.0:
         if y == 0.0:
@@ -224,7 +233,8 @@ def rotate_in_place(m, affine, angle, x, y, z):
     if not ok:
         return False
     p = matmul34(m, r) if affine else matmul4(m, r)
-    m[:] = p
+    for i in range(16):
+        m[i] = p[i]
     return True
 
 
@@ -232,7 +242,7 @@ def rotate_in_place(m, affine, angle, x, y, z):
 def invert_3d_angle_preserving(m, uniform_scale, rotation, translation):
     """invert_matrix_3d for flags inside ANGLE_PRESERVING: transpose (scaled by 1/|row|^2
     with a uniform scale), or a pure translation. Returns (ok, inv)."""
-    out = np.eye(4, dtype=np.float32).reshape(16).copy()
+    out = identity16()
     if uniform_scale:
         scale = m[0] * m[0] + m[4] * m[4] + m[8] * m[8]
         if scale == 0.0:
@@ -257,7 +267,7 @@ def invert_3d_angle_preserving(m, uniform_scale, rotation, translation):
 @njit(cache=True, error_model="numpy")
 def invert_no_rot(m, dims, translation):
     """invert_matrix_3d_no_rot / invert_matrix_2d_no_rot. Returns (ok, inv)."""
-    out = np.eye(4, dtype=np.float32).reshape(16).copy()
+    out = identity16()
     for i in range(dims):
         if m[5 * i] == 0.0:
             return False, out
