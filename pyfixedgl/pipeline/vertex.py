@@ -49,7 +49,7 @@ LIGHT_PARAMS = 28
 _kernels = {}
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def normalize3(x, y, z):
     """NORMALIZE_3FV (macros.h): len = x*x+y*y+z*z; if len: v *= 1/sqrtf(len)."""
     ln = x * x + y * y + z * z
