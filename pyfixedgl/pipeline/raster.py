@@ -137,20 +137,37 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
 
 
 @njit(cache=True, error_model="numpy")
+def edge_min(planes, k, X, Y):
+    """The smallest of triangle record k's three edge values at pixel (X, Y): the pixel
+    is inside when it is above zero (the shading kernel's exact test)."""
+    e = planes[k, 0, 0] - planes[k, 0, 1] * X + planes[k, 0, 2] * Y
+    e = min(e, planes[k, 1, 0] - planes[k, 1, 1] * X + planes[k, 1, 2] * Y)
+    return min(e, planes[k, 2, 0] - planes[k, 2, 1] * X + planes[k, 2, 2] * Y)
+
+
+@njit(cache=True, error_model="numpy")
+def misses_all_pixels(planes, box, k):
+    """True when triangle record k's box holds one or two pixels (its corners) and
+    neither is inside the edges, so dropping the record changes no pixel.  Sub-pixel
+    triangles whose box holds a pixel centre mostly miss it (61 % of those of a
+    1M-triangle sphere): they then cost no coefficient setup and no shading."""
+    if (box[k, 2] - box[k, 0]) + (box[k, 3] - box[k, 1]) > 1:
+        return False
+    return max(edge_min(planes, k, box[k, 0], box[k, 1]), edge_min(planes, k, box[k, 2], box[k, 3])) <= 0
+
+
+@njit(cache=True, error_model="numpy")
 def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw, cull_front,
-                         cull_back, region, planes, box, coef, na, compact):
+                         cull_back, region, planes, box, coef, na):
     """lp_setup_tri.c triangle_both/ccw/cw for triangles t0 .. t1 - 1: area sign in 24.8
     fixed point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that
-    sign, two-sided colour chosen by it (lp_state_setup.c lp_twoside).  ``compact``: the
-    records of the triangles that draw something go to 0, 1, ... (returns how many);
-    otherwise triangle t writes record t, an empty box when it draws nothing.
+    sign, two-sided colour chosen by it (lp_state_setup.c lp_twoside).  The records of
+    the triangles that draw something go to t0, t0 + 1, ... (returns how many).
     (One loop with the setup written out: as an inlined per-triangle helper returning
     early, Numba's code was half as fast.)"""
     n = 0
     for t in range(t0, t1):
-        slot = n if compact else t
-        if not compact:     # an empty box until the triangle is known to draw something
-            box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
+        slot = t0 + n
         v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
         x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
         x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
@@ -164,12 +181,22 @@ def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw
         if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
             v0, v1 = v1, v0
             x0, y0, x1, y1 = x1, y1, x0, y0
-        if not set_box(box, slot, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
+        # llvmpipe's box (lp_setup_tri.c: x0 = minx >> 8, y0 = (miny + 1) >> 8, x1 =
+        # (maxx - 1) >> 8, y1 = maxy >> 8) with its left and top sides moved in to the
+        # first pixel centre (X * 256 in 24.8) not left of / above every vertex: a centre
+        # outside the triangle has an edge value below zero, which no fill-rule bias
+        # brings above it, so llvmpipe draws no pixel there either.  A sub-pixel triangle
+        # between pixel centres then has an empty box and costs no plane or coefficient
+        # setup and no shading (a third of a 1M-triangle sphere's front faces).
+        if not set_box(box, slot, (min(x0, x1, x2) + FIXED_ONE - 1) >> FIXED_ORDER,
+                       (min(y0, y1, y2) + FIXED_ONE - 1) >> FIXED_ORDER,
                        (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
-            continue      # (the box set_box left is empty: shading skips the record)
+            continue
         set_plane(planes, slot, 0, x0, y0, x1, y1)
         set_plane(planes, slot, 1, x1, y1, x2, y2)
         set_plane(planes, slot, 2, x2, y2, x0, y0)
+        if misses_all_pixels(planes, box, slot):
+            continue
         planes[slot, 3, 0], planes[slot, 3, 1], planes[slot, 3, 2] = _ALWAYS_PLANE
         triangle_coefs(win, bcol if (two_side and not front) else col, v0, v1, v2, flat, coef, slot, na)
         n += 1
@@ -181,21 +208,39 @@ def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
                     region, planes, box, coef, na):
     """Set up every triangle, compacting the records. Returns the number of records."""
     return setup_triangle_range(win, col, bcol, two_side, tris, 0, tris.shape[0], flat, front_ccw,
-                                cull_front, cull_back, region, planes, box, coef, na, True)
+                                cull_front, cull_back, region, planes, box, coef, na)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
 def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
                              cull_back, region, planes, box, coef, na):
-    """The same on all cores for a large batch: record t for triangle t, and a triangle
-    that draws nothing gets an empty box (the shading loop then does nothing for it).
-    Records stay in triangle order, so the pixels are the same."""
+    """The same on all cores for a large batch: each chunk of triangles compacts its
+    records at the start of its own range, then the chunks' records are moved down
+    after one another (in triangle order, so the pixels are the same).  Compact records
+    keep the shading kernel from stepping over the culled and pixel-less triangles'
+    (most of a 1M-triangle mesh's), whose scattered live records it would read from
+    memory one cache miss at a time."""
     m = tris.shape[0]
     chunks = 64
+    counts = np.empty(chunks, np.int64)
     for c in prange(chunks):
-        setup_triangle_range(win, col, bcol, two_side, tris, c * m // chunks, (c + 1) * m // chunks,
-                             flat, front_ccw, cull_front, cull_back, region, planes, box, coef, na, False)
-    return m
+        counts[c] = setup_triangle_range(win, col, bcol, two_side, tris, c * m // chunks,
+                                         (c + 1) * m // chunks, flat, front_ccw, cull_front,
+                                         cull_back, region, planes, box, coef, na)
+    n = counts[0]
+    for c in range(1, chunks):
+        src = c * m // chunks
+        if n != src:        # (forward copies: the destination is below the source)
+            for j in range(counts[c]):
+                for i in range(4):
+                    box[n + j, i] = box[src + j, i]
+                    for e in range(3):
+                        planes[n + j, i, e] = planes[src + j, i, e]
+                for e in range(3):
+                    for a in range(na):
+                        coef[n + j, e, a] = coef[src + j, e, a]
+        n += counts[c]
+    return n
 
 
 # ---------------------------------------------------------------------------------------
