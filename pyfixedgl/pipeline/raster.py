@@ -409,10 +409,12 @@ def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
         if area == _F0:
             continue
         info_dx, info_dy = line_corners(win, v1, v2, fixed_width, xs, ys)
-        if not set_box(box, n, (xs.min() + FIXED_ONE - 1) >> FIXED_ORDER,
-                       (ys.min() + FIXED_ONE) >> FIXED_ORDER,
-                       ((xs.max() + FIXED_ONE - 1) >> FIXED_ORDER) - 1,
-                       ((ys.max() + FIXED_ONE) >> FIXED_ORDER) - 1, region):
+        # (the corners' extremes written out: xs.min() etc. were four fifths of the setup)
+        xmin, xmax = min(xs[0], xs[1], xs[2], xs[3]), max(xs[0], xs[1], xs[2], xs[3])
+        ymin, ymax = min(ys[0], ys[1], ys[2], ys[3]), max(ys[0], ys[1], ys[2], ys[3])
+        if not set_box(box, n, (xmin + FIXED_ONE - 1) >> FIXED_ORDER, (ymin + FIXED_ONE) >> FIXED_ORDER,
+                       ((xmax + FIXED_ONE - 1) >> FIXED_ORDER) - 1,
+                       ((ymax + FIXED_ONE) >> FIXED_ORDER) - 1, region):
             continue
         for i in range(4):
             set_plane(planes, n, i, xs[i], ys[i], xs[(i + 1) % 4], ys[(i + 1) % 4])
