@@ -484,6 +484,9 @@ COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_
 # the parallel shading kernel deals rows out to the cores in blocks of 2**BAND_SHIFT rows
 BAND_SHIFT = 4
 BAND_MASK = (1 << BAND_SHIFT) - 1
+# spans of up to this many pixels are not widened to whole vectors (below: LLVM's
+# vectorised loop runs spans of fewer than 4 in its scalar loop, of 4 in a 4-lane one)
+NARROW_SPAN = 4
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -561,9 +564,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 yend = min(box[k, 3] + 1, row1)
                 if y0 >= yend or box[k, 0] > box[k, 2]:
                     continue      # nothing to draw (or a primitive setup dropped)
-                if nbands > 1 and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT) \
-                        and (y0 >> BAND_SHIFT) % nbands != band:
-                    continue      # all its rows in another band's block
+                owner = band      # the thread whose block of rows row Y is in
+                if nbands > 1:
+                    owner = (y0 >> BAND_SHIFT) % nbands
+                    if owner != band and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT):
+                        continue      # all its rows in another band's block
                 # the primitive's coefficients as scalars (loop invariants in registers)
                 z0, zx, zy = coef[k, 0, A_Z], coef[k, 1, A_Z], coef[k, 2, A_Z]
                 w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
@@ -582,11 +587,15 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 # remainder (two divisions per edge per primitive, not one per row) when
                 # the primitive has more than a few rows.  With the rows shared out, a
                 # thread visits only its own blocks of rows, starting the quotients again
-                # at each.
+                # at each.  (The owner of the row's block is counted on from block to
+                # block: a division per row cost as much as the span of a thin primitive.)
                 incremental = yend - y0 > 3
                 for Y in range(y0, yend):
-                    if nbands > 1 and (Y >> BAND_SHIFT) % nbands != band:
-                        continue      # another thread's row
+                    if nbands > 1:
+                        if (Y & BAND_MASK) == 0 and Y != y0:
+                            owner = owner + 1 if owner + 1 < nbands else 0
+                        if owner != band:
+                            continue      # another thread's row
                     if incremental and (Y == y0 or (nbands > 1 and (Y & BAND_MASK) == 0)):
                         for i in range(4):
                             dcdx = planes[k, i, 1]
@@ -627,9 +636,14 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     # addresses: consecutive vector loads and stores), widened to whole
                     # vectors of LANES pixels inside the row so that no pixel runs in the
                     # slow scalar remainder loop; the pixels outside [xlo, xhi] are masked
-                    # off (they store back what they load).
+                    # off (they store back what they load).  A span of at most NARROW_SPAN
+                    # pixels (a thin line's, a point's) stays as it is: one to three pixels
+                    # in the scalar loop cost less than a vector of LANES (the same
+                    # arithmetic per fragment, so the same pixels).
                     x0 = xlo
-                    x1 = xhi + 1 + ((xlo - xhi - 1) & (LANES - 1))
+                    x1 = xhi + 1
+                    if x1 - x0 > NARROW_SPAN:
+                        x1 += (xlo - xhi - 1) & (LANES - 1)
                     if x1 > width:
                         x0 = max(x0 - (x1 - width), 0)
                         x1 = width
