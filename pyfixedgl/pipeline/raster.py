@@ -28,6 +28,7 @@ FIXED_ONE = 1 << FIXED_ORDER
 NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
 A_Z, A_W, A_COL, A_FOG = 0, 1, 2, 9
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
+_EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
 _HALF = np.float32(0.5)
 _F0 = np.float32(0.0)
@@ -135,21 +136,38 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
         coef[k, 2, j] = dady
 
 
+@njit(cache=True, error_model="numpy")
+def edge_min(planes, k, X, Y):
+    """The smallest of triangle record k's three edge values at pixel (X, Y): the pixel
+    is inside when it is above zero (the shading kernel's exact test)."""
+    e = planes[k, 0, 0] - planes[k, 0, 1] * X + planes[k, 0, 2] * Y
+    e = min(e, planes[k, 1, 0] - planes[k, 1, 1] * X + planes[k, 1, 2] * Y)
+    return min(e, planes[k, 2, 0] - planes[k, 2, 1] * X + planes[k, 2, 2] * Y)
+
+
+@njit(cache=True, error_model="numpy")
+def misses_all_pixels(planes, box, k):
+    """True when triangle record k's box holds one or two pixels (its corners) and
+    neither is inside the edges, so dropping the record changes no pixel.  Sub-pixel
+    triangles whose box holds a pixel centre mostly miss it (61 % of those of a
+    1M-triangle sphere): they then cost no coefficient setup and no shading."""
+    if (box[k, 2] - box[k, 0]) + (box[k, 3] - box[k, 1]) > 1:
+        return False
+    return max(edge_min(planes, k, box[k, 0], box[k, 1]), edge_min(planes, k, box[k, 2], box[k, 3])) <= 0
+
+
 @njit(cache=True, error_model="numpy", nogil=True)
 def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw, cull_front,
-                         cull_back, region, planes, box, coef, na, compact):
+                         cull_back, region, planes, box, coef, na):
     """lp_setup_tri.c triangle_both/ccw/cw for triangles t0 .. t1 - 1: area sign in 24.8
     fixed point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that
-    sign, two-sided colour chosen by it (lp_state_setup.c lp_twoside).  ``compact``: the
-    records of the triangles that draw something go to 0, 1, ... (returns how many);
-    otherwise triangle t writes record t, an empty box when it draws nothing.
+    sign, two-sided colour chosen by it (lp_state_setup.c lp_twoside).  The records of
+    the triangles that draw something go to t0, t0 + 1, ... (returns how many).
     (One loop with the setup written out: as an inlined per-triangle helper returning
     early, Numba's code was half as fast.)"""
     n = 0
     for t in range(t0, t1):
-        slot = n if compact else t
-        if not compact:     # an empty box until the triangle is known to draw something
-            box[t, 0], box[t, 1], box[t, 2], box[t, 3] = 1, 1, 0, 0
+        slot = t0 + n
         v0, v1, v2 = tris[t, 0], tris[t, 1], tris[t, 2]
         x0, y0 = snap_rne(win[v0, 0]), snap_rne(win[v0, 1])
         x1, y1 = snap_rne(win[v1, 0]), snap_rne(win[v1, 1])
@@ -163,12 +181,22 @@ def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw
         if area < 0:   # rotate_fixed_position_01: last-vertex convention keeps v2
             v0, v1 = v1, v0
             x0, y0, x1, y1 = x1, y1, x0, y0
-        if not set_box(box, slot, min(x0, x1, x2) >> FIXED_ORDER, (min(y0, y1, y2) + 1) >> FIXED_ORDER,
+        # llvmpipe's box (lp_setup_tri.c: x0 = minx >> 8, y0 = (miny + 1) >> 8, x1 =
+        # (maxx - 1) >> 8, y1 = maxy >> 8) with its left and top sides moved in to the
+        # first pixel centre (X * 256 in 24.8) not left of / above every vertex: a centre
+        # outside the triangle has an edge value below zero, which no fill-rule bias
+        # brings above it, so llvmpipe draws no pixel there either.  A sub-pixel triangle
+        # between pixel centres then has an empty box and costs no plane or coefficient
+        # setup and no shading (a third of a 1M-triangle sphere's front faces).
+        if not set_box(box, slot, (min(x0, x1, x2) + FIXED_ONE - 1) >> FIXED_ORDER,
+                       (min(y0, y1, y2) + FIXED_ONE - 1) >> FIXED_ORDER,
                        (max(x0, x1, x2) - 1) >> FIXED_ORDER, max(y0, y1, y2) >> FIXED_ORDER, region):
-            continue      # (the box set_box left is empty: shading skips the record)
+            continue
         set_plane(planes, slot, 0, x0, y0, x1, y1)
         set_plane(planes, slot, 1, x1, y1, x2, y2)
         set_plane(planes, slot, 2, x2, y2, x0, y0)
+        if misses_all_pixels(planes, box, slot):
+            continue
         planes[slot, 3, 0], planes[slot, 3, 1], planes[slot, 3, 2] = _ALWAYS_PLANE
         triangle_coefs(win, bcol if (two_side and not front) else col, v0, v1, v2, flat, coef, slot, na)
         n += 1
@@ -341,10 +369,12 @@ def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
         if area == _F0:
             continue
         info_dx, info_dy = line_corners(win, v1, v2, fixed_width, xs, ys)
-        if not set_box(box, n, (xs.min() + FIXED_ONE - 1) >> FIXED_ORDER,
-                       (ys.min() + FIXED_ONE) >> FIXED_ORDER,
-                       ((xs.max() + FIXED_ONE - 1) >> FIXED_ORDER) - 1,
-                       ((ys.max() + FIXED_ONE) >> FIXED_ORDER) - 1, region):
+        # (the corners' extremes written out: xs.min() etc. were four fifths of the setup)
+        xmin, xmax = min(xs[0], xs[1], xs[2], xs[3]), max(xs[0], xs[1], xs[2], xs[3])
+        ymin, ymax = min(ys[0], ys[1], ys[2], ys[3]), max(ys[0], ys[1], ys[2], ys[3])
+        if not set_box(box, n, (xmin + FIXED_ONE - 1) >> FIXED_ORDER, (ymin + FIXED_ONE) >> FIXED_ORDER,
+                       ((xmax + FIXED_ONE - 1) >> FIXED_ORDER) - 1,
+                       ((ymax + FIXED_ONE) >> FIXED_ORDER) - 1, region):
             continue
         for i in range(4):
             set_plane(planes, n, i, xs[i], ys[i], xs[(i + 1) % 4], ys[(i + 1) % 4])
@@ -413,6 +443,9 @@ COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_
 # the parallel shading kernel deals rows out to the cores in blocks of 2**BAND_SHIFT rows
 BAND_SHIFT = 4
 BAND_MASK = (1 << BAND_SHIFT) - 1
+# spans of up to this many pixels are not widened to whole vectors (below: LLVM's
+# vectorised loop runs spans of fewer than 4 in its scalar loop, of 4 in a 4-lane one)
+NARROW_SPAN = 4
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -491,9 +524,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
                 yend = min(box[k, 3] + 1, row1)
                 if y0 >= yend or box[k, 0] > box[k, 2]:
                     continue      # nothing to draw (or a primitive setup dropped)
-                if nbands > 1 and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT) \
-                        and (y0 >> BAND_SHIFT) % nbands != band:
-                    continue      # all its rows in another band's block
+                owner = band      # the thread whose block of rows row Y is in
+                if nbands > 1:
+                    owner = (y0 >> BAND_SHIFT) % nbands
+                    if owner != band and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT):
+                        continue      # all its rows in another band's block
                 # the primitive's coefficients as scalars (loop invariants in registers)
                 z0, zx, zy = coef[k, 0, A_Z], coef[k, 1, A_Z], coef[k, 2, A_Z]
                 w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
@@ -512,11 +547,15 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
                 # remainder (two divisions per edge per primitive, not one per row) when
                 # the primitive has more than a few rows.  With the rows shared out, a
                 # thread visits only its own blocks of rows, starting the quotients again
-                # at each.
+                # at each.  (The owner of the row's block is counted on from block to
+                # block: a division per row cost as much as the span of a thin primitive.)
                 incremental = yend - y0 > 3
                 for Y in range(y0, yend):
-                    if nbands > 1 and (Y >> BAND_SHIFT) % nbands != band:
-                        continue      # another thread's row
+                    if nbands > 1:
+                        if (Y & BAND_MASK) == 0 and Y != y0:
+                            owner = owner + 1 if owner + 1 < nbands else 0
+                        if owner != band:
+                            continue      # another thread's row
                     if incremental and (Y == y0 or (nbands > 1 and (Y & BAND_MASK) == 0)):
                         for i in range(4):
                             dcdx = planes[k, i, 1]
@@ -557,9 +596,14 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
                     # addresses: consecutive vector loads and stores), widened to whole
                     # vectors of LANES pixels inside the row so that no pixel runs in the
                     # slow scalar remainder loop; the pixels outside [xlo, xhi] are masked
-                    # off (they store back what they load).
+                    # off (they store back what they load).  A span of at most NARROW_SPAN
+                    # pixels (a thin line's, a point's) stays as it is: one to three pixels
+                    # in the scalar loop cost less than a vector of LANES (the same
+                    # arithmetic per fragment, so the same pixels).
                     x0 = xlo
-                    x1 = xhi + 1 + ((xlo - xhi - 1) & (LANES - 1))
+                    x1 = xhi + 1
+                    if x1 - x0 > NARROW_SPAN:
+                        x1 += (xlo - xhi - 1) & (LANES - 1)
                     if x1 > width:
                         x0 = max(x0 - (x1 - width), 0)
                         x1 = width
@@ -737,15 +781,22 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
              planes, box, coef, NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
-        # a large batch is set up in parts on all cores: record t for triangle t, an empty
-        # box when it draws nothing (the shading loop skips it), so the records stay in
-        # triangle order and the pixels are the same
-        cut = threads.bounds(m, threads.THREADS)
-        threads.run_parts(lambda k: setup_triangle_range(win, col, bcol, two_side, tris, cut[k], cut[k + 1],
-                                                         *state, False))
-        n = m
+        # a large batch is set up in parts on all cores, each compacting the records of
+        # its triangles that draw something at the start of its own range; the rest of
+        # each range gets empty boxes (the shading loop skips them), so the records stay
+        # in triangle order and the pixels are the same
+        parts = threads.THREADS
+        cut = threads.bounds(m, parts)
+        counts = [0] * parts
+
+        def part(k):
+            counts[k] = setup_triangle_range(win, col, bcol, two_side, tris, cut[k], cut[k + 1], *state)
+        threads.run_parts(part, parts)
+        for k in range(parts - 1):
+            box[cut[k] + counts[k]:cut[k + 1]] = _EMPTY_BOX
+        n = cut[-2] + counts[-1]
     else:     # the records of the triangles that draw something, compacted
-        n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state, True)
+        n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
 
 
