@@ -186,3 +186,30 @@ def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
     assert not calls
     assert np.count_nonzero(serial[0][..., :3]) > 10000
     assert np.array_equal(parallel[0], serial[0]) and np.array_equal(parallel[1], serial[1])
+
+
+def test_thread_pool_works_in_a_forked_child():
+    """A program that forks after drawing (multiprocessing's default on Linux) must not
+    hang in the child on the parent's pool, whose threads the child does not have."""
+    import os
+    import signal
+    import time
+    from pyfixedgl.pipeline import threads
+    done = []
+    threads.run_parts(done.append, 2)
+    pid = os.fork()
+    if pid == 0:                                   # child: the parts must all run
+        got = []
+        threads.run_parts(got.append, 2)
+        os._exit(0 if sorted(got) == [0, 1] else 3)
+    deadline = time.monotonic() + 60
+    while True:
+        wpid, status = os.waitpid(pid, os.WNOHANG)
+        if wpid:
+            break
+        if time.monotonic() > deadline:
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            raise AssertionError("the forked child hung in run_parts")
+        time.sleep(0.05)
+    assert sorted(done) == [0, 1] and os.waitstatus_to_exitcode(status) == 0

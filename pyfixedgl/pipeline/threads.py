@@ -8,6 +8,7 @@ the serial machine code.  The parts write disjoint outputs (vertex ranges), and 
 element is computed by the same code as in one call, so the results are the same.
 """
 import concurrent.futures
+import os
 
 import numba
 
@@ -15,6 +16,15 @@ import numba
 THREADS = max(1, int(numba.config.NUMBA_NUM_THREADS))
 
 _pool = None
+
+
+def _forget_pool():
+    """In a forked child the pool's threads do not exist: start a new pool there."""
+    global _pool
+    _pool = None
+
+
+os.register_at_fork(after_in_child=_forget_pool)
 
 
 def _executor():
