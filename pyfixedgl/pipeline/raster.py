@@ -137,23 +137,21 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
 
 
 @njit(cache=True, error_model="numpy")
-def edge_min(planes, k, X, Y):
-    """The smallest of triangle record k's three edge values at pixel (X, Y): the pixel
-    is inside when it is above zero (the shading kernel's exact test)."""
-    e = planes[k, 0, 0] - planes[k, 0, 1] * X + planes[k, 0, 2] * Y
-    e = min(e, planes[k, 1, 0] - planes[k, 1, 1] * X + planes[k, 1, 2] * Y)
-    return min(e, planes[k, 2, 0] - planes[k, 2, 1] * X + planes[k, 2, 2] * Y)
-
-
-@njit(cache=True, error_model="numpy")
 def misses_all_pixels(planes, box, k):
     """True when triangle record k's box holds one or two pixels (its corners) and
-    neither is inside the edges, so dropping the record changes no pixel.  Sub-pixel
-    triangles whose box holds a pixel centre mostly miss it (61 % of those of a
-    1M-triangle sphere): they then cost no coefficient setup and no shading."""
+    neither is inside the three edges (the shading kernel's exact test, c - dcdx*X +
+    dcdy*Y > 0), so dropping the record changes no pixel.  Sub-pixel triangles whose box
+    holds a pixel centre mostly miss it (61 % of those of a 1M-triangle sphere): they
+    then cost no coefficient setup and no shading."""
     if (box[k, 2] - box[k, 0]) + (box[k, 3] - box[k, 1]) > 1:
         return False
-    return max(edge_min(planes, k, box[k, 0], box[k, 1]), edge_min(planes, k, box[k, 2], box[k, 3])) <= 0
+    for corner in range(2):
+        X, Y = box[k, 2 * corner], box[k, 2 * corner + 1]
+        if min(planes[k, 0, 0] - planes[k, 0, 1] * X + planes[k, 0, 2] * Y,
+               planes[k, 1, 0] - planes[k, 1, 1] * X + planes[k, 1, 2] * Y,
+               planes[k, 2, 0] - planes[k, 2, 1] * X + planes[k, 2, 2] * Y) > 0:
+            return False
+    return True
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
