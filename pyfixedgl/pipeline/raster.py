@@ -137,23 +137,21 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
 
 
 @njit(cache=True, error_model="numpy")
-def edge_min(planes, k, X, Y):
-    """The smallest of triangle record k's three edge values at pixel (X, Y): the pixel
-    is inside when it is above zero (the shading kernel's exact test)."""
-    e = planes[k, 0, 0] - planes[k, 0, 1] * X + planes[k, 0, 2] * Y
-    e = min(e, planes[k, 1, 0] - planes[k, 1, 1] * X + planes[k, 1, 2] * Y)
-    return min(e, planes[k, 2, 0] - planes[k, 2, 1] * X + planes[k, 2, 2] * Y)
-
-
-@njit(cache=True, error_model="numpy")
 def misses_all_pixels(planes, box, k):
     """True when triangle record k's box holds one or two pixels (its corners) and
-    neither is inside the edges, so dropping the record changes no pixel.  Sub-pixel
-    triangles whose box holds a pixel centre mostly miss it (61 % of those of a
-    1M-triangle sphere): they then cost no coefficient setup and no shading."""
+    neither is inside the three edges (the shading kernel's exact test, c - dcdx*X +
+    dcdy*Y > 0), so dropping the record changes no pixel.  Sub-pixel triangles whose box
+    holds a pixel centre mostly miss it (61 % of those of a 1M-triangle sphere): they
+    then cost no coefficient setup and no shading."""
     if (box[k, 2] - box[k, 0]) + (box[k, 3] - box[k, 1]) > 1:
         return False
-    return max(edge_min(planes, k, box[k, 0], box[k, 1]), edge_min(planes, k, box[k, 2], box[k, 3])) <= 0
+    for corner in range(2):
+        X, Y = box[k, 2 * corner], box[k, 2 * corner + 1]
+        if min(planes[k, 0, 0] - planes[k, 0, 1] * X + planes[k, 0, 2] * Y,
+               planes[k, 1, 0] - planes[k, 1, 1] * X + planes[k, 1, 2] * Y,
+               planes[k, 2, 0] - planes[k, 2, 1] * X + planes[k, 2, 2] * Y) > 0:
+            return False
+    return True
 
 
 @njit(cache=True, error_model="numpy")
@@ -212,34 +210,38 @@ def setup_triangles(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
-                             cull_back, region, planes, box, coef, na):
-    """The same on all cores for a large batch: each chunk of triangles compacts its
-    records at the start of its own range, then the chunks' records are moved down
-    after one another (in triangle order, so the pixels are the same).  Compact records
-    keep the shading kernel from stepping over the culled and pixel-less triangles'
-    (most of a 1M-triangle mesh's), whose scattered live records it would read from
-    memory one cache miss at a time."""
+def setup_triangle_chunks(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
+                          cull_back, region, planes, box, coef, na, counts):
+    """The same on all cores for a large batch: chunk c of the triangles compacts its
+    records at the start of its own range; counts[c] = how many."""
     m = tris.shape[0]
-    chunks = 64
-    counts = np.empty(chunks, np.int64)
+    chunks = counts.shape[0]
     for c in prange(chunks):
         counts[c] = setup_triangle_range(win, col, bcol, two_side, tris, c * m // chunks,
                                          (c + 1) * m // chunks, flat, front_ccw, cull_front,
                                          cull_back, region, planes, box, coef, na)
-    n = counts[0]
-    for c in range(1, chunks):
-        src = c * m // chunks
-        if n != src:        # (forward copies: the destination is below the source)
-            for j in range(counts[c]):
-                for i in range(4):
-                    box[n + j, i] = box[src + j, i]
-                    for e in range(3):
-                        planes[n + j, i, e] = planes[src + j, i, e]
-                for e in range(3):
-                    for a in range(na):
-                        coef[n + j, e, a] = coef[src + j, e, a]
-        n += counts[c]
+
+
+def setup_triangles_parallel(win, col, bcol, two_side, tris, flat, front_ccw, cull_front,
+                             cull_back, region, planes, box, coef, na):
+    """setup_triangle_chunks, then the chunks' records moved down after one another (in
+    triangle order, so the pixels are the same).  Compact records keep the shading
+    kernel from stepping over the culled and pixel-less triangles' (most of a
+    1M-triangle mesh's), whose scattered live records it would read from memory one
+    cache miss at a time.  (The moves are NumPy slice copies, which handle the overlap:
+    as a Numba loop they took 0.8 s more to compile cold.)"""
+    m = len(tris)
+    counts = np.empty(64, np.int64)
+    setup_triangle_chunks(win, col, bcol, two_side, tris, flat, front_ccw, cull_front, cull_back,
+                          region, planes, box, coef, na, counts)
+    n = 0
+    for c, k in enumerate(counts.tolist()):
+        src = c * m // len(counts)
+        if n != src and k:
+            planes[n:n + k] = planes[src:src + k]
+            box[n:n + k] = box[src:src + k]
+            coef[n:n + k, :, :na] = coef[src:src + k, :, :na]
+        n += k
     return n
 
 
