@@ -284,14 +284,16 @@ class Context:
     def need_eye_coords(self, enabled=None):
         """ctx->_NeedEyeCoords (light.c: _mesa_update_tnl_spaces, reference 2.1);
         ``enabled``: the enabled lights when the caller has them already."""
-        if not self.lighting:
-            return not self.modelview.is_length_preserving()
-        for l in (self.enabled_lights() if enabled is None else enabled):
-            if l.eye_position[3] != 0.0 or l.spot_cutoff != 180.0:
-                return True
-        if self.light_model_local_viewer or self.separate_specular():
+        if self.lighting and self.lighting_needs_eye_coords(
+                self.enabled_lights() if enabled is None else enabled):
             return True
         return not self.modelview.is_length_preserving()
+
+    def lighting_needs_eye_coords(self, enabled):
+        """The part of _NeedEyeCoords that the modelview does not decide: a positional or
+        spot light, the local viewer or separate specular colour (with lighting on)."""
+        return bool(self.light_model_local_viewer or self.separate_specular() or any(
+            l.eye_position[3] != 0.0 or l.spot_cutoff != 180.0 for l in enabled))
 
     def raster_state(self):
         """The RasterState of the current GL state; equal states share one (immutable by
@@ -361,11 +363,7 @@ class Context:
         normal = 0
         cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
         if lighting:
-            # need_eye_coords without the modelview's part
-            need_eye = None
-            if self.light_model_local_viewer or self.separate_specular() or any(
-                    l.eye_position[3] != 0.0 or l.spot_cutoff != 180.0 for l in enabled):
-                need_eye = True
+            need_eye = True if self.lighting_needs_eye_coords(enabled) else None
             if enabled:
                 params = np.stack([l.packed() for l in enabled]) if len(enabled) > 1 \
                     else enabled[0].packed()[None]

@@ -175,7 +175,7 @@ def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
     calls = []
     real = threads.run_parts
     monkeypatch.setattr(threads, "THREADS", 2)     # (also on a one-core machine)
-    monkeypatch.setattr(threads, "run_parts", lambda call, parts=None: (calls.append(call), real(call, parts)))
+    monkeypatch.setattr(threads, "run_parts", lambda call, parts=None: calls.append(call) or real(call, parts))
     parallel = _big_lit_mesh()
     assert len(calls) >= 3       # vertex stage, setup and shading each went in parts
     for name, mod in (("PARALLEL_MIN_VERTICES", draw), ("PARALLEL_MIN_TRIANGLES", raster),

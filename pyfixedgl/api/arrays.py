@@ -160,7 +160,7 @@ def _normalized(a, type_):
 
 
 _DEFAULT_XYZW = np.array([0.0, 0.0, 0.0, 1.0], np.float32)
-_constant_rows = {}     # (value, count) -> the last such array (see _constant)
+_constant_rows = {}     # (value, count, size) -> the rows (see _constant), a few kept
 
 
 def _constant(value, count, size):

@@ -78,13 +78,11 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
     front = attr[:, :8]
     back = attr[:, 8:] if two else front
     if n >= PARALLEL_MIN_VERTICES and threads.THREADS > 1:
-        cut = threads.bounds(n, threads.THREADS)
-
-        def part(k):
-            p = slice(cut[k], cut[k + 1])
+        def part(lo, hi):
+            p = slice(lo, hi)
             kern(pos[p], nrm[p], col[p], mat_index[p], mats, lm_amb, lights, mvp, mv, invt, nscale,
                  planes, scale, trans, clip_pos[p], win[p], mask[p], front[p], back[p])
-        threads.run_parts(part)
+        threads.run_ranges(part, n)
     else:
         kern(pos, nrm, col, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
              scale, trans, clip_pos, win, mask, front, back)

@@ -783,16 +783,10 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
         # its triangles that draw something at the start of its own range; the rest of
         # each range gets empty boxes (the shading loop skips them), so the records stay
         # in triangle order and the pixels are the same
-        parts = threads.THREADS
-        cut = threads.bounds(m, parts)
-        counts = [0] * parts
-
-        def part(k):
-            counts[k] = setup_triangle_range(win, col, bcol, two_side, tris, cut[k], cut[k + 1], *state)
-        threads.run_parts(part, parts)
-        for k in range(parts - 1):
-            box[cut[k] + counts[k]:cut[k + 1]] = _EMPTY_BOX
-        n = cut[-2] + counts[-1]
+        for lo, hi, count in threads.run_ranges(
+                lambda lo, hi: setup_triangle_range(win, col, bcol, two_side, tris, lo, hi, *state), m):
+            box[lo + count:hi] = _EMPTY_BOX
+            n = lo + count
     else:     # the records of the triangles that draw something, compacted
         n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state)
     _shade(fb, rs, planes, box, coef, n, rs.flat)

@@ -35,21 +35,24 @@ def _executor():
     return _pool
 
 
-def bounds(n, parts):
-    """``parts`` + 1 split points of range(n) into near-equal parts."""
-    return [n * k // parts for k in range(parts + 1)]
-
-
 def run_parts(call, parts=None):
-    """call(k) for k in range(parts) (default THREADS): part 0 on this thread, the
-    others on the pool (waited for; the first exception is raised again here)."""
+    """[call(k) for k in range(parts)] (default THREADS parts): part 0 on this thread,
+    the others on the pool (waited for; the first exception is raised again here)."""
     parts = THREADS if parts is None else parts
     if parts <= 1:
-        call(0)
-        return
+        return [call(0)]
     futures = [_executor().submit(call, k) for k in range(1, parts)]
     try:
-        call(0)
+        first = call(0)
     finally:
-        for f in futures:
-            f.result()
+        rest = [f.result() for f in futures]
+    return [first] + rest
+
+
+def run_ranges(call, n):
+    """range(n) cut into THREADS near-equal parts, call(lo, hi) on each as run_parts
+    does; [(lo, hi, result)] in order."""
+    parts = THREADS
+    cut = [n * k // parts for k in range(parts + 1)]
+    results = run_parts(lambda k: call(cut[k], cut[k + 1]), parts)
+    return [(cut[k], cut[k + 1], r) for k, r in enumerate(results)]
