@@ -14,6 +14,8 @@ time: every image in it was made by Mesa.  Rebuild it with::
     python -m conformance.mesa --refresh [--driver llvmpipe|softpipe|both] [SCENE ...]
 """
 import argparse
+import contextlib
+import fcntl
 import hashlib
 import importlib.util
 import json
@@ -181,9 +183,26 @@ def render(names, driver="llvmpipe", cache="use"):
     return images
 
 
+@contextlib.contextmanager
+def cache_lock(name, cache="use"):
+    """Render into the cache one process at a time: test processes run in parallel
+    (pytest -n) that need the same Mesa images wait for the first to render them, then
+    read them from the cache instead of rendering them again."""
+    if cache == "off":
+        yield
+        return
+    CACHE.mkdir(parents=True, exist_ok=True)
+    with open(CACHE / f".{name}.lock", "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
 def render_drivers(names, drivers=DRIVERS, cache="use"):
     """``render`` for several drivers at once, one subprocess each, in parallel."""
-    with ThreadPoolExecutor(len(drivers)) as pool:
+    with cache_lock("scenes", cache), ThreadPoolExecutor(len(drivers)) as pool:
         futures = {d: pool.submit(render, names, d, cache) for d in drivers}
         return {d: f.result() for d, f in futures.items()}
 

@@ -233,8 +233,14 @@ def render(programs, cache="use", jobs=None, timeout=120):
     ``cache``: "use" (read and write), "refresh" (write only), "off" (neither).
     Raises MesaUnavailable, naming what to install, when the Mesa side cannot run.
     """
-    import numpy as np
+    from conformance.mesa import cache_lock
     programs = [p if isinstance(p, Program) else program(p) for p in programs]
+    with cache_lock("programs", cache):
+        return _render(programs, cache, jobs, timeout)
+
+
+def _render(programs, cache, jobs, timeout):
+    import numpy as np
     results, todo = {}, []
     for prog in programs:
         key = _cache_key(prog)
