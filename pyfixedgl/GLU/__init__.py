@@ -9,6 +9,7 @@ from ._constants import GLU_VERSION, GLU_EXTENSIONS
 from .projection import *                       # noqa: F401,F403
 from .quadrics import *                         # noqa: F401,F403
 from .nurbs import *                            # noqa: F401,F403
+from .tess import *                             # noqa: F401,F403
 from . import _constants, projection, quadrics
 
 # gluErrorString's table (libGLU's error.c and glue.c).
