@@ -634,3 +634,12 @@ def test_exports():
                  'GLU_TESS_NEED_COMBINE_CALLBACK', 'GLU_TESS_WINDING_ABS_GEQ_TWO',
                  'GLU_TESS_MAX_COORD', 'GLU_BEGIN', 'GLU_EDGE_FLAG', 'GLU_UNKNOWN'):
         assert hasattr(pyfixedgl.GLU, name), name
+
+
+@needs_libglu
+def test_error_strings_match_libglu():
+    _LIB.gluErrorString.restype = ctypes.c_char_p
+    _LIB.gluErrorString.argtypes = [ctypes.c_uint]
+    for code in list(range(G.GLU_TESS_ERROR1 - 1, G.GLU_TESS_ERROR8 + 2)) + [
+            G.GLU_INVALID_ENUM, G.GLU_INVALID_VALUE]:
+        assert G.gluErrorString(code) == _LIB.gluErrorString(code), code

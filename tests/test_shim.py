@@ -60,6 +60,20 @@ def test_missing_functions_are_false_stubs_that_name_themselves(shim):
     assert name in opengl_shim.MISSING and glGetError
 
 
+def test_glu_tessellator_is_pyfixedgls(shim):
+    import pyfixedgl.GLU
+    glu = star("OpenGL.GLU")
+    for name in ("gluNewTess", "gluDeleteTess", "gluTessCallback", "gluTessProperty",
+                 "gluGetTessProperty", "gluTessNormal", "gluTessBeginPolygon",
+                 "gluTessBeginContour", "gluTessVertex", "gluTessEndContour", "gluTessEndPolygon",
+                 "gluBeginPolygon", "gluNextContour", "gluEndPolygon", "GLUtesselator"):
+        assert glu[name] is getattr(pyfixedgl.GLU, name), name
+    for name in ("GLU_TESS_VERTEX", "GLU_TESS_COMBINE_DATA", "GLU_TESS_WINDING_ABS_GEQ_TWO",
+                 "GLU_TESS_NEED_COMBINE_CALLBACK", "GLU_BEGIN", "GLU_EDGE_FLAG", "GLU_ERROR"):
+        assert name in glu, name
+    assert "gluNewTess" not in opengl_shim.MISSING
+
+
 def test_helper_and_extension_modules(shim):
     import OpenGL.GLE
     assert [n for n in vars(OpenGL.GLE) if not n.startswith("__")] == []

@@ -1,8 +1,9 @@
-"""pyfixedgl.GLU: libGLU 9.0's matrix helpers and quadrics over a GL namespace.
+"""pyfixedgl.GLU: libGLU 9.0's matrix helpers, quadrics, NURBS and polygon tessellator.
 
 Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types)
-for everything but NURBS, tessellation and mipmaps.  Every drawing or matrix
-function takes an optional ``gl=`` namespace (default ``pyfixedgl.GL``).
+for everything but mipmaps.  Every drawing or matrix function takes an optional
+``gl=`` namespace (default ``pyfixedgl.GL``); the tessellator draws only through the
+callbacks it is given (tess.py).
 """
 from ._constants import *                       # noqa: F401,F403
 from ._constants import GLU_VERSION, GLU_EXTENSIONS
