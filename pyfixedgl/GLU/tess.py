@@ -22,6 +22,7 @@ libGLU reports them.  An exception raised by a callback is printed and the tesse
 goes on, as it does under PyOpenGL's ctypes callbacks.
 """
 import math
+import operator
 import struct
 import sys
 import traceback
@@ -149,40 +150,61 @@ def _splice(a, b):
     b.Onext = aOnext
 
 
+def _link_before(new, nxt):
+    """Insert into a circular doubly-linked list (vertices or faces) before nxt."""
+    prev = nxt.prev
+    new.prev = prev
+    prev.next = new
+    new.next = nxt
+    nxt.prev = new
+
+
+def _unlink(node):
+    node.next.prev = node.prev
+    node.prev.next = node.next
+
+
+def _ring(e0, step):
+    """The half-edges of e0's ring, from e0: around its origin (step Onext) or its left
+    face (step Lnext)."""
+    e = e0
+    while True:
+        yield e
+        e = step(e)
+        if e is e0:
+            return
+
+
+def _origin_ring(e0):
+    return _ring(e0, _ONEXT)
+
+
+def _face_ring(e0):
+    return _ring(e0, _LNEXT)
+
+
+_ONEXT = operator.attrgetter('Onext')
+_LNEXT = operator.attrgetter('Lnext')
+
+
 def _make_vertex(eOrig, vNext):
     """mesh.c MakeVertex: a new vertex before vNext, origin of eOrig's vertex loop."""
     vNew = _Vertex()
-    vPrev = vNext.prev
-    vNew.prev = vPrev
-    vPrev.next = vNew
-    vNew.next = vNext
-    vNext.prev = vNew
+    _link_before(vNew, vNext)
     vNew.anEdge = eOrig
-    e = eOrig
-    while True:
+    for e in _origin_ring(eOrig):
         e.Org = vNew
-        e = e.Onext
-        if e is eOrig:
-            break
 
 
 def _make_face(eOrig, fNext):
     """mesh.c MakeFace: a new face before fNext, left face of eOrig's loop; it inherits
     fNext's inside flag."""
     fNew = _Face()
-    fPrev = fNext.prev
-    fNew.prev = fPrev
-    fPrev.next = fNew
-    fNew.next = fNext
-    fNext.prev = fNew
+    _link_before(fNew, fNext)
     fNew.anEdge = eOrig
     fNew.inside = fNext.inside
-    e = eOrig
-    while True:
+    for e in _face_ring(eOrig):
         e.Lface = fNew
-        e = e.Lnext
-        if e is eOrig:
-            break
 
 
 def _kill_edge(eDel):
@@ -197,30 +219,16 @@ def _kill_edge(eDel):
 
 def _kill_vertex(vDel, newOrg):
     """mesh.c KillVertex."""
-    eStart = e = vDel.anEdge
-    while True:
+    for e in _origin_ring(vDel.anEdge):
         e.Org = newOrg
-        e = e.Onext
-        if e is eStart:
-            break
-    vPrev = vDel.prev
-    vNext = vDel.next
-    vNext.prev = vPrev
-    vPrev.next = vNext
+    _unlink(vDel)
 
 
 def _kill_face(fDel, newLface):
     """mesh.c KillFace."""
-    eStart = e = fDel.anEdge
-    while True:
+    for e in _face_ring(fDel.anEdge):
         e.Lface = newLface
-        e = e.Lnext
-        if e is eStart:
-            break
-    fPrev = fDel.prev
-    fNext = fDel.next
-    fNext.prev = fPrev
-    fPrev.next = fNext
+    _unlink(fDel)
 
 
 def mesh_make_edge(mesh):
@@ -327,11 +335,6 @@ def _vert_leq(u, v):
     return u.s < v.s or (u.s == v.s and u.t <= v.t)
 
 
-def _trans_leq(u, v):
-    """geom.h TransLeq."""
-    return u.t < v.t or (u.t == v.t and u.s <= v.s)
-
-
 def _edge_eval(u, v, w):
     """geom.c __gl_edgeEval: signed t distance of v from the edge uw."""
     gapL = v.s - u.s
@@ -352,26 +355,6 @@ def _edge_sign(u, v, w):
     return 0.0
 
 
-def _trans_eval(u, v, w):
-    """geom.c __gl_transEval: _edge_eval with s and t exchanged."""
-    gapL = v.t - u.t
-    gapR = w.t - v.t
-    if gapL + gapR > 0:
-        if gapL < gapR:
-            return (v.s - u.s) + (u.s - w.s) * (gapL / (gapL + gapR))
-        return (v.s - w.s) + (w.s - u.s) * (gapR / (gapL + gapR))
-    return 0.0
-
-
-def _trans_sign(u, v, w):
-    """geom.c __gl_transSign."""
-    gapL = v.t - u.t
-    gapR = w.t - v.t
-    if gapL + gapR > 0:
-        return (v.s - w.s) * gapL + (v.s - u.s) * gapR
-    return 0.0
-
-
 def _interpolate(a, x, b, y):
     """geom.c RealInterpolate: (b*x + a*y) / (a+b) computed stably, a and b clamped at 0."""
     a = 0 if a < 0 else a
@@ -387,37 +370,47 @@ class _Point:
     __slots__ = ('s', 't', 'coords', 'data')
 
 
-def _intersect_axis(o1, d1, o2, d2, leq, ev, sign, key):
-    """One half of geom.c __gl_edgeIntersect (s with VertLeq/EdgeEval/EdgeSign, or t
-    with the transposed versions): the crossing's coordinate ``key``, and the four
-    vertices in the order the half left them (libGLU's t half starts from the s half's)."""
-    if not leq(o1, d1):
+class _Swapped:
+    """A vertex seen with s and t exchanged: geom.c's Trans* predicates are its VertLeq,
+    EdgeEval and EdgeSign with the coordinates transposed, operation for operation."""
+    __slots__ = ('s', 't')
+
+    def __init__(self, v):
+        self.s = v.t
+        self.t = v.s
+
+
+def _intersect_s(o1, d1, o2, d2):
+    """The s half of geom.c __gl_edgeIntersect: the crossing's s, and the four vertices
+    in the order it left them (libGLU's t half starts from that order)."""
+    if not _vert_leq(o1, d1):
         o1, d1 = d1, o1
-    if not leq(o2, d2):
+    if not _vert_leq(o2, d2):
         o2, d2 = d2, o2
-    if not leq(o1, o2):
+    if not _vert_leq(o1, o2):
         o1, o2 = o2, o1
         d1, d2 = d2, d1
-    if not leq(o2, d1):
-        return (getattr(o2, key) + getattr(d1, key)) / 2, (o1, d1, o2, d2)
-    if leq(d1, d2):
-        z1 = ev(o1, o2, d1)
-        z2 = ev(o2, d1, d2)
+    if not _vert_leq(o2, d1):
+        return (o2.s + d1.s) / 2, (o1, d1, o2, d2)
+    if _vert_leq(d1, d2):
+        z1 = _edge_eval(o1, o2, d1)
+        z2 = _edge_eval(o2, d1, d2)
         far = d1
     else:
-        z1 = sign(o1, o2, d1)
-        z2 = -sign(o1, d2, d1)
+        z1 = _edge_sign(o1, o2, d1)
+        z2 = -_edge_sign(o1, d2, d1)
         far = d2
     if z1 + z2 < 0:
         z1 = -z1
         z2 = -z2
-    return _interpolate(z1, getattr(o2, key), z2, getattr(far, key)), (o1, d1, o2, d2)
+    return _interpolate(z1, o2.s, z2, far.s), (o1, d1, o2, d2)
 
 
 def _edge_intersect(o1, d1, o2, d2, v):
-    """geom.c __gl_edgeIntersect: the crossing of (o1,d1) and (o2,d2) into v.s, v.t."""
-    v.s, order = _intersect_axis(o1, d1, o2, d2, _vert_leq, _edge_eval, _edge_sign, 's')
-    v.t, _ = _intersect_axis(*order, _trans_leq, _trans_eval, _trans_sign, 't')
+    """geom.c __gl_edgeIntersect: the crossing of (o1,d1) and (o2,d2) into v.s, v.t; the
+    t half (TransLeq, TransEval, TransSign) is the s half on transposed vertices."""
+    v.s, order = _intersect_s(o1, d1, o2, d2)
+    v.t = _intersect_s(*[_Swapped(p) for p in order])[0]
 
 
 # ------------------------------------------------------ priority queue (priorityq*.c)
@@ -596,27 +589,22 @@ class _EventQueue:
         while self.size > 0 and self.keys[self.order[self.size - 1]] is None:
             self.size -= 1
 
+    def _heap_first(self):
+        """priorityq.c: whether the next event is the heap's (on a tie it is)."""
+        return self.size == 0 or (self.heap.size != 0
+                                  and _vert_leq(self.heap.minimum(), self._sorted_min()))
+
     def extract_min(self):
-        if self.size == 0:
+        """priorityq.c __gl_pqSortExtractMin."""
+        if self._heap_first():
             return self.heap.extract_min()
         sortMin = self._sorted_min()
-        if self.heap.size != 0:
-            heapMin = self.heap.minimum()
-            if _vert_leq(heapMin, sortMin):
-                return self.heap.extract_min()
         self.size -= 1
         self._trim()
         return sortMin
 
     def minimum(self):
-        if self.size == 0:
-            return self.heap.minimum()
-        sortMin = self._sorted_min()
-        if self.heap.size != 0:
-            heapMin = self.heap.minimum()
-            if _vert_leq(heapMin, sortMin):
-                return heapMin
-        return sortMin
+        return self.heap.minimum() if self._heap_first() else self._sorted_min()
 
     def delete(self, handle):
         if handle >= 0:
@@ -712,11 +700,6 @@ class _Sweep:
             if node.key is None or self._edge_leq(key, node.key):
                 return node
 
-    @staticmethod
-    def _dict_delete(node):
-        node.next.prev = node.prev
-        node.prev.next = node.next
-
     # ------------------------------------------------------------- regions
     def _is_inside(self, n):
         """sweep.c IsWindingInside."""
@@ -734,7 +717,7 @@ class _Sweep:
     def _delete_region(self, reg):
         """sweep.c DeleteRegion."""
         reg.eUp.activeRegion = None
-        self._dict_delete(reg.nodeUp)
+        _unlink(reg.nodeUp)
 
     @staticmethod
     def _fix_upper_edge(reg, newEdge):
@@ -1365,13 +1348,9 @@ def _project_polygon(tess, mesh):
         fHead = mesh.fHead
         f = fHead.next
         while f is not fHead:
-            e = f.anEdge
-            if e.winding > 0:
-                while True:
+            if f.anEdge.winding > 0:
+                for e in _face_ring(f.anEdge):
                     area += (e.Org.s - e.Sym.Org.s) * (e.Org.t + e.Sym.Org.t)
-                    e = e.Lnext
-                    if e is f.anEdge:
-                        break
             f = f.next
         if area < 0:
             v = vHead.next
@@ -1386,25 +1365,33 @@ def _marked(f):
     return not f.inside or f.marked
 
 
+def _add_to_trail(f, trail):
+    """render.c AddToTrail: mark a face for now, to be unmarked by _free_trail."""
+    f.marked = True
+    trail.append(f)
+
+
+def _free_trail(trail):
+    for f in trail:
+        f.marked = False
+
+
 def _maximum_fan(eOrig):
-    """render.c MaximumFan: (size, start edge, renderer)."""
+    """render.c MaximumFan: (size, start edge, is a strip)."""
     trail = []
     size = 0
     e = eOrig
     while not _marked(e.Lface):
-        e.Lface.marked = True
-        trail.append(e.Lface)
+        _add_to_trail(e.Lface, trail)
         size += 1
         e = e.Onext
     e = eOrig
     while not _marked(e.Sym.Lface):
-        e.Sym.Lface.marked = True
-        trail.append(e.Sym.Lface)
+        _add_to_trail(e.Sym.Lface, trail)
         size += 1
         e = e.Sym.Lnext
-    for f in trail:
-        f.marked = False
-    return size, e, _render_fan
+    _free_trail(trail)
+    return size, e, False
 
 
 def _maximum_strip(eOrig):
@@ -1413,27 +1400,23 @@ def _maximum_strip(eOrig):
     headSize = tailSize = 0
     e = eOrig
     while not _marked(e.Lface):
-        e.Lface.marked = True
-        trail.append(e.Lface)
+        _add_to_trail(e.Lface, trail)
         tailSize += 1
         e = e.Lnext.Sym
         if _marked(e.Lface):
             break
-        e.Lface.marked = True
-        trail.append(e.Lface)
+        _add_to_trail(e.Lface, trail)
         tailSize += 1
         e = e.Onext
     eTail = e
     e = eOrig
     while not _marked(e.Sym.Lface):
-        e.Sym.Lface.marked = True
-        trail.append(e.Sym.Lface)
+        _add_to_trail(e.Sym.Lface, trail)
         headSize += 1
         e = e.Sym.Lnext
         if _marked(e.Sym.Lface):
             break
-        e.Sym.Lface.marked = True
-        trail.append(e.Sym.Lface)
+        _add_to_trail(e.Sym.Lface, trail)
         headSize += 1
         e = e.Sym.Onext.Sym
     eHead = e
@@ -1445,35 +1428,23 @@ def _maximum_strip(eOrig):
     else:
         size -= 1
         start = eHead.Onext
-    for f in trail:
-        f.marked = False
-    return size, start, _render_strip
+    _free_trail(trail)
+    return size, start, True
 
 
-def _render_fan(tess, e, size):
-    """render.c RenderFan."""
-    tess._begin(GL_TRIANGLE_FAN)
+def _render_group(tess, e, strip):
+    """render.c RenderFan / RenderStrip: the fan around e->Org, or the strip, from e."""
+    tess._begin(GL_TRIANGLE_STRIP if strip else GL_TRIANGLE_FAN)
     tess._vertex(e.Org.data)
     tess._vertex(e.Sym.Org.data)
     while not _marked(e.Lface):
         e.Lface.marked = True
-        e = e.Onext
-        tess._vertex(e.Sym.Org.data)
-    tess._end()
-
-
-def _render_strip(tess, e, size):
-    """render.c RenderStrip."""
-    tess._begin(GL_TRIANGLE_STRIP)
-    tess._vertex(e.Org.data)
-    tess._vertex(e.Sym.Org.data)
-    while not _marked(e.Lface):
-        e.Lface.marked = True
-        e = e.Lnext.Sym
-        tess._vertex(e.Org.data)
-        if _marked(e.Lface):
-            break
-        e.Lface.marked = True
+        if strip:
+            e = e.Lnext.Sym
+            tess._vertex(e.Org.data)
+            if _marked(e.Lface):
+                break
+            e.Lface.marked = True
         e = e.Onext
         tess._vertex(e.Sym.Org.data)
     tess._end()
@@ -1500,29 +1471,25 @@ def _render_mesh(tess, mesh):
                               _maximum_strip(e.Lnext), _maximum_strip(e.Onext.Sym)):
                     if group[0] > best[0]:
                         best = group
-            size, start, render = best
-            if render is None:
+            size, start, strip = best
+            if strip is None:
                 start.Lface.marked = True
                 lonely.append(start.Lface)
             else:
-                render(tess, start, size)
+                _render_group(tess, start, strip)
         f = f.next
     if lonely:
         # RenderLonelyTriangles walks libGLU's trail stack: the last added comes first
         tess._begin(GL_TRIANGLES)
         edgeState = -1
         for f in reversed(lonely):
-            e = f.anEdge
-            while True:
+            for e in _face_ring(f.anEdge):
                 if tess._flag_boundary:
                     newState = 0 if e.Sym.Lface.inside else 1
                     if edgeState != newState:
                         edgeState = newState
                         tess._edge_flag(edgeState)
                 tess._vertex(e.Org.data)
-                e = e.Lnext
-                if e is f.anEdge:
-                    break
         tess._end()
 
 
@@ -1533,12 +1500,8 @@ def _render_boundary(tess, mesh):
     while f is not fHead:
         if f.inside:
             tess._begin(GL_LINE_LOOP)
-            e = f.anEdge
-            while True:
+            for e in _face_ring(f.anEdge):
                 tess._vertex(e.Org.data)
-                e = e.Lnext
-                if e is f.anEdge:
-                    break
             tess._end()
         f = f.next
 
