@@ -10,6 +10,7 @@ polygon data each data callback saw -- and the two streams must be identical.
 import ctypes
 import math
 import random
+import sys
 
 import pytest
 
@@ -584,6 +585,10 @@ def test_callback_exceptions_are_printed_and_ignored(capsys):
     G.gluEndPolygon(tess)
     assert seen == [0, 1, 2, 3, 'end']
     assert 'boom' in capsys.readouterr().err
+    # sys.exit() in an error callback does not end the program under PyOpenGL either
+    G.gluTessCallback(tess, G.GLU_TESS_ERROR, lambda code: sys.exit(1))
+    G.gluTessEndPolygon(tess)
+    assert 'SystemExit' in capsys.readouterr().err
 
 
 def test_gl_functions_as_callbacks():

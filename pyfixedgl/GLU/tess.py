@@ -19,7 +19,7 @@ float64 array of 3, ``vertex_data`` a list of 4 (None where libGLU passes NULL) 
 ``weights`` a float32 array of 4, and returns the new vertex's data;
 ``gluGetTessProperty(tess, which)`` returns a float.  Errors go to the error callback as
 libGLU reports them.  An exception raised by a callback is printed and the tessellation
-goes on, as it does under PyOpenGL's ctypes callbacks.
+goes on, as it does under PyOpenGL's ctypes callbacks (sys.exit() in a callback included).
 """
 import math
 import operator
@@ -1585,6 +1585,11 @@ def _render_cache(tess):
 
 # ------------------------------------------------------------- the tessellator (tess.c)
 
+# ctypes prints and drops whatever a callback raises, sys.exit() included (only Ctrl-C is
+# let through here)
+_SWALLOWED = (Exception, SystemExit)
+
+
 def _report(fn):
     """Print a callback's exception and go on, as a ctypes callback does under PyOpenGL."""
     print(f"Exception ignored on calling ctypes callback function: {fn!r}", file=sys.stderr)
@@ -1645,7 +1650,7 @@ class GLUtesselator:
                 return _NULL
         try:
             return fn(*args)
-        except Exception:
+        except _SWALLOWED:
             _report(fn)
             return _NULL
 
@@ -1674,7 +1679,7 @@ class GLUtesselator:
                 return
         try:
             fn(*args)
-        except Exception:
+        except _SWALLOWED:
             _report(fn)
 
     def _combine(self, coords, data, weights):
@@ -1691,7 +1696,7 @@ class GLUtesselator:
         try:
             return fn(np.array(coords, dtype=np.float64), [_null_to_none(d) for d in data],
                       np.array(weights, dtype=np.float32), *extra)
-        except Exception:
+        except _SWALLOWED:
             _report(fn)
             return _NULL
 
