@@ -336,6 +336,18 @@ def test_large_single_contour_leaves_the_cache():
 
 
 @needs_libglu
+@pytest.mark.parametrize('scale', [1e151, 1e149, 1e-300, 3.5e-323])
+def test_coordinate_extremes(scale):
+    # near and past GLU_TESS_MAX_COORD (clamped, with GLU_TESS_COORD_TOO_LARGE), and tiny
+    # or subnormal coordinates
+    rng = random.Random(int(math.log10(scale)))
+    for _ in range(15):
+        contours = [[(rng.uniform(-1, 1) * scale, rng.uniform(-1, 1) * scale)
+                     for _ in range(rng.randint(3, 8))] for _ in range(rng.randint(1, 3))]
+        check(polygon(contours, rng.choice(RULES)))
+
+
+@needs_libglu
 def test_tolerance_property_and_get():
     script = [('get', G.GLU_TESS_TOLERANCE), ('get', G.GLU_TESS_WINDING_RULE),
               ('get', G.GLU_TESS_BOUNDARY_ONLY), ('get', 12345),
@@ -355,6 +367,7 @@ def test_property_errors():
               ('property', G.GLU_TESS_WINDING_RULE, -1.0),
               ('property', G.GLU_TESS_WINDING_RULE, 2.0 ** 32 + G.GLU_TESS_WINDING_ODD),
               ('property', G.GLU_TESS_WINDING_RULE, float('inf')),
+              ('property', G.GLU_TESS_WINDING_RULE, float('nan')),
               ('get', G.GLU_TESS_BOUNDARY_ONLY), ('get', G.GLU_TESS_WINDING_RULE),
               # an integral value that is no rule falls through to GLU_TESS_BOUNDARY_ONLY
               ('property', G.GLU_TESS_WINDING_RULE, 5.0), ('get', G.GLU_TESS_BOUNDARY_ONLY),
