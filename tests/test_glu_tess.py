@@ -21,7 +21,18 @@ try:
     _LIB = ctypes.CDLL('libGLU.so.1')
 except OSError:                                   # pragma: no cover
     _LIB = None
-needs_libglu = pytest.mark.skipif(_LIB is None, reason='libGLU.so.1 not installed')
+
+
+def needs_libglu(test):
+    """The reference comparisons fail (not skip) without libGLU, naming the package."""
+    import functools
+
+    @functools.wraps(test)
+    def run(*args, **kwargs):
+        if _LIB is None:
+            pytest.fail('libGLU.so.1 is missing: apt-get install libglu1-mesa', pytrace=False)
+        return test(*args, **kwargs)
+    return run
 
 POLY = 777          # the polygon-data pointer given to gluTessBeginPolygon on the C side
 FIRST_NEW = 10000   # ids the combine callbacks hand out
