@@ -24,6 +24,8 @@ GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD = 100203, 100204, 
 GLU_U_STEP, GLU_V_STEP = 100206, 100207
 GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH, GLU_DOMAIN_DISTANCE = 100240, 100241, 100217
 GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP1_VERTEX_3 = 0x0DB7, 0x0DB8, 0x0D97
+GLU_PARAMETRIC_TOLERANCE, GLU_PARAMETRIC_ERROR = 100202, 100216
+GLU_OBJECT_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH = 100208, 100209
 
 # -- geometry -----------------------------------------------------------------------------
 HILL = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
@@ -78,7 +80,33 @@ CASES = {
     'torus-domain-4x6': _surf(TORUS_VIEW, TORUS, CIRCLE_K, CIRCLE_K, GL_MAP2_VERTEX_4,
                               [(GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE), (GLU_U_STEP, 4),
                                (GLU_V_STEP, 6)]),
+    # GLU_PARAMETRIC_ERROR: steps from the second partials (patch.cc), the parametric tolerance
+    'hill-parametric-default': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                     [(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR)]),
+    'hill-parametric-tol2': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                  [(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR),
+                                   (GLU_PARAMETRIC_TOLERANCE, 2.0)]),
+    'hill-parametric-tol25': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                   [(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR),
+                                    (GLU_PARAMETRIC_TOLERANCE, 25.0)]),
+    'bspline-parametric': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
+                                [(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR),
+                                 (GLU_PARAMETRIC_TOLERANCE, 1.0)]),
+    'torus-parametric': _surf(TORUS_VIEW, TORUS, CIRCLE_K, CIRCLE_K, GL_MAP2_VERTEX_4,
+                              [(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR)]),
+    'hill-object-parametric': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                    [(GLU_SAMPLING_METHOD, GLU_OBJECT_PARAMETRIC_ERROR),
+                                     (GLU_PARAMETRIC_TOLERANCE, 0.02)]),
+    'hill-object-path-length': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                     [(GLU_SAMPLING_METHOD, GLU_OBJECT_PATH_LENGTH),
+                                      (GLU_SAMPLING_TOLERANCE, 1.0)]),
     'curve-default': _curve([]),
+    'curve-parametric': _curve([(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR)]),
+    'curve-parametric-tol2': _curve([(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR),
+                                     (GLU_SAMPLING_TOLERANCE, 2.0)]),
+    # the object-space methods sample a curve at the fixed rate (curve.cc)
+    'curve-object-path-length': _curve([(GLU_SAMPLING_METHOD, GLU_OBJECT_PATH_LENGTH),
+                                        (GLU_U_STEP, 7)]),
     'curve-tol5': _curve([(GLU_SAMPLING_TOLERANCE, 5.0)]),
     'curve-subdivided': _curve([(GLU_SAMPLING_TOLERANCE, 0.5)]),
 }

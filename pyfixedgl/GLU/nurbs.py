@@ -586,6 +586,8 @@ def _velocity2(tmp, spartial, tpartial, srange, trange, side):
     for s in range(ncols - 1, ncols - 1 - tpartial, -1):
         fac = fac * (f32(s) * invt)
     dist = [ZERO32, ZERO32]
+    if side < 0:            # (side -1: no side maxima wanted)
+        return fac * np.sqrt(best), None
     if side == 0:
         for i in range(rows):
             if mag[i, 0] > dist[0]:
@@ -668,8 +670,7 @@ def _patch_steps(nurb, quilt, cpts, srange, trange):
             if method in (GLU_PATH_LENGTH, GLU_OBJECT_PATH_LENGTH):
                 _path_length(ps, pt, tmp, t1, srange, trange)
             else:
-                nurb._unsupported('GLU_PARAMETRIC_ERROR sampling is not implemented')
-                _path_length(ps, pt, tmp, t1, srange, trange)
+                _parametric_error(ps, pt, tmp, nurb.parametric_tolerance, srange, trange)
     ps.needs = ps.step < ps.minstep
     pt.needs = pt.step < pt.minstep
     return ps, pt
@@ -700,6 +701,63 @@ def _path_length(ps, pt, tmp, t1, srange, trange):
     else:
         ps.single()
         pt.single()
+
+
+def _parametric_error(ps, pt, tmp, t2, srange, trange):
+    """Patch::getstepsize for GLU_PARAMETRIC_ERROR / GLU_OBJECT_PARAMETRIC_ERROR (patch.cc):
+    steps from the second partials so that the tessellation stays within ``t2``
+    (GLU_PARAMETRIC_TOLERANCE) of the surface.  REAL is float, but the literals 2.0, 4.0
+    and 8.0 are double in C: those subexpressions are computed in double and rounded to
+    float where they are stored or passed to sqrtf."""
+    ss, ssv = _velocity2(tmp, 2, 0, srange, trange, 0)
+    st, _ = _velocity2(tmp, 1, 1, srange, trange, -1)
+    tt, ttv = _velocity2(tmp, 0, 2, srange, trange, 1)
+    ss, st, tt = abs(ss), abs(st), abs(tt)
+    d2 = np.float64(t2) * 2.0
+
+    def cutoff(rng):
+        return f32(d2 / np.float64(rng * rng))
+
+    def side(v, cut, rng):
+        return np.sqrt(f32(d2 / np.float64(v))) if v > cut else rng
+
+    def clamp(d, rng):
+        return d if d < rng else rng
+
+    def quadratic_root(x, v):        # (sqrtf(x*x + 8.0*t2*v) - x) / v
+        return (np.sqrt(f32(np.float64(x * x) + np.float64(t2) * 8.0 * np.float64(v))) - x) / v
+
+    with np.errstate(divide='ignore', invalid='ignore', over='ignore'):
+        if ss != 0.0 and tt != 0.0:
+            ttq, ssq = np.sqrt(ss), np.sqrt(tt)
+            four_t2 = f32(4.0) * t2
+            ds = np.sqrt(four_t2 * ttq / (ss * ttq + st * ssq))
+            dt = np.sqrt(four_t2 * ssq / (tt * ssq + st * ttq))
+            ps.step = clamp(ds, srange)
+            sc = cutoff(srange)
+            ps.side0, ps.side1 = side(ssv[0], sc, srange), side(ssv[1], sc, srange)
+            pt.step = clamp(dt, trange)
+            tc = cutoff(trange)
+            pt.side0, pt.side1 = side(ttv[0], tc, trange), side(ttv[1], tc, trange)
+        elif ss != 0.0:
+            ps.step = clamp(quadratic_root(trange * st, ss), srange)
+            sc = cutoff(srange)
+            ps.side0, ps.side1 = side(ssv[0], sc, srange), side(ssv[1], sc, srange)
+            pt.single()
+        elif tt != 0.0:
+            ps.single()
+            tc = cutoff(trange)
+            pt.step = clamp(quadratic_root(srange * st, tt), trange)
+            pt.side0, pt.side1 = side(ttv[0], tc, trange), side(ttv[1], tc, trange)
+        elif np.float64(t2) * 4.0 > np.float64(st * srange * trange):
+            ps.single()
+            pt.single()
+        else:
+            area = f32(np.float64(t2) * 4.0 / np.float64(st))
+            ps.step = clamp(np.sqrt(area * srange / trange), srange)
+            ps.side0 = ps.side1 = srange
+            pt.step = clamp(np.sqrt(area * trange / srange), trange)
+            pt.side0 = pt.side1 = trange
 
 
 # ----------------------------------------------------------------------------- surfaces
@@ -1039,11 +1097,21 @@ def _curve_steps(nurb, quilt, spts, rng):
         if tmp is None:
             step, minstep = setstep(maxrate)
         else:
-            d = _velocity1(tmp, 1, rng)
-            step = f32(nurb.tolerance / d) if d > 0.0 else rng
+            # curve.cc: only the screen-space methods measure the curve; the object-space
+            # ones take the fixed rate (isParametricDistanceSampling and
+            # isPathLengthSampling are false for them)
             minstep = f32(rng / maxrate) if maxrate > 0.0 else ZERO32
-            if method not in (GLU_PATH_LENGTH, GLU_OBJECT_PATH_LENGTH):
-                nurb._unsupported('GLU_PARAMETRIC_ERROR sampling is not implemented')
+            if method == GLU_PARAMETRIC_ERROR:
+                # sqrtf(8.0 * t / d), t the *sampling* tolerance (N_PIXEL_TOLERANCE)
+                d = _velocity1(tmp, 2, rng)
+                with np.errstate(divide='ignore', invalid='ignore'):
+                    step = np.sqrt(f32(np.float64(nurb.tolerance) * 8.0 / np.float64(d))) \
+                        if d > 0.0 else rng
+            elif method == GLU_PATH_LENGTH:
+                d = _velocity1(tmp, 1, rng)
+                step = f32(nurb.tolerance / d) if d > 0.0 else rng
+            else:
+                step, minstep = setstep(maxrate)
     if step < minstep:
         step = f32(ZERO32 * minstep)    # Curve::clamp with clampfactor 0
     return step, step < minstep
