@@ -26,6 +26,7 @@ GLU_OUTLINE_POLYGON, GLU_OUTLINE_PATCH, GLU_DOMAIN_DISTANCE = 100240, 100241, 10
 GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP1_VERTEX_3 = 0x0DB7, 0x0DB8, 0x0D97
 GLU_PARAMETRIC_TOLERANCE, GLU_PARAMETRIC_ERROR = 100202, 100216
 GLU_OBJECT_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH = 100208, 100209
+GLU_CULLING = 100201
 
 # -- geometry -----------------------------------------------------------------------------
 HILL = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
@@ -52,9 +53,9 @@ def _surf(view, ctl, sk, tk, type_, props):
     return dict(view, kind='surface', ctl=ctl, sk=sk, tk=tk, type=type_, props=props)
 
 
-def _curve(props):
+def _curve(props, **view):
     return dict(CURVE_VIEW, kind='curve', ctl=CURVE, sk=CURVE_K, type=GL_MAP1_VERTEX_3,
-                props=props)
+                props=props, **view)
 
 
 SUBDIVISION = ('libGLU splits this patch (path-length step below range/GLU_U_STEP) and '
@@ -100,6 +101,15 @@ CASES = {
     'hill-object-path-length': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
                                      [(GLU_SAMPLING_METHOD, GLU_OBJECT_PATH_LENGTH),
                                       (GLU_SAMPLING_TOLERANCE, 1.0)]),
+    # GLU_CULLING: patches / curve pieces wholly outside one clip plane are not drawn
+    # (partly off-screen here: culling must drop only what cannot show)
+    'bspline-culling-shifted': _surf(dict(HILL_VIEW, shift=2.2), NET, NET_SK, NET_TK,
+                                     GL_MAP2_VERTEX_3, [(GLU_CULLING, 1.0),
+                                                        (GLU_SAMPLING_TOLERANCE, 25.0)]),
+    'torus-culling-shifted': _surf(dict(TORUS_VIEW, shift=-2.5), TORUS, CIRCLE_K, CIRCLE_K,
+                                   GL_MAP2_VERTEX_4, [(GLU_CULLING, 1.0)]),
+    'curve-culling-shifted': _curve([(GLU_CULLING, 1.0), (GLU_SAMPLING_TOLERANCE, 0.5)],
+                                    shift=-2.3),
     'curve-default': _curve([]),
     'curve-parametric': _curve([(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR)]),
     'curve-parametric-tol2': _curve([(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR),
@@ -125,7 +135,7 @@ def draw(GL, glu, case, gl_arg):
     glu.gluPerspective(45.0, w / h, 3.0, 8.0)
     GL.glMatrixMode(GL.GL_MODELVIEW)
     GL.glLoadIdentity()
-    GL.glTranslatef(0.0, 0.0, -5.0)
+    GL.glTranslatef(case.get('shift', 0.0), 0.0, -5.0)
     GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
     GL.glScalef(case['scale'], case['scale'], case['scale'])
     GL.glEnable(GL.GL_DEPTH_TEST)
@@ -225,6 +235,44 @@ def test_pyfixedgl_matches_libglu_on_mesa(mesa, name):
     exact, over1 = _stats(mesa[f'real:{name}'], image)
     assert exact >= EXACT_MIN_PCT and over1 <= OVER_1_MAX_PCT, \
         f'{exact:.3f} % exact, {over1:.3f} % off by > 1 LSB'
+
+
+class _CountingGL:
+    """pyfixedgl.GL, counting the evaluator calls that draw (glEvalMesh*, glEvalCoord*)."""
+
+    def __init__(self):
+        import pyfixedgl.GL as GL
+        self._gl, self.evals = GL, 0
+
+    def __getattr__(self, name):
+        fn = getattr(self._gl, name)
+        if not name.startswith('glEval'):
+            return fn
+
+        def counted(*args):
+            self.evals += 1
+            return fn(*args)
+        return counted
+
+
+@pytest.mark.parametrize('name', ['bspline-culling-shifted', 'torus-culling-shifted',
+                                  'curve-culling-shifted'])
+def test_culling_drops_what_is_outside(name):
+    """With GLU_CULLING the off-screen pieces make no evaluator calls (the pixels are
+    checked against libGLU above); moved wholly off-screen nothing is evaluated."""
+    import pyfixedgl
+    import pyfixedgl.GLU as GLU
+
+    def evals(case):
+        pyfixedgl.Context(*case['size'])
+        gl = _CountingGL()
+        draw(gl, GLU, case, gl)
+        return gl.evals
+
+    case = CASES[name]
+    unculled = dict(case, props=[p for p in case['props'] if p[0] != GLU_CULLING])
+    assert 0 < evals(case) < evals(unculled)
+    assert evals(dict(case, shift=40.0)) == 0 < evals(dict(unculled, shift=40.0))
 
 
 def test_properties_and_errors():

@@ -30,10 +30,14 @@ What libGLU does, and so what this module does, in GLU_NURBS_RENDERER mode:
 REAL is float in libnurbs, so all of this is float32 arithmetic in the same
 order (numpy float32 scalars); the values that reach GL are the same floats.
 
+Sampling: GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE and the
+object-space methods; GLU_CULLING drops the surface, patches and curve pieces whose
+control points are all outside one clip plane, as libGLU does.
+
 Not reproduced (see gluNurbsUnsupported): trimming curves (gluBeginTrim ...
-gluEndTrim are accepted and the trim is ignored), surfaces whose path-length
-sampling asks for subdivision (step below range/GLU_U_STEP), culling, and the
-GLU_NURBS_TESSELLATOR callback mode.  Those still draw, tessellated as if no
+gluEndTrim are accepted and the trim is ignored), surfaces whose sampling asks for
+subdivision (step below range/GLU_U_STEP), and the GLU_NURBS_TESSELLATOR callback
+mode.  Those still draw, tessellated as if no
 subdivision were needed, and set ``nurb.unsupported`` to the reason.
 """
 import numpy as np
@@ -487,6 +491,12 @@ class _Quilt:
                 return j
         return 0
 
+    def all_patches(self):
+        """The control points of every Bezier segment/patch together (Quilt::isCulled)."""
+        sl = tuple(slice(sp.postoffset, sp.postoffset + (len(sp.breakpoints) - 1) * sp.order)
+                   for sp in self.specs)
+        return self.pts[sl]
+
     def patch(self, js):
         """Control points of Bezier segment/patch ``js`` (one index per direction)."""
         sl = tuple(slice(sp.postoffset + j * sp.order, sp.postoffset + (j + 1) * sp.order)
@@ -539,6 +549,37 @@ def _xform(mat, p, rational):
         acc = x * mat[0, j] + y * mat[1, j] + z * mat[2, j]
         out[j] = acc + (w * mat[3, j] if rational else mat[3, j])
     return out
+
+
+def _clipbits(p):
+    """Mapdesc::clipbits: one bit per clip plane that the transformed point (x, y, z, w) is
+    inside of (-w <= x, x <= w, ... for w > 0; the other way round for w < 0; all for w = 0)."""
+    x, y, z, w = p[0], p[1], p[2], p[3]
+    if w == 0.0:
+        return 0x3F
+    lo, hi = (-w, w) if w > 0.0 else (w, -w)
+    return ((x >= lo) | (x <= hi) << 1 | (y >= lo) << 2 | (y <= hi) << 3
+            | (z >= lo) << 4 | (z <= hi) << 5)
+
+
+def _culled(nurb, q, pts):
+    """GLU_CULLING (Mapdesc::cullCheck / xformAndCullCheck): True when the control points
+    ``pts`` of quilt ``q`` taken by the culling matrix are all outside one clip plane
+    (CULL_TRIVIAL_REJECT; by the convex hull, nothing of the map can be visible).  Only
+    the vertex maps are culled (gluNurbsProperty sets N_CULLING on those)."""
+    if not nurb.culling or q.type not in _SAMPLED:
+        return False
+    return _rejected(_xform(nurb.cmat, p, q.rational) for p in pts.reshape(-1, pts.shape[-1]))
+
+
+def _rejected(cull_points):
+    """CULL_TRIVIAL_REJECT for points already taken by the culling matrix."""
+    inside_some = 0
+    for p in cull_points:
+        inside_some |= int(_clipbits(p))
+        if inside_some == 0x3F:
+            return False
+    return True
 
 
 def _sign(x):
@@ -1001,8 +1042,8 @@ def _draw_surface(nurb, surfaces, gl):
         quilts.insert(0, _to_bezier([sknots, tknots], [sorder, torder], ctl, type_))
     if not quilts:
         return
-    if nurb.culling:
-        nurb._unsupported('GLU_CULLING is not implemented (nothing is culled)')
+    if any(_culled(nurb, q, q.all_patches()) for q in quilts):
+        return        # Subdivider::drawSurfaces: the whole surface, before any GL call
     s_lo, s_hi, sb = _range(quilts, 0)
     t_lo, t_hi, tb = _range(quilts, 1)
     optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH
@@ -1040,6 +1081,8 @@ def _draw_surface(nurb, surfaces, gl):
 
 
 def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode):
+    if any(_culled(nurb, q, cp) for q, cp in patches):
+        return        # Subdivider::samplingSplit: Patchlist::cullCheck (the maps are loaded)
     ps, pt = _Spec(srange), _Spec(trange)
     need = False
     for q, cp in patches:
@@ -1118,9 +1161,11 @@ def _curve_steps(nurb, quilt, spts, rng):
 
 
 def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
+    if any(cpts is not None and _rejected(cpts) for _, _, cpts in curves):
+        return        # Subdivider::samplingSplit: Curvelist::cullCheck, at every level
     rng = f32(r1 - r0)
     step, need = rng, False
-    for q, spts in curves:
+    for q, spts, _ in curves:
         st, nd = _curve_steps(nurb, q, spts, rng)
         step = min(step, st, key=float)
         if nd:
@@ -1130,14 +1175,12 @@ def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
         mid = f32((r0 + r1) * f32(0.5))
         d = f32(f32(mid - r0) / rng)
         lower, upper = [], []
-        for q, spts in curves:
-            if spts is None:
-                lower.append((q, None))
-                upper.append((q, None))
-            else:
-                lo, up = _subdivide1(spts, d)
-                lower.append((q, lo))
-                upper.append((q, up))
+        for q, spts, cpts in curves:
+            # Curve::Curve(upper, value, lower): both point sets are split at d
+            (slo, sup), (clo, cup) = ((None, None) if pts is None else _subdivide1(pts, d)
+                                      for pts in (spts, cpts))
+            lower.append((q, slo, clo))
+            upper.append((q, sup, cup))
         _curve_split(nurb, out_gl, lower, r0, mid, subdivisions - 1)
         _curve_split(nurb, out_gl, upper, mid, r1, subdivisions - 1)
         return
@@ -1171,6 +1214,9 @@ def _draw_curve(nurb, curves, gl):
             spts = None
             if q.type in _SAMPLED:
                 spts = np.stack([_xform(nurb.smat, p, q.rational) for p in cp])
-            segs.append((q, spts))
+            cpts = None      # Curve::Curve: the culling image of the control points
+            if nurb.culling and q.type in _SAMPLED:
+                cpts = np.stack([_xform(nurb.cmat, p, q.rational) for p in cp])
+            segs.append((q, spts, cpts))
         _curve_split(nurb, gl, segs, a, b, MAX_SUBDIVISIONS)
     gl.glPopAttrib()
