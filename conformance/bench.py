@@ -285,6 +285,9 @@ def _env(backend, numba_cache=None):
     env = dict(os.environ)
     env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
     env.pop("GALLIUM_DRIVER", None)
+    # a user's Python keeps compiled bytecode: so do the timed processes (a sandbox
+    # that forbids it would add half a second of recompiling sources to every start)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     if backend in ("llvmpipe", "softpipe"):
         env["PYOPENGL_PLATFORM"] = "osmesa"
         if backend == "softpipe":

@@ -7,6 +7,7 @@
     ctx.save("out.png")                     # or ctx.pixels() -> (h, w, 4) uint8, top row first
 """
 from . import _vector_width  # noqa: F401  (before Numba is imported)
+from . import _numba_blas  # noqa: F401  (before a kernel is loaded: no SciPy import)
 from .context import Context, current
 from .errors import GLError
 

@@ -414,3 +414,28 @@ def test_demo_frame_matches_mesa(tmp_path, teapots):
     diff = np.abs(mesa.astype(int) - ours.astype(int)).max(axis=2)
     assert (diff == 0).mean() >= 0.999 and diff.max() <= 1, (
         f"exact {(diff == 0).mean():.4%}, max {diff.max()} LSB")
+
+
+def test_start_up_does_not_import_scipy():
+    """pyfixedgl/_numba_blas.py: loading cached kernels does not drag in SciPy (Numba's
+    BLAS check; 0.8 s of every start where SciPy is installed), and a program can still
+    import SciPy afterwards."""
+    code = textwrap.dedent("""
+        import importlib.util, sys
+        import pyfixedgl, pyfixedgl.GL as gl
+        pyfixedgl.Context(8, 8)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for v in ((-1, -1), (1, -1), (0, 1)):
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        gl.glFinish()
+        assert "numba.np.arraymath" in sys.modules
+        assert "scipy" not in sys.modules, "SciPy was imported"
+        if importlib.util.find_spec("scipy") is not None:
+            import scipy.linalg
+            assert scipy.linalg.inv([[2.0]])[0][0] == 0.5
+        print("ok")
+    """)
+    p = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                       timeout=300)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr
