@@ -275,6 +275,94 @@ def test_culling_drops_what_is_outside(name):
     assert evals(dict(case, shift=40.0)) == 0 < evals(dict(unculled, shift=40.0))
 
 
+# -- culling decisions against libGLU's own ------------------------------------------------
+# Culling never changes pixels (what it drops is outside the view), so the decisions are
+# compared directly: libGLU in GLU_NURBS_TESSELLATOR mode (through ctypes, no GL context
+# needed with the sampling matrices loaded by hand) calls GLU_NURBS_BEGIN once per curve
+# piece it evaluates; pyfixedgl makes one glEvalMesh1 per piece.
+_PERSPECTIVE_F = 1.0 / math.tan(math.radians(22.5))
+CULL_PROJ = [_PERSPECTIVE_F, 0, 0, 0, 0, _PERSPECTIVE_F, 0, 0, 0, 0, -11.0 / 5.0, -1, 0, 0,
+             -48.0 / 5.0, 0]                               # gluPerspective(45, 1, 3, 8)
+CULL_MODEL = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -5, 1]
+CULL_VIEW = [0, 0, 200, 200]
+
+
+def _libglu():
+    import ctypes
+    try:
+        lib = ctypes.CDLL('libGLU.so.1')
+    except OSError:
+        pytest.fail('libGLU.so.1 not found: apt-get install libglu1-mesa', pytrace=False)
+    P, F, I = ctypes.c_void_p, ctypes.POINTER(ctypes.c_float), ctypes.POINTER(ctypes.c_int)
+    lib.gluNewNurbsRenderer.restype = P
+    lib.gluNurbsProperty.argtypes = [P, ctypes.c_uint, ctypes.c_float]
+    lib.gluNurbsCallback.argtypes = [P, ctypes.c_uint, P]
+    lib.gluLoadSamplingMatrices.argtypes = [P, F, F, I]
+    lib.gluBeginCurve.argtypes = lib.gluEndCurve.argtypes = lib.gluDeleteNurbsRenderer.argtypes = [P]
+    lib.gluNurbsCurve.argtypes = [P, ctypes.c_int, F, ctypes.c_int, F, ctypes.c_int, ctypes.c_uint]
+    return ctypes, lib
+
+
+def _libglu_pieces(ctypes, lib, knots, ctl, order, props):
+    floats = lambda a: np.ascontiguousarray(a, np.float32).ctypes.data_as(ctypes.POINTER(ctypes.c_float))
+    n = lib.gluNewNurbsRenderer()
+    pieces = [0]
+    callbacks = (ctypes.CFUNCTYPE(None, ctypes.c_uint)(lambda mode: pieces.__setitem__(0, pieces[0] + 1)),
+                 ctypes.CFUNCTYPE(None, ctypes.POINTER(ctypes.c_float))(lambda v: None),
+                 ctypes.CFUNCTYPE(None)(lambda: None))
+    lib.gluNurbsProperty(n, 100160, 100161.0)          # GLU_NURBS_MODE: GLU_NURBS_TESSELLATOR
+    lib.gluNurbsProperty(n, 100200, 0.0)               # GLU_AUTO_LOAD_MATRIX off
+    for prop, value in props:
+        lib.gluNurbsProperty(n, prop, value)
+    for which, cb in zip((100164, 100165, 100169), callbacks):   # BEGIN, VERTEX, END
+        lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
+    view = np.asarray(CULL_VIEW, np.int32)
+    lib.gluLoadSamplingMatrices(n, floats(CULL_MODEL), floats(CULL_PROJ),
+                                view.ctypes.data_as(ctypes.POINTER(ctypes.c_int)))
+    lib.gluBeginCurve(n)
+    lib.gluNurbsCurve(n, len(knots), floats(knots), 3, floats(ctl), order, GL_MAP1_VERTEX_3)
+    lib.gluEndCurve(n)
+    lib.gluDeleteNurbsRenderer(n)
+    return pieces[0]
+
+
+def _our_pieces(knots, ctl, props):
+    import pyfixedgl
+    import pyfixedgl.GLU as GLU
+    pyfixedgl.Context(8, 8)
+    gl = _CountingGL()
+    n = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(n, GLU.GLU_AUTO_LOAD_MATRIX, 0.0)
+    for prop, value in props:
+        GLU.gluNurbsProperty(n, prop, value)
+    GLU.gluLoadSamplingMatrices(n, CULL_MODEL, CULL_PROJ, CULL_VIEW)
+    GLU.gluBeginCurve(n)
+    GLU.gluNurbsCurve(n, knots, np.asarray(ctl, np.float32), GL_MAP1_VERTEX_3)
+    GLU.gluEndCurve(n, gl)
+    return gl.evals
+
+
+def test_culling_decisions_match_libglu():
+    """Random curves of order 2-4, one to three pieces, around and behind the eye (clip w
+    of either sign), at sampling tolerances that do and do not subdivide: the pieces
+    evaluated with GLU_CULLING on are libGLU's, piece for piece in number."""
+    ctypes, lib = _libglu()
+    rng = np.random.default_rng(3)
+    culled_some = 0
+    for _ in range(300):
+        order, nseg = int(rng.integers(2, 5)), int(rng.integers(1, 4))
+        ncp = order + nseg - 1
+        knots = [0.0] * order + sorted(rng.uniform(0, 1, nseg - 1).round(3).tolist()) + [1.0] * order
+        ctl = np.column_stack([rng.uniform(-9, 9, ncp), rng.uniform(-9, 9, ncp),
+                               rng.uniform(-12, 12, ncp)])
+        tol = (GLU_SAMPLING_TOLERANCE, float(rng.choice([0.5, 5.0, 50.0])))
+        props = [(GLU_CULLING, 1.0), tol]
+        theirs = _libglu_pieces(ctypes, lib, knots, ctl, order, props)
+        assert _our_pieces(knots, ctl, props) == theirs, (order, knots, ctl.tolist(), props)
+        culled_some += theirs < _libglu_pieces(ctypes, lib, knots, ctl, order, [tol])
+    assert culled_some > 100          # the cases do exercise culling
+
+
 def test_properties_and_errors():
     import pyfixedgl.GLU as GLU
     errors = []
