@@ -125,31 +125,43 @@ class MesaRun:
     extra: dict = field(default_factory=dict)
 
 
-def _free_display():
-    for n in range(100, 400):
-        if not os.path.exists(f"/tmp/.X11-unix/X{n}") and not os.path.exists(f"/tmp/.X{n}-lock"):
-            return n
-    raise MesaUnavailable("no free X display number in :100..:399")
+def _read_line(fd, timeout):
+    """The first line written to pipe ``fd`` within ``timeout`` seconds ('' if none)."""
+    import select
+    data, deadline = b"", time.monotonic() + timeout
+    while not data.endswith(b"\n"):
+        ready, _, _ = select.select([fd], [], [], max(0.0, deadline - time.monotonic()))
+        chunk = os.read(fd, 64) if ready else b""
+        if not chunk:
+            break            # timed out, or the server exited
+        data += chunk
+    return data.decode(errors="replace").strip()
 
 
 class Xvfb:
-    """``Xvfb :N -screen 0 1280x1024x24`` on a free display, stopped by ``stop()`` / ``with``."""
+    """An ``Xvfb -screen 0 1280x1024x24`` server, stopped by ``stop()`` / ``with``.
 
-    def __init__(self):
+    The server picks its own free display number and reports it when it is ready
+    (``-displayfd``): test processes running in parallel (pytest -n) each start one, and
+    a number chosen by looking for free lock files could be taken by two of them at once."""
+
+    def __init__(self, timeout=20.0):
         exe = shutil.which("Xvfb")
         if exe is None:
             raise MesaUnavailable("Xvfb not found. " + INSTALL_HINT)
-        for _attempt in range(5):
-            self.display = _free_display()
-            self.proc = subprocess.Popen([exe, f":{self.display}", "-screen", "0", "1280x1024x24",
-                                          "-nolisten", "tcp"],
-                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            for _ in range(200):
-                if os.path.exists(f"/tmp/.X11-unix/X{self.display}"):
-                    return
-                if self.proc.poll() is not None:
-                    break
-                time.sleep(0.025)
+        for _attempt in range(3):
+            r, w = os.pipe()
+            try:
+                self.proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1280x1024x24",
+                                              "-nolisten", "tcp"], pass_fds=(w,),
+                                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            finally:
+                os.close(w)
+            reply = _read_line(r, timeout)
+            os.close(r)
+            if reply.isdigit():
+                self.display = int(reply)
+                return
             self.stop()
         raise MesaUnavailable(f"Xvfb did not start. {INSTALL_HINT}")
 
