@@ -43,6 +43,7 @@ import hashlib
 import json
 import os
 import re
+import select
 import shutil
 import subprocess
 import sys
@@ -127,7 +128,6 @@ class MesaRun:
 
 def _read_line(fd, timeout):
     """The first line written to pipe ``fd`` within ``timeout`` seconds ('' if none)."""
-    import select
     data, deadline = b"", time.monotonic() + timeout
     while not data.endswith(b"\n"):
         ready, _, _ = select.select([fd], [], [], max(0.0, deadline - time.monotonic()))

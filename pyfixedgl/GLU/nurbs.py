@@ -562,18 +562,26 @@ def _clipbits(p):
             | (z >= lo) << 4 | (z <= hi) << 5)
 
 
-def _culled(nurb, q, pts):
-    """GLU_CULLING (Mapdesc::cullCheck / xformAndCullCheck): True when the control points
-    ``pts`` of quilt ``q`` taken by the culling matrix are all outside one clip plane
-    (CULL_TRIVIAL_REJECT; by the convex hull, nothing of the map can be visible).  Only
-    the vertex maps are culled (gluNurbsProperty sets N_CULLING on those)."""
+def _cull_image(nurb, q, pts):
+    """The control points ``pts`` of quilt ``q`` taken by the culling matrix (Mapdesc::
+    xformCulling), or None when GLU_CULLING does not apply: it is off, or ``q`` is not a
+    vertex map (gluNurbsProperty sets N_CULLING on those only)."""
     if not nurb.culling or q.type not in _SAMPLED:
-        return False
-    return _rejected(_xform(nurb.cmat, p, q.rational) for p in pts.reshape(-1, pts.shape[-1]))
+        return None
+    return np.stack([_xform(nurb.cmat, p, q.rational) for p in pts.reshape(-1, pts.shape[-1])])
+
+
+def _culled(nurb, q, pts):
+    """GLU_CULLING (Mapdesc::xformAndCullCheck) for control points ``pts`` of quilt ``q``."""
+    return _rejected(_cull_image(nurb, q, pts))
 
 
 def _rejected(cull_points):
-    """CULL_TRIVIAL_REJECT for points already taken by the culling matrix."""
+    """Mapdesc::cullCheck: CULL_TRIVIAL_REJECT, i.e. the points (already taken by the
+    culling matrix; None: no culling) are all outside one clip plane, so by the convex
+    hull nothing of the map can be visible."""
+    if cull_points is None:
+        return False
     inside_some = 0
     for p in cull_points:
         inside_some |= int(_clipbits(p))
@@ -1161,7 +1169,7 @@ def _curve_steps(nurb, quilt, spts, rng):
 
 
 def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
-    if any(cpts is not None and _rejected(cpts) for _, _, cpts in curves):
+    if any(_rejected(cpts) for _, _, cpts in curves):
         return        # Subdivider::samplingSplit: Curvelist::cullCheck, at every level
     rng = f32(r1 - r0)
     step, need = rng, False
@@ -1214,9 +1222,6 @@ def _draw_curve(nurb, curves, gl):
             spts = None
             if q.type in _SAMPLED:
                 spts = np.stack([_xform(nurb.smat, p, q.rational) for p in cp])
-            cpts = None      # Curve::Curve: the culling image of the control points
-            if nurb.culling and q.type in _SAMPLED:
-                cpts = np.stack([_xform(nurb.cmat, p, q.rational) for p in cp])
-            segs.append((q, spts, cpts))
+            segs.append((q, spts, _cull_image(nurb, q, cp)))     # (as Curve::Curve keeps them)
         _curve_split(nurb, gl, segs, a, b, MAX_SUBDIVISIONS)
     gl.glPopAttrib()
