@@ -289,10 +289,8 @@ CULL_VIEW = [0, 0, 200, 200]
 
 def _libglu():
     import ctypes
-    try:
-        lib = ctypes.CDLL('libGLU.so.1')
-    except OSError:
-        pytest.fail('libGLU.so.1 not found: apt-get install libglu1-mesa', pytrace=False)
+    import _libglu
+    lib = _libglu.require()
     P, F, I = ctypes.c_void_p, ctypes.POINTER(ctypes.c_float), ctypes.POINTER(ctypes.c_int)
     lib.gluNewNurbsRenderer.restype = P
     lib.gluNurbsProperty.argtypes = [P, ctypes.c_uint, ctypes.c_float]

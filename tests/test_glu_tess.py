@@ -17,10 +17,9 @@ import pytest
 from pyfixedgl import GLU as G
 from pyfixedgl.GLU import tess as T
 
-try:
-    _LIB = ctypes.CDLL('libGLU.so.1')
-except OSError:                                   # pragma: no cover
-    _LIB = None
+import _libglu
+
+_LIB = _libglu.LIB
 
 
 def needs_libglu(test):
@@ -29,8 +28,7 @@ def needs_libglu(test):
 
     @functools.wraps(test)
     def run(*args, **kwargs):
-        if _LIB is None:
-            pytest.fail('libGLU.so.1 is missing: apt-get install libglu1-mesa', pytrace=False)
+        _libglu.require()
         return test(*args, **kwargs)
     return run
 
