@@ -48,6 +48,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
@@ -143,27 +144,53 @@ class Xvfb:
 
     The server picks its own free display number and reports it when it is ready
     (``-displayfd``): test processes running in parallel (pytest -n) each start one, and
-    a number chosen by looking for free lock files could be taken by two of them at once."""
+    a number chosen by looking for free lock files could be taken by two of them at once.
+    ``-noreset``: by default an X server resets itself whenever its last client disconnects,
+    and a client connecting during that reset is refused ("failed to open display"); with
+    two programs starting and ending at once that window is hit now and then.
+    ``ensure()`` starts a new server if this one has died; ``report()`` says how it ended."""
 
     def __init__(self, timeout=20.0):
-        exe = shutil.which("Xvfb")
-        if exe is None:
+        self._exe = shutil.which("Xvfb")
+        if self._exe is None:
             raise MesaUnavailable("Xvfb not found. " + INSTALL_HINT)
+        self._timeout = timeout
+        self._lock = threading.Lock()
+        self._log = tempfile.TemporaryFile()
+        self._start()
+
+    def _start(self):
         for _attempt in range(3):
             r, w = os.pipe()
             try:
-                self.proc = subprocess.Popen([exe, "-displayfd", str(w), "-screen", "0", "1280x1024x24",
-                                              "-nolisten", "tcp"], pass_fds=(w,),
-                                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                self.proc = subprocess.Popen([self._exe, "-displayfd", str(w), "-noreset",
+                                              "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+                                             pass_fds=(w,), stdout=subprocess.DEVNULL,
+                                             stderr=self._log)
             finally:
                 os.close(w)
-            reply = _read_line(r, timeout)
+            reply = _read_line(r, self._timeout)
             os.close(r)
             if reply.isdigit():
                 self.display = int(reply)
                 return
             self.stop()
-        raise MesaUnavailable(f"Xvfb did not start. {INSTALL_HINT}")
+        raise MesaUnavailable(f"Xvfb did not start. {INSTALL_HINT}\n{self.report()}")
+
+    def ensure(self):
+        """The display number of a running server (a new one if this one has exited)."""
+        with self._lock:
+            if self.proc.poll() is not None:
+                self._start()
+            return self.display
+
+    def report(self):
+        """One line on the server's state and the end of what it printed."""
+        status = self.proc.poll()
+        state = "running" if status is None else f"exited with status {status}"
+        self._log.seek(0)
+        tail = self._log.read()[-1500:].decode(errors="replace").strip()
+        return f"Xvfb (pid {self.proc.pid}) {state}" + (f"; it printed:\n{tail}" if tail else "")
 
     def stop(self):
         if self.proc.poll() is None:
@@ -179,6 +206,7 @@ class Xvfb:
 
     def __exit__(self, *exc):
         self.stop()
+        self._log.close()
 
 
 def _cache_key(prog):
@@ -206,8 +234,8 @@ def _load_cached(prog, key):
     return None
 
 
-def _env(display):
-    env = dict(os.environ, DISPLAY=f":{display}", LIBGL_ALWAYS_SOFTWARE="1",
+def _env():
+    env = dict(os.environ, LIBGL_ALWAYS_SOFTWARE="1",
                SDL_VIDEODRIVER="x11", SDL_AUDIODRIVER="dummy", PYGAME_HIDE_SUPPORT_PROMPT="1")
     for k in ("PYOPENGL_PLATFORM", "GALLIUM_DRIVER", "PYFIXEDGL_FRAMES", "PYFIXEDGL_OUT",
               "PYFIXEDGL_KEYS", "PYFIXEDGL_SIZE"):
@@ -215,7 +243,27 @@ def _env(display):
     return env
 
 
-def _run_one(prog, display, timeout):
+# How a client says it could not reach the X server (freeglut; SDL for pygame).
+_NO_DISPLAY = ("failed to open display", "Couldn't open X11 display", "No available video device")
+
+
+def run_on_xvfb(xvfb, cmd, env=None, attempts=3, **kwargs):
+    """``subprocess.run(cmd)`` (text, output captured) with DISPLAY set to ``xvfb``'s.
+
+    A run that could not reach the server is tried again, on a new server if the old one
+    has exited: that is the X server failing, not the client, and it has been seen on
+    loaded CI machines.  The result gets ``xvfb_report`` (the server's state) for messages."""
+    for attempt in range(attempts):
+        run_env = dict(os.environ if env is None else env, DISPLAY=f":{xvfb.ensure()}")
+        proc = subprocess.run(cmd, env=run_env, capture_output=True, text=True, **kwargs)
+        if not any(m in proc.stderr for m in _NO_DISPLAY):
+            break
+        time.sleep(0.5 * (attempt + 1))
+    proc.xvfb_report = f"(attempt {attempt + 1} of {attempts}) {xvfb.report()}"
+    return proc
+
+
+def _run_one(prog, xvfb, timeout):
     import numpy as np
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "frames.npz"
@@ -223,13 +271,13 @@ def _run_one(prog, display, timeout):
                "--frames", str(prog.frames), "--keys", prog.keys, "--size", prog.size,
                str(prog.path)]
         try:
-            proc = subprocess.run(cmd, env=_env(display), cwd=str(prog.path.parent),
-                                  capture_output=True, text=True, timeout=timeout)
+            proc = run_on_xvfb(xvfb, cmd, env=_env(), cwd=str(prog.path.parent), timeout=timeout)
         except subprocess.TimeoutExpired as e:
             raise RuntimeError(f"{prog.name} did not finish on Mesa in {timeout} s") from e
         if not out.exists():
             raise MesaUnavailable(f"{INSTALL_HINT}\n{prog.name}: the Mesa bootstrap failed "
-                                  f"(exit {proc.returncode}):\n{proc.stderr[-3000:]}")
+                                  f"(exit {proc.returncode}):\n{proc.stderr[-3000:]}\n"
+                                  f"{proc.xvfb_report}")
         with np.load(out) as f:
             meta = json.loads(str(f["meta"]))
             if meta.get("unavailable"):
@@ -269,7 +317,7 @@ def _render(programs, cache, jobs, timeout):
         raise MesaUnavailable("PyOpenGL is not installed. " + INSTALL_HINT) from None
     with Xvfb() as x:
         with ThreadPoolExecutor(jobs or max(2, os.cpu_count() or 2)) as pool:
-            futures = {prog.name: (prog, key, pool.submit(_run_one, prog, x.display, timeout))
+            futures = {prog.name: (prog, key, pool.submit(_run_one, prog, x, timeout))
                        for prog, key in todo}
             for name, (prog, key, fut) in futures.items():
                 run = fut.result()

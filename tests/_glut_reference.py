@@ -15,7 +15,6 @@ Case kinds:
 """
 import json
 import os
-import subprocess
 import sys
 
 DEBIAN_PACKAGES = 'xvfb libglut3.12 libglu1-mesa (and python3-opengl / pip PyOpenGL)'
@@ -56,16 +55,19 @@ except ImportError:                                  # the subprocess side needs
     pass
 
 
-def run_cases(xvfb, cases):
-    env = dict(os.environ, DISPLAY=':%d' % xvfb.display, LIBGL_ALWAYS_SOFTWARE='1')
+def run_cases(xvfb, cases, script=__file__):
+    """The reference values of ``cases``: ``script`` (this file by default) run on ``xvfb``
+    with the cases as JSON on stdin, printing its results as JSON."""
+    from conformance.whole_program import run_on_xvfb
+    env = dict(os.environ, LIBGL_ALWAYS_SOFTWARE='1')
     env.pop('PYOPENGL_PLATFORM', None)
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     env['PYTHONPATH'] = root + os.pathsep + env.get('PYTHONPATH', '')
-    proc = subprocess.run([sys.executable, os.path.abspath(__file__)], input=json.dumps(cases),
-                          capture_output=True, text=True, env=env, timeout=600)
+    proc = run_on_xvfb(xvfb, [sys.executable, os.path.abspath(script)], env=env,
+                       input=json.dumps(cases), timeout=600)
     if proc.returncode != 0:
-        raise RuntimeError('reference renderer failed (needs the Debian packages %s):\n%s'
-                           % (DEBIAN_PACKAGES, proc.stderr[-3000:]))
+        raise RuntimeError('reference renderer failed (needs the Debian packages %s):\n%s\n%s'
+                           % (DEBIAN_PACKAGES, proc.stderr[-3000:], proc.xvfb_report))
     return json.loads(proc.stdout)
 
 

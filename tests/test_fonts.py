@@ -8,8 +8,6 @@ writes {case_id: {"image": [...]} or {"values": [...]}} on stdout.
 """
 import base64
 import json
-import os
-import subprocess
 import sys
 
 import numpy as np
@@ -143,20 +141,16 @@ def run_case(GL, GLUT, case):
 try:
     import pytest
 
-    from _glut_reference import DEBIAN_PACKAGES, xvfb_server  # noqa: F401
+    from _glut_reference import run_cases, xvfb_server  # noqa: F401
 
     CASES = _cases()
 
     @pytest.fixture(scope="module")
     def reference(xvfb_server):  # noqa: F811
-        env = dict(os.environ, DISPLAY=":%d" % xvfb_server.display, LIBGL_ALWAYS_SOFTWARE="1")
-        env.pop("PYOPENGL_PLATFORM", None)
-        proc = subprocess.run([sys.executable, os.path.abspath(__file__)], input=json.dumps(CASES),
-                              capture_output=True, text=True, env=env, timeout=600)
-        if proc.returncode != 0:
-            pytest.fail("freeglut reference failed (needs %s):\n%s" % (DEBIAN_PACKAGES, proc.stderr[-3000:]),
-                        pytrace=False)
-        return json.loads(proc.stdout)
+        try:
+            return run_cases(xvfb_server, CASES, script=__file__)
+        except RuntimeError as exc:
+            pytest.fail(str(exc), pytrace=False)
 
     @pytest.fixture(scope="module")
     def ours():

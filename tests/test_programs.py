@@ -69,3 +69,33 @@ def test_compare_command_writes_report(tmp_path, mesa_frames):
     page = (tmp_path / "report" / "index.html").read_text()
     assert "% exact" in page and "mesa_0000.png" in page
     assert (tmp_path / "report" / "heatmap_0000.png").is_file()
+
+
+def test_reference_replaces_a_dead_x_server():
+    """CI once saw every program after the first dozen fail with "failed to open display":
+    the batch's one X server had gone.  A server that has exited is replaced."""
+    prog = wp.program(wp.PROGRAMS / "hello_square.py")
+    with wp.Xvfb() as x:
+        x.proc.kill()
+        x.proc.wait()
+        run = wp._run_one(prog, x, 120)
+        assert x.proc.poll() is None, x.report()
+    assert run.status == 0 and len(run.frames) == prog.frames, run.stderr
+
+
+def test_client_that_cannot_reach_the_server_is_run_again(tmp_path):
+    """The first two runs print freeglut's "failed to open display" and exit 1; the third
+    reaches the server.  A client that fails otherwise is not run again."""
+    count = tmp_path / "count"
+    script = ("import pathlib, sys; p = pathlib.Path(sys.argv[1]); n = len(p.read_text()) "
+              "if p.exists() else 0; p.write_text('x' * (n + 1)); "
+              "sys.exit(0) if n >= 2 else sys.exit(sys.argv[2] + ' (run %d)' % n)")
+    import sys
+    with wp.Xvfb() as x:
+        proc = wp.run_on_xvfb(x, [sys.executable, "-c", script, str(count),
+                                  "freeglut (x): failed to open display ':9'"])
+        assert proc.returncode == 0 and count.read_text() == "xxx", proc.stderr
+        count.unlink()
+        proc = wp.run_on_xvfb(x, [sys.executable, "-c", script, str(count), "some other error"])
+        assert proc.returncode == 1 and count.read_text() == "x", proc.stderr
+        assert "running" in proc.xvfb_report
