@@ -12,7 +12,7 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from . import assemble, clip, raster, threads
+from . import assemble, clip, compile_ahead, raster, threads
 from .vertex import EXACT, MODES, transform_kernel
 
 # batches at least this large are shaded in parts on all cores (pipeline/threads.py);
@@ -62,11 +62,16 @@ def _derived_state(ctx, mats, color_varies):
     return derived
 
 
-def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
+def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=()):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
-    two-sidedness and the raster state."""
+    two-sidedness and the raster state.  ``prims``: the draw's (mode, first, count)."""
     key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
         _derived_state(ctx, mats, color_varies)
+    if not kern.overloads and compile_ahead.enabled() and any(_kind(p[0]) == 2 for p in prims) \
+            and not compile_ahead.on_disk(kern):
+        # the vertex kernel is about to be compiled: the triangle kernels can be compiled
+        # meanwhile, in another process (pipeline/compile_ahead.py)
+        compile_ahead.start(_fragment_raster_state(ctx, rs, color_varies))
     n = len(pos)
     if key[-1] == EXACT:
         pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
@@ -149,16 +154,12 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     ctx.flush_current()        # vbo_exec_vtx_flush copies the current attributes
     if n == 0:
         return
-    clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(ctx, pos, nrm, col, mat_index, mats,
-                                                                      color_varies)
-    s = _Stream(clip_pos, win, mask, attr, two)
-    if not ctx.lighting and not color_varies and not rs.flat:
-        # ff_fragment_shader.cpp filter_fp_input_mask: with lighting off and no per-vertex
-        # colour the fragment shader reads the current colour as a constant, so nothing is
-        # interpolated (the quad split still follows the shade model)
-        rs = _constant_color_state(rs)
     if prims is None:
         prims = ((mode, 0, n),)
+    clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(
+        ctx, pos, nrm, col, mat_index, mats, color_varies, prims)
+    s = _Stream(clip_pos, win, mask, attr, two)
+    rs = _fragment_raster_state(ctx, rs, color_varies)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order
     k = 0
@@ -173,6 +174,16 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
 def _clip_params(planes, scale, trans):
     """The clipper works in C float whatever the arithmetic mode (draw_pipe_clip.c)."""
     return (np.asarray(planes, np.float32), np.asarray(scale, np.float32), np.asarray(trans, np.float32))
+
+
+def _fragment_raster_state(ctx, rs, color_varies):
+    """The raster state the draw's fragments are shaded with."""
+    if not ctx.lighting and not color_varies and not rs.flat:
+        # ff_fragment_shader.cpp filter_fp_input_mask: with lighting off and no per-vertex
+        # colour the fragment shader reads the current colour as a constant, so nothing is
+        # interpolated (the quad split still follows the shade model)
+        return _constant_color_state(rs)
+    return rs
 
 
 _constant_states = {}

@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 from .. import _vector_width
-from . import fragment, threads
+from . import compile_ahead, fragment, threads
 from .arith import fma32
 
 FIXED_ORDER = 8
@@ -666,18 +666,24 @@ def draw_region(fb, rs):
     return np.array([x0, y0, x1, y1], np.int64)
 
 
-def _shade(fb, rs, planes, box, coef, n, flat):
-    if n == 0:
-        return
-    fog = int(rs.fog or 0)
-    parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
+def shade_key(rs, flat=None):
+    """The _shade_kernel key for raster state ``rs`` (``flat``: the primitive's own
+    flatness when it is not rs.flat: points and lines)."""
     blend = False
     if rs.blend:
         blend = (int(rs.blend_src), int(rs.blend_dst))
         if blend not in COMPILED_BLEND_FUNCS:
             blend = (-1, -1)
-    kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
-                           bool(rs.depth_test), blend, fog)
+    return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
+            bool(rs.depth_test), blend, int(rs.fog or 0))
+
+
+def _shade(fb, rs, planes, box, coef, n, flat):
+    if n == 0:
+        return
+    fog = int(rs.fog or 0)
+    parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
+    kernel = _shade_kernel(*shade_key(rs, flat))
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
@@ -772,6 +778,8 @@ def draw_triangles(fb, rs, win, col, bcol, tris):
 
 
 def _draw_triangles_now(fb, rs, win, col, bcol, tris):
+    if compile_ahead._jobs:
+        compile_ahead.wait(rs)      # its kernels may be compiling in another process
     two_side = bcol is not None
     bcol = bcol if two_side else col
     m = len(tris)
