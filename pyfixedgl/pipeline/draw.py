@@ -263,7 +263,9 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
     flags = _pipeline_flags(ctx, s, group, indices)
     prims, edges = _assemble(group, indices, rs.assemble_flat, flags, cache, indexed)
     if kind == 0:
-        pts = prims[(s.mask[prims] == 0) & np.isfinite(s.win[prims, :2]).all(axis=1)]   # clip_point
+        pts = prims
+        if any_set(s.mask, 0, len(s.mask)) or not all_finite_xy(s.win):
+            pts = prims[(s.mask[prims] == 0) & np.isfinite(s.win[prims, :2]).all(axis=1)]   # clip_point
         f, b = s.colors()
         raster.draw_points(fb, rs, s.win, f, b, pts)
         return
@@ -272,7 +274,8 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         if any(flags):
             segs, s.clip, s.attr, s.win = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
                                                            *_clip_params(planes, scale, trans), rs.flat)
-        segs = segs[np.isfinite(s.win[:, :2]).all(axis=1)[segs].all(axis=1)]
+        if not all_finite_xy(s.win):
+            segs = segs[np.isfinite(s.win[:, :2]).all(axis=1)[segs].all(axis=1)]
         f, b = s.colors()
         raster.draw_lines(fb, rs, s.win, f, b, segs)
         return
