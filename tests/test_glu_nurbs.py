@@ -301,7 +301,7 @@ def _libglu():
     return ctypes, lib
 
 
-def _libglu_pieces(ctypes, lib, knots, ctl, order, props):
+def _libglu_pieces(ctypes, lib, knots, ctl, order, props, model=CULL_MODEL, proj=CULL_PROJ):
     floats = lambda a: np.ascontiguousarray(a, np.float32).ctypes.data_as(ctypes.POINTER(ctypes.c_float))
     n = lib.gluNewNurbsRenderer()
     pieces = [0]
@@ -315,7 +315,7 @@ def _libglu_pieces(ctypes, lib, knots, ctl, order, props):
     for which, cb in zip((100164, 100165, 100169), callbacks):   # BEGIN, VERTEX, END
         lib.gluNurbsCallback(n, which, ctypes.cast(cb, ctypes.c_void_p))
     view = np.asarray(CULL_VIEW, np.int32)
-    lib.gluLoadSamplingMatrices(n, floats(CULL_MODEL), floats(CULL_PROJ),
+    lib.gluLoadSamplingMatrices(n, floats(model), floats(proj),
                                 view.ctypes.data_as(ctypes.POINTER(ctypes.c_int)))
     lib.gluBeginCurve(n)
     lib.gluNurbsCurve(n, len(knots), floats(knots), 3, floats(ctl), order, GL_MAP1_VERTEX_3)
@@ -324,7 +324,7 @@ def _libglu_pieces(ctypes, lib, knots, ctl, order, props):
     return pieces[0]
 
 
-def _our_pieces(knots, ctl, props):
+def _our_pieces(knots, ctl, props, model=CULL_MODEL, proj=CULL_PROJ):
     import pyfixedgl
     import pyfixedgl.GLU as GLU
     pyfixedgl.Context(8, 8)
@@ -333,7 +333,7 @@ def _our_pieces(knots, ctl, props):
     GLU.gluNurbsProperty(n, GLU.GLU_AUTO_LOAD_MATRIX, 0.0)
     for prop, value in props:
         GLU.gluNurbsProperty(n, prop, value)
-    GLU.gluLoadSamplingMatrices(n, CULL_MODEL, CULL_PROJ, CULL_VIEW)
+    GLU.gluLoadSamplingMatrices(n, model, proj, CULL_VIEW)
     GLU.gluBeginCurve(n)
     GLU.gluNurbsCurve(n, knots, np.asarray(ctl, np.float32), GL_MAP1_VERTEX_3)
     GLU.gluEndCurve(n, gl)
@@ -359,6 +359,30 @@ def test_culling_decisions_match_libglu():
         assert _our_pieces(knots, ctl, props) == theirs, (order, knots, ctl.tolist(), props)
         culled_some += theirs < _libglu_pieces(ctypes, lib, knots, ctl, order, [tol])
     assert culled_some > 100          # the cases do exercise culling
+
+
+def test_culling_at_the_clip_planes_matches_libglu():
+    """Control points exactly on a clip plane (x == w, ...) count as inside it, as libGLU's
+    clipbits compare with <= and >=: for each of the six planes, with clip w of either
+    sign, a curve whose nearest control point lies on the plane is kept and one just
+    beyond it is culled, as libGLU decides."""
+    ctypes, lib = _libglu()
+    identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+    negative_w = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1]   # clip w = -1
+    knots = [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]
+    props = [(GLU_CULLING, 1.0), (GLU_SAMPLING_TOLERANCE, 50.0)]
+    decisions = []
+    for proj in (identity, negative_w):
+        for axis in range(3):
+            for side in (1.0, -1.0):
+                for nearest in (1.0, 1.0 + 2.0 ** -20):
+                    ctl = np.full((3, 3), 0.25)
+                    ctl[:, axis] = side * np.array([nearest, 1.5, 3.0])
+                    theirs = _libglu_pieces(ctypes, lib, knots, ctl, 3, props, identity, proj)
+                    assert _our_pieces(knots, ctl, props, identity, proj) == theirs, (proj, axis, side, nearest)
+                    decisions.append((nearest == 1.0, theirs))
+    # on the plane: drawn; beyond it: culled (so both outcomes are tested)
+    assert all((pieces > 0) == on_plane for on_plane, pieces in decisions), decisions
 
 
 def test_properties_and_errors():
