@@ -175,6 +175,12 @@ class Context:
         self.raster_pos = RasterPosState()   # glRasterPos/glWindowPos/glBitmap (api/pixels.py)
         self.unpack_store = UnpackState()    # GL_UNPACK_* but the alignment (api/pixels.py)
         self.pixel_zoom = (1.0, 1.0)         # glPixelZoom
+        # selection and feedback (spec 5.2, 5.3; pipeline/select.py): draws, raster
+        # positions and pixel rectangles are recorded instead of drawn unless GL_RENDER
+        from .pipeline.select import Feedback, Selection
+        self.render_mode = C.GL_RENDER
+        self.selection = Selection()
+        self.feedback = Feedback()
         # glBegin/glEnd
         self.in_begin_end = False
         self.batch = None

@@ -36,7 +36,9 @@ How Mesa 22.3 (st/mesa + llvmpipe) does it, checked against libosmesa6 22.3.6:
 
 Not modelled: fog, texturing and separate specular on pixel rectangles, pixel transfer
 (glPixelTransfer, maps), glCopyPixels, GL_UNPACK_SWAP_BYTES for glBitmap (no effect on
-bytes anyway), feedback/selection.
+bytes anyway).  In feedback mode glBitmap and glDrawPixels write their token and the raster
+position, in selection mode nothing, and a valid glRasterPos/glWindowPos is a hit
+(pipeline/select.py).
 """
 import dataclasses
 import math
@@ -47,6 +49,7 @@ from .. import constants as C
 from .._coerce import as_array
 from ..matrix import cosf, sqrtf
 from ..pipeline import pixels as _px
+from ..pipeline import select as _select
 from . import attrib as _attrib
 from . import query as _query
 from . import state as _state
@@ -246,6 +249,8 @@ def _set_raster_pos(func, x, y, z, w):
         rp.secondary = np.array([0, 0, 0, 1], f32)
     rp.texcoord = _tp(c.stacks[C.GL_TEXTURE][-1].m, np.array(c.current_texcoord, f32))
     rp.valid = True
+    if c.render_mode == C.GL_SELECT:
+        _select.raster_pos_hit(c)
 
 
 def _set_window_pos(func, x, y, z):
@@ -261,6 +266,8 @@ def _set_window_pos(func, x, y, z):
     rp.color = np.clip(np.array(c.current_color, f32), 0, 1).astype(f32)
     rp.secondary = np.array([0, 0, 0, 1], f32)
     rp.texcoord = np.array(c.current_texcoord, f32)
+    if c.render_mode == C.GL_SELECT:
+        _select.raster_pos_hit(c)
 
 
 def _v(a, n):
@@ -536,7 +543,9 @@ def _bitmap(width, height, xorig, yorig, xmove, ymove, mask, from_list=False):
     rp = _rp(c)
     if not rp.valid:
         return
-    if mask is not None:
+    if c.render_mode != C.GL_RENDER:
+        _select.pixel_token(c, C.GL_BITMAP_TOKEN)     # drawpix.c: the raster position still moves
+    elif mask is not None:
         x = math.floor(f32(f32(rp.position[0] + _EPS) - f32(xorig)))
         y = math.floor(f32(f32(rp.position[1] + _EPS) - f32(yorig)))
         if from_list:                 # a list's bitmap is a texture: flush, then draw now
@@ -574,6 +583,8 @@ def _draw_pixels(width, height, img):
     rp = _rp(c)
     if not rp.valid or img is None:
         return
+    if c.render_mode != C.GL_RENDER:
+        return _select.pixel_token(c, C.GL_DRAW_PIXEL_TOKEN)
     # lroundf: half away from zero
     x = int(math.copysign(math.floor(abs(float(rp.position[0])) + 0.5), float(rp.position[0])))
     y = int(math.copysign(math.floor(abs(float(rp.position[1])) + 0.5), float(rp.position[1])))

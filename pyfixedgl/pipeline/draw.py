@@ -12,7 +12,7 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from . import assemble, clip, compile_ahead, raster, threads
+from . import assemble, clip, compile_ahead, raster, select, threads
 from .vertex import EXACT, MODES, transform_kernel
 
 # batches at least this large are shaded in parts on all cores (pipeline/threads.py);
@@ -159,6 +159,10 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(
         ctx, pos, nrm, col, mat_index, mats, color_varies, prims)
     s = _Stream(clip_pos, win, mask, attr, two)
+    if ctx.render_mode != C.GL_RENDER:
+        # selection and feedback replace rasterisation after clipping (st_cb_feedback.c)
+        select.draw(ctx, s, prims, indices, planes, scale, trans, rs.flat)
+        return
     rs = _fragment_raster_state(ctx, rs, color_varies)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order
