@@ -334,7 +334,7 @@ class Context:
         if hit is not None and hit[0] == key:
             return hit[1]
         x, y, w, h = self.viewport
-        n, f = self.depth_range
+        n, f = (float(f32(v)) for v in self.depth_range)   # GLfloat state, used as double
         scale = np.array([w / 2.0, -(h / 2.0), 0.5 * (f - n)], np.float32)
         trans = np.array([x + w / 2.0, self.height - (y + h / 2.0), 0.5 * (n + f)], np.float32)
         self._viewport_cache = (key, (scale, trans))

@@ -10,8 +10,12 @@ where an op is ``[name, arg, ...]``: a GL function of the namespace, or
 
 * ``["?err"]``    record ``glGetError()``;
 * ``["?state"]``  record a snapshot of state queries (``STATE_QUERIES``);
+* ``["?buffer"]`` record the array the last ``["=glSelectBuffer", ...]`` or
+  ``["=glFeedbackBuffer", ...]`` returned, as it is now (what GL wrote into it);
 * ``["?pixels"]`` record ``glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)``;
-* ``["=glFoo", ...]`` call ``glFoo`` and record what it returned (type, dtype, shape, value).
+* ``["=glFoo", ...]`` call ``glFoo`` and record what it returned (type, dtype, shape, value);
+* ``["~glFoo", ...]`` the same for a structured result (``describe_records``: selection
+  and feedback records); ops named ``glu*`` call the matching GLU.
 
 Arguments: numbers, lists, ``"GL_NAME"`` or ``"GL_NAME+k"`` (the namespace's enum),
 ``"nan"``/``"inf"``/``"-inf"``, and dicts ``{"np": [...], "dtype": d}`` (numpy array),
@@ -104,6 +108,20 @@ def describe(r):
             "shape": list(np.shape(r)), "value": _jsonable(r)}
 
 
+def describe_records(r):
+    """What glRenderMode returned after selection or feedback, as data: the record
+    structure PyOpenGL builds (GLSelectRecord, token tuples, Vertex) with every number's
+    type and value (tokens as plain ints: PyOpenGL's are its IntConstant)."""
+    if isinstance(r, (list, tuple)):
+        return {"type": type(r).__name__, "items": [describe_records(x) for x in r]}
+    if isinstance(r, int) and not isinstance(r, bool) and type(r).__module__ != "numpy":
+        return {"int": int(r)}
+    slots = getattr(type(r), "__slots__", None)
+    if slots and not isinstance(r, np.generic):
+        return {"type": type(r).__name__, **{k: describe_records(getattr(r, k)) for k in slots}}
+    return describe(r)
+
+
 def snapshot(GL):
     out = {}
     for q in STATE_QUERIES:
@@ -127,13 +145,32 @@ def _run_op(GL, op, size):
     if name == "?pixels":
         data = GL.glReadPixels(0, 0, size[0], size[1], GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
         return {"pixels": np.frombuffer(bytes(data), np.uint8).tolist()}
-    keep = name.startswith("=")
-    fn = getattr(GL, name.lstrip("="))
+    if name == "?buffer":
+        return describe(_BUFFERS.get("last"))
+    keep = name[:1] in "=~"
+    fn = getattr(_glu(GL) if name.lstrip("=~").startswith("glu") else GL, name.lstrip("=~"))
     try:
         r = fn(*[_decode(GL, a) for a in args])
     except Exception as exc:                                      # noqa: BLE001
-        return {"exc": f"{type(exc).__name__}: {exc}"[:300]}
+        return {"exc": f"{type(exc).__name__}: {exc}"[:300], "exc_type": type(exc).__name__,
+                "exc_err": getattr(exc, "err", None)}
+    if name.startswith("~"):
+        return describe_records(r)
+    if name.startswith("=") and name[1:] in ("glSelectBuffer", "glFeedbackBuffer"):
+        _BUFFERS["last"] = r            # read by a later ["?buffer"]
     return describe(r) if keep else {"ok": True}
+
+
+_BUFFERS = {}
+
+
+def _glu(GL):
+    """The GLU namespace that goes with ``GL`` (ops named glu* call it)."""
+    if isinstance(GL, _MesaGL):
+        from OpenGL import GLU
+    else:
+        from pyfixedgl import GLU
+    return GLU
 
 
 def run_program(GL, cases, new_context):

@@ -125,7 +125,7 @@ def _user_buffer(buffer, size, dtype):
     if isinstance(buffer, np.ndarray) and buffer.dtype == dtype:
         return buffer
     if buffer is None:
-        return np.zeros(max(int(size), 0), dtype)
+        return np.zeros(int(size), dtype)     # (a negative size raises ValueError, as there)
     return np.array(buffer, dtype).ravel()
 
 
@@ -209,14 +209,10 @@ def _pyopengl_result(c, old, result):
         raise GLError(C.GL_STACK_OVERFLOW, what + " too small to hold selection results")
     if old == C.GL_SELECT:
         buf = getattr(c, "selection_py_buffer", None)
-        if buf is None:
-            # PyOpenGL falls back on glGetPointerv's void pointer, which has no len()
-            raise TypeError("object of type 'c_void_p' has no len()")
-        return GLSelectRecord.from_array(buf, result)
+        # (no buffer ever given: PyOpenGL parses a null pointer and finds nothing)
+        return [] if buf is None else GLSelectRecord.from_array(buf, result)
     buf, type_ = getattr(c, "feedback_py_buffer", (None, C.GL_2D))
-    if buf is None:
-        return []                      # (parsing a pointer: nothing when the count is 0)
-    return parse_feedback(buf, result, type_)
+    return [] if buf is None else parse_feedback(buf, result, type_)
 
 
 def _name_command(func, args):

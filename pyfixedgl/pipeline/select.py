@@ -19,8 +19,12 @@ are those of the draw *pipeline* (checked against libosmesa6 22.3.6):
   window x, y (GL's y up: height - gallium y), z, w = 1 / (1/w_clip), the clamped COL0
   and the texture coordinate.  GL_LINE_RESET_TOKEN replaces GL_LINE_TOKEN for the first
   line after a triangle carrying DRAW_PIPE_RESET_STIPPLE: every triangle of GL_TRIANGLES,
-  strips and fans, the first of each quad, the first of a polygon, and of a clipped
-  triangle its first piece.  Lines of line primitives are always GL_LINE_TOKEN.
+  strips and fans, the first of each quad, the first of a polygon, and the first piece
+  of every clipped triangle (draw_pipe_clip.c emit_poly), when that triangle is drawn as
+  lines (draw_pipe_unfilled.c).  Lines of line primitives are always GL_LINE_TOKEN.
+* with flat shading the clipper does not interpolate the colours of the vertices it
+  makes: Mesa's feedback colours for those are uninitialised memory (seen: zeros and
+  denormal garbage), ours the provoking vertex's or the interpolated ones.
 
 Hit records (main/feedback.c update_hit_record): name-stack depth, then min and max z as
 ``(GLuint)((GLfloat)0xffffffff * z)``: the float product (2^32 * z in float32) converted
@@ -188,7 +192,7 @@ def _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat):
             s.mask = _extend_mask(s.mask, len(s.win))
             ce = ce & (vflag[ct[:, 0]] * 1 | vflag[ct[:, 1]] * 2 | vflag[ct[:, 2]] * 4).astype(np.int8)
             r = np.zeros(len(ct), np.bool_)
-            r[:1] = resets[k]
+            r[:1] = True            # emit_poly: the first piece of any clipped triangle resets
             pieces.append(ct); piece_edges.append(ce); piece_resets.append(r)
         tris = np.concatenate(pieces) if pieces else tris[:0]
         edges = np.concatenate(piece_edges) if piece_edges else edges[:0]
@@ -204,8 +208,8 @@ def _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat):
         colors = 0 if (front[k] or not s.two) else 8          # draw_pipe_twoside.c
         pm = front_mode if front[k] else back_mode
         v = tris[k]
-        if resets[k]:
-            out.reset_lines()
+        if pm == C.GL_LINE and resets[k]:
+            out.reset_lines()       # draw_pipe_unfilled.c lines(): only triangles drawn as lines
         if pm == C.GL_FILL:
             out.triangle(s.win, s.attr, v, colors)
             continue
@@ -244,12 +248,11 @@ class _FeedbackWriter:
     def __init__(self, ctx):
         self.fb = ctx.feedback
         self.height = f32(ctx.height)
-        tm = ctx.stacks[C.GL_TEXTURE][-1].m
-        tc = np.asarray(ctx.current_texcoord, f32)
-        # the current texture coordinate through the texture matrix (ffvertex_prog's TEX0
-        # output in feedback mode); per-vertex glTexCoord inside glBegin/glEnd is not kept
-        self.tex = np.array([((tc[0] * tm[i] + tc[1] * tm[4 + i]) + tc[2] * tm[8 + i]) + tc[3] * tm[12 + i]
-                             for i in range(4)], f32)
+        # ffvertex_prog's TEX0 output in feedback mode: the texture coordinate as given (the
+        # texture matrix applies only to enabled texture units, and texturing is not
+        # modelled); per-vertex glTexCoord inside glBegin/glEnd is not kept, so this is the
+        # current one
+        self.tex = np.asarray(ctx.current_texcoord, f32)
 
     def _vertex(self, win, attr, v, colors):
         w = win[v]
