@@ -158,6 +158,8 @@ SELECT_CASES = {
     "overflow_partial_record": [["=glSelectBuffer", 6], ["=glRenderMode", "GL_SELECT"], ["glInitNames"],
                                 ["glPushName", 1]] + prim("GL_POINTS", [(0, 0, 0)]) + [["glPushName", 2]]
     + prim("GL_POINTS", [(0, 0, 0.5)]) + END + [["?buffer"]] + STATE,
+    "ctypes_buffer": [["=glSelectBuffer", 32, {"ct": "GLuint", "v": [0] * 32}], ["=glRenderMode", "GL_SELECT"],
+                      ["glInitNames"], ["glPushName", 5]] + prim("GL_POINTS", [(0, 0, 0.5)]) + END + [["?buffer"]],
     "overflow_exact_fit": [["=glSelectBuffer", 4], ["=glRenderMode", "GL_SELECT"], ["glInitNames"],
                            ["glPushName", 1]] + prim("GL_POINTS", [(0, 0, 0)]) + END + [["?buffer"]],
     "select_again_while_selecting": [["=glSelectBuffer", 64], ["=glRenderMode", "GL_SELECT"], ["glInitNames"],
@@ -222,6 +224,8 @@ FEEDBACK_CASES.update({
     "texture_matrix": [["glMatrixMode", "GL_TEXTURE"], ["glScalef", 2, 0.5, 4], ["glMatrixMode", "GL_MODELVIEW"],
                        ["glTexCoord2f", 0.25, 0.5]] + feedback(prim("GL_POINTS", [(0, 0, 0)]), "GL_3D_COLOR_TEXTURE"),
     "overflow": feedback(prim("GL_TRIANGLES", ring(3)), "GL_2D", 5) + STATE,
+    "ctypes_buffer_feedback": [["=glFeedbackBuffer", 16, "GL_3D", {"ct": "GLfloat", "v": [0] * 16}],
+                               ["=glRenderMode", "GL_FEEDBACK"]] + prim("GL_LINES", ring(2, z=0.5)) + END + [["?buffer"]],
     "exact_fit": feedback(prim("GL_TRIANGLES", ring(3)), "GL_2D", 8),
     "display_list_pass_through": [["glNewList", 1, "GL_COMPILE"], ["glPassThrough", 9.0]] + prim("GL_POINTS", [(0, 0, 0)])
     + [["glEndList"]] + feedback([["glCallList", 1], ["glPassThrough", 10.0]], "GL_2D"),

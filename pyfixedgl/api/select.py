@@ -23,6 +23,8 @@ GL_SELECT, a list of tuples of tokens and ``Vertex`` records when leaving GL_FEE
 raises GLError(GL_STACK_OVERFLOW) for a -1.  PyOpenGL parses the array it returned last,
 even when GL refused it.
 """
+import ctypes
+
 import numpy as np
 
 from .. import constants as C
@@ -124,15 +126,32 @@ def _user_buffer(buffer, size, dtype):
     written in place) or a new one of ``size`` zeros."""
     if isinstance(buffer, np.ndarray) and buffer.dtype == dtype:
         return buffer
+    if isinstance(buffer, ctypes.Array):
+        # a ctypes array (GLuint * n)(): GL writes into its memory, PyOpenGL returns it
+        return _CtypesBuffer(buffer, dtype)
     if buffer is None:
         return np.zeros(int(size), dtype)     # (a negative size raises ValueError, as there)
     return np.array(buffer, dtype).ravel()
 
 
+class _CtypesBuffer(np.ndarray):
+    """A numpy view of a caller's ctypes array that remembers it (glSelectBuffer and
+    glFeedbackBuffer return the caller's own object, as PyOpenGL does)."""
+
+    def __new__(cls, array, dtype):
+        view = np.ctypeslib.as_array(array).view(dtype).view(cls)
+        view.ctypes_array = array
+        return view
+
+
+def _returned(buf):
+    return getattr(buf, "ctypes_array", buf)
+
+
 def glSelectBuffer(size, buffer=None):
     c = ctx()
     buf = _user_buffer(buffer, size, np.uint32)
-    c.selection_py_buffer = buf          # PyOpenGL stores it whatever GL says
+    c.selection_py_buffer = _returned(buf)   # PyOpenGL stores it whatever GL says
     args = (size,)
     if size < 0:
         gl_error(c, C.GL_INVALID_VALUE, glSelectBuffer, args)
@@ -142,13 +161,13 @@ def glSelectBuffer(size, buffer=None):
         sel = c.selection
         sel.buffer, sel.size, sel.count = buf, int(size), 0
         sel.reset_hit()
-    return buf
+    return _returned(buf)
 
 
 def glFeedbackBuffer(size, type, buffer=None):
     c = ctx()
     buf = _user_buffer(buffer, size, np.float32)
-    c.feedback_py_buffer = (buf, type)   # PyOpenGL stores it whatever GL says
+    c.feedback_py_buffer = (_returned(buf), type)   # PyOpenGL stores it whatever GL says
     args = (size, type)
     if c.in_begin_end or c.render_mode == C.GL_FEEDBACK:
         gl_error(c, C.GL_INVALID_OPERATION, glFeedbackBuffer, args)
@@ -159,7 +178,7 @@ def glFeedbackBuffer(size, type, buffer=None):
     elif outside_begin_end(c, glFeedbackBuffer, args):
         fb = c.feedback
         fb.buffer, fb.size, fb.count, fb.type = buf, int(size), 0, type
-    return buf
+    return _returned(buf)
 
 
 def _leave_mode(c):
