@@ -146,6 +146,8 @@ class Context:
         # rasterisation (spec 3)
         self.point_size = 1.0
         self.line_width = 1.0
+        self.line_stipple = (1, 0xFFFF)     # glLineStipple (repeat factor, pattern)
+        self.line_stipple_counter = 0       # draw_pipe_stipple.c's counter, kept between draws
         self.cull_face = False
         self.cull_face_mode = C.GL_BACK
         self.front_face = C.GL_CCW

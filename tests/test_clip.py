@@ -158,8 +158,8 @@ def test_lines_match_exact_parametric_clip():
         A = rng.normal(size=(8, 4))
         attr = (v.astype(np.float64) @ A.T).astype(np.float32)
         win = np.concatenate([v[:, :3] / v[:, 3:4] * VP_SCALE + VP_TRANS, 1 / v[:, 3:4]], axis=1).astype(np.float32)
-        segs, clip, attr_o, win_o = C.clip_lines(np.array([[0, 1]], np.int32), masks, v, attr, win,
-                                                 np.zeros((1, 4), np.float32), VP_SCALE, VP_TRANS, False)
+        segs, clip, attr_o, win_o, _src = C.clip_lines(np.array([[0, 1]], np.int32), masks, v, attr, win,
+                                                       np.zeros((1, 4), np.float32), VP_SCALE, VP_TRANS, False)
         a, b = v.astype(np.float64)
         t0, t1 = 0.0, 1.0
         for p in FRUSTUM:

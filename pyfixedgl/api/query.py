@@ -49,6 +49,8 @@ _GETTERS = {
     C.GL_COLOR_MATERIAL_PARAMETER: lambda c: [c.color_material_mode],
     C.GL_POINT_SIZE: lambda c: [c.point_size],
     C.GL_LINE_WIDTH: lambda c: [c.line_width],
+    C.GL_LINE_STIPPLE_PATTERN: lambda c: [c.line_stipple[1]],
+    C.GL_LINE_STIPPLE_REPEAT: lambda c: [c.line_stipple[0]],
     C.GL_CULL_FACE_MODE: lambda c: [c.cull_face_mode],
     C.GL_FRONT_FACE: lambda c: [c.front_face],
     C.GL_POLYGON_MODE: lambda c: list(c.polygon_mode),

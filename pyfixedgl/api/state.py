@@ -161,6 +161,12 @@ def glPolygonMode(face, mode):
     _simple(glPolygonMode, (face, mode), check, apply)
 
 
+def glLineStipple(factor, pattern):
+    """GL 1.5 §3.4.2: the factor is clamped to [1, 256]; the pattern's low 16 bits are used."""
+    _simple(glLineStipple, (factor, pattern), lambda f, p: 0,
+            lambda c, f, p: setattr(c, "line_stipple", (min(max(int(f), 1), 256), int(p) & 0xFFFF)))
+
+
 def glPointSize(size):
     _simple(glPointSize, (size,), lambda s: C.GL_INVALID_VALUE if s <= 0 else 0,
             lambda c, s: setattr(c, "point_size", float(np.float32(s))))

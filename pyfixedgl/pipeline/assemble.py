@@ -12,23 +12,27 @@ as its reference), and the *path* decides the quad diagonal:
 The provoking vertex (GL's: last for triangles/strips/fans, 4th for quads, 2i+3 for quad
 strips, first for polygons) always ends up *last* in each emitted triangle, so the
 rasteriser reads flat colours from ``tris[:, 2]``.  ``edges`` holds the edge flags
-(bit i: edge from vertex i to vertex i+1 of the triangle) for glPolygonMode LINE/POINT.
+(bit i: edge from vertex i to vertex i+1 of the triangle) for glPolygonMode LINE/POINT,
+and bit 3 (RESET_STIPPLE) where draw_decompose_tmp.h sets DRAW_PIPE_RESET_STIPPLE: the
+line stipple restarts at that triangle's outline (every triangle of a list, strip or
+fan; the first of each quad; the first of a polygon).
 """
 import numpy as np
 
 from .. import constants as C
 
 ALL_EDGES = 7
+RESET_STIPPLE = 8
 
 
 def _quad_tris(n, smooth_split):
     q = np.arange(0, n - n % 4, 4, dtype=np.int32)[:, None]
     if smooth_split:
         a = np.hstack([q, q + 1, q + 2]); b = np.hstack([q, q + 2, q + 3])
-        ea, eb = 0b011, 0b110     # (0,1,2): edges 01,12 ; (0,2,3): edges 23,30
+        ea, eb = 0b1011, 0b110     # (0,1,2): edges 01,12 ; (0,2,3): edges 23,30
     else:
         a = np.hstack([q, q + 1, q + 3]); b = np.hstack([q + 1, q + 2, q + 3])
-        ea, eb = 0b101, 0b011     # (0,1,3): 01, 30 ; (1,2,3): 12, 23
+        ea, eb = 0b1101, 0b011     # (0,1,3): 01, 30 ; (1,2,3): 12, 23
     return _interleave(a, b), np.tile(np.array([ea, eb], np.int8), len(q))
 
 
@@ -43,26 +47,26 @@ def triangles(mode, n, flat, pipeline, indexed=False):
     """(tris int32 (m,3), edges int8 (m,)) for ``n`` vertices of ``mode``."""
     if mode == C.GL_TRIANGLES:
         t = np.arange(n - n % 3, dtype=np.int32).reshape(-1, 3)
-        return t, np.full(len(t), ALL_EDGES, np.int8)
+        return t, np.full(len(t), ALL_EDGES | RESET_STIPPLE, np.int8)
     if mode == C.GL_TRIANGLE_STRIP:
         k = np.arange(max(n - 2, 0), dtype=np.int32)
         odd = k & 1
         t = np.stack([k + odd, k + 1 - odd, k + 2], axis=1).astype(np.int32)
-        return t, np.full(len(t), ALL_EDGES, np.int8)
+        return t, np.full(len(t), ALL_EDGES | RESET_STIPPLE, np.int8)
     if mode == C.GL_TRIANGLE_FAN:
         k = np.arange(max(n - 2, 0), dtype=np.int32)
         t = np.stack([np.zeros_like(k), k + 1, k + 2], axis=1).astype(np.int32)
-        return t, np.full(len(t), ALL_EDGES, np.int8)
+        return t, np.full(len(t), ALL_EDGES | RESET_STIPPLE, np.int8)
     if mode == C.GL_QUADS:
         return _quad_tris(n, smooth_split=not (flat or pipeline or indexed))
     if mode == C.GL_QUAD_STRIP:
         q = np.arange(0, 2 * ((n - 2) // 2), 2, dtype=np.int32)[:, None] if n >= 4 else np.zeros((0, 1), np.int32)
         if pipeline or indexed:
             a = np.hstack([q + 2, q, q + 3]); b = np.hstack([q, q + 1, q + 3])
-            ea, eb = 0b101, 0b011
+            ea, eb = 0b1101, 0b011
         else:
             a = np.hstack([q, q + 1, q + 3]); b = np.hstack([q + 2, q, q + 3])
-            ea, eb = 0b011, 0b101
+            ea, eb = 0b1011, 0b101
         return _interleave(a, b), np.tile(np.array([ea, eb], np.int8), len(q))
     if mode == C.GL_POLYGON:
         k = np.arange(max(n - 2, 0), dtype=np.int32)
@@ -70,7 +74,7 @@ def triangles(mode, n, flat, pipeline, indexed=False):
         # edges: (k+1,k+2) always; (0,k+1) only for the first; (k+2,0) only for the last
         e = np.full(len(t), 0b001, np.int8)
         if len(t):
-            e[0] |= 0b100
+            e[0] |= 0b100 | RESET_STIPPLE
             e[-1] |= 0b010
         return t, e
     raise ValueError(mode)
@@ -91,7 +95,7 @@ def index_triangles(mode, idx, flat, pipeline):
     """Triangles for an index list (glDrawElements): assembled on positions, then mapped."""
     if mode == C.GL_TRIANGLES:     # the list itself, three at a time
         n = len(idx) - len(idx) % 3
-        return idx[:n].reshape(-1, 3), np.full(n // 3, ALL_EDGES, np.int8)
+        return idx[:n].reshape(-1, 3), np.full(n // 3, ALL_EDGES | RESET_STIPPLE, np.int8)
     t, e = triangles(mode, len(idx), flat, pipeline, indexed=True)
     return idx[t], e
 

@@ -145,6 +145,8 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
                 e |= 2          # edge (v[i], v[0])
             if i == 2 and ine[0]:
                 e |= 4          # edge (v[0], v[1])
+            if i == 2:
+                e |= 8          # emit_poly: the clipped polygon restarts the line stipple
             out_e[nt] = e
             nt += 1
     return out_t[:nt], out_e[:nt], clip[:nv], attr[:nv], win[:nv], vflag[:nv]
@@ -152,7 +154,9 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
 
 @njit(cache=True, error_model="numpy")
 def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
-    """draw_pipe_clip.c do_clip_line: parametric clipping of each segment."""
+    """draw_pipe_clip.c do_clip_line: parametric clipping of each segment.  Returns the
+    segments that remain, the vertex arrays with the new vertices, and for each remaining
+    segment the index of the segment it came from (the line stipple's reset flags follow it)."""
     m = segs.shape[0]
     n = clip_in.shape[0]
     cap = n + 2 * m
@@ -160,13 +164,14 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
     attr = np.empty((cap, attr_in.shape[1]), np.float32); attr[:n] = attr_in
     win = np.empty((cap, 4), np.float32); win[:n] = win_in
     out = np.empty((m, 2), np.int32)
+    src = np.empty(m, np.int32)
     ns = 0
     nv = n
     for k in range(m):
         i0 = segs[k, 0]; i1 = segs[k, 1]
         a = clipmask[i0]; b = clipmask[i1]
         if (a | b) == 0:
-            out[ns, 0] = i0; out[ns, 1] = i1; ns += 1
+            out[ns, 0] = i0; out[ns, 1] = i1; src[ns] = k; ns += 1
             continue
         if (a & b) != 0:
             continue
@@ -205,5 +210,5 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
         if b:
             _interp(t1, i1, i0, clip, attr, win, nv, vp_scale, vp_trans)
             j1 = nv; nv += 1
-        out[ns, 0] = j0; out[ns, 1] = j1; ns += 1
-    return out[:ns], clip[:nv], attr[:nv], win[:nv]
+        out[ns, 0] = j0; out[ns, 1] = j1; src[ns] = k; ns += 1
+    return out[:ns], clip[:nv], attr[:nv], win[:nv], src[:ns]

@@ -12,7 +12,7 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from . import assemble, clip, compile_ahead, raster, threads
+from . import assemble, clip, compile_ahead, raster, stipple, threads
 from .vertex import EXACT, MODES, transform_kernel
 
 # batches at least this large are shaded in parts on all cores (pipeline/threads.py);
@@ -257,6 +257,21 @@ def _assemble(group, indices, flat, flags, cache, indexed=False):
     return out
 
 
+def _line_resets(group, indices):
+    """Which assembled segments restart the line stipple counter (draw_decompose_tmp.h):
+    every GL_LINES segment, the first of each strip or loop."""
+    parts = []
+    for mode, first, count in group:
+        m = len(assemble.lines(mode, count if indices is None else len(indices)))
+        r = np.zeros(m, np.bool_)
+        if mode == C.GL_LINES:
+            r[:] = True
+        elif m:
+            r[0] = True
+        parts.append(r)
+    return np.concatenate(parts) if len(parts) > 1 else parts[0]
+
+
 def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed=False):
     fb = ctx.fb
     kind = _kind(group[0][0])
@@ -271,9 +286,17 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         return
     if kind == 1:
         segs = prims
+        stippled = ctx.caps.get(C.GL_LINE_STIPPLE, False)
+        resets = _line_resets(group, indices) if stippled else None
         if any(flags):
-            segs, s.clip, s.attr, s.win = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
-                                                           *_clip_params(planes, scale, trans), rs.flat)
+            segs, s.clip, s.attr, s.win, src = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
+                                                                *_clip_params(planes, scale, trans), rs.flat)
+            if stippled:
+                resets = resets[src]
+        if stippled:       # draw_pipe_stipple.c runs after the clipper, on window positions
+            segs, s.win, s.attr, ctx.line_stipple_counter = stipple.stipple_lines(
+                segs, resets, s.win, s.attr, ctx.line_stipple[1], ctx.line_stipple[0], bool(rs.flat),
+                ctx.line_stipple_counter)
         if not all_finite_xy(s.win):
             segs = segs[np.isfinite(s.win[:, :2]).all(axis=1)[segs].all(axis=1)]
         f, b = s.colors()
@@ -285,7 +308,8 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr,
                                                                          s.win, *_clip_params(planes, scale, trans), rs.flat)
         # an edge is drawn only if its first vertex's edge flag is set too
-        edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4).astype(np.int8)
+        # (bit 3, the stipple reset, is kept)
+        edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4 | 8).astype(np.int8)
         s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
     win = s.win
     if not all_finite_xy(win):
@@ -329,19 +353,34 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
             win = np.vstack([win, win[extra]])
     front_mode, back_mode = ctx.polygon_mode
     rs_lines = dataclasses.replace(rs, cull_front=False, cull_back=False, two_side=False)
-    segs, pts = [], []
+    segs, pts, resets = [], [], []
+    reset = False     # the next outline segment restarts the line stipple counter
     for k in np.nonzero(keep)[0]:
         pm = front_mode if front[k] else back_mode
         v0, v1, v2 = (int(x) for x in tris[k])
         e = int(edges[k])
         if pm == C.GL_FILL:
             raster.draw_triangles(fb, rs, win, col, None, tris[k:k + 1])
+            reset = True       # draw_pipe_stipple.c stipple_reset_tri
             continue
+        reset |= bool(e & assemble.RESET_STIPPLE)
         order = ((4, v2, v0), (1, v0, v1), (2, v1, v2))   # draw_pipe_unfilled.c: edges 2, 0, 1
         for bit, a, c in order:
             if e & bit:
-                (segs if pm == C.GL_LINE else pts).append((a, c) if pm == C.GL_LINE else a)
+                if pm == C.GL_LINE:
+                    segs.append((a, c))
+                    resets.append(reset)
+                    reset = False
+                else:
+                    pts.append(a)
+                    reset = True   # stipple_reset_point
     if segs:
-        raster.draw_lines(fb, rs_lines, win, col, None, np.array(segs, np.int32).reshape(-1, 2))
+        segs = np.array(segs, np.int32).reshape(-1, 2)
+        if ctx.caps.get(C.GL_LINE_STIPPLE, False):
+            segs, win, col, ctx.line_stipple_counter = stipple.stipple_lines(
+                segs, np.array(resets, np.bool_), np.ascontiguousarray(win, np.float32),
+                np.ascontiguousarray(col, np.float32), ctx.line_stipple[1], ctx.line_stipple[0],
+                bool(rs.flat), ctx.line_stipple_counter)
+        raster.draw_lines(fb, rs_lines, win, col, None, segs)
     if pts:
         raster.draw_points(fb, rs_lines, win, col, None, np.array(pts, np.int32))
