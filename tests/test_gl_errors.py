@@ -390,6 +390,9 @@ ERROR_CASES = [
     ("pixel_store_bad_alignment", [], [[["glPixelStorei", "GL_PACK_ALIGNMENT", 3]]]),
     ("read_pixels_negative_size", [], [[["glReadPixels", 0, 0, -1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE"]]]),
     ("rotate_zero_axis", [], [[["glRotatef", 30.0, 0.0, 0.0, 0.0]]]),
+    ("copy_pixels_bad", [], [[["glCopyPixels", 0, 0, -1, 2, "GL_COLOR"]], [["glCopyPixels", 0, 0, 2, 2, 0x1234]],
+                             [["glCopyPixels", 0, 0, 2, 2, "GL_STENCIL"]],
+                             [["glBegin", "GL_POINTS"], ["glCopyPixels", 0, 0, 2, 2, "GL_COLOR"], ["glEnd"]]]),
 ]
 # every bad call is preceded by a state snapshot; the previous snapshot is "before"
 _SETTLE = [["glMatrixMode", "GL_MODELVIEW"]]

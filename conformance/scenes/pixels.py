@@ -342,3 +342,116 @@ def bitmap_cache_overlap_and_deferred(gl):
     gl.glVertex3f(60.0, 34.0, 0.5)
     gl.glVertex3f(30.0, 62.0, 0.5)
     gl.glEnd()
+
+
+@scene(width=W, height=H)
+def copypixels_image_c(gl):
+    """glCopyPixels (Red Book image.c): a drawn pattern copied to the raster position,
+    overlapping itself, zoomed 2 and -1, through blending and the depth test, partly from
+    outside the window (those source pixels are not drawn), in a display list, with an
+    invalid raster position."""
+    clear(gl)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2i(1, 1)
+    gl.glDrawPixels(13, 11, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _image(13, 11, 4, 21))
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(0.9, 0.2, 0.1)
+    gl.glVertex3f(2, 14, 0.2)
+    gl.glColor3f(0.1, 0.9, 0.3)
+    gl.glVertex3f(20, 15, -0.3)
+    gl.glColor3f(0.2, 0.3, 0.9)
+    gl.glVertex3f(9, 28, 0.0)
+    gl.glEnd()
+    gl.glRasterPos2i(20, 2)
+    gl.glCopyPixels(0, 0, 22, 30, gl.GL_COLOR)
+    gl.glRasterPos2i(5, 6)                      # overlapping its own source
+    gl.glCopyPixels(1, 1, 10, 8, gl.GL_COLOR)
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glRasterPos2i(42, 2)
+    gl.glCopyPixels(2, 14, 10, 10, gl.GL_COLOR)
+    gl.glPixelZoom(-1.0, -1.0)
+    gl.glRasterPos2i(40, 60)
+    gl.glCopyPixels(0, 0, 18, 26, gl.GL_COLOR)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glRasterPos3f(2.0, 34.0, 0.5)
+    gl.glCopyPixels(1, 1, 13, 11, gl.GL_COLOR)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glRasterPos3f(10.0, 40.0, -0.9)          # in front of nothing: depth test passes
+    gl.glCopyPixels(-6, 50, 20, 20, gl.GL_COLOR)   # partly outside the window
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glCopyPixels(20, 2, 8, 8, gl.GL_COLOR)
+    gl.glEndList()
+    gl.glRasterPos2i(54, 40)
+    gl.glCallList(lst)
+    gl.glRasterPos3f(-3.0, 50.0, 0.9)          # invalid: nothing
+    gl.glCopyPixels(0, 0, 20, 20, gl.GL_COLOR)
+
+
+@scene(width=W, height=H)
+def copypixels_outside_blit(gl):
+    """glCopyPixels with no per-fragment operation (Mesa blits): a source partly outside
+    the window is clipped, and the scissor applies."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2i(0, 0)
+    gl.glDrawPixels(20, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _image(20, 20, 4, 31))
+    gl.glRasterPos2i(30, 30)
+    gl.glCopyPixels(-8, -5, 20, 20, gl.GL_COLOR)
+    gl.glRasterPos2i(50, 2)
+    gl.glCopyPixels(56, 0, 12, 12, gl.GL_COLOR)    # the right part lies outside
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(5, 40, 8, 30)
+    gl.glRasterPos2i(2, 40)
+    gl.glCopyPixels(0, 0, 20, 20, gl.GL_COLOR)
+
+
+@scene(width=W, height=H)
+def copypixels_depth(gl):
+    """glCopyPixels(GL_DEPTH): fragments of the raster colour at the source's depth, through
+    the depth test.  Sixteen quads of different constant depths are copied, then the same
+    quads are drawn again over the copies with GL_EQUAL: they show only where the copied
+    depth is exactly the quad's (the Z24 -> z -> Z24 round trip).  A sloped triangle's
+    depth is copied too, then overdrawn by a mid-depth quad with GL_LESS."""
+    clear(gl)
+    pixel_ortho(gl, W, H)
+    depths = [-0.93 + 0.121 * k + 0.0007 * k * k for k in range(16)]
+    for k, z in enumerate(depths):
+        x, y = 4 * (k % 8), 4 * (k // 8)
+        gl.glColor3f(0.1 + 0.05 * k, 0.2, 0.3)
+        gl.glBegin(gl.GL_QUADS)
+        for vx, vy in ((x, y), (x + 4, y), (x + 4, y + 4), (x, y + 4)):
+            gl.glVertex3f(vx, vy, z)
+        gl.glEnd()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(0.8, 0.8, 0.2)
+    gl.glVertex3f(0, 10, -0.9)
+    gl.glVertex3f(30, 12, 0.7)
+    gl.glVertex3f(6, 30, 0.1)
+    gl.glEnd()
+    gl.glColor3f(1.0, 0.0, 0.5)               # the raster colour of the depth fragments
+    gl.glRasterPos3f(34.0, 2.0, 0.0)
+    gl.glCopyPixels(0, 0, 32, 8, gl.GL_DEPTH)
+    gl.glRasterPos3f(34.0, 12.0, 0.0)
+    gl.glCopyPixels(0, 10, 30, 20, gl.GL_DEPTH)
+    gl.glDepthFunc(gl.GL_EQUAL)
+    for k, z in enumerate(depths):
+        x, y = 34 + 4 * (k % 8), 2 + 4 * (k // 8)
+        gl.glColor3f(0.2, 0.9, 0.1 + 0.05 * k)
+        gl.glBegin(gl.GL_QUADS)
+        for vx, vy in ((x, y), (x + 4, y), (x + 4, y + 4), (x, y + 4)):
+            gl.glVertex3f(vx, vy, z)
+        gl.glEnd()
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glColor3f(0.3, 0.6, 1.0)
+    gl.glBegin(gl.GL_QUADS)
+    for vx, vy in ((34, 12), (64, 12), (64, 32), (34, 32)):
+        gl.glVertex3f(vx, vy, 0.05)
+    gl.glEnd()
+    gl.glDisable(gl.GL_DEPTH_TEST)            # no depth test: only the colour is drawn
+    gl.glRasterPos2i(2, 40)
+    gl.glCopyPixels(0, 0, 20, 12, gl.GL_DEPTH)

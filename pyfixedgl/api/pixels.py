@@ -27,6 +27,8 @@ How Mesa 22.3 (st/mesa + llvmpipe) does it, checked against libosmesa6 22.3.6:
   texture and floats an RGBA32F one (st_cb_drawpixels.c internal_format), missing
   components are 0 (rgb) and 1 (alpha), luminance is replicated; per-fragment
   operations as for glBitmap.
+* glCopyPixels: drawn like glDrawPixels from the window's own pixels (see glCopyPixels
+  for the blit / textured-quad split and the depth round trip).
 * Unpacking (main/image.c _mesa_expand_bitmap, _mesa_image_address): row length
   (GL_UNPACK_ROW_LENGTH or the width), skip pixels/rows, alignment, LSB first for bitmaps.
 
@@ -35,7 +37,7 @@ How Mesa 22.3 (st/mesa + llvmpipe) does it, checked against libosmesa6 22.3.6:
   Display lists store glBitmap/glDrawPixels with the image unpacked at compile time.
 
 Not modelled: fog, texturing and separate specular on pixel rectangles, pixel transfer
-(glPixelTransfer, maps), glCopyPixels, GL_UNPACK_SWAP_BYTES for glBitmap (no effect on
+(glPixelTransfer, maps), GL_UNPACK_SWAP_BYTES for glBitmap (no effect on
 bytes anyway), feedback/selection.
 """
 import dataclasses
@@ -590,6 +592,82 @@ def glDrawPixelsub(format, pixels):
 def glDrawPixelsf(format, pixels):
     a = np.asarray(pixels, np.float32)
     return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_FLOAT, a)
+
+
+def glCopyPixels(x, y, width, height, type):
+    """GL 1.5 §4.3.3: the rectangle at window (x, y) drawn again at the raster position,
+    as glDrawPixels would draw it.  st_cb_drawpixels.c st_CopyPixels blits when the zoom
+    is 1 and no per-fragment operation applies (blit_copy_pixels: no blending, alpha
+    test, depth test (unless GL_ALWAYS without depth writes) or fog), else it draws a
+    textured quad; the pixels are the same, except where the source lies outside the
+    window: the blit clips those away, the quad draws its texture's zeros there.
+    GL_STENCIL copies stencil values, which nothing here reads yet (the stencil test is
+    not modelled): it draws no colour, as in Mesa."""
+    c = ctx()
+    args = (x, y, width, height, type)
+    if not outside_begin_end(c, glCopyPixels, args, changes_state=False):
+        return
+    if width < 0 or height < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glCopyPixels, args)
+    if type not in (C.GL_COLOR, C.GL_DEPTH, C.GL_STENCIL):
+        return gl_error(c, C.GL_INVALID_ENUM, glCopyPixels, args)
+    rp = _rp(c)
+    if not rp.valid or width == 0 or height == 0 or type == C.GL_STENCIL:
+        return
+    flush_bitmap_cache(c)
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    fb = c.fb
+    # the source rows, bottom row first, with what lies outside the window marked
+    gx = np.arange(x, x + width)
+    gy = np.arange(y, y + height)
+    inside = ((gy >= 0) & (gy < fb.height))[:, None] & ((gx >= 0) & (gx < fb.width))[None, :]
+    rows = np.clip(fb.height - 1 - gy, 0, fb.height - 1)
+    cols = np.clip(gx, 0, fb.width - 1)
+    dx = int(math.copysign(math.floor(abs(float(rp.position[0])) + 0.5), float(rp.position[0])))
+    dy = int(math.copysign(math.floor(abs(float(rp.position[1])) + 0.5), float(rp.position[1])))
+    zx, zy = c.pixel_zoom
+    rs = validate(c)
+    if type == C.GL_DEPTH:
+        # GL 1.5 §4.3.3: depth fragments take the raster colour; their window z is the
+        # source's as llvmpipe samples a Z24 texture: float(d) * float(1 / (2^24 - 1)),
+        # which does not always convert back to d: about a third of the Z24 values above
+        # 2^22 * 1.5 come back one higher (checked on libosmesa6).  Outside the window the
+        # source reads as 0.
+        zimg = np.where(inside, fb.depth[rows][:, cols], 0).astype(np.float32) * np.float32(1.0 / 16777215.0)
+        _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], mask=np.ones_like(inside),
+                      const=np.clip(np.asarray(rp.color, np.float32), 0.0, 1.0), zimage=zimg)
+        return
+    img = fb.color[rows][:, cols].astype(np.float32) / np.float32(255.0)
+    blit = (zx == 1.0 and zy == 1.0 and not rs.blend and not rs.alpha_test and not rs.fog
+            and (not rs.depth_test or (rs.depth_func == C.GL_ALWAYS and not rs.depth_mask))
+            and not _copy_overlaps(fb, rs, x, y, width, height, dx, dy))
+    mask = None
+    if not inside.all():
+        if blit:
+            mask = inside
+        else:
+            img[~inside] = 0.0
+    _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], image=img, mask=mask)
+
+
+def _copy_overlaps(fb, rs, x, y, width, height, dx, dy):
+    """Do the source and destination of a glCopyPixels overlap, once clipped (the source
+    to the window, the destination to the window and the scissor, each clip applied to
+    the other: _mesa_clip_blit)?  Mesa then copies through a texture instead of blitting
+    (blit_copy_pixels, _mesa_regions_overlap)."""
+    xlo, ylo, xhi, yhi = 0, 0, fb.width, fb.height           # the destination's bounds
+    if rs.scissor_test:
+        sx, sy, sw, sh = (int(v) for v in rs.scissor)
+        xlo, ylo, xhi, yhi = max(xlo, sx), max(ylo, sy), min(xhi, sx + sw), min(yhi, sy + sh)
+    # the part of the source inside the window whose destination is inside the bounds
+    x0 = max(x, 0, x + (xlo - dx))
+    y0 = max(y, 0, y + (ylo - dy))
+    x1 = min(x + width, fb.width, x + (xhi - dx))
+    y1 = min(y + height, fb.height, y + (yhi - dy))
+    if x1 <= x0 or y1 <= y0:
+        return False
+    ox, oy = dx - x, dy - y
+    return x0 < x1 + ox and x0 + ox < x1 and y0 < y1 + oy and y0 + oy < y1
 
 
 # --------------------------------------------------------------------------- cache flushes

@@ -32,8 +32,8 @@ def rect_kernel(alpha_test, depth_test, blend):
         return _rect_kernels[key]
 
     @njit(cache=True, error_model="numpy")
-    def rect(color, depth, x0, y0, cols, rows, mask, image, const, use_image, z,
-             depth_func, depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask):
+    def rect(color, depth, x0, y0, cols, rows, mask, image, const, use_image, masked, z, zimage,
+             use_zimage, depth_func, depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask):
         for j in range(rows.size):
             ty = rows[j]
             if ty < 0:
@@ -44,13 +44,16 @@ def rect_kernel(alpha_test, depth_test, blend):
                 if tx < 0:
                     continue
                 if use_image:
+                    if masked and not mask[ty, tx]:
+                        continue
                     r, g, b, a = image[ty, tx, 0], image[ty, tx, 1], image[ty, tx, 2], image[ty, tx, 3]
                 else:
                     if not mask[ty, tx]:
                         continue
                     r, g, b, a = const[0], const[1], const[2], const[3]
+                fz = zimage[ty, tx] if use_zimage else z
                 fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
-                                     r, g, b, a, z, depth_func, depth_write, alpha_func,
+                                     r, g, b, a, fz, depth_func, depth_write, alpha_func,
                                      alpha_ref, sfactor, dfactor, cmask)
 
     _rect_kernels[key] = rect
@@ -88,9 +91,11 @@ def _axis(start, length, zoom, lo, hi):
     return first, tex
 
 
-def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=None, const=None):
+def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=None, const=None,
+              zimage=None):
     """Draw a ``width`` x ``height`` pixel rectangle with its lower-left corner at GL window
-    (x, y).  ``mask``/``image`` rows are bottom row first, as GL images are."""
+    (x, y).  ``mask``/``image``/``zimage`` rows are bottom row first, as GL images are;
+    ``zimage``: a window z per pixel instead of ``z`` (glCopyPixels of depth)."""
     if width <= 0 or height <= 0:
         return
     xlo, xhi, ylo, yhi = 0, fb.width - 1, 0, fb.height - 1      # GL coordinates
@@ -110,13 +115,19 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
     use_image = image is not None
     if use_image:
         image = np.ascontiguousarray(image, np.float32)
-        mask = np.zeros((1, 1), np.bool_)
+        # (glCopyPixels: ``mask`` false where the source lies outside the window)
+        masked = mask is not None
+        mask = np.ascontiguousarray(mask, np.bool_) if masked else np.zeros((1, 1), np.bool_)
         const = np.zeros(4, np.float32)
     else:
+        masked = True
         mask = np.ascontiguousarray(mask, np.bool_)
         image = np.zeros((1, 1, 4), np.float32)
         const = np.ascontiguousarray(const, np.float32)
+    use_zimage = zimage is not None
+    zimage = np.ascontiguousarray(zimage, np.float32) if use_zimage else np.zeros((1, 1), np.float32)
     kern = rect_kernel(bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend))
-    kern(fb.color, fb.depth, x0, top, cols, rows, mask, image, const, use_image, quad_depth(z),
+    kern(fb.color, fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
+         quad_depth(z), zimage, use_zimage,
          int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
          int(rs.blend_src), int(rs.blend_dst), np.array(rs.color_mask, np.bool_))
