@@ -55,6 +55,7 @@ STATE_QUERIES = [
     ("glGetIntegerv", "GL_LIGHT_MODEL_COLOR_CONTROL"), ("glGetIntegerv", "GL_COLOR_MATERIAL_FACE"),
     ("glGetIntegerv", "GL_COLOR_MATERIAL_PARAMETER"), ("glGetIntegerv", "GL_ALPHA_TEST_FUNC"),
     ("glGetFloatv", "GL_POINT_SIZE"), ("glGetFloatv", "GL_LINE_WIDTH"),
+    ("glGetIntegerv", "GL_LINE_STIPPLE_PATTERN"), ("glGetIntegerv", "GL_LINE_STIPPLE_REPEAT"),
     ("glGetFloatv", "GL_MODELVIEW_MATRIX"), ("glGetFloatv", "GL_PROJECTION_MATRIX"),
     ("glGetFloatv", "GL_TEXTURE_MATRIX"), ("glGetFloatv", "GL_LIGHT_MODEL_AMBIENT"),
     ("glGetLightfv", "GL_LIGHT0", "GL_SPOT_CUTOFF"), ("glGetLightfv", "GL_LIGHT0", "GL_SPOT_EXPONENT"),
@@ -398,6 +399,9 @@ ERROR_CASES = [
     ("scissor_negative_origin_ok", [], [[["glScissor", -1, -1, 4, 4]]]),
     ("point_size_zero", [], [[["glPointSize", 0.0]], [["glPointSize", -1.0]]]),
     ("line_width_negative", [], [[["glLineWidth", -1.0]], [["glLineWidth", 0.0]]]),
+    ("line_stipple_clamped_and_inside_begin_end", [],
+     [[["glLineStipple", 0, 0x12345]], [["glLineStipple", 300, 0x0F0F]], [["glLineStipple", -5, -1]],
+      [["glBegin", "GL_LINES"], ["glLineStipple", 2, 0x00FF], ["glEnd"]]]),
     ("frustum_near_not_positive", [], [[["glFrustum", -1.0, 1.0, -1.0, 1.0, 0.0, 10.0]],
                                        [["glFrustum", -1.0, 1.0, -1.0, 1.0, -1.0, 10.0]]]),
     ("frustum_degenerate", [], [[["glFrustum", 1.0, 1.0, -1.0, 1.0, 1.0, 10.0]],
@@ -423,6 +427,9 @@ ERROR_CASES = [
     ("pixel_store_bad_alignment", [], [[["glPixelStorei", "GL_PACK_ALIGNMENT", 3]]]),
     ("read_pixels_negative_size", [], [[["glReadPixels", 0, 0, -1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE"]]]),
     ("rotate_zero_axis", [], [[["glRotatef", 30.0, 0.0, 0.0, 0.0]]]),
+    ("copy_pixels_bad", [], [[["glCopyPixels", 0, 0, -1, 2, "GL_COLOR"]], [["glCopyPixels", 0, 0, 2, 2, 0x1234]],
+                             [["glCopyPixels", 0, 0, 2, 2, "GL_STENCIL"]],
+                             [["glBegin", "GL_POINTS"], ["glCopyPixels", 0, 0, 2, 2, "GL_COLOR"], ["glEnd"]]]),
 ]
 # every bad call is preceded by a state snapshot; the previous snapshot is "before"
 _SETTLE = [["glMatrixMode", "GL_MODELVIEW"]]

@@ -154,7 +154,8 @@ SELECT_CASES = {
                                 ["glRasterPos3f", 3, 0.1, 0.5], ["glLoadName", 3], ["glWindowPos3f", 3, 4, 0.25],
                                 ["glLoadName", 4], ["glBitmap", 8, 8, 0, 0, 1, 1, {"np": [255] * 8, "dtype": "uint8"}],
                                 ["glDrawPixels", 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", {"np": [255] * 4, "dtype": "uint8"}],
-                                ["glLoadName", 5], ["glRasterPos2f", 0.5, 0.5], ["glRasterPos2f", -0.5, 0.25]]),
+                                ["glCopyPixels", 0, 0, 2, 2, "GL_COLOR"],
+                ["glLoadName", 5], ["glRasterPos2f", 0.5, 0.5], ["glRasterPos2f", -0.5, 0.25]]),
     "overflow_partial_record": [["=glSelectBuffer", 6], ["=glRenderMode", "GL_SELECT"], ["glInitNames"],
                                 ["glPushName", 1]] + prim("GL_POINTS", [(0, 0, 0)]) + [["glPushName", 2]]
     + prim("GL_POINTS", [(0, 0, 0.5)]) + END + [["?buffer"]] + STATE,
@@ -219,7 +220,9 @@ FEEDBACK_CASES.update({
                 ["glDrawPixels", 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", {"np": [255, 0, 0, 255], "dtype": "uint8"}],
                 ["glBitmap", 0, 0, 0, 0, -1.5, 2.25, None], ["glRasterPos3f", 30, 0.2, -2.0],
                 ["glBitmap", 8, 8, 0, 0, 3, 4, {"np": [255] * 8, "dtype": "uint8"}], ["glWindowPos3f", 5, 6, 0.5],
-                ["glBitmap", 0, 0, 0, 0, 1, 1, None], ["glPassThrough", -1]], "GL_4D_COLOR_TEXTURE")
+                ["glBitmap", 0, 0, 0, 0, 1, 1, None], ["glCopyPixels", 0, 0, 2, 2, "GL_COLOR"],
+                ["glCopyPixels", 0, 0, 0, 2, "GL_COLOR"], ["glCopyPixels", 1, 1, 3, 3, "GL_STENCIL"],
+                ["glCopyPixels", 1, 1, 3, 3, "GL_DEPTH"], ["glPassThrough", -1]], "GL_4D_COLOR_TEXTURE")
     + [["=glGetFloatv", "GL_CURRENT_RASTER_POSITION"]],
     "texture_matrix": [["glMatrixMode", "GL_TEXTURE"], ["glScalef", 2, 0.5, 4], ["glMatrixMode", "GL_MODELVIEW"],
                        ["glTexCoord2f", 0.25, 0.5]] + feedback(prim("GL_POINTS", [(0, 0, 0)]), "GL_3D_COLOR_TEXTURE"),

@@ -137,17 +137,6 @@ class Feedback:
 # ---------------------------------------------------------------------------------------
 # primitives of a draw
 # ---------------------------------------------------------------------------------------
-def _reset_flags(mode, n_tris):
-    """DRAW_PIPE_RESET_STIPPLE of each triangle of a primitive (draw_decompose_tmp.h)."""
-    if mode == C.GL_POLYGON:
-        flags = np.zeros(n_tris, np.bool_)
-        flags[:1] = True
-        return flags
-    if mode in (C.GL_QUADS, C.GL_QUAD_STRIP):
-        return np.arange(n_tris) % 2 == 0
-    return np.ones(n_tris, np.bool_)
-
-
 def draw(ctx, s, prims, indices, planes, scale, trans, flat):
     """Select or feed back the primitives ``prims`` ((mode, first, count), sharing the
     shaded vertices of ``s``; ``indices`` for an indexed draw)."""
@@ -161,8 +150,8 @@ def draw(ctx, s, prims, indices, planes, scale, trans, flat):
         elif mode in (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP):
             segs = idx[assemble.lines(mode, len(idx))]
             if len(segs) and s.mask[segs].any():
-                segs, s.clip, s.attr, s.win = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
-                                                               planes, scale, trans, flat)
+                segs, s.clip, s.attr, s.win, _ = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
+                                                                  planes, scale, trans, flat)
                 s.mask = _extend_mask(s.mask, len(s.win))
             out.lines(s.win, s.attr, segs)
         else:
@@ -177,26 +166,14 @@ def _extend_mask(mask, n):
 def _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat):
     t, edges = assemble.triangles(mode, len(idx), flat, True)
     tris = idx[t]
-    resets = _reset_flags(mode, len(tris))
-    masks = s.mask[tris]
-    if len(tris) and masks.any():
-        pieces, piece_edges, piece_resets = [], [], []
-        for k in range(len(tris)):
-            one = tris[k:k + 1].copy()
-            if not masks[k].any():
-                pieces.append(one); piece_edges.append(edges[k:k + 1]); piece_resets.append(resets[k:k + 1])
-                continue
-            # one triangle at a time: a clipped triangle's first piece keeps its reset flag
-            ct, ce, s.clip, s.attr, s.win, vflag = clip.clip_triangles(
-                one, edges[k:k + 1].copy(), s.mask, s.clip, s.attr, s.win, planes, scale, trans, flat)
-            s.mask = _extend_mask(s.mask, len(s.win))
-            ce = ce & (vflag[ct[:, 0]] * 1 | vflag[ct[:, 1]] * 2 | vflag[ct[:, 2]] * 4).astype(np.int8)
-            r = np.zeros(len(ct), np.bool_)
-            r[:1] = True            # emit_poly: the first piece of any clipped triangle resets
-            pieces.append(ct); piece_edges.append(ce); piece_resets.append(r)
-        tris = np.concatenate(pieces) if pieces else tris[:0]
-        edges = np.concatenate(piece_edges) if piece_edges else edges[:0]
-        resets = np.concatenate(piece_resets) if piece_resets else resets[:0]
+    if len(tris) and s.mask[tris].any():
+        tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(
+            tris, edges, s.mask, s.clip, s.attr, s.win, planes, scale, trans, flat)
+        s.mask = _extend_mask(s.mask, len(s.win))
+        # an edge is drawn only if its first vertex's edge flag is set too (the reset bit stays)
+        edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4
+                         | assemble.RESET_STIPPLE).astype(np.int8)
+    resets = (edges & assemble.RESET_STIPPLE) != 0     # DRAW_PIPE_RESET_STIPPLE
     if not len(tris):
         return
     rs = ctx.raster_state()
