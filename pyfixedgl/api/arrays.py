@@ -204,6 +204,19 @@ def gather(c, first, count):
     return pos, nrm, col, color_varies
 
 
+def gather_tex(c, first, count):
+    """(texture coordinates (count, 4) or None for the current ones, given per vertex)."""
+    p = c.pointers.get(C.GL_TEXTURE_COORD_ARRAY)
+    if c.client_state[C.GL_TEXTURE_COORD_ARRAY] and p is not None:
+        if p.type in (C.GL_FLOAT, C.GL_DOUBLE):
+            return p.fetch_float(first, count, 4, _DEFAULT_XYZW), True
+        tex = np.empty((count, 4), np.float32)     # integer coordinates convert unnormalised
+        tex[:] = _DEFAULT_XYZW
+        tex[:, :p.size] = p.fetch(first, count).astype(np.float32)
+        return tex, True
+    return None, False
+
+
 def _ready(c, func, args, mode):
     if not outside_begin_end(c, func, args, changes_state=False):
         return False
@@ -222,7 +235,8 @@ def glDrawArrays(mode, first, count):
     if not _ready(c, glDrawArrays, args, mode) or count == 0:
         return
     pos, nrm, col, varies = gather(c, first, count)
-    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material))
+    tex, tex_varies = gather_tex(c, first, count)
+    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, tex=tex, tex_varies=tex_varies))
 
 
 def glDrawElements(mode, count, type, indices):
@@ -237,9 +251,11 @@ def glDrawElements(mode, count, type, indices):
     idx = _raw_bytes(indices, _DTYPES[type]).view(_DTYPES[type])[:count]
     lo, hi = int(idx.min()), int(idx.max())
     pos, nrm, col, varies = gather(c, lo, hi - lo + 1)
+    tex, tex_varies = gather_tex(c, lo, hi - lo + 1)
     # (one copy: the caller may change its array after the call, a display list keeps it)
     rebased = idx.astype(np.int32) if lo == 0 else (idx.astype(np.int64) - lo).astype(np.int32)
-    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=rebased))
+    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=rebased, tex=tex,
+                                tex_varies=tex_varies))
 
 
 def glArrayElement(i):
@@ -250,6 +266,9 @@ def glArrayElement(i):
         c.current_normal = tuple(float(x) for x in nrm[0])
     if varies:
         _be._set_color(*(float(x) for x in col[0]))
+    tex, tex_varies = gather_tex(c, int(i), 1)
+    if tex_varies:
+        _be._set_texcoord(*(float(x) for x in tex[0]))
     _be._vertex(*(float(x) for x in pos[0]))
 
 

@@ -25,11 +25,12 @@ class Batch:
     """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), the
     normal of each vertex as a flat list (3 floats a vertex: one conversion to float32 at
     glEnd, no per-normal tuple to unpack), and the colour and material as *runs* (first
-    vertex, value), since they change far less often than vertices."""
+    vertex, value), since they change far less often than vertices; so are the texture
+    coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is)."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
-                 "begin_normal")
+                 "begin_normal", "tex_runs")
 
-    def __init__(self, mode, material, color):
+    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0)):
         self.mode = mode
         self.prims = None     # [(mode, first, count)] once ended
         self.begin_normal = None
@@ -39,6 +40,7 @@ class Batch:
         self.mat_runs = [(0, 0)]
         self.mats = [material.copy()]
         self.color_varies = False
+        self.tex_runs = [(0, tex)]
 
     def vertex_count(self):
         return len(self.pos) >> 2
@@ -54,7 +56,7 @@ def glBegin(mode):
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
-    b = c.batch = Batch(mode, c.material, c.current_color)
+    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord)
     b.begin_normal = c.current_normal
     if getattr(c, "list_ops", None) is not None:
         b.nrm = _NormalObjects()
@@ -102,6 +104,7 @@ def _merge(a, b):
     a.col_runs.extend((s + n, v) for s, v in b.col_runs)
     a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
     a.mats.extend(b.mats)
+    a.tex_runs.extend((s + n, v) for s, v in b.tex_runs)
     a.color_varies = a.color_varies or b.color_varies
 
 
@@ -174,11 +177,14 @@ class Primitive:
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
-                 "cache", "end_current", "normal_varies")
+                 "cache", "end_current", "normal_varies", "tex", "tex_varies")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
-                 indices=None, prims=None):
+                 indices=None, prims=None, tex=None, tex_varies=False):
         self.mode, self.pos, self.nrm, self.col = mode, pos, nrm, col
+        # texture coordinates (n, 4) float32; ``tex_varies``: given per vertex (inside
+        # Begin/End or by an array), else a display list replays the current ones
+        self.tex, self.tex_varies = tex, tex_varies
         self.prims = prims if prims is not None else [(mode, 0, len(pos))]
         self.cache = {}       # assembled index lists, reused when a display list replays
         self.end_current = None   # current colour/normal/texcoord after the batch (display lists)
@@ -204,7 +210,14 @@ class Primitive:
         # cost on a list of tuples
         pos = np.fromiter(b.pos, np.float32, 4 * n).reshape(-1, 4)
         nrm = np.fromiter(b.nrm, np.float32, 3 * n).reshape(-1, 3)
-        return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims)
+        tex_varies = len(b.tex_runs) > 1
+        if tex_varies:
+            tex = _expand(b.tex_runs, n).astype(np.float32).reshape(-1, 4)
+        else:
+            tex = np.empty((n, 4), np.float32)
+            tex[:] = b.tex_runs[0][1]
+        return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims,
+                   tex=tex, tex_varies=tex_varies)
 
     def rebased(self, material):
         """The snapshots with the attributes unchanged since glBegin taken from ``material``."""
@@ -217,9 +230,11 @@ class Primitive:
         """Draw now; ``material`` (display-list replay) rebases the snapshots, and the
         replay draws indexed, as Mesa's compiled vertex lists do."""
         mats = self.mats if material is None else self.rebased(material)
-        nrm, col = self.nrm, self.col
+        nrm, col, tex = self.nrm, self.col, self.tex
         if material is not None:
             n = len(self.pos)
+            if not self.tex_varies:
+                tex = None        # (the current texture coordinates)
             if not self.color_varies:
                 col = np.empty((n, 4), np.float32)
                 col[:] = c.current_color
@@ -228,7 +243,7 @@ class Primitive:
                 nrm[:] = c.current_normal
         _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
                    self.indices, self.prims if self.indices is None else None, self.cache,
-                   indexed=material is not None)
+                   indexed=material is not None, tex=tex)
 
 
 def draw_batch(c, b):
@@ -417,12 +432,29 @@ def glColor(*args):
         _set_color(*args[:4])
 
 
-def glTexCoord2f(s, t):
-    _CUR.current_texcoord = (s, t, 0.0, 1.0)
+def _set_texcoord(s, t, r, q):
+    """The current texture coordinates; inside Begin/End a run of the batch (like colours)."""
+    c = _CUR
+    tex = (s, t, r, q)
+    bt = c.batch
+    if bt is not None:
+        bt.tex_runs.append((len(bt.pos) >> 2, tex))
+    c.current_texcoord = tex
+
+
+def glTexCoord1f(s): _set_texcoord(s, 0.0, 0.0, 1.0)
+def glTexCoord2f(s, t): _set_texcoord(s, t, 0.0, 1.0)
+def glTexCoord3f(s, t, r): _set_texcoord(s, t, r, 1.0)
+def glTexCoord4f(s, t, r, q): _set_texcoord(s, t, r, q)
 
 
 def glTexCoord2fv(v):
     a = as_array(v, np.float64); glTexCoord2f(a[0], a[1])
+
+
+glTexCoord1fv = _vector_form(glTexCoord1f, 1)
+glTexCoord3fv = _vector_form(glTexCoord3f, 3)
+glTexCoord4fv = _vector_form(glTexCoord4f, 4)
 
 
 def glRectf(x1, y1, x2, y2):
@@ -454,8 +486,14 @@ glColor3d = glColor3f
 glColor4d = glColor4f
 glColor3dv = glColor3fv
 glColor4dv = glColor4fv
-glTexCoord2d = glTexCoord2f
-glTexCoord2dv = glTexCoord2fv
+glTexCoord1d = glTexCoord1i = glTexCoord1s = glTexCoord1f
+glTexCoord2d = glTexCoord2i = glTexCoord2s = glTexCoord2f
+glTexCoord3d = glTexCoord3i = glTexCoord3s = glTexCoord3f
+glTexCoord4d = glTexCoord4i = glTexCoord4s = glTexCoord4f
+glTexCoord1dv = glTexCoord1iv = glTexCoord1sv = glTexCoord1fv
+glTexCoord2dv = glTexCoord2iv = glTexCoord2sv = glTexCoord2fv
+glTexCoord3dv = glTexCoord3iv = glTexCoord3sv = glTexCoord3fv
+glTexCoord4dv = glTexCoord4iv = glTexCoord4sv = glTexCoord4fv
 glTexCoord = glTexCoord2d
 glRectd = glRecti = glRects = glRectf
 glRectdv = glRectiv = glRectsv = glRectfv

@@ -74,16 +74,35 @@ def record_primitive(c, prim):
                                                np.concatenate([last.mat_index, prim.mat_index + off]))
             merged = Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
                                np.concatenate([last.nrm, prim.nrm]), np.concatenate([last.col, prim.col]),
-                               last.color_varies or prim.color_varies, None, mat_index, mats, prims=prims)
+                               last.color_varies or prim.color_varies, None, mat_index, mats, prims=prims,
+                               tex=_texcoords(c, last, prim), tex_varies=last.tex_varies or prim.tex_varies)
             merged.end_current = prim.end_current
             merged.normal_varies = last.normal_varies or prim.normal_varies
             if not merged.normal_varies and last.nrm[:1].tolist() != prim.nrm[:1].tolist():
                 merged.normal_varies = True   # constant within each batch, but not the same
             if not merged.color_varies and last.col[:1].tolist() != prim.col[:1].tolist():
                 merged.color_varies = True
+            if not merged.tex_varies and merged.tex is not None and \
+                    last.tex[:1].tolist() != prim.tex[:1].tolist():
+                merged.tex_varies = True
             ops[-1] = ("prim", merged)
             return
     ops.append(("prim", prim))
+
+
+def _texcoords(c, last, prim):
+    """The texture coordinates of two merged vertex lists (None: neither has any; a list
+    without them takes the current ones, as vbo_save copies the current attributes)."""
+    if last.tex is None and prim.tex is None:
+        return None
+    parts = []
+    for p in (last, prim):
+        t = p.tex
+        if t is None:
+            t = np.empty((len(p.pos), 4), np.float32)
+            t[:] = np.asarray(c.current_texcoord, np.float32)
+        parts.append(t)
+    return np.concatenate(parts)
 
 
 def glGenLists(range_):

@@ -40,6 +40,17 @@ def _interp(t, out_i, in_i, clip, attr, win, n_v, vp_scale, vp_trans):
 
 
 @njit(cache=True, error_model="numpy")
+def _copy_flat(attr, dst, provoking, other):
+    """Vertex ``dst`` takes the colours of ``provoking`` and the rest from ``other``:
+    colours are 8 columns per face, the fog coordinate (each face's 8th) and the texture
+    coordinates (after the colour columns) are not flat attributes."""
+    ncol = (attr.shape[1] >> 3) << 3
+    for c in range(attr.shape[1]):
+        src = provoking if (c < ncol and (c & 7) != 7) else other
+        attr[dst, c] = attr[src, c]
+
+
+@njit(cache=True, error_model="numpy")
 def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
     """Clip ``tris`` (m,3). Returns (tris, edges, clip, attr, win, vertex_edgeflag) with new
     vertices appended.  A new vertex on a frustum plane gets edgeflag false, one on a
@@ -131,8 +142,8 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
             continue
         if flat and inl[0] != tris[k, 2]:
             # copy the provoking vertex's (constant) colours to a duplicate of v[0]
-            clip[nv] = clip[inl[0]]; win[nv] = win[inl[0]]; attr[nv] = attr[tris[k, 2]]
-            attr[nv, 7::8] = attr[inl[0], 7::8]   # the fog coordinate is not a flat attribute
+            clip[nv] = clip[inl[0]]; win[nv] = win[inl[0]]
+            _copy_flat(attr, nv, tris[k, 2], inl[0])
             vflag[nv] = vflag[inl[0]]
             inl[0] = nv; nv += 1
         for i in range(2, cnt):
@@ -197,10 +208,8 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
         j0 = i0; j1 = i1
         if a:
             _interp(t0, i0, i1, clip, attr, win, nv, vp_scale, vp_trans)
-            if flat:
-                fogc = attr[nv, 7::8].copy()   # the fog coordinate is not a flat attribute
-                attr[nv] = attr[i1]   # copy_flat: constant colours from the provoking (second) vertex
-                attr[nv, 7::8] = fogc
+            if flat:   # copy_flat: constant colours from the provoking (second) vertex
+                _copy_flat(attr, nv, i1, nv)
             j0 = nv; nv += 1
         if b:
             _interp(t1, i1, i0, clip, attr, win, nv, vp_scale, vp_trans)

@@ -13,6 +13,7 @@ from numba import njit
 
 from .. import constants as C
 from . import assemble, clip, raster, threads
+from ..matrix import TYPE_IDENTITY
 from .vertex import EXACT, MODES, transform_kernel
 
 # batches at least this large are shaded in parts on all cores (pipeline/threads.py);
@@ -90,15 +91,43 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False):
 
 
 class _Stream:
-    """The shaded vertices of one draw; clipping appends new vertices to them."""
-    __slots__ = ("clip", "win", "mask", "attr", "two")
+    """The shaded vertices of one draw; clipping appends new vertices to them.  ``attr``
+    holds 8 columns per face (rgba, secondary rgb, fog coordinate) and, when textured,
+    the texture coordinates s, t, q after them (clip.py copies only the colours of a
+    flat-shaded polygon's provoking vertex)."""
+    __slots__ = ("clip", "win", "mask", "attr", "two", "textured")
 
-    def __init__(self, clip_pos, win, mask, attr, two):
+    def __init__(self, clip_pos, win, mask, attr, two, textured=False):
         self.clip, self.win, self.mask, self.attr, self.two = clip_pos, win, mask, attr, two
+        self.textured = textured
 
     def colors(self):
+        """(front, back or None): the rasteriser's per-vertex attributes of each face."""
         a = self.attr
+        if self.textured:
+            tex = a[:, -3:]
+            front = np.hstack([a[:, :8], tex])
+            return front, (np.hstack([a[:, 8:16], tex]) if self.two else None)
         return (a[:, :8], a[:, 8:]) if self.two else (a, None)
+
+
+def texture_coords(ctx, tex, n):
+    """The texture coordinates s, t, q the rasteriser interpolates: the vertex texture
+    coordinates (glTexCoord / the array; the current one when ``tex`` is None) through
+    the texture matrix when it is not the identity (ffvertex_prog.c build_texture_transform:
+    emit_transpose_matrix_transform_vec4, the MAD chain x*c0, + y*c1, + z*c2, + w*c3 of its
+    columns, unfused, in float32)."""
+    if tex is None:
+        tex = np.empty((n, 4), np.float32)
+        tex[:] = np.asarray(ctx.current_texcoord, np.float32)
+    m = ctx.stacks[C.GL_TEXTURE][-1]
+    if m.type == TYPE_IDENTITY:
+        return np.ascontiguousarray(tex[:, [0, 1, 3]], np.float32)
+    c = m.m.reshape(4, 4)            # rows of the column-major array are the columns
+    out = tex[:, 0:1] * c[0]
+    for k in (1, 2, 3):
+        out = tex[:, k:k + 1] * c[k] + out
+    return np.ascontiguousarray(out[:, [0, 1, 3]], np.float32)
 
 
 # Small reductions a draw needs, as Numba calls: on a 24-vertex cube a numpy expression
@@ -135,7 +164,7 @@ def _kind(mode):
 
 
 def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None, prims=None,
-         cache=None, indexed=False):
+         cache=None, indexed=False, tex=None):
     """Draw from per-vertex arrays.
 
     ``indices`` (int32) for an indexed draw of ``mode``; ``prims`` a sequence of
@@ -144,14 +173,18 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     decides its own clipped/unclipped path as a separate draw would.  ``cache`` (a dict)
     keeps assembled index lists between replays.  ``indexed``: the vertices are drawn as
     an indexed draw, as Mesa's vbo_save compiles display lists (compile_vertex_list builds
-    an index buffer), which splits quads as lp_setup_draw_elements does."""
+    an index buffer), which splits quads as lp_setup_draw_elements does.  ``tex``: the
+    vertex texture coordinates (n, 4), read only when texturing is on."""
     n = len(pos)
     ctx.flush_current()        # vbo_exec_vtx_flush copies the current attributes
     if n == 0:
         return
     clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(ctx, pos, nrm, col, mat_index, mats,
                                                                       color_varies)
-    s = _Stream(clip_pos, win, mask, attr, two)
+    textured = rs.texture is not None
+    if textured:
+        attr = np.hstack([attr, texture_coords(ctx, tex, n)])
+    s = _Stream(clip_pos, win, mask, attr, two, textured)
     if not ctx.lighting and not color_varies and not rs.flat:
         # ff_fragment_shader.cpp filter_fp_input_mask: with lighting off and no per-vertex
         # colour the fragment shader reads the current colour as a constant, so nothing is

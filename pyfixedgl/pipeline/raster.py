@@ -9,7 +9,8 @@ Every primitive (triangle, line, point) becomes one *raster record*:
 * ``box[k] = (x0, y0, x1, y1)``: llvmpipe's inclusive bounding box, intersected with the
   draw region (framebuffer and scissor);
 * ``coef[k, j, a]``: a0 / dadx / dady of attribute ``a`` in ATTR order: z, w (= 1/w_clip),
-  primary rgba, secondary rgb, fog coordinate. Perspective attributes are premultiplied by w
+  primary rgba, secondary rgb, fog coordinate, and for a textured draw the texture
+  coordinates s, t, q. Perspective attributes are premultiplied by w
   (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.  The fog
   coordinate is a generic varying: perspective even when the colours are flat.
 
@@ -20,13 +21,14 @@ import numpy as np
 from numba import njit
 
 from .. import _vector_width
-from . import fragment, threads
+from . import fragment, texture, threads
 from .arith import fma32
 
 FIXED_ORDER = 8
 FIXED_ONE = 1 << FIXED_ORDER
 NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
-A_Z, A_W, A_COL, A_FOG = 0, 1, 2, 9
+NATTR_TEX = 13                 # ... and s, t, q when texturing (the colour array has 11 columns)
+A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
@@ -336,7 +338,7 @@ def line_coefs(win, col, v1, v2, info_dx, info_dy, ooa, flat, coef, k):
     """lp_setup_line.c linear_coef / perspective_coef / constant_coef (v2 provokes)."""
     x1c = np.float32(win[v1, 0] - _HALF)
     y1c = np.float32(win[v1, 1] - _HALF)
-    for j in range(NATTR):
+    for j in range(col.shape[1] + A_COL):      # (texture coordinates after the fog coordinate)
         if j == A_Z or j == A_W:
             a1, a2 = win[v1, 2 + j], win[v2, 2 + j]
         elif flat and j < A_FOG:
@@ -409,7 +411,7 @@ def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
             continue
         for i in range(4):
             planes[n, i, 0], planes[n, i, 1], planes[n, i, 2] = _ALWAYS_PLANE
-        for j in range(NATTR):
+        for j in range(col.shape[1] + A_COL):
             if j == A_Z or j == A_W:
                 a = win[v, 2 + j]
             elif flat and j < A_FOG:
@@ -473,7 +475,7 @@ def box_pixels(box, n, enough):
     return total
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0):
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -481,6 +483,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
     pair, whose factors are then read at run time (one kernel serves them all, so that a
     program trying many pairs does not compile one kernel each).
     ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
+    ``textured``: GL_TEXTURE_2D on with a complete texture: the texture environment
+    (pipeline/texture.py) between the interpolated colour and the secondary colour sum
+    (GL 1.5 3.9; ff_fragment_shader.cpp); its filter, wraps and modes are read at run
+    time (``tp``), so one kernel serves every texture of a state key.
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
@@ -491,17 +497,19 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
     blend = bool(blend)
     PERSPECTIVE = not flat            # colours divided by the interpolated w
-    NEED_W = PERSPECTIVE or fog != 0  # the fog coordinate is perspective even when flat
+    TEXTURED = textured
+    NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
-              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, nbands, band_first, band_end):
+              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, texels, tp, tf, nbands, band_first,
+              band_end):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -538,6 +546,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
                 t0, tx, ty = coef[k, 0, A_COL + 5], coef[k, 1, A_COL + 5], coef[k, 2, A_COL + 5]
                 u0, ux, uy = coef[k, 0, A_COL + 6], coef[k, 1, A_COL + 6], coef[k, 2, A_COL + 6]
                 f0, fx, fy = coef[k, 0, A_FOG], coef[k, 1, A_FOG], coef[k, 2, A_FOG]
+                if TEXTURED:
+                    ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
+                    tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
+                    tq0, tqx, tqy = coef[k, 0, A_TEX + 2], coef[k, 1, A_TEX + 2], coef[k, 2, A_TEX + 2]
                 # The span of a row inside all four edges: c - dcdx*X + dcdy*Y > 0 solved
                 # for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0), i.e.
                 # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
@@ -622,6 +634,15 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0)
                             a = np.float32(fma32(ay, py, fma32(ax, px, a0)) * oow)
                         else:
                             r, g, b, a = r0, g0, b0, a0
+                        if TEXTURED:
+                            # TXP: the interpolated s, t divided by the interpolated q
+                            # (nir_lower_tex lower_txp: a multiply by 1/q)
+                            ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+                            tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+                            tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
+                            rq = np.float32(_F1 / tq)
+                            r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
+                                                        np.float32(tt * rq), r, g, b, a)
                         if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
                             if PERSPECTIVE:
                                 r = np.float32(r + np.float32(fma32(sy, py, fma32(sx, px, s0)) * oow))
@@ -676,15 +697,17 @@ def _shade(fb, rs, planes, box, coef, n, flat):
         blend = (int(rs.blend_src), int(rs.blend_dst))
         if blend not in COMPILED_BLEND_FUNCS:
             blend = (-1, -1)
+    tex = rs.texture
     kernel = _shade_kernel(bool(flat), bool(rs.separate_specular), bool(rs.alpha_test),
-                           bool(rs.depth_test), blend, fog)
+                           bool(rs.depth_test), blend, fog, tex is not None)
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
     args = (fb.color32, fb.depth, planes, box, coef, n, 0, fb.height,
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
             np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
-            fragment.color_mask_bits(rs.color_mask), fogp)
+            fragment.color_mask_bits(rs.color_mask), fogp,
+            *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE))
     if parallel:
         nbands = threads.THREADS
         threads.run_parts(lambda k: kernel(*args, nbands, k, k + 1), nbands)
@@ -692,6 +715,8 @@ def _shade(fb, rs, planes, box, coef, n, flat):
         kernel(*args, 1, 0, 1)
 
 
+# the texture arguments of an untextured kernel (never read)
+_NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64), np.zeros(8, np.float32))
 _record_pool = [None]    # raster records kept between draws (setup fills them, shading reads)
 _POOL_MAX = 1 << 22       # records worth keeping (about 1 GB would be too much to hold on to)
 
@@ -705,10 +730,10 @@ def _records(fb, m):
     if pool is None or len(pool[1]) < m:
         if m > _POOL_MAX:
             return (np.empty((m, 4, 3), np.int64), np.empty((m, 4), np.int64),
-                    np.empty((m, 3, NATTR), np.float32))
+                    np.empty((m, 3, NATTR_TEX), np.float32))
         size = max(m, 1024)
         pool = _record_pool[0] = (np.empty((size, 4, 3), np.int64), np.empty((size, 4), np.int64),
-                                  np.empty((size, 3, NATTR), np.float32))
+                                  np.empty((size, 3, NATTR_TEX), np.float32))
     return pool[0][:m], pool[1][:m], pool[2][:m]
 
 
@@ -777,7 +802,8 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     m = len(tris)
     planes, box, coef = _records(fb, m)
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
-             planes, box, coef, NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4))
+             planes, box, coef, NATTR_TEX if rs.texture is not None else (
+                 NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
         # a large batch is set up in parts on all cores, each compacting the records of
         # its triangles that draw something at the start of its own range; the rest of

@@ -40,3 +40,5 @@ class RasterState:
     color_mask: tuple = (True, True, True, True)
     fog: bool = False               # reserved for fog (legacy-programs issue)
     fog_params: tuple = field(default_factory=tuple)
+    # --- texturing (GL 1.5 spec 3.8) ---
+    texture: object = None          # api/texture.TextureStage of an enabled, complete texture, or None
