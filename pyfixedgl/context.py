@@ -308,14 +308,14 @@ class Context:
                   self.scissor_test, tuple(self.scissor_box), self.alpha_test, self.alpha_func,
                   float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
                   self.depth_mask, self.blend, self.blend_src, self.blend_dst,
-                  tuple(self.color_mask), fog_mode, fog_params)
+                  tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self))
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
                 _raster_states.clear()
             flat = fields[0]
             rs = _raster_states[fields] = RasterState(
-                flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params)
+                flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params, texture=fields[22])
         return rs
 
     # --- derived transform state ---------------------------------------------------------
@@ -409,4 +409,4 @@ class Context:
         return key, lights, invt, normal_scale
 
 
-from .api import fog as _fog, begin_end as _begin_end   # noqa: E402  (api modules import this one)
+from .api import fog as _fog, begin_end as _begin_end, texture as _texture   # noqa: E402  (api modules import this one)

@@ -26,6 +26,8 @@ from ..api.evaluators import *  # noqa: F401,F403
 from ..api import attrib as _atb, evaluators as _ev
 from ..api.pixels import *  # noqa: F401,F403
 from ..api import pixels as _px
+from ..api.texture import *  # noqa: F401,F403
+from ..api import texture as _tx
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -61,7 +63,7 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
-__all__ = sorted(set(__all__ + _public(_px)))
+__all__ = sorted(set(__all__ + _public(_px) + _public(_tx)))
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -76,6 +78,8 @@ _NOT_COMPILED = {
 }
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
 _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf"))   # record themselves (api/pixels.py)
+_NOT_COMPILED.update(("glTexImage2D", "glTexSubImage2D"))   # record themselves (api/texture.py)
+_NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 
 

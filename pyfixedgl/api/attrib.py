@@ -8,7 +8,7 @@ full stack records GL_STACK_OVERFLOW, a pop on an empty one GL_STACK_UNDERFLOW.
 glPushAttrib flushes buffered vertices only for GL_CURRENT_BIT (FLUSH_CURRENT), glPopAttrib
 always (FLUSH_VERTICES).  Re-enabling GL_COLOR_MATERIAL by a pop copies the current colour
 into the material, as glEnable does.  State this library does not model (stencil, accum,
-pixel maps, textures, polygon stipple pattern, line stipple pattern, raster position) is
+pixel maps, texture images, polygon stipple pattern, line stipple pattern, raster position) is
 not saved.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the grids, not the
 control points (Mesa's gl_eval_attrib).
 """
@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
-from . import evaluators as _evaluators, query as _query
+from . import evaluators as _evaluators, query as _query, texture as _texture
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -53,6 +53,7 @@ GROUPS = {
     C.GL_HINT_BIT: (("hints",), ()),
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),
+    C.GL_TEXTURE_BIT: (("texture_unit",), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D)),
 }
 CLIENT_GROUPS = {
     C.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment"),
@@ -66,6 +67,8 @@ def _get(c, name):
         return [l.enabled for l in c.lights]
     if name == "eval_grid":
         return _evaluators.state(c).grid_state()
+    if name == "texture_unit":
+        return _texture.save_texture_bit(c)
     return copy.deepcopy(getattr(c, name, _MISSING))
 
 
@@ -75,6 +78,8 @@ def _set(c, name, value):
             l.enabled = e
     elif name == "eval_grid":
         _evaluators.state(c).set_grid_state(value)
+    elif name == "texture_unit":
+        _texture.restore_texture_bit(c, value)
     elif name == "color_material":
         if value and not c.color_material:      # enable.c: enabling tracks the current colour
             c.color_material = True

@@ -1,0 +1,617 @@
+"""2D texturing (GL 1.5 spec 3.8): texture objects, images, parameters, the environment.
+
+Validation and defaults as Mesa's ``src/mesa/main/texobj.c``, ``teximage.c``,
+``texparam.c`` and ``texenv.c``.  What the pipeline reads is a ``TextureStage``
+(``stage()``): the bound GL_TEXTURE_2D object's level-0 image as RGBA8 texels (the base
+format's swizzle applied: ALPHA (0,0,0,A), LUMINANCE (L,L,L,1), LUMINANCE_ALPHA
+(L,L,L,A), INTENSITY (I,I,I,I), RGB (R,G,B,1)), the filter and wrap codes and the
+texture environment as combine codes (``pipeline/texture.py``).  It is built again only
+after a texture command or a change of GL_TEXTURE_2D, and it is None when texturing is
+off or the texture is incomplete: Mesa's fixed-function path then treats the unit as
+disabled (texstate.c update_ff_texture_state).
+
+Texel values: an unsigned-byte image is stored as given; any other type is converted
+to float, clamped and stored as round-half-even(f * 255) (_mesa_float_to_unorm).
+
+Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
+value): 1D images (a 1D binding keeps its name only) and 3D textures, texture borders (border = 1), internal formats with fewer
+than 8 bits per channel, glCopyTexImage2D and texture coordinate generation; mipmapped
+minification filters sample the base level (see ``TextureStage``).
+"""
+import numpy as np
+
+from .. import constants as C
+from .._coerce import as_array
+from ..pipeline import texture as T
+from ._common import ctx, gl_error, outside_begin_end
+from . import query as _query
+
+f32 = np.float32
+MAX_TEXTURE_SIZE = 16384            # Mesa's llvmpipe: 2**(MAX_TEXTURE_LEVELS - 1)
+MAX_TEXTURE_LEVELS = 15
+
+# internal format -> base format (teximage.c _mesa_base_tex_format; the 8-bit sized ones)
+_BASE_FORMATS = {
+    1: C.GL_LUMINANCE, 2: C.GL_LUMINANCE_ALPHA, 3: C.GL_RGB, 4: C.GL_RGBA,
+    C.GL_ALPHA: C.GL_ALPHA, C.GL_ALPHA8: C.GL_ALPHA,
+    C.GL_LUMINANCE: C.GL_LUMINANCE, C.GL_LUMINANCE8: C.GL_LUMINANCE,
+    C.GL_LUMINANCE_ALPHA: C.GL_LUMINANCE_ALPHA, C.GL_LUMINANCE8_ALPHA8: C.GL_LUMINANCE_ALPHA,
+    C.GL_INTENSITY: C.GL_INTENSITY, C.GL_INTENSITY8: C.GL_INTENSITY,
+    C.GL_RGB: C.GL_RGB, C.GL_RGB8: C.GL_RGB, C.GL_RGBA: C.GL_RGBA, C.GL_RGBA8: C.GL_RGBA,
+}
+_FORMATS = (C.GL_RGBA, C.GL_RGB, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPHA, C.GL_RED,
+            C.GL_GREEN, C.GL_BLUE)
+_TYPES = (C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT,
+          C.GL_INT, C.GL_FLOAT)
+_MAG_FILTERS = (C.GL_NEAREST, C.GL_LINEAR)
+_MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
+                C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
+_WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE}
+_ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD)
+_TARGETS = (C.GL_TEXTURE_2D,)
+
+
+class TextureImage:
+    """One mipmap level: RGBA8 texels (height, width, 4), rows bottom first."""
+    __slots__ = ("texels", "internal_format", "base_format")
+
+    def __init__(self, texels, internal_format, base_format):
+        self.texels, self.internal_format, self.base_format = texels, internal_format, base_format
+
+    @property
+    def width(self):
+        return self.texels.shape[1]
+
+    @property
+    def height(self):
+        return self.texels.shape[0]
+
+
+class TextureObject:
+    """gl_texture_object (texobj.c _mesa_initialize_texture_object defaults)."""
+
+    def __init__(self, name):
+        self.name = name
+        self.target = None           # set by the first glBindTexture
+        self.images = {}             # level -> TextureImage
+        self.min_filter = C.GL_NEAREST_MIPMAP_LINEAR
+        self.mag_filter = C.GL_LINEAR
+        self.wrap_s = C.GL_REPEAT
+        self.wrap_t = C.GL_REPEAT
+        self.border_color = np.zeros(4, f32)
+        self.priority = f32(1.0)
+
+    PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "border_color", "priority")
+
+    def params(self):
+        return {p: (getattr(self, p).copy() if p == "border_color" else getattr(self, p)) for p in self.PARAMS}
+
+    def set_params(self, values):
+        for p, v in values.items():
+            setattr(self, p, v)
+
+    def is_complete(self):
+        """GL 1.5 3.8.10: level 0 defined with a non-zero size and, for a mipmapped
+        minification filter, every level down to 1x1, each half the previous one
+        (rounded down, at least 1), of the same internal format."""
+        base = self.images.get(0)
+        if base is None or base.width == 0 or base.height == 0:
+            return False
+        if self.min_filter in (C.GL_NEAREST, C.GL_LINEAR):
+            return True
+        w, h, level = base.width, base.height, 0
+        while w > 1 or h > 1:
+            w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+            img = self.images.get(level)
+            if img is None or img.width != w or img.height != h or img.internal_format != base.internal_format:
+                return False
+        return True
+
+
+class TextureStage:
+    """What the shading kernel reads of an enabled, complete texture (immutable):
+    ``texels`` uint8 (h, w, 4), ``tp`` int64 codes (pipeline/texture.py TP_*), ``tf``
+    float32 (environment colour, border colour).
+
+    The image filter: a minification filter's image part (a mipmapped filter samples
+    level 0 only: approximate, llvmpipe would pick a level by the LOD); when minification
+    and magnification filters differ the magnification filter is used everywhere
+    (approximate: llvmpipe chooses per quad by the sign of the LOD)."""
+    __slots__ = ("texels", "tp", "tf")
+
+    def __init__(self, obj, env_mode, env_color):
+        img = obj.images[0]
+        self.texels = img.texels
+        tp = np.zeros(T.TP_SIZE, np.int64)
+        tp[T.TP_WIDTH], tp[T.TP_HEIGHT] = img.width, img.height
+        tp[T.TP_LINEAR] = int(obj.mag_filter == C.GL_LINEAR)
+        tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[obj.wrap_s], _WRAPS[obj.wrap_t]
+        # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
+        # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
+        tp[T.TP_AOS] = int(obj.wrap_s != C.GL_CLAMP and obj.wrap_t != C.GL_CLAMP)
+        tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
+        self.tp = tp
+        self.tf = np.concatenate([env_color, border_texel(obj.border_color, img.base_format)]).astype(f32)
+
+
+def env_codes(mode, base):
+    """(rgb, alpha) combine codes of a legacy environment mode on a base format
+    (texstate.c calculate_derived_texenv; a combine whose first source is the incoming
+    colour is a copy of it)."""
+    P, TX, M, D, B, A = T.ENV_PREVIOUS, T.ENV_TEXTURE, T.ENV_MODULATE, T.ENV_DECAL, T.ENV_BLEND, T.ENV_ADD
+    alpha_only = base == C.GL_ALPHA
+    no_alpha = base in (C.GL_LUMINANCE, C.GL_RGB)
+    if mode == C.GL_REPLACE:
+        return (P if alpha_only else TX), (P if no_alpha else TX)
+    if mode == C.GL_MODULATE:
+        return (P if alpha_only else M), (P if no_alpha else M)
+    if mode == C.GL_DECAL:
+        return {C.GL_RGB: TX, C.GL_RGBA: D}.get(base, P), P
+    if mode == C.GL_BLEND:
+        alpha = B if base == C.GL_INTENSITY else (P if no_alpha else M)
+        return (P if alpha_only else B), alpha
+    # GL_ADD (GL 1.3): rgb added, alpha modulated (added for intensity)
+    alpha = A if base == C.GL_INTENSITY else (P if no_alpha else M)
+    return (P if alpha_only else A), alpha
+
+
+def border_texel(color, base):
+    """The border colour as the sampler view's swizzle presents it for the base format."""
+    r, g, b, a = (f32(v) for v in color)
+    return np.array({C.GL_ALPHA: (0, 0, 0, a), C.GL_LUMINANCE: (r, r, r, 1),
+                     C.GL_LUMINANCE_ALPHA: (r, r, r, a), C.GL_INTENSITY: (r, r, r, r),
+                     C.GL_RGB: (r, g, b, 1)}.get(base, (r, g, b, a)), f32)
+
+
+class TextureState:
+    """ctx->Texture for the one unit: objects by name (0 is the default texture), the
+    GL_TEXTURE_2D binding, the environment; ``serial`` moves at every change."""
+
+    def __init__(self):
+        self.objects = {0: TextureObject(0)}
+        self.objects[0].target = C.GL_TEXTURE_2D
+        self.binding_2d = 0
+        self.binding_1d = 0
+        self.env_mode = C.GL_MODULATE
+        self.env_color = np.zeros(4, f32)
+        self.serial = 0
+        self.stage_cache = None
+
+    def bound(self):
+        return self.objects[self.binding_2d]
+
+
+def state(c):
+    ts = getattr(c, "texture_state", None)
+    if ts is None:
+        ts = c.texture_state = TextureState()
+    return ts
+
+
+def enabled(c):
+    return bool(c.caps.get(C.GL_TEXTURE_2D, False))
+
+
+def stage(c):
+    """The TextureStage of the current state, or None (texturing off, incomplete texture);
+    the same object while nothing changed (equal raster states stay one object)."""
+    on = enabled(c)
+    if not on and getattr(c, "texture_state", None) is None:
+        return None
+    ts = state(c)
+    key = (on, ts.serial)
+    hit = ts.stage_cache
+    if hit is not None and hit[0] == key:
+        return hit[1]
+    obj = ts.bound()
+    st = TextureStage(obj, ts.env_mode, ts.env_color) if on and obj.is_complete() else None
+    ts.stage_cache = (key, st)
+    return st
+
+
+def _changed(c):
+    state(c).serial += 1
+
+
+def _command(c, func, args):
+    """ASSERT_OUTSIDE_BEGIN_END + FLUSH_VERTICES for a texture command."""
+    return outside_begin_end(c, func, args)
+
+
+# --------------------------------------------------------------------------- objects
+def glGenTextures(n):
+    """Names not used yet; PyOpenGL returns one name as an int, several as an array."""
+    c = ctx()
+    if n < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glGenTextures, (n,))
+    if not outside_begin_end(c, glGenTextures, (n,), changes_state=False):
+        return None
+    ts = state(c)
+    names = []
+    k = 1
+    while len(names) < n:
+        if k not in ts.objects:
+            ts.objects[k] = TextureObject(k)
+            names.append(k)
+        k += 1
+    if n == 1:
+        return names[0]
+    return np.array(names, np.uint32)
+
+
+def _names(textures):
+    if isinstance(textures, (int, np.integer)):
+        return [int(textures)]
+    return [int(t) for t in np.asarray(as_array(textures, np.int64)).reshape(-1)]
+
+
+def glDeleteTextures(textures, n=None):
+    """glDeleteTextures(textures) (PyOpenGL) or glDeleteTextures(n, textures) (C order);
+    a deleted texture that is bound leaves the binding 0 (texobj.c unbind_texobj_from_texunits)."""
+    c = ctx()
+    if n is not None:       # C order: (n, textures)
+        textures, n = n, textures
+        if n < 0:
+            return gl_error(c, C.GL_INVALID_VALUE, glDeleteTextures, (n, textures))
+    if not _command(c, glDeleteTextures, (textures,)):
+        return
+    ts = state(c)
+    names = _names(textures)
+    for name in names[:n] if n is not None else names:
+        if name == 0 or name not in ts.objects:
+            continue
+        del ts.objects[name]
+        if ts.binding_2d == name:
+            ts.binding_2d = 0
+        if ts.binding_1d == name:
+            ts.binding_1d = 0
+    _changed(c)
+
+
+def glBindTexture(target, texture):
+    c = ctx()
+    args = (target, texture)
+    if not _command(c, glBindTexture, args):
+        return
+    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D):
+        return gl_error(c, C.GL_INVALID_ENUM, glBindTexture, args)
+    ts = state(c)
+    name = int(texture)
+    obj = ts.objects.get(name)
+    if name == 0:
+        pass                         # the default texture of each target
+    elif obj is None:
+        obj = ts.objects[name] = TextureObject(name)     # GL 1.x: any unused name makes one
+    elif obj.target is not None and obj.target != target:
+        return gl_error(c, C.GL_INVALID_OPERATION, glBindTexture, args)
+    if name:
+        obj.target = target
+    if target == C.GL_TEXTURE_1D:
+        # (1D textures have no images here: a 1D binding only keeps its name)
+        ts.binding_1d = name
+    else:
+        ts.binding_2d = name
+    _changed(c)
+
+
+def glIsTexture(texture):
+    """True for the name of a texture that has been bound (texobj.c: t && t->Target)."""
+    c = ctx()
+    if c.in_begin_end:
+        gl_error(c, C.GL_INVALID_OPERATION, glIsTexture, (texture,))
+        return False
+    obj = state(c).objects.get(int(texture))
+    return bool(int(texture) != 0 and obj is not None and obj.target is not None)
+
+
+# --------------------------------------------------------------------------- images
+def _unpack(c, width, height, format, type, data):
+    """The image as float32 RGBA in [0, 1] (the unpack state applies), None for no data."""
+    from .pixels import unpack_image
+    if data is None or width == 0 or height == 0:
+        return None
+    return unpack_image(c, width, height, format, type, data)
+
+
+def _store_texels(rgba, width, height, base):
+    """The RGBA8 texels of an unpacked image (None: undefined contents, zeros) for a
+    texture of base format ``base`` (GL 1.5 3.8.1: the groups become RGBA, then the base
+    format's components are kept: luminance and intensity from R)."""
+    if rgba is None:
+        return np.zeros((height, width, 4), np.uint8)
+    u8 = np.rint(rgba * f32(255.0)).astype(np.uint8)
+    out = np.empty_like(u8)
+    r, g, b, a = u8[..., 0], u8[..., 1], u8[..., 2], u8[..., 3]
+    if base == C.GL_ALPHA:
+        out[..., :3] = 0
+        out[..., 3] = a
+    elif base in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_INTENSITY):
+        out[..., 0] = out[..., 1] = out[..., 2] = r
+        out[..., 3] = {C.GL_LUMINANCE: 255, C.GL_LUMINANCE_ALPHA: a, C.GL_INTENSITY: r}[base]
+    elif base == C.GL_RGB:
+        out[..., :3] = u8[..., :3]
+        out[..., 3] = 255
+    else:
+        out[...] = u8
+    return np.ascontiguousarray(out)
+
+
+def _level_ok(level):
+    return 0 <= level < MAX_TEXTURE_LEVELS
+
+
+def _record(c, fn, args, image):
+    """Display lists store glTexImage2D / glTexSubImage2D with the image unpacked at
+    compile time (dlist.c save_TexImage2D unpacks with the current unpack state); True
+    when the command is also to run now (GL_COMPILE_AND_EXECUTE)."""
+    if getattr(c, "list_ops", None) is None or c.batch is not None:
+        return True
+    from . import lists as _lists
+    _lists._sync_current(c)
+    c.list_ops.append(("call", fn, args + (image,)))
+    return c.list_execute
+
+
+def _unpacked_or_none(c, width, height, format, type, pixels):
+    """The unpacked image when the arguments allow one (errors come later, at execution)."""
+    if format in _FORMATS and type in _TYPES and 0 < width <= MAX_TEXTURE_SIZE and 0 < height <= MAX_TEXTURE_SIZE:
+        return _unpack(c, int(width), int(height), format, type, pixels)
+    return None
+
+
+def _image_call(impl, args, width, height, format, type, pixels):
+    """glTexImage2D / glTexSubImage2D: unpack the image now (the unpack state of the call),
+    record it in a display list being compiled, run ``impl`` unless only compiling."""
+    c = ctx()
+    c.pack_alignment = 1     # PyOpenGL's image input converter sets the pack state first (images.py)
+    image = _unpacked_or_none(c, width, height, format, type, pixels)
+    if _record(c, impl, args, image):
+        impl(*args, image)
+
+
+def _target_level_ok(c, func, args, target, level):
+    """Begin/End, target and level checks shared by the image commands (teximage.c)."""
+    if not _command(c, func, args):
+        return False
+    if target not in _TARGETS:
+        gl_error(c, C.GL_INVALID_ENUM, func, args)
+        return False
+    if not _level_ok(level):
+        gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return False
+    return True
+
+
+def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels=None):
+    _image_call(_tex_image_2d, (target, level, internalformat, width, height, border, format, type),
+                width, height, format, type, pixels)
+
+
+def _tex_image_2d(target, level, internalformat, width, height, border, format, type, image):
+    c = ctx()
+    args = (target, level, internalformat, width, height, border, format, type)
+    if not _target_level_ok(c, glTexImage2D, args, target, level):
+        return
+    size_max = MAX_TEXTURE_SIZE >> level
+    if width < 0 or height < 0 or width > size_max or height > size_max or border != 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glTexImage2D, args)
+    if format not in _FORMATS or type not in _TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glTexImage2D, args)
+    base = _BASE_FORMATS.get(internalformat)
+    if base is None:
+        return gl_error(c, C.GL_INVALID_VALUE, glTexImage2D, args)
+    texels = _store_texels(image, int(width), int(height), base)
+    state(c).bound().images[int(level)] = TextureImage(texels, internalformat, base)
+    _changed(c)
+
+
+def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
+    _image_call(_tex_sub_image_2d, (target, level, xoffset, yoffset, width, height, format, type),
+                width, height, format, type, pixels)
+
+
+def _tex_sub_image_2d(target, level, xoffset, yoffset, width, height, format, type, image):
+    c = ctx()
+    args = (target, level, xoffset, yoffset, width, height, format, type)
+    if not _target_level_ok(c, glTexSubImage2D, args, target, level):
+        return
+    if format not in _FORMATS or type not in _TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glTexSubImage2D, args)
+    img = state(c).bound().images.get(int(level))
+    if img is None:
+        return gl_error(c, C.GL_INVALID_OPERATION, glTexSubImage2D, args)
+    if (width < 0 or height < 0 or xoffset < 0 or yoffset < 0
+            or xoffset + width > img.width or yoffset + height > img.height):
+        return gl_error(c, C.GL_INVALID_VALUE, glTexSubImage2D, args)
+    if width == 0 or height == 0:
+        return
+    x, y, w, h = int(xoffset), int(yoffset), int(width), int(height)
+    texels = img.texels.copy()       # (a stage built before keeps the old image)
+    texels[y:y + h, x:x + w] = _store_texels(image, w, h, img.base_format)
+    img.texels = texels
+    _changed(c)
+
+
+# --------------------------------------------------------------------------- parameters
+def _tex_parameter(func, target, pname, values):
+    c = ctx()
+    args = (target, pname, values)
+    if not _command(c, func, args):
+        return
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    obj = state(c).bound()
+    v = values[0]
+    if pname == C.GL_TEXTURE_BORDER_COLOR:
+        if len(values) < 4:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        obj.border_color = np.clip(np.asarray(values[:4], f32), 0.0, 1.0).astype(f32)   # unorm format
+    elif pname == C.GL_TEXTURE_PRIORITY:
+        obj.priority = f32(min(max(float(v), 0.0), 1.0))
+    else:
+        table = {C.GL_TEXTURE_MIN_FILTER: ("min_filter", _MIN_FILTERS),
+                 C.GL_TEXTURE_MAG_FILTER: ("mag_filter", _MAG_FILTERS),
+                 C.GL_TEXTURE_WRAP_S: ("wrap_s", tuple(_WRAPS)), C.GL_TEXTURE_WRAP_T: ("wrap_t", tuple(_WRAPS))}
+        if pname not in table:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        attr, allowed = table[pname]
+        if int(v) != v or int(v) not in allowed:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        setattr(obj, attr, int(v))
+    _changed(c)
+
+
+def _setters(prefix, impl, color_pname):
+    """The f, i, fv and iv entry points of a (target, pname, value) command; the iv form
+    maps an integer colour's -2^31..2^31-1 to -1..1 (GL 1.5 2.14.9 table 2.9)."""
+    def f(target, pname, param):
+        impl(f, target, pname, [param])
+
+    def i(target, pname, param):
+        impl(i, target, pname, [param])
+
+    def fv(target, pname, params):
+        impl(fv, target, pname, list(as_array(params, np.float64).reshape(-1)))
+
+    def iv(target, pname, params):
+        vals = list(as_array(params, np.float64).reshape(-1))
+        if pname == color_pname:
+            vals = [v / 2147483647.0 for v in vals]
+        impl(iv, target, pname, vals)
+    for fn, suffix in ((f, "f"), (i, "i"), (fv, "fv"), (iv, "iv")):
+        fn.__name__ = fn.__qualname__ = prefix + suffix
+    return f, i, fv, iv
+
+
+glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv = _setters(
+    "glTexParameter", _tex_parameter, C.GL_TEXTURE_BORDER_COLOR)
+
+
+def _get_tex_parameter(func, target, pname):
+    c = ctx()
+    if not outside_begin_end(c, func, (target, pname), changes_state=False):
+        return None
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+    obj = state(c).bound()
+    table = {C.GL_TEXTURE_MIN_FILTER: lambda: [obj.min_filter], C.GL_TEXTURE_MAG_FILTER: lambda: [obj.mag_filter],
+             C.GL_TEXTURE_WRAP_S: lambda: [obj.wrap_s], C.GL_TEXTURE_WRAP_T: lambda: [obj.wrap_t],
+             C.GL_TEXTURE_BORDER_COLOR: lambda: list(obj.border_color),
+             C.GL_TEXTURE_PRIORITY: lambda: [obj.priority], C.GL_TEXTURE_RESIDENT: lambda: [1]}
+    if pname not in table:
+        return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+    return np.asarray(table[pname](), np.float64)
+
+
+def glGetTexParameterfv(target, pname):
+    v = _get_tex_parameter(glGetTexParameterfv, target, pname)
+    return None if v is None else _query._shape(v.astype(np.float32))
+
+
+def _integers(v, color):
+    """A glGet*iv result: colours map [-1, 1] to the integer range (GL 1.5 6.1.2)."""
+    if v is None:
+        return None
+    if color:
+        v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
+    return _query._shape(np.round(v).astype(np.int32))
+
+
+def glGetTexParameteriv(target, pname):
+    return _integers(_get_tex_parameter(glGetTexParameteriv, target, pname), pname == C.GL_TEXTURE_BORDER_COLOR)
+
+
+def glGetTexLevelParameteriv(target, level, pname):
+    c = ctx()
+    args = (target, level, pname)
+    if not outside_begin_end(c, glGetTexLevelParameteriv, args, changes_state=False):
+        return None
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+    if not _level_ok(level):
+        return gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
+    img = state(c).bound().images.get(int(level))
+    table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
+             C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
+             C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else 1,
+             C.GL_TEXTURE_BORDER: lambda: 0}
+    if pname not in table:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+    return _query._shape(np.asarray([table[pname]()], np.int32))
+
+
+glGetTexParameteri = glGetTexParameteriv
+glGetTexParameterf = glGetTexParameterfv
+
+
+# --------------------------------------------------------------------------- environment
+def _tex_env(func, target, pname, values):
+    c = ctx()
+    args = (target, pname, values)
+    if not _command(c, func, args):
+        return
+    if target != C.GL_TEXTURE_ENV:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    ts = state(c)
+    if pname == C.GL_TEXTURE_ENV_MODE:
+        v = values[0]
+        if int(v) != v or int(v) not in _ENV_MODES:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        ts.env_mode = int(v)
+    elif pname == C.GL_TEXTURE_ENV_COLOR:
+        if len(values) < 4:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        ts.env_color = np.clip(np.asarray(values[:4], f32), 0.0, 1.0).astype(f32)   # texenv.c: EnvColor clamped
+    else:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    _changed(c)
+
+
+glTexEnvf, glTexEnvi, glTexEnvfv, glTexEnviv = _setters("glTexEnv", _tex_env, C.GL_TEXTURE_ENV_COLOR)
+
+
+def _get_tex_env(func, target, pname):
+    c = ctx()
+    if not outside_begin_end(c, func, (target, pname), changes_state=False):
+        return None
+    ts = state(c)
+    if target != C.GL_TEXTURE_ENV or pname not in (C.GL_TEXTURE_ENV_MODE, C.GL_TEXTURE_ENV_COLOR):
+        return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+    if pname == C.GL_TEXTURE_ENV_MODE:
+        return np.asarray([ts.env_mode], np.float64)
+    return np.asarray(ts.env_color, np.float64)
+
+
+def glGetTexEnvfv(target, pname):
+    v = _get_tex_env(glGetTexEnvfv, target, pname)
+    return None if v is None else _query._shape(v.astype(np.float32))
+
+
+def glGetTexEnviv(target, pname):
+    return _integers(_get_tex_env(glGetTexEnviv, target, pname), pname == C.GL_TEXTURE_ENV_COLOR)
+
+
+# --------------------------------------------------------------------------- attributes
+def save_texture_bit(c):
+    """What GL_TEXTURE_BIT saves besides the enables (attrib.c: the binding, the
+    environment and the bound object's sampler parameters)."""
+    ts = state(c)
+    return (ts.binding_2d, ts.env_mode, ts.env_color.copy(), ts.binding_2d in ts.objects and ts.bound().params())
+
+
+def restore_texture_bit(c, saved):
+    ts = state(c)
+    binding, mode, color, params = saved
+    if binding in ts.objects:         # (a texture deleted meanwhile stays deleted)
+        ts.binding_2d = binding
+        if params:
+            ts.bound().set_params(params)
+    ts.env_mode, ts.env_color = mode, color
+    _changed(c)
+
+
+_query._GETTERS.update({
+    C.GL_TEXTURE_BINDING_2D: lambda c: [state(c).binding_2d],
+    C.GL_TEXTURE_BINDING_1D: lambda c: [state(c).binding_1d],
+    C.GL_MAX_TEXTURE_SIZE: lambda c: [MAX_TEXTURE_SIZE],
+})
