@@ -197,6 +197,12 @@ def texture_env_blend_lit(gl):
 
 
 @scene(width=112, height=112)
+def texture_env_add_lit(gl):
+    """GL_ADD (GL 1.3): colours added and saturated, alpha modulated."""
+    _env_scene(gl, gl.GL_ADD, _rgba_checker())
+
+
+@scene(width=112, height=112)
 def texture_env_modulate_rgb(gl):
     _env_scene(gl, gl.GL_MODULATE, np.ascontiguousarray(_rgba_checker()[..., :3]))
 
@@ -297,8 +303,8 @@ def texture_blend_rgba(gl):
 
 @scene(width=96, height=96)
 def texture_display_list(gl):
-    """A list with glBindTexture and textured quads, called twice with other bindings
-    and matrices; glTexCoord given once before glBegin (the current coordinate)."""
+    """A list with glBindTexture and textured quads, called twice with other colours and
+    matrices (the list's texture coordinates and bindings replayed)."""
     clear(gl)
     ortho(gl)
     a = texture(gl, checker(16, 4))
