@@ -28,6 +28,8 @@ from ..api.pixels import *  # noqa: F401,F403
 from ..api import pixels as _px
 from ..api.select import *  # noqa: F401,F403
 from ..api import select as _sel
+from ..api.texture import *  # noqa: F401,F403
+from ..api import texture as _tx
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -63,7 +65,7 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
-__all__ = sorted(set(__all__ + _public(_px) + _public(_sel)))
+__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx)))
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -81,6 +83,8 @@ _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixel
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))
+_NOT_COMPILED.update(("glTexImage2D", "glTexSubImage2D"))   # record themselves (api/texture.py)
+_NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 
 

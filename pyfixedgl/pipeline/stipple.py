@@ -50,23 +50,24 @@ def _runs(x0, y0, x1, y1, counter, pattern, factor, starts, ends):
 
 
 @njit(cache=True, error_model="numpy")
-def _interp(win, attr, nv, t, i0, i1, flat):
+def _interp(win, attr, nv, t, i0, i1, flat, ncolor):
     """Vertex nv = i0 + t (i1 - i0), every component (screen_interp); flat: the colours
-    are the provoking vertex's (the fog coordinate, every 8th value from 7, is not flat)."""
+    (the first ``ncolor`` values but the fog coordinate, every 8th value from 7; texture
+    coordinates follow them) are the provoking vertex's."""
     for c in range(4):
         win[nv, c] = win[i0, c] + t * (win[i1, c] - win[i0, c])
     for c in range(attr.shape[1]):
-        if flat and c % 8 != 7:
+        if flat and c < ncolor and c % 8 != 7:
             attr[nv, c] = attr[i1, c]
         else:
             attr[nv, c] = attr[i0, c] + t * (attr[i1, c] - attr[i0, c])
 
 
 @njit(cache=True, error_model="numpy")
-def stipple_lines(segs, resets, win_in, attr_in, pattern, factor, flat, counter):
+def stipple_lines(segs, resets, win_in, attr_in, ncolor, pattern, factor, flat, counter):
     """The pieces of segments ``segs`` (m, 2) left on by the stipple: (pieces (k, 2),
     win, attr with the new vertices appended, the counter after the last segment).
-    ``resets[k]``: segment k restarts the counter."""
+    ``resets[k]``: segment k restarts the counter; ``ncolor``: attr's colour columns."""
     m = segs.shape[0]
     none = np.empty(0, np.float32)
     # first pass: how many pieces, and so how many new vertices at most
@@ -103,11 +104,11 @@ def stipple_lines(segs, resets, win_in, attr_in, pattern, factor, flat, counter)
             j0 = i0
             j1 = i1
             if starts[r] > _F0:
-                _interp(win, attr, nv, starts[r], i0, i1, flat)
+                _interp(win, attr, nv, starts[r], i0, i1, flat, ncolor)
                 j0 = nv
                 nv += 1
             if ends[r] < _F1:
-                _interp(win, attr, nv, ends[r], i0, i1, flat)
+                _interp(win, attr, nv, ends[r], i0, i1, flat, ncolor)
                 j1 = nv
                 nv += 1
             out[ns, 0] = j0
