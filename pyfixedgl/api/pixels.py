@@ -580,6 +580,13 @@ def glDrawPixels(width, height, format, type, pixels):
     _draw_pixels(int(width), int(height), img)
 
 
+def _lround(v):
+    """lroundf (half away from zero): where glDrawPixels / glCopyPixels put the image's
+    lower-left corner from the raster position."""
+    v = float(v)
+    return int(math.copysign(math.floor(abs(v) + 0.5), v))
+
+
 def _draw_pixels(width, height, img):
     c = ctx()
     rp = _rp(c)
@@ -587,9 +594,7 @@ def _draw_pixels(width, height, img):
         return
     if c.render_mode != C.GL_RENDER:
         return _select.pixel_token(c, C.GL_DRAW_PIXEL_TOKEN)
-    # lroundf: half away from zero
-    x = int(math.copysign(math.floor(abs(float(rp.position[0])) + 0.5), float(rp.position[0])))
-    y = int(math.copysign(math.floor(abs(float(rp.position[1])) + 0.5), float(rp.position[1])))
+    x, y = _lround(rp.position[0]), _lround(rp.position[1])
     flush_bitmap_cache(c)
     zx, zy = c.pixel_zoom
     _px.draw_rect(c.fb, validate(c), x, y, width, height, zx, zy, rp.position[2], image=img)
@@ -638,8 +643,7 @@ def glCopyPixels(x, y, width, height, type):
     inside = ((gy >= 0) & (gy < fb.height))[:, None] & ((gx >= 0) & (gx < fb.width))[None, :]
     rows = np.clip(fb.height - 1 - gy, 0, fb.height - 1)
     cols = np.clip(gx, 0, fb.width - 1)
-    dx = int(math.copysign(math.floor(abs(float(rp.position[0])) + 0.5), float(rp.position[0])))
-    dy = int(math.copysign(math.floor(abs(float(rp.position[1])) + 0.5), float(rp.position[1])))
+    dx, dy = _lround(rp.position[0]), _lround(rp.position[1])
     zx, zy = c.pixel_zoom
     rs = validate(c)
     if type == C.GL_DEPTH:

@@ -221,3 +221,10 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
             j1 = nv; nv += 1
         out[ns, 0] = j0; out[ns, 1] = j1; src[ns] = k; ns += 1
     return out[:ns], clip[:nv], attr[:nv], win[:nv], src[:ns]
+
+
+def drawn_edges(edges, tris, vflag):
+    """The edge bits of clipped triangles ``tris`` that the unfilled stage draws: an edge
+    only where its first vertex's edge flag (``vflag`` from clip_triangles) is set too;
+    bit 3, the stipple reset, is kept (draw_pipe_unfilled.c)."""
+    return edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4 | 8).astype(np.int8)

@@ -344,9 +344,7 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         # the clipper passes unclipped triangles through untouched, so one call serves all
         tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr,
                                                                          s.win, *_clip_params(planes, scale, trans), rs.flat)
-        # an edge is drawn only if its first vertex's edge flag is set too
-        # (bit 3, the stipple reset, is kept)
-        edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4 | 8).astype(np.int8)
+        edges = clip.drawn_edges(edges, tris, vflag)
         s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
     win = s.win
     if not all_finite_xy(win):

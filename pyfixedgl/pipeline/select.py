@@ -170,9 +170,7 @@ def _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat):
         tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(
             tris, edges, s.mask, s.clip, s.attr, s.win, planes, scale, trans, flat)
         s.mask = _extend_mask(s.mask, len(s.win))
-        # an edge is drawn only if its first vertex's edge flag is set too (the reset bit stays)
-        edges = edges & (vflag[tris[:, 0]] * 1 | vflag[tris[:, 1]] * 2 | vflag[tris[:, 2]] * 4
-                         | assemble.RESET_STIPPLE).astype(np.int8)
+        edges = clip.drawn_edges(edges, tris, vflag)
     resets = (edges & assemble.RESET_STIPPLE) != 0     # DRAW_PIPE_RESET_STIPPLE
     if not len(tris):
         return
