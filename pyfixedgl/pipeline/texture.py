@@ -206,7 +206,7 @@ def _combine(mode, cf, ct, cc, at):
     return _lrp(cf, cc, ct)          # ENV_BLEND: the texture colour weighs the env colour
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def texenv(texels, tp, tf, s, t, r, g, b, a):
     """The fragment colour after the texture environment (ff_fragment_shader.cpp
     emit_texenv; the results of [0, 1] inputs stay in [0, 1], so its saturate changes
