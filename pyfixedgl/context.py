@@ -47,6 +47,8 @@ def _normalize3(v):
 
 
 _NO_PLANES = np.zeros((0, 4), np.float32)
+# buffered draw segments (close_segment) before the buffer is drawn anyway
+MAX_SEGMENTS = 1024
 _NO_LIGHTS = np.zeros((1, 32), np.float32)    # the kernel's light table with no light enabled
 _IDENTITY16 = np.eye(4, dtype=np.float32).reshape(16)   # the normal matrix an unlit draw passes (unread)
 _raster_states = {}   # RasterState by the GL state it is made of (Context.raster_state)
@@ -228,6 +230,27 @@ class Context:
         if reset_format:
             self.vertex_format = set()
 
+    def close_segment(self):
+        """FLUSH_VERTICES for a change of only the modelview or the material, made while
+        vertices are buffered.  Mesa draws them there; here they stay buffered, as a
+        *segment* that remembers its modelview (its materials are in the batch already),
+        and later batches join them, each as a draw of its own: at the next full flush
+        the vertex stage shades all the segments in one call, every vertex with its own
+        segment's matrices and lights (pipeline/draw.py shade), so 200 small objects, each
+        with a glMaterial and a glPushMatrix/glPopMatrix, cost one pipeline run, not 200.
+        What Mesa's flush does besides drawing is done here: the current attributes are
+        copied (FLUSH_CURRENT) and vbo's vertex format is reset."""
+        b = self.pending
+        n = b.vertex_count()
+        if b.segments and b.segments[-1][0] == n:
+            return        # nothing given since the last segment closed
+        if len(b.segments) >= MAX_SEGMENTS:
+            self.flush_vertices()
+            return
+        b.segments.append((n, self.modelview.copy()))
+        self.flush_current()
+        self.vertex_format = set()
+
     def save(self, path):
         from PIL import Image
         Image.fromarray(self.pixels(), "RGBA").save(path)
@@ -342,8 +365,8 @@ class Context:
         self._viewport_cache = (key, (scale, trans))
         return scale, trans
 
-    def mvp(self):
-        return multiply(self.projection, self.modelview, matrix=False)
+    def mvp(self, modelview=None):
+        return multiply(self.projection, self.modelview if modelview is None else modelview, matrix=False)
 
     def user_clip_planes(self):
         """Enabled planes in clip space: _ClipUserPlane = EyeUserPlane * inverse(P)."""
@@ -383,11 +406,12 @@ class Context:
                     _fog.vertex_mode(self))   # fog: the fog coordinate
         return lighting, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail
 
-    def vertex_setup(self, mats, per_vertex_material, base):
+    def vertex_setup(self, mats, per_vertex_material, base, modelview=None):
         """(key, lights array, invt, normal_scale) for the vertex kernel, from
-        ``base`` (vertex_setup_base) and the modelview and material."""
+        ``base`` (vertex_setup_base) and the material and modelview (default: the
+        current one; a draw segment's own, pipeline/draw.py)."""
         lighting, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail = base
-        mv = self.modelview
+        mv = self.modelview if modelview is None else modelview
         if need_eye is None:
             need_eye = not mv.is_length_preserving()
         lights = _NO_LIGHTS       # (light_records fills a fresh array when lights are on)

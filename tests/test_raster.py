@@ -178,7 +178,7 @@ def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
     monkeypatch.setattr(threads, "run_parts", lambda call, parts=None: calls.append(call) or real(call, parts))
     parallel = _big_lit_mesh()
     assert len(calls) >= 3       # vertex stage, setup and shading each went in parts
-    for name, mod in (("PARALLEL_MIN_VERTICES", draw), ("PARALLEL_MIN_TRIANGLES", raster),
+    for name, mod in (("PARALLEL_MIN_WORK", draw), ("PARALLEL_MIN_TRIANGLES", raster),
                       ("PARALLEL_MIN_PIXELS", raster)):
         monkeypatch.setattr(mod, name, 10 ** 12)
     calls.clear()

@@ -400,3 +400,32 @@ def robust():
 @pytest.mark.parametrize("name", list(ROBUST_CASES))
 def test_robust_inputs_against_mesa(robust, name):
     assert_same_drawing(*robust[name], (W_R, H_R), name)
+
+
+# =======================================================================================
+# Buffered draws of many objects (Context.close_segment): one vertex-stage run, same pixels
+# =======================================================================================
+@pytest.mark.parametrize("name, runs", [("objects_own_matrix_and_material", 17),
+                                        ("objects_own_matrix_unlit_colors", 3)])
+def test_objects_under_their_own_matrices_shade_in_one_run(name, runs, monkeypatch):
+    """Objects drawn each after a glMaterial / inside glPushMatrix..glPopMatrix stay
+    buffered as segments and are shaded in few kernel calls (one per run of segments
+    with the same kernel: ``runs``, where the first scene's objects change the light
+    kinds or eye-space lighting, and the second's the vertex format or the shade model);
+    the pixels are those of drawing each object at once (Mesa
+    flushes there, as MAX_SEGMENTS = 0 makes pyfixedgl do).  The scenes are checked
+    against Mesa in the conformance suite."""
+    from conformance import ours
+    from conformance.scenes import all_scenes
+    import pyfixedgl.context as context
+    scene = all_scenes()[name]
+    calls = []
+    real = draw._run_kernel
+    monkeypatch.setattr(draw, "_run_kernel", lambda *a: calls.append(a[3] - a[2]) or real(*a))
+    segmented, _ = ours.render(scene)
+    segmented_calls = len(calls)
+    calls.clear()
+    monkeypatch.setattr(context, "MAX_SEGMENTS", 0)
+    one_by_one, _ = ours.render(scene)
+    assert len(calls) >= 20 and segmented_calls == runs
+    assert np.array_equal(segmented, one_by_one)

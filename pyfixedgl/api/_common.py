@@ -42,7 +42,10 @@ def outside_begin_end(c, func, args=(), changes_state=True):
         gl_error(c, C.GL_INVALID_OPERATION, func, args)
         return False
     if c.pending is not None:
-        c.flush_vertices()
+        if changes_state is MODELVIEW_ONLY:
+            c.close_segment()
+        else:
+            c.flush_vertices()
     if changes_state:
         c.state_serial += 1
         if changes_state is not MODELVIEW_ONLY:

@@ -28,7 +28,7 @@ class Batch:
     vertex, value), since they change far less often than vertices; so are the texture
     coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is)."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
-                 "begin_normal", "tex_runs")
+                 "begin_normal", "tex_runs", "segments")
 
     def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0)):
         self.mode = mode
@@ -41,9 +41,26 @@ class Batch:
         self.mats = [material.copy()]
         self.color_varies = False
         self.tex_runs = [(0, tex)]
+        # while buffered (Context.pending): [(end vertex, modelview)] of the segments closed
+        # by a modelview or material change (Context.close_segment)
+        self.segments = []
 
     def vertex_count(self):
         return len(self.pos) >> 2
+
+    def draw_segments(self, modelview):
+        """[(first, end, modelview)] of the buffered vertices, or None when they all have
+        the current modelview ``modelview`` (no segment was closed)."""
+        if not self.segments:
+            return None
+        out, first = [], 0
+        for end, m in self.segments:
+            out.append((first, end, m))
+            first = end
+        n = self.vertex_count()
+        if first < n:
+            out.append((first, n, modelview))
+        return out
 
 
 def glBegin(mode):
@@ -99,7 +116,10 @@ def _merge(a, b):
     """Append batch ``b`` to the pending batch ``a``: vbo buffers the vertices of
     consecutive glBegin/glEnd pairs until a state change, then draws them in one go."""
     n, off = a.vertex_count(), len(a.mats)
-    add_prim(a.prims, b.mode, n, b.vertex_count())
+    if a.segments and a.segments[-1][0] == n:
+        a.prims.append((b.mode, n, b.vertex_count()))    # a draw of its own (Context.close_segment)
+    else:
+        add_prim(a.prims, b.mode, n, b.vertex_count())
     a.pos.extend(b.pos); a.nrm.extend(b.nrm)
     a.col_runs.extend((s + n, v) for s, v in b.col_runs)
     a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
@@ -154,8 +174,11 @@ def glEnd():
             b.pos = []
     if b.pos:
         p = c.pending
-        if p is not None:        # no state change since it was buffered (that would flush)
-            _merge(p, b)
+        if p is not None and p.color_varies != b.color_varies and p.segments:
+            c.flush_vertices(reset_format=False)    # (segments of one vertex format only)
+            p = None
+        if p is not None:        # no state change since it was buffered but the modelview's
+            _merge(p, b)         # and the material's (Context.close_segment): else it was drawn
         else:
             b.prims = [(b.mode, 0, b.vertex_count())]
             c.pending = b
@@ -177,7 +200,7 @@ class Primitive:
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
-                 "cache", "end_current", "normal_varies", "tex", "tex_varies")
+                 "cache", "end_current", "normal_varies", "tex", "tex_varies", "segments")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
                  indices=None, prims=None, tex=None, tex_varies=False):
@@ -193,6 +216,7 @@ class Primitive:
         self.mats = material[None].copy() if mats is None else mats
         self.mat_index = np.zeros(len(pos), np.int32) if mat_index is None else mat_index
         self.indices = indices
+        self.segments = None      # buffered draws under several modelviews (Batch.draw_segments)
 
     @classmethod
     def from_batch(cls, b):
@@ -219,6 +243,10 @@ class Primitive:
         return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims,
                    tex=tex, tex_varies=tex_varies)
 
+    def with_segments(self, segments):
+        self.segments = segments
+        return self
+
     def rebased(self, material):
         """The snapshots with the attributes unchanged since glBegin taken from ``material``."""
         if len(self.mats) == 1:
@@ -243,12 +271,12 @@ class Primitive:
                 nrm[:] = c.current_normal
         _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
                    self.indices, self.prims if self.indices is None else None, self.cache,
-                   indexed=material is not None, tex=tex)
+                   indexed=material is not None, tex=tex, segments=self.segments)
 
 
 def draw_batch(c, b):
     """Hand a finished immediate-mode batch to the pipeline as numpy arrays."""
-    Primitive.from_batch(b).draw(c)
+    Primitive.from_batch(b).with_segments(b.draw_segments(c.modelview)).draw(c)
 
 
 def submit(c, prim):

@@ -147,9 +147,10 @@ def _set_material(func, face, pname, params, scalar_only):
     b = c.batch
     if b is None:
         # outside Begin/End a material change is a state change: buffered batches are drawn
-        # with the material they had, and derived state is recomputed
+        # with the material they had (each batch keeps its own: Context.close_segment), and
+        # derived state is recomputed
         if c.pending is not None:
-            c.flush_vertices()
+            c.close_segment()
         c.state_serial += 1
     else:
         b.mats.append(c.material.copy())

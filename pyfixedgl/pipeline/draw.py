@@ -16,26 +16,20 @@ from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
 from .vertex import EXACT, MODES, transform_kernel
 
-# batches at least this large are shaded in parts on all cores (pipeline/threads.py);
-# below it handing the parts out costs more than it saves
-PARALLEL_MIN_VERTICES = 20000
+# batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
+# below it handing the parts out costs more than it saves.  The work of a vertex is
+# counted as 1 + the number of enabled lights (each light costs about as much as the
+# transform, clip test and viewport together): 20000 unlit vertices, 2200 with 8 lights
+PARALLEL_MIN_WORK = 20000
 
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
 
 
-def _derived_state(ctx, mats, color_varies):
-    """Everything the vertex stage derives from the GL state on the CPU (Mesa's
-    _mesa_update_state), computed again only after a state change: ``ctx.state_serial``
-    moves at every FLUSH_VERTICES point, so a run of draws with unchanged state (the
-    strips of a GLUT sphere, a display list's batches) pays for it once.  After a change
-    of only the modelview or the material (``ctx.base_serial`` unmoved) the rest -- the
-    enabled lights, the raster state, the clip planes, the viewport -- is kept."""
-    per_vertex_material = len(mats) > 1
-    cache_key = (ctx.state_serial, color_varies)
-    cached = ctx.derived_cache
-    if not per_vertex_material and cached is not None and cached[0] == cache_key:
-        return cached[1]
+def _base_state(ctx, color_varies):
+    """The part of the derived state that neither the modelview nor the material changes
+    (kept until ``ctx.base_serial`` moves): (vertex_setup_base, clip planes, viewport
+    scale and translation, arithmetic mode, light model ambient, raster state)."""
     base_key = (ctx.base_serial, color_varies)
     base = ctx.base_cache
     if base is None or base[0] != base_key:
@@ -49,31 +43,86 @@ def _derived_state(ctx, mats, color_varies):
             planes, scale, trans, lm_amb = (np.asarray(a, np.float64) for a in (planes, scale, trans, lm_amb))
         base = ctx.base_cache = (base_key, ctx.vertex_setup_base(color_varies), planes, scale, trans, mode,
                                  lm_amb, ctx.raster_state())
-    _, setup, planes, scale, trans, mode, lm_amb, rs = base
-    key, lights, invt, nscale = ctx.vertex_setup(mats, per_vertex_material, setup)
-    mvp, mv = ctx.mvp(), ctx.modelview.m
+    return base[1:]
+
+
+def _modelview_records(ctx, setup, mode, mats, modelview=None):
+    """The vertex kernel's key and the records that depend on the modelview and the
+    material (``modelview``: a draw segment's, default the current one): (key, lights,
+    normal matrix, normal scale, P*MV, MV)."""
+    key, lights, invt, nscale = ctx.vertex_setup(mats, len(mats) > 1, setup, modelview)
+    mvp = ctx.mvp(modelview)
+    mv = (ctx.modelview if modelview is None else modelview).m
+    dtype = np.float32
     if mode == EXACT:
         # the GL formula in float64 (matrices as built, then promoted)
-        lights, invt, nscale, mvp, mv = (np.asarray(a, np.float64) for a in (lights, invt, nscale, mvp, mv))
-    key = key + (mode,)
-    derived = (key, transform_kernel(key), lights, invt, nscale, lm_amb, mvp, mv,
-               planes, scale, trans, rs)
+        dtype = np.float64
+        lights, invt, mvp, mv = (np.asarray(a, dtype) for a in (lights, invt, mvp, mv))
+    return key + (mode,), lights, invt, dtype(nscale), mvp, mv
+
+
+def _derived_state(ctx, mats, color_varies):
+    """Everything the vertex stage derives from the GL state on the CPU (Mesa's
+    _mesa_update_state), computed again only after a state change: ``ctx.state_serial``
+    moves at every FLUSH_VERTICES point, so a run of draws with unchanged state (the
+    strips of a GLUT sphere, a display list's batches) pays for it once.  After a change
+    of only the modelview or the material (``ctx.base_serial`` unmoved) the rest -- the
+    enabled lights, the raster state, the clip planes, the viewport -- is kept.
+    The modelview records come as one segment (the kernel's per-segment arrays)."""
+    per_vertex_material = len(mats) > 1
+    cache_key = (ctx.state_serial, color_varies)
+    cached = ctx.derived_cache
+    if not per_vertex_material and cached is not None and cached[0] == cache_key:
+        return cached[1]
+    setup, planes, scale, trans, mode, lm_amb, rs = _base_state(ctx, color_varies)
+    key, lights, invt, nscale, mvp, mv = _modelview_records(ctx, setup, mode, mats)
+    derived = (key, transform_kernel(key), lights[None], invt[None], np.array([nscale]), lm_amb, mvp[None],
+               mv[None], planes, scale, trans, rs)
     if not per_vertex_material:
         ctx.derived_cache = (cache_key, derived)
     return derived
 
 
-def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=()):
+_ONE_SEGMENT = {}
+
+
+def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, fixed, outputs):
+    """The vertex kernel on vertices n_lo .. n_hi - 1, in parts on all cores when the
+    part is large (counted in vertices times 1 + lights: see PARALLEL_MIN_WORK)."""
+    pos, nrm, col, mat_index, mats, lm_amb = fixed[:6]
+    lights, mvp, mv, invt, nscale = records
+    planes, scale, trans = fixed[6:]
+    n = n_hi - n_lo
+    work = n * (1 + len(key[6])) if key[0] else n       # (key[6]: the enabled lights' kinds)
+    if work >= PARALLEL_MIN_WORK and threads.THREADS > 1:
+        threads.run_ranges(lambda lo, hi: kern(pos, nrm, col, mat_index, mats, lm_amb, seg_start, lights, mvp, mv,
+                                               invt, nscale, planes, scale, trans, *outputs, n_lo + lo,
+                                               n_lo + hi), n)
+    else:
+        kern(pos, nrm, col, mat_index, mats, lm_amb, seg_start, lights, mvp, mv, invt, nscale, planes,
+             scale, trans, *outputs, n_lo, n_hi)
+
+
+def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), segments=None):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
-    two-sidedness and the raster state.  ``prims``: the draw's (mode, first, count)."""
-    key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
-        _derived_state(ctx, mats, color_varies)
+    two-sidedness and the raster state.  ``prims``: the draw's (mode, first, count).
+    ``segments``: None, or [(first, end, modelview Matrix)] covering the vertices in order:
+    the draws of several objects buffered together (api/begin_end.py), each under the
+    modelview it was given with; their vertices are shaded as their own draws would be."""
+    n = len(pos)
+    if segments is None:
+        key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
+            _derived_state(ctx, mats, color_varies)
+        groups = [(key, kern, 0, n, _one_segment(n), (lights, mvp, mv, invt, nscale))]
+    else:
+        setup, planes, scale, trans, mode, lm_amb, rs = _base_state(ctx, color_varies)
+        groups = _segment_groups(ctx, setup, mode, mats, mat_index, segments)
+        key, kern = groups[0][:2]
     if not kern.overloads and compile_ahead.enabled() and any(_kind(p[0]) == 2 for p in prims) \
             and not compile_ahead.on_disk(kern):
         # the vertex kernel is about to be compiled: the triangle kernels can be compiled
         # meanwhile, in another process (pipeline/compile_ahead.py)
         compile_ahead.start(_fragment_raster_state(ctx, rs, color_varies))
-    n = len(pos)
     if key[-1] == EXACT:
         pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
     clip_pos = np.empty((n, 4), np.float32)
@@ -83,16 +132,56 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=()):
     attr = np.empty((n, 16 if two else 8), np.float32)
     front = attr[:, :8]
     back = attr[:, 8:] if two else front
-    if n >= PARALLEL_MIN_VERTICES and threads.THREADS > 1:
-        def part(lo, hi):
-            p = slice(lo, hi)
-            kern(pos[p], nrm[p], col[p], mat_index[p], mats, lm_amb, lights, mvp, mv, invt, nscale,
-                 planes, scale, trans, clip_pos[p], win[p], mask[p], front[p], back[p])
-        threads.run_ranges(part, n)
-    else:
-        kern(pos, nrm, col, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
-             scale, trans, clip_pos, win, mask, front, back)
+    fixed = (pos, nrm, col, mat_index, mats, lm_amb, planes, scale, trans)
+    for group in groups:
+        _run_kernel(*group, fixed, (clip_pos, win, mask, front, back))
     return clip_pos, win, mask, attr, scale, trans, planes, two, rs
+
+
+def _one_segment(n):
+    """seg_start of a draw in one segment."""
+    s = _ONE_SEGMENT.get(n)
+    if s is None:
+        if len(_ONE_SEGMENT) > 256:
+            _ONE_SEGMENT.clear()
+        s = _ONE_SEGMENT[n] = np.array([0, n], np.int64)
+    return s
+
+
+def _segment_groups(ctx, setup, mode, mats, mat_index, segments):
+    """Consecutive segments whose vertex kernels are the same one shade in one call:
+    [(key, kernel, first, end, seg_start, (lights, mvp, mv, invt, nscale))].  A
+    segment's key and light records come from its modelview and from the materials its
+    own vertices use (whether it has per-vertex materials, which lights have a specular
+    term), as its own draw's would."""
+    groups = []
+    run = []
+
+    def close():
+        key = run[0][0]
+        first = run[0][1]
+        bounds = np.array([r[1] for r in run] + [run[-1][2]], np.int64)
+        records = tuple(np.stack([r[3][j] for r in run]) for j in range(4)) + (np.array([r[3][4] for r in run]),)
+        groups.append((key, transform_kernel(key), first, run[-1][2], bounds, records))
+
+    single = None
+    if len(mats) > 1:
+        bounds = np.array([first for first, _, _ in segments] + [segments[-1][1]], np.int64)
+        single = segment_material(mat_index, bounds)
+    for k, (first, end, modelview) in enumerate(segments):
+        if single is None:
+            seg_mats = mats
+        elif single[k] >= 0:         # (the usual case: one material in the segment)
+            seg_mats = mats[single[k]:single[k] + 1]
+        else:
+            seg_mats = mats[np.unique(mat_index[first:end])]
+        key, lights, invt, nscale, mvp, mv = _modelview_records(ctx, setup, mode, seg_mats, modelview)
+        if run and run[0][0] != key:
+            close()
+            run = []
+        run.append((key, first, end, (lights, mvp, mv, invt, nscale)))
+    close()
+    return groups
 
 
 class _Stream:
@@ -164,12 +253,27 @@ def all_finite_xy(win):
     return True
 
 
+@njit(cache=True)
+def segment_material(mat_index, bounds):
+    """Per segment (vertices bounds[k] .. bounds[k + 1] - 1): the material index all its
+    vertices use, or -1 when they use several."""
+    out = np.empty(bounds.shape[0] - 1, np.int64)
+    for k in range(bounds.shape[0] - 1):
+        m = mat_index[bounds[k]]
+        for i in range(bounds[k] + 1, bounds[k + 1]):
+            if mat_index[i] != m:
+                m = -1
+                break
+        out[k] = m
+    return out
+
+
 def _kind(mode):
     return 0 if mode in POINT_MODES else (1 if mode in LINE_MODES else 2)
 
 
 def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None, prims=None,
-         cache=None, indexed=False, tex=None):
+         cache=None, indexed=False, tex=None, segments=None):
     """Draw from per-vertex arrays.
 
     ``indices`` (int32) for an indexed draw of ``mode``; ``prims`` a sequence of
@@ -179,7 +283,8 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     keeps assembled index lists between replays.  ``indexed``: the vertices are drawn as
     an indexed draw, as Mesa's vbo_save compiles display lists (compile_vertex_list builds
     an index buffer), which splits quads as lp_setup_draw_elements does.  ``tex``: the
-    vertex texture coordinates (n, 4), read only when texturing is on."""
+    vertex texture coordinates (n, 4), read only when texturing is on.  ``segments``:
+    buffered draws of several objects, each with its own modelview (``shade``)."""
     n = len(pos)
     ctx.flush_current()        # vbo_exec_vtx_flush copies the current attributes
     if n == 0:
@@ -187,7 +292,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     if prims is None:
         prims = ((mode, 0, n),)
     clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(
-        ctx, pos, nrm, col, mat_index, mats, color_varies, prims)
+        ctx, pos, nrm, col, mat_index, mats, color_varies, prims, segments)
     textured = rs.texture is not None
     if textured:
         attr = np.hstack([attr, texture_coords(ctx, tex, n)])

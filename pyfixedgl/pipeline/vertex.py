@@ -241,142 +241,152 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     NEED_V = LIT_V or fog == 3
     NFACES = 2 if two_side else 1
 
-    # vertices are independent: a large batch is shaded in parts on all cores, each part
-    # by this kernel on its own thread (nogil: pipeline/threads.py), with the same results
+    # Vertices are independent: a large batch is shaded in parts on all cores, each part
+    # (vertices lo .. hi - 1) by this kernel on its own thread (nogil: pipeline/threads.py),
+    # with the same results.  The vertices come in *segments* (seg_start: k + 1 bounds),
+    # each with its own modelview-dependent records (seg_lights, seg_mvp, seg_mv, seg_invt,
+    # seg_nscale; one segment for an ordinary draw): the draws of many small objects, each
+    # under its own matrix and material, are shaded in one call (pipeline/draw.py), every
+    # vertex with the numbers its own draw would have used.
     @njit(cache=True, error_model="numpy", nogil=True)
-    def kernel(pos, nrm, col, mat_index, mats, lm_ambient, lights, mvp, mv, invt, normal_scale,
-               planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back):
-        n = pos.shape[0]
-        for i in range(n):
-            x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
-            # hpos = MAD(w,c3, MAD(z,c2, MAD(y,c1, x*c0))) with c_i the columns of P*MV
-            cx = ((x * mvp[0] + y * mvp[4]) + z * mvp[8]) + w * mvp[12]
-            cy = ((x * mvp[1] + y * mvp[5]) + z * mvp[9]) + w * mvp[13]
-            cz = ((x * mvp[2] + y * mvp[6]) + z * mvp[10]) + w * mvp[14]
-            cw = ((x * mvp[3] + y * mvp[7]) + z * mvp[11]) + w * mvp[15]
-            clip[i, 0] = cx; clip[i, 1] = cy; clip[i, 2] = cz; clip[i, 3] = cw
-            # clip test (draw_llvm.c generate_clipmask): inclusive -w <= x <= w
-            m = 0
-            if cx > cw: m |= 1
-            if ZERO > cx + cw: m |= 2
-            if cy > cw: m |= 4
-            if ZERO > cy + cw: m |= 8
-            if ZERO > cz + cw: m |= 16
-            if cz > cw: m |= 32
-            for p in range(user_planes):
-                d = cx * planes[p, 0] + cy * planes[p, 1] + cz * planes[p, 2] + cw * planes[p, 3]
-                if ZERO > d:
-                    m |= 64 << p
-            clipmask[i] = m
-            # viewport (draw_llvm.c generate_viewport): fma(pos * (1/w), scale, translate)
-            oow = ONE / cw
-            win[i, 0] = mode_fma(MODE, cx * oow, vp_scale[0], vp_trans[0])
-            win[i, 1] = mode_fma(MODE, cy * oow, vp_scale[1], vp_trans[1])
-            win[i, 2] = mode_fma(MODE, cz * oow, vp_scale[2], vp_trans[2])
-            win[i, 3] = oow
+    def kernel(pos, nrm, col, mat_index, mats, lm_ambient, seg_start, seg_lights, seg_mvp, seg_mv,
+               seg_invt, seg_nscale, planes, vp_scale, vp_trans, clip, win, clipmask, out_front, out_back,
+               lo, hi):
+        for s in range(seg_start.shape[0] - 1):
+            i0 = max(seg_start[s], lo)
+            i1 = min(seg_start[s + 1], hi)
+            lights = seg_lights[s]; mvp = seg_mvp[s]; mv = seg_mv[s]; invt = seg_invt[s]
+            normal_scale = seg_nscale[s]
+            for i in range(i0, i1):
+                x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
+                # hpos = MAD(w,c3, MAD(z,c2, MAD(y,c1, x*c0))) with c_i the columns of P*MV
+                cx = ((x * mvp[0] + y * mvp[4]) + z * mvp[8]) + w * mvp[12]
+                cy = ((x * mvp[1] + y * mvp[5]) + z * mvp[9]) + w * mvp[13]
+                cz = ((x * mvp[2] + y * mvp[6]) + z * mvp[10]) + w * mvp[14]
+                cw = ((x * mvp[3] + y * mvp[7]) + z * mvp[11]) + w * mvp[15]
+                clip[i, 0] = cx; clip[i, 1] = cy; clip[i, 2] = cz; clip[i, 3] = cw
+                # clip test (draw_llvm.c generate_clipmask): inclusive -w <= x <= w
+                m = 0
+                if cx > cw: m |= 1
+                if ZERO > cx + cw: m |= 2
+                if cy > cw: m |= 4
+                if ZERO > cy + cw: m |= 8
+                if ZERO > cz + cw: m |= 16
+                if cz > cw: m |= 32
+                for p in range(user_planes):
+                    d = cx * planes[p, 0] + cy * planes[p, 1] + cz * planes[p, 2] + cw * planes[p, 3]
+                    if ZERO > d:
+                        m |= 64 << p
+                clipmask[i] = m
+                # viewport (draw_llvm.c generate_viewport): fma(pos * (1/w), scale, translate)
+                oow = ONE / cw
+                win[i, 0] = mode_fma(MODE, cx * oow, vp_scale[0], vp_trans[0])
+                win[i, 1] = mode_fma(MODE, cy * oow, vp_scale[1], vp_trans[1])
+                win[i, 2] = mode_fma(MODE, cz * oow, vp_scale[2], vp_trans[2])
+                win[i, 3] = oow
 
-            # eye-space vertex position, needed for positional lights, the local viewer, radial fog
-            vx = ZERO; vy = ZERO; vz = ZERO
-            if NEED_V:
-                vx = ((x * mv[0] + y * mv[4]) + z * mv[8]) + w * mv[12]
-                vy = ((x * mv[1] + y * mv[5]) + z * mv[9]) + w * mv[13]
-                vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
-            # fog coordinate (build_fog); out[i, 7] is not a colour, so it is not clamped
-            fogc = ONE
-            if fog == 3:
-                fogc = np.sqrt(abs(dp3(vx, vy, vz, vx, vy, vz)))   # NIR: rcp(rsq(a)) -> sqrt(a)
-            elif fog:
-                ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
-                fogc = abs(ez) if fog == 1 else ez
+                # eye-space vertex position, needed for positional lights, the local viewer, radial fog
+                vx = ZERO; vy = ZERO; vz = ZERO
+                if NEED_V:
+                    vx = ((x * mv[0] + y * mv[4]) + z * mv[8]) + w * mv[12]
+                    vy = ((x * mv[1] + y * mv[5]) + z * mv[9]) + w * mv[13]
+                    vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
+                # fog coordinate (build_fog); out[i, 7] is not a colour, so it is not clamped
+                fogc = ONE
+                if fog == 3:
+                    fogc = np.sqrt(abs(dp3(vx, vy, vz, vx, vy, vz)))   # NIR: rcp(rsq(a)) -> sqrt(a)
+                elif fog:
+                    ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
+                    fogc = abs(ez) if fog == 1 else ez
 
-            if not lighting:
-                for c in range(4):
-                    v = col[i, c]
-                    out_front[i, c] = clamp01(v)
-                out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
-            else:
-                # normal (ffvertex_prog.c get_transformed_normal)
-                nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
-                if need_eye:
-                    tx = dp3(nx, ny, nz, invt[0], invt[1], invt[2])
-                    ty = dp3(nx, ny, nz, invt[4], invt[5], invt[6])
-                    tz = dp3(nx, ny, nz, invt[8], invt[9], invt[10])
-                    nx = tx; ny = ty; nz = tz
-                if normal_mode == 1:
-                    r = rsq(dp3(nx, ny, nz, nx, ny, nz))
-                    nx = nx * r; ny = ny * r; nz = nz * r
-                elif normal_mode == 2:
-                    nx = nx * normal_scale; ny = ny * normal_scale; nz = nz * normal_scale
-                # eye vector for the local viewer: normalize(V)
-                ex = ZERO; ey = ZERO; ez = ZERO
-                if local_viewer:
-                    r = rsq(dp3(vx, vy, vz, vx, vy, vz))
-                    ex = vx * r; ey = vy * r; ez = vz * r
+                if not lighting:
+                    for c in range(4):
+                        v = col[i, c]
+                        out_front[i, c] = clamp01(v)
+                    out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
+                else:
+                    # normal (ffvertex_prog.c get_transformed_normal)
+                    nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
+                    if need_eye:
+                        tx = dp3(nx, ny, nz, invt[0], invt[1], invt[2])
+                        ty = dp3(nx, ny, nz, invt[4], invt[5], invt[6])
+                        tz = dp3(nx, ny, nz, invt[8], invt[9], invt[10])
+                        nx = tx; ny = ty; nz = tz
+                    if normal_mode == 1:
+                        r = rsq(dp3(nx, ny, nz, nx, ny, nz))
+                        nx = nx * r; ny = ny * r; nz = nz * r
+                    elif normal_mode == 2:
+                        nx = nx * normal_scale; ny = ny * normal_scale; nz = nz * normal_scale
+                    # eye vector for the local viewer: normalize(V)
+                    ex = ZERO; ey = ZERO; ez = ZERO
+                    if local_viewer:
+                        r = rsq(dp3(vx, vy, vz, vx, vy, vz))
+                        ex = vx * r; ey = vy * r; ez = vz * r
 
-                mi = mat_index[i]
-                colr = col[i]
-                # scene colour: lm_ambient*mat_ambient + mat_emission, alpha = diffuse alpha
-                for face in range(NFACES):
-                    out = out_front if face == 0 else out_back
-                    for c in range(3):
-                        out[i, c] = lm_ambient[c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, colr, c) + \
-                            mat_attr(color_material, cm_faces, mats, mi, face, M_EMIS, colr, c)
-                    out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
-                    out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
+                    mi = mat_index[i]
+                    colr = col[i]
+                    # scene colour: lm_ambient*mat_ambient + mat_emission, alpha = diffuse alpha
+                    for face in range(NFACES):
+                        out = out_front if face == 0 else out_back
+                        for c in range(3):
+                            out[i, c] = lm_ambient[c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, colr, c) + \
+                                mat_attr(color_material, cm_faces, mats, mi, face, M_EMIS, colr, c)
+                        out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
+                        out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
 
-                for li in range(NL):
-                    kind = KINDS[li]
-                    if kind & POSITIONAL:
-                        vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
-                        d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
-                        dist = rsq(d2)
-                        vpx = vpx * dist; vpy = vpy * dist; vpz = vpz * dist
-                    else:
-                        vpx = lights[li, L_POS]; vpy = lights[li, L_POS + 1]; vpz = lights[li, L_POS + 2]
-                        d2 = ZERO; dist = ZERO
-                    # attenuation (calculate_light_attenuation)
-                    att = ONE
-                    has_att = False
-                    if kind & SPOT:
-                        s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
-                                lights[li, L_SPOTDIR + 2])
-                        slt = ONE if lights[li, L_COSCUT] < s else ZERO
-                        att = slt * mode_pow(MODE, abs(s), lights[li, L_SPOTEXP])
-                        has_att = True
-                    if (kind & ATTENUATED) and (kind & POSITIONAL):
-                        # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
-                        a = abs(d2)
-                        d = np.sqrt(a)
-                        den = (lights[li, L_ATTEN + 2] * a + lights[li, L_ATTEN + 1] * d) + \
-                            lights[li, L_ATTEN] * (dist * d)
-                        if has_att:
-                            att = (ONE / den) * att
+                    for li in range(NL):
+                        kind = KINDS[li]
+                        if kind & POSITIONAL:
+                            vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
+                            d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
+                            dist = rsq(d2)
+                            vpx = vpx * dist; vpy = vpy * dist; vpz = vpz * dist
                         else:
-                            att = ONE / den
-                        has_att = True
-                    # half vector
-                    hx = ZERO; hy = ZERO; hz = ZERO
-                    if kind & SHININESS:
-                        if local_viewer:
-                            hx = vpx - ex; hy = vpy - ey; hz = vpz - ez
-                            r = rsq(dp3(hx, hy, hz, hx, hy, hz))
-                            hx = hx * r; hy = hy * r; hz = hz * r
-                        elif not (kind & POSITIONAL):
-                            hx = lights[li, L_HALF]; hy = lights[li, L_HALF + 1]; hz = lights[li, L_HALF + 2]
-                        else:
-                            hx = vpx; hy = vpy; hz = vpz + ONE
-                            r = rsq(dp3(hx, hy, hz, hx, hy, hz))
-                            hx = hx * r; hy = hy * r; hz = hz * r
-                    light_side(MODE, color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
-                               mats, mi, 0, colr, 0, out_front[i])
-                    if two_side:
-                        light_side(MODE, color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
-                                   li, mats, mi, 1, colr, 0, out_back[i])
-                # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
-                for face in range(NFACES):
-                    out = out_front if face == 0 else out_back
-                    for c in range(7):
-                        v = out[i, c]
-                        out[i, c] = clamp01(v)
-                    out[i, 7] = fogc
+                            vpx = lights[li, L_POS]; vpy = lights[li, L_POS + 1]; vpz = lights[li, L_POS + 2]
+                            d2 = ZERO; dist = ZERO
+                        # attenuation (calculate_light_attenuation)
+                        att = ONE
+                        has_att = False
+                        if kind & SPOT:
+                            s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
+                                    lights[li, L_SPOTDIR + 2])
+                            slt = ONE if lights[li, L_COSCUT] < s else ZERO
+                            att = slt * mode_pow(MODE, abs(s), lights[li, L_SPOTEXP])
+                            has_att = True
+                        if (kind & ATTENUATED) and (kind & POSITIONAL):
+                            # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
+                            a = abs(d2)
+                            d = np.sqrt(a)
+                            den = (lights[li, L_ATTEN + 2] * a + lights[li, L_ATTEN + 1] * d) + \
+                                lights[li, L_ATTEN] * (dist * d)
+                            if has_att:
+                                att = (ONE / den) * att
+                            else:
+                                att = ONE / den
+                            has_att = True
+                        # half vector
+                        hx = ZERO; hy = ZERO; hz = ZERO
+                        if kind & SHININESS:
+                            if local_viewer:
+                                hx = vpx - ex; hy = vpy - ey; hz = vpz - ez
+                                r = rsq(dp3(hx, hy, hz, hx, hy, hz))
+                                hx = hx * r; hy = hy * r; hz = hz * r
+                            elif not (kind & POSITIONAL):
+                                hx = lights[li, L_HALF]; hy = lights[li, L_HALF + 1]; hz = lights[li, L_HALF + 2]
+                            else:
+                                hx = vpx; hy = vpy; hz = vpz + ONE
+                                r = rsq(dp3(hx, hy, hz, hx, hy, hz))
+                                hx = hx * r; hy = hy * r; hz = hz * r
+                        light_side(MODE, color_material, cm_faces, separate_specular, ONE, nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights, li,
+                                   mats, mi, 0, colr, 0, out_front[i])
+                        if two_side:
+                            light_side(MODE, color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
+                                       li, mats, mi, 1, colr, 0, out_back[i])
+                    # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
+                    for face in range(NFACES):
+                        out = out_front if face == 0 else out_back
+                        for c in range(7):
+                            v = out[i, c]
+                            out[i, c] = clamp01(v)
+                        out[i, 7] = fogc
     return kernel
