@@ -106,14 +106,16 @@ def default_material():
 
 
 class Context:
-    """An offscreen RGBA8 + 24-bit depth GL context, made current on creation."""
+    """An offscreen RGBA8 + 24-bit depth + 8-bit stencil GL context (OSMesa's default
+    visual), made current on creation; ``stencil_bits=0``: no stencil buffer (the test
+    then always passes and nothing writes stencil values, GL 1.5 4.1.5)."""
 
-    def __init__(self, width=256, height=256, mode="mesa"):
+    def __init__(self, width=256, height=256, mode="mesa", stencil_bits=8):
         if mode not in ("mesa", "exact", "fast"):
             raise ValueError("mode must be 'mesa', 'exact' or 'fast'")
         self.mode = mode
         self.width, self.height = int(width), int(height)
-        self.fb = Framebuffer(self.width, self.height)
+        self.fb = Framebuffer(self.width, self.height, stencil_bits)
         self.error = C.GL_NO_ERROR
         # transform state (spec 2.11)
         self.matrix_mode = C.GL_MODELVIEW
@@ -168,6 +170,18 @@ class Context:
         self.color_mask = (True, True, True, True)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
+        # stencil (spec 4.1.5): func, ref and masks as given (the ref is clamped where it
+        # is used: Mesa's _mesa_get_stencil_ref), sfail / zfail / zpass ops
+        self.stencil_test = False
+        self.stencil_func = C.GL_ALWAYS
+        self.stencil_ref = 0
+        self.stencil_value_mask = 0xFF      # (Mesa's initial masks read 255, not ~0)
+        self.stencil_writemask = 0xFF
+        self.stencil_ops = (C.GL_KEEP, C.GL_KEEP, C.GL_KEEP)
+        self.clear_stencil = 0
+        # glPolygonOffset (spec 3.5.5): factor, units as float32
+        self.polygon_offset = (0.0, 0.0)
+        self.logic_op = C.GL_COPY       # glLogicOp (spec 4.1.10); GL_COLOR_LOGIC_OP is in caps
         self.pack_alignment = 4
         self.unpack_alignment = 4
         self.hints = {}
@@ -308,6 +322,10 @@ class Context:
         convention) object, so a draw after a matrix or material change does not build
         it again."""
         cull = self.cull_face
+        # GL 1.5 4.1.10: an enabled logic op replaces blending (st_atom_blend.c), even
+        # GL_COPY (which then writes the fragment as it is: no kernel of its own)
+        logic_on = bool(self.caps.get(C.GL_COLOR_LOGIC_OP))
+        logic = logic_on and self.logic_op != C.GL_COPY
         fog_mode, fog_params = _fog.raster_fog(self)   # fragment fog mode (0 off) and parameters
         fields = (self.shade_model == C.GL_FLAT, self.two_side_lighting(), self.front_face == C.GL_CCW,
                   cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
@@ -315,16 +333,60 @@ class Context:
                   self.separate_specular(), float(self.point_size), float(self.line_width),
                   self.scissor_test, tuple(self.scissor_box), self.alpha_test, self.alpha_func,
                   float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
-                  self.depth_mask, self.blend, self.blend_src, self.blend_dst,
-                  tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self))
+                  self.depth_mask, self.blend and not logic_on, self.blend_src, self.blend_dst,
+                  tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self), self.stencil_state(),
+                  self.fill_offset(), int(self.logic_op) if logic else None)
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
                 _raster_states.clear()
             flat = fields[0]
             rs = _raster_states[fields] = RasterState(
-                flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params, texture=fields[22])
+                flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params, texture=fields[22],
+                stencil=fields[23], offset=fields[24], logic_op=fields[25])
         return rs
+
+    def stencil_max(self):
+        return (1 << self.fb.stencil_bits) - 1
+
+    def stencil_ref_clamped(self):
+        """_mesa_get_stencil_ref: the reference clamped to [0, 2^bits - 1]."""
+        return min(max(int(self.stencil_ref), 0), self.stencil_max())
+
+    def stencil_state(self):
+        """RasterState.stencil: None when the test is off or there is no stencil buffer
+        (st_atom_depth.c enables it only with stencil bits), else (func, ref, valuemask,
+        writemask, sfail, zfail, zpass) with the masks cut to the buffer's 8 bits and the
+        ops as pipeline/fragment.py's codes."""
+        if not self.stencil_test or not self.fb.stencil_bits:
+            return None
+        m = self.stencil_max()
+        return (int(self.stencil_func), self.stencil_ref_clamped(), int(self.stencil_value_mask) & m,
+                int(self.stencil_writemask) & m, *(_STENCIL_CODES[op] for op in self.stencil_ops))
+
+    def fill_offset(self):
+        """RasterState.offset: the (factor, units) llvmpipe's triangle setup applies
+        (lp_state_setup.c lp_do_offset_tri), or None.  st_atom_rasterizer.c passes the
+        offset on when any of GL_POLYGON_OFFSET_FILL/LINE/POINT is on -- whichever -- and
+        llvmpipe's setup applies it to every filled triangle it receives unless the
+        rasterizer needs the draw module's pipeline (unfilled polygons, line or polygon
+        stipple: lp_state_rasterizer.c), which then offsets instead (pipeline/draw.py)."""
+        caps = self.caps
+        if not (caps.get(C.GL_POLYGON_OFFSET_FILL) or caps.get(C.GL_POLYGON_OFFSET_LINE)
+                or caps.get(C.GL_POLYGON_OFFSET_POINT)):
+            return None
+        if self.draw_offsets():
+            return None
+        factor, units = self.polygon_offset
+        return None if (factor == 0.0 and units == 0.0) else (factor, units)
+
+    def draw_offsets(self):
+        """Does the draw module's pipeline apply the polygon offset (llvmpipe's
+        need_pipeline: a polygon mode other than GL_FILL, line or polygon stipple, smooth
+        lines or points)?"""
+        return tuple(self.polygon_mode) != (C.GL_FILL, C.GL_FILL) or any(
+            self.caps.get(cap) for cap in (C.GL_LINE_STIPPLE, C.GL_POLYGON_STIPPLE, C.GL_LINE_SMOOTH,
+                                           C.GL_POINT_SMOOTH))
 
     # --- derived transform state ---------------------------------------------------------
     def viewport_xform(self):
@@ -418,3 +480,4 @@ class Context:
 
 
 from .api import fog as _fog, begin_end as _begin_end, texture as _texture   # noqa: E402  (api modules import this one)
+from .pipeline.fragment import STENCIL_CODES as _STENCIL_CODES   # noqa: E402

@@ -1,10 +1,14 @@
-"""The framebuffer: an RGBA8 colour buffer and a 24-bit depth buffer.
+"""The framebuffer: an RGBA8 colour buffer, a 24-bit depth buffer and an 8-bit stencil
+buffer.
 
 Storage follows llvmpipe's orientation for OSMesa's window-system framebuffer: row 0
 is the *top* row (gallium y grows downwards), so ``color`` is already the image a
 user sees and ``Context.pixels()`` returns it without a flip.
 Depth values are stored as the unsigned Z24 integers llvmpipe compares
 (``round_half_even(fl32(z * 16777215))``, Mesa reference section 7.4).
+The stencil buffer (GL 1.5 4.1.5; the S8 of OSMesa's Z24_UNORM_S8_UINT) is allocated on
+first use, cleared to 0, so a program that never uses it pays nothing; a framebuffer made
+with ``stencil_bits=0`` (a GLUT window without GLUT_STENCIL) has none.
 """
 import numpy as np
 
@@ -15,9 +19,11 @@ class Framebuffer:
     TriangleQueue): small draws are rasterised together, and whoever reads or writes the
     pixels sees every draw made before."""
 
-    def __init__(self, width, height):
+    def __init__(self, width, height, stencil_bits=8):
         self.width = int(width)
         self.height = int(height)
+        self.stencil_bits = int(stencil_bits)
+        self._stencil = None
         self._color = np.zeros((self.height, self.width, 4), np.uint8)
         self._depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
         # the same memory as one uint32 per pixel (R in the low byte): the shading kernel
@@ -50,7 +56,17 @@ class Framebuffer:
             self.flush()
         return self._depth
 
-    def clear(self, color_rgba_or_None, depth_or_None, scissor_or_None, color_mask):
+    @property
+    def stencil(self):
+        """The stencil values (uint8, top row first), allocated at the first use."""
+        if self.pending is not None:
+            self.flush()
+        if self._stencil is None:
+            self._stencil = np.zeros((self.height, self.width), np.uint8)
+        return self._stencil
+
+    def clear(self, color_rgba_or_None, depth_or_None, scissor_or_None, color_mask,
+              stencil_or_None=None, stencil_mask=0xFF):
         """glClear of the colour and/or depth buffer inside the scissor box (GL window
         coordinates, y up), honouring the colour mask.  (The caller passes no depth when
         glDepthMask is off: GL does not clear a write-masked depth buffer.)
@@ -77,6 +93,17 @@ class Framebuffer:
         if depth_or_None is not None:
             whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
             self.depth[y0:y1, x0:x1] = clear_depth_z24(depth_or_None, with_quad=not whole)
+        if stencil_or_None is not None and self.stencil_bits:
+            # st_Clear: a whole-buffer pipe->clear packs the value's low 8 bits; with a
+            # scissor or a partial glStencilMask a quad writes the reference (a ubyte) with
+            # op REPLACE through that write mask -- the same bits either way
+            s = np.uint8(int(stencil_or_None) & 0xFF)
+            m = np.uint8(int(stencil_mask) & 0xFF)
+            if m == 0xFF:
+                self.stencil[y0:y1, x0:x1] = s
+            elif m:
+                box = self.stencil[y0:y1, x0:x1]
+                box[...] = (box & ~m) | (s & m)
 
 
 def clear_color_u8(rgba):

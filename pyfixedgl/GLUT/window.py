@@ -25,6 +25,11 @@ CALLBACKS = ("Display", "Reshape", "Keyboard", "KeyboardUp", "Special", "Special
              "MouseWheel")
 
 
+# GL_STENCIL_BITS of a window made without GLUT_STENCIL (what Mesa's GLX visual under
+# Xvfb gives freeglut then)
+NO_STENCIL_BITS = 0
+
+
 class Window:
     def __init__(self, wid, title, size, position, mode, session):
         from ..context import Context
@@ -33,7 +38,9 @@ class Window:
         self.width, self.height = session.window_size(*size)
         self.position = position
         self.mode = mode
-        self.ctx = Context(self.width, self.height, mode=session.mode)
+        # GLUT_STENCIL asks for a visual with a stencil buffer (freeglut fgChooseFBConfig)
+        self.ctx = Context(self.width, self.height, mode=session.mode,
+                           stencil_bits=8 if mode & K.GLUT_STENCIL else NO_STENCIL_BITS)
         self.callbacks = dict.fromkeys(CALLBACKS)
         self.needs_reshape = True
         self.needs_display = True
@@ -49,7 +56,7 @@ class Window:
         ctx = self.ctx
         ctx.flush_vertices()
         ctx.width, ctx.height = self.width, self.height = int(w), int(h)
-        ctx.fb = Framebuffer(self.width, self.height)
+        ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits)
         ctx.state_serial += 1      # the viewport transform's y flip follows the height
         ctx.base_serial += 1
         self.needs_reshape = self.needs_display = True

@@ -7,7 +7,7 @@ capabilities that belong to it, as Mesa's ``src/mesa/main/attrib.c`` groups them
 full stack records GL_STACK_OVERFLOW, a pop on an empty one GL_STACK_UNDERFLOW.
 glPushAttrib flushes buffered vertices only for GL_CURRENT_BIT (FLUSH_CURRENT), glPopAttrib
 always (FLUSH_VERTICES).  Re-enabling GL_COLOR_MATERIAL by a pop copies the current colour
-into the material, as glEnable does.  State this library does not model (stencil, accum,
+into the material, as glEnable does.  State this library does not model (accum,
 pixel maps, texture images, polygon stipple pattern, line stipple pattern, raster position) is
 not saved.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the grids, not the
 control points (Mesa's gl_eval_attrib).
@@ -35,7 +35,8 @@ GROUPS = {
     C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord"), ()),
     C.GL_POINT_BIT: (("point_size",), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
-    C.GL_POLYGON_BIT: (("cull_face", "cull_face_mode", "front_face", "polygon_mode"), _POLYGON_CAPS),
+    C.GL_POLYGON_BIT: (("cull_face", "cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
+                       _POLYGON_CAPS),
     C.GL_LIGHTING_BIT: (("lighting", "lights", "material", "light_model_ambient",
                          "light_model_local_viewer", "light_model_two_side",
                          "light_model_color_control", "color_material", "color_material_face",
@@ -46,10 +47,12 @@ GROUPS = {
     C.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes", "clip_plane_enabled", "normalize",
                           "rescale_normal"), ()),
     C.GL_ENABLE_BIT: (("lighting", "normalize", "rescale_normal", "color_material", "cull_face",
-                       "depth_test", "blend", "alpha_test", "scissor_test", "clip_plane_enabled",
+                       "depth_test", "blend", "alpha_test", "scissor_test", "stencil_test", "clip_plane_enabled",
                        "light_enables"), None),          # None: every capability in ctx.caps
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
-                             "blend_dst", "color_mask", "clear_color"), _COLOR_CAPS),
+                             "blend_dst", "color_mask", "clear_color", "logic_op"), _COLOR_CAPS),
+    C.GL_STENCIL_BUFFER_BIT: (("stencil_test", "stencil_func", "stencil_ref", "stencil_value_mask",
+                               "stencil_writemask", "stencil_ops", "clear_stencil"), ()),
     C.GL_HINT_BIT: (("hints",), ()),
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),

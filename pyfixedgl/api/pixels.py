@@ -392,13 +392,11 @@ _FORMATS = {C.GL_RGBA: 4, C.GL_RGB: 3, C.GL_LUMINANCE: 1, C.GL_LUMINANCE_ALPHA: 
             C.GL_RED: 1, C.GL_GREEN: 1, C.GL_BLUE: 1, C.GL_ALPHA: 1}
 
 
-def unpack_image(c, width, height, format, type, data):
-    """(height, width, 4) float32 RGBA in [0, 1], bottom row first: the texel values the
-    drawpixels texture holds (unorm bytes as b/255, floats as given, then clamped by
-    the fragment colour clamp)."""
+def unpack_values(c, width, height, comps, type, data):
+    """(height, width, comps) values of GL type ``type`` as stored, bottom row first,
+    through the unpack state (alignment, row length, skips, byte swapping)."""
     u = c.unpack_store
     dt = np.dtype(_TYPES[type])
-    comps = _FORMATS[format]
     raw = _raw_bytes(data, dt)
     row_len = u.row_length if u.row_length > 0 else width
     elem = dt.itemsize
@@ -412,7 +410,15 @@ def unpack_image(c, width, height, format, type, data):
         buf[:min(len(raw), len(buf))] = raw[:len(buf)]
     rows = np.stack([buf[start + r * stride: start + r * stride + width * comps * elem]
                      for r in range(height)])
-    vals = rows.view(dt.newbyteorder(">") if (u.swap_bytes and elem > 1) else dt).reshape(height, width, comps)
+    return rows.view(dt.newbyteorder(">") if (u.swap_bytes and elem > 1) else dt).reshape(height, width, comps)
+
+
+def unpack_image(c, width, height, format, type, data):
+    """(height, width, 4) float32 RGBA in [0, 1], bottom row first: the texel values the
+    drawpixels texture holds (unorm bytes as b/255, floats as given, then clamped by
+    the fragment colour clamp)."""
+    dt = np.dtype(_TYPES[type])
+    vals = unpack_values(c, width, height, _FORMATS[format], type, data)
     if type == C.GL_FLOAT:
         v = vals.astype(f32)
     elif type == C.GL_UNSIGNED_BYTE:
@@ -570,9 +576,18 @@ def glDrawPixels(width, height, format, type, pixels):
     c.pack_alignment = 1
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glDrawPixels, args)
-    if format not in _FORMATS or type not in _TYPES:
+    stencil = format == C.GL_STENCIL_INDEX
+    if (format not in _FORMATS and not stencil) or type not in _TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
-    img = unpack_image(c, int(width), int(height), format, type, pixels) if width and height else None
+    if stencil and not c.fb.stencil_bits:
+        return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)
+    if not (width and height):
+        img = None
+    elif stencil:      # the indices (floats truncated) to 8 bits: _mesa_unpack_stencil_span, a ubyte texture
+        img = (unpack_values(c, int(width), int(height), 1, type, pixels)[..., 0].astype(np.int64)
+               & 0xFF).astype(np.uint8)
+    else:
+        img = unpack_image(c, int(width), int(height), format, type, pixels)
     if _list_compiling(c) and not _record(c, _draw_pixels, (int(width), int(height), img)):
         return
     if not outside_begin_end(c, glDrawPixels, args, changes_state=False):
@@ -597,6 +612,9 @@ def _draw_pixels(width, height, img):
     x, y = _lround(rp.position[0]), _lround(rp.position[1])
     flush_bitmap_cache(c)
     zx, zy = c.pixel_zoom
+    if img.dtype == np.uint8:     # stencil indices
+        _px.draw_stencil_rect(c.fb, validate(c), x, y, width, height, zx, zy, img, c.stencil_writemask)
+        return
     _px.draw_rect(c.fb, validate(c), x, y, width, height, zx, zy, rp.position[2], image=img)
 
 
@@ -617,8 +635,11 @@ def glCopyPixels(x, y, width, height, type):
     test, depth test (unless GL_ALWAYS without depth writes) or fog), else it draws a
     textured quad; the pixels are the same, except where the source lies outside the
     window: the blit clips those away, the quad draws its texture's zeros there.
-    GL_STENCIL copies stencil values, which nothing here reads yet (the stencil test is
-    not modelled): it draws no colour, as in Mesa."""
+    GL_STENCIL copies stencil values and draws no colour, through glStencilMask (checked
+    on libosmesa6: also where st's blit_copy_pixels could blit), the scissor and the zoom,
+    the source outside the window reading 0.
+    The colour blit also needs no logic op and a stencil test, if on, that keeps the
+    stencil on every path -- it is then not applied (blit_copy_pixels)."""
     c = ctx()
     args = (x, y, width, height, type)
     if not outside_begin_end(c, glCopyPixels, args, changes_state=False):
@@ -632,8 +653,10 @@ def glCopyPixels(x, y, width, height, type):
         if width and height:         # drawpix.c: a token in feedback mode, nothing in selection
             _select.pixel_token(c, C.GL_COPY_PIXEL_TOKEN)
         return
-    if not rp.valid or width == 0 or height == 0 or type == C.GL_STENCIL:
+    if not rp.valid or width == 0 or height == 0:
         return
+    if type == C.GL_STENCIL and not c.fb.stencil_bits:
+        return gl_error(c, C.GL_INVALID_OPERATION, glCopyPixels, args)
     flush_bitmap_cache(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
     fb = c.fb
@@ -646,6 +669,10 @@ def glCopyPixels(x, y, width, height, type):
     dx, dy = _lround(rp.position[0]), _lround(rp.position[1])
     zx, zy = c.pixel_zoom
     rs = validate(c)
+    if type == C.GL_STENCIL:
+        src = np.where(inside, fb.stencil[rows][:, cols], 0).astype(np.uint8)
+        _px.draw_stencil_rect(fb, rs, dx, dy, width, height, zx, zy, src, c.stencil_writemask)
+        return
     if type == C.GL_DEPTH:
         # GL 1.5 §4.3.3: depth fragments take the raster colour; their window z is the
         # source's as llvmpipe samples a Z24 texture: float(d) * float(1 / (2^24 - 1)),
@@ -659,7 +686,10 @@ def glCopyPixels(x, y, width, height, type):
     img = fb.color[rows][:, cols].astype(np.float32) / np.float32(255.0)
     blit = (zx == 1.0 and zy == 1.0 and not rs.blend and not rs.alpha_test and not rs.fog
             and (not rs.depth_test or (rs.depth_func == C.GL_ALWAYS and not rs.depth_mask))
+            and rs.logic_op is None and (not c.stencil_test or c.stencil_ops == (C.GL_KEEP,) * 3)
             and not _copy_overlaps(fb, rs, x, y, width, height, dx, dy))
+    if blit:       # (a stencil test whose ops all keep does not stop the blit, nor apply)
+        rs = dataclasses.replace(rs, stencil=None)
     mask = None
     if not inside.all():
         if blit:

@@ -67,7 +67,21 @@ _GETTERS = {
     C.GL_PACK_ALIGNMENT: lambda c: [c.pack_alignment],
     C.GL_UNPACK_ALIGNMENT: lambda c: [c.unpack_alignment],
     C.GL_RED_BITS: lambda c: [8], C.GL_GREEN_BITS: lambda c: [8], C.GL_BLUE_BITS: lambda c: [8],
-    C.GL_ALPHA_BITS: lambda c: [8], C.GL_DEPTH_BITS: lambda c: [24], C.GL_STENCIL_BITS: lambda c: [8],
+    C.GL_ALPHA_BITS: lambda c: [8], C.GL_DEPTH_BITS: lambda c: [24],
+    C.GL_STENCIL_BITS: lambda c: [c.fb.stencil_bits],
+    # stencil state (Mesa get.c: the masks are GLuint, so ~0 reads INT_MAX as an integer
+    # and 2^32 as a float; the reference reads clamped, _mesa_get_stencil_ref)
+    C.GL_STENCIL_FUNC: lambda c: [c.stencil_func],
+    C.GL_STENCIL_REF: lambda c: [c.stencil_ref_clamped()],
+    C.GL_STENCIL_VALUE_MASK: lambda c: [c.stencil_value_mask],
+    C.GL_STENCIL_WRITEMASK: lambda c: [c.stencil_writemask],
+    C.GL_STENCIL_FAIL: lambda c: [c.stencil_ops[0]],
+    C.GL_STENCIL_PASS_DEPTH_FAIL: lambda c: [c.stencil_ops[1]],
+    C.GL_STENCIL_PASS_DEPTH_PASS: lambda c: [c.stencil_ops[2]],
+    C.GL_STENCIL_CLEAR_VALUE: lambda c: [c.clear_stencil],
+    C.GL_LOGIC_OP_MODE: lambda c: [c.logic_op],
+    C.GL_POLYGON_OFFSET_FACTOR: lambda c: [c.polygon_offset[0]],
+    C.GL_POLYGON_OFFSET_UNITS: lambda c: [c.polygon_offset[1]],
     C.GL_DOUBLEBUFFER: lambda c: [0], C.GL_RGBA_MODE: lambda c: [1],
 }
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
@@ -108,7 +122,8 @@ def glGetIntegerv(pname):
     if pname in _COLOR_PNAMES:
         # spec 6.1.2: colours map linearly, 1.0 -> the most positive integer
         v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
-    return _shape(np.round(v).astype(np.int32))
+    # (a GLuint above INT_MAX reads INT_MAX: get.c TYPE_UINT)
+    return _shape(np.clip(np.round(v), -2147483648, 2147483647).astype(np.int32))
 
 
 def glGetBooleanv(pname):
@@ -154,6 +169,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         return gl_error(c, C.GL_INVALID_VALUE, glReadPixels, args)
     if format == C.GL_DEPTH_COMPONENT:
         return _read_depth(c, x, y, width, height, type, args)
+    if format == C.GL_STENCIL_INDEX:
+        return _read_stencil(c, x, y, width, height, type, args)
     if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     # PyOpenGL's glReadPixels sets GL_PACK_ALIGNMENT to 1 before reading (and leaves it so)
@@ -179,13 +196,39 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     return px.tobytes()
 
 
-def _read_depth(c, x, y, width, height, type, args):
-    fb = c.fb
-    d = np.zeros((height, width), np.uint32)
+def _read_rows(buffer, x, y, width, height, dtype):
+    """The rectangle at GL window (x, y) of a top-row-first buffer, bottom row first,
+    zeros outside the window."""
+    h, w = buffer.shape
+    out = np.zeros((height, width), dtype)
     x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
+    x1, y1 = min(x + width, w), min(y + height, h)
     if x1 > x0 and y1 > y0:
-        d[y0 - y:y1 - y, x0 - x:x1 - x] = fb.depth[fb.height - y1:fb.height - y0][::-1][:, x0:x1]
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = buffer[h - y1:h - y0][::-1][:, x0:x1]
+    return out
+
+
+def _read_stencil(c, x, y, width, height, type, args):
+    """GL_STENCIL_INDEX: the 8-bit indices, as bytes for GL_UNSIGNED_BYTE or an array of
+    the type (as PyOpenGL returns them)."""
+    if not c.fb.stencil_bits:
+        return gl_error(c, C.GL_INVALID_OPERATION, glReadPixels, args)
+    if type not in _STENCIL_READ_TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
+    s = _read_rows(c.fb.stencil, x, y, width, height, np.uint8)
+    if type == C.GL_UNSIGNED_BYTE:
+        c.pack_alignment = 1        # (PyOpenGL, as for colours)
+        return s.tobytes()
+    # PyOpenGL shapes the array (width, height) over GL's bottom-up rows
+    return s.astype(_STENCIL_READ_TYPES[type]).reshape(width, height)
+
+
+_STENCIL_READ_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uint16,
+                       C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32, C.GL_FLOAT: np.float32}
+
+
+def _read_depth(c, x, y, width, height, type, args):
+    d = _read_rows(c.fb.depth, x, y, width, height, np.uint32)
     if type == C.GL_FLOAT:
         return (d.astype(np.float64) / 16777215.0).astype(np.float32)
     if type == C.GL_UNSIGNED_INT:

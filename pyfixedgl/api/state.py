@@ -9,12 +9,13 @@ _CAP_ATTRS = {
     C.GL_LIGHTING: "lighting", C.GL_NORMALIZE: "normalize", C.GL_RESCALE_NORMAL: "rescale_normal",
     C.GL_COLOR_MATERIAL: "color_material", C.GL_CULL_FACE: "cull_face", C.GL_DEPTH_TEST: "depth_test",
     C.GL_BLEND: "blend", C.GL_ALPHA_TEST: "alpha_test", C.GL_SCISSOR_TEST: "scissor_test",
+    C.GL_STENCIL_TEST: "stencil_test",
 }
 # capabilities GL 1.x knows that do not change pixels here yet (state is kept and queried)
 _OTHER_CAPS = (
     C.GL_DITHER, C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_LINE_STIPPLE,
     C.GL_POLYGON_STIPPLE, C.GL_POLYGON_OFFSET_FILL, C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT,
-    C.GL_FOG, C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_STENCIL_TEST, C.GL_COLOR_LOGIC_OP,
+    C.GL_FOG, C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_COLOR_LOGIC_OP,
     C.GL_INDEX_LOGIC_OP, C.GL_AUTO_NORMAL, C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_VERTEX_3,
     C.GL_MAP2_VERTEX_4, C.GL_MAP1_COLOR_4, C.GL_MAP2_COLOR_4, C.GL_MAP1_NORMAL, C.GL_MAP2_NORMAL,
     C.GL_MAP1_TEXTURE_COORD_1, C.GL_MAP1_TEXTURE_COORD_2, C.GL_MAP1_TEXTURE_COORD_3,
@@ -31,6 +32,8 @@ _BLEND_SRC = (C.GL_ZERO, C.GL_ONE, C.GL_DST_COLOR, C.GL_ONE_MINUS_DST_COLOR, C.G
               C.GL_ONE_MINUS_SRC_ALPHA, C.GL_DST_ALPHA, C.GL_ONE_MINUS_DST_ALPHA, C.GL_SRC_ALPHA_SATURATE,
               C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR)
 _BLEND_DST = _BLEND_SRC
+_STENCIL_OPS = (C.GL_KEEP, C.GL_ZERO, C.GL_REPLACE, C.GL_INCR, C.GL_DECR, C.GL_INVERT, C.GL_INCR_WRAP,
+                C.GL_DECR_WRAP)
 
 
 def _set_cap(func, cap, value):
@@ -114,6 +117,40 @@ def glBlendFunc(sfactor, dfactor):
         c.blend_src, c.blend_dst = s, d
     _simple(glBlendFunc, (sfactor, dfactor),
             lambda s, d: 0 if (s in _BLEND_SRC and d in _BLEND_DST) else C.GL_INVALID_ENUM, apply)
+
+
+def glStencilFunc(func, ref, mask):
+    """GL 1.5 4.1.5: ref and mask kept as given (the ref is clamped to the buffer's range
+    where it is used and queried, Context.stencil_ref_clamped)."""
+    def apply(c, f, r, m):
+        c.stencil_func, c.stencil_ref, c.stencil_value_mask = f, int(r), int(m) & 0xFFFFFFFF
+    _simple(glStencilFunc, (func, ref, mask), lambda f, r, m: 0 if f in _COMPARE_FUNCS else C.GL_INVALID_ENUM,
+            apply)
+
+
+def glStencilOp(fail, zfail, zpass):
+    _simple(glStencilOp, (fail, zfail, zpass),
+            lambda *ops: 0 if all(op in _STENCIL_OPS for op in ops) else C.GL_INVALID_ENUM,
+            lambda c, *ops: setattr(c, "stencil_ops", tuple(int(op) for op in ops)))
+
+
+def glStencilMask(mask):
+    _simple(glStencilMask, (mask,), lambda m: 0,
+            lambda c, m: setattr(c, "stencil_writemask", int(m) & 0xFFFFFFFF))
+
+
+def glClearStencil(s):
+    _simple(glClearStencil, (s,), lambda v: 0, lambda c, v: setattr(c, "clear_stencil", int(v)))
+
+
+def glPolygonOffset(factor, units):
+    _simple(glPolygonOffset, (factor, units), lambda f, u: 0,
+            lambda c, f, u: setattr(c, "polygon_offset", (float(np.float32(f)), float(np.float32(u)))))
+
+
+def glLogicOp(opcode):
+    _simple(glLogicOp, (opcode,), lambda op: 0 if 0x1500 <= op <= 0x150F else C.GL_INVALID_ENUM,
+            lambda c, op: setattr(c, "logic_op", int(op)))
 
 
 def glColorMask(r, g, b, a):
@@ -219,10 +256,11 @@ def glClear(mask):
     if color is not None:
         color = tuple(min(max(v, 0.0), 1.0) for v in color)
     depth = c.clear_depth if mask & C.GL_DEPTH_BUFFER_BIT and c.depth_mask else None
+    stencil = c.clear_stencil if mask & C.GL_STENCIL_BUFFER_BIT else None
     scissor = tuple(c.scissor_box) if c.scissor_test else None
-    if color is None and depth is None:
+    if color is None and depth is None and stencil is None:
         return
-    c.fb.clear(color, depth, scissor, c.color_mask)
+    c.fb.clear(color, depth, scissor, c.color_mask, stencil, c.stencil_writemask)
 
 
 def glFlush():

@@ -237,10 +237,23 @@ def _constant_color_state(rs):
     return hit[1]
 
 
+_OFFSET_CAPS = {C.GL_FILL: C.GL_POLYGON_OFFSET_FILL, C.GL_LINE: C.GL_POLYGON_OFFSET_LINE,
+                C.GL_POINT: C.GL_POLYGON_OFFSET_POINT}
+
+
+def _draw_offset(ctx):
+    """Does the draw module's offset stage run (draw_pipe_validate.c: the draw module's
+    rasterizer state keeps the offset enables only when llvmpipe hands it the pipeline,
+    Context.draw_offsets)?"""
+    return ctx.draw_offsets() and any(ctx.caps.get(cap) for cap in _OFFSET_CAPS.values())
+
+
 def _pipeline_flags(ctx, s, group, indices):
     """draw_pt_fetch_shade_pipeline_llvm.c: a draw takes the pipeline path when any of its
-    vertices is clipped, or (triangles) when a polygon mode is not GL_FILL."""
-    unfilled = tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) and _kind(group[0][0]) == 2
+    vertices is clipped, or (triangles, draw_need_pipeline) when a polygon mode is not
+    GL_FILL or the draw module applies the polygon offset."""
+    unfilled = (tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) or _draw_offset(ctx)) \
+        and _kind(group[0][0]) == 2
     if indices is not None:
         # (the index pass only when some vertex is clipped at all: the vertices are fewer)
         return ((any_set(s.mask, 0, len(s.mask)) and any_indexed(s.mask, indices)) or unfilled,)
@@ -353,10 +366,42 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         tris, edges = tris[keep], edges[keep]
     f, b = s.colors()
     front_mode, back_mode = ctx.polygon_mode
-    if front_mode == C.GL_FILL and back_mode == C.GL_FILL:
+    if front_mode == C.GL_FILL and back_mode == C.GL_FILL and not _draw_offset(ctx):
         raster.draw_triangles(fb, rs, win, f, b, tris)
         return
     _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges)
+
+
+def _offset_stage(ctx, win, col, tris, det, keep, front):
+    """draw_pipe_offset.c after the cull stage: each triangle's vertices get their own
+    copies, moved in z by the triangle's offset (float32: the edge cross product over det,
+    the larger slope times the factor, plus units * mrd * 2), clamped to [0, 1] (a NaN, the
+    offset of a zero-area triangle, to 0).  Whether
+    the draw is offset at all is decided by the polygon mode of its first triangle
+    (offset_first_tri) and that mode's GL_POLYGON_OFFSET_* enable."""
+    first = np.nonzero(keep)[0]
+    if not len(first):
+        return win, col, tris
+    mode = ctx.polygon_mode[0] if front[first[0]] else ctx.polygon_mode[1]
+    if not ctx.caps.get(_OFFSET_CAPS[mode]):
+        return win, col, tris
+    f32 = np.float32
+    win = win[tris.ravel()]            # dup_vert: the offset is the triangle's own
+    col = col[tris.ravel()]
+    tris = np.arange(len(win), dtype=np.int32).reshape(-1, 3)
+    v0, v1, v2 = win[0::3], win[1::3], win[2::3]
+    e = v0[:, :3] - v2[:, :3]
+    g = v1[:, :3] - v2[:, :3]
+    a = e[:, 1] * g[:, 2] - e[:, 2] * g[:, 1]
+    b = e[:, 2] * g[:, 0] - e[:, 0] * g[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv_det = f32(1.0) / det.astype(f32)
+        dzdx, dzdy = np.abs(a * inv_det), np.abs(b * inv_det)
+        factor, units = ctx.polygon_offset
+        zoff = raster.offset_units(units) + np.where(dzdx > dzdy, dzdx, dzdy) * f32(factor)
+        z = win[:, 2] + np.repeat(zoff, 3)
+    win[:, 2] = np.where(z >= 0, np.where(z <= 1, z, f32(1)), f32(0))     # SATURATE (NaN -> 0)
+    return win, col, tris
 
 
 def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
@@ -364,7 +409,9 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
     det = assemble.facing_det(win, tris)
     ccw = det < 0
     front = ccw == rs.front_ccw
-    keep = det != 0
+    # zero-area triangles are outlined too (checked on libosmesa6: a triangle with two equal
+    # vertices draws its points and edges in GL_POINT / GL_LINE mode); culling drops them
+    keep = det != 0 if (rs.cull_front or rs.cull_back) else np.ones(len(det), np.bool_)
     keep &= ~((front & rs.cull_front) | (~front & rs.cull_back))
     col = f
     if b is not None:
@@ -386,6 +433,8 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
             extra = np.array(extra, np.int64)
             col = np.vstack([col, b[extra]])
             win = np.vstack([win, win[extra]])
+    if _draw_offset(ctx):
+        win, col, tris = _offset_stage(ctx, win, col, tris, det, keep, front)
     front_mode, back_mode = ctx.polygon_mode
     rs_lines = dataclasses.replace(rs, cull_front=False, cull_back=False, two_side=False)
     segs, pts, resets = [], [], []

@@ -1,6 +1,6 @@
 """Per-fragment operations, as llvmpipe does them for an R8G8B8A8_UNORM colour buffer
-and a Z24 depth buffer (GL 1.5 spec section 4.1 order: scissor, alpha, depth, blend,
-colour mask).  The scissor is applied by the rasteriser (llvmpipe folds it into the draw
+a Z24 depth buffer and an S8 stencil buffer (GL 1.5 spec section 4.1 order: scissor,
+alpha, stencil, depth, blend, colour mask).  The scissor is applied by the rasteriser (llvmpipe folds it into the draw
 region, lp_setup_tri.c ``draw_regions``).
 
 Every function here is a Numba kernel helper; ``fragment_op`` takes alpha test / depth
@@ -16,7 +16,12 @@ Numerics (Mesa reference 7.4 and the llvmpipe sources cited per function):
 * float -> unorm8 is ``round_half_even(fl32(c * 255))`` (lp_bld_conv.c);
 * blending runs on the 8-bit values (lp_bld_blend_aos.c + lp_bld_blend.c ``lp_build_blend``:
   ``src*sf`` and ``dst*df`` each with ``lp_build_mul_norm``, then a saturating add);
-* depth is ``round_half_even(fl32(clamp(z) * 16777215))`` compared as unsigned integers.
+* depth is ``round_half_even(fl32(clamp(z) * 16777215))`` compared as unsigned integers;
+* stencil (lp_bld_depth.c lp_build_depth_stencil_test): ``(ref & valuemask) func
+  (s & valuemask)`` on the 8-bit values, ref already clamped to [0, 255]; a fragment that
+  fails it takes the sfail op, one that passes it the zfail or zpass op by the depth test
+  (zpass when the depth test is off); the result goes through the write mask
+  (``(new & writemask) | (s & ~writemask)``); depth is written only where both pass.
 """
 import functools
 
@@ -146,22 +151,80 @@ def fog_blend(mode, z, r, g, b, p):
             np.float32(np.float32(p[6] * omf) + np.float32(b * f)))
 
 
+# glStencilOp operations as the small codes the kernels take (STENCIL_CODES: from the GL enum)
+STENCIL_KEEP, STENCIL_ZERO, STENCIL_REPLACE, STENCIL_INCR, STENCIL_DECR, STENCIL_INVERT, \
+    STENCIL_INCR_WRAP, STENCIL_DECR_WRAP = range(8)
+STENCIL_CODES = {0x1E00: STENCIL_KEEP, 0: STENCIL_ZERO, 0x1E01: STENCIL_REPLACE, 0x1E02: STENCIL_INCR,
+                 0x1E03: STENCIL_DECR, 0x150A: STENCIL_INVERT, 0x8507: STENCIL_INCR_WRAP,
+                 0x8508: STENCIL_DECR_WRAP}
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def stencil_op(op, s, ref):
+    """lp_bld_depth.c lp_build_stencil_op_single on an 8-bit value s (int32): INCR/DECR
+    saturate at 255/0, the _WRAP ops and INVERT keep the low 8 bits.  Written as selects
+    (no branch per fragment)."""
+    r = s
+    r = np.int32(0) if op == STENCIL_ZERO else r
+    r = ref if op == STENCIL_REPLACE else r
+    r = np.int32(min(s + 1, 255)) if op == STENCIL_INCR else r
+    r = np.int32(max(s - 1, 0)) if op == STENCIL_DECR else r
+    r = np.int32(~s & 0xFF) if op == STENCIL_INVERT else r
+    r = np.int32((s + 1) & 0xFF) if op == STENCIL_INCR_WRAP else r
+    r = np.int32((s - 1) & 0xFF) if op == STENCIL_DECR_WRAP else r
+    return r
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def stencil_update(s, s_pass, z_pass, ref, writemask, op_fail, op_zfail, op_zpass):
+    """The new stencil value of a fragment that reached the stencil test (GL 1.5 4.1.5):
+    sfail, zfail or zpass op by the two tests, through the write mask."""
+    op = op_fail if not s_pass else (op_zfail if not z_pass else op_zpass)
+    new = stencil_op(op, s, ref)
+    return np.uint8(np.int32(new & writemask) | np.int32(s & ~writemask & 0xFF))
+
+
+def logic_masks(op):
+    """glLogicOp ``op`` as four masks: the low 4 bits of GL_CLEAR..GL_SET (0x1500 +
+    0..15) are the op's truth table -- bit 0 for (src, dst) = (1, 1), bit 1 for (1, 0), bit 2
+    for (0, 1), bit 3 for (0, 0) -- so every op is one branch-free formula (logic_op)."""
+    k = int(op) - 0x1500
+    return np.array([0xFFFFFFFF if k & (1 << i) else 0 for i in range(4)], np.uint32)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def logic_op(s, d, m):
+    """lp_bld_logicop.c on the unorm values (packed pixels or single bytes), instead of
+    blending (GL 1.5 4.1.10): the truth table of ``logic_masks``."""
+    return (m[0] & s & d) | (m[1] & s & ~d) | (m[2] & ~s & d) | (m[3] & ~s & ~d)
+
+
 @njit(cache=True, error_model="numpy", inline="always")
 def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z, depth_func,
-                depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask):
-    """The per-fragment operations for one fragment; ``alpha_test``, ``depth_test`` and
-    ``blend`` are the shading kernel's key constants (folded once inlined).
-    r,g,b,a are already clamped floats."""
+                depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask, stencil_test, stencil,
+                sten, logic, lmask):
+    """The per-fragment operations for one fragment; ``alpha_test``, ``depth_test``,
+    ``stencil_test`` and ``blend`` are the kernel's key constants (folded once inlined).
+    r,g,b,a are already clamped floats; ``sten``: the stencil state as the shading kernel
+    takes it (raster.stencil_params)."""
     if alpha_test:
         if not compare_passes(alpha_func, float_to_unorm8_magic(a),
                               float_to_unorm8_magic(clamp01(alpha_ref))):
             return
+    z_pass = True
     if depth_test:
         zf = float_to_z24(z)
-        if not compare_passes(depth_func, zf, depth[Y, X]):
+        z_pass = compare_passes(depth_func, zf, depth[Y, X])
+    if stencil_test:
+        sv = np.int32(stencil[Y, X])
+        s_pass = compare_passes(sten[0], sten[1] & sten[2], sv & sten[2])
+        stencil[Y, X] = stencil_update(sv, s_pass, z_pass, sten[1], sten[3], sten[4], sten[5], sten[6])
+        if not s_pass:
             return
-        if depth_write:
-            depth[Y, X] = zf
+    if not z_pass:
+        return
+    if depth_test and depth_write:
+        depth[Y, X] = zf
     src = (float_to_unorm8(r), float_to_unorm8(g), float_to_unorm8(b), float_to_unorm8(a))
     dst = (np.int32(color[Y, X, 0]), np.int32(color[Y, X, 1]),
            np.int32(color[Y, X, 2]), np.int32(color[Y, X, 3]))
@@ -169,6 +232,8 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
         if cmask[ch]:
             if blend:
                 color[Y, X, ch] = blend_channel(ch, src, dst, sfactor, dfactor)
+            elif logic:
+                color[Y, X, ch] = np.uint32(logic_op(np.uint32(src[ch]), np.uint32(dst[ch]), lmask)) & 0xFF
             else:
                 color[Y, X, ch] = src[ch]
 

@@ -20,20 +20,21 @@ cso_set_viewport_dims), converted to Z24 by the fragment operations.
 import numpy as np
 from numba import njit
 
-from . import fragment
+from . import fragment, raster
 
 _rect_kernels = {}
 
 
-def rect_kernel(alpha_test, depth_test, blend):
+def rect_kernel(alpha_test, depth_test, blend, stencil_test=False, logic=False):
     """The rectangle kernel for one state key (closure constants, memoised)."""
-    key = (alpha_test, depth_test, blend)
+    key = (alpha_test, depth_test, blend, stencil_test, logic)
     if key in _rect_kernels:
         return _rect_kernels[key]
 
     @njit(cache=True, error_model="numpy")
     def rect(color, depth, x0, y0, cols, rows, mask, image, const, use_image, masked, z, zimage,
-             use_zimage, depth_func, depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask):
+             use_zimage, depth_func, depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask,
+             stencil, sten, lmask):
         for j in range(rows.size):
             ty = rows[j]
             if ty < 0:
@@ -54,7 +55,8 @@ def rect_kernel(alpha_test, depth_test, blend):
                 fz = zimage[ty, tx] if use_zimage else z
                 fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
                                      r, g, b, a, fz, depth_func, depth_write, alpha_func,
-                                     alpha_ref, sfactor, dfactor, cmask)
+                                     alpha_ref, sfactor, dfactor, cmask, stencil_test, stencil, sten,
+                                     logic, lmask)
 
     _rect_kernels[key] = rect
     return rect
@@ -91,6 +93,43 @@ def _axis(start, length, zoom, lo, hi):
     return first, tex
 
 
+def _rect_axes(fb, rs, x, y, width, height, zoom_x, zoom_y):
+    """The destination of a pixel rectangle: (first column, texel column per column,
+    top gallium row, texel row per row from the top), or None when nothing is covered."""
+    xlo, xhi, ylo, yhi = 0, fb.width - 1, 0, fb.height - 1      # GL coordinates
+    if rs.scissor_test:
+        sx, sy, sw, sh = (int(v) for v in rs.scissor)
+        xlo, xhi = max(xlo, sx), min(xhi, sx + sw - 1)
+        ylo, yhi = max(ylo, sy), min(yhi, sy + sh - 1)
+    if xlo > xhi or ylo > yhi:
+        return None
+    x0, cols = _axis(float(x), width, float(zoom_x), xlo, xhi)
+    y0, rows = _axis(float(y), height, float(zoom_y), ylo, yhi)
+    if cols.size == 0 or rows.size == 0:
+        return None
+    # GL rows y0 .. y0+n-1 are gallium rows H-1-y0 down to H-n-y0: walk them top first
+    return x0, cols, fb.height - 1 - (y0 + rows.size - 1), np.ascontiguousarray(rows[::-1])
+
+
+def draw_stencil_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, values, writemask):
+    """Stencil indices (uint8, bottom row first) written at GL window (x, y) through the
+    scissor and ``writemask``, nothing else: llvmpipe draws them as a quad whose shader
+    exports stencil with the test ALWAYS / REPLACE and no colour or depth writes
+    (st_cb_drawpixels.c draw_textured_quad, write_stencil)."""
+    if width <= 0 or height <= 0 or not fb.stencil_bits:
+        return
+    axes = _rect_axes(fb, rs, x, y, width, height, zoom_x, zoom_y)
+    if axes is None:
+        return
+    x0, cols, top, rows = axes
+    ci, ri = cols >= 0, rows >= 0
+    dst = fb.stencil[top:top + rows.size, x0:x0 + cols.size]
+    src = values[np.clip(rows, 0, None)][:, np.clip(cols, 0, None)]
+    write = ri[:, None] & ci[None, :]
+    m = np.uint8(int(writemask) & 0xFF)
+    dst[write] = (dst[write] & ~m) | (src[write] & m)
+
+
 def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=None, const=None,
               zimage=None):
     """Draw a ``width`` x ``height`` pixel rectangle with its lower-left corner at GL window
@@ -98,20 +137,10 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
     ``zimage``: a window z per pixel instead of ``z`` (glCopyPixels of depth)."""
     if width <= 0 or height <= 0:
         return
-    xlo, xhi, ylo, yhi = 0, fb.width - 1, 0, fb.height - 1      # GL coordinates
-    if rs.scissor_test:
-        sx, sy, sw, sh = (int(v) for v in rs.scissor)
-        xlo, xhi = max(xlo, sx), min(xhi, sx + sw - 1)
-        ylo, yhi = max(ylo, sy), min(yhi, sy + sh - 1)
-    if xlo > xhi or ylo > yhi:
+    axes = _rect_axes(fb, rs, x, y, width, height, zoom_x, zoom_y)
+    if axes is None:
         return
-    x0, cols = _axis(float(x), width, float(zoom_x), xlo, xhi)
-    y0, rows = _axis(float(y), height, float(zoom_y), ylo, yhi)
-    if cols.size == 0 or rows.size == 0:
-        return
-    # GL rows y0 .. y0+n-1 are gallium rows H-1-y0 down to H-n-y0: walk them top first
-    rows = np.ascontiguousarray(rows[::-1])
-    top = fb.height - 1 - (y0 + rows.size - 1)
+    x0, cols, top, rows = axes
     use_image = image is not None
     if use_image:
         image = np.ascontiguousarray(image, np.float32)
@@ -126,8 +155,10 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
         const = np.ascontiguousarray(const, np.float32)
     use_zimage = zimage is not None
     zimage = np.ascontiguousarray(zimage, np.float32) if use_zimage else np.zeros((1, 1), np.float32)
-    kern = rect_kernel(bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend))
+    kern = rect_kernel(bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend), rs.stencil is not None,
+                       rs.logic_op is not None)
     kern(fb.color, fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
          quad_depth(z), zimage, use_zimage,
          int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
-         int(rs.blend_src), int(rs.blend_dst), np.array(rs.color_mask, np.bool_))
+         int(rs.blend_src), int(rs.blend_dst), np.array(rs.color_mask, np.bool_),
+         *raster.stencil_buffers(fb, rs), raster.logic_masks(rs))

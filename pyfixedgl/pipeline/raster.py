@@ -100,8 +100,30 @@ def vertex_attr(win, col, v, j):
     return col[v, j - A_COL]
 
 
+# Z24's minimum resolvable depth, in double (u_format.c util_get_depth_format_mrd)
+DEPTH_MRD = 1.0 / 16777215.0
+
+
+def offset_units(units):
+    """The units term of a Z24 buffer's polygon offset: ``(float)(units * mrd * 2)``,
+    in double (lp_state_setup.c lp_make_setup_variant_key, draw_pipe_offset.c)."""
+    return np.float32(float(np.float32(units)) * DEPTH_MRD * 2)
+
+
 @njit(cache=True, error_model="numpy", inline="always")
-def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
+def max_slope_offset(dx01, dy01, dz01, dx20, dy20, dz20, ooa, scale, units):
+    """The polygon offset of a triangle (GL 1.5 3.5.5: m * factor + r * units) as
+    llvmpipe's setup computes it (lp_state_setup.c lp_do_offset_tri), in float32:
+    dz/dx and dz/dy from the cross product of the edges, times 1/area, their larger
+    (an unordered compare: a NaN slope picks dz/dx) times the factor, plus the units term."""
+    dzdx = abs(np.float32(np.float32(np.float32(dz20 * dy01) - np.float32(dy20 * dz01)) * ooa))
+    dzdy = abs(np.float32(np.float32(np.float32(dx20 * dz01) - np.float32(dz20 * dx01)) * ooa))
+    m = dzdx if not (dzdx <= dzdy) else dzdy
+    return np.float32(units + np.float32(m * scale))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na, offset_scale, offset_units):
     """lp_state_setup.c init_args / calc_coef4: float positions, separate mul/sub/add;
     colours perspective (premultiplied by w) or, when flat, constants of v2.  Only the
     first ``na`` attributes are set up (the shading kernel reads no others: no secondary
@@ -118,6 +140,10 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
     dx20o, dy20o = np.float32(dx20 * ooa), np.float32(dy20 * ooa)
     dx01o, dy01o = np.float32(dx01 * ooa), np.float32(dy01 * ooa)
     w0, w1, w2 = win[v0, 3], win[v1, 3], win[v2, 3]
+    zoff = _F0
+    if offset_scale != _F0 or offset_units != _F0:   # glPolygonOffset: the vertex z moved
+        zoff = max_slope_offset(dx01, dy01, np.float32(win[v0, 2] - win[v1, 2]), dx20, dy20,
+                                np.float32(win[v2, 2] - win[v0, 2]), ooa, offset_scale, offset_units)
     for j in range(na):
         if flat and A_COL <= j < A_FOG:
             coef[k, 0, j] = vertex_attr(win, col, v2, j)
@@ -125,6 +151,8 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na):
             coef[k, 2, j] = _F0
             continue
         a0, a1, a2 = vertex_attr(win, col, v0, j), vertex_attr(win, col, v1, j), vertex_attr(win, col, v2, j)
+        if j == A_Z and zoff != _F0:
+            a0, a1, a2 = np.float32(a0 + zoff), np.float32(a1 + zoff), np.float32(a2 + zoff)
         if j >= A_COL:   # apply_perspective_corr
             a0 = np.float32(a0 * w0)
             a1 = np.float32(a1 * w1)
@@ -158,7 +186,7 @@ def misses_all_pixels(planes, box, k):
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw, cull_front,
-                         cull_back, region, planes, box, coef, na):
+                         cull_back, region, planes, box, coef, na, offset_scale, offset_units):
     """lp_setup_tri.c triangle_both/ccw/cw for triangles t0 .. t1 - 1: area sign in 24.8
     fixed point, zero area dropped, CW reordered to (v1, v0, v2), facing/culling from that
     sign, two-sided colour chosen by it (lp_state_setup.c lp_twoside).  The records of
@@ -198,7 +226,8 @@ def setup_triangle_range(win, col, bcol, two_side, tris, t0, t1, flat, front_ccw
         if misses_all_pixels(planes, box, slot):
             continue
         planes[slot, 3, 0], planes[slot, 3, 1], planes[slot, 3, 2] = _ALWAYS_PLANE
-        triangle_coefs(win, bcol if (two_side and not front) else col, v0, v1, v2, flat, coef, slot, na)
+        triangle_coefs(win, bcol if (two_side and not front) else col, v0, v1, v2, flat, coef, slot, na,
+                       offset_scale, offset_units)
         n += 1
     return n
 
@@ -475,7 +504,8 @@ def box_pixels(box, n, enough):
     return total
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False):
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False,
+                  stencil_test=False, logic=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -487,6 +517,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     (pipeline/texture.py) between the interpolated colour and the secondary colour sum
     (GL 1.5 3.9; ff_fragment_shader.cpp); its filter, wraps and modes are read at run
     time (``tp``), so one kernel serves every texture of a state key.
+    ``stencil_test``: GL_STENCIL_TEST on with a stencil buffer (GL 1.5 4.1.5, between the
+    alpha and the depth test; fragment.stencil_update); its state (``sten``,
+    stencil_params) is read at run time.
+    ``logic``: GL_COLOR_LOGIC_OP on with an op other than GL_COPY, in place of blending
+    (fragment.logic_op; the op's masks ``lmask`` are read at run time).
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
@@ -497,7 +532,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
@@ -508,8 +543,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
 
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
-              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, texels, tp, tf, nbands, band_first,
-              band_end):
+              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, texels, tp, tf, stencil, sten,
+              lmask, nbands, band_first, band_end):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -519,6 +554,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
         df = DFACTOR if DFACTOR >= 0 else dfactor
         s_rgb, d_rgb = fragment.factor_masks(sf, False), fragment.factor_masks(df, False)
         s_alpha, d_alpha = fragment.factor_masks(sf, True), fragment.factor_masks(df, True)
+        slt, seq, sgt = fragment.compare_bits(sten[0])
+        sref, svm, swm, sop_fail, sop_zfail, sop_zpass = sten[1], sten[2], sten[3], sten[4], sten[5], sten[6]
         for band in range(band_first, band_end):
             quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
             rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
@@ -619,6 +656,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         x1 = width
                     cspan = color[Y, x0:x1]
                     dspan = depth[Y, x0:x1]
+                    if stencil_test:
+                        sspan = stencil[Y, x0:x1]
                     for i in range(cspan.shape[0]):
                         X = x0 + i
                         px = np.float32(X)
@@ -660,16 +699,26 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         ok = (X >= xlo) & (X <= xhi)
                         if alpha_test:
                             ok = ok & fragment.compare_mask(alt, aeq, agt, fragment.float_to_unorm8_magic(a), ref8)
+                        z_pass = True
                         if depth_test:
                             zf = fragment.float_to_z24(fma32(zy, py, fma32(zx, px, z0)))
                             d = dspan[i]
-                            ok = ok & fragment.compare_mask(zlt, zeq, zgt, zf, d)
-                            if depth_write:
-                                dspan[i] = zf if ok else d
+                            z_pass = fragment.compare_mask(zlt, zeq, zgt, zf, d)
+                        if stencil_test:
+                            sv = np.int32(sspan[i])
+                            s_pass = fragment.compare_mask(slt, seq, sgt, sref & svm, sv & svm)
+                            sspan[i] = fragment.stencil_update(sv, s_pass, z_pass, sref, swm, sop_fail, sop_zfail,
+                                                               sop_zpass) if ok else sspan[i]
+                            ok = ok & s_pass
+                        ok = ok & z_pass
+                        if depth_test and depth_write:
+                            dspan[i] = zf if ok else d
                         dst = cspan[i]
                         out = fragment.pack_unorm8(r, g, b, a)
                         if blend:
                             out = fragment.blend_packed(out, dst, s_rgb, d_rgb, s_alpha, d_alpha)
+                        if logic:
+                            out = fragment.logic_op(out, dst, lmask)
                         out = (out & cmask) | (dst & keep)
                         cspan[i] = out if ok else dst
 
@@ -696,7 +745,8 @@ def shade_key(rs, flat=None):
         if blend not in COMPILED_BLEND_FUNCS:
             blend = (-1, -1)
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
-            bool(rs.depth_test), blend, int(rs.fog or 0), rs.texture is not None)
+            bool(rs.depth_test), blend, int(rs.fog or 0), rs.texture is not None, rs.stencil is not None,
+            rs.logic_op is not None)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat):
@@ -713,7 +763,8 @@ def _shade(fb, rs, planes, box, coef, n, flat):
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
             np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
             fragment.color_mask_bits(rs.color_mask), fogp,
-            *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE))
+            *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
+            logic_masks(rs))
     if parallel:
         nbands = threads.THREADS
         threads.run_parts(lambda k: kernel(*args, nbands, k, k + 1), nbands)
@@ -723,6 +774,26 @@ def _shade(fb, rs, planes, box, coef, n, flat):
 
 # the texture arguments of an untextured kernel (never read)
 _NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64), np.zeros(8, np.float32))
+_NO_STENCIL = (np.zeros((1, 1), np.uint8), np.zeros(7, np.int32))
+
+
+def stencil_buffers(fb, rs):
+    """The stencil buffer and state a kernel takes: ``sten`` = (func, ref, valuemask,
+    writemask, sfail, zfail, zpass op codes) -- rs.stencil, made by Context.raster_state --
+    or, with the test off, placeholders that are never read."""
+    if rs.stencil is None:
+        return _NO_STENCIL
+    return fb.stencil, np.array(rs.stencil, np.int32)
+
+
+_COPY_MASKS = fragment.logic_masks(0x1503)
+
+
+def logic_masks(rs):
+    """The glLogicOp masks a kernel takes (GL_COPY's, never read, when it is off)."""
+    return _COPY_MASKS if rs.logic_op is None else fragment.logic_masks(rs.logic_op)
+
+
 _record_pool = [None]    # raster records kept between draws (setup fills them, shading reads)
 _POOL_MAX = 1 << 22       # records worth keeping (about 1 GB would be too much to hold on to)
 
@@ -811,7 +882,8 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     planes, box, coef = _records(fb, m)
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
              planes, box, coef, NATTR_TEX if rs.texture is not None else (
-                 NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)))
+                 NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)),
+             *((np.float32(rs.offset[0]), offset_units(rs.offset[1])) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
         # a large batch is set up in parts on all cores, each compacting the records of
         # its triangles that draw something at the start of its own range; the rest of

@@ -38,6 +38,9 @@ class RasterState:
     blend_src: int = 1              # GL_ONE
     blend_dst: int = 0              # GL_ZERO
     color_mask: tuple = (True, True, True, True)
+    stencil: tuple = None           # None (test off or no buffer), else Context.stencil_state()
+    offset: tuple = None            # (factor, units) the triangle setup applies (Context.fill_offset)
+    logic_op: int = None            # glLogicOp when GL_COLOR_LOGIC_OP is on (blend is then off), but GL_COPY
     fog: bool = False               # reserved for fog (legacy-programs issue)
     fog_params: tuple = field(default_factory=tuple)
     # --- texturing (GL 1.5 spec 3.8) ---
