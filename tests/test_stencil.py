@@ -5,6 +5,7 @@ pyfixedgl."""
 import pytest
 
 from test_gl_errors import GL_INVALID_ENUM, GL_NO_ERROR, run_on_mesa, run_on_ours
+from test_texture import _errors, _program, gl  # noqa: F401  (gl: the pyfixedgl fixture)
 
 QUERIES = [["=glGetIntegerv", p] for p in (
     "GL_STENCIL_BITS", "GL_STENCIL_FUNC", "GL_STENCIL_REF", "GL_STENCIL_VALUE_MASK", "GL_STENCIL_WRITEMASK",
@@ -65,21 +66,10 @@ CASES = [
 ]
 
 
-def _program(setup, groups):
-    ops = list(setup) + [["?err"]] + QUERIES
-    for g in groups:
-        ops += g + [["?err"]] + QUERIES
-    return {"size": [8, 8], "ops": ops}
-
-
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups) for _, setup, groups in CASES]
+    cases = [_program(setup, groups, QUERIES) for _, setup, groups in CASES]
     return run_on_mesa(cases), run_on_ours(cases)
-
-
-def _errors(records):
-    return [r["err"] for r in records if "err" in r]
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
@@ -88,17 +78,11 @@ def test_errors_and_state_match_mesa(both, name):
     read back are Mesa's (a failed call leaves the state as it was)."""
     k = [c[0] for c in CASES].index(name)
     mesa, ours = both
-    assert [hex(e) for e in _errors(ours[k])] == [hex(e) for e in _errors(mesa[k])], name
-    exc = [r for r in ours[k] if "exc" in r]
-    assert not exc, exc
-    m = [r for r in mesa[k] if "err" not in r and "ok" not in r]
-    o = [r for r in ours[k] if "err" not in r and "ok" not in r]
-    for i, (a, b) in enumerate(zip(m, o)):
-        # (types too -- bytes, arrays --, but glIsEnabled's int against our bool)
-        same_type = a["type"] == b["type"] or {a["type"], b["type"]} == {"int", "bool"}
-        assert same_type and (a["dtype"], a["shape"], a["value"]) == (b["dtype"], b["shape"], b["value"]), \
-            (name, i, a, b)
-    assert len(m) == len(o)
+    assert len(ours[k]) == len(mesa[k])
+    for i, (a, b) in enumerate(zip(mesa[k], ours[k])):
+        if {a.get("type"), b.get("type")} == {"int", "bool"}:      # glIsEnabled: int on PyOpenGL
+            a, b = dict(a, type="bool"), dict(b, type="bool")
+        assert a == b, (name, i, a, b)       # errors, types, shapes and values
 
 
 def test_cases_make_errors(both):
@@ -107,17 +91,6 @@ def test_cases_make_errors(both):
 
 
 # --------------------------------------------------------------------------- pyfixedgl only
-@pytest.fixture
-def gl():
-    import pyfixedgl
-    from pyfixedgl import GL
-    pyfixedgl.Context(8, 8)
-    old = GL.ERROR_CHECKING
-    GL.ERROR_CHECKING = True
-    yield GL
-    GL.ERROR_CHECKING = old
-
-
 def test_display_list_records_stencil_offset_and_logic_state(gl):
     lst = gl.glGenLists(1)
     gl.glNewList(lst, gl.GL_COMPILE)

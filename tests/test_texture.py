@@ -84,10 +84,12 @@ CASES = [
 ]
 
 
-def _program(setup, groups):
-    ops = list(setup) + [["?err"]] + QUERIES
+def _program(setup, groups, queries=QUERIES):
+    """``setup`` then each call group, each followed by glGetError and ``queries``
+    (tests/test_stencil.py uses it with its own queries)."""
+    ops = list(setup) + [["?err"]] + queries
     for g in groups:
-        ops += g + [["?err"]] + QUERIES
+        ops += g + [["?err"]] + queries
     return {"size": [8, 8], "ops": ops}
 
 
