@@ -1,8 +1,9 @@
-"""glPolygonOffset (GL 1.5 3.5.5) as llvmpipe applies it: in its triangle setup for filled
-polygons (the slope from the plane's dz/dx, dz/dy times the factor, plus units * 2 / (2^24
-- 1)), and in the draw module's offset stage (per vertex, clamped to [0, 1]) when the
-polygons go through the pipeline: glPolygonMode(GL_LINE / GL_POINT) outlines with
-GL_POLYGON_OFFSET_LINE / _POINT, and filled polygons while line stipple is on."""
+"""glPolygonOffset (GL 1.5 3.5.5) as llvmpipe applies it: computed in its triangle setup for
+filled polygons (the slope from the plane's dz/dx, dz/dy times the factor, plus units * 2 /
+(2^24 - 1)) and added to each fragment's z; and in the draw module's offset stage (per
+vertex, clamped to [0, 1]) when the polygons go through the pipeline: glPolygonMode(GL_LINE
+/ GL_POINT) outlines with GL_POLYGON_OFFSET_LINE / _POINT, and filled polygons while line
+stipple is on."""
 from conformance.scenes import scene
 from conformance.scenes._common import frustum, light, material
 from conformance.scenes._geometry import draw_grid, draw_sphere
@@ -111,8 +112,9 @@ def offset_line_point_modes(gl):
 def offset_units_and_slopes(gl):
     """The offset's exact size: a tilted plane drawn again over itself in strips (depth
     GL_LESS), each strip with its own factor / units, so that the offset decides the
-    depth test: units of one or more 2 / (2^24 - 1) steps, factors against the plane's
-    slope, in perspective and with a large positive value."""
+    depth test to the last Z24 step: units of a fraction of the 2 / (2^24 - 1) step (the
+    offset is added to each fragment's z, not to the vertices'), factors against the
+    plane's slope, in perspective and with a large positive value."""
     gl.glClearColor(0.1, 0.15, 0.25, 0.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
@@ -129,10 +131,8 @@ def offset_units_and_slopes(gl):
     gl.glColor3f(0.5, 0.5, 0.5)
     strip(-1.2, 1.2)
     gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
-    # (whole units: an offset below one Z24 step differs from llvmpipe by one step on
-    # some pixels along a triangle's diagonal -- not yet understood)
-    cases = [(0.0, -1.0), (0.0, -2.0), (0.0, 1.0), (0.0, -3.0), (0.0, -0.5), (0.0, -4.0),
-             (-0.001, 0.0), (-0.01, 0.0), (-0.05, 0.0), (-0.2, -1.0), (-1.0, 1.0), (3.0, -2.0)]
+    cases = [(0.0, -0.2), (0.0, -0.25), (0.0, -0.3), (0.0, -0.5), (0.0, -0.6), (0.0, -1.0),
+             (-0.001, 0.0), (-0.01, 0.0), (-0.05, 0.0), (-0.2, 0.5), (-1.0, 1.0), (3.0, -2.0)]
     for k, (factor, units) in enumerate(cases):
         gl.glPolygonOffset(factor, units)
         gl.glColor3f(0.1 + 0.07 * k, 0.9 - 0.06 * k, 0.3 + 0.05 * (k % 4))

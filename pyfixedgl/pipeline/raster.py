@@ -10,7 +10,7 @@ Every primitive (triangle, line, point) becomes one *raster record*:
   draw region (framebuffer and scissor);
 * ``coef[k, j, a]``: a0 / dadx / dady of attribute ``a`` in ATTR order: z, w (= 1/w_clip),
   primary rgba, secondary rgb, fog coordinate, and for a textured draw the texture
-  coordinates s, t, q. Perspective attributes are premultiplied by w
+  coordinates s, t, q; with glPolygonOffset, ``coef[k, 0, A_ZOFF]`` the triangle's offset. Perspective attributes are premultiplied by w
   (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.  The fog
   coordinate is a generic varying: perspective even when the colours are flat.
 
@@ -29,6 +29,8 @@ FIXED_ONE = 1 << FIXED_ORDER
 NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
 NATTR_TEX = 13                 # ... and s, t, q when texturing (the colour array has 11 columns)
 A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
+A_ZOFF = NATTR_TEX             # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
+NCOEF = NATTR_TEX + 1
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
@@ -140,10 +142,13 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na, offset_scale, offset
     dx20o, dy20o = np.float32(dx20 * ooa), np.float32(dy20 * ooa)
     dx01o, dy01o = np.float32(dx01 * ooa), np.float32(dy01 * ooa)
     w0, w1, w2 = win[v0, 3], win[v1, 3], win[v2, 3]
-    zoff = _F0
-    if offset_scale != _F0 or offset_units != _F0:   # glPolygonOffset: the vertex z moved
-        zoff = max_slope_offset(dx01, dy01, np.float32(win[v0, 2] - win[v1, 2]), dx20, dy20,
-                                np.float32(win[v2, 2] - win[v0, 2]), ooa, offset_scale, offset_units)
+    if offset_scale != _F0 or offset_units != _F0:
+        # glPolygonOffset: llvmpipe 22.3 adds the triangle's offset to each fragment's
+        # interpolated z (the plane stays the unmoved one's: checked on libosmesa6, where
+        # moving the vertices instead misses by one Z24 step at some pixels)
+        coef[k, 0, A_ZOFF] = max_slope_offset(dx01, dy01, np.float32(win[v0, 2] - win[v1, 2]), dx20, dy20,
+                                              np.float32(win[v2, 2] - win[v0, 2]), ooa, offset_scale,
+                                              offset_units)
     for j in range(na):
         if flat and A_COL <= j < A_FOG:
             coef[k, 0, j] = vertex_attr(win, col, v2, j)
@@ -151,8 +156,6 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na, offset_scale, offset
             coef[k, 2, j] = _F0
             continue
         a0, a1, a2 = vertex_attr(win, col, v0, j), vertex_attr(win, col, v1, j), vertex_attr(win, col, v2, j)
-        if j == A_Z and zoff != _F0:
-            a0, a1, a2 = np.float32(a0 + zoff), np.float32(a1 + zoff), np.float32(a2 + zoff)
         if j >= A_COL:   # apply_perspective_corr
             a0 = np.float32(a0 * w0)
             a1 = np.float32(a1 * w1)
@@ -505,7 +508,7 @@ def box_pixels(box, n, enough):
 
 
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False,
-                  stencil_test=False, logic=False):
+                  stencil_test=False, logic=False, offset=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -522,6 +525,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     stencil_params) is read at run time.
     ``logic``: GL_COLOR_LOGIC_OP on with an op other than GL_COPY, in place of blending
     (fragment.logic_op; the op's masks ``lmask`` are read at run time).
+    ``offset``: triangles with a polygon offset, added to the interpolated z (A_ZOFF).
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
@@ -532,7 +536,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic, offset)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
@@ -583,6 +587,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 t0, tx, ty = coef[k, 0, A_COL + 5], coef[k, 1, A_COL + 5], coef[k, 2, A_COL + 5]
                 u0, ux, uy = coef[k, 0, A_COL + 6], coef[k, 1, A_COL + 6], coef[k, 2, A_COL + 6]
                 f0, fx, fy = coef[k, 0, A_FOG], coef[k, 1, A_FOG], coef[k, 2, A_FOG]
+                if offset:
+                    zoff = coef[k, 0, A_ZOFF]
                 if TEXTURED:
                     ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
                     tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
@@ -701,7 +707,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             ok = ok & fragment.compare_mask(alt, aeq, agt, fragment.float_to_unorm8_magic(a), ref8)
                         z_pass = True
                         if depth_test:
-                            zf = fragment.float_to_z24(fma32(zy, py, fma32(zx, px, z0)))
+                            zi = fma32(zy, py, fma32(zx, px, z0))
+                            if offset:
+                                zi = np.float32(zi + zoff)
+                            zf = fragment.float_to_z24(zi)
                             d = dspan[i]
                             z_pass = fragment.compare_mask(zlt, zeq, zgt, zf, d)
                         if stencil_test:
@@ -736,9 +745,9 @@ def draw_region(fb, rs):
     return np.array([x0, y0, x1, y1], np.int64)
 
 
-def shade_key(rs, flat=None):
+def shade_key(rs, flat=None, triangles=True):
     """The _shade_kernel key for raster state ``rs`` (``flat``: the primitive's own
-    flatness when it is not rs.flat: points and lines)."""
+    flatness when it is not rs.flat: points and lines, which have no polygon offset)."""
     blend = False
     if rs.blend:
         blend = (int(rs.blend_src), int(rs.blend_dst))
@@ -746,16 +755,16 @@ def shade_key(rs, flat=None):
             blend = (-1, -1)
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0), rs.texture is not None, rs.stencil is not None,
-            rs.logic_op is not None)
+            rs.logic_op is not None, triangles and rs.offset is not None)
 
 
-def _shade(fb, rs, planes, box, coef, n, flat):
+def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
     if n == 0:
         return
     fog = int(rs.fog or 0)
     parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
     tex = rs.texture
-    kernel = _shade_kernel(*shade_key(rs, flat))
+    kernel = _shade_kernel(*shade_key(rs, flat, triangles))
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
@@ -807,10 +816,10 @@ def _records(fb, m):
     if pool is None or len(pool[1]) < m:
         if m > _POOL_MAX:
             return (np.empty((m, 4, 3), np.int64), np.empty((m, 4), np.int64),
-                    np.empty((m, 3, NATTR_TEX), np.float32))
+                    np.empty((m, 3, NCOEF), np.float32))
         size = max(m, 1024)
         pool = _record_pool[0] = (np.empty((size, 4, 3), np.int64), np.empty((size, 4), np.int64),
-                                  np.empty((size, 3, NATTR_TEX), np.float32))
+                                  np.empty((size, 3, NCOEF), np.float32))
     return pool[0][:m], pool[1][:m], pool[2][:m]
 
 
@@ -895,7 +904,7 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
             n = lo + count
     else:     # the records of the triangles that draw something, compacted
         n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state)
-    _shade(fb, rs, planes, box, coef, n, rs.flat)
+    _shade(fb, rs, planes, box, coef, n, rs.flat, True)
 
 
 def draw_lines(fb, rs, win, col, bcol, segs):
