@@ -295,6 +295,8 @@ class Context:
         if self.lighting and self.lighting_needs_eye_coords(
                 self.enabled_lights() if enabled is None else enabled):
             return True
+        if _texgen.needs(_texgen.vertex_key(self))[0]:
+            return True
         return not self.modelview.is_length_preserving()
 
     def lighting_needs_eye_coords(self, enabled):
@@ -370,23 +372,29 @@ class Context:
         params = None
         normal = 0
         cm_mask = self.color_material_mask() if (lighting and color_varies) else 0
+        texgen = _texgen.vertex_key(self)
+        gen_eye, gen_normals = _texgen.needs(texgen)
         if lighting:
             need_eye = True if self.lighting_needs_eye_coords(enabled) else None
             if enabled:
                 params = np.stack([l.packed() for l in enabled]) if len(enabled) > 1 \
                     else enabled[0].packed()[None]
+        if gen_eye:
+            need_eye = True      # _mesa_update_tnl_spaces: TEXGEN_NEED_EYE_COORD
+        normals = lighting or gen_normals
+        if normals:
             normal = 1 if self.normalize else (2 if self.rescale_normal else 0)
         two_side = bool(lighting and self.light_model_two_side)
         key_head = (bool(lighting),)
         key_mid = (two_side, bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer))
         key_tail = (cm_mask, self.color_material_faces() if cm_mask else 0, sum(self.clip_plane_enabled),
-                    _fog.vertex_mode(self))   # fog: the fog coordinate
-        return lighting, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail
+                    _fog.vertex_mode(self), texgen)   # fog: the fog coordinate; texgen (api/texgen.py)
+        return normals, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail
 
     def vertex_setup(self, mats, per_vertex_material, base):
         """(key, lights array, invt, normal_scale) for the vertex kernel, from
         ``base`` (vertex_setup_base) and the modelview and material."""
-        lighting, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail = base
+        normals, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail = base
         mv = self.modelview
         if need_eye is None:
             need_eye = not mv.is_length_preserving()
@@ -394,9 +402,9 @@ class Context:
         kinds = ()
         normal_mode = 0
         normal_scale = f32(1.0)
-        # the normal matrix (rows of (MV^-1)^T are the columns of MV^-1): only lighting
-        # reads it, so an unlit draw does not invert its modelview
-        invt = mv.inv if lighting else _IDENTITY16
+        # the normal matrix (rows of (MV^-1)^T are the columns of MV^-1): only lighting and
+        # the texgen modes that read normals do, so other draws do not invert the modelview
+        invt = mv.inv if normals else _IDENTITY16
         if params is not None:
             kind_bits = np.zeros(len(params), np.int64)
             lights = np.empty((len(params), 32), np.float32)
@@ -417,4 +425,4 @@ class Context:
         return key, lights, invt, normal_scale
 
 
-from .api import fog as _fog, begin_end as _begin_end, texture as _texture   # noqa: E402  (api modules import this one)
+from .api import fog as _fog, begin_end as _begin_end, texture as _texture, texgen as _texgen   # noqa: E402  (api modules import this one)

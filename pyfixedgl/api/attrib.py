@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
-from . import evaluators as _evaluators, query as _query, texture as _texture
+from . import evaluators as _evaluators, query as _query, texgen as _texgen, texture as _texture
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -53,7 +53,7 @@ GROUPS = {
     C.GL_HINT_BIT: (("hints",), ()),
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),
-    C.GL_TEXTURE_BIT: (("texture_unit",), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D)),
+    C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) + _texgen.ENABLES),
 }
 CLIENT_GROUPS = {
     C.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment"),
@@ -69,6 +69,8 @@ def _get(c, name):
         return _evaluators.state(c).grid_state()
     if name == "texture_unit":
         return _texture.save_texture_bit(c)
+    if name == "texgen_unit":
+        return _texgen.save_texture_bit(c)
     return copy.deepcopy(getattr(c, name, _MISSING))
 
 
@@ -80,6 +82,8 @@ def _set(c, name, value):
         _evaluators.state(c).set_grid_state(value)
     elif name == "texture_unit":
         _texture.restore_texture_bit(c, value)
+    elif name == "texgen_unit":
+        _texgen.restore_texture_bit(c, value)
     elif name == "color_material":
         if value and not c.color_material:      # enable.c: enabling tracks the current colour
             c.color_material = True

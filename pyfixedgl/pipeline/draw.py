@@ -14,11 +14,14 @@ from numba import njit
 from .. import constants as C
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
-from .vertex import EXACT, MODES, transform_kernel
+from .vertex import EXACT, KEY_TEXGEN, MODES, transform_kernel
 
 # batches at least this large are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves
 PARALLEL_MIN_VERTICES = 20000
+
+_NO_GEN_PLANES = np.zeros((8, 4), np.float32)
+_NO_TEX = np.zeros((1, 4), np.float32)
 
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
@@ -51,22 +54,26 @@ def _derived_state(ctx, mats, color_varies):
                                  lm_amb, ctx.raster_state())
     _, setup, planes, scale, trans, mode, lm_amb, rs = base
     key, lights, invt, nscale = ctx.vertex_setup(mats, per_vertex_material, setup)
+    key = key + (mode,)
     mvp, mv = ctx.mvp(), ctx.modelview.m
+    gen_planes = ctx.texgen.planes if key[KEY_TEXGEN] else _NO_GEN_PLANES   # (api/texgen.py)
     if mode == EXACT:
         # the GL formula in float64 (matrices as built, then promoted)
-        lights, invt, nscale, mvp, mv = (np.asarray(a, np.float64) for a in (lights, invt, nscale, mvp, mv))
-    key = key + (mode,)
+        lights, invt, nscale, mvp, mv, gen_planes = (np.asarray(a, np.float64) for a in
+                                                     (lights, invt, nscale, mvp, mv, gen_planes))
     derived = (key, transform_kernel(key), lights, invt, nscale, lm_amb, mvp, mv,
-               planes, scale, trans, rs)
+               planes, scale, trans, rs, gen_planes)
     if not per_vertex_material:
         ctx.derived_cache = (cache_key, derived)
     return derived
 
 
-def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=()):
+def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex=None):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
-    two-sidedness and the raster state.  ``prims``: the draw's (mode, first, count)."""
-    key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs = \
+    two-sidedness, the raster state and the texture coordinates (n,4) before the texture
+    matrix: ``tex`` (the vertex coordinates, None for the current ones) or, with texgen,
+    the generated ones.  ``prims``: the draw's (mode, first, count)."""
+    key, kern, lights, invt, nscale, lm_amb, mvp, mv, planes, scale, trans, rs, gen_planes = \
         _derived_state(ctx, mats, color_varies)
     if not kern.overloads and compile_ahead.enabled() and any(_kind(p[0]) == 2 for p in prims) \
             and not compile_ahead.on_disk(kern):
@@ -83,16 +90,23 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=()):
     attr = np.empty((n, 16 if two else 8), np.float32)
     front = attr[:, :8]
     back = attr[:, 8:] if two else front
+    gen = bool(key[KEY_TEXGEN])
+    tex_in = tex_out = _NO_TEX         # (not read or written unless the kernel generates)
+    if gen:
+        tex_in = _current_texcoords(ctx, n) if tex is None else tex
+        tex_in = np.ascontiguousarray(tex_in, np.float64 if key[-1] == EXACT else np.float32)
+        tex = tex_out = np.empty((n, 4), np.float32)
     if n >= PARALLEL_MIN_VERTICES and threads.THREADS > 1:
         def part(lo, hi):
             p = slice(lo, hi)
-            kern(pos[p], nrm[p], col[p], mat_index[p], mats, lm_amb, lights, mvp, mv, invt, nscale,
-                 planes, scale, trans, clip_pos[p], win[p], mask[p], front[p], back[p])
+            kern(pos[p], nrm[p], col[p], tex_in[p] if gen else tex_in, mat_index[p], mats, lm_amb, lights,
+                 mvp, mv, invt, nscale, planes, gen_planes, scale, trans, clip_pos[p], win[p], mask[p],
+                 front[p], back[p], tex_out[p] if gen else tex_out)
         threads.run_ranges(part, n)
     else:
-        kern(pos, nrm, col, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
-             scale, trans, clip_pos, win, mask, front, back)
-    return clip_pos, win, mask, attr, scale, trans, planes, two, rs
+        kern(pos, nrm, col, tex_in, mat_index, mats, lm_amb, lights, mvp, mv, invt, nscale, planes,
+             gen_planes, scale, trans, clip_pos, win, mask, front, back, tex_out)
+    return clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex
 
 
 class _Stream:
@@ -116,23 +130,28 @@ class _Stream:
         return (a[:, :8], a[:, 8:]) if self.two else (a, None)
 
 
-def texture_coords(ctx, tex, n):
-    """The texture coordinates s, t, q the rasteriser interpolates: the vertex texture
-    coordinates (glTexCoord / the array; the current one when ``tex`` is None) through
-    the texture matrix when it is not the identity (ffvertex_prog.c build_texture_transform:
-    emit_transpose_matrix_transform_vec4, the MAD chain x*c0, + y*c1, + z*c2, + w*c3 of its
-    columns, unfused, in float32)."""
+def _current_texcoords(ctx, n):
+    tex = np.empty((n, 4), np.float32)
+    tex[:] = np.asarray(ctx.current_texcoord, np.float32)
+    return tex
+
+
+def texture_coords(ctx, tex, n, columns=(0, 1, 3)):
+    """The texture coordinates the rasteriser interpolates (s, t, q; ``columns`` picks
+    others): the vertex texture coordinates (glTexCoord / the array, or generated; the
+    current one when ``tex`` is None) through the texture matrix when it is not the
+    identity (ffvertex_prog.c build_texture_transform: emit_transpose_matrix_transform_vec4,
+    the MAD chain x*c0, + y*c1, + z*c2, + w*c3 of its columns, unfused, in float32)."""
     if tex is None:
-        tex = np.empty((n, 4), np.float32)
-        tex[:] = np.asarray(ctx.current_texcoord, np.float32)
+        tex = _current_texcoords(ctx, n)
     m = ctx.stacks[C.GL_TEXTURE][-1]
     if m.type == TYPE_IDENTITY:
-        return np.ascontiguousarray(tex[:, [0, 1, 3]], np.float32)
+        return np.ascontiguousarray(tex[:, list(columns)], np.float32)
     c = m.m.reshape(4, 4)            # rows of the column-major array are the columns
     out = tex[:, 0:1] * c[0]
     for k in (1, 2, 3):
         out = tex[:, k:k + 1] * c[k] + out
-    return np.ascontiguousarray(out[:, [0, 1, 3]], np.float32)
+    return np.ascontiguousarray(out[:, list(columns)], np.float32)
 
 
 # Small reductions a draw needs, as Numba calls: on a 24-vertex cube a numpy expression
@@ -186,16 +205,23 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         return
     if prims is None:
         prims = ((mode, 0, n),)
-    clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(
-        ctx, pos, nrm, col, mat_index, mats, color_varies, prims)
+    clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex = shade(
+        ctx, pos, nrm, col, mat_index, mats, color_varies, prims, tex)
     textured = rs.texture is not None
+    if ctx.render_mode != C.GL_RENDER:
+        # selection and feedback replace rasterisation after clipping (st_cb_feedback.c);
+        # feedback reports s, t, r, q: through the texture matrix only for an enabled
+        # unit (ffvertex_prog.c: texmat_enabled needs _EnabledCoordUnits), else as given
+        if ctx.render_mode == C.GL_FEEDBACK:
+            tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
+                (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
+            attr = np.hstack([attr, tex4])
+        select.draw(ctx, _Stream(clip_pos, win, mask, attr, two), prims, indices, planes, scale, trans,
+                    rs.flat)
+        return
     if textured:
         attr = np.hstack([attr, texture_coords(ctx, tex, n)])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
-    if ctx.render_mode != C.GL_RENDER:
-        # selection and feedback replace rasterisation after clipping (st_cb_feedback.c)
-        select.draw(ctx, s, prims, indices, planes, scale, trans, rs.flat)
-        return
     rs = _fragment_raster_state(ctx, rs, color_varies)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order

@@ -17,7 +17,7 @@ are those of the draw *pipeline* (checked against libosmesa6 22.3.6):
   and maximum (main/feedback.c _mesa_update_hitflag, C float compares);
 * feedback writes GL_POINT_TOKEN, GL_LINE_TOKEN or GL_POLYGON_TOKEN 3 with each vertex:
   window x, y (GL's y up: height - gallium y), z, w = 1 / (1/w_clip), the clamped COL0
-  and the texture coordinate.  GL_LINE_RESET_TOKEN replaces GL_LINE_TOKEN for the first
+  and the texture coordinate (s, t, r, q, interpolated by the clipper).  GL_LINE_RESET_TOKEN replaces GL_LINE_TOKEN for the first
   line after a triangle carrying DRAW_PIPE_RESET_STIPPLE: every triangle of GL_TRIANGLES,
   strips and fans, the first of each quad, the first of a polygon, and the first piece
   of every clipped triangle (draw_pipe_clip.c emit_poly), when that triangle is drawn as
@@ -223,16 +223,14 @@ class _FeedbackWriter:
     def __init__(self, ctx):
         self.fb = ctx.feedback
         self.height = f32(ctx.height)
-        # ffvertex_prog's TEX0 output in feedback mode: the texture coordinate as given (the
-        # texture matrix applies only to enabled texture units, and texturing is not
-        # modelled); per-vertex glTexCoord inside glBegin/glEnd is not kept, so this is the
-        # current one
-        self.tex = np.asarray(ctx.current_texcoord, f32)
 
     def _vertex(self, win, attr, v, colors):
+        # ffvertex_prog's TEX0 output, which feedback mode always asks for: the last four
+        # attribute columns (pipeline/draw.py: generated and through the texture matrix
+        # for an enabled texture unit, else the vertex's coordinates as given)
         w = win[v]
         gl_win = (w[0], f32(self.height - w[1]), w[2], f32(f32(1.0) / w[3]))
-        return self.fb.vertex_values(gl_win, attr[v, colors:colors + 4], self.tex)
+        return self.fb.vertex_values(gl_win, attr[v, colors:colors + 4], attr[v, -4:])
 
     def points(self, win, attr, pts, colors=0):
         for v in pts:
