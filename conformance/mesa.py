@@ -2,7 +2,8 @@
 
 The subprocess gets ``PYOPENGL_PLATFORM=osmesa`` (and ``GALLIUM_DRIVER=softpipe`` for
 softpipe), so the test process never imports PyOpenGL's GL with another platform.
-Each scene gets a fresh ``OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, None)`` context;
+Each scene gets a fresh ``OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, None)`` context
+(16 accumulation bits instead of 0 for a scene registered with ``accum=True``);
 the image is read with ``glFinish`` + ``glReadPixels(RGBA, UNSIGNED_BYTE)`` and flipped to
 top row first.  One subprocess renders every scene a driver is asked for.
 
@@ -119,8 +120,8 @@ def _worker(driver, names, out_path, cache):
     np.savez(out_path, meta=json.dumps(meta), **arrays_out)
 
 
-def _make_current(osmesa, arrays, GL, width, height):
-    ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+def _make_current(osmesa, arrays, GL, width, height, accum_bits=0):
+    ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, accum_bits, None)
     if not ctx:
         raise RuntimeError("OSMesaCreateContextExt failed")
     buf = arrays.GLubyteArray.zeros((height, width, 4))
@@ -130,7 +131,7 @@ def _make_current(osmesa, arrays, GL, width, height):
 
 
 def _render_one(sc, GL, arrays, osmesa):
-    ctx, _buf = _make_current(osmesa, arrays, GL, sc.width, sc.height)
+    ctx, _buf = _make_current(osmesa, arrays, GL, sc.width, sc.height, 16 if sc.accum else 0)
     try:
         background = sc.draw(GL)
         GL.glFinish()

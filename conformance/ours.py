@@ -12,7 +12,7 @@ def render(scene):
     import pyfixedgl
     import pyfixedgl.GL as GL
 
-    ctx = pyfixedgl.Context(scene.width, scene.height)
+    ctx = pyfixedgl.Context(scene.width, scene.height, accum_bits=16 if scene.accum else 0)
     background = scene.draw(GL)
     image = np.asarray(ctx.pixels(), np.uint8)
     if image.shape != (scene.height, scene.width, 4):

@@ -106,14 +106,17 @@ def default_material():
 
 
 class Context:
-    """An offscreen RGBA8 + 24-bit depth GL context, made current on creation."""
+    """An offscreen RGBA8 + 24-bit depth GL context, made current on creation;
+    ``accum_bits`` 16 gives it an accumulation buffer (api/accum.py), as GLUT_ACCUM does."""
 
-    def __init__(self, width=256, height=256, mode="mesa"):
+    def __init__(self, width=256, height=256, mode="mesa", accum_bits=0):
         if mode not in ("mesa", "exact", "fast"):
             raise ValueError("mode must be 'mesa', 'exact' or 'fast'")
         self.mode = mode
         self.width, self.height = int(width), int(height)
         self.fb = Framebuffer(self.width, self.height)
+        self.accum_bits = 16 if accum_bits else 0          # Mesa's RGBA16_SNORM accumulation buffer
+        self.accum_clear_color = (0.0, 0.0, 0.0, 0.0)      # glClearAccum
         self.error = C.GL_NO_ERROR
         # transform state (spec 2.11)
         self.matrix_mode = C.GL_MODELVIEW

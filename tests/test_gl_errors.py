@@ -4,7 +4,7 @@ The same *call programs* run on Mesa (PyOpenGL over OSMesa, llvmpipe, in one sub
 for the whole file, ``OpenGL.ERROR_CHECKING = False``) and on pyfixedgl
 (``pyfixedgl.GL.ERROR_CHECKING = False``).  A program is plain data (JSON)::
 
-    {"size": [w, h], "ops": [op, ...]}
+    {"size": [w, h], "ops": [op, ...]}      # "accum": 16 for an accumulation buffer
 
 where an op is ``[name, arg, ...]``: a GL function of the namespace, or
 
@@ -175,20 +175,21 @@ def _glu(GL):
 
 
 def run_program(GL, cases, new_context):
-    """Run each case in a fresh context made by ``new_context(w, h)`` (a context manager)."""
+    """Run each case in a fresh context made by ``new_context(w, h, accum_bits)`` (a context
+    manager)."""
     results = []
     for case in cases:
         size = case.get("size", [8, 8])
-        with new_context(*size):
+        with new_context(*size, case.get("accum", 0)):
             results.append([_run_op(GL, op, size) for op in case["ops"]])
     return results
 
 
 # --------------------------------------------------------------------------- pyfixedgl side
 class _OursContext:
-    def __init__(self, w, h):
+    def __init__(self, w, h, accum_bits=0):
         import pyfixedgl
-        self.ctx = pyfixedgl.Context(w, h)
+        self.ctx = pyfixedgl.Context(w, h, accum_bits=accum_bits)
 
     def __enter__(self):
         return self.ctx.make_current()
@@ -257,8 +258,8 @@ def _mesa_main():
         cases = json.loads(Path(sys.argv[1]).read_text())
 
         @contextlib.contextmanager
-        def new_context(w, h):
-            ctx, _buf = _make_current(osmesa, arrays, GL, w, h)
+        def new_context(w, h, accum_bits=0):
+            ctx, _buf = _make_current(osmesa, arrays, GL, w, h, accum_bits)
             try:
                 yield ctx
             finally:

@@ -34,6 +34,7 @@ class Scene:
     height: int
     family: str         # the module's short name, e.g. "lighting"
     module: str         # the module's full name, whose source keys the Mesa cache
+    accum: bool = False  # the context has an accumulation buffer (16 bits a channel)
 
     def draw(self, gl_module):
         """Run the scene against ``gl_module``; return the background as u8 RGBA."""
@@ -42,15 +43,16 @@ class Scene:
         return gl.background()
 
 
-def scene(width=96, height=96, name=None):
-    """Register ``func`` as a scene (named ``name``, default the function's name)."""
+def scene(width=96, height=96, name=None, accum=False):
+    """Register ``func`` as a scene (named ``name``, default the function's name);
+    ``accum``: its context has an accumulation buffer (the others have none)."""
     def register(func):
         module = func.__module__
         key = name or func.__name__
         if key in SCENES:
             raise ValueError(f"scene {key!r} registered twice")
         SCENES[key] = Scene(key, func, int(width), int(height),
-                            module.rsplit(".", 1)[-1], module)
+                            module.rsplit(".", 1)[-1], module, bool(accum))
         return func
     return register
 

@@ -32,6 +32,8 @@ from ..api.texture import *  # noqa: F401,F403
 from ..api import texture as _tx
 from ..api.texgen import *  # noqa: F401,F403
 from ..api import texgen as _tg
+from ..api.accum import *  # noqa: F401,F403
+from ..api import accum as _acc
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -67,7 +69,7 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
-__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg)))
+__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc)))
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,

@@ -33,7 +33,7 @@ class Window:
         self.width, self.height = session.window_size(*size)
         self.position = position
         self.mode = mode
-        self.ctx = Context(self.width, self.height, mode=session.mode)
+        self.ctx = Context(self.width, self.height, mode=session.mode, accum_bits=16 if mode & K.GLUT_ACCUM else 0)
         self.callbacks = dict.fromkeys(CALLBACKS)
         self.needs_reshape = True
         self.needs_display = True
@@ -286,6 +286,9 @@ def glutGet(what):
         K.GLUT_WINDOW_RGBA: 1, K.GLUT_WINDOW_BUFFER_SIZE: 32, K.GLUT_WINDOW_DEPTH_SIZE: 24,
         K.GLUT_WINDOW_RED_SIZE: 8, K.GLUT_WINDOW_GREEN_SIZE: 8, K.GLUT_WINDOW_BLUE_SIZE: 8,
         K.GLUT_WINDOW_ALPHA_SIZE: 8, K.GLUT_WINDOW_STENCIL_SIZE: 0, K.GLUT_WINDOW_NUM_SAMPLES: 0,
+        # GLUT_ACCUM: Mesa's 16-bit signed accumulation channels (api/accum.py)
+        **dict.fromkeys((K.GLUT_WINDOW_ACCUM_RED_SIZE, K.GLUT_WINDOW_ACCUM_GREEN_SIZE, K.GLUT_WINDOW_ACCUM_BLUE_SIZE,
+                         K.GLUT_WINDOW_ACCUM_ALPHA_SIZE), 16 if w and w.ctx.accum_bits else 0),
         K.GLUT_WINDOW_PARENT: 0, K.GLUT_WINDOW_NUM_CHILDREN: 0, K.GLUT_WINDOW_STEREO: 0,
         K.GLUT_DISPLAY_MODE_POSSIBLE: 1, K.GLUT_WINDOW_CURSOR: 0,
         K.GLUT_ACTION_ON_WINDOW_CLOSE: state.action_on_close,

@@ -51,6 +51,7 @@ GROUPS = {
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
                              "blend_dst", "color_mask", "clear_color"), _COLOR_CAPS),
     C.GL_HINT_BIT: (("hints",), ()),
+    C.GL_ACCUM_BUFFER_BIT: (("accum_clear_color",), ()),
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),
     C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) + _texgen.ENABLES),

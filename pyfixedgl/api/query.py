@@ -71,6 +71,8 @@ _GETTERS = {
     C.GL_DOUBLEBUFFER: lambda c: [0], C.GL_RGBA_MODE: lambda c: [1],
 }
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
+# colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
+_TRUNCATED_COLOR_PNAMES = ()
 
 
 def _values(func, pname):
@@ -108,6 +110,8 @@ def glGetIntegerv(pname):
     if pname in _COLOR_PNAMES:
         # spec 6.1.2: colours map linearly, 1.0 -> the most positive integer
         v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
+    elif pname in _TRUNCATED_COLOR_PNAMES:
+        v = np.trunc(v * 2147483647.0)
     return _shape(np.round(v).astype(np.int32))
 
 

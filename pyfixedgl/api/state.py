@@ -220,6 +220,9 @@ def glClear(mask):
         color = tuple(min(max(v, 0.0), 1.0) for v in color)
     depth = c.clear_depth if mask & C.GL_DEPTH_BUFFER_BIT and c.depth_mask else None
     scissor = tuple(c.scissor_box) if c.scissor_test else None
+    if mask & C.GL_ACCUM_BUFFER_BIT:
+        from .accum import clear as clear_accum
+        clear_accum(c)
     if color is None and depth is None:
         return
     c.fb.clear(color, depth, scissor, c.color_mask)
