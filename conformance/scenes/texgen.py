@@ -48,6 +48,25 @@ def _gen(gl, coord, mode, plane=None, pname=None):
                       list(plane))
 
 
+def _gen_st(gl, s_mode, t_mode):
+    """Generate s and t by the (plane-less) modes ``s_mode``, ``t_mode``."""
+    _gen(gl, gl.GL_S, s_mode)
+    _gen(gl, gl.GL_T, t_mode)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+
+
+def _unlit_env(gl, filt, s_mode, t_mode, x=0.0):
+    """An unlit perspective view 4 units away (shifted by ``x``), the environment image
+    replacing the colour, s and t generated."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    gl.glTranslatef(x, 0.0, -4.0)
+    texture(gl, env_image(), filt=filt)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    _gen_st(gl, s_mode, t_mode)
+
+
 def _sphere(gl, radius=1.0, slices=18, stacks=12):
     pos, nrm = sphere_rings(radius, slices, stacks)
     draw_rings(gl, pos, nrm)
@@ -125,10 +144,7 @@ def texgen_sphere_map_lit(gl):
     material(gl, diffuse=(0.8, 0.8, 0.8, 1.0), specular=(0.6, 0.6, 0.6, 1.0), shininess=40.0)
     texture(gl, env_image(), filt=gl.GL_LINEAR)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
-    _gen(gl, gl.GL_S, gl.GL_SPHERE_MAP)
-    _gen(gl, gl.GL_T, gl.GL_SPHERE_MAP)
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)
-    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    _gen_st(gl, gl.GL_SPHERE_MAP, gl.GL_SPHERE_MAP)
     gl.glPushMatrix()
     gl.glTranslatef(-0.8, 0.5, 0.0)
     gl.glRotatef(-30.0, 1.0, 0.0, 0.0)
@@ -146,15 +162,7 @@ def texgen_sphere_map_unlit(gl):
     """GL_REPLACE: the environment map alone on an unlit sphere (normals transformed for
     texgen though lighting is off), with GL_RESCALE_NORMAL under a uniform scale; r and q
     are not generated and keep the current glTexCoord4f's (q = 1.25 divides s and t)."""
-    clear(gl)
-    perspective(gl, 40.0, 1.0, 1.0, 20.0)
-    gl.glTranslatef(0.0, 0.0, -4.0)
-    texture(gl, env_image(), filt=gl.GL_NEAREST)
-    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
-    _gen(gl, gl.GL_S, gl.GL_SPHERE_MAP)
-    _gen(gl, gl.GL_T, gl.GL_SPHERE_MAP)
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)
-    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    _unlit_env(gl, gl.GL_NEAREST, gl.GL_SPHERE_MAP, gl.GL_SPHERE_MAP)
     gl.glEnable(gl.GL_RESCALE_NORMAL)
     gl.glTexCoord4f(0.0, 0.0, 0.0, 1.25)
     gl.glRotatef(20.0, 1.0, 0.0, 0.0)
@@ -166,16 +174,8 @@ def texgen_sphere_map_unlit(gl):
 def texgen_reflection_normal_map(gl):
     """GL 1.3's GL_REFLECTION_MAP for s and GL_NORMAL_MAP for t on an unlit sphere, scaled
     into [0, 1] by the texture matrix."""
-    clear(gl)
-    perspective(gl, 40.0, 1.0, 1.0, 20.0)
-    gl.glTranslatef(0.2, 0.0, -4.0)
+    _unlit_env(gl, gl.GL_LINEAR, gl.GL_REFLECTION_MAP, gl.GL_NORMAL_MAP, x=0.2)
     gl.glRotatef(25.0, 1.0, 1.0, 0.0)
-    texture(gl, env_image(), filt=gl.GL_LINEAR)
-    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
-    _gen(gl, gl.GL_S, gl.GL_REFLECTION_MAP)
-    _gen(gl, gl.GL_T, gl.GL_NORMAL_MAP)
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)
-    gl.glEnable(gl.GL_TEXTURE_GEN_T)
     gl.glMatrixMode(gl.GL_TEXTURE)
     gl.glTranslatef(0.5, 0.5, 0.0)
     gl.glScalef(0.5, 0.5, 1.0)
