@@ -258,6 +258,9 @@ def glClear(mask):
     depth = c.clear_depth if mask & C.GL_DEPTH_BUFFER_BIT and c.depth_mask else None
     stencil = c.clear_stencil if mask & C.GL_STENCIL_BUFFER_BIT else None
     scissor = tuple(c.scissor_box) if c.scissor_test else None
+    if mask & C.GL_ACCUM_BUFFER_BIT:
+        from .accum import clear as clear_accum
+        clear_accum(c)
     if color is None and depth is None and stencil is None:
         return
     c.fb.clear(color, depth, scissor, c.color_mask, stencil, c.stencil_writemask)

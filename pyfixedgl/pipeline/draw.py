@@ -14,13 +14,16 @@ from numba import njit
 from .. import constants as C
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
-from .vertex import EXACT, MODES, transform_kernel
+from .vertex import EXACT, KEY_TEXGEN, MODES, transform_kernel
 
 # batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves.  The work of a vertex is
 # counted as 1 + the number of enabled lights (each light costs about as much as the
 # transform, clip test and viewport together): 20000 unlit vertices, 2200 with 8 lights
 PARALLEL_MIN_WORK = 20000
+
+_NO_GEN_PLANES = np.zeros((8, 4), np.float32)
+_NO_TEX = np.zeros((1, 4), np.float32)
 
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
@@ -86,26 +89,25 @@ def _derived_state(ctx, mats, color_varies):
 _ONE_SEGMENT = {}
 
 
-def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, fixed, outputs):
+def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, inputs, params, outputs):
     """The vertex kernel on vertices n_lo .. n_hi - 1, in parts on all cores when the
-    part is large (counted in vertices times 1 + lights: see PARALLEL_MIN_WORK)."""
-    pos, nrm, col, mat_index, mats, lm_amb = fixed[:6]
-    lights, mvp, mv, invt, nscale = records
-    planes, scale, trans = fixed[6:]
+    part is large (counted in vertices times 1 + lights: see PARALLEL_MIN_WORK).
+    ``inputs``: the vertex arrays and materials; ``records``: the segments' records;
+    ``params``: clip planes, texgen planes, viewport."""
+    args = inputs + (seg_start,) + records + params + outputs
     n = n_hi - n_lo
     work = n * (1 + len(key[6])) if key[0] else n       # (key[6]: the enabled lights' kinds)
     if work >= PARALLEL_MIN_WORK and threads.THREADS > 1:
-        threads.run_ranges(lambda lo, hi: kern(pos, nrm, col, mat_index, mats, lm_amb, seg_start, lights, mvp, mv,
-                                               invt, nscale, planes, scale, trans, *outputs, n_lo + lo,
-                                               n_lo + hi), n)
+        threads.run_ranges(lambda lo, hi: kern(*args, n_lo + lo, n_lo + hi), n)
     else:
-        kern(pos, nrm, col, mat_index, mats, lm_amb, seg_start, lights, mvp, mv, invt, nscale, planes,
-             scale, trans, *outputs, n_lo, n_hi)
+        kern(*args, n_lo, n_hi)
 
 
-def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), segments=None):
+def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex=None, segments=None):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
-    two-sidedness and the raster state.  ``prims``: the draw's (mode, first, count).
+    two-sidedness, the raster state and the texture coordinates (n,4) before the texture
+    matrix: ``tex`` (the vertex coordinates, None for the current ones) or, with texgen,
+    the generated ones.  ``prims``: the draw's (mode, first, count).
     ``segments``: None, or [(first, end, modelview Matrix)] covering the vertices in order:
     the draws of several objects buffered together (api/begin_end.py), each under the
     modelview it was given with; their vertices are shaded as their own draws would be."""
@@ -132,10 +134,19 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), seg
     attr = np.empty((n, 16 if two else 8), np.float32)
     front = attr[:, :8]
     back = attr[:, 8:] if two else front
-    fixed = (pos, nrm, col, mat_index, mats, lm_amb, planes, scale, trans)
+    gen = bool(key[KEY_TEXGEN])
+    tex_in = tex_out = _NO_TEX         # (not read or written unless the kernel generates)
+    gen_planes = _NO_GEN_PLANES
+    if gen:
+        dtype = np.float64 if key[-1] == EXACT else np.float32
+        gen_planes = np.asarray(ctx.texgen.planes, dtype)     # (api/texgen.py)
+        tex_in = _current_texcoords(ctx, n) if tex is None else tex
+        tex_in = np.ascontiguousarray(tex_in, dtype)
+        tex = tex_out = np.empty((n, 4), np.float32)
+    inputs = (pos, nrm, col, tex_in, mat_index, mats, lm_amb)
     for group in groups:
-        _run_kernel(*group, fixed, (clip_pos, win, mask, front, back))
-    return clip_pos, win, mask, attr, scale, trans, planes, two, rs
+        _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out))
+    return clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex
 
 
 def _one_segment(n):
@@ -205,23 +216,28 @@ class _Stream:
         return (a[:, :8], a[:, 8:]) if self.two else (a, None)
 
 
-def texture_coords(ctx, tex, n):
-    """The texture coordinates s, t, q the rasteriser interpolates: the vertex texture
-    coordinates (glTexCoord / the array; the current one when ``tex`` is None) through
-    the texture matrix when it is not the identity (ffvertex_prog.c build_texture_transform:
-    emit_transpose_matrix_transform_vec4, the MAD chain x*c0, + y*c1, + z*c2, + w*c3 of its
-    columns, unfused, in float32)."""
+def _current_texcoords(ctx, n):
+    tex = np.empty((n, 4), np.float32)
+    tex[:] = np.asarray(ctx.current_texcoord, np.float32)
+    return tex
+
+
+def texture_coords(ctx, tex, n, columns=(0, 1, 3)):
+    """The texture coordinates the rasteriser interpolates (s, t, q; ``columns`` picks
+    others): the vertex texture coordinates (glTexCoord / the array, or generated; the
+    current one when ``tex`` is None) through the texture matrix when it is not the
+    identity (ffvertex_prog.c build_texture_transform: emit_transpose_matrix_transform_vec4,
+    the MAD chain x*c0, + y*c1, + z*c2, + w*c3 of its columns, unfused, in float32)."""
     if tex is None:
-        tex = np.empty((n, 4), np.float32)
-        tex[:] = np.asarray(ctx.current_texcoord, np.float32)
+        tex = _current_texcoords(ctx, n)
     m = ctx.stacks[C.GL_TEXTURE][-1]
     if m.type == TYPE_IDENTITY:
-        return np.ascontiguousarray(tex[:, [0, 1, 3]], np.float32)
+        return np.ascontiguousarray(tex[:, list(columns)], np.float32)
     c = m.m.reshape(4, 4)            # rows of the column-major array are the columns
     out = tex[:, 0:1] * c[0]
     for k in (1, 2, 3):
         out = tex[:, k:k + 1] * c[k] + out
-    return np.ascontiguousarray(out[:, [0, 1, 3]], np.float32)
+    return np.ascontiguousarray(out[:, list(columns)], np.float32)
 
 
 # Small reductions a draw needs, as Numba calls: on a 24-vertex cube a numpy expression
@@ -291,16 +307,23 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         return
     if prims is None:
         prims = ((mode, 0, n),)
-    clip_pos, win, mask, attr, scale, trans, planes, two, rs = shade(
-        ctx, pos, nrm, col, mat_index, mats, color_varies, prims, segments)
+    clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex = shade(
+        ctx, pos, nrm, col, mat_index, mats, color_varies, prims, tex, segments)
     textured = rs.texture is not None
+    if ctx.render_mode != C.GL_RENDER:
+        # selection and feedback replace rasterisation after clipping (st_cb_feedback.c);
+        # feedback reports s, t, r, q: through the texture matrix only for an enabled
+        # unit (ffvertex_prog.c: texmat_enabled needs _EnabledCoordUnits), else as given
+        if ctx.render_mode == C.GL_FEEDBACK:
+            tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
+                (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
+            attr = np.hstack([attr, tex4])
+        select.draw(ctx, _Stream(clip_pos, win, mask, attr, two), prims, indices, planes, scale, trans,
+                    rs.flat)
+        return
     if textured:
         attr = np.hstack([attr, texture_coords(ctx, tex, n)])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
-    if ctx.render_mode != C.GL_RENDER:
-        # selection and feedback replace rasterisation after clipping (st_cb_feedback.c)
-        select.draw(ctx, s, prims, indices, planes, scale, trans, rs.flat)
-        return
     rs = _fragment_raster_state(ctx, rs, color_varies)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order
