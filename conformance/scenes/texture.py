@@ -334,14 +334,18 @@ def texture_sphere_lit(gl):
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
     gl.glRotatef(-70.0, 1.0, 0.0, 0.0)
     gl.glTranslatef(0.0, 0.8, 0.0)
-    pos, nrm = sphere_rings(1.4, 20, 12)
-    stacks, slices = pos.shape[0] - 1, pos.shape[1] - 1
+    textured_sphere(gl, 1.4, 20, 12)
+
+
+def textured_sphere(gl, radius, slices, stacks, s_repeat=1.0):
+    """Quad strips of a sphere with (s, t) = (longitude * s_repeat, latitude)."""
+    pos, nrm = sphere_rings(radius, slices, stacks)
     for i in range(stacks):
         gl.glBegin(gl.GL_QUAD_STRIP)
         for j in range(slices + 1):
             for k in (i, i + 1):
                 gl.glNormal3f(*nrm[k, j])
-                gl.glTexCoord2f(j / slices, 1.0 - k / stacks)
+                gl.glTexCoord2f(s_repeat * j / slices, 1.0 - k / stacks)
                 gl.glVertex3f(*pos[k, j])
         gl.glEnd()
 

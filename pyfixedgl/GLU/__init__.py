@@ -1,7 +1,8 @@
-"""pyfixedgl.GLU: libGLU 9.0's matrix helpers, quadrics, NURBS and polygon tessellator.
+"""pyfixedgl.GLU: libGLU 9.0's matrix helpers, quadrics, NURBS, polygon tessellator and
+mipmap builder (gluBuild2DMipmaps for unsigned byte, unsigned short and float images).
 
 Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types)
-for everything but mipmaps.  Every drawing or matrix function takes an optional
+but for gluScaleImage and the 1D / 3D mipmap builders.  Every drawing or matrix function takes an optional
 ``gl=`` namespace (default ``pyfixedgl.GL``); the tessellator draws only through the
 callbacks it is given (tess.py).
 """
@@ -11,6 +12,7 @@ from .projection import *                       # noqa: F401,F403
 from .quadrics import *                         # noqa: F401,F403
 from .nurbs import *                            # noqa: F401,F403
 from .tess import *                             # noqa: F401,F403
+from .mipmap import *                           # noqa: F401,F403
 from . import _constants, projection, quadrics
 
 # gluErrorString's table (libGLU's error.c and glue.c).

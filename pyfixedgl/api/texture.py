@@ -2,7 +2,7 @@
 
 Validation and defaults as Mesa's ``src/mesa/main/texobj.c``, ``teximage.c``,
 ``texparam.c`` and ``texenv.c``.  What the pipeline reads is a ``TextureStage``
-(``stage()``): the bound GL_TEXTURE_2D object's level-0 image as RGBA8 texels (the base
+(``stage()``): the bound GL_TEXTURE_2D object's images as RGBA8 texels (the base
 format's swizzle applied: ALPHA (0,0,0,A), LUMINANCE (L,L,L,1), LUMINANCE_ALPHA
 (L,L,L,A), INTENSITY (I,I,I,I), RGB (R,G,B,1)), the filter and wrap codes and the
 texture environment as combine codes (``pipeline/texture.py``).  It is built again only
@@ -13,10 +13,15 @@ disabled (texstate.c update_ff_texture_state).
 Texel values: an unsigned-byte image is stored as given; any other type is converted
 to float, clamped and stored as round-half-even(f * 255) (_mesa_float_to_unorm).
 
+Mipmaps: images of any level, completeness with GL_TEXTURE_BASE_LEVEL / MAX_LEVEL as
+Mesa decides it (``TextureObject.levels``), GL_TEXTURE_MIN_LOD / MAX_LOD / LOD_BIAS;
+the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP is kept
+and queried but generates no levels.
+
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
-value): 1D images (a 1D binding keeps its name only) and 3D textures, texture borders (border = 1), internal formats with fewer
-than 8 bits per channel, glCopyTexImage2D and texture coordinate generation; mipmapped
-minification filters sample the base level (see ``TextureStage``).
+value): 1D images (a 1D binding keeps its name only) and 3D textures, texture borders
+(border = 1), internal formats with fewer than 8 bits per channel, glCopyTexImage2D and
+texture coordinate generation.
 """
 import numpy as np
 
@@ -49,6 +54,8 @@ _MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LIN
 _WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE}
 _ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD)
 _TARGETS = (C.GL_TEXTURE_2D,)
+_LOD_PARAMS = {C.GL_TEXTURE_MIN_LOD: "min_lod", C.GL_TEXTURE_MAX_LOD: "max_lod",
+               C.GL_TEXTURE_LOD_BIAS: "lod_bias"}      # (GL 1.2, GL 1.4)
 
 
 class TextureImage:
@@ -80,8 +87,15 @@ class TextureObject:
         self.wrap_t = C.GL_REPEAT
         self.border_color = np.zeros(4, f32)
         self.priority = f32(1.0)
+        self.base_level = 0
+        self.max_level = 1000
+        self.min_lod = f32(-1000.0)
+        self.max_lod = f32(1000.0)
+        self.lod_bias = f32(0.0)
+        self.generate_mipmap = False
 
-    PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "border_color", "priority")
+    PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "border_color", "priority", "base_level",
+              "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap")
 
     def params(self):
         return {p: (getattr(self, p).copy() if p == "border_color" else getattr(self, p)) for p in self.PARAMS}
@@ -90,48 +104,111 @@ class TextureObject:
         for p, v in values.items():
             setattr(self, p, v)
 
-    def is_complete(self):
-        """GL 1.5 3.8.10: level 0 defined with a non-zero size and, for a mipmapped
-        minification filter, every level down to 1x1, each half the previous one
-        (rounded down, at least 1), of the same internal format."""
-        base = self.images.get(0)
+    def mipmapped(self):
+        return self.min_filter not in (C.GL_NEAREST, C.GL_LINEAR)
+
+    def levels(self):
+        """The levels sampled (texobj.c _mesa_test_texobj_completeness): None when the
+        base level is missing or empty (the texture is incomplete for any filter), else
+        [base] for a non-mipmapped filter and base .. _MaxLevel for a mipmapped one --
+        _MaxLevel = min(MAX_LEVEL, base + floor(log2(max(w, h))), 14) -- or None when one
+        of those levels is missing, of another internal format or not half the size of
+        the one before (rounded down, at least 1), or MAX_LEVEL < BASE_LEVEL."""
+        base_level = self.base_level
+        base = self.images.get(base_level) if base_level < MAX_TEXTURE_LEVELS else None
         if base is None or base.width == 0 or base.height == 0:
-            return False
-        if self.min_filter in (C.GL_NEAREST, C.GL_LINEAR):
-            return True
-        w, h, level = base.width, base.height, 0
-        while w > 1 or h > 1:
-            w, h, level = max(w // 2, 1), max(h // 2, 1), level + 1
+            return None
+        if not self.mipmapped():
+            return [base_level]
+        if self.max_level < base_level:
+            return None
+        last = min(self.max_level, base_level + max(base.width, base.height).bit_length() - 1,
+                   MAX_TEXTURE_LEVELS - 1)
+        w, h = base.width, base.height
+        for level in range(base_level + 1, last + 1):
+            w, h = max(w // 2, 1), max(h // 2, 1)
             img = self.images.get(level)
             if img is None or img.width != w or img.height != h or img.internal_format != base.internal_format:
-                return False
-        return True
+                return None
+        return list(range(base_level, last + 1))
+
+    def is_complete(self):
+        """GL 1.5 3.8.10 as Mesa decides it (``levels``)."""
+        return self.levels() is not None
 
 
 class TextureStage:
     """What the shading kernel reads of an enabled, complete texture (immutable):
-    ``texels`` uint8 (h, w, 4), ``tp`` int64 codes (pipeline/texture.py TP_*), ``tf``
-    float32 (environment colour, border colour).
+    ``texels`` uint8 (rows, w, 4): the levels sampled, from the base level down, stacked
+    (level L at rows tp[TP_LEVELS + 3L] ..), ``tp`` int64 codes (pipeline/texture.py
+    TP_*), ``tf`` float32 (environment colour, border colour, LOD clamps and bias).
 
-    The image filter: a minification filter's image part (a mipmapped filter samples
-    level 0 only: approximate, llvmpipe would pick a level by the LOD); when minification
-    and magnification filters differ the magnification filter is used everywhere
-    (approximate: llvmpipe chooses per quad by the sign of the LOD)."""
-    __slots__ = ("texels", "tp", "tf")
+    ``lod``: the texture needs a level of detail: a mipmapped minification filter, or
+    minification and magnification filters that differ (llvmpipe then computes the LOD
+    to choose between them, lp_build_sample_common) -- the shading kernel for it is a
+    separate variant (raster.shade_key)."""
+    __slots__ = ("texels", "tp", "tf", "lod")
 
     def __init__(self, obj, env_mode, env_color):
-        img = obj.images[0]
-        self.texels = img.texels
+        levels = obj.levels()
+        imgs = [obj.images[level] for level in levels]
+        img = imgs[0]
         tp = np.zeros(T.TP_SIZE, np.int64)
         tp[T.TP_WIDTH], tp[T.TP_HEIGHT] = img.width, img.height
         tp[T.TP_LINEAR] = int(obj.mag_filter == C.GL_LINEAR)
         tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[obj.wrap_s], _WRAPS[obj.wrap_t]
+        tp[T.TP_MIN_LINEAR] = int(obj.min_filter in (C.GL_LINEAR, C.GL_LINEAR_MIPMAP_NEAREST,
+                                                     C.GL_LINEAR_MIPMAP_LINEAR))
+        tp[T.TP_MIP] = {C.GL_NEAREST_MIPMAP_NEAREST: T.MIP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST: T.MIP_NEAREST,
+                        C.GL_NEAREST_MIPMAP_LINEAR: T.MIP_LINEAR,
+                        C.GL_LINEAR_MIPMAP_LINEAR: T.MIP_LINEAR}.get(obj.min_filter, T.MIP_NONE)
+        self.lod = bool(tp[T.TP_MIP] != T.MIP_NONE or tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
+        tp[T.TP_LAST] = len(imgs) - 1
+        # lp_sampler_static_texture_state: pot_width / pot_height of the texture's level 0
+        tp[T.TP_POT_S] = int(img.width & (img.width - 1) == 0)
+        tp[T.TP_POT_T] = int(img.height & (img.height - 1) == 0)
+        row = 0
+        for k, im in enumerate(imgs):
+            tp[T.TP_LEVELS + 3 * k:T.TP_LEVELS + 3 * k + 3] = row, im.width, im.height
+            row += im.height
+        if len(imgs) == 1:
+            self.texels = img.texels
+        else:
+            self.texels = np.zeros((row, img.width, 4), np.uint8)
+            for k, im in enumerate(imgs):
+                r0 = tp[T.TP_LEVELS + 3 * k]
+                self.texels[r0:r0 + im.height, :im.width] = im.texels
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
         tp[T.TP_AOS] = int(obj.wrap_s != C.GL_CLAMP and obj.wrap_t != C.GL_CLAMP)
         tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
-        self.tp = tp
-        self.tf = np.concatenate([env_color, border_texel(obj.border_color, img.base_format)]).astype(f32)
+        tf = np.zeros(T.TF_SIZE, f32)
+        tf[:4] = env_color
+        tf[4:8] = border_texel(obj.border_color, img.base_format)
+        tp[T.TP_LOD_FLAGS] = lod_flags(obj, tf) if self.lod else 0
+        # the float path shades two quads' filters together when min and mag differ
+        tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
+        self.tp, self.tf = tp, tf
+
+
+def lod_flags(obj, tf):
+    """The sampler's LOD state (st_atom_sampler.c st_convert_sampler: min_lod at least 0,
+    min and max swapped when max < min, the bias clamped to [-16, 16] and rounded down to
+    1/256; lp_bld_sample.c lp_sampler_static_sampler_state: which adjustments the shader
+    applies) into tf, the LOD_* flags returned."""
+    min_lod, max_lod = max(f32(obj.min_lod), f32(0.0)), f32(obj.max_lod)
+    if max_lod < min_lod:
+        min_lod, max_lod = max_lod, min_lod
+    bias = f32(np.floor(f32(min(max(f32(obj.lod_bias), -16.0), 16.0)) * f32(256.0)) / f32(256.0))
+    tf[T.TF_MIN_LOD], tf[T.TF_MAX_LOD], tf[T.TF_LOD_BIAS] = min_lod, max_lod, bias
+    flags = T.LOD_BIAS if bias != 0 else 0
+    if min_lod == max_lod:
+        return flags | T.LOD_EQUAL
+    if min_lod > 0:
+        flags |= T.LOD_MIN
+    if max_lod < T.MAX_LEVELS:         # PIPE_MAX_TEXTURE_LEVELS - 1
+        flags |= T.LOD_MAX
+    return flags
 
 
 def env_codes(mode, base):
@@ -448,6 +525,14 @@ def _tex_parameter(func, target, pname, values):
         obj.border_color = np.clip(np.asarray(values[:4], f32), 0.0, 1.0).astype(f32)   # unorm format
     elif pname == C.GL_TEXTURE_PRIORITY:
         obj.priority = f32(min(max(float(v), 0.0), 1.0))
+    elif pname in (C.GL_TEXTURE_BASE_LEVEL, C.GL_TEXTURE_MAX_LEVEL):
+        if v < 0:                    # texparam.c: negative levels are GL_INVALID_VALUE
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        setattr(obj, "base_level" if pname == C.GL_TEXTURE_BASE_LEVEL else "max_level", int(v))
+    elif pname in _LOD_PARAMS:
+        setattr(obj, _LOD_PARAMS[pname], f32(v))
+    elif pname == C.GL_GENERATE_MIPMAP:
+        obj.generate_mipmap = bool(v)
     else:
         table = {C.GL_TEXTURE_MIN_FILTER: ("min_filter", _MIN_FILTERS),
                  C.GL_TEXTURE_MAG_FILTER: ("mag_filter", _MAG_FILTERS),
@@ -497,7 +582,11 @@ def _get_tex_parameter(func, target, pname):
     table = {C.GL_TEXTURE_MIN_FILTER: lambda: [obj.min_filter], C.GL_TEXTURE_MAG_FILTER: lambda: [obj.mag_filter],
              C.GL_TEXTURE_WRAP_S: lambda: [obj.wrap_s], C.GL_TEXTURE_WRAP_T: lambda: [obj.wrap_t],
              C.GL_TEXTURE_BORDER_COLOR: lambda: list(obj.border_color),
-             C.GL_TEXTURE_PRIORITY: lambda: [obj.priority], C.GL_TEXTURE_RESIDENT: lambda: [1]}
+             C.GL_TEXTURE_PRIORITY: lambda: [obj.priority], C.GL_TEXTURE_RESIDENT: lambda: [1],
+             C.GL_TEXTURE_BASE_LEVEL: lambda: [obj.base_level], C.GL_TEXTURE_MAX_LEVEL: lambda: [obj.max_level],
+             C.GL_GENERATE_MIPMAP: lambda: [int(obj.generate_mipmap)]}
+    for p, attr in _LOD_PARAMS.items():
+        table[p] = lambda attr=attr: [getattr(obj, attr)]
     if pname not in table:
         return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
     return np.asarray(table[pname](), np.float64)

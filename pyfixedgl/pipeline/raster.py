@@ -475,6 +475,29 @@ def box_pixels(box, n, enough):
     return total
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _tex_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy):
+    """The projected texture coordinates (s/q, t/q) at pixel (px, py), interpolated as
+    for the pixel's own fragment."""
+    oow = np.float32(_F1 / fma32(wy, py, fma32(wx, px, w0)))
+    ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+    tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+    rq = np.float32(_F1 / np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow))
+    return np.float32(ts * rq), np.float32(tt * rq)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tp):
+    """rho squared of the 2x2 quad whose top-left pixel is (qx, qy): from its top-left,
+    top-right and bottom-left pixels (texture.quad_rho2), which llvmpipe shades whether or
+    not they are inside the primitive."""
+    qx1, qy1 = np.float32(qx + _F1), np.float32(qy + _F1)
+    s00, t00 = _tex_coord_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy)
+    s10, t10 = _tex_coord_at(qx1, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy)
+    s01, t01 = _tex_coord_at(qx, qy1, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy)
+    return texture.quad_rho2(s00, t00, s10, t10, s01, t01, tp[texture.TP_WIDTH], tp[texture.TP_HEIGHT])
+
+
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
@@ -486,7 +509,12 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     ``textured``: GL_TEXTURE_2D on with a complete texture: the texture environment
     (pipeline/texture.py) between the interpolated colour and the secondary colour sum
     (GL 1.5 3.9; ff_fragment_shader.cpp); its filter, wraps and modes are read at run
-    time (``tp``), so one kernel serves every texture of a state key.
+    time (``tp``), so one kernel serves every texture of a state key.  ``textured == 2``:
+    the texture needs a level of detail (a mipmapped minification filter, or different
+    minification and magnification filters): the pixel's 2x2 quad's top-left, top-right
+    and bottom-left texture coordinates are interpolated as llvmpipe interpolates them
+    for those pixels (``_quad_rho2_at``), and their differences give rho; only these
+    kernels pay for it.
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
@@ -503,7 +531,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     SFACTOR, DFACTOR = blend if blend else (1, 0)
     blend = bool(blend)
     PERSPECTIVE = not flat            # colours divided by the interpolated w
-    TEXTURED = textured
+    TEXTURED = bool(textured)
+    MIPMAPPED = textured == 2
     NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
@@ -641,8 +670,22 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
                             tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
                             rq = np.float32(_F1 / tq)
-                            r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
-                                                        np.float32(tt * rq), r, g, b, a)
+                            if MIPMAPPED:
+                                # rho of the pixel's quad (and of the other quad of its 4x2
+                                # pixels where that matters: TP_PAIR)
+                                qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+                                rho2 = _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                                     tq0, tqx, tqy, tp)
+                                pair_rho2 = rho2
+                                if tp[texture.TP_PAIR]:
+                                    pair_rho2 = _quad_rho2_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0,
+                                                              tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tp)
+                                r, g, b, a = texture.texenv_mip(texels, tp, tf, np.float32(ts * rq),
+                                                                np.float32(tt * rq), rho2, pair_rho2,
+                                                                r, g, b, a)
+                            else:
+                                r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
+                                                            np.float32(tt * rq), r, g, b, a)
                         if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
                             if PERSPECTIVE:
                                 r = np.float32(r + np.float32(fma32(sy, py, fma32(sx, px, s0)) * oow))
@@ -695,8 +738,10 @@ def shade_key(rs, flat=None):
         blend = (int(rs.blend_src), int(rs.blend_dst))
         if blend not in COMPILED_BLEND_FUNCS:
             blend = (-1, -1)
+    tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
-            bool(rs.depth_test), blend, int(rs.fog or 0), rs.texture is not None)
+            bool(rs.depth_test), blend, int(rs.fog or 0),
+            False if tex is None else (2 if tex.lod else True))
 
 
 def _shade(fb, rs, planes, box, coef, n, flat):
@@ -722,7 +767,8 @@ def _shade(fb, rs, planes, box, coef, n, flat):
 
 
 # the texture arguments of an untextured kernel (never read)
-_NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64), np.zeros(8, np.float32))
+_NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64),
+               np.zeros(texture.TF_SIZE, np.float32))
 _record_pool = [None]    # raster records kept between draws (setup fills them, shading reads)
 _POOL_MAX = 1 << 22       # records worth keeping (about 1 GB would be too much to hold on to)
 

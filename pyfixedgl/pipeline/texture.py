@@ -15,6 +15,16 @@ float, float weights, ``fma(w, v1 - v0, v0)`` (lp_build_lerp on floats, llvm.fmu
 Either way a texel becomes float as lp_build_unsigned_norm_to_float does,
 ``i * fl32(1/255)`` (checked on all 256 values against libosmesa6 with a float buffer).
 
+Mipmaps (``texenv_mip``): the levels sampled are stacked in ``texels`` (the base level
+first) and listed in ``tp``.  The level of detail is llvmpipe's with Mesa 22.3's default
+GALLIVM_PERF (lp_bld_sample.c): one LOD per 2x2 quad from the differences of the quad's
+top-left pixel's coordinates to its right and lower neighbours' (``quad_rho2``),
+rho^2 = max(dsdx^2 + dtdx^2, dsdy^2 + dtdy^2) in texels of the base level without a
+square root, then ``lod_levels``: the exponent of rho^2 for a nearest mip filter, else
+half of gallivm's piecewise-linear fast log2; minified when lod > 0 (c = 0 for every
+filter pair, not GL 1.5's c = 0.5).  The 8-bit path blends two levels with an 8-bit
+weight, the float path with the float one (``sample_mip``).
+
 The environment (texstate.c calculate_derived_texenv: each legacy mode becomes a combine
 mode per base format; a combine whose first source is the incoming colour is a plain
 copy) is two small codes, ``tp[TP_MODE_RGB]`` and ``tp[TP_MODE_A]`` (ENV_* below), set up
@@ -23,10 +33,27 @@ by ``api/texture.py``; INTERPOLATE is GLSL's lrp lowered by NIR as ``x*(1-a) + y
 import numpy as np
 from numba import njit
 
-from .arith import fma32
+from .arith import bits_float, float_bits, fma32
 
 TP_WIDTH, TP_HEIGHT, TP_LINEAR, TP_WRAP_S, TP_WRAP_T, TP_AOS, TP_MODE_RGB, TP_MODE_A = range(8)
-TP_SIZE = 8
+# the level-of-detail part (read only by the mipmap kernels): the minification image
+# filter, the mip filter (MIP_*), the last level (levels 0 .. last, relative to
+# GL_TEXTURE_BASE_LEVEL), whether the base level's width / height are powers of two (the
+# sampler's static pot_width / pot_height, which decide the wrap code of every level),
+# the LOD_* adjustments, whether the LOD of the other quad of a 4x2 vector matters (the
+# float path with different min and mag filters: sample_mip), then per level its first
+# row in the stacked texels, width, height
+TP_MIN_LINEAR, TP_MIP, TP_LAST, TP_POT_S, TP_POT_T, TP_LOD_FLAGS, TP_PAIR = range(8, 15)
+TP_LEVELS = 16
+MAX_LEVELS = 15
+TP_SIZE = TP_LEVELS + 3 * MAX_LEVELS
+# tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
+TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
+TF_SIZE = 11
+MIP_NONE, MIP_NEAREST, MIP_LINEAR = 0, 1, 2
+# lp_sampler_static_sampler_state: lod_bias_non_zero, apply_min_lod, apply_max_lod,
+# min_max_lod_equal
+LOD_BIAS, LOD_MIN, LOD_MAX, LOD_EQUAL = 1, 2, 4, 8
 # wrap codes (PIPE_TEX_WRAP_*)
 WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE = 0, 1, 2
 # combine codes: the incoming fragment colour (PREVIOUS), the texture, their product,
@@ -59,12 +86,7 @@ def _fract(x):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _is_pot(n):
-    return (n & (n - 1)) == 0
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def _wrap_nearest(coord, length, wrap):
+def _wrap_nearest(coord, length, wrap, pot):
     """Texel index for nearest filtering along one axis, ``coord`` normalised
     (lp_build_sample_wrap_nearest_int / lp_build_sample_wrap_nearest): REPEAT of a power
     of two masks floor(s*len), of another size truncates fract(s)*len (fract_safe keeps it
@@ -72,7 +94,7 @@ def _wrap_nearest(coord, length, wrap):
     filtering reaches no border texel)."""
     scaled = np.float32(coord * np.float32(length))
     if wrap == WRAP_REPEAT:
-        if _is_pot(length):
+        if pot:
             return _ifloor(scaled) & (length - 1)
         f = min(_fract(coord), _BELOW_ONE)
         return np.int64(np.float32(f * np.float32(length)))
@@ -83,11 +105,11 @@ def _wrap_nearest(coord, length, wrap):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _wrap_linear_int(coord, length, wrap):
+def _wrap_linear_int(coord, length, wrap, pot):
     """(i0, i1, weight 0..255) for the 8-bit linear path along one axis
     (lp_build_sample_image_linear + lp_build_sample_wrap_linear_int, block length 1):
     s*len*256 rounded half to even, minus 128 (half a texel), >> 8 and & 255."""
-    if wrap == WRAP_REPEAT and not _is_pot(length):
+    if wrap == WRAP_REPEAT and not pot:
         # lp_build_coord_repeat_npot_linear_int: the weight from fract(s)*len*256
         lf = np.float32(length)
         c = np.int64(np.rint(np.float32(np.float32(_fract(coord) * lf) * _F256))) - 128
@@ -122,7 +144,7 @@ def _lerp8(w, v0, v1):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _wrap_linear_float(coord, length, wrap):
+def _wrap_linear_float(coord, length, wrap, pot):
     """(i0, i1, weight) for the float linear path (lp_build_sample_wrap_linear); an index
     outside [0, len - 1] (GL_CLAMP only) reads the border colour."""
     lf = np.float32(length)
@@ -130,7 +152,7 @@ def _wrap_linear_float(coord, length, wrap):
         x = np.float32(np.float32(coord * lf) - _HALF)
         i0 = _ifloor(x)
         w = np.float32(x - np.float32(i0))
-        if _is_pot(length):
+        if pot:
             return i0 & (length - 1), (i0 + 1) & (length - 1), w
         i0 = (i0 + 1024 * length) % length
         return i0, (i0 + 1 if i0 != length - 1 else 0), w
@@ -149,40 +171,189 @@ def _wrap_linear_float(coord, length, wrap):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _texel_float(texels, tf, i, j, ch, width, height):
-    """A texel as float, the border colour outside the image (GL_CLAMP)."""
+def _texel_float(texels, tf, i, j, ch, row0, width, height):
+    """A texel of the level at rows row0.. as float, the border colour outside the image
+    (GL_CLAMP)."""
     if i < 0 or j < 0 or i >= width or j >= height:
         return tf[4 + ch]
-    return unorm8_to_float(texels[j, i, ch])
+    return unorm8_to_float(texels[row0 + j, i, ch])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def sample(texels, tp, tf, s, t, ch):
-    """Channel ``ch`` of the filtered texel at normalised (s, t) (image row 0 = t near 0)."""
-    width, height = tp[TP_WIDTH], tp[TP_HEIGHT]
+def _sample_unorm8(texels, tp, s, t, ch, row0, width, height, linear):
+    """The 8-bit (AoS) filtered texel of one level: nearest, or llvmpipe's integer
+    bilinear filter (lp_bld_sample_aos.c)."""
+    if not linear:
+        i = _wrap_nearest(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+        j = _wrap_nearest(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+        return np.int64(texels[row0 + j, i, ch])
+    i0, i1, ws = _wrap_linear_int(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+    j0, j1, wt = _wrap_linear_int(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+    lo = _lerp8(ws, np.int64(texels[row0 + j0, i0, ch]), np.int64(texels[row0 + j0, i1, ch]))
+    hi = _lerp8(ws, np.int64(texels[row0 + j1, i0, ch]), np.int64(texels[row0 + j1, i1, ch]))
+    return _lerp8(wt, lo, hi)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _sample_float(texels, tp, tf, s, t, ch, row0, width, height, linear, as_nearest):
+    """The float (SoA) filtered texel of one level (lp_bld_sample_soa.c); ``as_nearest``:
+    the linear filter standing in for the nearest one, each weight made 1 above 0.5 and
+    0 otherwise (lp_build_sample_image_linear with a linear_mask)."""
+    if not linear:
+        i = _wrap_nearest(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+        j = _wrap_nearest(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+        return unorm8_to_float(texels[row0 + j, i, ch])
+    i0, i1, ws = _wrap_linear_float(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+    j0, j1, wt = _wrap_linear_float(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+    if as_nearest:
+        ws = _ONE if ws > _HALF else _ZERO
+        wt = _ONE if wt > _HALF else _ZERO
+    v00 = _texel_float(texels, tf, i0, j0, ch, row0, width, height)
+    v01 = _texel_float(texels, tf, i1, j0, ch, row0, width, height)
+    v10 = _texel_float(texels, tf, i0, j1, ch, row0, width, height)
+    v11 = _texel_float(texels, tf, i1, j1, ch, row0, width, height)
+    lo = fma32(ws, np.float32(v01 - v00), v00)
+    hi = fma32(ws, np.float32(v11 - v10), v10)
+    return fma32(wt, np.float32(hi - lo), lo)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _no_nan(s, t):
     if not (s == s):
         s = _ZERO
     if not (t == t):
         t = _ZERO
-    if tp[TP_LINEAR] == 0:
-        i = _wrap_nearest(s, width, tp[TP_WRAP_S])
-        j = _wrap_nearest(t, height, tp[TP_WRAP_T])
-        return unorm8_to_float(texels[j, i, ch])
+    return s, t
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def sample(texels, tp, tf, s, t, ch):
+    """Channel ``ch`` of the filtered texel at normalised (s, t) (image row 0 = t near 0)
+    of a texture without mipmaps (the one level, one filter)."""
+    s, t = _no_nan(s, t)
+    width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
+    if tp[TP_AOS] or not linear:
+        return unorm8_to_float(_sample_unorm8(texels, tp, s, t, ch, 0, width, height, linear))
+    return _sample_float(texels, tp, tf, s, t, ch, 0, width, height, linear, False)
+
+
+# ---------------------------------------------------------------------------------------
+# level of detail (lp_bld_sample.c lp_build_rho / lp_build_lod_selector, Mesa 22.3 with
+# the default GALLIVM_PERF: no rho approximation, no brilinear filtering, one LOD per
+# 2x2 quad)
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True, error_model="numpy", inline="always")
+def quad_rho2(s00, t00, s10, t10, s01, t01, width, height):
+    """rho squared of a 2x2 quad from its top-left, top-right and bottom-left pixels'
+    coordinates (lp_build_packed_ddx_ddy_twocoord: the differences to the top-left
+    pixel, for the whole quad), scaled by the base level's size, squared, summed per
+    direction and the larger taken (lp_build_rho, no_rho_opt: no square root)."""
+    fw, fh = np.float32(width), np.float32(height)
+    dsdx = np.float32(np.float32(s10 - s00) * fw)
+    dsdy = np.float32(np.float32(s01 - s00) * fw)
+    dtdx = np.float32(np.float32(t10 - t00) * fh)
+    dtdy = np.float32(np.float32(t01 - t00) * fh)
+    rx = np.float32(np.float32(dsdx * dsdx) + np.float32(dtdx * dtdx))
+    ry = np.float32(np.float32(dsdy * dsdy) + np.float32(dtdy * dtdy))
+    return rx if rx > ry else ry          # maxps
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _exponent(x):
+    """lp_build_extract_exponent with bias 0: the biased exponent field minus 127."""
+    return ((np.int64(float_bits(x)) >> 23) & 255) - 127
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _fast_log2(x):
+    """lp_build_fast_log2: (exponent - 1) + the mantissa as a float in [1, 2)."""
+    mant = bits_float(np.int32((float_bits(x) & 0x7FFFFF) | 0x3F800000))
+    return np.float32(np.float32(_exponent(x) - 1) + mant)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def lod_levels(tp, tf, rho2):
+    """(level0, level1, level weight, minified) from rho squared (lp_build_lod_selector,
+    lp_build_nearest_mip_level, lp_build_linear_mip_levels).  With no LOD bias or clamp
+    and no linear mip filter, the level is iround(log2(rho)) straight from the exponent
+    of rho^2 (lp_build_ilog2_sqrt) and the texture is minified when rho^2 > 1; otherwise
+    lod = fast_log2(rho^2) / 2 (+ bias, clamped to [min_lod, max_lod]) is minified when
+    > 0, and a linear mip filter takes floor and fraction, a nearest one rounds it
+    (half to even: cvtps2dq)."""
+    mip, last, flags = tp[TP_MIP], tp[TP_LAST], tp[TP_LOD_FLAGS]
+    if flags == 0 and mip != MIP_LINEAR:
+        level = (_exponent(rho2) + 1) >> 1
+        return min(max(level, 0), last), 0, _ZERO, rho2 > _ONE
+    if flags & LOD_EQUAL:
+        lod = tf[TF_MIN_LOD]
+    else:
+        lod = np.float32(_fast_log2(rho2) * _HALF)
+        if flags & LOD_BIAS:
+            lod = np.float32(lod + tf[TF_LOD_BIAS])
+        if flags & LOD_MAX:
+            lod = min(lod, tf[TF_MAX_LOD])
+        if flags & LOD_MIN:
+            lod = max(lod, tf[TF_MIN_LOD])
+    minified = lod > _ZERO
+    if mip == MIP_LINEAR:
+        fl = np.float32(np.floor(lod))
+        level0 = np.int64(fl)
+        weight = np.float32(lod - fl)
+        if level0 < 0:
+            return 0, 0, _ZERO, minified
+        if level0 >= last:
+            return last, last, _ZERO, minified
+        return level0, level0 + 1, weight, minified
+    level = np.int64(np.rint(lod))
+    return min(max(level, 0), last), 0, _ZERO, minified
+
+
+# the samplers of one level as functions of their own for the two-level sampler (inlined
+# four times over, as ``sample`` inlines them, its compilation took minutes)
+_level_unorm8 = njit(cache=True, error_model="numpy", nogil=True)(_sample_unorm8.py_func)
+_level_float = njit(cache=True, error_model="numpy", nogil=True)(_sample_float.py_func)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def sample_mip(texels, tp, tf, s, t, ch, level0, level1, weight, minified, pair_minified):
+    """Channel ``ch`` of a texture sampled with a level of detail: the minification
+    filter on level0 (and level1 blended by ``weight`` with a linear mip filter) when
+    minified, the magnification filter on the base level otherwise (lp_build_sample_aos /
+    lp_build_sample_mipmap).  The 8-bit path blends the levels with the weight in 8-bit
+    fixed point, truncated (lod_fpart.fixed16: fptosi(weight * 256)); the float path with
+    fma(weight, c1 - c0, c0).  The float path with different minification and
+    magnification filters shades the 4x2 pixels of a vector (two quads) together
+    (lp_build_sample_general): when either quad needs the linear filter both are
+    filtered linearly, the one wanting nearest with its weights rounded to 0 or 1
+    (``pair_minified``: the other quad's switch)."""
+    s, t = _no_nan(s, t)
+    base = TP_LEVELS + 3 * level0
+    row0, width, height = tp[base], tp[base + 1], tp[base + 2]
+    if not minified:
+        level0, weight = 0, _ZERO
+        row0, width, height = 0, tp[TP_WIDTH], tp[TP_HEIGHT]
+        linear = tp[TP_LINEAR]
+    else:
+        linear = tp[TP_MIN_LINEAR]
+    b1 = TP_LEVELS + 3 * level1
     if tp[TP_AOS]:
-        i0, i1, ws = _wrap_linear_int(s, width, tp[TP_WRAP_S])
-        j0, j1, wt = _wrap_linear_int(t, height, tp[TP_WRAP_T])
-        lo = _lerp8(ws, np.int64(texels[j0, i0, ch]), np.int64(texels[j0, i1, ch]))
-        hi = _lerp8(ws, np.int64(texels[j1, i0, ch]), np.int64(texels[j1, i1, ch]))
-        return unorm8_to_float(_lerp8(wt, lo, hi))
-    i0, i1, ws = _wrap_linear_float(s, width, tp[TP_WRAP_S])
-    j0, j1, wt = _wrap_linear_float(t, height, tp[TP_WRAP_T])
-    v00 = _texel_float(texels, tf, i0, j0, ch, width, height)
-    v01 = _texel_float(texels, tf, i1, j0, ch, width, height)
-    v10 = _texel_float(texels, tf, i0, j1, ch, width, height)
-    v11 = _texel_float(texels, tf, i1, j1, ch, width, height)
-    lo = fma32(ws, np.float32(v01 - v00), v00)
-    hi = fma32(ws, np.float32(v11 - v10), v10)
-    return fma32(wt, np.float32(hi - lo), lo)
+        c0 = _level_unorm8(texels, tp, s, t, ch, row0, width, height, linear)
+        w8 = np.int64(np.float32(weight * _F256))
+        if w8 > 0:
+            c1 = _level_unorm8(texels, tp, s, t, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], linear)
+            c0 = _lerp8(w8, c0, c1)
+        return unorm8_to_float(c0)
+    as_nearest = False
+    if tp[TP_PAIR] and linear == 0:
+        pair_linear = tp[TP_MIN_LINEAR] if pair_minified else tp[TP_LINEAR]
+        as_nearest = pair_linear != 0
+        linear = pair_linear
+    c0 = _level_float(texels, tp, tf, s, t, ch, row0, width, height, linear, as_nearest)
+    if weight > _ZERO:
+        c1 = _level_float(texels, tp, tf, s, t, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], linear, as_nearest)
+        c0 = fma32(weight, np.float32(c1 - c0), c0)
+    return c0
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -207,14 +378,10 @@ def _combine(mode, cf, ct, cc, at):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def texenv(texels, tp, tf, s, t, r, g, b, a):
+def _env(tp, tf, tr, tg, tb, ta, r, g, b, a):
     """The fragment colour after the texture environment (ff_fragment_shader.cpp
     emit_texenv; the results of [0, 1] inputs stay in [0, 1], so its saturate changes
     nothing)."""
-    tr = sample(texels, tp, tf, s, t, 0)
-    tg = sample(texels, tp, tf, s, t, 1)
-    tb = sample(texels, tp, tf, s, t, 2)
-    ta = sample(texels, tp, tf, s, t, 3)
     m = tp[TP_MODE_RGB]
     r2 = _combine(m, r, tr, tf[0], ta)
     g2 = _combine(m, g, tg, tf[1], ta)
@@ -225,3 +392,27 @@ def texenv(texels, tp, tf, s, t, r, g, b, a):
     else:
         a2 = _combine(ma, a, ta, tf[3], ta)
     return r2, g2, b2, a2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def texenv(texels, tp, tf, s, t, r, g, b, a):
+    """The environment applied to the texel at (s, t) of a texture without mipmaps."""
+    return _env(tp, tf, sample(texels, tp, tf, s, t, 0), sample(texels, tp, tf, s, t, 1),
+                sample(texels, tp, tf, s, t, 2), sample(texels, tp, tf, s, t, 3), r, g, b, a)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texenv_mip(texels, tp, tf, s, t, rho2, pair_rho2, r, g, b, a):
+    """The environment applied to the texel at (s, t) sampled with the level of detail of
+    the pixel's quad (rho squared: quad_rho2; ``pair_rho2``: the other quad's of the
+    4x2 pixels, read only by the float path with different min and mag filters)."""
+    # (not inlined into the shading kernel, nor sample_mip into this: Numba's inlining
+    # of four copies of the two-level sampler took minutes to compile)
+    l0, l1, w, minified = lod_levels(tp, tf, rho2)
+    pm = lod_levels(tp, tf, pair_rho2)[3]
+    return _env(tp, tf, sample_mip(texels, tp, tf, s, t, 0, l0, l1, w, minified, pm),
+                sample_mip(texels, tp, tf, s, t, 1, l0, l1, w, minified, pm),
+                sample_mip(texels, tp, tf, s, t, 2, l0, l1, w, minified, pm),
+                sample_mip(texels, tp, tf, s, t, 3, l0, l1, w, minified, pm), r, g, b, a)
+
+

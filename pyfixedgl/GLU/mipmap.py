@@ -1,0 +1,311 @@
+"""gluBuild2DMipmaps and gluBuild2DMipmapLevels as libGLU 9.0 builds them
+(src/libutil/mipmap.c), for the element types lecture code uses: GL_UNSIGNED_BYTE,
+GL_UNSIGNED_SHORT and GL_FLOAT.
+
+libGLU works in the caller's element type throughout:
+* the size: each side to libGLU's nearest power of two (``nearest_power``: 3 * 2^k
+  rounds up), halved together while level 1 of it would not fit (closestFit asks a
+  proxy texture; Mesa's proxy check for level 1 is the maximum texture size >> 1);
+* an image not of that size is rescaled by an area-weighted box filter in float32
+  (scale_internal_ubyte and its siblings: the weight of each covered texel, summed in
+  the order libGLU sums them, divided by the box area, truncated to the type);
+* every next level is a 2x2 box: (a + b + c + d + 2) / 4 in integers (a float sum / 4
+  for GL_FLOAT), or (a + b) / 2 once one side is 1 (halveImage_*, halve1Dimage_*);
+* each level goes to glTexImage2D in the caller's format and type.
+"""
+import numpy as np
+from numba import njit
+
+from .. import constants as C
+from ._constants import GLU_INVALID_ENUM, GLU_INVALID_VALUE
+
+__all__ = ["gluBuild2DMipmaps", "gluBuild2DMipmapLevels"]
+
+f32 = np.float32
+_LEGAL_FORMATS = (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX, C.GL_DEPTH_COMPONENT, C.GL_RED, C.GL_GREEN,
+                  C.GL_BLUE, C.GL_ALPHA, C.GL_RGB, C.GL_RGBA, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA,
+                  C.GL_BGR, C.GL_BGRA)
+_LEGAL_TYPES = (C.GL_BITMAP, C.GL_BYTE, C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_UNSIGNED_SHORT, C.GL_INT,
+                C.GL_UNSIGNED_INT, C.GL_FLOAT)
+_DTYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uint16, C.GL_FLOAT: np.float32}
+_COMPONENTS = {C.GL_RGB: 3, C.GL_BGR: 3, C.GL_LUMINANCE_ALPHA: 2, C.GL_RGBA: 4, C.GL_BGRA: 4}
+
+
+def _gl(gl):
+    if gl is None:
+        from .. import GL as gl
+    return gl
+
+
+def nearest_power(value):
+    """libGLU nearestPower: the power of two nearest ``value`` (3 * 2^k goes up)."""
+    i = 1
+    while True:
+        if value == 1:
+            return i
+        if value == 3:
+            return i * 4
+        value >>= 1
+        i *= 2
+
+
+def _log2(value):
+    """computeLog: log2 of a power of two."""
+    return int(value).bit_length() - 1
+
+
+def closest_fit(gl, width, height):
+    """closestFit: both sides at their nearest power of two, halved together while level
+    1 of them is larger than a proxy texture accepts (Mesa: GL_MAX_TEXTURE_SIZE >> 1)."""
+    limit = int(gl.glGetIntegerv(gl.GL_MAX_TEXTURE_SIZE)) >> 1
+    w, h = nearest_power(width), nearest_power(height)
+    while True:
+        w1, h1 = (w >> 1 if w > 1 else w), (h >> 1 if h > 1 else h)
+        if w1 <= limit and h1 <= limit:
+            return w, h
+        if w == 1 and h == 1:
+            return w, h
+        w, h = w1, h1
+
+
+def _check_args(format, type):
+    """checkMipmapArgs."""
+    if format not in _LEGAL_FORMATS or type not in _LEGAL_TYPES or format == C.GL_STENCIL_INDEX:
+        return GLU_INVALID_ENUM
+    return 0
+
+
+# --------------------------------------------------------------------------- filters
+@njit(cache=True, error_model="numpy")
+def halve(src, comps, integer):
+    """halveImage_* / halve1Dimage_* on (h, w * comps) elements as float64 holding the
+    type's values: 2x2 boxes (+2, integer divide by 4, or a float32 sum / 4), or pairs
+    ((a + b) / 2) along the one side longer than 1."""
+    h, wc = src.shape
+    w = wc // comps
+    if w == 1 or h == 1:
+        n = max(w, h) // 2
+        out = np.empty((1 if h == 1 else n, comps if h != 1 else n * comps))
+        for i in range(n):
+            for k in range(comps):
+                if h == 1:
+                    a, b = src[0, 2 * i * comps + k], src[0, (2 * i + 1) * comps + k]
+                else:
+                    a, b = src[2 * i, k], src[2 * i + 1, k]
+                if integer:
+                    v = float((int(a) + int(b)) // 2)
+                else:
+                    v = float(np.float32(np.float32(a) + np.float32(b)) / np.float32(2.0))
+                if h == 1:
+                    out[0, i * comps + k] = v
+                else:
+                    out[i, k] = v
+        return out
+    nw, nh = w // 2, h // 2
+    out = np.empty((nh, nw * comps))
+    for i in range(nh):
+        for j in range(nw):
+            for k in range(comps):
+                a = src[2 * i, 2 * j * comps + k]
+                b = src[2 * i, (2 * j + 1) * comps + k]
+                c = src[2 * i + 1, 2 * j * comps + k]
+                d = src[2 * i + 1, (2 * j + 1) * comps + k]
+                if integer:
+                    out[i, j * comps + k] = float((int(a) + int(b) + int(c) + int(d) + 2) // 4)
+                else:
+                    s = np.float32(np.float32(np.float32(np.float32(a) + np.float32(b)) + np.float32(c))
+                                   + np.float32(d))
+                    out[i, j * comps + k] = float(np.float32(s / np.float32(4.0)))
+    return out
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _box_line(src, totals, comps, fixed, lo, hi, p_lo, p_mid, p_hi, along_x):
+    """Add one row (``along_x``) or column of a box to ``totals``: its first element
+    weighted ``p_lo``, the inner ones ``p_mid``, the last ``p_hi``, in that order."""
+    for n in range(lo, hi + 1):
+        p = p_lo if n == lo else (p_hi if n == hi else p_mid)
+        for k in range(comps):
+            v = src[fixed, n * comps + k] if along_x else src[n, fixed * comps + k]
+            totals[k] += np.float32(np.float32(v) * p)
+
+
+@njit(cache=True, error_model="numpy")
+def scale_box(src, comps, wout, hout, integer):
+    """scale_internal_ubyte / _ushort / _float: the area-weighted box filter of libGLU in
+    float32, each output the sum of its covered input elements times their coverage in
+    libGLU's order (first row, last row, first and last columns, the body), divided by
+    the box area; truncated for the integer types."""
+    hin, wc = src.shape
+    win = wc // comps
+    one = np.float32(1.0)
+    convy = np.float32(np.float32(hin) / np.float32(hout))
+    convx = np.float32(np.float32(win) / np.float32(wout))
+    convy_int = np.int64(np.floor(convy))
+    convy_float = np.float32(convy - np.float32(convy_int))
+    convx_int = np.int64(np.floor(convx))
+    convx_float = np.float32(convx - np.float32(convx_int))
+    area = np.float32(convx * convy)
+    out = np.empty((hout, wout * comps))
+    totals = np.zeros(4, np.float32)
+    lowy_int, lowy_float = 0, np.float32(0.0)
+    highy_int, highy_float = convy_int, convy_float
+    for i in range(hout):
+        if highy_int >= hin:
+            highy_int = hin - 1
+        lowx_int, lowx_float = 0, np.float32(0.0)
+        highx_int, highx_float = convx_int, convx_float
+        for j in range(wout):
+            totals[:] = 0
+            left_x = np.float32(one - lowx_float)
+            if highy_int > lowy_int and highx_int > lowx_int:
+                y_percent = np.float32(one - lowy_float)
+                _box_line(src, totals, comps, lowy_int, lowx_int, highx_int, np.float32(y_percent * left_x),
+                          y_percent, np.float32(y_percent * highx_float), True)
+                _box_line(src, totals, comps, highy_int, lowx_int, highx_int,
+                          np.float32(highy_float * left_x), highy_float, np.float32(highy_float * highx_float), True)
+                for m in range(lowy_int + 1, highy_int):
+                    for k in range(comps):
+                        left = np.float32(np.float32(src[m, lowx_int * comps + k]) * left_x)
+                        right = np.float32(np.float32(src[m, highx_int * comps + k]) * highx_float)
+                        totals[k] += np.float32(left + right)
+            elif highy_int > lowy_int:
+                x_percent = np.float32(highx_float - lowx_float)
+                _box_line(src, totals, comps, lowx_int, lowy_int, highy_int,
+                          np.float32(np.float32(one - lowy_float) * x_percent), x_percent,
+                          np.float32(x_percent * highy_float), False)
+            elif highx_int > lowx_int:
+                y_percent = np.float32(highy_float - lowy_float)
+                _box_line(src, totals, comps, lowy_int, lowx_int, highx_int, np.float32(left_x * y_percent),
+                          y_percent, np.float32(y_percent * highx_float), True)
+            else:
+                percent = np.float32(np.float32(highy_float - lowy_float) * np.float32(highx_float - lowx_float))
+                for k in range(comps):
+                    totals[k] += np.float32(np.float32(src[lowy_int, lowx_int * comps + k]) * percent)
+            for m in range(lowy_int + 1, highy_int):
+                for l in range(lowx_int + 1, highx_int):
+                    for k in range(comps):
+                        totals[k] += np.float32(src[m, l * comps + k])
+            for k in range(comps):
+                v = np.float32(totals[k] / area)
+                out[i, j * comps + k] = float(np.int64(v)) if integer else float(v)
+            lowx_int, lowx_float = highx_int, highx_float
+            highx_int += convx_int
+            highx_float = np.float32(highx_float + convx_float)
+            if highx_float > one:
+                highx_float = np.float32(highx_float - one)
+                highx_int += 1
+        lowy_int, lowy_float = highy_int, highy_float
+        highy_int += convy_int
+        highy_float = np.float32(highy_float + convy_float)
+        if highy_float > one:
+            highy_float = np.float32(highy_float - one)
+            highy_int += 1
+    return out
+
+
+# --------------------------------------------------------------------------- the user's image
+_STORE = ("GL_UNPACK_ALIGNMENT", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_ROW_LENGTH",
+          "GL_UNPACK_SWAP_BYTES")
+
+
+def _store_modes(gl):
+    """retrieveStoreModes: the unpack state libGLU reads the image with and restores."""
+    return {p: int(gl.glGetIntegerv(getattr(gl, p))) for p in _STORE}
+
+
+def _read_image(psm, width, height, comps, dtype, data):
+    """The caller's image as (height, width * comps) elements (float64 holding the
+    type's values), read as libGLU reads it: rows of GL_UNPACK_ROW_LENGTH groups padded
+    to GL_UNPACK_ALIGNMENT, after the skipped rows and pixels, bytes swapped on request."""
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        raw = np.frombuffer(data, np.uint8)
+    else:
+        arr = np.asarray(data)
+        raw = np.ascontiguousarray(arr if arr.dtype == dtype else arr.astype(dtype)).reshape(-1).view(np.uint8)
+    item = np.dtype(dtype).itemsize
+    group = item * comps
+    rowsize = (psm["GL_UNPACK_ROW_LENGTH"] or width) * group
+    align = psm["GL_UNPACK_ALIGNMENT"]
+    if rowsize % align:
+        rowsize += align - rowsize % align
+    start = psm["GL_UNPACK_SKIP_ROWS"] * rowsize + psm["GL_UNPACK_SKIP_PIXELS"] * group
+    rows = np.empty((height, width * group), np.uint8)
+    for r in range(height):
+        rows[r] = raw[start + r * rowsize:start + r * rowsize + width * group]
+    swap = psm["GL_UNPACK_SWAP_BYTES"] and item > 1
+    return rows.view(np.dtype(dtype).newbyteorder("S" if swap else "=")).astype(np.float64)
+
+
+def _build_levels(gl, target, internal, width, height, wpot, hpot, format, type, user_level,
+                  base_level, max_level, data):
+    """gluBuild2DMipmapLevelsCore: level ``user_level`` is the image (rescaled to wpot x
+    hpot unless it has that size), each next one the halved one before, down to 1x1;
+    the levels in [base_level, max_level] are loaded."""
+    dtype = _DTYPES.get(type)
+    if dtype is None:
+        raise NotImplementedError(f"gluBuild2DMipmaps: type 0x{type:x} (only GL_UNSIGNED_BYTE, "
+                                  "GL_UNSIGNED_SHORT and GL_FLOAT are implemented)")
+    comps = _COMPONENTS.get(format, 1)
+    integer = type != C.GL_FLOAT
+    levels = max(_log2(wpot), _log2(hpot)) + user_level
+    psm = _store_modes(gl)
+    image = _read_image(psm, width, height, comps, dtype, data)
+    for p in _STORE:
+        gl.glPixelStorei(getattr(gl, p), 1 if p == "GL_UNPACK_ALIGNMENT" else 0)
+    try:
+        w, h = width, height
+        if (w, h) != (wpot, hpot):
+            if w == 2 * wpot and h == 2 * hpot:     # scale_internal_*: a plain halving
+                image = halve(image, comps, integer)
+            else:
+                image = scale_box(image, comps, wpot, hpot, integer)
+            w, h = wpot, hpot
+        for level in range(user_level, levels + 1):
+            if level > user_level:
+                image = halve(image, comps, integer)
+                w, h = max(w // 2, 1), max(h // 2, 1)
+            if base_level <= level <= max_level:
+                gl.glTexImage2D(target, level, internal, w, h, 0, format, type,
+                                np.ascontiguousarray(image.astype(dtype)).tobytes())
+    finally:
+        for p, v in psm.items():
+            gl.glPixelStorei(getattr(gl, p), v)
+    return 0
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data, gl=None):
+    """Levels 0 .. log2(longer side) of ``data`` rescaled to libGLU's power of two."""
+    gl = _gl(gl)
+    rc = _check_args(format, type)
+    if rc:
+        return rc
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    wpot, hpot = closest_fit(gl, int(width), int(height))
+    levels = max(_log2(wpot), _log2(hpot))
+    return _build_levels(gl, target, internalFormat, int(width), int(height), wpot, hpot, format, type,
+                         0, 0, levels, data)
+
+
+def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, userLevel, baseLevel,
+                           maxLevel, data, gl=None):
+    """Levels ``userLevel`` .. of an image taken as it is (no rescaling), loading only
+    ``baseLevel`` .. ``maxLevel`` (isLegalLevels checks them)."""
+    gl = _gl(gl)
+    rc = _check_args(format, type)
+    if rc:
+        return rc
+    if width < 1 or height < 1:
+        return GLU_INVALID_VALUE
+    levels = max(_compute_log(width), _compute_log(height)) + userLevel
+    if baseLevel < 0 or baseLevel < userLevel or maxLevel < baseLevel or levels < maxLevel:
+        return GLU_INVALID_VALUE
+    return _build_levels(gl, target, internalFormat, int(width), int(height), int(width), int(height),
+                         format, type, userLevel, baseLevel, maxLevel, data)
+
+
+def _compute_log(value):
+    """computeLog: log2 of a power of two, -1 for any other size."""
+    value = int(value)
+    return _log2(value) if value > 0 and value & (value - 1) == 0 else -1
