@@ -193,13 +193,15 @@ class TextureStage:
 
 def lod_flags(obj, tf):
     """The sampler's LOD state (st_atom_sampler.c st_convert_sampler: min_lod at least 0,
-    min and max swapped when max < min, the bias clamped to [-16, 16] and rounded down to
-    1/256; lp_bld_sample.c lp_sampler_static_sampler_state: which adjustments the shader
+    min and max swapped when max < min, the bias clamped to [-16, 16] and rounded to
+    1/256 (roundf: found on libosmesa6, where floorf was 1 LSB off); lp_bld_sample.c
+    lp_sampler_static_sampler_state: which adjustments the shader
     applies) into tf, the LOD_* flags returned."""
     min_lod, max_lod = max(f32(obj.min_lod), f32(0.0)), f32(obj.max_lod)
     if max_lod < min_lod:
         min_lod, max_lod = max_lod, min_lod
-    bias = f32(np.floor(f32(min(max(f32(obj.lod_bias), -16.0), 16.0)) * f32(256.0)) / f32(256.0))
+    scaled = f32(f32(min(max(f32(obj.lod_bias), -16.0), 16.0)) * f32(256.0))
+    bias = f32(np.copysign(np.floor(abs(scaled) + 0.5), scaled) / f32(256.0))     # roundf
     tf[T.TF_MIN_LOD], tf[T.TF_MAX_LOD], tf[T.TF_LOD_BIAS] = min_lod, max_lod, bias
     flags = T.LOD_BIAS if bias != 0 else 0
     if min_lod == max_lod:
@@ -622,7 +624,7 @@ def glGetTexLevelParameteriv(target, level, pname):
     img = state(c).bound().images.get(int(level))
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
-             C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else 1,
+             C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
              C.GL_TEXTURE_BORDER: lambda: 0}
     if pname not in table:
         return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
