@@ -279,12 +279,12 @@ glutMainLoop()
 
 
 def test_missing_function_names_itself(tmp_path):
-    # glAccum: a GL 1.0 function pyfixedgl does not implement (no accumulation buffer)
+    # glPolygonStipple: a GL 1.0 function pyfixedgl does not implement yet
     r = run_in(tmp_path, GLUT_HEAD + """
-assert not bool(glAccum)
-glAccum(GL_ACCUM, 0.5)
+assert not bool(glPolygonStipple)
+glPolygonStipple(bytes(128))
 """)
-    assert r.status == 1 and r.missing == {"glAccum"}
+    assert r.status == 1 and r.missing == {"glPolygonStipple"}
 
 
 def test_pygame_loop(tmp_path):

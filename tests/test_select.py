@@ -248,9 +248,13 @@ ERROR_CASES = {
     + [["=glFeedbackBuffer", 8, 0x1234], ["?err"], ["=glFeedbackBuffer", -1, "GL_2D"], ["?err"]] + STATE
     + [["=glFeedbackBuffer", 8, "GL_3D"], ["=glRenderMode", "GL_FEEDBACK"], ["=glFeedbackBuffer", 4, "GL_2D"],
        ["?err"]] + STATE + [["~glRenderMode", "GL_RENDER"]] + STATE,
+    # (glRenderMode(GL_SELECT) without a select buffer fails but enters select mode on Mesa;
+    # leaving it again makes PyOpenGL read a select buffer it keeps per context pointer,
+    # which a later context may or may not share with an earlier one: the case ends there)
     "render_mode_errors": [["=glRenderMode", 0x1234], ["?err"]] + STATE
-    + [["=glRenderMode", "GL_SELECT"], ["?err"]] + STATE + [["=glRenderMode", "GL_RENDER"], ["?err"]]
-    + [["=glRenderMode", "GL_FEEDBACK"], ["?err"]] + STATE + [["~glRenderMode", "GL_RENDER"], ["?err"]]
+    + [["=glRenderMode", "GL_SELECT"], ["?err"]] + STATE,
+    "render_mode_errors_feedback": [["=glRenderMode", "GL_FEEDBACK"], ["?err"]] + STATE
+    + [["~glRenderMode", "GL_RENDER"], ["?err"]]
     + [["=glSelectBuffer", 8], ["=glRenderMode", "GL_SELECT"], ["~glRenderMode", 0x1234], ["?err"]] + STATE,
     "inside_begin_end": [["=glSelectBuffer", 8], ["=glRenderMode", "GL_SELECT"], ["glInitNames"], ["glPushName", 1]]
     + [["glBegin", "GL_POINTS"]] + [[op, *a] for op, *a in (("glPushName", 2), ("glLoadName", 3), ("glPopName",),
