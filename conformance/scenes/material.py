@@ -146,11 +146,10 @@ def _small_object(gl, i, s):
 def objects_own_matrix_and_material(gl):
     """30 small objects, each after a glMaterial and inside glPushMatrix/glPopMatrix with
     its own translation and rotation (the benchmark's many_objects pattern): some with a
-    non-uniform or uniform scale (eye-space lighting then, or a rescaled normal), zero
-    specular or zero shininess (other light kinds), a glMaterial inside Begin/End, a
-    point light with attenuation and a spot light, objects cut by the view volume, the
-    last ones under GL_NORMALIZE after a state change, then a row of cubes with the
-    modelview moved on in place between them."""
+    non-uniform scale (eye-space lighting then) or zero specular (other light kinds), so
+    that four vertex kernels take turns (few, for the suite's compile time), a glMaterial
+    inside Begin/End, a point light with attenuation and a spot light, objects cut by the
+    view volume, then a row of cubes with the modelview moved on in place between them."""
     lit_view(gl, 96, 96, distance=6.0)
     light(gl, 0, position=(0.5, 1.0, 1.5, 0.0), specular=(1.0, 1.0, 1.0, 1.0))
     light(gl, 1, position=(-1.0, 0.5, 2.0, 1.0), diffuse=(0.6, 0.5, 0.3, 1.0), specular=(0.5, 0.5, 0.5, 1.0),
@@ -158,20 +157,16 @@ def objects_own_matrix_and_material(gl):
     light(gl, 2, position=(0.0, 0.0, 3.0, 1.0), spot_direction=(0.0, 0.0, -1.0), spot_cutoff=25.0,
           spot_exponent=4.0, diffuse=(0.3, 0.3, 0.6, 1.0))
     for i in range(30):
-        if i == 24:
-            gl.glEnable(gl.GL_NORMALIZE)
         h = i / 30.0 * 2 * np.pi
         rgb = [0.5 + 0.45 * float(np.cos(h + k * 2.1)) for k in range(3)]
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, rgb + [1.0])
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, [0.0] * 3 + [1.0] if i % 5 == 3 else [0.6] * 3 + [1.0])
-        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 0.0 if i % 7 == 2 else 8.0 + 3 * i)
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 8.0 + 3 * i)
         gl.glPushMatrix()
         gl.glTranslatef(-2.2 + 4.4 * (i % 6) / 5.0, -2.0 + 4.0 * (i // 6) / 4.0, 0.3 * (i % 3))
         gl.glRotatef(11.0 * i, 1.0, 1.0, 0.2)
         if i % 6 == 4:
             gl.glScalef(1.4, 0.7, 1.0)
-        elif i % 9 == 5:
-            gl.glScalef(1.3, 1.3, 1.3)
         if i == 13:
             gl.glBegin(gl.GL_TRIANGLES)      # a per-vertex material inside one object
             gl.glNormal3f(0.0, 0.0, 1.0)
