@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from test_gl_errors import GL_INVALID_VALUE, GL_NO_ERROR, run_on_mesa, run_on_ours
+from test_texture import _errors, _program as texture_program, assert_same_records
 
 
 def _img(w, h, seed):
@@ -43,10 +44,7 @@ CASES = [
 
 
 def _program(setup, groups):
-    ops = list(setup) + [["?err"]] + LEVEL_QUERIES + PARAM_QUERIES
-    for g in groups:
-        ops += g + [["?err"]] + LEVEL_QUERIES + PARAM_QUERIES
-    return {"size": [8, 8], "ops": ops}
+    return texture_program(setup, groups, LEVEL_QUERIES + PARAM_QUERIES)
 
 
 def _drawn(min_filter, params):
@@ -85,21 +83,10 @@ def both():
     return run_on_mesa(cases), run_on_ours(cases)
 
 
-def _errors(records):
-    return [r["err"] for r in records if "err" in r]
-
-
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
 def test_errors_and_state_match_mesa(both, name):
     k = [c[0] for c in CASES].index(name)
-    mesa, ours = both
-    assert [hex(e) for e in _errors(ours[k])] == [hex(e) for e in _errors(mesa[k])], name
-    assert not [r for r in ours[k] if "exc" in r]
-    m = [r for r in mesa[k] if "err" not in r and "ok" not in r]
-    o = [r for r in ours[k] if "err" not in r and "ok" not in r]
-    assert len(m) == len(o)
-    for i, (a, b) in enumerate(zip(m, o)):
-        assert a["value"] == b["value"] and a["shape"] == b["shape"], (name, i, a, b)
+    assert_same_records(both[0][k], both[1][k], name)
 
 
 def test_cases_make_errors(both):

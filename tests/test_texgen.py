@@ -15,6 +15,7 @@ import math
 import pytest
 
 from test_gl_errors import run_on_mesa, run_on_ours
+from test_texture import _errors, _program as texture_program, assert_same_records
 
 COORDS = ("GL_S", "GL_T", "GL_R", "GL_Q")
 QUERIES = [[g, c, p] for c in COORDS for g, p in (
@@ -79,10 +80,7 @@ CASES = [
 
 
 def _program(setup, groups):
-    ops = list(setup) + [["?err"]] + QUERIES
-    for g in groups:
-        ops += g + [["?err"]] + QUERIES
-    return {"size": [8, 8], "ops": ops}
+    return texture_program(setup, groups, QUERIES)
 
 
 # ----------------------------------------------------------------------------- feedback
@@ -161,22 +159,12 @@ def both():
     return run_on_mesa(cases), run_on_ours(cases)
 
 
-def _errors(records):
-    return [r["err"] for r in records if "err" in r]
-
-
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
 def test_errors_and_state_match_mesa(both, name):
     """Error codes per call group and every texgen query after each group are Mesa's."""
     k = [c[0] for c in CASES].index(name)
-    mesa, ours = both
-    assert [hex(e) for e in _errors(ours[k])] == [hex(e) for e in _errors(mesa[k])], name
-    assert not [r for r in ours[k] if "exc" in r]
-    m = [r for r in mesa[k] if "err" not in r and "ok" not in r]
-    o = [r for r in ours[k] if "err" not in r and "ok" not in r]
-    assert len(m) == len(o)
-    for i, (a, b) in enumerate(zip(m, o)):       # (glIsEnabled: PyOpenGL's int, our bool)
-        assert a["value"] == b["value"] and a["shape"] == b["shape"] and a["dtype"] == b["dtype"], (name, i, a, b)
+    # (dtype too: glIsEnabled is PyOpenGL's int, our bool)
+    assert_same_records(both[0][k], both[1][k], name, ("value", "shape", "dtype"))
 
 
 def test_cases_make_errors(both):

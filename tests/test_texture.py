@@ -103,20 +103,26 @@ def _errors(records):
     return [r["err"] for r in records if "err" in r]
 
 
+def assert_same_records(mesa, ours, name, fields=("value", "shape")):
+    """One call program's records: the same GL errors, no exception in pyfixedgl, and every
+    query result equal to Mesa's in ``fields`` (shared by the texture, mipmap and texgen
+    tests)."""
+    assert [hex(e) for e in _errors(ours)] == [hex(e) for e in _errors(mesa)], name
+    exc = [r for r in ours if "exc" in r]
+    assert not exc, exc
+    m = [r for r in mesa if "err" not in r and "ok" not in r]
+    o = [r for r in ours if "err" not in r and "ok" not in r]
+    assert len(m) == len(o)
+    for i, (a, b) in enumerate(zip(m, o)):
+        assert all(a[f] == b[f] for f in fields), (name, i, a, b)
+
+
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
 def test_errors_and_state_match_mesa(both, name):
     """Error codes per call group, and every query after each group (a failed call leaves
     the state as it was, as on Mesa), are Mesa's."""
     k = [c[0] for c in CASES].index(name)
-    mesa, ours = both
-    assert [hex(e) for e in _errors(ours[k])] == [hex(e) for e in _errors(mesa[k])], name
-    exc = [r for r in ours[k] if "exc" in r]
-    assert not exc, exc
-    m = [r for r in mesa[k] if "err" not in r and "ok" not in r]
-    o = [r for r in ours[k] if "err" not in r and "ok" not in r]
-    for i, (a, b) in enumerate(zip(m, o)):
-        assert a["value"] == b["value"] and a["shape"] == b["shape"], (name, i, a, b)
-    assert len(m) == len(o)
+    assert_same_records(both[0][k], both[1][k], name)
 
 
 def test_cases_make_errors(both):
