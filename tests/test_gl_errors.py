@@ -222,6 +222,8 @@ class _MesaGL:
         f = getattr(self._GL, name)
         if name == "glReadPixels":
             return self._read_pixels(f)
+        if name == "glRenderMode":
+            return self._render_mode(f)
         if name not in self._RAW:
             return f
         ctype, raw = self._RAW[name], getattr(self._raw, name)
@@ -234,6 +236,21 @@ class _MesaGL:
                 raw(pname, buf)
                 return None
         return get
+
+    @staticmethod
+    def _render_mode(f):
+        def render_mode(mode):
+            try:
+                return f(mode)
+            except AttributeError as exc:
+                # Leaving GL_FEEDBACK/GL_SELECT when PyOpenGL recorded no buffer for this
+                # context (the glFeedbackBuffer call was refused), PyOpenGL 3.1 falls back to
+                # its glGetPointerv, which calls ctypes.voidp (no such name) after the GL call
+                # was made. Nothing was written: the records of a zero count.
+                if "voidp" not in str(exc):
+                    raise
+                return []
+        return render_mode
 
     def _read_pixels(self, f):
         def read(x, y, w, h, fmt, typ):
@@ -252,7 +269,7 @@ def _mesa_main():
     try:
         import OpenGL
         OpenGL.ERROR_CHECKING = False
-        from OpenGL import GL, arrays, osmesa
+        from OpenGL import GL, arrays, contextdata, osmesa
         from OpenGL.raw.GL.VERSION import GL_1_0 as raw
         from conformance.mesa import _make_current
         cases = json.loads(Path(sys.argv[1]).read_text())
@@ -260,6 +277,9 @@ def _mesa_main():
         @contextlib.contextmanager
         def new_context(w, h, accum_bits=0):
             ctx, _buf = _make_current(osmesa, arrays, GL, w, h, accum_bits)
+            # PyOpenGL keeps buffers per context *pointer*: a new context at a freed one's
+            # address would see its select/feedback buffers (results then depend on malloc).
+            contextdata.cleanupContext()
             try:
                 yield ctx
             finally:
