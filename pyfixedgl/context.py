@@ -264,7 +264,7 @@ class Context:
         if len(b.segments) >= MAX_SEGMENTS:
             self.flush_vertices()
             return
-        b.segments.append((n, self.modelview.copy()))
+        b.segments.append((n, self.modelview.snapshot()))
         self.flush_current()
         self.vertex_format = set()
 

@@ -405,7 +405,7 @@ def test_robust_inputs_against_mesa(robust, name):
 # =======================================================================================
 # Buffered draws of many objects (Context.close_segment): one vertex-stage run, same pixels
 # =======================================================================================
-@pytest.mark.parametrize("name, runs", [("objects_own_matrix_and_material", 13),
+@pytest.mark.parametrize("name, runs", [("objects_own_matrix_and_material", 18),
                                         ("objects_own_matrix_unlit_colors", 3)])
 def test_objects_under_their_own_matrices_shade_in_one_run(name, runs, monkeypatch):
     """Objects drawn each after a glMaterial / inside glPushMatrix..glPopMatrix stay

@@ -149,8 +149,11 @@ def objects_own_matrix_and_material(gl):
     non-uniform scale (eye-space lighting then) or zero specular (other light kinds), so
     that four vertex kernels take turns (few, for the suite's compile time), a glMaterial
     inside Begin/End, a point light with attenuation and a spot light, objects cut by the
-    view volume, then a row of cubes with the modelview moved on in place between them."""
+    view volume, then, under the directional light alone (object-space lighting while the
+    modelview is length preserving), a row of cubes with the modelview moved on in place
+    between them and a non-uniform scale from the third on (eye space from there)."""
     lit_view(gl, 96, 96, distance=6.0)
+    gl.glEnable(gl.GL_RESCALE_NORMAL)     # (it scales the normals of the scaled objects only)
     light(gl, 0, position=(0.5, 1.0, 1.5, 0.0), specular=(1.0, 1.0, 1.0, 1.0))
     light(gl, 1, position=(-1.0, 0.5, 2.0, 1.0), diffuse=(0.6, 0.5, 0.3, 1.0), specular=(0.5, 0.5, 0.5, 1.0),
           linear_attenuation=0.3)
@@ -178,8 +181,12 @@ def objects_own_matrix_and_material(gl):
             _small_object(gl, i, 0.42 if i % 6 in (0, 5) else 0.3)
         gl.glPopMatrix()
     # lecture style: the modelview moved on in place between objects, no push/pop
+    gl.glDisable(gl.GL_LIGHT1)
+    gl.glDisable(gl.GL_LIGHT2)
     gl.glTranslatef(-1.9, 2.35, 0.5)
     for i in range(4):
+        if i == 2:
+            gl.glScalef(1.0, 1.5, 0.6)
         _small_object(gl, 4 * i, 0.2)
         gl.glTranslatef(0.9, 0.0, 0.0)
         gl.glRotatef(30.0, 0.0, 1.0, 0.0)

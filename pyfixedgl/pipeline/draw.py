@@ -14,7 +14,7 @@ from numba import njit
 from .. import constants as C
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
-from .vertex import EXACT, KEY_TEXGEN, MODES, transform_kernel
+from .vertex import CM_SPECULAR, EXACT, KEY_TEXGEN, LIGHT_PARAMS, MODES, segment_records, transform_kernel
 
 # batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves.  The work of a vertex is
@@ -24,6 +24,7 @@ PARALLEL_MIN_WORK = 20000
 
 _NO_GEN_PLANES = np.zeros((8, 4), np.float32)
 _NO_TEX = np.zeros((1, 4), np.float32)
+_NO_PARAMS = np.zeros((0, LIGHT_PARAMS), np.float32)
 
 POINT_MODES = (C.GL_POINTS,)
 LINE_MODES = (C.GL_LINES, C.GL_LINE_STRIP, C.GL_LINE_LOOP)
@@ -164,7 +165,50 @@ def _segment_groups(ctx, setup, mode, mats, mat_index, segments):
     [(key, kernel, first, end, seg_start, (lights, mvp, mv, invt, nscale))].  A
     segment's key and light records come from its modelview and from the materials its
     own vertices use (whether it has per-vertex materials, which lights have a specular
-    term), as its own draw's would."""
+    term), as its own draw's would; all segments' are computed in one Numba call
+    (vertex.segment_records), a segment with several materials on its own."""
+    if mode == EXACT:
+        return _segment_groups_one_by_one(ctx, setup, mode, mats, mat_index, segments)
+    normals, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail = setup
+    count = len(segments)
+    bounds = np.array([first for first, _, _ in segments] + [segments[-1][1]], np.int64)
+    mvs = np.stack([m.m for _, _, m in segments])
+    mv_types = np.array([-1 if m._type is None else m._type for _, _, m in segments], np.int64)
+    mv_flags = np.array([m.flags for _, _, m in segments], np.int64)
+    mv_dirty = np.array([m._dirty_flags for _, _, m in segments], np.bool_)
+    seg_mat = np.zeros(count, np.int64) if len(mats) == 1 else segment_material(mat_index, bounds)
+    n_lights = 0 if params is None else len(params)
+    lights = np.zeros((count, max(n_lights, 1), 32), np.float32)
+    invt = np.empty((count, 16), np.float32)
+    mvp = np.empty((count, 16), np.float32)
+    nscale = np.empty(count, np.float32)
+    code = np.empty(count, np.int64)
+    proj = ctx.projection
+    proj.type                   # (its flags are exact only after analysis)
+    segment_records(mvs, mv_types, mv_flags, mv_dirty, proj.m, proj.flags,
+                    _NO_PARAMS if params is None else params, -1 if need_eye is None else int(need_eye),
+                    bool(normals), normal, mats, seg_mat, two_side, bool(cm_mask & CM_SPECULAR),
+                    lights, invt, nscale, mvp, code)
+    for k in np.flatnonzero(seg_mat < 0):      # a glMaterial inside this segment's Begin/End
+        first, end, modelview = segments[k]
+        seg_mats = mats[np.unique(mat_index[first:end])]
+        key, lights[k], invt[k], nscale[k], mvp[k], _ = _modelview_records(ctx, setup, mode, seg_mats, modelview)
+        need, normal_mode, kinds = key[1], key[2], key[6]
+        code[k] = sum(kd << (3 + 5 * i) for i, kd in enumerate(kinds)) | (normal_mode << 1) | int(need)
+    groups = []
+    runs = np.flatnonzero(code[1:] != code[:-1]) + 1
+    for s0, s1 in zip([0, *runs.tolist()], [*runs.tolist(), count]):
+        c = int(code[s0])
+        kinds = tuple((c >> (3 + 5 * i)) & 31 for i in range(n_lights))
+        key = key_head + (bool(c & 1), (c >> 1) & 3) + key_mid + (kinds,) + key_tail + (mode,)
+        groups.append((key, transform_kernel(key), int(bounds[s0]), int(bounds[s1]), bounds[s0:s1 + 1],
+                       (lights[s0:s1], mvp[s0:s1], mvs[s0:s1], invt[s0:s1], nscale[s0:s1])))
+    return groups
+
+
+def _segment_groups_one_by_one(ctx, setup, mode, mats, mat_index, segments):
+    """_segment_groups with each segment's records from Context.vertex_setup (the exact
+    mode's float64 records)."""
     groups = []
     run = []
 

@@ -38,6 +38,7 @@ import numpy as np
 from numba import njit
 
 from .arith import F, ONE, ZERO, dp3, rsq, lp_pow, fma
+from ..matrix import FLAGS_3D, FLAGS_GEOMETRY, FLAGS_LENGTH_PRESERVING, analyse, identity16, invert, matmul4, matmul34
 
 # texgen modes per coordinate (ffvertex_prog.c TXG_*; api/texgen.py makes the key)
 TXG_NONE, TXG_OBJ_LINEAR, TXG_EYE_LINEAR, TXG_SPHERE_MAP, TXG_REFLECTION_MAP, TXG_NORMAL_MAP = range(6)
@@ -140,6 +141,64 @@ def light_records(params, need_eye, mv, mv_inv, mats, two_side, per_vertex_mater
         if shin_nonzero:
             kind |= SHININESS
         kinds[i] = kind
+
+
+
+@njit(cache=True, error_model="numpy")
+def segment_records(mvs, mv_types, mv_flags, mv_dirty, proj, proj_flags, params, need_eye_rule, normals,
+                    normal, mats, seg_mat, two_side, cm_specular, lights, invt, nscale, mvp, code):
+    """The modelview- and material-dependent setup of every draw segment in one call
+    (pipeline/draw.py: the draws of several objects buffered together), as
+    Context.vertex_setup and Context.mvp compute it for one draw: segment s has the
+    modelview ``mvs[s]`` (its type, or -1 when not yet analysed, its flags and whether
+    they are dirty: matrix.analyse) and the material ``mats[seg_mat[s]]`` (a segment
+    with several materials, seg_mat -1, is left to the caller).
+
+    ``need_eye_rule``: 1 or 0 when the light state decides eye-space lighting, -1 when the
+    modelview does (a modelview that is not length preserving needs it: _NeedEyeCoords);
+    ``normals``: the normal matrix is needed (lighting, or texgen reading normals);
+    ``normal``: 1 GL_NORMALIZE, 2 GL_RESCALE_NORMAL.  Out, per segment: the light
+    records and kinds (light_records), the normal matrix (the modelview's inverse, whose
+    rows of the transpose are its columns), the normal scale, P*MV (matmul34 when both
+    are 3D, as _math_matrix_mul_matrix) and ``code``: need_eye | normal mode << 1 | the
+    lights' kind bits, 5 a light from bit 3 (what the kernel key takes from the segment)."""
+    n_lights = params.shape[0]
+    kinds = np.zeros(max(n_lights, 1), np.int64)
+    for s in range(mvs.shape[0]):
+        m = mvs[s]
+        mtype, flags = mv_types[s], mv_flags[s]
+        if mtype < 0:
+            mtype, flags = analyse(m, flags, mv_dirty[s])
+        length_preserving = (FLAGS_GEOMETRY & ~FLAGS_LENGTH_PRESERVING & flags) == 0
+        need_eye = need_eye_rule == 1 or (need_eye_rule < 0 and not length_preserving)
+        if normals:
+            _ok, inv = invert(m, mtype, flags)
+        else:
+            inv = identity16()
+        invt[s, :] = inv
+        if (FLAGS_GEOMETRY & ~FLAGS_3D & (proj_flags | flags)) == 0:
+            mvp[s, :] = matmul34(proj, m)
+        else:
+            mvp[s, :] = matmul4(proj, m)
+        c = 0
+        if n_lights > 0 and seg_mat[s] >= 0:
+            light_records(params, need_eye, m, inv, mats[seg_mat[s]:seg_mat[s] + 1], two_side, False,
+                          cm_specular, lights[s], kinds)
+            for i in range(n_lights):
+                c |= kinds[i] << (3 + 5 * i)
+        normal_mode = 0
+        scale = ONE
+        if normal == 1:
+            normal_mode = 1
+        elif normal == 2 and need_eye and not length_preserving:
+            # GL_RESCALE_NORMAL acts on eye-space normals only (Context.vertex_setup)
+            f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10]
+            if f < F(1e-12):
+                f = ONE
+            scale = ONE / np.sqrt(f)
+            normal_mode = 0 if scale == ONE else 2
+        nscale[s] = scale
+        code[s] = c | (normal_mode << 1) | (1 if need_eye else 0)
 
 
 # Helpers take the key's constants as arguments (the kernel passes its closure constants,
