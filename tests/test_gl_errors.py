@@ -447,6 +447,7 @@ ERROR_CASES = [
     ("hint_bad", [], [[["glHint", "GL_PERSPECTIVE_CORRECTION_HINT", 0x1234]], [["glHint", 0x1234, "GL_NICEST"]]]),
     ("pixel_store_bad_alignment", [], [[["glPixelStorei", "GL_PACK_ALIGNMENT", 3]]]),
     ("read_pixels_negative_size", [], [[["glReadPixels", 0, 0, -1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE"]]]),
+    ("read_depth_double", [], [[["glReadPixels", 0, 0, 2, 1, "GL_DEPTH_COMPONENT", "GL_DOUBLE"]]]),
     ("rotate_zero_axis", [], [[["glRotatef", 30.0, 0.0, 0.0, 0.0]]]),
     ("copy_pixels_bad", [], [[["glCopyPixels", 0, 0, -1, 2, "GL_COLOR"]], [["glCopyPixels", 0, 0, 2, 2, 0x1234]],
                              [["glCopyPixels", 0, 0, 2, 2, "GL_STENCIL"]],
@@ -538,8 +539,15 @@ RETURN_QUERIES = [
     ["=glReadPixels", 0, 0, 3, 2, "GL_RGB", "GL_FLOAT"],
     ["=glReadPixels", 1, 1, 1, 1, "GL_RGBA", "GL_FLOAT"],
     ["=glGetIntegerv", "GL_PACK_ALIGNMENT"],
-]
-_CLEARED = [["glClearColor", 0.2, 0.4, 0.6, 0.8], ["glClear", "GL_COLOR_BUFFER_BIT"]]
+] + [["=glReadPixels", 1, 0, 3, 2, "GL_DEPTH_COMPONENT", t]
+     for t in ("GL_FLOAT", "GL_UNSIGNED_INT", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_BYTE", "GL_INT", "GL_SHORT",
+               "GL_BYTE")]
+# (a depth clear of 0.3, then a rectangle nearer in one corner: the depth read's shape and
+# values as PyOpenGL hands them back)
+_CLEARED = [["glClearColor", 0.2, 0.4, 0.6, 0.8], ["glClearDepth", 0.3], ["glEnable", "GL_DEPTH_TEST"],
+            ["glClear", "GL_COLOR_BUFFER_BIT"], ["glClear", "GL_DEPTH_BUFFER_BIT"],
+            ["glBegin", "GL_QUADS"]] + [["glVertex3f", x, y, -0.5] for x, y in ((-1, -1), (0.2, -1), (0.2, 0.1), (-1, 0.1))] \
+    + [["glEnd"]]
 
 
 def _all_cases():

@@ -232,9 +232,34 @@ _STENCIL_READ_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uin
 
 
 def _read_depth(c, x, y, width, height, type, args):
+    """GL_DEPTH_COMPONENT: the Z24 values as PyOpenGL returns them, an array shaped
+    (width, height) over GL's bottom-up rows (bytes for GL_UNSIGNED_BYTE).  Mesa's
+    read_depth_pixels copies Z24 to GL_UNSIGNED_INT directly (z << 8 | z >> 16) and
+    otherwise takes the float depth (z / (2^24 - 1)) through _mesa_pack_depth_span's
+    macros: CLAMPED_FLOAT_TO_USHORT (round half to even), FLOAT_TO_UBYTE / _BYTE /
+    _SHORT / _INT (C truncations; the signed ones (int(f * 255) - 1) / 2)."""
+    if type not in _DEPTH_READ_TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     d = _read_rows(c.fb.depth, x, y, width, height, np.uint32)
-    if type == C.GL_FLOAT:
-        return (d.astype(np.float64) / 16777215.0).astype(np.float32)
     if type == C.GL_UNSIGNED_INT:
-        return (d.astype(np.uint64) << 8 | (d.astype(np.uint64) >> 16)).astype(np.uint32)
-    return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
+        out = (d.astype(np.uint64) << 8 | (d.astype(np.uint64) >> 16)).astype(np.uint32)
+    else:
+        z = (d.astype(np.float64) / 16777215.0).astype(np.float32)
+        if type == C.GL_FLOAT:
+            out = z
+        elif type == C.GL_UNSIGNED_SHORT:
+            out = np.rint(z * np.float32(65535.0)).astype(np.uint16)
+        elif type == C.GL_INT:
+            out = np.trunc(z.astype(np.float64) * 2147483647.0).astype(np.int32)
+        else:
+            scale = np.float32(255.0) if type in (C.GL_UNSIGNED_BYTE, C.GL_BYTE) else np.float32(65535.0)
+            v = np.trunc(z * scale).astype(np.int64)
+            if type == C.GL_UNSIGNED_BYTE:
+                c.pack_alignment = 1        # (PyOpenGL, as for colours)
+                return v.astype(np.uint8).tobytes()
+            out = (np.fix((v - 1) / 2)).astype(_DEPTH_READ_TYPES[type])    # C division truncates
+    return out.reshape(width, height)
+
+
+_DEPTH_READ_TYPES = {C.GL_FLOAT: np.float32, C.GL_UNSIGNED_INT: np.uint32, C.GL_UNSIGNED_SHORT: np.uint16,
+                     C.GL_UNSIGNED_BYTE: np.uint8, C.GL_INT: np.int32, C.GL_SHORT: np.int16, C.GL_BYTE: np.int8}
