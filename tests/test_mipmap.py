@@ -43,6 +43,26 @@ CASES = [
 ]
 
 
+# GL_GENERATE_MIPMAP and glGenerateMipmap: a 12x10 base level (odd sides below it)
+def _base(w=12, h=10, seed=5):
+    return [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGB", w, h, 0, "GL_RGB", "GL_UNSIGNED_BYTE", _img(w, h, seed)]]
+
+
+GEN_SETUP = [["glBindTexture", "GL_TEXTURE_2D", 3], ["glPixelStorei", "GL_UNPACK_ALIGNMENT", 1]]
+CASES += [
+    ("generate_mipmap_parameter", GEN_SETUP, [
+        [["glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1]] + _base(),
+        [["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LEVEL", 2]] + _base(9, 7, 6),   # levels 1, 2 only
+        [["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", 1]] + _base(9, 7, 7)]),  # not the base
+    ("generate_mipmap_call", GEN_SETUP + _base(), [
+        [["glGenerateMipmap", "GL_TEXTURE_2D"]],
+        [["glGenerateMipmap", 0x1234]],
+        [["glBindTexture", "GL_TEXTURE_2D", 4], ["glGenerateMipmap", "GL_TEXTURE_2D"]],    # no base image
+        [["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LEVEL", 0], ["glGenerateMipmap", "GL_TEXTURE_2D"]],
+        [["glBegin", "GL_POINTS"], ["glGenerateMipmap", "GL_TEXTURE_2D"], ["glEnd"]]]),
+]
+
+
 def _program(setup, groups):
     return texture_program(setup, groups, LEVEL_QUERIES + PARAM_QUERIES)
 
@@ -73,6 +93,37 @@ DRAWN = {
     "min_lod_max_lod": _drawn("GL_LINEAR_MIPMAP_LINEAR", [("GL_TEXTURE_MIN_LOD", 1.25), ("GL_TEXTURE_MAX_LOD", 1.75)]),
     "lod_bias": _drawn("GL_NEAREST_MIPMAP_LINEAR", [("GL_TEXTURE_LOD_BIAS", 0.6)]),
 }
+
+
+def _generated(setup):
+    """A 12x10 texture whose levels ``setup`` generates, each level shown on its own quad
+    (BASE_LEVEL = MAX_LEVEL = k, nearest filters, 2x2 pixels a texel) of a 64x24 window:
+    every texel of every level is compared."""
+    ops = GEN_SETUP + setup + [
+        ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"],
+        ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST_MIPMAP_NEAREST"],
+        ["glEnable", "GL_TEXTURE_2D"], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_REPLACE"],
+        ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, 64, 0, 24, -1, 1],
+        ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"]]
+    x0 = 0
+    for k, (w, h) in enumerate(((12, 10), (6, 5), (3, 2), (1, 1))):
+        ops += [["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_BASE_LEVEL", k],
+                ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAX_LEVEL", k],
+                ["glBegin", "GL_QUADS"], ["glTexCoord2f", 0, 0], ["glVertex2f", x0, 0],
+                ["glTexCoord2f", 1, 0], ["glVertex2f", x0 + 2 * w, 0], ["glTexCoord2f", 1, 1],
+                ["glVertex2f", x0 + 2 * w, 2 * h], ["glTexCoord2f", 0, 1], ["glVertex2f", x0, 2 * h], ["glEnd"]]
+        x0 += 2 * w + 2
+    return {"size": [64, 24], "ops": ops + [["?err"], ["?pixels"]]}
+
+
+DRAWN.update({
+    "generated_by_parameter": _generated([["glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1]] + _base()),
+    # a glTexSubImage2D of the base level regenerates the levels under GL_GENERATE_MIPMAP
+    "regenerated_by_sub_image": _generated(
+        [["glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1]] + _base()
+        + [["glTexSubImage2D", "GL_TEXTURE_2D", 0, 3, 2, 5, 4, "GL_RGB", "GL_UNSIGNED_BYTE", _img(5, 4, 8)]]),
+    "generated_by_call": _generated(_base(12, 10, 9) + [["glGenerateMipmap", "GL_TEXTURE_2D"]]),
+})
 # (the 5th level 1x1 is missing: MAX_LEVEL 6 leaves the texture incomplete, as the
 # default MAX_LEVEL 1000 does not: 8x4 has levels 0 .. 3)
 

@@ -15,8 +15,9 @@ to float, clamped and stored as round-half-even(f * 255) (_mesa_float_to_unorm).
 
 Mipmaps: images of any level, completeness with GL_TEXTURE_BASE_LEVEL / MAX_LEVEL as
 Mesa decides it (``TextureObject.levels``), GL_TEXTURE_MIN_LOD / MAX_LOD / LOD_BIAS;
-the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP is kept
-and queried but generates no levels.
+the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP (a new
+base level image regenerates the levels) and glGenerateMipmap make the levels as Mesa's
+blit does (pipeline/texture.py generate_level).
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): 1D images (a 1D binding keeps its name only) and 3D textures, texture borders
@@ -480,7 +481,9 @@ def _tex_image_2d(target, level, internalformat, width, height, border, format, 
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, glTexImage2D, args)
     texels = _store_texels(image, int(width), int(height), base)
-    state(c).bound().images[int(level)] = TextureImage(texels, internalformat, base)
+    obj = state(c).bound()
+    obj.images[int(level)] = TextureImage(texels, internalformat, base)
+    _check_gen_mipmap(obj, level)
     _changed(c)
 
 
@@ -508,7 +511,52 @@ def _tex_sub_image_2d(target, level, xoffset, yoffset, width, height, format, ty
     texels = img.texels.copy()       # (a stage built before keeps the old image)
     texels[y:y + h, x:x + w] = _store_texels(image, w, h, img.base_format)
     img.texels = texels
+    _check_gen_mipmap(state(c).bound(), level)
     _changed(c)
+
+
+# --------------------------------------------------------------------------- mipmap generation
+def _check_gen_mipmap(obj, level):
+    """teximage.c check_gen_mipmap: with GL_GENERATE_MIPMAP on, a new image for the base
+    level (glTexImage2D, glTexSubImage2D) regenerates the levels below it."""
+    if obj.generate_mipmap and level == obj.base_level and level < obj.max_level:
+        _generate_mipmap(obj)
+
+
+def _generate_mipmap(obj):
+    """st_generate_mipmap: levels base + 1 .. min(MAX_LEVEL, base + log2 of the larger
+    side), each halved (at least 1) from the one above it in the base level's internal
+    format (pipeline/texture.py generate_level); nothing for an empty base image."""
+    base = obj.images.get(obj.base_level)
+    if base is None or base.width == 0 or base.height == 0:
+        return
+    last = min(obj.max_level, obj.base_level + max(base.width, base.height).bit_length() - 1,
+               MAX_TEXTURE_LEVELS - 1)
+    img = base
+    for level in range(obj.base_level + 1, last + 1):
+        texels = T.generate_level(img.texels, max(img.width // 2, 1), max(img.height // 2, 1))
+        img = obj.images[level] = TextureImage(texels, base.internal_format, base.base_format)
+
+
+def glGenerateMipmap(target):
+    """glGenerateMipmap (GL 3.0, EXT_framebuffer_object): the levels below the bound
+    texture's base level, from it (genmipmap.c: GL_INVALID_ENUM for another target,
+    nothing when BASE_LEVEL >= MAX_LEVEL, GL_INVALID_OPERATION without a base image)."""
+    c = ctx()
+    if not _command(c, glGenerateMipmap, (target,)):
+        return
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, glGenerateMipmap, (target,))
+    obj = state(c).bound()
+    if obj.base_level >= obj.max_level:
+        return
+    if obj.images.get(obj.base_level) is None:
+        return gl_error(c, C.GL_INVALID_OPERATION, glGenerateMipmap, (target,))
+    _generate_mipmap(obj)
+    _changed(c)
+
+
+glGenerateMipmapEXT = glGenerateMipmap
 
 
 # --------------------------------------------------------------------------- parameters

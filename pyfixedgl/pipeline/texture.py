@@ -418,3 +418,38 @@ def texenv_mip(texels, tp, tf, s, t, rho2, pair_rho2, r, g, b, a):
                 sample_mip(texels, tp, tf, s, t, 3, l0, l1, w, minified, pm), r, g, b, a)
 
 
+
+
+@njit(cache=True, error_model="numpy")
+def generate_level(src, width, height):
+    """The next mipmap level (``width`` x ``height``) of the RGBA8 texels ``src`` as Mesa
+    generates it for GL_GENERATE_MIPMAP and glGenerateMipmap: st_generate_mipmap ->
+    util_gen_mipmap blits the level above onto this one through a linear,
+    clamp-to-edge sampler, so each texel is llvmpipe's 8-bit bilinear filter
+    (_wrap_linear_int, _lerp8: horizontally, then vertically) at the texel's centre,
+    s = i * (1/width) + (1/width) / 2 in float32 (the blit's interpolated coordinate).
+    A 2x reduction takes the four texels below with weights of one half each; other
+    sizes (an odd side) take the texels the centre falls between.  Checked on
+    libosmesa6: every texel of every level of RGBA/RGB/L/LA/A/I textures 8x8 to 16x16,
+    12x10, 9x7, 13x3 and 5x1 (glGetTexImage)."""
+    h0, w0 = src.shape[0], src.shape[1]
+    out = np.empty((height, width, 4), np.uint8)
+    xs = np.empty((width, 3), np.int64)
+    ys = np.empty((height, 3), np.int64)
+    for axis in range(2):
+        n, n_src, tab = (width, w0, xs) if axis == 0 else (height, h0, ys)
+        d = np.float32(np.float32(1.0) / np.float32(n))
+        half = np.float32(_HALF * d)
+        for i in range(n):
+            s = np.float32(np.float32(d * np.float32(i)) + half)
+            i0, i1, w = _wrap_linear_int(s, n_src, WRAP_CLAMP_TO_EDGE, False)
+            tab[i, 0], tab[i, 1], tab[i, 2] = i0, i1, w
+    for j in range(height):
+        j0, j1, wt = ys[j, 0], ys[j, 1], ys[j, 2]
+        for i in range(width):
+            i0, i1, ws = xs[i, 0], xs[i, 1], xs[i, 2]
+            for ch in range(4):
+                lo = _lerp8(ws, np.int64(src[j0, i0, ch]), np.int64(src[j0, i1, ch]))
+                hi = _lerp8(ws, np.int64(src[j1, i0, ch]), np.int64(src[j1, i1, ch]))
+                out[j, i, ch] = _lerp8(wt, lo, hi)
+    return out
