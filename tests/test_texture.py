@@ -83,6 +83,23 @@ CASES = [
     ("enable_texture_2d", [], [[["glEnable", "GL_TEXTURE_2D"]], [["glDisable", "GL_TEXTURE_2D"]]]),
 ]
 
+# glGetTexImage of each base format in every format and type (values, shapes, and the
+# Python types PyOpenGL returns: test_get_tex_image_types), a missing level, errors
+_GET_TEXEL_IMG = {"np": [7, 200, 31, 255, 128, 0, 64, 1, 250, 90, 13, 77, 0, 255, 129, 127, 33, 66, 99, 132,
+                         180, 5, 254, 17], "dtype": "uint8"}     # 3x2 RGBA
+_GET_FORMATS = ("GL_RGBA", "GL_RGB", "GL_BGRA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_ALPHA", "GL_GREEN")
+_GET_TYPES = ("GL_UNSIGNED_BYTE", "GL_FLOAT", "GL_UNSIGNED_SHORT", "GL_BYTE", "GL_SHORT", "GL_UNSIGNED_INT", "GL_INT")
+CASES.append(("get_tex_image", [["glPixelStorei", "GL_UNPACK_ALIGNMENT", 1]], [
+    [["glBindTexture", "GL_TEXTURE_2D", 20 + k],
+     ["glTexImage2D", "GL_TEXTURE_2D", 0, internal, 3, 2, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", _GET_TEXEL_IMG]]
+    + [["=glGetTexImage", "GL_TEXTURE_2D", 0, f, t] for f in _GET_FORMATS for t in _GET_TYPES]
+    for k, internal in enumerate(("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_INTENSITY",
+                                  "GL_ALPHA"))] + [
+    [["=glGetTexImage", "GL_TEXTURE_2D", 1, "GL_RGBA", "GL_FLOAT"]],          # no such level
+    [["glGetTexImage", "GL_TEXTURE_2D", -1, "GL_RGBA", "GL_UNSIGNED_BYTE"]],
+    [["glGetTexImage", 0x1234, 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]]]))
+# (an unknown format: PyOpenGL raises ValueError before calling GL)
+
 
 def _program(setup, groups, queries=QUERIES):
     """``setup`` then each call group, each followed by glGetError and ``queries``
@@ -123,6 +140,18 @@ def test_errors_and_state_match_mesa(both, name):
     the state as it was, as on Mesa), are Mesa's."""
     k = [c[0] for c in CASES].index(name)
     assert_same_records(both[0][k], both[1][k], name)
+
+
+def test_get_tex_image_types(both):
+    """glGetTexImage returns what PyOpenGL returns on Mesa: bytes or arrays of the type."""
+    k = [c[0] for c in CASES].index("get_tex_image")
+    ops = _program(*CASES[k][1:])["ops"]
+    checked = 0
+    for op, m, o in zip(ops, both[0][k], both[1][k]):
+        if op[0] == "=glGetTexImage":
+            assert (o["type"], o["dtype"]) == (m["type"], m["dtype"]), (op, m, o)
+            checked += 1
+    assert checked > 250
 
 
 def test_cases_make_errors(both):

@@ -683,6 +683,73 @@ glGetTexParameteri = glGetTexParameteriv
 glGetTexParameterf = glGetTexParameterfv
 
 
+# the components of a stored texel glGetTexImage reads, per base format (GL 1.5 table
+# 6.1 / Mesa texgetimage.c: luminance and intensity come back in R, with G = B = 0)
+_GET_COMPONENTS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2, "1"), C.GL_ALPHA: ("0", "0", "0", 3),
+                   C.GL_LUMINANCE: (0, "0", "0", "1"), C.GL_LUMINANCE_ALPHA: (0, "0", "0", 3),
+                   C.GL_INTENSITY: (0, "0", "0", "1")}
+# the requested format's components (luminance is R: no sum, unlike glReadPixels)
+_GET_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 0, 3), C.GL_BGR: (2, 1, 0),
+                C.GL_RED: (0,), C.GL_GREEN: (1,), C.GL_BLUE: (2,), C.GL_ALPHA: (3,), C.GL_LUMINANCE: (0,),
+                C.GL_LUMINANCE_ALPHA: (0, 3)}
+
+
+def glGetTexImage(target, level, format, type, outputType=None):
+    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE (rows bottom
+    first, packed with alignment 1, which PyOpenGL sets), else an array shaped (width,
+    height[, components]) over the same rows; the stored 8-bit values converted as
+    Mesa's pack functions convert unorm8 (texgetimage.c get_tex_rgba)."""
+    c = ctx()
+    args = (target, level, format, type)
+    if not outside_begin_end(c, glGetTexImage, args, changes_state=False):
+        return None
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetTexImage, args)
+    if not _level_ok(level):
+        return gl_error(c, C.GL_INVALID_VALUE, glGetTexImage, args)
+    if format not in _GET_FORMATS or type not in _GET_TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetTexImage, args)
+    c.pack_alignment = 1
+    img = state(c).bound().images.get(int(level))
+    comps = _GET_FORMATS[format]
+    if img is None:
+        return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros((0, 0, len(comps))[:2 if len(comps) == 1 else 3],
+                                                                _GET_TYPES[type])
+    tex = img.texels.astype(np.int64)
+    chans = [tex[..., k] if not isinstance(k, str) else np.full(tex.shape[:2], 255 * int(k), np.int64)
+             for k in _GET_COMPONENTS[img.base_format]]
+    u8 = np.stack([chans[k] for k in comps], axis=-1)             # (height, width, n)
+    if type == C.GL_UNSIGNED_BYTE:
+        return u8.astype(np.uint8).tobytes()
+    out = _convert_unorm8(u8, type, format)
+    shape = (img.width, img.height) + ((len(comps),) if len(comps) > 1 else ())
+    return out.reshape(shape)
+
+
+def _convert_unorm8(u8, type, format):
+    """unorm8 values in another type, as libosmesa6 returns them (texgetimage.c through
+    _mesa_format_convert): float as util_format's unorm8 unpack makes it, v * (1/255) in
+    float32 (not v / 255: 1 ulp apart for some v); the integer types by replicating the
+    bits (v * 257, v * 0x01010101) and halving for the signed ones -- except a luminance
+    format in GL_UNSIGNED_INT, which goes through the float: v/255 * 2^32 in float32."""
+    f = (u8.astype(np.float32) * (np.float32(1.0) / np.float32(255.0))).astype(np.float32)
+    if type == C.GL_FLOAT:
+        return f
+    if type == C.GL_UNSIGNED_INT and format in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA):
+        # (1.0 gives 2^32, which the conversion to 32 bits wraps to 0, as on x86)
+        return (np.rint((f * np.float32(4294967295.0)).astype(np.float64)).astype(np.int64) & 0xFFFFFFFF).astype(np.uint32)
+    wide = u8 * (257 if type in (C.GL_UNSIGNED_SHORT, C.GL_SHORT) else 16843009)
+    if type == C.GL_BYTE:
+        wide = u8
+    if type in (C.GL_BYTE, C.GL_SHORT, C.GL_INT):
+        wide = wide >> 1
+    return wide.astype(_GET_TYPES[type])
+
+
+_GET_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_BYTE: np.int8, C.GL_UNSIGNED_SHORT: np.uint16,
+              C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32, C.GL_FLOAT: np.float32}
+
+
 # --------------------------------------------------------------------------- environment
 def _tex_env(func, target, pname, values):
     c = ctx()
