@@ -15,8 +15,9 @@ to float, clamped and stored as round-half-even(f * 255) (_mesa_float_to_unorm).
 
 Mipmaps: images of any level, completeness with GL_TEXTURE_BASE_LEVEL / MAX_LEVEL as
 Mesa decides it (``TextureObject.levels``), GL_TEXTURE_MIN_LOD / MAX_LOD / LOD_BIAS;
-the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP is kept
-and queried but generates no levels.
+the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP (a new
+base level image regenerates the levels) and glGenerateMipmap make the levels as Mesa's
+blit does (pipeline/texture.py generate_level).
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): 1D images (a 1D binding keeps its name only) and 3D textures, texture borders
@@ -480,7 +481,9 @@ def _tex_image_2d(target, level, internalformat, width, height, border, format, 
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, glTexImage2D, args)
     texels = _store_texels(image, int(width), int(height), base)
-    state(c).bound().images[int(level)] = TextureImage(texels, internalformat, base)
+    obj = state(c).bound()
+    obj.images[int(level)] = TextureImage(texels, internalformat, base)
+    _check_gen_mipmap(obj, level)
     _changed(c)
 
 
@@ -508,7 +511,52 @@ def _tex_sub_image_2d(target, level, xoffset, yoffset, width, height, format, ty
     texels = img.texels.copy()       # (a stage built before keeps the old image)
     texels[y:y + h, x:x + w] = _store_texels(image, w, h, img.base_format)
     img.texels = texels
+    _check_gen_mipmap(state(c).bound(), level)
     _changed(c)
+
+
+# --------------------------------------------------------------------------- mipmap generation
+def _check_gen_mipmap(obj, level):
+    """teximage.c check_gen_mipmap: with GL_GENERATE_MIPMAP on, a new image for the base
+    level (glTexImage2D, glTexSubImage2D) regenerates the levels below it."""
+    if obj.generate_mipmap and level == obj.base_level and level < obj.max_level:
+        _generate_mipmap(obj)
+
+
+def _generate_mipmap(obj):
+    """st_generate_mipmap: levels base + 1 .. min(MAX_LEVEL, base + log2 of the larger
+    side), each halved (at least 1) from the one above it in the base level's internal
+    format (pipeline/texture.py generate_level); nothing for an empty base image."""
+    base = obj.images.get(obj.base_level)
+    if base is None or base.width == 0 or base.height == 0:
+        return
+    last = min(obj.max_level, obj.base_level + max(base.width, base.height).bit_length() - 1,
+               MAX_TEXTURE_LEVELS - 1)
+    img = base
+    for level in range(obj.base_level + 1, last + 1):
+        texels = T.generate_level(img.texels, max(img.width // 2, 1), max(img.height // 2, 1))
+        img = obj.images[level] = TextureImage(texels, base.internal_format, base.base_format)
+
+
+def glGenerateMipmap(target):
+    """glGenerateMipmap (GL 3.0, EXT_framebuffer_object): the levels below the bound
+    texture's base level, from it (genmipmap.c: GL_INVALID_ENUM for another target,
+    nothing when BASE_LEVEL >= MAX_LEVEL, GL_INVALID_OPERATION without a base image)."""
+    c = ctx()
+    if not _command(c, glGenerateMipmap, (target,)):
+        return
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, glGenerateMipmap, (target,))
+    obj = state(c).bound()
+    if obj.base_level >= obj.max_level:
+        return
+    if obj.images.get(obj.base_level) is None:
+        return gl_error(c, C.GL_INVALID_OPERATION, glGenerateMipmap, (target,))
+    _generate_mipmap(obj)
+    _changed(c)
+
+
+glGenerateMipmapEXT = glGenerateMipmap
 
 
 # --------------------------------------------------------------------------- parameters
@@ -633,6 +681,73 @@ def glGetTexLevelParameteriv(target, level, pname):
 
 glGetTexParameteri = glGetTexParameteriv
 glGetTexParameterf = glGetTexParameterfv
+
+
+# the components of a stored texel glGetTexImage reads, per base format (GL 1.5 table
+# 6.1 / Mesa texgetimage.c: luminance and intensity come back in R, with G = B = 0)
+_GET_COMPONENTS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2, "1"), C.GL_ALPHA: ("0", "0", "0", 3),
+                   C.GL_LUMINANCE: (0, "0", "0", "1"), C.GL_LUMINANCE_ALPHA: (0, "0", "0", 3),
+                   C.GL_INTENSITY: (0, "0", "0", "1")}
+# the requested format's components (luminance is R: no sum, unlike glReadPixels)
+_GET_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 0, 3), C.GL_BGR: (2, 1, 0),
+                C.GL_RED: (0,), C.GL_GREEN: (1,), C.GL_BLUE: (2,), C.GL_ALPHA: (3,), C.GL_LUMINANCE: (0,),
+                C.GL_LUMINANCE_ALPHA: (0, 3)}
+
+
+def glGetTexImage(target, level, format, type, outputType=None):
+    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE (rows bottom
+    first, packed with alignment 1, which PyOpenGL sets), else an array shaped (width,
+    height[, components]) over the same rows; the stored 8-bit values converted as
+    Mesa's pack functions convert unorm8 (texgetimage.c get_tex_rgba)."""
+    c = ctx()
+    args = (target, level, format, type)
+    if not outside_begin_end(c, glGetTexImage, args, changes_state=False):
+        return None
+    if target not in _TARGETS:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetTexImage, args)
+    if not _level_ok(level):
+        return gl_error(c, C.GL_INVALID_VALUE, glGetTexImage, args)
+    if format not in _GET_FORMATS or type not in _GET_TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetTexImage, args)
+    c.pack_alignment = 1
+    img = state(c).bound().images.get(int(level))
+    comps = _GET_FORMATS[format]
+    if img is None:
+        return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros((0, 0, len(comps))[:2 if len(comps) == 1 else 3],
+                                                                _GET_TYPES[type])
+    tex = img.texels.astype(np.int64)
+    chans = [tex[..., k] if not isinstance(k, str) else np.full(tex.shape[:2], 255 * int(k), np.int64)
+             for k in _GET_COMPONENTS[img.base_format]]
+    u8 = np.stack([chans[k] for k in comps], axis=-1)             # (height, width, n)
+    if type == C.GL_UNSIGNED_BYTE:
+        return u8.astype(np.uint8).tobytes()
+    out = _convert_unorm8(u8, type, format)
+    shape = (img.width, img.height) + ((len(comps),) if len(comps) > 1 else ())
+    return out.reshape(shape)
+
+
+def _convert_unorm8(u8, type, format):
+    """unorm8 values in another type, as libosmesa6 returns them (texgetimage.c through
+    _mesa_format_convert): float as util_format's unorm8 unpack makes it, v * (1/255) in
+    float32 (not v / 255: 1 ulp apart for some v); the integer types by replicating the
+    bits (v * 257, v * 0x01010101) and halving for the signed ones -- except a luminance
+    format in GL_UNSIGNED_INT, which goes through the float: v/255 * 2^32 in float32."""
+    f = (u8.astype(np.float32) * (np.float32(1.0) / np.float32(255.0))).astype(np.float32)
+    if type == C.GL_FLOAT:
+        return f
+    if type == C.GL_UNSIGNED_INT and format in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA):
+        # (1.0 gives 2^32, which the conversion to 32 bits wraps to 0, as on x86)
+        return (np.rint((f * np.float32(4294967295.0)).astype(np.float64)).astype(np.int64) & 0xFFFFFFFF).astype(np.uint32)
+    wide = u8 * (257 if type in (C.GL_UNSIGNED_SHORT, C.GL_SHORT) else 16843009)
+    if type == C.GL_BYTE:
+        wide = u8
+    if type in (C.GL_BYTE, C.GL_SHORT, C.GL_INT):
+        wide = wide >> 1
+    return wide.astype(_GET_TYPES[type])
+
+
+_GET_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_BYTE: np.int8, C.GL_UNSIGNED_SHORT: np.uint16,
+              C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32, C.GL_FLOAT: np.float32}
 
 
 # --------------------------------------------------------------------------- environment
