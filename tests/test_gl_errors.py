@@ -20,7 +20,7 @@ where an op is ``[name, arg, ...]``: a GL function of the namespace, or
 Arguments: numbers, lists, ``"GL_NAME"`` or ``"GL_NAME+k"`` (the namespace's enum),
 ``"nan"``/``"inf"``/``"-inf"``, and dicts ``{"np": [...], "dtype": d}`` (numpy array),
 ``{"ct": "GLfloat", "v": [...]}`` (ctypes array), ``{"cs": "GLfloat", "v": x}`` (ctypes
-scalar), ``{"tuple": [...]}``.
+scalar), ``{"tuple": [...]}``, ``{"vp": n}`` (``ctypes.c_void_p(n)``: a buffer offset).
 
 ``run_on_mesa`` / ``run_on_ours`` are also used by the other stage test files (one Mesa
 subprocess per file).  When Mesa or PyOpenGL is missing, the Mesa tests FAIL.
@@ -91,6 +91,8 @@ def _decode(GL, a):
             return getattr(GL, a["cs"])(_decode(GL, a["v"]))
         if "tuple" in a:
             return tuple(_decode(GL, a["tuple"]))
+        if "vp" in a:
+            return ctypes.c_void_p(a["vp"])
     return a
 
 

@@ -34,6 +34,8 @@ from ..api.texgen import *  # noqa: F401,F403
 from ..api import texgen as _tg
 from ..api.accum import *  # noqa: F401,F403
 from ..api import accum as _acc
+from ..api.buffers import *  # noqa: F401,F403
+from ..api import buffers as _buf
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -69,7 +71,8 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
-__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc)))
+__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc)
+                      + [n for n in _public(_buf) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -89,6 +92,7 @@ _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixel
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))
 _NOT_COMPILED.update(("glTexImage2D", "glTexSubImage2D"))   # record themselves (api/texture.py)
 _NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
+_NOT_COMPILED.update(n for n in _public(_buf))     # buffer object commands: executed at once (GL 1.5 5.4)
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 
 

@@ -12,6 +12,7 @@ from numba import njit
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
 from . import begin_end as _be
+from . import buffers as _buffers
 
 _DTYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
            C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
@@ -21,11 +22,17 @@ _ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_TEXTURE_
 
 
 class ArrayPointer:
-    """One client array: ``size`` components of ``type`` every ``stride`` bytes."""
-    __slots__ = ("size", "type", "stride", "data", "offset")
+    """One array: ``size`` components of ``type`` every ``stride`` bytes from byte
+    ``offset`` of ``data`` (client bytes) or, when ``buffer`` is a buffer object, of its
+    bytes as they are at the draw."""
+    __slots__ = ("size", "type", "stride", "data", "offset", "buffer")
 
-    def __init__(self, size, type_, stride, data, offset=0):
+    def __init__(self, size, type_, stride, data, offset=0, buffer=None):
         self.size, self.type, self.stride, self.data, self.offset = size, type_, stride, data, offset
+        self.buffer = buffer
+
+    def bytes(self):
+        return self.data if self.buffer is None else self.buffer.data
 
     def _layout(self, first, count):
         """(dtype, start byte of element ``first``, stride) of elements first..first+count-1;
@@ -33,8 +40,9 @@ class ArrayPointer:
         dt = np.dtype(_DTYPES[self.type])
         stride = self.stride or dt.itemsize * self.size
         need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
-        if need > self.data.size:
-            raise IndexError("vertex array too short")
+        if need > self.bytes().size:
+            raise IndexError("vertex array too short" if self.buffer is None
+                             else f"vertex array reads past the end of buffer object {self.buffer.name}")
         return dt, self.offset + first * stride, stride
 
     def items(self, first, count):
@@ -42,7 +50,7 @@ class ArrayPointer:
         first..first+count-1 starts at items[begin + i * step]; None when the bytes are not
         aligned for the type."""
         dt, start, stride = self._layout(first, count)
-        raw = self.data
+        raw = self.bytes()
         if not count or start % dt.itemsize or stride % dt.itemsize or raw.ctypes.data % dt.itemsize:
             return None
         return raw[:(raw.size // dt.itemsize) * dt.itemsize].view(dt), start // dt.itemsize, stride // dt.itemsize
@@ -51,7 +59,7 @@ class ArrayPointer:
         """(count, size) array of the elements first..first+count-1, in the array's own type."""
         dt, start, stride = self._layout(first, count)
         view = np.lib.stride_tricks.as_strided(
-            self.data[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
+            self.bytes()[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
         return np.ascontiguousarray(view).view(dt).reshape(count, self.size)
 
     def fetch_float(self, first, count, width, fill):
@@ -117,6 +125,14 @@ def _pointer(func, which, size, type_, stride, pointer, sizes, types):
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     if size not in sizes or stride < 0:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    src = _buffers.source(c, pointer)
+    if src is not None:
+        buf, offset = src
+        if buf is None:         # (a vbo.VBO with no buffer bound: a null pointer)
+            c.pointers.pop(which, None)
+        else:
+            c.pointers[which] = ArrayPointer(size, type_, stride, None, offset, buf)
+        return
     if pointer is None:
         c.pointers.pop(which, None)
         return
@@ -248,7 +264,9 @@ def glDrawElements(mode, count, type, indices):
         return gl_error(c, C.GL_INVALID_ENUM, glDrawElements, args)
     if not _ready(c, glDrawElements, args, mode) or count == 0:
         return
-    idx = _raw_bytes(indices, _DTYPES[type]).view(_DTYPES[type])[:count]
+    idx = _indices(c, indices, _DTYPES[type], count)
+    if idx is None:
+        return
     lo, hi = int(idx.min()), int(idx.max())
     pos, nrm, col, varies = gather(c, lo, hi - lo + 1)
     tex, tex_varies = gather_tex(c, lo, hi - lo + 1)
@@ -256,6 +274,19 @@ def glDrawElements(mode, count, type, indices):
     rebased = idx.astype(np.int32) if lo == 0 else (idx.astype(np.int64) - lo).astype(np.int32)
     _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=rebased, tex=tex,
                                 tex_varies=tex_varies))
+
+
+def _indices(c, indices, dtype, count):
+    """The ``count`` indices: client data, or from the GL_ELEMENT_ARRAY_BUFFER binding at
+    byte offset ``indices``; None when the buffer holds fewer (nothing is drawn)."""
+    buf = _buffers.bound(c, C.GL_ELEMENT_ARRAY_BUFFER)
+    offset = None if buf is None else _buffers.pointer_offset(indices)
+    if offset is None:
+        return _raw_bytes(indices, dtype).view(dtype)[:count]
+    size = np.dtype(dtype).itemsize
+    if offset < 0 or offset + count * size > buf.data.size:
+        return None
+    return buf.data[offset:offset + count * size].view(dtype)
 
 
 def glArrayElement(i):
@@ -295,23 +326,24 @@ def glInterleavedArrays(format, stride, pointer):
     csize = 0 if color is None else (4 if color[1] == C.GL_UNSIGNED_BYTE else 4 * color[0])
     total = 4 * tsize + csize + (12 if normal else 0) + 4 * vsize
     stride = stride or total
-    raw = _raw_bytes(pointer, np.float32)
+    src = _buffers.source(c, pointer)
+    buf, offset = (None, 0) if src is None else src
+    raw = _raw_bytes(pointer, np.float32) if src is None else (None if buf is not None else _buffers.EMPTY)
     cs, ptr = c.client_state, c.pointers
-    offset = 0
     cs[C.GL_TEXTURE_COORD_ARRAY] = bool(tsize)
     if tsize:
-        ptr[C.GL_TEXTURE_COORD_ARRAY] = ArrayPointer(tsize, C.GL_FLOAT, stride, raw, offset)
+        ptr[C.GL_TEXTURE_COORD_ARRAY] = ArrayPointer(tsize, C.GL_FLOAT, stride, raw, offset, buf)
         offset += 4 * tsize
     cs[C.GL_COLOR_ARRAY] = color is not None
     if color is not None:
-        ptr[C.GL_COLOR_ARRAY] = ArrayPointer(color[0], color[1], stride, raw, offset)
+        ptr[C.GL_COLOR_ARRAY] = ArrayPointer(color[0], color[1], stride, raw, offset, buf)
         offset += csize
     cs[C.GL_NORMAL_ARRAY] = normal
     if normal:
-        ptr[C.GL_NORMAL_ARRAY] = ArrayPointer(3, C.GL_FLOAT, stride, raw, offset)
+        ptr[C.GL_NORMAL_ARRAY] = ArrayPointer(3, C.GL_FLOAT, stride, raw, offset, buf)
         offset += 12
     cs[C.GL_VERTEX_ARRAY] = True
-    ptr[C.GL_VERTEX_ARRAY] = ArrayPointer(vsize, C.GL_FLOAT, stride, raw, offset)
+    ptr[C.GL_VERTEX_ARRAY] = ArrayPointer(vsize, C.GL_FLOAT, stride, raw, offset, buf)
     cs[C.GL_INDEX_ARRAY] = cs[C.GL_EDGE_FLAG_ARRAY] = False
 
 

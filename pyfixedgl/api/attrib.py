@@ -18,7 +18,8 @@ import numpy as np
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
-from . import evaluators as _evaluators, query as _query, texgen as _texgen, texture as _texture
+from . import buffers as _buffers, evaluators as _evaluators, query as _query, texgen as _texgen
+from . import texture as _texture
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -61,7 +62,7 @@ GROUPS = {
 }
 CLIENT_GROUPS = {
     C.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment"),
-    C.GL_CLIENT_VERTEX_ARRAY_BIT: ("client_state", "pointers"),
+    C.GL_CLIENT_VERTEX_ARRAY_BIT: ("client_state", "pointers", "buffer_bindings"),
 }
 
 
@@ -88,6 +89,8 @@ def _set(c, name, value):
         _texture.restore_texture_bit(c, value)
     elif name == "texgen_unit":
         _texgen.restore_texture_bit(c, value)
+    elif name == "buffer_bindings":
+        _buffers.restore_bindings(c, value)
     elif name == "color_material":
         if value and not c.color_material:      # enable.c: enabling tracks the current colour
             c.color_material = True
@@ -151,6 +154,7 @@ def glPushClientAttrib(mask):
     if len(stack) >= MAX_CLIENT_ATTRIB_STACK_DEPTH:
         return gl_error(c, C.GL_STACK_OVERFLOW, glPushClientAttrib, (mask,))
     names = [n for bit, ns in CLIENT_GROUPS.items() if int(mask) & bit for n in ns]
+    _buffers.state(c)
     stack.append({n: copy.copy(getattr(c, n, _MISSING)) for n in names})
 
 

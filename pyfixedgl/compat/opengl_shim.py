@@ -237,6 +237,35 @@ def _build_arrays(name):
     return _module(name, ns, package=True)
 
 
+def _build_vbo(name):
+    """OpenGL.arrays.vbo: PyOpenGL's VBO class over pyfixedgl's buffer objects."""
+    from . import vbo
+    m = _module(name, {n: getattr(vbo, n) for n in dir(vbo) if not n.startswith("__")})
+    m.__all__ = list(vbo.__all__)
+    return m
+
+
+# OpenGL.GL.ARB.vertex_buffer_object: the ARB names of the GL 1.5 buffer functions and enums
+_VBO_ARB_ENUMS = """ARRAY_BUFFER ARRAY_BUFFER_BINDING BUFFER_ACCESS BUFFER_MAPPED BUFFER_MAP_POINTER
+    BUFFER_SIZE BUFFER_USAGE COLOR_ARRAY_BUFFER_BINDING DYNAMIC_COPY DYNAMIC_DRAW DYNAMIC_READ
+    EDGE_FLAG_ARRAY_BUFFER_BINDING ELEMENT_ARRAY_BUFFER ELEMENT_ARRAY_BUFFER_BINDING
+    FOG_COORDINATE_ARRAY_BUFFER_BINDING INDEX_ARRAY_BUFFER_BINDING NORMAL_ARRAY_BUFFER_BINDING
+    READ_ONLY READ_WRITE SECONDARY_COLOR_ARRAY_BUFFER_BINDING STATIC_COPY STATIC_DRAW STATIC_READ
+    STREAM_COPY STREAM_DRAW STREAM_READ TEXTURE_COORD_ARRAY_BUFFER_BINDING VERTEX_ARRAY_BUFFER_BINDING
+    VERTEX_ATTRIB_ARRAY_BUFFER_BINDING WEIGHT_ARRAY_BUFFER_BINDING WRITE_ONLY""".split()
+
+
+def _build_vbo_arb(name):
+    from .. import constants
+    from ..api import buffers
+    ns = {n: getattr(buffers, n) for n in buffers.__all__ if n.endswith("ARB")}
+    ns.update({f"GL_{e}_ARB": getattr(constants, "GL_" + e) for e in _VBO_ARB_ENUMS})
+    ns["glInitVertexBufferObjectARB"] = lambda: True
+    m = _module(name, ns, package=True)
+    m.__all__ = sorted(ns)
+    return m
+
+
 def _build_empty(name):
     return _module(name, package=True)
 
@@ -273,6 +302,7 @@ BUILDERS = {
     PREFIX + ".error": _build_error, PREFIX + ".constants": _build_constants,
     PREFIX + "._bytes": _build_bytes, PREFIX + ".platform": _build_platform,
     PREFIX + ".arrays": _build_arrays, PREFIX + ".GLE": _build_empty,
+    PREFIX + ".arrays.vbo": _build_vbo, PREFIX + ".GL.ARB.vertex_buffer_object": _build_vbo_arb,
 }
 # what a module's body needs imported first (PyOpenGL imports them as side effects)
 PRELOAD = (PREFIX + ".platform", PREFIX + ".error", PREFIX + ".arrays", PREFIX + ".constants")
