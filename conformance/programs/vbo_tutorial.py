@@ -90,9 +90,9 @@ def reshape(w, h):
 def keyboard(key, x, y):
     if key == b'c':
         half = (RINGS // 2) * (SIDES + 1)
-        recoloured = vertices[:half].copy()
+        recoloured = vertices[half:].copy()
         recoloured[:, 6:9] = [0.9, 0.8, 0.2]
-        vertex_buffer[0:half] = recoloured
+        vertex_buffer[half:] = recoloured
         glutPostRedisplay()
     elif key == b'\x1b':
         vertex_buffer.delete()
