@@ -146,6 +146,19 @@ DRAWS = {
     "client_pointer_survives_buffer_delete": [
         ["glBindBuffer", "GL_ARRAY_BUFFER", 0], ["glVertexPointer", 2, "GL_FLOAT", 0, QUAD],
         ["glDeleteBuffers", 1, [1]], ["glDrawArrays", "GL_TRIANGLES", 0, 3]],
+    # Mesa 22.3 draws from a mapped buffer (no GL_INVALID_OPERATION)
+    "mapped_buffers_still_draw": [["glMapBuffer", "GL_ARRAY_BUFFER", "GL_READ_ONLY"],
+                                  ["glBindBuffer", "GL_ELEMENT_ARRAY_BUFFER", 2],
+                                  ["glBufferData", "GL_ELEMENT_ARRAY_BUFFER", 3, {"np": [0, 1, 2], "dtype": "uint8"},
+                                   "GL_STATIC_DRAW"],
+                                  ["glMapBuffer", "GL_ELEMENT_ARRAY_BUFFER", "GL_READ_ONLY"],
+                                  ["glDrawElements", "GL_TRIANGLES", 3, "GL_UNSIGNED_BYTE", None]],
+    # past a buffer's end, llvmpipe reads vertices as zeros (here x = y = 0) and indices as 0
+    "vertices_past_the_end_read_as_zero": [["glDrawArrays", "GL_TRIANGLES", 2, 3]],
+    "indices_past_the_end_read_as_zero": [["glBindBuffer", "GL_ELEMENT_ARRAY_BUFFER", 2],
+                                          ["glBufferData", "GL_ELEMENT_ARRAY_BUFFER", 4,
+                                           {"np": [9, 1, 3, 2], "dtype": "uint8"}, "GL_STATIC_DRAW"],
+                                          ["glDrawElements", "GL_LINES", 4, "GL_UNSIGNED_BYTE", {"vp": 1}]],
     "draw_in_list_then_buffer_changes": [
         ["glNewList", 1, "GL_COMPILE"], ["glDrawArrays", "GL_TRIANGLES", 0, 3], ["glEndList"],
         ["glBufferSubData", "GL_ARRAY_BUFFER", 8, 8, {"np": [0.9, 0.9], "dtype": "float32"}],

@@ -31,35 +31,35 @@ class ArrayPointer:
         self.size, self.type, self.stride, self.data, self.offset = size, type_, stride, data, offset
         self.buffer = buffer
 
-    def bytes(self):
-        return self.data if self.buffer is None else self.buffer.data
-
     def _layout(self, first, count):
-        """(dtype, start byte of element ``first``, stride) of elements first..first+count-1;
-        IndexError when the array is too short for them."""
+        """(dtype, start byte of element ``first``, stride, bytes) of elements
+        first..first+count-1; IndexError when a client array is too short for them.  A
+        buffer object's bytes past its end read as zeros, as llvmpipe's vertex fetch
+        reads them."""
         dt = np.dtype(_DTYPES[self.type])
         stride = self.stride or dt.itemsize * self.size
         need = self.offset + (first + count - 1) * stride + dt.itemsize * self.size if count else 0
-        if need > self.bytes().size:
-            raise IndexError("vertex array too short" if self.buffer is None
-                             else f"vertex array reads past the end of buffer object {self.buffer.name}")
-        return dt, self.offset + first * stride, stride
+        raw = self.data if self.buffer is None else self.buffer.data
+        if need > raw.size:
+            if self.buffer is None:
+                raise IndexError("vertex array too short")
+            raw = _buffers.zero_padded(raw, need)
+        return dt, self.offset + first * stride, stride, raw
 
     def items(self, first, count):
         """(items, begin, step): the array as a 1-D array of its type, where element i of
         first..first+count-1 starts at items[begin + i * step]; None when the bytes are not
         aligned for the type."""
-        dt, start, stride = self._layout(first, count)
-        raw = self.bytes()
+        dt, start, stride, raw = self._layout(first, count)
         if not count or start % dt.itemsize or stride % dt.itemsize or raw.ctypes.data % dt.itemsize:
             return None
         return raw[:(raw.size // dt.itemsize) * dt.itemsize].view(dt), start // dt.itemsize, stride // dt.itemsize
 
     def fetch(self, first, count):
         """(count, size) array of the elements first..first+count-1, in the array's own type."""
-        dt, start, stride = self._layout(first, count)
+        dt, start, stride, raw = self._layout(first, count)
         view = np.lib.stride_tricks.as_strided(
-            self.bytes()[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
+            raw[start:].view(np.uint8), shape=(count, self.size * dt.itemsize), strides=(stride, 1))
         return np.ascontiguousarray(view).view(dt).reshape(count, self.size)
 
     def fetch_float(self, first, count, width, fill):
@@ -278,15 +278,16 @@ def glDrawElements(mode, count, type, indices):
 
 def _indices(c, indices, dtype, count):
     """The ``count`` indices: client data, or from the GL_ELEMENT_ARRAY_BUFFER binding at
-    byte offset ``indices``; None when the buffer holds fewer (nothing is drawn)."""
+    byte offset ``indices`` (past the buffer's end they read as 0, as in llvmpipe's
+    draw module: DRAW_GET_IDX); None for a negative offset (nothing is drawn)."""
     buf = _buffers.bound(c, C.GL_ELEMENT_ARRAY_BUFFER)
     offset = None if buf is None else _buffers.pointer_offset(indices)
     if offset is None:
         return _raw_bytes(indices, dtype).view(dtype)[:count]
-    size = np.dtype(dtype).itemsize
-    if offset < 0 or offset + count * size > buf.data.size:
+    if offset < 0:
         return None
-    return buf.data[offset:offset + count * size].view(dtype)
+    end = offset + count * np.dtype(dtype).itemsize
+    return _buffers.zero_padded(buf.data, end)[offset:end].view(dtype)
 
 
 def glArrayElement(i):

@@ -332,9 +332,13 @@ def glGetBufferPointerv(target, pname, params=None):
     return buf.data.ctypes.data if buf.access is not None else None
 
 
-def mapped(buf):
-    """True when a draw may not read ``buf`` (it is mapped: GL_INVALID_OPERATION)."""
-    return buf is not None and buf.access is not None
+def zero_padded(raw, size):
+    """``raw`` (a buffer's bytes), zeros after its end up to ``size`` bytes."""
+    if size <= raw.size:
+        return raw
+    out = np.zeros(size, np.uint8)
+    out[:raw.size] = raw
+    return out
 
 
 def restore_bindings(c, saved):
