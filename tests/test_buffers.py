@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from test_gl_errors import (GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR,
-                            assert_same_drawing, run_drawings, run_on_mesa, run_on_ours)
-from test_texture import _errors, _program, gl  # noqa: F401  (gl: the pyfixedgl fixture)
+                            assert_same_drawing, assert_same_results, run_drawings)
+from test_texture import _errors, gl, run_both  # noqa: F401  (gl: the pyfixedgl fixture)
 
 BINDINGS = [["=glGetIntegerv", p] for p in (
     "GL_ARRAY_BUFFER_BINDING", "GL_ELEMENT_ARRAY_BUFFER_BINDING", "GL_VERTEX_ARRAY_BUFFER_BINDING",
@@ -108,8 +108,7 @@ CODES = {GL_NO_ERROR, GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION}
 
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups, BINDINGS) for _, setup, groups in CASES]
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_both(CASES, BINDINGS)
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
@@ -117,12 +116,7 @@ def test_errors_state_and_returns_match_mesa(both, name):
     """Per call group: the GL error, every ``=`` return as PyOpenGL gives it on Mesa (type,
     dtype, shape, value) and the buffer bindings afterwards."""
     k = [c[0] for c in CASES].index(name)
-    mesa, ours = both
-    assert len(ours[k]) == len(mesa[k])
-    for i, (a, b) in enumerate(zip(mesa[k], ours[k])):
-        if "exc" in a:          # PyOpenGL refused the call before GL: the same exception type
-            a, b = a["exc_type"], b.get("exc_type")
-        assert a == b, (name, i, a, b)
+    assert_same_results(both[0][k], both[1][k], name)
 
 
 def test_cases_make_each_error(both):

@@ -317,6 +317,19 @@ def run_on_mesa(cases):
     return out["results"]
 
 
+def assert_same_results(mesa, ours, name, bool_is_int=False):
+    """One call program's records, op by op: the GL errors and every return's type,
+    dtype, shape and value; where PyOpenGL raised before calling GL, the same exception
+    type.  ``bool_is_int``: a bool (pyfixedgl's glIsEnabled) stands for PyOpenGL's int."""
+    assert len(ours) == len(mesa)
+    for i, (a, b) in enumerate(zip(mesa, ours)):
+        if bool_is_int and {a.get("type"), b.get("type")} == {"int", "bool"}:
+            a, b = dict(a, type="bool"), dict(b, type="bool")
+        if "exc" in a:
+            a, b = a["exc_type"], b.get("exc_type")
+        assert a == b, (name, i, a, b)
+
+
 def run_drawings(size, prefix, cases):
     """{name: ops} -> {name: (Mesa results, pyfixedgl results)} of ``prefix + ops`` followed
     by ["?err"], ["?pixels"], in a fresh ``size`` context each (one Mesa subprocess)."""

@@ -4,8 +4,8 @@ subprocess for this file), plus glPushAttrib/glPopAttrib and display-list record
 pyfixedgl."""
 import pytest
 
-from test_gl_errors import GL_INVALID_ENUM, GL_NO_ERROR, run_on_mesa, run_on_ours
-from test_texture import _errors, _program, gl  # noqa: F401  (gl: the pyfixedgl fixture)
+from test_gl_errors import GL_INVALID_ENUM, GL_NO_ERROR, assert_same_results
+from test_texture import _errors, gl, run_both  # noqa: F401  (gl: the pyfixedgl fixture)
 
 QUERIES = [["=glGetIntegerv", p] for p in (
     "GL_STENCIL_BITS", "GL_STENCIL_FUNC", "GL_STENCIL_REF", "GL_STENCIL_VALUE_MASK", "GL_STENCIL_WRITEMASK",
@@ -68,8 +68,7 @@ CASES = [
 
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups, QUERIES) for _, setup, groups in CASES]
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_both(CASES, QUERIES)
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
@@ -77,12 +76,7 @@ def test_errors_and_state_match_mesa(both, name):
     """Error codes per call group, every query after each group, and the stencil values
     read back are Mesa's (a failed call leaves the state as it was)."""
     k = [c[0] for c in CASES].index(name)
-    mesa, ours = both
-    assert len(ours[k]) == len(mesa[k])
-    for i, (a, b) in enumerate(zip(mesa[k], ours[k])):
-        if {a.get("type"), b.get("type")} == {"int", "bool"}:      # glIsEnabled: int on PyOpenGL
-            a, b = dict(a, type="bool"), dict(b, type="bool")
-        assert a == b, (name, i, a, b)       # errors, types, shapes and values
+    assert_same_results(both[0][k], both[1][k], name, bool_is_int=True)     # (glIsEnabled: int on PyOpenGL)
 
 
 def test_cases_make_errors(both):

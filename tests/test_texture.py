@@ -93,10 +93,16 @@ def _program(setup, groups, queries=QUERIES):
     return {"size": [8, 8], "ops": ops}
 
 
+def run_both(cases, queries=QUERIES):
+    """(Mesa's records, pyfixedgl's) of ``(name, setup, groups)`` cases, each a program of
+    ``_program`` (one Mesa subprocess; test_stencil and test_buffers use it too)."""
+    programs = [_program(setup, groups, queries) for _, setup, groups in cases]
+    return run_on_mesa(programs), run_on_ours(programs)
+
+
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups) for _, setup, groups in CASES]
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_both(CASES)
 
 
 def _errors(records):

@@ -198,6 +198,12 @@ def _raw(data):
     return np.ascontiguousarray(np.asarray(data)).reshape(-1).view(np.uint8)
 
 
+def _sized(size, data):
+    """(the bytes of ``data``, ``size`` or, when None, their count)."""
+    raw = _raw(data)
+    return raw, raw.size if size is None else size
+
+
 def _store(raw, size):
     """``size`` bytes from ``raw``: a copy, as glBufferData copies; zeros (undefined in
     GL) where ``raw`` is shorter."""
@@ -212,9 +218,7 @@ def glBufferData(target, size, data=None, usage=None):
     usage) too (the size is the data's byte count).  ``data`` None allocates."""
     if usage is None:                     # PyOpenGL's three-argument form
         size, data, usage = None, size, data
-    raw = _raw(data)
-    if size is None:
-        size = raw.size
+    raw, size = _sized(size, data)
     c = ctx()
     args = (target, size, data, usage)
     buf = _target(c, glBufferData, target, args)
@@ -246,9 +250,7 @@ def glBufferSubData(target, offset, size=None, data=None):
         size, data = None, size
     if size is None and data is None:
         raise TypeError("Need data or size")
-    raw = _raw(data)
-    if size is None:
-        size = raw.size
+    raw, size = _sized(size, data)
     c = ctx()
     args = (target, offset, size, data)
     buf = _target(c, glBufferSubData, target, args)
