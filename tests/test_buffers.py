@@ -153,6 +153,13 @@ DRAWS = {
                                           ["glBufferData", "GL_ELEMENT_ARRAY_BUFFER", 4,
                                            {"np": [9, 1, 3, 2], "dtype": "uint8"}, "GL_STATIC_DRAW"],
                                           ["glDrawElements", "GL_LINES", 4, "GL_UNSIGNED_BYTE", {"vp": 1}]],
+    "int_offset_pointer": [["glVertexPointer", 2, "GL_FLOAT", 8, 16], ["glDrawArrays", "GL_LINES", 0, 2]],
+    "elements_in_list_then_indices_change": [
+        ["glBindBuffer", "GL_ELEMENT_ARRAY_BUFFER", 2],
+        ["glBufferData", "GL_ELEMENT_ARRAY_BUFFER", 6, {"np": [0, 1, 2], "dtype": "uint16"}, "GL_DYNAMIC_DRAW"],
+        ["glNewList", 1, "GL_COMPILE"], ["glDrawElements", "GL_TRIANGLES", 3, "GL_UNSIGNED_SHORT", None], ["glEndList"],
+        ["glBufferSubData", "GL_ELEMENT_ARRAY_BUFFER", 0, 2, {"np": [3], "dtype": "uint16"}],
+        ["glCallList", 1]],
     "draw_in_list_then_buffer_changes": [
         ["glNewList", 1, "GL_COMPILE"], ["glDrawArrays", "GL_TRIANGLES", 0, 3], ["glEndList"],
         ["glBufferSubData", "GL_ARRAY_BUFFER", 8, 8, {"np": [0.9, 0.9], "dtype": "float32"}],
