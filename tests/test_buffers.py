@@ -237,3 +237,24 @@ def test_vbo_shim_class(gl):
     v.delete()
     assert not v.buffers and not gl.glIsBuffer(name)
     assert gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_BUFFER_BINDING) == 0
+
+
+def test_map_buffer_writes_through_and_mapvbo_unmaps_when_collected(gl):
+    """glMapBuffer's address is the buffer's store (ctypes writes reach it, as in C);
+    mapVBO's array unmaps the buffer when it is collected (PyOpenGL's mapVBO)."""
+    import ctypes
+    import gc
+    from pyfixedgl.compat import vbo
+    v = vbo.VBO(np.zeros(4, np.float32))
+    v.bind()
+    ptr = gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_WRITE_ONLY)
+    ctypes.memmove(ptr, np.array([1.5], np.float32).tobytes(), 4)
+    assert gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER) == 1
+    a = vbo.mapVBO(v)
+    assert gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAPPED) == 1
+    a[4:8] = np.frombuffer(np.float32(2.5).tobytes(), np.uint8)
+    del a
+    gc.collect()
+    assert gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_MAPPED) == 0
+    assert gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, 8).view(np.float32).tolist() == [1.5, 2.5]
+    v.delete()
