@@ -20,7 +20,7 @@ where an op is ``[name, arg, ...]``: a GL function of the namespace, or
 Arguments: numbers, lists, ``"GL_NAME"`` or ``"GL_NAME+k"`` (the namespace's enum),
 ``"nan"``/``"inf"``/``"-inf"``, and dicts ``{"np": [...], "dtype": d}`` (numpy array),
 ``{"ct": "GLfloat", "v": [...]}`` (ctypes array), ``{"cs": "GLfloat", "v": x}`` (ctypes
-scalar), ``{"tuple": [...]}``.
+scalar), ``{"tuple": [...]}``, ``{"vp": n}`` (``ctypes.c_void_p(n)``: a buffer offset).
 
 ``run_on_mesa`` / ``run_on_ours`` are also used by the other stage test files (one Mesa
 subprocess per file).  When Mesa or PyOpenGL is missing, the Mesa tests FAIL.
@@ -91,6 +91,8 @@ def _decode(GL, a):
             return getattr(GL, a["cs"])(_decode(GL, a["v"]))
         if "tuple" in a:
             return tuple(_decode(GL, a["tuple"]))
+        if "vp" in a:
+            return ctypes.c_void_p(a["vp"])
     return a
 
 
@@ -313,6 +315,19 @@ def run_on_mesa(cases):
                            "(apt-get install libosmesa6; pip install PyOpenGL):\n" + out["failure"])
     assert "llvmpipe" in out["renderer"], out["renderer"]
     return out["results"]
+
+
+def assert_same_results(mesa, ours, name, bool_is_int=False):
+    """One call program's records, op by op: the GL errors and every return's type,
+    dtype, shape and value; where PyOpenGL raised before calling GL, the same exception
+    type.  ``bool_is_int``: a bool (pyfixedgl's glIsEnabled) stands for PyOpenGL's int."""
+    assert len(ours) == len(mesa)
+    for i, (a, b) in enumerate(zip(mesa, ours)):
+        if bool_is_int and {a.get("type"), b.get("type")} == {"int", "bool"}:
+            a, b = dict(a, type="bool"), dict(b, type="bool")
+        if "exc" in a:
+            a, b = a["exc_type"], b.get("exc_type")
+        assert a == b, (name, i, a, b)
 
 
 def run_drawings(size, prefix, cases):
