@@ -159,6 +159,10 @@ class Context:
         self.cull_face_mode = C.GL_BACK
         self.front_face = C.GL_CCW
         self.polygon_mode = [C.GL_FILL, C.GL_FILL]  # front, back
+        # glPolygonStipple (spec 3.5.2): 32 rows of 32 bits, row i for window y mod 32 = i
+        # (counted from the bottom), bit 31 for x mod 32 = 0; initially all ones
+        self.polygon_stipple = (0xFFFFFFFF,) * 32
+        self._stipple_rows = None
         self.caps = {}   # other glEnable-able capabilities that have no effect yet
         # per-fragment operations (spec 4.1)
         self.scissor_test = False
@@ -195,6 +199,7 @@ class Context:
         from .api.pixels import RasterPosState, UnpackState
         self.raster_pos = RasterPosState()   # glRasterPos/glWindowPos/glBitmap (api/pixels.py)
         self.unpack_store = UnpackState()    # GL_UNPACK_* but the alignment (api/pixels.py)
+        self.pack_store = UnpackState()      # GL_PACK_* but the alignment (glGetPolygonStipple)
         self.pixel_zoom = (1.0, 1.0)         # glPixelZoom
         # selection and feedback (spec 5.2, 5.3; pipeline/select.py): draws, raster
         # positions and pixel rectangles are recorded instead of drawn unless GL_RENDER
@@ -363,7 +368,8 @@ class Context:
                   float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
                   self.depth_mask, self.blend and not logic_on, self.blend_src, self.blend_dst,
                   tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self), self.stencil_state(),
-                  self.fill_offset(), int(self.logic_op) if logic else None)
+                  self.fill_offset(), int(self.logic_op) if logic else None,
+                  self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None)
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
@@ -371,8 +377,21 @@ class Context:
             flat = fields[0]
             rs = _raster_states[fields] = RasterState(
                 flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params, texture=fields[22],
-                stencil=fields[23], offset=fields[24], logic_op=fields[25])
+                stencil=fields[23], offset=fields[24], logic_op=fields[25], polygon_stipple=fields[26])
         return rs
+
+    def stipple_rows(self):
+        """RasterState.polygon_stipple: the pattern's rows in gallium row order, row k for
+        the framebuffer rows Y with Y mod 32 = k (Y counted from the top).  Mesa's state
+        tracker turns the pattern upside down this way for a window-system framebuffer
+        (st_atom_stipple.c invert_stipple: ``dest[k] = src[(height - 1 - k) & 31]``), so that
+        row Y = height - 1 - y samples GL row y mod 32, as GL 1.5 3.5.2 says."""
+        key = (self.polygon_stipple, self.fb.height)
+        hit = self._stipple_rows
+        if hit is None or hit[0] != key:
+            src = self.polygon_stipple
+            hit = self._stipple_rows = (key, tuple(src[(self.fb.height - 1 - k) & 31] for k in range(32)))
+        return hit[1]
 
     def stencil_max(self):
         return (1 << self.fb.stencil_bits) - 1

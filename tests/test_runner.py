@@ -279,12 +279,12 @@ glutMainLoop()
 
 
 def test_missing_function_names_itself(tmp_path):
-    # glPolygonStipple: a GL 1.0 function pyfixedgl does not implement yet
+    # glEdgeFlagPointer: a GL 1.1 function pyfixedgl does not implement yet
     r = run_in(tmp_path, GLUT_HEAD + """
-assert not bool(glPolygonStipple)
-glPolygonStipple(bytes(128))
+assert not bool(glEdgeFlagPointer)
+glEdgeFlagPointer(0, bytes(4))
 """)
-    assert r.status == 1 and r.missing == {"glPolygonStipple"}
+    assert r.status == 1 and r.missing == {"glEdgeFlagPointer"}
 
 
 def test_pygame_loop(tmp_path):

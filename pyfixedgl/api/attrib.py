@@ -7,10 +7,10 @@ capabilities that belong to it, as Mesa's ``src/mesa/main/attrib.c`` groups them
 full stack records GL_STACK_OVERFLOW, a pop on an empty one GL_STACK_UNDERFLOW.
 glPushAttrib flushes buffered vertices only for GL_CURRENT_BIT (FLUSH_CURRENT), glPopAttrib
 always (FLUSH_VERTICES).  Re-enabling GL_COLOR_MATERIAL by a pop copies the current colour
-into the material, as glEnable does.  State this library does not model (accum,
-pixel maps, texture images, polygon stipple pattern, line stipple pattern, raster position) is
-not saved.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the grids, not the
-control points (Mesa's gl_eval_attrib).
+into the material, as glEnable does.  State this library does not model (pixel maps,
+texture images) is not saved.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the
+grids, not the control points (Mesa's gl_eval_attrib).  GL_POLYGON_STIPPLE_BIT saves the
+stipple pattern (its enable is GL_POLYGON_BIT's and GL_ENABLE_BIT's).
 """
 import copy
 
@@ -59,6 +59,7 @@ GROUPS = {
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),
     C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) + _texgen.ENABLES),
+    C.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
 }
 CLIENT_GROUPS = {
     C.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment"),

@@ -76,7 +76,8 @@ class RasterPosState:
 
 @dataclasses.dataclass(frozen=True)
 class UnpackState:
-    """GL_UNPACK_* besides the alignment (kept on Context.unpack_alignment); immutable so
+    """GL_UNPACK_* besides the alignment (kept on Context.unpack_alignment), and as
+    Context.pack_store the GL_PACK_* ones (glGetPolygonStipple reads them); immutable so
     that glPushClientAttrib's (shallow) copy is a snapshot."""
     swap_bytes: bool = False
     lsb_first: bool = False
@@ -88,6 +89,9 @@ class UnpackState:
 _UNPACK_FIELDS = {C.GL_UNPACK_SWAP_BYTES: "swap_bytes", C.GL_UNPACK_LSB_FIRST: "lsb_first",
                   C.GL_UNPACK_ROW_LENGTH: "row_length", C.GL_UNPACK_SKIP_ROWS: "skip_rows",
                   C.GL_UNPACK_SKIP_PIXELS: "skip_pixels"}
+_PACK_FIELDS = {C.GL_PACK_SWAP_BYTES: "swap_bytes", C.GL_PACK_LSB_FIRST: "lsb_first",
+                C.GL_PACK_ROW_LENGTH: "row_length", C.GL_PACK_SKIP_ROWS: "skip_rows",
+                C.GL_PACK_SKIP_PIXELS: "skip_pixels"}
 
 
 def _rp(c):
@@ -331,18 +335,20 @@ glWindowPos2sv, glWindowPos3sv = glWindowPos2iv, glWindowPos3iv
 # --------------------------------------------------------------------------- pixel store
 def glPixelStorei(pname, param):
     """state.glPixelStorei (validation, alignments), plus the GL_UNPACK_* fields that
-    glBitmap/glDrawPixels read."""
+    glBitmap/glDrawPixels/glPolygonStipple read and the GL_PACK_* ones of
+    glGetPolygonStipple."""
     c = ctx()
     before = c.error
     _state.glPixelStorei(pname, param)
     if c.error != before and c.error != 0:
         return
-    field = _UNPACK_FIELDS.get(pname)
+    store = "unpack_store" if pname in _UNPACK_FIELDS else "pack_store"
+    field = _UNPACK_FIELDS.get(pname) or _PACK_FIELDS.get(pname)
     if field is not None and not c.in_begin_end:
         v = bool(param) if field in ("swap_bytes", "lsb_first") else int(param)
         if not isinstance(v, bool) and v < 0:
             return gl_error(c, C.GL_INVALID_VALUE, glPixelStorei, (pname, param))
-        c.unpack_store = dataclasses.replace(c.unpack_store, **{field: v})
+        setattr(c, store, dataclasses.replace(getattr(c, store), **{field: v}))
 
 
 glPixelStoref = glPixelStorei
@@ -366,23 +372,44 @@ def _raw_bytes(data, dtype=np.uint8):
     return arr.view(np.uint8).reshape(-1)
 
 
+def _bitmap_layout(store, align, width, height):
+    """Where a bitmap's rows lie in client memory (_mesa_image_address2d for
+    GL_COLOR_INDEX / GL_BITMAP): (first byte, row stride, bytes a row spans, bytes needed)."""
+    row_len = store.row_length if store.row_length > 0 else width
+    stride = -(-((row_len + 7) // 8) // align) * align
+    start = store.skip_rows * stride + store.skip_pixels // 8
+    span = ((store.skip_pixels & 7) + width + 7) // 8
+    return start, stride, span, start + (height - 1) * stride + span
+
+
 def unpack_bitmap(c, width, height, data):
     """(height, width) bool, bottom row first (_mesa_expand_bitmap)."""
     u = c.unpack_store
     raw = _raw_bytes(data, np.uint8)
-    row_len = u.row_length if u.row_length > 0 else width
-    align = c.unpack_alignment
-    stride = -(-((row_len + 7) // 8) // align) * align
-    start = u.skip_rows * stride + u.skip_pixels // 8
-    need = start + (height - 1) * stride + (((u.skip_pixels & 7) + width + 7) // 8)
+    start, stride, span, need = _bitmap_layout(u, c.unpack_alignment, width, height)
     buf = np.zeros(max(need, 0), np.uint8)
     if raw is not None:
         buf[:min(len(raw), len(buf))] = raw[:len(buf)]
-    rows = np.stack([buf[start + r * stride: start + r * stride + ((u.skip_pixels & 7) + width + 7) // 8]
-                     for r in range(height)])
+    rows = np.stack([buf[start + r * stride: start + r * stride + span] for r in range(height)])
     bits = np.unpackbits(rows, axis=1, bitorder="little" if u.lsb_first else "big")
     off = u.skip_pixels & 7
     return bits[:, off:off + width].astype(np.bool_)
+
+
+def pack_bitmap(c, mask, out):
+    """Write the (height, width) bool ``mask`` (bottom row first) into the bytes ``out``
+    through the pack state (_mesa_pack_bitmap: row length, skips, alignment, LSB first;
+    bits of ``out`` outside the image are left as they are)."""
+    p = c.pack_store
+    height, width = mask.shape
+    start, stride, span, _ = _bitmap_layout(p, c.pack_alignment, width, height)
+    off = p.skip_pixels & 7
+    order = "little" if p.lsb_first else "big"
+    for r in range(min(height, max(0, (len(out) - start - span) // stride + 1))):
+        row = out[start + r * stride: start + r * stride + span]
+        bits = np.unpackbits(row, bitorder=order)
+        bits[off:off + width] = mask[r]
+        row[:] = np.packbits(bits, bitorder=order)
 
 
 _TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_FLOAT: np.float32, C.GL_BYTE: np.int8,
@@ -628,6 +655,44 @@ def glDrawPixelsf(format, pixels):
     return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_FLOAT, a)
 
 
+# --------------------------------------------------------------------------- polygon stipple
+def glPolygonStipple(mask):
+    """GL 1.5 3.5.2: a 32x32 bitmap, unpacked as glBitmap's image is (main/polygon.c
+    _mesa_unpack_polygon_stipple); ``None`` (a NULL pointer) changes nothing.  A display
+    list stores the pattern unpacked (dlist.c save_PolygonStipple)."""
+    c = ctx()
+    rows = None if mask is None else _stipple_words(unpack_bitmap(c, 32, 32, mask))
+    if _list_compiling(c) and not _record(c, _polygon_stipple, (rows,)):
+        return
+    _polygon_stipple(rows)
+
+
+def _stipple_words(bits):
+    """32 rows of a (32, 32) bitmap as 32-bit words, the leftmost pixel in bit 31."""
+    return tuple(int(w) for w in np.packbits(bits, axis=1).view(">u4").ravel())
+
+
+def _polygon_stipple(rows):
+    c = ctx()
+    if outside_begin_end(c, glPolygonStipple, ()) and rows is not None:
+        c.polygon_stipple = rows
+
+
+def glGetPolygonStipple(mask=None):
+    """The pattern packed through the pack state (_mesa_pack_polygon_stipple), as
+    PyOpenGL returns it: 128 unsigned bytes."""
+    c = ctx()
+    out = np.zeros(128, np.uint8) if mask is None else np.ascontiguousarray(as_array(mask, np.uint8))
+    if not outside_begin_end(c, glGetPolygonStipple, (), changes_state=False):
+        return out
+    words = np.array(c.polygon_stipple, ">u4").view(np.uint8).reshape(32, 4)
+    pack_bitmap(c, np.unpackbits(words, axis=1).astype(np.bool_), out)
+    return out
+
+
+glGetPolygonStippleub = glGetPolygonStipple
+
+
 def glCopyPixels(x, y, width, height, type):
     """GL 1.5 §4.3.3: the rectangle at window (x, y) drawn again at the raster position,
     as glDrawPixels would draw it.  st_cb_drawpixels.c st_CopyPixels blits when the zoom
@@ -766,6 +831,12 @@ _query._GETTERS.update({
     C.GL_UNPACK_ROW_LENGTH: lambda c: [c.unpack_store.row_length],
     C.GL_UNPACK_SKIP_ROWS: lambda c: [c.unpack_store.skip_rows],
     C.GL_UNPACK_SKIP_PIXELS: lambda c: [c.unpack_store.skip_pixels],
+    C.GL_PACK_SWAP_BYTES: lambda c: [int(c.pack_store.swap_bytes)],
+    C.GL_PACK_LSB_FIRST: lambda c: [int(c.pack_store.lsb_first)],
+    C.GL_PACK_ROW_LENGTH: lambda c: [c.pack_store.row_length],
+    C.GL_PACK_SKIP_ROWS: lambda c: [c.pack_store.skip_rows],
+    C.GL_PACK_SKIP_PIXELS: lambda c: [c.pack_store.skip_pixels],
+    C.GL_POLYGON_STIPPLE: lambda c: [int(bool(c.caps.get(C.GL_POLYGON_STIPPLE)))],
 })
 # glGetIntegerv maps colours linearly (1.0 -> INT_MAX)
 _query._COLOR_PNAMES = tuple(_query._COLOR_PNAMES) + (C.GL_CURRENT_RASTER_COLOR,)
@@ -780,6 +851,6 @@ if "pixel_zoom" not in _pm_attrs:
     _attrib.GROUPS[C.GL_PIXEL_MODE_BIT] = (tuple(_pm_attrs) + ("pixel_zoom",), _pm_caps)
 if "unpack_store" not in _attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]:
     _attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT] = (
-        tuple(_attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]) + ("unpack_store",))
+        tuple(_attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]) + ("unpack_store", "pack_store"))
 
 __all__ = [n for n in dir() if n.startswith("gl") and callable(globals()[n])]

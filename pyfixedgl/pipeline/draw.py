@@ -420,12 +420,19 @@ def _draw_offset(ctx):
     return ctx.draw_offsets() and any(ctx.caps.get(cap) for cap in _OFFSET_CAPS.values())
 
 
+def _draw_stages(ctx):
+    """Do triangles go through the draw module's stages (draw_pipe_validate.c
+    draw_need_pipeline): a polygon mode other than GL_FILL, the draw module's polygon
+    offset, or polygon stipple (the pstipple stage, which llvmpipe installs:
+    lp_context.c draw_install_pstipple_stage)?"""
+    return (tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) or _draw_offset(ctx)
+            or bool(ctx.caps.get(C.GL_POLYGON_STIPPLE)))
+
+
 def _pipeline_flags(ctx, s, group, indices):
     """draw_pt_fetch_shade_pipeline_llvm.c: a draw takes the pipeline path when any of its
-    vertices is clipped, or (triangles, draw_need_pipeline) when a polygon mode is not
-    GL_FILL or the draw module applies the polygon offset."""
-    unfilled = (tuple(ctx.polygon_mode) != (C.GL_FILL, C.GL_FILL) or _draw_offset(ctx)) \
-        and _kind(group[0][0]) == 2
+    vertices is clipped, or (triangles) when they go through the draw module's stages."""
+    unfilled = _kind(group[0][0]) == 2 and _draw_stages(ctx)
     if indices is not None:
         # (the index pass only when some vertex is clipped at all: the vertices are fewer)
         return ((any_set(s.mask, 0, len(s.mask)) and any_indexed(s.mask, indices)) or unfilled,)
@@ -537,10 +544,11 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         keep = finite[tris].all(axis=1)       # a NaN or infinite window position draws nothing
         tris, edges = tris[keep], edges[keep]
     f, b = s.colors()
-    front_mode, back_mode = ctx.polygon_mode
-    if front_mode == C.GL_FILL and back_mode == C.GL_FILL and not _draw_offset(ctx):
+    if not _draw_stages(ctx):
         raster.draw_triangles(fb, rs, win, f, b, tris)
         return
+    # (with polygon stipple, llvmpipe leaves two-sided colours, and culling too, to the draw
+    # module's float determinant: lp_state_rasterizer.c need_pipeline)
     _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges)
 
 
@@ -608,6 +616,9 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
     if _draw_offset(ctx):
         win, col, tris = _offset_stage(ctx, win, col, tris, det, keep, front)
     front_mode, back_mode = ctx.polygon_mode
+    if front_mode == C.GL_FILL and back_mode == C.GL_FILL:    # (stipple or offset only): one draw
+        raster.draw_triangles(fb, rs, win, col, None, tris[keep])
+        return
     rs_lines = dataclasses.replace(rs, cull_front=False, cull_back=False, two_side=False)
     segs, pts, resets = [], [], []
     reset = False     # the next outline segment restarts the line stipple counter

@@ -531,7 +531,7 @@ def _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tq
 
 
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False,
-                  stencil_test=False, logic=False, offset=False):
+                  stencil_test=False, logic=False, offset=False, stipple=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -554,6 +554,12 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     ``logic``: GL_COLOR_LOGIC_OP on with an op other than GL_COPY, in place of blending
     (fragment.logic_op; the op's masks ``lmask`` are read at run time).
     ``offset``: triangles with a polygon offset, added to the interpolated z (A_ZOFF).
+    ``stipple``: triangles with GL_POLYGON_STIPPLE on: the fragment at (X, Y) is kept only
+    where bit 31 - X mod 32 of ``pstip[Y mod 32]`` is set (GL 1.5 3.5.2, the rows already
+    in gallium row order: Context.stipple_rows).  llvmpipe samples a 32x32 texture at
+    gl_FragCoord / 32 and discards before anything else in the fragment shader
+    (nir_draw_helpers.c nir_lower_pstipple_fs), so a killed fragment reaches neither the
+    alpha, stencil nor depth test and writes nothing: here it is a coverage mask.
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
@@ -564,7 +570,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic, offset)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic, offset,
+           stipple)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
@@ -577,7 +584,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, texels, tp, tf, stencil, sten,
-              lmask, nbands, band_first, band_end):
+              lmask, pstip, nbands, band_first, band_end):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -674,6 +681,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     py = np.float32(Y)
                     if xhi < xlo:
                         continue
+                    if stipple:
+                        srow = pstip[Y & 31]
                     # The span as slices indexed from 0 (no negative-index wrap-around in the
                     # addresses: consecutive vector loads and stores), widened to whole
                     # vectors of LANES pixels inside the row so that no pixel runs in the
@@ -746,6 +755,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         r, g = fragment.clamp01(r), fragment.clamp01(g)
                         b, a = fragment.clamp01(b), fragment.clamp01(a)
                         ok = (X >= xlo) & (X <= xhi)
+                        if stipple:
+                            ok = ok & (((srow >> (31 - (X & 31))) & 1) != 0)
                         if alpha_test:
                             ok = ok & fragment.compare_mask(alt, aeq, agt, fragment.float_to_unorm8_magic(a), ref8)
                         z_pass = True
@@ -800,7 +811,8 @@ def shade_key(rs, flat=None, triangles=True):
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0),
             False if tex is None else (2 if tex.lod else True), rs.stencil is not None,
-            rs.logic_op is not None, triangles and rs.offset is not None)
+            rs.logic_op is not None, triangles and rs.offset is not None,
+            triangles and rs.polygon_stipple is not None)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
@@ -818,7 +830,7 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
             np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
             fragment.color_mask_bits(rs.color_mask), fogp,
             *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
-            logic_masks(rs))
+            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE)
     if parallel:
         nbands = threads.THREADS
         threads.run_parts(lambda k: kernel(*args, nbands, k, k + 1), nbands)
@@ -830,6 +842,22 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
 _NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64),
                np.zeros(texture.TF_SIZE, np.float32))
 _NO_STENCIL = (np.zeros((1, 1), np.uint8), np.zeros(7, np.int32))
+_NO_STIPPLE = np.full(32, 0xFFFFFFFF, np.int64)
+_stipple_arrays = {}
+
+
+def stipple_rows(rs):
+    """The polygon stipple rows a kernel takes (int64, by gallium row mod 32), or all
+    ones, never read, when it is off."""
+    rows = rs.polygon_stipple
+    if rows is None:
+        return _NO_STIPPLE
+    arr = _stipple_arrays.get(rows)
+    if arr is None:
+        if len(_stipple_arrays) > 64:
+            _stipple_arrays.clear()
+        arr = _stipple_arrays[rows] = np.array(rows, np.int64)
+    return arr
 
 
 def stencil_buffers(fb, rs):

@@ -41,6 +41,8 @@ class RasterState:
     stencil: tuple = None           # None (test off or no buffer), else Context.stencil_state()
     offset: tuple = None            # (factor, units) the triangle setup applies (Context.fill_offset)
     logic_op: int = None            # glLogicOp when GL_COLOR_LOGIC_OP is on (blend is then off), but GL_COPY
+    polygon_stipple: tuple = None   # GL_POLYGON_STIPPLE on: 32 pattern rows by gallium row mod 32
+                                    # (Context.stipple_rows); filled polygons only
     fog: bool = False               # reserved for fog (legacy-programs issue)
     fog_params: tuple = field(default_factory=tuple)
     # --- texturing (GL 1.5 spec 3.8) ---
