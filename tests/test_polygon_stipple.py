@@ -6,9 +6,10 @@ polygon_stipple.py held to exact equality with llvmpipe (the suite-wide criterio
 tests/test_conformance.py allows 0.1 % of the pixels to differ)."""
 import pytest
 
-from conformance import compare, mesa, ours
+from conformance import compare, ours
 from conformance.scenes import all_scenes
 from conformance.scenes.polygon_stipple import FLY, ramp
+from test_conformance import references      # Mesa's images, as the conformance test has them
 from test_gl_errors import GL_INVALID_OPERATION, GL_NO_ERROR, run_on_mesa, run_on_ours
 from test_texture import _errors, _program, assert_same_records
 
@@ -82,19 +83,9 @@ def test_cases_make_errors(both):
 SCENES = sorted(n for n, s in all_scenes().items() if s.family == "polygon_stipple")
 
 
-@pytest.fixture(scope="module")
-def references():
-    try:
-        return mesa.render(SCENES)
-    except mesa.MesaUnavailable as exc:
-        pytest.fail(str(exc), pytrace=False)
-
-
 @pytest.mark.parametrize("name", SCENES)
-def test_scene_is_exact(references, name):
-    ref = references[name]
-    if isinstance(ref, Exception):
-        pytest.fail(str(ref), pytrace=False)
-    image, background = ours.render(all_scenes()[name])
-    cmp = compare.compare(ref[0], image, ref[1])
+def test_scene_is_exact(name):
+    ref, background = references(name)["llvmpipe"]
+    image, _ = ours.render(all_scenes()[name])
+    cmp = compare.compare(ref, image, background)
     assert (cmp.max_diff, cmp.coverage_diff) == (0, 0), f"{name}: {cmp.where()}"
