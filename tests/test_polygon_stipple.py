@@ -10,8 +10,8 @@ from conformance import compare, ours
 from conformance.scenes import all_scenes
 from conformance.scenes.polygon_stipple import FLY, ramp
 from test_conformance import references      # Mesa's images, as the conformance test has them
-from test_gl_errors import GL_INVALID_OPERATION, GL_NO_ERROR, run_on_mesa, run_on_ours
-from test_texture import _errors, _program, assert_same_records
+from test_gl_errors import GL_INVALID_OPERATION, GL_NO_ERROR, assert_same_results
+from test_texture import _errors, run_both
 
 QUERIES = [["=glGetPolygonStipple"], ["=glIsEnabled", "GL_POLYGON_STIPPLE"],
            ["=glGetIntegerv", "GL_POLYGON_STIPPLE"]]
@@ -59,8 +59,7 @@ CASES = [
 
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups, QUERIES + PACK_QUERIES) for _, setup, groups in CASES]
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_both(CASES, QUERIES + PACK_QUERIES)
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
@@ -68,10 +67,7 @@ def test_errors_and_state_match_mesa(both, name):
     """Error codes per call group and every query after each group (the pattern as
     glGetPolygonStipple returns it: type, dtype, shape and bytes) are Mesa's."""
     k = [c[0] for c in CASES].index(name)
-    m, o = both[0][k], both[1][k]
-    assert_same_records(m, o, name, fields=("dtype", "shape", "value"))
-    # (glIsEnabled gives int on PyOpenGL, bool here: the types of the patterns only)
-    assert [r["type"] for r in o if r.get("shape") == [128]] == [r["type"] for r in m if r.get("shape") == [128]]
+    assert_same_results(both[0][k], both[1][k], name, bool_is_int=True)     # (glIsEnabled: int on PyOpenGL)
 
 
 def test_cases_make_errors(both):
