@@ -87,7 +87,7 @@ _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixel
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))
-_NOT_COMPILED.update(("glTexImage2D", "glTexSubImage2D"))   # record themselves (api/texture.py)
+_NOT_COMPILED.update(("glTexImage1D", "glTexSubImage1D", "glTexImage2D", "glTexSubImage2D"))  # record themselves (api/texture.py)
 _NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 

@@ -1,14 +1,33 @@
-"""2D texturing (GL 1.5 spec 3.8): texture objects, images, parameters, the environment.
+"""1D and 2D texturing (GL 1.5 spec 3.8): texture objects, images, copies from the
+framebuffer, parameters, the environment.
 
 Validation and defaults as Mesa's ``src/mesa/main/texobj.c``, ``teximage.c``,
 ``texparam.c`` and ``texenv.c``.  What the pipeline reads is a ``TextureStage``
-(``stage()``): the bound GL_TEXTURE_2D object's images as RGBA8 texels (the base
+(``stage()``): the images of the texture used as RGBA8 texels (the base
 format's swizzle applied: ALPHA (0,0,0,A), LUMINANCE (L,L,L,1), LUMINANCE_ALPHA
 (L,L,L,A), INTENSITY (I,I,I,I), RGB (R,G,B,1)), the filter and wrap codes and the
 texture environment as combine codes (``pipeline/texture.py``).  It is built again only
-after a texture command or a change of GL_TEXTURE_2D, and it is None when texturing is
-off or the texture is incomplete: Mesa's fixed-function path then treats the unit as
-disabled (texstate.c update_ff_texture_state).
+after a texture command or a change of an enable, and it is None when texturing is
+off or no enabled target has a complete texture: Mesa's fixed-function path then treats
+the unit as disabled (texstate.c update_ff_texture_state).  The texture used is the
+bound object of the first *enabled target with a complete texture* of GL_TEXTURE_2D,
+GL_TEXTURE_1D (GL 1.5 3.8.15 orders them; Mesa falls back to the 1D texture when the
+enabled 2D one is incomplete).
+
+A 1D texture is an image of height 1 (glGetTexLevelParameter GL_TEXTURE_HEIGHT is 1, as
+on Mesa), sampled by the 2D samplers at t = 0 (draw.py interpolates t as 0: a height-1
+image has one row whatever the wrap mode, t's wrap is REPEAT); only its level of detail
+differs from a 2D texture's (pipeline/texture.py: llvmpipe's rho of a 1D texture is
+max(|ds/dx|, |ds/dy|) * width, not squared).
+
+glCopyTexImage1D/2D and glCopyTexSubImage1D/2D read the colour buffer as glReadPixels
+does (RGBA8; luminance and intensity take R, checked on libosmesa6), clipped to the
+window as _mesa_clip_copytexsubimage clips it: texels whose source lies outside keep
+what they held -- zeros for a new image (llvmpipe zeroes new texture memory), the old
+texels when glCopyTexImage re-specifies a level of the same size and base format (Mesa
+then copies into the existing storage: teximage.c can_avoid_reallocation, and st reuses
+a resource of the same format and size).  A border of 1 is Mesa's: the inner rectangle
+becomes a border-0 image (teximage.c copyteximage).
 
 Texel values: an unsigned-byte image is stored as given; any other type is converted
 to float, clamped and stored as round-half-even(f * 255) (_mesa_float_to_unorm).
@@ -19,9 +38,8 @@ the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP is 
 and queried but generates no levels.
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
-value): 1D images (a 1D binding keeps its name only) and 3D textures, texture borders
-(border = 1), internal formats with fewer than 8 bits per channel, glCopyTexImage2D and
-texture coordinate generation.
+value): 3D, cube map and proxy textures, texture borders in glTexImage (border = 1),
+internal formats with fewer than 8 bits per channel and depth textures (also for copies).
 """
 import numpy as np
 
@@ -53,13 +71,14 @@ _MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LIN
                 C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 _WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE}
 _ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD)
-_TARGETS = (C.GL_TEXTURE_2D,)
+_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D)      # of parameters and level queries
 _LOD_PARAMS = {C.GL_TEXTURE_MIN_LOD: "min_lod", C.GL_TEXTURE_MAX_LOD: "max_lod",
                C.GL_TEXTURE_LOD_BIAS: "lod_bias"}      # (GL 1.2, GL 1.4)
 
 
 class TextureImage:
-    """One mipmap level: RGBA8 texels (height, width, 4), rows bottom first."""
+    """One mipmap level: RGBA8 texels (height, width, 4), rows bottom first (height 1
+    for a 1D texture)."""
     __slots__ = ("texels", "internal_format", "base_format")
 
     def __init__(self, texels, internal_format, base_format):
@@ -146,17 +165,24 @@ class TextureStage:
     ``lod``: the texture needs a level of detail: a mipmapped minification filter, or
     minification and magnification filters that differ (llvmpipe then computes the LOD
     to choose between them, lp_build_sample_common) -- the shading kernel for it is a
-    separate variant (raster.shade_key)."""
-    __slots__ = ("texels", "tp", "tf", "lod")
+    separate variant (raster.shade_key).
 
-    def __init__(self, obj, env_mode, env_color):
+    ``one_d``: a 1D texture (one row per level; the rasteriser's t is 0, its wrap mode
+    REPEAT, and the level of detail is the 1D one: TP_ONE_D)."""
+    __slots__ = ("texels", "tp", "tf", "lod", "one_d")
+
+    def __init__(self, obj, env_mode, env_color, one_d=False):
         levels = obj.levels()
         imgs = [obj.images[level] for level in levels]
         img = imgs[0]
+        self.one_d = bool(one_d)
+        # a 1D sampler has no t: its wrap mode neither wraps nor decides the sampling path
+        wrap_t = C.GL_REPEAT if one_d else obj.wrap_t
         tp = np.zeros(T.TP_SIZE, np.int64)
         tp[T.TP_WIDTH], tp[T.TP_HEIGHT] = img.width, img.height
+        tp[T.TP_ONE_D] = int(self.one_d)
         tp[T.TP_LINEAR] = int(obj.mag_filter == C.GL_LINEAR)
-        tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[obj.wrap_s], _WRAPS[obj.wrap_t]
+        tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[obj.wrap_s], _WRAPS[wrap_t]
         tp[T.TP_MIN_LINEAR] = int(obj.min_filter in (C.GL_LINEAR, C.GL_LINEAR_MIPMAP_NEAREST,
                                                      C.GL_LINEAR_MIPMAP_LINEAR))
         tp[T.TP_MIP] = {C.GL_NEAREST_MIPMAP_NEAREST: T.MIP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST: T.MIP_NEAREST,
@@ -180,7 +206,7 @@ class TextureStage:
                 self.texels[r0:r0 + im.height, :im.width] = im.texels
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
-        tp[T.TP_AOS] = int(obj.wrap_s != C.GL_CLAMP and obj.wrap_t != C.GL_CLAMP)
+        tp[T.TP_AOS] = int(obj.wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP)   # (dims > 1 for t)
         tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
         tf = np.zeros(T.TF_SIZE, f32)
         tf[:4] = env_color
@@ -242,13 +268,21 @@ def border_texel(color, base):
                      C.GL_RGB: (r, g, b, 1)}.get(base, (r, g, b, a)), f32)
 
 
+def _default_object(target):
+    obj = TextureObject(0)
+    obj.target = target
+    return obj
+
+
 class TextureState:
-    """ctx->Texture for the one unit: objects by name (0 is the default texture), the
-    GL_TEXTURE_2D binding, the environment; ``serial`` moves at every change."""
+    """ctx->Texture for the one unit: objects by name (0 is the default 2D texture; the
+    default 1D one is another object, as Mesa's DefaultTex is per target), the
+    GL_TEXTURE_1D / GL_TEXTURE_2D bindings, the environment; ``serial`` moves at every
+    change."""
 
     def __init__(self):
-        self.objects = {0: TextureObject(0)}
-        self.objects[0].target = C.GL_TEXTURE_2D
+        self.objects = {0: _default_object(C.GL_TEXTURE_2D)}
+        self.default_1d = _default_object(C.GL_TEXTURE_1D)
         self.binding_2d = 0
         self.binding_1d = 0
         self.env_mode = C.GL_MODULATE
@@ -256,8 +290,20 @@ class TextureState:
         self.serial = 0
         self.stage_cache = None
 
-    def bound(self):
+    def bound(self, target=C.GL_TEXTURE_2D):
+        """The object bound to ``target`` (GL_TEXTURE_1D or GL_TEXTURE_2D)."""
+        if target == C.GL_TEXTURE_1D:
+            return self.objects[self.binding_1d] if self.binding_1d else self.default_1d
         return self.objects[self.binding_2d]
+
+    def binding(self, target):
+        return self.binding_1d if target == C.GL_TEXTURE_1D else self.binding_2d
+
+    def bind(self, target, name):
+        if target == C.GL_TEXTURE_1D:
+            self.binding_1d = name
+        else:
+            self.binding_2d = name
 
 
 def state(c):
@@ -267,14 +313,16 @@ def state(c):
     return ts
 
 
-def enabled(c):
-    return bool(c.caps.get(C.GL_TEXTURE_2D, False))
+# the fixed-function targets from the highest priority down (GL 1.5 3.8.15)
+_PRIORITY = (C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
 
 
 def stage(c):
-    """The TextureStage of the current state, or None (texturing off, incomplete texture);
-    the same object while nothing changed (equal raster states stay one object)."""
-    on = enabled(c)
+    """The TextureStage of the current state, or None (texturing off, no enabled target
+    with a complete texture); the same object while nothing changed (equal raster states
+    stay one object).  The enabled targets are tried in priority order and the first
+    complete texture is used (texstate.c update_ff_texture_state)."""
+    on = tuple(t for t in _PRIORITY if c.caps.get(t, False))
     if not on and getattr(c, "texture_state", None) is None:
         return None
     ts = state(c)
@@ -282,8 +330,12 @@ def stage(c):
     hit = ts.stage_cache
     if hit is not None and hit[0] == key:
         return hit[1]
-    obj = ts.bound()
-    st = TextureStage(obj, ts.env_mode, ts.env_color) if on and obj.is_complete() else None
+    st = None
+    for target in on:
+        obj = ts.bound(target)
+        if obj.is_complete():
+            st = TextureStage(obj, ts.env_mode, ts.env_color, one_d=target == C.GL_TEXTURE_1D)
+            break
     ts.stage_cache = (key, st)
     return st
 
@@ -365,11 +417,7 @@ def glBindTexture(target, texture):
         return gl_error(c, C.GL_INVALID_OPERATION, glBindTexture, args)
     if name:
         obj.target = target
-    if target == C.GL_TEXTURE_1D:
-        # (1D textures have no images here: a 1D binding only keeps its name)
-        ts.binding_1d = name
-    else:
-        ts.binding_2d = name
+    ts.bind(target, name)
     _changed(c)
 
 
@@ -398,8 +446,12 @@ def _store_texels(rgba, width, height, base):
     format's components are kept: luminance and intensity from R)."""
     if rgba is None:
         return np.zeros((height, width, 4), np.uint8)
-    u8 = np.rint(rgba * f32(255.0)).astype(np.uint8)
-    out = np.empty_like(u8)
+    return _base_texels(np.rint(rgba * f32(255.0)).astype(np.uint8), base)
+
+
+def _base_texels(u8, base):
+    """RGBA8 groups as texels of base format ``base`` (luminance and intensity from R)."""
+    out = np.empty(u8.shape, np.uint8)
     r, g, b, a = u8[..., 0], u8[..., 1], u8[..., 2], u8[..., 3]
     if base == C.GL_ALPHA:
         out[..., :3] = 0
@@ -448,11 +500,11 @@ def _image_call(impl, args, width, height, format, type, pixels):
         impl(*args, image)
 
 
-def _target_level_ok(c, func, args, target, level):
+def _target_level_ok(c, func, args, target, level, image_target):
     """Begin/End, target and level checks shared by the image commands (teximage.c)."""
     if not _command(c, func, args):
         return False
-    if target not in _TARGETS:
+    if target != image_target:
         gl_error(c, C.GL_INVALID_ENUM, func, args)
         return False
     if not _level_ok(level):
@@ -461,27 +513,46 @@ def _target_level_ok(c, func, args, target, level):
     return True
 
 
+def glTexImage1D(target, level, internalformat, width, border, format, type, pixels=None):
+    """A 1D image: a 2D image of height 1 (GL 1.5 3.8.1: the same unpacking and checks)."""
+    _image_call(_tex_image_1d, (target, level, internalformat, width, border, format, type),
+                width, 1, format, type, pixels)
+
+
 def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels=None):
     _image_call(_tex_image_2d, (target, level, internalformat, width, height, border, format, type),
                 width, height, format, type, pixels)
 
 
+def _tex_image_1d(target, level, internalformat, width, border, format, type, image):
+    _tex_image(glTexImage1D, C.GL_TEXTURE_1D, (target, level, internalformat, width, border, format, type),
+               level, internalformat, width, 1, border, format, type, image)
+
+
 def _tex_image_2d(target, level, internalformat, width, height, border, format, type, image):
+    _tex_image(glTexImage2D, C.GL_TEXTURE_2D, (target, level, internalformat, width, height, border, format, type),
+               level, internalformat, width, height, border, format, type, image)
+
+
+def _tex_image(func, image_target, args, level, internalformat, width, height, border, format, type, image):
     c = ctx()
-    args = (target, level, internalformat, width, height, border, format, type)
-    if not _target_level_ok(c, glTexImage2D, args, target, level):
+    if not _target_level_ok(c, func, args, args[0], level, image_target):
         return
     size_max = MAX_TEXTURE_SIZE >> level
     if width < 0 or height < 0 or width > size_max or height > size_max or border != 0:
-        return gl_error(c, C.GL_INVALID_VALUE, glTexImage2D, args)
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
     if format not in _FORMATS or type not in _TYPES:
-        return gl_error(c, C.GL_INVALID_ENUM, glTexImage2D, args)
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
     base = _BASE_FORMATS.get(internalformat)
     if base is None:
-        return gl_error(c, C.GL_INVALID_VALUE, glTexImage2D, args)
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
     texels = _store_texels(image, int(width), int(height), base)
-    state(c).bound().images[int(level)] = TextureImage(texels, internalformat, base)
+    state(c).bound(image_target).images[int(level)] = TextureImage(texels, internalformat, base)
     _changed(c)
+
+
+def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
+    _image_call(_tex_sub_image_1d, (target, level, xoffset, width, format, type), width, 1, format, type, pixels)
 
 
 def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
@@ -489,26 +560,149 @@ def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type
                 width, height, format, type, pixels)
 
 
+def _tex_sub_image_1d(target, level, xoffset, width, format, type, image):
+    _tex_sub_image(glTexSubImage1D, C.GL_TEXTURE_1D, (target, level, xoffset, width, format, type),
+                   level, xoffset, 0, width, 1, format, type, image)
+
+
 def _tex_sub_image_2d(target, level, xoffset, yoffset, width, height, format, type, image):
-    c = ctx()
-    args = (target, level, xoffset, yoffset, width, height, format, type)
-    if not _target_level_ok(c, glTexSubImage2D, args, target, level):
-        return
-    if format not in _FORMATS or type not in _TYPES:
-        return gl_error(c, C.GL_INVALID_ENUM, glTexSubImage2D, args)
-    img = state(c).bound().images.get(int(level))
+    _tex_sub_image(glTexSubImage2D, C.GL_TEXTURE_2D, (target, level, xoffset, yoffset, width, height, format, type),
+                   level, xoffset, yoffset, width, height, format, type, image)
+
+
+def _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height):
+    """The image a sub-image command writes, after its checks (teximage.c
+    texsubimage_error_check / copytexsubimage_error_check: no image at the level is
+    GL_INVALID_OPERATION, a negative size or a rectangle outside it GL_INVALID_VALUE),
+    or None."""
+    img = state(c).bound(image_target).images.get(int(level))
     if img is None:
-        return gl_error(c, C.GL_INVALID_OPERATION, glTexSubImage2D, args)
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+        return None
     if (width < 0 or height < 0 or xoffset < 0 or yoffset < 0
             or xoffset + width > img.width or yoffset + height > img.height):
-        return gl_error(c, C.GL_INVALID_VALUE, glTexSubImage2D, args)
-    if width == 0 or height == 0:
+        gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return None
+    return img
+
+
+def _write_texels(c, img, x, y, texels):
+    """Texels into an image at (x, y) (a stage built before keeps the old array)."""
+    h, w = texels.shape[:2]
+    if w == 0 or h == 0:
         return
-    x, y, w, h = int(xoffset), int(yoffset), int(width), int(height)
-    texels = img.texels.copy()       # (a stage built before keeps the old image)
-    texels[y:y + h, x:x + w] = _store_texels(image, w, h, img.base_format)
-    img.texels = texels
+    out = img.texels.copy()
+    out[y:y + h, x:x + w] = texels
+    img.texels = out
     _changed(c)
+
+
+def _tex_sub_image(func, image_target, args, level, xoffset, yoffset, width, height, format, type, image):
+    c = ctx()
+    if not _target_level_ok(c, func, args, args[0], level, image_target):
+        return
+    if format not in _FORMATS or type not in _TYPES:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    img = _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height)
+    if img is None or width == 0 or height == 0:
+        return
+    _write_texels(c, img, int(xoffset), int(yoffset),
+                  _store_texels(image, int(width), int(height), img.base_format))
+
+
+# --------------------------------------------------------------------------- copies
+def _read_framebuffer(c, x, y, width, height):
+    """(dx, dy, RGBA8 rows bottom first) of the part of the window rectangle at (x, y)
+    inside the read framebuffer (image.c _mesa_clip_copytexsubimage), (dx, dy) its place
+    in the rectangle; None when none of it is inside.  Flushes the bitmap cache first
+    (st_CopyTexSubImage)."""
+    from . import pixels as _pixels
+    cache = getattr(c, "_bitmap_cache", None)
+    if cache is not None and not cache.empty:
+        _pixels.flush_bitmap_cache(c)
+    fb = c.fb
+    x0, y0 = max(x, 0), max(y, 0)
+    w, h = min(x + width, fb.width) - x0, min(y + height, fb.height) - y0
+    if w <= 0 or h <= 0:
+        return None
+    return x0 - x, y0 - y, fb.color[fb.height - y0 - h:fb.height - y0][::-1, x0:x0 + w]
+
+
+def _copy_into(c, img, xoffset, yoffset, x, y, width, height):
+    """The framebuffer's rectangle into ``img`` at (xoffset, yoffset), in its base format;
+    texels whose source lies outside the window are left alone."""
+    src = _read_framebuffer(c, x, y, width, height)
+    if src is not None:
+        dx, dy, rgba = src
+        _write_texels(c, img, xoffset + dx, yoffset + dy, _base_texels(rgba, img.base_format))
+
+
+# copytexture_error_check: the sized and unsized formats of _BASE_FORMATS but 1 .. 4
+_COPY_FORMATS = {f: b for f, b in _BASE_FORMATS.items() if not 1 <= f <= 4}
+
+
+def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
+    """A 1D image from a row of the framebuffer (teximage.c copyteximage, dims 1)."""
+    _copy_tex_image(glCopyTexImage1D, C.GL_TEXTURE_1D, (target, level, internalformat, x, y, width, border),
+                    level, internalformat, x, y, width, 1, border)
+
+
+def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
+    """A 2D image from the framebuffer rectangle at window (x, y) (GL 1.5 3.8.2)."""
+    _copy_tex_image(glCopyTexImage2D, C.GL_TEXTURE_2D,
+                    (target, level, internalformat, x, y, width, height, border),
+                    level, internalformat, x, y, width, height, border)
+
+
+def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width, height, border):
+    """copyteximage: the target (GL_INVALID_ENUM), the level and border (GL_INVALID_VALUE),
+    the internal format (GL_INVALID_ENUM: copies take no 1 .. 4), then the size
+    (GL_INVALID_VALUE), in that order.  A border of 1 copies the inner rectangle as a
+    border-0 image."""
+    c = ctx()
+    if not _target_level_ok(c, func, args, args[0], level, image_target):
+        return
+    if border not in (0, 1):
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    base = _COPY_FORMATS.get(internalformat)
+    if base is None:
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    size_max = MAX_TEXTURE_SIZE >> level
+    b2 = 2 * border
+    if (width < b2 or width > b2 + size_max
+            or (image_target == C.GL_TEXTURE_2D and (height < b2 or height > b2 + size_max))):
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    x, y, width, height, level = int(x) + border, int(y), int(width) - b2, int(height), int(level)
+    if image_target == C.GL_TEXTURE_2D:
+        y, height = y + border, height - b2
+    obj = state(c).bound(image_target)
+    img = obj.images.get(level)
+    if img is None or img.width != width or img.height != height or img.base_format != base:
+        # new storage (zeros: llvmpipe clears what it allocates)
+        img = obj.images[level] = TextureImage(np.zeros((height, width, 4), np.uint8), internalformat, base)
+    else:
+        img.internal_format = internalformat
+    _changed(c)
+    _copy_into(c, img, 0, 0, x, y, width, height)
+
+
+def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
+    _copy_tex_sub_image(glCopyTexSubImage1D, C.GL_TEXTURE_1D, (target, level, xoffset, x, y, width),
+                        level, xoffset, 0, x, y, width, 1)
+
+
+def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
+    _copy_tex_sub_image(glCopyTexSubImage2D, C.GL_TEXTURE_2D, (target, level, xoffset, yoffset, x, y, width, height),
+                        level, xoffset, yoffset, x, y, width, height)
+
+
+def _copy_tex_sub_image(func, image_target, args, level, xoffset, yoffset, x, y, width, height):
+    c = ctx()
+    if not _target_level_ok(c, func, args, args[0], level, image_target):
+        return
+    img = _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height)
+    if img is not None:
+        _copy_into(c, img, int(xoffset), int(yoffset), int(x), int(y), int(width), int(height))
 
 
 # --------------------------------------------------------------------------- parameters
@@ -519,7 +713,7 @@ def _tex_parameter(func, target, pname, values):
         return
     if target not in _TARGETS:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
-    obj = state(c).bound()
+    obj = state(c).bound(target)
     v = values[0]
     if pname == C.GL_TEXTURE_BORDER_COLOR:
         if len(values) < 4:
@@ -580,7 +774,7 @@ def _get_tex_parameter(func, target, pname):
         return None
     if target not in _TARGETS:
         return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
-    obj = state(c).bound()
+    obj = state(c).bound(target)
     table = {C.GL_TEXTURE_MIN_FILTER: lambda: [obj.min_filter], C.GL_TEXTURE_MAG_FILTER: lambda: [obj.mag_filter],
              C.GL_TEXTURE_WRAP_S: lambda: [obj.wrap_s], C.GL_TEXTURE_WRAP_T: lambda: [obj.wrap_t],
              C.GL_TEXTURE_BORDER_COLOR: lambda: list(obj.border_color),
@@ -621,7 +815,7 @@ def glGetTexLevelParameteriv(target, level, pname):
         return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
     if not _level_ok(level):
         return gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
-    img = state(c).bound().images.get(int(level))
+    img = state(c).bound(target).images.get(int(level))
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
@@ -684,19 +878,20 @@ def glGetTexEnviv(target, pname):
 
 # --------------------------------------------------------------------------- attributes
 def save_texture_bit(c):
-    """What GL_TEXTURE_BIT saves besides the enables (attrib.c: the binding, the
-    environment and the bound object's sampler parameters)."""
+    """What GL_TEXTURE_BIT saves besides the enables (attrib.c: the binding of each
+    target, the environment and the bound objects' sampler parameters)."""
     ts = state(c)
-    return (ts.binding_2d, ts.env_mode, ts.env_color.copy(), ts.binding_2d in ts.objects and ts.bound().params())
+    bound = {t: (ts.binding(t), ts.bound(t).params()) for t in _PRIORITY}
+    return bound, ts.env_mode, ts.env_color.copy()
 
 
 def restore_texture_bit(c, saved):
     ts = state(c)
-    binding, mode, color, params = saved
-    if binding in ts.objects:         # (a texture deleted meanwhile stays deleted)
-        ts.binding_2d = binding
-        if params:
-            ts.bound().set_params(params)
+    bound, mode, color = saved
+    for target, (binding, params) in bound.items():
+        if binding == 0 or binding in ts.objects:     # (a texture deleted meanwhile stays deleted)
+            ts.bind(target, binding)
+            ts.bound(target).set_params(params)
     ts.env_mode, ts.env_color = mode, color
     _changed(c)
 

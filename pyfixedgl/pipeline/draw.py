@@ -366,7 +366,10 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
                     rs.flat)
         return
     if textured:
-        attr = np.hstack([attr, texture_coords(ctx, tex, n)])
+        tc = texture_coords(ctx, tex, n)
+        if rs.texture.one_d:
+            tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
+        attr = np.hstack([attr, tc])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
     rs = _fragment_raster_state(ctx, rs, color_varies)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
