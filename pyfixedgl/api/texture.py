@@ -15,10 +15,17 @@ GL_TEXTURE_1D (GL 1.5 3.8.15 orders them; Mesa falls back to the 1D texture when
 enabled 2D one is incomplete).
 
 A 1D texture is an image of height 1 (glGetTexLevelParameter GL_TEXTURE_HEIGHT is 1, as
-on Mesa), sampled by the 2D samplers at t = 0 (draw.py interpolates t as 0: a height-1
-image has one row whatever the wrap mode, t's wrap is REPEAT); only its level of detail
-differs from a 2D texture's (pipeline/texture.py: llvmpipe's rho of a 1D texture is
-max(|ds/dx|, |ds/dy|) * width, not squared).
+on Mesa), sampled by the 2D samplers and kernels at t = 0 (draw.py interpolates t as 0;
+the wrap mode of t is REPEAT: a height-1 image has one row, and t's GL_CLAMP must not
+send the texture to the float path).  llvmpipe samples a 1D texture with dims = 1: the
+one lerp of the s weights, which the 2D filters give exactly when both rows are the
+same row, and a level of detail without no_rho_opt (lp_bld_sample.c lp_build_rho:
+rho = max(|ds/dx|, |ds/dy|) * width; lp_build_lod_selector: lp_build_ilog2(rho), the
+exponent of rho * sqrt(2), or rho * rho for the other paths).  With t constant that is
+the 2D level of detail: max(dsdx^2, dsdy^2) is rho * rho, and the exponent of
+fl32(rho * sqrt(2)) equals (exponent(fl32(rho^2)) + 1) >> 1 for every float rho in
+[0.25, 65536) (checked exhaustively; outside it both clamp to the same level).  So a
+1D texture needs no shading kernel of its own, nor any change to one.
 
 glCopyTexImage1D/2D and glCopyTexSubImage1D/2D read the colour buffer as glReadPixels
 does (RGBA8; luminance and intensity take R, checked on libosmesa6), clipped to the
@@ -167,8 +174,8 @@ class TextureStage:
     to choose between them, lp_build_sample_common) -- the shading kernel for it is a
     separate variant (raster.shade_key).
 
-    ``one_d``: a 1D texture (one row per level; the rasteriser's t is 0, its wrap mode
-    REPEAT, and the level of detail is the 1D one: TP_ONE_D)."""
+    ``one_d``: a 1D texture (one row per level; the rasteriser's t is 0 and its wrap
+    mode REPEAT)."""
     __slots__ = ("texels", "tp", "tf", "lod", "one_d")
 
     def __init__(self, obj, env_mode, env_color, one_d=False):
@@ -180,7 +187,6 @@ class TextureStage:
         wrap_t = C.GL_REPEAT if one_d else obj.wrap_t
         tp = np.zeros(T.TP_SIZE, np.int64)
         tp[T.TP_WIDTH], tp[T.TP_HEIGHT] = img.width, img.height
-        tp[T.TP_ONE_D] = int(self.one_d)
         tp[T.TP_LINEAR] = int(obj.mag_filter == C.GL_LINEAR)
         tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[obj.wrap_s], _WRAPS[wrap_t]
         tp[T.TP_MIN_LINEAR] = int(obj.min_filter in (C.GL_LINEAR, C.GL_LINEAR_MIPMAP_NEAREST,

@@ -527,7 +527,7 @@ def _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tq
     s00, t00 = _tex_coord_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy)
     s10, t10 = _tex_coord_at(qx1, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy)
     s01, t01 = _tex_coord_at(qx, qy1, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy)
-    return texture.quad_rho2(s00, t00, s10, t10, s01, t01, tp)
+    return texture.quad_rho2(s00, t00, s10, t10, s01, t01, tp[texture.TP_WIDTH], tp[texture.TP_HEIGHT])
 
 
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False,

@@ -44,8 +44,6 @@ TP_WIDTH, TP_HEIGHT, TP_LINEAR, TP_WRAP_S, TP_WRAP_T, TP_AOS, TP_MODE_RGB, TP_MO
 # float path with different min and mag filters: sample_mip), then per level its first
 # row in the stacked texels, width, height
 TP_MIN_LINEAR, TP_MIP, TP_LAST, TP_POT_S, TP_POT_T, TP_LOD_FLAGS, TP_PAIR = range(8, 15)
-# a 1D texture (height 1, sampled at t = 0): its rho is not squared (quad_rho2, lod_levels)
-TP_ONE_D = 15
 TP_LEVELS = 16
 MAX_LEVELS = 15
 TP_SIZE = TP_LEVELS + 3 * MAX_LEVELS
@@ -69,7 +67,6 @@ _HALF = np.float32(0.5)
 _INV255 = np.float32(1.0 / 255.0)
 _F256 = np.float32(256.0)
 _BELOW_ONE = np.float32(0.99999994)     # lp_build_fract_safe: the largest float below 1
-_SQRT2 = np.float32(np.sqrt(2.0))           # lp_build_ilog2's M_SQRT2 as a float constant
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -247,18 +244,12 @@ def sample(texels, tp, tf, s, t, ch):
 # ---------------------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy", inline="always")
-def quad_rho2(s00, t00, s10, t10, s01, t01, tp):
+def quad_rho2(s00, t00, s10, t10, s01, t01, width, height):
     """rho squared of a 2x2 quad from its top-left, top-right and bottom-left pixels'
     coordinates (lp_build_packed_ddx_ddy_twocoord: the differences to the top-left
     pixel, for the whole quad), scaled by the base level's size, squared, summed per
-    direction and the larger taken (lp_build_rho, no_rho_opt: no square root).
-    A 1D texture (TP_ONE_D) gets rho itself: no_rho_opt needs dims > 1, so lp_build_rho
-    takes max(|ds/dx|, |ds/dy|) (lp_build_packed_ddx_ddy_onecoord) times the width."""
-    fw = np.float32(tp[TP_WIDTH])
-    if tp[TP_ONE_D]:
-        d = max(abs(np.float32(s10 - s00)), abs(np.float32(s01 - s00)))
-        return np.float32(d * fw)
-    fh = np.float32(tp[TP_HEIGHT])
+    direction and the larger taken (lp_build_rho, no_rho_opt: no square root)."""
+    fw, fh = np.float32(width), np.float32(height)
     dsdx = np.float32(np.float32(s10 - s00) * fw)
     dsdy = np.float32(np.float32(s01 - s00) * fw)
     dtdx = np.float32(np.float32(t10 - t00) * fh)
@@ -289,19 +280,11 @@ def lod_levels(tp, tf, rho2):
     of rho^2 (lp_build_ilog2_sqrt) and the texture is minified when rho^2 > 1; otherwise
     lod = fast_log2(rho^2) / 2 (+ bias, clamped to [min_lod, max_lod]) is minified when
     > 0, and a linear mip filter takes floor and fraction, a nearest one rounds it
-    (half to even: cvtps2dq).
-    A 1D texture's ``rho2`` is rho (quad_rho2): its level without adjustments is
-    iround(log2(rho)) as the exponent of rho * sqrt(2) (lp_build_ilog2), and the other
-    paths square it first (lp_build_lod_selector: "if (!rho_squared) rho = rho * rho")."""
+    (half to even: cvtps2dq)."""
     mip, last, flags = tp[TP_MIP], tp[TP_LAST], tp[TP_LOD_FLAGS]
     if flags == 0 and mip != MIP_LINEAR:
-        if tp[TP_ONE_D]:
-            level = _exponent(np.float32(rho2 * _SQRT2))
-        else:
-            level = (_exponent(rho2) + 1) >> 1
+        level = (_exponent(rho2) + 1) >> 1
         return min(max(level, 0), last), 0, _ZERO, rho2 > _ONE
-    if tp[TP_ONE_D]:
-        rho2 = np.float32(rho2 * rho2)
     if flags & LOD_EQUAL:
         lod = tf[TF_MIN_LOD]
     else:
