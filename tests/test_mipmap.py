@@ -5,8 +5,8 @@ the call programs of test_gl_errors.py (one Mesa subprocess for this file)."""
 import numpy as np
 import pytest
 
-from test_gl_errors import GL_INVALID_VALUE, GL_NO_ERROR, run_on_mesa, run_on_ours
-from test_texture import _errors, _program as texture_program, assert_same_records
+from test_gl_errors import GL_INVALID_VALUE, GL_NO_ERROR
+from test_texture import _errors, _program as texture_program, assert_case_matches, run_cases
 
 
 def _img(w, h, seed):
@@ -79,14 +79,12 @@ DRAWN = {
 
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups) for _, setup, groups in CASES] + list(DRAWN.values())
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_cases(CASES, _program, DRAWN.values())
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
 def test_errors_and_state_match_mesa(both, name):
-    k = [c[0] for c in CASES].index(name)
-    assert_same_records(both[0][k], both[1][k], name)
+    assert_case_matches(both, CASES, name)
 
 
 def test_cases_make_errors(both):

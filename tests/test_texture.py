@@ -93,10 +93,23 @@ def _program(setup, groups, queries=QUERIES):
     return {"size": [8, 8], "ops": ops}
 
 
+def run_cases(cases, program=_program, extra=()):
+    """(Mesa's records, pyfixedgl's) of the call programs of ``cases`` ((name, setup,
+    groups), ...) made by ``program``, then of the ``extra`` programs (one Mesa
+    subprocess; shared by the texture, mipmap and 1D texture tests)."""
+    programs = [program(setup, groups) for _, setup, groups in cases] + list(extra)
+    return run_on_mesa(programs), run_on_ours(programs)
+
+
+def assert_case_matches(both, cases, name):
+    """Case ``name`` of ``cases`` (its records in ``both``, from run_cases) is Mesa's."""
+    k = [c[0] for c in cases].index(name)
+    assert_same_records(both[0][k], both[1][k], name)
+
+
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups) for _, setup, groups in CASES]
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_cases(CASES)
 
 
 def _errors(records):
@@ -121,8 +134,7 @@ def assert_same_records(mesa, ours, name, fields=("value", "shape")):
 def test_errors_and_state_match_mesa(both, name):
     """Error codes per call group, and every query after each group (a failed call leaves
     the state as it was, as on Mesa), are Mesa's."""
-    k = [c[0] for c in CASES].index(name)
-    assert_same_records(both[0][k], both[1][k], name)
+    assert_case_matches(both, CASES, name)
 
 
 def test_cases_make_errors(both):

@@ -5,9 +5,8 @@ display lists on pyfixedgl."""
 import numpy as np
 import pytest
 
-from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR, \
-    run_on_mesa, run_on_ours
-from test_texture import _errors, _program as texture_program, assert_same_records
+from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR
+from test_texture import _errors, _program as texture_program, assert_case_matches, gl, run_cases  # noqa: F401
 
 
 def _img(n, seed, comps=4):
@@ -187,15 +186,13 @@ DRAWN = {
 
 @pytest.fixture(scope="module")
 def both():
-    cases = [_program(setup, groups) for _, setup, groups in CASES] + list(DRAWN.values())
-    return run_on_mesa(cases), run_on_ours(cases)
+    return run_cases(CASES, _program, DRAWN.values())
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
 def test_errors_and_state_match_mesa(both, name):
     """Error codes per call group and every query after each group are Mesa's."""
-    k = [c[0] for c in CASES].index(name)
-    assert_same_records(both[0][k], both[1][k], name)
+    assert_case_matches(both, CASES, name)
 
 
 def test_cases_make_errors(both):
@@ -216,17 +213,6 @@ def test_copied_texels_match_mesa(both, name):
 
 
 # --------------------------------------------------------------------------- pyfixedgl only
-@pytest.fixture
-def gl():
-    import pyfixedgl
-    from pyfixedgl import GL
-    pyfixedgl.Context(8, 8)
-    old = GL.ERROR_CHECKING
-    GL.ERROR_CHECKING = True
-    yield GL
-    GL.ERROR_CHECKING = old
-
-
 def test_glerror_names_the_copy_function(gl):
     for call, args in ((gl.glCopyTexImage2D, (gl.GL_TEXTURE_2D, 0, 3, 0, 0, 1, 1, 0)),
                        (gl.glCopyTexImage1D, (0x1234, 0, gl.GL_RGB, 0, 0, 1, 0)),
