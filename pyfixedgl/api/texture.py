@@ -25,7 +25,9 @@ exponent of rho * sqrt(2), or rho * rho for the other paths).  With t constant t
 the 2D level of detail: max(dsdx^2, dsdy^2) is rho * rho, and the exponent of
 fl32(rho * sqrt(2)) equals (exponent(fl32(rho^2)) + 1) >> 1 for every float rho in
 [0.25, 65536) (checked exhaustively; outside it both clamp to the same level).  So a
-1D texture needs no shading kernel of its own, nor any change to one.
+1D texture needs no shading kernel of its own, nor any change to one (checked on
+libosmesa6 too: a 1D texture and a 2D one of height 1 with the same levels draw the same
+pixels under five min/mag filter pairs on a receding quad).
 
 glCopyTexImage1D/2D and glCopyTexSubImage1D/2D read the colour buffer as glReadPixels
 does (RGBA8; luminance and intensity take R, checked on libosmesa6), clipped to the
