@@ -384,12 +384,104 @@ class Matrix:
         m[15] = 1.0
         self._multf(m, FLAG_GENERAL_SCALE | FLAG_TRANSLATION)
 
-    # --- analysis (one Numba call each: analyse / invert below) ---------------------
+    # --- analysis -----------------------------------------------------------------
+    def _analyse_from_scratch(self):
+        m = self.m
+        zero = [v == 0.0 for v in m]
+        mask_no_trx = zero[12] and zero[13] and zero[14]
+        self.flags = 0
+        if not mask_no_trx:
+            self.flags |= FLAG_TRANSLATION
+        is_identity = all(zero[i] for i in (1, 2, 3, 4, 6, 7, 8, 9, 11, 12, 13, 14)) and \
+            m[0] == 1.0 and m[5] == 1.0 and m[10] == 1.0 and m[15] == 1.0
+        affine = zero[3] and zero[7] and zero[11] and m[15] == 1.0
+        two_d_no_rot = affine and all(zero[i] for i in (1, 2, 4, 6, 8, 9, 14)) and m[10] == 1.0
+        two_d = affine and all(zero[i] for i in (2, 6, 8, 9, 14)) and m[10] == 1.0
+        three_d_no_rot = affine and all(zero[i] for i in (1, 2, 4, 6, 8, 9))
+        three_d = affine
+        sq = lambda v: v * v
+        eps2 = sq(f32(1e-6))
+        if is_identity:
+            self.flags = 0
+            self._type = TYPE_IDENTITY
+        elif two_d_no_rot:
+            self._type = TYPE_2D_NO_ROT
+            if not (m[0] == 1.0 and m[5] == 1.0):
+                self.flags |= FLAG_GENERAL_SCALE
+        elif two_d:
+            mm = m[0] * m[0] + m[1] * m[1]
+            m4m4 = m[4] * m[4] + m[5] * m[5]
+            mm4 = m[0] * m[4] + m[1] * m[5]
+            self._type = TYPE_2D
+            if sq(mm - 1) > eps2 or sq(m4m4 - 1) > eps2:
+                self.flags |= FLAG_GENERAL_SCALE
+            if sq(mm4) > eps2:
+                self.flags |= FLAG_GENERAL_3D
+            else:
+                self.flags |= FLAG_ROTATION
+        elif three_d_no_rot:
+            self._type = TYPE_3D_NO_ROT
+            if sq(m[0] - m[5]) < eps2 and sq(m[0] - m[10]) < eps2:
+                if sq(m[0] - 1.0) > eps2:
+                    self.flags |= FLAG_UNIFORM_SCALE
+            else:
+                self.flags |= FLAG_GENERAL_SCALE
+        elif three_d:
+            c1 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2]
+            c2 = m[4] * m[4] + m[5] * m[5] + m[6] * m[6]
+            c3 = m[8] * m[8] + m[9] * m[9] + m[10] * m[10]
+            d1 = m[0] * m[4] + m[1] * m[5] + m[2] * m[6]
+            d2 = m[0] * m[8] + m[1] * m[9] + m[2] * m[10]
+            d3 = m[4] * m[8] + m[5] * m[9] + m[6] * m[10]
+            self._type = TYPE_3D
+            if sq(c1 - c2) < eps2 and sq(c1 - c3) < eps2:
+                if sq(c1 - 1.0) > eps2:
+                    self.flags |= FLAG_UNIFORM_SCALE
+            else:
+                self.flags |= FLAG_GENERAL_SCALE
+            if sq(d1) < eps2 and sq(d2) < eps2 and sq(d3) < eps2:
+                # CROSS3(cp, m, m+4); SUB_3V(cp, cp, m+8); LEN_SQUARED_3FV(cp) (as analyse)
+                cx = m[1] * m[6] - m[2] * m[5] - m[8]
+                cy = m[2] * m[4] - m[0] * m[6] - m[9]
+                cz = m[0] * m[5] - m[1] * m[4] - m[10]
+                if cx * cx + cy * cy + cz * cz < eps2:
+                    self.flags |= FLAG_ROTATION
+                else:
+                    self.flags |= FLAG_GENERAL_3D
+            else:
+                self.flags |= FLAG_GENERAL_3D
+        elif all(zero[i] for i in (1, 2, 3, 4, 6, 7, 12, 13, 15)) and m[11] == -1.0:
+            self._type = TYPE_PERSPECTIVE
+            self.flags |= FLAG_GENERAL
+        else:
+            self._type = TYPE_GENERAL
+            self.flags |= FLAG_GENERAL
+        self._dirty_flags = False
+
+    def _analyse_from_flags(self):
+        m, fl = self.m, self.flags
+        if test_flags(fl, 0):
+            self._type = TYPE_IDENTITY
+        elif test_flags(fl, FLAG_TRANSLATION | FLAG_UNIFORM_SCALE | FLAG_GENERAL_SCALE):
+            self._type = TYPE_2D_NO_ROT if (m[10] == 1.0 and m[14] == 0.0) else TYPE_3D_NO_ROT
+        elif test_flags(fl, FLAGS_3D):
+            if m[8] == 0.0 and m[9] == 0.0 and m[2] == 0.0 and m[6] == 0.0 and m[10] == 1.0 and m[14] == 0.0:
+                self._type = TYPE_2D
+            else:
+                self._type = TYPE_3D
+        elif (m[4] == 0.0 and m[12] == 0.0 and m[1] == 0.0 and m[13] == 0.0 and m[2] == 0.0
+              and m[6] == 0.0 and m[3] == 0.0 and m[7] == 0.0 and m[11] == -1.0 and m[15] == 0.0):
+            self._type = TYPE_PERSPECTIVE
+        else:
+            self._type = TYPE_GENERAL
+
     @property
     def type(self):
         if self._type is None:
-            self._type, self.flags = analyse(self.m, self.flags, self._dirty_flags)
-            self._dirty_flags = False
+            if self._dirty_flags:
+                self._analyse_from_scratch()
+            else:
+                self._analyse_from_flags()
         return self._type
 
     def is_length_preserving(self):
@@ -400,12 +492,34 @@ class Matrix:
     def inv(self):
         """The inverse as Mesa's inv_mat_tab computes it for this matrix type."""
         if self._inv is None:
-            ok, self._inv = invert(self.m, self.type, self.flags)
-            if ok:
-                self.flags &= ~FLAG_SINGULAR
+            t = self.type
+            if t == TYPE_IDENTITY:
+                ok, inv = True, np.eye(4, dtype=np.float32).reshape(16).copy()
+            elif t in (TYPE_3D, TYPE_2D):
+                ok, inv = self._invert_3d()
+            elif t == TYPE_3D_NO_ROT:
+                ok, inv = self._invert_no_rot(3)
+            elif t == TYPE_2D_NO_ROT:
+                ok, inv = self._invert_no_rot(2)
             else:
+                ok, inv = invert_general(self.m)
+            if not ok:
                 self.flags |= FLAG_SINGULAR
+                inv = np.eye(4, dtype=np.float32).reshape(16).copy()
+            else:
+                self.flags &= ~FLAG_SINGULAR
+            self._inv = inv
         return self._inv
+
+    def _invert_3d(self):
+        m, fl = self.m, self.flags
+        if not test_flags(fl, FLAGS_ANGLE_PRESERVING):
+            return invert_3d_general(m)
+        return invert_3d_angle_preserving(m, bool(fl & FLAG_UNIFORM_SCALE), bool(fl & FLAG_ROTATION),
+                                          bool(fl & FLAG_TRANSLATION))
+
+    def _invert_no_rot(self, dims):
+        return invert_no_rot(self.m, dims, bool(self.flags & FLAG_TRANSLATION))
 
 
 @njit(cache=True, error_model="numpy")
@@ -416,7 +530,10 @@ def _within(flags, mask):
 
 @njit(cache=True, error_model="numpy")
 def analyse(m, flags, dirty_flags):
-    """_math_matrix_analyse: (type, flags).  With the flags dirty (a glLoadMatrix or
+    """_math_matrix_analyse in one Numba call, for the vertex stage's batch of draw
+    segments (pipeline/vertex.py segment_records): Matrix.type's analysis (the Python one
+    a single draw uses, which costs no compile at a program's first frame), with the same
+    results (tests/test_matrix.py compares them): (type, flags).  With the flags dirty (a glLoadMatrix or
     glMultMatrix went in) analyse_from_scratch finds both from the 16 floats; else
     analyse_from_flags finds the type from the flags the builders kept.  In float32, the
     tolerances squared as m_matrix.c's SQ(1e-6)."""
@@ -502,8 +619,9 @@ def analyse(m, flags, dirty_flags):
 
 @njit(cache=True, error_model="numpy")
 def invert(m, mtype, flags):
-    """(ok, inverse) by the routine inv_mat_tab picks for the type and flags; a singular
-    matrix gives (False, identity), as Mesa leaves it."""
+    """(ok, inverse) by the routine inv_mat_tab picks for the type and flags, as
+    Matrix.inv picks it (for segment_records); a singular matrix gives (False,
+    identity), as Mesa leaves it."""
     if mtype == TYPE_IDENTITY:
         return True, identity16()
     if mtype == TYPE_3D or mtype == TYPE_2D:

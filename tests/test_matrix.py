@@ -425,3 +425,43 @@ def test_matrix_builders_match_mesa_bit_for_bit():
                             f"after {progs[p]['ops'][max(0, k - 2):k]}")
             reads += "value" in a
     assert reads > 150
+
+
+def test_numba_analysis_and_inverse_are_the_matrix_class_ones():
+    """matrix.analyse / matrix.invert (the draw segments' batch, vertex.segment_records)
+    give Matrix.type's type and flags and Matrix.inv's inverse, bit for bit, on random
+    builder sequences: translations, rotations (axis-aligned and not), uniform and
+    non-uniform scales, frustum / ortho, loaded and multiplied matrices, singular ones."""
+    from pyfixedgl import matrix as M
+    rng = np.random.default_rng(11)
+    for _ in range(3000):
+        a = M.Matrix()
+        for _ in range(rng.integers(0, 5)):
+            c = rng.integers(0, 7)
+            if c == 0:
+                a.translate(*rng.choice([0.0, 0.0, 1.5, -2.0], 3))
+            elif c == 1:
+                a.rotate(float(rng.choice([0, 90, 33, 180])), *rng.choice([0.0, 0.0, 1.0, -1.0, 0.3], 3))
+            elif c == 2:
+                s = float(rng.choice([1.0, 2.0, 0.5, 0.0, -1.0]))
+                a.scale(s, *rng.choice([s, s, 1.0, 3.0], 2))
+            elif c == 3:
+                a.frustum(-1, 1, -1, 1, 1, 10)
+            elif c == 4:
+                a.ortho(-1, 1, -1, 1, -1, 1)
+            elif c == 5:
+                m = rng.choice([0.0, 0.0, 0.0, 1.0, -1.0, 0.5], 16).astype(np.float32)
+                if rng.random() < 0.5:
+                    m[[3, 7, 11]] = 0.0
+                    m[15] = 1.0
+                a.load(m)
+            else:
+                t = rng.uniform(0, 6)
+                m = np.eye(4, dtype=np.float32)
+                m[:2, :2] = [[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]]
+                a.mul_floats(m.reshape(16))
+        m, flags, dirty = a.m.copy(), a.flags, a._dirty_flags
+        t, f = M.analyse(m, flags, dirty)
+        assert (t, f) == (a.type, a.flags)
+        ok, inv = M.invert(m, t, f)
+        assert np.array_equal(inv, a.inv) and ok == (not a.flags & M.FLAG_SINGULAR)

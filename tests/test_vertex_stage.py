@@ -405,20 +405,24 @@ def test_robust_inputs_against_mesa(robust, name):
 # =======================================================================================
 # Buffered draws of many objects (Context.close_segment): one vertex-stage run, same pixels
 # =======================================================================================
+@pytest.mark.parametrize("batch_min", [1, draw.SEGMENT_BATCH_MIN])
 @pytest.mark.parametrize("name, runs", [("objects_own_matrix_and_material", 18),
                                         ("objects_own_matrix_unlit_colors", 3)])
-def test_objects_under_their_own_matrices_shade_in_one_run(name, runs, monkeypatch):
+def test_objects_under_their_own_matrices_shade_in_one_run(name, runs, batch_min, monkeypatch):
     """Objects drawn each after a glMaterial / inside glPushMatrix..glPopMatrix stay
     buffered as segments and are shaded in few kernel calls (one per run of segments
     with the same kernel: ``runs``, where the first scene's objects change the light
     kinds or eye-space lighting, and the second's the vertex format or the shade model);
     the pixels are those of drawing each object at once (Mesa
     flushes there, as MAX_SEGMENTS = 0 makes pyfixedgl do).  The scenes are checked
-    against Mesa in the conformance suite."""
+    against Mesa in the conformance suite.  ``batch_min`` 1: the segments' records come
+    from the one Numba call (vertex.segment_records) that batches of SEGMENT_BATCH_MIN
+    segments take, else from Context.vertex_setup per segment."""
     from conformance import ours
     from conformance.scenes import all_scenes
     import pyfixedgl.context as context
     scene = all_scenes()[name]
+    monkeypatch.setattr(draw, "SEGMENT_BATCH_MIN", batch_min)
     calls = []
     real = draw._run_kernel
     monkeypatch.setattr(draw, "_run_kernel", lambda *a: calls.append(a[3] - a[2]) or real(*a))

@@ -22,6 +22,12 @@ from .vertex import CM_SPECULAR, EXACT, KEY_TEXGEN, LIGHT_PARAMS, MODES, segment
 # transform, clip test and viewport together): 20000 unlit vertices, 2200 with 8 lights
 PARALLEL_MIN_WORK = 20000
 
+# from this many draw segments their records are computed in one Numba call
+# (vertex.segment_records); fewer take Context.vertex_setup per segment, in Python, so a
+# program with a few objects does not wait at its first frame on compiling that call
+# (about 10 s with the matrix analysis, inverses and light records it takes in)
+SEGMENT_BATCH_MIN = 32
+
 _NO_GEN_PLANES = np.zeros((8, 4), np.float32)
 _NO_TEX = np.zeros((1, 4), np.float32)
 _NO_PARAMS = np.zeros((0, LIGHT_PARAMS), np.float32)
@@ -167,7 +173,7 @@ def _segment_groups(ctx, setup, mode, mats, mat_index, segments):
     own vertices use (whether it has per-vertex materials, which lights have a specular
     term), as its own draw's would; all segments' are computed in one Numba call
     (vertex.segment_records), a segment with several materials on its own."""
-    if mode == EXACT:
+    if mode == EXACT or len(segments) < SEGMENT_BATCH_MIN:
         return _segment_groups_one_by_one(ctx, setup, mode, mats, mat_index, segments)
     normals, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail = setup
     count = len(segments)
@@ -208,7 +214,7 @@ def _segment_groups(ctx, setup, mode, mats, mat_index, segments):
 
 def _segment_groups_one_by_one(ctx, setup, mode, mats, mat_index, segments):
     """_segment_groups with each segment's records from Context.vertex_setup (the exact
-    mode's float64 records)."""
+    mode's float64 records, and a batch of fewer than SEGMENT_BATCH_MIN segments)."""
     groups = []
     run = []
 
