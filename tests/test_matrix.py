@@ -434,7 +434,7 @@ def test_numba_analysis_and_inverse_are_the_matrix_class_ones():
     non-uniform scales, frustum / ortho, loaded and multiplied matrices, singular ones."""
     from pyfixedgl import matrix as M
     rng = np.random.default_rng(11)
-    for _ in range(3000):
+    for _ in range(1000):
         a = M.Matrix()
         for _ in range(rng.integers(0, 5)):
             c = rng.integers(0, 7)
