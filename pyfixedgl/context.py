@@ -138,6 +138,7 @@ class Context:
         self.current_color = (1.0, 1.0, 1.0, 1.0)
         self.current_normal = (0.0, 0.0, 1.0)
         self.current_texcoord = (0.0, 0.0, 0.0, 1.0)
+        self.current_edge_flag = True      # spec 2.6.2 (GL_EDGE_FLAG)
         # lighting (spec 2.14)
         self.lighting = False
         self.lights = [Light(i) for i in range(MAX_LIGHTS)]

@@ -84,6 +84,7 @@ _NOT_COMPILED = {
     "glFinish", "glFlush", "glPixelStorei", "glPixelStoref", "glEnableClientState", "glDisableClientState",
     "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glInterleavedArrays",
     "glVertexPointerf", "glNormalPointerf", "glColorPointerf",
+    "glEdgeFlag", "glEdgeFlagv", "glEdgeFlagPointer", "glEdgeFlagPointerb", "glDrawRangeElements", "glMultiDrawArrays", "glMultiDrawElements",
 }
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
 _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf",

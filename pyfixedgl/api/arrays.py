@@ -11,8 +11,10 @@ from numba import njit
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
+from .._coerce import as_array
 from . import begin_end as _be
 from . import buffers as _buffers
+from . import query as _query
 
 _DTYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
            C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
@@ -25,11 +27,13 @@ class ArrayPointer:
     """One array: ``size`` components of ``type`` every ``stride`` bytes from byte
     ``offset`` of ``data`` (client bytes) or, when ``buffer`` is a buffer object, of its
     bytes as they are at the draw."""
-    __slots__ = ("size", "type", "stride", "data", "offset", "buffer")
+    __slots__ = ("size", "type", "stride", "data", "offset", "buffer", "address")
 
-    def __init__(self, size, type_, stride, data, offset=0, buffer=None):
+    def __init__(self, size, type_, stride, data, offset=0, buffer=None, address=None):
         self.size, self.type, self.stride, self.data, self.offset = size, type_, stride, data, offset
         self.buffer = buffer
+        # what glGetPointerv returns: the caller's array's address (or the offset)
+        self.address = offset if address is None else address
 
     def _layout(self, first, count):
         """(dtype, start byte of element ``first``, stride, bytes) of elements
@@ -118,9 +122,9 @@ def glEnableClientState(cap): _client(glEnableClientState, cap, True)
 def glDisableClientState(cap): _client(glDisableClientState, cap, False)
 
 
-def _pointer(func, which, size, type_, stride, pointer, sizes, types):
+def _pointer(func, which, size, type_, stride, pointer, sizes, types, args=None):
     c = _state(ctx())
-    args = (size, type_, stride, pointer)
+    args = (size, type_, stride, pointer) if args is None else args
     if type_ not in types:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     if size not in sizes or stride < 0:
@@ -136,7 +140,18 @@ def _pointer(func, which, size, type_, stride, pointer, sizes, types):
     if pointer is None:
         c.pointers.pop(which, None)
         return
-    c.pointers[which] = ArrayPointer(size, type_, stride, _raw_bytes(pointer, _DTYPES[type_]))
+    raw = _raw_bytes(pointer, _DTYPES[type_])
+    c.pointers[which] = ArrayPointer(size, type_, stride, raw, address=_address(pointer, raw))
+
+
+def _address(pointer, raw):
+    """The client address GL is given for ``pointer``: a numpy or ctypes array's own
+    memory, else (a list: PyOpenGL converts it to a temporary array) our copy's."""
+    if isinstance(pointer, np.ndarray) and pointer.flags.c_contiguous:
+        return pointer.ctypes.data
+    if isinstance(pointer, ctypes.Array):
+        return ctypes.addressof(pointer)
+    return raw.ctypes.data
 
 
 _NUM = (C.GL_SHORT, C.GL_INT, C.GL_FLOAT, C.GL_DOUBLE)
@@ -156,6 +171,62 @@ def glColorPointer(size, type, stride, pointer):
 
 def glTexCoordPointer(size, type, stride, pointer):
     _pointer(glTexCoordPointer, C.GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer, (1, 2, 3, 4), _NUM)
+
+
+def glEdgeFlagPointer(stride, pointer):
+    """PyOpenGL's glEdgeFlagPointer(stride, pointer): GLboolean elements (one byte each;
+    any non-zero byte is true)."""
+    _pointer(glEdgeFlagPointer, C.GL_EDGE_FLAG_ARRAY, 1, C.GL_UNSIGNED_BYTE, stride, pointer, (1,),
+             (C.GL_UNSIGNED_BYTE,), (stride, pointer))
+
+
+def glEdgeFlagPointerb(pointer):
+    """PyOpenGL's typed form: glEdgeFlagPointer with stride 0."""
+    glEdgeFlagPointer(0, pointer)
+
+
+def _edge_stride(c):
+    p = _state(c).pointers.get(C.GL_EDGE_FLAG_ARRAY)
+    return [0 if p is None else p.stride]
+
+
+_query._GETTERS[C.GL_EDGE_FLAG_ARRAY_STRIDE] = _edge_stride
+# glGet of a client array's enable (get.c: the client-state enables are glGet names too)
+_query._GETTERS.update({a: (lambda c, a=a: [int(_state(c).client_state[a])]) for a in _ARRAYS})
+
+
+def gather_edge(c, first, count):
+    """The edge flags (count,) bool of elements first..first+count-1 when the edge flag
+    array is enabled, else None (the current flag)."""
+    p = c.pointers.get(C.GL_EDGE_FLAG_ARRAY)
+    if c.client_state[C.GL_EDGE_FLAG_ARRAY] and p is not None:
+        return p.fetch(first, count)[:, 0] != 0
+    return None
+
+
+_POINTER_NAMES = {C.GL_VERTEX_ARRAY_POINTER: C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY_POINTER: C.GL_NORMAL_ARRAY,
+                  C.GL_COLOR_ARRAY_POINTER: C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY_POINTER: C.GL_INDEX_ARRAY,
+                  C.GL_TEXTURE_COORD_ARRAY_POINTER: C.GL_TEXTURE_COORD_ARRAY,
+                  C.GL_EDGE_FLAG_ARRAY_POINTER: C.GL_EDGE_FLAG_ARRAY}
+
+
+def glGetPointerv(pname):
+    """The pointer as PyOpenGL returns it on Mesa: a numpy.uint64 address (0 when unset;
+    the byte offset for an array in a buffer object; the selection and feedback buffers'
+    addresses).  Inside Begin/End: GL_INVALID_OPERATION and 0 (get.c _mesa_GetPointerv)."""
+    c = _state(ctx())
+    if pname in _POINTER_NAMES:
+        p = c.pointers.get(_POINTER_NAMES[pname])
+        value = 0 if p is None else p.address
+    elif pname in (C.GL_FEEDBACK_BUFFER_POINTER, C.GL_SELECTION_BUFFER_POINTER):
+        buf = (c.feedback if pname == C.GL_FEEDBACK_BUFFER_POINTER else c.selection).buffer
+        value = 0 if buf is None else np.asarray(buf).ctypes.data
+    else:
+        gl_error(c, C.GL_INVALID_ENUM, glGetPointerv, (pname,))
+        return np.uint64(0)
+    if not outside_begin_end(c, glGetPointerv, (pname,), changes_state=False):
+        return np.uint64(0)
+    return np.uint64(value)
 
 
 def _normalized(a, type_):
@@ -250,30 +321,105 @@ def glDrawArrays(mode, first, count):
         return gl_error(c, C.GL_INVALID_VALUE, glDrawArrays, args)
     if not _ready(c, glDrawArrays, args, mode) or count == 0:
         return
+    _draw_range(c, mode, first, count)
+
+
+def _draw_range(c, mode, first, count, indices=None):
+    """Draw (or compile) elements first..first+count-1 of the enabled arrays; ``indices``
+    (int32, rebased on ``first``) for an indexed draw."""
     pos, nrm, col, varies = gather(c, first, count)
     tex, tex_varies = gather_tex(c, first, count)
-    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, tex=tex, tex_varies=tex_varies))
+    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=indices, tex=tex,
+                                tex_varies=tex_varies, edge=gather_edge(c, first, count)))
+
+
+def glMultiDrawArrays(mode, first, count, drawcount):
+    """GL 1.4: glDrawArrays(mode, first[i], count[i]) for i < drawcount (``first`` and
+    ``count``: sequences or arrays).  Errors (measured on libosmesa6): a negative drawcount
+    or count, GL_INVALID_VALUE; a bad mode, GL_INVALID_ENUM; a negative first is none."""
+    c = ctx()
+    args = (mode, first, count, drawcount)
+    if drawcount < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glMultiDrawArrays, args)
+    firsts = as_array(first, np.int64)[:drawcount]
+    counts = as_array(count, np.int64)[:drawcount]
+    if (counts < 0).any():
+        return gl_error(c, C.GL_INVALID_VALUE, glMultiDrawArrays, args)
+    if not _ready(c, glMultiDrawArrays, args, mode):
+        return
+    for f, n in zip(firsts.tolist(), counts.tolist()):
+        if n > 0 and f >= 0:
+            _draw_range(c, mode, f, n)
 
 
 def glDrawElements(mode, count, type, indices):
+    _draw_elements(glDrawElements, (mode, count, type, indices), mode, count, type, indices)
+
+
+def glDrawRangeElements(mode, start, end, count, type, indices):
+    """GL 1.2: glDrawElements with the promise that the indices lie in [start, end]:
+    end < start is GL_INVALID_VALUE (draw_validate.c), before the glDrawElements checks;
+    indices outside the range are drawn all the same (as llvmpipe does)."""
     c = ctx()
-    args = (mode, count, type, indices)
-    if count < 0:
-        return gl_error(c, C.GL_INVALID_VALUE, glDrawElements, args)
+    args = (mode, start, end, count, type, indices)
+    if end < start:
+        return gl_error(c, C.GL_INVALID_VALUE, glDrawRangeElements, args)
+    _draw_elements(glDrawRangeElements, args, mode, count, type, indices)
+
+
+def glMultiDrawElements(mode, count, type, indices, drawcount):
+    """GL 1.4: glDrawElements(mode, count[i], type, indices[i]) for i < drawcount.
+    ``indices`` is what GL gets, an array of pointers (a ctypes c_void_p array or an
+    array of addresses; with a GL_ELEMENT_ARRAY_BUFFER bound, of byte offsets): PyOpenGL
+    takes no list of index arrays.  Errors as glDrawElements, and a negative drawcount
+    is GL_INVALID_VALUE."""
+    c = ctx()
+    args = (mode, count, type, indices, drawcount)
+    if drawcount < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glMultiDrawElements, args)
+    counts = as_array(count, np.int64)[:drawcount]
+    if (counts < 0).any():
+        return gl_error(c, C.GL_INVALID_VALUE, glMultiDrawElements, args)
     if type not in (C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT):
-        return gl_error(c, C.GL_INVALID_ENUM, glDrawElements, args)
-    if not _ready(c, glDrawElements, args, mode) or count == 0:
+        return gl_error(c, C.GL_INVALID_ENUM, glMultiDrawElements, args)
+    if not _ready(c, glMultiDrawElements, args, mode):
         return
+    if isinstance(indices, ctypes.Array):
+        pointers = [p or 0 for p in indices[:drawcount]]
+    elif isinstance(indices, np.ndarray) and indices.dtype.kind in "iu":
+        pointers = indices.reshape(-1)[:drawcount].tolist()
+    else:
+        # (PyOpenGL cannot convert a sequence of index arrays either: a KeyError there)
+        raise TypeError("glMultiDrawElements: indices must be an array of pointers "
+                        "(ctypes c_void_p array or integer numpy array)")
+    size = np.dtype(_DTYPES[type]).itemsize
+    buffered = _buffers.bound(c, C.GL_ELEMENT_ARRAY_BUFFER) is not None
+    for p, n in zip(pointers, counts.tolist()):
+        if n > 0:
+            # client memory at the address GL is given (the caller keeps it alive)
+            src = int(p) if buffered else ctypes.string_at(int(p), n * size)
+            _indexed_draw(c, mode, n, type, src)
+
+
+def _draw_elements(func, args, mode, count, type, indices):
+    c = ctx()
+    if count < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if type not in (C.GL_UNSIGNED_BYTE, C.GL_UNSIGNED_SHORT, C.GL_UNSIGNED_INT):
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    if not _ready(c, func, args, mode) or count == 0:
+        return
+    _indexed_draw(c, mode, count, type, indices)
+
+
+def _indexed_draw(c, mode, count, type, indices):
     idx = _indices(c, indices, _DTYPES[type], count)
     if idx is None:
         return
     lo, hi = int(idx.min()), int(idx.max())
-    pos, nrm, col, varies = gather(c, lo, hi - lo + 1)
-    tex, tex_varies = gather_tex(c, lo, hi - lo + 1)
     # (one copy: the caller may change its array after the call, a display list keeps it)
     rebased = idx.astype(np.int32) if lo == 0 else (idx.astype(np.int64) - lo).astype(np.int32)
-    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=rebased, tex=tex,
-                                tex_varies=tex_varies))
+    _draw_range(c, mode, lo, hi - lo + 1, rebased)
 
 
 def _indices(c, indices, dtype, count):
@@ -301,6 +447,9 @@ def glArrayElement(i):
     tex, tex_varies = gather_tex(c, int(i), 1)
     if tex_varies:
         _be._set_texcoord(*(float(x) for x in tex[0]))
+    edge = gather_edge(c, int(i), 1)
+    if edge is not None:
+        _be.glEdgeFlag(bool(edge[0]))
     _be._vertex(*(float(x) for x in pos[0]))
 
 

@@ -33,7 +33,7 @@ _COLOR_CAPS = (C.GL_DITHER, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP)
 
 # group bit -> (context attributes, ctx.caps capabilities)
 GROUPS = {
-    C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord"), ()),
+    C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord", "current_edge_flag"), ()),
     C.GL_POINT_BIT: (("point_size",), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
     C.GL_POLYGON_BIT: (("cull_face", "cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),

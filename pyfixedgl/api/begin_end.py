@@ -28,9 +28,9 @@ class Batch:
     vertex, value), since they change far less often than vertices; so are the texture
     coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is)."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
-                 "begin_normal", "tex_runs", "segments")
+                 "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given")
 
-    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0)):
+    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True):
         self.mode = mode
         self.prims = None     # [(mode, first, count)] once ended
         self.begin_normal = None
@@ -41,6 +41,10 @@ class Batch:
         self.mats = [material.copy()]
         self.color_varies = False
         self.tex_runs = [(0, tex)]
+        # the edge flag as runs too; a batch with one run takes the current flag at the
+        # draw (glEdgeFlag outside Begin/End first draws what is buffered: glEdgeFlag)
+        self.edge_runs = [(0, edge)]
+        self.edge_given = False       # glEdgeFlag was called inside Begin/End
         # while buffered (Context.pending): [(end vertex, modelview)] of the segments closed
         # by a modelview or material change (Context.close_segment)
         self.segments = []
@@ -73,7 +77,7 @@ def glBegin(mode):
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
-    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord)
+    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag)
     b.begin_normal = c.current_normal
     if getattr(c, "list_ops", None) is not None:
         b.nrm = _NormalObjects()
@@ -125,6 +129,8 @@ def _merge(a, b):
     a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
     a.mats.extend(b.mats)
     a.tex_runs.extend((s + n, v) for s, v in b.tex_runs)
+    a.edge_runs.extend((s + n, v) for s, v in b.edge_runs)
+    a.edge_given = a.edge_given or b.edge_given      # (vbo's vertex format has the flag)
     a.color_varies = a.color_varies or b.color_varies
 
 
@@ -200,11 +206,14 @@ class Primitive:
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
-                 "cache", "end_current", "normal_varies", "tex", "tex_varies", "segments")
+                 "cache", "end_current", "normal_varies", "tex", "tex_varies", "segments", "edge")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
-                 indices=None, prims=None, tex=None, tex_varies=False):
+                 indices=None, prims=None, tex=None, tex_varies=False, edge=None):
         self.mode, self.pos, self.nrm, self.col = mode, pos, nrm, col
+        # per-vertex edge flags (n,) bool, given inside Begin/End or by the edge flag
+        # array; None: every vertex has the current edge flag (of the draw or the replay)
+        self.edge = edge
         # texture coordinates (n, 4) float32; ``tex_varies``: given per vertex (inside
         # Begin/End or by an array), else a display list replays the current ones
         self.tex, self.tex_varies = tex, tex_varies
@@ -240,8 +249,9 @@ class Primitive:
         else:
             tex = np.empty((n, 4), np.float32)
             tex[:] = b.tex_runs[0][1]
+        edge = _expand(b.edge_runs, n).astype(np.bool_) if b.edge_given else None
         return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims,
-                   tex=tex, tex_varies=tex_varies)
+                   tex=tex, tex_varies=tex_varies, edge=edge)
 
     def with_segments(self, segments):
         self.segments = segments
@@ -271,7 +281,7 @@ class Primitive:
                 nrm[:] = c.current_normal
         _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
                    self.indices, self.prims if self.indices is None else None, self.cache,
-                   indexed=material is not None, tex=tex, segments=self.segments)
+                   indexed=material is not None, tex=tex, segments=self.segments, edgeflags=self.edge)
 
 
 def draw_batch(c, b):
@@ -483,6 +493,37 @@ def glTexCoord2fv(v):
 glTexCoord1fv = _vector_form(glTexCoord1f, 1)
 glTexCoord3fv = _vector_form(glTexCoord3f, 3)
 glTexCoord4fv = _vector_form(glTexCoord4f, 4)
+
+
+def glEdgeFlag(flag):
+    """The current edge flag (GL 1.5 spec 2.6.2): inside Begin/End a run of the batch, so
+    each vertex keeps the flag current when it was given.  Outside, a change first draws
+    the buffered vertices, which were given with the old flag."""
+    c = _CUR
+    # Mesa keeps the GLboolean as a float attribute: any non-zero value draws as true, but
+    # GL_EDGE_FLAG reads true only for 1 (get.c compares with 1.0; measured: 2 reads false)
+    flag = float(int(flag) & 0xFF)
+    bt = c.batch
+    if bt is not None:
+        bt.edge_runs.append((len(bt.pos) >> 2, flag))
+        bt.edge_given = True
+    elif getattr(c, "list_ops", None) is not None:
+        # recorded; in GL_COMPILE mode it is also the flag the list's next vertices take
+        # until one inside Begin/End (measured on libosmesa6: vbo_save keeps it as the
+        # list's current value), and glEndList restores the real one
+        from .lists import _sync_current
+        _sync_current(c)
+        c.list_ops.append(("call", glEdgeFlag, (flag,)))
+        if not c.list_execute:
+            c.current_edge_flag = flag
+            return
+    if bt is None and c.pending is not None and flag != c.current_edge_flag:
+        c.flush_vertices(reset_format=False)
+    c.current_edge_flag = flag
+
+
+def glEdgeFlagv(flag):
+    glEdgeFlag(as_array(flag, np.uint8)[0])
 
 
 def glRectf(x1, y1, x2, y2):

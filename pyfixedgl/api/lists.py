@@ -75,7 +75,8 @@ def record_primitive(c, prim):
             merged = Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
                                np.concatenate([last.nrm, prim.nrm]), np.concatenate([last.col, prim.col]),
                                last.color_varies or prim.color_varies, None, mat_index, mats, prims=prims,
-                               tex=_texcoords(c, last, prim), tex_varies=last.tex_varies or prim.tex_varies)
+                               tex=_texcoords(c, last, prim), tex_varies=last.tex_varies or prim.tex_varies,
+                               edge=_edge_flags(c, last, prim))
             merged.end_current = prim.end_current
             merged.normal_varies = last.normal_varies or prim.normal_varies
             if not merged.normal_varies and last.nrm[:1].tolist() != prim.nrm[:1].tolist():
@@ -103,6 +104,15 @@ def _texcoords(c, last, prim):
             t[:] = np.asarray(c.current_texcoord, np.float32)
         parts.append(t)
     return np.concatenate(parts)
+
+
+def _edge_flags(c, last, prim):
+    """The edge flags of two merged vertex lists: None when neither has per-vertex flags,
+    else the current flag for the one without (as compiled)."""
+    if last.edge is None and prim.edge is None:
+        return None
+    return np.concatenate([np.full(len(p.pos), c.current_edge_flag, np.bool_) if p.edge is None else p.edge
+                           for p in (last, prim)])
 
 
 def glGenLists(range_):
@@ -135,6 +145,7 @@ def glNewList(list_, mode):
     c.list_execute = mode == C.GL_COMPILE_AND_EXECUTE
     c.list_last_current = _current_tuple(c)
     c.list_saved = (_current_tuple(c), c.material.copy())
+    c.list_saved_edge_flag = c.current_edge_flag
 
 
 def glEndList():
@@ -146,6 +157,7 @@ def glEndList():
     c.list_ops = None
     if not c.list_execute:
         (c.current_color, c.current_normal, c.current_texcoord), c.material = c.list_saved
+        c.current_edge_flag = c.list_saved_edge_flag
     c.list_execute = False
 
 
@@ -178,6 +190,8 @@ def _execute(c, list_):
                     if prim.color_varies:
                         _set_color(*color)
                     c.current_normal, c.current_texcoord = normal, tex
+                    if prim.edge is not None:
+                        c.current_edge_flag = bool(prim.edge[-1])
             elif kind == "current":
                 color, normal, tex = op[1]
                 _set_color(*color)

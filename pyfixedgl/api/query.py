@@ -40,6 +40,7 @@ _GETTERS = {
     C.GL_CURRENT_COLOR: lambda c: list(c.current_color),
     C.GL_CURRENT_NORMAL: lambda c: list(c.current_normal),
     C.GL_CURRENT_TEXTURE_COORDS: lambda c: list(c.current_texcoord),
+    C.GL_EDGE_FLAG: lambda c: [int(c.current_edge_flag == 1.0)],
     C.GL_SHADE_MODEL: lambda c: [c.shade_model],
     C.GL_LIGHT_MODEL_AMBIENT: lambda c: list(c.light_model_ambient),
     C.GL_LIGHT_MODEL_LOCAL_VIEWER: lambda c: [int(c.light_model_local_viewer)],

@@ -339,7 +339,7 @@ def _kind(mode):
 
 
 def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None, prims=None,
-         cache=None, indexed=False, tex=None, segments=None):
+         cache=None, indexed=False, tex=None, segments=None, edgeflags=None):
     """Draw from per-vertex arrays.
 
     ``indices`` (int32) for an indexed draw of ``mode``; ``prims`` a sequence of
@@ -350,7 +350,8 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     an indexed draw, as Mesa's vbo_save compiles display lists (compile_vertex_list builds
     an index buffer), which splits quads as lp_setup_draw_elements does.  ``tex``: the
     vertex texture coordinates (n, 4), read only when texturing is on.  ``segments``:
-    buffered draws of several objects, each with its own modelview (``shade``)."""
+    buffered draws of several objects, each with its own modelview (``shade``).
+    ``edgeflags``: per-vertex edge flags (n,) bool, None for the current edge flag."""
     n = len(pos)
     ctx.flush_current()        # vbo_exec_vtx_flush copies the current attributes
     if n == 0:
@@ -368,8 +369,13 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
             tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
                 (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
             attr = np.hstack([attr, tex4])
+        # per-vertex edge flags do not reach feedback's draw module: measured on libosmesa6,
+        # a GL_LINE / GL_POINT triangle with flags (set or not) given per vertex feeds back
+        # no line or point and is no hit, as if every flag were false (filled faces are fed
+        # back); the current flag alone is honoured
+        eflags = _edge_flags(ctx, None if edgeflags is None else np.zeros(n, np.bool_), n)
         select.draw(ctx, _Stream(clip_pos, win, mask, attr, two), prims, indices, planes, scale, trans,
-                    rs.flat)
+                    rs.flat, eflags)
         return
     if textured:
         tc = texture_coords(ctx, tex, n)
@@ -378,6 +384,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         attr = np.hstack([attr, tc])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
     rs = _fragment_raster_state(ctx, rs, color_varies)
+    eflags = _edge_flags(ctx, edgeflags, n)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order
     k = 0
@@ -385,8 +392,25 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         j = k
         while j + 1 < len(prims) and _kind(prims[j + 1][0]) == _kind(prims[k][0]):
             j += 1
-        _draw_group(ctx, rs, s, prims[k:j + 1], indices, planes, scale, trans, cache, indexed)
+        _draw_group(ctx, rs, s, prims[k:j + 1], indices, planes, scale, trans, cache, indexed, eflags)
         k = j + 1
+
+
+def _edge_flags(ctx, edgeflags, n):
+    """The vertices' edge flags where they matter, else None (no edge-flag work): only a
+    polygon mode other than GL_FILL reads them (GL 1.5 spec 3.5.4), and a flag that is
+    true everywhere changes nothing.  Without per-vertex flags every vertex has the
+    current one.  (Mesa, st_update_edgeflags: with a false current flag and no per-vertex
+    flags it culls the polygons; measured on libosmesa6, the faces of a GL_FILL side are
+    still filled then, which is the same as every vertex's flag being false.)  Mesa's
+    draw module applies the flags to every triangle it decomposes, so strips and fans
+    take them as well (checked on libosmesa6: a fan with flags 1,0,1,0 draws its interior
+    edge 0-2, against GL 1.5 spec 2.6.2 which ignores them there)."""
+    if ctx.polygon_mode[0] == C.GL_FILL and ctx.polygon_mode[1] == C.GL_FILL:
+        return None
+    if edgeflags is None:
+        return None if ctx.current_edge_flag else np.zeros(n, np.bool_)
+    return edgeflags
 
 
 def _clip_params(planes, scale, trans):
@@ -510,7 +534,7 @@ def _line_resets(group, indices):
     return np.concatenate(parts) if len(parts) > 1 else parts[0]
 
 
-def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed=False):
+def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed=False, eflags=None):
     fb = ctx.fb
     kind = _kind(group[0][0])
     flags = _pipeline_flags(ctx, s, group, indices)
@@ -541,6 +565,12 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         raster.draw_lines(fb, rs, s.win, f, b, segs)
         return
     tris = prims
+    if eflags is not None:
+        # an edge is drawn where its first vertex's flag is set (draw_pipe_unfilled.c);
+        # masking the edge bits before the clipper gives what the clipper's per-vertex
+        # flags give (clip.clip_triangles: a new vertex coming back in takes the flag of
+        # the edge it lies on, one on a user plane starts an edge that is drawn)
+        edges = clip.drawn_edges(edges, tris, eflags)
     if any(flags):
         # the clipper passes unclipped triangles through untouched, so one call serves all
         tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr,
@@ -628,6 +658,14 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
     if front_mode == C.GL_FILL and back_mode == C.GL_FILL:    # (stipple or offset only): one draw
         raster.draw_triangles(fb, rs, win, col, None, tris[keep])
         return
+    if rs.flat:
+        # draw_pipe_flatshade.c runs before the unfilled stage: every vertex of a triangle
+        # takes the provoking vertex's colours (tris[:, 2]), so its outline and points are
+        # of one colour (measured on libosmesa6: a flat red-green-blue triangle in GL_LINE
+        # mode is all blue); each triangle gets its own vertices for that
+        col = col[np.repeat(tris[:, 2], 3)]
+        win = win[tris.ravel()]
+        tris = np.arange(3 * len(tris), dtype=np.int32).reshape(-1, 3)
     rs_lines = dataclasses.replace(rs, cull_front=False, cull_back=False, two_side=False)
     segs, pts, resets = [], [], []
     reset = False     # the next outline segment restarts the line stipple counter

@@ -137,9 +137,10 @@ class Feedback:
 # ---------------------------------------------------------------------------------------
 # primitives of a draw
 # ---------------------------------------------------------------------------------------
-def draw(ctx, s, prims, indices, planes, scale, trans, flat):
+def draw(ctx, s, prims, indices, planes, scale, trans, flat, eflags=None):
     """Select or feed back the primitives ``prims`` ((mode, first, count), sharing the
-    shaded vertices of ``s``; ``indices`` for an indexed draw)."""
+    shaded vertices of ``s``; ``indices`` for an indexed draw; ``eflags``: the vertices'
+    edge flags, None when they all draw, pipeline/draw.py _edge_flags)."""
     planes, scale, trans = (np.asarray(a, np.float32) for a in (planes, scale, trans))
     out = _Selector(ctx) if ctx.render_mode == C.GL_SELECT else _FeedbackWriter(ctx)
     for mode, first, count in prims:
@@ -155,7 +156,7 @@ def draw(ctx, s, prims, indices, planes, scale, trans, flat):
                 s.mask = _extend_mask(s.mask, len(s.win))
             out.lines(s.win, s.attr, segs)
         else:
-            _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat)
+            _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat, eflags)
 
 
 def _extend_mask(mask, n):
@@ -163,9 +164,11 @@ def _extend_mask(mask, n):
     return np.concatenate([mask, np.zeros(n - len(mask), np.int32)]) if n > len(mask) else mask
 
 
-def _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat):
+def _triangles(ctx, s, out, mode, idx, planes, scale, trans, flat, eflags):
     t, edges = assemble.triangles(mode, len(idx), flat, True)
     tris = idx[t]
+    if eflags is not None:
+        edges = clip.drawn_edges(edges, tris, eflags)    # (as pipeline/draw.py _draw_group)
     if len(tris) and s.mask[tris].any():
         tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(
             tris, edges, s.mask, s.clip, s.attr, s.win, planes, scale, trans, flat)
