@@ -37,6 +37,16 @@ def references(name):
     return out
 
 
+def assert_scene_is_exact(name):
+    """Scene ``name`` is llvmpipe's image pixel for pixel (the criterion of the feature
+    test files, stricter than this file's 0.1 %)."""
+    ref, background = references(name)["llvmpipe"]
+    image, _ = ours.render(SCENES[name])
+    cmp = compare.compare(ref, image, background)
+    assert (cmp.max_diff, cmp.coverage_diff) == (0, 0), f"{name}: {cmp.where()}"
+    return ref, background
+
+
 @pytest.mark.parametrize("name", list(SCENES))
 def test_scene_matches_llvmpipe(name):
     refs = references(name)

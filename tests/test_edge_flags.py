@@ -7,9 +7,8 @@ glMultiDrawElements, and feedback and selection in GL_LINE / GL_POINT polygon mo
 conformance/scenes/edge_flags.py held to exact equality with llvmpipe."""
 import pytest
 
-from conformance import compare, ours
 from conformance.scenes import all_scenes
-from test_conformance import references
+from test_conformance import assert_scene_is_exact
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, assert_same_results, \
     run_on_mesa, run_on_ours
 from test_texture import _errors
@@ -129,6 +128,8 @@ FEEDBACK = {
     "fill_front_line_back_flags": _feedback("GL_FEEDBACK", "GL_FILL", "GL_LINE", _tri(flags=(1, 1, 1)) + [
         ["glBegin", "GL_TRIANGLES"], ["glEdgeFlag", 1], ["glVertex2f", 0, 0.5], ["glVertex2f", 0.5, -0.5],
         ["glVertex2f", -0.5, -0.5], ["glEnd"]]),
+    # consecutive batches merged into one draw, none with flags of its own: all outlined
+    "line_merged_batches": _feedback("GL_FEEDBACK", "GL_LINE", "GL_POINT", _tri() + _tri("GL_POLYGON")),
     "line_array_flags": _feedback("GL_FEEDBACK", "GL_LINE", "GL_LINE", [
         ["glEnableClientState", "GL_VERTEX_ARRAY"], ["glVertexPointer", 2, "GL_FLOAT", 0,
                                                      {"np": [-0.5, -0.5, 0.5, -0.5, 0.5, 0.5, -0.5, 0.5]}],
@@ -204,8 +205,5 @@ def test_scenes_exist():
 
 @pytest.mark.parametrize("name", SCENES)
 def test_scene_is_exact(name):
-    ref, background = references(name)["llvmpipe"]
-    image, _ = ours.render(all_scenes()[name])
-    cmp = compare.compare(ref, image, background)
-    assert (cmp.max_diff, cmp.coverage_diff) == (0, 0), f"{name}: {cmp.where()}"
+    ref, background = assert_scene_is_exact(name)
     assert (ref != background).any(axis=-1).sum() > 20, f"{name}: the scene draws almost nothing"

@@ -279,12 +279,12 @@ glutMainLoop()
 
 
 def test_missing_function_names_itself(tmp_path):
-    # glEdgeFlagPointer: a GL 1.1 function pyfixedgl does not implement yet
+    # glIndexPointer: a GL 1.1 function pyfixedgl does not implement (colour-index mode)
     r = run_in(tmp_path, GLUT_HEAD + """
-assert not bool(glEdgeFlagPointer)
-glEdgeFlagPointer(0, bytes(4))
+assert not bool(glIndexPointer)
+glIndexPointer(GL_FLOAT, 0, bytes(4))
 """)
-    assert r.status == 1 and r.missing == {"glEdgeFlagPointer"}
+    assert r.status == 1 and r.missing == {"glIndexPointer"}
 
 
 def test_pygame_loop(tmp_path):
