@@ -259,3 +259,38 @@ def multidraw_buffers_and_lists(gl):
     gl.glEndList()
     gl.glTranslatef(2.0, -2.0, 0.0)
     gl.glCallList(1)
+
+
+@scene(width=W, height=H)
+def edgeflag_array_lists_and_elements(gl):
+    """Array draws with the edge flag array compiled into a display list (the list keeps
+    the flags as they were: the array is changed before the call), and glArrayElement
+    inside Begin/End taking each element's flag."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, W, H)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    verts = np.array(_ngon(6, 12.1, 16.2, 16.3) + _ngon(5, 11.3, 46.4, 17.1, 0.2), np.float32)
+    cols = np.array([color(k + 1) for k in range(len(verts))], np.float32)
+    flags = np.array([1, 0, 1, 1, 0, 1, 0, 1, 1, 0, 1], np.uint8)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, verts)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, cols)
+    gl.glEdgeFlagPointer(0, flags)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glDrawArrays(gl.GL_POLYGON, 0, 6)
+    gl.glDrawElements(gl.GL_TRIANGLE_FAN, 5, gl.GL_UNSIGNED_INT, np.arange(6, 11, dtype=np.uint32))
+    gl.glEndList()
+    flags[:] = 1 - flags
+    gl.glCallList(1)
+    gl.glTranslatef(0.0, 31.0, 0.0)
+    gl.glBegin(gl.GL_POLYGON)
+    for i in range(6):
+        gl.glArrayElement(i)
+    gl.glEnd()
+    gl.glBegin(gl.GL_QUADS)
+    for i in (6, 7, 8, 9):
+        gl.glArrayElement(i)
+    gl.glEnd()
+    gl.glEdgeFlag(gl.GL_TRUE)
