@@ -12,6 +12,8 @@ where an op is ``[name, arg, ...]``: a GL function of the namespace, or
 * ``["?state"]``  record a snapshot of state queries (``STATE_QUERIES``);
 * ``["?buffer"]`` record the array the last ``["=glSelectBuffer", ...]`` or
   ``["=glFeedbackBuffer", ...]`` returned, as it is now (what GL wrote into it);
+* ``["?ct"]``     record the bytes of the last ``{"ct": ...}`` argument as they are now
+  (what a call such as gluScaleImage wrote into it);
 * ``["?pixels"]`` record ``glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)``;
 * ``["=glFoo", ...]`` call ``glFoo`` and record what it returned (type, dtype, shape, value);
 * ``["~glFoo", ...]`` the same for a structured result (``describe_records``: selection
@@ -86,7 +88,8 @@ def _decode(GL, a):
             return np.array(_decode(GL, a["np"]), dtype=a.get("dtype", "float32"))
         if "ct" in a:
             v = _decode(GL, a["v"])
-            return (getattr(GL, a["ct"]) * len(v))(*v)
+            _BUFFERS["ct"] = (getattr(GL, a["ct"]) * len(v))(*v)     # the last one, for ["?ct"]
+            return _BUFFERS["ct"]
         if "cs" in a:
             return getattr(GL, a["cs"])(_decode(GL, a["v"]))
         if "tuple" in a:
@@ -150,6 +153,8 @@ def _run_op(GL, op, size):
         return {"pixels": np.frombuffer(bytes(data), np.uint8).tolist()}
     if name == "?buffer":
         return describe(_BUFFERS.get("last"))
+    if name == "?ct":                   # the bytes of the last ctypes array argument, as they are now
+        return describe(bytes(_BUFFERS["ct"]))
     keep = name[:1] in "=~"
     fn = getattr(_glu(GL) if name.lstrip("=~").startswith("glu") else GL, name.lstrip("=~"))
     try:

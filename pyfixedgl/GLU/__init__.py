@@ -13,6 +13,7 @@ from .quadrics import *                         # noqa: F401,F403
 from .nurbs import *                            # noqa: F401,F403
 from .tess import *                             # noqa: F401,F403
 from .mipmap import *                           # noqa: F401,F403
+from .images import *                           # noqa: F401,F403
 from . import _constants, projection, quadrics
 
 # gluErrorString's table (libGLU's error.c and glue.c).

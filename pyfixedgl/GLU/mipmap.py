@@ -17,18 +17,13 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from ._constants import GLU_INVALID_ENUM, GLU_INVALID_VALUE
+from ._constants import GLU_INVALID_VALUE
+from .images import (PLAIN_TYPES, as_bytes, check_mipmap_args, elements_per_group, fill_image,
+                     format_components, scale_internal)
 
-__all__ = ["gluBuild2DMipmaps", "gluBuild2DMipmapLevels"]
+__all__ = ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps", "gluBuild2DMipmapLevels"]
 
 f32 = np.float32
-_LEGAL_FORMATS = (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX, C.GL_DEPTH_COMPONENT, C.GL_RED, C.GL_GREEN,
-                  C.GL_BLUE, C.GL_ALPHA, C.GL_RGB, C.GL_RGBA, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA,
-                  C.GL_BGR, C.GL_BGRA)
-_LEGAL_TYPES = (C.GL_BITMAP, C.GL_BYTE, C.GL_UNSIGNED_BYTE, C.GL_SHORT, C.GL_UNSIGNED_SHORT, C.GL_INT,
-                C.GL_UNSIGNED_INT, C.GL_FLOAT)
-_DTYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_UNSIGNED_SHORT: np.uint16, C.GL_FLOAT: np.float32}
-_COMPONENTS = {C.GL_RGB: 3, C.GL_BGR: 3, C.GL_LUMINANCE_ALPHA: 2, C.GL_RGBA: 4, C.GL_BGRA: 4}
 
 
 def _gl(gl):
@@ -68,19 +63,52 @@ def closest_fit(gl, width, height):
         w, h = w1, h1
 
 
-def _check_args(format, type):
-    """checkMipmapArgs."""
-    if format not in _LEGAL_FORMATS or type not in _LEGAL_TYPES or format == C.GL_STENCIL_INDEX:
-        return GLU_INVALID_ENUM
-    return 0
-
-
 # --------------------------------------------------------------------------- filters
+# element kinds of the caller's type, for libGLU's per-type arithmetic
+KIND_FLOAT, KIND_SMALL, KIND_UINT, KIND_INT = 0, 1, 2, 3
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _c_div(n, d):
+    """C's integer division (truncates toward zero, as halveImage_byte's (sum + 2) / 4)."""
+    q = abs(n) // d
+    return -q if n < 0 else q
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _mean2(a, b, kind):
+    """halve1Dimage_*: (a + b) / 2 in the type's arithmetic."""
+    if kind == KIND_SMALL:
+        return float(_c_div(int(a) + int(b), 2))
+    if kind == KIND_UINT:                   # ((double)a + (double)b) / 2.0, truncated
+        return float(np.int64((a + b) / 2.0))
+    if kind == KIND_INT:
+        # halve1Dimage_int reads the ints as GLuint: ((float)ua + (float)ub) / 2.0, and the
+        # double -> GLint conversion of x86-64 (cvttsd2si) gives INT_MIN out of range
+        ua, ub = np.float32(a + 4294967296.0 if a < 0 else a), np.float32(b + 4294967296.0 if b < 0 else b)
+        v = np.float64(np.float32(ua + ub)) / 2.0
+        return -2147483648.0 if v >= 2147483648.0 else float(np.int64(v))
+    s = np.float32(np.float32(a) + np.float32(b))
+    return float(np.float32(np.float64(s) / 2.0))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _mean4(a, b, c, d, kind):
+    """halveImage_*: the 2x2 box in the type's arithmetic."""
+    if kind == KIND_SMALL:                  # ubyte, byte, ushort, short: (a + b + c + d + 2) / 4
+        return float(_c_div(int(a) + int(b) + int(c) + int(d) + 2, 4))
+    if kind == KIND_UINT:                   # in double: sum / 4 + 0.5, truncated
+        return float(np.int64((a + b + c + d) / 4.0 + 0.5))
+    s = np.float32(np.float32(np.float32(np.float32(a) + np.float32(b)) + np.float32(c)) + np.float32(d))
+    if kind == KIND_INT:                    # a float sum / 4, + 0.5 in double, truncated toward 0
+        return float(np.int64(np.float64(np.float32(s / np.float32(4.0))) + 0.5))
+    return float(np.float32(s / np.float32(4.0)))
+
+
 @njit(cache=True, error_model="numpy")
-def halve(src, comps, integer):
+def halve(src, comps, kind):
     """halveImage_* / halve1Dimage_* on (h, w * comps) elements as float64 holding the
-    type's values: 2x2 boxes (+2, integer divide by 4, or a float32 sum / 4), or pairs
-    ((a + b) / 2) along the one side longer than 1."""
+    type's values: 2x2 boxes, or pairs along the one side longer than 1."""
     h, wc = src.shape
     w = wc // comps
     if w == 1 or h == 1:
@@ -89,33 +117,18 @@ def halve(src, comps, integer):
         for i in range(n):
             for k in range(comps):
                 if h == 1:
-                    a, b = src[0, 2 * i * comps + k], src[0, (2 * i + 1) * comps + k]
+                    out[0, i * comps + k] = _mean2(src[0, 2 * i * comps + k], src[0, (2 * i + 1) * comps + k], kind)
                 else:
-                    a, b = src[2 * i, k], src[2 * i + 1, k]
-                if integer:
-                    v = float((int(a) + int(b)) // 2)
-                else:
-                    v = float(np.float32(np.float32(a) + np.float32(b)) / np.float32(2.0))
-                if h == 1:
-                    out[0, i * comps + k] = v
-                else:
-                    out[i, k] = v
+                    out[i, k] = _mean2(src[2 * i, k], src[2 * i + 1, k], kind)
         return out
     nw, nh = w // 2, h // 2
     out = np.empty((nh, nw * comps))
     for i in range(nh):
         for j in range(nw):
             for k in range(comps):
-                a = src[2 * i, 2 * j * comps + k]
-                b = src[2 * i, (2 * j + 1) * comps + k]
-                c = src[2 * i + 1, 2 * j * comps + k]
-                d = src[2 * i + 1, (2 * j + 1) * comps + k]
-                if integer:
-                    out[i, j * comps + k] = float((int(a) + int(b) + int(c) + int(d) + 2) // 4)
-                else:
-                    s = np.float32(np.float32(np.float32(np.float32(a) + np.float32(b)) + np.float32(c))
-                                   + np.float32(d))
-                    out[i, j * comps + k] = float(np.float32(s / np.float32(4.0)))
+                out[i, j * comps + k] = _mean4(src[2 * i, 2 * j * comps + k], src[2 * i, (2 * j + 1) * comps + k],
+                                               src[2 * i + 1, 2 * j * comps + k],
+                                               src[2 * i + 1, (2 * j + 1) * comps + k], kind)
     return out
 
 
@@ -131,11 +144,12 @@ def _box_line(src, totals, comps, fixed, lo, hi, p_lo, p_mid, p_hi, along_x):
 
 
 @njit(cache=True, error_model="numpy")
-def scale_box(src, comps, wout, hout, integer):
+def scale_box(src, comps, wout, hout, kind):
     """scale_internal_ubyte / _ushort / _float: the area-weighted box filter of libGLU in
     float32, each output the sum of its covered input elements times their coverage in
     libGLU's order (first row, last row, first and last columns, the body), divided by
-    the box area; truncated for the integer types."""
+    the box area; truncated for the integer types (scale_internal_uint clamps at
+    UINT_MAX)."""
     hin, wc = src.shape
     win = wc // comps
     one = np.float32(1.0)
@@ -188,7 +202,12 @@ def scale_box(src, comps, wout, hout, integer):
                         totals[k] += np.float32(src[m, l * comps + k])
             for k in range(comps):
                 v = np.float32(totals[k] / area)
-                out[i, j * comps + k] = float(np.int64(v)) if integer else float(v)
+                if kind == KIND_FLOAT:
+                    out[i, j * comps + k] = float(v)
+                elif kind == KIND_UINT and v >= np.float32(4294967296.0):   # scale_internal_uint clamps
+                    out[i, j * comps + k] = 4294967295.0
+                else:                           # the C conversion: truncated toward 0
+                    out[i, j * comps + k] = float(np.int64(v))
             lowx_int, lowx_float = highx_int, highx_float
             highx_int += convx_int
             highx_float = np.float32(highx_float + convx_float)
@@ -207,22 +226,30 @@ def scale_box(src, comps, wout, hout, integer):
 # --------------------------------------------------------------------------- the user's image
 _STORE = ("GL_UNPACK_ALIGNMENT", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS", "GL_UNPACK_ROW_LENGTH",
           "GL_UNPACK_SWAP_BYTES")
+_KINDS = {C.GL_UNSIGNED_BYTE: KIND_SMALL, C.GL_BYTE: KIND_SMALL, C.GL_UNSIGNED_SHORT: KIND_SMALL,
+          C.GL_SHORT: KIND_SMALL, C.GL_UNSIGNED_INT: KIND_UINT, C.GL_INT: KIND_INT, C.GL_FLOAT: KIND_FLOAT}
 
 
 def _store_modes(gl):
-    """retrieveStoreModes: the unpack state libGLU reads the image with and restores."""
-    return {p: int(gl.glGetIntegerv(getattr(gl, p))) for p in _STORE}
+    """retrieveStoreModes: the unpack state libGLU reads the image with and restores
+    (and GL_PACK_ALIGNMENT, which our glTexImage* sets as PyOpenGL's image converter
+    does; libGLU's C calls leave it)."""
+    modes = {p: int(gl.glGetIntegerv(getattr(gl, p))) for p in _STORE}
+    modes["GL_PACK_ALIGNMENT"] = int(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))
+    return modes
+
+
+def _restore(gl, psm):
+    for p, v in psm.items():
+        gl.glPixelStorei(getattr(gl, p), v)
 
 
 def _read_image(psm, width, height, comps, dtype, data):
     """The caller's image as (height, width * comps) elements (float64 holding the
     type's values), read as libGLU reads it: rows of GL_UNPACK_ROW_LENGTH groups padded
     to GL_UNPACK_ALIGNMENT, after the skipped rows and pixels, bytes swapped on request."""
-    if isinstance(data, (bytes, bytearray, memoryview)):
-        raw = np.frombuffer(data, np.uint8)
-    else:
-        arr = np.asarray(data)
-        raw = np.ascontiguousarray(arr if arr.dtype == dtype else arr.astype(dtype)).reshape(-1).view(np.uint8)
+    raw = as_bytes(data) if isinstance(data, (bytes, bytearray, memoryview)) or np.asarray(data).dtype == dtype \
+        else np.ascontiguousarray(np.asarray(data).astype(dtype)).reshape(-1).view(np.uint8)
     item = np.dtype(dtype).itemsize
     group = item * comps
     rowsize = (psm["GL_UNPACK_ROW_LENGTH"] or width) * group
@@ -237,17 +264,70 @@ def _read_image(psm, width, height, comps, dtype, data):
     return rows.view(np.dtype(dtype).newbyteorder("S" if swap else "=")).astype(np.float64)
 
 
+def _glu_store(psm):
+    """fill_image's view of the unpack state (images.store_modes' keys)."""
+    return {"ALIGNMENT": psm["GL_UNPACK_ALIGNMENT"], "ROW_LENGTH": psm["GL_UNPACK_ROW_LENGTH"],
+            "SKIP_ROWS": psm["GL_UNPACK_SKIP_ROWS"], "SKIP_PIXELS": psm["GL_UNPACK_SKIP_PIXELS"],
+            "SWAP_BYTES": psm["GL_UNPACK_SWAP_BYTES"], "LSB_FIRST": 0}
+
+
+def _ushort_levels(gl, target, internal, width, height, wpot, hpot, format, type, user_level, base_level,
+                   max_level, data, gl_lsb_first):
+    """gluBuild1DMipmapLevelsCore and bitmapBuild2DMipmaps: the image through fill_image
+    into unsigned shorts, every level scale_internal of the one before (the first of it
+    rescaled to wpot x hpot unless it has that size), loaded as GL_UNSIGNED_SHORT with
+    GL_UNPACK_ALIGNMENT 2.  ``cmpts`` is elements_per_group(format, type), 1 for a
+    packed type although fill_image made 3 or 4 shorts a pixel: libGLU then scales only
+    the first shorts (what it leaves of a new buffer is malloc's; zeros here)."""
+    psm = _store_modes(gl)
+    store = _glu_store(psm)
+    store["LSB_FIRST"] = gl_lsb_first
+    image = fill_image(store, width, height, format, type, data)
+    cmpts = elements_per_group(format, type)
+    fmt_comps = format_components(format)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 2)
+    for p in _STORE[1:]:
+        gl.glPixelStorei(getattr(gl, p), 0)
+    one_d = target in (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D)
+    levels = max(_log2(wpot), _log2(hpot)) + user_level
+    try:
+        w, h = width, height
+        for level in range(user_level, levels + 1):
+            if (w, h) != (wpot, hpot):
+                if cmpts == fmt_comps:
+                    image = scale_internal(image, cmpts, wpot, hpot)
+                else:
+                    flat = image.reshape(h, -1)[:, :w * cmpts]
+                    scaled = np.zeros((hpot, wpot * fmt_comps), np.uint16)
+                    scaled[:, :wpot * cmpts] = scale_internal(np.ascontiguousarray(flat), cmpts, wpot, hpot)
+                    image = scaled
+                w, h = wpot, hpot
+            if base_level <= level <= max_level:
+                pixels = np.ascontiguousarray(image, np.uint16).tobytes()
+                if one_d:
+                    gl.glTexImage1D(target, level, internal, w, 0, format, C.GL_UNSIGNED_SHORT, pixels)
+                else:
+                    gl.glTexImage2D(target, level, internal, w, h, 0, format, C.GL_UNSIGNED_SHORT, pixels)
+            wpot, hpot = max(wpot // 2, 1), max(hpot // 2, 1)
+    finally:
+        _restore(gl, psm)
+    return 0
+
+
 def _build_levels(gl, target, internal, width, height, wpot, hpot, format, type, user_level,
                   base_level, max_level, data):
     """gluBuild2DMipmapLevelsCore: level ``user_level`` is the image (rescaled to wpot x
     hpot unless it has that size), each next one the halved one before, down to 1x1;
     the levels in [base_level, max_level] are loaded."""
-    dtype = _DTYPES.get(type)
-    if dtype is None:
-        raise NotImplementedError(f"gluBuild2DMipmaps: type 0x{type:x} (only GL_UNSIGNED_BYTE, "
-                                  "GL_UNSIGNED_SHORT and GL_FLOAT are implemented)")
-    comps = _COMPONENTS.get(format, 1)
-    integer = type != C.GL_FLOAT
+    if type == C.GL_BITMAP:      # bitmapBuild2DMipmaps: levels 0 .. of closestFit's size, all loaded
+        wpot, hpot = closest_fit(gl, width, height)
+        return _ushort_levels(gl, target, internal, width, height, wpot, hpot, format, type, 0, 0, 1000, data,
+                              int(gl.glGetIntegerv(gl.GL_UNPACK_LSB_FIRST)))
+    kind = _KINDS.get(type)
+    if kind is None:
+        raise NotImplementedError(f"gluBuild2DMipmaps: packed type 0x{type:x} (our glTexImage2D takes none)")
+    dtype = PLAIN_TYPES[type]
+    comps = format_components(format)
     levels = max(_log2(wpot), _log2(hpot)) + user_level
     psm = _store_modes(gl)
     image = _read_image(psm, width, height, comps, dtype, data)
@@ -257,27 +337,26 @@ def _build_levels(gl, target, internal, width, height, wpot, hpot, format, type,
         w, h = width, height
         if (w, h) != (wpot, hpot):
             if w == 2 * wpot and h == 2 * hpot:     # scale_internal_*: a plain halving
-                image = halve(image, comps, integer)
+                image = halve(image, comps, kind)
             else:
-                image = scale_box(image, comps, wpot, hpot, integer)
+                image = scale_box(image, comps, wpot, hpot, kind)
             w, h = wpot, hpot
         for level in range(user_level, levels + 1):
             if level > user_level:
-                image = halve(image, comps, integer)
+                image = halve(image, comps, kind)
                 w, h = max(w // 2, 1), max(h // 2, 1)
             if base_level <= level <= max_level:
                 gl.glTexImage2D(target, level, internal, w, h, 0, format, type,
                                 np.ascontiguousarray(image.astype(dtype)).tobytes())
     finally:
-        for p, v in psm.items():
-            gl.glPixelStorei(getattr(gl, p), v)
+        _restore(gl, psm)
     return 0
 
 
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data, gl=None):
     """Levels 0 .. log2(longer side) of ``data`` rescaled to libGLU's power of two."""
     gl = _gl(gl)
-    rc = _check_args(format, type)
+    rc = check_mipmap_args(format, type)
     if rc:
         return rc
     if width < 1 or height < 1:
@@ -293,16 +372,52 @@ def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, 
     """Levels ``userLevel`` .. of an image taken as it is (no rescaling), loading only
     ``baseLevel`` .. ``maxLevel`` (isLegalLevels checks them)."""
     gl = _gl(gl)
-    rc = _check_args(format, type)
+    rc = check_mipmap_args(format, type)
     if rc:
         return rc
     if width < 1 or height < 1:
         return GLU_INVALID_VALUE
     levels = max(_compute_log(width), _compute_log(height)) + userLevel
-    if baseLevel < 0 or baseLevel < userLevel or maxLevel < baseLevel or levels < maxLevel:
+    if not _legal_levels(userLevel, baseLevel, maxLevel, levels):
         return GLU_INVALID_VALUE
     return _build_levels(gl, target, internalFormat, int(width), int(height), int(width), int(height),
                          format, type, userLevel, baseLevel, maxLevel, data)
+
+
+def _legal_levels(user_level, base_level, max_level, levels):
+    """isLegalLevels."""
+    return not (base_level < 0 or base_level < user_level or max_level < base_level or levels < max_level)
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data, gl=None):
+    """Levels 0 .. of ``data`` rescaled to libGLU's power of two (closestFit of width x 1),
+    through unsigned shorts (gluBuild1DMipmapLevelsCore)."""
+    gl = _gl(gl)
+    rc = check_mipmap_args(format, type)
+    if rc:
+        return rc
+    if width < 1:
+        return GLU_INVALID_VALUE
+    wpot, _ = closest_fit(gl, int(width), 1)
+    return _ushort_levels(gl, target, internalFormat, int(width), 1, wpot, 1, format, type, 0, 0, _log2(wpot),
+                          data, 0)
+
+
+def gluBuild1DMipmapLevels(target, internalFormat, width, format, type, userLevel, baseLevel, maxLevel, data,
+                           gl=None):
+    """Levels ``userLevel`` .. of a 1D image taken at its width (a width not a power of
+    two makes computeLog -1: only isLegalLevels' checks tell)."""
+    gl = _gl(gl)
+    rc = check_mipmap_args(format, type)
+    if rc:
+        return rc
+    if width < 1:
+        return GLU_INVALID_VALUE
+    levels = _compute_log(width) + userLevel
+    if not _legal_levels(userLevel, baseLevel, maxLevel, levels):
+        return GLU_INVALID_VALUE
+    return _ushort_levels(gl, target, internalFormat, int(width), 1, int(width), 1, format, type, userLevel,
+                          baseLevel, maxLevel, data, 0)
 
 
 def _compute_log(value):
