@@ -9,11 +9,18 @@ GL_PACK_* state (empty_image: the inverse conversions, e.g. >> 8 for unsigned by
 Packed pixel types unpack to float components in [0, 1] (extract332 ...: field / max
 in double), stored as ushort by * 65535 in float, and pack back by c * max + 0.5
 (shove332 ...).
+
+GL_UNPACK_SWAP_BYTES: libGLU's __GLU_SWAP_2_BYTES / _4_BYTES macros build the value
+from its bytes in little-endian order, which on a little-endian host is no swap.  So
+wherever libGLU "swaps" with them (extract565 and the other packed unpackers, the
+halveImage_* and scale_internal_* swap paths) the bytes are read as they are; only
+fill_image's and empty_image's plain types (a union's bytes reordered) really swap.
 """
 import numpy as np
 from numba import njit
 
 from .. import constants as C
+from ..api.texture import PACKED_TYPES
 from ._constants import GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE
 
 __all__ = ["gluScaleImage"]
@@ -24,30 +31,10 @@ LEGAL_FORMATS = (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX, C.GL_DEPTH_COMPONENT, C.G
                  C.GL_BGR, C.GL_BGRA)
 PLAIN_TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_BYTE: np.int8, C.GL_UNSIGNED_SHORT: np.uint16,
                C.GL_SHORT: np.int16, C.GL_UNSIGNED_INT: np.uint32, C.GL_INT: np.int32, C.GL_FLOAT: np.float32}
-# packed type: (bytes, [(mask, shift, max), ...] in component order, shove multiplies in double)
-# (extract*/shove* of mipmap.c; shove233rev and shove565rev write "* 7.0", the others "* 7")
-PACKED = {
-    C.GL_UNSIGNED_BYTE_3_3_2: (1, [(0xe0, 5, 7), (0x1c, 2, 7), (0x03, 0, 3)], False),
-    C.GL_UNSIGNED_BYTE_2_3_3_REV: (1, [(0x07, 0, 7), (0x38, 3, 7), (0xc0, 6, 3)], True),
-    C.GL_UNSIGNED_SHORT_5_6_5: (2, [(0xf800, 11, 31), (0x07e0, 5, 63), (0x001f, 0, 31)], False),
-    C.GL_UNSIGNED_SHORT_5_6_5_REV: (2, [(0x001f, 0, 31), (0x07e0, 5, 63), (0xf800, 11, 31)], True),
-    C.GL_UNSIGNED_SHORT_4_4_4_4: (2, [(0xf000, 12, 15), (0x0f00, 8, 15), (0x00f0, 4, 15), (0x000f, 0, 15)],
-                                  False),
-    C.GL_UNSIGNED_SHORT_4_4_4_4_REV: (2, [(0x000f, 0, 15), (0x00f0, 4, 15), (0x0f00, 8, 15),
-                                          (0xf000, 12, 15)], False),
-    C.GL_UNSIGNED_SHORT_5_5_5_1: (2, [(0xf800, 11, 31), (0x07c0, 6, 31), (0x003e, 1, 31), (0x0001, 0, 1)],
-                                  False),
-    C.GL_UNSIGNED_SHORT_1_5_5_5_REV: (2, [(0x001f, 0, 31), (0x03e0, 5, 31), (0x7c00, 10, 31),
-                                          (0x8000, 15, 1)], False),
-    C.GL_UNSIGNED_INT_8_8_8_8: (4, [(0xff000000, 24, 255), (0x00ff0000, 16, 255), (0x0000ff00, 8, 255),
-                                    (0x000000ff, 0, 255)], False),
-    C.GL_UNSIGNED_INT_8_8_8_8_REV: (4, [(0x000000ff, 0, 255), (0x0000ff00, 8, 255), (0x00ff0000, 16, 255),
-                                        (0xff000000, 24, 255)], False),
-    C.GL_UNSIGNED_INT_10_10_10_2: (4, [(0xffc00000, 22, 1023), (0x003ff000, 12, 1023), (0x00000ffc, 2, 1023),
-                                       (0x00000003, 0, 3)], False),
-    C.GL_UNSIGNED_INT_2_10_10_10_REV: (4, [(0x000003ff, 0, 1023), (0x000ffc00, 10, 1023),
-                                           (0x3ff00000, 20, 1023), (0xc0000000, 30, 3)], False),
-}
+# packed types: (bytes, fields (mask, shift, largest) in component order, whether the
+# shove multiplies in double: shove233rev and shove565rev write "* 7.0", the others "* 7")
+PACKED = {t: (size, fields, t in (C.GL_UNSIGNED_BYTE_2_3_3_REV, C.GL_UNSIGNED_SHORT_5_6_5_REV))
+          for t, (size, fields) in PACKED_TYPES.items()}
 LEGAL_TYPES = (C.GL_BITMAP,) + tuple(PLAIN_TYPES) + tuple(PACKED)
 _UINT_TYPE = {1: np.uint8, 2: np.uint16, 4: np.uint32}
 
@@ -87,14 +74,17 @@ def store_modes(gl, prefix):
     return {p: int(gl.glGetIntegerv(getattr(gl, f"GL_{prefix}_{p}"))) for p in _STORE}
 
 
-def as_bytes(data):
-    """The caller's image memory as uint8 (bytes, arrays, ctypes arrays, lists of the type)."""
+def as_bytes(data, dtype=np.uint8):
+    """The caller's image memory as uint8: the bytes of anything with a buffer (bytes,
+    numpy and ctypes arrays: libGLU takes a void pointer), a sequence's values as
+    ``dtype`` elements."""
     if isinstance(data, (bytes, bytearray, memoryview)):
         return np.frombuffer(data, np.uint8)
     try:
-        return np.frombuffer(memoryview(data).cast("B"), np.uint8)
+        return np.frombuffer(memoryview(np.ascontiguousarray(data) if isinstance(data, np.ndarray) else data)
+                             .cast("B"), np.uint8)
     except TypeError:
-        return np.ascontiguousarray(np.asarray(data)).reshape(-1).view(np.uint8)
+        return np.ascontiguousarray(np.asarray(data, dtype)).reshape(-1).view(np.uint8)
 
 
 def _layout(psm, width, comps, type):
@@ -122,6 +112,7 @@ def _elements(type, swap):
 def _bits(psm, width, height, comps, raw):
     """The GL_BITMAP elements (height, width * comps) as 0/1 (GL_UNPACK_LSB_FIRST)."""
     rowsize, start, _ = _layout(psm, width, comps, C.GL_BITMAP)
+    raw = padded(raw, start + rowsize * (height + 1))
     first = psm["SKIP_PIXELS"] * comps % 8
     n = width * comps
     out = np.empty((height, n), np.uint16)
@@ -135,35 +126,70 @@ def _bits(psm, width, height, comps, raw):
 
 def fill_image(psm, width, height, format, type, data):
     """fill_image: the user's image as (height, width * components) unsigned shorts."""
-    raw = as_bytes(data)
+    raw = as_bytes(data, _elements(type, False) if type != C.GL_BITMAP else np.uint8)
     index = format in (C.GL_COLOR_INDEX, C.GL_STENCIL_INDEX)
     comps = elements_per_group(format, type)
     if type == C.GL_BITMAP:
         bits = _bits(psm, width, height, comps, raw)
         return bits if index else bits * np.uint16(65535)
     rowsize, start, span = _layout(psm, width, comps, type)
+    raw = padded(raw, start + rowsize * height + span)
     rows = np.stack([raw[start + r * rowsize:start + r * rowsize + span] for r in range(height)])
-    v = np.ascontiguousarray(rows).view(_elements(type, psm["SWAP_BYTES"])).astype(
+    # (extract565 ... "swap" with __GLU_SWAP_2_BYTES, which assembles the bytes little-endian:
+    # on x86 no swap at all; only the plain types' widget really swaps)
+    swap = psm["SWAP_BYTES"] and type not in PACKED
+    v = np.ascontiguousarray(rows).view(_elements(type, swap)).astype(
         np.float32 if type == C.GL_FLOAT else np.int64)
     if type in PACKED:
-        fields = PACKED[type][1]
-        comp = np.stack([f32((v & m) >> s) / np.float64(mx) if mx != 1 else f32((v & m) >> s)
-                         for m, s, mx in fields], axis=-1).astype(f32)
-        return _f32_to_u16(comp * f32(65535.0)).reshape(height, -1)
+        return _f32_to_u16(extract_packed(v, type) * f32(65535.0)).reshape(height, -1)
     if index:
         return _f32_to_u16(v) if type == C.GL_FLOAT else (v & 0xFFFF).astype(np.uint16)
     scale = {C.GL_UNSIGNED_BYTE: lambda x: x * 257, C.GL_BYTE: lambda x: x * 516,
              C.GL_UNSIGNED_SHORT: lambda x: x, C.GL_SHORT: lambda x: x * 2,
              C.GL_UNSIGNED_INT: lambda x: x >> 16, C.GL_INT: lambda x: x >> 15}
     if type == C.GL_FLOAT:
-        return _f32_to_u16(f32(65535.0) * v)
+        with np.errstate(over="ignore", invalid="ignore"):
+            return _f32_to_u16(f32(65535.0) * v)
     return (scale[type](v) & 0xFFFF).astype(np.uint16)
 
 
+def extract_packed(words, type):
+    """extract332 ...: the fields of packed pixels as float components (field / largest
+    in double, stored as float), one more axis of them."""
+    return np.stack([f32((words & m) >> s) / np.float64(mx) if mx != 1 else f32((words & m) >> s)
+                     for m, s, mx in PACKED[type][1]], axis=-1).astype(f32)
+
+
+def shove_packed(comps, type):
+    """shove332 ...: float components (last axis) back into packed pixels, each field
+    (GLuint)(c * largest + 0.5) (the product in float, or double for the two "* 7.0"
+    ones) masked into place."""
+    _, fields, double = PACKED[type]
+    word = np.zeros(comps.shape[:-1], np.int64)
+    for k, (m, s, mx) in enumerate(fields):
+        c = comps[..., k]
+        ck = c.astype(np.float64) * mx if double else (c * f32(mx)).astype(np.float64)
+        word |= (np.trunc(ck + 0.5).astype(np.int64) << s) & m
+    return word
+
+
 def _f32_to_u16(x):
-    """C's float -> unsigned short on x86-64: truncated to a 32-bit int, low 16 bits kept."""
+    """C's float -> unsigned short on x86-64: cvttss2si to a 32-bit int (0x80000000 out of
+    range or NaN), low 16 bits kept."""
+    t = np.trunc(np.asarray(x, np.float64))
     with np.errstate(invalid="ignore"):
-        return (np.trunc(np.asarray(x, np.float64)).astype(np.int64) & 0xFFFF).astype(np.uint16)
+        ok = (t >= -2147483648.0) & (t < 2147483648.0)
+        return (np.where(ok, t, 0.0).astype(np.int64) & 0xFFFF).astype(np.uint16)
+
+
+def padded(raw, need):
+    """The caller's bytes, zeros past their end up to ``need`` (libGLU reads what its
+    layout says, whatever the buffer)."""
+    if len(raw) >= need:
+        return raw
+    out = np.zeros(need, np.uint8)
+    out[:len(raw)] = raw
+    return out
 
 
 def empty_image(psm, width, height, format, type, image, out):
@@ -184,13 +210,7 @@ def empty_image(psm, width, height, format, type, image, out):
                 out[p] = (out[p] | m) if b else (out[p] & ~m & 0xFF)
         return
     if type in PACKED:
-        _, fields, double = PACKED[type]
-        c = (v.reshape(height, width, len(fields)) / 65535.0).astype(f32)
-        word = np.zeros((height, width), np.int64)
-        for k, (m, s, mx) in enumerate(fields):
-            ck = c[..., k].astype(np.float64) * mx if double else (c[..., k] * f32(mx)).astype(np.float64)
-            word |= (np.trunc(ck + 0.5).astype(np.int64) << s) & m
-        vals = word
+        vals = shove_packed((v.reshape(height, width, -1) / 65535.0).astype(f32), type)
     elif type == C.GL_FLOAT:
         vals = v.astype(f32) if index else (v.astype(f32) / f32(65535.0)).astype(f32)
     elif index:

@@ -18,7 +18,7 @@ from numba import njit
 
 from .. import constants as C
 from ._constants import GLU_INVALID_VALUE
-from .images import (PLAIN_TYPES, as_bytes, check_mipmap_args, elements_per_group, fill_image,
+from .images import (PACKED, PLAIN_TYPES, as_bytes, padded, extract_packed, shove_packed, check_mipmap_args, elements_per_group, fill_image,
                      format_components, scale_internal)
 
 __all__ = ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps", "gluBuild2DMipmapLevels"]
@@ -49,9 +49,18 @@ def _log2(value):
     return int(value).bit_length() - 1
 
 
-def closest_fit(gl, width, height):
+def closest_fit(gl, width, height, target=C.GL_TEXTURE_2D, internal=None, format=None, type=None):
     """closestFit: both sides at their nearest power of two, halved together while level
-    1 of them is larger than a proxy texture accepts (Mesa: GL_MAX_TEXTURE_SIZE >> 1)."""
+    1 of them is larger than a proxy texture accepts (Mesa: GL_MAX_TEXTURE_SIZE >> 1).
+    The proxy glTexImage of level 1 is made too, for the GL error it may leave (a
+    GL_BITMAP image of colour format: GL_INVALID_ENUM; libGLU then takes the same sizes,
+    clamped to GL_MAX_TEXTURE_SIZE)."""
+    if internal is not None:
+        w1, h1 = max(nearest_power(width) >> 1, 1), max(nearest_power(height) >> 1, 1)
+        if target in (C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_1D):
+            gl.glTexImage1D(C.GL_PROXY_TEXTURE_1D, 1, internal, w1, 0, format, type, None)
+        else:
+            gl.glTexImage2D(C.GL_PROXY_TEXTURE_2D, 1, internal, w1, h1, 0, format, type, None)
     limit = int(gl.glGetIntegerv(gl.GL_MAX_TEXTURE_SIZE)) >> 1
     w, h = nearest_power(width), nearest_power(height)
     while True:
@@ -248,8 +257,7 @@ def _read_image(psm, width, height, comps, dtype, data):
     """The caller's image as (height, width * comps) elements (float64 holding the
     type's values), read as libGLU reads it: rows of GL_UNPACK_ROW_LENGTH groups padded
     to GL_UNPACK_ALIGNMENT, after the skipped rows and pixels, bytes swapped on request."""
-    raw = as_bytes(data) if isinstance(data, (bytes, bytearray, memoryview)) or np.asarray(data).dtype == dtype \
-        else np.ascontiguousarray(np.asarray(data).astype(dtype)).reshape(-1).view(np.uint8)
+    raw = as_bytes(data, dtype)
     item = np.dtype(dtype).itemsize
     group = item * comps
     rowsize = (psm["GL_UNPACK_ROW_LENGTH"] or width) * group
@@ -257,6 +265,7 @@ def _read_image(psm, width, height, comps, dtype, data):
     if rowsize % align:
         rowsize += align - rowsize % align
     start = psm["GL_UNPACK_SKIP_ROWS"] * rowsize + psm["GL_UNPACK_SKIP_PIXELS"] * group
+    raw = padded(raw, start + rowsize * height + width * group)
     rows = np.empty((height, width * group), np.uint8)
     for r in range(height):
         rows[r] = raw[start + r * rowsize:start + r * rowsize + width * group]
@@ -314,23 +323,40 @@ def _ushort_levels(gl, target, internal, width, height, wpot, hpot, format, type
     return 0
 
 
+def _extracted(words, type):
+    """Packed pixels (h, w) as their float components (h, w * n), as float64."""
+    h, w = words.shape
+    return extract_packed(words.astype(np.int64), type).reshape(h, -1).astype(np.float64)
+
+
+def _shoved(image, type):
+    """Float components (h, w * n) as packed pixels (h, w)."""
+    h = image.shape[0]
+    return shove_packed(image.astype(f32).reshape(h, -1, len(PACKED[type][1])), type)
+
+
 def _build_levels(gl, target, internal, width, height, wpot, hpot, format, type, user_level,
                   base_level, max_level, data):
     """gluBuild2DMipmapLevelsCore: level ``user_level`` is the image (rescaled to wpot x
     hpot unless it has that size), each next one the halved one before, down to 1x1;
     the levels in [base_level, max_level] are loaded."""
     if type == C.GL_BITMAP:      # bitmapBuild2DMipmaps: levels 0 .. of closestFit's size, all loaded
-        wpot, hpot = closest_fit(gl, width, height)
+        wpot, hpot = closest_fit(gl, width, height, target, internal, format, type)
         return _ushort_levels(gl, target, internal, width, height, wpot, hpot, format, type, 0, 0, 1000, data,
                               int(gl.glGetIntegerv(gl.GL_UNPACK_LSB_FIRST)))
-    kind = _KINDS.get(type)
-    if kind is None:
-        raise NotImplementedError(f"gluBuild2DMipmaps: packed type 0x{type:x} (our glTexImage2D takes none)")
-    dtype = PLAIN_TYPES[type]
-    comps = format_components(format)
+    packed = type in PACKED
+    kind = KIND_FLOAT if packed else _KINDS[type]
+    dtype = np.dtype({1: np.uint8, 2: np.uint16, 4: np.uint32}[PACKED[type][0]]) if packed else PLAIN_TYPES[type]
+    comps = len(PACKED[type][1]) if packed else format_components(format)
     levels = max(_log2(wpot), _log2(hpot)) + user_level
     psm = _store_modes(gl)
-    image = _read_image(psm, width, height, comps, dtype, data)
+    # the levels are computed from the bytes as they are (halveImage_* / scale_internal_*
+    # "swap" with __GLU_SWAP_*_BYTES, no swap on x86: see images.py), but a power-of-two
+    # image is loaded as level user_level by the caller's own glTexImage2D, swapped
+    direct = _read_image(psm, width, height, 1 if packed else comps, dtype, data)
+    image = _read_image(dict(psm, GL_UNPACK_SWAP_BYTES=0), width, height, 1 if packed else comps, dtype, data)
+    if packed:      # halveImagePackedPixel / scaleInternalPackedPixel: float components of each level
+        image = _extracted(image, type)
     for p in _STORE:
         gl.glPixelStorei(getattr(gl, p), 1 if p == "GL_UNPACK_ALIGNMENT" else 0)
     try:
@@ -341,13 +367,32 @@ def _build_levels(gl, target, internal, width, height, wpot, hpot, format, type,
             else:
                 image = scale_box(image, comps, wpot, hpot, kind)
             w, h = wpot, hpot
+            if packed:                              # shoved into the level's pixels and read back
+                image = _extracted(_shoved(image, type), type)
         for level in range(user_level, levels + 1):
             if level > user_level:
                 image = halve(image, comps, kind)
                 w, h = max(w // 2, 1), max(h // 2, 1)
+                if packed:
+                    image = _extracted(_shoved(image, type), type)
             if base_level <= level <= max_level:
-                gl.glTexImage2D(target, level, internal, w, h, 0, format, type,
-                                np.ascontiguousarray(image.astype(dtype)).tobytes())
+                if level == user_level and (w, h) == (width, height):
+                    pixels = direct
+                else:
+                    pixels = _shoved(image, type) if packed else image
+                raw = np.ascontiguousarray(pixels.astype(dtype)).tobytes()
+                # gluBuild2DMipmapLevelsCore loads the first level it computed (the rescaled
+                # image, or the power-of-two image's first halving) tightly packed but under
+                # the caller's GL_UNPACK_ALIGNMENT, unlike the later ones it pads: GL reads its
+                # rows at the aligned stride (and past the buffer's end: zeros here)
+                first = level == (user_level + 1 if (width, height) == (wpot, hpot) else user_level)
+                align = psm["GL_UNPACK_ALIGNMENT"] if first else 1
+                if align > 1:
+                    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, align)
+                    raw += bytes(h * align)
+                gl.glTexImage2D(target, level, internal, w, h, 0, format, type, raw)
+                if align > 1:
+                    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     finally:
         _restore(gl, psm)
     return 0
@@ -361,7 +406,9 @@ def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data,
         return rc
     if width < 1 or height < 1:
         return GLU_INVALID_VALUE
-    wpot, hpot = closest_fit(gl, int(width), int(height))
+    if type == C.GL_BITMAP:             # (bitmapBuild2DMipmaps makes its own closestFit)
+        return _build_levels(gl, target, internalFormat, int(width), int(height), 1, 1, format, type, 0, 0, 0, data)
+    wpot, hpot = closest_fit(gl, int(width), int(height), target, internalFormat, format, type)
     levels = max(_log2(wpot), _log2(hpot))
     return _build_levels(gl, target, internalFormat, int(width), int(height), wpot, hpot, format, type,
                          0, 0, levels, data)
@@ -398,7 +445,7 @@ def gluBuild1DMipmaps(target, internalFormat, width, format, type, data, gl=None
         return rc
     if width < 1:
         return GLU_INVALID_VALUE
-    wpot, _ = closest_fit(gl, int(width), 1)
+    wpot, _ = closest_fit(gl, int(width), 1, target, internalFormat, format, type)
     return _ushort_levels(gl, target, internalFormat, int(width), 1, wpot, 1, format, type, 0, 0, _log2(wpot),
                           data, 0)
 

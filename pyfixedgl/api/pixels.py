@@ -42,6 +42,7 @@ In feedback mode glBitmap, glDrawPixels and glCopyPixels write their token and t
 position, in selection mode nothing, and a valid glRasterPos/glWindowPos is a hit
 (pipeline/select.py).
 """
+import ctypes
 import dataclasses
 import math
 
@@ -368,6 +369,8 @@ def _raw_bytes(data, dtype=np.uint8):
         data = data.encode("latin-1")
     if isinstance(data, (bytes, bytearray, memoryview)):
         return np.frombuffer(bytes(data), np.uint8)
+    if isinstance(data, ctypes.Array):      # PyOpenGL passes a ctypes array's memory as it is
+        return np.frombuffer(memoryview(data).cast("B"), np.uint8).copy()
     arr = np.ascontiguousarray(as_array(data, dtype))
     return arr.view(np.uint8).reshape(-1)
 

@@ -76,6 +76,28 @@ _FORMATS = (C.GL_RGBA, C.GL_RGB, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPH
             C.GL_GREEN, C.GL_BLUE)
 _TYPES = (C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT,
           C.GL_INT, C.GL_FLOAT)
+# packed pixel types (GL 1.5 3.6.4, table 3.8): bytes a pixel and the fields (mask,
+# shift, largest value) in the order of the format's components
+PACKED_TYPES = {
+    C.GL_UNSIGNED_BYTE_3_3_2: (1, ((0xe0, 5, 7), (0x1c, 2, 7), (0x03, 0, 3))),
+    C.GL_UNSIGNED_BYTE_2_3_3_REV: (1, ((0x07, 0, 7), (0x38, 3, 7), (0xc0, 6, 3))),
+    C.GL_UNSIGNED_SHORT_5_6_5: (2, ((0xf800, 11, 31), (0x07e0, 5, 63), (0x001f, 0, 31))),
+    C.GL_UNSIGNED_SHORT_5_6_5_REV: (2, ((0x001f, 0, 31), (0x07e0, 5, 63), (0xf800, 11, 31))),
+    C.GL_UNSIGNED_SHORT_4_4_4_4: (2, ((0xf000, 12, 15), (0x0f00, 8, 15), (0x00f0, 4, 15), (0x000f, 0, 15))),
+    C.GL_UNSIGNED_SHORT_4_4_4_4_REV: (2, ((0x000f, 0, 15), (0x00f0, 4, 15), (0x0f00, 8, 15), (0xf000, 12, 15))),
+    C.GL_UNSIGNED_SHORT_5_5_5_1: (2, ((0xf800, 11, 31), (0x07c0, 6, 31), (0x003e, 1, 31), (0x0001, 0, 1))),
+    C.GL_UNSIGNED_SHORT_1_5_5_5_REV: (2, ((0x001f, 0, 31), (0x03e0, 5, 31), (0x7c00, 10, 31), (0x8000, 15, 1))),
+    C.GL_UNSIGNED_INT_8_8_8_8: (4, ((0xff000000, 24, 255), (0x00ff0000, 16, 255), (0x0000ff00, 8, 255),
+                                    (0x000000ff, 0, 255))),
+    C.GL_UNSIGNED_INT_8_8_8_8_REV: (4, ((0x000000ff, 0, 255), (0x0000ff00, 8, 255), (0x00ff0000, 16, 255),
+                                        (0xff000000, 24, 255))),
+    C.GL_UNSIGNED_INT_10_10_10_2: (4, ((0xffc00000, 22, 1023), (0x003ff000, 12, 1023), (0x00000ffc, 2, 1023),
+                                       (0x00000003, 0, 3))),
+    C.GL_UNSIGNED_INT_2_10_10_10_REV: (4, ((0x000003ff, 0, 1023), (0x000ffc00, 10, 1023), (0x3ff00000, 20, 1023),
+                                           (0xc0000000, 30, 3))),
+}
+_FORMATS += (C.GL_BGR, C.GL_BGRA, C.GL_COLOR_INDEX)
+_TYPES += tuple(PACKED_TYPES)
 _MAG_FILTERS = (C.GL_NEAREST, C.GL_LINEAR)
 _MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
                 C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
@@ -442,11 +464,51 @@ def glIsTexture(texture):
 
 # --------------------------------------------------------------------------- images
 def _unpack(c, width, height, format, type, data):
-    """The image as float32 RGBA in [0, 1] (the unpack state applies), None for no data."""
-    from .pixels import unpack_image
+    """The image as float32 RGBA in [0, 1] (the unpack state applies), None for no data;
+    GL_BGR / GL_BGRA groups reordered, packed pixels as unorm8_of_field / 255."""
+    from .pixels import unpack_image, unpack_values
     if data is None or width == 0 or height == 0:
         return None
-    return unpack_image(c, width, height, format, type, data)
+    if format == C.GL_COLOR_INDEX:      # the indices through the default 1-entry I_TO_RGBA maps: 0
+        return np.zeros((height, width, 4), f32)
+    if type in PACKED_TYPES:
+        size, fields = PACKED_TYPES[type]
+        word = unpack_values(c, width, height, 1, {1: C.GL_UNSIGNED_BYTE, 2: C.GL_UNSIGNED_SHORT,
+                                                   4: C.GL_UNSIGNED_INT}[size], data)[..., 0].astype(np.int64)
+        comps = [_unorm8((word & m) >> s, mx) for m, s, mx in fields]
+        if len(comps) == 3:
+            comps.append(np.full_like(word, 255))
+        rgba = (np.stack(comps, -1).astype(f32) / f32(255.0)).astype(f32)
+    else:
+        rgba = unpack_image(c, width, height, {C.GL_BGR: C.GL_RGB, C.GL_BGRA: C.GL_RGBA}.get(format, format),
+                            type, data)
+    return rgba[..., [2, 1, 0, 3]] if format in (C.GL_BGR, C.GL_BGRA) else rgba
+
+
+def _unorm8(x, largest):
+    """Mesa's _mesa_unorm_to_unorm (util/format_utils.h) to 8 bits, as its texstore of
+    packed pixels into RGBA8 converts (measured on llvmpipe for every 8- and 16-bit
+    value): fewer bits replicate (5 bits: x << 3 | x >> 2), more round (x * 255 + half) /
+    largest."""
+    bits = int(largest).bit_length()
+    if bits < 8:
+        return x * (255 // largest) + ((x >> (bits - 8 % bits)) if 8 % bits else 0)
+    return (x * 255 + (1 << (bits - 1)) - 1) // largest
+
+
+def _format_type_error(format, type):
+    """_mesa_error_check_format_and_type: an unknown format or type is GL_INVALID_ENUM, a
+    packed type with a format of another component count GL_INVALID_OPERATION (GL_RGB
+    for the 3-component ones, GL_RGBA or GL_BGRA for the 4-component ones); GL_BITMAP
+    only with GL_COLOR_INDEX."""
+    if type == C.GL_BITMAP:
+        return None if format == C.GL_COLOR_INDEX else C.GL_INVALID_ENUM
+    if format not in _FORMATS or type not in _TYPES:
+        return C.GL_INVALID_ENUM
+    if type in PACKED_TYPES and format not in ((C.GL_RGB,) if len(PACKED_TYPES[type][1]) == 3
+                                               else (C.GL_RGBA, C.GL_BGRA)):
+        return C.GL_INVALID_OPERATION
+    return None
 
 
 def _store_texels(rgba, width, height, base):
@@ -494,7 +556,7 @@ def _record(c, fn, args, image):
 
 def _unpacked_or_none(c, width, height, format, type, pixels):
     """The unpacked image when the arguments allow one (errors come later, at execution)."""
-    if format in _FORMATS and type in _TYPES and 0 < width <= MAX_TEXTURE_SIZE and 0 < height <= MAX_TEXTURE_SIZE:
+    if _format_type_error(format, type) is None and 0 < width <= MAX_TEXTURE_SIZE and 0 < height <= MAX_TEXTURE_SIZE:
         return _unpack(c, int(width), int(height), format, type, pixels)
     return None
 
@@ -543,18 +605,26 @@ def _tex_image_2d(target, level, internalformat, width, height, border, format, 
                level, internalformat, width, height, border, format, type, image)
 
 
+_PROXIES = {C.GL_TEXTURE_1D: C.GL_PROXY_TEXTURE_1D, C.GL_TEXTURE_2D: C.GL_PROXY_TEXTURE_2D}
+
+
 def _tex_image(func, image_target, args, level, internalformat, width, height, border, format, type, image):
     c = ctx()
-    if not _target_level_ok(c, func, args, args[0], level, image_target):
+    proxy = args[0] == _PROXIES[image_target]
+    if not _target_level_ok(c, func, args, image_target if proxy else args[0], level, image_target):
         return
     size_max = MAX_TEXTURE_SIZE >> level
     if width < 0 or height < 0 or width > size_max or height > size_max or border != 0:
-        return gl_error(c, C.GL_INVALID_VALUE, func, args)
-    if format not in _FORMATS or type not in _TYPES:
-        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        # teximage.c: a proxy of sizes that do not fit is no error (only its image is empty)
+        return None if proxy else gl_error(c, C.GL_INVALID_VALUE, func, args)
+    err = _format_type_error(format, type)
+    if err:
+        return gl_error(c, err, func, args)
     base = _BASE_FORMATS.get(internalformat)
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if proxy:       # (the proxy image is not kept: no glGetTexLevelParameteriv of proxy targets yet)
+        return
     texels = _store_texels(image, int(width), int(height), base)
     obj = state(c).bound(image_target)
     obj.images[int(level)] = TextureImage(texels, internalformat, base)
@@ -612,8 +682,9 @@ def _tex_sub_image(func, image_target, args, level, xoffset, yoffset, width, hei
     c = ctx()
     if not _target_level_ok(c, func, args, args[0], level, image_target):
         return
-    if format not in _FORMATS or type not in _TYPES:
-        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    err = _format_type_error(format, type)
+    if err:
+        return gl_error(c, err, func, args)
     img = _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height)
     if img is None or width == 0 or height == 0:
         return
