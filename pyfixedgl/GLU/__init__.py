@@ -1,8 +1,8 @@
-"""pyfixedgl.GLU: libGLU 9.0's matrix helpers, quadrics, NURBS, polygon tessellator and
-mipmap builder (gluBuild2DMipmaps for unsigned byte, unsigned short and float images).
+"""pyfixedgl.GLU: libGLU 9.0's matrix helpers, quadrics, NURBS, polygon tessellator,
+gluScaleImage and 1D / 2D mipmap builders (every type libGLU takes).
 
 Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types)
-but for gluScaleImage and the 1D / 3D mipmap builders.  Every drawing or matrix function takes an optional
+but for the 3D mipmap builders.  Every drawing or matrix function takes an optional
 ``gl=`` namespace (default ``pyfixedgl.GL``); the tessellator draws only through the
 callbacks it is given (tess.py).
 """

@@ -163,7 +163,8 @@ def extract_packed(words, type):
 def shove_packed(comps, type):
     """shove332 ...: float components (last axis) back into packed pixels, each field
     (GLuint)(c * largest + 0.5) (the product in float, or double for the two "* 7.0"
-    ones) masked into place."""
+    ones) masked into place.  (For gluScaleImage's c = ushort / 65535.0 the two products
+    round alike for all 65536 values; the mipmap builders' box means need not.)"""
     _, fields, double = PACKED[type]
     word = np.zeros(comps.shape[:-1], np.int64)
     for k, (m, s, mx) in enumerate(fields):
@@ -226,6 +227,25 @@ def empty_image(psm, width, height, format, type, image, out):
         out[start + r * rowsize:start + r * rowsize + span] = rows[r]
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _box_ends(conv, n, shrinking):
+    """scale_internal: output pixel ``n``'s box along one axis, centred at conv * (n + 0.5),
+    conv wide when shrinking, else 1 (float32, the + 0.5 in double as C promotes it)."""
+    c = np.float32(np.float64(conv) * (n + 0.5))
+    if shrinking:
+        half = np.float32(conv / np.float32(2.0))
+        return np.float32(c - half), np.float32(c + half)
+    return np.float32(np.float64(c) - 0.5), np.float32(np.float64(c) + 0.5)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _covered(pos, cell, high):
+    """scale_internal: how much of texel ``cell`` the box covers from ``pos`` (float32)."""
+    if high < np.float32(cell + 1):
+        return np.float32(high - pos)
+    return np.float32(np.float32(cell + 1) - pos)
+
+
 @njit(cache=True, error_model="numpy")
 def scale_internal(src, comps, wout, hout):
     """scale_internal: each output element the box of the input it covers (the output
@@ -246,39 +266,23 @@ def scale_internal(src, comps, wout, hout):
         return out
     convy = np.float32(np.float32(hin) / np.float32(hout))
     convx = np.float32(np.float32(win) / np.float32(wout))
-    halfconvx = np.float32(convx / np.float32(2.0))
-    halfconvy = np.float32(convy / np.float32(2.0))
     totals = np.zeros(4, np.float32)
     for i in range(hout):
-        y = np.float32(np.float64(convy) * (i + 0.5))
-        if hin > hout:
-            highy, lowy = np.float32(y + halfconvy), np.float32(y - halfconvy)
-        else:
-            highy, lowy = np.float32(np.float64(y) + 0.5), np.float32(np.float64(y) - 0.5)
+        lowy, highy = _box_ends(convy, i, hin > hout)
         for j in range(wout):
-            x = np.float32(np.float64(convx) * (j + 0.5))
-            if win > wout:
-                highx, lowx = np.float32(x + halfconvx), np.float32(x - halfconvx)
-            else:
-                highx, lowx = np.float32(np.float64(x) + 0.5), np.float32(np.float64(x) - 0.5)
+            lowx, highx = _box_ends(convx, j, win > wout)
             totals[:] = 0
             area = np.float32(0.0)
             y = lowy
             yint = int(np.floor(np.float64(y)))
             while y < highy:
                 yindex = (yint + hin) % hin
-                if highy < np.float32(yint + 1):
-                    ypercent = np.float32(highy - y)
-                else:
-                    ypercent = np.float32(np.float32(yint + 1) - y)
+                ypercent = _covered(y, yint, highy)
                 x = lowx
                 xint = int(np.floor(np.float64(x)))
                 while x < highx:
                     xindex = (xint + win) % win
-                    if highx < np.float32(xint + 1):
-                        xpercent = np.float32(highx - x)
-                    else:
-                        xpercent = np.float32(np.float32(xint + 1) - x)
+                    xpercent = _covered(x, xint, highx)
                     percent = np.float32(xpercent * ypercent)
                     area = np.float32(area + percent)
                     for k in range(comps):

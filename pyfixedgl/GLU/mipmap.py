@@ -1,25 +1,28 @@
-"""gluBuild2DMipmaps and gluBuild2DMipmapLevels as libGLU 9.0 builds them
-(src/libutil/mipmap.c), for the element types lecture code uses: GL_UNSIGNED_BYTE,
-GL_UNSIGNED_SHORT and GL_FLOAT.
+"""gluBuild1DMipmaps*, gluBuild2DMipmaps* as libGLU 9.0 builds them (src/libutil/mipmap.c).
 
-libGLU works in the caller's element type throughout:
+gluBuild2DMipmaps* work in the caller's element type (gluBuild2DMipmapLevelsCore):
 * the size: each side to libGLU's nearest power of two (``nearest_power``: 3 * 2^k
   rounds up), halved together while level 1 of it would not fit (closestFit asks a
   proxy texture; Mesa's proxy check for level 1 is the maximum texture size >> 1);
 * an image not of that size is rescaled by an area-weighted box filter in float32
   (scale_internal_ubyte and its siblings: the weight of each covered texel, summed in
   the order libGLU sums them, divided by the box area, truncated to the type);
-* every next level is a 2x2 box: (a + b + c + d + 2) / 4 in integers (a float sum / 4
-  for GL_FLOAT), or (a + b) / 2 once one side is 1 (halveImage_*, halve1Dimage_*);
+* every next level is a 2x2 box, or a pair once one side is 1 (halveImage_*,
+  halve1Dimage_*), each type with its own arithmetic (``_mean4`` / ``_mean2``);
+  packed pixels are filtered as float components and packed again at every level
+  (halveImagePackedPixel, scaleInternalPackedPixel);
 * each level goes to glTexImage2D in the caller's format and type.
+gluBuild1DMipmaps* and GL_BITMAP images go through images.py's unsigned shorts instead
+(gluBuild1DMipmapLevelsCore, bitmapBuild2DMipmaps: fill_image, scale_internal for every
+level, glTexImage* of GL_UNSIGNED_SHORT).
 """
 import numpy as np
 from numba import njit
 
 from .. import constants as C
 from ._constants import GLU_INVALID_VALUE
-from .images import (PACKED, PLAIN_TYPES, as_bytes, padded, extract_packed, shove_packed, check_mipmap_args, elements_per_group, fill_image,
-                     format_components, scale_internal)
+from .images import (PACKED, PLAIN_TYPES, as_bytes, check_mipmap_args, elements_per_group, extract_packed,
+                     fill_image, format_components, padded, scale_internal, shove_packed)
 
 __all__ = ["gluBuild1DMipmaps", "gluBuild1DMipmapLevels", "gluBuild2DMipmaps", "gluBuild2DMipmapLevels"]
 
@@ -398,14 +401,17 @@ def _build_levels(gl, target, internal, width, height, wpot, hpot, format, type,
     return 0
 
 
+def _args_error(format, type, *sides):
+    """The builders' first checks: checkMipmapArgs, then a side below 1 GLU_INVALID_VALUE."""
+    return check_mipmap_args(format, type) or (GLU_INVALID_VALUE if min(sides) < 1 else 0)
+
+
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data, gl=None):
     """Levels 0 .. log2(longer side) of ``data`` rescaled to libGLU's power of two."""
     gl = _gl(gl)
-    rc = check_mipmap_args(format, type)
+    rc = _args_error(format, type, width, height)
     if rc:
         return rc
-    if width < 1 or height < 1:
-        return GLU_INVALID_VALUE
     if type == C.GL_BITMAP:             # (bitmapBuild2DMipmaps makes its own closestFit)
         return _build_levels(gl, target, internalFormat, int(width), int(height), 1, 1, format, type, 0, 0, 0, data)
     wpot, hpot = closest_fit(gl, int(width), int(height), target, internalFormat, format, type)
@@ -419,11 +425,9 @@ def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, 
     """Levels ``userLevel`` .. of an image taken as it is (no rescaling), loading only
     ``baseLevel`` .. ``maxLevel`` (isLegalLevels checks them)."""
     gl = _gl(gl)
-    rc = check_mipmap_args(format, type)
+    rc = _args_error(format, type, width, height)
     if rc:
         return rc
-    if width < 1 or height < 1:
-        return GLU_INVALID_VALUE
     levels = max(_compute_log(width), _compute_log(height)) + userLevel
     if not _legal_levels(userLevel, baseLevel, maxLevel, levels):
         return GLU_INVALID_VALUE
@@ -440,11 +444,9 @@ def gluBuild1DMipmaps(target, internalFormat, width, format, type, data, gl=None
     """Levels 0 .. of ``data`` rescaled to libGLU's power of two (closestFit of width x 1),
     through unsigned shorts (gluBuild1DMipmapLevelsCore)."""
     gl = _gl(gl)
-    rc = check_mipmap_args(format, type)
+    rc = _args_error(format, type, width)
     if rc:
         return rc
-    if width < 1:
-        return GLU_INVALID_VALUE
     wpot, _ = closest_fit(gl, int(width), 1, target, internalFormat, format, type)
     return _ushort_levels(gl, target, internalFormat, int(width), 1, wpot, 1, format, type, 0, 0, _log2(wpot),
                           data, 0)
@@ -455,11 +457,9 @@ def gluBuild1DMipmapLevels(target, internalFormat, width, format, type, userLeve
     """Levels ``userLevel`` .. of a 1D image taken at its width (a width not a power of
     two makes computeLog -1: only isLegalLevels' checks tell)."""
     gl = _gl(gl)
-    rc = check_mipmap_args(format, type)
+    rc = _args_error(format, type, width)
     if rc:
         return rc
-    if width < 1:
-        return GLU_INVALID_VALUE
     levels = _compute_log(width) + userLevel
     if not _legal_levels(userLevel, baseLevel, maxLevel, levels):
         return GLU_INVALID_VALUE
