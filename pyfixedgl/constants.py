@@ -775,3 +775,12 @@ GL_SCISSOR_BIT = 0x80000
 GL_MULTISAMPLE_BIT = 0x20000000
 GL_ALL_ATTRIB_BITS = 0xFFFFFFFF
 GL_CLIENT_ALL_ATTRIB_BITS = 0xFFFFFFFF
+
+# GL 2.0's names for the separate blend equations (glBlendEquationSeparate, which
+# pyfixedgl serves with the GL 1.4 blending; OpenGL.GL has them)
+GL_BLEND_EQUATION_RGB = 0x8009
+GL_BLEND_EQUATION_ALPHA = 0x883D
+# GL 2.0's point sprite origin (glPointParameter accepts it on Mesa's GL 2.0+ contexts)
+GL_POINT_SPRITE_COORD_ORIGIN = 0x8CA0
+GL_LOWER_LEFT = 0x8CA1
+GL_UPPER_LEFT = 0x8CA2

@@ -176,6 +176,19 @@ class Context:
         self.blend = False
         self.blend_src = C.GL_ONE
         self.blend_dst = C.GL_ZERO
+        # GL 1.4 4.1.8: separate alpha factors (blend_src / blend_dst are the rgb ones), the
+        # equations and the constant colour (clamped to [0, 1] when set, as GL 1.4 says)
+        self.blend_src_alpha = C.GL_ONE
+        self.blend_dst_alpha = C.GL_ZERO
+        self.blend_equation_rgb = C.GL_FUNC_ADD
+        self.blend_equation_alpha = C.GL_FUNC_ADD
+        self.blend_color = (0.0, 0.0, 0.0, 0.0)
+        # glPointParameter (GL 1.4 3.3; GL_POINT_SPRITE_COORD_ORIGIN is GL 2.0's)
+        self.point_size_min = 0.0
+        self.point_size_max = 255.0        # (Mesa: the implementation's maximum, as queried)
+        self.point_fade_threshold = 1.0
+        self.point_attenuation = (1.0, 0.0, 0.0)
+        self.point_sprite_coord_origin = C.GL_UPPER_LEFT
         self.color_mask = (True, True, True, True)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
@@ -363,13 +376,15 @@ class Context:
         fields = (self.shade_model == C.GL_FLAT, self.two_side_lighting(), self.front_face == C.GL_CCW,
                   cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
                   cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
-                  self.separate_specular(), float(self.point_size), float(self.line_width),
+                  self.separate_specular(), self.clamped_point_size(), float(self.line_width),
                   self.scissor_test, tuple(self.scissor_box), self.alpha_test, self.alpha_func,
                   float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
                   self.depth_mask, self.blend and not logic_on, self.blend_src, self.blend_dst,
                   tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self), self.stencil_state(),
                   self.fill_offset(), int(self.logic_op) if logic else None,
-                  self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None)
+                  self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None,
+                  self.blend_src_alpha, self.blend_dst_alpha, self.blend_equation_rgb, self.blend_equation_alpha,
+                  tuple(self.blend_color), self.point_attenuation_params())
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
@@ -377,8 +392,28 @@ class Context:
             flat = fields[0]
             rs = _raster_states[fields] = RasterState(
                 flat, flat, *fields[1:20], fog=fog_mode, fog_params=fog_params, texture=fields[22],
-                stencil=fields[23], offset=fields[24], logic_op=fields[25], polygon_stipple=fields[26])
+                stencil=fields[23], offset=fields[24], logic_op=fields[25], polygon_stipple=fields[26],
+                blend_src_alpha=fields[27], blend_dst_alpha=fields[28], blend_equation_rgb=fields[29],
+                blend_equation_alpha=fields[30], blend_color=fields[31],
+                point_attenuation=None if fields[32] is None else np.array(fields[32], np.float32))
         return rs
+
+    def clamped_point_size(self):
+        """The point size llvmpipe draws without attenuation: clamped to GL_POINT_SIZE_MIN /
+        _MAX (measured; a minimum above the maximum wins, as Mesa's CLAMP)."""
+        lo, hi = self.point_size_min, self.point_size_max
+        s = self.point_size
+        return float(lo if s < lo else (hi if s > hi else s))
+
+    def point_attenuation_params(self):
+        """RasterState.point_attenuation: None for the default (1, 0, 0) (Mesa's
+        ctx->Point._Attenuated: the vertex program then writes no point size), else the
+        numbers of vertex.point_sizes (a tuple; the RasterState has them as float32), the limits within llvmpipe's [1, 255]
+        (prog_statevars.c STATE_POINT_SIZE_CLAMPED)."""
+        att = tuple(self.point_attenuation)
+        if att == (1.0, 0.0, 0.0):
+            return None
+        return att + (self.point_size, max(self.point_size_min, 1.0), min(self.point_size_max, 255.0))
 
     def stipple_rows(self):
         """RasterState.polygon_stipple: the pattern's rows in gallium row order, row k for

@@ -88,6 +88,7 @@ _NOT_COMPILED = {
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
 _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf",
                       "glPolygonStipple"))   # record themselves (api/pixels.py)
+_NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))

@@ -34,7 +34,8 @@ _COLOR_CAPS = (C.GL_DITHER, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP)
 # group bit -> (context attributes, ctx.caps capabilities)
 GROUPS = {
     C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord"), ()),
-    C.GL_POINT_BIT: (("point_size",), (C.GL_POINT_SMOOTH,)),
+    C.GL_POINT_BIT: (("point_size", "point_size_min", "point_size_max", "point_fade_threshold",
+                      "point_attenuation", "point_sprite_coord_origin"), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
     C.GL_POLYGON_BIT: (("cull_face", "cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
                        _POLYGON_CAPS),
@@ -51,7 +52,9 @@ GROUPS = {
                        "depth_test", "blend", "alpha_test", "scissor_test", "stencil_test", "clip_plane_enabled",
                        "light_enables"), None),          # None: every capability in ctx.caps
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
-                             "blend_dst", "color_mask", "clear_color", "logic_op"), _COLOR_CAPS),
+                             "blend_dst", "blend_src_alpha", "blend_dst_alpha", "blend_equation_rgb",
+                             "blend_equation_alpha", "blend_color", "color_mask", "clear_color", "logic_op"),
+                            _COLOR_CAPS),
     C.GL_STENCIL_BUFFER_BIT: (("stencil_test", "stencil_func", "stencil_ref", "stencil_value_mask",
                                "stencil_writemask", "stencil_ops", "clear_stencil"), ()),
     C.GL_HINT_BIT: (("hints",), ()),

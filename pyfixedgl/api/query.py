@@ -48,6 +48,11 @@ _GETTERS = {
     C.GL_COLOR_MATERIAL_FACE: lambda c: [c.color_material_face],
     C.GL_COLOR_MATERIAL_PARAMETER: lambda c: [c.color_material_mode],
     C.GL_POINT_SIZE: lambda c: [c.point_size],
+    C.GL_POINT_SIZE_MIN: lambda c: [c.point_size_min],
+    C.GL_POINT_SIZE_MAX: lambda c: [c.point_size_max],
+    C.GL_POINT_FADE_THRESHOLD_SIZE: lambda c: [c.point_fade_threshold],
+    C.GL_POINT_DISTANCE_ATTENUATION: lambda c: list(c.point_attenuation),
+    C.GL_POINT_SPRITE_COORD_ORIGIN: lambda c: [c.point_sprite_coord_origin],
     C.GL_LINE_WIDTH: lambda c: [c.line_width],
     C.GL_LINE_STIPPLE_PATTERN: lambda c: [c.line_stipple[1]],
     C.GL_LINE_STIPPLE_REPEAT: lambda c: [c.line_stipple[0]],
@@ -62,6 +67,15 @@ _GETTERS = {
     C.GL_DEPTH_CLEAR_VALUE: lambda c: [c.clear_depth],
     C.GL_BLEND_SRC: lambda c: [c.blend_src],
     C.GL_BLEND_DST: lambda c: [c.blend_dst],
+    # GL 1.4 blending (GL_BLEND_SRC / GL_BLEND_DST are the rgb factors; GL_BLEND_EQUATION
+    # the rgb equation: the same enum as GL 2.0's GL_BLEND_EQUATION_RGB)
+    C.GL_BLEND_SRC_RGB: lambda c: [c.blend_src],
+    C.GL_BLEND_DST_RGB: lambda c: [c.blend_dst],
+    C.GL_BLEND_SRC_ALPHA: lambda c: [c.blend_src_alpha],
+    C.GL_BLEND_DST_ALPHA: lambda c: [c.blend_dst_alpha],
+    C.GL_BLEND_EQUATION: lambda c: [c.blend_equation_rgb],
+    C.GL_BLEND_EQUATION_ALPHA: lambda c: [c.blend_equation_alpha],
+    C.GL_BLEND_COLOR: lambda c: list(c.blend_color),
     C.GL_COLOR_WRITEMASK: lambda c: [int(v) for v in c.color_mask],
     C.GL_COLOR_CLEAR_VALUE: lambda c: list(c.clear_color),
     C.GL_PACK_ALIGNMENT: lambda c: [c.pack_alignment],
@@ -86,7 +100,7 @@ _GETTERS = {
 }
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
 # colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
-_TRUNCATED_COLOR_PNAMES = ()
+_TRUNCATED_COLOR_PNAMES = (C.GL_BLEND_COLOR,)    # (measured: 0.5 reads 1073741823)
 
 
 def _values(func, pname):
@@ -126,6 +140,10 @@ def glGetIntegerv(pname):
         v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
     elif pname in _TRUNCATED_COLOR_PNAMES:
         v = np.trunc(v * 2147483647.0)
+    else:
+        # get.c IROUND of a float state: half away from zero (measured: a distance
+        # attenuation of 0.5 reads 1)
+        v = np.where(v >= 0, np.floor(v + 0.5), np.ceil(v - 0.5))
     # (a GLuint above INT_MAX reads INT_MAX: get.c TYPE_UINT)
     return _shape(np.clip(np.round(v), -2147483648, 2147483647).astype(np.int32))
 

@@ -2,6 +2,7 @@
 import numpy as np
 
 from .. import constants as C
+from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 
 # glEnable capabilities that map onto a context attribute
@@ -28,9 +29,13 @@ _CLIENT_STATES = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_I
                   C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY)
 _COMPARE_FUNCS = (C.GL_NEVER, C.GL_LESS, C.GL_EQUAL, C.GL_LEQUAL, C.GL_GREATER, C.GL_NOTEQUAL,
                   C.GL_GEQUAL, C.GL_ALWAYS)
+# (GL 1.4 adds the constant-colour factors to both sides; Mesa's blend.c legal_src_factor /
+# legal_dst_factor take GL_SRC_ALPHA_SATURATE as a destination factor too on desktop GL)
 _BLEND_SRC = (C.GL_ZERO, C.GL_ONE, C.GL_DST_COLOR, C.GL_ONE_MINUS_DST_COLOR, C.GL_SRC_ALPHA,
               C.GL_ONE_MINUS_SRC_ALPHA, C.GL_DST_ALPHA, C.GL_ONE_MINUS_DST_ALPHA, C.GL_SRC_ALPHA_SATURATE,
-              C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR)
+              C.GL_SRC_COLOR, C.GL_ONE_MINUS_SRC_COLOR, C.GL_CONSTANT_COLOR, C.GL_ONE_MINUS_CONSTANT_COLOR,
+              C.GL_CONSTANT_ALPHA, C.GL_ONE_MINUS_CONSTANT_ALPHA)
+_BLEND_EQUATIONS = (C.GL_FUNC_ADD, C.GL_FUNC_SUBTRACT, C.GL_FUNC_REVERSE_SUBTRACT, C.GL_MIN, C.GL_MAX)
 _BLEND_DST = _BLEND_SRC
 _STENCIL_OPS = (C.GL_KEEP, C.GL_ZERO, C.GL_REPLACE, C.GL_INCR, C.GL_DECR, C.GL_INVERT, C.GL_INCR_WRAP,
                 C.GL_DECR_WRAP)
@@ -113,10 +118,45 @@ def glDepthMask(flag):
 
 
 def glBlendFunc(sfactor, dfactor):
-    def apply(c, s, d):
-        c.blend_src, c.blend_dst = s, d
-    _simple(glBlendFunc, (sfactor, dfactor),
-            lambda s, d: 0 if (s in _BLEND_SRC and d in _BLEND_DST) else C.GL_INVALID_ENUM, apply)
+    """GL 1.4 4.1.8: the same factors for rgb and alpha."""
+    _blend_func(glBlendFunc, (sfactor, dfactor), sfactor, dfactor, sfactor, dfactor)
+
+
+def glBlendFuncSeparate(srcRGB, dstRGB, srcAlpha, dstAlpha):
+    """GL 1.4 4.1.8: rgb and alpha factors of their own."""
+    _blend_func(glBlendFuncSeparate, (srcRGB, dstRGB, srcAlpha, dstAlpha), srcRGB, dstRGB, srcAlpha, dstAlpha)
+
+
+def _blend_func(func, args, s, d, sa, da):
+    def apply(c, *_):
+        c.blend_src, c.blend_dst, c.blend_src_alpha, c.blend_dst_alpha = s, d, sa, da
+    _simple(func, args, lambda *_: 0 if (s in _BLEND_SRC and d in _BLEND_DST and sa in _BLEND_SRC
+                                         and da in _BLEND_DST) else C.GL_INVALID_ENUM, apply)
+
+
+def glBlendEquationSeparate(modeRGB, modeAlpha):
+    """GL 2.0 4.1.8 (GL 1.4's glBlendEquation for rgb and alpha apart)."""
+    _blend_equation(glBlendEquationSeparate, (modeRGB, modeAlpha), modeRGB, modeAlpha)
+
+
+def glBlendEquation(mode):
+    """GL 1.4 4.1.8 (ARB_imaging): the equation of rgb and alpha."""
+    _blend_equation(glBlendEquation, (mode,), mode, mode)
+
+
+def _blend_equation(func, args, rgb, alpha):
+    def apply(c, *_):
+        c.blend_equation_rgb, c.blend_equation_alpha = rgb, alpha
+    _simple(func, args, lambda *_: 0 if rgb in _BLEND_EQUATIONS and alpha in _BLEND_EQUATIONS
+            else C.GL_INVALID_ENUM, apply)
+
+
+def glBlendColor(red, green, blue, alpha):
+    """GL 1.4 4.1.8: the constant colour, clamped to [0, 1] when it is specified (as the
+    fixed-point colour buffer has it; Mesa returns it clamped from glGet)."""
+    def apply(c, *rgba):
+        c.blend_color = tuple(float(np.float32(min(max(float(v), 0.0), 1.0))) for v in rgba)
+    _simple(glBlendColor, (red, green, blue, alpha), lambda *rgba: 0, apply)
 
 
 def glStencilFunc(func, ref, mask):
@@ -207,6 +247,52 @@ def glLineStipple(factor, pattern):
 def glPointSize(size):
     _simple(glPointSize, (size,), lambda s: C.GL_INVALID_VALUE if s <= 0 else 0,
             lambda c, s: setattr(c, "point_size", float(np.float32(s))))
+
+
+def _point_parameter(func, pname, params):
+    """GL 1.4 3.3 (Mesa point.c _mesa_PointParameterfv): the limits and the threshold
+    must not be negative (GL_INVALID_VALUE); the attenuation takes any three numbers (a
+    scalar call sets (param, 0, 0)); the sprite origin is GL_LOWER_LEFT or GL_UPPER_LEFT."""
+    c = ctx()
+    args = (pname, params)
+    if not outside_begin_end(c, func, args):
+        return
+    p = np.zeros(3, np.float64)
+    v = as_array(params, np.float64).ravel()[:3]
+    p[:v.size] = v
+    p = p.astype(np.float32)
+    v = float(p[0])
+    if pname == C.GL_POINT_DISTANCE_ATTENUATION:
+        c.point_attenuation = tuple(float(x) for x in p)
+    elif pname in _POINT_LIMITS:
+        if v < 0.0:
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        setattr(c, _POINT_LIMITS[pname], v)
+    elif pname == C.GL_POINT_SPRITE_COORD_ORIGIN:
+        if v not in (C.GL_LOWER_LEFT, C.GL_UPPER_LEFT):
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        c.point_sprite_coord_origin = int(v)
+    else:
+        gl_error(c, C.GL_INVALID_ENUM, func, args)
+
+
+_POINT_LIMITS = {C.GL_POINT_SIZE_MIN: "point_size_min", C.GL_POINT_SIZE_MAX: "point_size_max",
+                 C.GL_POINT_FADE_THRESHOLD_SIZE: "point_fade_threshold"}
+
+
+def glPointParameterf(pname, param): _point_parameter(glPointParameterf, pname, [param])
+def glPointParameteri(pname, param): _point_parameter(glPointParameteri, pname, [param])
+def glPointParameterfv(pname, params): _point_parameter(glPointParameterfv, pname, params)
+def glPointParameteriv(pname, params):
+    """Compiled into a display list, it keeps its first value only: Mesa's dlist.c
+    save_PointParameteriv stores (params[0], 0, 0) (measured: [3, 0, 1] in a list sets the
+    attenuation to (3, 0, 0), executed as well as replayed), so it records itself."""
+    c = ctx()
+    if getattr(c, "list_ops", None) is not None and c.batch is None:
+        from .lists import compiled
+        v = as_array(params, np.float64).ravel()
+        return compiled(glPointParameterfv)(pname, [v[0] if v.size else 0.0, 0.0, 0.0])
+    _point_parameter(glPointParameteriv, pname, params)
 
 
 def glLineWidth(width):

@@ -14,7 +14,8 @@ from numba import njit
 from .. import constants as C
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
-from .vertex import CM_SPECULAR, EXACT, KEY_TEXGEN, LIGHT_PARAMS, MODES, segment_records, transform_kernel
+from .vertex import CM_SPECULAR, EXACT, KEY_TEXGEN, LIGHT_PARAMS, MODES, point_sizes, segment_records, \
+    transform_kernel
 
 # batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves.  The work of a vertex is
@@ -153,7 +154,13 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
     inputs = (pos, nrm, col, tex_in, mat_index, mats, lm_amb)
     for group in groups:
         _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out))
-    return clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex
+    psize = None
+    if rs.point_attenuation is not None and any(_kind(p[0]) == 0 for p in prims):
+        # per-vertex point sizes (GL 1.4 3.3), only for points with a distance attenuation
+        psize = np.empty(n, np.float32)
+        for _, _, lo, hi, seg_start, records in groups:
+            point_sizes(pos, seg_start, records[2], rs.point_attenuation, psize, lo, hi)
+    return clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex, psize
 
 
 def _one_segment(n):
@@ -250,7 +257,7 @@ class _Stream:
     holds 8 columns per face (rgba, secondary rgb, fog coordinate) and, when textured,
     the texture coordinates s, t, q after them (clip.py copies only the colours of a
     flat-shaded polygon's provoking vertex)."""
-    __slots__ = ("clip", "win", "mask", "attr", "two", "textured")
+    __slots__ = ("clip", "win", "mask", "attr", "two", "textured", "psize")
 
     def __init__(self, clip_pos, win, mask, attr, two, textured=False):
         self.clip, self.win, self.mask, self.attr, self.two = clip_pos, win, mask, attr, two
@@ -357,7 +364,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         return
     if prims is None:
         prims = ((mode, 0, n),)
-    clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex = shade(
+    clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex, psize = shade(
         ctx, pos, nrm, col, mat_index, mats, color_varies, prims, tex, segments)
     textured = rs.texture is not None
     if ctx.render_mode != C.GL_RENDER:
@@ -377,6 +384,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
             tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
         attr = np.hstack([attr, tc])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
+    s.psize = psize
     rs = _fragment_raster_state(ctx, rs, color_varies)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order
@@ -520,7 +528,7 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         if any_set(s.mask, 0, len(s.mask)) or not all_finite_xy(s.win):
             pts = prims[(s.mask[prims] == 0) & np.isfinite(s.win[prims, :2]).all(axis=1)]   # clip_point
         f, b = s.colors()
-        raster.draw_points(fb, rs, s.win, f, b, pts)
+        raster.draw_points(fb, rs, s.win, f, b, pts, s.psize)
         return
     if kind == 1:
         segs = prims

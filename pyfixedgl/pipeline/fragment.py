@@ -15,7 +15,8 @@ Numerics (Mesa reference 7.4 and the llvmpipe sources cited per function):
   compared as integers (lp_bld_alpha.c lp_build_alpha_test, rgba8 formats);
 * float -> unorm8 is ``round_half_even(fl32(c * 255))`` (lp_bld_conv.c);
 * blending runs on the 8-bit values (lp_bld_blend_aos.c + lp_bld_blend.c ``lp_build_blend``:
-  ``src*sf`` and ``dst*df`` each with ``lp_build_mul_norm``, then a saturating add);
+  ``src*sf`` and ``dst*df`` each with ``lp_build_mul_norm``, then the equation: saturating
+  add or subtract, min or max; blend_packed);
 * depth is ``round_half_even(fl32(clamp(z) * 16777215))`` compared as unsigned integers;
 * stencil (lp_bld_depth.c lp_build_depth_stencil_test): ``(ref & valuemask) func
   (s & valuemask)`` on the 8-bit values, ref already clamped to [0, 255]; a fragment that
@@ -36,6 +37,17 @@ GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA = 0x0302, 0x0303
 GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA = 0x0304, 0x0305
 GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR = 0x0306, 0x0307
 GL_SRC_ALPHA_SATURATE = 0x0308
+GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR = 0x8001, 0x8002
+GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA = 0x8003, 0x8004
+GL_FUNC_ADD, GL_MIN, GL_MAX = 0x8006, 0x8007, 0x8008
+GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT = 0x800A, 0x800B
+# glBlendEquation modes as the small codes the kernels take (blend_params)
+EQ_ADD, EQ_SUBTRACT, EQ_REVERSE_SUBTRACT, EQ_MIN, EQ_MAX = range(5)
+EQ_CODES = {GL_FUNC_ADD: EQ_ADD, GL_FUNC_SUBTRACT: EQ_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT: EQ_REVERSE_SUBTRACT,
+            GL_MIN: EQ_MIN, GL_MAX: EQ_MAX}
+# blend_params layout: factors (rgb src, rgb dst, alpha src, alpha dst), equation codes
+# (rgb, alpha), the constant colour as unorm8 packed like a pixel
+BP_SIZE = 7
 
 _F255 = np.float32(255.0)
 _Z24_MAX = np.float32(16777215.0)
@@ -81,53 +93,6 @@ def compare_passes(func, a, b):
     'pass if less', 'pass if equal', 'pass if greater'."""
     f = func - 0x200
     return ((f & 1) != 0 and a < b) or ((f & 2) != 0 and a == b) or ((f & 4) != 0 and a > b)
-
-
-@njit(cache=True, error_model="numpy")
-def mul_norm8(a, b):
-    """lp_bld_arit.c lp_build_mul_norm, 8-bit in 16-bit lanes: (t + (t >> 8) + 0x80) >> 8."""
-    t = a * b
-    return (t + (t >> 8) + 0x80) >> 8
-
-
-@njit(cache=True, error_model="numpy")
-def blend_factor(factor, ch, src, dst):
-    """lp_bld_blend_aos.c lp_build_blend_factor_unswizzled + the AAAA swizzle for the
-    alpha factors; lp_build_comp(x) = 255 - x for unorm8."""
-    if factor == GL_ZERO:
-        return 0
-    if factor == GL_ONE:
-        return 255
-    if factor == GL_SRC_COLOR:
-        return src[ch]
-    if factor == GL_ONE_MINUS_SRC_COLOR:
-        return 255 - src[ch]
-    if factor == GL_DST_COLOR:
-        return dst[ch]
-    if factor == GL_ONE_MINUS_DST_COLOR:
-        return 255 - dst[ch]
-    if factor == GL_SRC_ALPHA:
-        return src[3]
-    if factor == GL_ONE_MINUS_SRC_ALPHA:
-        return 255 - src[3]
-    if factor == GL_DST_ALPHA:
-        return dst[3]
-    if factor == GL_ONE_MINUS_DST_ALPHA:
-        return 255 - dst[3]
-    if factor == GL_SRC_ALPHA_SATURATE:   # rgb: min(As, 1 - Ad); alpha: one
-        return 255 if ch == 3 else min(src[3], 255 - dst[3])
-    return 0
-
-
-@njit(cache=True, error_model="numpy")
-def blend_channel(ch, src, dst, sfactor, dfactor):
-    """lp_bld_blend.c lp_build_blend, unorm path: mul, mul, saturating PIPE_BLEND_ADD.
-    (glBlendFunc gives rgb and alpha factors that are equal per side, so
-    lp_build_blend_aos's rgb_alpha_same shortcut -- which needs src == dst factors -- only
-    meets equal factors, where no lerp/float rewrite applies to unorm.)"""
-    s = mul_norm8(src[ch], blend_factor(sfactor, ch, src, dst))
-    d = mul_norm8(dst[ch], blend_factor(dfactor, ch, src, dst))
-    return min(s + d, 255)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -201,12 +166,12 @@ def logic_op(s, d, m):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z, depth_func,
-                depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask, stencil_test, stencil,
+                depth_write, alpha_func, alpha_ref, blendp, cmask, stencil_test, stencil,
                 sten, logic, lmask):
     """The per-fragment operations for one fragment; ``alpha_test``, ``depth_test``,
     ``stencil_test`` and ``blend`` are the kernel's key constants (folded once inlined).
     r,g,b,a are already clamped floats; ``sten``: the stencil state as the shading kernel
-    takes it (raster.stencil_params)."""
+    takes it (raster.stencil_params); ``blendp``: blend_params."""
     if alpha_test:
         if not compare_passes(alpha_func, float_to_unorm8_magic(a),
                               float_to_unorm8_magic(clamp01(alpha_ref))):
@@ -228,10 +193,13 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
     src = (float_to_unorm8(r), float_to_unorm8(g), float_to_unorm8(b), float_to_unorm8(a))
     dst = (np.int32(color[Y, X, 0]), np.int32(color[Y, X, 1]),
            np.int32(color[Y, X, 2]), np.int32(color[Y, X, 3]))
+    if blend:
+        s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, const = blend_state(blendp)
+        blended = blend_packed(pack8(src), pack8(dst), s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, const)
     for ch in range(4):
         if cmask[ch]:
             if blend:
-                color[Y, X, ch] = blend_channel(ch, src, dst, sfactor, dfactor)
+                color[Y, X, ch] = (blended >> (8 * ch)) & 0xFF
             elif logic:
                 color[Y, X, ch] = np.uint32(logic_op(np.uint32(src[ch]), np.uint32(dst[ch]), lmask)) & 0xFF
             else:
@@ -267,11 +235,25 @@ def pack_unorm8(r, g, b, a):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def pack8(c):
+    """Four 0..255 channel values packed as a pixel (R in the low byte)."""
+    return (np.uint32(c[0] & 0xFF) | (np.uint32(c[1] & 0xFF) << 8) | (np.uint32(c[2] & 0xFF) << 16)
+            | (np.uint32(c[3] & 0xFF) << 24))
+
+
+_FACTOR_TERM = {GL_SRC_COLOR: 0, GL_ONE_MINUS_SRC_COLOR: 0, GL_DST_COLOR: 1, GL_ONE_MINUS_DST_COLOR: 1,
+                GL_SRC_ALPHA: 2, GL_ONE_MINUS_SRC_ALPHA: 2, GL_DST_ALPHA: 3, GL_ONE_MINUS_DST_ALPHA: 3}
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def factor_masks(factor, alpha_channel):
-    """``blend_factor`` as masks, hoisted out of the span loop: the factor is
-    ``(sc & m0 | dc & m1 | sa & m2 | da & m3 | min(sa, 255 - da) & m4) ^ inv`` (every term
-    is 0..255, so ``^ 255`` is ``255 - x``): the same table without a branch per fragment."""
-    m0 = m1 = m2 = m3 = m4 = inv = 0
+    """The blend factor (lp_bld_blend_aos.c lp_build_blend_factor_unswizzled, with the AAAA
+    swizzle for the alpha factors; lp_build_comp(x) = 255 - x for unorm8) as masks, hoisted
+    out of the span loop: the factor is ``(sc & m0 | dc & m1 | sa & m2 | da & m3 |
+    min(sa, 255 - da) & m4 | cc & m5 | ca & m6) ^ inv`` (every term is 0..255, so ``^ 255``
+    is ``255 - x``; cc, ca: the constant colour's channel and alpha) -- the factor table
+    without a branch per fragment.  GL_SRC_ALPHA_SATURATE is one on the alpha channel."""
+    m0 = m1 = m2 = m3 = m4 = m5 = m6 = inv = 0
     if factor == GL_ONE or (factor == GL_SRC_ALPHA_SATURATE and alpha_channel):
         inv = 255
     elif factor == GL_SRC_COLOR or factor == GL_ONE_MINUS_SRC_COLOR:
@@ -284,46 +266,108 @@ def factor_masks(factor, alpha_channel):
         m3 = -1
     elif factor == GL_SRC_ALPHA_SATURATE:
         m4 = -1
+    elif factor == GL_CONSTANT_COLOR or factor == GL_ONE_MINUS_CONSTANT_COLOR:
+        m5 = -1
+    elif factor == GL_CONSTANT_ALPHA or factor == GL_ONE_MINUS_CONSTANT_ALPHA:
+        m6 = -1
     if factor in (GL_ONE_MINUS_SRC_COLOR, GL_ONE_MINUS_DST_COLOR, GL_ONE_MINUS_SRC_ALPHA,
-                  GL_ONE_MINUS_DST_ALPHA):
+                  GL_ONE_MINUS_DST_ALPHA, GL_ONE_MINUS_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA):
         inv = 255
-    return (np.int32(m0), np.int32(m1), np.int32(m2), np.int32(m3), np.int32(m4), np.int32(inv))
+    return (np.int32(m0), np.int32(m1), np.int32(m2), np.int32(m3), np.int32(m4), np.int32(m5), np.int32(m6),
+            np.int32(inv))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def blend_state(bp):
+    """blend_params ``bp`` as blend_packed's arguments after the two pixels: the factor
+    masks of the rgb and alpha channels, source and destination, the equation codes and
+    the packed constant colour (hoisted out of the span loop)."""
+    return (factor_masks(bp[0], False), factor_masks(bp[1], False), factor_masks(bp[2], True),
+            factor_masks(bp[3], True), bp[4], bp[5], np.uint32(bp[6]))
 
 
 # Numba widens int32 arithmetic to int64; every step below is cast back to int32 so that
 # LLVM keeps the blend in 32-bit lanes (the values never exceed 16 bits).
 @njit(cache=True, error_model="numpy", inline="always")
-def _masked_factor(m, sc, dc, sa, da, sat):
+def _masked_factor(m, sc, dc, sa, da, sat, cc, ca):
     return np.int32(np.int32(np.int32(sc & m[0]) | np.int32(dc & m[1]) | np.int32(sa & m[2])
-                             | np.int32(da & m[3]) | np.int32(sat & m[4])) ^ m[5])
+                             | np.int32(da & m[3]) | np.int32(sat & m[4]) | np.int32(cc & m[5])
+                             | np.int32(ca & m[6])) ^ m[7])
 
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _mul_norm8_i32(a, b):
-    """``mul_norm8`` in int32 arithmetic."""
+    """lp_bld_arit.c lp_build_mul_norm, 8-bit in 16-bit lanes: (t + (t >> 8) + 0x80) >> 8,
+    in int32 arithmetic."""
     t = np.int32(a * b)
     return np.int32(np.int32(np.int32(t + np.int32(t >> 8)) + np.int32(0x80)) >> 8)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _blend8(shift, src, dst, sa, da, sat, sm, dm):
-    sc = np.int32((src >> shift) & 0xFF)
-    dc = np.int32((dst >> shift) & 0xFF)
-    s = _mul_norm8_i32(sc, _masked_factor(sm, sc, dc, sa, da, sat))
-    d = _mul_norm8_i32(dc, _masked_factor(dm, sc, dc, sa, da, sat))
-    return np.uint32(np.uint32(min(np.int32(s + d), np.int32(255))) << shift)
+def blend_equation(eq, s, d):
+    """lp_bld_blend.c lp_build_blend_func on unorm8 terms: saturating add and subtracts
+    (lp_build_add / lp_build_sub of a normalized unsigned type), min, max.  Selects, no
+    branch (``eq`` is loop-invariant)."""
+    r = min(np.int32(s + d), np.int32(255))
+    r = max(np.int32(s - d), np.int32(0)) if eq == EQ_SUBTRACT else r
+    r = max(np.int32(d - s), np.int32(0)) if eq == EQ_REVERSE_SUBTRACT else r
+    r = min(s, d) if eq == EQ_MIN else r
+    r = max(s, d) if eq == EQ_MAX else r
+    return r
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def blend_packed(src, dst, s_rgb, d_rgb, s_alpha, d_alpha):
-    """``blend_channel`` for all four channels of packed pixels; the factor masks come
-    from ``factor_masks`` (rgb and alpha channel, source and destination)."""
+def _blend8(shift, src, dst, sa, da, sat, const, sm, dm, eq):
+    sc = np.int32((src >> shift) & 0xFF)
+    dc = np.int32((dst >> shift) & 0xFF)
+    cc = np.int32((const >> shift) & 0xFF)
+    ca = np.int32(const >> 24)
+    s = _mul_norm8_i32(sc, _masked_factor(sm, sc, dc, sa, da, sat, cc, ca))
+    d = _mul_norm8_i32(dc, _masked_factor(dm, sc, dc, sa, da, sat, cc, ca))
+    return np.uint32(np.uint32(blend_equation(eq, s, d)) << shift)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def blend_packed(src, dst, s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, const):
+    """lp_bld_blend.c lp_build_blend, unorm8 path, on all four channels of packed pixels:
+    ``func(src * sf, dst * df)`` with each product a lp_build_mul_norm.  (llvmpipe's lerp
+    rewrite for complementary factors needs lp_build_blend_aos's rgb_alpha_same, i.e.
+    src == dst factors, so it never applies to unorm8; with GL_MIN/GL_MAX the factors are
+    ONE, set by blend_params as st_atom_blend.c does, and mul_norm(x, 255) = x.)  The
+    alpha channel takes the alpha factors and equation (glBlendFuncSeparate,
+    glBlendEquationSeparate); the masks come from ``factor_masks``."""
     sa = np.int32(src >> 24)
     da = np.int32(dst >> 24)
     sat = min(sa, np.int32(255 - da))
-    return (_blend8(0, src, dst, sa, da, sat, s_rgb, d_rgb) | _blend8(8, src, dst, sa, da, sat, s_rgb, d_rgb)
-            | _blend8(16, src, dst, sa, da, sat, s_rgb, d_rgb)
-            | _blend8(24, src, dst, sa, da, sat, s_alpha, d_alpha))
+    return (_blend8(0, src, dst, sa, da, sat, const, s_rgb, d_rgb, eq_rgb)
+            | _blend8(8, src, dst, sa, da, sat, const, s_rgb, d_rgb, eq_rgb)
+            | _blend8(16, src, dst, sa, da, sat, const, s_rgb, d_rgb, eq_rgb)
+            | _blend8(24, src, dst, sa, da, sat, const, s_alpha, d_alpha, eq_alpha))
+
+
+def blend_params(rs):
+    """The blend state of RasterState ``rs`` as the int32 array the kernels read
+    (BP_SIZE): with GL_MIN / GL_MAX a side's factors are ONE (st_atom_blend.c: the GL
+    spec ignores them); the constant colour is converted as lp_setup.c does for unorm8
+    targets (float_to_ubyte, measured equal to round-half-even(c * 255) on Mesa)."""
+    key = (rs.blend_src, rs.blend_dst, rs.blend_src_alpha, rs.blend_dst_alpha, rs.blend_equation_rgb,
+           rs.blend_equation_alpha, rs.blend_color)
+    bp = _blend_param_arrays.get(key)
+    if bp is None:
+        sf, df, sfa, dfa, eq, eqa, cc = key
+        if eq in (GL_MIN, GL_MAX):
+            sf = df = GL_ONE
+        if eqa in (GL_MIN, GL_MAX):
+            sfa = dfa = GL_ONE
+        c8 = [int(np.rint(np.float32(np.float32(v) * _F255))) for v in cc]
+        const = c8[0] | (c8[1] << 8) | (c8[2] << 16) | (c8[3] << 24)
+        if len(_blend_param_arrays) > 64:
+            _blend_param_arrays.clear()
+        bp = _blend_param_arrays[key] = np.array([sf, df, sfa, dfa, EQ_CODES[eq], EQ_CODES[eqa], const], np.int64)
+    return bp
+
+
+_blend_param_arrays = {}
 
 
 @functools.lru_cache(maxsize=16)

@@ -33,7 +33,7 @@ def rect_kernel(alpha_test, depth_test, blend, stencil_test=False, logic=False):
 
     @njit(cache=True, error_model="numpy")
     def rect(color, depth, x0, y0, cols, rows, mask, image, const, use_image, masked, z, zimage,
-             use_zimage, depth_func, depth_write, alpha_func, alpha_ref, sfactor, dfactor, cmask,
+             use_zimage, depth_func, depth_write, alpha_func, alpha_ref, blendp, cmask,
              stencil, sten, lmask):
         for j in range(rows.size):
             ty = rows[j]
@@ -55,7 +55,7 @@ def rect_kernel(alpha_test, depth_test, blend, stencil_test=False, logic=False):
                 fz = zimage[ty, tx] if use_zimage else z
                 fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
                                      r, g, b, a, fz, depth_func, depth_write, alpha_func,
-                                     alpha_ref, sfactor, dfactor, cmask, stencil_test, stencil, sten,
+                                     alpha_ref, blendp, cmask, stencil_test, stencil, sten,
                                      logic, lmask)
 
     _rect_kernels[key] = rect
@@ -160,5 +160,5 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
     kern(fb.color, fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
          quad_depth(z), zimage, use_zimage,
          int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
-         int(rs.blend_src), int(rs.blend_dst), np.array(rs.color_mask, np.bool_),
+         fragment.blend_params(rs), np.array(rs.color_mask, np.bool_),
          *raster.stencil_buffers(fb, rs), raster.logic_masks(rs))

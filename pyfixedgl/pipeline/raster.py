@@ -420,15 +420,18 @@ def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
 # ---------------------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy")
-def setup_points(win, col, pts, flat, point_size, region, planes, box, coef):
+def setup_points(win, col, pts, flat, sizes, region, planes, box, coef):
     """GL 2.1 3.3.1 via try_setup_point: integer size, odd sizes centred on the pixel of
     the snapped position, even sizes on the nearest pixel corner.  Colours: constant
-    coefficients, premultiplied by w when perspective (point_persp_coeff)."""
-    fixed_width = max(FIXED_ONE, (subpixel_snap(point_size) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
-    int_width = fixed_width >> FIXED_ORDER
+    coefficients, premultiplied by w when perspective (point_persp_coeff).  ``sizes``:
+    one size for all points, or one per vertex (the vertex program's point size output,
+    which llvmpipe reads per point: GL 1.4 distance attenuation)."""
     n = 0
     for p in range(pts.shape[0]):
         v = pts[p]
+        point_size = sizes[v] if sizes.shape[0] > 1 else sizes[0]
+        fixed_width = max(FIXED_ONE, (subpixel_snap(point_size) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
+        int_width = fixed_width >> FIXED_ORDER
         x0 = subpixel_snap(win[v, 0])
         y0 = subpixel_snap(win[v, 1]) - 1              # adj: bottom_edge_rule
         if int_width == 1:
@@ -535,9 +538,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
-    selection folds away) for the pairs in COMPILED_BLEND_FUNCS, (-1, -1) for any other
-    pair, whose factors are then read at run time (one kernel serves them all, so that a
-    program trying many pairs does not compile one kernel each).
+    selection folds away) for the pairs in COMPILED_BLEND_FUNCS with the same alpha
+    factors and GL_FUNC_ADD, (-1, -1) for any other blend state (other pairs, separate
+    alpha factors, other equations, constant-colour factors), which is then read at run
+    time from ``blendp`` (fragment.blend_params: one kernel serves them all, so that a
+    program trying many pairs or equations does not compile one kernel each).
     ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
     ``textured``: GL_TEXTURE_2D on with a complete texture: the texture environment
     (pipeline/texture.py) between the interpolated colour and the secondary colour sum
@@ -583,17 +588,21 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
 
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
-              alpha_func, alpha_ref, sfactor, dfactor, cmask, fogp, texels, tp, tf, stencil, sten,
+              alpha_func, alpha_ref, blendp, cmask, fogp, texels, tp, tf, stencil, sten,
               lmask, pstip, nbands, band_first, band_end):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
         keep = ~cmask
         width = color.shape[1]
-        sf = SFACTOR if SFACTOR >= 0 else sfactor     # compiled in, or read at run time
-        df = DFACTOR if DFACTOR >= 0 else dfactor
-        s_rgb, d_rgb = fragment.factor_masks(sf, False), fragment.factor_masks(df, False)
-        s_alpha, d_alpha = fragment.factor_masks(sf, True), fragment.factor_masks(df, True)
+        # the blend state compiled in (GL_FUNC_ADD, no constant colour), or read at run time
+        if SFACTOR >= 0:
+            s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, bconst = (
+                fragment.factor_masks(SFACTOR, False), fragment.factor_masks(DFACTOR, False),
+                fragment.factor_masks(SFACTOR, True), fragment.factor_masks(DFACTOR, True),
+                fragment.EQ_ADD, fragment.EQ_ADD, np.uint32(0))
+        else:
+            s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, bconst = fragment.blend_state(blendp)
         slt, seq, sgt = fragment.compare_bits(sten[0])
         sref, svm, swm, sop_fail, sop_zfail, sop_zpass = sten[1], sten[2], sten[3], sten[4], sten[5], sten[6]
         for band in range(band_first, band_end):
@@ -779,7 +788,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         dst = cspan[i]
                         out = fragment.pack_unorm8(r, g, b, a)
                         if blend:
-                            out = fragment.blend_packed(out, dst, s_rgb, d_rgb, s_alpha, d_alpha)
+                            out = fragment.blend_packed(out, dst, s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb,
+                                                        eq_alpha, bconst)
                         if logic:
                             out = fragment.logic_op(out, dst, lmask)
                         out = (out & cmask) | (dst & keep)
@@ -805,7 +815,8 @@ def shade_key(rs, flat=None, triangles=True):
     blend = False
     if rs.blend:
         blend = (int(rs.blend_src), int(rs.blend_dst))
-        if blend not in COMPILED_BLEND_FUNCS:
+        if (blend not in COMPILED_BLEND_FUNCS or blend != (rs.blend_src_alpha, rs.blend_dst_alpha)
+                or rs.blend_equation_rgb != fragment.GL_FUNC_ADD or rs.blend_equation_alpha != fragment.GL_FUNC_ADD):
             blend = (-1, -1)
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
@@ -827,7 +838,7 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
         fogp[:] = rs.fog_params
     args = (fb.color32, fb.depth, planes, box, coef, n, 0, fb.height,
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
-            np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
+            np.float32(rs.alpha_ref), fragment.blend_params(rs),
             fragment.color_mask_bits(rs.color_mask), fogp,
             *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
             logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE)
@@ -991,10 +1002,11 @@ def draw_lines(fb, rs, win, col, bcol, segs):
     _shade(fb, rs, planes, box, coef, n, rs.flat)
 
 
-def draw_points(fb, rs, win, col, bcol, pts):
+def draw_points(fb, rs, win, col, bcol, pts, psize=None):
+    """``psize``: None, or the per-vertex point sizes (pipeline/vertex.point_sizes)."""
     win, col = _prepare(win, col)
     pts = np.ascontiguousarray(pts, np.int32).ravel()
     planes, box, coef = _records(fb, len(pts))
-    n = setup_points(win, col, pts, bool(rs.flat), np.float32(rs.point_size),
-                     draw_region(fb, rs), planes, box, coef)
+    sizes = np.full(1, rs.point_size, np.float32) if psize is None else psize
+    n = setup_points(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)

@@ -23,7 +23,7 @@ class RasterState:
     cull_front: bool = False        # GL_CULL_FACE on and glCullFace FRONT or FRONT_AND_BACK
     cull_back: bool = False         # GL_CULL_FACE on and glCullFace BACK or FRONT_AND_BACK
     separate_specular: bool = False  # lighting on and GL_SEPARATE_SPECULAR_COLOR: colour = col0 + col1.rgb
-    point_size: float = 1.0
+    point_size: float = 1.0         # clamped to [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]
     line_width: float = 1.0
     # --- per-fragment operations (GL 1.5 spec section 4.1, in this order) ---
     scissor_test: bool = False
@@ -47,3 +47,13 @@ class RasterState:
     fog_params: tuple = field(default_factory=tuple)
     # --- texturing (GL 1.5 spec 3.8) ---
     texture: object = None          # api/texture.TextureStage of an enabled, complete texture, or None
+    # --- GL 1.4 blending (glBlendFuncSeparate, glBlendEquation(Separate), glBlendColor):
+    # blend_src / blend_dst above are the rgb factors ---
+    blend_src_alpha: int = 1        # GL_ONE
+    blend_dst_alpha: int = 0        # GL_ZERO
+    blend_equation_rgb: int = 0x8006    # GL_FUNC_ADD
+    blend_equation_alpha: int = 0x8006
+    blend_color: tuple = (0.0, 0.0, 0.0, 0.0)   # clamped to [0, 1] (float32 values)
+    # --- GL 1.4 point parameters ---
+    point_attenuation: object = None    # None, or (a, b, c, size, min, max) float32 for
+                                        # vertex.point_sizes: GL_POINT_DISTANCE_ATTENUATION not (1, 0, 0)

@@ -527,3 +527,23 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                             out[i, c] = clamp01(v)
                         out[i, 7] = fogc
     return kernel
+
+
+@njit(cache=True, error_model="numpy")
+def point_sizes(pos, seg_start, seg_mv, att, out, lo, hi):
+    """GL 1.4 3.3 derived point sizes, as ffvertex_prog.c build_pointsize computes them
+    when the distance attenuation is not (1, 0, 0) (the only time it is in the vertex
+    program): d = |z_eye| (get_eye_position's MUL/MAD chain, not the Euclidean
+    distance), ``f = MAD(d, MAD(d, c, b), a)``, size * RSQ(f) (prog_to_nir: 1/sqrt(|f|)),
+    then MAX with the minimum and MIN with the maximum (STATE_POINT_SIZE_CLAMPED: the
+    user's limits within the implementation's [1, 255]).  ``att``: a, b, c, size, min,
+    max (float32); vertices lo .. hi - 1 of the segments ``seg_start`` (modelviews
+    ``seg_mv``).  The fade threshold plays no part: llvmpipe draws no fade (measured)."""
+    a, b, c, size, smin, smax = att[0], att[1], att[2], att[3], att[4], att[5]
+    for s in range(seg_start.shape[0] - 1):
+        mv = seg_mv[s]
+        for i in range(max(seg_start[s], lo), min(seg_start[s + 1], hi)):
+            x = pos[i, 0]; y = pos[i, 1]; z = pos[i, 2]; w = pos[i, 3]
+            d = abs(((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14])
+            f = d * (d * c + b) + a
+            out[i] = min(max(rsq(f) * size, smin), smax)
