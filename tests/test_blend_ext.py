@@ -7,9 +7,8 @@ conformance scenes of conformance/scenes/blend_ext.py and point_params.py held t
 equality with llvmpipe."""
 import pytest
 
-from conformance import compare, ours
 from conformance.scenes import all_scenes
-from test_conformance import references      # Mesa's images, as the conformance test has them
+from test_conformance import assert_exact
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR, \
     assert_same_results, run_on_mesa, run_on_ours
 from test_texture import _errors, _program
@@ -184,7 +183,4 @@ def test_default_blend_compiles_nothing_new():
 
 @pytest.mark.parametrize("name", SCENES)
 def test_scene_is_exact(name):
-    ref, background = references(name)["llvmpipe"]
-    image, _ = ours.render(all_scenes()[name])
-    cmp = compare.compare(ref, image, background)
-    assert (cmp.max_diff, cmp.coverage_diff) == (0, 0), f"{name}: {cmp.where()}"
+    assert_exact(name)

@@ -37,6 +37,16 @@ def references(name):
     return out
 
 
+def assert_exact(name):
+    """Scene ``name`` drawn by pyfixedgl equals llvmpipe's image exactly (every byte, the
+    same coverage): the criterion of a feature's own scenes (test_polygon_stipple,
+    test_blend_ext), stricter than this file's."""
+    ref, background = references(name)["llvmpipe"]
+    image, _ = ours.render(SCENES[name])
+    cmp = compare.compare(ref, image, background)
+    assert (cmp.max_diff, cmp.coverage_diff) == (0, 0), f"{name}: {cmp.where()}"
+
+
 @pytest.mark.parametrize("name", list(SCENES))
 def test_scene_matches_llvmpipe(name):
     refs = references(name)

@@ -6,10 +6,9 @@ polygon_stipple.py held to exact equality with llvmpipe (the suite-wide criterio
 tests/test_conformance.py allows 0.1 % of the pixels to differ)."""
 import pytest
 
-from conformance import compare, ours
 from conformance.scenes import all_scenes
 from conformance.scenes.polygon_stipple import FLY, ramp
-from test_conformance import references      # Mesa's images, as the conformance test has them
+from test_conformance import assert_exact
 from test_gl_errors import GL_INVALID_OPERATION, GL_NO_ERROR, assert_same_results
 from test_texture import _errors, run_both
 
@@ -81,7 +80,4 @@ SCENES = sorted(n for n, s in all_scenes().items() if s.family == "polygon_stipp
 
 @pytest.mark.parametrize("name", SCENES)
 def test_scene_is_exact(name):
-    ref, background = references(name)["llvmpipe"]
-    image, _ = ours.render(all_scenes()[name])
-    cmp = compare.compare(ref, image, background)
-    assert (cmp.max_diff, cmp.coverage_diff) == (0, 0), f"{name}: {cmp.where()}"
+    assert_exact(name)

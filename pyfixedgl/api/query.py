@@ -48,11 +48,6 @@ _GETTERS = {
     C.GL_COLOR_MATERIAL_FACE: lambda c: [c.color_material_face],
     C.GL_COLOR_MATERIAL_PARAMETER: lambda c: [c.color_material_mode],
     C.GL_POINT_SIZE: lambda c: [c.point_size],
-    C.GL_POINT_SIZE_MIN: lambda c: [c.point_size_min],
-    C.GL_POINT_SIZE_MAX: lambda c: [c.point_size_max],
-    C.GL_POINT_FADE_THRESHOLD_SIZE: lambda c: [c.point_fade_threshold],
-    C.GL_POINT_DISTANCE_ATTENUATION: lambda c: list(c.point_attenuation),
-    C.GL_POINT_SPRITE_COORD_ORIGIN: lambda c: [c.point_sprite_coord_origin],
     C.GL_LINE_WIDTH: lambda c: [c.line_width],
     C.GL_LINE_STIPPLE_PATTERN: lambda c: [c.line_stipple[1]],
     C.GL_LINE_STIPPLE_REPEAT: lambda c: [c.line_stipple[0]],
@@ -67,15 +62,6 @@ _GETTERS = {
     C.GL_DEPTH_CLEAR_VALUE: lambda c: [c.clear_depth],
     C.GL_BLEND_SRC: lambda c: [c.blend_src],
     C.GL_BLEND_DST: lambda c: [c.blend_dst],
-    # GL 1.4 blending (GL_BLEND_SRC / GL_BLEND_DST are the rgb factors; GL_BLEND_EQUATION
-    # the rgb equation: the same enum as GL 2.0's GL_BLEND_EQUATION_RGB)
-    C.GL_BLEND_SRC_RGB: lambda c: [c.blend_src],
-    C.GL_BLEND_DST_RGB: lambda c: [c.blend_dst],
-    C.GL_BLEND_SRC_ALPHA: lambda c: [c.blend_src_alpha],
-    C.GL_BLEND_DST_ALPHA: lambda c: [c.blend_dst_alpha],
-    C.GL_BLEND_EQUATION: lambda c: [c.blend_equation_rgb],
-    C.GL_BLEND_EQUATION_ALPHA: lambda c: [c.blend_equation_alpha],
-    C.GL_BLEND_COLOR: lambda c: list(c.blend_color),
     C.GL_COLOR_WRITEMASK: lambda c: [int(v) for v in c.color_mask],
     C.GL_COLOR_CLEAR_VALUE: lambda c: list(c.clear_color),
     C.GL_PACK_ALIGNMENT: lambda c: [c.pack_alignment],
@@ -98,6 +84,17 @@ _GETTERS = {
     C.GL_POLYGON_OFFSET_UNITS: lambda c: [c.polygon_offset[1]],
     C.GL_DOUBLEBUFFER: lambda c: [0], C.GL_RGBA_MODE: lambda c: [1],
 }
+# GL 1.4 blending and point parameters: context attributes read as they are (GL_BLEND_SRC /
+# _DST above are the rgb factors, and GL_BLEND_EQUATION is GL 2.0's GL_BLEND_EQUATION_RGB)
+_ATTR_PNAMES = {
+    C.GL_BLEND_SRC_RGB: "blend_src", C.GL_BLEND_DST_RGB: "blend_dst", C.GL_BLEND_SRC_ALPHA: "blend_src_alpha",
+    C.GL_BLEND_DST_ALPHA: "blend_dst_alpha", C.GL_BLEND_EQUATION: "blend_equation_rgb",
+    C.GL_BLEND_EQUATION_ALPHA: "blend_equation_alpha", C.GL_BLEND_COLOR: "blend_color",
+    C.GL_POINT_SIZE_MIN: "point_size_min", C.GL_POINT_SIZE_MAX: "point_size_max",
+    C.GL_POINT_FADE_THRESHOLD_SIZE: "point_fade_threshold", C.GL_POINT_DISTANCE_ATTENUATION: "point_attenuation",
+    C.GL_POINT_SPRITE_COORD_ORIGIN: "point_sprite_coord_origin",
+}
+_GETTERS.update({p: (lambda name: lambda c: list(np.atleast_1d(getattr(c, name))))(a) for p, a in _ATTR_PNAMES.items()})
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
 # colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
 _TRUNCATED_COLOR_PNAMES = (C.GL_BLEND_COLOR,)    # (measured: 0.5 reads 1073741823)
