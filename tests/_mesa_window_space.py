@@ -242,6 +242,7 @@ def raster_state(st):
         depth_mask=bool(st.get("depth_mask", True)),
         blend=blend is not None, blend_src=blend[0] if blend else 1,
         blend_dst=blend[1] if blend else 0,
+        blend_src_alpha=blend[0] if blend else 1, blend_dst_alpha=blend[1] if blend else 0,   # (glBlendFunc's)
         color_mask=tuple(bool(m) for m in st.get("color_mask", (1, 1, 1, 1))))
 
 
