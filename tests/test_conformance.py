@@ -38,8 +38,9 @@ def references(name):
 
 
 def assert_scene_is_exact(name):
-    """Scene ``name`` is llvmpipe's image pixel for pixel (the criterion of the feature
-    test files, stricter than this file's 0.1 %)."""
+    """Scene ``name`` drawn by pyfixedgl equals llvmpipe's image exactly (every byte, the
+    same coverage): the criterion of a feature's own scenes (test_polygon_stipple,
+    test_blend_ext, test_edge_flags ...), stricter than this file's 0.1 %."""
     ref, background = references(name)["llvmpipe"]
     image, _ = ours.render(SCENES[name])
     cmp = compare.compare(ref, image, background)

@@ -85,9 +85,20 @@ _GETTERS = {
     C.GL_POLYGON_OFFSET_UNITS: lambda c: [c.polygon_offset[1]],
     C.GL_DOUBLEBUFFER: lambda c: [0], C.GL_RGBA_MODE: lambda c: [1],
 }
+# GL 1.4 blending and point parameters: context attributes read as they are (GL_BLEND_SRC /
+# _DST above are the rgb factors, and GL_BLEND_EQUATION is GL 2.0's GL_BLEND_EQUATION_RGB)
+_ATTR_PNAMES = {
+    C.GL_BLEND_SRC_RGB: "blend_src", C.GL_BLEND_DST_RGB: "blend_dst", C.GL_BLEND_SRC_ALPHA: "blend_src_alpha",
+    C.GL_BLEND_DST_ALPHA: "blend_dst_alpha", C.GL_BLEND_EQUATION: "blend_equation_rgb",
+    C.GL_BLEND_EQUATION_ALPHA: "blend_equation_alpha", C.GL_BLEND_COLOR: "blend_color",
+    C.GL_POINT_SIZE_MIN: "point_size_min", C.GL_POINT_SIZE_MAX: "point_size_max",
+    C.GL_POINT_FADE_THRESHOLD_SIZE: "point_fade_threshold", C.GL_POINT_DISTANCE_ATTENUATION: "point_attenuation",
+    C.GL_POINT_SPRITE_COORD_ORIGIN: "point_sprite_coord_origin",
+}
+_GETTERS.update({p: (lambda name: lambda c: list(np.atleast_1d(getattr(c, name))))(a) for p, a in _ATTR_PNAMES.items()})
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
 # colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
-_TRUNCATED_COLOR_PNAMES = ()
+_TRUNCATED_COLOR_PNAMES = (C.GL_BLEND_COLOR,)    # (measured: 0.5 reads 1073741823)
 
 
 def _values(func, pname):
@@ -127,6 +138,10 @@ def glGetIntegerv(pname):
         v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
     elif pname in _TRUNCATED_COLOR_PNAMES:
         v = np.trunc(v * 2147483647.0)
+    else:
+        # get.c IROUND of a float state: half away from zero (measured: a distance
+        # attenuation of 0.5 reads 1)
+        v = np.where(v >= 0, np.floor(v + 0.5), np.ceil(v - 0.5))
     # (a GLuint above INT_MAX reads INT_MAX: get.c TYPE_UINT)
     return _shape(np.clip(np.round(v), -2147483648, 2147483647).astype(np.int32))
 
