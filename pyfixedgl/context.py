@@ -111,14 +111,21 @@ class Context:
     """An offscreen RGBA8 + 24-bit depth + 8-bit stencil GL context (OSMesa's default
     visual), made current on creation; ``stencil_bits=0``: no stencil buffer (the test
     then always passes and nothing writes stencil values, GL 1.5 4.1.5); ``accum_bits``
-    16 gives it an accumulation buffer (api/accum.py), as GLUT_ACCUM does."""
+    16 gives it an accumulation buffer (api/accum.py), as GLUT_ACCUM does;
+    ``double_buffered``: a back and a front colour buffer, as GLUT_DOUBLE gives (OSMesa's
+    is single-buffered: GL_DOUBLEBUFFER false, GL_BACK then names the front buffer)."""
 
-    def __init__(self, width=256, height=256, mode="mesa", stencil_bits=8, accum_bits=0):
+    def __init__(self, width=256, height=256, mode="mesa", stencil_bits=8, accum_bits=0,
+                 double_buffered=False):
         if mode not in ("mesa", "exact", "fast"):
             raise ValueError("mode must be 'mesa', 'exact' or 'fast'")
         self.mode = mode
         self.width, self.height = int(width), int(height)
-        self.fb = Framebuffer(self.width, self.height, stencil_bits)
+        self.fb = Framebuffer(self.width, self.height, stencil_bits, double_buffered)
+        # glDrawBuffer / glReadBuffer (GL 1.5 4.2.1, 4.3.2): GL_BACK in a double-buffered
+        # context, GL_FRONT in a single-buffered one (Mesa's _mesa_initialize_window_framebuffer)
+        initial = C.GL_BACK if double_buffered else C.GL_FRONT
+        self._draw_buffer = self._read_buffer = initial
         self.accum_bits = 16 if accum_bits else 0          # Mesa's RGBA16_SNORM accumulation buffer
         self.accum_clear_color = (0.0, 0.0, 0.0, 0.0)      # glClearAccum
         self.error = C.GL_NO_ERROR
@@ -238,7 +245,7 @@ class Context:
     def pixels(self):
         """(height, width, 4) uint8 RGBA, top row first."""
         self.flush_vertices()
-        return self.fb.color.copy()
+        return self.fb.shown.copy()
 
     def flush_vertices(self, reset_format=True):
         """FLUSH_VERTICES: draw the buffered batch; a state change also resets vbo's format."""
@@ -278,6 +285,31 @@ class Context:
         Image.fromarray(self.pixels(), "RGBA").save(path)
 
     # --- state helpers -----------------------------------------------------------------
+    @property
+    def draw_buffer(self):
+        return self._draw_buffer
+
+    @draw_buffer.setter
+    def draw_buffer(self, mode):
+        """(glDrawBuffer and glPopAttrib set it; api/color_buffers.py validates it.)"""
+        self._draw_buffer = mode
+        self.apply_color_buffers()
+
+    @property
+    def read_buffer(self):
+        return self._read_buffer
+
+    @read_buffer.setter
+    def read_buffer(self, mode):
+        self._read_buffer = mode
+        self.apply_color_buffers()
+
+    def apply_color_buffers(self):
+        """Route the framebuffer's writes and reads to the buffers draw_buffer and
+        read_buffer name (also after the framebuffer is replaced: a window resize)."""
+        from .api.color_buffers import framebuffer_selection
+        self.fb.select(*framebuffer_selection(self.fb, self._draw_buffer, self._read_buffer))
+
     def record_error(self, err):
         if self.error == C.GL_NO_ERROR:
             self.error = err

@@ -9,8 +9,20 @@ Depth values are stored as the unsigned Z24 integers llvmpipe compares
 The stencil buffer (GL 1.5 4.1.5; the S8 of OSMesa's Z24_UNORM_S8_UINT) is allocated on
 first use, cleared to 0, so a program that never uses it pays nothing; a framebuffer made
 with ``stencil_bits=0`` (a GLUT window without GLUT_STENCIL) has none.
+
+Colour buffers (GL 1.5 4.2.1): OSMesa's framebuffer is single-buffered (one front
+buffer, ``color``); a double-buffered one (a GLUT_DOUBLE window) has a back buffer --
+``color`` again, the frame the window shows at glutSwapBuffers -- and a front buffer that
+is allocated when something first draws into or reads it.  ``select`` routes the writes
+(``color``/``color32``: the draw buffer) and the reads (``read_color``) to them, so the
+kernels just receive another array.
 """
 import numpy as np
+
+# the colour buffers Framebuffer.select routes to: the one shown (the front buffer of a
+# single-buffered framebuffer, the back buffer of a double-buffered one), the other one
+# (a double-buffered framebuffer's front buffer) and none (GL_NONE)
+SHOWN, OTHER, NONE = 0, 1, 2
 
 
 class Framebuffer:
@@ -19,17 +31,86 @@ class Framebuffer:
     TriangleQueue): small draws are rasterised together, and whoever reads or writes the
     pixels sees every draw made before."""
 
-    def __init__(self, width, height, stencil_bits=8):
+    def __init__(self, width, height, stencil_bits=8, double_buffered=False):
         self.width = int(width)
         self.height = int(height)
         self.stencil_bits = int(stencil_bits)
+        self.double_buffered = bool(double_buffered)
         self._stencil = None
-        self._color = np.zeros((self.height, self.width, 4), np.uint8)
         self._depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
+        # the colour buffer shown (front of a single-, back of a double-buffered one)
+        self._shown = self._new_color()
+        self._other = None          # the front buffer of a double-buffered one (lazily)
+        self._scratch = None        # where a draw to GL_NONE writes its colours (never read)
+        self.draw_sel, self.read_sel = (SHOWN,), SHOWN
+        self._target(SHOWN)
+        self.pending = None
+
+    def _new_color(self):
+        return np.zeros((self.height, self.width, 4), np.uint8)
+
+    def _array(self, which):
+        if which == SHOWN:
+            return self._shown
+        if which == OTHER:
+            if self._other is None:
+                # Mesa GLX (drisw, llvmpipe) under Xvfb: the front buffer GL reads and
+                # draws is its own renderbuffer, first black, that glXSwapBuffers leaves
+                # alone (measured: a swap changes neither buffer GL reads back)
+                self._other = self._new_color()
+            return self._other
+        if self._scratch is None:
+            self._scratch = self._new_color()
+        return self._scratch
+
+    def _target(self, which):
+        self._color = self._array(which)
         # the same memory as one uint32 per pixel (R in the low byte): the shading kernel
         # loads and stores whole pixels
         self._color32 = self._color.view(np.uint32).reshape(self.height, self.width)
-        self.pending = None
+
+    def select(self, draw, read):
+        """Route the writes to ``draw`` (a tuple of SHOWN / OTHER, or (NONE,)) and the
+        reads to ``read`` (SHOWN, OTHER or None): the buffers glDrawBuffer / glReadBuffer
+        name (api/color_buffers.py)."""
+        self.flush()
+        self.draw_sel, self.read_sel = tuple(draw), read
+        self._target(self.draw_sel[0])
+
+    @property
+    def shown(self):
+        """The colour buffer a window shows (the frame the runner writes)."""
+        if self.pending is not None:
+            self.flush()
+        return self._shown
+
+    @property
+    def read_color(self):
+        """The colour buffer reads take (glReadPixels, glCopyPixels, glCopyTexImage,
+        glAccum), or None when the read buffer is GL_NONE."""
+        if self.pending is not None:
+            self.flush()
+        return None if self.read_sel is None else self._array(self.read_sel)
+
+    def each_draw_buffer(self, draw):
+        """Call ``draw()`` once per draw buffer, ``color`` being that buffer: twice for
+        GL_FRONT_AND_BACK of a double-buffered framebuffer, the depth and stencil buffers
+        given back their old values before the second pass, so that both colour buffers
+        get the fragments one draw makes (a fragment's fate depends on the depth and
+        stencil values and on its own buffer's colour only)."""
+        sel = self.draw_sel
+        if len(sel) == 1:
+            return draw()
+        depth = self._depth.copy()
+        stencil = None if self._stencil is None else self._stencil.copy()
+        for k, which in enumerate(sel):
+            if k:
+                self._depth[...] = depth
+                if stencil is not None:
+                    self._stencil[...] = stencil
+            self._target(which)
+            draw()
+        self._target(sel[0])
 
     def flush(self):
         """Rasterise the queued draws now."""
@@ -82,14 +163,17 @@ class Framebuffer:
             y0, y1 = max(y0, self.height - (sy + sh)), min(y1, self.height - sy)
         if x0 >= x1 or y0 >= y1:
             return
-        if color_rgba_or_None is not None:
+        if color_rgba_or_None is not None and self.draw_sel != (NONE,):
             packed = clear_color_u8(color_rgba_or_None)
-            if all(color_mask):     # whole pixels at once
-                self.color32[y0:y1, x0:x1] = packed.view(np.uint32)[0]
-            else:
-                for ch in range(4):
-                    if color_mask[ch]:
-                        self.color[y0:y1, x0:x1, ch] = packed[ch]
+
+            def clear_color():
+                if all(color_mask):     # whole pixels at once
+                    self.color32[y0:y1, x0:x1] = packed.view(np.uint32)[0]
+                else:
+                    for ch in range(4):
+                        if color_mask[ch]:
+                            self.color[y0:y1, x0:x1, ch] = packed[ch]
+            self.each_draw_buffer(clear_color)
         if depth_or_None is not None:
             whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
             self.depth[y0:y1, x0:x1] = clear_depth_z24(depth_or_None, with_quad=not whole)

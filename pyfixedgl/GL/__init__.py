@@ -36,6 +36,8 @@ from ..api.accum import *  # noqa: F401,F403
 from ..api import accum as _acc
 from ..api.buffers import *  # noqa: F401,F403
 from ..api import buffers as _buf
+from ..api.color_buffers import *  # noqa: F401,F403
+from ..api import color_buffers as _cb
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -71,7 +73,7 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
-__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc)
+__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb)
                       + [n for n in _public(_buf) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 

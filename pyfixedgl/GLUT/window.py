@@ -42,7 +42,8 @@ class Window:
         # GLUT_ACCUM one with an accumulation buffer
         self.ctx = Context(self.width, self.height, mode=session.mode,
                            stencil_bits=8 if mode & K.GLUT_STENCIL else NO_STENCIL_BITS,
-                           accum_bits=16 if mode & K.GLUT_ACCUM else 0)
+                           accum_bits=16 if mode & K.GLUT_ACCUM else 0,
+                           double_buffered=bool(mode & K.GLUT_DOUBLE))
         self.callbacks = dict.fromkeys(CALLBACKS)
         self.needs_reshape = True
         self.needs_display = True
@@ -58,7 +59,8 @@ class Window:
         ctx = self.ctx
         ctx.flush_vertices()
         ctx.width, ctx.height = self.width, self.height = int(w), int(h)
-        ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits)
+        ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits, ctx.fb.double_buffered)
+        ctx.apply_color_buffers()
         ctx.state_serial += 1      # the viewport transform's y flip follows the height
         ctx.base_serial += 1
         self.needs_reshape = self.needs_display = True

@@ -51,7 +51,7 @@ GROUPS = {
                        "depth_test", "blend", "alpha_test", "scissor_test", "stencil_test", "clip_plane_enabled",
                        "light_enables"), None),          # None: every capability in ctx.caps
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
-                             "blend_dst", "color_mask", "clear_color", "logic_op"), _COLOR_CAPS),
+                             "blend_dst", "color_mask", "clear_color", "logic_op", "draw_buffer"), _COLOR_CAPS),
     C.GL_STENCIL_BUFFER_BIT: (("stencil_test", "stencil_func", "stencil_ref", "stencil_value_mask",
                                "stencil_writemask", "stencil_ops", "clear_stencil"), ()),
     C.GL_HINT_BIT: (("hints",), ()),

@@ -722,6 +722,8 @@ def glCopyPixels(x, y, width, height, type):
         return
     if type == C.GL_STENCIL and not c.fb.stencil_bits:
         return gl_error(c, C.GL_INVALID_OPERATION, glCopyPixels, args)
+    if type == C.GL_COLOR and c.fb.read_color is None:    # glReadBuffer(GL_NONE) (libosmesa6)
+        return gl_error(c, C.GL_INVALID_OPERATION, glCopyPixels, args)
     flush_bitmap_cache(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
     fb = c.fb
@@ -748,7 +750,7 @@ def glCopyPixels(x, y, width, height, type):
         _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], mask=np.ones_like(inside),
                       const=np.clip(np.asarray(rp.color, np.float32), 0.0, 1.0), zimage=zimg)
         return
-    img = fb.color[rows][:, cols].astype(np.float32) / np.float32(255.0)
+    img = fb.read_color[rows][:, cols].astype(np.float32) / np.float32(255.0)
     blit = (zx == 1.0 and zy == 1.0 and not rs.blend and not rs.alpha_test and not rs.fog
             and (not rs.depth_test or (rs.depth_func == C.GL_ALWAYS and not rs.depth_mask))
             and rs.logic_op is None and (not c.stencil_test or c.stencil_ops == (C.GL_KEEP,) * 3)
@@ -848,7 +850,8 @@ if "raster_pos" not in _cur_attrs:
     _attrib.GROUPS[C.GL_CURRENT_BIT] = (tuple(_cur_attrs) + ("raster_pos",), _cur_caps)
 _pm_attrs, _pm_caps = _attrib.GROUPS.get(C.GL_PIXEL_MODE_BIT, ((), ()))
 if "pixel_zoom" not in _pm_attrs:
-    _attrib.GROUPS[C.GL_PIXEL_MODE_BIT] = (tuple(_pm_attrs) + ("pixel_zoom",), _pm_caps)
+    # (attrib.c: the read buffer is GL_PIXEL_MODE_BIT's, api/color_buffers.py)
+    _attrib.GROUPS[C.GL_PIXEL_MODE_BIT] = (tuple(_pm_attrs) + ("pixel_zoom", "read_buffer"), _pm_caps)
 if "unpack_store" not in _attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]:
     _attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT] = (
         tuple(_attrib.CLIENT_GROUPS[C.GL_CLIENT_PIXEL_STORE_BIT]) + ("unpack_store", "pack_store"))

@@ -24,6 +24,9 @@ _GETTERS = {
     C.GL_MODELVIEW_MATRIX: lambda c: _mat(c, C.GL_MODELVIEW),
     C.GL_PROJECTION_MATRIX: lambda c: _mat(c, C.GL_PROJECTION),
     C.GL_TEXTURE_MATRIX: lambda c: _mat(c, C.GL_TEXTURE),
+    C.GL_TRANSPOSE_MODELVIEW_MATRIX: lambda c: _mat(c, C.GL_MODELVIEW).T,
+    C.GL_TRANSPOSE_PROJECTION_MATRIX: lambda c: _mat(c, C.GL_PROJECTION).T,
+    C.GL_TRANSPOSE_TEXTURE_MATRIX: lambda c: _mat(c, C.GL_TEXTURE).T,
     C.GL_MATRIX_MODE: lambda c: [c.matrix_mode],
     C.GL_MODELVIEW_STACK_DEPTH: lambda c: [len(c.stacks[C.GL_MODELVIEW])],
     C.GL_PROJECTION_STACK_DEPTH: lambda c: [len(c.stacks[C.GL_PROJECTION])],
@@ -82,7 +85,7 @@ _GETTERS = {
     C.GL_LOGIC_OP_MODE: lambda c: [c.logic_op],
     C.GL_POLYGON_OFFSET_FACTOR: lambda c: [c.polygon_offset[0]],
     C.GL_POLYGON_OFFSET_UNITS: lambda c: [c.polygon_offset[1]],
-    C.GL_DOUBLEBUFFER: lambda c: [0], C.GL_RGBA_MODE: lambda c: [1],
+    C.GL_RGBA_MODE: lambda c: [1],     # (GL_DOUBLEBUFFER: api/color_buffers.py)
 }
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
 # colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
@@ -177,6 +180,9 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         return _read_stencil(c, x, y, width, height, type, args)
     if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
+    color = c.fb.read_color
+    if color is None:     # readpix.c: glReadBuffer(GL_NONE) leaves no colour to read
+        return gl_error(c, C.GL_INVALID_OPERATION, glReadPixels, args)
     # PyOpenGL's glReadPixels sets GL_PACK_ALIGNMENT to 1 before reading (and leaves it so)
     c.pack_alignment = 1
     fb = c.fb
@@ -185,7 +191,7 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     x0, y0 = max(x, 0), max(y, 0)
     x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
     if x1 > x0 and y1 > y0:
-        rows = fb.color[fb.height - y1:fb.height - y0][::-1]
+        rows = color[fb.height - y1:fb.height - y0][::-1]
         out[y0 - y:y1 - y, x0 - x:x1 - x] = rows[:, x0:x1]
     px = out[:, :, _FORMATS[format]]
     if type == C.GL_FLOAT:

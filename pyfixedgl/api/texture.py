@@ -637,7 +637,7 @@ def _read_framebuffer(c, x, y, width, height):
     w, h = min(x + width, fb.width) - x0, min(y + height, fb.height) - y0
     if w <= 0 or h <= 0:
         return None
-    return x0 - x, y0 - y, fb.color[fb.height - y0 - h:fb.height - y0][::-1, x0:x0 + w]
+    return x0 - x, y0 - y, fb.read_color[fb.height - y0 - h:fb.height - y0][::-1, x0:x0 + w]
 
 
 def _copy_into(c, img, xoffset, yoffset, x, y, width, height):
@@ -679,6 +679,10 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     base = _COPY_FORMATS.get(internalformat)
     if base is None:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    if c.fb.read_color is None:
+        # glReadBuffer(GL_NONE): no source (GL 3.0 4.3.2; libosmesa6 22.3 itself crashes
+        # in glCopyTexImage2D then, so this is glCopyTexSubImage2D's measured error)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
     size_max = MAX_TEXTURE_SIZE >> level
     b2 = 2 * border
     if (width < b2 or width > b2 + size_max
@@ -714,6 +718,8 @@ def _copy_tex_sub_image(func, image_target, args, level, xoffset, yoffset, x, y,
     if not _target_level_ok(c, func, args, args[0], level, image_target):
         return
     img = _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height)
+    if img is not None and c.fb.read_color is None:   # glReadBuffer(GL_NONE) (libosmesa6)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
     if img is not None:
         _copy_into(c, img, int(xoffset), int(yoffset), int(x), int(y), int(width), int(height))
         _check_gen_mipmap(state(c).bound(image_target), level)

@@ -54,6 +54,25 @@ def glMultMatrixf(m16):
         m.mul_floats(as_array(m16, np.float32)[:16])
 
 
+def _transposed(m16):
+    """The 16 values of a row-major matrix in GL's column-major order (GL 1.5 2.11.2:
+    glLoadTransposeMatrix(m) is glLoadMatrix(m^T); Mesa's matrix.c and dlist.c transpose
+    and go on as glLoadMatrixf / glMultMatrixf, so a display list stores the same)."""
+    return as_array(m16, np.float32)[:16].reshape(4, 4).T.ravel()
+
+
+def glLoadTransposeMatrixf(m16):
+    m = _current(glLoadTransposeMatrixf, (m16,))
+    if m is not None:
+        m.load(_transposed(m16))
+
+
+def glMultTransposeMatrixf(m16):
+    m = _current(glMultTransposeMatrixf, (m16,))
+    if m is not None:
+        m.mul_floats(_transposed(m16))
+
+
 def glRotatef(angle, x, y, z):
     m = _current(glRotatef, (angle, x, y, z))
     if m is not None:
@@ -161,6 +180,8 @@ def glScaled(x, y, z): glScalef(np.float32(x), np.float32(y), np.float32(z))
 
 glLoadMatrixd = glLoadMatrixf
 glMultMatrixd = glMultMatrixf
+glLoadTransposeMatrixd = glLoadTransposeMatrixf     # (the doubles made float first, as matrix.c does)
+glMultTransposeMatrixd = glMultTransposeMatrixf
 glRotate = glRotated
 glTranslate = glTranslated
 glScale = glScaled

@@ -114,7 +114,8 @@ class Shim:
         w, h = (int(size[0]) or 640, int(size[1]) or 480)
         w, h = s.window_size(w, h)
         if self.ctx is None or (self.ctx.width, self.ctx.height) != (w, h):
-            self.ctx = Context(w, h, mode=s.mode)
+            # (SDL's GL attribute SDL_GL_DOUBLEBUFFER follows the DOUBLEBUF flag)
+            self.ctx = Context(w, h, mode=s.mode, double_buffered=bool(flags & 0x40000000))
         self.ctx.make_current()
         self.surface = Surface((w, h))
         return self.surface

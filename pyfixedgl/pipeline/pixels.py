@@ -157,8 +157,9 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
     zimage = np.ascontiguousarray(zimage, np.float32) if use_zimage else np.zeros((1, 1), np.float32)
     kern = rect_kernel(bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend), rs.stencil is not None,
                        rs.logic_op is not None)
-    kern(fb.color, fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
-         quad_depth(z), zimage, use_zimage,
-         int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
-         int(rs.blend_src), int(rs.blend_dst), np.array(rs.color_mask, np.bool_),
-         *raster.stencil_buffers(fb, rs), raster.logic_masks(rs))
+    rest = (fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
+            quad_depth(z), zimage, use_zimage,
+            int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
+            int(rs.blend_src), int(rs.blend_dst), np.array(rs.color_mask, np.bool_),
+            *raster.stencil_buffers(fb, rs), raster.logic_masks(rs))
+    fb.each_draw_buffer(lambda: kern(fb.color, *rest))

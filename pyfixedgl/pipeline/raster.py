@@ -825,17 +825,21 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
-    args = (fb.color32, fb.depth, planes, box, coef, n, 0, fb.height,
+    args = (None, fb.depth, planes, box, coef, n, 0, fb.height,
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
             np.float32(rs.alpha_ref), int(rs.blend_src), int(rs.blend_dst),
             fragment.color_mask_bits(rs.color_mask), fogp,
             *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
             logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE)
-    if parallel:
-        nbands = threads.THREADS
-        threads.run_parts(lambda k: kernel(*args, nbands, k, k + 1), nbands)
-    else:
-        kernel(*args, 1, 0, 1)
+
+    def shade():      # (into each draw buffer: Framebuffer.each_draw_buffer)
+        a = (fb.color32,) + args[1:]
+        if parallel:
+            nbands = threads.THREADS
+            threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1), nbands)
+        else:
+            kernel(*a, 1, 0, 1)
+    fb.each_draw_buffer(shade)
 
 
 # the texture arguments of an untextured kernel (never read)
