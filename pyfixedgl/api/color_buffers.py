@@ -68,6 +68,8 @@ def _set(func, mode, table, attr):
     bits = _buffers(c.fb, mode, table)
     if bits in (C.GL_INVALID_ENUM, C.GL_INVALID_OPERATION):
         return gl_error(c, bits, func, (mode,))
+    from .pixels import flush_bitmap_cache
+    flush_bitmap_cache(c)       # (glBitmaps made before go to the buffers of their time)
     setattr(c, attr, int(mode))
 
 
