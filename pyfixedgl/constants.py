@@ -784,3 +784,4 @@ GL_BLEND_EQUATION_ALPHA = 0x883D
 GL_POINT_SPRITE_COORD_ORIGIN = 0x8CA0
 GL_LOWER_LEFT = 0x8CA1
 GL_UPPER_LEFT = 0x8CA2
+GL_COLOR_ATTACHMENT0 = 0x8CE0     # (GL 3.0; glDrawBuffer/glReadBuffer refuse it in a window: api/color_buffers.py)

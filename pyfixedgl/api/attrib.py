@@ -53,7 +53,8 @@ GROUPS = {
                        "light_enables"), None),          # None: every capability in ctx.caps
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
                              "blend_dst", "blend_src_alpha", "blend_dst_alpha", "blend_equation_rgb",
-                             "blend_equation_alpha", "blend_color", "color_mask", "clear_color", "logic_op"),
+                             "blend_equation_alpha", "blend_color", "color_mask", "clear_color", "logic_op",
+                             "draw_buffer"),
                             _COLOR_CAPS),
     C.GL_STENCIL_BUFFER_BIT: (("stencil_test", "stencil_func", "stencil_ref", "stencil_value_mask",
                                "stencil_writemask", "stencil_ops", "clear_stencil"), ()),
