@@ -16,9 +16,6 @@ in the quick set, so its first-frame figures are "first frame of that scene in t
   until both a minimum number of frames and a minimum time are reached;
 - first frame: in a fresh process with the Numba cache warm (default cache) and with an empty
   one (``NUMBA_CACHE_DIR`` a new temporary directory), also from process start to first PNG;
-  these runs choose kernels as a program does (``PYFIXEDGL_KERNELS=auto``: a state key's
-  generic kernel until it is hot, pipeline/tiers.py), the warm frames measure the steady
-  state (``specialised``: every key's own kernel);
 - peak memory (``ru_maxrss`` of the process);
 - error of the last frame against llvmpipe and against pyfixedgl ``exact`` (``compare.py``:
   % exact pixels, max LSB, mean absolute difference).
@@ -284,14 +281,8 @@ def worker(spec_path):
 
 
 # =========================================================================== parent side
-def _env(backend, numba_cache=None, kernels="specialised"):
-    """The subprocess environment.  ``kernels``: pyfixedgl's PYFIXEDGL_KERNELS
-    (pipeline/tiers.py): ``specialised`` for the warm frames (the steady state, every key
-    on its specialised kernel from the first frame), ``auto`` for the cold starts (what
-    a program's first frame costs: the generic kernels, unless the specialised ones are
-    on disk)."""
+def _env(backend, numba_cache=None):
     env = dict(os.environ)
-    env["PYFIXEDGL_KERNELS"] = kernels
     env["PYTHONPATH"] = str(ROOT) + os.pathsep + env.get("PYTHONPATH", "")
     env.pop("GALLIUM_DRIVER", None)
     # a user's Python keeps compiled bytecode: so do the timed processes (a sandbox
@@ -306,7 +297,7 @@ def _env(backend, numba_cache=None, kernels="specialised"):
     return env
 
 
-def spawn(backend, runs, numba_cache=None, timeout=1800, kernels="specialised"):
+def spawn(backend, runs, numba_cache=None, timeout=1800):
     """Run ``runs`` in one fresh subprocess of ``backend``; the worker's result dict."""
     with tempfile.TemporaryDirectory(prefix="bench-") as tmp:
         spec = {"backend": backend, "runs": runs, "out": str(Path(tmp) / "out.json")}
@@ -315,7 +306,7 @@ def spawn(backend, runs, numba_cache=None, timeout=1800, kernels="specialised"):
         path.write_text(json.dumps(spec))
         cmd = [sys.executable, "-m", "conformance.bench", "--worker", str(path)]
         try:
-            proc = subprocess.run(cmd, env=_env(backend, numba_cache, kernels), cwd=ROOT,
+            proc = subprocess.run(cmd, env=_env(backend, numba_cache), cwd=ROOT,
                                   capture_output=True, text=True, timeout=timeout)
         except subprocess.TimeoutExpired:
             return {"backend": backend, "results": [], "errors": [],
@@ -414,14 +405,14 @@ def run_cold(names, steps, tmp_root):
         rec = {}
         # prime: a fresh process draws the scene once, so the warm-cache run below finds
         # every kernel it needs in the cache even if pyfixedgl's sources changed meanwhile
-        spawn(OURS, [dict(scene=n, frames=(0, 0.0, 0), tag=n)], kernels="auto")
+        spawn(OURS, [dict(scene=n, frames=(0, 0.0, 0), tag=n)])
         for label in ("warm_cache", "empty_cache"):
             steps.tick(f"cold start {n} ({label.replace('_', ' ')})")
             cache = tempfile.mkdtemp(prefix="numba-empty-", dir=tmp_root) \
                 if label == "empty_cache" else None
             png = str(Path(tmp_root) / f"{n}.{label}.png")
             res = spawn(OURS, [dict(scene=n, frames=(0, 0.0, 0), tag=n, png=png)],
-                        numba_cache=cache, kernels="auto")
+                        numba_cache=cache)
             if res.get("results"):
                 r = res["results"][0]
                 rec[label] = {"import_s": res.get("import_s"),
@@ -450,7 +441,7 @@ def _time_runner(numba_cache, tmp_root):
     t = time.time()
     cmd = [sys.executable, "-m", "pyfixedgl", "run", "--out", str(out), str(RUNNER_DEMO)]
     try:
-        proc = subprocess.run(cmd, env=_env(OURS, numba_cache, "auto"), cwd=ROOT, capture_output=True,
+        proc = subprocess.run(cmd, env=_env(OURS, numba_cache), cwd=ROOT, capture_output=True,
                               text=True, timeout=1800)
     except subprocess.TimeoutExpired:
         return {"error": "timed out"}

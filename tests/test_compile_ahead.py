@@ -20,8 +20,7 @@ gl.glColor3f(0, 0, 1); gl.glVertex2f(0, 1)
 gl.glEnd()
 px = ctx.pixels()
 keys = list(compile_ahead._jobs)
-# (the kernels the draw used: with an empty cache, the generic per-pixel kernel: tiers.py)
-kernels = [raster._shade_kernel(*k).upcoming() for k in keys] + [raster.setup_triangle_range]
+kernels = [raster._shade_kernel(*k) for k in keys] + [raster.setup_triangle_range]
 print(json.dumps({"keys": len(keys),
                   "hits": [sum(k.stats.cache_hits.values()) for k in kernels],
                   "misses": [sum(k.stats.cache_misses.values()) for k in kernels],

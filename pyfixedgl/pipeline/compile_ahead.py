@@ -30,17 +30,16 @@ class _NoCodegen:
         return None
 
 
-def on_disk(dispatcher, doubt=True):
+def on_disk(dispatcher):
     """Does Numba's disk cache hold a compiled overload of ``dispatcher`` (for a closure,
     of this closure's values)?  Reads Numba's cache index (numba/core/caching.py: the
-    third part of an index key hashes the bytecode and the closure's cell values).
-    ``doubt``: the answer when the index cannot be read."""
+    third part of an index key hashes the bytecode and the closure's cell values)."""
     try:
         cache = dispatcher._cache
         mine = cache._index_key(None, _NoCodegen)[2]
         return any(k[2] == mine for k in cache._cache_file._load_index())
     except Exception:                                           # noqa: BLE001
-        return doubt
+        return True
 
 
 def enabled():
@@ -55,7 +54,7 @@ def start(rs):
     if key in _jobs:
         return
     _jobs[key] = None
-    if all(on_disk(k) for k in (raster.setup_triangle_range, raster._shade_kernel(*key).upcoming())):
+    if all(on_disk(k) for k in (raster.setup_triangle_range, raster._shade_kernel(*key))):
         return
     try:
         child = subprocess.Popen(

@@ -97,22 +97,14 @@ def _derived_state(ctx, mats, color_varies):
 _ONE_SEGMENT = {}
 
 
-def _run_kernel(key, tiered, n_lo, n_hi, seg_start, records, inputs, params, outputs, prims=None, state=None):
+def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, inputs, params, outputs):
     """The vertex kernel on vertices n_lo .. n_hi - 1, in parts on all cores when the
     part is large (counted in vertices times 1 + lights: see PARALLEL_MIN_WORK).
-    ``tiered``: the key's tiers.TieredKernel; ``inputs``: the vertex arrays and materials;
-    ``records``: the segments' records; ``params``: clip planes, texgen planes, viewport.
-    ``prims`` and ``state`` (ctx, rs, color_varies; the first group of a draw): what
-    pipeline/compile_ahead.py needs."""
+    ``inputs``: the vertex arrays and materials; ``records``: the segments' records;
+    ``params``: clip planes, texgen planes, viewport."""
+    args = inputs + (seg_start,) + records + params + outputs
     n = n_hi - n_lo
     work = n * (1 + len(key[6])) if key[0] else n       # (key[6]: the enabled lights' kinds)
-    kern = tiered.pick(work)
-    if prims is not None and not kern.overloads and compile_ahead.enabled() \
-            and any(_kind(p[0]) == 2 for p in prims) and not compile_ahead.on_disk(kern):
-        # the vertex kernel is about to be compiled: the triangle kernels can be compiled
-        # meanwhile, in another process (pipeline/compile_ahead.py)
-        compile_ahead.start(_fragment_raster_state(*state))
-    args = (tiered.kf,) + inputs + (seg_start,) + records + params + outputs
     if work >= PARALLEL_MIN_WORK and threads.THREADS > 1:
         threads.run_ranges(lambda lo, hi: kern(*args, n_lo + lo, n_lo + hi), n)
     else:
@@ -135,7 +127,12 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
     else:
         setup, planes, scale, trans, mode, lm_amb, rs = _base_state(ctx, color_varies)
         groups = _segment_groups(ctx, setup, mode, mats, mat_index, segments)
-        key = groups[0][0]
+        key, kern = groups[0][:2]
+    if not kern.overloads and compile_ahead.enabled() and any(_kind(p[0]) == 2 for p in prims) \
+            and not compile_ahead.on_disk(kern):
+        # the vertex kernel is about to be compiled: the triangle kernels can be compiled
+        # meanwhile, in another process (pipeline/compile_ahead.py)
+        compile_ahead.start(_fragment_raster_state(ctx, rs, color_varies))
     if key[-1] == EXACT:
         pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
     clip_pos = np.empty((n, 4), np.float32)
@@ -155,9 +152,8 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
         tex_in = np.ascontiguousarray(tex_in, dtype)
         tex = tex_out = np.empty((n, 4), np.float32)
     inputs = (pos, nrm, col, tex_in, mat_index, mats, lm_amb)
-    for i, group in enumerate(groups):
-        _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out),
-                    *((prims, (ctx, rs, color_varies)) if i == 0 and prims else ()))
+    for group in groups:
+        _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out))
     psize = None
     if rs.point_attenuation is not None and any(_kind(p[0]) == 0 for p in prims):
         # per-vertex point sizes (GL 1.4 3.3), only for points with a distance attenuation

@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from .. import _vector_width
-from . import compile_ahead, fragment, texture, threads, tiers
+from . import compile_ahead, fragment, texture, threads
 from .arith import fma32
 
 FIXED_ORDER = 8
@@ -577,69 +577,19 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the scalar code's, so the pixels are the same."""
     key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic, offset,
            stipple)
-    k = _shade_kernels.get(key)
-    if k is None:
-        fields = shade_fields(key)
-        kf = np.array(list(fields.values()), np.int64)
-        k = _shade_kernels[key] = tiers.TieredKernel(key, kf, lambda: _make_shade(fields), _generic_shade, HOT_PIXELS)
-    return k
-
-
-# The key's fields as the kernels read them (one source for both tiers: tiers.py): the
-# specialised kernel has them as closure constants, the generic one reads them from
-# ``kf``, the int64 array of these values in this order.
-SHADE_FIELDS = ("separate_specular", "alpha_test", "depth_test", "blend", "fog", "stencil_test", "logic",
-                "offset", "stipple", "perspective", "textured_on", "mipmapped", "need_w")
-# a key runs the generic kernel until its primitives' bounding boxes add up to this many
-# pixels (about half a second of it)
-HOT_PIXELS = 20_000_000
-
-
-def shade_fields(key):
-    """{name: int} in SHADE_FIELDS order for a _shade_kernel key."""
-    flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic, offset, stipple = key
-    perspective = not flat            # colours divided by the interpolated w
-    f = dict(separate_specular=separate_specular, alpha_test=alpha_test, depth_test=depth_test, blend=bool(blend),
-             fog=fog, stencil_test=stencil_test, logic=logic, offset=offset, stipple=stipple,
-             perspective=perspective, textured_on=bool(textured), mipmapped=textured == 2,
-             need_w=perspective or fog != 0 or bool(textured))   # fog and texture coordinates are perspective
-    f = {k: int(v) for k, v in f.items()}
-    # the glBlendFunc factors compiled in (-1: read at run time)
-    f["sfactor"], f["dfactor"] = blend if blend else (1, 0)
-    return f
-
-
-_generic = []
-
-
-def _generic_shade():
-    if not _generic:
-        fields = shade_fields((False,) * 4 + ((-1, -1), 0, 2) + (True,) * 4)
-        _generic.append(tiers.AnyLayout(_make_shade(fields, generic=True)))
-    return _generic[0]
-
-
-def _make_shade(fields, generic=False):
-    """The kernel: with ``generic``, one that reads the key's fields from ``kf`` (and the
-    blend factors from its arguments)."""
-    GENERIC = generic
-    (SEPARATE_SPECULAR, ALPHA_TEST, DEPTH_TEST, BLEND, FOG, STENCIL_TEST, LOGIC, OFFSET, STIPPLE, PERSPECTIVE,
-     TEXTURED_ON, MIPMAPPED, NEED_W, SFACTOR, DFACTOR) = fields.values()
+    if key in _shade_kernels:
+        return _shade_kernels[key]
+    SFACTOR, DFACTOR = blend if blend else (1, 0)
+    blend = bool(blend)
+    PERSPECTIVE = not flat            # colours divided by the interpolated w
+    TEXTURED = bool(textured)
+    MIPMAPPED = textured == 2
+    NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
-    def shade(kf, color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
+    def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, blendp, cmask, fogp, texels, tp, tf, stencil, sten,
               lmask, pstip, nbands, band_first, band_end):
-        # the key's fields: constants (Numba prunes the branches they rule out) or, in the
-        # generic kernel, read from kf
-        if GENERIC:
-            separate_specular = kf[0] != 0; alpha_test = kf[1] != 0; depth_test = kf[2] != 0; blend = kf[3] != 0
-            fog = kf[4]; stencil_test = kf[5] != 0; logic = kf[6] != 0; offset = kf[7] != 0; stipple = kf[8] != 0
-            perspective = kf[9] != 0; textured_on = kf[10] != 0; mipmapped = kf[11] != 0; need_w = kf[12] != 0
-        else:
-            separate_specular = SEPARATE_SPECULAR; alpha_test = ALPHA_TEST; depth_test = DEPTH_TEST; blend = BLEND
-            fog = FOG; stencil_test = STENCIL_TEST; logic = LOGIC; offset = OFFSET; stipple = STIPPLE
-            perspective = PERSPECTIVE; textured_on = TEXTURED_ON; mipmapped = MIPMAPPED; need_w = NEED_W
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -682,11 +632,9 @@ def _make_shade(fields, generic=False):
                 t0, tx, ty = coef[k, 0, A_COL + 5], coef[k, 1, A_COL + 5], coef[k, 2, A_COL + 5]
                 u0, ux, uy = coef[k, 0, A_COL + 6], coef[k, 1, A_COL + 6], coef[k, 2, A_COL + 6]
                 f0, fx, fy = coef[k, 0, A_FOG], coef[k, 1, A_FOG], coef[k, 2, A_FOG]
-                zoff = _F0      # (defaults for the generic kernel's typing; dead code in
-                ts0 = tsx = tsy = tt0 = ttx = tty = tq0 = tqx = tqy = _F0   # the specialised)
                 if offset:
                     zoff = coef[k, 0, A_ZOFF]
-                if textured_on:
+                if TEXTURED:
                     ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
                     tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
                     tq0, tqx, tqy = coef[k, 0, A_TEX + 2], coef[k, 1, A_TEX + 2], coef[k, 2, A_TEX + 2]
@@ -742,7 +690,6 @@ def _make_shade(fields, generic=False):
                     py = np.float32(Y)
                     if xhi < xlo:
                         continue
-                    srow = pstip[0]
                     if stipple:
                         srow = pstip[Y & 31]
                     # The span as slices indexed from 0 (no negative-index wrap-around in the
@@ -762,7 +709,6 @@ def _make_shade(fields, generic=False):
                         x1 = width
                     cspan = color[Y, x0:x1]
                     dspan = depth[Y, x0:x1]
-                    sspan = stencil[0, :0]
                     if stencil_test:
                         sspan = stencil[Y, x0:x1]
                     for i in range(cspan.shape[0]):
@@ -771,25 +717,23 @@ def _make_shade(fields, generic=False):
                         # attribs_update_simple: a = fma(dady, y, fma(dadx, x, a0)); flat
                         # colours have zero gradients, so they are a0 (up to the sign of a
                         # zero, which the conversion to unorm8 does not see)
-                        oow = _F1
-                        zf = d = np.uint32(0)
-                        if need_w:      # LP_INTERP_PERSPECTIVE: a * (1 / w)
+                        if NEED_W:      # LP_INTERP_PERSPECTIVE: a * (1 / w)
                             oow = np.float32(_F1 / fma32(wy, py, fma32(wx, px, w0)))
-                        if perspective:
+                        if PERSPECTIVE:
                             r = np.float32(fma32(ry, py, fma32(rx, px, r0)) * oow)
                             g = np.float32(fma32(gy, py, fma32(gx, px, g0)) * oow)
                             b = np.float32(fma32(by, py, fma32(bx, px, b0)) * oow)
                             a = np.float32(fma32(ay, py, fma32(ax, px, a0)) * oow)
                         else:
                             r, g, b, a = r0, g0, b0, a0
-                        if textured_on:
+                        if TEXTURED:
                             # TXP: the interpolated s, t divided by the interpolated q
                             # (nir_lower_tex lower_txp: a multiply by 1/q)
                             ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
                             tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
                             tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
                             rq = np.float32(_F1 / tq)
-                            if mipmapped:
+                            if MIPMAPPED:
                                 # rho of the pixel's quad (and of the other quad of its 4x2
                                 # pixels where that matters: TP_PAIR)
                                 qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
@@ -806,7 +750,7 @@ def _make_shade(fields, generic=False):
                                 r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
                                                             np.float32(tt * rq), r, g, b, a)
                         if separate_specular:   # ff_fragment_shader: spec_result.xyz = cf + COL1
-                            if perspective:
+                            if PERSPECTIVE:
                                 r = np.float32(r + np.float32(fma32(sy, py, fma32(sx, px, s0)) * oow))
                                 g = np.float32(g + np.float32(fma32(ty, py, fma32(tx, px, t0)) * oow))
                                 b = np.float32(b + np.float32(fma32(uy, py, fma32(ux, px, u0)) * oow))
@@ -851,6 +795,7 @@ def _make_shade(fields, generic=False):
                         out = (out & cmask) | (dst & keep)
                         cspan[i] = out if ok else dst
 
+    _shade_kernels[key] = shade
     return shade
 
 
@@ -887,9 +832,7 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
     fog = int(rs.fog or 0)
     parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
     tex = rs.texture
-    tiered = _shade_kernel(*shade_key(rs, flat, triangles))
-    kernel = tiered.ready if tiered.ready is not None and tiers.POLICY != "generic" else \
-        tiered.pick(box_pixels(box, n, tiered.hot))
+    kernel = _shade_kernel(*shade_key(rs, flat, triangles))
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
@@ -901,7 +844,7 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
             logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE)
 
     def shade():      # (into each draw buffer: Framebuffer.each_draw_buffer)
-        a = (tiered.kf, fb.color32) + args[1:]
+        a = (fb.color32,) + args[1:]
         if parallel:
             nbands = threads.THREADS
             threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1), nbands)

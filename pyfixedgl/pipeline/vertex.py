@@ -37,7 +37,6 @@ branches that the key rules out.
 import numpy as np
 from numba import njit
 
-from . import tiers
 from .arith import F, ONE, ZERO, dp3, rsq, lp_pow, fma
 from ..matrix import FLAGS_3D, FLAGS_GEOMETRY, FLAGS_LENGTH_PRESERVING, analyse, identity16, invert, matmul4, matmul34
 
@@ -317,107 +316,46 @@ def texgen_coord(g, j, tin, x, y, z, w, vx, vy, vz, vw, planes, rx, ry, rz, sphe
     return tin
 
 
-# The key's fields as the kernels read them (one source for both tiers: tiers.py): the
-# specialised kernel has them as closure constants, folded in; the generic one reads
-# them from ``kf``, the int64 array of these values in this order (derived flags
-# included, so both evaluate no key logic per vertex).
-KF_FIELDS = ("lighting", "need_eye", "normal_mode", "two_side", "separate_specular", "local_viewer",
-             "color_material", "cm_faces", "user_planes", "fog", "texgen_on", "g_s", "g_t", "g_r", "g_q",
-             "gen_eye", "gen_reflect", "gen_sphere", "normals", "lit_v", "need_v", "nfaces", "nl")
-KF_KINDS = len(KF_FIELDS)          # kf[KF_KINDS + i]: the kind of the i-th enabled light
-MAX_LIGHTS = 8
-# a vertex key's work is its vertices times (1 + its enabled lights) (pipeline/draw.py); a
-# key runs the generic kernel until it has done this much (about 0.5 s of it)
-HOT_WORK = 4_000_000
+def transform_kernel(key):
+    """The vertex kernel for ``key`` (a tuple of the fields above), compiled once and cached on disk."""
+    k = _kernels.get(key)
+    if k is None:
+        k = _kernels[key] = _make_kernel(*key)
+    return k
 
 
-def key_fields(key):
-    """The kernel's values for ``key`` (without the mode): {name: int} in KF_FIELDS order,
-    and the lights' kinds."""
-    (lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer, light_kinds, color_material,
-     cm_faces, user_planes, fog, texgen) = key
+def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
+                 light_kinds, color_material, cm_faces, user_planes, fog=0, texgen=0, mode=MESA):
+    MODE = mode
+    NL = len(light_kinds)
+    KINDS = light_kinds if NL else (0,)
     # texture coordinate generation (build_texture_transform): the mode of s, t, r, q
-    g = texgen if texgen else (TXG_NONE,) * 4
-    gen_reflect = TXG_SPHERE_MAP in g[:2] or TXG_REFLECTION_MAP in g[:3]
+    TEXGEN = bool(texgen)
+    G_S, G_T, G_R, G_Q = texgen if texgen else (TXG_NONE,) * 4
+    GEN_EYE = TXG_EYE_LINEAR in (G_S, G_T, G_R, G_Q)
+    GEN_REFLECT = TXG_SPHERE_MAP in (G_S, G_T) or TXG_REFLECTION_MAP in (G_S, G_T, G_R)
+    GEN_SPHERE = TXG_SPHERE_MAP in (G_S, G_T)
+    # the transformed normal (get_transformed_normal): for lighting and the texgen modes
+    # that read it
+    NORMALS = lighting or GEN_REFLECT or TXG_NORMAL_MAP in (G_S, G_T, G_R)
     # get_eye_position (MUL/MAD chain): for lighting, the radial fog distance and texgen;
     # the plane fog distances reuse its z when lighting made it (texgen comes after fog),
     # else get_eye_position_z's DP4 (w, z, y, x order)
-    lit_v = bool(lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds)))
-    f = dict(lighting=lighting, need_eye=need_eye, normal_mode=normal_mode, two_side=two_side,
-             separate_specular=separate_specular, local_viewer=local_viewer, color_material=color_material,
-             cm_faces=cm_faces, user_planes=user_planes, fog=fog, texgen_on=bool(texgen),
-             g_s=g[0], g_t=g[1], g_r=g[2], g_q=g[3], gen_eye=TXG_EYE_LINEAR in g, gen_reflect=gen_reflect,
-             gen_sphere=TXG_SPHERE_MAP in g[:2],
-             # the transformed normal (get_transformed_normal): for lighting and the texgen
-             # modes that read it
-             normals=bool(lighting or gen_reflect or TXG_NORMAL_MAP in g[:3]),
-             lit_v=lit_v, need_v=lit_v or fog == 3 or TXG_EYE_LINEAR in g or gen_reflect,
-             nfaces=2 if two_side else 1, nl=len(light_kinds))
-    return {k: int(v) for k, v in f.items()}, tuple(light_kinds)
-
-
-def transform_kernel(key):
-    """The vertex kernel for ``key`` (a tuple of the fields above, the arithmetic mode
-    last): a tiers.TieredKernel, memoised."""
-    k = _kernels.get(key)
-    if k is None:
-        fields, kinds = key_fields(key[:-1])
-        kf = np.zeros(KF_KINDS + MAX_LIGHTS, np.int64)
-        kf[:KF_KINDS] = list(fields.values())
-        kf[KF_KINDS:KF_KINDS + len(kinds)] = kinds
-        mode = key[-1]
-        k = _kernels[key] = tiers.TieredKernel(key, kf, lambda: _make_kernel(fields, kinds, mode),
-                                               lambda: _generic_kernel(mode), HOT_WORK)
-    return k
-
-
-_generic = {}
-
-
-def _generic_kernel(mode):
-    k = _generic.get(mode)
-    if k is None:
-        fields, kinds = key_fields((True,) * 6 + ((),) + (0,) * 5)
-        k = _generic[mode] = tiers.AnyLayout(_make_kernel(fields, kinds, mode, generic=True))
-    return k
-
-
-def _make_kernel(fields, light_kinds, mode, generic=False):
-    """The kernel: with ``generic``, one that reads the key's fields from ``kf``."""
-    MODE = mode
-    GENERIC = generic
-    (LIGHTING, NEED_EYE, NORMAL_MODE, TWO_SIDE, SEPARATE_SPECULAR, LOCAL_VIEWER, COLOR_MATERIAL, CM_FACES,
-     USER_PLANES, FOG, TEXGEN_ON, G_S, G_T, G_R, G_Q, GEN_EYE, GEN_REFLECT, GEN_SPHERE, NORMALS, LIT_V,
-     NEED_V, NFACES, NL) = fields.values()
-    KINDS = light_kinds if light_kinds else (0,)      # (a tuple Numba can type)
+    LIT_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
+    NEED_V = LIT_V or fog == 3 or GEN_EYE or GEN_REFLECT
+    NFACES = 2 if two_side else 1
 
     # Vertices are independent: a large batch is shaded in parts on all cores, each part
     # (vertices lo .. hi - 1) by this kernel on its own thread (nogil: pipeline/threads.py),
     # with the same results.  The vertices come in *segments* (seg_start: k + 1 bounds),
-    # each with its own modelview-dependent records (seg_lights, seg_mvp, seg_mv,
-    # seg_invt, seg_nscale; one segment for an ordinary draw): the draws of many small
-    # objects, each under its own matrix and material, are shaded in one call
-    # (pipeline/draw.py), every vertex with the numbers its own draw would have used.
+    # each with its own modelview-dependent records (seg_lights, seg_mvp, seg_mv, seg_invt,
+    # seg_nscale; one segment for an ordinary draw): the draws of many small objects, each
+    # under its own matrix and material, are shaded in one call (pipeline/draw.py), every
+    # vertex with the numbers its own draw would have used.
     @njit(cache=True, error_model="numpy", nogil=True)
-    def kernel(kf, pos, nrm, col, tex, mat_index, mats, lm_ambient, seg_start, seg_lights, seg_mvp, seg_mv,
+    def kernel(pos, nrm, col, tex, mat_index, mats, lm_ambient, seg_start, seg_lights, seg_mvp, seg_mv,
                seg_invt, seg_nscale, planes, gen_planes, vp_scale, vp_trans, clip, win, clipmask, out_front,
                out_back, out_tex, lo, hi):
-        # the key's fields: constants (Numba prunes the branches they rule out, LLVM
-        # unrolls the lights) or, in the generic kernel, read from kf
-        if GENERIC:
-            lighting = kf[0] != 0; need_eye = kf[1] != 0; normal_mode = kf[2]; two_side = kf[3] != 0
-            separate_specular = kf[4] != 0; local_viewer = kf[5] != 0; color_material = kf[6]
-            cm_faces = kf[7]; user_planes = kf[8]; fog = kf[9]; texgen_on = kf[10] != 0
-            g_s = kf[11]; g_t = kf[12]; g_r = kf[13]; g_q = kf[14]; gen_eye = kf[15] != 0
-            gen_reflect = kf[16] != 0; gen_sphere = kf[17] != 0; normals = kf[18] != 0; lit_v = kf[19] != 0
-            need_v = kf[20] != 0; nfaces = kf[21]; nl = kf[22]; kinds = kf[KF_KINDS:]
-        else:
-            lighting = LIGHTING; need_eye = NEED_EYE; normal_mode = NORMAL_MODE; two_side = TWO_SIDE
-            separate_specular = SEPARATE_SPECULAR; local_viewer = LOCAL_VIEWER; color_material = COLOR_MATERIAL
-            cm_faces = CM_FACES; user_planes = USER_PLANES; fog = FOG; texgen_on = TEXGEN_ON
-            g_s = G_S; g_t = G_T; g_r = G_R; g_q = G_Q; gen_eye = GEN_EYE
-            gen_reflect = GEN_REFLECT; gen_sphere = GEN_SPHERE; normals = NORMALS; lit_v = LIT_V
-            need_v = NEED_V; nfaces = NFACES; nl = NL; kinds = KINDS
         for s in range(seg_start.shape[0] - 1):
             i0 = max(seg_start[s], lo)
             i1 = min(seg_start[s + 1], hi)
@@ -453,7 +391,7 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
 
                 # eye-space vertex position, needed for positional lights, the local viewer, radial fog
                 vx = ZERO; vy = ZERO; vz = ZERO
-                if need_v:
+                if NEED_V:
                     vx = ((x * mv[0] + y * mv[4]) + z * mv[8]) + w * mv[12]
                     vy = ((x * mv[1] + y * mv[5]) + z * mv[9]) + w * mv[13]
                     vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
@@ -462,12 +400,12 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
                 if fog == 3:
                     fogc = np.sqrt(abs(dp3(vx, vy, vz, vx, vy, vz)))   # NIR: rcp(rsq(a)) -> sqrt(a)
                 elif fog:
-                    ez = vz if lit_v else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
+                    ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
                     fogc = abs(ez) if fog == 1 else ez
 
                 # normal (ffvertex_prog.c get_transformed_normal)
                 nx = ZERO; ny = ZERO; nz = ZERO
-                if normals:
+                if NORMALS:
                     nx = nrm[i, 0]; ny = nrm[i, 1]; nz = nrm[i, 2]
                     if need_eye:
                         tx = dp3(nx, ny, nz, invt[0], invt[1], invt[2])
@@ -480,13 +418,13 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
                     elif normal_mode == 2:
                         nx = nx * normal_scale; ny = ny * normal_scale; nz = nz * normal_scale
 
-                if texgen_on:
+                if TEXGEN:
                     # build_texture_transform, after lighting and fog (it reads nothing they write)
                     vw = ZERO
-                    if gen_eye:
+                    if GEN_EYE:
                         vw = ((x * mv[3] + y * mv[7]) + z * mv[11]) + w * mv[15]
                     rx = ZERO; ry = ZERO; rz = ZERO; sphere_m = ZERO
-                    if gen_reflect:
+                    if GEN_REFLECT:
                         # build_reflect_texgen / build_sphere_texgen: u = normalize(eye) (DP3,
                         # RSQ, MUL), t = 2 n.u as ADD(t, t), r = MAD(-t, n, u)
                         r = rsq(dp3(vx, vy, vz, vx, vy, vz))
@@ -494,20 +432,20 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
                         t = dp3(nx, ny, nz, ux, uy, uz)
                         t = t + t
                         rx = -t * nx + ux; ry = -t * ny + uy; rz = -t * nz + uz
-                        if gen_sphere:
+                        if GEN_SPHERE:
                             # 1/m = RSQ(rx^2 + ry^2 + (rz+1)^2) * 0.5 (the DP3 sums z, y, x);
                             # NIR moves the constant 1 of rz + 1 inside the MAD's add when
                             # nothing else reads rz: ((-t*nz) + 1) + uz (measured on llvmpipe:
                             # the unmoved sum is 1-6 ulp off in 1/m for 17 % of vertices)
-                            hz = rz + ONE if g_r == TXG_REFLECTION_MAP else (-t * nz + ONE) + uz
+                            hz = rz + ONE if G_R == TXG_REFLECTION_MAP else (-t * nz + ONE) + uz
                             sphere_m = rsq(dp3(rx, ry, hz, rx, ry, hz)) * HALF
-                    out_tex[i, 0] = texgen_coord(g_s, 0, tex[i, 0], x, y, z, w, vx, vy, vz, vw, gen_planes,
+                    out_tex[i, 0] = texgen_coord(G_S, 0, tex[i, 0], x, y, z, w, vx, vy, vz, vw, gen_planes,
                                                  rx, ry, rz, sphere_m, nx, ny, nz)
-                    out_tex[i, 1] = texgen_coord(g_t, 1, tex[i, 1], x, y, z, w, vx, vy, vz, vw, gen_planes,
+                    out_tex[i, 1] = texgen_coord(G_T, 1, tex[i, 1], x, y, z, w, vx, vy, vz, vw, gen_planes,
                                                  rx, ry, rz, sphere_m, nx, ny, nz)
-                    out_tex[i, 2] = texgen_coord(g_r, 2, tex[i, 2], x, y, z, w, vx, vy, vz, vw, gen_planes,
+                    out_tex[i, 2] = texgen_coord(G_R, 2, tex[i, 2], x, y, z, w, vx, vy, vz, vw, gen_planes,
                                                  rx, ry, rz, sphere_m, nx, ny, nz)
-                    out_tex[i, 3] = texgen_coord(g_q, 3, tex[i, 3], x, y, z, w, vx, vy, vz, vw, gen_planes,
+                    out_tex[i, 3] = texgen_coord(G_Q, 3, tex[i, 3], x, y, z, w, vx, vy, vz, vw, gen_planes,
                                                  rx, ry, rz, sphere_m, nx, ny, nz)
 
                 if not lighting:
@@ -525,7 +463,7 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
                     mi = mat_index[i]
                     colr = col[i]
                     # scene colour: lm_ambient*mat_ambient + mat_emission, alpha = diffuse alpha
-                    for face in range(nfaces):
+                    for face in range(NFACES):
                         out = out_front if face == 0 else out_back
                         for c in range(3):
                             out[i, c] = lm_ambient[c] * mat_attr(color_material, cm_faces, mats, mi, face, M_AMB, colr, c) + \
@@ -533,8 +471,8 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
                         out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
                         out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
 
-                    for li in range(nl):
-                        kind = kinds[li]
+                    for li in range(NL):
+                        kind = KINDS[li]
                         if kind & POSITIONAL:
                             vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
                             d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
@@ -582,7 +520,7 @@ def _make_kernel(fields, light_kinds, mode, generic=False):
                             light_side(MODE, color_material, cm_faces, separate_specular, F(-1.0), nx, ny, nz, vpx, vpy, vpz, hx, hy, hz, att, has_att, kind, lights,
                                        li, mats, mi, 1, colr, 0, out_back[i])
                     # draw_llvm.c do_clamp_vertex_color: every colour output clamped to [0, 1]
-                    for face in range(nfaces):
+                    for face in range(NFACES):
                         out = out_front if face == 0 else out_back
                         for c in range(7):
                             v = out[i, c]
