@@ -222,6 +222,9 @@ class Context:
         self.unpack_store = UnpackState()    # GL_UNPACK_* but the alignment (api/pixels.py)
         self.pack_store = UnpackState()      # GL_PACK_* but the alignment (glGetPolygonStipple)
         self.pixel_zoom = (1.0, 1.0)         # glPixelZoom
+        from .pipeline.pixel_transfer import PixelTransferState, initial_maps
+        self.pixel_transfer = PixelTransferState()   # glPixelTransfer (api/pixel_transfer.py)
+        self.pixel_maps = initial_maps()             # glPixelMap: map -> float32 table
         # selection and feedback (spec 5.2, 5.3; pipeline/select.py): draws, raster
         # positions and pixel rectangles are recorded instead of drawn unless GL_RENDER
         from .pipeline.select import Feedback, Selection

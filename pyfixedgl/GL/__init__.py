@@ -38,6 +38,8 @@ from ..api.buffers import *  # noqa: F401,F403
 from ..api import buffers as _buf
 from ..api.color_buffers import *  # noqa: F401,F403
 from ..api import color_buffers as _cb
+from ..api.pixel_transfer import *  # noqa: F401,F403
+from ..api import pixel_transfer as _ptr
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -73,7 +75,7 @@ __all__ = sorted(set(
        "GLushort", "GLbyte", "GLubyte", "GLboolean", "GLenum", "GLbitfield", "GLsizei", "GLclampf",
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
-__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb)
+__all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb) + _public(_ptr)
                       + [n for n in _public(_buf) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
@@ -91,6 +93,7 @@ _NOT_COMPILED = {
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
 _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf",
                       "glPolygonStipple"))   # record themselves (api/pixels.py)
+_NOT_COMPILED.update(("glPixelMapfv", "glPixelMapuiv", "glPixelMapusv"))   # record themselves (api/pixel_transfer.py)
 _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
