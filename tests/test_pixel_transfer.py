@@ -84,3 +84,102 @@ def test_state_errors_and_queries_match_mesa(both, name):
 def test_cases_make_errors(both):
     seen = {e for rec in both[0] for e in _errors(rec)}
     assert {GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION} <= seen
+
+
+# --------------------------------------------------------------------------- pixels
+N = 16
+RAMP = {"np": [[[(x * 16 + y) % 256, (255 - x * 16 - y) % 256, (x * 37 + y * 11) % 256, (y * 16 + x) % 256]
+                for x in range(N)] for y in range(N)], "dtype": "uint8"}
+RAMP_F = {"np": [[[(x - 3) / 9.0, y / 15.0, (x * y) / 120.0 - 0.5, 1.0 - x / 20.0] for x in range(N)] for y in range(N)],
+          "dtype": "float32"}
+LUM = {"np": [[(x * 16 + y * 5) % 256 for x in range(N)] for y in range(N)], "dtype": "uint8"}
+RESET = _pt(*[(p, 1.0) for p in PNAMES if p.endswith("_SCALE")], *[(p, 0.0) for p in PNAMES if not p.endswith("_SCALE")])
+SCALE_BIAS = _pt(("GL_RED_SCALE", 0.7), ("GL_RED_BIAS", 0.1), ("GL_GREEN_SCALE", 2.0), ("GL_GREEN_BIAS", -0.3),
+                 ("GL_BLUE_SCALE", 0.5), ("GL_ALPHA_SCALE", -1.0), ("GL_ALPHA_BIAS", 1.0))
+
+
+def _map(m, n, seed):
+    return ["glPixelMapfv", "GL_PIXEL_MAP_" + m, n, [((k * 97 + seed * 31) % 256) / 255.0 + 0.001 * (k % 3) for k in range(n)]]
+
+
+MAPS_3_5_1_16 = [_map("R_TO_R", 3, 1), _map("G_TO_G", 5, 2), _map("B_TO_B", 1, 3), _map("A_TO_A", 16, 4)]
+MAPS_256_2_7_255 = [_map("R_TO_R", 256, 5), _map("G_TO_G", 2, 6), _map("B_TO_B", 7, 7), _map("A_TO_A", 255, 8)]
+DRAW = [["glWindowPos2i", 0, 0], ["glDrawPixels", N, N, "GL_RGBA", "GL_UNSIGNED_BYTE", RAMP]]
+
+
+def _draw(fmt, typ, img, x=0, y=0):
+    return [["glWindowPos2i", x, y], ["glDrawPixels", N, N, fmt, typ, img]]
+
+
+PIXEL_CASES = [
+    # glDrawPixels: the transfer applies when drawn; read back with it off
+    ("draw_scale_bias", SCALE_BIAS + DRAW + RESET),
+    ("draw_float_scale_bias", SCALE_BIAS + _draw("GL_RGBA", "GL_FLOAT", RAMP_F) + RESET),
+    ("draw_luminance_red_alpha", _pt(("GL_RED_SCALE", 1.5), ("GL_GREEN_BIAS", 0.25), ("GL_ALPHA_SCALE", 0.5))
+     + _draw("GL_LUMINANCE", "GL_UNSIGNED_BYTE", LUM) + _draw("GL_RED", "GL_UNSIGNED_BYTE", LUM, 4, 4)
+     + [["glEnable", "GL_BLEND"], ["glBlendFunc", "GL_ONE", "GL_ONE"]]
+     + _draw("GL_ALPHA", "GL_UNSIGNED_BYTE", LUM, 8, 8) + RESET),
+    ("draw_maps_3_5_1_16", MAPS_3_5_1_16 + _pt(("GL_MAP_COLOR", 1)) + DRAW + RESET),
+    ("draw_maps_256_2_7_255", MAPS_256_2_7_255 + _pt(("GL_MAP_COLOR", 1), ("GL_RED_SCALE", 1.2), ("GL_BLUE_BIAS", -0.1))
+     + DRAW + RESET),
+    ("draw_map_color_default_maps", _pt(("GL_MAP_COLOR", 1)) + DRAW + RESET),
+    # glReadPixels: the transfer applies on the way out
+    ("read_scale_bias", DRAW + SCALE_BIAS),
+    ("read_maps", DRAW + MAPS_3_5_1_16 + _pt(("GL_MAP_COLOR", 1), ("GL_GREEN_SCALE", 0.8))),
+    ("read_maps_256", DRAW + MAPS_256_2_7_255 + _pt(("GL_MAP_COLOR", 1))),
+    # glCopyPixels, partly from outside the window
+    ("copy_scale_bias", DRAW + SCALE_BIAS + [["glWindowPos2i", 3, 2], ["glCopyPixels", -4, 5, 12, 14, "GL_COLOR"]] + RESET),
+    ("copy_maps", DRAW + MAPS_3_5_1_16 + _pt(("GL_MAP_COLOR", 1)) + [["glWindowPos2i", 5, 1], ["glCopyPixels", 0, 0, 10, 10, "GL_COLOR"]] + RESET),
+]
+_TEX = [["glBindTexture", "GL_TEXTURE_2D", 1], ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"],
+        ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"]]
+_GET_TEX = RESET + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]]
+_STENCIL = {"np": [[(x * 16 + y * 7) % 256 for x in range(N)] for y in range(N)], "dtype": "uint8"}
+_READ_STENCIL = [["=glReadPixels", 0, 0, N, N, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE"]]
+VALUE_CASES = [
+    ("teximage_scale_bias", SCALE_BIAS + _TEX + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_RGBA",
+                                                  "GL_UNSIGNED_BYTE", RAMP]] + _GET_TEX),
+    ("teximage_maps_subimage", MAPS_3_5_1_16 + _pt(("GL_MAP_COLOR", 1)) + _TEX
+     + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", RAMP]]
+     + MAPS_256_2_7_255 + [["glTexSubImage2D", "GL_TEXTURE_2D", 0, 2, 3, 8, 8, "GL_RGBA", "GL_FLOAT",
+                            {"np": [[[x / 8, y / 8, 0.5, 1.0] for x in range(8)] for y in range(8)], "dtype": "float32"}]]
+     + _GET_TEX),
+    ("teximage_color_index", _pt(("GL_INDEX_SHIFT", 1), ("GL_INDEX_OFFSET", -3), ("GL_RED_SCALE", 0.5))
+     + [_map("I_TO_R", 4, 9), _map("I_TO_G", 8, 10), _map("I_TO_B", 1, 11), _map("I_TO_A", 256, 12)] + _TEX
+     + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL]] + _GET_TEX),
+    # stencil: shift (positive, negative), offset and GL_MAP_STENCIL on glDrawPixels and glReadPixels
+    ("stencil_draw_shift_offset", [["glClear", "GL_STENCIL_BUFFER_BIT"]] + _pt(("GL_INDEX_SHIFT", 2), ("GL_INDEX_OFFSET", 5))
+     + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET + _READ_STENCIL
+     + _pt(("GL_INDEX_SHIFT", -3), ("GL_INDEX_OFFSET", -1)) + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL)
+     + RESET + _READ_STENCIL),
+    ("stencil_map", [["glPixelMapfv", "GL_PIXEL_MAP_S_TO_S", 8, [3, 200, 7, 1, 0, 255, 300, 42.4]]] + _pt(("GL_MAP_STENCIL", 1))
+     + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET + _READ_STENCIL
+     + _pt(("GL_MAP_STENCIL", 1), ("GL_INDEX_SHIFT", -1), ("GL_INDEX_OFFSET", 2)) + _READ_STENCIL
+     + [["=glReadPixels", 0, 0, 4, 4, "GL_STENCIL_INDEX", "GL_FLOAT"]]),
+    # depth: the depth test writes z, read back with scale and bias (GL_FLOAT and GL_UNSIGNED_INT)
+    ("depth_read_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"], ["glBegin", "GL_TRIANGLES"], ["glVertex3f", -1, -1, -0.8],
+                               ["glVertex3f", 1, -1, 0.3], ["glVertex3f", -1, 1, 0.9], ["glEnd"]]
+     + _pt(("GL_DEPTH_SCALE", 1.7), ("GL_DEPTH_BIAS", -0.2))
+     + [["=glReadPixels", 0, 0, 6, 6, "GL_DEPTH_COMPONENT", "GL_FLOAT"],
+        ["=glReadPixels", 0, 0, 6, 6, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"]]),
+]
+
+
+def _pixel_program(ops):
+    return {"size": [N, N], "ops": [["glClearColor", 0.2, 0.4, 0.6, 0.8], ["glClear", "GL_COLOR_BUFFER_BIT"]]
+            + ops + [["?err"], ["?pixels"], ["=glReadPixels", 0, 0, N, N, "GL_RGBA", "GL_FLOAT"], ["?err"]]}
+
+
+@pytest.fixture(scope="module")
+def pixels():
+    from test_gl_errors import run_on_mesa, run_on_ours
+    programs = [_pixel_program(ops) for _, ops in PIXEL_CASES + VALUE_CASES]
+    return run_on_mesa(programs), run_on_ours(programs)
+
+
+@pytest.mark.parametrize("name", [c[0] for c in PIXEL_CASES + VALUE_CASES])
+def test_pixels_match_mesa(pixels, name):
+    """The framebuffer (read with the case's transfer state: read_* cases test glReadPixels
+    that way), texture images, stencil and depth values: byte for byte Mesa's."""
+    k = [c[0] for c in PIXEL_CASES + VALUE_CASES].index(name)
+    assert_same_results(pixels[0][k], pixels[1][k], name)

@@ -36,8 +36,10 @@ How Mesa 22.3 (st/mesa + llvmpipe) does it, checked against libosmesa6 22.3.6:
   glBitmaps merge and are drawn later with the state of the last glBitmap call.
   Display lists store glBitmap/glDrawPixels with the image unpacked at compile time.
 
-Not modelled: fog, texturing and separate specular on pixel rectangles, pixel transfer
-(glPixelTransfer, maps), GL_UNPACK_SWAP_BYTES for glBitmap (no effect on bytes anyway).
+The pixel transfer operations (glPixelTransfer, glPixelMap) of colours are applied on
+st/mesa's GPU path (pipeline/pixel_transfer.py apply_rgba_gpu) by glDrawPixels and
+glCopyPixels.  Not modelled: fog, texturing and separate specular on pixel rectangles,
+GL_UNPACK_SWAP_BYTES for glBitmap (no effect on bytes anyway).
 In feedback mode glBitmap, glDrawPixels and glCopyPixels write their token and the raster
 position, in selection mode nothing, and a valid glRasterPos/glWindowPos is a hit
 (pipeline/select.py).
@@ -51,6 +53,7 @@ import numpy as np
 from .. import constants as C
 from .._coerce import as_array
 from ..matrix import cosf, sqrtf
+from ..pipeline import pixel_transfer as _PT
 from ..pipeline import pixels as _px
 from ..pipeline import select as _select
 from . import attrib as _attrib
@@ -443,14 +446,18 @@ def unpack_values(c, width, height, comps, type, data):
     return rows.view(dt.newbyteorder(">") if (u.swap_bytes and elem > 1) else dt).reshape(height, width, comps)
 
 
-def unpack_image(c, width, height, format, type, data):
+def unpack_image(c, width, height, format, type, data, raw=False):
     """(height, width, 4) float32 RGBA in [0, 1], bottom row first: the texel values the
     drawpixels texture holds (unorm bytes as b/255, floats as given, then clamped by
-    the fragment colour clamp)."""
+    the fragment colour clamp).  ``raw``: for the pixel transfer operations, which
+    take the colours unclamped and bytes as pipeline/pixel_transfer.ubyte_to_float
+    reads them."""
     dt = np.dtype(_TYPES[type])
     vals = unpack_values(c, width, height, _FORMATS[format], type, data)
     if type == C.GL_FLOAT:
         v = vals.astype(f32)
+    elif raw and type == C.GL_UNSIGNED_BYTE:
+        v = _PT.ubyte_to_float(vals)
     elif type == C.GL_UNSIGNED_BYTE:
         v = (vals.astype(f32) / f32(255.0)).astype(f32)
     else:
@@ -472,6 +479,8 @@ def unpack_image(c, width, height, format, type, data):
         out[..., 3] = v[..., 0]
     else:
         out[..., {C.GL_RED: 0, C.GL_GREEN: 1, C.GL_BLUE: 2}[format]] = v[..., 0]
+    if raw:
+        return out
     with np.errstate(invalid="ignore"):
         return np.clip(out, f32(0), f32(1)).astype(f32)
 
@@ -614,15 +623,28 @@ def glDrawPixels(width, height, format, type, pixels):
     if not (width and height):
         img = None
     elif stencil:      # the indices (floats truncated) to 8 bits: _mesa_unpack_stencil_span, a ubyte texture
+        # (measured on llvmpipe: GL_INDEX_SHIFT/OFFSET and GL_MAP_STENCIL change nothing here,
+        # though GL 1.5 3.6.5 applies them; glReadPixels does apply them)
         img = (unpack_values(c, int(width), int(height), 1, type, pixels)[..., 0].astype(np.int64)
                & 0xFF).astype(np.uint8)
     else:
-        img = unpack_image(c, int(width), int(height), format, type, pixels)
+        # with transfer operations on, the raw colours (applied when drawn, as st's
+        # drawpixels shader applies them)
+        raw = c.pixel_transfer.color_active
+        img = unpack_image(c, int(width), int(height), format, type, pixels, raw=raw)
+        if raw:
+            img = _RawColors(img)
     if _list_compiling(c) and not _record(c, _draw_pixels, (int(width), int(height), img)):
         return
     if not outside_begin_end(c, glDrawPixels, args, changes_state=False):
         return
     _draw_pixels(int(width), int(height), img)
+
+
+class _RawColors:
+    """A glDrawPixels image unpacked for the pixel transfer operations."""
+    def __init__(self, rgba):
+        self.rgba = rgba
 
 
 def _lround(v):
@@ -642,6 +664,9 @@ def _draw_pixels(width, height, img):
     x, y = _lround(rp.position[0]), _lround(rp.position[1])
     flush_bitmap_cache(c)
     zx, zy = c.pixel_zoom
+    if isinstance(img, _RawColors):
+        # GL 1.5 3.6.5 on the GPU path (st_cb_drawpixels.c's shader; pipeline/pixel_transfer.py)
+        img = _PT.apply_rgba_gpu(img.rgba, c.pixel_transfer, c.pixel_maps)
     if img.dtype == np.uint8:     # stencil indices
         _px.draw_stencil_rect(c.fb, validate(c), x, y, width, height, zx, zy, img, c.stencil_writemask)
         return
@@ -753,8 +778,13 @@ def glCopyPixels(x, y, width, height, type):
         _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], mask=np.ones_like(inside),
                       const=np.clip(np.asarray(rp.color, np.float32), 0.0, 1.0), zimage=zimg)
         return
-    img = fb.read_color[rows][:, cols].astype(np.float32) / np.float32(255.0)
-    blit = (zx == 1.0 and zy == 1.0 and not rs.blend and not rs.alpha_test and not rs.fog
+    transfer = c.pixel_transfer.color_active
+    if transfer:       # the copy goes through st's drawpixels shader: never a blit
+        img = _PT.ubyte_to_float(np.where(inside[..., None], fb.read_color[rows][:, cols], 0))
+        img = _PT.apply_rgba_gpu(img, c.pixel_transfer, c.pixel_maps, top_first=True)
+    else:
+        img = fb.read_color[rows][:, cols].astype(np.float32) / np.float32(255.0)
+    blit = not transfer and (zx == 1.0 and zy == 1.0 and not rs.blend and not rs.alpha_test and not rs.fog
             and (not rs.depth_test or (rs.depth_func == C.GL_ALWAYS and not rs.depth_mask))
             and rs.logic_op is None and (not c.stencil_test or c.stencil_ops == (C.GL_KEEP,) * 3)
             and not _copy_overlaps(fb, rs, x, y, width, height, dx, dy))
@@ -764,7 +794,7 @@ def glCopyPixels(x, y, width, height, type):
     if not inside.all():
         if blit:
             mask = inside
-        else:
+        elif not transfer:
             img[~inside] = 0.0
     _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], image=img, mask=mask)
 

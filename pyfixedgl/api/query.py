@@ -209,11 +209,22 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     if x1 > x0 and y1 > y0:
         rows = color[fb.height - y1:fb.height - y0][::-1]
         out[y0 - y:y1 - y, x0 - x:x1 - x] = rows[:, x0:x1]
+    if c.pixel_transfer.color_active:
+        # GL 1.5 4.3.2: the transfer operations on the CPU (_mesa_readpixels), floats
+        # clamped, then converted back (round half to even)
+        from ..pipeline import pixel_transfer as PT
+        rgba = PT.apply_rgba_cpu(PT.ubyte_to_float(out), c.pixel_transfer, c.pixel_maps,
+                                 clamp=type != C.GL_FLOAT)
+        if type == C.GL_FLOAT:
+            return rgba[:, :, _FORMATS[format]].reshape(width, height, len(_FORMATS[format]))
+        out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
     px = out[:, :, _FORMATS[format]]
     if type == C.GL_FLOAT:
         # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components)
         comps = px.shape[2]
-        return (px.astype(np.float32) / np.float32(255.0)).reshape(width, height, comps)
+        # (unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002)
+        from ..pipeline.pixel_transfer import ubyte_to_float
+        return ubyte_to_float(px).reshape(width, height, comps)
     comps = px.shape[2]
     row = width * comps
     pad = (-row) % c.pack_alignment
@@ -242,6 +253,13 @@ def _read_stencil(c, x, y, width, height, type, args):
     if type not in _STENCIL_READ_TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     s = _read_rows(c.fb.stencil, x, y, width, height, np.uint8)
+    if c.pixel_transfer.stencil_active:
+        # GL 1.5 4.3.2: shift, offset and GL_MAP_STENCIL (_mesa_pack_stencil_span)
+        from ..pipeline import pixel_transfer as PT
+        s = PT.apply_stencil(s, c.pixel_transfer, c.pixel_maps)
+        if type == C.GL_FLOAT:
+            return s.astype(np.float32).reshape(width, height)
+        s = s.astype(_STENCIL_READ_TYPES[type]) if type != C.GL_UNSIGNED_BYTE else (s & 0xFF).astype(np.uint8)
     if type == C.GL_UNSIGNED_BYTE:
         c.pack_alignment = 1        # (PyOpenGL, as for colours)
         return s.tobytes()
@@ -263,11 +281,20 @@ def _read_depth(c, x, y, width, height, type, args):
     if type not in _DEPTH_READ_TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     d = _read_rows(c.fb.depth, x, y, width, height, np.uint32)
-    if type == C.GL_UNSIGNED_INT:
+    transfer = c.pixel_transfer.depth_active
+    if type == C.GL_UNSIGNED_INT and not transfer:
         out = (d.astype(np.uint64) << 8 | (d.astype(np.uint64) >> 16)).astype(np.uint32)
     else:
         z = (d.astype(np.float64) / 16777215.0).astype(np.float32)
-        if type == C.GL_FLOAT:
+        if transfer:
+            # GL 1.5 4.3.2: z * GL_DEPTH_SCALE + GL_DEPTH_BIAS, clamped
+            # (_mesa_scale_and_bias_depth), then the float conversions; GL_UNSIGNED_INT
+            # as FLOAT_TO_UINT, (GLuint)(z * 4294967295.0)
+            from ..pipeline import pixel_transfer as PT
+            z = PT.apply_depth(z, c.pixel_transfer)
+        if type == C.GL_UNSIGNED_INT:
+            out = np.trunc(z.astype(np.float64) * 4294967295.0).astype(np.uint32)
+        elif type == C.GL_FLOAT:
             out = z
         elif type == C.GL_UNSIGNED_SHORT:
             out = np.rint(z * np.float32(65535.0)).astype(np.uint16)

@@ -466,10 +466,24 @@ def glIsTexture(texture):
 def _unpack(c, width, height, format, type, data):
     """The image as float32 RGBA in [0, 1] (the unpack state applies), None for no data;
     GL_BGR / GL_BGRA groups reordered, packed pixels as unorm8_of_field / 255."""
-    from .pixels import unpack_image, unpack_values
+    from .pixels import _TYPES, unpack_image, unpack_values
+    from ..pipeline import pixel_transfer as PT
     if data is None or width == 0 or height == 0:
         return None
-    if format == C.GL_COLOR_INDEX:      # the indices through the default 1-entry I_TO_RGBA maps: 0
+    pt = c.pixel_transfer
+    if format == C.GL_COLOR_INDEX and type in _TYPES:
+        # GL 1.5 3.6.5 Index Lookup: shift and offset, the I_TO_R/G/B/A maps (texstore's
+        # _mesa_unpack_color_span_float; measured: no scale and bias after them)
+        idx = unpack_values(c, width, height, 1, type, data)[..., 0]
+        return PT.index_to_rgba(np.trunc(idx.astype(np.float64)), pt, c.pixel_maps)
+    if pt.color_active and type not in PACKED_TYPES:
+        # GL 1.5 3.8.1: texture images take the transfer operations (texstore,
+        # on the CPU: _mesa_make_temp_float_image)
+        rgba = unpack_image(c, width, height, {C.GL_BGR: C.GL_RGB, C.GL_BGRA: C.GL_RGBA}.get(format, format),
+                            type, data, raw=True)
+        rgba = PT.apply_rgba_cpu(rgba, pt, c.pixel_maps)
+        return rgba[..., [2, 1, 0, 3]] if format in (C.GL_BGR, C.GL_BGRA) else rgba
+    if format == C.GL_COLOR_INDEX:      # (GL_BITMAP indices: the default 1-entry maps give 0)
         return np.zeros((height, width, 4), f32)
     if type in PACKED_TYPES:
         size, fields = PACKED_TYPES[type]
@@ -717,6 +731,11 @@ def _copy_into(c, img, xoffset, yoffset, x, y, width, height):
     src = _read_framebuffer(c, x, y, width, height)
     if src is not None:
         dx, dy, rgba = src
+        if c.pixel_transfer.color_active:
+            # (the transfer operations as glReadPixels applies them: on the CPU)
+            from ..pipeline import pixel_transfer as PT
+            rgba = np.rint(PT.apply_rgba_cpu(PT.ubyte_to_float(rgba), c.pixel_transfer, c.pixel_maps)
+                           * f32(255.0)).astype(np.uint8)
         _write_texels(c, img, xoffset + dx, yoffset + dy, _base_texels(rgba, img.base_format))
 
 

@@ -13,13 +13,14 @@ libosmesa6 22.3.6 with ramps of all 256 byte values:
 
 * on the CPU (main/pixeltransfer.c _mesa_apply_rgba_transfer_ops, reached from
   _mesa_readpixels and texstore's _mesa_make_temp_float_image): ``c * scale + bias``
-  as two float32 operations, clamp to [0, 1], then ``map[IROUND(c * (size - 1))]``
-  (``floor(x + 0.5)``); glReadPixels and texture uploads;
+  as two float32 operations, clamp to [0, 1], then ``map[round(c * (size - 1))]``
+  (half to even); glReadPixels and texture uploads;
 * on the GPU (st_cb_drawpixels.c: the glDrawPixels / glCopyPixels fragment shader with
   scale and bias, and st_atom_pixeltransfer.c's 256-texel RGBA8 colour-map texture
   looked up with nearest filtering): the same scale and bias, then texel
   ``floor(c * 256)`` (clamped to 255) whose value is map entry ``texel * size // 256``
-  stored as a byte (round half to even).  So a map of 3 or 5 entries does not pick the
+  stored as a byte (round half to even) -- for red and green; blue and alpha see
+  apply_rgba_gpu.  So a map of 3 or 5 entries does not pick the
   entries the CPU path picks (GL 1.5 3.6.5 says ``round(c * (size - 1))``); sizes that
   are powers of two mostly agree.
 A byte colour arrives as ``fl32(u * fl32(1 / 255))`` on both paths (llvmpipe's unorm8
@@ -93,31 +94,49 @@ def _scale_bias(rgba, pt):
         return (rgba * np.asarray(pt.scale, f32)).astype(f32) + np.asarray(pt.bias, f32)
 
 
-def apply_rgba_cpu(rgba, pt, maps):
-    """_mesa_apply_rgba_transfer_ops: (..., 4) float32 RGBA -> RGBA clamped to [0, 1]
-    (GL 1.5 3.6.5: scale and bias, clamp, then each component through its map at
-    round(c * (size - 1)))."""
-    out = np.clip(_scale_bias(rgba, pt), f32(0), f32(1)).astype(f32)
+def apply_rgba_cpu(rgba, pt, maps, clamp=True):
+    """_mesa_apply_rgba_transfer_ops: (..., 4) float32 RGBA -> RGBA (GL 1.5 3.6.5: scale
+    and bias, then each component through its map at round-half-even(c * (size - 1)),
+    c clamped: a float of 0.5 into a 2-entry map picks entry 0).  ``clamp``: clamp the
+    result to [0, 1] (glReadPixels of GL_FLOAT does not: 1.7 reads 1.7)."""
+    out = _scale_bias(rgba, pt)
+    if clamp or pt.map_color:
+        out = np.clip(out, f32(0), f32(1)).astype(f32)
     if pt.map_color:
         for k, m in enumerate(RGBA_MAPS):
             table = maps[m]
-            i = np.floor((out[..., k] * f32(table.size - 1)).astype(f32) + f32(0.5)).astype(np.int64)
+            i = np.rint((out[..., k] * f32(table.size - 1)).astype(f32)).astype(np.int64)
             out[..., k] = table[np.clip(i, 0, table.size - 1)]
     return out
 
 
-def apply_rgba_gpu(rgba, pt, maps):
-    """What st/mesa's glDrawPixels/glCopyPixels shader does: scale and bias, then the
-    colour-map texture (``color_map_texture``) at texel floor(c * 256) (nearest,
-    clamped to the edge); without a map the fragment colour clamp follows."""
+def _texel(c, n):
+    """Nearest texel index of coordinate ``c`` in a texture ``n`` wide, clamped to the edge."""
+    with np.errstate(invalid="ignore"):
+        return np.clip(np.floor((np.nan_to_num(c) * f32(n)).astype(f32)), 0, n - 1).astype(np.int64)
+
+
+def apply_rgba_gpu(rgba, pt, maps, top_first=False):
+    """What st/mesa's glDrawPixels/glCopyPixels shader does to the (height, width, 4)
+    image ``rgba`` (its texture): scale and bias, then with GL_MAP_COLOR red and green
+    from the colour-map texture (``color_map_texture``) at texel floor(c * 256) (nearest,
+    clamped to the edge); then the fragment colour clamp.
+
+    Blue and alpha do *not* go through their maps on llvmpipe: measured, they come out
+    as the red and green of the pixel image's own texture sampled (nearest) at
+    (s, t) = (blue, alpha) after scale and bias -- the second lookup reads the wrong
+    sampler.  (A 256 x 256 image with blue = column, alpha = row passes through
+    unchanged whatever the B_TO_B and A_TO_A maps hold.)  ``top_first``: that texture's
+    rows run from the top (glCopyPixels' copy of the window, gallium's y-down rows)."""
     out = _scale_bias(rgba, pt)
     if pt.map_color:
         tex = color_map_texture(maps)
-        n = COLOR_MAP_TEXTURE_SIZE
-        for k in range(4):
-            with np.errstate(invalid="ignore"):
-                t = np.clip(np.floor((np.nan_to_num(out[..., k]) * f32(n)).astype(f32)), 0, n - 1).astype(np.int64)
-            out[..., k] = tex[t, k]
+        h, w = rgba.shape[:2]
+        col, row = _texel(out[..., 2], w), _texel(out[..., 3], h)
+        ba = rgba[h - 1 - row if top_first else row, col][..., :2]
+        for k in range(2):
+            out[..., k] = tex[_texel(out[..., k], COLOR_MAP_TEXTURE_SIZE), k]
+        out[..., 2:] = ba
     with np.errstate(invalid="ignore"):
         return np.clip(out, f32(0), f32(1)).astype(f32)
 
@@ -157,7 +176,9 @@ def apply_stencil(index, pt, maps):
 def index_to_rgba(index, pt, maps):
     """GL_COLOR_INDEX images in RGBA mode (GL 1.5 3.6.5 "Index Lookup";
     _mesa_map_ci_to_rgba): shift and offset, then the I_TO_R/G/B/A maps at
-    index & (size - 1), always (GL_MAP_COLOR does not matter)."""
+    index & (size - 1), always (GL_MAP_COLOR does not matter).  Mesa applies no colour
+    scale and bias after the lookup (measured: GL_RED_SCALE 0.5 left a texture's red
+    as the map gave it)."""
     index = shift_offset(index, pt)
     out = np.empty(index.shape + (4,), f32)
     for k, m in enumerate(INDEX_TO_RGBA_MAPS):
