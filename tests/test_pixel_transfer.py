@@ -156,6 +156,21 @@ VALUE_CASES = [
      + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET + _READ_STENCIL
      + _pt(("GL_MAP_STENCIL", 1), ("GL_INDEX_SHIFT", -1), ("GL_INDEX_OFFSET", 2)) + _READ_STENCIL
      + [["=glReadPixels", 0, 0, 4, 4, "GL_STENCIL_INDEX", "GL_FLOAT"]]),
+    # GL_COLOR_INDEX images through the I_TO_R/G/B/A maps (shift and offset first)
+    ("draw_color_index", _pt(("GL_INDEX_SHIFT", 1), ("GL_INDEX_OFFSET", -3))
+     + [_map("I_TO_R", 4, 9), _map("I_TO_G", 8, 10), _map("I_TO_B", 1, 11), _map("I_TO_A", 256, 12)]
+     + _draw("GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET),
+    ("draw_color_index_scale_map", _pt(("GL_INDEX_SHIFT", -2), ("GL_RED_SCALE", 0.5), ("GL_MAP_COLOR", 1))
+     + [_map("I_TO_R", 64, 1), _map("I_TO_G", 2, 2), _map("I_TO_B", 16, 3), _map("I_TO_A", 4, 4), _map("R_TO_R", 5, 5)]
+     + _draw("GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET),
+    ("read_color_index", DRAW + [["=glReadPixels", 0, 0, 2, 2, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE"], ["?err"]]),
+    # glDrawPixels of depth with scale and bias, through the depth test, read back
+    ("draw_depth_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"]]
+     + _pt(("GL_DEPTH_SCALE", 0.5), ("GL_DEPTH_BIAS", 0.3))
+     + _draw("GL_DEPTH_COMPONENT", "GL_FLOAT", {"np": [[(x * 16 + y) / 200.0 for x in range(N)] for y in range(N)],
+                                                 "dtype": "float32"})
+     + RESET + _draw("GL_DEPTH_COMPONENT", "GL_UNSIGNED_BYTE", LUM, 3, 3)
+     + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_FLOAT"]]),
     # depth: the depth test writes z, read back with scale and bias (GL_FLOAT and GL_UNSIGNED_INT)
     ("depth_read_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"], ["glBegin", "GL_TRIANGLES"], ["glVertex3f", -1, -1, -0.8],
                                ["glVertex3f", 1, -1, 0.3], ["glVertex3f", -1, 1, 0.9], ["glEnd"]]

@@ -616,12 +616,16 @@ def glDrawPixels(width, height, format, type, pixels):
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glDrawPixels, args)
     stencil = format == C.GL_STENCIL_INDEX
-    if (format not in _FORMATS and not stencil) or type not in _TYPES:
+    if (format not in _FORMATS and format not in _INDEX_DEPTH and not stencil) or type not in _TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
     if stencil and not c.fb.stencil_bits:
         return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)
     if not (width and height):
         img = None
+    elif format == C.GL_COLOR_INDEX:
+        img = _color_index_image(c, int(width), int(height), type, pixels)
+    elif format == C.GL_DEPTH_COMPONENT:
+        img = _DepthImage(_depth_values(c, int(width), int(height), type, pixels))
     elif stencil:      # the indices (floats truncated) to 8 bits: _mesa_unpack_stencil_span, a ubyte texture
         # (measured on llvmpipe: GL_INDEX_SHIFT/OFFSET and GL_MAP_STENCIL change nothing here,
         # though GL 1.5 3.6.5 applies them; glReadPixels does apply them)
@@ -647,6 +651,38 @@ class _RawColors:
         self.rgba = rgba
 
 
+class _DepthImage:
+    """A glDrawPixels depth image: window z per pixel, the transfer operations applied."""
+    def __init__(self, z):
+        self.z = z
+
+
+_INDEX_DEPTH = (C.GL_COLOR_INDEX, C.GL_DEPTH_COMPONENT)
+
+
+def _color_index_image(c, width, height, type, data):
+    """GL_COLOR_INDEX in RGBA mode (GL 1.5 3.6.5 Index Lookup): the I_TO_R/G/B/A maps at
+    index & (size - 1).  Measured on llvmpipe: GL_INDEX_SHIFT and GL_INDEX_OFFSET change
+    nothing here (texture uploads do apply them), nor do the colour scale, bias and
+    GL_MAP_COLOR afterwards."""
+    idx = np.trunc(unpack_values(c, width, height, 1, type, data)[..., 0].astype(np.float64))
+    return _PT.index_to_rgba(idx, _PT.PixelTransferState(), c.pixel_maps)
+
+
+def _depth_values(c, width, height, type, data):
+    """Depth images as window z: floats as given, integers as unsigned / signed
+    normalised (GL 1.5 table 3.6), then GL_DEPTH_SCALE and GL_DEPTH_BIAS (4.3.2's
+    _mesa_scale_and_bias_depth) and the clamp to [0, 1]."""
+    vals = unpack_values(c, width, height, 1, type, data)[..., 0]
+    if type == C.GL_FLOAT:
+        z = vals.astype(f32)
+    elif type == C.GL_UNSIGNED_BYTE:
+        z = _PT.ubyte_to_float(vals)
+    else:
+        z = (vals.astype(np.float64) / float(np.iinfo(vals.dtype).max)).astype(f32)
+    return _PT.apply_depth(z, c.pixel_transfer)
+
+
 def _lround(v):
     """lroundf (half away from zero): where glDrawPixels / glCopyPixels put the image's
     lower-left corner from the raster position."""
@@ -664,6 +700,13 @@ def _draw_pixels(width, height, img):
     x, y = _lround(rp.position[0]), _lround(rp.position[1])
     flush_bitmap_cache(c)
     zx, zy = c.pixel_zoom
+    if isinstance(img, _DepthImage):
+        # GL 1.5 4.3.1: depth fragments with the raster colour (st_cb_drawpixels.c
+        # draw_textured_quad writing depth from the texture)
+        _px.draw_rect(c.fb, validate(c), x, y, width, height, zx, zy, rp.position[2],
+                      mask=np.ones(img.z.shape, np.bool_), const=np.clip(rp.color, 0, 1).astype(f32),
+                      zimage=img.z)
+        return
     if isinstance(img, _RawColors):
         # GL 1.5 3.6.5 on the GPU path (st_cb_drawpixels.c's shader; pipeline/pixel_transfer.py)
         img = _PT.apply_rgba_gpu(img.rgba, c.pixel_transfer, c.pixel_maps)

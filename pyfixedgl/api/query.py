@@ -194,6 +194,12 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         return _read_depth(c, x, y, width, height, type, args)
     if format == C.GL_STENCIL_INDEX:
         return _read_stencil(c, x, y, width, height, type, args)
+    if format == C.GL_COLOR_INDEX and type == C.GL_UNSIGNED_BYTE:
+        # no colour indices in an RGBA framebuffer (readpix.c); PyOpenGL hands back
+        # the zeroed buffer it allocated
+        gl_error(c, C.GL_INVALID_OPERATION, glReadPixels, args)
+        c.pack_alignment = 1
+        return bytes(width * height)
     if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     color = c.fb.read_color
