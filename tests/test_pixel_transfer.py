@@ -151,7 +151,7 @@ VALUE_CASES = [
     ("stencil_draw_shift_offset", [["glClear", "GL_STENCIL_BUFFER_BIT"]] + _pt(("GL_INDEX_SHIFT", 2), ("GL_INDEX_OFFSET", 5))
      + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET + _READ_STENCIL
      + _pt(("GL_INDEX_SHIFT", -3), ("GL_INDEX_OFFSET", -1)) + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL)
-     + RESET + _READ_STENCIL),
+     + RESET + _READ_STENCIL + _pt(("GL_INDEX_SHIFT", 3), ("GL_INDEX_OFFSET", 1)) + _READ_STENCIL),
     ("stencil_map", [["glPixelMapfv", "GL_PIXEL_MAP_S_TO_S", 8, [3, 200, 7, 1, 0, 255, 300, 42.4]]] + _pt(("GL_MAP_STENCIL", 1))
      + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET + _READ_STENCIL
      + _pt(("GL_MAP_STENCIL", 1), ("GL_INDEX_SHIFT", -1), ("GL_INDEX_OFFSET", 2)) + _READ_STENCIL
@@ -170,13 +170,19 @@ VALUE_CASES = [
      + _draw("GL_DEPTH_COMPONENT", "GL_FLOAT", {"np": [[(x * 16 + y) / 200.0 for x in range(N)] for y in range(N)],
                                                  "dtype": "float32"})
      + RESET + _draw("GL_DEPTH_COMPONENT", "GL_UNSIGNED_BYTE", LUM, 3, 3)
+     # values that clamp at both ends (GL_ALWAYS: every one is written)
+     + [["glDepthFunc", "GL_ALWAYS"]] + _pt(("GL_DEPTH_SCALE", 3.0), ("GL_DEPTH_BIAS", -0.9))
+     + _draw("GL_DEPTH_COMPONENT", "GL_FLOAT", {"np": [[((x * 4000 + y * 1500) % 65536) / 65535.0 for x in range(N)]
+                                                         for y in range(N)], "dtype": "float32"}, 7, 5) + RESET
      + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_FLOAT"]]),
     # depth: the depth test writes z, read back with scale and bias (GL_FLOAT and GL_UNSIGNED_INT)
     ("depth_read_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"], ["glBegin", "GL_TRIANGLES"], ["glVertex3f", -1, -1, -0.8],
                                ["glVertex3f", 1, -1, 0.3], ["glVertex3f", -1, 1, 0.9], ["glEnd"]]
      + _pt(("GL_DEPTH_SCALE", 1.7), ("GL_DEPTH_BIAS", -0.2))
-     + [["=glReadPixels", 0, 0, 6, 6, "GL_DEPTH_COMPONENT", "GL_FLOAT"],
-        ["=glReadPixels", 0, 0, 6, 6, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"]]),
+     + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_FLOAT"],
+        ["=glReadPixels", 0, 0, 6, 6, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"]]
+     + _pt(("GL_DEPTH_SCALE", 0.5), ("GL_DEPTH_BIAS", 0.0))
+     + [["=glReadPixels", 0, 0, 6, 6, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT"]]),
 ]
 
 
