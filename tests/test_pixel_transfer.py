@@ -147,6 +147,14 @@ VALUE_CASES = [
     ("teximage_color_index", _pt(("GL_INDEX_SHIFT", 1), ("GL_INDEX_OFFSET", -3), ("GL_RED_SCALE", 0.5))
      + [_map("I_TO_R", 4, 9), _map("I_TO_G", 8, 10), _map("I_TO_B", 1, 11), _map("I_TO_A", 256, 12)] + _TEX
      + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL]] + _GET_TEX),
+    # glGetTexImage of an RGBA8 texture as bytes: Mesa 22.3 leaves the operations out
+    # (though GL 1.5 6.1.4 packs through them)
+    ("gettexImage_scale_bias_maps", _TEX + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_RGBA",
+                                             "GL_UNSIGNED_BYTE", RAMP]] + SCALE_BIAS
+     + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]] + MAPS_3_5_1_16 + _pt(("GL_MAP_COLOR", 1))
+     + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGB", "GL_UNSIGNED_BYTE"], ["glTexImage2D", "GL_TEXTURE_2D", 0,
+        "GL_LUMINANCE", N, N, 0, "GL_LUMINANCE", "GL_UNSIGNED_BYTE", LUM]] + RESET + _pt(("GL_ALPHA_BIAS", -0.5), ("GL_GREEN_SCALE", 0.5))
+     + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]] + RESET),
     # stencil: shift (positive, negative), offset and GL_MAP_STENCIL on glDrawPixels and glReadPixels
     ("stencil_draw_shift_offset", [["glClear", "GL_STENCIL_BUFFER_BIT"]] + _pt(("GL_INDEX_SHIFT", 2), ("GL_INDEX_OFFSET", 5))
      + _draw("GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET + _READ_STENCIL
