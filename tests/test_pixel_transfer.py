@@ -123,6 +123,13 @@ PIXEL_CASES = [
     ("draw_maps_256_2_7_255", MAPS_256_2_7_255 + _pt(("GL_MAP_COLOR", 1), ("GL_RED_SCALE", 1.2), ("GL_BLUE_BIAS", -0.1))
      + DRAW + RESET),
     ("draw_map_color_default_maps", _pt(("GL_MAP_COLOR", 1)) + DRAW + RESET),
+    # a list's glDrawPixels takes the operations in force when it is called
+    ("draw_display_list", [["glNewList", 1, "GL_COMPILE"], ["glWindowPos2i", 0, 0],
+                           ["glDrawPixels", N, N, "GL_RGBA", "GL_UNSIGNED_BYTE", RAMP], ["glEndList"]]
+     + SCALE_BIAS + [["glNewList", 2, "GL_COMPILE"], ["glWindowPos2i", 4, 4],
+                     ["glDrawPixels", N, N, "GL_RGBA", "GL_UNSIGNED_BYTE", RAMP], ["glEndList"]]
+     + [["glCallList", 1]] + RESET + [["glEnable", "GL_BLEND"], ["glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"],
+                                      ["glCallList", 2]]),
     # glReadPixels: the transfer applies on the way out
     ("read_scale_bias", DRAW + SCALE_BIAS),
     ("read_maps", DRAW + MAPS_3_5_1_16 + _pt(("GL_MAP_COLOR", 1), ("GL_GREEN_SCALE", 0.8))),

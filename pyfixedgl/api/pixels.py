@@ -634,10 +634,13 @@ def glDrawPixels(width, height, format, type, pixels):
     else:
         # with transfer operations on, the raw colours (applied when drawn, as st's
         # drawpixels shader applies them)
-        raw = c.pixel_transfer.color_active
+        # (a display list keeps both: the operations apply when it is called, dlist.c
+        # save_DrawPixels storing the client's image)
+        raw = c.pixel_transfer.color_active or _list_compiling(c)
         img = unpack_image(c, int(width), int(height), format, type, pixels, raw=raw)
         if raw:
-            img = _RawColors(img)
+            plain = unpack_image(c, int(width), int(height), format, type, pixels) if _list_compiling(c) else None
+            img = _RawColors(img, plain)
     if _list_compiling(c) and not _record(c, _draw_pixels, (int(width), int(height), img)):
         return
     if not outside_begin_end(c, glDrawPixels, args, changes_state=False):
@@ -646,9 +649,10 @@ def glDrawPixels(width, height, format, type, pixels):
 
 
 class _RawColors:
-    """A glDrawPixels image unpacked for the pixel transfer operations."""
-    def __init__(self, rgba):
-        self.rgba = rgba
+    """A glDrawPixels image unpacked for the pixel transfer operations, and (in a
+    display list) as drawn without them."""
+    def __init__(self, rgba, plain=None):
+        self.rgba, self.plain = rgba, plain
 
 
 class _DepthImage:
@@ -708,8 +712,11 @@ def _draw_pixels(width, height, img):
                       zimage=img.z)
         return
     if isinstance(img, _RawColors):
-        # GL 1.5 3.6.5 on the GPU path (st_cb_drawpixels.c's shader; pipeline/pixel_transfer.py)
-        img = _PT.apply_rgba_gpu(img.rgba, c.pixel_transfer, c.pixel_maps)
+        if c.pixel_transfer.color_active or img.plain is None:
+            # GL 1.5 3.6.5 on the GPU path (st_cb_drawpixels.c's shader; pipeline/pixel_transfer.py)
+            img = _PT.apply_rgba_gpu(img.rgba, c.pixel_transfer, c.pixel_maps)
+        else:
+            img = img.plain
     if img.dtype == np.uint8:     # stencil indices
         _px.draw_stencil_rect(c.fb, validate(c), x, y, width, height, zx, zy, img, c.stencil_writemask)
         return
