@@ -83,13 +83,14 @@ def reshape(w, h):
     glLoadIdentity()
 
 
+TOGGLES = {b"i": "invert", b"t": "tint"}
+
+
 def keyboard(key, x, y):
-    global invert, tint
-    if key == b"i":
-        invert = not invert
-    elif key == b"t":
-        tint = not tint
-    glutPostRedisplay()
+    name = TOGGLES.get(key)
+    if name:
+        globals()[name] = not globals()[name]
+        glutPostRedisplay()
 
 
 def main():
