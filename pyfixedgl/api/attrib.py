@@ -7,8 +7,9 @@ capabilities that belong to it, as Mesa's ``src/mesa/main/attrib.c`` groups them
 full stack records GL_STACK_OVERFLOW, a pop on an empty one GL_STACK_UNDERFLOW.
 glPushAttrib flushes buffered vertices only for GL_CURRENT_BIT (FLUSH_CURRENT), glPopAttrib
 always (FLUSH_VERTICES).  Re-enabling GL_COLOR_MATERIAL by a pop copies the current colour
-into the material, as glEnable does.  State this library does not model (pixel maps,
-texture images) is not saved.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the
+into the material, as glEnable does.  Texture images are not saved, nor are the pixel
+maps (no group holds them in Mesa: measured, api/pixel_transfer.py); GL_PIXEL_MODE_BIT
+saves the glPixelTransfer state.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the
 grids, not the control points (Mesa's gl_eval_attrib).  GL_POLYGON_STIPPLE_BIT saves the
 stipple pattern (its enable is GL_POLYGON_BIT's and GL_ENABLE_BIT's).
 """
