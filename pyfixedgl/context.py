@@ -562,7 +562,7 @@ class Context:
         two_side = bool(lighting and self.light_model_two_side)
         key_head = (bool(lighting),)
         key_mid = (two_side, bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer))
-        key_tail = (cm_mask, self.color_material_faces() if cm_mask else 0, sum(self.clip_plane_enabled),
+        key_tail = (cm_mask, self.color_material_faces() if cm_mask else 0, any(self.clip_plane_enabled),
                     _fog.vertex_mode(self), texgen)   # fog: the fog coordinate; texgen (api/texgen.py)
         return normals, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail
 
@@ -575,7 +575,7 @@ class Context:
         if need_eye is None:
             need_eye = not mv.is_length_preserving()
         lights = _NO_LIGHTS       # (light_records fills a fresh array when lights are on)
-        kinds = ()
+        kinds = 0
         normal_mode = 0
         normal_scale = f32(1.0)
         # the normal matrix (rows of (MV^-1)^T are the columns of MV^-1): only lighting and
@@ -586,7 +586,7 @@ class Context:
             lights = np.empty((len(params), 32), np.float32)
             V.light_records(params, need_eye, mv.m, invt, mats, two_side,
                             bool(per_vertex_material), bool(cm_mask & V.CM_SPECULAR), lights, kind_bits)
-            kinds = tuple(kind_bits.tolist())
+            kinds = V.LIGHTS | int(np.bitwise_or.reduce(kind_bits))    # (the key holds their union)
         if normal == 1:
             normal_mode = 1
         elif normal == 2 and need_eye and not mv.is_length_preserving():

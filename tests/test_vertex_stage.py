@@ -433,3 +433,38 @@ def test_objects_under_their_own_matrices_shade_in_one_run(name, runs, batch_min
     one_by_one, _ = ours.render(scene)
     assert len(calls) >= 20 and segmented_calls == runs
     assert np.array_equal(segmented, one_by_one)
+
+
+# =======================================================================================
+# Kernel variants: the key holds the union of the lights' kinds, not one kind per light
+# =======================================================================================
+def _vertex_key_of(setup):
+    ctx = pyfixedgl.Context(8, 8)
+    GL.glEnable(GL.GL_LIGHTING)
+    setup()
+    return ctx.vertex_setup(np.zeros((1, 2, 5, 4), np.float32) + 0.5, False, ctx.vertex_setup_base(False))[0]
+
+
+def _light(i, w, spot=False):
+    L = GL.GL_LIGHT0 + i
+    GL.glEnable(L)
+    GL.glLightfv(L, GL.GL_POSITION, [0.2 * i, 1.0, 1.0, w])
+    if spot:
+        GL.glLightf(L, GL.GL_SPOT_CUTOFF, 30.0)
+
+
+def test_light_counts_and_orders_with_the_same_kinds_share_one_kernel():
+    """A positional light and a directional one, in either order, and three lights of
+    those two kinds, are one kernel variant (each light's kind is read at run time from
+    its record); a spot light adds its branch to the key; lighting with no light enabled
+    compiles no light loop at all."""
+    from pyfixedgl.pipeline import vertex as V
+    a = _vertex_key_of(lambda: (_light(0, 1.0), _light(1, 0.0)))
+    b = _vertex_key_of(lambda: (_light(0, 0.0), _light(1, 1.0)))
+    c = _vertex_key_of(lambda: (_light(0, 0.0), _light(3, 1.0), _light(5, 0.0)))
+    d = _vertex_key_of(lambda: (_light(0, 0.0), _light(1, 1.0, spot=True)))
+    none = _vertex_key_of(lambda: None)
+    assert a == b == c
+    assert a[6] & V.LIGHTS and a[6] & V.POSITIONAL and not a[6] & V.SPOT
+    assert d != a and d[6] & V.SPOT
+    assert none[6] == 0

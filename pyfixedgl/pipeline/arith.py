@@ -66,12 +66,12 @@ def bits_float(typingctx, i):
     return sig, codegen
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def dp3(ax, ay, az, bx, by, bz):
     return (az * bz + ay * by) + ax * bx
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def rsq(x):
     return ONE / np.sqrt(abs(x))
 

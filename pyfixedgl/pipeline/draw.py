@@ -104,7 +104,7 @@ def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, inputs, params, outpu
     ``params``: clip planes, texgen planes, viewport."""
     args = inputs + (seg_start,) + records + params + outputs
     n = n_hi - n_lo
-    work = n * (1 + len(key[6])) if key[0] else n       # (key[6]: the enabled lights' kinds)
+    work = n * (1 + records[0].shape[1]) if key[0] and key[6] else n      # (records[0]: the light records)
     if work >= PARALLEL_MIN_WORK and threads.THREADS > 1:
         threads.run_ranges(lambda lo, hi: kern(*args, n_lo + lo, n_lo + hi), n)
     else:
@@ -207,12 +207,12 @@ def _segment_groups(ctx, setup, mode, mats, mat_index, segments):
         seg_mats = mats[np.unique(mat_index[first:end])]
         key, lights[k], invt[k], nscale[k], mvp[k], _ = _modelview_records(ctx, setup, mode, seg_mats, modelview)
         need, normal_mode, kinds = key[1], key[2], key[6]
-        code[k] = sum(kd << (3 + 5 * i) for i, kd in enumerate(kinds)) | (normal_mode << 1) | int(need)
+        code[k] = (kinds << 3) | (normal_mode << 1) | int(need)
     groups = []
     runs = np.flatnonzero(code[1:] != code[:-1]) + 1
     for s0, s1 in zip([0, *runs.tolist()], [*runs.tolist(), count]):
         c = int(code[s0])
-        kinds = tuple((c >> (3 + 5 * i)) & 31 for i in range(n_lights))
+        kinds = c >> 3
         key = key_head + (bool(c & 1), (c >> 1) & 3) + key_mid + (kinds,) + key_tail + (mode,)
         groups.append((key, transform_kernel(key), int(bounds[s0]), int(bounds[s1]), bounds[s0:s1 + 1],
                        (lights[s0:s1], mvp[s0:s1], mvs[s0:s1], invt[s0:s1], nscale[s0:s1])))

@@ -16,12 +16,15 @@ key field               selects
 ``two_side``            back-face colours (BFC0/BFC1)
 ``separate_specular``   specular into COL1 instead of COL0
 ``local_viewer``        per-vertex eye vector in the half vector
-``light_kinds``         one int per enabled light (ascending index): bit 0 positional,
-                        bit 1 spot, bit 2 distance attenuation, bit 3 specular not zero,
-                        bit 4 shininess not zero (LIT path instead of the degenerate one)
+``light_kinds``         the kinds of the enabled lights, OR-ed together, with bit 5
+                        (LIGHTS) set when any light is on (0: none).  A light's kind:
+                        bit 0 positional, bit 1 spot, bit 2 distance attenuation, bit 3
+                        specular not zero, bit 4 shininess not zero (LIT path instead of
+                        the degenerate one)
 ``color_material``      attribute mask tracked from the vertex colour (0: none)
 ``cm_faces``            faces colour material applies to (1 front, 2 back)
-``user_planes``         number of enabled user clip planes (their clip-space equations)
+``user_planes``         any user clip plane enabled (the planes' clip-space equations,
+                        as many as are enabled, are read at run time)
 ``fog``                 fog coordinate written to out[i, 7] (ffvertex_prog.c build_fog):
                         0 none (out[i, 7] = 1), 1 |z_eye|, 2 z_eye, 3 sqrt(|eye.eye|)
 ``texgen``              0: no texture coordinate generation (``out_tex`` is not written);
@@ -30,9 +33,14 @@ key field               selects
 ======================  ===================================================================
 
 A directional light costs no divide or sqrt per vertex, a light without spot or
-attenuation none of that math, a zero specular product no ``pow``.  Loops over
-``light_kinds`` run over a compile-time tuple, so LLVM unrolls them and drops the
-branches that the key rules out.
+attenuation none of that math, a zero specular product no ``pow``: each light's own
+kind is in its record (L_KIND, written by light_records) and picks its branches at run
+time, and a branch no enabled light takes is not compiled at all (the key holds the
+union of the kinds).  One kernel so serves every light count and every mix of lights
+with the same union: compiling one kernel per combination of per-light kinds (as this
+module first did, the lights unrolled over a compile-time tuple) made the kernel's
+size, and its 5-30 s compile time, grow with the number of lights, and gave most
+scenes with lights a kernel of their own.
 """
 import numpy as np
 from numba import njit
@@ -45,9 +53,11 @@ TXG_NONE, TXG_OBJ_LINEAR, TXG_EYE_LINEAR, TXG_SPHERE_MAP, TXG_REFLECTION_MAP, TX
 HALF = F(0.5)
 
 POSITIONAL, SPOT, ATTENUATED, SPECULAR, SHININESS = 1, 2, 4, 8, 16
+LIGHTS = 32          # in a key's light_kinds: at least one light is enabled
 CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION = 1, 2, 4, 8
 # packed light record (float32[32]) the kernel reads, filled by light_records()
-L_POS, L_HALF, L_SPOTDIR, L_COSCUT, L_SPOTEXP, L_ATTEN, L_AMB, L_DIF, L_SPEC = 0, 4, 8, 11, 12, 13, 16, 20, 24
+L_POS, L_HALF, L_SPOTDIR, L_COSCUT, L_SPOTEXP, L_ATTEN, L_AMB, L_DIF, L_SPEC, L_KIND = \
+    0, 4, 8, 11, 12, 13, 16, 20, 24, 28
 # material record (float32[5,4]) per face: ambient, diffuse, specular, emission, shininess
 M_AMB, M_DIF, M_SPEC, M_EMIS, M_SHIN = 0, 1, 2, 3, 4
 # a light's GL state as light_records() takes it (float32[28], context.Light.packed())
@@ -141,6 +151,7 @@ def light_records(params, need_eye, mv, mv_inv, mats, two_side, per_vertex_mater
         if shin_nonzero:
             kind |= SHININESS
         kinds[i] = kind
+        lights[i, L_KIND] = kind
 
 
 
@@ -161,7 +172,8 @@ def segment_records(mvs, mv_types, mv_flags, mv_dirty, proj, proj_flags, params,
     records and kinds (light_records), the normal matrix (the modelview's inverse, whose
     rows of the transpose are its columns), the normal scale, P*MV (matmul34 when both
     are 3D, as _math_matrix_mul_matrix) and ``code``: need_eye | normal mode << 1 | the
-    lights' kind bits, 5 a light from bit 3 (what the kernel key takes from the segment)."""
+    key's light_kinds (the lights' kinds OR-ed, with LIGHTS) << 3 (what the kernel key
+    takes from the segment)."""
     n_lights = params.shape[0]
     kinds = np.zeros(max(n_lights, 1), np.int64)
     for s in range(mvs.shape[0]):
@@ -184,8 +196,9 @@ def segment_records(mvs, mv_types, mv_flags, mv_dirty, proj, proj_flags, params,
         if n_lights > 0 and seg_mat[s] >= 0:
             light_records(params, need_eye, m, inv, mats[seg_mat[s]:seg_mat[s] + 1], two_side, False,
                           cm_specular, lights[s], kinds)
+            c = LIGHTS << 3
             for i in range(n_lights):
-                c |= kinds[i] << (3 + 5 * i)
+                c |= kinds[i] << 3
         normal_mode = 0
         scale = ONE
         if normal == 1:
@@ -204,7 +217,19 @@ def segment_records(mvs, mv_types, mv_flags, mv_dirty, proj, proj_flags, params,
 # Helpers take the key's constants as arguments (the kernel passes its closure constants,
 # which LLVM folds after inlining): a kernel whose closure held other dispatchers would
 # miss Numba's disk cache in every new process.
-@njit(cache=True, error_model="numpy", inline="always")
+#
+# The small helpers (mat_attr, clamp01, mode_fma, dp4, and arith's dp3 and rsq) are
+# ordinary calls, compiled once and kept in Numba's disk cache: LLVM inlines them into
+# each kernel and folds the constants all the same.  Numba's own inlining
+# (inline="always") re-types and re-lowers a helper at every call site of every kernel:
+# for the vertex kernel of one spot light that was 9-15 s of compilation against 5-6 s
+# with ordinary calls, at the same speed per vertex (measured at 120 ns a vertex for one
+# light and 440-690 ns for eight, both ways).  light_side, texgen_coord and the pow stay
+# inline="always": too large for LLVM's inliner, light_side as a call made the kernel of
+# one light three times slower, and the pow as a call 20 % slower.  (The per-pixel kernel keeps Numba's inlining
+# throughout: with its blend helpers as calls its span loop no longer vectorised and
+# ran 20 times slower.)
+@njit(cache=True, error_model="numpy")
 def mat_attr(color_material, cm_faces, mats, mi, face, attr, color, c):
     """Material attribute ``attr`` of ``face``: from the vertex colour when tracked."""
     cmface = 1 if face == 0 else 2
@@ -212,7 +237,7 @@ def mat_attr(color_material, cm_faces, mats, mi, face, attr, color, c):
         return color[c]
     return mats[mi, face, attr, c]
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def clamp01(v):
     """do_clamp_vertex_color (lp_build_clamp): [0, 1]; a NaN comes out as 1, as on llvmpipe."""
     return ZERO if v < ZERO else (v if v < ONE else ONE)
@@ -234,7 +259,7 @@ def mode_pow(mode, x, y):
     return x ** y
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def mode_fma(mode, a, b, c):
     """The viewport's fused multiply-add (llvm.fmuladd on an FMA host) or a plain one."""
     if mode == MESA:
@@ -290,7 +315,7 @@ def light_side(mode, color_material, cm_faces, separate_specular, sign, nx, ny, 
 
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def dp4(ax, ay, az, aw, bx, by, bz, bw):
     """DP4 as NIR lowers it: w, then z, y, x."""
     return ((aw * bw + az * bz) + ay * by) + ax * bx
@@ -327,8 +352,13 @@ def transform_kernel(key):
 def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
                  light_kinds, color_material, cm_faces, user_planes, fog=0, texgen=0, mode=MESA):
     MODE = mode
-    NL = len(light_kinds)
-    KINDS = light_kinds if NL else (0,)
+    # the branches any enabled light takes (pruned by Numba when none does)
+    HAS_LIGHTS = bool(light_kinds & LIGHTS)
+    ANY_POSITIONAL = bool(light_kinds & POSITIONAL)
+    ANY_SPOT = bool(light_kinds & SPOT)
+    ANY_ATTENUATED = bool(light_kinds & ATTENUATED)
+    ANY_SHININESS = bool(light_kinds & SHININESS)
+    KIND_MASK = light_kinds & (POSITIONAL | SPOT | ATTENUATED | SPECULAR | SHININESS)
     # texture coordinate generation (build_texture_transform): the mode of s, t, r, q
     TEXGEN = bool(texgen)
     G_S, G_T, G_R, G_Q = texgen if texgen else (TXG_NONE,) * 4
@@ -341,7 +371,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     # get_eye_position (MUL/MAD chain): for lighting, the radial fog distance and texgen;
     # the plane fog distances reuse its z when lighting made it (texgen comes after fog),
     # else get_eye_position_z's DP4 (w, z, y, x order)
-    LIT_V = lighting and (local_viewer or any(kd & POSITIONAL for kd in light_kinds))
+    LIT_V = lighting and (local_viewer or ANY_POSITIONAL)
     NEED_V = LIT_V or fog == 3 or GEN_EYE or GEN_REFLECT
     NFACES = 2 if two_side else 1
 
@@ -377,7 +407,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                 if ZERO > cy + cw: m |= 8
                 if ZERO > cz + cw: m |= 16
                 if cz > cw: m |= 32
-                for p in range(user_planes):
+                for p in range(planes.shape[0] if user_planes else 0):
                     d = cx * planes[p, 0] + cy * planes[p, 1] + cz * planes[p, 2] + cw * planes[p, 3]
                     if ZERO > d:
                         m |= 64 << p
@@ -471,9 +501,11 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                         out[i, 3] = mat_attr(color_material, cm_faces, mats, mi, face, M_DIF, colr, 3)
                         out[i, 4] = ZERO; out[i, 5] = ZERO; out[i, 6] = ZERO; out[i, 7] = ONE
 
-                    for li in range(NL):
-                        kind = KINDS[li]
-                        if kind & POSITIONAL:
+                    for li in range(lights.shape[0] if HAS_LIGHTS else 0):
+                        # this light's kind; masked by the key's union, so that LLVM folds
+                        # the tests of bits no enabled light has
+                        kind = np.int64(lights[li, L_KIND]) & KIND_MASK
+                        if ANY_POSITIONAL and kind & POSITIONAL:
                             vpx = lights[li, L_POS] - vx; vpy = lights[li, L_POS + 1] - vy; vpz = lights[li, L_POS + 2] - vz
                             d2 = dp3(vpx, vpy, vpz, vpx, vpy, vpz)
                             dist = rsq(d2)
@@ -484,13 +516,13 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                         # attenuation (calculate_light_attenuation)
                         att = ONE
                         has_att = False
-                        if kind & SPOT:
+                        if ANY_SPOT and kind & SPOT:
                             s = dp3(-vpx, -vpy, -vpz, lights[li, L_SPOTDIR], lights[li, L_SPOTDIR + 1],
                                     lights[li, L_SPOTDIR + 2])
                             slt = ONE if lights[li, L_COSCUT] < s else ZERO
                             att = slt * mode_pow(MODE, abs(s), lights[li, L_SPOTEXP])
                             has_att = True
-                        if (kind & ATTENUATED) and (kind & POSITIONAL):
+                        if ANY_ATTENUATED and (kind & ATTENUATED) and (kind & POSITIONAL):
                             # NIR turns rcp(rsq(a)) into sqrt(a) and sqrt(a)*sqrt(a) into |a|
                             a = abs(d2)
                             d = np.sqrt(a)
@@ -503,7 +535,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                             has_att = True
                         # half vector
                         hx = ZERO; hy = ZERO; hz = ZERO
-                        if kind & SHININESS:
+                        if ANY_SHININESS and kind & SHININESS:
                             if local_viewer:
                                 hx = vpx - ex; hy = vpy - ey; hz = vpz - ez
                                 r = rsq(dp3(hx, hy, hz, hx, hy, hz))
