@@ -34,10 +34,21 @@ Sampling: GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE and the
 object-space methods; GLU_CULLING drops the surface, patches and curve pieces whose
 control points are all outside one clip plane, as libGLU does.
 
-Not reproduced (see gluNurbsUnsupported): trimming curves (gluBeginTrim ...
+GLU_NURBS_TESSELLATOR (gluNurbsProperty(GLU_NURBS_MODE, ...)): the same primitives go
+to the GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END callbacks (or their _DATA
+forms, which get gluNurbsCallbackData's object) with libGLU's own float evaluation
+(interface/insurfeval.cc, incurveeval.cc: Bernstein recurrence, normals from the partials
+when a normal callback is set and no normal map is given, AVOID_ZERO_NORMAL).  As in
+libGLU: the Bezier patches of a surface come out last first (each patch mesh is put at
+the head of a list), glMapGrid/glEvalMesh2 grids become GL_QUAD_STRIPs, GLU_OUTLINE_POLYGON
+gives GLU_FILL's triangles, a rational curve's vertices are not divided by w, and the
+glEnable(map) calls still reach GL (a surface's inside glPushAttrib(GL_EVAL_BIT), a
+curve's without: GL_MAP1_* stay enabled after gluEndCurve).  Callbacks take PyOpenGL's
+arguments (3 / 4-float arrays; a raw float pointer for texture coordinates).
+
+Not reproduced (see nurb.unsupported): trimming curves (gluBeginTrim ...
 gluEndTrim are accepted and the trim is ignored), surfaces whose sampling asks for
-subdivision (step below range/GLU_U_STEP), and the GLU_NURBS_TESSELLATOR callback
-mode.  Those still draw, tessellated as if no
+subdivision (step below range/GLU_U_STEP).  Those still draw, tessellated as if no
 subdivision were needed, and set ``nurb.unsupported`` to the reason.
 """
 import numpy as np
@@ -111,6 +122,7 @@ class GLUnurbs:
         self.smat = np.eye(4, dtype=f32)
         self.cmat = np.eye(4, dtype=f32)
         self.error_callback = None
+        self.callbacks = {}
         self.user_data = None
         self.unsupported = None
         self._surface = None
@@ -127,6 +139,25 @@ class GLUnurbs:
     def _unsupported(self, why):
         self.unsupported = why
 
+    def _callback(self, which, data_which, *args):
+        """glsurfeval.cc / glcurveval.cc *CallBack: the _DATA form if set (with the user
+        data), else the plain one, else nothing."""
+        fn = self.callbacks.get(data_which)
+        if fn is not None:
+            return fn(*args, self.user_data)
+        fn = self.callbacks.get(which)
+        if fn is not None:
+            return fn(*args)
+        return None
+
+    def ptrAsArray(self, ptr, length, type=None):
+        """PyOpenGL's GLUStruct.ptrAsArray: copy ``length`` floats from the raw pointer a
+        GLU_NURBS_TEXTURE_COORD callback receives."""
+        out = type.zeros((length,)) if type is not None else np.zeros(length, f32)
+        for i in range(length):
+            out[i] = ptr[i]
+        return out
+
 
 GLUnurbsObj = GLUnurbs
 
@@ -139,14 +170,24 @@ def gluDeleteNurbsRenderer(nurb):
     pass
 
 
+# GLU_NURBS_BEGIN ... GLU_NURBS_END_DATA: the GLU_NURBS_TESSELLATOR callbacks
+# (glinterface.cc gluNurbsCallback hands them to both evaluators' putCallBack)
+_TESS_CALLBACKS = tuple(range(100164, 100176))
+
+
 def gluNurbsCallback(nurb, which, function=None):
+    """PyOpenGL's convention (GLU/glunurbs.py): GLU_NURBS_BEGIN gets the primitive type,
+    VERTEX / NORMAL a 3-float array, COLOR a 4-float array, TEXTURE_COORD a raw float
+    pointer (ctypes, index it), END nothing; the _DATA forms get the object given to
+    gluNurbsCallbackData last (None if none).  A ``which`` PyOpenGL has no callback type
+    for raises ValueError there, before libGLU sees it."""
+    which = int(which)
     if which == GLU_ERROR:
         nurb.error_callback = function
-    elif which in (100164, 100165, 100166, 100167, 100168, 100169,
-                   100170, 100171, 100172, 100173, 100174, 100175):
-        nurb._unsupported('GLU_NURBS_TESSELLATOR callbacks are not implemented')
+    elif which in _TESS_CALLBACKS:
+        nurb.callbacks[which] = function
     else:
-        nurb._error(GLU_INVALID_ENUM)
+        raise ValueError("Don't have a registered callback type for %r" % (which,))
 
 
 def gluNurbsCallbackData(nurb, userData):
@@ -190,8 +231,6 @@ def gluNurbsProperty(nurb, property, value):
     elif property == GLU_NURBS_MODE:
         if value == GLU_NURBS_RENDERER or value == GLU_NURBS_TESSELLATOR:
             nurb.mode = int(value)
-            if value == GLU_NURBS_TESSELLATOR:
-                nurb._unsupported('GLU_NURBS_TESSELLATOR mode is not implemented')
         else:
             nurb._error(GLU_INVALID_ENUM)
     else:
@@ -811,10 +850,30 @@ def _parametric_error(ps, pt, tmp, t2, srange, trange):
 
 # ----------------------------------------------------------------------------- surfaces
 class _Out:
-    """The GL calls, made through a namespace."""
+    """GLU_NURBS_RENDERER: the GL calls of OpenGLSurfaceEvaluator, made through a
+    namespace."""
 
     def __init__(self, gl):
         self.gl = gl
+        self.saved = None
+
+    def begin_surface(self, wire):
+        """bgnmap2f + polymode: the polygon modes are saved to be restored at the end."""
+        gl = self.gl
+        gl.glPushAttrib(GL_EVAL_BIT)
+        self.saved = [int(m) for m in np.asarray(gl.glGetIntegerv(GL_POLYGON_MODE)).ravel()[:2]]
+        gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE if wire else GL_FILL)
+
+    def map2(self, type_, a, b, pts):
+        self.gl.glMap2f(type_, float(a[0]), float(b[0]), float(a[1]), float(b[1]),
+                        np.ascontiguousarray(pts))
+        self.gl.glEnable(type_)
+
+    def end_surface(self):
+        gl = self.gl
+        gl.glPopAttrib()
+        gl.glPolygonMode(GL_FRONT, self.saved[0])
+        gl.glPolygonMode(GL_BACK, self.saved[1])
 
     def fan(self, coords):
         gl = self.gl
@@ -1057,10 +1116,8 @@ def _draw_surface(nurb, surfaces, gl):
     optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH
     wire = nurb.display != GLU_FILL
     mesh_mode = GL_LINE if wire else GL_FILL
-    out = _Out(gl)
-    gl.glPushAttrib(GL_EVAL_BIT)
-    saved = [int(m) for m in np.asarray(gl.glGetIntegerv(GL_POLYGON_MODE)).ravel()[:2]]
-    gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE if wire else GL_FILL)
+    out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
+    out.begin_surface(wire)
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             a, b = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
@@ -1072,9 +1129,7 @@ def _draw_surface(nurb, surfaces, gl):
                 qb = (q.breakpoints(0)[js[0] + 1], q.breakpoints(1)[js[1] + 1])
                 if qa != a or qb != b:
                     nurb._unsupported('maps with different breakpoints are not implemented')
-                gl.glMap2f(q.type, float(qa[0]), float(qb[0]), float(qa[1]), float(qb[1]),
-                           np.ascontiguousarray(cp[:, :, :q.ncoords]))
-                gl.glEnable(q.type)
+                out.map2(q.type, qa, qb, cp[:, :, :q.ncoords])
                 patches.append((q, cp))
             srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
             if optimize:
@@ -1083,9 +1138,7 @@ def _draw_surface(nurb, surfaces, gl):
                 out.grid2(max(nu, 1), a[0], b[0], max(nv, 1), b[1], a[1], mesh_mode)
                 continue
             _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode)
-    gl.glPopAttrib()
-    gl.glPolygonMode(GL_FRONT, saved[0])
-    gl.glPolygonMode(GL_BACK, saved[1])
+    out.end_surface()
 
 
 def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode):
@@ -1168,7 +1221,7 @@ def _curve_steps(nurb, quilt, spts, rng):
     return step, step < minstep
 
 
-def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
+def _curve_split(nurb, out, curves, r0, r1, subdivisions):
     if any(_rejected(cpts) for _, _, cpts in curves):
         return        # Subdivider::samplingSplit: Curvelist::cullCheck, at every level
     rng = f32(r1 - r0)
@@ -1189,12 +1242,12 @@ def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
                                       for pts in (spts, cpts))
             lower.append((q, slo, clo))
             upper.append((q, sup, cup))
-        _curve_split(nurb, out_gl, lower, r0, mid, subdivisions - 1)
-        _curve_split(nurb, out_gl, upper, mid, r1, subdivisions - 1)
+        _curve_split(nurb, out, lower, r0, mid, subdivisions - 1)
+        _curve_split(nurb, out, upper, mid, r1, subdivisions - 1)
         return
     nu = 1 + int(f32(rng / step))
-    out_gl.glMapGrid1f(nu, float(r0), float(r1))
-    out_gl.glEvalMesh1(GL_LINE, 0, nu)
+    out.mapgrid1(nu, r0, r1)
+    out.mesh1(0, nu)
 
 
 def _draw_curve(nurb, curves, gl):
@@ -1209,19 +1262,347 @@ def _draw_curve(nurb, curves, gl):
     if not quilts:
         return
     lo, hi, bpts = _range(quilts, 0)
-    gl.glPushAttrib(GL_EVAL_BIT)
+    out = _TessCurve(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _GLCurve(gl)
+    out.begin_curve()
     for i in range(len(bpts) - 1):
         a, b = bpts[i], bpts[i + 1]
         segs = []
         for q in quilts:
             j = q.segment(0, a, b)
             cp = q.patch((j,))
-            gl.glMap1f(q.type, float(q.breakpoints(0)[j]), float(q.breakpoints(0)[j + 1]),
-                       np.ascontiguousarray(cp[:, :q.ncoords]))
-            gl.glEnable(q.type)
+            out.map1(q.type, q.breakpoints(0)[j], q.breakpoints(0)[j + 1], cp[:, :q.ncoords])
             spts = None
             if q.type in _SAMPLED:
                 spts = np.stack([_xform(nurb.smat, p, q.rational) for p in cp])
             segs.append((q, spts, _cull_image(nurb, q, cp)))     # (as Curve::Curve keeps them)
-        _curve_split(nurb, gl, segs, a, b, MAX_SUBDIVISIONS)
-    gl.glPopAttrib()
+        _curve_split(nurb, out, segs, a, b, MAX_SUBDIVISIONS)
+    out.end_curve()
+
+
+class _GLCurve:
+    """GLU_NURBS_RENDERER: OpenGLCurveEvaluator's GL calls."""
+
+    def __init__(self, gl):
+        self.gl = gl
+
+    def begin_curve(self):
+        self.gl.glPushAttrib(GL_EVAL_BIT)
+
+    def map1(self, type_, u0, u1, pts):
+        self.gl.glMap1f(type_, float(u0), float(u1), np.ascontiguousarray(pts))
+        self.gl.glEnable(type_)
+
+    def mapgrid1(self, nu, u0, u1):
+        self.gl.glMapGrid1f(nu, float(u0), float(u1))
+
+    def mesh1(self, lo, hi):
+        self.gl.glEvalMesh1(GL_LINE, lo, hi)
+
+    def end_curve(self):
+        self.gl.glPopAttrib()
+
+
+# ----------------------------------------------------------------------------- tessellator
+# GLU_NURBS_TESSELLATOR: the same primitives, handed to the GLU_NURBS_* callbacks with the
+# points evaluated by libGLU itself (interface/insurfeval.cc, incurveeval.cc), in float.
+GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COLOR = 100164, 100165, 100166, 100167
+GLU_NURBS_TEXTURE_COORD, GLU_NURBS_END = 100168, 100169
+_DATA = 6                     # GLU_NURBS_X_DATA = GLU_NURBS_X + 6
+# map type -> evaluator slot (0 vertex, 1 normal, 2 color, 3 texture coordinate),
+# bezierPatchMeshPutPatch / OpenGLCurveEvaluator::map1f
+_SLOTS = {0x0DB7: 0, 0x0DB8: 0, 0x0DB2: 1, 0x0DB1: 2, 0x0DB0: 2, 0x0DB3: 3, 0x0DB4: 3,
+          0x0DB5: 3, 0x0DB6: 3,
+          0x0D97: 0, 0x0D98: 0, 0x0D92: 1, 0x0D91: 2, 0x0D90: 2, 0x0D93: 3, 0x0D94: 3,
+          0x0D95: 3, 0x0D96: 3}
+# AVOID_ZERO_NORMAL (insurfeval.cc): a partial this small is taken as zero
+MYZERO, MYDELTA = 0.000001, 0.001
+
+
+def _bernstein(order, x, deriv=False):
+    """inPreEvaluate / inPreEvaluateWithDeriv: the Bernstein polynomials of degree
+    order-1 at x (and their derivatives, unscaled by the degree, as libGLU leaves them),
+    by the (1-x, x) recurrence in float."""
+    one_minus = f32(ONE32 - x)
+
+    def step(c, upto):
+        for i in range(len(c), upto):
+            old = c[0] * x
+            c[0] = one_minus * c[0]
+            for j in range(1, i):
+                temp = old
+                old = c[j] * x
+                c[j] = temp + one_minus * c[j]
+            c.append(old)
+        return c
+
+    if order == 1:
+        return ([ONE32], [ZERO32]) if deriv else [ONE32]
+    c = [one_minus, x]
+    if not deriv:
+        return step(c, order)
+    if order == 2:
+        return c, [f32(-1.0), ONE32]
+    step(c, order - 1)
+    d = [-c[0]] + [f32(c[j - 1] - c[j]) for j in range(1, order - 1)] + [c[order - 2]]
+    return step(c, order), d
+
+
+class _EvalMachine:
+    """surfEvalMachine / curveEvalMachine: one Bezier map, control points
+    [uorder][vorder][k] (curves: [uorder][k])."""
+
+    def __init__(self, lo, hi, pts):
+        self.lo, self.hi = lo, hi           # (u1[, v1]), (u2[, v2])
+        self.pts = np.ascontiguousarray(pts, f32)
+        self.k = self.pts.shape[-1]
+
+    def _prime(self, i, x):
+        return f32(f32(x - self.lo[i]) / f32(self.hi[i] - self.lo[i]))
+
+    def point(self, u, v=None):
+        """inDoDomain2EM / inDoDomain1: the map's value, accumulated as libGLU does."""
+        ucoeff = _bernstein(self.pts.shape[0], self._prime(0, u))
+        if v is None:
+            out = np.zeros(self.k, f32)
+            for row in range(len(ucoeff)):
+                out = out + ucoeff[row] * self.pts[row]
+            return out
+        vcoeff = _bernstein(self.pts.shape[1], self._prime(1, v))
+        out = np.zeros(self.k, f32)
+        for row in range(len(ucoeff)):
+            p = vcoeff[0] * self.pts[row, 0]
+            for col in range(1, len(vcoeff)):
+                p = p + vcoeff[col] * self.pts[row, col]
+            out = out + ucoeff[row] * p
+        return out
+
+    def derivs(self, u, v):
+        """inDoDomain2WithDerivsEM: (point, d/du, d/dv)."""
+        uc, ucd = _bernstein(self.pts.shape[0], self._prime(0, u), True)
+        vc, vcd = _bernstein(self.pts.shape[1], self._prime(1, v), True)
+        pt, du, dv = (np.zeros(self.k, f32) for _ in range(3))
+        for row in range(len(uc)):
+            p = vc[0] * self.pts[row, 0]
+            pdv = vcd[0] * self.pts[row, 0]
+            for col in range(1, len(vc)):
+                p = p + vc[col] * self.pts[row, col]
+                pdv = pdv + vcd[col] * self.pts[row, col]
+            pt = pt + uc[row] * p
+            du = du + ucd[row] * p
+            dv = dv + uc[row] * pdv
+        return pt, du, dv
+
+
+def _first_partials(p, pu, pv):
+    """inComputeFirstPartials: the partials of (x/w, y/w, z/w), times w*w, in place."""
+    for d in (pu, pv):
+        d[:3] = d[:3] * p[3] - d[3] * p[:3]
+
+
+def _unit_normal(pu, pv):
+    """inComputeNormal2: pu x pv, divided by its length (sqrt in double) unless zero."""
+    n = np.array([pu[1] * pv[2] - pu[2] * pv[1], pu[2] * pv[0] - pu[0] * pv[2],
+                  pu[0] * pv[1] - pu[1] * pv[0]], f32)
+    mag = f32(np.sqrt(np.float64(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])))
+    if mag > 0.0:
+        n = n / mag
+    return n
+
+
+def _small(d):
+    return all(abs(float(x)) <= MYZERO for x in d[:3])
+
+
+class _TessEmitter:
+    """The callbacks of one nurbs object, called with PyOpenGL's argument types."""
+
+    def __init__(self, nurb):
+        self.nurb = nurb
+        # bgnmap2f: normals are computed from the partials when a normal callback is set
+        self.auto_normal = any(nurb.callbacks.get(w) is not None
+                               for w in (GLU_NURBS_NORMAL, GLU_NURBS_NORMAL + _DATA))
+
+    def call(self, which, *args):
+        self.nurb._callback(which, which + _DATA, *args)
+
+    def begin(self, mode):
+        self.call(GLU_NURBS_BEGIN, int(mode))
+
+    def end(self):
+        self.call(GLU_NURBS_END)
+
+    def vec(self, which, values, size):
+        out = np.zeros(size, f32)
+        n = min(size, len(values))
+        out[:n] = values[:n]
+        self.call(which, out)
+
+    def texcoord(self, values):
+        import ctypes
+        buf = (ctypes.c_float * 4)(*[float(x) for x in values[:4]])
+        self.call(GLU_NURBS_TEXTURE_COORD, ctypes.cast(buf, ctypes.POINTER(ctypes.c_float)))
+
+
+class _TessCurve:
+    """OpenGLCurveEvaluator with output_triangles: maps kept, meshes evaluated at once."""
+
+    def __init__(self, nurb, gl):
+        self.gl, self.emit = gl, _TessEmitter(nurb)
+        self.maps = [None] * 4           # vertex_flag ... texcoord_flag: reset per curve
+        self.grid = (0, ZERO32, ZERO32)
+
+    def begin_curve(self):
+        pass                             # bgnmap1f: no glPushAttrib when calling back
+
+    def end_curve(self):
+        pass                             # endmap1f: so the glEnable(map)s stay
+
+    def map1(self, type_, u0, u1, pts):
+        self.maps[_SLOTS[type_]] = _EvalMachine((u0,), (u1,), pts)
+        self.gl.glEnable(type_)          # enable() is a GL call in both modes
+
+    def mapgrid1(self, nu, u0, u1):
+        self.grid = (int(nu), f32(u0), f32(u1))
+
+    def mesh1(self, lo, hi):
+        """inMapMesh1f: one GL_LINE_STRIP, u = u0 + i*du (u1 itself at i == nu)."""
+        nu, u0, u1 = self.grid
+        if nu == 0:
+            return
+        du = f32(f32(u1 - u0) / f32(nu))
+        self.emit.begin(GL_LINE_STRIP)
+        for i in range(lo, hi + 1):
+            self.point(u1 if i == nu else f32(u0 + f32(i) * du))
+        self.emit.end()
+
+    def point(self, u):
+        """inDoEvalCoord1: texture, colour, normal, vertex; the vertex not divided by w."""
+        vert, norm, color, tex = self.maps
+        if tex is not None:
+            self.emit.texcoord(tex.point(u))
+        if color is not None:
+            self.emit.vec(GLU_NURBS_COLOR, color.point(u), 4)
+        if norm is not None:
+            self.emit.vec(GLU_NURBS_NORMAL, norm.point(u), 3)
+        if vert is not None:
+            self.emit.vec(GLU_NURBS_VERTEX, vert.point(u), 3)
+
+
+class _TessSurface:
+    """OpenGLSurfaceEvaluator with output_triangles: per Bezier patch a bezierPatchMesh
+    (its maps and the (u, v) of its strips); at the end of the surface the meshes are
+    evaluated newest first (bezierPatchMeshListInsert puts each at the list's head)."""
+
+    def __init__(self, nurb, gl):
+        self.gl, self.emit = gl, _TessEmitter(nurb)
+        self.meshes = []                 # newest last; evaluated reversed
+        self.grid = (0, ZERO32, ZERO32, 0, ZERO32, ZERO32)
+
+    def begin_surface(self, wire):
+        self.gl.glPushAttrib(GL_EVAL_BIT)          # bgnmap2f; no polygon mode here
+
+    def map2(self, type_, a, b, pts):
+        slot = _SLOTS[type_]
+        if not self.meshes or self.meshes[-1]['maps'][slot] is not None:
+            self.meshes.append({'maps': [None] * 4, 'strips': []})
+        self.meshes[-1]['maps'][slot] = _EvalMachine(a, b, pts)
+        self.gl.glEnable(type_)
+
+    def strip(self, mode, coords):
+        if coords and self.meshes:                 # bezierPatchMeshEndStrip skips empties
+            self.meshes[-1]['strips'].append((mode, [(f32(u), f32(v)) for u, v in coords]))
+
+    def fan(self, coords):
+        self.strip(GL_TRIANGLE_FAN, coords)
+
+    def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        """mapgrid2f + mapmesh2f: quad strips along the longer grid direction."""
+        nu, nv = int(nu), int(nv)
+        u0, u1, v0, v1 = f32(u0), f32(u1), f32(v0), f32(v1)
+        if nu == 0 or nv == 0:
+            return
+        du = f32(f32(u1 - u0) / f32(nu))
+        dv = f32(f32(v1 - v0) / f32(nv))
+
+        def at(i, n, lo, hi, d):
+            return hi if i == n else f32(lo + f32(i) * d)
+
+        if nu >= nv:
+            for i in range(nu):
+                ua, ub = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+                coords = []
+                for j in range(nv, -1, -1):
+                    v = at(j, nv, v0, v1, dv)
+                    coords += [(ua, v), (ub, v)]
+                self.strip(GL_QUAD_STRIP, coords)
+        else:
+            for i in range(nv):
+                va, vb = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
+                coords = []
+                for j in range(nu, -1, -1):
+                    u = at(j, nu, u0, u1, du)
+                    coords += [(u, vb), (u, va)]
+                self.strip(GL_QUAD_STRIP, coords)
+
+    def end_surface(self):
+        """endmap2f: inBPMListEvalEM, then glPopAttrib."""
+        flags = [None] * 4               # the evaluator machines persist across meshes
+        for mesh in reversed(self.meshes):
+            for slot, m in enumerate(mesh['maps']):
+                if m is not None:
+                    flags[slot] = m
+            for mode, coords in mesh['strips']:
+                self.emit.begin(mode)
+                for u, v in coords:
+                    self.point(flags, u, v)
+                self.emit.end()
+        self.gl.glPopAttrib()
+
+    def point(self, maps, u, v):
+        """inDoEvalCoord2EM."""
+        vert, norm, color, tex = maps
+        emit = self.emit
+        if tex is not None:
+            emit.texcoord(tex.point(u, v))
+        if color is not None:
+            emit.vec(GLU_NURBS_COLOR, color.point(u, v), 4)
+        if norm is not None:
+            emit.vec(GLU_NURBS_NORMAL, norm.point(u, v), 3)
+            if vert is not None:
+                emit.vec(GLU_NURBS_VERTEX, _dehomogenize(vert.point(u, v)), 3)
+        elif emit.auto_normal and vert is not None:
+            p, du, dv = vert.derivs(u, v)
+            rational = vert.k == 4
+            if rational:
+                _first_partials(p, du, dv)
+            # AVOID_ZERO_NORMAL: a vanishing partial is taken a little way inside the patch
+            # (the other partial, for a rational map, goes through the w correction twice)
+            if _small(dv):
+                u = _nudge(u, vert.lo[0], vert.hi[0])
+                _, _, dv = vert.derivs(u, v)
+                if rational:
+                    _first_partials(p, du, dv)
+            elif _small(du):
+                v = _nudge(v, vert.lo[1], vert.hi[1])
+                _, du, _ = vert.derivs(u, v)
+                if rational:
+                    _first_partials(p, du, dv)
+            emit.vec(GLU_NURBS_NORMAL, _unit_normal(du, dv), 3)
+            emit.vec(GLU_NURBS_VERTEX, _dehomogenize(p), 3)
+        elif vert is not None:
+            emit.vec(GLU_NURBS_VERTEX, _dehomogenize(vert.point(u, v)), 3)
+
+
+def _nudge(x, lo, hi):
+    """x moved by MYDELTA of the patch's range, inwards (double arithmetic, stored as float)."""
+    delta = MYDELTA * float(f32(hi - lo))
+    if float(x) - delta < float(lo):
+        return f32(float(x) + delta)
+    return f32(float(x) - delta)
+
+
+def _dehomogenize(p):
+    if len(p) == 4:
+        p = p.copy()
+        p[:3] = p[:3] / p[3]
+    return p

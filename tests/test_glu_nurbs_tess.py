@@ -1,0 +1,259 @@
+"""GLU_NURBS_TESSELLATOR mode against real libGLU 9.0: the stream of GLU_NURBS_* callbacks.
+
+One subprocess (PYOPENGL_PLATFORM=osmesa, an OSMesa context so that libGLU's autoload
+reads real matrices) runs every case through PyOpenGL's OpenGL.GLU with Python callbacks
+that record what they are given (the primitive type, the 3 / 4 floats of vertices,
+normals and colours, the raw texture-coordinate pointer read for 2 floats, the user data
+of the _DATA forms), plus what GL state the calls leave behind.  pyfixedgl.GLU.nurbs then
+runs the same case on pyfixedgl.GL and must produce the identical stream: same calls,
+same order, bit-identical float32 values.
+
+Run as a script (``python test_glu_nurbs_tess.py OUT.json``) it is the subprocess.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from test_glu_nurbs import (CIRCLE_K, CURVE, CURVE_K, HILL, HILL_VIEW, K8, NET, NET_SK, NET_TK,
+                            TORUS, TORUS_VIEW, CURVE_VIEW, GLU_SAMPLING_TOLERANCE,
+                            GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP,
+                            GLU_OUTLINE_PATCH, GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE,
+                            GLU_PARAMETRIC_ERROR)
+
+GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR = 100160, 100161
+BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END = 100164, 100165, 100166, 100167, 100168, 100169
+DATA = 6
+GLU_NURBS_ERROR = 100103
+GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_NORMAL = 0x0DB7, 0x0DB8, 0x0DB2
+GL_MAP2_COLOR_4, GL_MAP2_TEXTURE_COORD_2 = 0x0DB0, 0x0DB4
+GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_COLOR_4, GL_MAP1_NORMAL = 0x0D97, 0x0D98, 0x0D90, 0x0D92
+_QUERIED = ('GL_MAP1_VERTEX_3', 'GL_MAP1_VERTEX_4', 'GL_MAP1_COLOR_4', 'GL_MAP1_NORMAL',
+            'GL_MAP2_VERTEX_3', 'GL_MAP2_VERTEX_4', 'GL_MAP2_NORMAL')
+
+# a colour map and a normal map over the hill's domain, for the map slots of the evaluator
+HILL_COLOR = [[[u / 3.0, v / 3.0, 1.0 - u / 3.0, 0.5 + v / 6.0] for v in range(4)] for u in range(4)]
+HILL_NORMAL = [[[0.1 * u, 0.2 * v - 0.3, 1.0] for v in range(4)] for u in range(4)]
+HILL_TEX = [[[u / 3.0, v / 3.0] for v in range(4)] for u in range(4)]
+_W = math.sqrt(0.5)
+CIRCLE4 = [[x, y, 0.0, w] for (x, y, w) in [(1, 0, 1), (_W, _W, _W), (0, 1, 1), (-_W, _W, _W),
+                                           (-1, 0, 1), (-_W, -_W, _W), (0, -1, 1), (_W, -_W, _W),
+                                           (1, 0, 1)]]
+CURVE_COLOR = [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 0, 1], [0, 1, 1, 0.5]]
+CURVE_NORMAL = [[0, 0, 1], [0, 1, 1], [1, 1, 1], [1, 0, 1], [0.5, 0.5, 0]]
+
+# degenerate patches: one edge collapsed to a point, so a partial vanishes there
+# (libGLU's AVOID_ZERO_NORMAL takes it a little way inside); rational ones too
+POLE_U = [[[0.0, -3.0, 0.0] if u == 0 else p for v, p in enumerate(row)] for u, row in enumerate(HILL)]
+POLE_V = [[[0.0, 0.0, 3.0] if v == 0 else p for v, p in enumerate(row)] for u, row in enumerate(HILL)]
+_WTS = [[1.0, 0.7, 0.7, 1.0], [0.8, 0.5, 0.6, 0.9], [1.0, 0.6, 0.5, 0.8], [1.0, 0.9, 0.7, 1.0]]
+POLE_U4 = [[[c * _WTS[u][v] for c in p] + [_WTS[u][v]] for v, p in enumerate(row)]
+           for u, row in enumerate(POLE_U)]
+POLE_V4 = [[[c * _WTS[u][v] for c in p] + [_WTS[u][v]] for v, p in enumerate(row)]
+           for u, row in enumerate(POLE_V)]
+ALL = (BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END)
+ALL_DATA = tuple(w + DATA for w in ALL)
+
+
+def _surf(view, maps, props=(), cbs=ALL, data=None):
+    return dict(view, kind='surface', maps=maps, props=list(props), cbs=list(cbs), data=data)
+
+
+def _curve(maps, props=(), cbs=ALL, data=None, **view):
+    return dict(CURVE_VIEW, kind='curve', maps=maps, props=list(props), cbs=list(cbs),
+                data=data, **view)
+
+
+HILLMAP = (K8, K8, HILL, GL_MAP2_VERTEX_3)
+TORUSMAP = (CIRCLE_K, CIRCLE_K, TORUS, GL_MAP2_VERTEX_4)
+NETMAP = (NET_SK, NET_TK, NET, GL_MAP2_VERTEX_3)
+CURVEMAP = (CURVE_K, CURVE, GL_MAP1_VERTEX_3)
+TOL25 = [(GLU_SAMPLING_TOLERANCE, 25.0)]
+CASES = {
+    # normals from the partials (a normal callback and no normal map)
+    'hill-default': _surf(HILL_VIEW, [HILLMAP]),
+    'hill-tol25': _surf(HILL_VIEW, [HILLMAP], TOL25),
+    'hill-tol200': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 200.0)]),
+    'hill-no-normal-callback': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END)),
+    'hill-domain-7x13': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE),
+                                                     (GLU_U_STEP, 7), (GLU_V_STEP, 13)]),
+    'hill-domain-13x7': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE),
+                                                     (GLU_U_STEP, 13), (GLU_V_STEP, 7)]),
+    'hill-parametric': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR)]),
+    'hill-outline-patch': _surf(HILL_VIEW, [HILLMAP], TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)]),
+    'hill-outline-polygon': _surf(HILL_VIEW, [HILLMAP], TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)]),
+    # the other map slots: normal map (so no computed normal), colour, texture coordinates
+    'hill-maps-data': _surf(HILL_VIEW, [(K8, K8, HILL_TEX, GL_MAP2_TEXTURE_COORD_2), HILLMAP,
+                                        (K8, K8, HILL_COLOR, GL_MAP2_COLOR_4),
+                                        (K8, K8, HILL_NORMAL, GL_MAP2_NORMAL)], TOL25,
+                            ALL_DATA, data='user'),
+    'hill-maps-mixed': _surf(HILL_VIEW, [(K8, K8, HILL_COLOR, GL_MAP2_COLOR_4), HILLMAP], TOL25,
+                             (BEGIN + DATA, VERTEX, NORMAL + DATA, COLOR, END + DATA), data=7),
+    # several patches (knot insertion): the patches come out last first
+    'bspline-tol25': _surf(HILL_VIEW, [NETMAP], TOL25),
+    'bspline-domain': _surf(HILL_VIEW, [NETMAP], [(GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE),
+                                                  (GLU_U_STEP, 3), (GLU_V_STEP, 4)]),
+    # rational: partials of (x/w, y/w, z/w), vertices divided by w
+    'torus-tol25': _surf(TORUS_VIEW, [TORUSMAP], TOL25),
+    'torus-default-vertices': _surf(TORUS_VIEW, [TORUSMAP], [], (BEGIN, VERTEX, END)),
+    'pole-u': _surf(HILL_VIEW, [(K8, K8, POLE_U, GL_MAP2_VERTEX_3)], TOL25),
+    'pole-v': _surf(HILL_VIEW, [(K8, K8, POLE_V, GL_MAP2_VERTEX_3)], TOL25),
+    'pole-u-rational': _surf(HILL_VIEW, [(K8, K8, POLE_U4, GL_MAP2_VERTEX_4)], TOL25),
+    'pole-v-rational': _surf(HILL_VIEW, [(K8, K8, POLE_V4, GL_MAP2_VERTEX_4)], TOL25),
+    'curve-default': _curve([CURVEMAP]),
+    'curve-tol5': _curve([CURVEMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)]),
+    'curve-subdivided': _curve([CURVEMAP], [(GLU_SAMPLING_TOLERANCE, 0.5)]),
+    'curve-maps-data': _curve([(CURVE_K, CURVE_COLOR, GL_MAP1_COLOR_4), CURVEMAP,
+                               (CURVE_K, CURVE_NORMAL, GL_MAP1_NORMAL)], [], ALL_DATA,
+                              data=[1, 2]),
+    # a rational curve: libGLU hands the vertex callback x, y, z undivided by w
+    'curve-rational-circle': _curve([(CIRCLE_K, CIRCLE4, GL_MAP1_VERTEX_4)],
+                                    [(GLU_SAMPLING_TOLERANCE, 10.0)]),
+}
+
+
+def _floats(a, n):
+    return [float(np.float32(a[i])) for i in range(n)]
+
+
+def run_case(GL, GLU, case, ours):
+    """Set up HILL_VIEW-like matrices, run the case, return the recorded stream."""
+    w, h = case['size']
+    GL.glViewport(0, 0, w, h)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(45.0, w / h, 3.0, 8.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.0, -5.0)
+    GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
+    GL.glScalef(case['scale'], case['scale'], case['scale'])
+    log = []
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU_NURBS_MODE, float(GLU_NURBS_TESSELLATOR))
+    for prop, value in case['props']:
+        GLU.gluNurbsProperty(nurb, prop, float(value))
+
+    def rec(name, conv):
+        def cb(*args):
+            log.append([name] + conv(*args))
+        return cb
+
+    vec3 = lambda v, *d: _floats(v, 3) + [repr(x) for x in d]
+    vec4 = lambda v, *d: _floats(v, 4) + [repr(x) for x in d]
+    tex = lambda p, *d: _floats(p, 2) + [repr(x) for x in d]
+    plain = lambda *d: [repr(x) for x in d]
+    conv = {BEGIN: lambda m, *d: [int(m)] + [repr(x) for x in d], VERTEX: vec3, NORMAL: vec3,
+            COLOR: vec4, TEXCOORD: tex, END: plain}
+    # keep the callables alive (PyOpenGL keeps the ctypes wrappers on the nurb)
+    for which in case['cbs']:
+        base = which - DATA if which >= BEGIN + DATA else which
+        GLU.gluNurbsCallback(nurb, which, rec(str(which), conv[base]))
+    GLU.gluNurbsCallback(nurb, GLU_NURBS_ERROR, rec('error', lambda e: [int(e)]))
+    if case['data'] is not None:
+        GLU.gluNurbsCallbackData(nurb, case['data'])
+    end = (lambda f: f(nurb, GL)) if ours else (lambda f: f(nurb))
+    if case['kind'] == 'surface':
+        GLU.gluBeginSurface(nurb)
+        for sk, tk, ctl, type_ in case['maps']:
+            GLU.gluNurbsSurface(nurb, sk, tk, np.array(ctl, np.float32), type_)
+        end(GLU.gluEndSurface)
+    else:
+        GLU.gluBeginCurve(nurb)
+        for k, ctl, type_ in case['maps']:
+            GLU.gluNurbsCurve(nurb, k, np.array(ctl, np.float32), type_)
+        end(GLU.gluEndCurve)
+    # errors go to the GLU_NURBS_ERROR callback, in either mode
+    end(GLU.gluEndCurve)
+    GLU.gluDeleteNurbsRenderer(nurb)
+    state = {name: bool(GL.glIsEnabled(getattr(GL, name))) for name in _QUERIED}
+    state['glGetError'] = int(GL.glGetError())
+    return {'log': log, 'state': state}
+
+
+def _worker(out_path):
+    assert os.environ.get('PYOPENGL_PLATFORM') == 'osmesa'
+    from OpenGL import GL, GLU, arrays, osmesa
+    results = {}
+    for name, case in CASES.items():
+        w, h = case['size']
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        buf = arrays.GLubyteArray.zeros((h, w, 4))
+        assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
+        results[name] = run_case(GL, GLU, case, False)
+        osmesa.OSMesaDestroyContext(ctx)
+    Path(out_path).write_text(json.dumps(results))
+
+
+@pytest.fixture(scope='module')
+def libglu(tmp_path_factory):
+    out = tmp_path_factory.mktemp('nurbs_tess') / 'libglu.json'
+    env = dict(os.environ, PYOPENGL_PLATFORM='osmesa')
+    proc = subprocess.run([sys.executable, __file__, str(out)], env=env, capture_output=True,
+                          text=True, timeout=600)
+    assert proc.returncode == 0, ('Mesa/PyOpenGL reference failed (needs libosmesa6, '
+                                  'libglu1-mesa and PyOpenGL):\n' + proc.stderr[-3000:])
+    return json.loads(out.read_text())
+
+
+def ours(name):
+    import pyfixedgl
+    import pyfixedgl.GL as GL
+    import pyfixedgl.GLU as GLU
+    case = CASES[name]
+    pyfixedgl.Context(*case['size'])
+    return json.loads(json.dumps(run_case(GL, GLU, case, True)))
+
+
+def _first_difference(a, b):
+    for i, (x, y) in enumerate(zip(a, b)):
+        if x != y:
+            return f'call {i}: libGLU {x}, pyfixedgl {y}'
+    return f'libGLU made {len(a)} calls, pyfixedgl {len(b)}'
+
+
+@pytest.mark.parametrize('name', list(CASES))
+def test_callback_stream_matches_libglu(libglu, name):
+    theirs, mine = libglu[name], ours(name)
+    assert len(theirs['log']) > 10, 'libGLU called back too little for a test'
+    assert mine['log'] == theirs['log'], _first_difference(theirs['log'], mine['log'])
+    assert mine['state'] == theirs['state']
+
+
+def test_streams_differ_between_cases(libglu):
+    """The cases do exercise different paths (so equal streams mean something), but for
+    GLU_OUTLINE_POLYGON: when calling back, libGLU's polymode() does nothing, so the
+    stream is GLU_FILL's, triangles and all."""
+    assert libglu['hill-outline-polygon']['log'] == libglu['hill-tol25']['log']
+    logs = {json.dumps(r['log']) for n, r in libglu.items() if n != 'hill-outline-polygon'}
+    assert len(logs) == len(libglu) - 1
+
+
+def test_renderer_mode_after_tessellator_mode():
+    """Back in GLU_NURBS_RENDERER mode the callbacks are not called and GL draws."""
+    import pyfixedgl
+    import pyfixedgl.GLU as GLU
+    from test_glu_nurbs import _CountingGL
+    pyfixedgl.Context(16, 16)
+    calls = []
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU_NURBS_MODE, float(GLU_NURBS_TESSELLATOR))
+    GLU.gluNurbsCallback(nurb, BEGIN, calls.append)
+    GLU.gluNurbsProperty(nurb, GLU_NURBS_MODE, 100162.0)
+    assert GLU.gluGetNurbsProperty(nurb, GLU_NURBS_MODE) == 100162.0
+    gl = _CountingGL()
+    GLU.gluBeginCurve(nurb)
+    GLU.gluNurbsCurve(nurb, CURVE_K, np.array(CURVE, np.float32), GL_MAP1_VERTEX_3)
+    GLU.gluEndCurve(nurb, gl)
+    assert calls == [] and gl.evals > 0
+    with pytest.raises(ValueError):
+        GLU.gluNurbsCallback(nurb, 4242, calls.append)
+
+
+if __name__ == '__main__':
+    _worker(sys.argv[1])
