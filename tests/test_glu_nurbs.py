@@ -27,6 +27,7 @@ GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP1_VERTEX_3 = 0x0DB7, 0x0DB8, 0x0D97
 GLU_PARAMETRIC_TOLERANCE, GLU_PARAMETRIC_ERROR = 100202, 100216
 GLU_OBJECT_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH = 100208, 100209
 GLU_CULLING = 100201
+GLU_MAP1_TRIM_2 = 100210
 
 # -- geometry -----------------------------------------------------------------------------
 HILL = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
@@ -49,8 +50,9 @@ TORUS_VIEW = dict(size=(200, 160), rot=300.0, scale=1.0)
 CURVE_VIEW = dict(size=(200, 200), rot=0.0, scale=1.0)
 
 
-def _surf(view, ctl, sk, tk, type_, props):
-    return dict(view, kind='surface', ctl=ctl, sk=sk, tk=tk, type=type_, props=props)
+def _surf(view, ctl, sk, tk, type_, props, trims=()):
+    return dict(view, kind='surface', ctl=ctl, sk=sk, tk=tk, type=type_, props=props,
+                trims=list(trims))
 
 
 def _curve(props, **view):
@@ -58,9 +60,12 @@ def _curve(props, **view):
                 props=props, **view)
 
 
-SUBDIVISION = ('libGLU splits this patch (path-length step below range/GLU_U_STEP) and '
-               're-samples the halves; pyfixedgl.GLU.nurbs draws it unsplit (hill, '
-               'tolerance 5: libGLU halves v at 0.5 and samples u at 1/35 on the cut)')
+# trimming loops (lists of pwl curves in (s, t)): ones libGLU draws by its rectangle path
+EDGE_LOOP = [[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]]                 # trim.c's outer loop
+RECT_LOOP = [[[0.2, 0.15], [0.85, 0.15], [0.85, 0.7], [0.2, 0.7], [0.2, 0.15]]]
+SIDES_LOOP = [[[0.1, 0.3], [0.7, 0.3]], [[0.7, 0.3], [0.7, 0.6], [0.7, 0.9]],
+              [[0.7, 0.9], [0.4, 0.9], [0.1, 0.9]], [[0.1, 0.9], [0.1, 0.3]]]  # 4 curves
+NET_LOOP = [[[3.5, 0.5], [5.5, 0.5], [5.5, 2.25], [3.5, 2.25], [3.5, 0.5]]]  # over 6 patches
 CASES = {
     'hill-tol25': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 25.0)]),
     'hill-default': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, []),
@@ -110,6 +115,23 @@ CASES = {
                                    GL_MAP2_VERTEX_4, [(GLU_CULLING, 1.0)]),
     'curve-culling-shifted': _curve([(GLU_CULLING, 1.0), (GLU_SAMPLING_TOLERANCE, 0.5)],
                                     shift=-2.3),
+    # sampling subdivision (libGLU's samplingSplit: halves, t first, degenerate triangles
+    # over the split edges)
+    'hill-tol2': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 2.0)]),
+    'torus-rational-tol5': _surf(TORUS_VIEW, TORUS, CIRCLE_K, CIRCLE_K, GL_MAP2_VERTEX_4,
+                                 [(GLU_SAMPLING_TOLERANCE, 5.0)]),
+    'bspline-tol4': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
+                          [(GLU_SAMPLING_TOLERANCE, 4.0)]),
+    # trimming by one counter-clockwise axis-aligned pwl rectangle
+    'hill-trim-edge': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 25.0)],
+                            trims=[EDGE_LOOP]),
+    'hill-trim-rect': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [], trims=[RECT_LOOP]),
+    'hill-trim-rect-tol4': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                 [(GLU_SAMPLING_TOLERANCE, 4.0)], trims=[RECT_LOOP]),
+    'hill-trim-sides-outline': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                     [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)], trims=[SIDES_LOOP]),
+    'bspline-trim-rect': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
+                               [(GLU_SAMPLING_TOLERANCE, 10.0)], trims=[NET_LOOP]),
     'curve-default': _curve([]),
     'curve-parametric': _curve([(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR)]),
     'curve-parametric-tol2': _curve([(GLU_SAMPLING_METHOD, GLU_PARAMETRIC_ERROR),
@@ -120,7 +142,7 @@ CASES = {
     'curve-tol5': _curve([(GLU_SAMPLING_TOLERANCE, 5.0)]),
     'curve-subdivided': _curve([(GLU_SAMPLING_TOLERANCE, 0.5)]),
 }
-XFAIL = {'hill-tol5': SUBDIVISION}
+XFAIL = {}
 
 
 def draw(GL, glu, case, gl_arg):
@@ -154,6 +176,11 @@ def draw(GL, glu, case, gl_arg):
         GL.glEnable(GL.GL_NORMALIZE)
         glu.gluBeginSurface(nurb)
         glu.gluNurbsSurface(nurb, case['sk'], case['tk'], ctl, case['type'])
+        for loop in case['trims']:
+            glu.gluBeginTrim(nurb)
+            for curve in loop:
+                glu.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
+            glu.gluEndTrim(nurb)
         end(glu.gluEndSurface)
     else:
         GL.glColor3f(1.0, 0.8, 0.2)
@@ -383,6 +410,42 @@ def test_culling_at_the_clip_planes_matches_libglu():
                     decisions.append((nearest == 1.0, theirs))
     # on the plane: drawn; beyond it: culled (so both outcomes are tested)
     assert all((pieces > 0) == on_plane for on_plane, pieces in decisions), decisions
+
+
+@pytest.mark.parametrize('name', [n for n in CASES if CASES[n]['kind'] == 'surface'])
+def test_cases_are_reproduced_not_approximated(name):
+    """Every case above is one pyfixedgl.GLU.nurbs claims to reproduce: nurb.unsupported
+    stays None.  trim.c's hole is not (libGLU's nurbtess triangulation), and says so."""
+    import pyfixedgl
+    import pyfixedgl.GL as GL
+    import pyfixedgl.GLU as GLU
+    made = []
+    new = GLU.gluNewNurbsRenderer
+    GLU.gluNewNurbsRenderer = lambda: made.append(new()) or made[-1]
+    try:
+        pyfixedgl.Context(*CASES[name]['size'])
+        draw(GL, GLU, CASES[name], GL)
+    finally:
+        GLU.gluNewNurbsRenderer = new
+    assert made[0].unsupported is None
+
+
+def test_trim_with_a_hole_is_flagged():
+    """An outer square and a hole (trim.c's, here all pwl): not reproduced, flagged."""
+    import pyfixedgl
+    import pyfixedgl.GLU as GLU
+    pyfixedgl.Context(8, 8)
+    nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluBeginSurface(nurb)
+    GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32), GL_MAP2_VERTEX_3)
+    for loop in ([EDGE_LOOP[0]], [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
+                                  [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]]):
+        GLU.gluBeginTrim(nurb)
+        for curve in loop:
+            GLU.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
+        GLU.gluEndTrim(nurb)
+    GLU.gluEndSurface(nurb)
+    assert 'trimming' in nurb.unsupported
 
 
 def test_properties_and_errors():

@@ -24,7 +24,8 @@ from test_glu_nurbs import (CIRCLE_K, CURVE, CURVE_K, HILL, HILL_VIEW, K8, NET, 
                             TORUS, TORUS_VIEW, CURVE_VIEW, GLU_SAMPLING_TOLERANCE,
                             GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP,
                             GLU_OUTLINE_PATCH, GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE,
-                            GLU_PARAMETRIC_ERROR)
+                            GLU_PARAMETRIC_ERROR, GLU_MAP1_TRIM_2, EDGE_LOOP, RECT_LOOP,
+                            SIDES_LOOP, NET_LOOP)
 
 GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR = 100160, 100161
 BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END = 100164, 100165, 100166, 100167, 100168, 100169
@@ -60,8 +61,9 @@ ALL = (BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END)
 ALL_DATA = tuple(w + DATA for w in ALL)
 
 
-def _surf(view, maps, props=(), cbs=ALL, data=None):
-    return dict(view, kind='surface', maps=maps, props=list(props), cbs=list(cbs), data=data)
+def _surf(view, maps, props=(), cbs=ALL, data=None, trims=()):
+    return dict(view, kind='surface', maps=maps, props=list(props), cbs=list(cbs), data=data,
+                trims=list(trims))
 
 
 def _curve(maps, props=(), cbs=ALL, data=None, **view):
@@ -105,6 +107,21 @@ CASES = {
     'pole-v': _surf(HILL_VIEW, [(K8, K8, POLE_V, GL_MAP2_VERTEX_3)], TOL25),
     'pole-u-rational': _surf(HILL_VIEW, [(K8, K8, POLE_U4, GL_MAP2_VERTEX_4)], TOL25),
     'pole-v-rational': _surf(HILL_VIEW, [(K8, K8, POLE_V4, GL_MAP2_VERTEX_4)], TOL25),
+    # sampling subdivision: degenerate triangles over split edges, in libGLU's Bin order
+    'hill-tol2': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 2.0)]),
+    'torus-tol5': _surf(TORUS_VIEW, [TORUSMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)]),
+    'bspline-tol3': _surf(HILL_VIEW, [NETMAP], [(GLU_SAMPLING_TOLERANCE, 3.0)]),
+    # rectangle trims, also cut by breakpoints and by subdivision
+    'hill-trim-edge': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[EDGE_LOOP]),
+    'hill-trim-rect': _surf(HILL_VIEW, [HILLMAP], [], trims=[RECT_LOOP]),
+    'hill-trim-rect-tol3': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 3.0)],
+                                 trims=[RECT_LOOP]),
+    'hill-trim-sides': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 6.0)],
+                             trims=[SIDES_LOOP]),
+    'hill-trim-outline-patch': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                     trims=[RECT_LOOP]),
+    'bspline-trim-rect-tol4': _surf(HILL_VIEW, [NETMAP], [(GLU_SAMPLING_TOLERANCE, 4.0)],
+                                    trims=[NET_LOOP]),
     'curve-default': _curve([CURVEMAP]),
     'curve-tol5': _curve([CURVEMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)]),
     'curve-subdivided': _curve([CURVEMAP], [(GLU_SAMPLING_TOLERANCE, 0.5)]),
@@ -162,6 +179,11 @@ def run_case(GL, GLU, case, ours):
         GLU.gluBeginSurface(nurb)
         for sk, tk, ctl, type_ in case['maps']:
             GLU.gluNurbsSurface(nurb, sk, tk, np.array(ctl, np.float32), type_)
+        for loop in case['trims']:
+            GLU.gluBeginTrim(nurb)
+            for curve in loop:
+                GLU.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
+            GLU.gluEndTrim(nurb)
         end(GLU.gluEndSurface)
     else:
         GLU.gluBeginCurve(nurb)

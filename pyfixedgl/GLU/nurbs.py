@@ -128,6 +128,7 @@ class GLUnurbs:
         self._surface = None
         self._curve = None
         self._trim = None
+        self._loops = []
 
     def _error(self, code):
         if self.error_callback is not None:
@@ -291,6 +292,7 @@ def _autoload(nurb, gl):
 # ----------------------------------------------------------------------------- begin/end
 def gluBeginSurface(nurb):
     nurb._surface = []
+    nurb._loops = []
 
 
 def gluNurbsSurface(nurb, *args):
@@ -333,7 +335,8 @@ def gluEndSurface(nurb, gl=None):
         return
     gl = _namespace(gl)
     _autoload(nurb, gl)
-    _draw_surface(nurb, surfaces, gl)
+    loops, nurb._loops = nurb._loops, []
+    _draw_surface(nurb, surfaces, gl, loops)
 
 
 def gluBeginTrim(nurb):
@@ -341,13 +344,24 @@ def gluBeginTrim(nurb):
 
 
 def gluPwlCurve(nurb, *args):
+    """PyOpenGL form ``gluPwlCurve(nurb, data[n][2 or 3], type)``, or C's
+    ``(nurb, count, data, stride, type)``."""
+    if len(args) == 2:
+        data, type_ = args
+        dim = 2 if int(type_) == GLU_MAP1_TRIM_2 else 3
+        pts = np.asarray(data, f32).reshape(-1, dim)
+    else:
+        count, data, stride, type_ = args
+        dim = 2 if int(type_) == GLU_MAP1_TRIM_2 else 3
+        flat = np.asarray(data, f32).ravel()
+        pts = np.stack([flat[i * int(stride):i * int(stride) + dim] for i in range(int(count))])
     if nurb._trim is not None:
-        nurb._trim.append(('pwl', args))
+        nurb._trim.append(('pwl', pts, int(type_)))
 
 
 def gluEndTrim(nurb):
     if nurb._trim:
-        nurb._unsupported('trimming curves are ignored (surface drawn untrimmed)')
+        nurb._loops.append(nurb._trim)
     nurb._trim = None
 
 
@@ -375,7 +389,7 @@ def gluNurbsCurve(nurb, *args):
         ctl = np.stack([flat[i * int(stride):i * int(stride) + dim] for i in range(n)])
     if int(type_) in (GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3):
         if nurb._trim is not None:
-            nurb._trim.append(('nurbs', args))
+            nurb._trim.append(('nurbs', (knots, ctl, int(order)), int(type_)))
         return
     if nurb._curve is None:
         nurb._nurbs_error(6)
@@ -622,7 +636,7 @@ def _rejected(cull_points):
     if cull_points is None:
         return False
     inside_some = 0
-    for p in cull_points:
+    for p in cull_points.reshape(-1, 4):
         inside_some |= int(_clipbits(p))
         if inside_some == 0x3F:
             return False
@@ -729,8 +743,20 @@ class _Spec:
         self.step = self.side0 = self.side1 = self.minstep = abs(f32(st))
 
 
-def _patch_steps(nurb, quilt, cpts, srange, trange):
-    """Patch::getstepsize for one quilt's Bezier patch; returns (_Spec s, _Spec t)."""
+def _sample_image(nurb, quilt, cpts):
+    """Patch::Patch: the control points taken by the sampling matrix (for vertex maps)."""
+    if quilt.type not in _SAMPLED:
+        return None
+    spts = np.empty(cpts.shape[:2] + (4,), f32)
+    for i in range(cpts.shape[0]):
+        for j in range(cpts.shape[1]):
+            spts[i, j] = _xform(nurb.smat, cpts[i, j], quilt.rational)
+    return spts
+
+
+def _patch_steps(nurb, quilt, spts, srange, trange):
+    """Patch::getstepsize for one quilt's Bezier patch, from its control points in
+    sampling space; returns (_Spec s, _Spec t)."""
     ps, pt = _Spec(srange), _Spec(trange)
     sampled = quilt.type in _SAMPLED
     maxs, maxt = nurb.s_steps, nurb.t_steps
@@ -742,11 +768,6 @@ def _patch_steps(nurb, quilt, cpts, srange, trange):
         ps.single()
         pt.single()
     else:
-        rational = quilt.rational
-        spts = np.empty(cpts.shape[:2] + (4,), f32)
-        for i in range(cpts.shape[0]):
-            for j in range(cpts.shape[1]):
-                spts[i, j] = _xform(nurb.smat, cpts[i, j], rational)
         tmp = _project(spts)
         if tmp is None:
             ps.steps(maxs)
@@ -1097,7 +1118,46 @@ def _outline(out, sides):
         out.strip(GL_LINE_STRIP, list(reversed(side)))
 
 
-def _draw_surface(nurb, surfaces, gl):
+def _monotone_arcs(pts):
+    """Subdivider::monotonize: a pwl curve cut wherever the direction of travel (up,
+    down or still, in s and in t) changes; arcs of zero length are dropped."""
+    arcs, start, dirs, degenerate = [], 0, None, True
+    for k in range(len(pts) - 1):
+        d = tuple(_sign(float(pts[k + 1][c]) - float(pts[k][c])) for c in (0, 1))
+        moving = d != (0, 0)
+        if d != dirs:
+            if not degenerate:
+                arcs.append(pts[start:k + 1])
+            start, dirs, degenerate = k, d, not moving
+    if not degenerate:
+        arcs.append(pts[start:])
+    return arcs
+
+
+def _rectangle_trim(loops):
+    """A trim that libGLU draws by its rectangle path (slicer.cc is_rect): one loop whose
+    pwl curves break into exactly four monotone arcs, axis-aligned, counter-clockwise.
+    Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists) or None."""
+    if len(loops) != 1 or any(kind != 'pwl' or type_ != GLU_MAP1_TRIM_2
+                              for kind, _, type_ in loops[0]):
+        return None
+    arcs = []
+    for _, pts, _ in loops[0]:
+        arcs += [[(f32(p[0]), f32(p[1])) for p in arc] for arc in _monotone_arcs(pts)]
+    if len(arcs) != 4 or any(arcs[k][-1] != arcs[(k + 1) % 4][0] for k in range(4)):
+        return None
+    # rotate so that the bottom side (s increasing at constant t) comes first
+    for k in range(4):
+        b, r, t, l = arcs[k:] + arcs[:k]
+        if (all(p[1] == b[0][1] for p in b) and b[-1][0] > b[0][0]
+                and all(p[0] == r[0][0] for p in r) and r[-1][1] > r[0][1]
+                and all(p[1] == t[0][1] for p in t) and t[-1][0] < t[0][0]
+                and all(p[0] == l[0][0] for p in l) and l[-1][1] < l[0][1]):
+            return (l[0][0], b[0][1]), (r[0][0], t[0][1]), [b, r, t, l]
+    return None
+
+
+def _draw_surface(nurb, surfaces, gl, loops=()):
     quilts = []
     for sknots, tknots, ctl, sorder, torder, type_ in surfaces:
         if type_ not in _MAPS:
@@ -1113,7 +1173,23 @@ def _draw_surface(nurb, surfaces, gl):
         return        # Subdivider::drawSurfaces: the whole surface, before any GL call
     s_lo, s_hi, sb = _range(quilts, 0)
     t_lo, t_hi, tb = _range(quilts, 1)
-    optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH
+    trim = None
+    if loops:
+        trim = _rectangle_trim(loops)
+        if trim is None or any(trim[0][k] < (s_lo, t_lo)[k] or trim[1][k] > (s_hi, t_hi)[k]
+                               or any(x in (trim[0][k], trim[1][k]) for x in (sb, tb)[k][1:-1])
+                               for k in (0, 1)):
+            trim = None
+            nurb._unsupported('trimming curves other than one counter-clockwise axis-aligned '
+                              'pwl rectangle are ignored (surface drawn untrimmed)')
+    # the loop: makeBorderTrim's (unsampled) or the trim's, arcs listed as Bin holds them
+    if trim is None:
+        loop = ((s_lo, t_lo), (s_hi, t_hi), [None] * 4, (L, T, R, B))
+    else:
+        loop = trim[0], trim[1], trim[2], (L, T, R, B)
+    bins = _breakpoint_bins(loop, sb, tb)
+    # OPTIMIZE_UNTRIMED_CASE: only without trimming curves
+    optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH and not loops
     wire = nurb.display != GLU_FILL
     mesh_mode = GL_LINE if wire else GL_FILL
     out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
@@ -1121,6 +1197,9 @@ def _draw_surface(nurb, surfaces, gl):
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             a, b = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            leaf = bins.get((i, j))
+            if leaf is None:
+                continue          # splitInS/splitInT: an empty bin loads no maps
             patches = []
             for q in quilts:
                 js = (q.segment(0, a[0], b[0]), q.segment(1, a[1], b[1]))
@@ -1137,35 +1216,168 @@ def _draw_surface(nurb, surfaces, gl):
                 nv = int(nurb.t_steps * trange)
                 out.grid2(max(nu, 1), a[0], b[0], max(nv, 1), b[1], a[1], mesh_mode)
                 continue
-            _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode)
+            _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode, leaf)
     out.end_surface()
 
 
-def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode):
-    if any(_culled(nurb, q, cp) for q, cp in patches):
-        return        # Subdivider::samplingSplit: Patchlist::cullCheck (the maps are loaded)
+def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode, leaf):
+    items = [(q, _sample_image(nurb, q, cp), _cull_image(nurb, q, cp)) for q, cp in patches]
+    # ulinear / vlinear: the order of the first map (Patchlist::get_uorder)
+    linear = (patches[0][0].specs[0].order == 2, patches[0][0].specs[1].order == 2)
+    _sampling_split(nurb, out, items, a, b, leaf, MAX_SUBDIVISIONS, 0, mesh_mode, linear)
+
+
+def _subdivide2(pts, d, param):
+    """Mapdesc::subdivide of a patch along ``param``: (lower, upper) control points."""
+    lower, upper = np.empty_like(pts), np.empty_like(pts)
+    if param == 0:
+        for j in range(pts.shape[1]):
+            lower[:, j], upper[:, j] = _subdivide1(pts[:, j], d)
+    else:
+        for i in range(pts.shape[0]):
+            lower[i], upper[i] = _subdivide1(pts[i], d)
+    return lower, upper
+
+
+def _cut_side(side, c, value):
+    """intersect.cc arc_split of a sampled axis-aligned side at coordinate ``c`` = value:
+    (first part, second part, degenerate triangle or None) in the side's own order,
+    sharing the vertex on the cut: a vertex already there, or one interpolated (on an
+    isoparametric side the other coordinate is copied), and then the triangle (vertex
+    after, new vertex, vertex before) that libGLU draws over the split edge when
+    showing degenerate triangles."""
+    for k, p in enumerate(side):
+        if p[c] == value:
+            return side[:k + 1], side[k:], None
+    forward = side[-1][c] > side[0][c]
+    k = next(k for k in range(1, len(side))
+             if (side[k][c] > value if forward else side[k][c] < value))
+    other = side[k][1 - c]
+    point = (value, other) if c == 0 else (other, value)
+    return side[:k] + [point], [point] + side[k:], [side[k], point, side[k - 1]]
+
+
+B, R, T, L = range(4)          # a loop's sides: bottom, right, top, left
+# Subdivider::split of a rectangular bin, its arcs listed head first as Bin keeps them
+# (addarc pushes at the head; partition, classify_*, join_s/join_t and the last loop of
+# split add in a fixed order, so the new order does not depend on the old one but where
+# the cut misses the bin): the orders of the two bins ...
+_CUT_ORDERS = {0: ((B, R, T, L), (T, L, B, R)),     # an s cut: left bin, right bin
+               1: ((R, T, L, B), (L, B, R, T))}     # a t cut: lower bin, upper bin
+# ... and of the one bin when the cut runs along one of its sides (that side goes to
+# Bin::adopt, after its successor): at the low side / at the high side
+_EDGE_ORDERS = {0: ((T, B, L, R), (B, T, R, L)), 1: ((L, R, B, T), (R, L, T, B))}
+
+
+def _split_bin(bin_, param, mid, out=None):
+    """Subdivider::split of a rectangular loop ``bin_`` = (lo, hi, sides, order) at the
+    isoparametric line ``param`` = mid: (bin below, bin above), either None if empty.
+    The new sides along the cut are unsampled (ArcTessellator::bezier).  With ``out``
+    (showDegenerate, i.e. in samplingSplit) the degenerate triangles of split edges are
+    drawn, in the bin's order."""
+    lo, hi, sides, order = bin_
+    if mid < lo[param] or mid > hi[param]:   # partition re-adds every arc: order reversed
+        moved = (lo, hi, sides, tuple(reversed(order)))
+        return (None, moved) if mid < lo[param] else (moved, None)
+    if mid == lo[param]:
+        return None, (lo, hi, sides, _EDGE_ORDERS[param][0])
+    if mid == hi[param]:
+        return (lo, hi, sides, _EDGE_ORDERS[param][1]), None
+    low_hi = (mid, hi[1]) if param == 0 else (hi[0], mid)
+    up_lo = (mid, lo[1]) if param == 0 else (lo[0], mid)
+    crossing = (B, T) if param == 0 else (R, L)
+    pieces = {}
+    for side in order:
+        if side in crossing and sides[side] is None:
+            pieces[side] = (None, None)          # not sampled yet: a shorter bezier arc
+        elif side in crossing:
+            first, second, triangle = _cut_side(sides[side], param, mid)
+            # bottom and right run up, top and left down: which part is below the cut
+            pieces[side] = (first, second) if side in (B, R) else (second, first)
+            if out is not None and triangle is not None:
+                out.fan(triangle)
+    low, up = list(sides), list(sides)
+    for side in crossing:
+        low[side], up[side] = pieces[side]
+    if param == 0:
+        low[R], up[L] = None, None
+    else:
+        low[T], up[B] = None, None
+    return ((lo, low_hi, low, _CUT_ORDERS[param][0]), (up_lo, hi, up, _CUT_ORDERS[param][1]))
+
+
+def _breakpoint_bins(bin_, sb, tb):
+    """Subdivider::splitInS / splitInT: the loop cut along every breakpoint (no
+    degenerate triangles there), {(i, j): bin of patch [sb[i], sb[i+1]] x [tb[j], ...]}."""
+    found = {}
+
+    def split_in(param, b, start, end, i_s):
+        pts = (sb, tb)[param]
+        if b is None:
+            return
+        if start != end:
+            i = start + (end - start) // 2
+            low, up = _split_bin(b, param, pts[i])
+            split_in(param, low, start, i, i_s)
+            split_in(param, up, i + 1, end, i_s)
+        elif 0 < start < len(pts):
+            if param == 0:
+                split_in(1, b, 0, len(tb), start - 1)
+            else:
+                found[(i_s, start - 1)] = b
+
+    split_in(0, bin_, 0, len(sb), None)
+    return found
+
+
+def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode, linear):
+    """Subdivider::samplingSplit for one Bezier patch (range a..b, one item per map:
+    quilt, sampling-space and culling-space control points) and its loop ``leaf``
+    (lo, hi, [bottom, right, top, left], a side None until sampled, Bin order)."""
+    if any(_rejected(cimg) for _, _, cimg in items):
+        return        # Patchlist::cullCheck (the maps are loaded)
+    srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
     ps, pt = _Spec(srange), _Spec(trange)
     need = False
-    for q, cp in patches:
-        qs, qt = _patch_steps(nurb, q, cp, srange, trange)
+    for q, spts, _ in items:
+        qs, qt = _patch_steps(nurb, q, spts, srange, trange)
         ps.step = min(ps.step, qs.step, key=float)
         ps.side0 = min(ps.side0, qs.side0, key=float)
         ps.side1 = min(ps.side1, qs.side1, key=float)
         pt.step = min(pt.step, qt.step, key=float)
         pt.side0 = min(pt.side0, qt.side0, key=float)
         pt.side1 = min(pt.side1, qt.side1, key=float)
-        need = need or qs.needs          # Patchlist only looks at s (libnurbs bug)
-    if need and MAX_SUBDIVISIONS > 0:
-        nurb._unsupported('sampling subdivision of a patch is not implemented '
-                          '(step below range/GLU_U_STEP)')
-    sides = _border(a[0], b[0], a[1], b[1], pt.side1, ps.side1, pt.side0, ps.side0)
+        need = need or qs.needs  # Patchlist::needsSamplingSubdivision looks at s for both
+    lo, hi, given, order = leaf
+    # Subdivider::tessellation: the sides not yet sampled (borders, cuts) at this
+    # patch's side rates; sampled ones (the trim's, or a parent's) stay as they are
+    sides = _border(lo[0], hi[0], lo[1], hi[1], pt.side1, ps.side1, pt.side0, ps.side0)
+    sides = [g if g is not None else side for g, side in zip(given, sides)]
     if nurb.display == GLU_OUTLINE_PATCH:
         _outline(out, sides)
         return
-    q0 = patches[0][0] if patches else None
-    ulinear = q0 is not None and all(q.specs[0].order == 2 for q, _ in patches[:1])
-    vlinear = q0 is not None and all(q.specs[1].order == 2 for q, _ in patches[:1])
-    _slice(out, sides, ps.step, pt.step, ulinear, vlinear, mesh_mode)
+    if need and subdivisions > 0:
+        # both directions "need" it, so the split alternates, t first
+        param = 1 - param
+        mid = f32((a[param] + b[param]) * f32(0.5))
+        d = f32(f32(mid - a[param]) / f32(b[param] - a[param]))
+        lower, upper = [], []
+        for q, spts, cimg in items:
+            (slo, sup), (clo, cup) = ((None, None) if pts is None else _subdivide2(pts, d, param)
+                                      for pts in (spts, cimg))
+            lower.append((q, slo, clo))
+            upper.append((q, sup, cup))
+        low_leaf, up_leaf = _split_bin((lo, hi, sides, order), param, mid, out)
+        b_low = (mid, b[1]) if param == 0 else (b[0], mid)
+        a_up = (mid, a[1]) if param == 0 else (a[0], mid)
+        if low_leaf is not None:
+            _sampling_split(nurb, out, lower, a, b_low, low_leaf, subdivisions - 1, param,
+                            mesh_mode, linear)
+        if up_leaf is not None:
+            _sampling_split(nurb, out, upper, a_up, b, up_leaf, subdivisions - 1, param,
+                            mesh_mode, linear)
+        return
+    _slice(out, tuple(sides), ps.step, pt.step, linear[0], linear[1], mesh_mode)
 
 
 # ----------------------------------------------------------------------------- curves
