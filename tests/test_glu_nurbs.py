@@ -145,6 +145,15 @@ CASES = {
 XFAIL = {}
 
 
+def trim(glu, nurb, loops):
+    """One gluBeginTrim ... gluEndTrim per loop, one gluPwlCurve per curve of it."""
+    for loop in loops:
+        glu.gluBeginTrim(nurb)
+        for curve in loop:
+            glu.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
+        glu.gluEndTrim(nurb)
+
+
 def draw(GL, glu, case, gl_arg):
     """The scene: surface.c's lights and view; ``gl_arg`` is passed to gluEnd* (None for
     the real libGLU)."""
@@ -176,11 +185,7 @@ def draw(GL, glu, case, gl_arg):
         GL.glEnable(GL.GL_NORMALIZE)
         glu.gluBeginSurface(nurb)
         glu.gluNurbsSurface(nurb, case['sk'], case['tk'], ctl, case['type'])
-        for loop in case['trims']:
-            glu.gluBeginTrim(nurb)
-            for curve in loop:
-                glu.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
-            glu.gluEndTrim(nurb)
+        trim(glu, nurb, case['trims'])
         end(glu.gluEndSurface)
     else:
         GL.glColor3f(1.0, 0.8, 0.2)
@@ -218,14 +223,19 @@ def _worker(out_path):
     np.savez(out_path, **images)
 
 
-@pytest.fixture(scope='module')
-def mesa(tmp_path_factory):
-    out = tmp_path_factory.mktemp('nurbs') / 'mesa.npz'
+def run_reference(script, out):
+    """Run ``script OUT`` as the Mesa subprocess (PyOpenGL over OSMesa)."""
     env = dict(os.environ, PYOPENGL_PLATFORM='osmesa')
-    proc = subprocess.run([sys.executable, __file__, str(out)], env=env, capture_output=True,
+    proc = subprocess.run([sys.executable, script, str(out)], env=env, capture_output=True,
                           text=True, timeout=600)
     assert proc.returncode == 0, ('Mesa/PyOpenGL reference failed (needs libosmesa6, '
                                   'libglu1-mesa and PyOpenGL):\n' + proc.stderr[-3000:])
+
+
+@pytest.fixture(scope='module')
+def mesa(tmp_path_factory):
+    out = tmp_path_factory.mktemp('nurbs') / 'mesa.npz'
+    run_reference(__file__, out)
     with np.load(out) as f:
         return {k: f[k] for k in f.files}
 
@@ -438,12 +448,8 @@ def test_trim_with_a_hole_is_flagged():
     nurb = GLU.gluNewNurbsRenderer()
     GLU.gluBeginSurface(nurb)
     GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32), GL_MAP2_VERTEX_3)
-    for loop in ([EDGE_LOOP[0]], [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
-                                  [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]]):
-        GLU.gluBeginTrim(nurb)
-        for curve in loop:
-            GLU.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
-        GLU.gluEndTrim(nurb)
+    trim(GLU, nurb, [EDGE_LOOP, [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
+                                 [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]]])
     GLU.gluEndSurface(nurb)
     assert 'trimming' in nurb.unsupported
 

@@ -13,7 +13,6 @@ Run as a script (``python test_glu_nurbs_tess.py OUT.json``) it is the subproces
 import json
 import math
 import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -24,8 +23,8 @@ from test_glu_nurbs import (CIRCLE_K, CURVE, CURVE_K, HILL, HILL_VIEW, K8, NET, 
                             TORUS, TORUS_VIEW, CURVE_VIEW, GLU_SAMPLING_TOLERANCE,
                             GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP,
                             GLU_OUTLINE_PATCH, GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE,
-                            GLU_PARAMETRIC_ERROR, GLU_MAP1_TRIM_2, EDGE_LOOP, RECT_LOOP,
-                            SIDES_LOOP, NET_LOOP)
+                            GLU_PARAMETRIC_ERROR, EDGE_LOOP, RECT_LOOP,
+                            SIDES_LOOP, NET_LOOP, run_reference, trim)
 
 GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR = 100160, 100161
 BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END = 100164, 100165, 100166, 100167, 100168, 100169
@@ -179,11 +178,7 @@ def run_case(GL, GLU, case, ours):
         GLU.gluBeginSurface(nurb)
         for sk, tk, ctl, type_ in case['maps']:
             GLU.gluNurbsSurface(nurb, sk, tk, np.array(ctl, np.float32), type_)
-        for loop in case['trims']:
-            GLU.gluBeginTrim(nurb)
-            for curve in loop:
-                GLU.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
-            GLU.gluEndTrim(nurb)
+        trim(GLU, nurb, case['trims'])
         end(GLU.gluEndSurface)
     else:
         GLU.gluBeginCurve(nurb)
@@ -215,11 +210,7 @@ def _worker(out_path):
 @pytest.fixture(scope='module')
 def libglu(tmp_path_factory):
     out = tmp_path_factory.mktemp('nurbs_tess') / 'libglu.json'
-    env = dict(os.environ, PYOPENGL_PLATFORM='osmesa')
-    proc = subprocess.run([sys.executable, __file__, str(out)], env=env, capture_output=True,
-                          text=True, timeout=600)
-    assert proc.returncode == 0, ('Mesa/PyOpenGL reference failed (needs libosmesa6, '
-                                  'libglu1-mesa and PyOpenGL):\n' + proc.stderr[-3000:])
+    run_reference(__file__, out)
     return json.loads(out.read_text())
 
 

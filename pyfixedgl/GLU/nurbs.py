@@ -46,10 +46,23 @@ glEnable(map) calls still reach GL (a surface's inside glPushAttrib(GL_EVAL_BIT)
 curve's without: GL_MAP1_* stay enabled after gluEndCurve).  Callbacks take PyOpenGL's
 arguments (3 / 4-float arrays; a raw float pointer for texture coordinates).
 
-Not reproduced (see nurb.unsupported): trimming curves (gluBeginTrim ...
-gluEndTrim are accepted and the trim is ignored), surfaces whose sampling asks for
-subdivision (step below range/GLU_U_STEP).  Those still draw, tessellated as if no
-subdivision were needed, and set ``nurb.unsupported`` to the reason.
+Sampling subdivision (Subdivider::samplingSplit): when a patch's step is below
+range/GLU_U_STEP it is halved (t first, then alternating: Patchlist ORs the s flag into
+both directions), its sampling/culling-space control points subdivided, up to 6
+levels.  A loop side is tessellated at the first level that sees it and split by later
+cuts, which draw a degenerate triangle over each split edge, in the order libGLU's Bin
+lists the arcs (_CUT_ORDERS; the breakpoint splits reorder them too).
+
+Trimming: a trim that is one counter-clockwise axis-aligned rectangle of pwl curves
+(after Subdivider::monotonize: four arcs) is drawn by slicer.cc's rectangle path, cut at
+breakpoints and by subdivision as above; patches outside it load no maps.
+
+Not reproduced (see nurb.unsupported): any other trim -- holes (trim.c's inner loop),
+gluNurbsCurve trim curves (GLU_MAP1_TRIM_2/3), GLU_MAP1_TRIM_3 pwl, other shapes, a
+rectangle side on an interior breakpoint -- which libGLU triangulates with nurbtess
+(sampleMonoPoly, monoTriangulation); those surfaces are drawn untrimmed and
+``nurb.unsupported`` names the reason.  libGLU draws nothing for a lone clockwise loop;
+here it is drawn untrimmed too.
 """
 import numpy as np
 
@@ -1739,22 +1752,19 @@ class _TessSurface:
         def at(i, n, lo, hi, d):
             return hi if i == n else f32(lo + f32(i) * d)
 
-        if nu >= nv:
-            for i in range(nu):
-                ua, ub = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
-                coords = []
-                for j in range(nv, -1, -1):
-                    v = at(j, nv, v0, v1, dv)
-                    coords += [(ua, v), (ub, v)]
-                self.strip(GL_QUAD_STRIP, coords)
-        else:
-            for i in range(nv):
-                va, vb = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
-                coords = []
-                for j in range(nu, -1, -1):
-                    u = at(j, nu, u0, u1, du)
-                    coords += [(u, vb), (u, va)]
-                self.strip(GL_QUAD_STRIP, coords)
+        # the strips run across the longer direction: (i, j) index (outer, inner)
+        outer = ((nu, u0, u1, du), (nv, v0, v1, dv))
+        if nu < nv:
+            outer = outer[::-1]
+        (n_o, lo_o, hi_o, d_o), (n_i, lo_i, hi_i, d_i) = outer
+        for i in range(n_o):
+            a0, a1 = at(i, n_o, lo_o, hi_o, d_o), at(i + 1, n_o, lo_o, hi_o, d_o)
+            coords = []
+            for j in range(n_i, -1, -1):
+                x = at(j, n_i, lo_i, hi_i, d_i)
+                # u strips: (u_i, v), (u_i+1, v); v strips: (u, v_i+1), (u, v_i)
+                coords += [(a0, x), (a1, x)] if nu >= nv else [(x, a1), (x, a0)]
+            self.strip(GL_QUAD_STRIP, coords)
 
     def end_surface(self):
         """endmap2f: inBPMListEvalEM, then glPopAttrib."""
