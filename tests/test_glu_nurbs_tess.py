@@ -247,6 +247,87 @@ def test_streams_differ_between_cases(libglu):
     assert len(logs) == len(libglu) - 1
 
 
+# misplaced trim calls: (libGLU's NURBS errors, how many primitives it still makes)
+_SQUARE = [[0.2, 0.2], [0.8, 0.2], [0.8, 0.8], [0.2, 0.8], [0.2, 0.2]]
+TRIM_CALLS = {
+    'pwl-outside-trim': [('begin',), ('pwl', _SQUARE), ('end',)],
+    'trim-outside-surface': [('btrim',), ('etrim',)],
+    'endtrim-alone': [('begin',), ('etrim',), ('end',)],
+    'endsurface-in-trim': [('begin',), ('btrim',), ('pwl', _SQUARE), ('end',)],
+    'empty-trim': [('begin',), ('btrim',), ('etrim',), ('end',)],
+    'clockwise-square': [('begin',), ('btrim',), ('pwl', _SQUARE[::-1]), ('etrim',), ('end',)],
+    'beyond-the-domain': [('begin',), ('btrim',), ('pwl', [[-1, -1], [2, -1], [2, 0.5], [-1, 0.5],
+                                                           [-1, -1]]), ('etrim',), ('end',)],
+}
+
+
+def _trim_calls(glu, nurb, ops, surface, pwl):
+    for op, *args in ops:
+        if op == 'begin':
+            glu.gluBeginSurface(nurb)
+            surface()
+        elif op == 'pwl':
+            pwl(np.asarray(args[0], np.float32))
+        else:
+            getattr(glu, {'end': 'gluEndSurface', 'btrim': 'gluBeginTrim',
+                          'etrim': 'gluEndTrim'}[op])(nurb)
+
+
+@pytest.mark.parametrize('name', list(TRIM_CALLS))
+def test_trim_call_errors_match_libglu(name):
+    """The errors (GLU_NURBS_ERROR callback) and what is still drawn, against libGLU
+    called through ctypes in tessellator mode (sampling matrices loaded by hand)."""
+    import pyfixedgl
+    import pyfixedgl.GLU as GLU
+    from test_glu_nurbs import _libglu, CULL_MODEL, CULL_PROJ, CULL_VIEW
+    ctypes, lib = _libglu()
+    P, F = ctypes.c_void_p, ctypes.POINTER(ctypes.c_float)
+    lib.gluBeginSurface.argtypes = lib.gluEndSurface.argtypes = [P]
+    lib.gluBeginTrim.argtypes = lib.gluEndTrim.argtypes = [P]
+    lib.gluPwlCurve.argtypes = [P, ctypes.c_int, F, ctypes.c_int, ctypes.c_uint]
+    lib.gluNurbsSurface.argtypes = [P, ctypes.c_int, F, ctypes.c_int, F, ctypes.c_int,
+                                    ctypes.c_int, F, ctypes.c_int, ctypes.c_int, ctypes.c_uint]
+    keep = []
+
+    def floats(a):
+        keep.append(np.ascontiguousarray(a, np.float32))
+        return keep[-1].ctypes.data_as(F)
+
+    results = []
+    for ours in (False, True):
+        errors, prims = [], [0]
+        glu = GLU if ours else lib
+        if ours:
+            pyfixedgl.Context(8, 8)
+        nurb = glu.gluNewNurbsRenderer()
+        cbs = [lambda e: errors.append(int(e) - 100250),
+               lambda m: prims.__setitem__(0, prims[0] + 1)]
+        if not ours:
+            cbs = [ctypes.CFUNCTYPE(None, ctypes.c_uint)(f) for f in cbs]
+            keep.extend(cbs)
+            cbs = [ctypes.cast(f, P) for f in cbs]
+        glu.gluNurbsCallback(nurb, GLU_NURBS_ERROR, cbs[0])
+        glu.gluNurbsCallback(nurb, BEGIN, cbs[1])
+        glu.gluNurbsProperty(nurb, GLU_NURBS_MODE, float(GLU_NURBS_TESSELLATOR))
+        glu.gluNurbsProperty(nurb, 100200, 0.0)          # GLU_AUTO_LOAD_MATRIX off
+        if ours:
+            GLU.gluLoadSamplingMatrices(nurb, CULL_MODEL, CULL_PROJ, CULL_VIEW)
+            surface = lambda: GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32),
+                                                  GL_MAP2_VERTEX_3)
+            pwl = lambda pts: GLU.gluPwlCurve(nurb, pts, 100210)
+        else:
+            view = np.asarray(CULL_VIEW, np.int32)
+            lib.gluLoadSamplingMatrices(nurb, floats(CULL_MODEL), floats(CULL_PROJ),
+                                        view.ctypes.data_as(ctypes.POINTER(ctypes.c_int)))
+            surface = lambda: lib.gluNurbsSurface(nurb, 8, floats(K8), 8, floats(K8), 12, 3,
+                                                  floats(HILL), 4, 4, GL_MAP2_VERTEX_3)
+            pwl = lambda pts: lib.gluPwlCurve(nurb, len(pts), floats(pts), 2, 100210)
+        _trim_calls(glu, nurb, TRIM_CALLS[name], surface, pwl)
+        glu.gluDeleteNurbsRenderer(nurb)
+        results.append((errors, prims[0]))
+    assert results[1] == results[0]
+
+
 def test_renderer_mode_after_tessellator_mode():
     """Back in GLU_NURBS_RENDERER mode the callbacks are not called and GL draws."""
     import pyfixedgl

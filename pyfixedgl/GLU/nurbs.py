@@ -61,8 +61,8 @@ Not reproduced (see nurb.unsupported): any other trim -- holes (trim.c's inner l
 gluNurbsCurve trim curves (GLU_MAP1_TRIM_2/3), GLU_MAP1_TRIM_3 pwl, other shapes, a
 rectangle side on an interior breakpoint -- which libGLU triangulates with nurbtess
 (sampleMonoPoly, monoTriangulation); those surfaces are drawn untrimmed and
-``nurb.unsupported`` names the reason.  libGLU draws nothing for a lone clockwise loop;
-here it is drawn untrimmed too.
+``nurb.unsupported`` names the reason.  As libGLU: a lone clockwise rectangle draws
+nothing, and misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
 import numpy as np
 
@@ -346,13 +346,20 @@ def gluEndSurface(nurb, gl=None):
     if surfaces is None:
         nurb._nurbs_error(13)
         return
+    if nurb._trim is not None:           # the open trim is closed, and used
+        nurb._nurbs_error(12)            # gluEndTrim() must precede gluEndSurface()
+        gluEndTrim(nurb)
+    loops, nurb._loops = nurb._loops, []
+    if any(not loop for loop in loops):
+        return                           # an empty trim (error 18) drops the surface
     gl = _namespace(gl)
     _autoload(nurb, gl)
-    loops, nurb._loops = nurb._loops, []
     _draw_surface(nurb, surfaces, gl, loops)
 
 
 def gluBeginTrim(nurb):
+    if nurb._surface is None:
+        nurb._nurbs_error(15)            # gluBeginSurface() must precede gluBeginTrim()
     nurb._trim = []
 
 
@@ -368,13 +375,21 @@ def gluPwlCurve(nurb, *args):
         dim = 2 if int(type_) == GLU_MAP1_TRIM_2 else 3
         flat = np.asarray(data, f32).ravel()
         pts = np.stack([flat[i * int(stride):i * int(stride) + dim] for i in range(int(count))])
-    if nurb._trim is not None:
-        nurb._trim.append(('pwl', pts, int(type_)))
+    if nurb._trim is None:
+        nurb._nurbs_error(19)            # gluBeginTrim() must precede gluPwlCurve()
+        return
+    nurb._trim.append(('pwl', pts, int(type_)))
 
 
 def gluEndTrim(nurb):
-    if nurb._trim:
-        nurb._loops.append(nurb._trim)
+    """Errors as libGLU posts them: 17 without gluBeginTrim; 18 for a trim without
+    curves, which then draws nothing of the surface."""
+    if nurb._trim is None:
+        nurb._nurbs_error(17)
+        return
+    if not nurb._trim:
+        nurb._nurbs_error(18)
+    nurb._loops.append(nurb._trim)
     nurb._trim = None
 
 
@@ -1150,7 +1165,8 @@ def _monotone_arcs(pts):
 def _rectangle_trim(loops):
     """A trim that libGLU draws by its rectangle path (slicer.cc is_rect): one loop whose
     pwl curves break into exactly four monotone arcs, axis-aligned, counter-clockwise.
-    Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists) or None."""
+    Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists), 'clockwise' for
+    the same rectangle run the other way round, or None."""
     if len(loops) != 1 or any(kind != 'pwl' or type_ != GLU_MAP1_TRIM_2
                               for kind, _, type_ in loops[0]):
         return None
@@ -1167,6 +1183,11 @@ def _rectangle_trim(loops):
                 and all(p[1] == t[0][1] for p in t) and t[-1][0] < t[0][0]
                 and all(p[0] == l[0][0] for p in l) and l[-1][1] < l[0][1]):
             return (l[0][0], b[0][1]), (r[0][0], t[0][1]), [b, r, t, l]
+        if (all(p[0] == b[0][0] for p in b) and b[-1][1] > b[0][1]
+                and all(p[1] == r[0][1] for p in r) and r[-1][0] > r[0][0]
+                and all(p[0] == t[0][0] for p in t) and t[-1][1] < t[0][1]
+                and all(p[1] == l[0][1] for p in l) and l[-1][0] < l[0][0]):
+            return 'clockwise'           # left side up, top side right, ...
     return None
 
 
@@ -1189,9 +1210,11 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
     trim = None
     if loops:
         trim = _rectangle_trim(loops)
-        if trim is None or any(trim[0][k] < (s_lo, t_lo)[k] or trim[1][k] > (s_hi, t_hi)[k]
-                               or any(x in (trim[0][k], trim[1][k]) for x in (sb, tb)[k][1:-1])
-                               for k in (0, 1)):
+        if trim == 'clockwise':
+            return                       # a lone hole: libGLU draws nothing, no error
+        # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
+        if trim is None or any(x in (trim[0][k], trim[1][k]) for k in (0, 1)
+                               for x in (sb, tb)[k][1:-1]):
             trim = None
             nurb._unsupported('trimming curves other than one counter-clockwise axis-aligned '
                               'pwl rectangle are ignored (surface drawn untrimmed)')
