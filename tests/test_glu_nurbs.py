@@ -113,6 +113,9 @@ CASES = {
                                                         (GLU_SAMPLING_TOLERANCE, 25.0)]),
     'torus-culling-shifted': _surf(dict(TORUS_VIEW, shift=-2.5), TORUS, CIRCLE_K, CIRCLE_K,
                                    GL_MAP2_VERTEX_4, [(GLU_CULLING, 1.0)]),
+    'bspline-culling-shifted-tol3': _surf(dict(HILL_VIEW, shift=2.2), NET, NET_SK, NET_TK,
+                                          GL_MAP2_VERTEX_3, [(GLU_CULLING, 1.0),
+                                                             (GLU_SAMPLING_TOLERANCE, 3.0)]),
     'curve-culling-shifted': _curve([(GLU_CULLING, 1.0), (GLU_SAMPLING_TOLERANCE, 0.5)],
                                     shift=-2.3),
     # sampling subdivision (libGLU's samplingSplit: halves, t first, degenerate triangles

@@ -23,7 +23,7 @@ from test_glu_nurbs import (CIRCLE_K, CURVE, CURVE_K, HILL, HILL_VIEW, K8, NET, 
                             TORUS, TORUS_VIEW, CURVE_VIEW, GLU_SAMPLING_TOLERANCE,
                             GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP,
                             GLU_OUTLINE_PATCH, GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE,
-                            GLU_PARAMETRIC_ERROR, EDGE_LOOP, RECT_LOOP,
+                            GLU_PARAMETRIC_ERROR, GLU_CULLING, EDGE_LOOP, RECT_LOOP,
                             SIDES_LOOP, NET_LOOP, run_reference, trim)
 
 GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR = 100160, 100161
@@ -110,6 +110,12 @@ CASES = {
     'hill-tol2': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 2.0)]),
     'torus-tol5': _surf(TORUS_VIEW, [TORUSMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)]),
     'bspline-tol3': _surf(HILL_VIEW, [NETMAP], [(GLU_SAMPLING_TOLERANCE, 3.0)]),
+    # GLU_CULLING with subdivision: the culling points are subdivided with the patch
+    'hill-culling-tol1.5': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 1.5),
+                                                        (GLU_CULLING, 1.0)], (BEGIN, VERTEX, END)),
+    'hill-culling-shifted-tol2': _surf(dict(HILL_VIEW, shift=1.6), [HILLMAP],
+                                       [(GLU_SAMPLING_TOLERANCE, 2.0), (GLU_CULLING, 1.0)],
+                                       (BEGIN, VERTEX, END)),
     # rectangle trims, also cut by breakpoints and by subdivision
     'hill-trim-edge': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[EDGE_LOOP]),
     'hill-trim-rect': _surf(HILL_VIEW, [HILLMAP], [], trims=[RECT_LOOP]),
@@ -146,7 +152,7 @@ def run_case(GL, GLU, case, ours):
     GLU.gluPerspective(45.0, w / h, 3.0, 8.0)
     GL.glMatrixMode(GL.GL_MODELVIEW)
     GL.glLoadIdentity()
-    GL.glTranslatef(0.0, 0.0, -5.0)
+    GL.glTranslatef(case.get('shift', 0.0), 0.0, -5.0)
     GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
     GL.glScalef(case['scale'], case['scale'], case['scale'])
     log = []

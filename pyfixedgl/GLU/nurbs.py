@@ -649,7 +649,8 @@ def _cull_image(nurb, q, pts):
     vertex map (gluNurbsProperty sets N_CULLING on those only)."""
     if not nurb.culling or q.type not in _SAMPLED:
         return None
-    return np.stack([_xform(nurb.cmat, p, q.rational) for p in pts.reshape(-1, pts.shape[-1])])
+    flat = pts.reshape(-1, pts.shape[-1])
+    return np.stack([_xform(nurb.cmat, p, q.rational) for p in flat]).reshape(pts.shape[:-1] + (4,))
 
 
 def _culled(nurb, q, pts):
@@ -669,6 +670,11 @@ def _rejected(cull_points):
         if inside_some == 0x3F:
             return False
     return True
+
+
+def _all_inside(cull_points):
+    """Mapdesc::cullCheck's CULL_TRIVIAL_ACCEPT: every point inside all six planes."""
+    return all(_clipbits(p) == 0x3F for p in cull_points.reshape(-1, 4))
 
 
 def _sign(x):
@@ -1372,6 +1378,10 @@ def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode
     (lo, hi, [bottom, right, top, left], a side None until sampled, Bin order)."""
     if any(_rejected(cimg) for _, _, cimg in items):
         return        # Patchlist::cullCheck (the maps are loaded)
+    # Patch::cullCheck keeps CULL_TRIVIAL_ACCEPT (every point inside every plane): such a
+    # patch is not checked again, nor are its culling points subdivided
+    items = [(q, spts, None if cimg is None or _all_inside(cimg) else cimg)
+             for q, spts, cimg in items]
     srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
     ps, pt = _Spec(srange), _Spec(trange)
     need = False
