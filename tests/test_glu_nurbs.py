@@ -65,6 +65,11 @@ EDGE_LOOP = [[[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]]]                 # trim.c'
 RECT_LOOP = [[[0.2, 0.15], [0.85, 0.15], [0.85, 0.7], [0.2, 0.7], [0.2, 0.15]]]
 SIDES_LOOP = [[[0.1, 0.3], [0.7, 0.3]], [[0.7, 0.3], [0.7, 0.6], [0.7, 0.9]],
               [[0.7, 0.9], [0.4, 0.9], [0.1, 0.9]], [[0.1, 0.9], [0.1, 0.3]]]  # 4 curves
+# the same as order-2 nurbs curves: libGLU tessellates them at its geometric step
+K_SQUARE = [0, 0, 1, 2, 3, 4, 4]
+RECT_NURBS_LOOP = [(K_SQUARE, RECT_LOOP[0])]
+MIXED_LOOP = [([0, 0, 1, 1], [[0.1, 0.3], [0.7, 0.3]]), [[0.7, 0.3], [0.7, 0.9], [0.1, 0.9]],
+              ([0, 0, 1, 1], [[0.1, 0.9], [0.1, 0.3]])]
 NET_LOOP = [[[3.5, 0.5], [5.5, 0.5], [5.5, 2.25], [3.5, 2.25], [3.5, 0.5]]]  # over 6 patches
 CASES = {
     'hill-tol25': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 25.0)]),
@@ -133,6 +138,10 @@ CASES = {
                                  [(GLU_SAMPLING_TOLERANCE, 4.0)], trims=[RECT_LOOP]),
     'hill-trim-sides-outline': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
                                      [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)], trims=[SIDES_LOOP]),
+    'hill-trim-nurbs-rect': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                  [(GLU_SAMPLING_TOLERANCE, 25.0)], trims=[RECT_NURBS_LOOP]),
+    'hill-trim-mixed-tol5': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                  [(GLU_SAMPLING_TOLERANCE, 5.0)], trims=[MIXED_LOOP]),
     'bspline-trim-rect': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
                                [(GLU_SAMPLING_TOLERANCE, 10.0)], trims=[NET_LOOP]),
     'curve-default': _curve([]),
@@ -149,12 +158,30 @@ XFAIL = {}
 
 
 def trim(glu, nurb, loops):
-    """One gluBeginTrim ... gluEndTrim per loop, one gluPwlCurve per curve of it."""
+    """One gluBeginTrim ... gluEndTrim per loop, a gluPwlCurve per list of points in it,
+    a gluNurbsCurve per (knots, points)."""
     for loop in loops:
         glu.gluBeginTrim(nurb)
         for curve in loop:
-            glu.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
+            if isinstance(curve, tuple):
+                glu.gluNurbsCurve(nurb, curve[0], np.array(curve[1], np.float32), GLU_MAP1_TRIM_2)
+            else:
+                glu.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
         glu.gluEndTrim(nurb)
+
+
+def view(GL, glu, case):
+    """surface.c's projection and modelview for the case's window size, rotation, scale
+    and sideways shift."""
+    w, h = case['size']
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    glu.gluPerspective(45.0, w / h, 3.0, 8.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(case.get('shift', 0.0), 0.0, -5.0)
+    GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
+    GL.glScalef(case['scale'], case['scale'], case['scale'])
 
 
 def draw(GL, glu, case, gl_arg):
@@ -164,14 +191,7 @@ def draw(GL, glu, case, gl_arg):
     GL.glViewport(0, 0, w, h)
     GL.glClearColor(0.0, 0.0, 0.0, 0.0)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    glu.gluPerspective(45.0, w / h, 3.0, 8.0)
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
-    GL.glTranslatef(case.get('shift', 0.0), 0.0, -5.0)
-    GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
-    GL.glScalef(case['scale'], case['scale'], case['scale'])
+    view(GL, glu, case)
     GL.glEnable(GL.GL_DEPTH_TEST)
     nurb = glu.gluNewNurbsRenderer()
     for prop, value in case['props']:

@@ -24,7 +24,8 @@ from test_glu_nurbs import (CIRCLE_K, CURVE, CURVE_K, HILL, HILL_VIEW, K8, NET, 
                             GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP,
                             GLU_OUTLINE_PATCH, GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE,
                             GLU_PARAMETRIC_ERROR, GLU_CULLING, EDGE_LOOP, RECT_LOOP,
-                            SIDES_LOOP, NET_LOOP, run_reference, trim)
+                            SIDES_LOOP, NET_LOOP, run_reference, trim, RECT_NURBS_LOOP,
+                            K_SQUARE, view)
 
 GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR = 100160, 100161
 BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END = 100164, 100165, 100166, 100167, 100168, 100169
@@ -125,6 +126,18 @@ CASES = {
                              trims=[SIDES_LOOP]),
     'hill-trim-outline-patch': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
                                      trims=[RECT_LOOP]),
+    'hill-trim-nurbs-rect-tol5': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)],
+                                       trims=[RECT_NURBS_LOOP]),
+    # a patch 3 wide (edges count as at most 1), a coarse tolerance (the .4 of the range
+    # then bounds the step)
+    'wide-trim-nurbs-tol200': _surf(HILL_VIEW, [([0, 0, 0, 0, 3, 3, 3, 3],) * 2 + HILLMAP[2:]],
+                                    [(GLU_SAMPLING_TOLERANCE, 200.0)],
+                                    trims=[[(K_SQUARE, [[3 * x, 3 * y] for x, y in RECT_NURBS_LOOP[0][1]])]]),
+    'wide-trim-nurbs-tol8': _surf(HILL_VIEW, [([0, 0, 0, 0, 3, 3, 3, 3],) * 2 + HILLMAP[2:]],
+                                  [(GLU_SAMPLING_TOLERANCE, 8.0)],
+                                  trims=[[(K_SQUARE, [[3 * x, 3 * y] for x, y in RECT_NURBS_LOOP[0][1]])]]),
+    'bspline-trim-nurbs': _surf(HILL_VIEW, [NETMAP], TOL25,
+                                trims=[[(K_SQUARE, NET_LOOP[0][:4] + [NET_LOOP[0][0]])]]),
     'bspline-trim-rect-tol4': _surf(HILL_VIEW, [NETMAP], [(GLU_SAMPLING_TOLERANCE, 4.0)],
                                     trims=[NET_LOOP]),
     'curve-default': _curve([CURVEMAP]),
@@ -145,16 +158,8 @@ def _floats(a, n):
 
 def run_case(GL, GLU, case, ours):
     """Set up HILL_VIEW-like matrices, run the case, return the recorded stream."""
-    w, h = case['size']
-    GL.glViewport(0, 0, w, h)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    GLU.gluPerspective(45.0, w / h, 3.0, 8.0)
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
-    GL.glTranslatef(case.get('shift', 0.0), 0.0, -5.0)
-    GL.glRotatef(case['rot'], 1.0, 0.0, 0.0)
-    GL.glScalef(case['scale'], case['scale'], case['scale'])
+    GL.glViewport(0, 0, *case['size'])
+    view(GL, GLU, case)
     log = []
     nurb = GLU.gluNewNurbsRenderer()
     GLU.gluNurbsProperty(nurb, GLU_NURBS_MODE, float(GLU_NURBS_TESSELLATOR))

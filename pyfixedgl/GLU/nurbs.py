@@ -54,11 +54,13 @@ cuts, which draw a degenerate triangle over each split edge, in the order libGLU
 lists the arcs (_CUT_ORDERS; the breakpoint splits reorder them too).
 
 Trimming: a trim that is one counter-clockwise axis-aligned rectangle of pwl curves
-(after Subdivider::monotonize: four arcs) is drawn by slicer.cc's rectangle path, cut at
-breakpoints and by subdivision as above; patches outside it load no maps.
+and/or order-2 GLU_MAP1_TRIM_2 nurbs curves (these tessellated at Quilt::findRates'
+geometric step; after Subdivider::monotonize: four arcs) is drawn by slicer.cc's
+rectangle path, cut at breakpoints (also the domain's, for a trim reaching beyond it)
+and by subdivision as above; patches outside it load no maps.
 
 Not reproduced (see nurb.unsupported): any other trim -- holes (trim.c's inner loop),
-gluNurbsCurve trim curves (GLU_MAP1_TRIM_2/3), GLU_MAP1_TRIM_3 pwl, other shapes, a
+nurbs trim curves of order > 2 or GLU_MAP1_TRIM_3, GLU_MAP1_TRIM_3 pwl, other shapes, a
 rectangle side on an interior breakpoint -- which libGLU triangulates with nurbtess
 (sampleMonoPoly, monoTriangulation); those surfaces are drawn untrimmed and
 ``nurb.unsupported`` names the reason.  As libGLU: a lone clockwise rectangle draws
@@ -1168,17 +1170,67 @@ def _monotone_arcs(pts):
     return arcs
 
 
-def _rectangle_trim(loops):
+def _linear_trim_arcs(curve, geo_step):
+    """A GLU_MAP1_TRIM_2 gluNurbsCurve of order 2: its Bezier segments, each an arc
+    tessellated by ArcTessellator::tessellateLinear (pwl_bottom/right/top/left at the
+    geometric step); None for a diagonal segment (ArcTessellator::pwl, not reproduced)."""
+    knots, ctl, order = curve
+    q = _to_bezier([knots], [order], ctl, GLU_MAP1_TRIM_2)
+    arcs = []
+    for j in range(len(q.breakpoints(0)) - 1):
+        (s1, t1), (s2, t2) = [(f32(p[0]), f32(p[1])) for p in q.patch((j,))]
+        if s1 == s2:
+            lo, hi = min(t1, t2), max(t1, t2)
+            right, left = _border(s1, s1, lo, hi, geo_step, geo_step, geo_step, geo_step)[1::2]
+            arcs.append(right if t1 < t2 else left)
+        elif t1 == t2:
+            lo, hi = min(s1, s2), max(s1, s2)
+            bottom, _, top, _ = _border(lo, hi, t1, t1, geo_step, geo_step, geo_step, geo_step)
+            arcs.append(bottom if s1 < s2 else top)
+        else:
+            return None
+    return arcs
+
+
+def _geo_stepsize(nurb, quilts, sb, tb):
+    """Quilt::findRates / findSampleRates: the step for trim curves, the smallest patch
+    step over an edge length of at most 1, starting from DEF_PATCH_STEPSIZE (.4) of the
+    range."""
+    rate = None
+    for n, q in enumerate(quilts):
+        steps = [f32(0.4 * float(f32(q.breakpoints(k)[-1] - q.breakpoints(k)[0]))) for k in (0, 1)]
+        for i in range(len(sb) - 1):
+            for j in range(len(tb) - 1):
+                a, b = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+                ps, pt = _combined_steps(nurb, [(r, _sample_image(nurb, r, r.patch(
+                    (r.segment(0, a[0], b[0]), r.segment(1, a[1], b[1]))))) for r in quilts[n:]],
+                    f32(b[0] - a[0]), f32(b[1] - a[1]))[:2]
+                for k, spec in enumerate((ps, pt)):
+                    edge = min(abs(f32(b[k] - a[k])), ONE32)
+                    if f32(spec.step / edge) < steps[k]:
+                        steps[k] = f32(spec.step / edge)
+        rate = steps if rate is None else [min(rate[k], steps[k]) for k in (0, 1)]
+    return min(rate)
+
+
+def _rectangle_trim(loops, geo_step=None):
     """A trim that libGLU draws by its rectangle path (slicer.cc is_rect): one loop whose
-    pwl curves break into exactly four monotone arcs, axis-aligned, counter-clockwise.
+    pwl curves (and order-2 nurbs curves, tessellated at ``geo_step``) break into exactly
+    four monotone arcs, axis-aligned, counter-clockwise.
     Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists), 'clockwise' for
     the same rectangle run the other way round, or None."""
-    if len(loops) != 1 or any(kind != 'pwl' or type_ != GLU_MAP1_TRIM_2
-                              for kind, _, type_ in loops[0]):
+    if len(loops) != 1 or any(type_ != GLU_MAP1_TRIM_2 or (kind == 'nurbs' and data[2] != 2)
+                              for kind, data, type_ in loops[0]):
         return None
     arcs = []
-    for _, pts, _ in loops[0]:
-        arcs += [[(f32(p[0]), f32(p[1])) for p in arc] for arc in _monotone_arcs(pts)]
+    for kind, data, _ in loops[0]:
+        if kind == 'nurbs':
+            pieces = _linear_trim_arcs(data, geo_step)
+            if pieces is None:
+                return None
+        else:
+            pieces = [[(f32(p[0]), f32(p[1])) for p in arc] for arc in _monotone_arcs(data)]
+        arcs += pieces
     if len(arcs) != 4 or any(arcs[k][-1] != arcs[(k + 1) % 4][0] for k in range(4)):
         return None
     # rotate so that the bottom side (s increasing at constant t) comes first
@@ -1215,7 +1267,9 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
     t_lo, t_hi, tb = _range(quilts, 1)
     trim = None
     if loops:
-        trim = _rectangle_trim(loops)
+        nurbs_trims = any(kind == 'nurbs' for loop in loops for kind, _, _ in loop)
+        trim = _rectangle_trim(loops, _geo_stepsize(nurb, quilts, sb, tb) if nurbs_trims
+                               else None)
         if trim == 'clockwise':
             return                       # a lone hole: libGLU draws nothing, no error
         # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
@@ -1223,7 +1277,8 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
                                for x in (sb, tb)[k][1:-1]):
             trim = None
             nurb._unsupported('trimming curves other than one counter-clockwise axis-aligned '
-                              'pwl rectangle are ignored (surface drawn untrimmed)')
+                              'rectangle (pwl or order-2 curves) are ignored (surface drawn '
+                              'untrimmed)')
     # the loop: makeBorderTrim's (unsampled) or the trim's, arcs listed as Bin holds them
     if trim is None:
         loop = ((s_lo, t_lo), (s_hi, t_hi), [None] * 4, (L, T, R, B))
@@ -1372,6 +1427,24 @@ def _breakpoint_bins(bin_, sb, tb):
     return found
 
 
+def _combined_steps(nurb, items, srange, trange):
+    """Patchlist::getstepsize over the maps (items: quilt, sampling-space points, ...):
+    the smallest steps, and whether to subdivide (Patchlist::needsSamplingSubdivision
+    looks at s only, for both directions)."""
+    ps, pt = _Spec(srange), _Spec(trange)
+    need = False
+    for q, spts, *_ in items:
+        qs, qt = _patch_steps(nurb, q, spts, srange, trange)
+        ps.step = min(ps.step, qs.step, key=float)
+        ps.side0 = min(ps.side0, qs.side0, key=float)
+        ps.side1 = min(ps.side1, qs.side1, key=float)
+        pt.step = min(pt.step, qt.step, key=float)
+        pt.side0 = min(pt.side0, qt.side0, key=float)
+        pt.side1 = min(pt.side1, qt.side1, key=float)
+        need = need or qs.needs
+    return ps, pt, need
+
+
 def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode, linear):
     """Subdivider::samplingSplit for one Bezier patch (range a..b, one item per map:
     quilt, sampling-space and culling-space control points) and its loop ``leaf``
@@ -1382,18 +1455,7 @@ def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode
     # patch is not checked again, nor are its culling points subdivided
     items = [(q, spts, None if cimg is None or _all_inside(cimg) else cimg)
              for q, spts, cimg in items]
-    srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
-    ps, pt = _Spec(srange), _Spec(trange)
-    need = False
-    for q, spts, _ in items:
-        qs, qt = _patch_steps(nurb, q, spts, srange, trange)
-        ps.step = min(ps.step, qs.step, key=float)
-        ps.side0 = min(ps.side0, qs.side0, key=float)
-        ps.side1 = min(ps.side1, qs.side1, key=float)
-        pt.step = min(pt.step, qt.step, key=float)
-        pt.side0 = min(pt.side0, qt.side0, key=float)
-        pt.side1 = min(pt.side1, qt.side1, key=float)
-        need = need or qs.needs  # Patchlist::needsSamplingSubdivision looks at s for both
+    ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
     lo, hi, given, order = leaf
     # Subdivider::tessellation: the sides not yet sampled (borders, cuts) at this
     # patch's side rates; sampled ones (the trim's, or a parent's) stay as they are
