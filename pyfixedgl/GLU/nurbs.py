@@ -34,11 +34,37 @@ Sampling: GLU_PATH_LENGTH, GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE and the
 object-space methods; GLU_CULLING drops the surface, patches and curve pieces whose
 control points are all outside one clip plane, as libGLU does.
 
-Not reproduced (see gluNurbsUnsupported): trimming curves (gluBeginTrim ...
-gluEndTrim are accepted and the trim is ignored), surfaces whose sampling asks for
-subdivision (step below range/GLU_U_STEP), and the GLU_NURBS_TESSELLATOR callback
-mode.  Those still draw, tessellated as if no
-subdivision were needed, and set ``nurb.unsupported`` to the reason.
+GLU_NURBS_TESSELLATOR (gluNurbsProperty(GLU_NURBS_MODE, ...)): the same primitives go
+to the GLU_NURBS_BEGIN/VERTEX/NORMAL/COLOR/TEXTURE_COORD/END callbacks (or their _DATA
+forms, which get gluNurbsCallbackData's object) with libGLU's own float evaluation
+(interface/insurfeval.cc, incurveeval.cc: Bernstein recurrence, normals from the partials
+when a normal callback is set and no normal map is given, AVOID_ZERO_NORMAL).  As in
+libGLU: the Bezier patches of a surface come out last first (each patch mesh is put at
+the head of a list), glMapGrid/glEvalMesh2 grids become GL_QUAD_STRIPs, GLU_OUTLINE_POLYGON
+gives GLU_FILL's triangles, a rational curve's vertices are not divided by w, and the
+glEnable(map) calls still reach GL (a surface's inside glPushAttrib(GL_EVAL_BIT), a
+curve's without: GL_MAP1_* stay enabled after gluEndCurve).  Callbacks take PyOpenGL's
+arguments (3 / 4-float arrays; a raw float pointer for texture coordinates).
+
+Sampling subdivision (Subdivider::samplingSplit): when a patch's step is below
+range/GLU_U_STEP it is halved (t first, then alternating: Patchlist ORs the s flag into
+both directions), its sampling/culling-space control points subdivided, up to 6
+levels.  A loop side is tessellated at the first level that sees it and split by later
+cuts, which draw a degenerate triangle over each split edge, in the order libGLU's Bin
+lists the arcs (_CUT_ORDERS; the breakpoint splits reorder them too).
+
+Trimming: a trim that is one counter-clockwise axis-aligned rectangle of pwl curves
+and/or order-2 GLU_MAP1_TRIM_2 nurbs curves (these tessellated at Quilt::findRates'
+geometric step; after Subdivider::monotonize: four arcs) is drawn by slicer.cc's
+rectangle path, cut at breakpoints (also the domain's, for a trim reaching beyond it)
+and by subdivision as above; patches outside it load no maps.
+
+Not reproduced (see nurb.unsupported): any other trim -- holes (trim.c's inner loop),
+nurbs trim curves of order > 2 or GLU_MAP1_TRIM_3, GLU_MAP1_TRIM_3 pwl, other shapes, a
+rectangle side on an interior breakpoint -- which libGLU triangulates with nurbtess
+(sampleMonoPoly, monoTriangulation); those surfaces are drawn untrimmed and
+``nurb.unsupported`` names the reason.  As libGLU: a lone clockwise rectangle draws
+nothing, and misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
 import numpy as np
 
@@ -111,11 +137,13 @@ class GLUnurbs:
         self.smat = np.eye(4, dtype=f32)
         self.cmat = np.eye(4, dtype=f32)
         self.error_callback = None
+        self.callbacks = {}
         self.user_data = None
         self.unsupported = None
         self._surface = None
         self._curve = None
         self._trim = None
+        self._loops = []
 
     def _error(self, code):
         if self.error_callback is not None:
@@ -126,6 +154,25 @@ class GLUnurbs:
 
     def _unsupported(self, why):
         self.unsupported = why
+
+    def _callback(self, which, data_which, *args):
+        """glsurfeval.cc / glcurveval.cc *CallBack: the _DATA form if set (with the user
+        data), else the plain one, else nothing."""
+        fn = self.callbacks.get(data_which)
+        if fn is not None:
+            return fn(*args, self.user_data)
+        fn = self.callbacks.get(which)
+        if fn is not None:
+            return fn(*args)
+        return None
+
+    def ptrAsArray(self, ptr, length, type=None):
+        """PyOpenGL's GLUStruct.ptrAsArray: copy ``length`` floats from the raw pointer a
+        GLU_NURBS_TEXTURE_COORD callback receives."""
+        out = type.zeros((length,)) if type is not None else np.zeros(length, f32)
+        for i in range(length):
+            out[i] = ptr[i]
+        return out
 
 
 GLUnurbsObj = GLUnurbs
@@ -139,14 +186,24 @@ def gluDeleteNurbsRenderer(nurb):
     pass
 
 
+# GLU_NURBS_BEGIN ... GLU_NURBS_END_DATA: the GLU_NURBS_TESSELLATOR callbacks
+# (glinterface.cc gluNurbsCallback hands them to both evaluators' putCallBack)
+_TESS_CALLBACKS = tuple(range(100164, 100176))
+
+
 def gluNurbsCallback(nurb, which, function=None):
+    """PyOpenGL's convention (GLU/glunurbs.py): GLU_NURBS_BEGIN gets the primitive type,
+    VERTEX / NORMAL a 3-float array, COLOR a 4-float array, TEXTURE_COORD a raw float
+    pointer (ctypes, index it), END nothing; the _DATA forms get the object given to
+    gluNurbsCallbackData last (None if none).  A ``which`` PyOpenGL has no callback type
+    for raises ValueError there, before libGLU sees it."""
+    which = int(which)
     if which == GLU_ERROR:
         nurb.error_callback = function
-    elif which in (100164, 100165, 100166, 100167, 100168, 100169,
-                   100170, 100171, 100172, 100173, 100174, 100175):
-        nurb._unsupported('GLU_NURBS_TESSELLATOR callbacks are not implemented')
+    elif which in _TESS_CALLBACKS:
+        nurb.callbacks[which] = function
     else:
-        nurb._error(GLU_INVALID_ENUM)
+        raise ValueError("Don't have a registered callback type for %r" % (which,))
 
 
 def gluNurbsCallbackData(nurb, userData):
@@ -190,8 +247,6 @@ def gluNurbsProperty(nurb, property, value):
     elif property == GLU_NURBS_MODE:
         if value == GLU_NURBS_RENDERER or value == GLU_NURBS_TESSELLATOR:
             nurb.mode = int(value)
-            if value == GLU_NURBS_TESSELLATOR:
-                nurb._unsupported('GLU_NURBS_TESSELLATOR mode is not implemented')
         else:
             nurb._error(GLU_INVALID_ENUM)
     else:
@@ -252,6 +307,7 @@ def _autoload(nurb, gl):
 # ----------------------------------------------------------------------------- begin/end
 def gluBeginSurface(nurb):
     nurb._surface = []
+    nurb._loops = []
 
 
 def gluNurbsSurface(nurb, *args):
@@ -292,23 +348,50 @@ def gluEndSurface(nurb, gl=None):
     if surfaces is None:
         nurb._nurbs_error(13)
         return
+    if nurb._trim is not None:           # the open trim is closed, and used
+        nurb._nurbs_error(12)            # gluEndTrim() must precede gluEndSurface()
+        gluEndTrim(nurb)
+    loops, nurb._loops = nurb._loops, []
+    if any(not loop for loop in loops):
+        return                           # an empty trim (error 18) drops the surface
     gl = _namespace(gl)
     _autoload(nurb, gl)
-    _draw_surface(nurb, surfaces, gl)
+    _draw_surface(nurb, surfaces, gl, loops)
 
 
 def gluBeginTrim(nurb):
+    if nurb._surface is None:
+        nurb._nurbs_error(15)            # gluBeginSurface() must precede gluBeginTrim()
     nurb._trim = []
 
 
 def gluPwlCurve(nurb, *args):
-    if nurb._trim is not None:
-        nurb._trim.append(('pwl', args))
+    """PyOpenGL form ``gluPwlCurve(nurb, data[n][2 or 3], type)``, or C's
+    ``(nurb, count, data, stride, type)``."""
+    if len(args) == 2:
+        data, type_ = args
+        dim = 2 if int(type_) == GLU_MAP1_TRIM_2 else 3
+        pts = np.asarray(data, f32).reshape(-1, dim)
+    else:
+        count, data, stride, type_ = args
+        dim = 2 if int(type_) == GLU_MAP1_TRIM_2 else 3
+        flat = np.asarray(data, f32).ravel()
+        pts = np.stack([flat[i * int(stride):i * int(stride) + dim] for i in range(int(count))])
+    if nurb._trim is None:
+        nurb._nurbs_error(19)            # gluBeginTrim() must precede gluPwlCurve()
+        return
+    nurb._trim.append(('pwl', pts, int(type_)))
 
 
 def gluEndTrim(nurb):
-    if nurb._trim:
-        nurb._unsupported('trimming curves are ignored (surface drawn untrimmed)')
+    """Errors as libGLU posts them: 17 without gluBeginTrim; 18 for a trim without
+    curves, which then draws nothing of the surface."""
+    if nurb._trim is None:
+        nurb._nurbs_error(17)
+        return
+    if not nurb._trim:
+        nurb._nurbs_error(18)
+    nurb._loops.append(nurb._trim)
     nurb._trim = None
 
 
@@ -336,7 +419,7 @@ def gluNurbsCurve(nurb, *args):
         ctl = np.stack([flat[i * int(stride):i * int(stride) + dim] for i in range(n)])
     if int(type_) in (GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3):
         if nurb._trim is not None:
-            nurb._trim.append(('nurbs', args))
+            nurb._trim.append(('nurbs', (knots, ctl, int(order)), int(type_)))
         return
     if nurb._curve is None:
         nurb._nurbs_error(6)
@@ -568,7 +651,8 @@ def _cull_image(nurb, q, pts):
     vertex map (gluNurbsProperty sets N_CULLING on those only)."""
     if not nurb.culling or q.type not in _SAMPLED:
         return None
-    return np.stack([_xform(nurb.cmat, p, q.rational) for p in pts.reshape(-1, pts.shape[-1])])
+    flat = pts.reshape(-1, pts.shape[-1])
+    return np.stack([_xform(nurb.cmat, p, q.rational) for p in flat]).reshape(pts.shape[:-1] + (4,))
 
 
 def _culled(nurb, q, pts):
@@ -583,11 +667,16 @@ def _rejected(cull_points):
     if cull_points is None:
         return False
     inside_some = 0
-    for p in cull_points:
+    for p in cull_points.reshape(-1, 4):
         inside_some |= int(_clipbits(p))
         if inside_some == 0x3F:
             return False
     return True
+
+
+def _all_inside(cull_points):
+    """Mapdesc::cullCheck's CULL_TRIVIAL_ACCEPT: every point inside all six planes."""
+    return all(_clipbits(p) == 0x3F for p in cull_points.reshape(-1, 4))
 
 
 def _sign(x):
@@ -690,8 +779,20 @@ class _Spec:
         self.step = self.side0 = self.side1 = self.minstep = abs(f32(st))
 
 
-def _patch_steps(nurb, quilt, cpts, srange, trange):
-    """Patch::getstepsize for one quilt's Bezier patch; returns (_Spec s, _Spec t)."""
+def _sample_image(nurb, quilt, cpts):
+    """Patch::Patch: the control points taken by the sampling matrix (for vertex maps)."""
+    if quilt.type not in _SAMPLED:
+        return None
+    spts = np.empty(cpts.shape[:2] + (4,), f32)
+    for i in range(cpts.shape[0]):
+        for j in range(cpts.shape[1]):
+            spts[i, j] = _xform(nurb.smat, cpts[i, j], quilt.rational)
+    return spts
+
+
+def _patch_steps(nurb, quilt, spts, srange, trange):
+    """Patch::getstepsize for one quilt's Bezier patch, from its control points in
+    sampling space; returns (_Spec s, _Spec t)."""
     ps, pt = _Spec(srange), _Spec(trange)
     sampled = quilt.type in _SAMPLED
     maxs, maxt = nurb.s_steps, nurb.t_steps
@@ -703,11 +804,6 @@ def _patch_steps(nurb, quilt, cpts, srange, trange):
         ps.single()
         pt.single()
     else:
-        rational = quilt.rational
-        spts = np.empty(cpts.shape[:2] + (4,), f32)
-        for i in range(cpts.shape[0]):
-            for j in range(cpts.shape[1]):
-                spts[i, j] = _xform(nurb.smat, cpts[i, j], rational)
         tmp = _project(spts)
         if tmp is None:
             ps.steps(maxs)
@@ -811,10 +907,30 @@ def _parametric_error(ps, pt, tmp, t2, srange, trange):
 
 # ----------------------------------------------------------------------------- surfaces
 class _Out:
-    """The GL calls, made through a namespace."""
+    """GLU_NURBS_RENDERER: the GL calls of OpenGLSurfaceEvaluator, made through a
+    namespace."""
 
     def __init__(self, gl):
         self.gl = gl
+        self.saved = None
+
+    def begin_surface(self, wire):
+        """bgnmap2f + polymode: the polygon modes are saved to be restored at the end."""
+        gl = self.gl
+        gl.glPushAttrib(GL_EVAL_BIT)
+        self.saved = [int(m) for m in np.asarray(gl.glGetIntegerv(GL_POLYGON_MODE)).ravel()[:2]]
+        gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE if wire else GL_FILL)
+
+    def map2(self, type_, a, b, pts):
+        self.gl.glMap2f(type_, float(a[0]), float(b[0]), float(a[1]), float(b[1]),
+                        np.ascontiguousarray(pts))
+        self.gl.glEnable(type_)
+
+    def end_surface(self):
+        gl = self.gl
+        gl.glPopAttrib()
+        gl.glPolygonMode(GL_FRONT, self.saved[0])
+        gl.glPolygonMode(GL_BACK, self.saved[1])
 
     def fan(self, coords):
         gl = self.gl
@@ -1038,7 +1154,102 @@ def _outline(out, sides):
         out.strip(GL_LINE_STRIP, list(reversed(side)))
 
 
-def _draw_surface(nurb, surfaces, gl):
+def _monotone_arcs(pts):
+    """Subdivider::monotonize: a pwl curve cut wherever the direction of travel (up,
+    down or still, in s and in t) changes; arcs of zero length are dropped."""
+    arcs, start, dirs, degenerate = [], 0, None, True
+    for k in range(len(pts) - 1):
+        d = tuple(_sign(float(pts[k + 1][c]) - float(pts[k][c])) for c in (0, 1))
+        moving = d != (0, 0)
+        if d != dirs:
+            if not degenerate:
+                arcs.append(pts[start:k + 1])
+            start, dirs, degenerate = k, d, not moving
+    if not degenerate:
+        arcs.append(pts[start:])
+    return arcs
+
+
+def _linear_trim_arcs(curve, geo_step):
+    """A GLU_MAP1_TRIM_2 gluNurbsCurve of order 2: its Bezier segments, each an arc
+    tessellated by ArcTessellator::tessellateLinear (pwl_bottom/right/top/left at the
+    geometric step); None for a diagonal segment (ArcTessellator::pwl, not reproduced)."""
+    knots, ctl, order = curve
+    q = _to_bezier([knots], [order], ctl, GLU_MAP1_TRIM_2)
+    arcs = []
+    for j in range(len(q.breakpoints(0)) - 1):
+        (s1, t1), (s2, t2) = [(f32(p[0]), f32(p[1])) for p in q.patch((j,))]
+        if s1 == s2:
+            lo, hi = min(t1, t2), max(t1, t2)
+            right, left = _border(s1, s1, lo, hi, geo_step, geo_step, geo_step, geo_step)[1::2]
+            arcs.append(right if t1 < t2 else left)
+        elif t1 == t2:
+            lo, hi = min(s1, s2), max(s1, s2)
+            bottom, _, top, _ = _border(lo, hi, t1, t1, geo_step, geo_step, geo_step, geo_step)
+            arcs.append(bottom if s1 < s2 else top)
+        else:
+            return None
+    return arcs
+
+
+def _geo_stepsize(nurb, quilts, sb, tb):
+    """Quilt::findRates / findSampleRates: the step for trim curves, the smallest patch
+    step over an edge length of at most 1, starting from DEF_PATCH_STEPSIZE (.4) of the
+    range."""
+    rate = None
+    for n, q in enumerate(quilts):
+        steps = [f32(0.4 * float(f32(q.breakpoints(k)[-1] - q.breakpoints(k)[0]))) for k in (0, 1)]
+        for i in range(len(sb) - 1):
+            for j in range(len(tb) - 1):
+                a, b = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+                ps, pt = _combined_steps(nurb, [(r, _sample_image(nurb, r, r.patch(
+                    (r.segment(0, a[0], b[0]), r.segment(1, a[1], b[1]))))) for r in quilts[n:]],
+                    f32(b[0] - a[0]), f32(b[1] - a[1]))[:2]
+                for k, spec in enumerate((ps, pt)):
+                    edge = min(abs(f32(b[k] - a[k])), ONE32)
+                    if f32(spec.step / edge) < steps[k]:
+                        steps[k] = f32(spec.step / edge)
+        rate = steps if rate is None else [min(rate[k], steps[k]) for k in (0, 1)]
+    return min(rate)
+
+
+def _rectangle_trim(loops, geo_step=None):
+    """A trim that libGLU draws by its rectangle path (slicer.cc is_rect): one loop whose
+    pwl curves (and order-2 nurbs curves, tessellated at ``geo_step``) break into exactly
+    four monotone arcs, axis-aligned, counter-clockwise.
+    Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists), 'clockwise' for
+    the same rectangle run the other way round, or None."""
+    if len(loops) != 1 or any(type_ != GLU_MAP1_TRIM_2 or (kind == 'nurbs' and data[2] != 2)
+                              for kind, data, type_ in loops[0]):
+        return None
+    arcs = []
+    for kind, data, _ in loops[0]:
+        if kind == 'nurbs':
+            pieces = _linear_trim_arcs(data, geo_step)
+            if pieces is None:
+                return None
+        else:
+            pieces = [[(f32(p[0]), f32(p[1])) for p in arc] for arc in _monotone_arcs(data)]
+        arcs += pieces
+    if len(arcs) != 4 or any(arcs[k][-1] != arcs[(k + 1) % 4][0] for k in range(4)):
+        return None
+    # rotate so that the bottom side (s increasing at constant t) comes first
+    for k in range(4):
+        b, r, t, l = arcs[k:] + arcs[:k]
+        if (all(p[1] == b[0][1] for p in b) and b[-1][0] > b[0][0]
+                and all(p[0] == r[0][0] for p in r) and r[-1][1] > r[0][1]
+                and all(p[1] == t[0][1] for p in t) and t[-1][0] < t[0][0]
+                and all(p[0] == l[0][0] for p in l) and l[-1][1] < l[0][1]):
+            return (l[0][0], b[0][1]), (r[0][0], t[0][1]), [b, r, t, l]
+        if (all(p[0] == b[0][0] for p in b) and b[-1][1] > b[0][1]
+                and all(p[1] == r[0][1] for p in r) and r[-1][0] > r[0][0]
+                and all(p[0] == t[0][0] for p in t) and t[-1][1] < t[0][1]
+                and all(p[1] == l[0][1] for p in l) and l[-1][0] < l[0][0]):
+            return 'clockwise'           # left side up, top side right, ...
+    return None
+
+
+def _draw_surface(nurb, surfaces, gl, loops=()):
     quilts = []
     for sknots, tknots, ctl, sorder, torder, type_ in surfaces:
         if type_ not in _MAPS:
@@ -1054,16 +1265,38 @@ def _draw_surface(nurb, surfaces, gl):
         return        # Subdivider::drawSurfaces: the whole surface, before any GL call
     s_lo, s_hi, sb = _range(quilts, 0)
     t_lo, t_hi, tb = _range(quilts, 1)
-    optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH
+    trim = None
+    if loops:
+        nurbs_trims = any(kind == 'nurbs' for loop in loops for kind, _, _ in loop)
+        trim = _rectangle_trim(loops, _geo_stepsize(nurb, quilts, sb, tb) if nurbs_trims
+                               else None)
+        if trim == 'clockwise':
+            return                       # a lone hole: libGLU draws nothing, no error
+        # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
+        if trim is None or any(x in (trim[0][k], trim[1][k]) for k in (0, 1)
+                               for x in (sb, tb)[k][1:-1]):
+            trim = None
+            nurb._unsupported('trimming curves other than one counter-clockwise axis-aligned '
+                              'rectangle (pwl or order-2 curves) are ignored (surface drawn '
+                              'untrimmed)')
+    # the loop: makeBorderTrim's (unsampled) or the trim's, arcs listed as Bin holds them
+    if trim is None:
+        loop = ((s_lo, t_lo), (s_hi, t_hi), [None] * 4, (L, T, R, B))
+    else:
+        loop = trim[0], trim[1], trim[2], (L, T, R, B)
+    bins = _breakpoint_bins(loop, sb, tb)
+    # OPTIMIZE_UNTRIMED_CASE: only without trimming curves
+    optimize = nurb.domain_distance and nurb.display != GLU_OUTLINE_PATCH and not loops
     wire = nurb.display != GLU_FILL
     mesh_mode = GL_LINE if wire else GL_FILL
-    out = _Out(gl)
-    gl.glPushAttrib(GL_EVAL_BIT)
-    saved = [int(m) for m in np.asarray(gl.glGetIntegerv(GL_POLYGON_MODE)).ravel()[:2]]
-    gl.glPolygonMode(GL_FRONT_AND_BACK, GL_LINE if wire else GL_FILL)
+    out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
+    out.begin_surface(wire)
     for i in range(len(sb) - 1):
         for j in range(len(tb) - 1):
             a, b = (sb[i], tb[j]), (sb[i + 1], tb[j + 1])
+            leaf = bins.get((i, j))
+            if leaf is None:
+                continue          # splitInS/splitInT: an empty bin loads no maps
             patches = []
             for q in quilts:
                 js = (q.segment(0, a[0], b[0]), q.segment(1, a[1], b[1]))
@@ -1072,9 +1305,7 @@ def _draw_surface(nurb, surfaces, gl):
                 qb = (q.breakpoints(0)[js[0] + 1], q.breakpoints(1)[js[1] + 1])
                 if qa != a or qb != b:
                     nurb._unsupported('maps with different breakpoints are not implemented')
-                gl.glMap2f(q.type, float(qa[0]), float(qb[0]), float(qa[1]), float(qb[1]),
-                           np.ascontiguousarray(cp[:, :, :q.ncoords]))
-                gl.glEnable(q.type)
+                out.map2(q.type, qa, qb, cp[:, :, :q.ncoords])
                 patches.append((q, cp))
             srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
             if optimize:
@@ -1082,37 +1313,179 @@ def _draw_surface(nurb, surfaces, gl):
                 nv = int(nurb.t_steps * trange)
                 out.grid2(max(nu, 1), a[0], b[0], max(nv, 1), b[1], a[1], mesh_mode)
                 continue
-            _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode)
-    gl.glPopAttrib()
-    gl.glPolygonMode(GL_FRONT, saved[0])
-    gl.glPolygonMode(GL_BACK, saved[1])
+            _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode, leaf)
+    out.end_surface()
 
 
-def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode):
-    if any(_culled(nurb, q, cp) for q, cp in patches):
-        return        # Subdivider::samplingSplit: Patchlist::cullCheck (the maps are loaded)
+def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode, leaf):
+    items = [(q, _sample_image(nurb, q, cp), _cull_image(nurb, q, cp)) for q, cp in patches]
+    # ulinear / vlinear: the order of the first map (Patchlist::get_uorder)
+    linear = (patches[0][0].specs[0].order == 2, patches[0][0].specs[1].order == 2)
+    _sampling_split(nurb, out, items, a, b, leaf, MAX_SUBDIVISIONS, 0, mesh_mode, linear)
+
+
+def _subdivide2(pts, d, param):
+    """Mapdesc::subdivide of a patch along ``param``: (lower, upper) control points."""
+    lower, upper = np.empty_like(pts), np.empty_like(pts)
+    if param == 0:
+        for j in range(pts.shape[1]):
+            lower[:, j], upper[:, j] = _subdivide1(pts[:, j], d)
+    else:
+        for i in range(pts.shape[0]):
+            lower[i], upper[i] = _subdivide1(pts[i], d)
+    return lower, upper
+
+
+def _cut_side(side, c, value):
+    """intersect.cc arc_split of a sampled axis-aligned side at coordinate ``c`` = value:
+    (first part, second part, degenerate triangle or None) in the side's own order,
+    sharing the vertex on the cut: a vertex already there, or one interpolated (on an
+    isoparametric side the other coordinate is copied), and then the triangle (vertex
+    after, new vertex, vertex before) that libGLU draws over the split edge when
+    showing degenerate triangles."""
+    for k, p in enumerate(side):
+        if p[c] == value:
+            return side[:k + 1], side[k:], None
+    forward = side[-1][c] > side[0][c]
+    k = next(k for k in range(1, len(side))
+             if (side[k][c] > value if forward else side[k][c] < value))
+    other = side[k][1 - c]
+    point = (value, other) if c == 0 else (other, value)
+    return side[:k] + [point], [point] + side[k:], [side[k], point, side[k - 1]]
+
+
+B, R, T, L = range(4)          # a loop's sides: bottom, right, top, left
+# Subdivider::split of a rectangular bin, its arcs listed head first as Bin keeps them
+# (addarc pushes at the head; partition, classify_*, join_s/join_t and the last loop of
+# split add in a fixed order, so the new order does not depend on the old one but where
+# the cut misses the bin): the orders of the two bins ...
+_CUT_ORDERS = {0: ((B, R, T, L), (T, L, B, R)),     # an s cut: left bin, right bin
+               1: ((R, T, L, B), (L, B, R, T))}     # a t cut: lower bin, upper bin
+# ... and of the one bin when the cut runs along one of its sides (that side goes to
+# Bin::adopt, after its successor): at the low side / at the high side
+_EDGE_ORDERS = {0: ((T, B, L, R), (B, T, R, L)), 1: ((L, R, B, T), (R, L, T, B))}
+
+
+def _split_bin(bin_, param, mid, out=None):
+    """Subdivider::split of a rectangular loop ``bin_`` = (lo, hi, sides, order) at the
+    isoparametric line ``param`` = mid: (bin below, bin above), either None if empty.
+    The new sides along the cut are unsampled (ArcTessellator::bezier).  With ``out``
+    (showDegenerate, i.e. in samplingSplit) the degenerate triangles of split edges are
+    drawn, in the bin's order."""
+    lo, hi, sides, order = bin_
+    if mid < lo[param] or mid > hi[param]:   # partition re-adds every arc: order reversed
+        moved = (lo, hi, sides, tuple(reversed(order)))
+        return (None, moved) if mid < lo[param] else (moved, None)
+    if mid == lo[param]:
+        return None, (lo, hi, sides, _EDGE_ORDERS[param][0])
+    if mid == hi[param]:
+        return (lo, hi, sides, _EDGE_ORDERS[param][1]), None
+    low_hi = (mid, hi[1]) if param == 0 else (hi[0], mid)
+    up_lo = (mid, lo[1]) if param == 0 else (lo[0], mid)
+    crossing = (B, T) if param == 0 else (R, L)
+    pieces = {}
+    for side in order:
+        if side in crossing and sides[side] is None:
+            pieces[side] = (None, None)          # not sampled yet: a shorter bezier arc
+        elif side in crossing:
+            first, second, triangle = _cut_side(sides[side], param, mid)
+            # bottom and right run up, top and left down: which part is below the cut
+            pieces[side] = (first, second) if side in (B, R) else (second, first)
+            if out is not None and triangle is not None:
+                out.fan(triangle)
+    low, up = list(sides), list(sides)
+    for side in crossing:
+        low[side], up[side] = pieces[side]
+    if param == 0:
+        low[R], up[L] = None, None
+    else:
+        low[T], up[B] = None, None
+    return ((lo, low_hi, low, _CUT_ORDERS[param][0]), (up_lo, hi, up, _CUT_ORDERS[param][1]))
+
+
+def _breakpoint_bins(bin_, sb, tb):
+    """Subdivider::splitInS / splitInT: the loop cut along every breakpoint (no
+    degenerate triangles there), {(i, j): bin of patch [sb[i], sb[i+1]] x [tb[j], ...]}."""
+    found = {}
+
+    def split_in(param, b, start, end, i_s):
+        pts = (sb, tb)[param]
+        if b is None:
+            return
+        if start != end:
+            i = start + (end - start) // 2
+            low, up = _split_bin(b, param, pts[i])
+            split_in(param, low, start, i, i_s)
+            split_in(param, up, i + 1, end, i_s)
+        elif 0 < start < len(pts):
+            if param == 0:
+                split_in(1, b, 0, len(tb), start - 1)
+            else:
+                found[(i_s, start - 1)] = b
+
+    split_in(0, bin_, 0, len(sb), None)
+    return found
+
+
+def _combined_steps(nurb, items, srange, trange):
+    """Patchlist::getstepsize over the maps (items: quilt, sampling-space points, ...):
+    the smallest steps, and whether to subdivide (Patchlist::needsSamplingSubdivision
+    looks at s only, for both directions)."""
     ps, pt = _Spec(srange), _Spec(trange)
     need = False
-    for q, cp in patches:
-        qs, qt = _patch_steps(nurb, q, cp, srange, trange)
+    for q, spts, *_ in items:
+        qs, qt = _patch_steps(nurb, q, spts, srange, trange)
         ps.step = min(ps.step, qs.step, key=float)
         ps.side0 = min(ps.side0, qs.side0, key=float)
         ps.side1 = min(ps.side1, qs.side1, key=float)
         pt.step = min(pt.step, qt.step, key=float)
         pt.side0 = min(pt.side0, qt.side0, key=float)
         pt.side1 = min(pt.side1, qt.side1, key=float)
-        need = need or qs.needs          # Patchlist only looks at s (libnurbs bug)
-    if need and MAX_SUBDIVISIONS > 0:
-        nurb._unsupported('sampling subdivision of a patch is not implemented '
-                          '(step below range/GLU_U_STEP)')
-    sides = _border(a[0], b[0], a[1], b[1], pt.side1, ps.side1, pt.side0, ps.side0)
+        need = need or qs.needs
+    return ps, pt, need
+
+
+def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode, linear):
+    """Subdivider::samplingSplit for one Bezier patch (range a..b, one item per map:
+    quilt, sampling-space and culling-space control points) and its loop ``leaf``
+    (lo, hi, [bottom, right, top, left], a side None until sampled, Bin order)."""
+    if any(_rejected(cimg) for _, _, cimg in items):
+        return        # Patchlist::cullCheck (the maps are loaded)
+    # Patch::cullCheck keeps CULL_TRIVIAL_ACCEPT (every point inside every plane): such a
+    # patch is not checked again, nor are its culling points subdivided
+    items = [(q, spts, None if cimg is None or _all_inside(cimg) else cimg)
+             for q, spts, cimg in items]
+    ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
+    lo, hi, given, order = leaf
+    # Subdivider::tessellation: the sides not yet sampled (borders, cuts) at this
+    # patch's side rates; sampled ones (the trim's, or a parent's) stay as they are
+    sides = _border(lo[0], hi[0], lo[1], hi[1], pt.side1, ps.side1, pt.side0, ps.side0)
+    sides = [g if g is not None else side for g, side in zip(given, sides)]
     if nurb.display == GLU_OUTLINE_PATCH:
         _outline(out, sides)
         return
-    q0 = patches[0][0] if patches else None
-    ulinear = q0 is not None and all(q.specs[0].order == 2 for q, _ in patches[:1])
-    vlinear = q0 is not None and all(q.specs[1].order == 2 for q, _ in patches[:1])
-    _slice(out, sides, ps.step, pt.step, ulinear, vlinear, mesh_mode)
+    if need and subdivisions > 0:
+        # both directions "need" it, so the split alternates, t first
+        param = 1 - param
+        mid = f32((a[param] + b[param]) * f32(0.5))
+        d = f32(f32(mid - a[param]) / f32(b[param] - a[param]))
+        lower, upper = [], []
+        for q, spts, cimg in items:
+            (slo, sup), (clo, cup) = ((None, None) if pts is None else _subdivide2(pts, d, param)
+                                      for pts in (spts, cimg))
+            lower.append((q, slo, clo))
+            upper.append((q, sup, cup))
+        low_leaf, up_leaf = _split_bin((lo, hi, sides, order), param, mid, out)
+        b_low = (mid, b[1]) if param == 0 else (b[0], mid)
+        a_up = (mid, a[1]) if param == 0 else (a[0], mid)
+        if low_leaf is not None:
+            _sampling_split(nurb, out, lower, a, b_low, low_leaf, subdivisions - 1, param,
+                            mesh_mode, linear)
+        if up_leaf is not None:
+            _sampling_split(nurb, out, upper, a_up, b, up_leaf, subdivisions - 1, param,
+                            mesh_mode, linear)
+        return
+    _slice(out, tuple(sides), ps.step, pt.step, linear[0], linear[1], mesh_mode)
 
 
 # ----------------------------------------------------------------------------- curves
@@ -1168,7 +1541,7 @@ def _curve_steps(nurb, quilt, spts, rng):
     return step, step < minstep
 
 
-def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
+def _curve_split(nurb, out, curves, r0, r1, subdivisions):
     if any(_rejected(cpts) for _, _, cpts in curves):
         return        # Subdivider::samplingSplit: Curvelist::cullCheck, at every level
     rng = f32(r1 - r0)
@@ -1189,12 +1562,12 @@ def _curve_split(nurb, out_gl, curves, r0, r1, subdivisions):
                                       for pts in (spts, cpts))
             lower.append((q, slo, clo))
             upper.append((q, sup, cup))
-        _curve_split(nurb, out_gl, lower, r0, mid, subdivisions - 1)
-        _curve_split(nurb, out_gl, upper, mid, r1, subdivisions - 1)
+        _curve_split(nurb, out, lower, r0, mid, subdivisions - 1)
+        _curve_split(nurb, out, upper, mid, r1, subdivisions - 1)
         return
     nu = 1 + int(f32(rng / step))
-    out_gl.glMapGrid1f(nu, float(r0), float(r1))
-    out_gl.glEvalMesh1(GL_LINE, 0, nu)
+    out.mapgrid1(nu, r0, r1)
+    out.mesh1(0, nu)
 
 
 def _draw_curve(nurb, curves, gl):
@@ -1209,19 +1582,344 @@ def _draw_curve(nurb, curves, gl):
     if not quilts:
         return
     lo, hi, bpts = _range(quilts, 0)
-    gl.glPushAttrib(GL_EVAL_BIT)
+    out = _TessCurve(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _GLCurve(gl)
+    out.begin_curve()
     for i in range(len(bpts) - 1):
         a, b = bpts[i], bpts[i + 1]
         segs = []
         for q in quilts:
             j = q.segment(0, a, b)
             cp = q.patch((j,))
-            gl.glMap1f(q.type, float(q.breakpoints(0)[j]), float(q.breakpoints(0)[j + 1]),
-                       np.ascontiguousarray(cp[:, :q.ncoords]))
-            gl.glEnable(q.type)
+            out.map1(q.type, q.breakpoints(0)[j], q.breakpoints(0)[j + 1], cp[:, :q.ncoords])
             spts = None
             if q.type in _SAMPLED:
                 spts = np.stack([_xform(nurb.smat, p, q.rational) for p in cp])
             segs.append((q, spts, _cull_image(nurb, q, cp)))     # (as Curve::Curve keeps them)
-        _curve_split(nurb, gl, segs, a, b, MAX_SUBDIVISIONS)
-    gl.glPopAttrib()
+        _curve_split(nurb, out, segs, a, b, MAX_SUBDIVISIONS)
+    out.end_curve()
+
+
+class _GLCurve:
+    """GLU_NURBS_RENDERER: OpenGLCurveEvaluator's GL calls."""
+
+    def __init__(self, gl):
+        self.gl = gl
+
+    def begin_curve(self):
+        self.gl.glPushAttrib(GL_EVAL_BIT)
+
+    def map1(self, type_, u0, u1, pts):
+        self.gl.glMap1f(type_, float(u0), float(u1), np.ascontiguousarray(pts))
+        self.gl.glEnable(type_)
+
+    def mapgrid1(self, nu, u0, u1):
+        self.gl.glMapGrid1f(nu, float(u0), float(u1))
+
+    def mesh1(self, lo, hi):
+        self.gl.glEvalMesh1(GL_LINE, lo, hi)
+
+    def end_curve(self):
+        self.gl.glPopAttrib()
+
+
+# ----------------------------------------------------------------------------- tessellator
+# GLU_NURBS_TESSELLATOR: the same primitives, handed to the GLU_NURBS_* callbacks with the
+# points evaluated by libGLU itself (interface/insurfeval.cc, incurveeval.cc), in float.
+GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COLOR = 100164, 100165, 100166, 100167
+GLU_NURBS_TEXTURE_COORD, GLU_NURBS_END = 100168, 100169
+_DATA = 6                     # GLU_NURBS_X_DATA = GLU_NURBS_X + 6
+# map type -> evaluator slot (0 vertex, 1 normal, 2 color, 3 texture coordinate),
+# bezierPatchMeshPutPatch / OpenGLCurveEvaluator::map1f
+_SLOTS = {0x0DB7: 0, 0x0DB8: 0, 0x0DB2: 1, 0x0DB1: 2, 0x0DB0: 2, 0x0DB3: 3, 0x0DB4: 3,
+          0x0DB5: 3, 0x0DB6: 3,
+          0x0D97: 0, 0x0D98: 0, 0x0D92: 1, 0x0D91: 2, 0x0D90: 2, 0x0D93: 3, 0x0D94: 3,
+          0x0D95: 3, 0x0D96: 3}
+# AVOID_ZERO_NORMAL (insurfeval.cc): a partial this small is taken as zero
+MYZERO, MYDELTA = 0.000001, 0.001
+
+
+def _bernstein(order, x, deriv=False):
+    """inPreEvaluate / inPreEvaluateWithDeriv: the Bernstein polynomials of degree
+    order-1 at x (and their derivatives, unscaled by the degree, as libGLU leaves them),
+    by the (1-x, x) recurrence in float."""
+    one_minus = f32(ONE32 - x)
+
+    def step(c, upto):
+        for i in range(len(c), upto):
+            old = c[0] * x
+            c[0] = one_minus * c[0]
+            for j in range(1, i):
+                temp = old
+                old = c[j] * x
+                c[j] = temp + one_minus * c[j]
+            c.append(old)
+        return c
+
+    if order == 1:
+        return ([ONE32], [ZERO32]) if deriv else [ONE32]
+    c = [one_minus, x]
+    if not deriv:
+        return step(c, order)
+    if order == 2:
+        return c, [f32(-1.0), ONE32]
+    step(c, order - 1)
+    d = [-c[0]] + [f32(c[j - 1] - c[j]) for j in range(1, order - 1)] + [c[order - 2]]
+    return step(c, order), d
+
+
+class _EvalMachine:
+    """surfEvalMachine / curveEvalMachine: one Bezier map, control points
+    [uorder][vorder][k] (curves: [uorder][k])."""
+
+    def __init__(self, lo, hi, pts):
+        self.lo, self.hi = lo, hi           # (u1[, v1]), (u2[, v2])
+        self.pts = np.ascontiguousarray(pts, f32)
+        self.k = self.pts.shape[-1]
+
+    def _prime(self, i, x):
+        return f32(f32(x - self.lo[i]) / f32(self.hi[i] - self.lo[i]))
+
+    def point(self, u, v=None):
+        """inDoDomain2EM / inDoDomain1: the map's value, accumulated as libGLU does."""
+        ucoeff = _bernstein(self.pts.shape[0], self._prime(0, u))
+        if v is None:
+            out = np.zeros(self.k, f32)
+            for row in range(len(ucoeff)):
+                out = out + ucoeff[row] * self.pts[row]
+            return out
+        vcoeff = _bernstein(self.pts.shape[1], self._prime(1, v))
+        out = np.zeros(self.k, f32)
+        for row in range(len(ucoeff)):
+            p = vcoeff[0] * self.pts[row, 0]
+            for col in range(1, len(vcoeff)):
+                p = p + vcoeff[col] * self.pts[row, col]
+            out = out + ucoeff[row] * p
+        return out
+
+    def derivs(self, u, v):
+        """inDoDomain2WithDerivsEM: (point, d/du, d/dv)."""
+        uc, ucd = _bernstein(self.pts.shape[0], self._prime(0, u), True)
+        vc, vcd = _bernstein(self.pts.shape[1], self._prime(1, v), True)
+        pt, du, dv = (np.zeros(self.k, f32) for _ in range(3))
+        for row in range(len(uc)):
+            p = vc[0] * self.pts[row, 0]
+            pdv = vcd[0] * self.pts[row, 0]
+            for col in range(1, len(vc)):
+                p = p + vc[col] * self.pts[row, col]
+                pdv = pdv + vcd[col] * self.pts[row, col]
+            pt = pt + uc[row] * p
+            du = du + ucd[row] * p
+            dv = dv + uc[row] * pdv
+        return pt, du, dv
+
+
+def _first_partials(p, pu, pv):
+    """inComputeFirstPartials: the partials of (x/w, y/w, z/w), times w*w, in place."""
+    for d in (pu, pv):
+        d[:3] = d[:3] * p[3] - d[3] * p[:3]
+
+
+def _unit_normal(pu, pv):
+    """inComputeNormal2: pu x pv, divided by its length (sqrt in double) unless zero."""
+    n = np.array([pu[1] * pv[2] - pu[2] * pv[1], pu[2] * pv[0] - pu[0] * pv[2],
+                  pu[0] * pv[1] - pu[1] * pv[0]], f32)
+    mag = f32(np.sqrt(np.float64(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])))
+    if mag > 0.0:
+        n = n / mag
+    return n
+
+
+def _small(d):
+    return all(abs(float(x)) <= MYZERO for x in d[:3])
+
+
+class _TessEmitter:
+    """The callbacks of one nurbs object, called with PyOpenGL's argument types."""
+
+    def __init__(self, nurb):
+        self.nurb = nurb
+        # bgnmap2f: normals are computed from the partials when a normal callback is set
+        self.auto_normal = any(nurb.callbacks.get(w) is not None
+                               for w in (GLU_NURBS_NORMAL, GLU_NURBS_NORMAL + _DATA))
+
+    def call(self, which, *args):
+        self.nurb._callback(which, which + _DATA, *args)
+
+    def begin(self, mode):
+        self.call(GLU_NURBS_BEGIN, int(mode))
+
+    def end(self):
+        self.call(GLU_NURBS_END)
+
+    def vec(self, which, values, size):
+        out = np.zeros(size, f32)
+        n = min(size, len(values))
+        out[:n] = values[:n]
+        self.call(which, out)
+
+    def texcoord(self, values):
+        import ctypes
+        buf = (ctypes.c_float * 4)(*[float(x) for x in values[:4]])
+        self.call(GLU_NURBS_TEXTURE_COORD, ctypes.cast(buf, ctypes.POINTER(ctypes.c_float)))
+
+
+class _TessCurve:
+    """OpenGLCurveEvaluator with output_triangles: maps kept, meshes evaluated at once."""
+
+    def __init__(self, nurb, gl):
+        self.gl, self.emit = gl, _TessEmitter(nurb)
+        self.maps = [None] * 4           # vertex_flag ... texcoord_flag: reset per curve
+        self.grid = (0, ZERO32, ZERO32)
+
+    def begin_curve(self):
+        pass                             # bgnmap1f: no glPushAttrib when calling back
+
+    def end_curve(self):
+        pass                             # endmap1f: so the glEnable(map)s stay
+
+    def map1(self, type_, u0, u1, pts):
+        self.maps[_SLOTS[type_]] = _EvalMachine((u0,), (u1,), pts)
+        self.gl.glEnable(type_)          # enable() is a GL call in both modes
+
+    def mapgrid1(self, nu, u0, u1):
+        self.grid = (int(nu), f32(u0), f32(u1))
+
+    def mesh1(self, lo, hi):
+        """inMapMesh1f: one GL_LINE_STRIP, u = u0 + i*du (u1 itself at i == nu)."""
+        nu, u0, u1 = self.grid
+        if nu == 0:
+            return
+        du = f32(f32(u1 - u0) / f32(nu))
+        self.emit.begin(GL_LINE_STRIP)
+        for i in range(lo, hi + 1):
+            self.point(u1 if i == nu else f32(u0 + f32(i) * du))
+        self.emit.end()
+
+    def point(self, u):
+        """inDoEvalCoord1: texture, colour, normal, vertex; the vertex not divided by w."""
+        vert, norm, color, tex = self.maps
+        if tex is not None:
+            self.emit.texcoord(tex.point(u))
+        if color is not None:
+            self.emit.vec(GLU_NURBS_COLOR, color.point(u), 4)
+        if norm is not None:
+            self.emit.vec(GLU_NURBS_NORMAL, norm.point(u), 3)
+        if vert is not None:
+            self.emit.vec(GLU_NURBS_VERTEX, vert.point(u), 3)
+
+
+class _TessSurface:
+    """OpenGLSurfaceEvaluator with output_triangles: per Bezier patch a bezierPatchMesh
+    (its maps and the (u, v) of its strips); at the end of the surface the meshes are
+    evaluated newest first (bezierPatchMeshListInsert puts each at the list's head)."""
+
+    def __init__(self, nurb, gl):
+        self.gl, self.emit = gl, _TessEmitter(nurb)
+        self.meshes = []                 # newest last; evaluated reversed
+        self.grid = (0, ZERO32, ZERO32, 0, ZERO32, ZERO32)
+
+    def begin_surface(self, wire):
+        self.gl.glPushAttrib(GL_EVAL_BIT)          # bgnmap2f; no polygon mode here
+
+    def map2(self, type_, a, b, pts):
+        slot = _SLOTS[type_]
+        if not self.meshes or self.meshes[-1]['maps'][slot] is not None:
+            self.meshes.append({'maps': [None] * 4, 'strips': []})
+        self.meshes[-1]['maps'][slot] = _EvalMachine(a, b, pts)
+        self.gl.glEnable(type_)
+
+    def strip(self, mode, coords):
+        if coords and self.meshes:                 # bezierPatchMeshEndStrip skips empties
+            self.meshes[-1]['strips'].append((mode, [(f32(u), f32(v)) for u, v in coords]))
+
+    def fan(self, coords):
+        self.strip(GL_TRIANGLE_FAN, coords)
+
+    def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        """mapgrid2f + mapmesh2f: quad strips along the longer grid direction."""
+        nu, nv = int(nu), int(nv)
+        u0, u1, v0, v1 = f32(u0), f32(u1), f32(v0), f32(v1)
+        if nu == 0 or nv == 0:
+            return
+        du = f32(f32(u1 - u0) / f32(nu))
+        dv = f32(f32(v1 - v0) / f32(nv))
+
+        def at(i, n, lo, hi, d):
+            return hi if i == n else f32(lo + f32(i) * d)
+
+        # the strips run across the longer direction: (i, j) index (outer, inner)
+        outer = ((nu, u0, u1, du), (nv, v0, v1, dv))
+        if nu < nv:
+            outer = outer[::-1]
+        (n_o, lo_o, hi_o, d_o), (n_i, lo_i, hi_i, d_i) = outer
+        for i in range(n_o):
+            a0, a1 = at(i, n_o, lo_o, hi_o, d_o), at(i + 1, n_o, lo_o, hi_o, d_o)
+            coords = []
+            for j in range(n_i, -1, -1):
+                x = at(j, n_i, lo_i, hi_i, d_i)
+                # u strips: (u_i, v), (u_i+1, v); v strips: (u, v_i+1), (u, v_i)
+                coords += [(a0, x), (a1, x)] if nu >= nv else [(x, a1), (x, a0)]
+            self.strip(GL_QUAD_STRIP, coords)
+
+    def end_surface(self):
+        """endmap2f: inBPMListEvalEM, then glPopAttrib."""
+        flags = [None] * 4               # the evaluator machines persist across meshes
+        for mesh in reversed(self.meshes):
+            for slot, m in enumerate(mesh['maps']):
+                if m is not None:
+                    flags[slot] = m
+            for mode, coords in mesh['strips']:
+                self.emit.begin(mode)
+                for u, v in coords:
+                    self.point(flags, u, v)
+                self.emit.end()
+        self.gl.glPopAttrib()
+
+    def point(self, maps, u, v):
+        """inDoEvalCoord2EM."""
+        vert, norm, color, tex = maps
+        emit = self.emit
+        if tex is not None:
+            emit.texcoord(tex.point(u, v))
+        if color is not None:
+            emit.vec(GLU_NURBS_COLOR, color.point(u, v), 4)
+        if norm is not None:
+            emit.vec(GLU_NURBS_NORMAL, norm.point(u, v), 3)
+            if vert is not None:
+                emit.vec(GLU_NURBS_VERTEX, _dehomogenize(vert.point(u, v)), 3)
+        elif emit.auto_normal and vert is not None:
+            p, du, dv = vert.derivs(u, v)
+            rational = vert.k == 4
+            if rational:
+                _first_partials(p, du, dv)
+            # AVOID_ZERO_NORMAL: a vanishing partial is taken a little way inside the patch
+            # (the other partial, for a rational map, goes through the w correction twice)
+            if _small(dv):
+                u = _nudge(u, vert.lo[0], vert.hi[0])
+                _, _, dv = vert.derivs(u, v)
+                if rational:
+                    _first_partials(p, du, dv)
+            elif _small(du):
+                v = _nudge(v, vert.lo[1], vert.hi[1])
+                _, du, _ = vert.derivs(u, v)
+                if rational:
+                    _first_partials(p, du, dv)
+            emit.vec(GLU_NURBS_NORMAL, _unit_normal(du, dv), 3)
+            emit.vec(GLU_NURBS_VERTEX, _dehomogenize(p), 3)
+        elif vert is not None:
+            emit.vec(GLU_NURBS_VERTEX, _dehomogenize(vert.point(u, v)), 3)
+
+
+def _nudge(x, lo, hi):
+    """x moved by MYDELTA of the patch's range, inwards (double arithmetic, stored as float)."""
+    delta = MYDELTA * float(f32(hi - lo))
+    if float(x) - delta < float(lo):
+        return f32(float(x) + delta)
+    return f32(float(x) - delta)
+
+
+def _dehomogenize(p):
+    if len(p) == 4:
+        p = p.copy()
+        p[:3] = p[:3] / p[3]
+    return p
