@@ -40,6 +40,15 @@ def _interp(t, out_i, in_i, clip, attr, win, n_v, vp_scale, vp_trans):
 
 
 @njit(cache=True, error_model="numpy")
+def _copy_rows(src, dst, n):
+    """dst[:n] = src[:n], as a loop: Numba's slice assignment (broadcasting, overlap
+    checks) made clip_triangles several times slower to compile."""
+    for i in range(n):
+        for c in range(src.shape[1]):
+            dst[i, c] = src[i, c]
+
+
+@njit(cache=True, error_model="numpy")
 def _copy_flat(attr, dst, provoking, other):
     """Vertex ``dst`` takes the colours of ``provoking`` and the rest from ``other``:
     colours are 8 columns per face, the fog coordinate (each face's 8th) and the texture
@@ -65,9 +74,10 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
         if (a | b | c) != 0 and (a & b & c) == 0:
             n_clipped += 1
     cap_v = n + n_clipped * (MAX_POLY + 2)
-    clip = np.empty((cap_v, 4), np.float32); clip[:n] = clip_in
-    attr = np.empty((cap_v, attr_in.shape[1]), np.float32); attr[:n] = attr_in
-    win = np.empty((cap_v, 4), np.float32); win[:n] = win_in
+    clip = np.empty((cap_v, 4), np.float32)
+    attr = np.empty((cap_v, attr_in.shape[1]), np.float32)
+    win = np.empty((cap_v, 4), np.float32)
+    _copy_rows(clip_in, clip, n); _copy_rows(attr_in, attr, n); _copy_rows(win_in, win, n)
     vflag = np.ones(cap_v, np.bool_)
     out_t = np.empty((m + n_clipped * MAX_POLY, 3), np.int32)
     out_e = np.empty(m + n_clipped * MAX_POLY, np.int8)
@@ -79,7 +89,8 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
         a = clipmask[tris[k, 0]]; b = clipmask[tris[k, 1]]; c = clipmask[tris[k, 2]]
         mask = a | b | c
         if mask == 0:
-            out_t[nt] = tris[k]; out_e[nt] = edges[k]; nt += 1
+            out_t[nt, 0] = tris[k, 0]; out_t[nt, 1] = tris[k, 1]; out_t[nt, 2] = tris[k, 2]
+            out_e[nt] = edges[k]; nt += 1
             continue
         if (a & b & c) != 0:
             continue
@@ -142,7 +153,8 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
             continue
         if flat and inl[0] != tris[k, 2]:
             # copy the provoking vertex's (constant) colours to a duplicate of v[0]
-            clip[nv] = clip[inl[0]]; win[nv] = win[inl[0]]
+            for c4 in range(4):
+                clip[nv, c4] = clip[inl[0], c4]; win[nv, c4] = win[inl[0], c4]
             _copy_flat(attr, nv, tris[k, 2], inl[0])
             vflag[nv] = vflag[inl[0]]
             inl[0] = nv; nv += 1
@@ -171,9 +183,10 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
     m = segs.shape[0]
     n = clip_in.shape[0]
     cap = n + 2 * m
-    clip = np.empty((cap, 4), np.float32); clip[:n] = clip_in
-    attr = np.empty((cap, attr_in.shape[1]), np.float32); attr[:n] = attr_in
-    win = np.empty((cap, 4), np.float32); win[:n] = win_in
+    clip = np.empty((cap, 4), np.float32)
+    attr = np.empty((cap, attr_in.shape[1]), np.float32)
+    win = np.empty((cap, 4), np.float32)
+    _copy_rows(clip_in, clip, n); _copy_rows(attr_in, attr, n); _copy_rows(win_in, win, n)
     out = np.empty((m, 2), np.int32)
     src = np.empty(m, np.int32)
     ns = 0
