@@ -533,8 +533,7 @@ def _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tq
     return texture.quad_rho2(s00, t00, s10, t10, s01, t01, tp[texture.TP_WIDTH], tp[texture.TP_HEIGHT])
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False,
-                  stencil_test=False, logic=False, offset=False, stipple=False):
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -553,18 +552,32 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     and bottom-left texture coordinates are interpolated as llvmpipe interpolates them
     for those pixels (``_quad_rho2_at``), and their differences give rho; only these
     kernels pay for it.
-    ``stencil_test``: GL_STENCIL_TEST on with a stencil buffer (GL 1.5 4.1.5, between the
-    alpha and the depth test; fragment.stencil_update); its state (``sten``,
+    ``extras``: any of the four rarely used stages below is on.  One kernel per key has
+    them all compiled in and switches each at run time (``xflags``, extra_flags), so that
+    they add one variant to a key, not up to sixteen (each a kernel compilation of
+    several seconds); a key without them compiles none of their code (the ``if extras``
+    blocks are pruned), so the common kernels are as fast to compile and to run as before.
+    The stages (their X_* flag):
+    stencil (X_STENCIL): GL_STENCIL_TEST on with a stencil buffer (GL 1.5 4.1.5, between
+    the alpha and the depth test; fragment.stencil_update); its state (``sten``,
     stencil_params) is read at run time.
-    ``logic``: GL_COLOR_LOGIC_OP on with an op other than GL_COPY, in place of blending
-    (fragment.logic_op; the op's masks ``lmask`` are read at run time).
-    ``offset``: triangles with a polygon offset, added to the interpolated z (A_ZOFF).
-    ``stipple``: triangles with GL_POLYGON_STIPPLE on: the fragment at (X, Y) is kept only
+    logic op (X_LOGIC): GL_COLOR_LOGIC_OP on with an op other than GL_COPY, in place of
+    blending (fragment.logic_op; the op's masks ``lmask`` are read at run time).
+    polygon offset (X_OFFSET): triangles with a polygon offset, added to the interpolated z
+    (A_ZOFF, written by the setup only for such triangles, so read only with the flag).
+    stipple (X_STIPPLE): triangles with GL_POLYGON_STIPPLE on: the fragment at (X, Y) is kept only
     where bit 31 - X mod 32 of ``pstip[Y mod 32]`` is set (GL 1.5 3.5.2, the rows already
     in gallium row order: Context.stipple_rows).  llvmpipe samples a 32x32 texture at
     gl_FragCoord / 32 and discards before anything else in the fragment shader
     (nir_draw_helpers.c nir_lower_pstipple_fs), so a killed fragment reaches neither the
-    alpha, stencil nor depth test and writes nothing: here it is a coverage mask.
+    alpha, stencil nor depth test and writes nothing: here it is a coverage mask (applied
+    in every ``extras`` kernel: without a stipple, ``pstip`` is all ones).
+    So the closure constants -- the variant selectors -- are the fields whose code is
+    costly per pixel or makes the span loop vectorise differently: flat/perspective
+    colours, separate specular, alpha and depth test, the blend pair, the fog mode,
+    texturing and its level of detail, ``extras``.  Everything else (depth/alpha/stencil
+    functions, masks, fog and texture parameters, the run-time blend state, the extras
+    flags) is read at run time from the arguments.
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
@@ -575,8 +588,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, stencil_test, logic, offset,
-           stipple)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, extras)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
@@ -589,7 +601,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, blendp, cmask, fogp, texels, tp, tf, stencil, sten,
-              lmask, pstip, nbands, band_first, band_end):
+              lmask, pstip, xflags, nbands, band_first, band_end):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -603,8 +615,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 fragment.EQ_ADD, fragment.EQ_ADD, np.uint32(0))
         else:
             s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, bconst = fragment.blend_state(blendp)
-        slt, seq, sgt = fragment.compare_bits(sten[0])
-        sref, svm, swm, sop_fail, sop_zfail, sop_zpass = sten[1], sten[2], sten[3], sten[4], sten[5], sten[6]
+        if extras:        # which of the rarely used stages are on (extra_flags)
+            stencil_test, logic = xflags[X_STENCIL] != 0, xflags[X_LOGIC] != 0
+            offset = xflags[X_OFFSET] != 0
+            slt, seq, sgt = fragment.compare_bits(sten[0])
+            sref, svm, swm, sop_fail, sop_zfail, sop_zpass = sten[1], sten[2], sten[3], sten[4], sten[5], sten[6]
         for band in range(band_first, band_end):
             quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
             rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
@@ -632,8 +647,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 t0, tx, ty = coef[k, 0, A_COL + 5], coef[k, 1, A_COL + 5], coef[k, 2, A_COL + 5]
                 u0, ux, uy = coef[k, 0, A_COL + 6], coef[k, 1, A_COL + 6], coef[k, 2, A_COL + 6]
                 f0, fx, fy = coef[k, 0, A_FOG], coef[k, 1, A_FOG], coef[k, 2, A_FOG]
-                if offset:
-                    zoff = coef[k, 0, A_ZOFF]
+                if extras:
+                    zoff = coef[k, 0, A_ZOFF]      # (stale unless offset: read only then)
                 if TEXTURED:
                     ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
                     tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
@@ -690,8 +705,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     py = np.float32(Y)
                     if xhi < xlo:
                         continue
-                    if stipple:
-                        srow = pstip[Y & 31]
+                    if extras:
+                        srow = pstip[Y & 31]     # all ones without a stipple (_NO_STIPPLE)
                     # The span as slices indexed from 0 (no negative-index wrap-around in the
                     # addresses: consecutive vector loads and stores), widened to whole
                     # vectors of LANES pixels inside the row so that no pixel runs in the
@@ -709,8 +724,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         x1 = width
                     cspan = color[Y, x0:x1]
                     dspan = depth[Y, x0:x1]
-                    if stencil_test:
-                        sspan = stencil[Y, x0:x1]
+                    if extras:
+                        # (the placeholder stencil is 1x1: its row 0, never written, when off)
+                        sspan = stencil[Y, x0:x1] if stencil_test else stencil[0, 0:1]
                     for i in range(cspan.shape[0]):
                         X = x0 + i
                         px = np.float32(X)
@@ -764,24 +780,26 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         r, g = fragment.clamp01(r), fragment.clamp01(g)
                         b, a = fragment.clamp01(b), fragment.clamp01(a)
                         ok = (X >= xlo) & (X <= xhi)
-                        if stipple:
+                        if extras:
                             ok = ok & (((srow >> (31 - (X & 31))) & 1) != 0)
                         if alpha_test:
                             ok = ok & fragment.compare_mask(alt, aeq, agt, fragment.float_to_unorm8_magic(a), ref8)
                         z_pass = True
                         if depth_test:
                             zi = fma32(zy, py, fma32(zx, px, z0))
-                            if offset:
-                                zi = np.float32(zi + zoff)
+                            if extras:
+                                if offset:
+                                    zi = np.float32(zi + zoff)
                             zf = fragment.float_to_z24(zi)
                             d = dspan[i]
                             z_pass = fragment.compare_mask(zlt, zeq, zgt, zf, d)
-                        if stencil_test:
-                            sv = np.int32(sspan[i])
-                            s_pass = fragment.compare_mask(slt, seq, sgt, sref & svm, sv & svm)
-                            sspan[i] = fragment.stencil_update(sv, s_pass, z_pass, sref, swm, sop_fail, sop_zfail,
-                                                               sop_zpass) if ok else sspan[i]
-                            ok = ok & s_pass
+                        if extras:
+                            if stencil_test:
+                                sv = np.int32(sspan[i])
+                                s_pass = fragment.compare_mask(slt, seq, sgt, sref & svm, sv & svm)
+                                sspan[i] = fragment.stencil_update(sv, s_pass, z_pass, sref, swm, sop_fail,
+                                                                   sop_zfail, sop_zpass) if ok else sspan[i]
+                                ok = ok & s_pass
                         ok = ok & z_pass
                         if depth_test and depth_write:
                             dspan[i] = zf if ok else d
@@ -790,8 +808,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         if blend:
                             out = fragment.blend_packed(out, dst, s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb,
                                                         eq_alpha, bconst)
-                        if logic:
-                            out = fragment.logic_op(out, dst, lmask)
+                        if extras:
+                            if logic:
+                                out = fragment.logic_op(out, dst, lmask)
                         out = (out & cmask) | (dst & keep)
                         cspan[i] = out if ok else dst
 
@@ -821,9 +840,7 @@ def shade_key(rs, flat=None, triangles=True):
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0),
-            False if tex is None else (2 if tex.lod else True), rs.stencil is not None,
-            rs.logic_op is not None, triangles and rs.offset is not None,
-            triangles and rs.polygon_stipple is not None)
+            False if tex is None else (2 if tex.lod else True), extra_flags(rs, triangles) is not _NO_EXTRAS)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
@@ -841,7 +858,7 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
             np.float32(rs.alpha_ref), fragment.blend_params(rs),
             fragment.color_mask_bits(rs.color_mask), fogp,
             *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
-            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE)
+            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE, extra_flags(rs, triangles))
 
     def shade():      # (into each draw buffer: Framebuffer.each_draw_buffer)
         a = (fb.color32,) + args[1:]
@@ -858,6 +875,24 @@ _NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64
                np.zeros(texture.TF_SIZE, np.float32))
 _NO_STENCIL = (np.zeros((1, 1), np.uint8), np.zeros(7, np.int32))
 _NO_STIPPLE = np.full(32, 0xFFFFFFFF, np.int64)
+# extra_flags: which of the stages the ``extras`` kernels switch at run time are on
+X_STENCIL, X_LOGIC, X_OFFSET, X_STIPPLE = range(4)
+_NO_EXTRAS = np.zeros(4, np.int64)
+_extra_arrays = {}
+
+
+def extra_flags(rs, triangles=True):
+    """The ``xflags`` a kernel takes: per X_* stage 1 when it is on for ``rs`` (polygon
+    offset and stipple only for triangles), or _NO_EXTRAS itself when none is, which
+    selects a kernel without them (shade_key)."""
+    flags = (int(rs.stencil is not None), int(rs.logic_op is not None),
+             int(triangles and rs.offset is not None), int(triangles and rs.polygon_stipple is not None))
+    if not any(flags):
+        return _NO_EXTRAS
+    arr = _extra_arrays.get(flags)
+    if arr is None:
+        arr = _extra_arrays[flags] = np.array(flags, np.int64)
+    return arr
 _stipple_arrays = {}
 
 
