@@ -68,24 +68,30 @@ _INV255 = np.float32(1.0 / 255.0)
 _F256 = np.float32(256.0)
 _BELOW_ONE = np.float32(0.99999994)     # lp_build_fract_safe: the largest float below 1
 
+# The helpers below are ordinary Numba calls, not ``inline="always"``: Numba's own inlining
+# types and lowers a helper again at every call site (four channels times the wraps,
+# texel fetches and filters: a textured shading kernel took 270 s to compile on the
+# loaded 2-core machine), while LLVM inlines the small calls itself at no such cost
+# (35 s, the same pixels, a frame no slower: the texture lookups do not vectorise anyway).
 
-@njit(cache=True, error_model="numpy", inline="always")
+
+@njit(cache=True, error_model="numpy")
 def unorm8_to_float(v):
     """lp_build_unsigned_norm_to_float for 8 bits: SIToFP then a multiply by fl32(1/255)."""
     return np.float32(np.float32(v) * _INV255)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _ifloor(x):
     return np.int64(np.floor(x))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _fract(x):
     return np.float32(x - np.float32(np.floor(x)))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _wrap_nearest(coord, length, wrap, pot):
     """Texel index for nearest filtering along one axis, ``coord`` normalised
     (lp_build_sample_wrap_nearest_int / lp_build_sample_wrap_nearest): REPEAT of a power
@@ -104,7 +110,7 @@ def _wrap_nearest(coord, length, wrap, pot):
     return min(max(i, 0), length - 1)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _wrap_linear_int(coord, length, wrap, pot):
     """(i0, i1, weight 0..255) for the 8-bit linear path along one axis
     (lp_build_sample_image_linear + lp_build_sample_wrap_linear_int, block length 1):
@@ -135,7 +141,7 @@ def _wrap_linear_int(coord, length, wrap, pot):
     return i0, i1, w
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _lerp8(w, v0, v1):
     """lp_build_lerp on unorm8 with prescaled weights, rounded: v0 + (w*(v1 - v0) + 128) >> 8
     (fitted on libosmesa6: 256 of 256 float-buffer pixels over random texels, where the
@@ -143,7 +149,7 @@ def _lerp8(w, v0, v1):
     return v0 + ((w * (v1 - v0) + 128) >> 8)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _wrap_linear_float(coord, length, wrap, pot):
     """(i0, i1, weight) for the float linear path (lp_build_sample_wrap_linear); an index
     outside [0, len - 1] (GL_CLAMP only) reads the border colour."""
@@ -170,7 +176,7 @@ def _wrap_linear_float(coord, length, wrap, pot):
     return i0, i0 + 1, w
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _texel_float(texels, tf, i, j, ch, row0, width, height):
     """A texel of the level at rows row0.. as float, the border colour outside the image
     (GL_CLAMP)."""
@@ -179,7 +185,7 @@ def _texel_float(texels, tf, i, j, ch, row0, width, height):
     return unorm8_to_float(texels[row0 + j, i, ch])
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _sample_unorm8(texels, tp, s, t, ch, row0, width, height, linear):
     """The 8-bit (AoS) filtered texel of one level: nearest, or llvmpipe's integer
     bilinear filter (lp_bld_sample_aos.c)."""
@@ -194,7 +200,7 @@ def _sample_unorm8(texels, tp, s, t, ch, row0, width, height, linear):
     return _lerp8(wt, lo, hi)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _sample_float(texels, tp, tf, s, t, ch, row0, width, height, linear, as_nearest):
     """The float (SoA) filtered texel of one level (lp_bld_sample_soa.c); ``as_nearest``:
     the linear filter standing in for the nearest one, each weight made 1 above 0.5 and
@@ -217,7 +223,7 @@ def _sample_float(texels, tp, tf, s, t, ch, row0, width, height, linear, as_near
     return fma32(wt, np.float32(hi - lo), lo)
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _no_nan(s, t):
     if not (s == s):
         s = _ZERO
@@ -226,7 +232,7 @@ def _no_nan(s, t):
     return s, t
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def sample(texels, tp, tf, s, t, ch):
     """Channel ``ch`` of the filtered texel at normalised (s, t) (image row 0 = t near 0)
     of a texture without mipmaps (the one level, one filter)."""
@@ -243,7 +249,7 @@ def sample(texels, tp, tf, s, t, ch):
 # 2x2 quad)
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def quad_rho2(s00, t00, s10, t10, s01, t01, width, height):
     """rho squared of a 2x2 quad from its top-left, top-right and bottom-left pixels'
     coordinates (lp_build_packed_ddx_ddy_twocoord: the differences to the top-left
@@ -259,13 +265,13 @@ def quad_rho2(s00, t00, s10, t10, s01, t01, width, height):
     return rx if rx > ry else ry          # maxps
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _exponent(x):
     """lp_build_extract_exponent with bias 0: the biased exponent field minus 127."""
     return ((np.int64(float_bits(x)) >> 23) & 255) - 127
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _fast_log2(x):
     """lp_build_fast_log2: (exponent - 1) + the mantissa as a float in [1, 2)."""
     mant = bits_float(np.int32((float_bits(x) & 0x7FFFFF) | 0x3F800000))
@@ -356,13 +362,13 @@ def sample_mip(texels, tp, tf, s, t, ch, level0, level1, weight, minified, pair_
     return c0
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _lrp(x, y, a):
     """GLSL lrp(x, y, a) as NIR lowers it for llvmpipe: x*(1-a) + y*a."""
     return np.float32(np.float32(x * np.float32(_ONE - a)) + np.float32(y * a))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _combine(mode, cf, ct, cc, at):
     if mode == ENV_PREVIOUS:
         return cf
@@ -377,7 +383,7 @@ def _combine(mode, cf, ct, cc, at):
     return _lrp(cf, cc, ct)          # ENV_BLEND: the texture colour weighs the env colour
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def _env(tp, tf, tr, tg, tb, ta, r, g, b, a):
     """The fragment colour after the texture environment (ff_fragment_shader.cpp
     emit_texenv; the results of [0, 1] inputs stay in [0, 1], so its saturate changes
