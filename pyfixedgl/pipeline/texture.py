@@ -315,10 +315,10 @@ def lod_levels(tp, tf, rho2):
     return min(max(level, 0), last), 0, _ZERO, minified
 
 
-# the samplers of one level as functions of their own for the two-level sampler (inlined
-# four times over, as ``sample`` inlines them, its compilation took minutes)
-_level_unorm8 = njit(cache=True, error_model="numpy", nogil=True)(_sample_unorm8.py_func)
-_level_float = njit(cache=True, error_model="numpy", nogil=True)(_sample_float.py_func)
+# the samplers of one level, for the two-level sampler (once separate copies compiled
+# without inlining; now that the samplers are ordinary calls, the same functions)
+_level_unorm8 = _sample_unorm8
+_level_float = _sample_float
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
