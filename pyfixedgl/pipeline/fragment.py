@@ -169,7 +169,8 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
                 depth_write, alpha_func, alpha_ref, blendp, cmask, stencil_test, stencil,
                 sten, logic, lmask):
     """The per-fragment operations for one fragment; ``alpha_test``, ``depth_test``,
-    ``stencil_test`` and ``blend`` are the kernel's key constants (folded once inlined).
+    ``stencil_test``, ``blend`` and ``logic`` say which stages are on (read at run time
+    by pipeline/pixels.py rect_fragments).
     r,g,b,a are already clamped floats; ``sten``: the stencil state as the shading kernel
     takes it (raster.stencil_params); ``blendp``: blend_params."""
     if alpha_test:

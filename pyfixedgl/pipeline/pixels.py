@@ -22,44 +22,36 @@ from numba import njit
 
 from . import fragment, raster
 
-_rect_kernels = {}
-
-
-def rect_kernel(alpha_test, depth_test, blend, stencil_test=False, logic=False):
-    """The rectangle kernel for one state key (closure constants, memoised)."""
-    key = (alpha_test, depth_test, blend, stencil_test, logic)
-    if key in _rect_kernels:
-        return _rect_kernels[key]
-
-    @njit(cache=True, error_model="numpy")
-    def rect(color, depth, x0, y0, cols, rows, mask, image, const, use_image, masked, z, zimage,
-             use_zimage, depth_func, depth_write, alpha_func, alpha_ref, blendp, cmask,
-             stencil, sten, lmask):
-        for j in range(rows.size):
-            ty = rows[j]
-            if ty < 0:
+@njit(cache=True, error_model="numpy")
+def rect_fragments(alpha_test, depth_test, blend, stencil_test, logic, color, depth, x0, y0, cols, rows,
+                   mask, image, const, use_image, masked, z, zimage, use_zimage, depth_func, depth_write,
+                   alpha_func, alpha_ref, blendp, cmask, stencil, sten, lmask):
+    """The fragments of one rectangle through the per-fragment operations.  The stages
+    that are on (``alpha_test`` ... ``logic``) are read at run time: one kernel serves
+    every state.  (It was compiled per combination of them, 10-25 s each, for a loop
+    that cannot vectorise anyway: its fragments are skipped one by one.)"""
+    for j in range(rows.size):
+        ty = rows[j]
+        if ty < 0:
+            continue
+        Y = y0 + j
+        for i in range(cols.size):
+            tx = cols[i]
+            if tx < 0:
                 continue
-            Y = y0 + j
-            for i in range(cols.size):
-                tx = cols[i]
-                if tx < 0:
+            if use_image:
+                if masked and not mask[ty, tx]:
                     continue
-                if use_image:
-                    if masked and not mask[ty, tx]:
-                        continue
-                    r, g, b, a = image[ty, tx, 0], image[ty, tx, 1], image[ty, tx, 2], image[ty, tx, 3]
-                else:
-                    if not mask[ty, tx]:
-                        continue
-                    r, g, b, a = const[0], const[1], const[2], const[3]
-                fz = zimage[ty, tx] if use_zimage else z
-                fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
-                                     r, g, b, a, fz, depth_func, depth_write, alpha_func,
-                                     alpha_ref, blendp, cmask, stencil_test, stencil, sten,
-                                     logic, lmask)
-
-    _rect_kernels[key] = rect
-    return rect
+                r, g, b, a = image[ty, tx, 0], image[ty, tx, 1], image[ty, tx, 2], image[ty, tx, 3]
+            else:
+                if not mask[ty, tx]:
+                    continue
+                r, g, b, a = const[0], const[1], const[2], const[3]
+            fz = zimage[ty, tx] if use_zimage else z
+            fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
+                                 r, g, b, a, fz, depth_func, depth_write, alpha_func,
+                                 alpha_ref, blendp, cmask, stencil_test, stencil, sten,
+                                 logic, lmask)
 
 
 def quad_depth(z):
@@ -155,11 +147,11 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
         const = np.ascontiguousarray(const, np.float32)
     use_zimage = zimage is not None
     zimage = np.ascontiguousarray(zimage, np.float32) if use_zimage else np.zeros((1, 1), np.float32)
-    kern = rect_kernel(bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend), rs.stencil is not None,
-                       rs.logic_op is not None)
+    stages = (bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend), rs.stencil is not None,
+              rs.logic_op is not None)
     rest = (fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
             quad_depth(z), zimage, use_zimage,
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
             fragment.blend_params(rs), np.array(rs.color_mask, np.bool_),
             *raster.stencil_buffers(fb, rs), raster.logic_masks(rs))
-    fb.each_draw_buffer(lambda: kern(fb.color, *rest))
+    fb.each_draw_buffer(lambda: rect_fragments(*stages, fb.color, *rest))
