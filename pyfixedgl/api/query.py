@@ -7,6 +7,7 @@ GL_UNSIGNED_BYTE and a (height, width, components) float32 array for GL_FLOAT.
 import numpy as np
 
 from .. import constants as C
+from ..pipeline import pixel_transfer as _PT
 from ._common import ctx, gl_error, outside_begin_end
 from .state import _CAP_ATTRS, glIsEnabled
 
@@ -218,9 +219,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     if c.pixel_transfer.color_active:
         # GL 1.5 4.3.2: the transfer operations on the CPU (_mesa_readpixels), floats
         # clamped, then converted back (round half to even)
-        from ..pipeline import pixel_transfer as PT
-        rgba = PT.apply_rgba_cpu(PT.ubyte_to_float(out), c.pixel_transfer, c.pixel_maps,
-                                 clamp=type != C.GL_FLOAT)
+        rgba = _PT.apply_rgba_cpu(_PT.ubyte_to_float(out), c.pixel_transfer, c.pixel_maps,
+                                  clamp=type != C.GL_FLOAT)
         if type == C.GL_FLOAT:
             return rgba[:, :, _FORMATS[format]].reshape(width, height, len(_FORMATS[format]))
         out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
@@ -229,8 +229,7 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components)
         comps = px.shape[2]
         # (unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002)
-        from ..pipeline.pixel_transfer import ubyte_to_float
-        return ubyte_to_float(px).reshape(width, height, comps)
+        return _PT.ubyte_to_float(px).reshape(width, height, comps)
     comps = px.shape[2]
     row = width * comps
     pad = (-row) % c.pack_alignment
@@ -261,8 +260,7 @@ def _read_stencil(c, x, y, width, height, type, args):
     s = _read_rows(c.fb.stencil, x, y, width, height, np.uint8)
     if c.pixel_transfer.stencil_active:
         # GL 1.5 4.3.2: shift, offset and GL_MAP_STENCIL (_mesa_pack_stencil_span)
-        from ..pipeline import pixel_transfer as PT
-        s = PT.apply_stencil(s, c.pixel_transfer, c.pixel_maps)
+        s = _PT.apply_stencil(s, c.pixel_transfer, c.pixel_maps)
         if type == C.GL_FLOAT:
             return s.astype(np.float32).reshape(width, height)
         s = s.astype(_STENCIL_READ_TYPES[type]) if type != C.GL_UNSIGNED_BYTE else (s & 0xFF).astype(np.uint8)
@@ -296,8 +294,7 @@ def _read_depth(c, x, y, width, height, type, args):
             # GL 1.5 4.3.2: z * GL_DEPTH_SCALE + GL_DEPTH_BIAS, clamped
             # (_mesa_scale_and_bias_depth), then the float conversions; GL_UNSIGNED_INT
             # as FLOAT_TO_UINT, (GLuint)(z * 4294967295.0)
-            from ..pipeline import pixel_transfer as PT
-            z = PT.apply_depth(z, c.pixel_transfer)
+            z = _PT.apply_depth(z, c.pixel_transfer)
         if type == C.GL_UNSIGNED_INT:
             out = np.trunc(z.astype(np.float64) * 4294967295.0).astype(np.uint32)
         elif type == C.GL_FLOAT:
