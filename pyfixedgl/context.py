@@ -585,11 +585,9 @@ class Context:
         # the texgen modes that read normals do, so other draws do not invert the modelview
         invt = mv.inv if normals else _IDENTITY16
         if params is not None:
-            kind_bits = np.zeros(len(params), np.int64)
             lights = np.empty((len(params), 32), np.float32)
-            V.light_records(params, need_eye, mv.m, invt, mats, two_side,
-                            bool(per_vertex_material), bool(cm_mask & V.CM_SPECULAR), lights, kind_bits)
-            kinds = V.LIGHTS | int(np.bitwise_or.reduce(kind_bits))    # (the key holds their union)
+            kinds = int(V.light_records(params, need_eye, mv.m, invt, mats, two_side, bool(per_vertex_material),
+                                        bool(cm_mask & V.CM_SPECULAR), lights))   # (the key holds their union)
         if normal == 1:
             normal_mode = 1
         elif normal == 2 and need_eye and not mv.is_length_preserving():

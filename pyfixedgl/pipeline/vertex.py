@@ -81,17 +81,19 @@ def normalize3(x, y, z):
 
 @njit(cache=True, error_model="numpy")
 def light_records(params, need_eye, mv, mv_inv, mats, two_side, per_vertex_material, cm_specular,
-                  lights, kinds):
+                  lights):
     """What Mesa derives from the light state before a draw (light.c
     _mesa_update_lighting / compute_light_positions), in float32 with its order, for the
     enabled lights ``params`` (rows of LIGHT_PARAMS): the kernel's light records
-    ``lights`` (L_* fields) and each light's kind bits ``kinds``.
+    ``lights`` (L_* fields, each light's kind bits in L_KIND).  Returns the key's
+    light_kinds: the lights' kinds OR-ed, with LIGHTS (0 without lights).
 
     Positions and spot directions are in eye space, or (``need_eye`` false) taken to
     object space by the modelview (``mv`` and its inverse, column-major float32[16]);
     directional lights get their half vector with the eye direction (0, 0, 1) or its
     object-space image.  ``cm_specular``: colour material tracks the specular colour."""
     lights[:] = ZERO
+    union = LIGHTS if params.shape[0] else 0
     nf = 2 if two_side else 1
     shin_nonzero = per_vertex_material
     spec_nonzero = False
@@ -150,8 +152,9 @@ def light_records(params, need_eye, mv, mv_inv, mats, two_side, per_vertex_mater
             kind |= SPECULAR
         if shin_nonzero:
             kind |= SHININESS
-        kinds[i] = kind
         lights[i, L_KIND] = kind
+        union |= kind
+    return union
 
 
 
@@ -169,13 +172,12 @@ def segment_records(mvs, mv_types, mv_flags, mv_dirty, proj, proj_flags, params,
     modelview does (a modelview that is not length preserving needs it: _NeedEyeCoords);
     ``normals``: the normal matrix is needed (lighting, or texgen reading normals);
     ``normal``: 1 GL_NORMALIZE, 2 GL_RESCALE_NORMAL.  Out, per segment: the light
-    records and kinds (light_records), the normal matrix (the modelview's inverse, whose
+    records (light_records), the normal matrix (the modelview's inverse, whose
     rows of the transpose are its columns), the normal scale, P*MV (matmul34 when both
     are 3D, as _math_matrix_mul_matrix) and ``code``: need_eye | normal mode << 1 | the
     key's light_kinds (the lights' kinds OR-ed, with LIGHTS) << 3 (what the kernel key
     takes from the segment)."""
     n_lights = params.shape[0]
-    kinds = np.zeros(max(n_lights, 1), np.int64)
     for s in range(mvs.shape[0]):
         m = mvs[s]
         mtype, flags = mv_types[s], mv_flags[s]
@@ -194,11 +196,8 @@ def segment_records(mvs, mv_types, mv_flags, mv_dirty, proj, proj_flags, params,
             mvp[s, :] = matmul4(proj, m)
         c = 0
         if n_lights > 0 and seg_mat[s] >= 0:
-            light_records(params, need_eye, m, inv, mats[seg_mat[s]:seg_mat[s] + 1], two_side, False,
-                          cm_specular, lights[s], kinds)
-            c = LIGHTS << 3
-            for i in range(n_lights):
-                c |= kinds[i] << 3
+            c = light_records(params, need_eye, m, inv, mats[seg_mat[s]:seg_mat[s] + 1], two_side, False,
+                              cm_specular, lights[s]) << 3
         normal_mode = 0
         scale = ONE
         if normal == 1:
