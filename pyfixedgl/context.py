@@ -234,6 +234,8 @@ class Context:
         # glBegin/glEnd
         self.in_begin_end = False
         self.batch = None
+        # the display list being compiled (api/lists.py), None when none is
+        self.list_ops = None
         # vbo_exec: ended Begin/End batches wait here until a state change flushes them, and
         # consecutive POINTS/LINES/TRIANGLES/QUADS batches merge into one draw (vbo_merge_draws)
         self.pending = None
@@ -287,7 +289,7 @@ class Context:
         What Mesa's flush does besides drawing is done here: the current attributes are
         copied (FLUSH_CURRENT) and vbo's vertex format is reset."""
         b = self.pending
-        n = b.vertex_count()
+        n = len(b.pos) >> 2       # (b.vertex_count(): this runs at every state call)
         if b.segments and b.segments[-1][0] == n:
             return        # nothing given since the last segment closed
         if len(b.segments) >= MAX_SEGMENTS:

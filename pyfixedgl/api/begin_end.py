@@ -68,18 +68,19 @@ class Batch:
 
 
 def glBegin(mode):
-    c = ctx()
+    c = _CUR or ctx()
     if c.in_begin_end:
         return gl_error(c, C.GL_INVALID_OPERATION, glBegin, (mode,))
     if mode not in PRIMITIVE_MODES:
         return gl_error(c, C.GL_INVALID_ENUM, glBegin, (mode,))
-    if getattr(c, "list_ops", None) is not None:
+    compiling = c.list_ops is not None
+    if compiling:
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
     b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag)
     b.begin_normal = c.current_normal
-    if getattr(c, "list_ops", None) is not None:
+    if compiling:
         b.nrm = _NormalObjects()
 
 
@@ -119,19 +120,35 @@ def add_prim(prims, mode, first, count):
 def _merge(a, b):
     """Append batch ``b`` to the pending batch ``a``: vbo buffers the vertices of
     consecutive glBegin/glEnd pairs until a state change, then draws them in one go."""
-    n, off = a.vertex_count(), len(a.mats)
+    n, off = len(a.pos) >> 2, len(a.mats)
     if a.segments and a.segments[-1][0] == n:
-        a.prims.append((b.mode, n, b.vertex_count()))    # a draw of its own (Context.close_segment)
+        a.prims.append((b.mode, n, len(b.pos) >> 2))    # a draw of its own (Context.close_segment)
     else:
         add_prim(a.prims, b.mode, n, b.vertex_count())
     a.pos.extend(b.pos); a.nrm.extend(b.nrm)
-    a.col_runs.extend((s + n, v) for s, v in b.col_runs)
-    a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
+    _append_runs(a.col_runs, b.col_runs, n)
+    if len(b.mat_runs) == 1:
+        a.mat_runs.append((n, off))
+    else:
+        a.mat_runs.extend((s + n, m + off) for s, m in b.mat_runs)
     a.mats.extend(b.mats)
-    a.tex_runs.extend((s + n, v) for s, v in b.tex_runs)
-    a.edge_runs.extend((s + n, v) for s, v in b.edge_runs)
+    _append_runs(a.tex_runs, b.tex_runs, n)
+    _append_runs(a.edge_runs, b.edge_runs, n)
     a.edge_given = a.edge_given or b.edge_given      # (vbo's vertex format has the flag)
     a.color_varies = a.color_varies or b.color_varies
+
+
+def _append_runs(runs, more, n):
+    """Append the (first vertex, value) runs ``more`` of a batch that starts at vertex ``n``.
+    A batch with one run whose value is the very object of the last run (the current
+    colour or texture coordinates, unchanged between the batches) adds nothing: the run
+    goes on (so 200 merged batches of one colour expand as one run)."""
+    if len(more) == 1:
+        v = more[0][1]
+        if v is not runs[-1][1]:
+            runs.append((n, v))
+    else:
+        runs.extend((s + n, v) for s, v in more)
 
 
 def unique_materials(mats, mat_index):
@@ -139,18 +156,20 @@ def unique_materials(mats, mat_index):
     vertices all have the material of glBegin is not a per-vertex-material batch, which
     matters to the lighting key (ffvertex_prog's material_shininess_is_zero).  Snapshots
     keep their order of first appearance, so snapshot 0 stays the material at glBegin
-    (display lists rebase on it)."""
+    (display lists rebase on it).  Snapshots are told apart by their bytes (with -0.0
+    made +0.0, so equal values are one snapshot): a dict does it in one pass, where
+    np.unique(axis=0) sorted 200 snapshots in a millisecond."""
     if len(mats) == 1:
         return mats, mat_index
-    _, first, inverse = np.unique(mats.reshape(len(mats), -1), axis=0, return_index=True,
-                                  return_inverse=True)
-    order = np.argsort(first)
-    rank = np.empty_like(order)
-    rank[order] = np.arange(len(order))
-    index = rank[inverse.reshape(-1)][mat_index].astype(np.int32)
+    first, rank = {}, np.empty(len(mats), np.int32)
+    for k, m in enumerate((mats + np.float32(0.0)).reshape(len(mats), -1)):
+        rank[k] = first.setdefault(m.tobytes(), len(first))
+    index = rank[mat_index]
     if index.max() == 0:
         return mats[:1], np.zeros_like(index)
-    return mats[first[order]], index
+    if len(first) == len(mats):
+        return mats, index
+    return mats[np.unique(rank, return_index=True)[1]], index
 
 
 def _expand(runs, n):
@@ -160,13 +179,13 @@ def _expand(runs, n):
 
 
 def glEnd():
-    c = ctx()
+    c = _CUR or ctx()
     if not c.in_begin_end:
         return gl_error(c, C.GL_INVALID_OPERATION, glEnd)
     b = c.batch
     c.in_begin_end = False
     c.batch = None
-    if b.pos and getattr(c, "list_ops", None) is not None:
+    if b.pos and c.list_ops is not None:
         from .lists import record_primitive
         b.prims = [(b.mode, 0, b.vertex_count())]
         prim = Primitive.from_batch(b)

@@ -35,7 +35,7 @@ def compiled(fn):
     @functools.wraps(fn)
     def command(*args):
         c = _context._current
-        if c is not None and getattr(c, "list_ops", None) is not None and c.batch is None:
+        if c is not None and c.list_ops is not None and c.batch is None:
             _sync_current(c)
             c.list_ops.append(("call", fn, args))
             if not c.list_execute:

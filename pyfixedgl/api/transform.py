@@ -6,6 +6,7 @@ double-precision entry points convert their arguments to float first, as Mesa do
 import numpy as np
 
 from .. import constants as C
+from .. import context as _context
 from .._coerce import as_array
 from ._common import MODELVIEW_ONLY, ctx, gl_error, outside_begin_end
 
@@ -29,11 +30,24 @@ def _changes(c):
     return MODELVIEW_ONLY if c.matrix_mode == C.GL_MODELVIEW else True
 
 
-def _current(func, args):
-    c = ctx()
-    if not outside_begin_end(c, func, args, _changes(c)):
+def _stack(func, args):
+    """The current matrix stack of a matrix command that may run (outside_begin_end with
+    what the command changes), else None.  The common case (the modelview, outside
+    Begin/End) is written out: lecture code calls these between every two objects."""
+    c = _context._current or ctx()
+    mode = c.matrix_mode
+    if mode == C.GL_MODELVIEW and not c.in_begin_end:
+        if c.pending is not None:
+            c.close_segment()
+        c.state_serial += 1
+    elif not outside_begin_end(c, func, args, _changes(c)):
         return None
-    return c.current_matrix
+    return c.stacks[mode]
+
+
+def _current(func, args):
+    stack = _stack(func, args)
+    return None if stack is None else stack[-1]
 
 
 def glLoadIdentity():
@@ -115,22 +129,21 @@ def glOrtho(left, right, bottom, top, near, far):
 
 
 def glPushMatrix():
-    c = ctx()
-    if not outside_begin_end(c, glPushMatrix, (), _changes(c)):
+    stack = _stack(glPushMatrix, ())
+    if stack is None:
         return
-    stack = c.stacks[c.matrix_mode]
+    c = ctx()
     if len(stack) >= c.stack_depth_max[c.matrix_mode]:
         return gl_error(c, C.GL_STACK_OVERFLOW, glPushMatrix)
     stack.append(stack[-1].copy())
 
 
 def glPopMatrix():
-    c = ctx()
-    if not outside_begin_end(c, glPopMatrix, (), _changes(c)):
+    stack = _stack(glPopMatrix, ())
+    if stack is None:
         return
-    stack = c.stacks[c.matrix_mode]
     if len(stack) <= 1:
-        return gl_error(c, C.GL_STACK_UNDERFLOW, glPopMatrix)
+        return gl_error(ctx(), C.GL_STACK_UNDERFLOW, glPopMatrix)
     stack.pop()
 
 
