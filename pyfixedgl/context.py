@@ -171,6 +171,7 @@ class Context:
         # (counted from the bottom), bit 31 for x mod 32 = 0; initially all ones
         self.polygon_stipple = (0xFFFFFFFF,) * 32
         self._stipple_rows = None
+        self.sample_queries = None   # the active occlusion queries (api/occlusion.py), or None
         self.caps = {}   # other glEnable-able capabilities that have no effect yet
         # per-fragment operations (spec 4.1)
         self.scissor_test = False
@@ -420,7 +421,7 @@ class Context:
                   self.fill_offset(), int(self.logic_op) if logic else None,
                   self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None,
                   self.blend_src_alpha, self.blend_dst_alpha, self.blend_equation_rgb, self.blend_equation_alpha,
-                  tuple(self.blend_color), self.point_attenuation_params())
+                  tuple(self.blend_color), self.point_attenuation_params(), self.sample_queries)
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
@@ -431,7 +432,8 @@ class Context:
                 stencil=fields[23], offset=fields[24], logic_op=fields[25], polygon_stipple=fields[26],
                 blend_src_alpha=fields[27], blend_dst_alpha=fields[28], blend_equation_rgb=fields[29],
                 blend_equation_alpha=fields[30], blend_color=fields[31],
-                point_attenuation=None if fields[32] is None else np.array(fields[32], np.float32))
+                point_attenuation=None if fields[32] is None else np.array(fields[32], np.float32),
+                sample_queries=fields[33])
         return rs
 
     def clamped_point_size(self):

@@ -40,6 +40,8 @@ from ..api.color_buffers import *  # noqa: F401,F403
 from ..api import color_buffers as _cb
 from ..api.pixel_transfer import *  # noqa: F401,F403
 from ..api import pixel_transfer as _ptr
+from ..api.occlusion import *  # noqa: F401,F403
+from ..api import occlusion as _occ
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -76,7 +78,7 @@ __all__ = sorted(set(
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
 __all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb) + _public(_ptr)
-                      + [n for n in _public(_buf) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
+                      + [n for n in _public(_buf) + _public(_occ) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -100,7 +102,8 @@ _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))
 _NOT_COMPILED.update(("glTexImage1D", "glTexSubImage1D", "glTexImage2D", "glTexSubImage2D"))  # record themselves (api/texture.py)
 _NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
-_NOT_COMPILED.update(n for n in _public(_buf))     # buffer object commands: executed at once (GL 1.5 5.4)
+_NOT_COMPILED.update(n for n in _public(_buf))
+_NOT_COMPILED.update(("glGenQueries", "glDeleteQueries", "glIsQuery"))   # (glBeginQuery/glEndQuery are compiled: dlist.c save_BeginQuery)     # buffer object commands: executed at once (GL 1.5 5.4)
 _FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
 
 

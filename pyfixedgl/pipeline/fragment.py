@@ -172,11 +172,12 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
     ``stencil_test``, ``blend`` and ``logic`` say which stages are on (read at run time
     by pipeline/pixels.py rect_fragments).
     r,g,b,a are already clamped floats; ``sten``: the stencil state as the shading kernel
-    takes it (raster.stencil_params); ``blendp``: blend_params."""
+    takes it (raster.stencil_params); ``blendp``: blend_params.  Returns whether the
+    fragment passed the tests (what an occlusion query counts, GL 1.5 4.1.6)."""
     if alpha_test:
         if not compare_passes(alpha_func, float_to_unorm8_magic(a),
                               float_to_unorm8_magic(clamp01(alpha_ref))):
-            return
+            return False
     z_pass = True
     if depth_test:
         zf = float_to_z24(z)
@@ -186,9 +187,9 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
         s_pass = compare_passes(sten[0], sten[1] & sten[2], sv & sten[2])
         stencil[Y, X] = stencil_update(sv, s_pass, z_pass, sten[1], sten[3], sten[4], sten[5], sten[6])
         if not s_pass:
-            return
+            return False
     if not z_pass:
-        return
+        return False
     if depth_test and depth_write:
         depth[Y, X] = zf
     src = (float_to_unorm8(r), float_to_unorm8(g), float_to_unorm8(b), float_to_unorm8(a))
@@ -205,6 +206,7 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
                 color[Y, X, ch] = np.uint32(logic_op(np.uint32(src[ch]), np.uint32(dst[ch]), lmask)) & 0xFF
             else:
                 color[Y, X, ch] = src[ch]
+    return True
 
 
 # ---------------------------------------------------------------------------------------

@@ -29,7 +29,9 @@ def rect_fragments(alpha_test, depth_test, blend, stencil_test, logic, color, de
     """The fragments of one rectangle through the per-fragment operations.  The stages
     that are on (``alpha_test`` ... ``logic``) are read at run time: one kernel serves
     every state.  (It was compiled per combination of them, 10-25 s each, for a loop
-    that cannot vectorise anyway: its fragments are skipped one by one.)"""
+    that cannot vectorise anyway: its fragments are skipped one by one.)  Returns how
+    many fragments passed (for an occlusion query)."""
+    passed = 0
     for j in range(rows.size):
         ty = rows[j]
         if ty < 0:
@@ -48,10 +50,11 @@ def rect_fragments(alpha_test, depth_test, blend, stencil_test, logic, color, de
                     continue
                 r, g, b, a = const[0], const[1], const[2], const[3]
             fz = zimage[ty, tx] if use_zimage else z
-            fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
+            passed += fragment.fragment_op(alpha_test, depth_test, blend, color, depth, x0 + i, Y,
                                  r, g, b, a, fz, depth_func, depth_write, alpha_func,
                                  alpha_ref, blendp, cmask, stencil_test, stencil, sten,
                                  logic, lmask)
+    return passed
 
 
 def quad_depth(z):
@@ -120,6 +123,8 @@ def draw_stencil_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, values, write
     write = ri[:, None] & ci[None, :]
     m = np.uint8(int(writemask) & 0xFF)
     dst[write] = (dst[write] & ~m) | (src[write] & m)
+    if rs.sample_queries:     # (llvmpipe's quad: every covered fragment passes)
+        raster.count_samples(rs, int(write.sum()))
 
 
 def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=None, const=None,
@@ -154,4 +159,11 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func), np.float32(rs.alpha_ref),
             fragment.blend_params(rs), np.array(rs.color_mask, np.bool_),
             *raster.stencil_buffers(fb, rs), raster.logic_masks(rs))
-    fb.each_draw_buffer(lambda: rect_fragments(*stages, fb.color, *rest))
+    counted = []
+
+    def draw():
+        n = rect_fragments(*stages, fb.color, *rest)
+        if rs.sample_queries and not counted:    # (counted in the first draw buffer only)
+            counted.append(n)
+            raster.count_samples(rs, n)
+    fb.each_draw_buffer(draw)

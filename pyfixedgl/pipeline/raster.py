@@ -572,6 +572,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     (nir_draw_helpers.c nir_lower_pstipple_fs), so a killed fragment reaches neither the
     alpha, stencil nor depth test and writes nothing: here it is a coverage mask (applied
     in every ``extras`` kernel: without a stipple, ``pstip`` is all ones).
+    occlusion query (X_COUNT): with a GL_SAMPLES_PASSED query active, every ``extras``
+    kernel counts the fragments whose mask survives the depth and stencil tests
+    (GL 1.5 4.1.6: after the alpha test, stipple and scissor too) into
+    ``xflags[X_COUNT + 1 + band]``: ``xflags`` is longer than X_COUNT only then
+    (counting_flags).
     So the closure constants -- the variant selectors -- are the fields whose code is
     costly per pixel or makes the span loop vectorise differently: flat/perspective
     colours, separate specular, alpha and depth test, the blend pair, the fog mode,
@@ -620,7 +625,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
             offset = xflags[X_OFFSET] != 0
             slt, seq, sgt = fragment.compare_bits(sten[0])
             sref, svm, swm, sop_fail, sop_zfail, sop_zpass = sten[1], sten[2], sten[3], sten[4], sten[5], sten[6]
+            counting = xflags.shape[0] > X_COUNT and xflags[X_COUNT] != 0   # (counting_flags)
         for band in range(band_first, band_end):
+            if extras:
+                samples = np.int64(0)             # this band's fragments that passed
             quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
             rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
             step_quot = np.zeros(4, np.int64)     # and the divisor |dcdx|
@@ -801,6 +809,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                                                    sop_zfail, sop_zpass) if ok else sspan[i]
                                 ok = ok & s_pass
                         ok = ok & z_pass
+                        if extras:
+                            samples += ok       # (one vector add: cheaper than a branch)
                         if depth_test and depth_write:
                             dspan[i] = zf if ok else d
                         dst = cspan[i]
@@ -813,6 +823,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 out = fragment.logic_op(out, dst, lmask)
                         out = (out & cmask) | (dst & keep)
                         cspan[i] = out if ok else dst
+            if extras:
+                if counting:
+                    xflags[X_COUNT + 1 + band] += samples
 
     _shade_kernels[key] = shade
     return shade
@@ -853,12 +866,13 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
+    xflags = extra_flags(rs, triangles)
     args = (None, fb.depth, planes, box, coef, n, 0, fb.height,
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
             np.float32(rs.alpha_ref), fragment.blend_params(rs),
             fragment.color_mask_bits(rs.color_mask), fogp,
             *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
-            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE, extra_flags(rs, triangles))
+            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE, xflags)
 
     def shade():      # (into each draw buffer: Framebuffer.each_draw_buffer)
         a = (fb.color32,) + args[1:]
@@ -867,7 +881,16 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
             threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1), nbands)
         else:
             kernel(*a, 1, 0, 1)
+        if len(xflags) > X_COUNT and xflags[X_COUNT]:
+            count_samples(rs, int(xflags[X_COUNT + 1:].sum()))
+            xflags[X_COUNT] = 0     # (a second draw buffer sees the same fragments: counted once)
     fb.each_draw_buffer(shade)
+
+
+def count_samples(rs, n):
+    """Add ``n`` passing fragments to the active occlusion queries of ``rs``."""
+    for q in rs.sample_queries:
+        q.samples += n
 
 
 # the texture arguments of an untextured kernel (never read)
@@ -876,7 +899,7 @@ _NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64
 _NO_STENCIL = (np.zeros((1, 1), np.uint8), np.zeros(7, np.int32))
 _NO_STIPPLE = np.full(32, 0xFFFFFFFF, np.int64)
 # extra_flags: which of the stages the ``extras`` kernels switch at run time are on
-X_STENCIL, X_LOGIC, X_OFFSET, X_STIPPLE = range(4)
+X_STENCIL, X_LOGIC, X_OFFSET, X_STIPPLE, X_COUNT = range(5)
 _NO_EXTRAS = np.zeros(4, np.int64)
 _extra_arrays = {}
 
@@ -887,12 +910,25 @@ def extra_flags(rs, triangles=True):
     selects a kernel without them (shade_key)."""
     flags = (int(rs.stencil is not None), int(rs.logic_op is not None),
              int(triangles and rs.offset is not None), int(triangles and rs.polygon_stipple is not None))
+    if rs.sample_queries:
+        return counting_flags(flags)
     if not any(flags):
         return _NO_EXTRAS
     arr = _extra_arrays.get(flags)
     if arr is None:
         arr = _extra_arrays[flags] = np.array(flags, np.int64)
     return arr
+
+
+def counting_flags(flags):
+    """``flags`` with the occlusion counter: X_COUNT set and a zeroed count per band
+    after it (a new array per draw: the kernel writes the counts into it)."""
+    arr = np.zeros(X_COUNT + 2 + threads.THREADS, np.int64)
+    arr[:X_COUNT] = flags[:X_COUNT]
+    arr[X_COUNT] = 1
+    return arr
+
+
 _stipple_arrays = {}
 
 

@@ -57,3 +57,6 @@ class RasterState:
     # --- GL 1.4 point parameters ---
     point_attenuation: object = None    # None, or (a, b, c, size, min, max) float32 for
                                         # vertex.point_sizes: GL_POINT_DISTANCE_ATTENUATION not (1, 0, 0)
+    # --- occlusion queries (GL 1.5 4.1.6) ---
+    sample_queries: tuple = None    # the active GL_SAMPLES_PASSED / GL_ANY_SAMPLES_PASSED query
+                                    # objects (api/occlusion.py), counted into by the fragments
