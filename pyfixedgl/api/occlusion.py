@@ -25,6 +25,7 @@ from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 
 TARGETS = (C.GL_SAMPLES_PASSED, C.GL_ANY_SAMPLES_PASSED, C.GL_ANY_SAMPLES_PASSED_CONSERVATIVE)
+OCCLUSION = 0               # the key of the occlusion targets' binding
 COUNTER_BITS = 64          # llvmpipe's PIPE_QUERY_OCCLUSION_COUNTER (a uint64 per query)
 
 
@@ -41,11 +42,12 @@ class QueryObject:
 
 
 def state(c):
-    """(name -> QueryObject, {target: the active query or None})."""
+    """(name -> QueryObject, {OCCLUSION: the active query or None})."""
     if not hasattr(c, "query_objects"):
         c.query_objects = {}
         c.query_max_name = 0
-        c.query_bindings = dict.fromkeys(TARGETS)
+        # the three targets share one binding (Mesa's CurrentOcclusionObject)
+        c.query_bindings = {OCCLUSION: None}
     return c.query_objects, c.query_bindings
 
 
@@ -71,11 +73,11 @@ def _names(ids):
 def glGenQueries(n, ids=None):
     """``n`` new names as a uint32 array (PyOpenGL's return, also for n = 1); they follow
     the highest name used."""
+    if n < 0:        # (PyOpenGL sizes its output array first: numpy refuses, no GL call)
+        raise ValueError("negative dimensions are not allowed")
     c = ctx()
     if not outside_begin_end(c, glGenQueries, (n,), changes_state=False):
         return None
-    if n < 0:
-        return gl_error(c, C.GL_INVALID_VALUE, glGenQueries, (n,))
     objects = state(c)[0]
     names = list(range(c.query_max_name + 1, c.query_max_name + 1 + n))
     for k in names:
@@ -95,7 +97,7 @@ def glDeleteQueries(n, ids):
     for name in _names(ids)[:n]:
         q = objects.pop(name, None) if name else None
         if q is not None and q.active:         # (queryobj.c: ended, unbound)
-            bindings[q.target] = None
+            bindings[OCCLUSION] = None
             q.active = False
             _set_active(c, bindings)
 
@@ -118,7 +120,7 @@ def glBeginQuery(target, id):
         return gl_error(c, C.GL_INVALID_ENUM, glBeginQuery, args)
     objects, bindings = state(c)
     name = int(id)
-    if bindings[target] is not None or name == 0:
+    if bindings[OCCLUSION] is not None or name == 0:
         return gl_error(c, C.GL_INVALID_OPERATION, glBeginQuery, args)
     q = objects.get(name)
     if q is None:
@@ -127,7 +129,7 @@ def glBeginQuery(target, id):
     elif q.active or (q.target and q.target != target):
         return gl_error(c, C.GL_INVALID_OPERATION, glBeginQuery, args)
     q.target, q.samples, q.active, q.ever_begun = int(target), 0, True, True
-    bindings[target] = q
+    bindings[OCCLUSION] = q
     _set_active(c, bindings)
 
 
@@ -139,10 +141,10 @@ def glEndQuery(target):
     if target not in TARGETS:
         return gl_error(c, C.GL_INVALID_ENUM, glEndQuery, args)
     bindings = state(c)[1]
-    q = bindings[target]
+    q = bindings[OCCLUSION]
     if q is None:
         return gl_error(c, C.GL_INVALID_OPERATION, glEndQuery, args)
-    bindings[target] = None           # (what is still queued keeps q in its raster state)
+    bindings[OCCLUSION] = None           # (what is still queued keeps q in its raster state)
     q.active = False
     _set_active(c, bindings)
 
@@ -157,8 +159,8 @@ def glGetQueryiv(target, pname, params=None):
         gl_error(c, C.GL_INVALID_ENUM, glGetQueryiv, args)
         return np.int32(0)
     if pname == C.GL_CURRENT_QUERY:
-        q = state(c)[1][target]
-        return np.int32(0 if q is None else q.name)
+        q = state(c)[1][OCCLUSION]
+        return np.int32(q.name if q is not None and q.target == target else 0)   # (its own target's only)
     if pname == C.GL_QUERY_COUNTER_BITS:
         return np.int32(COUNTER_BITS)
     gl_error(c, C.GL_INVALID_ENUM, glGetQueryiv, args)
