@@ -15,6 +15,9 @@ where an op is ``[name, arg, ...]``: a GL function of the namespace, or
 * ``["?ct"]``     record the bytes of the last ``{"ct": ...}`` argument as they are now
   (what a call such as gluScaleImage wrote into it);
 * ``["?pixels"]`` record ``glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE)``;
+* ``["@glFoo", ...]`` call ``glFoo`` (glMapBuffer*), record only the type of the pointer
+  it returns, and keep it for ``["?poke", offset, [bytes]]`` (write through it) and
+  ``["?peek", offset, n]`` (record n bytes read through it);
 * ``["=glFoo", ...]`` call ``glFoo`` and record what it returned (type, dtype, shape, value);
 * ``["~glFoo", ...]`` the same for a structured result (``describe_records``: selection
   and feedback records); ops named ``glu*`` call the matching GLU.
@@ -110,6 +113,8 @@ def describe(r):
         return {"type": type(r).__name__, "dtype": None, "shape": [len(r)], "value": list(r)}
     if r is None:
         return {"type": "NoneType", "dtype": None, "shape": None, "value": None}
+    if isinstance(r, ctypes.c_void_p):      # (a buffer offset given back: glReadPixels into a PBO)
+        return {"type": "c_void_p", "dtype": None, "shape": None, "value": r.value}
     return {"type": type(r).__name__, "dtype": str(getattr(r, "dtype", None)),
             "shape": list(np.shape(r)), "value": _jsonable(r)}
 
@@ -155,6 +160,15 @@ def _run_op(GL, op, size):
         return describe(_BUFFERS.get("last"))
     if name == "?ct":                   # the bytes of the last ctypes array argument, as they are now
         return describe(bytes(_BUFFERS["ct"]))
+    if name == "?poke":                 # write bytes through the last ["@glMap...", ...] pointer
+        ctypes.memmove(_BUFFERS["map"] + args[0], bytes(args[1]), len(args[1]))
+        return {"ok": True}
+    if name == "?peek":                 # read bytes through it
+        return describe(ctypes.string_at(_BUFFERS["map"] + args[0], args[1]))
+    if name.startswith("@"):            # a call returning a pointer: kept, recorded as its type only
+        r = getattr(GL, name[1:])(*[_decode(GL, a) for a in args])
+        _BUFFERS["map"] = r
+        return {"type": type(r).__name__}
     keep = name[:1] in "=~"
     fn = getattr(_glu(GL) if name.lstrip("=~").startswith("glu") else GL, name.lstrip("=~"))
     try:
@@ -260,9 +274,9 @@ class _MesaGL:
         return render_mode
 
     def _read_pixels(self, f):
-        def read(x, y, w, h, fmt, typ):
-            if w >= 0 and h >= 0:
-                return f(x, y, w, h, fmt, typ)
+        def read(x, y, w, h, fmt, typ, *array):
+            if w >= 0 and h >= 0 or array:
+                return f(x, y, w, h, fmt, typ, *array)
             buf = (ctypes.c_ubyte * 64)()      # PyOpenGL cannot size it: call GL directly
             self._raw.glReadPixels(x, y, w, h, fmt, typ, buf)
             return None

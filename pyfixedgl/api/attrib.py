@@ -161,7 +161,8 @@ def glPushClientAttrib(mask):
         return gl_error(c, C.GL_STACK_OVERFLOW, glPushClientAttrib, (mask,))
     names = [n for bit, ns in CLIENT_GROUPS.items() if int(mask) & bit for n in ns]
     _buffers.state(c)
-    stack.append({n: copy.copy(getattr(c, n, _MISSING)) for n in names})
+    # (not a copy of _MISSING: that would be set back as the attribute by glPopClientAttrib)
+    stack.append({n: copy.copy(v) if v is not _MISSING else v for n in names for v in (getattr(c, n, _MISSING),)})
 
 
 def glPopClientAttrib():

@@ -14,9 +14,13 @@ As in Mesa (main/bufferobj.c): glGenBuffers reserves names that glIsBuffer does 
 until they are bound; binding any other non-zero name creates it (compatibility
 profile); deleting a buffer unbinds it from both targets and from the arrays that source
 it (they then read nothing, GL_*_ARRAY_BUFFER_BINDING 0).  glMapBuffer hands out the
-address of the numpy store (ctypes can write through it, as PyOpenGL's mapVBO does).
-Only the GL_ARRAY_BUFFER and GL_ELEMENT_ARRAY_BUFFER targets exist here (pixel, copy and
-later buffer targets: GL_INVALID_ENUM, where Mesa accepts them).
+address of the numpy store (ctypes can write through it, as PyOpenGL's mapVBO does);
+glMapBufferRange (GL 3.0) the address of its first byte of the range (writes go straight
+to the store, so GL_MAP_FLUSH_EXPLICIT_BIT's glFlushMappedBufferRange only checks).
+The targets are the vertex array ones, GL 2.1's pixel pack / unpack buffers (read by
+api/pbo.py for glReadPixels, glDrawPixels, glBitmap, glPolygonStipple and the texture
+image commands) and GL 3.1's copy read / write buffers (glCopyBufferSubData); later
+targets are GL_INVALID_ENUM, where Mesa accepts them.
 """
 import ctypes
 
@@ -27,7 +31,9 @@ from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 from . import query as _query
 
-TARGETS = (C.GL_ARRAY_BUFFER, C.GL_ELEMENT_ARRAY_BUFFER)
+ARRAY_TARGETS = (C.GL_ARRAY_BUFFER, C.GL_ELEMENT_ARRAY_BUFFER)
+TARGETS = ARRAY_TARGETS + (C.GL_PIXEL_PACK_BUFFER, C.GL_PIXEL_UNPACK_BUFFER, C.GL_COPY_READ_BUFFER,
+                           C.GL_COPY_WRITE_BUFFER)
 USAGES = (C.GL_STREAM_DRAW, C.GL_STREAM_READ, C.GL_STREAM_COPY, C.GL_STATIC_DRAW, C.GL_STATIC_READ,
           C.GL_STATIC_COPY, C.GL_DYNAMIC_DRAW, C.GL_DYNAMIC_READ, C.GL_DYNAMIC_COPY)
 ACCESS = (C.GL_READ_ONLY, C.GL_WRITE_ONLY, C.GL_READ_WRITE)
@@ -36,8 +42,10 @@ EMPTY = np.zeros(0, np.uint8)
 
 
 class BufferObject:
-    """One buffer: its bytes, usage, and map state (access None: not mapped)."""
-    __slots__ = ("name", "data", "usage", "access", "deleted", "_mapped_stores")
+    """One buffer: its bytes, usage, and map state (access None: not mapped; else the
+    GL_BUFFER_ACCESS value, and the mapping's GL_MAP_* flags, offset and length)."""
+    __slots__ = ("name", "data", "usage", "access", "deleted", "_mapped_stores", "map_flags", "map_offset",
+                 "map_length")
 
     def __init__(self, name):
         self.name = name
@@ -46,6 +54,17 @@ class BufferObject:
         self.access = None
         self.deleted = False
         self._mapped_stores = []     # stores handed out by glMapBuffer (kept alive: C pointers to them exist)
+        self.map_flags = self.map_offset = self.map_length = 0
+
+    def unmap(self):
+        self.access = None
+        self.map_flags = self.map_offset = self.map_length = 0
+
+    def map(self, access, flags, offset, length):
+        """The address of byte ``offset`` of the store, now mapped."""
+        self.access, self.map_flags, self.map_offset, self.map_length = access, flags, offset, length
+        self._mapped_stores.append(self.data)
+        return self.data.ctypes.data + offset
 
 
 def state(c):
@@ -53,7 +72,7 @@ def state(c):
     if not hasattr(c, "buffer_objects"):
         c.buffer_objects = {}
         c.buffer_max_name = 0
-        c.buffer_bindings = {C.GL_ARRAY_BUFFER: None, C.GL_ELEMENT_ARRAY_BUFFER: None}
+        c.buffer_bindings = dict.fromkeys(TARGETS)
     return c.buffer_objects, c.buffer_bindings
 
 
@@ -144,7 +163,7 @@ def glDeleteBuffers(n, buffers):
         if obj is None or obj is _RESERVED:
             continue
         obj.deleted = True
-        obj.access = None
+        obj.unmap()
         for target, b in bindings.items():
             if b is obj:
                 bindings[target] = None
@@ -228,7 +247,7 @@ def glBufferData(target, size, data=None, usage=None):
         return gl_error(c, C.GL_INVALID_VALUE, glBufferData, args)
     if usage not in USAGES:
         return gl_error(c, C.GL_INVALID_ENUM, glBufferData, args)
-    buf.access = None                     # (a mapped buffer is unmapped: not an error)
+    buf.unmap()                           # (a mapped buffer is unmapped: not an error)
     buf.data = _store(raw, int(size))
     buf.usage = int(usage)
 
@@ -280,6 +299,9 @@ _PARAMETERS = {
     C.GL_BUFFER_USAGE: lambda b: b.usage,
     C.GL_BUFFER_ACCESS: lambda b: C.GL_READ_WRITE if b.access is None else b.access,
     C.GL_BUFFER_MAPPED: lambda b: int(b.access is not None),
+    C.GL_BUFFER_ACCESS_FLAGS: lambda b: b.map_flags,
+    C.GL_BUFFER_MAP_OFFSET: lambda b: b.map_offset,
+    C.GL_BUFFER_MAP_LENGTH: lambda b: b.map_length,
 }
 
 
@@ -306,9 +328,85 @@ def glMapBuffer(target, access):
         return gl_error(c, C.GL_INVALID_ENUM, glMapBuffer, args)
     if buf.access is not None or not buf.data.size:     # (an empty buffer: Mesa's "length = 0")
         return gl_error(c, C.GL_INVALID_OPERATION, glMapBuffer, args)
-    buf.access = int(access)
-    buf._mapped_stores.append(buf.data)
-    return buf.data.ctypes.data
+    return buf.map(int(access), _ACCESS_FLAGS[access], 0, buf.data.size)
+
+
+_ACCESS_FLAGS = {C.GL_READ_ONLY: C.GL_MAP_READ_BIT, C.GL_WRITE_ONLY: C.GL_MAP_WRITE_BIT,
+                 C.GL_READ_WRITE: C.GL_MAP_READ_BIT | C.GL_MAP_WRITE_BIT}
+_MAP_BITS = (C.GL_MAP_READ_BIT | C.GL_MAP_WRITE_BIT | C.GL_MAP_INVALIDATE_RANGE_BIT | C.GL_MAP_INVALIDATE_BUFFER_BIT
+             | C.GL_MAP_FLUSH_EXPLICIT_BIT | C.GL_MAP_UNSYNCHRONIZED_BIT)
+_READ_EXCLUDES = C.GL_MAP_INVALIDATE_RANGE_BIT | C.GL_MAP_INVALIDATE_BUFFER_BIT | C.GL_MAP_UNSYNCHRONIZED_BIT
+
+
+def _map_range_error(buf, offset, length, access):
+    """bufferobj.c validate_map_buffer_range, in its order (None: no error)."""
+    if offset < 0 or length < 0:
+        return C.GL_INVALID_VALUE
+    if length == 0:
+        return C.GL_INVALID_OPERATION
+    if access & ~_MAP_BITS:
+        return C.GL_INVALID_VALUE
+    if (not access & (C.GL_MAP_READ_BIT | C.GL_MAP_WRITE_BIT)
+            or (access & C.GL_MAP_READ_BIT and access & _READ_EXCLUDES)
+            or (access & C.GL_MAP_FLUSH_EXPLICIT_BIT and not access & C.GL_MAP_WRITE_BIT)):
+        return C.GL_INVALID_OPERATION
+    if offset + length > buf.data.size:
+        return C.GL_INVALID_VALUE
+    if buf.access is not None:
+        return C.GL_INVALID_OPERATION
+    return None
+
+
+def glMapBufferRange(target, offset, length, access):
+    """The address of byte ``offset`` (an int, as PyOpenGL returns it; None after an
+    error).  The INVALIDATE bits leave the bytes as they are (undefined in GL)."""
+    c = ctx()
+    args = (target, offset, length, access)
+    buf = _target(c, glMapBufferRange, target, args)
+    if buf is None:
+        return None
+    offset, length, access = int(offset), int(length), int(access)
+    err = _map_range_error(buf, offset, length, access)
+    if err is not None:
+        return gl_error(c, err, glMapBufferRange, args)
+    rw = access & (C.GL_MAP_READ_BIT | C.GL_MAP_WRITE_BIT)
+    mode = {C.GL_MAP_READ_BIT: C.GL_READ_ONLY, C.GL_MAP_WRITE_BIT: C.GL_WRITE_ONLY}.get(rw, C.GL_READ_WRITE)
+    return buf.map(mode, access, offset, length)
+
+
+def glFlushMappedBufferRange(target, offset, length):
+    """Checks only (bufferobj.c flush_mapped_buffer_range): the mapping is the store."""
+    c = ctx()
+    args = (target, offset, length)
+    buf = _target(c, glFlushMappedBufferRange, target, args)
+    if buf is None:
+        return
+    if offset < 0 or length < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glFlushMappedBufferRange, args)
+    if buf.access is None or not buf.map_flags & C.GL_MAP_FLUSH_EXPLICIT_BIT:
+        return gl_error(c, C.GL_INVALID_OPERATION, glFlushMappedBufferRange, args)
+    if offset + length > buf.map_length:
+        return gl_error(c, C.GL_INVALID_VALUE, glFlushMappedBufferRange, args)
+
+
+def glCopyBufferSubData(readTarget, writeTarget, readOffset, writeOffset, size):
+    """GL 3.1: ``size`` bytes from one bound buffer to another (bufferobj.c
+    copy_buffer_sub_data's checks, in its order)."""
+    c = ctx()
+    args = (readTarget, writeTarget, readOffset, writeOffset, size)
+    src = _target(c, glCopyBufferSubData, readTarget, args)
+    if src is None:
+        return
+    dst = _target(c, glCopyBufferSubData, writeTarget, args)
+    if dst is None:
+        return
+    if src.access is not None or dst.access is not None:
+        return gl_error(c, C.GL_INVALID_OPERATION, glCopyBufferSubData, args)
+    r, w, n = int(readOffset), int(writeOffset), int(size)
+    if (r < 0 or w < 0 or n < 0 or r + n > src.data.size or w + n > dst.data.size
+            or (src is dst and r < w + n and w < r + n)):
+        return gl_error(c, C.GL_INVALID_VALUE, glCopyBufferSubData, args)
+    dst.data[w:w + n] = src.data[r:r + n].copy()
 
 
 def glUnmapBuffer(target):
@@ -319,7 +417,7 @@ def glUnmapBuffer(target):
     if buf.access is None:
         gl_error(c, C.GL_INVALID_OPERATION, glUnmapBuffer, (target,))
         return 0
-    buf.access = None
+    buf.unmap()
     return 1            # (PyOpenGL returns the GLboolean as an int)
 
 
@@ -331,7 +429,7 @@ def glGetBufferPointerv(target, pname, params=None):
     buf = _target(c, glGetBufferPointerv, target, args)
     if buf is None:
         return None
-    return buf.data.ctypes.data if buf.access is not None else None
+    return buf.data.ctypes.data + buf.map_offset if buf.access is not None else None
 
 
 def zero_padded(raw, size):
@@ -346,7 +444,8 @@ def zero_padded(raw, size):
 def restore_bindings(c, saved):
     """glPopClientAttrib: the bindings saved by glPushClientAttrib, bound again by name
     (attrib.c restore_array_attrib calls glBindBuffer with the saved names)."""
-    for target, obj in saved.items():
+    for target in ARRAY_TARGETS:      # (the pixel buffers are pixel store state, not array state)
+        obj = saved.get(target)
         glBindBuffer(target, 0 if obj is None else obj.name)
 
 
@@ -364,6 +463,10 @@ def _binding(target):
 _query._GETTERS.update({
     C.GL_ARRAY_BUFFER_BINDING: _binding(C.GL_ARRAY_BUFFER),
     C.GL_ELEMENT_ARRAY_BUFFER_BINDING: _binding(C.GL_ELEMENT_ARRAY_BUFFER),
+    C.GL_PIXEL_PACK_BUFFER_BINDING: _binding(C.GL_PIXEL_PACK_BUFFER),
+    C.GL_PIXEL_UNPACK_BUFFER_BINDING: _binding(C.GL_PIXEL_UNPACK_BUFFER),
+    C.GL_COPY_READ_BUFFER: _binding(C.GL_COPY_READ_BUFFER),       # (the binding queries use the target enums)
+    C.GL_COPY_WRITE_BUFFER: _binding(C.GL_COPY_WRITE_BUFFER),
     C.GL_VERTEX_ARRAY_BUFFER_BINDING: _array_binding(C.GL_VERTEX_ARRAY),
     C.GL_NORMAL_ARRAY_BUFFER_BINDING: _array_binding(C.GL_NORMAL_ARRAY),
     C.GL_COLOR_ARRAY_BUFFER_BINDING: _array_binding(C.GL_COLOR_ARRAY),

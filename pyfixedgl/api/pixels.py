@@ -60,6 +60,7 @@ from . import attrib as _attrib
 from . import query as _query
 from . import state as _state
 from ._common import ctx, gl_error, outside_begin_end
+from . import pbo as _pbo
 
 f32 = np.float32
 _EPS = f32(0.0001)
@@ -499,11 +500,30 @@ def _record(c, fn, args):
     return c.list_execute
 
 
+def _unpack_buffer_source(c, func, args, pixels, width, height, bpp=None, elem=1, bitmap=False):
+    """The image's source with a pixel unpack buffer bound (api/pbo.py), BAD after
+    GL_INVALID_OPERATION.  Mesa checks the buffer only where the image is used: at a
+    valid raster position in GL_RENDER mode, or compiled into a display list
+    (_mesa_DrawPixels, _mesa_Bitmap, dlist.c unpack_image); elsewhere nothing is read."""
+    if not _pbo.bound(c) or not (width > 0 and height > 0):
+        return pixels
+    if not _list_compiling(c) and (not _rp(c).valid or c.render_mode != C.GL_RENDER):
+        return b""
+    src = _pbo.unpack_source(c, pixels, int(width), int(height), bpp, elem, bitmap)
+    if src is _pbo.BAD:
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    return src
+
+
 def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap=None):
+    _pbo.refuse_int(bitmap, 7)
     c = ctx()
     args = (width, height, xorig, yorig, xmove, ymove)
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glBitmap, args)
+    bitmap = _unpack_buffer_source(c, glBitmap, args, bitmap, width, height, bitmap=True)
+    if bitmap is _pbo.BAD:
+        return
     mask = unpack_bitmap(c, int(width), int(height), bitmap) if width > 0 and height > 0 else None
     if _list_compiling(c) and not _record(c, _bitmap, (int(width), int(height), xorig, yorig, xmove,
                                                         ymove, mask, True)):
@@ -609,6 +629,7 @@ def _bitmap(width, height, xorig, yorig, xmove, ymove, mask, from_list=False):
 
 
 def glDrawPixels(width, height, format, type, pixels):
+    _pbo.refuse_int(pixels, 5)
     c = ctx()
     args = (width, height, format, type)
     # PyOpenGL's image input converter resets the *pack* state first (images.py)
@@ -620,6 +641,10 @@ def glDrawPixels(width, height, format, type, pixels):
         return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
     if stencil and not c.fb.stencil_bits:
         return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)
+    elem = np.dtype(_TYPES[type]).itemsize
+    pixels = _unpack_buffer_source(c, glDrawPixels, args, pixels, width, height, _FORMATS.get(format, 1) * elem, elem)
+    if pixels is _pbo.BAD:
+        return
     if not (width and height):
         img = None
     elif format == C.GL_COLOR_INDEX:
@@ -738,7 +763,12 @@ def glPolygonStipple(mask):
     """GL 1.5 3.5.2: a 32x32 bitmap, unpacked as glBitmap's image is (main/polygon.c
     _mesa_unpack_polygon_stipple); ``None`` (a NULL pointer) changes nothing.  A display
     list stores the pattern unpacked (dlist.c save_PolygonStipple)."""
+    _pbo.refuse_int(mask, 1)
     c = ctx()
+    if _pbo.bound(c):        # (a NULL pointer is offset 0: main/polygon.c _mesa_map_validate_pbo_source)
+        mask = _pbo.unpack_source(c, mask, 32, 32, bitmap=True)
+        if mask is _pbo.BAD:
+            return gl_error(c, C.GL_INVALID_OPERATION, glPolygonStipple, ())
     rows = None if mask is None else _stipple_words(unpack_bitmap(c, 32, 32, mask))
     if _list_compiling(c) and not _record(c, _polygon_stipple, (rows,)):
         return

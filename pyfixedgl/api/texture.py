@@ -57,6 +57,7 @@ from .. import constants as C
 from .._coerce import as_array
 from ..pipeline import texture as T
 from ._common import ctx, gl_error, outside_begin_end
+from . import pbo as _pbo
 from . import query as _query
 
 f32 = np.float32
@@ -569,18 +570,39 @@ def _record(c, fn, args, image):
 
 
 def _unpacked_or_none(c, width, height, format, type, pixels):
-    """The unpacked image when the arguments allow one (errors come later, at execution)."""
+    """The unpacked image when the arguments allow one (errors come later, at execution);
+    pbo.BAD when it lies outside the pixel unpack buffer bound (api/pbo.py)."""
     if _format_type_error(format, type) is None and 0 < width <= MAX_TEXTURE_SIZE and 0 < height <= MAX_TEXTURE_SIZE:
+        if _pbo.bound(c):
+            elem = PACKED_TYPES[type][0] if type in PACKED_TYPES else _pbo.type_size(type)
+            comps = 1 if type in PACKED_TYPES else _COMPONENTS.get(format, 1)
+            pixels = _pbo.unpack_source(c, pixels, int(width), int(height), comps * elem, elem, type == C.GL_BITMAP)
+            if pixels is _pbo.BAD:
+                return pixels
         return _unpack(c, int(width), int(height), format, type, pixels)
     return None
+
+
+_COMPONENTS = {C.GL_RGBA: 4, C.GL_BGRA: 4, C.GL_RGB: 3, C.GL_BGR: 3, C.GL_LUMINANCE_ALPHA: 2}
+
+
+def _unpack_error(c, func, args, image):
+    """True after recording GL_INVALID_OPERATION for an image outside the unpack buffer
+    (st_TexImage's _mesa_validate_pbo_teximage, after the command's own checks)."""
+    if image is _pbo.BAD:
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+        return True
+    return False
 
 
 def _image_call(impl, args, width, height, format, type, pixels):
     """glTexImage2D / glTexSubImage2D: unpack the image now (the unpack state of the call),
     record it in a display list being compiled, run ``impl`` unless only compiling."""
+    _pbo.refuse_int(pixels, len(args) + 1)
     c = ctx()
     c.pack_alignment = 1     # PyOpenGL's image input converter sets the pack state first (images.py)
-    image = _unpacked_or_none(c, width, height, format, type, pixels)
+    proxy = args[0] in _PROXIES.values()       # (reads no image)
+    image = None if proxy else _unpacked_or_none(c, width, height, format, type, pixels)
     if _record(c, impl, args, image):
         impl(*args, image)
 
@@ -638,6 +660,8 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     if proxy:       # (the proxy image is not kept: no glGetTexLevelParameteriv of proxy targets yet)
+        return
+    if _unpack_error(c, func, args, image):
         return
     texels = _store_texels(image, int(width), int(height), base)
     obj = state(c).bound(image_target)
@@ -700,7 +724,7 @@ def _tex_sub_image(func, image_target, args, level, xoffset, yoffset, width, hei
     if err:
         return gl_error(c, err, func, args)
     img = _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height)
-    if img is None or width == 0 or height == 0:
+    if img is None or width == 0 or height == 0 or _unpack_error(c, func, args, image):
         return
     _write_texels(c, img, int(xoffset), int(yoffset),
                   _store_texels(image, int(width), int(height), img.base_format))
@@ -995,13 +1019,19 @@ _GET_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 
                 C.GL_LUMINANCE_ALPHA: (0, 3)}
 
 
-def glGetTexImage(target, level, format, type, outputType=None):
+def glGetTexImage(target, level, format, type, array=None, outputType=None):
     """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE (rows bottom
     first, packed with alignment 1, which PyOpenGL sets), else an array shaped (width,
     height[, components]) over the same rows; the stored 8-bit values converted as
     Mesa's pack functions convert unorm8 (texgetimage.c get_tex_rgba)."""
     c = ctx()
     args = (target, level, format, type)
+    if array is not None and _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
+        def dims():
+            img = state(c).bound(target).images.get(int(level))
+            return (0, 0) if img is None else (img.width, img.height)
+        return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type),
+                                     lambda: glGetTexImage(target, level, format, type))
     if not outside_begin_end(c, glGetTexImage, args, changes_state=False):
         return None
     if target not in _TARGETS:
