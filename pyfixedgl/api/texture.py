@@ -58,6 +58,7 @@ from .._coerce import as_array
 from ..pipeline import texture as T
 from ._common import ctx, gl_error, outside_begin_end
 from . import pbo as _pbo
+from . import proxy as _proxy
 from . import query as _query
 
 f32 = np.float32
@@ -650,17 +651,18 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     if not _target_level_ok(c, func, args, image_target if proxy else args[0], level, image_target):
         return
     size_max = MAX_TEXTURE_SIZE >> level
-    if width < 0 or height < 0 or width > size_max or height > size_max or border != 0:
+    if (_proxy.size_error(width, height, border) if proxy else
+            (width < 0 or height < 0 or width > size_max or height > size_max or border != 0)):
         # teximage.c: a proxy of sizes that do not fit is no error (only its image is empty)
-        return None if proxy else gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
     err = _format_type_error(format, type)
     if err:
         return gl_error(c, err, func, args)
     base = _BASE_FORMATS.get(internalformat)
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
-    if proxy:       # (the proxy image is not kept: no glGetTexLevelParameteriv of proxy targets yet)
-        return
+    if proxy:       # (no storage: api/proxy.py)
+        return _proxy.tex_image(c, args[0], level, internalformat, base, width, height, border, MAX_TEXTURE_SIZE)
     if _unpack_error(c, func, args, image):
         return
     texels = _store_texels(image, int(width), int(height), base)
@@ -990,17 +992,24 @@ def glGetTexLevelParameteriv(target, level, pname):
     args = (target, level, pname)
     if not outside_begin_end(c, glGetTexLevelParameteriv, args, changes_state=False):
         return None
-    if target not in _TARGETS:
-        return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+    zero = _query._shape(np.zeros(1, np.int32))       # (PyOpenGL's zeroed output after an error)
+    if target not in _TARGETS and target not in _proxy.PROXY_TARGETS:
+        gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        return zero
     if not _level_ok(level):
-        return gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
-    img = state(c).bound(target).images.get(int(level))
+        gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
+        return zero
+    if target in _proxy.PROXY_TARGETS:
+        img = _proxy.images(c, target).get(int(level))
+    else:
+        img = state(c).bound(target).images.get(int(level))
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
-             C.GL_TEXTURE_BORDER: lambda: 0}
+             C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0)}
     if pname not in table:
-        return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        return zero
     return _query._shape(np.asarray([table[pname]()], np.int32))
 
 

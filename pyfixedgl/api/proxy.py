@@ -1,0 +1,53 @@
+"""Proxy textures (GL 1.5 spec 3.8.1, "Alternate Texture Image Specification" ... the
+proxy paragraphs): glTexImage1D/2D of GL_PROXY_TEXTURE_1D/2D allocate nothing; they set
+the context's proxy image of that level to the image's size and internal format when
+the texture could be created, or clear it (all state zero) when not, and
+glGetTexLevelParameteriv reads it back.
+
+As Mesa's teximage.c teximage() does for a proxy: the format, type and internal format
+errors are errors as for a real image; sizes are not -- an image is kept when its
+dimensions are legal and st_TestProxyTexImage says it fits (tex_image); a negative
+size or a border other than 0 and 1 is GL_INVALID_VALUE even for a proxy.
+"""
+from .. import constants as C
+
+PROXY_TARGETS = {C.GL_PROXY_TEXTURE_1D: C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_2D: C.GL_TEXTURE_2D}
+
+
+class ProxyImage:
+    """A proxy level: the state of an image, no texels."""
+    __slots__ = ("width", "height", "internal_format", "base_format", "border")
+
+    def __init__(self, width, height, internal_format, base_format, border):
+        self.width, self.height = width, height
+        self.internal_format, self.base_format, self.border = internal_format, base_format, border
+
+
+def images(c, target):
+    """{level: ProxyImage} of a proxy target (ctx->Texture.ProxyTex, one per context)."""
+    if not hasattr(c, "proxy_images"):
+        c.proxy_images = {t: {} for t in PROXY_TARGETS}
+    return c.proxy_images[target]
+
+
+def size_error(width, height, border):
+    """texture_error_check's size checks, errors for a proxy too: a negative size or a
+    border other than 0 or 1 (GL_INVALID_VALUE)."""
+    return width < 0 or height < 0 or border not in (0, 1)
+
+
+def tex_image(c, target, level, internalformat, base, width, height, border, max_size):
+    """Set or clear the proxy image (after the command's checks passed): kept when its
+    dimensions are legal (_mesa_legal_texture_dimensions, sizes counting the border:
+    2 * border <= size <= 2 * border + (max_size >> level)); every legal 1D / 2D image
+    fits llvmpipe (16384 x 16384 of 4-byte texels with its mipmaps is 1.4 GB, below
+    LP_MAX_TEXTURE_SIZE, 2 GiB), so st_TestProxyTexImage never says no here."""
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    top = 2 * border + (max_size >> level)
+
+    def legal(size):
+        return 2 * border <= size <= top
+    if legal(width) and (target == C.GL_PROXY_TEXTURE_1D or legal(height)):
+        images(c, target)[level] = ProxyImage(width, height, internalformat, base, border)
+    else:
+        images(c, target).pop(level, None)      # (clear_teximage_fields: as if no image)
