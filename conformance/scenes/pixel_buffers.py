@@ -146,10 +146,7 @@ def occlusion_query_bars(gl):
     ortho(gl, 0, W, 0, H, -1, 1)
     gl.glDepthFunc(gl.GL_LESS)
     gl.glColor3f(0.4, 0.4, 0.4)
-    gl.glBegin(gl.GL_QUADS)
-    for x, y in ((10, 20), (40, 20), (40, 50), (10, 50)):
-        gl.glVertex3f(x, y, 0.0)
-    gl.glEnd()
+    gl.glRectf(10, 20, 40, 50)               # (at z = 0)
     gl.glDepthMask(gl.GL_FALSE)
     gl.glColorMask(False, False, False, False)
     img = _ramp_image(9, 7)

@@ -16,12 +16,10 @@ deleting an active query ends it.  PyOpenGL returns glGenQueries' names as a uin
 array (even one), glGetQueryiv as a numpy int32 and glGetQueryObject(u)iv as a numpy
 (u)int32.
 """
-import ctypes
-
 import numpy as np
 
 from .. import constants as C
-from .._coerce import as_array
+from . import buffers as _buffers
 from ._common import ctx, gl_error, outside_begin_end
 
 TARGETS = (C.GL_SAMPLES_PASSED, C.GL_ANY_SAMPLES_PASSED, C.GL_ANY_SAMPLES_PASSED_CONSERVATIVE)
@@ -62,14 +60,6 @@ def _set_active(c, bindings):
     c.sample_queries = active or None
 
 
-def _names(ids):
-    if isinstance(ids, (int, np.integer)):
-        return [int(ids)]
-    if isinstance(ids, ctypes._SimpleCData):
-        return [int(ids.value)]
-    return [int(b) for b in as_array(ids, np.int64)]
-
-
 def glGenQueries(n, ids=None):
     """``n`` new names as a uint32 array (PyOpenGL's return, also for n = 1); they follow
     the highest name used."""
@@ -94,7 +84,7 @@ def glDeleteQueries(n, ids):
     if n < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glDeleteQueries, args)
     objects, bindings = state(c)
-    for name in _names(ids)[:n]:
+    for name in _buffers._names(ids)[:n]:     # (names as glDeleteBuffers takes them)
         q = objects.pop(name, None) if name else None
         if q is not None and q.active:         # (queryobj.c: ended, unbound)
             bindings[OCCLUSION] = None
