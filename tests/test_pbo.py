@@ -85,6 +85,7 @@ UNPACK_CASES = {
                      ["glTexSubImage1D", "GL_TEXTURE_1D", 0, 1, 2, "GL_RGBA", "GL_UNSIGNED_BYTE", {"vp": 30}], ERR,
                      ["glBindBuffer", UNPACK, 0], ["=glGetTexImage", "GL_TEXTURE_1D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]],
     "tex_image_errors": [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 8, 8, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", {"vp": 4}], ERR,
+                         ["=glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, "GL_TEXTURE_WIDTH"],
                          ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA", "GL_UNSIGNED_SHORT", {"vp": 1}], ERR,
                          ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, 0x1234, "GL_UNSIGNED_BYTE", {"vp": 1}], ERR,
                          ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None], ERR,

@@ -100,12 +100,25 @@ ERROR_OPS = [
 ]
 
 
+# glBeginQuery / glEndQuery compiled into a display list (dlist.c save_BeginQuery), run twice
+LIST_OPS = [["glGenQueries", 1], ["glNewList", 3, "GL_COMPILE"], ["glBeginQuery", "GL_SAMPLES_PASSED", 1]] + QUAD + [
+    ["glEndQuery", "GL_SAMPLES_PASSED"], ["glEndList"], ["?err"], ["=glIsQuery", 1],
+    ["=glGetQueryiv", "GL_SAMPLES_PASSED", "GL_CURRENT_QUERY"], ["glCallList", 3], ["?err"], [R, 1, "GL_QUERY_RESULT"],
+    ["glScalef", 0.5, 0.5, 1.0], ["glCallList", 3], [R, 1, "GL_QUERY_RESULT"], ["=glIsQuery", 1]]
+
+
 @pytest.fixture(scope="module")
 def both():
     progs = [{"size": SIZE, "ops": _counted(ops)} for ops in COUNT_CASES.values()]
     progs += [{"size": SIZE, "ops": _counted(ops, "GL_ANY_SAMPLES_PASSED")} for ops in ANY_CASES.values()]
-    progs.append({"size": SIZE, "ops": ERROR_OPS})
+    progs += [{"size": SIZE, "ops": LIST_OPS}, {"size": SIZE, "ops": ERROR_OPS}]
     return run_on_mesa(progs), run_on_ours(progs)
+
+
+def test_queries_in_display_lists_match_mesa(both):
+    mesa, ours = both
+    assert_same_results(mesa[-2], ours[-2], "display list")
+    assert ours[-2][-2]["value"][0] > 0
 
 
 @pytest.mark.parametrize("k, name", enumerate(list(COUNT_CASES) + list(ANY_CASES)))
