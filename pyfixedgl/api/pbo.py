@@ -104,6 +104,29 @@ def pack_bound(c):
     return _buffers.bound(c, C.GL_PIXEL_PACK_BUFFER) is not None
 
 
+def _checked_read(c, read):
+    """(what ``read()`` returns, whether it recorded a GL error)."""
+    before, c.error = c.error, C.GL_NO_ERROR
+    try:
+        image = read()
+        return image, c.error != C.GL_NO_ERROR
+    finally:
+        if before != C.GL_NO_ERROR:
+            c.error = before           # (the first error is the one kept)
+
+
+def own_array_with_pack_buffer(c, func, args, read):
+    """A reading command given no array while a pack buffer is bound: PyOpenGL passes the
+    address of the array it allocates, which GL takes as an offset far past the buffer's
+    end -- GL_INVALID_OPERATION after the command's own checks (for a non-empty image),
+    and PyOpenGL returns its array, zeroed."""
+    image, failed = _checked_read(c, read)
+    if failed or image is None or not len(image):
+        return image
+    gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    return bytes(len(image)) if isinstance(image, bytes) else np.zeros_like(image)
+
+
 def pack_into_buffer(c, func, args, pointer, dims, elem, read):
     """glReadPixels / glGetTexImage with a pack buffer bound: ``read()`` returns the image
     as the command hands it back with no buffer (None after its own error); its rows go
@@ -111,14 +134,10 @@ def pack_into_buffer(c, func, args, pointer, dims, elem, read):
     skips; bytes swapped in ``elem``-byte units with GL_PACK_SWAP_BYTES).  Returns
     ``pointer``, as PyOpenGL does.  ``dims()``: the image's (width, height)."""
     saved = c.pack_alignment          # (the command's PyOpenGL emulation sets it to 1: not here)
-    before, c.error = c.error, C.GL_NO_ERROR
     try:
-        image = read()
-        failed = c.error != C.GL_NO_ERROR
+        image, failed = _checked_read(c, read)
     finally:
         c.pack_alignment = saved
-        if before != C.GL_NO_ERROR:
-            c.error = before           # (the first error is the one kept)
     if failed or image is None:
         return pointer
     width, height = dims()

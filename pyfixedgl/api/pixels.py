@@ -790,6 +790,8 @@ def glGetPolygonStipple(mask=None):
     """The pattern packed through the pack state (_mesa_pack_polygon_stipple), as
     PyOpenGL returns it: 128 unsigned bytes."""
     c = ctx()
+    if mask is None and _pbo.pack_bound(c):
+        return _pbo.own_array_with_pack_buffer(c, glGetPolygonStipple, (), lambda: glGetPolygonStipple(np.zeros(128, np.uint8)))
     out = np.zeros(128, np.uint8) if mask is None else np.ascontiguousarray(as_array(mask, np.uint8))
     if not outside_begin_end(c, glGetPolygonStipple, (), changes_state=False):
         return out

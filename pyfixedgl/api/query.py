@@ -187,12 +187,19 @@ _FORMATS = {C.GL_RGBA: [0, 1, 2, 3], C.GL_RGB: [0, 1, 2], C.GL_RED: [0], C.GL_GR
 def glReadPixels(x, y, width, height, format, type, array=None):
     c = ctx()
     args = (x, y, width, height, format, type)
-    if array is not None:
-        from . import pbo
-        if pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
-            pbo.known_type(type)
-            return pbo.pack_into_buffer(c, glReadPixels, args, array, lambda: (width, height), pbo.type_size(type),
-                                        lambda: glReadPixels(x, y, width, height, format, type))
+    from . import pbo
+    if pbo.pack_bound(c):         # GL 2.1: into the pack buffer at offset ``array``
+        def read():
+            return _read_pixels(c, x, y, width, height, format, type, args)
+        if array is None:
+            return pbo.own_array_with_pack_buffer(c, glReadPixels, args, read)
+        pbo.known_type(type)
+        return pbo.pack_into_buffer(c, glReadPixels, args, array, lambda: (width, height), pbo.type_size(type), read)
+    return _read_pixels(c, x, y, width, height, format, type, args)
+
+
+def _read_pixels(c, x, y, width, height, format, type, args):
+    """glReadPixels into a new image, as PyOpenGL returns it."""
     if not outside_begin_end(c, glReadPixels, args, changes_state=False):
         return None
     if width < 0 or height < 0:

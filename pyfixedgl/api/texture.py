@@ -1035,12 +1035,20 @@ def glGetTexImage(target, level, format, type, array=None, outputType=None):
     Mesa's pack functions convert unorm8 (texgetimage.c get_tex_rgba)."""
     c = ctx()
     args = (target, level, format, type)
-    if array is not None and _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
+    if _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
         def dims():
             img = state(c).bound(target).images.get(int(level))
             return (0, 0) if img is None else (img.width, img.height)
-        return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type),
-                                     lambda: glGetTexImage(target, level, format, type))
+
+        def read():
+            return _get_tex_image(c, target, level, format, type, args)
+        if array is None:
+            return _pbo.own_array_with_pack_buffer(c, glGetTexImage, args, read)
+        return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type), read)
+    return _get_tex_image(c, target, level, format, type, args)
+
+
+def _get_tex_image(c, target, level, format, type, args):
     if not outside_begin_end(c, glGetTexImage, args, changes_state=False):
         return None
     if target not in _TARGETS:
