@@ -57,6 +57,8 @@ from .. import constants as C
 from .._coerce import as_array
 from ..pipeline import texture as T
 from ._common import ctx, gl_error, outside_begin_end
+from . import pbo as _pbo
+from . import proxy as _proxy
 from . import query as _query
 
 f32 = np.float32
@@ -569,18 +571,39 @@ def _record(c, fn, args, image):
 
 
 def _unpacked_or_none(c, width, height, format, type, pixels):
-    """The unpacked image when the arguments allow one (errors come later, at execution)."""
+    """The unpacked image when the arguments allow one (errors come later, at execution);
+    pbo.BAD when it lies outside the pixel unpack buffer bound (api/pbo.py)."""
     if _format_type_error(format, type) is None and 0 < width <= MAX_TEXTURE_SIZE and 0 < height <= MAX_TEXTURE_SIZE:
+        if _pbo.bound(c):
+            elem = PACKED_TYPES[type][0] if type in PACKED_TYPES else _pbo.type_size(type)
+            comps = 1 if type in PACKED_TYPES else _COMPONENTS.get(format, 1)
+            pixels = _pbo.unpack_source(c, pixels, int(width), int(height), comps * elem, elem, type == C.GL_BITMAP)
+            if pixels is _pbo.BAD:
+                return pixels
         return _unpack(c, int(width), int(height), format, type, pixels)
     return None
+
+
+_COMPONENTS = {C.GL_RGBA: 4, C.GL_BGRA: 4, C.GL_RGB: 3, C.GL_BGR: 3, C.GL_LUMINANCE_ALPHA: 2}
+
+
+def _unpack_error(c, func, args, image):
+    """True after recording GL_INVALID_OPERATION for an image outside the unpack buffer
+    (st_TexImage's _mesa_validate_pbo_teximage, after the command's own checks)."""
+    if image is _pbo.BAD:
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+        return True
+    return False
 
 
 def _image_call(impl, args, width, height, format, type, pixels):
     """glTexImage2D / glTexSubImage2D: unpack the image now (the unpack state of the call),
     record it in a display list being compiled, run ``impl`` unless only compiling."""
+    _pbo.refuse_int(pixels, len(args) + 1)
     c = ctx()
     c.pack_alignment = 1     # PyOpenGL's image input converter sets the pack state first (images.py)
-    image = _unpacked_or_none(c, width, height, format, type, pixels)
+    proxy = args[0] in _PROXIES.values()       # (reads no image)
+    image = None if proxy else _unpacked_or_none(c, width, height, format, type, pixels)
     if _record(c, impl, args, image):
         impl(*args, image)
 
@@ -628,16 +651,19 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     if not _target_level_ok(c, func, args, image_target if proxy else args[0], level, image_target):
         return
     size_max = MAX_TEXTURE_SIZE >> level
-    if width < 0 or height < 0 or width > size_max or height > size_max or border != 0:
+    if (_proxy.size_error(width, height, border) if proxy else
+            (width < 0 or height < 0 or width > size_max or height > size_max or border != 0)):
         # teximage.c: a proxy of sizes that do not fit is no error (only its image is empty)
-        return None if proxy else gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
     err = _format_type_error(format, type)
     if err:
         return gl_error(c, err, func, args)
     base = _BASE_FORMATS.get(internalformat)
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
-    if proxy:       # (the proxy image is not kept: no glGetTexLevelParameteriv of proxy targets yet)
+    if proxy:       # (no storage: api/proxy.py)
+        return _proxy.tex_image(c, args[0], level, internalformat, base, width, height, border, MAX_TEXTURE_SIZE)
+    if _unpack_error(c, func, args, image):
         return
     texels = _store_texels(image, int(width), int(height), base)
     obj = state(c).bound(image_target)
@@ -700,7 +726,7 @@ def _tex_sub_image(func, image_target, args, level, xoffset, yoffset, width, hei
     if err:
         return gl_error(c, err, func, args)
     img = _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, width, height)
-    if img is None or width == 0 or height == 0:
+    if img is None or width == 0 or height == 0 or _unpack_error(c, func, args, image):
         return
     _write_texels(c, img, int(xoffset), int(yoffset),
                   _store_texels(image, int(width), int(height), img.base_format))
@@ -966,17 +992,24 @@ def glGetTexLevelParameteriv(target, level, pname):
     args = (target, level, pname)
     if not outside_begin_end(c, glGetTexLevelParameteriv, args, changes_state=False):
         return None
-    if target not in _TARGETS:
-        return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+    zero = _query._shape(np.zeros(1, np.int32))       # (PyOpenGL's zeroed output after an error)
+    if target not in _TARGETS and target not in _proxy.PROXY_TARGETS:
+        gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        return zero
     if not _level_ok(level):
-        return gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
-    img = state(c).bound(target).images.get(int(level))
+        gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
+        return zero
+    if target in _proxy.PROXY_TARGETS:
+        img = _proxy.images(c, target).get(int(level))
+    else:
+        img = state(c).bound(target).images.get(int(level))
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
-             C.GL_TEXTURE_BORDER: lambda: 0}
+             C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0)}
     if pname not in table:
-        return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        return zero
     return _query._shape(np.asarray([table[pname]()], np.int32))
 
 
@@ -995,13 +1028,27 @@ _GET_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 
                 C.GL_LUMINANCE_ALPHA: (0, 3)}
 
 
-def glGetTexImage(target, level, format, type, outputType=None):
+def glGetTexImage(target, level, format, type, array=None, outputType=None):
     """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE (rows bottom
     first, packed with alignment 1, which PyOpenGL sets), else an array shaped (width,
     height[, components]) over the same rows; the stored 8-bit values converted as
     Mesa's pack functions convert unorm8 (texgetimage.c get_tex_rgba)."""
     c = ctx()
     args = (target, level, format, type)
+    if _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
+        def dims():
+            img = state(c).bound(target).images.get(int(level))
+            return (0, 0) if img is None else (img.width, img.height)
+
+        def read():
+            return _get_tex_image(c, target, level, format, type, args)
+        if array is None:
+            return _pbo.own_array_with_pack_buffer(c, glGetTexImage, args, read)
+        return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type), read)
+    return _get_tex_image(c, target, level, format, type, args)
+
+
+def _get_tex_image(c, target, level, format, type, args):
     if not outside_begin_end(c, glGetTexImage, args, changes_state=False):
         return None
     if target not in _TARGETS:
