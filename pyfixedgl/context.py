@@ -146,6 +146,9 @@ class Context:
         self.current_normal = (0.0, 0.0, 1.0)
         self.current_texcoord = (0.0, 0.0, 0.0, 1.0)
         self.current_edge_flag = True      # spec 2.6.2 (GL_EDGE_FLAG)
+        # GL 1.4 2.7: the secondary colour (alpha 1, not summed) and the fog coordinate
+        self.current_secondary_color = (0.0, 0.0, 0.0, 1.0)
+        self.current_fog_coord = 0.0
         # lighting (spec 2.14)
         self.lighting = False
         self.lights = [Light(i) for i in range(MAX_LIGHTS)]
@@ -352,6 +355,18 @@ class Context:
     def separate_specular(self):
         return self.lighting and self.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
 
+    def color_sum(self):
+        """Is the secondary colour added after texturing (GL 1.4 3.9)?  Mesa's
+        texenv_doing_secondary_color (ff_fragment_shader.cpp): separate specular with
+        lighting on, or GL_COLOR_SUM.  Lighting on with GL_SINGLE_COLOR and GL_COLOR_SUM
+        adds the lighting's secondary colour, which is zero then (measured on libosmesa6:
+        the current secondary colour does not show), so that case is left out here: no
+        kernel variant for adding zeros.  With lighting off the vertex stage passes the
+        secondary colour through (the vertex key's separate_specular field)."""
+        if self.lighting:
+            return self.light_model_color_control == C.GL_SEPARATE_SPECULAR_COLOR
+        return bool(self.caps.get(C.GL_COLOR_SUM))
+
     def enabled_lights(self):
         return [l for l in self.lights if l.enabled]
 
@@ -415,7 +430,7 @@ class Context:
         fields = (self.shade_model == C.GL_FLAT, self.two_side_lighting(), self.front_face == C.GL_CCW,
                   cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
                   cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
-                  self.separate_specular(), self.clamped_point_size(), float(self.line_width),
+                  self.color_sum(), self.clamped_point_size(), float(self.line_width),
                   self.scissor_test, tuple(self.scissor_box), self.alpha_test, self.alpha_func,
                   float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
                   self.depth_mask, self.blend and not logic_on, self.blend_src, self.blend_dst,
@@ -568,7 +583,8 @@ class Context:
             normal = 1 if self.normalize else (2 if self.rescale_normal else 0)
         two_side = bool(lighting and self.light_model_two_side)
         key_head = (bool(lighting),)
-        key_mid = (two_side, bool(self.separate_specular()), bool(lighting and self.light_model_local_viewer))
+        # (separate_specular with lighting off: the secondary colour passes through, COLOR_SUM)
+        key_mid = (two_side, self.color_sum(), bool(lighting and self.light_model_local_viewer))
         key_tail = (cm_mask, self.color_material_faces() if cm_mask else 0, any(self.clip_plane_enabled),
                     _fog.vertex_mode(self), texgen)   # fog: the fog coordinate; texgen (api/texgen.py)
         return normals, need_eye, params, normal, cm_mask, two_side, key_head, key_mid, key_tail

@@ -104,7 +104,10 @@ _NOT_COMPILED.update(("glTexImage1D", "glTexSubImage1D", "glTexImage2D", "glTexS
 _NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
 _NOT_COMPILED.update(n for n in _public(_buf))
 _NOT_COMPILED.update(("glGenQueries", "glDeleteQueries", "glIsQuery"))   # (glBeginQuery/glEndQuery are compiled: dlist.c save_BeginQuery)     # buffer object commands: executed at once (GL 1.5 5.4)
-_FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect")
+# (glSecondaryColor* and glFogCoord* record themselves: api/begin_end.py; their array
+# pointers are client state)
+_FAST_PREFIXES = ("glVertex", "glNormal", "glColor", "glTexCoord", "glGet", "glRect", "glSecondaryColor",
+                  "glFogCoord")
 
 
 def _wrap_compiled(namespace):

@@ -20,7 +20,7 @@ _DTYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int1
            C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
            C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64}
 _ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_TEXTURE_COORD_ARRAY,
-           C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY)
+           C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY, C.GL_FOG_COORD_ARRAY)
 
 
 class ArrayPointer:
@@ -185,12 +185,43 @@ def glEdgeFlagPointerb(pointer):
     glEdgeFlagPointer(0, pointer)
 
 
+def glSecondaryColorPointer(size, type, stride, pointer):
+    """GL 1.4 2.8: sizes 3 and 4 (Mesa's varray.c takes 4 as well; measured: 2 is
+    GL_INVALID_VALUE), the colour types (GL_HALF_FLOAT is not taken here: Mesa does)."""
+    _pointer(glSecondaryColorPointer, C.GL_SECONDARY_COLOR_ARRAY, size, type, stride, pointer, (3, 4),
+             tuple(_DTYPES))
+
+
+def glFogCoordPointer(type, stride, pointer):
+    """GL 1.4 2.8: one GL_FLOAT or GL_DOUBLE a vertex (GL_INT and the others:
+    GL_INVALID_ENUM, measured on libosmesa6)."""
+    _pointer(glFogCoordPointer, C.GL_FOG_COORD_ARRAY, 1, type, stride, pointer, (1,),
+             (C.GL_FLOAT, C.GL_DOUBLE), (type, stride, pointer))
+
+
 def _edge_stride(c):
     p = _state(c).pointers.get(C.GL_EDGE_FLAG_ARRAY)
     return [0 if p is None else p.stride]
 
 
 _query._GETTERS[C.GL_EDGE_FLAG_ARRAY_STRIDE] = _edge_stride
+
+
+def _pointer_field(array, field, default):
+    """A glGet of an array pointer's size, type or stride (the initial values without one)."""
+    def get(c):
+        p = _state(c).pointers.get(array)
+        return [default if p is None else getattr(p, field)]
+    return get
+
+
+_query._GETTERS.update({
+    C.GL_SECONDARY_COLOR_ARRAY_SIZE: _pointer_field(C.GL_SECONDARY_COLOR_ARRAY, "size", 3),
+    C.GL_SECONDARY_COLOR_ARRAY_TYPE: _pointer_field(C.GL_SECONDARY_COLOR_ARRAY, "type", C.GL_FLOAT),
+    C.GL_SECONDARY_COLOR_ARRAY_STRIDE: _pointer_field(C.GL_SECONDARY_COLOR_ARRAY, "stride", 0),
+    C.GL_FOG_COORD_ARRAY_TYPE: _pointer_field(C.GL_FOG_COORD_ARRAY, "type", C.GL_FLOAT),
+    C.GL_FOG_COORD_ARRAY_STRIDE: _pointer_field(C.GL_FOG_COORD_ARRAY, "stride", 0),
+})
 # glGet of a client array's enable (get.c: the client-state enables are glGet names too)
 _query._GETTERS.update({a: (lambda c, a=a: [int(_state(c).client_state[a])]) for a in _ARRAYS})
 
@@ -207,7 +238,9 @@ def gather_edge(c, first, count):
 _POINTER_NAMES = {C.GL_VERTEX_ARRAY_POINTER: C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY_POINTER: C.GL_NORMAL_ARRAY,
                   C.GL_COLOR_ARRAY_POINTER: C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY_POINTER: C.GL_INDEX_ARRAY,
                   C.GL_TEXTURE_COORD_ARRAY_POINTER: C.GL_TEXTURE_COORD_ARRAY,
-                  C.GL_EDGE_FLAG_ARRAY_POINTER: C.GL_EDGE_FLAG_ARRAY}
+                  C.GL_EDGE_FLAG_ARRAY_POINTER: C.GL_EDGE_FLAG_ARRAY,
+                  C.GL_SECONDARY_COLOR_ARRAY_POINTER: C.GL_SECONDARY_COLOR_ARRAY,
+                  C.GL_FOG_COORD_ARRAY_POINTER: C.GL_FOG_COORD_ARRAY}
 
 
 def glGetPointerv(pname):
@@ -277,18 +310,35 @@ def gather(c, first, count):
             else n.fetch_float(first, count, 3, _DEFAULT_XYZW)
     else:
         nrm = _constant(c.current_normal, count, 3)
-    color_varies = bool(cs[C.GL_COLOR_ARRAY] and C.GL_COLOR_ARRAY in ptr)
-    if color_varies:
-        p = ptr[C.GL_COLOR_ARRAY]
-        if p.type in (C.GL_FLOAT, C.GL_DOUBLE):
-            col = p.fetch_float(first, count, 4, _DEFAULT_XYZW)
-        else:
-            col = np.empty((count, 4), np.float32)
-            col[:, 3] = 1.0
-            col[:, :p.size] = _normalized(p.fetch(first, count), p.type)
-    else:
+    col = _colors(c, C.GL_COLOR_ARRAY, first, count)
+    color_varies = col is not None
+    if not color_varies:
         col = _constant(c.current_color, count, 4)
     return pos, nrm, col, color_varies
+
+
+def _colors(c, array, first, count):
+    """(count, 4) float32 colours of the enabled colour or secondary colour array
+    (integers normalised, alpha 1 when not given), or None when it is not enabled."""
+    p = c.pointers.get(array)
+    if not (c.client_state[array] and p is not None):
+        return None
+    if p.type in (C.GL_FLOAT, C.GL_DOUBLE):
+        return p.fetch_float(first, count, 4, _DEFAULT_XYZW)
+    col = np.empty((count, 4), np.float32)
+    col[:, 3] = 1.0
+    col[:, :p.size] = _normalized(p.fetch(first, count), p.type)
+    return col
+
+
+def gather_extra(c, first, count):
+    """(secondary colours (count, 4), fog coordinates (count,)) of the enabled GL 1.4
+    arrays, each None when its array is not enabled (the current value)."""
+    p = c.pointers.get(C.GL_FOG_COORD_ARRAY)
+    fogc = None
+    if c.client_state[C.GL_FOG_COORD_ARRAY] and p is not None:
+        fogc = p.fetch(first, count)[:, 0].astype(np.float32)
+    return _colors(c, C.GL_SECONDARY_COLOR_ARRAY, first, count), fogc
 
 
 def gather_tex(c, first, count):
@@ -329,8 +379,9 @@ def _draw_range(c, mode, first, count, indices=None):
     (int32, rebased on ``first``) for an indexed draw."""
     pos, nrm, col, varies = gather(c, first, count)
     tex, tex_varies = gather_tex(c, first, count)
+    sec, fogc = gather_extra(c, first, count)
     _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=indices, tex=tex,
-                                tex_varies=tex_varies, edge=gather_edge(c, first, count)))
+                                tex_varies=tex_varies, edge=gather_edge(c, first, count), sec=sec, fogc=fogc))
 
 
 def glMultiDrawArrays(mode, first, count, drawcount):
@@ -450,6 +501,11 @@ def glArrayElement(i):
     edge = gather_edge(c, int(i), 1)
     if edge is not None:
         _be.glEdgeFlag(bool(edge[0]))
+    sec, fogc = gather_extra(c, int(i), 1)
+    if sec is not None:
+        _be._set_secondary(*(float(x) for x in sec[0, :3]))
+    if fogc is not None:
+        _be.glFogCoordf(float(fogc[0]))
     _be._vertex(*(float(x) for x in pos[0]))
 
 

@@ -11,7 +11,8 @@ into the material, as glEnable does.  Texture images are not saved, nor are the 
 maps (no group holds them in Mesa: measured, api/pixel_transfer.py); GL_PIXEL_MODE_BIT
 saves the glPixelTransfer state.  GL_EVAL_BIT saves the map enables, GL_AUTO_NORMAL and the
 grids, not the control points (Mesa's gl_eval_attrib).  GL_POLYGON_STIPPLE_BIT saves the
-stipple pattern (its enable is GL_POLYGON_BIT's and GL_ENABLE_BIT's).
+stipple pattern (its enable is GL_POLYGON_BIT's and GL_ENABLE_BIT's).  GL_COLOR_SUM is in
+no group (measured on libosmesa6: neither GL_ENABLE_BIT nor GL_ALL_ATTRIB_BITS restores it).
 """
 import copy
 
@@ -32,9 +33,11 @@ _POLYGON_CAPS = (C.GL_POLYGON_SMOOTH, C.GL_POLYGON_STIPPLE, C.GL_POLYGON_OFFSET_
                  C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT)
 _COLOR_CAPS = (C.GL_DITHER, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP)
 
+_UNSAVED_CAPS = (C.GL_COLOR_SUM,)      # (capabilities no group saves: see above)
 # group bit -> (context attributes, ctx.caps capabilities)
 GROUPS = {
-    C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord", "current_edge_flag"), ()),
+    C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord", "current_edge_flag",
+                        "current_secondary_color", "current_fog_coord"), ()),
     C.GL_POINT_BIT: (("point_size", "point_size_min", "point_size_max", "point_fade_threshold",
                       "point_attenuation", "point_sprite_coord_origin"), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
@@ -129,7 +132,7 @@ def glPushAttrib(mask):
         if not mask & bit:
             continue
         values = {n: _get(c, n) for n in names}
-        cap_keys = tuple(c.caps) if caps is None else caps
+        cap_keys = tuple(k for k in c.caps if k not in _UNSAVED_CAPS) if caps is None else caps
         saved.append((values, {k: c.caps.get(k, _MISSING) for k in cap_keys}, caps is None))
     stack.append(saved)
 
@@ -145,7 +148,7 @@ def glPopAttrib():
         for n, v in values.items():
             _set(c, n, v)
         if all_caps:                # capabilities enabled after the push go back to default
-            for k in [k for k in c.caps if k not in caps]:
+            for k in [k for k in c.caps if k not in caps and k not in _UNSAVED_CAPS]:
                 del c.caps[k]
         for k, v in caps.items():
             if v is _MISSING:

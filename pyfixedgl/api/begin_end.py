@@ -26,11 +26,13 @@ class Batch:
     normal of each vertex as a flat list (3 floats a vertex: one conversion to float32 at
     glEnd, no per-normal tuple to unpack), and the colour and material as *runs* (first
     vertex, value), since they change far less often than vertices; so are the texture
-    coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is)."""
+    coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is), the
+    secondary colours and the fog coordinates."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
-                 "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given")
+                 "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given", "sec_runs", "fog_runs")
 
-    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True):
+    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True, sec=(0.0, 0.0, 0.0, 1.0),
+                 fog=0.0):
         self.mode = mode
         self.prims = None     # [(mode, first, count)] once ended
         self.begin_normal = None
@@ -41,6 +43,8 @@ class Batch:
         self.mats = [material.copy()]
         self.color_varies = False
         self.tex_runs = [(0, tex)]
+        self.sec_runs = [(0, sec)]     # (GL 1.4 glSecondaryColor, glFogCoord)
+        self.fog_runs = [(0, fog)]
         # the edge flag as runs too; a batch with one run takes the current flag at the
         # draw (glEdgeFlag outside Begin/End first draws what is buffered: glEdgeFlag)
         self.edge_runs = [(0, edge)]
@@ -78,7 +82,8 @@ def glBegin(mode):
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
-    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag)
+    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag,
+                        c.current_secondary_color, c.current_fog_coord)
     b.begin_normal = c.current_normal
     if compiling:
         b.nrm = _NormalObjects()
@@ -134,6 +139,8 @@ def _merge(a, b):
     a.mats.extend(b.mats)
     _append_runs(a.tex_runs, b.tex_runs, n)
     _append_runs(a.edge_runs, b.edge_runs, n)
+    _append_runs(a.sec_runs, b.sec_runs, n)
+    _append_runs(a.fog_runs, b.fog_runs, n)
     a.edge_given = a.edge_given or b.edge_given      # (vbo's vertex format has the flag)
     a.color_varies = a.color_varies or b.color_varies
 
@@ -178,6 +185,15 @@ def _expand(runs, n):
     return np.repeat(np.array([v for _, v in runs]), np.diff(starts), axis=0)
 
 
+def _varying(runs, n):
+    """Per-vertex float32 values from runs, or None when all runs have one value (the
+    current one, taken at the draw: _set_current_attribute)."""
+    first = runs[0][1]
+    if all(v == first for _, v in runs):
+        return None
+    return _expand(runs, n).astype(np.float32)
+
+
 def glEnd():
     c = _CUR or ctx()
     if not c.in_begin_end:
@@ -190,6 +206,8 @@ def glEnd():
         b.prims = [(b.mode, 0, b.vertex_count())]
         prim = Primitive.from_batch(b)
         prim.end_current = (c.current_color, c.current_normal, c.current_texcoord)
+        prim.end_extra = (c.current_secondary_color, c.current_fog_coord)
+        prim.begin_extra = (b.sec_runs[0][1], b.fog_runs[0][1])
         # vbo_save keeps only the attributes given inside Begin/End: the others are read
         # from the current values when the list is called
         bn = b.begin_normal
@@ -225,10 +243,11 @@ class Primitive:
     is the material at glBegin, so a display list can rebase the snapshots on the
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
-                 "cache", "end_current", "normal_varies", "tex", "tex_varies", "segments", "edge")
+                 "cache", "end_current", "normal_varies", "tex", "tex_varies", "segments", "edge",
+                 "sec", "fogc", "end_extra", "begin_extra")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
-                 indices=None, prims=None, tex=None, tex_varies=False, edge=None):
+                 indices=None, prims=None, tex=None, tex_varies=False, edge=None, sec=None, fogc=None):
         self.mode, self.pos, self.nrm, self.col = mode, pos, nrm, col
         # per-vertex edge flags (n,) bool, given inside Begin/End or by the edge flag
         # array; None: every vertex has the current edge flag (of the draw or the replay)
@@ -236,6 +255,11 @@ class Primitive:
         # texture coordinates (n, 4) float32; ``tex_varies``: given per vertex (inside
         # Begin/End or by an array), else a display list replays the current ones
         self.tex, self.tex_varies = tex, tex_varies
+        # secondary colours (n, 4) and fog coordinates (n,) float32 given per vertex (inside
+        # Begin/End or by an array); None: the current ones, at the draw or the replay
+        self.sec, self.fogc = sec, fogc
+        self.end_extra = None     # current secondary colour and fog coordinate after the batch
+        self.begin_extra = None   # ... and at its glBegin (display lists)
         self.prims = prims if prims is not None else [(mode, 0, len(pos))]
         self.cache = {}       # assembled index lists, reused when a display list replays
         self.end_current = None   # current colour/normal/texcoord after the batch (display lists)
@@ -269,8 +293,9 @@ class Primitive:
             tex = np.empty((n, 4), np.float32)
             tex[:] = b.tex_runs[0][1]
         edge = _expand(b.edge_runs, n).astype(np.bool_) if b.edge_given else None
+        sec, fogc = _varying(b.sec_runs, n), _varying(b.fog_runs, n)
         return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims,
-                   tex=tex, tex_varies=tex_varies, edge=edge)
+                   tex=tex, tex_varies=tex_varies, edge=edge, sec=sec, fogc=fogc)
 
     def with_segments(self, segments):
         self.segments = segments
@@ -300,7 +325,8 @@ class Primitive:
                 nrm[:] = c.current_normal
         _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
                    self.indices, self.prims if self.indices is None else None, self.cache,
-                   indexed=material is not None, tex=tex, segments=self.segments, edgeflags=self.edge)
+                   indexed=material is not None, tex=tex, segments=self.segments, edgeflags=self.edge,
+                   sec=self.sec, fogc=self.fogc)
 
 
 def draw_batch(c, b):
@@ -543,6 +569,75 @@ def glEdgeFlag(flag):
 
 def glEdgeFlagv(flag):
     glEdgeFlag(as_array(flag, np.uint8)[0])
+
+
+def _set_current_attribute(c, attr, value, func, args):
+    """Set ``attr``, a current attribute that glVertex does not read (GL 1.4
+    glSecondaryColor, glFogCoord; ``func(*args)`` sets it).  Inside Begin/End it is a run
+    of the batch.  Compiling a display list, the call is recorded, and in GL_COMPILE mode
+    the value is also the one the list's next vertices take (glEndList restores the real
+    one), as glEdgeFlag.  Otherwise the first one since the last flush draws the buffered
+    vertices (vbo_exec_fixup_vertex, as _set_color), and so does a change of the value: a
+    batch given no value of its own is drawn with the current one (Primitive.from_batch),
+    where Mesa's vertex buffer keeps the value each vertex had (it merges the draws; the
+    triangles and their pixels are the same)."""
+    bt = c.batch
+    if bt is not None:
+        getattr(bt, _RUNS[attr]).append((len(bt.pos) >> 2, value))
+    else:
+        if getattr(c, "list_ops", None) is not None:
+            from .lists import _sync_current
+            _sync_current(c)
+            c.list_ops.append(("call", func, args))
+            if not c.list_execute:
+                setattr(c, attr, value)
+                return
+        if c.pending is not None and (attr not in c.vertex_format or value != getattr(c, attr)):
+            c.flush_vertices(reset_format=False)
+        c.vertex_format.add(attr)
+    setattr(c, attr, value)
+
+
+_RUNS = {"current_secondary_color": "sec_runs", "current_fog_coord": "fog_runs"}
+
+
+def _set_secondary(r, g, b):
+    """glSecondaryColor3*: the alpha stays 1 (GL 1.4 2.7); values are not clamped until
+    the vertex stage (GL_CURRENT_SECONDARY_COLOR reads them as given, as Mesa's)."""
+    _set_current_attribute(_CUR, "current_secondary_color", (r, g, b, 1.0), _set_secondary, (r, g, b))
+
+
+def _f(v): return float(_F(v))        # (GLfloat state: a double argument rounds to float)
+
+
+def glSecondaryColor3f(r, g, b): _set_secondary(_f(r), _f(g), _f(b))
+def glSecondaryColor3ub(r, g, b): _set_secondary(_ub(r), _ub(g), _ub(b))
+def glSecondaryColor3b(r, g, b): _set_secondary(_b(r), _b(g), _b(b))
+def glSecondaryColor3us(r, g, b): _set_secondary(_us(r), _us(g), _us(b))
+def glSecondaryColor3s(r, g, b): _set_secondary(_s(r), _s(g), _s(b))
+def glSecondaryColor3ui(r, g, b): _set_secondary(_ui(r), _ui(g), _ui(b))
+def glSecondaryColor3i(r, g, b): _set_secondary(_i(r), _i(g), _i(b))
+
+
+glSecondaryColor3d = glSecondaryColor3f
+glSecondaryColor3fv = glSecondaryColor3dv = _vector_form(glSecondaryColor3f, 3)
+glSecondaryColor3ubv = _vector_form(glSecondaryColor3ub, 3, np.int64)
+glSecondaryColor3bv = _vector_form(glSecondaryColor3b, 3, np.int64)
+glSecondaryColor3usv = _vector_form(glSecondaryColor3us, 3, np.int64)
+glSecondaryColor3sv = _vector_form(glSecondaryColor3s, 3, np.int64)
+glSecondaryColor3uiv = _vector_form(glSecondaryColor3ui, 3, np.int64)
+glSecondaryColor3iv = _vector_form(glSecondaryColor3i, 3, np.int64)
+
+
+def glFogCoordf(coord):
+    """The current fog coordinate (GL 1.4 2.7), used by fog with GL_FOG_COORD_SRC =
+    GL_FOG_COORD (api/fog.py)."""
+    value = _f(coord)
+    _set_current_attribute(_CUR, "current_fog_coord", value, glFogCoordf, (value,))
+
+
+glFogCoordd = glFogCoordf
+glFogCoordfv = glFogCoorddv = _vector_form(glFogCoordf, 1)
 
 
 def glRectf(x1, y1, x2, y2):

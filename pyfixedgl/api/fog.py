@@ -15,8 +15,11 @@ Validation and defaults as Mesa's ``src/mesa/main/fog.c``.  How llvmpipe fogs:
   (``pipeline/fragment.py fog_blend``).
 
 GL_FOG itself is a capability in ``ctx.caps`` (``api/state.py``).  GL_FOG_COORD_SRC =
-GL_FOG_COORD is stored and queried but drawn as GL_FRAGMENT_DEPTH (no per-vertex fog
-coordinate is recorded yet).
+GL_FOG_COORD (GL 1.4 3.10) takes the fog coordinate of each vertex (glFogCoord, the fog
+coordinate array) instead of the distance, whatever the distance mode; it is written as
+``|fogcoord|`` (measured on libosmesa6: -1 and 1 fog alike, as build_fog's ABS) and then
+interpolated and used as the distance is.  glFogCoord* and glFogCoordPointer are in
+``api/begin_end.py`` and ``api/arrays.py``.
 """
 import math
 
@@ -36,7 +39,7 @@ GL_FOG_COORD = 0x8451
 ONE_DIV_SQRT_LN2 = 1.201122408786449815        # macros.h
 
 # vertex-kernel key values (pipeline/vertex.py ``fog``): 0 = no fog coordinate
-FOG_EYE_PLANE_ABS, FOG_EYE_PLANE, FOG_EYE_RADIAL = 1, 2, 3
+FOG_EYE_PLANE_ABS, FOG_EYE_PLANE, FOG_EYE_RADIAL, FOG_FROM_COORD = 1, 2, 3, 4
 # fragment-kernel key values (RasterState.fog): 0 = fog off
 FOG_LINEAR, FOG_EXP, FOG_EXP2 = 1, 2, 3
 _MODES = {C.GL_LINEAR: FOG_LINEAR, C.GL_EXP: FOG_EXP, C.GL_EXP2: FOG_EXP2}
@@ -69,7 +72,9 @@ def enabled(c):
 
 def vertex_mode(c):
     """The vertex kernel's ``fog`` key field: which fog coordinate to write (0: none)."""
-    return _DISTANCE[c.fog.distance_mode] if enabled(c) else 0
+    if not enabled(c):
+        return 0
+    return FOG_FROM_COORD if c.fog.coord_src == GL_FOG_COORD else _DISTANCE[c.fog.distance_mode]
 
 
 def raster_fog(c):
@@ -161,5 +166,6 @@ _query._GETTERS.update({
     C.GL_FOG_COORD_SRC: lambda c: [c.fog.coord_src],
     GL_FOG_DISTANCE_MODE_NV: lambda c: [c.fog.distance_mode],
     C.GL_FOG_HINT: lambda c: [c.hints.get(C.GL_FOG_HINT, C.GL_DONT_CARE)],
+    C.GL_CURRENT_FOG_COORD: lambda c: [c.current_fog_coord],
 })
 _query._COLOR_PNAMES = _query._COLOR_PNAMES + (C.GL_FOG_COLOR,)

@@ -75,9 +75,13 @@ def record_primitive(c, prim):
             merged = Primitive(last.mode, np.concatenate([last.pos, prim.pos]),
                                np.concatenate([last.nrm, prim.nrm]), np.concatenate([last.col, prim.col]),
                                last.color_varies or prim.color_varies, None, mat_index, mats, prims=prims,
-                               tex=_texcoords(c, last, prim), tex_varies=last.tex_varies or prim.tex_varies,
-                               edge=_edge_flags(c, last, prim))
+                               tex=_merged(last.tex, prim.tex, last, prim, c.current_texcoord),
+                               tex_varies=last.tex_varies or prim.tex_varies, edge=_edge_flags(c, last, prim),
+                               sec=_merged(last.sec, prim.sec, last, prim, c.current_secondary_color, 0),
+                               fogc=_merged(last.fogc, prim.fogc, last, prim, c.current_fog_coord, 1))
+            merged.begin_extra = last.begin_extra
             merged.end_current = prim.end_current
+            merged.end_extra = prim.end_extra or last.end_extra
             merged.normal_varies = last.normal_varies or prim.normal_varies
             if not merged.normal_varies and last.nrm[:1].tolist() != prim.nrm[:1].tolist():
                 merged.normal_varies = True   # constant within each batch, but not the same
@@ -91,17 +95,19 @@ def record_primitive(c, prim):
     ops.append(("prim", prim))
 
 
-def _texcoords(c, last, prim):
-    """The texture coordinates of two merged vertex lists (None: neither has any; a list
-    without them takes the current ones, as vbo_save copies the current attributes)."""
-    if last.tex is None and prim.tex is None:
+def _merged(a, b, last, prim, current, extra=None):
+    """An attribute (texture coordinates, secondary colours, fog coordinates) of two merged
+    vertex lists, ``a`` of ``last`` and ``b`` of ``prim`` (None: neither has any; a list
+    without them takes the current value, as vbo_save copies the current attributes:
+    for a glBegin/glEnd batch the one at its glBegin, Primitive.begin_extra[extra])."""
+    if a is None and b is None:
         return None
     parts = []
-    for p in (last, prim):
-        t = p.tex
+    for p, t in ((last, a), (prim, b)):
         if t is None:
-            t = np.empty((len(p.pos), 4), np.float32)
-            t[:] = np.asarray(c.current_texcoord, np.float32)
+            t = np.empty((len(p.pos),) + (a if b is None else b).shape[1:], np.float32)
+            given = extra is not None and p.begin_extra is not None
+            t[:] = np.asarray(p.begin_extra[extra] if given else current, np.float32)
         parts.append(t)
     return np.concatenate(parts)
 
@@ -146,6 +152,7 @@ def glNewList(list_, mode):
     c.list_last_current = _current_tuple(c)
     c.list_saved = (_current_tuple(c), c.material.copy())
     c.list_saved_edge_flag = c.current_edge_flag
+    c.list_saved_extra = (c.current_secondary_color, c.current_fog_coord)
 
 
 def glEndList():
@@ -158,6 +165,7 @@ def glEndList():
     if not c.list_execute:
         (c.current_color, c.current_normal, c.current_texcoord), c.material = c.list_saved
         c.current_edge_flag = c.list_saved_edge_flag
+        c.current_secondary_color, c.current_fog_coord = c.list_saved_extra
     c.list_execute = False
 
 
@@ -192,6 +200,12 @@ def _execute(c, list_):
                     c.current_normal, c.current_texcoord = normal, tex
                     if prim.edge is not None:
                         c.current_edge_flag = bool(prim.edge[-1])
+                if prim.end_extra is not None:
+                    sec, fogc = prim.end_extra
+                    if prim.sec is not None:
+                        c.current_secondary_color = sec
+                    if prim.fogc is not None:
+                        c.current_fog_coord = fogc
             elif kind == "current":
                 color, normal, tex = op[1]
                 _set_color(*color)

@@ -44,6 +44,8 @@ _GETTERS = {
     C.GL_CURRENT_COLOR: lambda c: list(c.current_color),
     C.GL_CURRENT_NORMAL: lambda c: list(c.current_normal),
     C.GL_CURRENT_TEXTURE_COORDS: lambda c: list(c.current_texcoord),
+    C.GL_CURRENT_SECONDARY_COLOR: lambda c: list(c.current_secondary_color),
+    C.GL_COLOR_SUM: lambda c: [float(bool(c.caps.get(C.GL_COLOR_SUM)))],
     C.GL_EDGE_FLAG: lambda c: [int(c.current_edge_flag == 1.0)],
     C.GL_SHADE_MODEL: lambda c: [c.shade_model],
     C.GL_LIGHT_MODEL_AMBIENT: lambda c: list(c.light_model_ambient),
@@ -102,7 +104,9 @@ _ATTR_PNAMES = {
 _GETTERS.update({p: (lambda name: lambda c: list(np.atleast_1d(getattr(c, name))))(a) for p, a in _ATTR_PNAMES.items()})
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
 # colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
-_TRUNCATED_COLOR_PNAMES = (C.GL_BLEND_COLOR,)    # (measured: 0.5 reads 1073741823)
+# (measured: 0.5 reads 1073741823; an unclamped secondary colour of 1.5 or -1.5 reads
+# INT_MIN, the x86 conversion of an out-of-range double)
+_TRUNCATED_COLOR_PNAMES = (C.GL_BLEND_COLOR, C.GL_CURRENT_SECONDARY_COLOR)
 
 
 def _values(func, pname):
@@ -142,6 +146,7 @@ def glGetIntegerv(pname):
         v = np.clip(np.round(v * 2147483647.0), -2147483648, 2147483647)
     elif pname in _TRUNCATED_COLOR_PNAMES:
         v = np.trunc(v * 2147483647.0)
+        v = np.where((v >= -2147483648.0) & (v <= 2147483647.0), v, -2147483648.0)
     else:
         # get.c IROUND of a float state: half away from zero (measured: a distance
         # attenuation of 0.5 reads 1)

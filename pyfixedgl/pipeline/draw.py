@@ -12,10 +12,11 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
+from ..api import fog as _fog
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
-from .vertex import CM_SPECULAR, EXACT, KEY_TEXGEN, LIGHT_PARAMS, MODES, point_sizes, segment_records, \
-    transform_kernel
+from .vertex import CM_SPECULAR, EXACT, KEY_FOG, KEY_SEPARATE_SPECULAR, KEY_TEXGEN, LIGHT_PARAMS, MODES, \
+    point_sizes, segment_records, transform_kernel
 
 # batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves.  The work of a vertex is
@@ -111,7 +112,25 @@ def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, inputs, params, outpu
         kern(*args, n_lo, n_hi)
 
 
-def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex=None, segments=None):
+def vertex_colors(ctx, key, col, sec, fogc):
+    """The vertex kernel's ``col``: the primary colours (n, 4) as they are, or, when the
+    key reads the secondary colour (lighting off, GL_COLOR_SUM) or the fog coordinate
+    (GL_FOG_COORD), (n, 8) with the secondary rgb in columns 4-6 and the fog coordinate in
+    column 7 (``sec`` (n, 4) / ``fogc`` (n,), given per vertex, or None for the current
+    values)."""
+    sum_unlit = not key[0] and key[KEY_SEPARATE_SPECULAR]
+    from_coord = key[KEY_FOG] == _fog.FOG_FROM_COORD
+    if not (sum_unlit or from_coord):
+        return col
+    out = np.empty((len(col), 8), np.float32)
+    out[:, :4] = col
+    out[:, 4:7] = ctx.current_secondary_color[:3] if sec is None else sec[:, :3]
+    out[:, 7] = ctx.current_fog_coord if fogc is None else fogc
+    return out
+
+
+def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex=None, segments=None,
+          sec=None, fogc=None):
     """Run the vertex stage. Returns clip, win, clipmask, attr (n,8 or 16), vp scale/trans, planes,
     two-sidedness, the raster state and the texture coordinates (n,4) before the texture
     matrix: ``tex`` (the vertex coordinates, None for the current ones) or, with texgen,
@@ -133,6 +152,7 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
         # the vertex kernel is about to be compiled: the triangle kernels can be compiled
         # meanwhile, in another process (pipeline/compile_ahead.py)
         compile_ahead.start(_fragment_raster_state(ctx, rs, color_varies))
+    col = vertex_colors(ctx, key, col, sec, fogc)
     if key[-1] == EXACT:
         pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
     clip_pos = np.empty((n, 4), np.float32)
@@ -346,7 +366,7 @@ def _kind(mode):
 
 
 def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=None, prims=None,
-         cache=None, indexed=False, tex=None, segments=None, edgeflags=None):
+         cache=None, indexed=False, tex=None, segments=None, edgeflags=None, sec=None, fogc=None):
     """Draw from per-vertex arrays.
 
     ``indices`` (int32) for an indexed draw of ``mode``; ``prims`` a sequence of
@@ -358,7 +378,9 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     an index buffer), which splits quads as lp_setup_draw_elements does.  ``tex``: the
     vertex texture coordinates (n, 4), read only when texturing is on.  ``segments``:
     buffered draws of several objects, each with its own modelview (``shade``).
-    ``edgeflags``: per-vertex edge flags (n,) bool, None for the current edge flag."""
+    ``edgeflags``: per-vertex edge flags (n,) bool, None for the current edge flag.
+    ``sec`` (n, 4), ``fogc`` (n,): per-vertex secondary colours and fog coordinates (GL 1.4
+    2.7), None for the current ones."""
     n = len(pos)
     ctx.flush_current()        # vbo_exec_vtx_flush copies the current attributes
     if n == 0:
@@ -366,7 +388,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
     if prims is None:
         prims = ((mode, 0, n),)
     clip_pos, win, mask, attr, scale, trans, planes, two, rs, tex, psize = shade(
-        ctx, pos, nrm, col, mat_index, mats, color_varies, prims, tex, segments)
+        ctx, pos, nrm, col, mat_index, mats, color_varies, prims, tex, segments, sec, fogc)
     textured = rs.texture is not None
     if ctx.render_mode != C.GL_RENDER:
         # selection and feedback replace rasterisation after clipping (st_cb_feedback.c);
@@ -391,7 +413,8 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         attr = np.hstack([attr, tc])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
     s.psize = psize
-    rs = _fragment_raster_state(ctx, rs, color_varies)
+    # (a per-vertex secondary colour is interpolated: the primary too, then)
+    rs = _fragment_raster_state(ctx, rs, color_varies or (sec is not None and rs.separate_specular))
     eflags = _edge_flags(ctx, edgeflags, n)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order

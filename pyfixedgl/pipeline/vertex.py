@@ -14,7 +14,8 @@ key field               selects
 ``need_eye``            eye-space (transform normals, eye position) or object-space lighting
 ``normal_mode``         0 raw normals, 1 GL_NORMALIZE, 2 multiply by the normal scale
 ``two_side``            back-face colours (BFC0/BFC1)
-``separate_specular``   specular into COL1 instead of COL0
+``separate_specular``   specular into COL1 instead of COL0; with lighting off (GL_COLOR_SUM):
+                        the secondary colour, ``col[:, 4:7]``, passes through to COL1
 ``local_viewer``        per-vertex eye vector in the half vector
 ``light_kinds``         the kinds of the enabled lights, OR-ed together, with bit 5
                         (LIGHTS) set when any light is on (0: none).  A light's kind:
@@ -26,7 +27,8 @@ key field               selects
 ``user_planes``         any user clip plane enabled (the planes' clip-space equations,
                         as many as are enabled, are read at run time)
 ``fog``                 fog coordinate written to out[i, 7] (ffvertex_prog.c build_fog):
-                        0 none (out[i, 7] = 1), 1 |z_eye|, 2 z_eye, 3 sqrt(|eye.eye|)
+                        0 none (out[i, 7] = 1), 1 |z_eye|, 2 z_eye, 3 sqrt(|eye.eye|),
+                        4 |fog coordinate| (GL_FOG_COORD_SRC = GL_FOG_COORD: ``col[:, 7]``)
 ``texgen``              0: no texture coordinate generation (``out_tex`` is not written);
                         else the TXG_* mode of s, t, r, q (api/texgen.py), generated into
                         ``out_tex`` (ffvertex_prog.c build_texture_transform)
@@ -65,6 +67,8 @@ P_POS, P_SPOTDIR, P_CUTOFF, P_SPOTEXP, P_ATTEN, P_AMB, P_DIF, P_SPEC, P_COSCUT =
 LIGHT_PARAMS = 28
 
 KEY_TEXGEN = -2      # where the texgen field sits in a key (the arithmetic mode is last)
+KEY_FOG = -3         # and the fog field
+KEY_SEPARATE_SPECULAR = 4
 
 _kernels = {}
 
@@ -380,7 +384,10 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     # each with its own modelview-dependent records (seg_lights, seg_mvp, seg_mv, seg_invt,
     # seg_nscale; one segment for an ordinary draw): the draws of many small objects, each
     # under its own matrix and material, are shaded in one call (pipeline/draw.py), every
-    # vertex with the numbers its own draw would have used.
+    # vertex with the numbers its own draw would have used.  ``col`` is (n, 4), the primary
+    # colours, or (n, 8) with the secondary rgb and the fog coordinate after them when the
+    # key reads those (pipeline/draw.py vertex_colors): the same array type, so no other
+    # compilation for the wider one.
     @njit(cache=True, error_model="numpy", nogil=True)
     def kernel(pos, nrm, col, tex, mat_index, mats, lm_ambient, seg_start, seg_lights, seg_mvp, seg_mv,
                seg_invt, seg_nscale, planes, gen_planes, vp_scale, vp_trans, clip, win, clipmask, out_front,
@@ -426,7 +433,9 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
                 # fog coordinate (build_fog); out[i, 7] is not a colour, so it is not clamped
                 fogc = ONE
-                if fog == 3:
+                if fog == 4:
+                    fogc = abs(col[i, 7])       # build_fog from the fog coordinate attribute
+                elif fog == 3:
                     fogc = np.sqrt(abs(dp3(vx, vy, vz, vx, vy, vz)))   # NIR: rcp(rsq(a)) -> sqrt(a)
                 elif fog:
                     ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
@@ -481,7 +490,13 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     for c in range(4):
                         v = col[i, c]
                         out_front[i, c] = clamp01(v)
-                    out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO; out_front[i, 7] = fogc
+                    if separate_specular:     # emit_passthrough of COLOR1, clamped as COL0
+                        for c in range(3):
+                            v = col[i, 4 + c]
+                            out_front[i, 4 + c] = clamp01(v)
+                    else:
+                        out_front[i, 4] = ZERO; out_front[i, 5] = ZERO; out_front[i, 6] = ZERO
+                    out_front[i, 7] = fogc
                 else:
                     # eye vector for the local viewer: normalize(V)
                     ex = ZERO; ey = ZERO; ez = ZERO
