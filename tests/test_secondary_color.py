@@ -52,7 +52,12 @@ CASES = [
     ("pointers", [], [
         [["glSecondaryColorPointer", 3, "GL_BYTE", 0, FLOATS]], [POINTERS[0]], [POINTERS[1]],
         [["glEnableClientState", "GL_SECONDARY_COLOR_ARRAY"], ["glEnableClientState", "GL_FOG_COORD_ARRAY"]],
-        [["glDisableClientState", "GL_FOG_COORDINATE_ARRAY"]]]),
+        [["glDisableClientState", "GL_FOG_COORDINATE_ARRAY"]],
+        # from a buffer object (GL 1.5): the array's binding is the buffer's
+        [["glBindBuffer", "GL_ARRAY_BUFFER", 1], ["glSecondaryColorPointer", 3, "GL_FLOAT", 16, {"vp": 4}],
+         ["glFogCoordPointer", "GL_FLOAT", 0, {"vp": 8}], ["glBindBuffer", "GL_ARRAY_BUFFER", 0],
+         ["=glGetIntegerv", "GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING"],
+         ["=glGetIntegerv", "GL_FOG_COORD_ARRAY_BUFFER_BINDING"]]]),
     ("pointer_errors", POINTERS, [
         [["glSecondaryColorPointer", 2, "GL_FLOAT", 0, FLOATS]], [["glSecondaryColorPointer", 5, "GL_FLOAT", 0, FLOATS]],
         [["glSecondaryColorPointer", 3, "GL_RGB", 0, FLOATS]], [["glFogCoordPointer", "GL_INT", 0, FLOATS]],
@@ -170,3 +175,26 @@ def test_batch_keeps_each_vertex_value():
     prim = Primitive.from_batch(c.batch)
     GL.glEnd()
     assert prim.sec is None and prim.fogc is None
+
+
+def test_ext_names_through_the_shim():
+    """OpenGL.GL.EXT.secondary_color / fog_coord, which PyOpenGL has: their EXT functions
+    and enums are the core ones (OpenGL.GL's star import has no EXT names)."""
+    from pyfixedgl import Context, GL
+    from pyfixedgl.compat import opengl_shim
+    opengl_shim.install()
+    try:
+        from OpenGL.GL.EXT.fog_coord import GL_FOG_COORDINATE_EXT, GL_FOG_COORDINATE_SOURCE_EXT, glFogCoordfEXT
+        from OpenGL.GL.EXT.secondary_color import GL_COLOR_SUM_EXT, GL_CURRENT_SECONDARY_COLOR_EXT, \
+            glSecondaryColor3ubEXT
+    finally:
+        opengl_shim.uninstall()
+    assert not hasattr(GL, "glSecondaryColor3fEXT")
+    Context(4, 4).make_current()
+    glSecondaryColor3ubEXT(255, 0, 51)
+    glFogCoordfEXT(2.5)
+    GL.glFogi(GL_FOG_COORDINATE_SOURCE_EXT, GL_FOG_COORDINATE_EXT)
+    GL.glEnable(GL_COLOR_SUM_EXT)
+    assert list(GL.glGetFloatv(GL_CURRENT_SECONDARY_COLOR_EXT)) == [1.0, 0.0, 0.2, 1.0]
+    assert GL.glGetFloatv(GL.GL_CURRENT_FOG_COORD) == 2.5
+    assert GL.glGetIntegerv(GL.GL_FOG_COORD_SRC) == GL.GL_FOG_COORD and GL.glIsEnabled(GL.GL_COLOR_SUM)

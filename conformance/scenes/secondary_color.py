@@ -133,12 +133,17 @@ def _enable_arrays(gl, pos, col, sec, fogc):
         gl.glFogCoordPointer(gl.GL_FLOAT, 0, fogc)
 
 
+def _grid_elements(gl, fog_coords):
+    """The grid's quads by glDrawElements with its secondary colours (and fog coordinates)."""
+    pos, col, sec, fogc, quads = _grid_arrays()
+    _enable_arrays(gl, pos, col, sec, fogc if fog_coords else None)
+    gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_SHORT, quads)
+
+
 @scene(width=96, height=96)
 def seccolor_array_draw_elements(gl):
     _sum_view(gl)
-    pos, col, sec, _, quads = _grid_arrays()
-    _enable_arrays(gl, pos, col, sec, None)
-    gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_SHORT, quads)
+    _grid_elements(gl, False)
 
 
 @scene(width=96, height=96)
@@ -270,9 +275,7 @@ def fogcoord_array_draw_elements(gl):
     """Fog coordinate and secondary colour arrays together, GL_COLOR_SUM and EXP fog."""
     _sum_view(gl)
     _fog(gl, gl.GL_EXP, density=0.3)
-    pos, col, sec, fogc, quads = _grid_arrays()
-    _enable_arrays(gl, pos, col, sec, fogc)
-    gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_SHORT, quads)
+    _grid_elements(gl, True)
 
 
 @scene(width=96, height=96)
@@ -320,3 +323,83 @@ def fogcoord_display_list(gl):
     gl.glFogCoordf(2.2)
     gl.glTranslatef(0.0, -0.3, -1.0)
     gl.glCallList(lst2)
+
+
+@scene(width=96, height=96)
+def seccolor_sum_constant_primary(gl):
+    """The primary colour current (a constant input of the fragment shader), the
+    secondary one per vertex (interpolated)."""
+    _sum_view(gl)
+    gl.glColor3f(0.3, 0.35, 0.2)
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    for k, (x, y, z) in enumerate(_fan_vertices()):
+        gl.glSecondaryColor3f(0.05 * k, 0.6 - 0.05 * k, 0.3 * (k % 3))
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+@scene(width=96, height=96)
+def seccolor_sum_constant_secondary(gl):
+    """The primary colour per vertex, the secondary one current (a constant input)."""
+    _sum_view(gl)
+    gl.glSecondaryColor3f(0.15, 0.3, 0.05)
+    gl.glBegin(gl.GL_TRIANGLE_FAN)
+    for k, (x, y, z) in enumerate(_fan_vertices()):
+        gl.glColor3f(0.2 + 0.07 * (k % 5), 0.3, 0.5 - 0.04 * k)
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+@scene(width=96, height=96)
+def seccolor_fogcoord_clipped(gl):
+    """Triangles crossing the near plane and a user clip plane: the clipper interpolates
+    the secondary colour and the fog coordinate of the new vertices."""
+    _sum_view(gl)
+    _fog(gl, gl.GL_LINEAR, 0.0, 5.0, color=(0.1, 0.1, 0.1, 1.0))
+    gl.glClipPlane(gl.GL_CLIP_PLANE0, [1.0, 0.3, 0.0, 0.9])
+    gl.glEnable(gl.GL_CLIP_PLANE0)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for (x, y, z), fc in [((-2.0, -1.0, -0.2), -1.0), ((1.5, -1.2, -4.0), 4.0), ((0.0, 1.5, -2.5), 2.0),
+                          ((-1.0, 0.2, -3.0), 0.5), ((2.0, 0.5, 0.5), 3.0), ((0.5, 1.8, -5.0), -4.0)]:
+        gl.glColor3f(0.4 + 0.1 * x, 0.3, 0.2 - 0.05 * z)
+        gl.glSecondaryColor3f(0.2 * fc * fc / 4.0, 0.1 + 0.1 * y, 0.3)
+        gl.glFogCoordf(fc)
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+
+
+@scene(width=96, height=96)
+def seccolor_many_objects(gl):
+    """Small objects, each under its own modelview and with its own current secondary
+    colour and fog coordinate (set outside glBegin/glEnd)."""
+    _sum_view(gl)
+    _fog(gl, gl.GL_EXP, density=0.35)
+    for i in range(12):
+        gl.glPushMatrix()
+        gl.glTranslatef(-1.5 + 0.27 * i, -1.0 + 0.18 * i, -3.0 - 0.1 * i)
+        gl.glRotatef(15.0 * i, 0.0, 0.0, 1.0)
+        gl.glSecondaryColor3f(0.05 * i, 0.5 - 0.04 * i, 0.2)
+        gl.glFogCoordf(0.3 * i)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glColor3f(0.3, 0.2 + 0.05 * i, 0.4)
+        for x, y in ((-0.2, -0.2), (0.2, -0.2), (0.2, 0.2), (-0.2, 0.2)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glPopMatrix()
+
+
+@scene(width=96, height=96)
+def seccolor_array_display_list(gl):
+    """glDrawElements of secondary colour and fog coordinate arrays compiled into a list
+    (the arrays are copied at compile time), called after the arrays changed."""
+    _sum_view(gl)
+    _fog(gl, gl.GL_EXP2, density=0.3)
+    pos, col, sec, fogc, quads = _grid_arrays()
+    _enable_arrays(gl, pos, col, sec, fogc)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_SHORT, quads)
+    gl.glEndList()
+    sec[:] = 0
+    fogc[:] = 0.0
+    gl.glCallList(lst)

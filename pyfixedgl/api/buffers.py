@@ -473,6 +473,8 @@ _query._GETTERS.update({
     C.GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: _array_binding(C.GL_TEXTURE_COORD_ARRAY),
     C.GL_INDEX_ARRAY_BUFFER_BINDING: _array_binding(C.GL_INDEX_ARRAY),
     C.GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: _array_binding(C.GL_EDGE_FLAG_ARRAY),
+    C.GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: _array_binding(C.GL_SECONDARY_COLOR_ARRAY),
+    C.GL_FOG_COORD_ARRAY_BUFFER_BINDING: _array_binding(C.GL_FOG_COORD_ARRAY),
 })
 
 # ARB_vertex_buffer_object's names (PyOpenGL's OpenGL.GL.ARB.vertex_buffer_object)
