@@ -51,6 +51,7 @@ CASES = [
         [["glBegin", "GL_POINTS"], ["glFogi", "GL_FOG_COORD_SRC", "GL_FRAGMENT_DEPTH"], ["glEnd"]]]),
     ("pointers", [], [
         [["glSecondaryColorPointer", 3, "GL_BYTE", 0, FLOATS]], [POINTERS[0]], [POINTERS[1]],
+        [["glSecondaryColorPointer", 3, "GL_HALF_FLOAT", 0, FLOATS]], [["glFogCoordPointer", "GL_HALF_FLOAT", 4, FLOATS]],
         [["glEnableClientState", "GL_SECONDARY_COLOR_ARRAY"], ["glEnableClientState", "GL_FOG_COORD_ARRAY"]],
         [["glDisableClientState", "GL_FOG_COORDINATE_ARRAY"]],
         # from a buffer object (GL 1.5): the array's binding is the buffer's

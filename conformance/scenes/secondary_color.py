@@ -403,3 +403,17 @@ def seccolor_array_display_list(gl):
     sec[:] = 0
     fogc[:] = 0.0
     gl.glCallList(lst)
+
+
+@scene(width=96, height=96)
+def seccolor_fogcoord_half_float_arrays(gl):
+    """GL_HALF_FLOAT secondary colour (size 4) and fog coordinate arrays."""
+    _sum_view(gl)
+    _fog(gl, gl.GL_LINEAR, -1.0, 6.0)
+    pos, col, sec, fogc, quads = _grid_arrays()
+    _enable_arrays(gl, pos, col, None, None)
+    gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)
+    gl.glSecondaryColorPointer(4, gl.GL_HALF_FLOAT, 0, np.ascontiguousarray(col[::-1] * 0.6, np.float16))
+    gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY)
+    gl.glFogCoordPointer(gl.GL_HALF_FLOAT, 0, fogc.astype(np.float16))
+    gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_SHORT, quads)

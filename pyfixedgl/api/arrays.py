@@ -18,7 +18,7 @@ from . import query as _query
 
 _DTYPES = {C.GL_BYTE: np.int8, C.GL_UNSIGNED_BYTE: np.uint8, C.GL_SHORT: np.int16,
            C.GL_UNSIGNED_SHORT: np.uint16, C.GL_INT: np.int32, C.GL_UNSIGNED_INT: np.uint32,
-           C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64}
+           C.GL_FLOAT: np.float32, C.GL_DOUBLE: np.float64, C.GL_HALF_FLOAT: np.float16}
 _ARRAYS = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_TEXTURE_COORD_ARRAY,
            C.GL_INDEX_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY, C.GL_FOG_COORD_ARRAY)
 
@@ -187,16 +187,16 @@ def glEdgeFlagPointerb(pointer):
 
 def glSecondaryColorPointer(size, type, stride, pointer):
     """GL 1.4 2.8: sizes 3 and 4 (Mesa's varray.c takes 4 as well; measured: 2 is
-    GL_INVALID_VALUE), the colour types (GL_HALF_FLOAT is not taken here: Mesa does)."""
+    GL_INVALID_VALUE), the colour types and GL_HALF_FLOAT (as Mesa: ARB_half_float_vertex)."""
     _pointer(glSecondaryColorPointer, C.GL_SECONDARY_COLOR_ARRAY, size, type, stride, pointer, (3, 4),
              tuple(_DTYPES))
 
 
 def glFogCoordPointer(type, stride, pointer):
-    """GL 1.4 2.8: one GL_FLOAT or GL_DOUBLE a vertex (GL_INT and the others:
-    GL_INVALID_ENUM, measured on libosmesa6)."""
+    """GL 1.4 2.8: one GL_FLOAT, GL_DOUBLE or GL_HALF_FLOAT a vertex (GL_INT and the
+    others: GL_INVALID_ENUM, measured on libosmesa6)."""
     _pointer(glFogCoordPointer, C.GL_FOG_COORD_ARRAY, 1, type, stride, pointer, (1,),
-             (C.GL_FLOAT, C.GL_DOUBLE), (type, stride, pointer))
+             (C.GL_FLOAT, C.GL_DOUBLE, C.GL_HALF_FLOAT), (type, stride, pointer))
 
 
 def _edge_stride(c):

@@ -151,7 +151,7 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
             and not compile_ahead.on_disk(kern):
         # the vertex kernel is about to be compiled: the triangle kernels can be compiled
         # meanwhile, in another process (pipeline/compile_ahead.py)
-        compile_ahead.start(_fragment_raster_state(ctx, rs, color_varies))
+        compile_ahead.start(_fragment_raster_state(ctx, rs, color_varies, sec))
     col = vertex_colors(ctx, key, col, sec, fogc)
     if key[-1] == EXACT:
         pos, nrm, col, mats = (np.asarray(a, np.float64) for a in (pos, nrm, col, mats))
@@ -413,8 +413,7 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         attr = np.hstack([attr, tc])
     s = _Stream(clip_pos, win, mask, attr, two, textured)
     s.psize = psize
-    # (a per-vertex secondary colour is interpolated: the primary too, then)
-    rs = _fragment_raster_state(ctx, rs, color_varies or (sec is not None and rs.separate_specular))
+    rs = _fragment_raster_state(ctx, rs, color_varies, sec)
     eflags = _edge_flags(ctx, edgeflags, n)
     # consecutive sub-primitives of one kind (points, lines, triangles) go to the rasteriser
     # together, in order
@@ -449,9 +448,12 @@ def _clip_params(planes, scale, trans):
     return (np.asarray(planes, np.float32), np.asarray(scale, np.float32), np.asarray(trans, np.float32))
 
 
-def _fragment_raster_state(ctx, rs, color_varies):
-    """The raster state the draw's fragments are shaded with."""
-    if not ctx.lighting and not color_varies and not rs.flat:
+def _fragment_raster_state(ctx, rs, color_varies, sec=None):
+    """The raster state the draw's fragments are shaded with (``sec``: the per-vertex
+    secondary colours or None; summed ones are interpolated, and the primary colour then
+    too, where llvmpipe reads a constant one: the interpolated constant gave the same
+    pixels in conformance/scenes/secondary_color.py seccolor_sum_constant_primary)."""
+    if not ctx.lighting and not color_varies and not (sec is not None and rs.separate_specular) and not rs.flat:
         # ff_fragment_shader.cpp filter_fp_input_mask: with lighting off and no per-vertex
         # colour the fragment shader reads the current colour as a constant, so nothing is
         # interpolated (the quad split still follows the shade model)
