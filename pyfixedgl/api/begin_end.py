@@ -585,7 +585,7 @@ def _set_current_attribute(c, attr, value, func, args):
     if bt is not None:
         getattr(bt, _RUNS[attr]).append((len(bt.pos) >> 2, value))
     else:
-        if getattr(c, "list_ops", None) is not None:
+        if c.list_ops is not None:
             from .lists import _sync_current
             _sync_current(c)
             c.list_ops.append(("call", func, args))
