@@ -31,8 +31,7 @@ class Batch:
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
                  "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given", "sec_runs", "fog_runs")
 
-    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True, sec=(0.0, 0.0, 0.0, 1.0),
-                 fog=0.0):
+    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True):
         self.mode = mode
         self.prims = None     # [(mode, first, count)] once ended
         self.begin_normal = None
@@ -43,8 +42,12 @@ class Batch:
         self.mats = [material.copy()]
         self.color_varies = False
         self.tex_runs = [(0, tex)]
-        self.sec_runs = [(0, sec)]     # (GL 1.4 glSecondaryColor, glFogCoord)
-        self.fog_runs = [(0, fog)]
+        # GL 1.4 glSecondaryColor / glFogCoord runs, None until one is given inside
+        # Begin/End (then starting with the value current at glBegin): a batch without
+        # them has the current value, which no glSecondaryColor / glFogCoord outside
+        # Begin/End changes while the batch is buffered (_set_current_attribute)
+        self.sec_runs = None
+        self.fog_runs = None
         # the edge flag as runs too; a batch with one run takes the current flag at the
         # draw (glEdgeFlag outside Begin/End first draws what is buffered: glEdgeFlag)
         self.edge_runs = [(0, edge)]
@@ -82,8 +85,7 @@ def glBegin(mode):
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
-    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag,
-                        c.current_secondary_color, c.current_fog_coord)
+    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag)
     b.begin_normal = c.current_normal
     if compiling:
         b.nrm = _NormalObjects()
@@ -139,8 +141,14 @@ def _merge(a, b):
     a.mats.extend(b.mats)
     _append_runs(a.tex_runs, b.tex_runs, n)
     _append_runs(a.edge_runs, b.edge_runs, n)
-    _append_runs(a.sec_runs, b.sec_runs, n)
-    _append_runs(a.fog_runs, b.fog_runs, n)
+    if b.sec_runs is not None:
+        if a.sec_runs is None:        # (a's vertices have the value b began with)
+            a.sec_runs = [(0, b.sec_runs[0][1])]
+        _append_runs(a.sec_runs, b.sec_runs, n)
+    if b.fog_runs is not None:
+        if a.fog_runs is None:
+            a.fog_runs = [(0, b.fog_runs[0][1])]
+        _append_runs(a.fog_runs, b.fog_runs, n)
     a.edge_given = a.edge_given or b.edge_given      # (vbo's vertex format has the flag)
     a.color_varies = a.color_varies or b.color_varies
 
@@ -186,8 +194,10 @@ def _expand(runs, n):
 
 
 def _varying(runs, n):
-    """Per-vertex float32 values from runs, or None when all runs have one value (the
-    current one, taken at the draw: _set_current_attribute)."""
+    """Per-vertex float32 values from runs, or None when there are none or all have one
+    value (the current one, taken at the draw: _set_current_attribute)."""
+    if runs is None:
+        return None
     first = runs[0][1]
     if all(v == first for _, v in runs):
         return None
@@ -207,7 +217,8 @@ def glEnd():
         prim = Primitive.from_batch(b)
         prim.end_current = (c.current_color, c.current_normal, c.current_texcoord)
         prim.end_extra = (c.current_secondary_color, c.current_fog_coord)
-        prim.begin_extra = (b.sec_runs[0][1], b.fog_runs[0][1])
+        prim.begin_extra = (c.current_secondary_color if b.sec_runs is None else b.sec_runs[0][1],
+                            c.current_fog_coord if b.fog_runs is None else b.fog_runs[0][1])
         # vbo_save keeps only the attributes given inside Begin/End: the others are read
         # from the current values when the list is called
         bn = b.begin_normal
@@ -583,7 +594,11 @@ def _set_current_attribute(c, attr, value, func, args):
     triangles and their pixels are the same)."""
     bt = c.batch
     if bt is not None:
-        getattr(bt, _RUNS[attr]).append((len(bt.pos) >> 2, value))
+        runs = getattr(bt, _RUNS[attr])
+        if runs is None:
+            runs = [(0, getattr(c, attr))]
+            setattr(bt, _RUNS[attr], runs)
+        runs.append((len(bt.pos) >> 2, value))
     else:
         if c.list_ops is not None:
             from .lists import _sync_current
