@@ -417,3 +417,36 @@ def seccolor_fogcoord_half_float_arrays(gl):
     gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY)
     gl.glFogCoordPointer(gl.GL_HALF_FLOAT, 0, fogc.astype(np.float16))
     gl.glDrawElements(gl.GL_QUADS, len(quads), gl.GL_UNSIGNED_SHORT, quads)
+
+
+@scene(width=96, height=96)
+def seccolor_lines_points(gl):
+    """GL_COLOR_SUM and fog coordinates on lines (smooth, and flat and wide) and points."""
+    _sum_view(gl)
+    _fog(gl, gl.GL_LINEAR, 0.0, 4.0, color=(0.0, 0.0, 0.3, 1.0))
+    gl.glBegin(gl.GL_LINES)
+    for i in range(10):
+        gl.glColor3f(0.5, 0.2 + 0.05 * i, 0.1)
+        gl.glSecondaryColor3f(0.0, 0.1 * i, 0.4)
+        gl.glFogCoordf(0.4 * i)
+        gl.glVertex3f(-1.5 + 0.3 * i, -1.2, -3.0)
+        gl.glSecondaryColor3f(0.5, 0.0, 0.05 * i)
+        gl.glFogCoordf(-3.0)
+        gl.glVertex3f(-1.2 + 0.3 * i, 0.4, -4.0)
+    gl.glEnd()
+    gl.glLineWidth(3.0)
+    gl.glShadeModel(gl.GL_FLAT)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for i in range(6):
+        gl.glColor3f(0.3, 0.1 * i, 0.2)      # (the strip's last segment is clipped: its
+        gl.glSecondaryColor3f(0.1 * i, 0.3, 0.0)   # new end takes the provoking colours)
+        gl.glFogCoordf(0.6 * i)
+        gl.glVertex3f(-1.5 + 0.6 * i, 0.8 + 0.1 * (i % 2), -3.0)
+    gl.glEnd()
+    gl.glPointSize(4.0)
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(8):
+        gl.glSecondaryColor3f(0.6, 0.1 * i, 0.0)
+        gl.glFogCoordf(0.5 * i)
+        gl.glVertex3f(-1.4 + 0.4 * i, -1.6, -3.0)
+    gl.glEnd()

@@ -231,6 +231,8 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
             j0 = nv; nv += 1
         if b:
             _interp(t1, i1, i0, clip, attr, win, nv, vp_scale, vp_trans)
+            if flat:   # (the new end vertex too: it is the provoking one, with v1's colours)
+                _copy_flat(attr, nv, i1, nv)
             j1 = nv; nv += 1
         out[ns, 0] = j0; out[ns, 1] = j1; src[ns] = k; ns += 1
     return out[:ns], clip[:nv], attr[:nv], win[:nv], src[:ns]
