@@ -63,7 +63,8 @@ GROUPS = {
     C.GL_ACCUM_BUFFER_BIT: (("accum_clear_color",), ()),
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),
-    C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) + _texgen.ENABLES),
+    C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)
+                        + _texgen.ENABLES),
     C.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
 }
 CLIENT_GROUPS = {

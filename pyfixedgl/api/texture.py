@@ -103,7 +103,10 @@ _MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LIN
                 C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 _WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE}
 _ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD)
-_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D)      # of parameters and level queries
+# the six cube map faces, in PIPE_TEX_FACE order (POSITIVE_X, NEGATIVE_X, ... NEGATIVE_Z)
+FACES = tuple(range(C.GL_TEXTURE_CUBE_MAP_POSITIVE_X, C.GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6))
+_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)      # of parameters
+_LEVEL_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) + FACES              # of level queries
 _LOD_PARAMS = {C.GL_TEXTURE_MIN_LOD: "min_lod", C.GL_TEXTURE_MAX_LOD: "max_lod",
                C.GL_TEXTURE_LOD_BIAS: "lod_bias"}      # (GL 1.2, GL 1.4)
 
@@ -136,6 +139,8 @@ class TextureObject:
         self.mag_filter = C.GL_LINEAR
         self.wrap_s = C.GL_REPEAT
         self.wrap_t = C.GL_REPEAT
+        self.wrap_r = C.GL_REPEAT      # (GL 1.2; a cube map's third wrap, which llvmpipe ignores)
+        self.faces = None              # a cube map's six level -> image dicts (faces[0] is images)
         self.border_color = np.zeros(4, f32)
         self.priority = f32(1.0)
         self.base_level = 0
@@ -145,7 +150,7 @@ class TextureObject:
         self.lod_bias = f32(0.0)
         self.generate_mipmap = False
 
-    PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "border_color", "priority", "base_level",
+    PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color", "priority", "base_level",
               "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap")
 
     def params(self):
@@ -158,15 +163,43 @@ class TextureObject:
     def mipmapped(self):
         return self.min_filter not in (C.GL_NEAREST, C.GL_LINEAR)
 
-    def levels(self):
+    def make_cube(self):
+        """Give the object its six faces (its first binding is to GL_TEXTURE_CUBE_MAP)."""
+        if self.faces is None:
+            self.faces = [self.images] + [{} for _ in range(5)]
+
+    def face_images(self, target):
+        """The level -> image dict that image commands on ``target`` address: a cube map
+        face's, or the texture's own."""
+        k = target - C.GL_TEXTURE_CUBE_MAP_POSITIVE_X
+        return self.faces[k] if 0 <= k < 6 and self.faces is not None else self.images
+
+    def cube_levels(self):
+        """The levels of a cube map (texobj.c _mesa_test_texobj_completeness, GL 1.5
+        3.8.10 cube completeness): each face complete on its own with the same levels,
+        and the base images of all faces of the same size and internal format (faces
+        are square: glTexImage2D refuses others); None when not."""
+        levels = self.levels()
+        if levels is None:
+            return None
+        base = self.images[self.base_level]
+        for images in self.faces[1:]:
+            img = images.get(self.base_level)
+            if (img is None or img.width != base.width or img.height != base.height
+                    or img.internal_format != base.internal_format or self.levels(images) != levels):
+                return None
+        return levels
+
+    def levels(self, images=None):
         """The levels sampled (texobj.c _mesa_test_texobj_completeness): None when the
         base level is missing or empty (the texture is incomplete for any filter), else
         [base] for a non-mipmapped filter and base .. _MaxLevel for a mipmapped one --
         _MaxLevel = min(MAX_LEVEL, base + floor(log2(max(w, h))), 14) -- or None when one
         of those levels is missing, of another internal format or not half the size of
         the one before (rounded down, at least 1), or MAX_LEVEL < BASE_LEVEL."""
+        images = self.images if images is None else images
         base_level = self.base_level
-        base = self.images.get(base_level) if base_level < MAX_TEXTURE_LEVELS else None
+        base = images.get(base_level) if base_level < MAX_TEXTURE_LEVELS else None
         if base is None or base.width == 0 or base.height == 0:
             return None
         if not self.mipmapped():
@@ -178,14 +211,14 @@ class TextureObject:
         w, h = base.width, base.height
         for level in range(base_level + 1, last + 1):
             w, h = max(w // 2, 1), max(h // 2, 1)
-            img = self.images.get(level)
+            img = images.get(level)
             if img is None or img.width != w or img.height != h or img.internal_format != base.internal_format:
                 return None
         return list(range(base_level, last + 1))
 
     def is_complete(self):
-        """GL 1.5 3.8.10 as Mesa decides it (``levels``)."""
-        return self.levels() is not None
+        """GL 1.5 3.8.10 as Mesa decides it (``levels``, ``cube_levels``)."""
+        return (self.levels() if self.faces is None else self.cube_levels()) is not None
 
 
 class TextureStage:
@@ -200,20 +233,31 @@ class TextureStage:
     separate variant (raster.shade_key).
 
     ``one_d``: a 1D texture (one row per level; the rasteriser's t is 0 and its wrap
-    mode REPEAT)."""
-    __slots__ = ("texels", "tp", "tf", "lod", "one_d")
+    mode REPEAT).
+
+    ``cube``: a cube map: each level's rows hold its six faces one after the other
+    (face f at rows row0 + f * height), its wrap modes are CLAMP_TO_EDGE (llvmpipe's
+    lp_build_sample_soa_code forces them on a cube sampler, whatever GL says), and the
+    rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).  ``kernel``: the
+    shading kernel's texture variant (raster.shade_key): True, 2 with a level of
+    detail, 3 for a cube map."""
+    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
 
     def __init__(self, obj, env_mode, env_color, one_d=False):
-        levels = obj.levels()
+        self.cube = obj.faces is not None
+        levels = obj.cube_levels() if self.cube else obj.levels()
+        faces = obj.faces if self.cube else [obj.images]
         imgs = [obj.images[level] for level in levels]
         img = imgs[0]
         self.one_d = bool(one_d)
         # a 1D sampler has no t: its wrap mode neither wraps nor decides the sampling path
-        wrap_t = C.GL_REPEAT if one_d else obj.wrap_t
+        wrap_s, wrap_t = obj.wrap_s, C.GL_REPEAT if one_d else obj.wrap_t
+        if self.cube:
+            wrap_s = wrap_t = C.GL_CLAMP_TO_EDGE
         tp = np.zeros(T.TP_SIZE, np.int64)
         tp[T.TP_WIDTH], tp[T.TP_HEIGHT] = img.width, img.height
         tp[T.TP_LINEAR] = int(obj.mag_filter == C.GL_LINEAR)
-        tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[obj.wrap_s], _WRAPS[wrap_t]
+        tp[T.TP_WRAP_S], tp[T.TP_WRAP_T] = _WRAPS[wrap_s], _WRAPS[wrap_t]
         tp[T.TP_MIN_LINEAR] = int(obj.min_filter in (C.GL_LINEAR, C.GL_LINEAR_MIPMAP_NEAREST,
                                                      C.GL_LINEAR_MIPMAP_LINEAR))
         tp[T.TP_MIP] = {C.GL_NEAREST_MIPMAP_NEAREST: T.MIP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST: T.MIP_NEAREST,
@@ -227,17 +271,19 @@ class TextureStage:
         row = 0
         for k, im in enumerate(imgs):
             tp[T.TP_LEVELS + 3 * k:T.TP_LEVELS + 3 * k + 3] = row, im.width, im.height
-            row += im.height
-        if len(imgs) == 1:
+            row += im.height * len(faces)
+        if len(imgs) == 1 and not self.cube:
             self.texels = img.texels
         else:
             self.texels = np.zeros((row, img.width, 4), np.uint8)
-            for k, im in enumerate(imgs):
+            for k, level in enumerate(levels):
                 r0 = tp[T.TP_LEVELS + 3 * k]
-                self.texels[r0:r0 + im.height, :im.width] = im.texels
+                for f, images in enumerate(faces):
+                    im = images[level]
+                    self.texels[r0 + f * im.height:r0 + (f + 1) * im.height, :im.width] = im.texels
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
-        tp[T.TP_AOS] = int(obj.wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP)   # (dims > 1 for t)
+        tp[T.TP_AOS] = int(wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP)   # (dims > 1 for t)
         tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
         tf = np.zeros(T.TF_SIZE, f32)
         tf[:4] = env_color
@@ -246,6 +292,8 @@ class TextureStage:
         # the float path shades two quads' filters together when min and mag differ
         tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
         self.tp, self.tf = tp, tf
+        self.ncoords = 4 if self.cube else 3
+        self.kernel = 3 if self.cube else (2 if self.lod else True)
 
 
 def lod_flags(obj, tf):
@@ -314,25 +362,35 @@ class TextureState:
     def __init__(self):
         self.objects = {0: _default_object(C.GL_TEXTURE_2D)}
         self.default_1d = _default_object(C.GL_TEXTURE_1D)
+        self.default_cube = _default_object(C.GL_TEXTURE_CUBE_MAP)
+        self.default_cube.make_cube()
         self.binding_2d = 0
         self.binding_1d = 0
+        self.binding_cube = 0
         self.env_mode = C.GL_MODULATE
         self.env_color = np.zeros(4, f32)
         self.serial = 0
         self.stage_cache = None
 
     def bound(self, target=C.GL_TEXTURE_2D):
-        """The object bound to ``target`` (GL_TEXTURE_1D or GL_TEXTURE_2D)."""
+        """The object bound to ``target`` (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP
+        or a face of it)."""
         if target == C.GL_TEXTURE_1D:
             return self.objects[self.binding_1d] if self.binding_1d else self.default_1d
+        if target == C.GL_TEXTURE_CUBE_MAP or target in FACES:
+            return self.objects[self.binding_cube] if self.binding_cube else self.default_cube
         return self.objects[self.binding_2d]
 
     def binding(self, target):
+        if target == C.GL_TEXTURE_CUBE_MAP:
+            return self.binding_cube
         return self.binding_1d if target == C.GL_TEXTURE_1D else self.binding_2d
 
     def bind(self, target, name):
         if target == C.GL_TEXTURE_1D:
             self.binding_1d = name
+        elif target == C.GL_TEXTURE_CUBE_MAP:
+            self.binding_cube = name
         else:
             self.binding_2d = name
 
@@ -345,7 +403,7 @@ def state(c):
 
 
 # the fixed-function targets from the highest priority down (GL 1.5 3.8.15)
-_PRIORITY = (C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
+_PRIORITY = (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
 
 
 def stage(c):
@@ -427,6 +485,8 @@ def glDeleteTextures(textures, n=None):
             ts.binding_2d = 0
         if ts.binding_1d == name:
             ts.binding_1d = 0
+        if ts.binding_cube == name:
+            ts.binding_cube = 0
     _changed(c)
 
 
@@ -435,7 +495,7 @@ def glBindTexture(target, texture):
     args = (target, texture)
     if not _command(c, glBindTexture, args):
         return
-    if target not in (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D):
+    if target not in _TARGETS:
         return gl_error(c, C.GL_INVALID_ENUM, glBindTexture, args)
     ts = state(c)
     name = int(texture)
@@ -448,6 +508,8 @@ def glBindTexture(target, texture):
         return gl_error(c, C.GL_INVALID_OPERATION, glBindTexture, args)
     if name:
         obj.target = target
+        if target == C.GL_TEXTURE_CUBE_MAP:
+            obj.make_cube()
     ts.bind(target, name)
     _changed(c)
 
@@ -589,8 +651,8 @@ def _target_level_ok(c, func, args, target, level, image_target):
     """Begin/End, target and level checks shared by the image commands (teximage.c)."""
     if not _command(c, func, args):
         return False
-    if target != image_target:
-        gl_error(c, C.GL_INVALID_ENUM, func, args)
+    if target != image_target and not (image_target == C.GL_TEXTURE_2D and target in FACES):
+        gl_error(c, C.GL_INVALID_ENUM, func, args)      # (a face takes the 2D image commands)
         return False
     if not _level_ok(level):
         gl_error(c, C.GL_INVALID_VALUE, func, args)
@@ -624,13 +686,16 @@ _PROXIES = {C.GL_TEXTURE_1D: C.GL_PROXY_TEXTURE_1D, C.GL_TEXTURE_2D: C.GL_PROXY_
 
 def _tex_image(func, image_target, args, level, internalformat, width, height, border, format, type, image):
     c = ctx()
-    proxy = args[0] == _PROXIES[image_target]
+    proxy = args[0] == _PROXIES[image_target] or (image_target == C.GL_TEXTURE_2D
+                                                  and args[0] == C.GL_PROXY_TEXTURE_CUBE_MAP)
     if not _target_level_ok(c, func, args, image_target if proxy else args[0], level, image_target):
         return
     size_max = MAX_TEXTURE_SIZE >> level
     if width < 0 or height < 0 or width > size_max or height > size_max or border != 0:
         # teximage.c: a proxy of sizes that do not fit is no error (only its image is empty)
         return None if proxy else gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if args[0] in FACES and width != height:      # teximage.c: cube map faces are square
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
     err = _format_type_error(format, type)
     if err:
         return gl_error(c, err, func, args)
@@ -640,9 +705,9 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     if proxy:       # (the proxy image is not kept: no glGetTexLevelParameteriv of proxy targets yet)
         return
     texels = _store_texels(image, int(width), int(height), base)
-    obj = state(c).bound(image_target)
-    obj.images[int(level)] = TextureImage(texels, internalformat, base)
-    _check_gen_mipmap(obj, level)
+    obj = state(c).bound(args[0])
+    obj.face_images(args[0])[int(level)] = TextureImage(texels, internalformat, base)
+    _check_gen_mipmap(obj, level, args[0])
     _changed(c)
 
 
@@ -670,7 +735,7 @@ def _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, widt
     texsubimage_error_check / copytexsubimage_error_check: no image at the level is
     GL_INVALID_OPERATION, a negative size or a rectangle outside it GL_INVALID_VALUE),
     or None."""
-    img = state(c).bound(image_target).images.get(int(level))
+    img = state(c).bound(args[0]).face_images(args[0]).get(int(level))
     if img is None:
         gl_error(c, C.GL_INVALID_OPERATION, func, args)
         return None
@@ -704,7 +769,7 @@ def _tex_sub_image(func, image_target, args, level, xoffset, yoffset, width, hei
         return
     _write_texels(c, img, int(xoffset), int(yoffset),
                   _store_texels(image, int(width), int(height), img.base_format))
-    _check_gen_mipmap(state(c).bound(image_target), level)
+    _check_gen_mipmap(state(c).bound(args[0]), level, args[0])
 
 
 # --------------------------------------------------------------------------- copies
@@ -776,21 +841,23 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     size_max = MAX_TEXTURE_SIZE >> level
     b2 = 2 * border
     if (width < b2 or width > b2 + size_max
-            or (image_target == C.GL_TEXTURE_2D and (height < b2 or height > b2 + size_max))):
+            or (image_target == C.GL_TEXTURE_2D and (height < b2 or height > b2 + size_max))
+            or (args[0] in FACES and width != height)):
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     x, y, width, height, level = int(x) + border, int(y), int(width) - b2, int(height), int(level)
     if image_target == C.GL_TEXTURE_2D:
         y, height = y + border, height - b2
-    obj = state(c).bound(image_target)
-    img = obj.images.get(level)
+    obj = state(c).bound(args[0])
+    images = obj.face_images(args[0])
+    img = images.get(level)
     if img is None or img.width != width or img.height != height or img.base_format != base:
         # new storage (zeros: llvmpipe clears what it allocates)
-        img = obj.images[level] = TextureImage(np.zeros((height, width, 4), np.uint8), internalformat, base)
+        img = images[level] = TextureImage(np.zeros((height, width, 4), np.uint8), internalformat, base)
     else:
         img.internal_format = internalformat
     _changed(c)
     _copy_into(c, img, 0, 0, x, y, width, height)
-    _check_gen_mipmap(obj, level)
+    _check_gen_mipmap(obj, level, args[0])
 
 
 def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
@@ -812,23 +879,23 @@ def _copy_tex_sub_image(func, image_target, args, level, xoffset, yoffset, x, y,
         return gl_error(c, C.GL_INVALID_OPERATION, func, args)
     if img is not None:
         _copy_into(c, img, int(xoffset), int(yoffset), int(x), int(y), int(width), int(height))
-        _check_gen_mipmap(state(c).bound(image_target), level)
+        _check_gen_mipmap(state(c).bound(args[0]), level, args[0])
 
 
 # --------------------------------------------------------------------------- mipmap generation
-def _check_gen_mipmap(obj, level):
+def _check_gen_mipmap(obj, level, target):
     """teximage.c check_gen_mipmap: with GL_GENERATE_MIPMAP on, a new image for the base
     level (glTexImage*, glTexSubImage*, glCopyTexImage*, glCopyTexSubImage*) regenerates
-    the levels below it."""
+    the levels below it (of that cube map face only)."""
     if obj.generate_mipmap and level == obj.base_level and level < obj.max_level:
-        _generate_mipmap(obj)
+        _generate_mipmap(obj, obj.face_images(target))
 
 
-def _generate_mipmap(obj):
+def _generate_mipmap(obj, images):
     """st_generate_mipmap: levels base + 1 .. min(MAX_LEVEL, base + log2 of the larger
     side), each halved (at least 1) from the one above it in the base level's internal
     format (pipeline/texture.py generate_level); nothing for an empty base image."""
-    base = obj.images.get(obj.base_level)
+    base = images.get(obj.base_level)
     if base is None or base.width == 0 or base.height == 0:
         return
     last = min(obj.max_level, obj.base_level + max(base.width, base.height).bit_length() - 1,
@@ -836,7 +903,7 @@ def _generate_mipmap(obj):
     img = base
     for level in range(obj.base_level + 1, last + 1):
         texels = T.generate_level(img.texels, max(img.width // 2, 1), max(img.height // 2, 1))
-        img = obj.images[level] = TextureImage(texels, base.internal_format, base.base_format)
+        img = images[level] = TextureImage(texels, base.internal_format, base.base_format)
 
 
 def glGenerateMipmap(target):
@@ -851,9 +918,14 @@ def glGenerateMipmap(target):
     obj = state(c).bound(target)
     if obj.base_level >= obj.max_level:
         return
-    if obj.images.get(obj.base_level) is None:
+    faces = obj.faces if target == C.GL_TEXTURE_CUBE_MAP else [obj.images]
+    base = obj.images.get(obj.base_level)
+    if any(images.get(obj.base_level) is None or images[obj.base_level].width != base.width
+           or images[obj.base_level].internal_format != base.internal_format for images in faces):
+        # (genmipmap.c: a cube map's faces must be "cube complete" at the base level)
         return gl_error(c, C.GL_INVALID_OPERATION, glGenerateMipmap, (target,))
-    _generate_mipmap(obj)
+    for images in faces:
+        _generate_mipmap(obj, images)
     _changed(c)
 
 
@@ -887,7 +959,8 @@ def _tex_parameter(func, target, pname, values):
     else:
         table = {C.GL_TEXTURE_MIN_FILTER: ("min_filter", _MIN_FILTERS),
                  C.GL_TEXTURE_MAG_FILTER: ("mag_filter", _MAG_FILTERS),
-                 C.GL_TEXTURE_WRAP_S: ("wrap_s", tuple(_WRAPS)), C.GL_TEXTURE_WRAP_T: ("wrap_t", tuple(_WRAPS))}
+                 C.GL_TEXTURE_WRAP_S: ("wrap_s", tuple(_WRAPS)), C.GL_TEXTURE_WRAP_T: ("wrap_t", tuple(_WRAPS)),
+                 C.GL_TEXTURE_WRAP_R: ("wrap_r", tuple(_WRAPS))}
         if pname not in table:
             return gl_error(c, C.GL_INVALID_ENUM, func, args)
         attr, allowed = table[pname]
@@ -932,6 +1005,7 @@ def _get_tex_parameter(func, target, pname):
     obj = state(c).bound(target)
     table = {C.GL_TEXTURE_MIN_FILTER: lambda: [obj.min_filter], C.GL_TEXTURE_MAG_FILTER: lambda: [obj.mag_filter],
              C.GL_TEXTURE_WRAP_S: lambda: [obj.wrap_s], C.GL_TEXTURE_WRAP_T: lambda: [obj.wrap_t],
+             C.GL_TEXTURE_WRAP_R: lambda: [obj.wrap_r],
              C.GL_TEXTURE_BORDER_COLOR: lambda: list(obj.border_color),
              C.GL_TEXTURE_PRIORITY: lambda: [obj.priority], C.GL_TEXTURE_RESIDENT: lambda: [1],
              C.GL_TEXTURE_BASE_LEVEL: lambda: [obj.base_level], C.GL_TEXTURE_MAX_LEVEL: lambda: [obj.max_level],
@@ -966,11 +1040,11 @@ def glGetTexLevelParameteriv(target, level, pname):
     args = (target, level, pname)
     if not outside_begin_end(c, glGetTexLevelParameteriv, args, changes_state=False):
         return None
-    if target not in _TARGETS:
+    if target not in _LEVEL_TARGETS:
         return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
     if not _level_ok(level):
         return gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
-    img = state(c).bound(target).images.get(int(level))
+    img = state(c).bound(target).face_images(target).get(int(level))
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
@@ -1004,14 +1078,14 @@ def glGetTexImage(target, level, format, type, outputType=None):
     args = (target, level, format, type)
     if not outside_begin_end(c, glGetTexImage, args, changes_state=False):
         return None
-    if target not in _TARGETS:
+    if target not in _LEVEL_TARGETS:
         return gl_error(c, C.GL_INVALID_ENUM, glGetTexImage, args)
     if not _level_ok(level):
         return gl_error(c, C.GL_INVALID_VALUE, glGetTexImage, args)
     if format not in _GET_FORMATS or type not in _GET_TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glGetTexImage, args)
     c.pack_alignment = 1
-    img = state(c).bound(target).images.get(int(level))
+    img = state(c).bound(target).face_images(target).get(int(level))
     comps = _GET_FORMATS[format]
     if img is None:
         return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros((0, 0, len(comps))[:2 if len(comps) == 1 else 3],
@@ -1122,4 +1196,6 @@ _query._GETTERS.update({
     C.GL_TEXTURE_BINDING_2D: lambda c: [state(c).binding_2d],
     C.GL_TEXTURE_BINDING_1D: lambda c: [state(c).binding_1d],
     C.GL_MAX_TEXTURE_SIZE: lambda c: [MAX_TEXTURE_SIZE],
+    C.GL_TEXTURE_BINDING_CUBE_MAP: lambda c: [state(c).binding_cube],
+    C.GL_MAX_CUBE_MAP_TEXTURE_SIZE: lambda c: [MAX_TEXTURE_SIZE],     # (llvmpipe: the same 16384)
 })

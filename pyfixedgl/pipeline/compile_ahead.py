@@ -92,8 +92,9 @@ def _child(data):
     # two triangles covering the window, one of each winding, so that one survives culling
     win = np.array([[0, 0, 0.5, 1], [8, 0, 0.5, 1], [0, 8, 0.5, 1], [8, 8, 0.5, 1]], np.float32)
     # 8 attributes a vertex (colours, fog coordinate), and the texture coordinates s, t, q
-    # when textured (pipeline/draw.py _Stream.colors)
-    col = np.full((4, 11 if getattr(rs, "texture", None) is not None else 8), 0.5, np.float32)
+    # (and r for a cube map) when textured (pipeline/draw.py _Stream.colors)
+    tex = getattr(rs, "texture", None)
+    col = np.full((4, 8 + (tex.ncoords if tex is not None else 0)), 0.5, np.float32)
     tris = np.array([[0, 1, 2], [1, 2, 3]], np.int32)
     raster.draw_triangles(fb, rs, win, col, None, tris)
     fb.flush()

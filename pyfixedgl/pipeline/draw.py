@@ -264,10 +264,12 @@ class _Stream:
         self.textured = textured
 
     def colors(self):
-        """(front, back or None): the rasteriser's per-vertex attributes of each face."""
+        """(front, back or None): the rasteriser's per-vertex attributes of each face
+        (``textured``: 0, or how many texture coordinates follow the colours: 3, 4 for a
+        cube map)."""
         a = self.attr
         if self.textured:
-            tex = a[:, -3:]
+            tex = a[:, -self.textured:]
             front = np.hstack([a[:, :8], tex])
             return front, (np.hstack([a[:, 8:16], tex]) if self.two else None)
         return (a[:, :8], a[:, 8:]) if self.two else (a, None)
@@ -385,10 +387,12 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
                     rs.flat, eflags)
         return
     if textured:
-        tc = texture_coords(ctx, tex, n)
+        # s, t, q, and r after them for a cube map (raster.A_TEX_R)
+        tc = texture_coords(ctx, tex, n, (0, 1, 3, 2) if rs.texture.ncoords == 4 else (0, 1, 3))
         if rs.texture.one_d:
             tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
         attr = np.hstack([attr, tc])
+        textured = rs.texture.ncoords
     s = _Stream(clip_pos, win, mask, attr, two, textured)
     s.psize = psize
     rs = _fragment_raster_state(ctx, rs, color_varies)

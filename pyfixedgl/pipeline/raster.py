@@ -29,7 +29,8 @@ FIXED_ONE = 1 << FIXED_ORDER
 NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
 NATTR_TEX = 13                 # ... and s, t, q when texturing (the colour array has 11 columns)
 A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
-A_ZOFF = NATTR_TEX             # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
+A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureStage.ncoords 4)
+A_ZOFF = NATTR_TEX + 1         # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
 NCOEF = NATTR_TEX + 1
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
@@ -596,6 +597,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     TEXTURED = bool(textured)
     MIPMAPPED = textured == 2
+    CUBE = textured == 3              # a cube map: s, t, r (and q) interpolated
     NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
@@ -653,6 +655,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
                     tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
                     tq0, tqx, tqy = coef[k, 0, A_TEX + 2], coef[k, 1, A_TEX + 2], coef[k, 2, A_TEX + 2]
+                    if CUBE:
+                        tr0, trx, try_ = coef[k, 0, A_TEX_R], coef[k, 1, A_TEX_R], coef[k, 2, A_TEX_R]
                 # The span of a row inside all four edges: c - dcdx*X + dcdy*Y > 0 solved
                 # for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0), i.e.
                 # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
@@ -762,6 +766,12 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 r, g, b, a = texture.texenv_mip(texels, tp, tf, np.float32(ts * rq),
                                                                 np.float32(tt * rq), rho2, pair_rho2,
                                                                 r, g, b, a)
+                            elif CUBE:
+                                # (TXP on a cube map: s, t and r times 1/q)
+                                tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
+                                r, g, b, a = texture.texenv_cube(texels, tp, tf, np.float32(ts * rq),
+                                                                 np.float32(tt * rq), np.float32(tr * rq),
+                                                                 r, g, b, a)
                             else:
                                 r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
                                                             np.float32(tt * rq), r, g, b, a)
@@ -840,7 +850,7 @@ def shade_key(rs, flat=None, triangles=True):
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0),
-            False if tex is None else (2 if tex.lod else True), extra_flags(rs, triangles) is not _NO_EXTRAS)
+            False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
@@ -1014,7 +1024,7 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     m = len(tris)
     planes, box, coef = _records(fb, m)
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
-             planes, box, coef, NATTR_TEX if rs.texture is not None else (
+             planes, box, coef, NATTR_TEX + rs.texture.ncoords - 3 if rs.texture is not None else (
                  NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)),
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1])) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:

@@ -425,6 +425,62 @@ def texenv_mip(texels, tp, tf, s, t, rho2, pair_rho2, r, g, b, a):
 
 
 
+# ---------------------------------------------------------------------------------------
+# cube maps (GL 1.5 3.8.6; lp_bld_sample.c lp_build_cube_lookup)
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True, error_model="numpy")
+def cube_coords(s, t, r):
+    """(face, s', t') of the direction (s, t, r) as llvmpipe's lp_build_cube_lookup
+    without derivatives: the major axis is z when |r| >= max(|s|, |t|), else x when
+    |s| > |t|, else y; the face is the axis's positive face plus the sign bit of the
+    major coordinate ma (PIPE_TEX_FACE_* = the GL target order POSITIVE_X ..
+    NEGATIVE_Z; -0 counts as negative); the minor coordinates (sc, tc) are
+    x: (-r, -t), y: (s, r), z: (s, -t), sc of x and z and tc of y negated for a negative
+    ma (a sign-bit xor); s' = sc * (0.5 / |ma|) + 0.5 (0 for |ma| = 0), a multiply and
+    an add, unfused."""
+    as_, at, ar = abs(s), abs(t), abs(r)
+    neg_s = float_bits(s) < 0
+    neg_t = float_bits(t) < 0
+    neg_r = float_bits(r) < 0
+    if ar >= max(as_, at):
+        face, ma, neg = 4, ar, neg_r
+        sc = -s if neg else s
+        tc = -t
+    elif as_ > at:
+        face, ma, neg = 0, as_, neg_s
+        sc = r if neg else -r
+        tc = -t
+    else:
+        face, ma, neg = 2, at, neg_t
+        sc = s
+        tc = -r if neg else r
+    ima = np.float32(_HALF / ma) if ma > _ZERO else _ZERO
+    fs = np.float32(np.float32(sc * ima) + _HALF)
+    ft = np.float32(np.float32(tc * ima) + _HALF)
+    return face + np.int64(neg), fs, ft
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texenv_cube(texels, tp, tf, s, t, r, cr, cg, cb, ca):
+    """The environment applied to the texel of a cube map (no level of detail: one
+    level, one filter) in direction (s, t, r): the face's image (faces stacked, face f
+    at rows f * height) sampled as a 2D texture at (s', t') of ``cube_coords``.  The
+    8-bit (AoS) path: llvmpipe forces CLAMP_TO_EDGE on a cube sampler
+    (lp_build_sample_soa_code) and, with GL_TEXTURE_CUBE_MAP_SEAMLESS off (a legacy
+    context's default), keeps the AoS path for linear filters too."""
+    face, fs, ft = cube_coords(s, t, r)
+    fs, ft = _no_nan(fs, ft)
+    width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
+    row0 = face * height
+    return _env(tp, tf, unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 0, row0, width, height, linear)),
+                unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 1, row0, width, height, linear)),
+                unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 2, row0, width, height, linear)),
+                unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 3, row0, width, height, linear)),
+                cr, cg, cb, ca)
+
+
+
 
 @njit(cache=True, error_model="numpy")
 def generate_level(src, width, height):

@@ -1,0 +1,215 @@
+"""Cube map textures (GL 1.3, ARB_texture_cube_map): six procedural faces, each its own
+colour and pattern so that face selection, orientation and filtering errors show; a
+cube drawn around the viewer with explicit (s, t, r) texture coordinates reaching all
+six faces (nearest and linear, with a texture matrix rotating the directions, and with
+q != 1), a sphere and a lit sphere with GL_REFLECTION_MAP and GL_NORMAL_MAP generated
+for s, t and r (the red book's cubemap.c), GL_TEXTURE_CUBE_MAP winning over an enabled
+GL_TEXTURE_2D, and an incomplete cube map (texturing off).
+
+Images are made with numpy and handed to GL as bytes; the meshes are _geometry's
+spheres (GL only: no GLU, no GLUT).
+"""
+import numpy as np
+
+from conformance.scenes import scene
+from conformance.scenes._common import clear, light, lit_view, material, perspective
+from conformance.scenes._geometry import draw_rings, sphere_rings
+
+# per face: a base colour (+x red, -x cyan, +y green, -y magenta, +z blue, -z yellow)
+_FACE_COLORS = ((230, 40, 40), (40, 220, 220), (40, 210, 40), (210, 40, 210), (40, 60, 230), (220, 210, 40))
+
+
+def face_image(face, n=16, cell=4):
+    """Face ``face``'s image: its colour over a checker of ``cell`` texels, with ramps
+    along s (green/red) and t (blue), and a dark marker in the corner at texel (0, 0), so
+    that a flipped or rotated face shows."""
+    y, x = np.mgrid[0:n, 0:n]
+    base = np.array(_FACE_COLORS[face], np.int64)
+    checker = ((x // cell) + (y // cell)) % 2
+    img = np.empty((n, n, 4), np.uint8)
+    img[..., 0] = np.clip(base[0] * (0.55 + 0.45 * checker) + x * 3, 0, 255)
+    img[..., 1] = np.clip(base[1] * (0.55 + 0.45 * checker) + (x * 5) % 40, 0, 255)
+    img[..., 2] = np.clip(base[2] * (0.6 + 0.4 * checker) + y * 4, 0, 255)
+    img[..., 3] = 255
+    img[:2, :2, :3] = 10
+    return img
+
+
+def cube_texture(gl, filt=None, n=16, name=None, faces=range(6), size_of=None):
+    """A cube map of ``face_image`` faces (the ``faces`` given, each n x n or
+    ``size_of(face)``), bound, with filter ``filt`` for both filters."""
+    filt = gl.GL_LINEAR if filt is None else filt
+    if name is None:
+        name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for f in faces:
+        m = n if size_of is None else size_of(f)
+        gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl.GL_RGBA, m, m, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(face_image(f, m)).tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MIN_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MAG_FILTER, filt)
+    return name
+
+
+# the cube's faces: (normal axis, sign) with its four corners
+_CUBE = (
+    ((1, 1, -1), (1, 1, 1), (1, -1, 1), (1, -1, -1)),
+    ((-1, 1, 1), (-1, 1, -1), (-1, -1, -1), (-1, -1, 1)),
+    ((-1, 1, 1), (1, 1, 1), (1, 1, -1), (-1, 1, -1)),
+    ((-1, -1, -1), (1, -1, -1), (1, -1, 1), (-1, -1, 1)),
+    ((-1, 1, -1), (1, 1, -1), (1, -1, -1), (-1, -1, -1)),
+    ((1, 1, 1), (-1, 1, 1), (-1, -1, 1), (1, -1, 1)),
+)
+
+
+def _direction_cube(gl, q=1.0, split=3):
+    """A cube around the origin, each face split into ``split`` x ``split`` quads, whose
+    texture coordinates are the corners' directions (times q, with q as the fourth)."""
+    for corners in _CUBE:
+        a, b, c, d = (np.array(p, np.float64) for p in corners)
+        gl.glBegin(gl.GL_QUADS)
+        for i in range(split):
+            for j in range(split):
+                for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                    u, v = (i + di) / split, (j + dj) / split
+                    p = (a * (1 - u) + b * u) * (1 - v) + (d * (1 - u) + c * u) * v
+                    gl.glTexCoord4f(p[0] * q, p[1] * q, p[2] * q, q)
+                    gl.glVertex3f(*p)
+        gl.glEnd()
+
+
+def _inside_view(gl, rx, ry):
+    """A wide perspective from inside the cube, turned so that several faces show."""
+    clear(gl)
+    perspective(gl, 100.0, 1.0, 0.1, 10.0)
+    gl.glRotatef(rx, 1, 0, 0)
+    gl.glRotatef(ry, 0, 1, 0)
+    gl.glScalef(2.0, 2.0, 2.0)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+
+
+@scene(width=96, height=96)
+def cubemap_inside_nearest(gl):
+    _inside_view(gl, 25.0, 35.0)
+    cube_texture(gl, gl.GL_NEAREST)
+    _direction_cube(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_inside_linear(gl):
+    _inside_view(gl, -30.0, 130.0)
+    cube_texture(gl, gl.GL_LINEAR)
+    _direction_cube(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_inside_back_faces(gl):
+    """The other three faces (-x, -y, -z side), q = 2, GL_MODULATE on a colour."""
+    _inside_view(gl, 40.0, 230.0)
+    cube_texture(gl, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glColor3f(0.9, 0.8, 1.0)
+    _direction_cube(gl, q=2.0)
+
+
+@scene(width=96, height=96)
+def cubemap_texture_matrix(gl):
+    """The texture matrix rotates (s, t, r) before the face is chosen."""
+    _inside_view(gl, 20.0, 60.0)
+    cube_texture(gl, gl.GL_NEAREST)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glRotatef(50.0, 0.3, 1.0, 0.2)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    _direction_cube(gl)
+
+
+def _gen_str(gl, mode):
+    for coord, enable in ((gl.GL_S, gl.GL_TEXTURE_GEN_S), (gl.GL_T, gl.GL_TEXTURE_GEN_T),
+                          (gl.GL_R, gl.GL_TEXTURE_GEN_R)):
+        gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, mode)
+        gl.glEnable(enable)
+
+
+def _sphere(gl, radius=1.0, slices=24, stacks=16):
+    pos, nrm = sphere_rings(radius, slices, stacks)
+    draw_rings(gl, pos, nrm)
+
+
+@scene(width=96, height=96)
+def cubemap_reflection_sphere(gl):
+    """cubemap.c: a sphere with GL_REFLECTION_MAP s, t, r, linear faces, replace."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    gl.glTranslatef(0.0, 0.0, -3.6)
+    gl.glRotatef(30.0, 1.0, 0.4, 0.0)
+    cube_texture(gl, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _gen_str(gl, gl.GL_REFLECTION_MAP)
+    _sphere(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_normal_map_lit(gl):
+    """GL_NORMAL_MAP on a lit sphere (GL_MODULATE), nearest faces, GL_NORMALIZE."""
+    lit_view(gl, 96, 96, distance=3.6)
+    light(gl, 0, position=(0.5, 0.8, 1.0, 0.0))
+    material(gl, diffuse=(0.9, 0.9, 0.9, 1.0), specular=(0.4, 0.4, 0.4, 1.0), shininess=20.0)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glRotatef(-40.0, 0.0, 1.0, 0.3)
+    cube_texture(gl, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _gen_str(gl, gl.GL_NORMAL_MAP)
+    _sphere(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_reflection_texture_matrix(gl):
+    """Reflection map through a rotating texture matrix (the 'reflective teapot'
+    lectures' way of keeping the environment fixed), with a 2D texture also enabled:
+    the cube map wins (GL 1.5 3.8.15)."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    gl.glTranslatef(0.0, 0.0, -3.4)
+    gl.glRotatef(-20.0, 0.0, 1.0, 0.0)
+    two_d = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, two_d)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(16)))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    cube_texture(gl, gl.GL_LINEAR, n=32)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glRotatef(20.0, 0.0, 1.0, 0.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    _gen_str(gl, gl.GL_REFLECTION_MAP)
+    _sphere(gl, slices=30, stacks=20)
+
+
+@scene(width=64, height=64)
+def cubemap_incomplete(gl):
+    """Five faces only (and a sixth of another size in the second sphere): the cube map
+    is incomplete, so the unit samples the enabled complete 2D texture instead, then
+    nothing (the colour)."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    gl.glTranslatef(-0.6, 0.0, -4.0)
+    gl.glColor3f(0.8, 0.5, 0.2)
+    two_d = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, two_d)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    bytes([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255]))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    cube_texture(gl, gl.GL_NEAREST, faces=range(5))
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _gen_str(gl, gl.GL_NORMAL_MAP)
+    _sphere(gl, 0.5, 12, 8)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    cube_texture(gl, gl.GL_NEAREST, size_of=lambda f: 8 if f == 3 else 16)
+    gl.glTranslatef(1.2, 0.0, 0.0)
+    _sphere(gl, 0.5, 12, 8)
