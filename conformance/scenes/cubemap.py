@@ -213,3 +213,58 @@ def cubemap_incomplete(gl):
     cube_texture(gl, gl.GL_NEAREST, size_of=lambda f: 8 if f == 3 else 16)
     gl.glTranslatef(1.2, 0.0, 0.0)
     _sphere(gl, 0.5, 12, 8)
+
+
+def mip_cube_texture(gl, min_filter, mag_filter=None, n=32):
+    """A mipmapped cube map: every level of every face given, each level darker and
+    with its own blue tint, so that the level chosen shows."""
+    name = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, name)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for f in range(6):
+        level, m = 0, n
+        while m >= 1:
+            img = face_image(f, m, cell=max(m // 4, 1)).astype(np.int64)
+            img[..., :3] = img[..., :3] * (8 - level) // 8
+            img[..., 2] = np.minimum(img[..., 2] + 30 * level, 255)
+            gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, level, gl.GL_RGBA, m, m, 0, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img.astype(np.uint8)).tobytes())
+            level, m = level + 1, m // 2
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MIN_FILTER, min_filter)
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MAG_FILTER,
+                       gl.GL_LINEAR if mag_filter is None else mag_filter)
+    return name
+
+
+def _mip_spheres(gl):
+    """Reflection-mapped spheres from near to far: magnified to strongly minified."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 60.0)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _gen_str(gl, gl.GL_REFLECTION_MAP)
+    for x, y, z in ((-0.9, 0.6, -3.5), (0.9, 0.7, -6.0), (-0.8, -1.0, -10.0), (1.5, -1.6, -16.0), (0.0, 0.0, -30.0)):
+        gl.glPushMatrix()
+        gl.glTranslatef(x, y, z)
+        _sphere(gl, 1.0, 20, 14)
+        gl.glPopMatrix()
+
+
+@scene(width=96, height=96)
+def cubemap_mipmap_linear(gl):
+    mip_cube_texture(gl, gl.GL_LINEAR_MIPMAP_LINEAR)
+    _mip_spheres(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_mipmap_nearest(gl):
+    mip_cube_texture(gl, gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST)
+    _mip_spheres(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_min_mag_differ(gl):
+    """Minification GL_LINEAR, magnification GL_NEAREST, no mipmaps: the level of
+    detail only chooses the filter."""
+    mip_cube_texture(gl, gl.GL_LINEAR, gl.GL_NEAREST, n=16)
+    _mip_spheres(gl)

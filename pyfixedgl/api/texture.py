@@ -240,7 +240,7 @@ class TextureStage:
     lp_build_sample_soa_code forces them on a cube sampler, whatever GL says), and the
     rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).  ``kernel``: the
     shading kernel's texture variant (raster.shade_key): True, 2 with a level of
-    detail, 3 for a cube map."""
+    detail, 3 for a cube map, 4 for one with a level of detail."""
     __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
 
     def __init__(self, obj, env_mode, env_color, one_d=False):
@@ -293,7 +293,7 @@ class TextureStage:
         tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
         self.tp, self.tf = tp, tf
         self.ncoords = 4 if self.cube else 3
-        self.kernel = 3 if self.cube else (2 if self.lod else True)
+        self.kernel = (4 if self.lod else 3) if self.cube else (2 if self.lod else True)
 
 
 def lod_flags(obj, tf):

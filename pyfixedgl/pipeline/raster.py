@@ -534,6 +534,33 @@ def _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tq
     return texture.quad_rho2(s00, t00, s10, t10, s01, t01, tp[texture.TP_WIDTH], tp[texture.TP_HEIGHT])
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy):
+    """The projected direction (s/q, t/q, r/q) of a cube map at pixel (px, py)."""
+    oow = np.float32(_F1 / fma32(wy, py, fma32(wx, px, w0)))
+    ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+    tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+    tr = np.float32(fma32(tr_y, py, fma32(trx, px, tr0)) * oow)
+    rq = np.float32(_F1 / np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow))
+    return np.float32(ts * rq), np.float32(tt * rq), np.float32(tr * rq)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _cube_fine_rho2_at(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp):
+    """texture.cube_rho2_fine of pixel (X, Y): the differences along its row and column
+    of its 2x2 quad."""
+    px, py = np.float32(X), np.float32(Y)
+    qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+    qx1, qy1 = np.float32(qx + _F1), np.float32(qy + _F1)
+    s, t, r = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    sl, tl, rl = _cube_coord_at(qx, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    sr, tr_, rr = _cube_coord_at(qx1, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    su, tu, ru = _cube_coord_at(px, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    sd, td, rd = _cube_coord_at(px, qy1, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    return texture.cube_rho2_fine(s, t, r, np.float32(sr - sl), np.float32(tr_ - tl), np.float32(rr - rl),
+                                  np.float32(sd - su), np.float32(td - tu), np.float32(rd - ru), tp[texture.TP_WIDTH])
+
+
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
@@ -597,7 +624,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     TEXTURED = bool(textured)
     MIPMAPPED = textured == 2
-    CUBE = textured == 3              # a cube map: s, t, r (and q) interpolated
+    CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
+    CUBE_LOD = textured == 4          # ... with a level of detail
     NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
@@ -766,6 +794,16 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 r, g, b, a = texture.texenv_mip(texels, tp, tf, np.float32(ts * rq),
                                                                 np.float32(tt * rq), rho2, pair_rho2,
                                                                 r, g, b, a)
+                            elif CUBE_LOD:
+                                tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
+                                # one LOD per pixel with a mip filter, else the quad's
+                                # top-left pixel's (lp_build_rho: rho_per_quad)
+                                lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
+                                rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx,
+                                                          tsy, tt0, ttx, tty, tr0, trx, try_, tq0, tqx, tqy, tp)
+                                r, g, b, a = texture.texenv_cube_mip(texels, tp, tf, np.float32(ts * rq),
+                                                                     np.float32(tt * rq), np.float32(tr * rq), rho2,
+                                                                     r, g, b, a)
                             elif CUBE:
                                 # (TXP on a cube map: s, t and r times 1/q)
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)

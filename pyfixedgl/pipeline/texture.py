@@ -430,7 +430,7 @@ def texenv_mip(texels, tp, tf, s, t, rho2, pair_rho2, r, g, b, a):
 # ---------------------------------------------------------------------------------------
 
 @njit(cache=True, error_model="numpy")
-def cube_coords(s, t, r):
+def cube_coords(s, t, r, derivs=False):
     """(face, s', t') of the direction (s, t, r) as llvmpipe's lp_build_cube_lookup
     without derivatives: the major axis is z when |r| >= max(|s|, |t|), else x when
     |s| > |t|, else y; the face is the axis's positive face plus the sign bit of the
@@ -438,7 +438,8 @@ def cube_coords(s, t, r):
     NEGATIVE_Z; -0 counts as negative); the minor coordinates (sc, tc) are
     x: (-r, -t), y: (s, r), z: (s, -t), sc of x and z and tc of y negated for a negative
     ma (a sign-bit xor); s' = sc * (0.5 / |ma|) + 0.5 (0 for |ma| = 0), a multiply and
-    an add, unfused."""
+    an add, unfused.  ``derivs``: the lookup that also transforms derivatives (a level
+    of detail) scales by |0.5 * (1 / ma)| instead, rounded twice."""
     as_, at, ar = abs(s), abs(t), abs(r)
     neg_s = float_bits(s) < 0
     neg_t = float_bits(t) < 0
@@ -455,7 +456,10 @@ def cube_coords(s, t, r):
         face, ma, neg = 2, at, neg_t
         sc = s
         tc = -r if neg else r
-    ima = np.float32(_HALF / ma) if ma > _ZERO else _ZERO
+    if derivs:
+        ima = abs(np.float32(_HALF * np.float32(_ONE / ma)))
+    else:
+        ima = np.float32(_HALF / ma) if ma > _ZERO else _ZERO
     fs = np.float32(np.float32(sc * ima) + _HALF)
     ft = np.float32(np.float32(tc * ima) + _HALF)
     return face + np.int64(neg), fs, ft
@@ -477,6 +481,82 @@ def texenv_cube(texels, tp, tf, s, t, r, cr, cg, cb, ca):
                 unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 1, row0, width, height, linear)),
                 unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 2, row0, width, height, linear)),
                 unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 3, row0, width, height, linear)),
+                cr, cg, cb, ca)
+
+
+
+@njit(cache=True, error_model="numpy")
+def _cube_minor(s, t, r, face):
+    """(sc, tc): the minor coordinates of (s, t, r) on face ``face`` (cube_coords)."""
+    neg = (face & 1) != 0
+    axis = face >> 1
+    if axis == 2:
+        return (-s if neg else s), -t
+    if axis == 0:
+        return (r if neg else -r), -t
+    return s, (-r if neg else r)
+
+
+@njit(cache=True, error_model="numpy")
+def cube_rho2_fine(s, t, r, dsx, dtx, drx, dsy, dty, dry, size):
+    """rho squared of one pixel of a cube map from its own direction and the direction's
+    differences along its row and column in its quad (lp_build_ddx / lp_build_ddy) by
+    the quotient rule of lp_build_cube_lookup: d(s') = 0.5 (d(sc) - sc d(ma) / ma) / ma
+    as (dsc - (dma * (1/ma)) * sc) * (0.5 * (1/ma)), then lp_build_rho: each times the
+    size, squared, s + t per screen direction, the larger."""
+    face = cube_coords(s, t, r)[0]
+    axis = face >> 1
+    ma = r if axis == 2 else (s if axis == 0 else t)
+    madx = drx if axis == 2 else (dsx if axis == 0 else dtx)
+    mady = dry if axis == 2 else (dsy if axis == 0 else dty)
+    ima = np.float32(_ONE / ma)
+    imahalf = np.float32(_HALF * ima)
+    sc, tc = _cube_minor(s, t, r, face)
+    scx, tcx = _cube_minor(dsx, dtx, drx, face)
+    scy, tcy = _cube_minor(dsy, dty, dry, face)
+    fs = np.float32(size)
+    mx = np.float32(madx * ima)
+    my = np.float32(mady * ima)
+    d0 = np.float32(fs * np.float32(np.float32(scx - np.float32(mx * sc)) * imahalf))
+    d1 = np.float32(fs * np.float32(np.float32(tcx - np.float32(mx * tc)) * imahalf))
+    e0 = np.float32(fs * np.float32(np.float32(scy - np.float32(my * sc)) * imahalf))
+    e1 = np.float32(fs * np.float32(np.float32(tcy - np.float32(my * tc)) * imahalf))
+    rx = np.float32(np.float32(d0 * d0) + np.float32(d1 * d1))
+    ry = np.float32(np.float32(e0 * e0) + np.float32(e1 * e1))
+    return rx if rx > ry else ry
+
+
+@njit(cache=True, error_model="numpy")
+def _cube_mip_unorm8(texels, tp, s, t, ch, face, level0, level1, weight, minified):
+    """sample_mip's 8-bit path on face ``face`` of a mipmapped cube map (each level's
+    faces one after the other from its first row)."""
+    if not minified:
+        h = tp[TP_HEIGHT]
+        return _level_unorm8(texels, tp, s, t, ch, face * h, tp[TP_WIDTH], h, tp[TP_LINEAR])
+    b0, b1 = TP_LEVELS + 3 * level0, TP_LEVELS + 3 * level1
+    linear = tp[TP_MIN_LINEAR]
+    c0 = _level_unorm8(texels, tp, s, t, ch, tp[b0] + face * tp[b0 + 2], tp[b0 + 1], tp[b0 + 2], linear)
+    w8 = np.int64(np.float32(weight * _F256))
+    if w8 > 0:
+        c1 = _level_unorm8(texels, tp, s, t, ch, tp[b1] + face * tp[b1 + 2], tp[b1 + 1], tp[b1 + 2], linear)
+        c0 = _lerp8(w8, c0, c1)
+    return c0
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texenv_cube_mip(texels, tp, tf, s, t, r, rho2, cr, cg, cb, ca):
+    """texenv_cube for a cube map with a level of detail, one per pixel (llvmpipe's
+    lp_build_sample_soa_code makes the LOD per pixel for a cube map with a mip filter;
+    ``rho2``: cube_rho2_fine): the levels and weight as for a 2D texture (lod_levels),
+    on the 8-bit path (still AoS when the minification and magnification filters are
+    the same)."""
+    face, fs, ft = cube_coords(s, t, r, True)
+    fs, ft = _no_nan(fs, ft)
+    l0, l1, w, minified = lod_levels(tp, tf, rho2)
+    return _env(tp, tf, unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 0, face, l0, l1, w, minified)),
+                unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 1, face, l0, l1, w, minified)),
+                unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 2, face, l0, l1, w, minified)),
+                unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 3, face, l0, l1, w, minified)),
                 cr, cg, cb, ca)
 
 
