@@ -1000,8 +1000,11 @@ def _get_tex_parameter(func, target, pname):
     c = ctx()
     if not outside_begin_end(c, func, (target, pname), changes_state=False):
         return None
+    # after an error, the zeros PyOpenGL hands back (the output array it made, unwritten)
+    unwritten = np.zeros(4 if pname == C.GL_TEXTURE_BORDER_COLOR else 1)
     if target not in _TARGETS:
-        return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+        gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+        return unwritten
     obj = state(c).bound(target)
     table = {C.GL_TEXTURE_MIN_FILTER: lambda: [obj.min_filter], C.GL_TEXTURE_MAG_FILTER: lambda: [obj.mag_filter],
              C.GL_TEXTURE_WRAP_S: lambda: [obj.wrap_s], C.GL_TEXTURE_WRAP_T: lambda: [obj.wrap_t],
@@ -1013,7 +1016,8 @@ def _get_tex_parameter(func, target, pname):
     for p, attr in _LOD_PARAMS.items():
         table[p] = lambda attr=attr: [getattr(obj, attr)]
     if pname not in table:
-        return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+        gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+        return unwritten
     return np.asarray(table[pname](), np.float64)
 
 
@@ -1048,6 +1052,7 @@ def glGetTexLevelParameteriv(target, level, pname):
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
+             C.GL_TEXTURE_DEPTH: lambda: 1 if img else 0,
              C.GL_TEXTURE_BORDER: lambda: 0}
     if pname not in table:
         return gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
@@ -1097,7 +1102,9 @@ def glGetTexImage(target, level, format, type, outputType=None):
     if type == C.GL_UNSIGNED_BYTE:
         return u8.astype(np.uint8).tobytes()
     out = _convert_unorm8(u8, type, format)
-    shape = (img.width, img.height) + ((len(comps),) if len(comps) > 1 else ())
+    # (PyOpenGL sizes the array of a target other than 1D / 2D, a cube map face, with
+    # GL_TEXTURE_DEPTH as a third dimension)
+    shape = (img.width, img.height) + ((1,) if target in FACES else ()) + ((len(comps),) if len(comps) > 1 else ())
     return out.reshape(shape)
 
 
