@@ -268,3 +268,46 @@ def cubemap_min_mag_differ(gl):
     detail only chooses the filter."""
     mip_cube_texture(gl, gl.GL_LINEAR, gl.GL_NEAREST, n=16)
     _mip_spheres(gl)
+
+
+@scene(width=96, height=96)
+def cubemap_mipmap_mag_nearest(gl):
+    """A mip filter with a magnification filter of another kind (llvmpipe's float path
+    with per-pixel levels of detail)."""
+    mip_cube_texture(gl, gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_NEAREST, n=16)
+    _mip_spheres(gl)
+
+
+@scene(width=64, height=64)
+def cubemap_points_lines(gl):
+    """Points and wide lines take s, t, r too (their own setup of the fourth texture
+    attribute)."""
+    clear(gl)
+    perspective(gl, 60.0, 1.0, 0.5, 10.0)
+    gl.glTranslatef(0.0, 0.0, -2.5)
+    cube_texture(gl, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glPointSize(3.0)
+    gl.glLineWidth(2.0)
+    dirs = [(np.cos(a) * np.cos(b), np.sin(b), np.sin(a) * np.cos(b))
+            for a in np.linspace(0, 2 * np.pi, 13)[:-1] for b in (-0.9, -0.3, 0.3, 0.9)]
+    gl.glBegin(gl.GL_POINTS)
+    for d in dirs:
+        gl.glTexCoord3f(*d)
+        gl.glVertex3f(d[0], d[1], d[2] * 0.3)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for k in range(40):
+        a = k * 0.31
+        d = (np.cos(a), np.sin(1.7 * a) * 0.8, np.sin(a))
+        gl.glTexCoord3f(*d)
+        gl.glVertex3f(d[0] * 0.7, d[1] * 0.7, 0.0)
+    gl.glEnd()
+
+
+@scene(width=96, height=96)
+def cubemap_mipmap_min_nearest(gl):
+    """GL_NEAREST_MIPMAP_LINEAR with GL_LINEAR magnification (the other pairing)."""
+    mip_cube_texture(gl, gl.GL_NEAREST_MIPMAP_LINEAR, gl.GL_LINEAR, n=16)
+    _mip_spheres(gl)

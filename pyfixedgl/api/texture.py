@@ -284,6 +284,10 @@ class TextureStage:
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
         tp[T.TP_AOS] = int(wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP)   # (dims > 1 for t)
+        if self.cube and tp[T.TP_MIP] != T.MIP_NONE and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR]:
+            # one LOD per pixel (a cube map with a mip filter) and two filters: no AoS
+            # (lp_build_sample_soa_code: num_lods > num_quads and min != mag)
+            tp[T.TP_AOS] = 0
         tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
         tf = np.zeros(T.TF_SIZE, f32)
         tf[:4] = env_color

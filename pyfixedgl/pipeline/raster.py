@@ -561,6 +561,23 @@ def _cube_fine_rho2_at(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx,
                                   np.float32(sd - su), np.float32(td - tu), np.float32(rd - ru), tp[texture.TP_WIDTH])
 
 
+@njit(cache=True, error_model="numpy")
+def _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp, tf):
+    """Does any pixel of the 4x2 vector of pixel (X, Y) (two quads side by side, as
+    llvmpipe shades 8 lanes) need a linear filter: its own LOD's filter (minification
+    when lod > 0)?  For a mipmapped cube map with different min and mag filters."""
+    x0, y0 = X & ~3, Y & ~1
+    for k in range(8):
+        rho2 = _cube_fine_rho2_at(x0 + (k & 3), y0 + (k >> 2), w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                  tr0, trx, tr_y, tq0, tqx, tqy, tp)
+        if texture.lod_levels(tp, tf, rho2)[3]:
+            if tp[texture.TP_MIN_LINEAR]:
+                return True
+        elif tp[texture.TP_LINEAR]:
+            return True
+    return False
+
+
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
@@ -801,9 +818,13 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
                                 rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx,
                                                           tsy, tt0, ttx, tty, tr0, trx, try_, tq0, tqx, tqy, tp)
+                                block_linear = False
+                                if tp[texture.TP_PAIR]:
+                                    block_linear = _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
+                                                                      tty, tr0, trx, try_, tq0, tqx, tqy, tp, tf)
                                 r, g, b, a = texture.texenv_cube_mip(texels, tp, tf, np.float32(ts * rq),
                                                                      np.float32(tt * rq), np.float32(tr * rq), rho2,
-                                                                     r, g, b, a)
+                                                                     block_linear, r, g, b, a)
                             elif CUBE:
                                 # (TXP on a cube map: s, t and r times 1/q)
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)

@@ -543,16 +543,40 @@ def _cube_mip_unorm8(texels, tp, s, t, ch, face, level0, level1, weight, minifie
     return c0
 
 
+@njit(cache=True, error_model="numpy")
+def _cube_mip_float(texels, tp, tf, s, t, ch, face, level0, level1, weight, minified, block_linear):
+    """sample_mip's float path on face ``face`` of a mipmapped cube map whose
+    minification and magnification filters differ (lp_build_sample_general with one LOD
+    per pixel: when any pixel of the 4x2 vector, ``block_linear``, needs the linear
+    filter, all are filtered linearly, the others with their weights rounded to 0 or 1)."""
+    linear = tp[TP_MIN_LINEAR] if minified else tp[TP_LINEAR]
+    as_nearest = block_linear and not linear
+    b0, b1 = TP_LEVELS + 3 * level0, TP_LEVELS + 3 * level1
+    c0 = _level_float(texels, tp, tf, s, t, ch, tp[b0] + face * tp[b0 + 2], tp[b0 + 1], tp[b0 + 2],
+                      block_linear, as_nearest)
+    if weight > _ZERO:
+        c1 = _level_float(texels, tp, tf, s, t, ch, tp[b1] + face * tp[b1 + 2], tp[b1 + 1], tp[b1 + 2],
+                          block_linear, as_nearest)
+        c0 = fma32(weight, np.float32(c1 - c0), c0)
+    return c0
+
+
 @njit(cache=True, error_model="numpy", nogil=True)
-def texenv_cube_mip(texels, tp, tf, s, t, r, rho2, cr, cg, cb, ca):
+def texenv_cube_mip(texels, tp, tf, s, t, r, rho2, block_linear, cr, cg, cb, ca):
     """texenv_cube for a cube map with a level of detail, one per pixel (llvmpipe's
     lp_build_sample_soa_code makes the LOD per pixel for a cube map with a mip filter;
     ``rho2``: cube_rho2_fine): the levels and weight as for a 2D texture (lod_levels),
     on the 8-bit path (still AoS when the minification and magnification filters are
-    the same)."""
+    the same), else (TP_PAIR) the float one (``block_linear``: _cube_mip_float)."""
     face, fs, ft = cube_coords(s, t, r, True)
     fs, ft = _no_nan(fs, ft)
     l0, l1, w, minified = lod_levels(tp, tf, rho2)
+    if tp[TP_PAIR]:
+        return _env(tp, tf, _cube_mip_float(texels, tp, tf, fs, ft, 0, face, l0, l1, w, minified, block_linear),
+                    _cube_mip_float(texels, tp, tf, fs, ft, 1, face, l0, l1, w, minified, block_linear),
+                    _cube_mip_float(texels, tp, tf, fs, ft, 2, face, l0, l1, w, minified, block_linear),
+                    _cube_mip_float(texels, tp, tf, fs, ft, 3, face, l0, l1, w, minified, block_linear),
+                    cr, cg, cb, ca)
     return _env(tp, tf, unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 0, face, l0, l1, w, minified)),
                 unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 1, face, l0, l1, w, minified)),
                 unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 2, face, l0, l1, w, minified)),
