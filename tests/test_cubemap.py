@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR
-from test_texture import _errors, _program as texture_program, assert_case_matches, gl, run_cases  # noqa: F401
+from test_texture import _errors, _program as texture_program, assert_case_matches, assert_drawn_matches, gl, \
+    run_cases  # noqa: F401
 
 UB = "GL_UNSIGNED_BYTE"
 FACES = ["GL_TEXTURE_CUBE_MAP_POSITIVE_X", "GL_TEXTURE_CUBE_MAP_NEGATIVE_X", "GL_TEXTURE_CUBE_MAP_POSITIVE_Y",
@@ -150,11 +151,7 @@ def test_cases_make_errors(both):
 @pytest.mark.parametrize("name", list(DRAWN))
 def test_sampled_texture_matches_mesa(both, name):
     """Which texture (cube map, the 2D one, none) and which face is sampled: Mesa's pixels."""
-    k = len(CASES) + list(DRAWN).index(name)
-    mesa, ours = both
-    assert not [r for r in ours[k] if "exc" in r], [r for r in ours[k] if "exc" in r]
-    assert _errors(ours[k]) == _errors(mesa[k]) == [GL_NO_ERROR]
-    assert mesa[k][-1]["pixels"] == ours[k][-1]["pixels"], name
+    assert_drawn_matches(both, CASES, DRAWN, name)
 
 
 def test_complete_cube_shows_six_faces(both):

@@ -139,6 +139,18 @@ def _errors(records):
     return [r["err"] for r in records if "err" in r]
 
 
+def assert_drawn_matches(both, cases, drawn, name):
+    """The drawn program ``name`` of ``drawn`` (run after ``cases`` by run_cases): no
+    exception or error in pyfixedgl nor on Mesa, and Mesa's pixels (shared by the 1D
+    texture, mipmap and cube map tests); returns Mesa's records."""
+    k = len(cases) + list(drawn).index(name)
+    mesa, ours = both
+    assert not [r for r in ours[k] if "exc" in r], [r for r in ours[k] if "exc" in r]
+    assert _errors(ours[k]) == _errors(mesa[k]) == [GL_NO_ERROR]
+    assert mesa[k][-1]["pixels"] == ours[k][-1]["pixels"], name
+    return mesa[k]
+
+
 def assert_same_records(mesa, ours, name, fields=("value", "shape")):
     """One call program's records: the same GL errors, no exception in pyfixedgl, and every
     query result equal to Mesa's in ``fields`` (shared by the texture, mipmap and texgen

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR
-from test_texture import _errors, _program as texture_program, assert_case_matches, gl, run_cases  # noqa: F401
+from test_texture import _errors, _program as texture_program, assert_case_matches, assert_drawn_matches, gl, \
+    run_cases  # noqa: F401
 
 
 def _img(n, seed, comps=4):
@@ -204,12 +205,8 @@ def test_cases_make_errors(both):
 @pytest.mark.parametrize("name", list(DRAWN))
 def test_copied_texels_match_mesa(both, name):
     """The texels a copy stored, drawn 1:1: Mesa's pixels exactly."""
-    k = len(CASES) + list(DRAWN).index(name)
-    mesa, ours = both
-    assert not [r for r in ours[k] if "exc" in r], [r for r in ours[k] if "exc" in r]
-    assert _errors(ours[k]) == _errors(mesa[k]) == [GL_NO_ERROR]
-    assert len(set(map(tuple, np.reshape(mesa[k][-1]["pixels"], (-1, 4))))) > 1, name   # not blank
-    assert mesa[k][-1]["pixels"] == ours[k][-1]["pixels"], name
+    mesa = assert_drawn_matches(both, CASES, DRAWN, name)
+    assert len(set(map(tuple, np.reshape(mesa[-1]["pixels"], (-1, 4))))) > 1, name   # not blank
 
 
 # --------------------------------------------------------------------------- pyfixedgl only
