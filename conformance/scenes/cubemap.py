@@ -311,3 +311,27 @@ def cubemap_mipmap_min_nearest(gl):
     """GL_NEAREST_MIPMAP_LINEAR with GL_LINEAR magnification (the other pairing)."""
     mip_cube_texture(gl, gl.GL_NEAREST_MIPMAP_LINEAR, gl.GL_LINEAR, n=16)
     _mip_spheres(gl)
+
+
+@scene(width=64, height=64)
+def cubemap_polygon_offset(gl):
+    """A reflection-mapped sphere behind a polygon offset, outlined by the same sphere
+    in GL_LINE mode (the offset record after the fourth texture coordinate)."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    gl.glTranslatef(0.0, 0.0, -3.5)
+    gl.glRotatef(25.0, 1.0, 0.3, 0.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    cube_texture(gl, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _gen_str(gl, gl.GL_REFLECTION_MAP)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(2.0, 4.0)
+    gl.glColor3f(1.0, 0.9, 0.8)
+    _sphere(gl, 1.0, 14, 10)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    gl.glColor3f(0.1, 0.1, 0.1)
+    _sphere(gl, 1.0, 14, 10)

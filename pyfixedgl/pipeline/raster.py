@@ -31,7 +31,7 @@ NATTR_TEX = 13                 # ... and s, t, q when texturing (the colour arra
 A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
 A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureStage.ncoords 4)
 A_ZOFF = NATTR_TEX + 1         # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
-NCOEF = NATTR_TEX + 1
+NCOEF = A_ZOFF + 1
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
