@@ -47,9 +47,22 @@ the level of detail is llvmpipe's (pipeline/texture.py).  GL_GENERATE_MIPMAP (a 
 base level image regenerates the levels) and glGenerateMipmap make the levels as Mesa's
 blit does (pipeline/texture.py generate_level).
 
+Cube maps (GL 1.3): an object first bound to GL_TEXTURE_CUBE_MAP has six faces
+(``TextureObject.faces``, PIPE_TEX_FACE order = the GL targets POSITIVE_X .. NEGATIVE_Z);
+the 2D image, sub-image and copy commands and the level queries take the face targets
+(square faces only: GL_INVALID_VALUE otherwise, as teximage.c), the parameter commands
+GL_TEXTURE_CUBE_MAP (not a face: GL_INVALID_ENUM).  GL_TEXTURE_CUBE_MAP comes first in
+the enable priority (GL 1.5 3.8.15); a cube map is complete when every face is, with
+the same levels, and the base images agree in size and format (``cube_levels``).  The
+stage stacks the faces of each level; the sampling is pipeline/texture.py's
+texenv_cube / texenv_cube_mip.  Levels that GL_GENERATE_MIPMAP / glGenerateMipmap make
+for a face are the 2D filter's: Mesa's blit samples them through a cube sampler at
+interpolated directions, which can be 1 LSB away.
+
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
-value): 3D, cube map and proxy textures, texture borders in glTexImage (border = 1),
-internal formats with fewer than 8 bits per channel and depth textures (also for copies).
+value): 3D textures, proxy images (a proxy call is checked, nothing kept), texture
+borders in glTexImage (border = 1), internal formats with fewer than 8 bits per channel
+and depth textures (also for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS.
 """
 import numpy as np
 

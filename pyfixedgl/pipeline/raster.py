@@ -10,7 +10,7 @@ Every primitive (triangle, line, point) becomes one *raster record*:
   draw region (framebuffer and scissor);
 * ``coef[k, j, a]``: a0 / dadx / dady of attribute ``a`` in ATTR order: z, w (= 1/w_clip),
   primary rgba, secondary rgb, fog coordinate, and for a textured draw the texture
-  coordinates s, t, q; with glPolygonOffset, ``coef[k, 0, A_ZOFF]`` the triangle's offset. Perspective attributes are premultiplied by w
+  coordinates s, t, q (then r for a cube map); with glPolygonOffset, ``coef[k, 0, A_ZOFF]`` the triangle's offset. Perspective attributes are premultiplied by w
   (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.  The fog
   coordinate is a generic varying: perspective even when the colours are flat.
 

@@ -25,6 +25,12 @@ half of gallivm's piecewise-linear fast log2; minified when lod > 0 (c = 0 for e
 filter pair, not GL 1.5's c = 0.5).  The 8-bit path blends two levels with an 8-bit
 weight, the float path with the float one (``sample_mip``).
 
+Cube maps (``texenv_cube``, ``texenv_cube_mip``): the face and its (s, t) from the
+direction as lp_build_cube_lookup computes them, then the face sampled as a 2D level with
+CLAMP_TO_EDGE (non-seamless, the legacy default); with a level of detail, one per pixel
+from the quad's per-pixel derivatives through the lookup's quotient rule (a mip filter)
+or the quad's top-left pixel's (none).
+
 The environment (texstate.c calculate_derived_texenv: each legacy mode becomes a combine
 mode per base format; a combine whose first source is the incoming colour is a plain
 copy) is two small codes, ``tp[TP_MODE_RGB]`` and ``tp[TP_MODE_A]`` (ENV_* below), set up
