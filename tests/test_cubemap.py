@@ -240,3 +240,22 @@ def test_cube_kernels_only_for_cube_maps(gl):
     assert T.stage(c).kernel == 3 and T.stage(c).ncoords == 4
     gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
     assert T.stage(c).kernel == 4
+
+
+def test_arb_texture_cube_map_module(tmp_path):
+    """``from OpenGL.GL.ARB.texture_cube_map import *`` (older lecture code) gives the
+    ARB names PyOpenGL's module defines, with the core values."""
+    from pyfixedgl import constants as C
+    from test_shim import S, opengl_shim, star
+    S.begin_session(S.Session(frames=1, out=tmp_path))
+    opengl_shim.install()
+    try:
+        ns = star("OpenGL.GL.ARB.texture_cube_map")
+    finally:
+        opengl_shim.uninstall()
+        S.end_session()
+    names = {n for n in ns if n.startswith("GL_")}
+    assert len(names) == 12 and ns["glInitTextureCubeMapARB"]()
+    assert ns["GL_TEXTURE_CUBE_MAP_ARB"] == C.GL_TEXTURE_CUBE_MAP
+    assert ns["GL_TEXTURE_CUBE_MAP_NEGATIVE_Z_ARB"] == C.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z
+    assert ns["GL_REFLECTION_MAP_ARB"] == C.GL_REFLECTION_MAP and ns["GL_NORMAL_MAP_ARB"] == C.GL_NORMAL_MAP

@@ -266,6 +266,22 @@ def _build_vbo_arb(name):
     return m
 
 
+# OpenGL.GL.ARB.texture_cube_map: the ARB names of the GL 1.3 cube map enums
+_CUBE_ARB_ENUMS = """NORMAL_MAP REFLECTION_MAP TEXTURE_CUBE_MAP TEXTURE_BINDING_CUBE_MAP
+    TEXTURE_CUBE_MAP_POSITIVE_X TEXTURE_CUBE_MAP_NEGATIVE_X TEXTURE_CUBE_MAP_POSITIVE_Y
+    TEXTURE_CUBE_MAP_NEGATIVE_Y TEXTURE_CUBE_MAP_POSITIVE_Z TEXTURE_CUBE_MAP_NEGATIVE_Z
+    PROXY_TEXTURE_CUBE_MAP MAX_CUBE_MAP_TEXTURE_SIZE""".split()
+
+
+def _build_cube_arb(name):
+    from .. import constants
+    ns = {f"GL_{e}_ARB": getattr(constants, "GL_" + e) for e in _CUBE_ARB_ENUMS}
+    ns["glInitTextureCubeMapARB"] = lambda: True
+    m = _module(name, ns, package=True)
+    m.__all__ = sorted(ns)
+    return m
+
+
 def _build_empty(name):
     return _module(name, package=True)
 
@@ -303,6 +319,7 @@ BUILDERS = {
     PREFIX + "._bytes": _build_bytes, PREFIX + ".platform": _build_platform,
     PREFIX + ".arrays": _build_arrays, PREFIX + ".GLE": _build_empty,
     PREFIX + ".arrays.vbo": _build_vbo, PREFIX + ".GL.ARB.vertex_buffer_object": _build_vbo_arb,
+    PREFIX + ".GL.ARB.texture_cube_map": _build_cube_arb,
 }
 # what a module's body needs imported first (PyOpenGL imports them as side effects)
 PRELOAD = (PREFIX + ".platform", PREFIX + ".error", PREFIX + ".arrays", PREFIX + ".constants")
