@@ -335,3 +335,29 @@ def cubemap_polygon_offset(gl):
     gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
     gl.glColor3f(0.1, 0.1, 0.1)
     _sphere(gl, 1.0, 14, 10)
+
+
+@scene(width=96, height=64)
+def cubemap_display_list(gl):
+    """A display list holding the cube map's faces (unpacked at compile time), its
+    binding, the enables and texgen modes and a sphere, called under two modelviews
+    (the reflection follows each)."""
+    clear(gl)
+    perspective(gl, 40.0, 1.5, 1.0, 20.0)
+    gl.glTranslatef(0.0, 0.0, -4.5)
+    name = gl.glGenTextures(1)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    cube_texture(gl, gl.GL_LINEAR, name=name)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _gen_str(gl, gl.GL_REFLECTION_MAP)
+    _sphere(gl, 0.9, 16, 12)
+    gl.glEndList()
+    gl.glPushMatrix()
+    gl.glTranslatef(-1.1, 0.0, 0.0)
+    gl.glCallList(lst)
+    gl.glPopMatrix()
+    gl.glTranslatef(1.1, 0.0, 0.0)
+    gl.glRotatef(70.0, 0.0, 1.0, 0.0)
+    gl.glCallList(lst)
