@@ -903,9 +903,12 @@ def _copy_tex_sub_image(func, image_target, args, level, xoffset, yoffset, x, y,
 def _check_gen_mipmap(obj, level, target):
     """teximage.c check_gen_mipmap: with GL_GENERATE_MIPMAP on, a new image for the base
     level (glTexImage*, glTexSubImage*, glCopyTexImage*, glCopyTexSubImage*) regenerates
-    the levels below it (of that cube map face only)."""
+    the levels below it (of every face of a cube map: Mesa's st_generate_mipmap takes
+    the whole texture; measured on libosmesa6, a face's new base image gives the other
+    faces their levels too -- here those faces that have a base image)."""
     if obj.generate_mipmap and level == obj.base_level and level < obj.max_level:
-        _generate_mipmap(obj, obj.face_images(target))
+        for images in (obj.faces if obj.faces is not None else [obj.face_images(target)]):
+            _generate_mipmap(obj, images)
 
 
 def _generate_mipmap(obj, images):
