@@ -84,6 +84,10 @@ CASES = [
     ("generate_mipmap", [["glBindTexture", "GL_TEXTURE_CUBE_MAP", 5]] + [_face(k, 4) for k in range(5)], [
         [["glGenerateMipmap", "GL_TEXTURE_CUBE_MAP"]],            # a face missing
         [_face(5, 4), ["glGenerateMipmap", "GL_TEXTURE_CUBE_MAP"]]]),
+    ("generate_mipmap_parameter", CUBE, [
+        [["glTexParameteri", "GL_TEXTURE_CUBE_MAP", "GL_GENERATE_MIPMAP", 1],
+         ["glTexSubImage2D", FACES[0], 0, 0, 0, 1, 1, "GL_RGBA", UB, _img(1, 4)]],     # every face's levels
+        [_face(3, 4)]]),
     ("copy_into_faces", CUBE, [
         [["glCopyTexImage2D", FACES[1], 0, "GL_RGB", 0, 0, 4, 2, 0]],      # not square
         [["glCopyTexImage2D", "GL_TEXTURE_CUBE_MAP", 0, "GL_RGB", 0, 0, 2, 2, 0]],

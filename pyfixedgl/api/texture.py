@@ -914,16 +914,23 @@ def _check_gen_mipmap(obj, level, target):
 def _generate_mipmap(obj, images):
     """st_generate_mipmap: levels base + 1 .. min(MAX_LEVEL, base + log2 of the larger
     side), each halved (at least 1) from the one above it in the base level's internal
-    format (pipeline/texture.py generate_level); nothing for an empty base image."""
-    base = images.get(obj.base_level)
+    format (pipeline/texture.py generate_level); nothing for an empty base image.  A
+    cube map's levels take the sizes and format of face 0's base image, for every face
+    (_mesa_prepare_mipmap_levels sizes them from Image[0][base]; measured on libosmesa6:
+    a face of another size, or without a base image, gets face 0's level sizes; the
+    texels of a face without a base are zeros here)."""
+    base = (obj.faces[0] if obj.faces is not None else images).get(obj.base_level)
     if base is None or base.width == 0 or base.height == 0:
         return
     last = min(obj.max_level, obj.base_level + max(base.width, base.height).bit_length() - 1,
                MAX_TEXTURE_LEVELS - 1)
-    img = base
+    img = images.get(obj.base_level)
+    w, h = base.width, base.height
     for level in range(obj.base_level + 1, last + 1):
-        texels = T.generate_level(img.texels, max(img.width // 2, 1), max(img.height // 2, 1))
-        img = images[level] = TextureImage(texels, base.internal_format, base.base_format)
+        w, h = max(w // 2, 1), max(h // 2, 1)
+        texels = np.zeros((h, w, 4), np.uint8) if img is None else T.generate_level(img.texels, w, h)
+        images[level] = TextureImage(texels, base.internal_format, base.base_format)
+        img = None if img is None else images[level]
 
 
 def glGenerateMipmap(target):
