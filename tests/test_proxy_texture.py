@@ -39,6 +39,12 @@ CASES = {
     "one_d": [["glTexImage1D", P1, 0, "GL_RGB", 16384, 0, "GL_RGB", "GL_UNSIGNED_BYTE", None], ["?err"]] + _levels(P1)
     + [["glTexImage1D", P1, 0, "GL_RGB", 16385, 0, "GL_RGB", "GL_UNSIGNED_BYTE", None], ["?err"]] + _levels(P1)
     + [["glTexImage1D", P1, 3, "GL_INTENSITY", 7, 0, "GL_RED", "GL_FLOAT", None], ["?err"]] + _levels(P1, 3),
+    "cube_map": [["glTexImage2D", "GL_PROXY_TEXTURE_CUBE_MAP", 0, "GL_RGBA", 64, 64, 0, "GL_RGBA",
+                  "GL_UNSIGNED_BYTE", None], ["?err"]] + _levels("GL_PROXY_TEXTURE_CUBE_MAP")
+    + [["glTexImage2D", "GL_PROXY_TEXTURE_CUBE_MAP", 0, "GL_RGB", 64, 32, 0, "GL_RGB", "GL_UNSIGNED_BYTE", None],
+       ["?err"]] + _levels("GL_PROXY_TEXTURE_CUBE_MAP")
+    + [["glTexImage2D", "GL_PROXY_TEXTURE_CUBE_MAP", 1, "GL_RGB", 16384, 16384, 0, "GL_RGB", "GL_UNSIGNED_BYTE",
+        None], ["?err"]] + _levels("GL_PROXY_TEXTURE_CUBE_MAP", 1),
     "wrong_pairing": [["glTexImage1D", P2, 0, "GL_RGB", 4, 0, "GL_RGB", "GL_UNSIGNED_BYTE", None], ["?err"],
                       ["glTexImage2D", P1, 0, "GL_RGB", 4, 1, 0, "GL_RGB", "GL_UNSIGNED_BYTE", None], ["?err"]],
     "no_storage_and_real_image_untouched": [

@@ -1,5 +1,6 @@
 """Proxy textures (GL 1.5 spec 3.8.1, "Alternate Texture Image Specification" ... the
-proxy paragraphs): glTexImage1D/2D of GL_PROXY_TEXTURE_1D/2D allocate nothing; they set
+proxy paragraphs): glTexImage1D/2D of GL_PROXY_TEXTURE_1D/2D (and GL 1.3's
+GL_PROXY_TEXTURE_CUBE_MAP) allocate nothing; they set
 the context's proxy image of that level to the image's size and internal format when
 the texture could be created, or clear it (all state zero) when not, and
 glGetTexLevelParameteriv reads it back.
@@ -11,7 +12,8 @@ size or a border other than 0 and 1 is GL_INVALID_VALUE even for a proxy.
 """
 from .. import constants as C
 
-PROXY_TARGETS = {C.GL_PROXY_TEXTURE_1D: C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_2D: C.GL_TEXTURE_2D}
+PROXY_TARGETS = {C.GL_PROXY_TEXTURE_1D: C.GL_TEXTURE_1D, C.GL_PROXY_TEXTURE_2D: C.GL_TEXTURE_2D,
+                 C.GL_PROXY_TEXTURE_CUBE_MAP: C.GL_TEXTURE_CUBE_MAP}
 
 
 class ProxyImage:
@@ -47,7 +49,9 @@ def tex_image(c, target, level, internalformat, base, width, height, border, max
 
     def legal(size):
         return 2 * border <= size <= top
-    if legal(width) and (target == C.GL_PROXY_TEXTURE_1D or legal(height)):
+    # (_mesa_legal_texture_dimensions: a cube map's faces are square, else no image)
+    square = target != C.GL_PROXY_TEXTURE_CUBE_MAP or width == height
+    if legal(width) and (target == C.GL_PROXY_TEXTURE_1D or legal(height)) and square:
         images(c, target)[level] = ProxyImage(width, height, internalformat, base, border)
     else:
         images(c, target).pop(level, None)      # (clear_teximage_fields: as if no image)

@@ -10,7 +10,7 @@ Every primitive (triangle, line, point) becomes one *raster record*:
   draw region (framebuffer and scissor);
 * ``coef[k, j, a]``: a0 / dadx / dady of attribute ``a`` in ATTR order: z, w (= 1/w_clip),
   primary rgba, secondary rgb, fog coordinate, and for a textured draw the texture
-  coordinates s, t, q; with glPolygonOffset, ``coef[k, 0, A_ZOFF]`` the triangle's offset. Perspective attributes are premultiplied by w
+  coordinates s, t, q (then r for a cube map); with glPolygonOffset, ``coef[k, 0, A_ZOFF]`` the triangle's offset. Perspective attributes are premultiplied by w
   (lp_state_setup.c ``apply_perspective_corr``); flat ones are constants.  The fog
   coordinate is a generic varying: perspective even when the colours are flat.
 
@@ -29,8 +29,9 @@ FIXED_ONE = 1 << FIXED_ORDER
 NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
 NATTR_TEX = 13                 # ... and s, t, q when texturing (the colour array has 11 columns)
 A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
-A_ZOFF = NATTR_TEX             # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
-NCOEF = NATTR_TEX + 1
+A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureStage.ncoords 4)
+A_ZOFF = NATTR_TEX + 1         # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
+NCOEF = A_ZOFF + 1
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
@@ -533,6 +534,50 @@ def _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tq
     return texture.quad_rho2(s00, t00, s10, t10, s01, t01, tp[texture.TP_WIDTH], tp[texture.TP_HEIGHT])
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy):
+    """The projected direction (s/q, t/q, r/q) of a cube map at pixel (px, py)."""
+    oow = np.float32(_F1 / fma32(wy, py, fma32(wx, px, w0)))
+    ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+    tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+    tr = np.float32(fma32(tr_y, py, fma32(trx, px, tr0)) * oow)
+    rq = np.float32(_F1 / np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow))
+    return np.float32(ts * rq), np.float32(tt * rq), np.float32(tr * rq)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _cube_fine_rho2_at(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp):
+    """texture.cube_rho2_fine of pixel (X, Y): the differences along its row and column
+    of its 2x2 quad."""
+    px, py = np.float32(X), np.float32(Y)
+    qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+    qx1, qy1 = np.float32(qx + _F1), np.float32(qy + _F1)
+    s, t, r = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    sl, tl, rl = _cube_coord_at(qx, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    sr, tr_, rr = _cube_coord_at(qx1, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    su, tu, ru = _cube_coord_at(px, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    sd, td, rd = _cube_coord_at(px, qy1, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    return texture.cube_rho2_fine(s, t, r, np.float32(sr - sl), np.float32(tr_ - tl), np.float32(rr - rl),
+                                  np.float32(sd - su), np.float32(td - tu), np.float32(rd - ru), tp[texture.TP_WIDTH])
+
+
+@njit(cache=True, error_model="numpy")
+def _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp, tf):
+    """Does any pixel of the 4x2 vector of pixel (X, Y) (two quads side by side, as
+    llvmpipe shades 8 lanes) need a linear filter: its own LOD's filter (minification
+    when lod > 0)?  For a mipmapped cube map with different min and mag filters."""
+    x0, y0 = X & ~3, Y & ~1
+    for k in range(8):
+        rho2 = _cube_fine_rho2_at(x0 + (k & 3), y0 + (k >> 2), w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                  tr0, trx, tr_y, tq0, tqx, tqy, tp)
+        if texture.lod_levels(tp, tf, rho2)[3]:
+            if tp[texture.TP_MIN_LINEAR]:
+                return True
+        elif tp[texture.TP_LINEAR]:
+            return True
+    return False
+
+
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
@@ -601,6 +646,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     TEXTURED = bool(textured)
     MIPMAPPED = textured == 2
+    CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
+    CUBE_LOD = textured == 4          # ... with a level of detail
     NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
@@ -661,6 +708,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
                     tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
                     tq0, tqx, tqy = coef[k, 0, A_TEX + 2], coef[k, 1, A_TEX + 2], coef[k, 2, A_TEX + 2]
+                    if CUBE:
+                        tr0, trx, try_ = coef[k, 0, A_TEX_R], coef[k, 1, A_TEX_R], coef[k, 2, A_TEX_R]
                 # The span of a row inside all four edges: c - dcdx*X + dcdy*Y > 0 solved
                 # for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0), i.e.
                 # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
@@ -770,6 +819,26 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 r, g, b, a = texture.texenv_mip(texels, tp, tf, np.float32(ts * rq),
                                                                 np.float32(tt * rq), rho2, pair_rho2,
                                                                 r, g, b, a)
+                            elif CUBE_LOD:
+                                tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
+                                # one LOD per pixel with a mip filter, else the quad's
+                                # top-left pixel's (lp_build_rho: rho_per_quad)
+                                lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
+                                rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx,
+                                                          tsy, tt0, ttx, tty, tr0, trx, try_, tq0, tqx, tqy, tp)
+                                block_linear = False
+                                if tp[texture.TP_PAIR]:
+                                    block_linear = _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
+                                                                      tty, tr0, trx, try_, tq0, tqx, tqy, tp, tf)
+                                r, g, b, a = texture.texenv_cube_mip(texels, tp, tf, np.float32(ts * rq),
+                                                                     np.float32(tt * rq), np.float32(tr * rq), rho2,
+                                                                     block_linear, r, g, b, a)
+                            elif CUBE:
+                                # (TXP on a cube map: s, t and r times 1/q)
+                                tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
+                                r, g, b, a = texture.texenv_cube(texels, tp, tf, np.float32(ts * rq),
+                                                                 np.float32(tt * rq), np.float32(tr * rq),
+                                                                 r, g, b, a)
                             else:
                                 r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
                                                             np.float32(tt * rq), r, g, b, a)
@@ -853,7 +922,7 @@ def shade_key(rs, flat=None, triangles=True):
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0),
-            False if tex is None else (2 if tex.lod else True), extra_flags(rs, triangles) is not _NO_EXTRAS)
+            False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
@@ -1050,7 +1119,7 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     m = len(tris)
     planes, box, coef = _records(fb, m)
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
-             planes, box, coef, NATTR_TEX if rs.texture is not None else (
+             planes, box, coef, NATTR_TEX + rs.texture.ncoords - 3 if rs.texture is not None else (
                  NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)),
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1])) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
