@@ -848,7 +848,7 @@ def glCopyPixels(x, y, width, height, type):
     rs = validate(c)
     if type == C.GL_STENCIL:
         src = np.where(inside, fb.stencil[rows][:, cols], 0).astype(np.uint8)
-        _px.draw_stencil_rect(fb, rs, dx, dy, width, height, zx, zy, src, c.stencil_writemask)
+        _px.draw_stencil_rect(fb, rs, dx, dy, width, height, zx, zy, src, c.stencil_writemask, copy=True)
         return
     if type == C.GL_DEPTH:
         # GL 1.5 §4.3.3: depth fragments take the raster colour; their window z is the
@@ -858,7 +858,7 @@ def glCopyPixels(x, y, width, height, type):
         # source reads as 0.
         zimg = np.where(inside, fb.depth[rows][:, cols], 0).astype(np.float32) * np.float32(1.0 / 16777215.0)
         _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], mask=np.ones_like(inside),
-                      const=np.clip(np.asarray(rp.color, np.float32), 0.0, 1.0), zimage=zimg)
+                      const=np.clip(np.asarray(rp.color, np.float32), 0.0, 1.0), zimage=zimg, copy=True)
         return
     transfer = c.pixel_transfer.color_active
     if transfer:       # the copy goes through st's drawpixels shader: never a blit
@@ -878,7 +878,7 @@ def glCopyPixels(x, y, width, height, type):
             mask = inside
         elif not transfer:
             img[~inside] = 0.0
-    _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], image=img, mask=mask)
+    _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], image=img, mask=mask, copy=True)
 
 
 def _copy_overlaps(fb, rs, x, y, width, height, dx, dy):
