@@ -238,3 +238,16 @@ def _main():
 
 if __name__ == "__main__":
     _main()
+
+
+# glDrawPixels / glCopyPixels of every kind zoomed by non-integer factors: llvmpipe's
+# texel per pixel (its quad's two triangles), byte for byte
+_FRACTIONAL_ZOOM_SCENES = ("drawpixels_fractional_zoom", "copypixels_fractional_zoom",
+                           "drawpixels_fractional_zoom_depth", "stencil_fractional_zoom",
+                           "drawpixels_zoom_and_fragment_ops", "stencil_copy_and_draw_pixels")
+
+
+def test_zoomed_pixel_rectangles_are_exact():
+    from test_conformance import assert_scene_is_exact    # (not when this file runs on OSMesa)
+    for name in _FRACTIONAL_ZOOM_SCENES:
+        assert_scene_is_exact(name)

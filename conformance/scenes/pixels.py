@@ -410,6 +410,14 @@ def copypixels_outside_blit(gl):
     gl.glCopyPixels(0, 0, 20, 20, gl.GL_COLOR)
 
 
+def _window_quad(gl, x0, y0, x1, y1, z):
+    """A quad (x0, y0) .. (x1, y1) at depth z, counter-clockwise from its lower left."""
+    gl.glBegin(gl.GL_QUADS)
+    for vx, vy in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)):
+        gl.glVertex3f(vx, vy, z)
+    gl.glEnd()
+
+
 @scene(width=W, height=H)
 def copypixels_depth(gl):
     """glCopyPixels(GL_DEPTH): fragments of the raster colour at the source's depth, through
@@ -448,10 +456,106 @@ def copypixels_depth(gl):
         gl.glEnd()
     gl.glDepthFunc(gl.GL_LESS)
     gl.glColor3f(0.3, 0.6, 1.0)
-    gl.glBegin(gl.GL_QUADS)
-    for vx, vy in ((34, 12), (64, 12), (64, 32), (34, 32)):
-        gl.glVertex3f(vx, vy, 0.05)
-    gl.glEnd()
+    _window_quad(gl, 34, 12, 64, 32, 0.05)
     gl.glDisable(gl.GL_DEPTH_TEST)            # no depth test: only the colour is drawn
     gl.glRasterPos2i(2, 40)
     gl.glCopyPixels(0, 0, 20, 12, gl.GL_DEPTH)
+
+
+def _texel_codes(w, h):
+    """An RGBA image whose texel (col, row) reads R = 20 col, G = 20 row: a pixel showing
+    the wrong texel (one column or row off) changes colour."""
+    img = np.zeros((h, w, 4), np.uint8)
+    img[:, :, 0] = 20 * np.arange(w)[None, :]
+    img[:, :, 1] = 20 * np.arange(h)[:, None]
+    img[:, :, 2] = 128
+    img[:, :, 3] = 255
+    return img
+
+
+# (raster x, y, zoom x, y): non-integer zooms whose pixel centres fall on texel edges
+# (1.25, 0.75, 0.5, 1.5 ...: llvmpipe's two triangles round them differently), shrinking
+# (0.3), mirrored, a quad end on a pixel centre (10 rows x 0.45 = 4.5), a quad past the
+# window's edges (clipped by the draw module: other triangles, other planes)
+_FRACTIONAL_ZOOMS = ((2.0, 2.0, 1.25, 0.75), (20.0, 2.0, 1.5, 2.5), (50.0, 3.0, 0.5, 0.3),
+                     (70.0, 2.0, 0.75, 1.5), (40.0, 60.0, -1.5, -1.25), (60.0, 40.0, 1.7, 1.1),
+                     (2.4, 40.0, 2.2, 1.9), (84.0, 80.0, 1.5, 1.25), (30.0, 86.0, 0.9, 0.45),
+                     (94.6, 20.0, -0.6, 1.33), (3.0, 94.0, 1.1, -0.7))
+
+
+@scene(width=96, height=96)
+def drawpixels_fractional_zoom(gl):
+    """glDrawPixels zoomed by non-integer factors: each pixel takes the texel llvmpipe's
+    textured quad (two triangles, float texture-coordinate planes) samples, which is not
+    floor((p + 0.5 - x) / zoom) where a pixel centre falls on a texel edge.  Then through
+    the scissor and blending (the same texels)."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, 96, 96)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    img = _texel_codes(12, 10)
+    for x, y, zx, zy in _FRACTIONAL_ZOOMS:
+        gl.glRasterPos2f(x, y)
+        gl.glPixelZoom(zx, zy)
+        gl.glDrawPixels(12, 10, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(62, 60, 13, 9)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glRasterPos2i(58, 58)
+    gl.glPixelZoom(1.25, 1.75)
+    gl.glDrawPixels(12, 10, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img // 2)
+    gl.glPixelZoom(1.0, 1.0)
+
+
+@scene(width=96, height=96)
+def copypixels_fractional_zoom(gl):
+    """glCopyPixels zoomed by non-integer factors (its quad samples a copy of the window
+    rows, top row first: texture coordinates the other way up from glDrawPixels', so other
+    ties), one through blending, one of a source partly outside the window."""
+    clear(gl, depth=False)
+    pixel_ortho(gl, 96, 96)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2i(0, 0)
+    gl.glDrawPixels(12, 10, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _texel_codes(12, 10))
+    for x, y, zx, zy in _FRACTIONAL_ZOOMS[:-1]:
+        gl.glRasterPos2f(x + (14.0 if x < 14 and y < 14 else 0.0), y)
+        gl.glPixelZoom(zx, zy)
+        gl.glCopyPixels(0, 0, 12, 10, gl.GL_COLOR)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glRasterPos2i(60, 60)
+    gl.glPixelZoom(0.75, 1.25)
+    gl.glCopyPixels(0, 0, 12, 10, gl.GL_COLOR)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glRasterPos2i(76, 2)
+    gl.glPixelZoom(1.5, 0.5)
+    gl.glCopyPixels(-4, -3, 12, 10, gl.GL_COLOR)       # partly below / left of the window
+    gl.glPixelZoom(1.0, 1.0)
+
+
+@scene(width=96, height=96)
+def drawpixels_fractional_zoom_depth(gl):
+    """glDrawPixels(GL_DEPTH_COMPONENT) and glCopyPixels(GL_DEPTH) zoomed by non-integer
+    factors (the same quad as colour images), shown by a quad at z = 0 drawn with GL_LESS
+    over a depth checkerboard: one texel off flips the square a pixel shows."""
+    clear(gl)
+    pixel_ortho(gl, 96, 96)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glColor3f(0.9, 0.4, 0.1)                      # the depth fragments' colour
+    checker = np.where((np.arange(12)[None, :] + np.arange(10)[:, None]) % 2, 0.3, 0.7).astype(np.float32)
+    for x, y, zx, zy in _FRACTIONAL_ZOOMS[:6]:
+        gl.glRasterPos2f(x, y)
+        gl.glPixelZoom(zx, zy)
+        gl.glDrawPixels(12, 10, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, checker)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glRasterPos2i(0, 30)
+    gl.glDrawPixels(12, 10, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, checker)
+    for x, y, zx, zy in _FRACTIONAL_ZOOMS[6:9]:
+        gl.glRasterPos2f(x, y)
+        gl.glPixelZoom(zx, zy)
+        gl.glCopyPixels(0, 30, 12, 10, gl.GL_DEPTH)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glColor3f(0.2, 0.6, 1.0)
+    _window_quad(gl, 0, 0, 96, 96, 0.0)

@@ -232,3 +232,30 @@ def stencil_copy_and_draw_pixels(gl):
     gl.glCopyPixels(5, 30, 30, 20, gl.GL_STENCIL)
     gl.glStencilMask(0xFF)
     _show_stencil(gl, 64, 64)
+
+
+@scene(width=96, height=96)
+def stencil_fractional_zoom(gl):
+    """glDrawPixels(GL_STENCIL_INDEX) and glCopyPixels(GL_STENCIL) zoomed by non-integer
+    factors: each pixel takes the index llvmpipe's textured quad samples (its two
+    triangles' texture-coordinate planes, not floor((p + 0.5 - x) / zoom)), the copy's
+    texture rows top first; shown in red."""
+    gl.glClearColor(0.0, 0.3, 0.45, 0.0)
+    gl.glClearStencil(0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    ortho(gl, 0, 96, 0, 96)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    idx = (1 + 16 * (np.arange(10)[:, None] % 8) + np.arange(12)[None, :]).astype(np.uint8)
+    gl.glRasterPos2i(0, 0)
+    gl.glDrawPixels(12, 10, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE, idx)
+    for x, y, zx, zy in ((14.0, 2.0, 1.25, 0.75), (36.0, 2.0, 0.5, 1.5), (50.0, 2.0, 1.5, 2.5),
+                         (70.0, 2.0, 0.75, 0.3), (40.0, 70.0, -1.5, -1.25), (88.0, 60.0, 1.7, 1.1)):
+        gl.glRasterPos2f(x, y)
+        gl.glPixelZoom(zx, zy)
+        gl.glDrawPixels(12, 10, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE, idx)
+    for x, y, zx, zy in ((2.0, 40.0, 1.25, 0.75), (50.0, 40.0, 1.5, 1.25), (94.0, 90.0, -0.6, -1.9)):
+        gl.glRasterPos2f(x, y)
+        gl.glPixelZoom(zx, zy)
+        gl.glCopyPixels(0, 0, 12, 10, gl.GL_STENCIL)
+    gl.glPixelZoom(1.0, 1.0)
+    _show_stencil(gl, 96, 96)
