@@ -31,7 +31,8 @@ print(json.dumps({"keys": len(keys),
 
 def _run(cache_dir, **env):
     proc = subprocess.run([sys.executable, "-c", SCRIPT], capture_output=True, text=True, timeout=600,
-                          env=dict(os.environ, NUMBA_CACHE_DIR=str(cache_dir), **env))
+                          env=dict(os.environ, NUMBA_CACHE_DIR=str(cache_dir),
+                                   **{"PYFIXEDGL_COMPILE_AHEAD": "1", **env}))
     assert proc.returncode == 0, proc.stderr
     return json.loads(proc.stdout.splitlines()[-1])
 
