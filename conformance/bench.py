@@ -791,10 +791,38 @@ def _error_summary(text):
     return (lines[-1] if lines else "?")[:400].replace("|", "\\|")
 
 
+def _cpu_model():
+    """The CPU's model name (/proc/cpuinfo), which with the vector width below explains
+    fill-rate differences between machines."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "?"
+
+
+def _vector_lanes():
+    """Pixels per vector in pyfixedgl's span loop on this machine: 16 with AVX-512 (LLVM
+    allowed 512-bit vectors, pyfixedgl/_vector_width.py), else 8.  Asked of a child so
+    that this process need not import pyfixedgl."""
+    try:
+        out = subprocess.run([sys.executable, "-c", "from pyfixedgl import _vector_width as v; print(v.LANES)"],
+                             capture_output=True, text=True, timeout=120)
+        return int(out.stdout.split()[-1])
+    except (OSError, ValueError, IndexError, subprocess.SubprocessError):
+        return None
+
+
 def markdown(report):
     meta = report["meta"]
     lines = [f"# pyfixedgl benchmark ({'quick' if meta['quick'] else 'full'} set)", "",
-             f"{meta['date']}, {meta['machine']}, {meta['cpus']} CPUs, Python {meta['python']}, "
+             f"{meta['date']}, {meta['machine']}, {meta['cpus']} CPUs"
+             + (f" ({meta['cpu']}; {meta['vector_lanes']} pixels per vector in the shading kernel: "
+                f"{'AVX-512' if meta['vector_lanes'] == 16 else 'no AVX-512'})" if meta.get("cpu") else "")
+             + f", Python {meta['python']}, "
              f"load average {meta['load_start']} at start, {meta['load_end']} at end. "
              f"Commit {meta['git']['head']}"
              + (f" with uncommitted changes in {', '.join(meta['git']['pyfixedgl_dirty'])}"
@@ -982,6 +1010,7 @@ def main(argv=None):
     args.out.mkdir(parents=True, exist_ok=True)
     meta = {"date": time.strftime("%Y-%m-%d %H:%M:%S"), "quick": args.quick,
             "machine": f"{platform.machine()} {platform.system()} {platform.release()}",
+            "cpu": _cpu_model(), "vector_lanes": _vector_lanes(),
             "cpus": os.cpu_count(), "python": platform.python_version(),
             "load_start": " ".join(f"{v:.2f}" for v in os.getloadavg()),
             "backends": backends, "frames": frames, "shared_process": shared,
