@@ -29,6 +29,7 @@ from .. import constants as C
 from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
 from . import query as _query
+from ..pipeline.vertex import FOG_EYE_PLANE_ABS, FOG_EYE_PLANE, FOG_EYE_RADIAL, FOG_FROM_COORD
 
 f32 = np.float32
 GL_FOG_DISTANCE_MODE_NV = 0x855A
@@ -38,8 +39,7 @@ GL_FRAGMENT_DEPTH = 0x8452
 GL_FOG_COORD = 0x8451
 ONE_DIV_SQRT_LN2 = 1.201122408786449815        # macros.h
 
-# vertex-kernel key values (pipeline/vertex.py ``fog``): 0 = no fog coordinate
-FOG_EYE_PLANE_ABS, FOG_EYE_PLANE, FOG_EYE_RADIAL, FOG_FROM_COORD = 1, 2, 3, 4
+# vertex-kernel key values: pipeline/vertex.py's FOG_* (0 = no fog coordinate)
 # fragment-kernel key values (RasterState.fog): 0 = fog off
 FOG_LINEAR, FOG_EXP, FOG_EXP2 = 1, 2, 3
 _MODES = {C.GL_LINEAR: FOG_LINEAR, C.GL_EXP: FOG_EXP, C.GL_EXP2: FOG_EXP2}

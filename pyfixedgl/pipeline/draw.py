@@ -12,11 +12,10 @@ import numpy as np
 from numba import njit
 
 from .. import constants as C
-from ..api import fog as _fog
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
-from .vertex import CM_SPECULAR, EXACT, KEY_FOG, KEY_SEPARATE_SPECULAR, KEY_TEXGEN, LIGHT_PARAMS, MODES, \
-    point_sizes, segment_records, transform_kernel
+from .vertex import CM_SPECULAR, EXACT, FOG_FROM_COORD, KEY_FOG, KEY_SEPARATE_SPECULAR, KEY_TEXGEN, \
+    LIGHT_PARAMS, MODES, point_sizes, segment_records, transform_kernel
 
 # batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves.  The work of a vertex is
@@ -119,7 +118,7 @@ def vertex_colors(ctx, key, col, sec, fogc):
     column 7 (``sec`` (n, 4) / ``fogc`` (n,), given per vertex, or None for the current
     values)."""
     sum_unlit = not key[0] and key[KEY_SEPARATE_SPECULAR]
-    from_coord = key[KEY_FOG] == _fog.FOG_FROM_COORD
+    from_coord = key[KEY_FOG] == FOG_FROM_COORD
     if not (sum_unlit or from_coord):
         return col
     out = np.empty((len(col), 8), np.float32)

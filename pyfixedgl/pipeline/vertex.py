@@ -68,6 +68,9 @@ LIGHT_PARAMS = 28
 
 KEY_TEXGEN = -2      # where the texgen field sits in a key (the arithmetic mode is last)
 KEY_FOG = -3         # and the fog field
+# the fog field's values (api/fog.py vertex_mode chooses one): the eye-space distance of
+# GL_FOG_DISTANCE_MODE_NV's three modes, or the fog coordinate (GL_FOG_COORD_SRC)
+FOG_EYE_PLANE_ABS, FOG_EYE_PLANE, FOG_EYE_RADIAL, FOG_FROM_COORD = 1, 2, 3, 4
 KEY_SEPARATE_SPECULAR = 4
 
 _kernels = {}
