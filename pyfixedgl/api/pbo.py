@@ -23,7 +23,7 @@ from . import buffers as _buffers
 from ._common import gl_error
 
 
-def _image_end(store, align, width, height, bpp):
+def image_layout(store, align, width, height, bpp):
     """(offset of the first pixel, row stride, offset just after the last pixel) of an
     image of ``bpp``-byte pixels (_mesa_image_address / _mesa_image_row_stride)."""
     row_len = store.row_length if store.row_length > 0 else width
@@ -64,7 +64,7 @@ def unpack_source(c, pointer, width, height, bpp=None, type_size=1, bitmap=False
     if width <= 0 or height <= 0:
         return b""
     store, align = c.unpack_store, c.unpack_alignment
-    end = _bitmap_end(store, align, width, height) if bitmap else _image_end(store, align, width, height, bpp)[2]
+    end = _bitmap_end(store, align, width, height) if bitmap else image_layout(store, align, width, height, bpp)[2]
     offset = _offset(buf, pointer, end, type_size)
     return BAD if offset is None else buf.data[offset:].tobytes()
 
@@ -147,7 +147,7 @@ def pack_into_buffer(c, func, args, pointer, dims, elem, read):
         np.ascontiguousarray(image).reshape(-1).view(np.uint8)
     row = raw.size // height
     store = c.pack_store
-    start, stride, end = _image_end(store, c.pack_alignment, width, height, row // width)
+    start, stride, end = image_layout(store, c.pack_alignment, width, height, row // width)
     buf = _buffers.bound(c, C.GL_PIXEL_PACK_BUFFER)
     offset = _offset(buf, pointer, end, elem)
     if offset is None:

@@ -432,13 +432,9 @@ def unpack_values(c, width, height, comps, type, data):
     u = c.unpack_store
     dt = np.dtype(_TYPES[type])
     raw = _raw_bytes(data, dt)
-    row_len = u.row_length if u.row_length > 0 else width
     elem = dt.itemsize
-    row_bytes = row_len * comps * elem
-    align = max(c.unpack_alignment, elem) if elem < c.unpack_alignment else elem
-    stride = -(-row_bytes // align) * align
-    start = u.skip_rows * stride + u.skip_pixels * comps * elem
-    need = start + (height - 1) * stride + width * comps * elem
+    # (an alignment below the element size pads nothing: rows are whole elements)
+    start, stride, need = _pbo.image_layout(u, max(c.unpack_alignment, elem), width, height, comps * elem)
     buf = np.zeros(max(need, 0), np.uint8)
     if raw is not None:
         buf[:min(len(raw), len(buf))] = raw[:len(buf)]
