@@ -24,8 +24,8 @@ runner:
 - after N frames the loop stops (pygame: ``event.get`` returns QUIT; one more flip ends it).
 
 Only the RGB channels are kept: the GLX visuals freeglut and SDL pick here have no alpha
-bits (alpha reads back as 255) and a window shows no alpha.  The visuals have a 32-bit
-depth buffer where pyfixedgl has 24 bits: only nearly coincident surfaces can tell.
+bits (alpha reads back as 255) and a window shows no alpha.  Without GLUT_STENCIL (SDL:
+GL_STENCIL_SIZE) the visuals have a 32-bit depth buffer, as pyfixedgl's windows then do.
 
 Frames are cached in ``conformance/.mesa-cache/programs/<name>.npz`` keyed by the script's
 source, this file's source, the run's options and Mesa's renderer string (the cache only

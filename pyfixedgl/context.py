@@ -113,15 +113,17 @@ class Context:
     then always passes and nothing writes stencil values, GL 1.5 4.1.5); ``accum_bits``
     16 gives it an accumulation buffer (api/accum.py), as GLUT_ACCUM does;
     ``double_buffered``: a back and a front colour buffer, as GLUT_DOUBLE gives (OSMesa's
-    is single-buffered: GL_DOUBLEBUFFER false, GL_BACK then names the front buffer)."""
+    is single-buffered: GL_DOUBLEBUFFER false, GL_BACK then names the front buffer);
+    ``depth_bits`` 32: a Z32 depth buffer, as a GLUT window without GLUT_STENCIL has on
+    Mesa's GLX, 0: none (framebuffer.py)."""
 
     def __init__(self, width=256, height=256, mode="mesa", stencil_bits=8, accum_bits=0,
-                 double_buffered=False):
+                 double_buffered=False, depth_bits=24):
         if mode not in ("mesa", "exact", "fast"):
             raise ValueError("mode must be 'mesa', 'exact' or 'fast'")
         self.mode = mode
         self.width, self.height = int(width), int(height)
-        self.fb = Framebuffer(self.width, self.height, stencil_bits, double_buffered)
+        self.fb = Framebuffer(self.width, self.height, stencil_bits, double_buffered, depth_bits)
         # glDrawBuffer / glReadBuffer (GL 1.5 4.2.1, 4.3.2): GL_BACK in a double-buffered
         # context, GL_FRONT in a single-buffered one (Mesa's _mesa_initialize_window_framebuffer)
         initial = C.GL_BACK if double_buffered else C.GL_FRONT
@@ -432,13 +434,15 @@ class Context:
                   cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
                   self.color_sum(), self.clamped_point_size(), float(self.line_width),
                   self.scissor_test, tuple(self.scissor_box), self.alpha_test, self.alpha_func,
-                  float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test, self.depth_func,
+                  float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test and self.fb.depth_bits > 0,
+                  self.depth_func,
                   self.depth_mask, self.blend and not logic_on, self.blend_src, self.blend_dst,
                   tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self), self.stencil_state(),
                   self.fill_offset(), int(self.logic_op) if logic else None,
                   self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None,
                   self.blend_src_alpha, self.blend_dst_alpha, self.blend_equation_rgb, self.blend_equation_alpha,
-                  tuple(self.blend_color), self.point_attenuation_params(), self.sample_queries)
+                  tuple(self.blend_color), self.point_attenuation_params(), self.sample_queries,
+                  self.fb.depth_bits)
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
@@ -450,7 +454,7 @@ class Context:
                 blend_src_alpha=fields[27], blend_dst_alpha=fields[28], blend_equation_rgb=fields[29],
                 blend_equation_alpha=fields[30], blend_color=fields[31],
                 point_attenuation=None if fields[32] is None else np.array(fields[32], np.float32),
-                sample_queries=fields[33])
+                sample_queries=fields[33], depth_bits=fields[34] or 24)
         return rs
 
     def clamped_point_size(self):

@@ -1,11 +1,17 @@
-"""The framebuffer: an RGBA8 colour buffer, a 24-bit depth buffer and an 8-bit stencil
-buffer.
+"""The framebuffer: an RGBA8 colour buffer, a 24-bit (or 32-bit, or no) depth buffer and an
+8-bit stencil buffer.
 
 Storage follows llvmpipe's orientation for OSMesa's window-system framebuffer: row 0
 is the *top* row (gallium y grows downwards), so ``color`` is already the image a
 user sees and ``Context.pixels()`` returns it without a flip.
 Depth values are stored as the unsigned Z24 integers llvmpipe compares
-(``round_half_even(fl32(z * 16777215))``, Mesa reference section 7.4).
+(``round_half_even(fl32(z * 16777215))``, Mesa reference section 7.4), or, with
+``depth_bits=32``, as Z32_UNORM integers: the depth buffer of the GLX visual Mesa gives a
+GLUT window with GLUT_DEPTH and without GLUT_STENCIL (measured under Xvfb:
+GL_DEPTH_BITS 32; with GLUT_STENCIL it is 24 + 8), converted as llvmpipe converts
+(fragment.float_to_z32).  ``depth_bits=0`` (a GLUT window without GLUT_DEPTH) keeps a
+buffer nothing reads: the depth test is then off (st_atom_depth.c enables it only
+with depth bits) and GL_DEPTH_BITS is 0.
 The stencil buffer (GL 1.5 4.1.5; the S8 of OSMesa's Z24_UNORM_S8_UINT) is allocated on
 first use, cleared to 0, so a program that never uses it pays nothing; a framebuffer made
 with ``stencil_bits=0`` (a GLUT window without GLUT_STENCIL) has none.
@@ -31,13 +37,16 @@ class Framebuffer:
     TriangleQueue): small draws are rasterised together, and whoever reads or writes the
     pixels sees every draw made before."""
 
-    def __init__(self, width, height, stencil_bits=8, double_buffered=False):
+    def __init__(self, width, height, stencil_bits=8, double_buffered=False, depth_bits=24):
         self.width = int(width)
         self.height = int(height)
         self.stencil_bits = int(stencil_bits)
         self.double_buffered = bool(double_buffered)
+        if depth_bits not in (0, 24, 32):
+            raise ValueError("depth_bits must be 0, 24 or 32")
+        self.depth_bits = int(depth_bits)
         self._stencil = None
-        self._depth = np.full((self.height, self.width), 0xFFFFFF, np.uint32)
+        self._depth = np.full((self.height, self.width), depth_max(self.depth_bits), np.uint32)
         # the colour buffer shown (front of a single-, back of a double-buffered one)
         self._shown = self._new_color()
         self._other = None          # the front buffer of a double-buffered one (lazily)
@@ -154,7 +163,7 @@ class Framebuffer:
 
         Mesa's state tracker (st_cb_clear.c st_Clear) clears the whole buffer directly
         unless the scissor cuts it, in which case it draws a quad (clear_with_quad); the
-        two paths round the depth differently (see ``clear_depth_z24``).
+        two paths round the depth differently (see ``clear_depth_value``).
         """
         x0, y0, x1, y1 = 0, 0, self.width, self.height
         if scissor_or_None is not None:
@@ -176,7 +185,8 @@ class Framebuffer:
             self.each_draw_buffer(clear_color)
         if depth_or_None is not None:
             whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
-            self.depth[y0:y1, x0:x1] = clear_depth_z24(depth_or_None, with_quad=not whole)
+            self.depth[y0:y1, x0:x1] = clear_depth_value(depth_or_None, with_quad=not whole,
+                                                         bits=self.depth_bits)
         if stencil_or_None is not None and self.stencil_bits:
             # st_Clear: a whole-buffer pipe->clear packs the value's low 8 bits; with a
             # scissor or a partial glStencilMask a quad writes the reference (a ubyte) with
@@ -197,17 +207,25 @@ def clear_color_u8(rgba):
     return np.rint(c * np.float32(255)).astype(np.uint8)
 
 
-def clear_depth_z24(z, with_quad=False):
-    """Z24 value of a depth clear (z is GLclampd, a double).
+def depth_max(bits):
+    """The largest value of a depth buffer of ``bits`` (Z24 without a depth buffer: the
+    buffer nothing reads)."""
+    return 0xFFFFFFFF if bits == 32 else 0xFFFFFF
+
+
+def clear_depth_value(z, with_quad=False, bits=24):
+    """Z24 (or Z32) value of a depth clear (z is GLclampd, a double).
 
     * whole buffer: pipe->clear -> util_pack_z (u_pack_color.h): ``lrint(z * 0xffffff)``
-      in double;
+      in double (``z * 0xffffffff`` for Z32: measured on llvmpipe under Xvfb);
     * scissored: clear_with_quad draws at NDC z = (float)(z * 2 - 1); the viewport gives
-      fl32(z_ndc * 0.5 + 0.5) and the fragment depth round_half_even(fl32(z_w * 16777215)).
+      fl32(z_ndc * 0.5 + 0.5), converted as a fragment's depth is (fragment.float_to_z24,
+      float_to_z32).
     """
+    from .pipeline import fragment
     z = min(max(float(z), 0.0), 1.0)
     if not with_quad:
-        return np.uint32(np.rint(z * 16777215.0))
+        return np.uint32(np.rint(z * float(depth_max(bits))))
     f32 = np.float32
     z_win = f32(f32(f32(z * 2.0 - 1.0) * f32(0.5)) + f32(0.5))
-    return np.uint32(np.rint(f32(z_win * f32(16777215))))
+    return np.uint32(fragment.float_to_z32(z_win) if bits == 32 else fragment.float_to_z24(z_win))

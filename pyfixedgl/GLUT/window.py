@@ -30,6 +30,13 @@ CALLBACKS = ("Display", "Reshape", "Keyboard", "KeyboardUp", "Special", "Special
 NO_STENCIL_BITS = 0
 
 
+def window_depth_bits(mode):
+    """The depth bits of a GLUT window of display mode ``mode`` (see Window)."""
+    if mode & K.GLUT_STENCIL:
+        return 24
+    return 32 if mode & K.GLUT_DEPTH else 0
+
+
 class Window:
     def __init__(self, wid, title, size, position, mode, session):
         from ..context import Context
@@ -39,9 +46,12 @@ class Window:
         self.position = position
         self.mode = mode
         # GLUT_STENCIL asks for a visual with a stencil buffer (freeglut fgChooseFBConfig),
-        # GLUT_ACCUM one with an accumulation buffer
+        # GLUT_ACCUM one with an accumulation buffer.  The depth buffer of the visual Mesa's
+        # GLX gives (llvmpipe under Xvfb, measured with GL_DEPTH_BITS): 24 bits with
+        # GLUT_STENCIL, 32 with GLUT_DEPTH alone, none without either
         self.ctx = Context(self.width, self.height, mode=session.mode,
                            stencil_bits=8 if mode & K.GLUT_STENCIL else NO_STENCIL_BITS,
+                           depth_bits=window_depth_bits(mode),
                            accum_bits=16 if mode & K.GLUT_ACCUM else 0,
                            double_buffered=bool(mode & K.GLUT_DOUBLE))
         self.callbacks = dict.fromkeys(CALLBACKS)
@@ -59,7 +69,8 @@ class Window:
         ctx = self.ctx
         ctx.flush_vertices()
         ctx.width, ctx.height = self.width, self.height = int(w), int(h)
-        ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits, ctx.fb.double_buffered)
+        ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits, ctx.fb.double_buffered,
+                             ctx.fb.depth_bits)
         ctx.apply_color_buffers()
         ctx.state_serial += 1      # the viewport transform's y flip follows the height
         ctx.base_serial += 1

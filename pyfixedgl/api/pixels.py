@@ -635,8 +635,8 @@ def glDrawPixels(width, height, format, type, pixels):
     stencil = format == C.GL_STENCIL_INDEX
     if (format not in _FORMATS and format not in _INDEX_DEPTH and not stencil) or type not in _TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
-    if stencil and not c.fb.stencil_bits:
-        return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)
+    if (stencil and not c.fb.stencil_bits) or (format == C.GL_DEPTH_COMPONENT and not c.fb.depth_bits):
+        return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)      # (drawpix.c: no such buffer)
     elem = np.dtype(_TYPES[type]).itemsize
     pixels = _unpack_buffer_source(c, glDrawPixels, args, pixels, width, height, _FORMATS.get(format, 1) * elem, elem)
     if pixels is _pbo.BAD:
@@ -799,6 +799,17 @@ def glGetPolygonStipple(mask=None):
 glGetPolygonStippleub = glGetPolygonStipple
 
 
+def sampled_depth(d, bits):
+    """Depth values as llvmpipe's sampler reads them from a depth texture of the buffer's
+    format (lp_build_unsigned_norm_to_float): Z24 as float(d) * float(1 / (2^24 - 1)); Z32,
+    wider than a float's mantissa, from its top 23 bits: (d >> 9) / 2^23 made exact by
+    the float bit trick, times float(2^23 / (2^23 - 1))."""
+    f32 = np.float32
+    if bits == 32:
+        return ((d >> 9).astype(np.float32) * f32(2.0 ** -23)) * f32(2.0 ** 23 / (2.0 ** 23 - 1.0))
+    return d.astype(np.float32) * f32(1.0 / 16777215.0)
+
+
 def glCopyPixels(x, y, width, height, type):
     """GL 1.5 §4.3.3: the rectangle at window (x, y) drawn again at the raster position,
     as glDrawPixels would draw it.  st_cb_drawpixels.c st_CopyPixels blits when the zoom
@@ -826,7 +837,7 @@ def glCopyPixels(x, y, width, height, type):
         return
     if not rp.valid or width == 0 or height == 0:
         return
-    if type == C.GL_STENCIL and not c.fb.stencil_bits:
+    if (type == C.GL_STENCIL and not c.fb.stencil_bits) or (type == C.GL_DEPTH and not c.fb.depth_bits):
         return gl_error(c, C.GL_INVALID_OPERATION, glCopyPixels, args)
     if type == C.GL_COLOR and c.fb.read_color is None:    # glReadBuffer(GL_NONE) (libosmesa6)
         return gl_error(c, C.GL_INVALID_OPERATION, glCopyPixels, args)
@@ -852,7 +863,7 @@ def glCopyPixels(x, y, width, height, type):
         # which does not always convert back to d: about a third of the Z24 values above
         # 2^22 * 1.5 come back one higher (checked on libosmesa6).  Outside the window the
         # source reads as 0.
-        zimg = np.where(inside, fb.depth[rows][:, cols], 0).astype(np.float32) * np.float32(1.0 / 16777215.0)
+        zimg = sampled_depth(np.where(inside, fb.depth[rows][:, cols], 0), fb.depth_bits)
         _px.draw_rect(fb, rs, dx, dy, width, height, zx, zy, rp.position[2], mask=np.ones_like(inside),
                       const=np.clip(np.asarray(rp.color, np.float32), 0.0, 1.0), zimage=zimg, copy=True)
         return

@@ -7,6 +7,7 @@ GL_UNSIGNED_BYTE and a (height, width, components) float32 array for GL_FLOAT.
 import numpy as np
 
 from .. import constants as C
+from ..framebuffer import depth_max
 from ..pipeline import pixel_transfer as _PT
 from ._common import ctx, gl_error, outside_begin_end
 from .state import _CAP_ATTRS, glIsEnabled
@@ -74,7 +75,7 @@ _GETTERS = {
     C.GL_PACK_ALIGNMENT: lambda c: [c.pack_alignment],
     C.GL_UNPACK_ALIGNMENT: lambda c: [c.unpack_alignment],
     C.GL_RED_BITS: lambda c: [8], C.GL_GREEN_BITS: lambda c: [8], C.GL_BLUE_BITS: lambda c: [8],
-    C.GL_ALPHA_BITS: lambda c: [8], C.GL_DEPTH_BITS: lambda c: [24],
+    C.GL_ALPHA_BITS: lambda c: [8], C.GL_DEPTH_BITS: lambda c: [c.fb.depth_bits],
     C.GL_STENCIL_BITS: lambda c: [c.fb.stencil_bits],
     # stencil state (Mesa get.c: the masks are GLuint, so ~0 reads INT_MAX as an integer
     # and 2^32 as a float; the reference reads clamped, _mesa_get_stencil_ref)
@@ -299,15 +300,23 @@ def _read_depth(c, x, y, width, height, type, args):
     read_depth_pixels copies Z24 to GL_UNSIGNED_INT directly (z << 8 | z >> 16) and
     otherwise takes the float depth (z / (2^24 - 1)) through _mesa_pack_depth_span's
     macros: CLAMPED_FLOAT_TO_USHORT (round half to even), FLOAT_TO_UBYTE / _BYTE /
-    _SHORT / _INT (C truncations; the signed ones (int(f * 255) - 1) / 2)."""
+    _SHORT / _INT (C truncations; the signed ones (int(f * 255) - 1) / 2).  A Z32 buffer
+    (a GLUT window without GLUT_STENCIL) is copied as it is to GL_UNSIGNED_INT, its float
+    depth z / (2^32 - 1).  Without a depth buffer: GL_INVALID_OPERATION (readpix.c)."""
+    bits = c.fb.depth_bits
     if type not in _DEPTH_READ_TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
+    if not bits:
+        return gl_error(c, C.GL_INVALID_OPERATION, glReadPixels, args)
     d = _read_rows(c.fb.depth, x, y, width, height, np.uint32)
     transfer = c.pixel_transfer.depth_active
     if type == C.GL_UNSIGNED_INT and not transfer:
-        out = (d.astype(np.uint64) << 8 | (d.astype(np.uint64) >> 16)).astype(np.uint32)
+        if bits == 32:
+            out = d.copy()
+        else:
+            out = (d.astype(np.uint64) << 8 | (d.astype(np.uint64) >> 16)).astype(np.uint32)
     else:
-        z = (d.astype(np.float64) / 16777215.0).astype(np.float32)
+        z = (d.astype(np.float64) / float(depth_max(bits))).astype(np.float32)
         if transfer:
             # GL 1.5 4.3.2: z * GL_DEPTH_SCALE + GL_DEPTH_BIAS, clamped
             # (_mesa_scale_and_bias_depth), then the float conversions; GL_UNSIGNED_INT

@@ -106,6 +106,7 @@ class Shim:
         self.release = []               # key codes to release after the next flip
         self.quit_sent = False
         self.timers = {}                # event type -> [period_ms, next_ms]
+        self.gl_attributes = {}         # gl_set_attribute's values, for the next set_mode
 
     # -- display
     def set_mode(self, size=(0, 0), flags=0, depth=0, display=0, vsync=0):
@@ -114,11 +115,21 @@ class Shim:
         w, h = (int(size[0]) or 640, int(size[1]) or 480)
         w, h = s.window_size(w, h)
         if self.ctx is None or (self.ctx.width, self.ctx.height) != (w, h):
-            # (SDL's GL attribute SDL_GL_DOUBLEBUFFER follows the DOUBLEBUF flag)
-            self.ctx = Context(w, h, mode=s.mode, double_buffered=bool(flags & 0x40000000))
+            # (SDL's GL attribute SDL_GL_DOUBLEBUFFER follows the DOUBLEBUF flag.)  The visual
+            # Mesa's GLX gives SDL (measured under Xvfb): no stencil buffer and a 32-bit depth
+            # buffer unless GL_STENCIL_SIZE is asked for, then 8 bits of stencil and 24 of depth
+            stencil = self.gl_attributes.get(FLAGS["GL_STENCIL_SIZE"], 0) > 0
+            self.ctx = Context(w, h, mode=s.mode, double_buffered=bool(flags & 0x40000000),
+                               stencil_bits=8 if stencil else 0, depth_bits=24 if stencil else 32)
         self.ctx.make_current()
         self.surface = Surface((w, h))
         return self.surface
+
+    def gl_set_attribute(self, attr, value):
+        self.gl_attributes[int(attr)] = int(value)
+
+    def gl_get_attribute(self, attr):
+        return self.gl_attributes.get(int(attr), 0)
 
     def flip(self, *args):
         if self.ctx is None:
@@ -260,8 +271,8 @@ def functions(shim):
         "display": dict(set_mode=shim.set_mode, flip=shim.flip, update=shim.flip,
                         set_caption=shim.set_caption, get_caption=shim.get_caption,
                         get_surface=shim.get_surface, init=_ignore, quit=_ignore,
-                        get_init=lambda: True, gl_set_attribute=_ignore,
-                        gl_get_attribute=lambda attr: 0, set_icon=_ignore,
+                        get_init=lambda: True, gl_set_attribute=shim.gl_set_attribute,
+                        gl_get_attribute=shim.gl_get_attribute, set_icon=_ignore,
                         toggle_fullscreen=lambda: 0, iconify=lambda: False,
                         get_driver=lambda: "pyfixedgl", list_modes=lambda *a, **k: [(1920, 1080)],
                         Info=lambda: types.SimpleNamespace(current_w=1920, current_h=1080,

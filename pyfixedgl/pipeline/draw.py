@@ -653,7 +653,7 @@ def _offset_stage(ctx, win, col, tris, det, keep, front):
         inv_det = f32(1.0) / det.astype(f32)
         dzdx, dzdy = np.abs(a * inv_det), np.abs(b * inv_det)
         factor, units = ctx.polygon_offset
-        zoff = raster.offset_units(units) + np.where(dzdx > dzdy, dzdx, dzdy) * f32(factor)
+        zoff = raster.offset_units(units, ctx.fb.depth_bits) + np.where(dzdx > dzdy, dzdx, dzdy) * f32(factor)
         z = win[:, 2] + np.repeat(zoff, 3)
     win[:, 2] = np.where(z >= 0, np.where(z <= 1, z, f32(1)), f32(0))     # SATURATE (NaN -> 0)
     return win, col, tris

@@ -51,6 +51,7 @@ BP_SIZE = 7
 
 _F255 = np.float32(255.0)
 _Z24_MAX = np.float32(16777215.0)
+_2_POW_31 = np.float32(2.0 ** 31)
 _ZERO = np.float32(0.0)
 _ONE = np.float32(1.0)
 
@@ -85,6 +86,22 @@ def float_to_unorm8_magic(c):
 def float_to_z24(z):
     """lp_bld_depth.c: z clamped to [0, 1], then lp_build_clamped_float_to_unsigned_norm."""
     return np.uint32(np.rint(np.float32(clamp01(z) * _Z24_MAX)))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def float_to_z32(z):
+    """The same for a Z32_UNORM buffer: 32 bits are more than a float holds, so
+    lp_build_clamped_float_to_unsigned_norm truncates fl32(z * 2^31) to an integer u and
+    rescales 2^32 to 2^32 - 1 as (u << 1) - (u >> 31) (1.0 gives 0xFFFFFFFF; measured
+    under Xvfb on every value of a scissored clear and of a depth ramp)."""
+    u = np.int64(np.float32(clamp01(z) * _2_POW_31))
+    return np.uint32(2 * u - (u >> 31))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def float_to_depth(z, bits):
+    """float_to_z24 or float_to_z32 by the depth buffer's bits (32: Z32, else Z24)."""
+    return float_to_z32(z) if bits == 32 else float_to_z24(z)
 
 
 @njit(cache=True, error_model="numpy")
@@ -170,7 +187,8 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
                 sten, logic, lmask):
     """The per-fragment operations for one fragment; ``alpha_test``, ``depth_test``,
     ``stencil_test``, ``blend`` and ``logic`` say which stages are on (read at run time
-    by pipeline/pixels.py rect_fragments).
+    by pipeline/pixels.py rect_fragments); ``depth_test`` is then the depth buffer's
+    bits (24 or 32: float_to_depth).
     r,g,b,a are already clamped floats; ``sten``: the stencil state as the shading kernel
     takes it (raster.stencil_params); ``blendp``: blend_params.  Returns whether the
     fragment passed the tests (what an occlusion query counts, GL 1.5 4.1.6)."""
@@ -179,8 +197,8 @@ def fragment_op(alpha_test, depth_test, blend, color, depth, X, Y, r, g, b, a, z
                               float_to_unorm8_magic(clamp01(alpha_ref))):
             return False
     z_pass = True
-    if depth_test:
-        zf = float_to_z24(z)
+    if depth_test:          # (the depth buffer's bits: 24 or 32)
+        zf = float_to_depth(z, depth_test)
         z_pass = compare_passes(depth_func, zf, depth[Y, X])
     if stencil_test:
         sv = np.int32(stencil[Y, X])

@@ -291,7 +291,7 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
         const = np.ascontiguousarray(const, np.float32)
     use_zimage = zimage is not None
     zimage = np.ascontiguousarray(zimage, np.float32) if use_zimage else np.zeros((1, 1), np.float32)
-    stages = (bool(rs.alpha_test), bool(rs.depth_test), bool(rs.blend), rs.stencil is not None,
+    stages = (bool(rs.alpha_test), rs.depth_bits if rs.depth_test else 0, bool(rs.blend), rs.stencil is not None,
               rs.logic_op is not None)
     rest = (fb.depth, x0, top, cols, rows, mask, image, const, use_image, masked,
             quad_depth(z), zimage, use_zimage,

@@ -103,14 +103,13 @@ def vertex_attr(win, col, v, j):
     return col[v, j - A_COL]
 
 
-# Z24's minimum resolvable depth, in double (u_format.c util_get_depth_format_mrd)
-DEPTH_MRD = 1.0 / 16777215.0
-
-
-def offset_units(units):
-    """The units term of a Z24 buffer's polygon offset: ``(float)(units * mrd * 2)``,
-    in double (lp_state_setup.c lp_make_setup_variant_key, draw_pipe_offset.c)."""
-    return np.float32(float(np.float32(units)) * DEPTH_MRD * 2)
+def offset_units(units, depth_bits=24):
+    """The units term of a polygon offset: ``(float)(units * mrd * 2)``, in double
+    (lp_state_setup.c lp_make_setup_variant_key, draw_pipe_offset.c), mrd the depth
+    buffer's minimum resolvable depth 1 / (2^bits - 1) (u_format.c
+    util_get_depth_format_mrd: Z24's without a depth buffer)."""
+    mrd = 1.0 / (2.0 ** (depth_bits or 24) - 1.0)
+    return np.float32(float(np.float32(units)) * mrd * 2)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -649,6 +648,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
     NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
+    Z32 = depth_test == 32            # a 32-bit depth buffer (True: Z24)
 
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
@@ -867,7 +867,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             if extras:
                                 if offset:
                                     zi = np.float32(zi + zoff)
-                            zf = fragment.float_to_z24(zi)
+                            zf = fragment.float_to_z32(zi) if Z32 else fragment.float_to_z24(zi)
                             d = dspan[i]
                             z_pass = fragment.compare_mask(zlt, zeq, zgt, zf, d)
                         if extras:
@@ -921,7 +921,7 @@ def shade_key(rs, flat=None, triangles=True):
             blend = (-1, -1)
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
-            bool(rs.depth_test), blend, int(rs.fog or 0),
+            (32 if rs.depth_bits == 32 else True) if rs.depth_test else False, blend, int(rs.fog or 0),
             False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS)
 
 
@@ -1121,7 +1121,7 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
              planes, box, coef, NATTR_TEX + rs.texture.ncoords - 3 if rs.texture is not None else (
                  NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)),
-             *((np.float32(rs.offset[0]), offset_units(rs.offset[1])) if rs.offset else (_F0, _F0)))
+             *((np.float32(rs.offset[0]), offset_units(rs.offset[1], rs.depth_bits)) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
         # a large batch is set up in parts on all cores, each compacting the records of
         # its triangles that draw something at the start of its own range; the rest of

@@ -60,3 +60,6 @@ class RasterState:
     # --- occlusion queries (GL 1.5 4.1.6) ---
     sample_queries: tuple = None    # the active GL_SAMPLES_PASSED / GL_ANY_SAMPLES_PASSED query
                                     # objects (api/occlusion.py), counted into by the fragments
+    # --- the depth buffer: 24 (OSMesa, a GLUT_STENCIL window) or 32 bits (a GLUT window
+    # without GLUT_STENCIL); depth_test is off without a depth buffer ---
+    depth_bits: int = 24
