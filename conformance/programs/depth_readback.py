@@ -1,10 +1,12 @@
-# pyfixedgl-compare: frames=3 keys=1:d,2:f size=160x160
+# pyfixedgl-compare: frames=4 keys=1:d,2:f,3:c size=160x160
 """Depth precision as a GLUT_DEPTH window (no GLUT_STENCIL) has it: on Mesa's GLX that
 visual's depth buffer has 32 bits.  A polyoff.c-style wireframe over a filled torus with
 glPolygonOffset(1, 1) (the offset's units are the buffer's resolvable step), a decal
 square drawn again at the same depth with GL_EQUAL, and then -- 'd' -- the depth buffer
 read back with glReadPixels(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT) and shown byte for byte
-as colours with glDrawPixels, and -- 'f' -- read back as GL_FLOAT the same way."""
+as colours with glDrawPixels, and -- 'f' -- read back as GL_FLOAT the same way; 'c' first
+copies a block of the depth buffer with glCopyPixels(GL_DEPTH) and draws a float depth
+ramp with glDrawPixels(GL_DEPTH_COMPONENT) (depth test GL_ALWAYS), then reads back."""
 import sys
 
 import numpy
@@ -13,6 +15,7 @@ from OpenGL.GLU import *
 from OpenGL.GLUT import *
 
 show = None
+copy = False
 
 
 def init():
@@ -55,14 +58,28 @@ def scene():
 
 def display():
     scene()
+    if copy:
+        glDepthFunc(GL_ALWAYS)
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)
+        glWindowPos2i(90, 10)
+        glCopyPixels(40, 40, 60, 60, GL_DEPTH)
+        ramp = numpy.linspace(0.0, 1.0, 50 * 20, dtype=numpy.float32) ** 2
+        glWindowPos2i(5, 120)
+        glDrawPixels(50, 20, GL_DEPTH_COMPONENT, GL_FLOAT, ramp.tobytes())
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+        glDepthFunc(GL_LESS)
     if show is not None:
         w, h = glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT)
         data = glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, show)
         glClear(GL_COLOR_BUFFER_BIT)
         glDisable(GL_DEPTH_TEST)
         glWindowPos2i(0, 0)
-        # each 32-bit depth value (or float) as the four bytes of a pixel
-        glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, numpy.asarray(data).tobytes())
+        # each 32-bit depth value (or float) as the four bytes of a pixel, its bits rotated
+        # left by 4 so that a difference in the lowest bits is a large one in red (the
+        # window shows no alpha: bits 20..27 are not seen)
+        v = numpy.frombuffer(numpy.asarray(data).tobytes(), numpy.uint32)
+        v = (v << numpy.uint32(4)) | (v >> numpy.uint32(28))
+        glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, v.tobytes())
         glEnable(GL_DEPTH_TEST)
     glutSwapBuffers()
 
@@ -78,8 +95,10 @@ def reshape(w, h):
 
 
 def keyboard(key, x, y):
-    global show
-    if key == b"d":
+    global show, copy
+    if key == b"c":
+        show, copy = GL_UNSIGNED_INT, True
+    elif key == b"d":
         show = GL_UNSIGNED_INT
     elif key == b"f":
         show = GL_FLOAT
