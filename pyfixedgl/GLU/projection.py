@@ -32,10 +32,13 @@ def gluPerspective(fovy, aspect, zNear, zFar, gl=None):
     fovy, aspect, zNear, zFar = float(fovy), float(aspect), float(zNear), float(zFar)
     radians = fovy / 2 * math.pi / 180
     delta_z = zFar - zNear
-    sine = math.sin(radians)
+    if not math.isfinite(radians):        # C's sin and cos of inf / NaN: NaN (Python raises)
+        sine = cosine = math.nan
+    else:
+        sine, cosine = math.sin(radians), math.cos(radians)
     if delta_z == 0 or sine == 0 or aspect == 0:
         return
-    cotangent = math.cos(radians) / sine
+    cotangent = cosine / sine
     m = [0.0] * 16                                  # column-major
     m[0] = cotangent / aspect
     m[5] = cotangent

@@ -1,4 +1,6 @@
 """What every entry point shares: the current context and GL error reporting."""
+import math
+
 from .. import constants as C
 from .. import context as _context
 from ..errors import ErrorChecking, GLError
@@ -51,3 +53,16 @@ def outside_begin_end(c, func, args=(), changes_state=True):
         if changes_state is not MODELVIEW_ONLY:
             c.base_serial += 1
     return True
+
+
+INT_MIN = -2 ** 31
+
+
+def c_floor(v):
+    """(GLint) floor(v) as Mesa computes window positions from a float: a NaN or infinite
+    raster position (or a value past the int range) gives x86's INT_MIN -- the image lands
+    far outside the window -- instead of a Python exception."""
+    v = float(v)
+    if not math.isfinite(v) or not INT_MIN <= v < 2 ** 31:
+        return INT_MIN
+    return math.floor(v)

@@ -59,7 +59,7 @@ from ..pipeline import select as _select
 from . import attrib as _attrib
 from . import query as _query
 from . import state as _state
-from ._common import ctx, gl_error, outside_begin_end
+from ._common import INT_MIN, c_floor, ctx, gl_error, outside_begin_end
 from . import pbo as _pbo
 
 f32 = np.float32
@@ -609,8 +609,8 @@ def _bitmap(width, height, xorig, yorig, xmove, ymove, mask, from_list=False):
     if c.render_mode != C.GL_RENDER:
         _select.pixel_token(c, C.GL_BITMAP_TOKEN)     # drawpix.c: the raster position still moves
     elif mask is not None:
-        x = math.floor(f32(f32(rp.position[0] + _EPS) - f32(xorig)))
-        y = math.floor(f32(f32(rp.position[1] + _EPS) - f32(yorig)))
+        x = c_floor(f32(f32(rp.position[0] + _EPS) - f32(xorig)))
+        y = c_floor(f32(f32(rp.position[1] + _EPS) - f32(yorig)))
         if from_list:                 # a list's bitmap is a texture: flush, then draw now
             flush_bitmap_cache(c)
         rs = validate(c)
@@ -712,6 +712,8 @@ def _lround(v):
     """lroundf (half away from zero): where glDrawPixels / glCopyPixels put the image's
     lower-left corner from the raster position."""
     v = float(v)
+    if not math.isfinite(v):
+        return INT_MIN        # (c_floor: far outside the window)
     return int(math.copysign(math.floor(abs(v) + 0.5), v))
 
 

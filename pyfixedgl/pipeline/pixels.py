@@ -19,6 +19,8 @@ Colours arrive clamped to [0, 1] (st's colour clamp) as float32; the depth is th
 quad's window z (``fl32(fl32(z * 2 - 1) * 0.5) + 0.5``, the viewport of
 cso_set_viewport_dims), converted to Z24 by the fragment operations.
 """
+import math
+
 import numpy as np
 from numba import njit
 
@@ -266,6 +268,8 @@ def draw_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, z, mask=None, image=N
     glCopyPixels' quad (its texture coordinates run top down)."""
     if width <= 0 or height <= 0:
         return
+    if not all(math.isfinite(float(v)) for v in (x, y, zoom_x, zoom_y)):
+        return        # a NaN or infinite corner or zoom covers no pixel centre (robustness)
     rect = _pixel_rect(fb, rs, x, y, width, height, zoom_x, zoom_y, copy)
     if rect is None:
         return
