@@ -117,6 +117,29 @@ CASES = [
         [["glCopyTexSubImage2D", "GL_TEXTURE_2D", -1, 0, 0, 0, 0, 1, 1]],
         [["glBegin", "GL_POINTS"], ["glCopyTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 0, 0, 1, 1], ["glEnd"]]]),
     # ---- glCopyTexImage1D / glCopyTexSubImage1D
+    # teximage.c strip_texture_border (llvmpipe's Const.StripTextureBorder): a border of
+    # 1 is dropped at upload, the inner image stored as a border-0 one (the level queries,
+    # glGetTexImage and the sub-image offsets all see the inner size only)
+    ("image_border_stripped", TEX1D[:2] + [["glBindTexture", "GL_TEXTURE_2D", 6]], [
+        [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 6, 6, 1, "GL_RGBA", UB, _img(36, 8)],
+         ["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", UB]],
+        [["glTexSubImage2D", "GL_TEXTURE_2D", 0, 3, 3, 1, 1, "GL_RGBA", UB, _img(1, 9)],
+         ["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", UB]],
+        [["glTexSubImage2D", "GL_TEXTURE_2D", 0, 4, 4, 1, 1, "GL_RGBA", UB, _img(1, 9)]],
+        [["glTexSubImage2D", "GL_TEXTURE_2D", 0, -1, 0, 1, 1, "GL_RGBA", UB, _img(1, 9)]],
+        [["glTexImage2D", "GL_TEXTURE_2D", 1, "GL_LUMINANCE", 4, 3, 1, "GL_RGB", UB, _img(12, 10, 3)],
+         ["=glGetTexImage", "GL_TEXTURE_2D", 1, "GL_RGBA", UB]],
+        [["glPixelStorei", "GL_UNPACK_ROW_LENGTH", 7], ["glPixelStorei", "GL_UNPACK_SKIP_PIXELS", 1],
+         ["glPixelStorei", "GL_UNPACK_SKIP_ROWS", 2],
+         ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGB", 5, 4, 1, "GL_RGBA", UB, _img(49, 11)],
+         ["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", UB], ["glPixelStorei", "GL_UNPACK_SKIP_ROWS", 0],
+         _tex1d(0, "GL_RGBA", 6, 1, data=_img(16, 12)), ["=glGetTexImage", "GL_TEXTURE_1D", 0, "GL_RGBA", UB],
+         ["glPixelStorei", "GL_UNPACK_ROW_LENGTH", 0], ["glPixelStorei", "GL_UNPACK_SKIP_PIXELS", 0]],
+        [_tex1d(0, "GL_RGBA", 6, 1), ["=glGetTexImage", "GL_TEXTURE_1D", 0, "GL_RGBA", UB]],
+        [_tex1d(1, "GL_RGBA", 2, 1)],                          # an empty inner image
+        [["glTexImage2D", "GL_TEXTURE_2D", 1, "GL_RGBA", 2, 1, 1, "GL_RGBA", UB, _img(2, 13)]],
+        [_tex1d(0, "GL_RGBA", 1, 1)],
+        [["glCopyTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 0, 0, 5, 4, 1]]]),
     ("copy1d", FILL + [["glBindTexture", "GL_TEXTURE_1D", 5]], [
         [["glCopyTexImage1D", "GL_TEXTURE_1D", 0, "GL_RGB", 1, 2, 8, 0]],
         [["glCopyTexImage1D", "GL_TEXTURE_1D", 1, "GL_ALPHA", 0, 0, 4, 1]],
@@ -135,11 +158,16 @@ def _program(setup, groups):
     return texture_program(setup, groups, QUERIES)
 
 
-def _shown(ops, target="GL_TEXTURE_2D"):
+def _shown(ops, target="GL_TEXTURE_2D", linear=False):
     """``ops`` (copies from FILL's framebuffer), then the texture drawn 1:1 over the
-    8x8 window with nearest filtering and GL_REPLACE: the pixels are its texels."""
-    draw = [["glTexParameteri", target, "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"],
-            ["glTexParameteri", target, "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"],
+    8x8 window with nearest filtering and GL_REPLACE: the pixels are its texels
+    (``linear``: with linear filtering and GL_CLAMP, edges blending the border colour)."""
+    f = "GL_LINEAR" if linear else "GL_NEAREST"
+    draw = [["glTexParameteri", target, "GL_TEXTURE_MIN_FILTER", f],
+            ["glTexParameteri", target, "GL_TEXTURE_MAG_FILTER", f]]
+    if linear:
+        draw += [["glTexParameteri", target, p, "GL_CLAMP"] for p in ("GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T")]
+    draw += [
             ["glEnable", target], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_REPLACE"],
             ["glClearColor", 0, 0, 0, 0], ["glClear", "GL_COLOR_BUFFER_BIT"],
             ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, 8, 0, 8, -1, 1],
@@ -177,6 +205,14 @@ DRAWN = {
     "copy1d_rows": _shown([["glBindTexture", "GL_TEXTURE_1D", 5],
                            ["glCopyTexImage1D", "GL_TEXTURE_1D", 0, "GL_RGBA", -1, 5, 8, 0],
                            ["glCopyTexSubImage1D", "GL_TEXTURE_1D", 0, 5, 2, 1, 2]], "GL_TEXTURE_1D"),
+    # the stripped border's texels are not sampled: GL_CLAMP's linear filter blends the
+    # inner image's edge with GL_TEXTURE_BORDER_COLOR (and the image is kept through a list)
+    "image_border_sampled": _shown([["glBindTexture", "GL_TEXTURE_2D", 6], ["glNewList", 1, "GL_COMPILE"],
+                                    ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 6, 6, 1, "GL_RGBA", UB,
+                                     _img(36, 14)], ["glEndList"], ["glCallList", 1],
+                                    ["glTexParameterfv", "GL_TEXTURE_2D", "GL_TEXTURE_BORDER_COLOR",
+                                     [0.0, 1.0, 0.5, 1.0]]],
+                                   linear=True),
     "copy_in_display_list": _shown([["glBindTexture", "GL_TEXTURE_2D", 6], ["glNewList", 1, "GL_COMPILE"],
                                     _copy2d("GL_RGBA", 0, 0, 8, 8), ["glEndList"],
                                     ["glEnable", "GL_SCISSOR_TEST"], ["glScissor", 0, 0, 3, 8],

@@ -38,6 +38,15 @@ def size_error(width, height, border):
     return width < 0 or height < 0 or border not in (0, 1)
 
 
+def legal_size(one_d, width, height, border, size_max):
+    """_mesa_legal_texture_dimensions: a border of 0 or 1, each dimension counting it
+    from 2 * border to 2 * border + the level's maximum (a 1D image's height is 1, no
+    border); also the sizes texture_error_check and copytexture_error_check accept."""
+    def legal(size):
+        return 2 * border <= size <= 2 * border + size_max
+    return border in (0, 1) and legal(width) and (one_d or legal(height))
+
+
 def tex_image(c, target, level, internalformat, base, width, height, border, max_size):
     """Set or clear the proxy image (after the command's checks passed): kept when its
     dimensions are legal (_mesa_legal_texture_dimensions, sizes counting the border:
@@ -45,13 +54,9 @@ def tex_image(c, target, level, internalformat, base, width, height, border, max
     fits llvmpipe (16384 x 16384 of 4-byte texels with its mipmaps is 1.4 GB, below
     LP_MAX_TEXTURE_SIZE, 2 GiB), so st_TestProxyTexImage never says no here."""
     level, width, height, border = int(level), int(width), int(height), int(border)
-    top = 2 * border + (max_size >> level)
-
-    def legal(size):
-        return 2 * border <= size <= top
     # (_mesa_legal_texture_dimensions: a cube map's faces are square, else no image)
     square = target != C.GL_PROXY_TEXTURE_CUBE_MAP or width == height
-    if legal(width) and (target == C.GL_PROXY_TEXTURE_1D or legal(height)) and square:
+    if legal_size(target == C.GL_PROXY_TEXTURE_1D, width, height, border, max_size >> level) and square:
         images(c, target)[level] = ProxyImage(width, height, internalformat, base, border)
     else:
         images(c, target).pop(level, None)      # (clear_teximage_fields: as if no image)

@@ -652,7 +652,9 @@ def _record(c, fn, args, image):
 def _unpacked_or_none(c, width, height, format, type, pixels):
     """The unpacked image when the arguments allow one (errors come later, at execution);
     pbo.BAD when it lies outside the pixel unpack buffer bound (api/pbo.py)."""
-    if _format_type_error(format, type) is None and 0 < width <= MAX_TEXTURE_SIZE and 0 < height <= MAX_TEXTURE_SIZE:
+    # (+ 2: the largest image with a border, proxy.legal_size)
+    if (_format_type_error(format, type) is None and 0 < width <= MAX_TEXTURE_SIZE + 2
+            and 0 < height <= MAX_TEXTURE_SIZE + 2):
         if _pbo.bound(c):
             elem = PACKED_TYPES[type][0] if type in PACKED_TYPES else _pbo.type_size(type)
             comps = 1 if type in PACKED_TYPES else _COMPONENTS.get(format, 1)
@@ -730,9 +732,9 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
                                                   and args[0] == C.GL_PROXY_TEXTURE_CUBE_MAP)
     if not _target_level_ok(c, func, args, image_target if proxy else args[0], level, image_target):
         return
-    size_max = MAX_TEXTURE_SIZE >> level
     if (_proxy.size_error(width, height, border) if proxy else
-            (width < 0 or height < 0 or width > size_max or height > size_max or border != 0)):
+            not _proxy.legal_size(image_target == C.GL_TEXTURE_1D, width, height, border,
+                                  MAX_TEXTURE_SIZE >> level)):
         # teximage.c: a proxy of sizes that do not fit is no error (only its image is empty)
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     if args[0] in FACES and width != height:      # teximage.c: cube map faces are square
@@ -747,11 +749,29 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
         return _proxy.tex_image(c, args[0], level, internalformat, base, width, height, border, MAX_TEXTURE_SIZE)
     if _unpack_error(c, func, args, image):
         return
-    texels = _store_texels(image, int(width), int(height), base)
+    width, height, image = _strip_border(image_target, int(width), int(height), int(border), image)
+    texels = _store_texels(image, width, height, base)
     obj = state(c).bound(args[0])
     obj.face_images(args[0])[int(level)] = TextureImage(texels, internalformat, base)
     _check_gen_mipmap(obj, level, args[0])
     _changed(c)
+
+
+def _strip_border(image_target, width, height, border, image):
+    """(width, height, image) of the inner image: Mesa 22.3's st sets
+    Const.StripTextureBorder, so teximage.c strip_texture_border drops a border of 1
+    before storing (its unpack skips one pixel and, in 2D, one row); the level is then a
+    border-0 image of the inner size (GL_TEXTURE_WIDTH / _BORDER, glGetTexImage and the
+    glTexSubImage offsets see only it) and sampling outside it takes
+    GL_TEXTURE_BORDER_COLOR (measured on llvmpipe).  Cropping the unpacked image is the
+    same as unpacking with those skips."""
+    if border == 0:
+        return width, height, image
+    rows = 0 if image_target == C.GL_TEXTURE_1D else border
+    width, height = width - 2 * border, height - 2 * rows
+    if image is not None:
+        image = image[rows:rows + height, border:border + width] if width and height else None
+    return width, height, image
 
 
 def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
@@ -881,10 +901,8 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
         # glReadBuffer(GL_NONE): no source (GL 3.0 4.3.2; libosmesa6 22.3 itself crashes
         # in glCopyTexImage2D then, so this is glCopyTexSubImage2D's measured error)
         return gl_error(c, C.GL_INVALID_OPERATION, func, args)
-    size_max = MAX_TEXTURE_SIZE >> level
     b2 = 2 * border
-    if (width < b2 or width > b2 + size_max
-            or (image_target == C.GL_TEXTURE_2D and (height < b2 or height > b2 + size_max))
+    if (not _proxy.legal_size(image_target == C.GL_TEXTURE_1D, width, height, border, MAX_TEXTURE_SIZE >> level)
             or (args[0] in FACES and width != height)):
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     x, y, width, height, level = int(x) + border, int(y), int(width) - b2, int(height), int(level)
