@@ -178,6 +178,13 @@ VALUE_CASES = [
     ("draw_color_index_scale_map", _pt(("GL_INDEX_SHIFT", -2), ("GL_RED_SCALE", 0.5), ("GL_MAP_COLOR", 1))
      + [_map("I_TO_R", 64, 1), _map("I_TO_G", 2, 2), _map("I_TO_B", 16, 3), _map("I_TO_A", 4, 4), _map("R_TO_R", 5, 5)]
      + _draw("GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET),
+    # luminance reads: L = R + G + B clamped (readpix.c, _mesa_pack_luminance_from_rgba_float),
+    # after the transfer operations
+    ("read_luminance", DRAW + [["=glReadPixels", 0, 0, N, N, f, t] for f in ("GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+                               for t in ("GL_UNSIGNED_BYTE", "GL_FLOAT")]
+     + [["=glReadPixels", 0, 0, 3, 2, "GL_RED", "GL_FLOAT"]] + SCALE_BIAS
+     + [["=glReadPixels", 1, 2, 9, 5, f, t] for f in ("GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+        for t in ("GL_UNSIGNED_BYTE", "GL_FLOAT")] + RESET),
     ("read_color_index", DRAW + [["=glReadPixels", 0, 0, 2, 2, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE"], ["?err"]]),
     # glDrawPixels of depth with scale and bias, through the depth test, read back
     ("draw_depth_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"]]

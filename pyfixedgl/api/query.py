@@ -185,8 +185,19 @@ def glGetString(name):
     return table[name]
 
 
+# (the luminance formats read channel 0 after _luminance has put L there)
 _FORMATS = {C.GL_RGBA: [0, 1, 2, 3], C.GL_RGB: [0, 1, 2], C.GL_RED: [0], C.GL_GREEN: [1],
-            C.GL_BLUE: [2], C.GL_ALPHA: [3], C.GL_LUMINANCE: [0]}
+            C.GL_BLUE: [2], C.GL_ALPHA: [3], C.GL_LUMINANCE: [0], C.GL_LUMINANCE_ALPHA: [0, 3]}
+
+
+def _luminance(rgba):
+    """Mesa's readpix.c for a luminance destination: from float RGBA (after the transfer
+    operations) L = R + G + B in float, clamped to [0, 1] whatever the type
+    (_mesa_pack_luminance_from_rgba_float; measured: 128 + 153 + 26 reads 255, GL_FLOAT
+    1.0), put in channel 0."""
+    out = rgba.copy()
+    out[..., 0] = np.clip((rgba[..., 0] + rgba[..., 1]) + rgba[..., 2], np.float32(0), np.float32(1))
+    return out
 
 
 def glReadPixels(x, y, width, height, format, type, array=None):
@@ -234,26 +245,35 @@ def _read_pixels(c, x, y, width, height, format, type, args):
     if x1 > x0 and y1 > y0:
         rows = color[fb.height - y1:fb.height - y0][::-1]
         out[y0 - y:y1 - y, x0 - x:x1 - x] = rows[:, x0:x1]
-    if c.pixel_transfer.color_active:
+    lum = format in (C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA)
+    if c.pixel_transfer.color_active or lum:
         # GL 1.5 4.3.2: the transfer operations on the CPU (_mesa_readpixels), floats
         # clamped, then converted back (round half to even)
-        rgba = _PT.apply_rgba_cpu(_PT.ubyte_to_float(out), c.pixel_transfer, c.pixel_maps,
-                                  clamp=type != C.GL_FLOAT)
+        rgba = _PT.ubyte_to_float(out)
+        if c.pixel_transfer.color_active:
+            rgba = _PT.apply_rgba_cpu(rgba, c.pixel_transfer, c.pixel_maps, clamp=type != C.GL_FLOAT)
+        if lum:
+            rgba = _luminance(rgba)
         if type == C.GL_FLOAT:
-            return rgba[:, :, _FORMATS[format]].reshape(width, height, len(_FORMATS[format]))
+            return _float_image(rgba[:, :, _FORMATS[format]], width, height)
         out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
     px = out[:, :, _FORMATS[format]]
     if type == C.GL_FLOAT:
-        # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components)
-        comps = px.shape[2]
         # (unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002)
-        return _PT.ubyte_to_float(px).reshape(width, height, comps)
+        return _float_image(_PT.ubyte_to_float(px), width, height)
     comps = px.shape[2]
     row = width * comps
     pad = (-row) % c.pack_alignment
     if pad:
         px = np.concatenate([px.reshape(height, row), np.zeros((height, pad), np.uint8)], axis=1)
     return px.tobytes()
+
+
+def _float_image(px, width, height):
+    """PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components),
+    without the last axis for one component (measured: GL_LUMINANCE reads (w, h))."""
+    comps = px.shape[2]
+    return px.reshape((width, height) + ((comps,) if comps > 1 else ()))
 
 
 def _read_rows(buffer, x, y, width, height, dtype):
