@@ -29,6 +29,7 @@ def _contents(target, size):
 
 
 RAMP = {"np": [(7 * k + 3) % 256 for k in range(256)], "dtype": "uint8"}
+_STIPPLE = {"np": [(k * 53 + 17) % 256 for k in range(128)], "dtype": "uint8"}
 PACK_CASES = {
     "read_rgba_offset": [["=glReadPixels", 1, 1, 3, 2, "GL_RGBA", "GL_UNSIGNED_BYTE", 8], ERR],
     "read_void_p_offset": [["=glReadPixels", 2, 0, 4, 4, "GL_RGBA", "GL_UNSIGNED_BYTE", {"vp": 16}], ERR],
@@ -60,6 +61,20 @@ PACK_CASES = {
                        {"np": list(range(10, 22)), "dtype": "uint8"}],
                       ["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE", 12], ERR,
                       ["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE", 250], ERR],
+    # glGetPolygonStipple: the pattern's 32 rows of 4 bytes at the offset, through the pack
+    # state (a skip of 3 pixels: each row's first and last byte rewritten, their other
+    # bits zeros, _mesa_pack_bitmap); an int offset is PyOpenGL's ctypes error
+    "get_polygon_stipple": [["glBufferSubData", PACK, 0, 256, RAMP], ["glPolygonStipple", _STIPPLE]]
+    + [["=glGetPolygonStipple", {"vp": 16}], ERR] + _contents(PACK, 256)
+    + [["=glGetPolygonStipple", {"vp": 128}], ERR, ["=glGetPolygonStipple", {"vp": 129}], ERR,
+       ["glGetPolygonStipple", 8], ERR] + _contents(PACK, 256)
+    + [["glPixelStorei", "GL_PACK_LSB_FIRST", 1], ["glPixelStorei", "GL_PACK_ALIGNMENT", 2],
+       ["glPixelStorei", "GL_PACK_ROW_LENGTH", 40], ["glPixelStorei", "GL_PACK_SKIP_ROWS", 1],
+       ["glPixelStorei", "GL_PACK_SKIP_PIXELS", 11], ["glBufferSubData", PACK, 0, 256, RAMP],
+       ["=glGetPolygonStipple", {"vp": 4}], ERR, ["glPixelStorei", "GL_PACK_LSB_FIRST", 0],
+       ["glPixelStorei", "GL_PACK_SKIP_PIXELS", 0], ["=glGetPolygonStipple", {"vp": 21}], ERR]
+    + _contents(PACK, 256)
+    + [["glMapBuffer", PACK, "GL_READ_ONLY"], ["=glGetPolygonStipple", {"vp": 0}], ERR, ["glUnmapBuffer", PACK]],
 }
 _STIPPLE_AT_0 = [["glBufferSubData", UNPACK, 0, 128, {"np": [0xCC, 0x33, 0xF0, 0x0F] * 32, "dtype": "uint8"}]]
 UNPACK_CASES = {

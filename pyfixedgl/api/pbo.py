@@ -160,3 +160,22 @@ def pack_into_buffer(c, func, args, pointer, dims, elem, read):
     for r in range(height):
         buf.data[base + r * stride: base + r * stride + row] = rows[r]
     return pointer
+
+
+def is_offset(pointer):
+    """True for a pointer argument that names a buffer offset (an int, ctypes.c_void_p,
+    a VBO offset), False for client memory (and None)."""
+    return pointer is not None and _buffers.pointer_offset(pointer) is not None
+
+
+def pack_bitmap_into_buffer(c, func, args, pointer, width, height, write):
+    """glGetPolygonStipple with a pack buffer bound: the bitmap's extent through the pack
+    state (_bitmap_end, as _mesa_validate_pbo_access computes it) must lie in the buffer,
+    which must not be mapped (GL_INVALID_OPERATION, nothing written); then
+    ``write(bytes)`` packs the image into the buffer's bytes from the pointer's offset."""
+    buf = _buffers.bound(c, C.GL_PIXEL_PACK_BUFFER)
+    offset = _offset(buf, pointer, _bitmap_end(c.pack_store, c.pack_alignment, width, height), 1)
+    if offset is None:
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    else:
+        write(buf.data[offset:])

@@ -405,18 +405,19 @@ def unpack_bitmap(c, width, height, data):
 
 def pack_bitmap(c, mask, out):
     """Write the (height, width) bool ``mask`` (bottom row first) into the bytes ``out``
-    through the pack state (_mesa_pack_bitmap: row length, skips, alignment, LSB first;
-    bits of ``out`` outside the image are left as they are)."""
+    through the pack state (_mesa_pack_bitmap: row length, skips, alignment, LSB first).
+    Each row's bytes are written whole: the bits before the first pixel (a skip that is
+    no multiple of 8) and after the last are zeros, as _mesa_pack_bitmap clears each
+    byte it starts (measured through a pack buffer of other bytes)."""
     p = c.pack_store
     height, width = mask.shape
     start, stride, span, _ = _bitmap_layout(p, c.pack_alignment, width, height)
     off = p.skip_pixels & 7
     order = "little" if p.lsb_first else "big"
+    bits = np.zeros(span * 8, np.uint8)
     for r in range(min(height, max(0, (len(out) - start - span) // stride + 1))):
-        row = out[start + r * stride: start + r * stride + span]
-        bits = np.unpackbits(row, bitorder=order)
         bits[off:off + width] = mask[r]
-        row[:] = np.packbits(bits, bitorder=order)
+        out[start + r * stride: start + r * stride + span] = np.packbits(bits, bitorder=order)
 
 
 _TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_FLOAT: np.float32, C.GL_BYTE: np.int8,
@@ -785,15 +786,29 @@ def _polygon_stipple(rows):
 def glGetPolygonStipple(mask=None):
     """The pattern packed through the pack state (_mesa_pack_polygon_stipple), as
     PyOpenGL returns it: 128 unsigned bytes."""
+    _pbo.refuse_int(mask, 1)
     c = ctx()
-    if mask is None and _pbo.pack_bound(c):
-        return _pbo.own_array_with_pack_buffer(c, glGetPolygonStipple, (), lambda: glGetPolygonStipple(np.zeros(128, np.uint8)))
+    if _pbo.pack_bound(c):
+        if mask is None:
+            return _pbo.own_array_with_pack_buffer(c, glGetPolygonStipple, (),
+                                                   lambda: glGetPolygonStipple(np.zeros(128, np.uint8)))
+        if _pbo.is_offset(mask):
+            # GL 2.1: ``mask`` is an offset into the pack buffer (PyOpenGL returns it)
+            if outside_begin_end(c, glGetPolygonStipple, (), changes_state=False):
+                _pbo.pack_bitmap_into_buffer(c, glGetPolygonStipple, (), mask, 32, 32,
+                                             lambda out: pack_bitmap(c, _stipple_bits(c), out))
+            return mask
     out = np.zeros(128, np.uint8) if mask is None else np.ascontiguousarray(as_array(mask, np.uint8))
     if not outside_begin_end(c, glGetPolygonStipple, (), changes_state=False):
         return out
-    words = np.array(c.polygon_stipple, ">u4").view(np.uint8).reshape(32, 4)
-    pack_bitmap(c, np.unpackbits(words, axis=1).astype(np.bool_), out)
+    pack_bitmap(c, _stipple_bits(c), out)
     return out
+
+
+def _stipple_bits(c):
+    """The (32, 32) bool pattern, bottom row first, leftmost pixel first."""
+    words = np.array(c.polygon_stipple, ">u4").view(np.uint8).reshape(32, 4)
+    return np.unpackbits(words, axis=1).astype(np.bool_)
 
 
 glGetPolygonStippleub = glGetPolygonStipple
