@@ -143,6 +143,24 @@ _TEX = [["glBindTexture", "GL_TEXTURE_2D", 1], ["glTexParameteri", "GL_TEXTURE_2
 _GET_TEX = RESET + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]]
 _STENCIL = {"np": [[(x * 16 + y * 7) % 256 for x in range(N)] for y in range(N)], "dtype": "uint8"}
 _READ_STENCIL = [["=glReadPixels", 0, 0, N, N, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE"]]
+
+
+def _UNPACK_SKIPS(pixels, rows, row_length, alignment):
+    return [["glPixelStorei", "GL_UNPACK_" + p, v] for p, v in (
+        ("SKIP_PIXELS", pixels), ("SKIP_ROWS", rows), ("ROW_LENGTH", row_length), ("ALIGNMENT", alignment))]
+
+
+def _ONLY_IN(*box):
+    """Fragments kept only in the window box, by the stencil test (a scissor would clip
+    the image itself: _mesa_clip_drawpixels); no box: the test off again."""
+    if not box:
+        return [["glDisable", "GL_STENCIL_TEST"], ["glClearStencil", 0], ["glClear", "GL_STENCIL_BUFFER_BIT"]]
+    return [["glEnable", "GL_SCISSOR_TEST"], ["glScissor", *box], ["glClearStencil", 1],
+            ["glClear", "GL_STENCIL_BUFFER_BIT"], ["glDisable", "GL_SCISSOR_TEST"], ["glEnable", "GL_STENCIL_TEST"],
+            ["glStencilFunc", "GL_EQUAL", 1, 0xFF]]
+
+
+_BITS = {"np": [(k * 89 + 41) % 256 for k in range(64)], "dtype": "uint8"}
 VALUE_CASES = [
     ("teximage_scale_bias", SCALE_BIAS + _TEX + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_RGBA",
                                                   "GL_UNSIGNED_BYTE", RAMP]] + _GET_TEX),
@@ -185,6 +203,26 @@ VALUE_CASES = [
      + [["=glReadPixels", 0, 0, 3, 2, "GL_RED", "GL_FLOAT"]] + SCALE_BIAS
      + [["=glReadPixels", 1, 2, 9, 5, f, t] for f in ("GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
         for t in ("GL_UNSIGNED_BYTE", "GL_FLOAT")] + RESET),
+    # Colour indices (GL_BITMAP: 0 / 1) as st's drawpixels texstore reads them: width *
+    # height indices in one run from the image's first pixel (the row padding and row
+    # length not applied), then that run as a temporary RGBA image read through the unpack
+    # skips and row length once more.  Rows that reach past the temporary are Mesa's
+    # uninitialised memory: the stencil test keeps them out.  (Not GL_STENCIL_INDEX bitmaps:
+    # libosmesa6 22.3 loops printing "Unsupported format/type: GL_STENCIL_INDEX/...")
+    ("draw_bitmap_color_index", [_map("I_TO_R", 2, 1), _map("I_TO_G", 4, 2), _map("I_TO_B", 1, 3), _map("I_TO_A", 2, 4)]
+     + [["glWindowPos2i", 1, 2], ["glDrawPixels", 13, 5, "GL_COLOR_INDEX", "GL_BITMAP", _BITS]]
+     + _pt(("GL_INDEX_SHIFT", 1), ("GL_INDEX_OFFSET", 1), ("GL_RED_SCALE", 0.5)) + [["glPixelZoom", 1.5, 1.0],
+        ["glPixelStorei", "GL_UNPACK_LSB_FIRST", 1], ["glWindowPos2i", 2, 14],
+        ["glDrawPixels", 7, 2, "GL_COLOR_INDEX", "GL_BITMAP", _BITS], ["glPixelZoom", 1.0, 1.0]] + RESET
+     + _UNPACK_SKIPS(3, 1, 20, 2) + _ONLY_IN(3, 8, 11, 2)
+     + [["glWindowPos2i", 3, 8], ["glDrawPixels", 11, 6, "GL_COLOR_INDEX", "GL_BITMAP", _BITS]] + _ONLY_IN()
+     + [["glDrawPixels", 4, 4, "GL_RGBA", "GL_BITMAP", _BITS], ["?err"]] + _UNPACK_SKIPS(0, 0, 0, 4)),
+    ("draw_color_index_rows", [_map("I_TO_R", 256, 1), _map("I_TO_G", 16, 2), _map("I_TO_A", 8, 3),
+                               ["glWindowPos2i", 0, 1], ["glDrawPixels", 7, 5, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE",
+                                                         _STENCIL]]
+     + _UNPACK_SKIPS(2, 1, 9, 4) + _ONLY_IN(6, 7, 5, 2)
+     + [["glWindowPos2i", 6, 7], ["glDrawPixels", 5, 6, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL]]
+     + _ONLY_IN() + _UNPACK_SKIPS(0, 0, 0, 4)),
     ("read_color_index", DRAW + [["=glReadPixels", 0, 0, 2, 2, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE"], ["?err"]]),
     # glDrawPixels of depth with scale and bias, through the depth test, read back
     ("draw_depth_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"]]

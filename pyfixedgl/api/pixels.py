@@ -634,12 +634,17 @@ def glDrawPixels(width, height, format, type, pixels):
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glDrawPixels, args)
     stencil = format == C.GL_STENCIL_INDEX
-    if (format not in _FORMATS and format not in _INDEX_DEPTH and not stencil) or type not in _TYPES:
+    # (GL_BITMAP: colour indices only here; Mesa takes GL_STENCIL_INDEX bitmaps too, but
+    # libosmesa6 22.3 then loops printing "Unsupported format/type", so they stay refused)
+    bitmap = type == C.GL_BITMAP and format == C.GL_COLOR_INDEX
+    if ((format not in _FORMATS and format not in _INDEX_DEPTH and not stencil)
+            or (type not in _TYPES and not bitmap)):
         return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
     if stencil and not c.fb.stencil_bits:
         return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)
-    elem = np.dtype(_TYPES[type]).itemsize
-    pixels = _unpack_buffer_source(c, glDrawPixels, args, pixels, width, height, _FORMATS.get(format, 1) * elem, elem)
+    elem = 1 if bitmap else np.dtype(_TYPES[type]).itemsize
+    pixels = _unpack_buffer_source(c, glDrawPixels, args, pixels, width, height, _FORMATS.get(format, 1) * elem, elem,
+                                   bitmap)
     if pixels is _pbo.BAD:
         return
     if not (width and height):
@@ -691,8 +696,55 @@ def _color_index_image(c, width, height, type, data):
     index & (size - 1).  Measured on llvmpipe: GL_INDEX_SHIFT and GL_INDEX_OFFSET change
     nothing here (texture uploads do apply them), nor do the colour scale, bias and
     GL_MAP_COLOR afterwards."""
-    idx = np.trunc(unpack_values(c, width, height, 1, type, data)[..., 0].astype(np.float64))
-    return _PT.index_to_rgba(idx, _PT.PixelTransferState(), c.pixel_maps)
+    idx = np.trunc(_index_run(c, width, height, type, data).astype(np.float64))
+    return _skipped_again(c, _PT.index_to_rgba(idx, _PT.PixelTransferState(), c.pixel_maps))
+
+
+def _skipped_again(c, rgba):
+    """texstore_rgba then reads the temporary RGBA8 image of those width * height colours
+    with the client's unpack state once more (its skips, row length and alignment, the
+    temporary's rows width pixels long): measured on llvmpipe, e.g. GL_UNPACK_SKIP_PIXELS
+    2 starts the image at the fifth index.  Past the temporary's end Mesa reads
+    uninitialised memory: zeros here."""
+    u = c.unpack_store
+    height, width = rgba.shape[:2]
+    if not (u.skip_pixels or u.skip_rows or u.row_length):
+        return rgba
+    start, stride, _ = _pbo.image_layout(u, c.unpack_alignment, width, height, 4)
+    flat = np.zeros((start // 4 + (height - 1) * (stride // 4) + width + 1, 4), rgba.dtype)
+    n = min(len(flat), width * height)
+    flat[:n] = rgba.reshape(-1, 4)[:n]
+    rows = [flat[start // 4 + r * (stride // 4):][:width] for r in range(height)]
+    return np.stack(rows)
+
+
+def _index_run(c, width, height, type, data):
+    """(height, width) colour indices as st's drawpixels texstore reads them
+    (_mesa_unpack_color_index_to_rgba_float: width * height indices extracted in one run
+    from the image's first pixel, so the skips place the start but rows are neither
+    padded to the alignment nor GL_UNPACK_ROW_LENGTH apart; measured on llvmpipe).
+    GL_BITMAP: a run of bits from bit GL_UNPACK_SKIP_PIXELS % 8 of the first byte, in
+    GL_UNPACK_LSB_FIRST order (extract_uint_indexes)."""
+    u, n = c.unpack_store, width * height
+    if type == C.GL_BITMAP:
+        start = _bitmap_layout(u, c.unpack_alignment, width, height)[0]
+        off = u.skip_pixels & 7
+        run = _bytes_from(data, np.uint8, start, (off + n + 7) // 8)
+        return np.unpackbits(run, bitorder="little" if u.lsb_first else "big")[off:off + n].reshape(height, width)
+    dt = np.dtype(_TYPES[type])
+    start = _pbo.image_layout(u, max(c.unpack_alignment, dt.itemsize), width, height, dt.itemsize)[0]
+    run = _bytes_from(data, dt, start, n * dt.itemsize)
+    return run.view(dt.newbyteorder(">") if (u.swap_bytes and dt.itemsize > 1) else dt).reshape(height, width)
+
+
+def _bytes_from(data, dtype, start, count):
+    """``count`` bytes of the client image from byte ``start`` (zeros past its end)."""
+    raw = _raw_bytes(data, dtype)
+    out = np.zeros(count, np.uint8)
+    if raw is not None:
+        part = raw[start:start + count]
+        out[:len(part)] = part
+    return out
 
 
 def _depth_values(c, width, height, type, data):
