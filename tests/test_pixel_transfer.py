@@ -4,6 +4,7 @@ glPushAttrib(GL_PIXEL_MODE_BIT) and display lists; and the pixels of glDrawPixel
 glCopyPixels, glReadPixels and texture uploads with the operations on -- all checked
 against real Mesa with the call programs of test_gl_errors.py (one Mesa subprocess
 for this file), pixels byte for byte."""
+import numpy as np
 import pytest
 
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, assert_same_results
@@ -160,6 +161,7 @@ def _ONLY_IN(*box):
             ["glStencilFunc", "GL_EQUAL", 1, 0xFF]]
 
 
+_DEPTH16 = {"np": [[(x * 4111 + y * 977 + x * y * 31) % 65536 for x in range(N)] for y in range(N)], "dtype": "uint16"}
 _BITS = {"np": [(k * 89 + 41) % 256 for k in range(64)], "dtype": "uint8"}
 VALUE_CASES = [
     ("teximage_scale_bias", SCALE_BIAS + _TEX + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_RGBA",
@@ -235,6 +237,15 @@ VALUE_CASES = [
      + _draw("GL_DEPTH_COMPONENT", "GL_FLOAT", {"np": [[((x * 4000 + y * 1500) % 65536) / 65535.0 for x in range(N)]
                                                          for y in range(N)], "dtype": "float32"}, 7, 5) + RESET
      + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_FLOAT"]]),
+    # GL_UNSIGNED_SHORT depth images with scale and bias: through st's Z16 texture
+    # (each image a new array: st's drawpixels cache would reuse the texture of an array
+    # drawn before, whatever the transfer state)
+    ("draw_depth_ushort_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"],
+                                      ["glDepthFunc", "GL_ALWAYS"]] + _pt(("GL_DEPTH_SCALE", 0.7), ("GL_DEPTH_BIAS", 0.13))
+     + _draw("GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT", _DEPTH16, 6, 4)
+     + _pt(("GL_DEPTH_SCALE", 1.3), ("GL_DEPTH_BIAS", -0.2))
+     + _draw("GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT", dict(_DEPTH16), 9, 9) + RESET
+     + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"]]),
     # depth: the depth test writes z, read back with scale and bias (GL_FLOAT and GL_UNSIGNED_INT)
     ("depth_read_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"], ["glBegin", "GL_TRIANGLES"], ["glVertex3f", -1, -1, -0.8],
                                ["glVertex3f", 1, -1, 0.3], ["glVertex3f", -1, 1, 0.9], ["glEnd"]]
@@ -264,3 +275,30 @@ def test_pixels_match_mesa(pixels, name):
     that way), texture images, stencil and depth values: byte for byte Mesa's."""
     k = [c[0] for c in PIXEL_CASES + VALUE_CASES].index(name)
     assert_same_results(pixels[0][k], pixels[1][k], name)
+
+
+_OTHER_DEPTH = {"GL_UNSIGNED_BYTE": "uint8", "GL_BYTE": "int8", "GL_SHORT": "int16", "GL_INT": "int32", "GL_UNSIGNED_INT": "uint32"}
+
+
+def test_other_integer_depth_images_near_mesa():
+    """Depth images of the other integer types in glDrawPixels with a scale and bias: each
+    depth within two 24-bit steps of Mesa's (the depth textures st stores them in are
+    not reproduced to the step), where GL's own signed normalisation (v / max) is off by
+    thousands of steps."""
+    from test_gl_errors import run_on_mesa, run_on_ours
+    rng = np.random.default_rng(4)
+    progs = []
+    for t, dt in _OTHER_DEPTH.items():
+        info = np.iinfo(dt)
+        vals = rng.integers(info.min, info.max, N * N, endpoint=True, dtype=np.int64)
+        vals[:4] = [0, 1, info.max, info.min]
+        img = {"np": vals.reshape(N, N).tolist(), "dtype": dt}
+        progs.append({"size": [N, N], "ops": [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"],
+                                              ["glDepthFunc", "GL_ALWAYS"]]
+                      + _pt(("GL_DEPTH_SCALE", 0.6), ("GL_DEPTH_BIAS", 0.1)) + _draw("GL_DEPTH_COMPONENT", t, img) + RESET
+                      + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"], ["?err"]]})
+    mesa, ours = run_on_mesa(progs), run_on_ours(progs)
+    for t, m, o in zip(_OTHER_DEPTH, mesa, ours):
+        zm, zo = [np.array([r for r in rec if "value" in r][-1]["value"], np.int64).reshape(-1) >> 8 for rec in (m, o)]
+        assert zm.shape == zo.shape == (N * N,) and len(set(zm.tolist())) > N, t
+        assert np.abs(zm - zo).max() <= 2, t

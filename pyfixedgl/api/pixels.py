@@ -748,17 +748,32 @@ def _bytes_from(data, dtype, start, count):
 
 
 def _depth_values(c, width, height, type, data):
-    """Depth images as window z: floats as given, integers as unsigned / signed
-    normalised (GL 1.5 table 3.6), then GL_DEPTH_SCALE and GL_DEPTH_BIAS (4.3.2's
-    _mesa_scale_and_bias_depth) and the clamp to [0, 1]."""
+    """Depth images as window z: GL_DEPTH_SCALE and GL_DEPTH_BIAS (4.3.2's
+    _mesa_scale_and_bias_depth) and the clamp to [0, 1] after the conversion to float:
+    unsigned integers normalised (GL 1.5 table 3.6), signed ones as Mesa's image.c
+    conversion, (2 v + 1) / (2^n - 1) with 0 kept 0 (measured: a byte 1 writes 3 / 255),
+    negatives clamped only after the scale and bias (_mesa_unpack_depth_span).
+    GL_UNSIGNED_SHORT images go through st's Z16 drawpixels texture: with a scale or
+    bias, _mesa_unpack_depth_span stores (GLushort)(z * 65535.0f), which llvmpipe reads
+    back as u * (1 / 65535.0f) (measured exact); without, the values are copied."""
     vals = unpack_values(c, width, height, 1, type, data)[..., 0]
+    pt = c.pixel_transfer
     if type == C.GL_FLOAT:
         z = vals.astype(f32)
     elif type == C.GL_UNSIGNED_BYTE:
         z = _PT.ubyte_to_float(vals)
-    else:
+    elif type == C.GL_UNSIGNED_SHORT:
+        z = (vals.astype(f32) * f32(1.0 / 65535.0)).astype(f32)
+        if not pt.depth_active:
+            return z
+        u16 = np.trunc(_PT.apply_depth(z, pt) * f32(65535.0))
+        return (u16.astype(f32) * f32(1.0 / 65535.0)).astype(f32)
+    elif np.iinfo(vals.dtype).min == 0:
         z = (vals.astype(np.float64) / float(np.iinfo(vals.dtype).max)).astype(f32)
-    return _PT.apply_depth(z, c.pixel_transfer)
+    else:
+        z = (f32(2.0) * vals.astype(f32) + f32(1.0)) * f32(1.0 / (2.0 * np.iinfo(vals.dtype).max + 1.0))
+        z = np.where(vals == 0, f32(0), z).astype(f32)    # (clamped after the scale and bias)
+    return _PT.apply_depth(z, pt)
 
 
 def _lround(v):
