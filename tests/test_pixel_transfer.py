@@ -146,12 +146,12 @@ _STENCIL = {"np": [[(x * 16 + y * 7) % 256 for x in range(N)] for y in range(N)]
 _READ_STENCIL = [["=glReadPixels", 0, 0, N, N, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE"]]
 
 
-def _UNPACK_SKIPS(pixels, rows, row_length, alignment):
+def _unpack_skips(pixels, rows, row_length, alignment):
     return [["glPixelStorei", "GL_UNPACK_" + p, v] for p, v in (
         ("SKIP_PIXELS", pixels), ("SKIP_ROWS", rows), ("ROW_LENGTH", row_length), ("ALIGNMENT", alignment))]
 
 
-def _ONLY_IN(*box):
+def _only_in(*box):
     """Fragments kept only in the window box, by the stencil test (a scissor would clip
     the image itself: _mesa_clip_drawpixels); no box: the test off again."""
     if not box:
@@ -216,15 +216,15 @@ VALUE_CASES = [
      + _pt(("GL_INDEX_SHIFT", 1), ("GL_INDEX_OFFSET", 1), ("GL_RED_SCALE", 0.5)) + [["glPixelZoom", 1.5, 1.0],
         ["glPixelStorei", "GL_UNPACK_LSB_FIRST", 1], ["glWindowPos2i", 2, 14],
         ["glDrawPixels", 7, 2, "GL_COLOR_INDEX", "GL_BITMAP", _BITS], ["glPixelZoom", 1.0, 1.0]] + RESET
-     + _UNPACK_SKIPS(3, 1, 20, 2) + _ONLY_IN(3, 8, 11, 2)
-     + [["glWindowPos2i", 3, 8], ["glDrawPixels", 11, 6, "GL_COLOR_INDEX", "GL_BITMAP", _BITS]] + _ONLY_IN()
-     + [["glDrawPixels", 4, 4, "GL_RGBA", "GL_BITMAP", _BITS], ["?err"]] + _UNPACK_SKIPS(0, 0, 0, 4)),
+     + _unpack_skips(3, 1, 20, 2) + _only_in(3, 8, 11, 2)
+     + [["glWindowPos2i", 3, 8], ["glDrawPixels", 11, 6, "GL_COLOR_INDEX", "GL_BITMAP", _BITS]] + _only_in()
+     + [["glDrawPixels", 4, 4, "GL_RGBA", "GL_BITMAP", _BITS], ["?err"]] + _unpack_skips(0, 0, 0, 4)),
     ("draw_color_index_rows", [_map("I_TO_R", 256, 1), _map("I_TO_G", 16, 2), _map("I_TO_A", 8, 3),
                                ["glWindowPos2i", 0, 1], ["glDrawPixels", 7, 5, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE",
                                                          _STENCIL]]
-     + _UNPACK_SKIPS(2, 1, 9, 4) + _ONLY_IN(6, 7, 5, 2)
+     + _unpack_skips(2, 1, 9, 4) + _only_in(6, 7, 5, 2)
      + [["glWindowPos2i", 6, 7], ["glDrawPixels", 5, 6, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL]]
-     + _ONLY_IN() + _UNPACK_SKIPS(0, 0, 0, 4)),
+     + _only_in() + _unpack_skips(0, 0, 0, 4)),
     ("read_color_index", DRAW + [["=glReadPixels", 0, 0, 2, 2, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE"], ["?err"]]),
     # glDrawPixels of depth with scale and bias, through the depth test, read back
     ("draw_depth_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"]]

@@ -168,13 +168,13 @@ def _shown(ops, target="GL_TEXTURE_2D", linear=False):
     if linear:
         draw += [["glTexParameteri", target, p, "GL_CLAMP"] for p in ("GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T")]
     draw += [
-            ["glEnable", target], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_REPLACE"],
-            ["glClearColor", 0, 0, 0, 0], ["glClear", "GL_COLOR_BUFFER_BIT"],
-            ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, 8, 0, 8, -1, 1],
-            ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"],
-            ["glBegin", "GL_QUADS"], ["glTexCoord2f", 0, 0], ["glVertex2f", 0, 0], ["glTexCoord2f", 1, 0],
-            ["glVertex2f", 8, 0], ["glTexCoord2f", 1, 1], ["glVertex2f", 8, 8], ["glTexCoord2f", 0, 1],
-            ["glVertex2f", 0, 8], ["glEnd"]]
+        ["glEnable", target], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_REPLACE"],
+        ["glClearColor", 0, 0, 0, 0], ["glClear", "GL_COLOR_BUFFER_BIT"],
+        ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, 8, 0, 8, -1, 1],
+        ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"],
+        ["glBegin", "GL_QUADS"], ["glTexCoord2f", 0, 0], ["glVertex2f", 0, 0], ["glTexCoord2f", 1, 0],
+        ["glVertex2f", 8, 0], ["glTexCoord2f", 1, 1], ["glVertex2f", 8, 8], ["glTexCoord2f", 0, 1],
+        ["glVertex2f", 0, 8], ["glEnd"]]
     return {"size": [8, 8], "ops": FILL + ops + draw + [["?err"], ["?pixels"]]}
 
 
