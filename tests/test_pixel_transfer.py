@@ -4,6 +4,7 @@ glPushAttrib(GL_PIXEL_MODE_BIT) and display lists; and the pixels of glDrawPixel
 glCopyPixels, glReadPixels and texture uploads with the operations on -- all checked
 against real Mesa with the call programs of test_gl_errors.py (one Mesa subprocess
 for this file), pixels byte for byte."""
+import numpy as np
 import pytest
 
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, assert_same_results
@@ -143,6 +144,25 @@ _TEX = [["glBindTexture", "GL_TEXTURE_2D", 1], ["glTexParameteri", "GL_TEXTURE_2
 _GET_TEX = RESET + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"]]
 _STENCIL = {"np": [[(x * 16 + y * 7) % 256 for x in range(N)] for y in range(N)], "dtype": "uint8"}
 _READ_STENCIL = [["=glReadPixels", 0, 0, N, N, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE"]]
+
+
+def _unpack_skips(pixels, rows, row_length, alignment):
+    return [["glPixelStorei", "GL_UNPACK_" + p, v] for p, v in (
+        ("SKIP_PIXELS", pixels), ("SKIP_ROWS", rows), ("ROW_LENGTH", row_length), ("ALIGNMENT", alignment))]
+
+
+def _only_in(*box):
+    """Fragments kept only in the window box, by the stencil test (a scissor would clip
+    the image itself: _mesa_clip_drawpixels); no box: the test off again."""
+    if not box:
+        return [["glDisable", "GL_STENCIL_TEST"], ["glClearStencil", 0], ["glClear", "GL_STENCIL_BUFFER_BIT"]]
+    return [["glEnable", "GL_SCISSOR_TEST"], ["glScissor", *box], ["glClearStencil", 1],
+            ["glClear", "GL_STENCIL_BUFFER_BIT"], ["glDisable", "GL_SCISSOR_TEST"], ["glEnable", "GL_STENCIL_TEST"],
+            ["glStencilFunc", "GL_EQUAL", 1, 0xFF]]
+
+
+_DEPTH16 = {"np": [[(x * 4111 + y * 977 + x * y * 31) % 65536 for x in range(N)] for y in range(N)], "dtype": "uint16"}
+_BITS = {"np": [(k * 89 + 41) % 256 for k in range(64)], "dtype": "uint8"}
 VALUE_CASES = [
     ("teximage_scale_bias", SCALE_BIAS + _TEX + [["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA8", N, N, 0, "GL_RGBA",
                                                   "GL_UNSIGNED_BYTE", RAMP]] + _GET_TEX),
@@ -178,6 +198,33 @@ VALUE_CASES = [
     ("draw_color_index_scale_map", _pt(("GL_INDEX_SHIFT", -2), ("GL_RED_SCALE", 0.5), ("GL_MAP_COLOR", 1))
      + [_map("I_TO_R", 64, 1), _map("I_TO_G", 2, 2), _map("I_TO_B", 16, 3), _map("I_TO_A", 4, 4), _map("R_TO_R", 5, 5)]
      + _draw("GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL) + RESET),
+    # luminance reads: L = R + G + B clamped (readpix.c, _mesa_pack_luminance_from_rgba_float),
+    # after the transfer operations
+    ("read_luminance", DRAW + [["=glReadPixels", 0, 0, N, N, f, t] for f in ("GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+                               for t in ("GL_UNSIGNED_BYTE", "GL_FLOAT")]
+     + [["=glReadPixels", 0, 0, 3, 2, "GL_RED", "GL_FLOAT"]] + SCALE_BIAS
+     + [["=glReadPixels", 1, 2, 9, 5, f, t] for f in ("GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+        for t in ("GL_UNSIGNED_BYTE", "GL_FLOAT")] + RESET),
+    # Colour indices (GL_BITMAP: 0 / 1) as st's drawpixels texstore reads them: width *
+    # height indices in one run from the image's first pixel (the row padding and row
+    # length not applied), then that run as a temporary RGBA image read through the unpack
+    # skips and row length once more.  Rows that reach past the temporary are Mesa's
+    # uninitialised memory: the stencil test keeps them out.  (Not GL_STENCIL_INDEX bitmaps:
+    # libosmesa6 22.3 loops printing "Unsupported format/type: GL_STENCIL_INDEX/...")
+    ("draw_bitmap_color_index", [_map("I_TO_R", 2, 1), _map("I_TO_G", 4, 2), _map("I_TO_B", 1, 3), _map("I_TO_A", 2, 4)]
+     + [["glWindowPos2i", 1, 2], ["glDrawPixels", 13, 5, "GL_COLOR_INDEX", "GL_BITMAP", _BITS]]
+     + _pt(("GL_INDEX_SHIFT", 1), ("GL_INDEX_OFFSET", 1), ("GL_RED_SCALE", 0.5)) + [["glPixelZoom", 1.5, 1.0],
+        ["glPixelStorei", "GL_UNPACK_LSB_FIRST", 1], ["glWindowPos2i", 2, 14],
+        ["glDrawPixels", 7, 2, "GL_COLOR_INDEX", "GL_BITMAP", _BITS], ["glPixelZoom", 1.0, 1.0]] + RESET
+     + _unpack_skips(3, 1, 20, 2) + _only_in(3, 8, 11, 2)
+     + [["glWindowPos2i", 3, 8], ["glDrawPixels", 11, 6, "GL_COLOR_INDEX", "GL_BITMAP", _BITS]] + _only_in()
+     + [["glDrawPixels", 4, 4, "GL_RGBA", "GL_BITMAP", _BITS], ["?err"]] + _unpack_skips(0, 0, 0, 4)),
+    ("draw_color_index_rows", [_map("I_TO_R", 256, 1), _map("I_TO_G", 16, 2), _map("I_TO_A", 8, 3),
+                               ["glWindowPos2i", 0, 1], ["glDrawPixels", 7, 5, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE",
+                                                         _STENCIL]]
+     + _unpack_skips(2, 1, 9, 4) + _only_in(6, 7, 5, 2)
+     + [["glWindowPos2i", 6, 7], ["glDrawPixels", 5, 6, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE", _STENCIL]]
+     + _only_in() + _unpack_skips(0, 0, 0, 4)),
     ("read_color_index", DRAW + [["=glReadPixels", 0, 0, 2, 2, "GL_COLOR_INDEX", "GL_UNSIGNED_BYTE"], ["?err"]]),
     # glDrawPixels of depth with scale and bias, through the depth test, read back
     ("draw_depth_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"]]
@@ -190,6 +237,15 @@ VALUE_CASES = [
      + _draw("GL_DEPTH_COMPONENT", "GL_FLOAT", {"np": [[((x * 4000 + y * 1500) % 65536) / 65535.0 for x in range(N)]
                                                          for y in range(N)], "dtype": "float32"}, 7, 5) + RESET
      + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_FLOAT"]]),
+    # GL_UNSIGNED_SHORT depth images with scale and bias: through st's Z16 texture
+    # (each image a new array: st's drawpixels cache would reuse the texture of an array
+    # drawn before, whatever the transfer state)
+    ("draw_depth_ushort_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"],
+                                      ["glDepthFunc", "GL_ALWAYS"]] + _pt(("GL_DEPTH_SCALE", 0.7), ("GL_DEPTH_BIAS", 0.13))
+     + _draw("GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT", _DEPTH16, 6, 4)
+     + _pt(("GL_DEPTH_SCALE", 1.3), ("GL_DEPTH_BIAS", -0.2))
+     + _draw("GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT", dict(_DEPTH16), 9, 9) + RESET
+     + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"]]),
     # depth: the depth test writes z, read back with scale and bias (GL_FLOAT and GL_UNSIGNED_INT)
     ("depth_read_scale_bias", [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"], ["glBegin", "GL_TRIANGLES"], ["glVertex3f", -1, -1, -0.8],
                                ["glVertex3f", 1, -1, 0.3], ["glVertex3f", -1, 1, 0.9], ["glEnd"]]
@@ -219,3 +275,30 @@ def test_pixels_match_mesa(pixels, name):
     that way), texture images, stencil and depth values: byte for byte Mesa's."""
     k = [c[0] for c in PIXEL_CASES + VALUE_CASES].index(name)
     assert_same_results(pixels[0][k], pixels[1][k], name)
+
+
+_OTHER_DEPTH = {"GL_UNSIGNED_BYTE": "uint8", "GL_BYTE": "int8", "GL_SHORT": "int16", "GL_INT": "int32", "GL_UNSIGNED_INT": "uint32"}
+
+
+def test_other_integer_depth_images_near_mesa():
+    """Depth images of the other integer types in glDrawPixels with a scale and bias: each
+    depth within two 24-bit steps of Mesa's (the depth textures st stores them in are
+    not reproduced to the step), where GL's own signed normalisation (v / max) is off by
+    thousands of steps."""
+    from test_gl_errors import run_on_mesa, run_on_ours
+    rng = np.random.default_rng(4)
+    progs = []
+    for t, dt in _OTHER_DEPTH.items():
+        info = np.iinfo(dt)
+        vals = rng.integers(info.min, info.max, N * N, endpoint=True, dtype=np.int64)
+        vals[:4] = [0, 1, info.max, info.min]
+        img = {"np": vals.reshape(N, N).tolist(), "dtype": dt}
+        progs.append({"size": [N, N], "ops": [["glClear", "GL_DEPTH_BUFFER_BIT"], ["glEnable", "GL_DEPTH_TEST"],
+                                              ["glDepthFunc", "GL_ALWAYS"]]
+                      + _pt(("GL_DEPTH_SCALE", 0.6), ("GL_DEPTH_BIAS", 0.1)) + _draw("GL_DEPTH_COMPONENT", t, img) + RESET
+                      + [["=glReadPixels", 0, 0, N, N, "GL_DEPTH_COMPONENT", "GL_UNSIGNED_INT"], ["?err"]]})
+    mesa, ours = run_on_mesa(progs), run_on_ours(progs)
+    for t, m, o in zip(_OTHER_DEPTH, mesa, ours):
+        zm, zo = [np.array([r for r in rec if "value" in r][-1]["value"], np.int64).reshape(-1) >> 8 for rec in (m, o)]
+        assert zm.shape == zo.shape == (N * N,) and len(set(zm.tolist())) > N, t
+        assert np.abs(zm - zo).max() <= 2, t

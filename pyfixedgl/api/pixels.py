@@ -405,18 +405,19 @@ def unpack_bitmap(c, width, height, data):
 
 def pack_bitmap(c, mask, out):
     """Write the (height, width) bool ``mask`` (bottom row first) into the bytes ``out``
-    through the pack state (_mesa_pack_bitmap: row length, skips, alignment, LSB first;
-    bits of ``out`` outside the image are left as they are)."""
+    through the pack state (_mesa_pack_bitmap: row length, skips, alignment, LSB first).
+    Each row's bytes are written whole: the bits before the first pixel (a skip that is
+    no multiple of 8) and after the last are zeros, as _mesa_pack_bitmap clears each
+    byte it starts (measured through a pack buffer of other bytes)."""
     p = c.pack_store
     height, width = mask.shape
     start, stride, span, _ = _bitmap_layout(p, c.pack_alignment, width, height)
     off = p.skip_pixels & 7
     order = "little" if p.lsb_first else "big"
+    bits = np.zeros(span * 8, np.uint8)
     for r in range(min(height, max(0, (len(out) - start - span) // stride + 1))):
-        row = out[start + r * stride: start + r * stride + span]
-        bits = np.unpackbits(row, bitorder=order)
         bits[off:off + width] = mask[r]
-        row[:] = np.packbits(bits, bitorder=order)
+        out[start + r * stride: start + r * stride + span] = np.packbits(bits, bitorder=order)
 
 
 _TYPES = {C.GL_UNSIGNED_BYTE: np.uint8, C.GL_FLOAT: np.float32, C.GL_BYTE: np.int8,
@@ -633,12 +634,17 @@ def glDrawPixels(width, height, format, type, pixels):
     if width < 0 or height < 0:
         return gl_error(c, C.GL_INVALID_VALUE, glDrawPixels, args)
     stencil = format == C.GL_STENCIL_INDEX
-    if (format not in _FORMATS and format not in _INDEX_DEPTH and not stencil) or type not in _TYPES:
+    # (GL_BITMAP: colour indices only here; Mesa takes GL_STENCIL_INDEX bitmaps too, but
+    # libosmesa6 22.3 then loops printing "Unsupported format/type", so they stay refused)
+    bitmap = type == C.GL_BITMAP and format == C.GL_COLOR_INDEX
+    if ((format not in _FORMATS and format not in _INDEX_DEPTH and not stencil)
+            or (type not in _TYPES and not bitmap)):
         return gl_error(c, C.GL_INVALID_ENUM, glDrawPixels, args)
     if (stencil and not c.fb.stencil_bits) or (format == C.GL_DEPTH_COMPONENT and not c.fb.depth_bits):
         return gl_error(c, C.GL_INVALID_OPERATION, glDrawPixels, args)      # (drawpix.c: no such buffer)
-    elem = np.dtype(_TYPES[type]).itemsize
-    pixels = _unpack_buffer_source(c, glDrawPixels, args, pixels, width, height, _FORMATS.get(format, 1) * elem, elem)
+    elem = 1 if bitmap else np.dtype(_TYPES[type]).itemsize
+    pixels = _unpack_buffer_source(c, glDrawPixels, args, pixels, width, height, _FORMATS.get(format, 1) * elem, elem,
+                                   bitmap)
     if pixels is _pbo.BAD:
         return
     if not (width and height):
@@ -690,22 +696,84 @@ def _color_index_image(c, width, height, type, data):
     index & (size - 1).  Measured on llvmpipe: GL_INDEX_SHIFT and GL_INDEX_OFFSET change
     nothing here (texture uploads do apply them), nor do the colour scale, bias and
     GL_MAP_COLOR afterwards."""
-    idx = np.trunc(unpack_values(c, width, height, 1, type, data)[..., 0].astype(np.float64))
-    return _PT.index_to_rgba(idx, _PT.PixelTransferState(), c.pixel_maps)
+    idx = np.trunc(_index_run(c, width, height, type, data).astype(np.float64))
+    return _skipped_again(c, _PT.index_to_rgba(idx, _PT.PixelTransferState(), c.pixel_maps))
+
+
+def _skipped_again(c, rgba):
+    """texstore_rgba then reads the temporary RGBA8 image of those width * height colours
+    with the client's unpack state once more (its skips, row length and alignment, the
+    temporary's rows width pixels long): measured on llvmpipe, e.g. GL_UNPACK_SKIP_PIXELS
+    2 starts the image at the fifth index.  Past the temporary's end Mesa reads
+    uninitialised memory: zeros here."""
+    u = c.unpack_store
+    height, width = rgba.shape[:2]
+    if not (u.skip_pixels or u.skip_rows or u.row_length):
+        return rgba
+    start, stride, _ = _pbo.image_layout(u, c.unpack_alignment, width, height, 4)
+    flat = np.zeros((start // 4 + (height - 1) * (stride // 4) + width + 1, 4), rgba.dtype)
+    n = min(len(flat), width * height)
+    flat[:n] = rgba.reshape(-1, 4)[:n]
+    rows = [flat[start // 4 + r * (stride // 4):][:width] for r in range(height)]
+    return np.stack(rows)
+
+
+def _index_run(c, width, height, type, data):
+    """(height, width) colour indices as st's drawpixels texstore reads them
+    (_mesa_unpack_color_index_to_rgba_float: width * height indices extracted in one run
+    from the image's first pixel, so the skips place the start but rows are neither
+    padded to the alignment nor GL_UNPACK_ROW_LENGTH apart; measured on llvmpipe).
+    GL_BITMAP: a run of bits from bit GL_UNPACK_SKIP_PIXELS % 8 of the first byte, in
+    GL_UNPACK_LSB_FIRST order (extract_uint_indexes)."""
+    u, n = c.unpack_store, width * height
+    if type == C.GL_BITMAP:
+        start = _bitmap_layout(u, c.unpack_alignment, width, height)[0]
+        off = u.skip_pixels & 7
+        run = _bytes_from(data, np.uint8, start, (off + n + 7) // 8)
+        return np.unpackbits(run, bitorder="little" if u.lsb_first else "big")[off:off + n].reshape(height, width)
+    dt = np.dtype(_TYPES[type])
+    start = _pbo.image_layout(u, max(c.unpack_alignment, dt.itemsize), width, height, dt.itemsize)[0]
+    run = _bytes_from(data, dt, start, n * dt.itemsize)
+    return run.view(dt.newbyteorder(">") if (u.swap_bytes and dt.itemsize > 1) else dt).reshape(height, width)
+
+
+def _bytes_from(data, dtype, start, count):
+    """``count`` bytes of the client image from byte ``start`` (zeros past its end)."""
+    raw = _raw_bytes(data, dtype)
+    out = np.zeros(count, np.uint8)
+    if raw is not None:
+        part = raw[start:start + count]
+        out[:len(part)] = part
+    return out
 
 
 def _depth_values(c, width, height, type, data):
-    """Depth images as window z: floats as given, integers as unsigned / signed
-    normalised (GL 1.5 table 3.6), then GL_DEPTH_SCALE and GL_DEPTH_BIAS (4.3.2's
-    _mesa_scale_and_bias_depth) and the clamp to [0, 1]."""
+    """Depth images as window z: GL_DEPTH_SCALE and GL_DEPTH_BIAS (4.3.2's
+    _mesa_scale_and_bias_depth) and the clamp to [0, 1] after the conversion to float:
+    unsigned integers normalised (GL 1.5 table 3.6), signed ones as Mesa's image.c
+    conversion, (2 v + 1) / (2^n - 1) with 0 kept 0 (measured: a byte 1 writes 3 / 255),
+    negatives clamped only after the scale and bias (_mesa_unpack_depth_span).
+    GL_UNSIGNED_SHORT images go through st's Z16 drawpixels texture: with a scale or
+    bias, _mesa_unpack_depth_span stores (GLushort)(z * 65535.0f), which llvmpipe reads
+    back as u * (1 / 65535.0f) (measured exact); without, the values are copied."""
     vals = unpack_values(c, width, height, 1, type, data)[..., 0]
+    pt = c.pixel_transfer
     if type == C.GL_FLOAT:
         z = vals.astype(f32)
     elif type == C.GL_UNSIGNED_BYTE:
         z = _PT.ubyte_to_float(vals)
-    else:
+    elif type == C.GL_UNSIGNED_SHORT:
+        z = (vals.astype(f32) * f32(1.0 / 65535.0)).astype(f32)
+        if not pt.depth_active:
+            return z
+        u16 = np.trunc(_PT.apply_depth(z, pt) * f32(65535.0))
+        return (u16.astype(f32) * f32(1.0 / 65535.0)).astype(f32)
+    elif np.iinfo(vals.dtype).min == 0:
         z = (vals.astype(np.float64) / float(np.iinfo(vals.dtype).max)).astype(f32)
-    return _PT.apply_depth(z, c.pixel_transfer)
+    else:
+        z = (f32(2.0) * vals.astype(f32) + f32(1.0)) * f32(1.0 / (2.0 * np.iinfo(vals.dtype).max + 1.0))
+        z = np.where(vals == 0, f32(0), z).astype(f32)    # (clamped after the scale and bias)
+    return _PT.apply_depth(z, pt)
 
 
 def _lround(v):
@@ -787,15 +855,29 @@ def _polygon_stipple(rows):
 def glGetPolygonStipple(mask=None):
     """The pattern packed through the pack state (_mesa_pack_polygon_stipple), as
     PyOpenGL returns it: 128 unsigned bytes."""
+    _pbo.refuse_int(mask, 1)
     c = ctx()
-    if mask is None and _pbo.pack_bound(c):
-        return _pbo.own_array_with_pack_buffer(c, glGetPolygonStipple, (), lambda: glGetPolygonStipple(np.zeros(128, np.uint8)))
+    if _pbo.pack_bound(c):
+        if mask is None:
+            return _pbo.own_array_with_pack_buffer(c, glGetPolygonStipple, (),
+                                                   lambda: glGetPolygonStipple(np.zeros(128, np.uint8)))
+        if _pbo.is_offset(mask):
+            # GL 2.1: ``mask`` is an offset into the pack buffer (PyOpenGL returns it)
+            if outside_begin_end(c, glGetPolygonStipple, (), changes_state=False):
+                _pbo.pack_bitmap_into_buffer(c, glGetPolygonStipple, (), mask, 32, 32,
+                                             lambda out: pack_bitmap(c, _stipple_bits(c), out))
+            return mask
     out = np.zeros(128, np.uint8) if mask is None else np.ascontiguousarray(as_array(mask, np.uint8))
     if not outside_begin_end(c, glGetPolygonStipple, (), changes_state=False):
         return out
-    words = np.array(c.polygon_stipple, ">u4").view(np.uint8).reshape(32, 4)
-    pack_bitmap(c, np.unpackbits(words, axis=1).astype(np.bool_), out)
+    pack_bitmap(c, _stipple_bits(c), out)
     return out
+
+
+def _stipple_bits(c):
+    """The (32, 32) bool pattern, bottom row first, leftmost pixel first."""
+    words = np.array(c.polygon_stipple, ">u4").view(np.uint8).reshape(32, 4)
+    return np.unpackbits(words, axis=1).astype(np.bool_)
 
 
 glGetPolygonStippleub = glGetPolygonStipple
