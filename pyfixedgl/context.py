@@ -149,6 +149,13 @@ class Context:
         # GL 1.4 2.7: the secondary colour (alpha 1, not summed) and the fog coordinate
         self.current_secondary_color = (0.0, 0.0, 0.0, 1.0)
         self.current_fog_coord = 0.0
+        # colour-index state an RGBA context keeps (api/color_index.py): GL_CURRENT_INDEX,
+        # GL_INDEX_WRITEMASK, GL_INDEX_CLEAR_VALUE
+        self.current_index = 1.0
+        self.index_mask = -1
+        self.clear_index = 0.0
+        # GL 1.3 glSampleCoverage (no multisample buffer here, as on llvmpipe: state only)
+        self.sample_coverage = (1.0, False)
         # lighting (spec 2.14)
         self.lighting = False
         self.lights = [Light(i) for i in range(MAX_LIGHTS)]

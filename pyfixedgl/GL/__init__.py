@@ -42,6 +42,10 @@ from ..api.pixel_transfer import *  # noqa: F401,F403
 from ..api import pixel_transfer as _ptr
 from ..api.occlusion import *  # noqa: F401,F403
 from ..api import occlusion as _occ
+from ..api.color_index import *  # noqa: F401,F403
+from ..api.typed import *  # noqa: F401,F403
+from ..api.imaging import *  # noqa: F401,F403
+from ..api import color_index as _ci, typed as _typed, imaging as _img
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -78,7 +82,8 @@ __all__ = sorted(set(
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
 __all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb) + _public(_ptr)
-                      + [n for n in _public(_buf) + _public(_occ) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
+                      + [n for n in _public(_buf) + _public(_occ) if not n.endswith("ARB")]
+                      + _public(_ci) + _typed.__all__ + _img.__all__))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -89,14 +94,16 @@ _NOT_COMPILED = {
     "glEndList", "glDeleteLists", "glIsList", "glIsEnabled", "glGetError", "glGetString", "glReadPixels",
     "glFinish", "glFlush", "glPixelStorei", "glPixelStoref", "glEnableClientState", "glDisableClientState",
     "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glInterleavedArrays",
-    "glVertexPointerf", "glNormalPointerf", "glColorPointerf",
     "glEdgeFlag", "glEdgeFlagv", "glEdgeFlagPointer", "glEdgeFlagPointerb", "glDrawRangeElements", "glMultiDrawArrays", "glMultiDrawElements",
 }
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
-_NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf",
-                      "glPolygonStipple"))   # record themselves (api/pixels.py)
+_NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glPolygonStipple"))   # record themselves (api/pixels.py)
 _NOT_COMPILED.update(("glPixelMapfv", "glPixelMapuiv", "glPixelMapusv"))   # record themselves (api/pixel_transfer.py)
 _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
+# the typed aliases call entry points that record themselves or are not compiled; the
+# imaging entry points do not exist (api/imaging.py); residency and the version checks
+# are queries; glIndexPointer is client state
+_NOT_COMPILED.update(_typed.__all__ + _img.__all__ + ["glAreTexturesResident", "glIndexPointer"])
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))

@@ -173,6 +173,15 @@ def glTexCoordPointer(size, type, stride, pointer):
     _pointer(glTexCoordPointer, C.GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer, (1, 2, 3, 4), _NUM)
 
 
+def glIndexPointer(type, stride, pointer):
+    """GL 1.5 2.8: colour indices, GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE
+    (measured: GL_BYTE and GL_UNSIGNED_SHORT are GL_INVALID_ENUM).  Client state only: an
+    RGBA context draws nothing from it (Mesa's fixed-function vertex program reads no
+    index attribute)."""
+    _pointer(glIndexPointer, C.GL_INDEX_ARRAY, 1, type, stride, pointer, (1,),
+             (C.GL_UNSIGNED_BYTE,) + _NUM, (type, stride, pointer))
+
+
 def glEdgeFlagPointer(stride, pointer):
     """PyOpenGL's glEdgeFlagPointer(stride, pointer): GLboolean elements (one byte each;
     any non-zero byte is true)."""
@@ -221,6 +230,19 @@ _query._GETTERS.update({
     C.GL_SECONDARY_COLOR_ARRAY_STRIDE: _pointer_field(C.GL_SECONDARY_COLOR_ARRAY, "stride", 0),
     C.GL_FOG_COORD_ARRAY_TYPE: _pointer_field(C.GL_FOG_COORD_ARRAY, "type", C.GL_FLOAT),
     C.GL_FOG_COORD_ARRAY_STRIDE: _pointer_field(C.GL_FOG_COORD_ARRAY, "stride", 0),
+    C.GL_VERTEX_ARRAY_SIZE: _pointer_field(C.GL_VERTEX_ARRAY, "size", 4),
+    C.GL_VERTEX_ARRAY_TYPE: _pointer_field(C.GL_VERTEX_ARRAY, "type", C.GL_FLOAT),
+    C.GL_VERTEX_ARRAY_STRIDE: _pointer_field(C.GL_VERTEX_ARRAY, "stride", 0),
+    C.GL_NORMAL_ARRAY_TYPE: _pointer_field(C.GL_NORMAL_ARRAY, "type", C.GL_FLOAT),
+    C.GL_NORMAL_ARRAY_STRIDE: _pointer_field(C.GL_NORMAL_ARRAY, "stride", 0),
+    C.GL_COLOR_ARRAY_SIZE: _pointer_field(C.GL_COLOR_ARRAY, "size", 4),
+    C.GL_COLOR_ARRAY_TYPE: _pointer_field(C.GL_COLOR_ARRAY, "type", C.GL_FLOAT),
+    C.GL_COLOR_ARRAY_STRIDE: _pointer_field(C.GL_COLOR_ARRAY, "stride", 0),
+    C.GL_TEXTURE_COORD_ARRAY_SIZE: _pointer_field(C.GL_TEXTURE_COORD_ARRAY, "size", 4),
+    C.GL_TEXTURE_COORD_ARRAY_TYPE: _pointer_field(C.GL_TEXTURE_COORD_ARRAY, "type", C.GL_FLOAT),
+    C.GL_TEXTURE_COORD_ARRAY_STRIDE: _pointer_field(C.GL_TEXTURE_COORD_ARRAY, "stride", 0),
+    C.GL_INDEX_ARRAY_TYPE: _pointer_field(C.GL_INDEX_ARRAY, "type", C.GL_FLOAT),
+    C.GL_INDEX_ARRAY_STRIDE: _pointer_field(C.GL_INDEX_ARRAY, "stride", 0),
 })
 # glGet of a client array's enable (get.c: the client-state enables are glGet names too)
 _query._GETTERS.update({a: (lambda c, a=a: [int(_state(c).client_state[a])]) for a in _ARRAYS})
@@ -553,6 +575,4 @@ def glInterleavedArrays(format, stride, pointer):
     cs[C.GL_INDEX_ARRAY] = cs[C.GL_EDGE_FLAG_ARRAY] = False
 
 
-glVertexPointerf = lambda pointer: glVertexPointer(np.asarray(pointer).shape[-1], C.GL_FLOAT, 0, pointer)
-glNormalPointerf = lambda pointer: glNormalPointer(C.GL_FLOAT, 0, pointer)
-glColorPointerf = lambda pointer: glColorPointer(np.asarray(pointer).shape[-1], C.GL_FLOAT, 0, pointer)
+# (the typed forms, glVertexPointerf and the others: api/typed.py)

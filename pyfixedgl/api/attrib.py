@@ -58,7 +58,8 @@ GROUPS = {
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
                              "blend_dst", "blend_src_alpha", "blend_dst_alpha", "blend_equation_rgb",
                              "blend_equation_alpha", "blend_color", "color_mask", "clear_color", "logic_op",
-                             "draw_buffer"),
+                             "draw_buffer", "index_mask", "clear_index"),     # (not the current
+                            # index in GL_CURRENT_BIT: libosmesa6 keeps it across a pop, measured)
                             _COLOR_CAPS),
     C.GL_STENCIL_BUFFER_BIT: (("stencil_test", "stencil_func", "stencil_ref", "stencil_value_mask",
                                "stencil_writemask", "stencil_ops", "clear_stencil"), ()),
@@ -69,6 +70,8 @@ GROUPS = {
     C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)
                         + _texgen.ENABLES),
     C.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
+    C.GL_MULTISAMPLE_BIT: (("sample_coverage",), (C.GL_MULTISAMPLE, C.GL_SAMPLE_ALPHA_TO_COVERAGE,
+                                                  C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE)),
 }
 CLIENT_GROUPS = {
     C.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment"),

@@ -103,8 +103,12 @@ def glLighti(light, pname, param): _set_light(glLighti, light, pname, param, Tru
 
 
 def glGetLightfv(light, pname):
+    return _get_light(glGetLightfv, light, pname)
+
+
+def _get_light(func, light, pname):
     c = ctx()
-    l = _light(c, light, glGetLightfv, (light, pname))
+    l = _light(c, light, func, (light, pname))
     if l is None:
         return None
     if pname in _COLOR_PNAMES:
@@ -120,7 +124,7 @@ def glGetLightfv(light, pname):
         return np.float32(l.spot_cutoff)
     if pname in (C.GL_CONSTANT_ATTENUATION, C.GL_LINEAR_ATTENUATION, C.GL_QUADRATIC_ATTENUATION):
         return np.float32(l.attenuation[pname - C.GL_CONSTANT_ATTENUATION])
-    gl_error(c, C.GL_INVALID_ENUM, glGetLightfv, (light, pname))
+    gl_error(c, C.GL_INVALID_ENUM, func, (light, pname))
 
 
 def _set_material(func, face, pname, params, scalar_only):
@@ -181,11 +185,15 @@ def glMaterial(face, pname, *args):
 
 
 def glGetMaterialfv(face, pname):
+    return _get_material(glGetMaterialfv, face, pname)
+
+
+def _get_material(func, face, pname):
     c = ctx()
     c.flush_current()
     if face not in (C.GL_FRONT, C.GL_BACK) or pname not in _MATERIAL_ATTRS \
             or pname == C.GL_AMBIENT_AND_DIFFUSE:
-        return gl_error(c, C.GL_INVALID_ENUM, glGetMaterialfv, (face, pname))
+        return gl_error(c, C.GL_INVALID_ENUM, func, (face, pname))
     f = 0 if face == C.GL_FRONT else 1
     attr = _MATERIAL_ATTRS[pname][0]
     v = c.material[f, attr].astype(np.float32)
@@ -251,6 +259,40 @@ def glShadeModel(mode):
     if mode not in (C.GL_FLAT, C.GL_SMOOTH):
         return gl_error(c, C.GL_INVALID_ENUM, glShadeModel, (mode,))
     c.shade_model = mode
+
+
+def _float_to_int(v):
+    """Mesa's FLOAT_TO_INT of a colour, (GLint)(2147483647.0 * f): truncated (measured:
+    0.5 reads 1073741823, the float 0.2 reads 429496735); out of range the x86
+    conversion's INT_MIN."""
+    v = np.trunc(np.asarray(v, np.float64) * 2147483647.0)
+    return np.where((v >= -2147483648.0) & (v <= 2147483647.0), v, -2147483648.0)
+
+
+def _as_int(v):
+    v = np.asarray(v)
+    return v.astype(np.int32) if v.ndim else np.int32(v)
+
+
+def glGetLightiv(light, pname):
+    """light.c _mesa_GetLightiv: the colours through FLOAT_TO_INT, everything else cast to
+    GLint, truncated (measured: a position 1.5, 2.5, -3.5 reads 1, 2, -3; a cutoff of 30.6
+    reads 30)."""
+    v = _get_light(glGetLightiv, light, pname)
+    if v is None:
+        return None
+    return _as_int(_float_to_int(v) if pname in _COLOR_PNAMES else np.trunc(np.asarray(v, np.float64)))
+
+
+def glGetMaterialiv(face, pname):
+    """light.c _mesa_GetMaterialiv: the colours through FLOAT_TO_INT, the shininess rounded
+    to nearest (measured: 20.7 reads 21)."""
+    v = _get_material(glGetMaterialiv, face, pname)
+    if v is None:
+        return None
+    if pname == C.GL_SHININESS:
+        return np.int32(np.floor(np.float64(v) + 0.5))
+    return _as_int(_float_to_int(v))
 
 
 glLight = glLightfv

@@ -744,14 +744,7 @@ def _draw_pixels(width, height, img):
     _px.draw_rect(c.fb, validate(c), x, y, width, height, zx, zy, rp.position[2], image=img)
 
 
-def glDrawPixelsub(format, pixels):
-    a = np.asarray(pixels)
-    return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_UNSIGNED_BYTE, a)
-
-
-def glDrawPixelsf(format, pixels):
-    a = np.asarray(pixels, np.float32)
-    return glDrawPixels(a.shape[1], a.shape[0], format, C.GL_FLOAT, a)
+# (the typed forms, glDrawPixelsub and the others: api/typed.py)
 
 
 # --------------------------------------------------------------------------- polygon stipple

@@ -90,6 +90,9 @@ _GETTERS = {
     C.GL_POLYGON_OFFSET_FACTOR: lambda c: [c.polygon_offset[0]],
     C.GL_POLYGON_OFFSET_UNITS: lambda c: [c.polygon_offset[1]],
     C.GL_RGBA_MODE: lambda c: [1],     # (GL_DOUBLEBUFFER: api/color_buffers.py)
+    C.GL_SAMPLE_COVERAGE_VALUE: lambda c: [c.sample_coverage[0]],
+    C.GL_SAMPLE_COVERAGE_INVERT: lambda c: [int(c.sample_coverage[1])],
+    C.GL_SAMPLE_BUFFERS: lambda c: [0], C.GL_SAMPLES: lambda c: [0],
 }
 # GL 1.4 blending and point parameters: context attributes read as they are (GL_BLEND_SRC /
 # _DST above are the rgb factors, and GL_BLEND_EQUATION is GL 2.0's GL_BLEND_EQUATION_RGB)
@@ -219,7 +222,8 @@ def _read_pixels(c, x, y, width, height, format, type, args):
         gl_error(c, C.GL_INVALID_OPERATION, glReadPixels, args)
         c.pack_alignment = 1
         return bytes(width * height)
-    if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
+    from .texture import _GET_TYPES, _convert_unorm8
+    if format not in _FORMATS or type not in _GET_TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     color = c.fb.read_color
     if color is None:     # readpix.c: glReadBuffer(GL_NONE) leaves no colour to read
@@ -240,20 +244,27 @@ def _read_pixels(c, x, y, width, height, format, type, args):
         rgba = _PT.apply_rgba_cpu(_PT.ubyte_to_float(out), c.pixel_transfer, c.pixel_maps,
                                   clamp=type != C.GL_FLOAT)
         if type == C.GL_FLOAT:
-            return rgba[:, :, _FORMATS[format]].reshape(width, height, len(_FORMATS[format]))
+            return rgba[:, :, _FORMATS[format]].reshape(_read_shape(width, height, len(_FORMATS[format])))
         out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
     px = out[:, :, _FORMATS[format]]
-    if type == C.GL_FLOAT:
-        # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components)
-        comps = px.shape[2]
-        # (unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002)
-        return _PT.ubyte_to_float(px).reshape(width, height, comps)
     comps = px.shape[2]
+    if type != C.GL_UNSIGNED_BYTE:
+        # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height[, components]);
+        # unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002; to
+        # the integer types by replicating the bits (measured: 0x33 reads 0x3333 as
+        # GL_UNSIGNED_SHORT, 0x1999 as GL_SHORT), as glGetTexImage converts
+        return _convert_unorm8(px.astype(np.int64), type, format).reshape(_read_shape(width, height, comps))
     row = width * comps
     pad = (-row) % c.pack_alignment
     if pad:
         px = np.concatenate([px.reshape(height, row), np.zeros((height, pad), np.uint8)], axis=1)
     return px.tobytes()
+
+
+def _read_shape(width, height, comps):
+    """The shape PyOpenGL gives a non-byte read: (width, height), or (width, height, n) for
+    formats of n > 1 components (measured: GL_RED reads (w, h), GL_RGB (w, h, 3))."""
+    return (width, height) if comps == 1 else (width, height, comps)
 
 
 def _read_rows(buffer, x, y, width, height, dtype):

@@ -209,6 +209,14 @@ def glClearColor(r, g, b, a):
             lambda c, *v: setattr(c, "clear_color", tuple(float(np.float32(t)) for t in v)))
 
 
+def glSampleCoverage(value, invert):
+    """GL 1.3 4.1.3: the value clamped to [0, 1] (measured: 1.5 reads 1.0, -1.5 reads 0.0);
+    with no multisample buffer (GL_SAMPLE_BUFFERS 0, as on llvmpipe here) nothing drawn
+    depends on it."""
+    _simple(glSampleCoverage, (value, invert), lambda v, i: 0,
+            lambda c, v, i: setattr(c, "sample_coverage", (min(max(float(np.float32(v)), 0.0), 1.0), bool(i))))
+
+
 def glClearDepth(depth):
     _simple(glClearDepth, (depth,), lambda d: 0,
             lambda c, d: setattr(c, "clear_depth", min(max(float(d), 0.0), 1.0)))

@@ -1049,6 +1049,16 @@ glTexParameterf, glTexParameteri, glTexParameterfv, glTexParameteriv = _setters(
     "glTexParameter", _tex_parameter, C.GL_TEXTURE_BORDER_COLOR)
 
 
+def glTexParameter(target, pname, parameter):
+    """PyOpenGL's dispatch on the value: a float to glTexParameterf, an int to
+    glTexParameteri, anything else (a sequence) to glTexParameterfv."""
+    if isinstance(parameter, float):
+        return glTexParameterf(target, pname, parameter)
+    if isinstance(parameter, int):
+        return glTexParameteri(target, pname, parameter)
+    return glTexParameterfv(target, pname, parameter)
+
+
 def _get_tex_parameter(func, target, pname):
     c = ctx()
     if not outside_begin_end(c, func, (target, pname), changes_state=False):
@@ -1093,16 +1103,25 @@ def glGetTexParameteriv(target, pname):
 
 
 def glGetTexLevelParameteriv(target, level, pname):
+    return _tex_level_parameter(glGetTexLevelParameteriv, np.int32, target, level, pname)
+
+
+def glGetTexLevelParameterfv(target, level, pname):
+    """The same values as floats (measured: GL_TEXTURE_WIDTH 2 reads 2.0)."""
+    return _tex_level_parameter(glGetTexLevelParameterfv, np.float32, target, level, pname)
+
+
+def _tex_level_parameter(func, dtype, target, level, pname):
     c = ctx()
     args = (target, level, pname)
-    if not outside_begin_end(c, glGetTexLevelParameteriv, args, changes_state=False):
+    if not outside_begin_end(c, func, args, changes_state=False):
         return None
-    zero = _query._shape(np.zeros(1, np.int32))       # (PyOpenGL's zeroed output after an error)
+    zero = _query._shape(np.zeros(1, dtype))       # (PyOpenGL's zeroed output after an error)
     if target not in _LEVEL_TARGETS and target not in _proxy.PROXY_TARGETS:
-        gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        gl_error(c, C.GL_INVALID_ENUM, func, args)
         return zero
     if not _level_ok(level):
-        gl_error(c, C.GL_INVALID_VALUE, glGetTexLevelParameteriv, args)
+        gl_error(c, C.GL_INVALID_VALUE, func, args)
         return zero
     if target in _proxy.PROXY_TARGETS:
         img = _proxy.images(c, target).get(int(level))
@@ -1114,9 +1133,59 @@ def glGetTexLevelParameteriv(target, level, pname):
              C.GL_TEXTURE_DEPTH: lambda: 1 if img else 0,
              C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0)}
     if pname not in table:
-        gl_error(c, C.GL_INVALID_ENUM, glGetTexLevelParameteriv, args)
+        gl_error(c, C.GL_INVALID_ENUM, func, args)
         return zero
-    return _query._shape(np.asarray([table[pname]()], np.int32))
+    return _query._shape(np.asarray([table[pname]()], dtype))
+
+
+def glAreTexturesResident(*args):
+    """PyOpenGL's forms: (textures), (textures, residences) or (n, textures[, residences]);
+    returns the residences array (GLboolean, uint8).  GL: a name 0 or one that is no
+    texture is GL_INVALID_VALUE (texobj.c _mesa_AreTexturesResident); Mesa keeps every
+    texture resident and then writes nothing.  What PyOpenGL 3.1 returns on Mesa is not
+    GL's answer: it fills the array with 1 when its wrapped call's result is true, and
+    that result is the residences array (one element: its value, unwritten; several:
+    always true) -- measured: [3] reads [0], [3, 4] reads [1, 1], [3, 0] reads [1, 1]
+    with the error, a caller's array [5] for [3] reads [1]."""
+    if len(args) == 1 or (len(args) == 2 and not isinstance(args[0], (int, np.integer))):
+        names, out = args[0], (args[1] if len(args) == 2 else None)
+        n = None
+    elif len(args) in (2, 3):
+        n, names, out = args[0], args[1], (args[2] if len(args) == 3 else None)
+    else:
+        raise TypeError("Expected 1 to 3 arguments to glAreTexturesResident")
+    names = np.asarray(names, np.uint32).reshape(-1)
+    n = names.size if n is None else int(n)
+    out = np.zeros(max(n, 0), np.uint8) if out is None else np.asarray(out, np.uint8)
+    c = ctx()
+    call = (n, names)
+    if not outside_begin_end(c, glAreTexturesResident, call, changes_state=False):
+        return out
+    objects = state(c).objects
+    if n < 0 or any(int(t) == 0 or int(t) not in objects for t in names[:n]):
+        gl_error(c, C.GL_INVALID_VALUE, glAreTexturesResident, call)
+    if n >= 2 or (n == 1 and out[0]):
+        out[:] = 1
+    return out
+
+
+def glPrioritizeTextures(n, textures, priorities):
+    """GL 1.5 3.8.12: each named texture's GL_TEXTURE_PRIORITY, clamped to [0, 1]; names
+    that are 0 or no texture are skipped (measured: no error, no texture made); n < 0 is
+    GL_INVALID_VALUE (texobj.c _mesa_PrioritizeTextures)."""
+    c = ctx()
+    args = (n, textures, priorities)
+    if not outside_begin_end(c, glPrioritizeTextures, args):
+        return
+    if n < 0:
+        return gl_error(c, C.GL_INVALID_VALUE, glPrioritizeTextures, args)
+    names = np.asarray(textures, np.uint32).reshape(-1)[:n]
+    values = np.asarray(priorities, np.float32).reshape(-1)[:n]
+    objects = state(c).objects
+    for t, p in zip(names, values):
+        obj = objects.get(int(t)) if t else None
+        if obj is not None:
+            obj.priority = f32(min(max(float(p), 0.0), 1.0))
 
 
 glGetTexParameteri = glGetTexParameteriv
