@@ -226,11 +226,74 @@ PROGRAMS = {
           for x in (["glEnable", cap], ["?err"], ["=glIsEnabled", cap], ["?err"])]],
 }
 
+# -- 5. compressed textures (S3TC): random blocks, both DXT1 modes and both DXT5 alpha modes
+_RNG = np.random.RandomState(7)
+_DXT1, _DXT1A, _DXT3, _DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+_BLOCK = {_DXT1: 8, _DXT1A: 8, _DXT3: 16, _DXT5: 16}
+
+
+def _blocks(fmt, w, h):
+    n = ((w + 3) // 4) * ((h + 3) // 4)
+    return _np(_RNG.randint(0, 256, n * _BLOCK[fmt]).tolist(), "uint8")
+
+
+_CLEVEL = [["=glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, p] for p in (
+    "GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_INTERNAL_FORMAT", "GL_TEXTURE_COMPRESSED",
+    "GL_TEXTURE_COMPRESSED_IMAGE_SIZE")] + [["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"],
+                                            ["?err"]]
+for _fmt in _BLOCK:
+    for _w, _h in ((8, 8), (6, 5), (1, 2)):
+        PROGRAMS[f"compressed_{_fmt:x}_{_w}x{_h}"] = [
+            ["glBindTexture", "GL_TEXTURE_2D", 1],
+            ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _fmt, _w, _h, 0, _blocks(_fmt, _w, _h)], *_CLEVEL,
+            ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * 64}], ["?ct"], ["?err"]]
+PROGRAMS["compressed_sub_image"] = [
+    ["glBindTexture", "GL_TEXTURE_2D", 1],
+    ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT5, 8, 6, 0, _blocks(_DXT5, 8, 6)],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 4, 0, 4, 4, _DXT5, _blocks(_DXT5, 4, 4)], *_CLEVEL,
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 4, 8, 2, _DXT5, _blocks(_DXT5, 8, 2)], *_CLEVEL,
+    ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * 96}], ["?ct"],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 4, 4, _DXT1, _blocks(_DXT1, 4, 4)], ["?err"],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 4, 0, 8, 4, _DXT5, _blocks(_DXT5, 8, 4)], ["?err"],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 4, 4, _DXT5, _blocks(_DXT5, 4, 8)], ["?err"],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 4, 4, "GL_RGBA", _blocks(_DXT5, 4, 4)], ["?err"],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 1, 0, 0, 4, 4, _DXT5, _blocks(_DXT5, 4, 4)], ["?err"],
+    ["glCompressedTexSubImage1D", "GL_TEXTURE_1D", 0, 0, 4, _DXT1, _blocks(_DXT1, 4, 1)], ["?err"], *_CLEVEL]
+PROGRAMS["compressed_errors"] = [
+    ["glBindTexture", "GL_TEXTURE_2D", 1],
+    *[x for call in (
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT1, 4, 4, 0, _np([1] * 7, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT1, 4, 4, 0, _np([1] * 16, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, "GL_COMPRESSED_RGBA", 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, 0x1234, 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT1, 4, 4, 1, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", -1, _DXT1, 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT1, -4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", 0x1234, 0, _DXT1, 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_1D", 0, _DXT1, 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT1, 8, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage2D", "GL_PROXY_TEXTURE_2D", 0, _DXT1, 4, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage1D", "GL_TEXTURE_1D", 0, _DXT1, 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage1D", "GL_TEXTURE_1D", 0, "GL_RGBA", 4, 0, _np([1] * 8, "uint8")],
+        ["glCompressedTexImage1D", 0x1234, 0, _DXT1, 4, 0, _np([1] * 8, "uint8")],
+        ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * 8}],
+        ["glGetCompressedTexImage", "GL_TEXTURE_2D", 3, {"ct": "GLubyte", "v": [0] * 8}]) for x in (call, ["?err"])],
+    ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", _np([9] * 16, "uint8")],
+    ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * 8}], ["?err"],
+    ["=glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, "GL_TEXTURE_COMPRESSED"],
+    ["glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, "GL_TEXTURE_COMPRESSED_IMAGE_SIZE"], ["?err"],
+    ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 4, 4, _DXT1, _np([1] * 8, "uint8")], ["?err"],
+    ["glBegin", "GL_POINTS"], ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT1, 4, 4, 0, _np([1] * 8, "uint8")],
+    ["glEnd"], ["?err"], *_CLEVEL]
+
 # drawn: name -> ops after a black clear of a 6x4 window with an orthographic projection
 _DRAW_SIZE = (6, 4)
 _DRAW_PREFIX = [["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, 6, 0, 4, -1, 1],
                 ["glMatrixMode", "GL_MODELVIEW"], ["glClearColor", 0, 0, 0, 0], ["glClear", "GL_COLOR_BUFFER_BIT"]]
 _POINTS = [[0.5, 0.5], [1.5, 2.5], [3.5, 1.5], [5.5, 3.5]]
+# (rows of whole 4-byte groups: GL_UNPACK_ALIGNMENT stays 4, and a padded last row would
+# make Mesa read past the array)
 DRAWINGS = {
     "draw_elements_typed": [
         ["glEnableClientState", "GL_VERTEX_ARRAY"], ["glEnableClientState", "GL_COLOR_ARRAY"],
@@ -245,7 +308,7 @@ DRAWINGS = {
         ["glRasterPos2i", 3, 0], ["glDrawPixelsb", "GL_RGBA", [[[127, 0, 64, 127]]]],
         ["glRasterPos2i", 3, 1], ["glDrawPixelsui", "GL_RGBA", [[[4294967295, 0, 2147483648, 4294967295]]]],
         ["glRasterPos2i", 4, 0], ["glDrawPixelsi", "GL_RGBA", [[[2147483647, 1073741824, 0, 2147483647]]] * 2],
-        ["glRasterPos2i", 5, 0], ["glDrawPixelss", "GL_RGB", [[[32767, 0, 16384]] * 4]],
+        ["glRasterPos2i", 5, 0], ["glDrawPixelss", "GL_RGBA", [[[32767, 0, 16384, 32767]] * 4]],
         ["glRasterPos2i", 0, 3], ["glDrawPixelsf", "GL_RGB", [[[0.25, 0.5, 0.75]]] * 2]],
     # the index array and index commands draw nothing different in RGBA (Mesa ignores them)
     "index_array_enabled": [
@@ -254,6 +317,19 @@ DRAWINGS = {
         ["glIndexMask", 0], ["glColor3f", 0.25, 0.75, 0.5], ["glDrawArrays", "GL_POINTS", 0, 4],
         ["glBegin", "GL_TRIANGLES"], ["glIndexi", 9], ["glVertex2f", 3, 2], ["glVertex2f", 6, 2],
         ["glVertex2f", 6, 4], ["glEnd"]],
+    # llvmpipe samples the S3TC texels as decoded (nearest and linear, DXT1 RGBA's
+    # transparent black blended)
+    **{f"compressed_texture_{f:x}_{filt[3:].lower()}": [
+        ["glBindTexture", "GL_TEXTURE_2D", 1],
+        ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, f, 8, 8, 0, _blocks(f, 8, 8)],
+        ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", filt],
+        ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", filt],
+        ["glEnable", "GL_TEXTURE_2D"], ["glEnable", "GL_BLEND"],
+        ["glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"], ["glClearColor", 0.1, 0.2, 0.3, 1.0],
+        ["glClear", "GL_COLOR_BUFFER_BIT"], ["glBegin", "GL_QUADS"],
+        ["glTexCoord2f", 0, 0], ["glVertex2f", 0, 0], ["glTexCoord2f", 1, 0], ["glVertex2f", 6, 0],
+        ["glTexCoord2f", 1, 1], ["glVertex2f", 6, 4], ["glTexCoord2f", 0, 1], ["glVertex2f", 0, 4], ["glEnd"]]
+        for f in _BLOCK for filt in ("GL_NEAREST", "GL_LINEAR")},
     "clear_index_clears_nothing": [
         ["glClearIndex", 5.0], ["glIndexMask", 1], ["glClearColor", 0.2, 0.4, 0.6, 1.0],
         ["glClear", "GL_COLOR_BUFFER_BIT"]],
@@ -287,14 +363,14 @@ def test_drawing_matches_mesa(results, name):
     assert any(mesa[-1]["pixels"]), name        # (the program draws something)
 
 
-def test_no_lecture_function_of_items_1_to_4_is_missing():
+def test_no_lecture_function_is_missing_but_multitexture_and_3d():
     """Every GL function PyOpenGL's namespace has is in pyfixedgl's, but multitexture and 3D
-    textures (other work) and the compressed-texture entry points."""
+    textures (other work)."""
     import pyfixedgl.GL as G
     from pyfixedgl.compat import _pyopengl_names as names
     missing = [f for f in names.GL_FUNCTIONS if not hasattr(G, f)]
     elsewhere = ("glActiveTexture", "glClientActiveTexture", "glMultiTexCoord", "glTexImage3D",
-                 "glTexSubImage3D", "glCopyTexSubImage3D", "glCompressedTex", "glGetCompressedTexImage")
+                 "glTexSubImage3D", "glCopyTexSubImage3D", "glCompressedTexImage3D", "glCompressedTexSubImage3D")
     assert [f for f in missing if not f.startswith(elsewhere)] == []
 
 

@@ -45,7 +45,8 @@ from ..api import occlusion as _occ
 from ..api.color_index import *  # noqa: F401,F403
 from ..api.typed import *  # noqa: F401,F403
 from ..api.imaging import *  # noqa: F401,F403
-from ..api import color_index as _ci, typed as _typed, imaging as _img
+from ..api.compressed import *  # noqa: F401,F403
+from ..api import color_index as _ci, typed as _typed, imaging as _img, compressed as _cmp
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -83,7 +84,7 @@ __all__ = sorted(set(
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
 __all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb) + _public(_ptr)
                       + [n for n in _public(_buf) + _public(_occ) if not n.endswith("ARB")]
-                      + _public(_ci) + _typed.__all__ + _img.__all__))   # (ARB names: GL.ARB.vertex_buffer_object)
+                      + _public(_ci) + _typed.__all__ + _img.__all__ + _cmp.__all__))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -104,6 +105,7 @@ _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
 # imaging entry points do not exist (api/imaging.py); residency and the version checks
 # are queries; glIndexPointer is client state
 _NOT_COMPILED.update(_typed.__all__ + _img.__all__ + ["glAreTexturesResident", "glIndexPointer"])
+_NOT_COMPILED.add("glGetCompressedTexImage")
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))

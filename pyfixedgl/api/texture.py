@@ -1131,7 +1131,14 @@ def _tex_level_parameter(func, dtype, target, level, pname):
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
              C.GL_TEXTURE_DEPTH: lambda: 1 if img else 0,
-             C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0)}
+             C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0),
+             C.GL_TEXTURE_COMPRESSED: lambda: int(getattr(img, "compressed", None) is not None)}
+    if pname == C.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+        # (of an uncompressed level GL_INVALID_OPERATION, measured: api/compressed.py)
+        if getattr(img, "compressed", None) is None:
+            gl_error(c, C.GL_INVALID_OPERATION, func, args)
+            return zero
+        return _query._shape(np.asarray([img.compressed.size], dtype))
     if pname not in table:
         gl_error(c, C.GL_INVALID_ENUM, func, args)
         return zero

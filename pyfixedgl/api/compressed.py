@@ -1,0 +1,238 @@
+"""Compressed textures (GL 1.3 3.8.3): glCompressedTexImage1D/2D, glCompressedTexSubImage1D/2D,
+glGetCompressedTexImage, with PyOpenGL's signatures (the image size is the data's byte
+count: ``glCompressedTexImage2D(target, level, internalformat, width, height, border,
+data)``; ``glGetCompressedTexImage(target, level, img=None)`` writes ``img`` and returns
+None, as PyOpenGL 3.1 does).
+
+Mesa 22.3's llvmpipe lists twelve formats in GL_COMPRESSED_TEXTURE_FORMATS (FXT1, the
+three S3TC DXT1 RGB / DXT3 / DXT5, eight ETC2/EAC) and takes DXT1 RGBA too.  pyfixedgl
+decodes the S3TC ones (EXT_texture_compression_s3tc) into the RGBA8 texels every
+texture keeps, the compressed bytes kept for glGetCompressedTexImage.  The other Mesa
+formats are reported as GL_INVALID_ENUM (not decoded: a known gap).
+
+Measured on libosmesa6: no 1D target takes a compressed format (every 1D call is
+GL_INVALID_ENUM); a generic GL_COMPRESSED_RGB(A) is GL_INVALID_ENUM here; a border is
+GL_INVALID_OPERATION; a wrong image size GL_INVALID_VALUE; a sub-image of another format
+than the level's, or into an uncompressed or missing level, GL_INVALID_OPERATION;
+glGetCompressedTexImage of a missing level GL_INVALID_VALUE, of an uncompressed one
+GL_INVALID_OPERATION.
+"""
+import numpy as np
+
+from .. import constants as C
+from ._common import ctx, gl_error
+from . import texture as _tx
+
+DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+# format -> (bytes per 4x4 block, base format)
+S3TC = {DXT1_RGB: (8, C.GL_RGB), DXT1_RGBA: (8, C.GL_RGBA), DXT3: (16, C.GL_RGBA), DXT5: (16, C.GL_RGBA)}
+# what glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS) lists (the S3TC ones pyfixedgl decodes,
+# in Mesa's order; Mesa adds FXT1 and ETC2/EAC)
+LISTED = (DXT1_RGB, DXT3, DXT5)
+
+
+class CompressedImage(_tx.TextureImage):
+    """A level given compressed: the decoded texels and the bytes as given."""
+    __slots__ = ("compressed",)
+
+    def __init__(self, texels, internal_format, base_format, compressed):
+        super().__init__(texels, internal_format, base_format)
+        self.compressed = compressed
+
+
+def image_size(fmt, width, height):
+    return ((width + 3) // 4) * ((height + 3) // 4) * S3TC[fmt][0]
+
+
+def _as_bytes(data):
+    if isinstance(data, (bytes, bytearray)):
+        return np.frombuffer(bytes(data), np.uint8)
+    a = np.ascontiguousarray(np.asarray(data))
+    return a.reshape(-1).view(np.uint8)
+
+
+# --------------------------------------------------------------------------- decoding
+def _expand565(c):
+    """(n,) uint16 colours -> (n, 3) int64 8-bit channels (the high bits repeated)."""
+    c = c.astype(np.int64)
+    r, g, b = (c >> 11) & 31, (c >> 5) & 63, c & 31
+    return np.stack([(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)], axis=-1)
+
+
+def _lerp_thirds(v0, v1):
+    """llvmpipe's two in-between colours of 8-bit channels (lp_bld_format_s3tc.c lp_build_lerp23,
+    measured exact against glGetTexImage): the 16-bit product 85 (v1 - v0), as unsigned,
+    shifted right by 8 for the third and by 7 (kept to 8 bits) for the two thirds, added to
+    v0 modulo 256 -- not (2 v0 + v1) / 3, which differs by 1 in a fifth of the texels."""
+    product = (85 * (v1 - v0)) & 0xFFFF
+    return (v0 + (product >> 8)) & 0xFF, (v0 + ((product >> 7) & 0xFF)) & 0xFF
+
+
+def _color_blocks(blocks, four_colour_always, transparent_black):
+    """(n, 8) colour blocks -> (n, 16, 4) RGBA texels, texel k = row k // 4, column k % 4:
+    the 5/6-bit endpoints widened by repeating their top bits; codes 2 and 3 the thirds
+    between them, or (DXT1 with c0 <= c1) their average rounded up (pavgb) and black,
+    transparent for DXT1 RGBA."""
+    c0 = blocks[:, 0].astype(np.int64) | (blocks[:, 1].astype(np.int64) << 8)
+    c1 = blocks[:, 2].astype(np.int64) | (blocks[:, 3].astype(np.int64) << 8)
+    bits = (blocks[:, 4].astype(np.int64) | (blocks[:, 5].astype(np.int64) << 8)
+            | (blocks[:, 6].astype(np.int64) << 16) | (blocks[:, 7].astype(np.int64) << 24))
+    e0, e1 = _expand565(c0), _expand565(c1)
+    four = (c0 > c1) | four_colour_always
+    one_third, two_thirds = _lerp_thirds(e0, e1)
+    third = np.where(four[:, None], one_third, (e0 + e1 + 1) >> 1)
+    last = np.where(four[:, None], two_thirds, 0)
+    palette = np.stack([e0, e1, third, last], axis=1)                      # (n, 4, 3)
+    alpha = np.full((len(blocks), 4), 255, np.int64)
+    if transparent_black:
+        alpha[:, 3] = np.where(four, 255, 0)
+    codes = (bits[:, None] >> (2 * np.arange(16))) & 3                     # (n, 16)
+    rows = np.arange(len(blocks))[:, None]
+    return np.concatenate([palette[rows, codes], alpha[rows, codes][..., None]], axis=-1)
+
+
+def _dxt3_alpha(blocks):
+    a = blocks[:, :8].astype(np.int64)
+    nibbles = np.stack([a & 15, a >> 4], axis=-1).reshape(len(blocks), 16)
+    return nibbles * 17
+
+
+def _dxt5_alpha(blocks):
+    """DXT5's alpha (lp_bld_format_s3tc.c lp_build_lerpdxta, measured exact): codes 0 and 1
+    the endpoints; the others a0 + ((a1 - a0) w) / 256 modulo 256, the 16-bit product as
+    unsigned, w = 2331 (code - 1) / 64 when a0 > a1 (1/7 steps), else 3264 (code - 1) / 64
+    (1/5 steps) with codes 6 and 7 giving 0 and 255."""
+    a0, a1 = blocks[:, 0].astype(np.int64)[:, None], blocks[:, 1].astype(np.int64)[:, None]
+    bits = np.zeros(len(blocks), np.int64)
+    for k in range(6):
+        bits |= blocks[:, 2 + k].astype(np.int64) << (8 * k)
+    codes = (bits[:, None] >> (3 * np.arange(16))) & 7                     # (n, 16)
+    sevenths = a0 > a1
+    weight = (np.where(sevenths, 2331, 3264) * (codes - 1)) >> 6
+    alpha = (a0 + ((((a1 - a0) * weight) & 0xFFFF) >> 8)) & 0xFF
+    alpha = np.where(codes == 0, a0, np.where(codes == 1, a1, alpha))
+    alpha = np.where(~sevenths & (codes == 6), 0, alpha)
+    return np.where(~sevenths & (codes == 7), 255, alpha)
+
+
+def decode(fmt, data, width, height):
+    """The (height, width, 4) uint8 texels of S3TC ``data`` (rows bottom first, as GL
+    stores an image: the first block row is the image's first row)."""
+    size, _ = S3TC[fmt]
+    bw, bh = (width + 3) // 4, (height + 3) // 4
+    blocks = data[:bw * bh * size].reshape(bw * bh, size)
+    if fmt in (DXT1_RGB, DXT1_RGBA):
+        rgba = _color_blocks(blocks, False, fmt == DXT1_RGBA)
+    else:
+        rgba = _color_blocks(blocks[:, 8:], True, False)
+        rgba[..., 3] = _dxt3_alpha(blocks) if fmt == DXT3 else _dxt5_alpha(blocks)
+    full = rgba.reshape(bh, bw, 4, 4, 4).transpose(0, 2, 1, 3, 4).reshape(bh * 4, bw * 4, 4)
+    return np.ascontiguousarray(full[:height, :width]).astype(np.uint8)
+
+
+# --------------------------------------------------------------------------- commands
+def _image_checks(c, func, args, target, level, fmt, width, height, border, data, sub=False):
+    """The checks of teximage.c as measured; the bytes, or None after an error."""
+    if not _tx._command(c, func, args):
+        return None
+    if target != C.GL_TEXTURE_2D and target not in _tx.FACES and (sub or target != C.GL_PROXY_TEXTURE_2D):
+        return gl_error(c, C.GL_INVALID_ENUM, func, args)
+    if fmt not in S3TC:
+        return gl_error(c, C.GL_INVALID_OPERATION if sub else C.GL_INVALID_ENUM, func, args)
+    if not _tx._level_ok(level) or width < 0 or height < 0 or max(width, height) > _tx.MAX_TEXTURE_SIZE >> level:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if border != 0:
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    raw = _as_bytes(data)
+    if raw.size != image_size(fmt, width, height):
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    return raw
+
+
+def glCompressedTexImage2D(target, level, internalformat, width, height, border, data):
+    c = ctx()
+    args = (target, level, internalformat, width, height, border)
+    raw = _image_checks(c, glCompressedTexImage2D, args, target, level, internalformat, width, height,
+                        border, data)
+    if raw is None or target == C.GL_PROXY_TEXTURE_2D:     # (a proxy: only checked)
+        return
+    if target in _tx.FACES and width != height:
+        return gl_error(c, C.GL_INVALID_VALUE, glCompressedTexImage2D, args)
+    texels = _tx._base_texels(decode(internalformat, raw, int(width), int(height)), S3TC[internalformat][1])
+    obj = _tx.state(c).bound(target)
+    obj.face_images(target)[int(level)] = CompressedImage(texels, internalformat, S3TC[internalformat][1],
+                                                          raw.copy())
+    _tx._check_gen_mipmap(obj, level, target)
+    _tx._changed(c)
+
+
+def glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, data):
+    c = ctx()
+    args = (target, level, xoffset, yoffset, width, height, format)
+    raw = _image_checks(c, glCompressedTexSubImage2D, args, target, level, format, width, height, 0, data,
+                        sub=True)
+    if raw is None:
+        return
+    img = _tx.state(c).bound(target).face_images(target).get(int(level))
+    if img is None or not isinstance(img, CompressedImage) or img.internal_format != format:
+        return gl_error(c, C.GL_INVALID_OPERATION, glCompressedTexSubImage2D, args)
+    if xoffset < 0 or yoffset < 0 or xoffset + width > img.width or yoffset + height > img.height:
+        return gl_error(c, C.GL_INVALID_VALUE, glCompressedTexSubImage2D, args)
+    # (GL 1.3 3.8.3 / S3TC: the region is whole blocks, but for the image's right and top edges)
+    if xoffset % 4 or yoffset % 4 or (width % 4 and xoffset + width != img.width) \
+            or (height % 4 and yoffset + height != img.height):
+        return gl_error(c, C.GL_INVALID_OPERATION, glCompressedTexSubImage2D, args)
+    img.texels[yoffset:yoffset + height, xoffset:xoffset + width] = _tx._base_texels(
+        decode(format, raw, int(width), int(height)), img.base_format)
+    _replace_blocks(img, format, xoffset, yoffset, width, height, raw)
+    _tx._changed(c)
+
+
+def _replace_blocks(img, fmt, xoffset, yoffset, width, height, raw):
+    size = S3TC[fmt][0]
+    bw = (img.width + 3) // 4
+    grid = img.compressed.reshape(-1, bw, size)
+    sub_w, sub_h = (width + 3) // 4, (height + 3) // 4
+    grid[yoffset // 4:yoffset // 4 + sub_h, xoffset // 4:xoffset // 4 + sub_w] = raw.reshape(sub_h, sub_w, size)
+
+
+def _no_1d(name):
+    def command(*args):
+        c = ctx()
+        if _tx._command(c, command, args):
+            gl_error(c, C.GL_INVALID_ENUM, command, args)
+    command.__name__ = command.__qualname__ = name
+    command.__doc__ = "No 1D texture takes a compressed format on Mesa 22.3: GL_INVALID_ENUM (measured)."
+    return command
+
+
+glCompressedTexImage1D = _no_1d("glCompressedTexImage1D")
+glCompressedTexSubImage1D = _no_1d("glCompressedTexSubImage1D")
+
+
+def glGetCompressedTexImage(target, level, img=None):
+    c = ctx()
+    args = (target, level)
+    if not _tx.outside_begin_end(c, glGetCompressedTexImage, args, changes_state=False):
+        return None
+    if target not in _tx._LEVEL_TARGETS or target == C.GL_TEXTURE_1D:
+        return gl_error(c, C.GL_INVALID_ENUM, glGetCompressedTexImage, args)
+    image = _tx.state(c).bound(target).face_images(target).get(int(level)) if _tx._level_ok(level) else None
+    if image is None:
+        return gl_error(c, C.GL_INVALID_VALUE, glGetCompressedTexImage, args)
+    if not isinstance(image, CompressedImage):
+        return gl_error(c, C.GL_INVALID_OPERATION, glGetCompressedTexImage, args)
+    if img is not None:
+        out = np.asarray(img).reshape(-1).view(np.uint8)
+        out[:image.compressed.size] = image.compressed[:out.size]
+    return None          # (PyOpenGL 3.1 returns what the C function returns: nothing)
+
+
+_query_getters = {
+    C.GL_NUM_COMPRESSED_TEXTURE_FORMATS: lambda c: [len(LISTED)],
+    C.GL_COMPRESSED_TEXTURE_FORMATS: lambda c: list(LISTED),
+}
+_tx._query._GETTERS.update(_query_getters)
+
+__all__ = ["glCompressedTexImage1D", "glCompressedTexImage2D", "glCompressedTexSubImage1D",
+           "glCompressedTexSubImage2D", "glGetCompressedTexImage"]
