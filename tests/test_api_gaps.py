@@ -7,7 +7,7 @@ errors and state must agree, and pixels where a call draws."""
 import numpy as np
 import pytest
 
-from test_gl_errors import assert_same_drawing, assert_same_results, run_drawings, run_on_mesa, run_on_ours
+from test_gl_errors import assert_raises_named, assert_same_drawing, assert_same_results, run_on_mesa, run_on_ours
 
 
 def _np(values, dtype):
@@ -151,7 +151,9 @@ PROGRAMS = {
         ["glPushAttrib", "GL_MULTISAMPLE_BIT"], ["glSampleCoverage", 0.5, "GL_FALSE"],
         ["glDisable", "GL_SAMPLE_COVERAGE"], *_COVERAGE, ["glPopAttrib"], *_COVERAGE,
         ["=glIsEnabled", "GL_SAMPLE_COVERAGE"],
-        ["glBegin", "GL_POINTS"], ["glSampleCoverage", 0.5, "GL_FALSE"], ["glEnd"], *_COVERAGE],
+        ["glBegin", "GL_POINTS"], ["glSampleCoverage", 0.5, "GL_FALSE"], ["glEnd"], *_COVERAGE,
+        ["glNewList", 1, "GL_COMPILE"], ["glSampleCoverage", 0.25, "GL_TRUE"], ["glEndList"], *_COVERAGE,
+        ["glCallList", 1], *_COVERAGE],
     "version_checks": [["=glInitGl%dVERSION" % (10 + m)] for m in range(6)] + [["=glInitImagingARB"], ["?err"]],
     # -- 3. colour index in an RGBA context
     "index_state": [
@@ -171,7 +173,12 @@ PROGRAMS = {
         ["glPushAttrib", "GL_CURRENT_BIT"], ["glPushAttrib", "GL_COLOR_BUFFER_BIT"],
         ["glIndexf", 9.0], ["glIndexMask", 12], ["glClearIndex", 7.0], *_INDEX_STATE,
         ["glPopAttrib"], *_INDEX_STATE, ["glPopAttrib"], *_INDEX_STATE,
-        ["glBegin", "GL_POINTS"], ["glIndexMask", 1], ["glClearIndex", 1.0], ["glEnd"], *_INDEX_STATE],
+        ["glBegin", "GL_POINTS"], ["glIndexMask", 1], ["glClearIndex", 1.0], ["glEnd"], *_INDEX_STATE,
+        # compiled into display lists (dlist.c), done at glCallList.  (Not glClearIndex: a
+        # listed glClearIndex(4.0) replays on libosmesa6 as the clear index 1082130432, the
+        # float's bits read as an integer; pyfixedgl replays 4.0.)
+        ["glNewList", 1, "GL_COMPILE"], ["glIndexf", 6.0], ["glIndexMask", 9],
+        ["glIndexsv", [11]], ["glEndList"], *_INDEX_STATE, ["glCallList", 1], *_INDEX_STATE],
     "index_pointer": [
         ["=glIsEnabled", "GL_INDEX_ARRAY"], ["=glGetIntegerv", "GL_INDEX_ARRAY"], *_ARRAY_STATE[8:],
         ["glEnableClientState", "GL_INDEX_ARRAY"], ["=glIsEnabled", "GL_INDEX_ARRAY"],
@@ -394,15 +401,18 @@ def test_errors_name_the_typed_and_integer_queries():
     old = GL.ERROR_CHECKING
     GL.ERROR_CHECKING = True
     try:
-        for call, args, err in ((GL.glGetLightiv, (GL.GL_LIGHT0 + 8, GL.GL_DIFFUSE), GL.GL_INVALID_ENUM),
+        assert_raises_named(GL, ((GL.glGetLightiv, (GL.GL_LIGHT0 + 8, GL.GL_DIFFUSE), GL.GL_INVALID_ENUM),
                                 (GL.glGetMaterialiv, (GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE), GL.GL_INVALID_ENUM),
                                 (GL.glGetTexLevelParameterfv, (0x1234, 0, GL.GL_TEXTURE_WIDTH), GL.GL_INVALID_ENUM),
                                 (GL.glPrioritizeTextures, (-1, [1], [0.5]), GL.GL_INVALID_VALUE),
                                 (GL.glAreTexturesResident, ([0],), GL.GL_INVALID_VALUE),
-                                (GL.glIndexPointer, (GL.GL_BYTE, 0, [1]), GL.GL_INVALID_ENUM)):
-            with pytest.raises(GL.GLError) as e:
-                call(*args)
-            assert e.value.err == err
-            assert e.value.baseOperation.__name__ == call.__name__
+                                (GL.glIndexPointer, (GL.GL_BYTE, 0, [1]), GL.GL_INVALID_ENUM),
+                                (GL.glTexImage2Dub, (0x1234, 0, GL.GL_RGBA, 0, GL.GL_RGBA, np.zeros((1, 1, 4))),
+                                 GL.GL_INVALID_ENUM),
+                                (GL.glTexCoordPointers, ([[1, 2, 3, 4, 5]],), GL.GL_INVALID_VALUE),
+                                (GL.glReadPixelsd, (0, 0, 1, 1, GL.GL_RGBA), GL.GL_INVALID_ENUM),
+                                (GL.glCompressedTexImage1D, (GL.GL_TEXTURE_1D, 0, 0x83F0, 4, 0, b"12345678"),
+                                 GL.GL_INVALID_ENUM),
+                                (GL.glGetCompressedTexImage, (GL.GL_TEXTURE_2D, 0), GL.GL_INVALID_VALUE)))
     finally:
         GL.ERROR_CHECKING = old

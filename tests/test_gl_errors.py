@@ -349,6 +349,16 @@ def assert_same_results(mesa, ours, name, bool_is_int=False):
         assert a == b, (name, i, a, b)
 
 
+def assert_raises_named(gl, calls):
+    """Each (function, args, err) of ``calls`` raises GLError ``err`` naming that function
+    (error checking on)."""
+    for call, args, err in calls:
+        with pytest.raises(gl.GLError) as e:
+            call(*args)
+        assert e.value.err == err, (call.__name__, e.value.err, err)
+        assert e.value.baseOperation.__name__ == call.__name__
+
+
 def run_drawings(size, prefix, cases):
     """{name: ops} -> {name: (Mesa results, pyfixedgl results)} of ``prefix + ops`` followed
     by ["?err"], ["?pixels"], in a fresh ``size`` context each (one Mesa subprocess)."""

@@ -20,9 +20,12 @@ generate, measured with PyOpenGL on Mesa 22.3):
   ``glGetTexImage<s>(target, level, format, type=<s>, array=None)``: the generic read
   with a default type.
 """
+import functools
+
 import numpy as np
 
 from .. import constants as C
+from ..errors import GLError
 from ._common import ctx
 from . import arrays as _ar
 from . import buffers as _buffers
@@ -139,7 +142,20 @@ def _table():
         out.update({f"{n}{s}": f for n, f in _read_aliases(SUFFIX_TYPES[s]).items()})
     for name, fn in out.items():
         fn.__name__ = fn.__qualname__ = name
-    return out
+    return {name: _named_errors(fn) for name, fn in out.items()}
+
+
+def _named_errors(fn):
+    """A GLError raised by the generic entry point names the typed alias that was called,
+    as PyOpenGL's wrapper does."""
+    @functools.wraps(fn)
+    def typed(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except GLError as exc:
+            exc.baseOperation = typed
+            raise
+    return typed
 
 
 TYPED = _table()
