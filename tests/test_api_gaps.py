@@ -57,6 +57,8 @@ PROGRAMS = {
         *[["=glGetTexImage" + s, "GL_TEXTURE_2D", 0, "GL_RGBA"] for s in _READ_TYPES], ["?err"],
         ["=glGetTexImagef", "GL_TEXTURE_2D", 0, "GL_LUMINANCE"], ["=glGetTexImageus", "GL_TEXTURE_2D", 0, "GL_RGB"],
         ["=glGetTexImageub", "GL_TEXTURE_2D", 0, "GL_RGBA", "GL_FLOAT"],
+        ["=glGetTexImageub", "GL_TEXTURE_2D", 0, "GL_RGB", "GL_UNSIGNED_BYTE", None, None],
+        ["=glGetTexImage", "GL_TEXTURE_2D", 0, "GL_LUMINANCE", "GL_UNSIGNED_BYTE", None, None],
         ["glTexSubImage2Dub", "GL_TEXTURE_2D", 0, 0, 1, "GL_RGBA", _np([[[9, 8, 7, 6]]], "uint8")],
         ["glTexSubImage2Dus", "GL_TEXTURE_2D", 0, 1, 0, "GL_RGB", _np([[[65535, 0, 32768]]], "uint16")],
         ["glTexSubImage2Df", "GL_TEXTURE_2D", 0, 1, 2, "GL_RGBA", [[[0.25, 0.5, 0.75, 1.0]]]],
@@ -95,6 +97,10 @@ PROGRAMS = {
         *[["=glReadPixels" + s, 0, 0, 4, 3, "GL_RGBA"] for s in _READ_TYPES], ["?err"],
         ["=glReadPixelsf", 0, 0, 4, 3, "GL_RGB"], ["=glReadPixelsus", 0, 0, 3, 2, "GL_RED"],
         ["=glReadPixelsi", 1, 1, 2, 2, "GL_GREEN"], ["=glReadPixelsf", 0, 0, 2, 1, "GL_RGBA", "GL_UNSIGNED_BYTE"],
+        # outputType other than bytes: the array (PyOpenGL's images.py)
+        ["=glReadPixelsub", 0, 0, 4, 3, "GL_RGBA", "GL_UNSIGNED_BYTE", None, None],
+        ["=glReadPixelsub", 0, 0, 4, 3, "GL_RED", "GL_UNSIGNED_BYTE", None, None],
+        ["=glReadPixels", 0, 0, 3, 2, "GL_RGB", "GL_UNSIGNED_BYTE", None, None],
         ["?err"]],
     # -- 2. queries
     "light_material_iv": [

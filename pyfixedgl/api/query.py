@@ -192,7 +192,25 @@ _FORMATS = {C.GL_RGBA: [0, 1, 2, 3], C.GL_RGB: [0, 1, 2], C.GL_RED: [0], C.GL_GR
             C.GL_BLUE: [2], C.GL_ALPHA: [3], C.GL_LUMINANCE: [0]}
 
 
-def glReadPixels(x, y, width, height, format, type, array=None):
+def shaped_output(result, output_type, width, height):
+    """PyOpenGL's ``outputType``: a GL_UNSIGNED_BYTE read comes back as bytes only for
+    ``bytes`` (the default); any other value gives the array, shaped (width, height[, n])
+    (measured: glReadPixels(0, 0, 4, 3, GL_RGBA, GL_UNSIGNED_BYTE, outputType=None) is a
+    (4, 3, 4) uint8 array)."""
+    if output_type is bytes or not isinstance(result, bytes) or not width * height:
+        return result
+    a = np.frombuffer(result, np.uint8).copy()
+    n = a.size // (width * height)
+    return a.reshape((width, height) if n == 1 else (width, height, n))
+
+
+def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
+    if array is None:
+        return shaped_output(_glReadPixels(x, y, width, height, format, type), outputType, width, height)
+    return _glReadPixels(x, y, width, height, format, type, array)
+
+
+def _glReadPixels(x, y, width, height, format, type, array=None):
     c = ctx()
     args = (x, y, width, height, format, type)
     from . import pbo

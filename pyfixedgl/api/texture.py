@@ -1210,7 +1210,7 @@ _GET_FORMATS = {C.GL_RGBA: (0, 1, 2, 3), C.GL_RGB: (0, 1, 2), C.GL_BGRA: (2, 1, 
                 C.GL_LUMINANCE_ALPHA: (0, 3)}
 
 
-def glGetTexImage(target, level, format, type, array=None, outputType=None):
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE (rows bottom
     first, packed with alignment 1, which PyOpenGL sets), else an array shaped (width,
     height[, components]) over the same rows; the stored 8-bit values converted as
@@ -1227,7 +1227,10 @@ def glGetTexImage(target, level, format, type, array=None, outputType=None):
         if array is None:
             return _pbo.own_array_with_pack_buffer(c, glGetTexImage, args, read)
         return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type), read)
-    return _get_tex_image(c, target, level, format, type, args)
+    r = _get_tex_image(c, target, level, format, type, args)
+    img = state(c).bound(target).face_images(target).get(int(level)) \
+        if isinstance(r, bytes) and target in _LEVEL_TARGETS else None
+    return r if img is None else _query.shaped_output(r, outputType, img.width, img.height)
 
 
 def _get_tex_image(c, target, level, format, type, args):

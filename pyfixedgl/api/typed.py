@@ -30,7 +30,6 @@ from ._common import ctx
 from . import arrays as _ar
 from . import buffers as _buffers
 from . import pixels as _px
-from . import query as _q
 from . import texture as _tx
 
 SUFFIX_TYPES = {"b": C.GL_BYTE, "d": C.GL_DOUBLE, "f": C.GL_FLOAT, "i": C.GL_INT, "s": C.GL_SHORT,
@@ -71,7 +70,7 @@ def _pointer_alias(base, sized, default_size, gl_type):
 def _draw_elements_alias(gl_type):
     def typed(mode, indices):
         a = _as(indices, gl_type)
-        _ar.glDrawElements(mode, a.size, gl_type, a)
+        _px.glDrawElements(mode, a.size, gl_type, a)     # (pixels.py's: the bitmap cache flushed first)
         return a
     return typed
 
@@ -116,11 +115,11 @@ def _unwritten(result, dims, format, type):
 
 def _read_aliases(gl_type):
     def read_pixels(x, y, width, height, format, type=gl_type, array=None, outputType=bytes):
-        r = _q.glReadPixels(x, y, width, height, format, type, array)
+        r = _px.glReadPixels(x, y, width, height, format, type, array, outputType)
         return _unwritten(r, None if array is not None else (width, height), format, type)
 
     def get_tex_image(target, level, format, type=gl_type, array=None, outputType=bytes):
-        r = _tx.glGetTexImage(target, level, format, type, array)
+        r = _tx.glGetTexImage(target, level, format, type, array, outputType)
         img = _tx.state(ctx()).bound(target).face_images(target).get(int(level)) \
             if target in _tx._LEVEL_TARGETS and array is None else None
         dims = None if array is not None else (0, 0) if img is None else (img.width, img.height)
