@@ -272,6 +272,19 @@ PROGRAMS["compressed_sub_image"] = [
     ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 0, 0, 0, 4, 4, "GL_RGBA", _blocks(_DXT5, 4, 4)], ["?err"],
     ["glCompressedTexSubImage2D", "GL_TEXTURE_2D", 1, 0, 0, 4, 4, _DXT5, _blocks(_DXT5, 4, 4)], ["?err"],
     ["glCompressedTexSubImage1D", "GL_TEXTURE_1D", 0, 0, 4, _DXT1, _blocks(_DXT1, 4, 1)], ["?err"], *_CLEVEL]
+PROGRAMS["compressed_proxy_and_cube_face"] = [
+    ["glCompressedTexImage2D", "GL_PROXY_TEXTURE_2D", 0, _DXT3, 8, 4, 0, _blocks(_DXT3, 8, 4)], ["?err"],
+    *[["=glGetTexLevelParameteriv", "GL_PROXY_TEXTURE_2D", 0, p] for p in (
+        "GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_INTERNAL_FORMAT")], ["?err"],
+    ["glBindTexture", "GL_TEXTURE_CUBE_MAP", 2],
+    ["glCompressedTexImage2D", "GL_TEXTURE_CUBE_MAP_NEGATIVE_Z", 0, _DXT1, 4, 4, 0, _blocks(_DXT1, 4, 4)],
+    ["glCompressedTexImage2D", "GL_TEXTURE_CUBE_MAP_POSITIVE_X", 0, _DXT1, 8, 4, 0, _blocks(_DXT1, 8, 4)], ["?err"],
+    ["=glGetTexImage", "GL_TEXTURE_CUBE_MAP_NEGATIVE_Z", 0, "GL_RGBA", "GL_UNSIGNED_BYTE"],
+    ["=glGetTexLevelParameteriv", "GL_TEXTURE_CUBE_MAP_NEGATIVE_Z", 0, "GL_TEXTURE_COMPRESSED"], ["?err"],
+    # compiled into a display list (dlist.c save_CompressedTexImage2D), done at glCallList
+    ["glBindTexture", "GL_TEXTURE_2D", 3], ["glNewList", 1, "GL_COMPILE"],
+    ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, _DXT5, 4, 8, 0, _blocks(_DXT5, 4, 8)], ["glEndList"],
+    ["=glGetTexLevelParameteriv", "GL_TEXTURE_2D", 0, "GL_TEXTURE_WIDTH"], ["glCallList", 1], *_CLEVEL]
 PROGRAMS["compressed_errors"] = [
     ["glBindTexture", "GL_TEXTURE_2D", 1],
     *[x for call in (

@@ -21,6 +21,7 @@ import numpy as np
 
 from .. import constants as C
 from ._common import ctx, gl_error
+from . import proxy as _proxy
 from . import texture as _tx
 
 DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
@@ -154,8 +155,11 @@ def glCompressedTexImage2D(target, level, internalformat, width, height, border,
     args = (target, level, internalformat, width, height, border)
     raw = _image_checks(c, glCompressedTexImage2D, args, target, level, internalformat, width, height,
                         border, data)
-    if raw is None or target == C.GL_PROXY_TEXTURE_2D:     # (a proxy: only checked)
+    if raw is None:
         return
+    if target == C.GL_PROXY_TEXTURE_2D:         # (no storage: api/proxy.py)
+        return _proxy.tex_image(c, target, level, internalformat, S3TC[internalformat][1], width, height, 0,
+                                _tx.MAX_TEXTURE_SIZE)
     if target in _tx.FACES and width != height:
         return gl_error(c, C.GL_INVALID_VALUE, glCompressedTexImage2D, args)
     texels = _tx._base_texels(decode(internalformat, raw, int(width), int(height)), S3TC[internalformat][1])
