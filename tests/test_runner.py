@@ -279,12 +279,12 @@ glutMainLoop()
 
 
 def test_missing_function_names_itself(tmp_path):
-    # glIndexPointer: a GL 1.1 function pyfixedgl does not implement (colour-index mode)
+    # glCompressedTexImage3D: a GL 1.3 function pyfixedgl does not implement (3D textures)
     r = run_in(tmp_path, GLUT_HEAD + """
-assert not bool(glIndexPointer)
-glIndexPointer(GL_FLOAT, 0, bytes(4))
+assert not bool(glCompressedTexImage3D)
+glCompressedTexImage3D(GL_TEXTURE_3D, 0, 0x83F0, 4, 4, 4, 0, bytes(32))
 """)
-    assert r.status == 1 and r.missing == {"glIndexPointer"}
+    assert r.status == 1 and r.missing == {"glCompressedTexImage3D"}
 
 
 def test_pygame_loop(tmp_path):
