@@ -148,7 +148,13 @@ PROGRAMS = {
         ["glBegin", "GL_POINTS"], ["glPrioritizeTextures", 1, [3], [0.5]], ["glEnd"], *_PRIORITY,
         # compiled into a display list (dlist.c save_PrioritizeTextures): done at glCallList
         ["glNewList", 1, "GL_COMPILE"], ["glPrioritizeTextures", 1, [3], [0.125]], ["glEndList"], *_PRIORITY,
-        ["glCallList", 1], *_PRIORITY],
+        ["glCallList", 1], *_PRIORITY,
+        # PyOpenGL's glTexParameter: glTexParameterf for a float, i for an int, fv for a sequence
+        ["glTexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_PRIORITY", 0.375], *_PRIORITY,
+        ["glTexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"],
+        ["glTexParameter", "GL_TEXTURE_2D", "GL_TEXTURE_BORDER_COLOR", [0.25, 0.5, 0.75, 1.0]],
+        ["=glGetTexParameteriv", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER"],
+        ["=glGetTexParameterfv", "GL_TEXTURE_2D", "GL_TEXTURE_BORDER_COLOR"], ["?err"]],
     "sample_coverage": [
         *_COVERAGE, ["glSampleCoverage", 0.3, "GL_TRUE"], *_COVERAGE,
         ["=glGetFloatv", "GL_SAMPLE_COVERAGE_INVERT"],
