@@ -179,7 +179,12 @@ PROGRAMS = {
         ["glIndexMask", 5], *_INDEX_STATE[2:4], ["glIndexMask", 0xFFFFFFFF], *_INDEX_STATE[2:4],
         ["glIndexMask", 0x80000001], *_INDEX_STATE[2:4],
         ["glClearIndex", 3.6], *_INDEX_STATE[4:], ["glClearIndex", -2.5], *_INDEX_STATE[4:],
-        *_ints("GL_INDEX_BITS", "GL_INDEX_MODE", "GL_RGBA_MODE"), ["?err"],
+        *_ints("GL_INDEX_BITS", "GL_INDEX_MODE", "GL_RGBA_MODE", "GL_CURRENT_RASTER_INDEX"), ["?err"],
+        # capabilities are glGet names: the index ones and others
+        *[x for cap in ("GL_INDEX_LOGIC_OP", "GL_MAP1_INDEX", "GL_MAP2_INDEX", "GL_DITHER", "GL_TEXTURE_2D",
+                        "GL_POLYGON_OFFSET_FILL", "GL_SAMPLE_ALPHA_TO_ONE")
+          for x in (["=glGetIntegerv", cap], ["glEnable", cap], ["=glGetBooleanv", cap], ["=glGetFloatv", cap],
+                    ["glDisable", cap], ["=glGetIntegerv", cap])], ["?err"],
         # attribute groups: GL_CURRENT_BIT (the index), GL_COLOR_BUFFER_BIT (mask, clear index)
         ["glIndexf", 4.0], ["glIndexMask", 3], ["glClearIndex", 2.0],
         ["glPushAttrib", "GL_CURRENT_BIT"], ["glPushAttrib", "GL_COLOR_BUFFER_BIT"],

@@ -9,7 +9,7 @@ import numpy as np
 from .. import constants as C
 from ..pipeline import pixel_transfer as _PT
 from ._common import ctx, gl_error, outside_begin_end
-from .state import _CAP_ATTRS, glIsEnabled
+from .state import _CAP_ATTRS, _OTHER_CAPS, glIsEnabled
 
 VENDOR = b"pyfixedgl"
 RENDERER = b"pyfixedgl Numba software rasterizer (llvmpipe-exact)"
@@ -119,7 +119,9 @@ def _values(func, pname):
         return None
     if pname in _GETTERS:
         return np.asarray(_GETTERS[pname](c), np.float64)
-    if pname in _CAP_ATTRS or C.GL_LIGHT0 <= pname < C.GL_LIGHT0 + 8 \
+    # (every capability is a glGet name too, get.c: measured, GL_INDEX_LOGIC_OP, GL_MAP1_INDEX,
+    # GL_DITHER ... read 0 or 1)
+    if pname in _CAP_ATTRS or pname in _OTHER_CAPS or C.GL_LIGHT0 <= pname < C.GL_LIGHT0 + 8 \
             or C.GL_CLIP_PLANE0 <= pname < C.GL_CLIP_PLANE0 + 8:
         return np.array([float(glIsEnabled(pname))])
     gl_error(c, C.GL_INVALID_ENUM, func, (pname,))
