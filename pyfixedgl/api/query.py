@@ -10,7 +10,7 @@ from .. import constants as C
 from ..framebuffer import depth_max
 from ..pipeline import pixel_transfer as _PT
 from ._common import ctx, gl_error, outside_begin_end
-from .state import _CAP_ATTRS, glIsEnabled
+from .state import _CAP_ATTRS, _OTHER_CAPS, glIsEnabled
 
 VENDOR = b"pyfixedgl"
 RENDERER = b"pyfixedgl Numba software rasterizer (llvmpipe-exact)"
@@ -91,6 +91,9 @@ _GETTERS = {
     C.GL_POLYGON_OFFSET_FACTOR: lambda c: [c.polygon_offset[0]],
     C.GL_POLYGON_OFFSET_UNITS: lambda c: [c.polygon_offset[1]],
     C.GL_RGBA_MODE: lambda c: [1],     # (GL_DOUBLEBUFFER: api/color_buffers.py)
+    C.GL_SAMPLE_COVERAGE_VALUE: lambda c: [c.sample_coverage[0]],
+    C.GL_SAMPLE_COVERAGE_INVERT: lambda c: [int(c.sample_coverage[1])],
+    C.GL_SAMPLE_BUFFERS: lambda c: [0], C.GL_SAMPLES: lambda c: [0],
 }
 # GL 1.4 blending and point parameters: context attributes read as they are (GL_BLEND_SRC /
 # _DST above are the rgb factors, and GL_BLEND_EQUATION is GL 2.0's GL_BLEND_EQUATION_RGB)
@@ -117,7 +120,9 @@ def _values(func, pname):
         return None
     if pname in _GETTERS:
         return np.asarray(_GETTERS[pname](c), np.float64)
-    if pname in _CAP_ATTRS or C.GL_LIGHT0 <= pname < C.GL_LIGHT0 + 8 \
+    # (every capability is a glGet name too, get.c: measured, GL_INDEX_LOGIC_OP, GL_MAP1_INDEX,
+    # GL_DITHER ... read 0 or 1)
+    if pname in _CAP_ATTRS or pname in _OTHER_CAPS or C.GL_LIGHT0 <= pname < C.GL_LIGHT0 + 8 \
             or C.GL_CLIP_PLANE0 <= pname < C.GL_CLIP_PLANE0 + 8:
         return np.array([float(glIsEnabled(pname))])
     gl_error(c, C.GL_INVALID_ENUM, func, (pname,))
@@ -201,7 +206,25 @@ def _luminance(rgba):
     return out
 
 
-def glReadPixels(x, y, width, height, format, type, array=None):
+def shaped_output(result, output_type, width, height):
+    """PyOpenGL's ``outputType``: a GL_UNSIGNED_BYTE read comes back as bytes only for
+    ``bytes`` (the default); any other value gives the array, shaped (width, height[, n])
+    (measured: glReadPixels(0, 0, 4, 3, GL_RGBA, GL_UNSIGNED_BYTE, outputType=None) is a
+    (4, 3, 4) uint8 array)."""
+    if output_type is bytes or not isinstance(result, bytes) or not width * height:
+        return result
+    a = np.frombuffer(result, np.uint8).copy()
+    n = a.size // (width * height)
+    return a.reshape((width, height) if n == 1 else (width, height, n))
+
+
+def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
+    if array is None:
+        return shaped_output(_glReadPixels(x, y, width, height, format, type), outputType, width, height)
+    return _glReadPixels(x, y, width, height, format, type, array)
+
+
+def _glReadPixels(x, y, width, height, format, type, array=None):
     c = ctx()
     args = (x, y, width, height, format, type)
     from . import pbo
@@ -231,7 +254,8 @@ def _read_pixels(c, x, y, width, height, format, type, args):
         gl_error(c, C.GL_INVALID_OPERATION, glReadPixels, args)
         c.pack_alignment = 1
         return bytes(width * height)
-    if format not in _FORMATS or type not in (C.GL_UNSIGNED_BYTE, C.GL_FLOAT):
+    from .texture import _GET_TYPES, _convert_unorm8
+    if format not in _FORMATS or type not in _GET_TYPES:
         return gl_error(c, C.GL_INVALID_ENUM, glReadPixels, args)
     color = c.fb.read_color
     if color is None:     # readpix.c: glReadBuffer(GL_NONE) leaves no colour to read
@@ -256,13 +280,16 @@ def _read_pixels(c, x, y, width, height, format, type, args):
         if lum:
             rgba = _luminance(rgba)
         if type == C.GL_FLOAT:
-            return _float_image(rgba[:, :, _FORMATS[format]], width, height)
+            return rgba[:, :, _FORMATS[format]].reshape(_read_shape(width, height, len(_FORMATS[format])))
         out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
     px = out[:, :, _FORMATS[format]]
-    if type == C.GL_FLOAT:
-        # (unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002)
-        return _float_image(_PT.ubyte_to_float(px), width, height)
     comps = px.shape[2]
+    if type != C.GL_UNSIGNED_BYTE:
+        # PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height[, components]);
+        # unorm8 to float as Mesa's unpack does, u * fl32(1 / 255): 51 reads 0.20000002; to
+        # the integer types by replicating the bits (measured: 0x33 reads 0x3333 as
+        # GL_UNSIGNED_SHORT, 0x1999 as GL_SHORT), as glGetTexImage converts
+        return _convert_unorm8(px.astype(np.int64), type, format).reshape(_read_shape(width, height, comps))
     row = width * comps
     pad = (-row) % c.pack_alignment
     if pad:
@@ -270,11 +297,10 @@ def _read_pixels(c, x, y, width, height, format, type, args):
     return px.tobytes()
 
 
-def _float_image(px, width, height):
-    """PyOpenGL hands back GL's buffer (rows bottom-up) shaped (width, height, components),
-    without the last axis for one component (measured: GL_LUMINANCE reads (w, h))."""
-    comps = px.shape[2]
-    return px.reshape((width, height) + ((comps,) if comps > 1 else ()))
+def _read_shape(width, height, comps):
+    """The shape PyOpenGL gives a non-byte read: (width, height), or (width, height, n) for
+    formats of n > 1 components (measured: GL_RED reads (w, h), GL_RGB (w, h, 3))."""
+    return (width, height) if comps == 1 else (width, height, comps)
 
 
 def _read_rows(buffer, x, y, width, height, dtype):
