@@ -42,6 +42,8 @@ from ..api.pixel_transfer import *  # noqa: F401,F403
 from ..api import pixel_transfer as _ptr
 from ..api.occlusion import *  # noqa: F401,F403
 from ..api import occlusion as _occ
+from ..api.multitexture import *  # noqa: F401,F403
+from ..api import multitexture as _mt
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -78,7 +80,7 @@ __all__ = sorted(set(
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
 __all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb) + _public(_ptr)
-                      + [n for n in _public(_buf) + _public(_occ) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
+                      + [n for n in _public(_buf) + _public(_occ) + _public(_mt) if not n.endswith("ARB")]))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
 # Commands that display lists do not store (GL 1.5 spec 5.4: queries, client state,
@@ -96,6 +98,7 @@ _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "
 _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glDrawPixelsub", "glDrawPixelsf",
                       "glPolygonStipple"))   # record themselves (api/pixels.py)
 _NOT_COMPILED.update(("glPixelMapfv", "glPixelMapuiv", "glPixelMapusv"))   # record themselves (api/pixel_transfer.py)
+_NOT_COMPILED.update(("glClientActiveTexture", "glClientActiveTextureARB"))   # client state (GL 1.5 5.4)
 _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)

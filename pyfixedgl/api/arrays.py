@@ -342,9 +342,29 @@ def gather_extra(c, first, count):
 
 
 def gather_tex(c, first, count):
-    """(texture coordinates (count, 4) or None for the current ones, given per vertex)."""
-    p = c.pointers.get(C.GL_TEXTURE_COORD_ARRAY)
-    if c.client_state[C.GL_TEXTURE_COORD_ARRAY] and p is not None:
+    """(texture coordinates (count, 4) or None for the current ones, given per vertex) of
+    unit 0's array."""
+    u = c.texture_units
+    if u is not None and u.client != 0:
+        return _fetch_tex(*u.client_arrays.get(0, (False, None)), first, count)
+    return _fetch_tex(c.client_state[C.GL_TEXTURE_COORD_ARRAY], c.pointers.get(C.GL_TEXTURE_COORD_ARRAY),
+                      first, count)
+
+
+def gather_unit_tex(c, first, count):
+    """The other units' texture coordinate arrays (glClientActiveTexture): unit -> (count,
+    4), None when no such array is enabled."""
+    u = c.texture_units
+    if u is None:
+        return None
+    arrays = dict(u.client_arrays)
+    arrays[u.client] = (c.client_state[C.GL_TEXTURE_COORD_ARRAY], c.pointers.get(C.GL_TEXTURE_COORD_ARRAY))
+    out = {k: _fetch_tex(on, p, first, count)[0] for k, (on, p) in arrays.items() if k and on and p is not None}
+    return out or None
+
+
+def _fetch_tex(enabled, p, first, count):
+    if enabled and p is not None:
         if p.type in (C.GL_FLOAT, C.GL_DOUBLE):
             return p.fetch_float(first, count, 4, _DEFAULT_XYZW), True
         tex = np.empty((count, 4), np.float32)     # integer coordinates convert unnormalised
@@ -380,8 +400,10 @@ def _draw_range(c, mode, first, count, indices=None):
     pos, nrm, col, varies = gather(c, first, count)
     tex, tex_varies = gather_tex(c, first, count)
     sec, fogc = gather_extra(c, first, count)
-    _be.submit(c, _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=indices, tex=tex,
-                                tex_varies=tex_varies, edge=gather_edge(c, first, count), sec=sec, fogc=fogc))
+    prim = _be.Primitive(mode, pos, nrm, col, varies, c.material, indices=indices, tex=tex,
+                         tex_varies=tex_varies, edge=gather_edge(c, first, count), sec=sec, fogc=fogc)
+    prim.unit_tex = gather_unit_tex(c, first, count)
+    _be.submit(c, prim)
 
 
 def glMultiDrawArrays(mode, first, count, drawcount):
@@ -498,6 +520,8 @@ def glArrayElement(i):
     tex, tex_varies = gather_tex(c, int(i), 1)
     if tex_varies:
         _be._set_texcoord(*(float(x) for x in tex[0]))
+    for k, t in (gather_unit_tex(c, int(i), 1) or {}).items():
+        _multitexture.glMultiTexCoord4f(C.GL_TEXTURE0 + k, *(float(x) for x in t[0]))
     edge = gather_edge(c, int(i), 1)
     if edge is not None:
         _be.glEdgeFlag(bool(edge[0]))
@@ -556,3 +580,5 @@ def glInterleavedArrays(format, stride, pointer):
 glVertexPointerf = lambda pointer: glVertexPointer(np.asarray(pointer).shape[-1], C.GL_FLOAT, 0, pointer)
 glNormalPointerf = lambda pointer: glNormalPointer(C.GL_FLOAT, 0, pointer)
 glColorPointerf = lambda pointer: glColorPointer(np.asarray(pointer).shape[-1], C.GL_FLOAT, 0, pointer)
+
+from . import multitexture as _multitexture  # noqa: E402

@@ -20,8 +20,14 @@ import numpy as np
 
 from .. import constants as C
 from ._common import ctx, gl_error, outside_begin_end
-from . import buffers as _buffers, evaluators as _evaluators, query as _query, texgen as _texgen
-from . import texture as _texture
+from . import buffers as _buffers, evaluators as _evaluators, query as _query
+from . import multitexture as _mt
+
+# pseudo-attributes of the texture units (api/multitexture.py): (save, restore)
+_UNIT_ATTRS = {"texture_units": (_mt.save_texture_bit, _mt.restore_texture_bit),
+               "unit_enables": (_mt.save_enables, _mt.restore_enables),
+               "unit_texcoords": (_mt.save_current, _mt.restore_current),
+               "client_units": (_mt.save_client, _mt.restore_client)}
 
 MAX_ATTRIB_STACK_DEPTH = 16
 MAX_CLIENT_ATTRIB_STACK_DEPTH = 16
@@ -33,11 +39,13 @@ _POLYGON_CAPS = (C.GL_POLYGON_SMOOTH, C.GL_POLYGON_STIPPLE, C.GL_POLYGON_OFFSET_
                  C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT)
 _COLOR_CAPS = (C.GL_DITHER, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP)
 
-_UNSAVED_CAPS = (C.GL_COLOR_SUM,)      # (capabilities no group saves: see above)
+# (capabilities no group saves: see above; and the texture units' enables, which
+# api/multitexture.py saves for every unit: "unit_enables")
+_UNSAVED_CAPS = (C.GL_COLOR_SUM,) + _mt.TARGET_CAPS + _mt.GEN_CAPS
 # group bit -> (context attributes, ctx.caps capabilities)
 GROUPS = {
     C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord", "current_edge_flag",
-                        "current_secondary_color", "current_fog_coord"), ()),
+                        "current_secondary_color", "current_fog_coord", "unit_texcoords"), ()),
     C.GL_POINT_BIT: (("point_size", "point_size_min", "point_size_max", "point_fade_threshold",
                       "point_attenuation", "point_sprite_coord_origin"), (C.GL_POINT_SMOOTH,)),
     C.GL_LINE_BIT: (("line_width", "line_stipple"), (C.GL_LINE_SMOOTH, C.GL_LINE_STIPPLE)),
@@ -54,7 +62,7 @@ GROUPS = {
                           "rescale_normal"), ()),
     C.GL_ENABLE_BIT: (("lighting", "normalize", "rescale_normal", "color_material", "cull_face",
                        "depth_test", "blend", "alpha_test", "scissor_test", "stencil_test", "clip_plane_enabled",
-                       "light_enables"), None),          # None: every capability in ctx.caps
+                       "light_enables", "unit_enables"), None),          # None: every capability in ctx.caps
     C.GL_COLOR_BUFFER_BIT: (("alpha_test", "alpha_func", "alpha_ref", "blend", "blend_src",
                              "blend_dst", "blend_src_alpha", "blend_dst_alpha", "blend_equation_rgb",
                              "blend_equation_alpha", "blend_color", "color_mask", "clear_color", "logic_op",
@@ -66,13 +74,12 @@ GROUPS = {
     C.GL_ACCUM_BUFFER_BIT: (("accum_clear_color",), ()),
     C.GL_EVAL_BIT: (("eval_grid",), _MAP_CAPS),
     C.GL_SCISSOR_BIT: (("scissor_test", "scissor_box"), ()),
-    C.GL_TEXTURE_BIT: (("texture_unit", "texgen_unit"), (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)
-                        + _texgen.ENABLES),
+    C.GL_TEXTURE_BIT: (("texture_units", "unit_enables"), ()),
     C.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
 }
 CLIENT_GROUPS = {
     C.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment"),
-    C.GL_CLIENT_VERTEX_ARRAY_BIT: ("client_state", "pointers", "buffer_bindings"),
+    C.GL_CLIENT_VERTEX_ARRAY_BIT: ("client_units", "client_state", "pointers", "buffer_bindings"),
 }
 
 
@@ -82,10 +89,8 @@ def _get(c, name):
         return [l.enabled for l in c.lights]
     if name == "eval_grid":
         return _evaluators.state(c).grid_state()
-    if name == "texture_unit":
-        return _texture.save_texture_bit(c)
-    if name == "texgen_unit":
-        return _texgen.save_texture_bit(c)
+    if name in _UNIT_ATTRS:
+        return _UNIT_ATTRS[name][0](c)
     return copy.deepcopy(getattr(c, name, _MISSING))
 
 
@@ -95,10 +100,8 @@ def _set(c, name, value):
             l.enabled = e
     elif name == "eval_grid":
         _evaluators.state(c).set_grid_state(value)
-    elif name == "texture_unit":
-        _texture.restore_texture_bit(c, value)
-    elif name == "texgen_unit":
-        _texgen.restore_texture_bit(c, value)
+    elif name in _UNIT_ATTRS:
+        _UNIT_ATTRS[name][1](c, value)
     elif name == "buffer_bindings":
         _buffers.restore_bindings(c, value)
     elif name == "color_material":
@@ -166,7 +169,8 @@ def glPushClientAttrib(mask):
     names = [n for bit, ns in CLIENT_GROUPS.items() if int(mask) & bit for n in ns]
     _buffers.state(c)
     # (not a copy of _MISSING: that would be set back as the attribute by glPopClientAttrib)
-    stack.append({n: copy.copy(v) if v is not _MISSING else v for n in names for v in (getattr(c, n, _MISSING),)})
+    stack.append({n: copy.copy(v) if v is not _MISSING else v for n in names
+                  for v in (_UNIT_ATTRS[n][0](c) if n in _UNIT_ATTRS else getattr(c, n, _MISSING),)})
 
 
 def glPopClientAttrib():

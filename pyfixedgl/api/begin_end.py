@@ -29,7 +29,8 @@ class Batch:
     coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is), the
     secondary colours and the fog coordinates."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
-                 "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given", "sec_runs", "fog_runs")
+                 "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given", "sec_runs", "fog_runs",
+                 "unit_tex_runs")
 
     def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True):
         self.mode = mode
@@ -42,6 +43,9 @@ class Batch:
         self.mats = [material.copy()]
         self.color_varies = False
         self.tex_runs = [(0, tex)]
+        # the other texture units' coordinates given inside Begin/End (glMultiTexCoord):
+        # unit -> runs starting with the unit's current coordinates (api/multitexture.py)
+        self.unit_tex_runs = {}
         # GL 1.4 glSecondaryColor / glFogCoord runs, None until one is given inside
         # Begin/End (then starting with the value current at glBegin): a batch without
         # them has the current value, which no glSecondaryColor / glFogCoord outside
@@ -228,6 +232,9 @@ def glEnd():
             b.pos = []
     if b.pos:
         p = c.pending
+        if p is not None and (p.unit_tex_runs or b.unit_tex_runs):
+            c.flush_vertices(reset_format=False)    # (one batch a draw with other units' coordinates)
+            p = None
         if p is not None and p.color_varies != b.color_varies and p.segments:
             c.flush_vertices(reset_format=False)    # (segments of one vertex format only)
             p = None
@@ -255,7 +262,7 @@ class Primitive:
     material current at replay (only what glMaterial changed inside Begin/End stays)."""
     __slots__ = ("mode", "pos", "nrm", "col", "color_varies", "mats", "mat_index", "indices", "prims",
                  "cache", "end_current", "normal_varies", "tex", "tex_varies", "segments", "edge",
-                 "sec", "fogc", "end_extra", "begin_extra")
+                 "sec", "fogc", "end_extra", "begin_extra", "unit_tex")
 
     def __init__(self, mode, pos, nrm, col, color_varies, material, mat_index=None, mats=None,
                  indices=None, prims=None, tex=None, tex_varies=False, edge=None, sec=None, fogc=None):
@@ -269,6 +276,9 @@ class Primitive:
         # secondary colours (n, 4) and fog coordinates (n,) float32 given per vertex (inside
         # Begin/End or by an array); None: the current ones, at the draw or the replay
         self.sec, self.fogc = sec, fogc
+        # the other texture units' coordinates given per vertex: unit -> (n, 4) float32,
+        # None when none is (api/multitexture.py)
+        self.unit_tex = None
         self.end_extra = None     # current secondary colour and fog coordinate after the batch
         self.begin_extra = None   # ... and at its glBegin (display lists)
         self.prims = prims if prims is not None else [(mode, 0, len(pos))]
@@ -305,8 +315,12 @@ class Primitive:
             tex[:] = b.tex_runs[0][1]
         edge = _expand(b.edge_runs, n).astype(np.bool_) if b.edge_given else None
         sec, fogc = _varying(b.sec_runs, n), _varying(b.fog_runs, n)
-        return cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims,
+        prim = cls(b.mode, pos, nrm, col, b.color_varies, None, mat_index, mats, prims=b.prims,
                    tex=tex, tex_varies=tex_varies, edge=edge, sec=sec, fogc=fogc)
+        if b.unit_tex_runs:
+            prim.unit_tex = {u: _expand(runs, n).astype(np.float32).reshape(-1, 4)
+                             for u, runs in b.unit_tex_runs.items()}
+        return prim
 
     def with_segments(self, segments):
         self.segments = segments
@@ -334,10 +348,15 @@ class Primitive:
             if not self.normal_varies:
                 nrm = np.empty((n, 3), np.float32)
                 nrm[:] = c.current_normal
-        _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
-                   self.indices, self.prims if self.indices is None else None, self.cache,
-                   indexed=material is not None, tex=tex, segments=self.segments, edgeflags=self.edge,
-                   sec=self.sec, fogc=self.fogc)
+        def draw(tex):
+            _draw.draw(c, self.mode, self.pos, nrm, col, self.mat_index, mats, self.color_varies,
+                       self.indices, self.prims if self.indices is None else None, self.cache,
+                       indexed=material is not None, tex=tex, segments=self.segments, edgeflags=self.edge,
+                       sec=self.sec, fogc=self.fogc)
+        if c.texture_units is None:
+            draw(tex)
+        else:         # (glActiveTexture was called: the unit that textures may be another one)
+            _multitexture.with_draw_unit(c, draw, tex, self.unit_tex)
 
 
 def draw_batch(c, b):
@@ -695,3 +714,5 @@ glTexCoord4dv = glTexCoord4iv = glTexCoord4sv = glTexCoord4fv
 glTexCoord = glTexCoord2d
 glRectd = glRecti = glRects = glRectf
 glRectdv = glRectiv = glRectsv = glRectfv
+
+from . import multitexture as _multitexture  # noqa: E402  (it reads this module's current context)

@@ -64,7 +64,7 @@ def record_primitive(c, prim):
     c.list_last_current = _current_tuple(c)
     if ops and ops[-1][0] == "prim":
         last = ops[-1][1]
-        if last.indices is None and prim.indices is None:
+        if last.indices is None and prim.indices is None and last.unit_tex is None and prim.unit_tex is None:
             from .begin_end import Primitive, add_prim, unique_materials
             n, off = len(last.pos), len(last.mats)
             prims = list(last.prims)

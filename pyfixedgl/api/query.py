@@ -109,13 +109,20 @@ _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_
 _TRUNCATED_COLOR_PNAMES = (C.GL_BLEND_COLOR, C.GL_CURRENT_SECONDARY_COLOR)
 
 
+INVALID_OPERATION = object()     # a getter's answer for state the current unit does not have
+
+
 def _values(func, pname):
     c = ctx()
     c.flush_current()
     if not outside_begin_end(c, func, (pname,), changes_state=False):
         return None
     if pname in _GETTERS:
-        return np.asarray(_GETTERS[pname](c), np.float64)
+        v = _GETTERS[pname](c)
+        if v is INVALID_OPERATION:       # (a per-unit value of a unit that has none)
+            gl_error(c, C.GL_INVALID_OPERATION, func, (pname,))
+            return None
+        return np.asarray(v, np.float64)
     if pname in _CAP_ATTRS or C.GL_LIGHT0 <= pname < C.GL_LIGHT0 + 8 \
             or C.GL_CLIP_PLANE0 <= pname < C.GL_CLIP_PLANE0 + 8:
         return np.array([float(glIsEnabled(pname))])

@@ -13,6 +13,9 @@ _CAP_ATTRS = {
     C.GL_STENCIL_TEST: "stencil_test",
 }
 # capabilities GL 1.x knows that do not change pixels here yet (state is kept and queried)
+_UNIT_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T,
+              C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
+MAX_TEXTURE_UNITS = 8      # (api/multitexture.py)
 _OTHER_CAPS = (
     C.GL_DITHER, C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_LINE_STIPPLE,
     C.GL_POLYGON_STIPPLE, C.GL_POLYGON_OFFSET_FILL, C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT,
@@ -46,6 +49,12 @@ def _set_cap(func, cap, value):
     c = ctx()
     if c.in_begin_end:
         return gl_error(c, C.GL_INVALID_OPERATION, func, (cap,))
+    if cap in _UNIT_CAPS and c.texture_units is not None and c.texture_units.active >= MAX_TEXTURE_UNITS:
+        # enable.c on a unit past the fixed-function ones (measured): a texture target is
+        # ignored without an error, a texgen enable is GL_INVALID_OPERATION
+        if cap in _UNIT_CAPS[3:]:
+            gl_error(c, C.GL_INVALID_OPERATION, func, (cap,))
+        return
     if _cap_known(cap) and _cap_value(c, cap) == value:
         return          # enable.c: no change, no FLUSH_VERTICES (buffered batches keep merging)
     outside_begin_end(c, func, (cap,))

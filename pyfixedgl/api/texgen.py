@@ -24,7 +24,7 @@ import numpy as np
 from .. import constants as C
 from .._coerce import as_array
 from ._common import ctx, gl_error, outside_begin_end
-from . import query as _query, texture as _texture
+from . import query as _query, texture as _texture, multitexture as _mt
 from ..pipeline.vertex import (TXG_EYE_LINEAR, TXG_NONE, TXG_NORMAL_MAP, TXG_OBJ_LINEAR, TXG_REFLECTION_MAP,
                                TXG_SPHERE_MAP)
 
@@ -92,6 +92,8 @@ def _texgen(func, coord, pname, params, scalar):
     args = (coord, pname, params)
     if not outside_begin_end(c, func, args):
         return
+    if _mt.past_coord_units(c):
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)    # texgen.c: no texgen on this unit
     if coord not in COORDS:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     p = np.zeros(4, f32)
@@ -133,6 +135,9 @@ def _get_texgen(func, coord, pname):
     c = ctx()
     unwritten = np.zeros(1 if pname == C.GL_TEXTURE_GEN_MODE else 4)
     if not outside_begin_end(c, func, (coord, pname), changes_state=False):
+        return unwritten
+    if _mt.past_coord_units(c):
+        gl_error(c, C.GL_INVALID_OPERATION, func, (coord, pname))
         return unwritten
     if coord not in COORDS or pname not in (C.GL_TEXTURE_GEN_MODE, C.GL_OBJECT_PLANE, C.GL_EYE_PLANE):
         gl_error(c, C.GL_INVALID_ENUM, func, (coord, pname))

@@ -73,6 +73,7 @@ from ._common import ctx, gl_error, outside_begin_end
 from . import pbo as _pbo
 from . import proxy as _proxy
 from . import query as _query
+from . import multitexture as _mt
 
 f32 = np.float32
 MAX_TEXTURE_SIZE = 16384            # Mesa's llvmpipe: 2**(MAX_TEXTURE_LEVELS - 1)
@@ -258,7 +259,7 @@ class TextureStage:
     detail, 3 for a cube map, 4 for one with a level of detail."""
     __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
 
-    def __init__(self, obj, env_mode, env_color, one_d=False):
+    def __init__(self, obj, env_mode, env_color, one_d=False, env_lod_bias=0.0):
         self.cube = obj.faces is not None
         levels = obj.cube_levels() if self.cube else obj.levels()
         faces = obj.faces if self.cube else [obj.images]
@@ -307,7 +308,7 @@ class TextureStage:
         tf = np.zeros(T.TF_SIZE, f32)
         tf[:4] = env_color
         tf[4:8] = border_texel(obj.border_color, img.base_format)
-        tp[T.TP_LOD_FLAGS] = lod_flags(obj, tf) if self.lod else 0
+        tp[T.TP_LOD_FLAGS] = lod_flags(obj, tf, env_lod_bias) if self.lod else 0
         # the float path shades two quads' filters together when min and mag differ
         tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
         self.tp, self.tf = tp, tf
@@ -315,16 +316,18 @@ class TextureStage:
         self.kernel = (4 if self.lod else 3) if self.cube else (2 if self.lod else True)
 
 
-def lod_flags(obj, tf):
+def lod_flags(obj, tf, env_lod_bias=0.0):
     """The sampler's LOD state (st_atom_sampler.c st_convert_sampler: min_lod at least 0,
-    min and max swapped when max < min, the bias clamped to [-16, 16] and rounded to
+    min and max swapped when max < min, the bias -- the unit's GL_TEXTURE_LOD_BIAS plus the
+    object's, st_update_sampler adds them in float -- clamped to [-16, 16] and rounded to
     1/256 (roundf: found on libosmesa6, where floorf was 1 LSB off); lp_bld_sample.c
     lp_sampler_static_sampler_state: which adjustments the shader
     applies) into tf, the LOD_* flags returned."""
     min_lod, max_lod = max(f32(obj.min_lod), f32(0.0)), f32(obj.max_lod)
     if max_lod < min_lod:
         min_lod, max_lod = max_lod, min_lod
-    scaled = f32(f32(min(max(f32(obj.lod_bias), -16.0), 16.0)) * f32(256.0))
+    total = f32(f32(env_lod_bias) + f32(obj.lod_bias))
+    scaled = f32(f32(min(max(total, -16.0), 16.0)) * f32(256.0))
     bias = f32(np.copysign(np.floor(abs(scaled) + 0.5), scaled) / f32(256.0))     # roundf
     tf[T.TF_MIN_LOD], tf[T.TF_MAX_LOD], tf[T.TF_LOD_BIAS] = min_lod, max_lod, bias
     flags = T.LOD_BIAS if bias != 0 else 0
@@ -388,8 +391,11 @@ class TextureState:
         self.binding_cube = 0
         self.env_mode = C.GL_MODULATE
         self.env_color = np.zeros(4, f32)
+        self.env_lod_bias = f32(0.0)     # GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS (GL 1.4)
         self.serial = 0
-        self.stage_cache = None
+        # unit -> (key, stage): api/multitexture.py swaps the units' fields in and out
+        # without a change of ``serial``
+        self.stage_cache = {}
 
     def bound(self, target=C.GL_TEXTURE_2D):
         """The object bound to ``target`` (GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP
@@ -435,16 +441,18 @@ def stage(c):
         return None
     ts = state(c)
     key = (on, ts.serial)
-    hit = ts.stage_cache
+    unit = c.texture_units.active if getattr(c, "texture_units", None) is not None else 0
+    hit = ts.stage_cache.get(unit)
     if hit is not None and hit[0] == key:
         return hit[1]
     st = None
     for target in on:
         obj = ts.bound(target)
         if obj.is_complete():
-            st = TextureStage(obj, ts.env_mode, ts.env_color, one_d=target == C.GL_TEXTURE_1D)
+            st = TextureStage(obj, ts.env_mode, ts.env_color, one_d=target == C.GL_TEXTURE_1D,
+                              env_lod_bias=ts.env_lod_bias)
             break
-    ts.stage_cache = (key, st)
+    ts.stage_cache[unit] = (key, st)
     return st
 
 
@@ -1212,9 +1220,14 @@ def _tex_env(func, target, pname, values):
     args = (target, pname, values)
     if not _command(c, func, args):
         return
+    ts = state(c)
+    if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
+        ts.env_lod_bias = f32(values[0])       # (GL 1.4 3.8.8; texenv.c: not clamped when set)
+        return _changed(c)
     if target != C.GL_TEXTURE_ENV:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
-    ts = state(c)
+    if _mt.past_coord_units(c):
+        return      # texenv.c: no fixed-function unit (_mesa_get_fixedfunc_tex_unit), ignored (measured)
     if pname == C.GL_TEXTURE_ENV_MODE:
         v = values[0]
         if int(v) != v or int(v) not in _ENV_MODES:
@@ -1237,8 +1250,12 @@ def _get_tex_env(func, target, pname):
     if not outside_begin_end(c, func, (target, pname), changes_state=False):
         return None
     ts = state(c)
+    if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
+        return np.asarray([ts.env_lod_bias], np.float64)
     if target != C.GL_TEXTURE_ENV or pname not in (C.GL_TEXTURE_ENV_MODE, C.GL_TEXTURE_ENV_COLOR):
         return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
+    if _mt.past_coord_units(c):      # (nothing written: the zeros PyOpenGL's output array holds)
+        return np.zeros(1 if pname == C.GL_TEXTURE_ENV_MODE else 4, np.float64)
     if pname == C.GL_TEXTURE_ENV_MODE:
         return np.asarray([ts.env_mode], np.float64)
     return np.asarray(ts.env_color, np.float64)
@@ -1259,12 +1276,12 @@ def save_texture_bit(c):
     target, the environment and the bound objects' sampler parameters)."""
     ts = state(c)
     bound = {t: (ts.binding(t), ts.bound(t).params()) for t in _PRIORITY}
-    return bound, ts.env_mode, ts.env_color.copy()
+    return bound, ts.env_mode, ts.env_color.copy(), ts.env_lod_bias
 
 
 def restore_texture_bit(c, saved):
     ts = state(c)
-    bound, mode, color = saved
+    bound, mode, color, ts.env_lod_bias = saved
     for target, (binding, params) in bound.items():
         if binding == 0 or binding in ts.objects:     # (a texture deleted meanwhile stays deleted)
             ts.bind(target, binding)

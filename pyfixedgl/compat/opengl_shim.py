@@ -282,6 +282,20 @@ def _build_cube_arb(name):
     return m
 
 
+def _build_multitexture_arb(name):
+    """OpenGL.GL.ARB.multitexture: the ARB names of the GL 1.3 texture unit functions
+    (api/multitexture.py) and enums."""
+    from .. import constants
+    from ..api import multitexture
+    ns = {n: getattr(multitexture, n) for n in multitexture.__all__ if n.endswith("ARB")}
+    enums = ["ACTIVE_TEXTURE", "CLIENT_ACTIVE_TEXTURE", "MAX_TEXTURE_UNITS"] + [f"TEXTURE{k}" for k in range(32)]
+    ns.update({f"GL_{e}_ARB": getattr(constants, "GL_" + e) for e in enums})
+    ns["glInitMultitextureARB"] = lambda: True
+    m = _module(name, ns, package=True)
+    m.__all__ = sorted(ns)
+    return m
+
+
 def _build_empty(name):
     return _module(name, package=True)
 
@@ -320,6 +334,7 @@ BUILDERS = {
     PREFIX + ".arrays": _build_arrays, PREFIX + ".GLE": _build_empty,
     PREFIX + ".arrays.vbo": _build_vbo, PREFIX + ".GL.ARB.vertex_buffer_object": _build_vbo_arb,
     PREFIX + ".GL.ARB.texture_cube_map": _build_cube_arb,
+    PREFIX + ".GL.ARB.multitexture": _build_multitexture_arb,
 }
 # what a module's body needs imported first (PyOpenGL imports them as side effects)
 PRELOAD = (PREFIX + ".platform", PREFIX + ".error", PREFIX + ".arrays", PREFIX + ".constants")

@@ -1,0 +1,376 @@
+"""Texture units (GL 1.3 ARB_multitexture, GL 1.5 spec 2.7, 2.8, 2.11.2, 3.8.12 and
+6.1.14): glActiveTexture, glClientActiveTexture, glMultiTexCoord*.
+
+The rest of the package reads the texture state of *one* unit from the context's own
+fields: the bindings and environment in ``texture_state`` (api/texture.py), the
+GL_TEXTURE_1D / 2D / CUBE_MAP and GL_TEXTURE_GEN_S..Q enables in ``caps``, ``texgen``
+(api/texgen.py), the texture matrix stack ``stacks[GL_TEXTURE]``; on the client side
+GL_TEXTURE_COORD_ARRAY's enable and pointer.  Those fields hold the *active* unit's
+state, as Mesa's entry points address ``ctx->Texture.Unit[ctx->Texture.CurrentUnit]``;
+the other units' state is parked here (``Context.texture_units``) and swapped in by
+glActiveTexture / glClientActiveTexture.  Unit 0 without any of these calls is the
+package as it was: nothing here runs.
+
+Limits as llvmpipe reports them (probed on libosmesa6 22.3.6): GL_MAX_TEXTURE_UNITS and
+GL_MAX_TEXTURE_COORDS 8 (the fixed-function units: texgen, matrices, coordinates),
+glActiveTexture accepts GL_TEXTURE0 .. GL_TEXTURE0 + 191
+(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS): on a unit past 7 bindings and the environment are
+kept, glEnable(GL_TEXTURE_2D) is ignored without an error (enable.c enable_texture),
+texgen commands and the GL_TEXTURE_MATRIX / GL_TEXTURE_STACK_DEPTH /
+GL_CURRENT_TEXTURE_COORDS queries are GL_INVALID_OPERATION, and glMatrixMode(GL_TEXTURE)
+keeps addressing the last unit below 8 (matrix.c: CurrentStack moves only for those).
+glClientActiveTexture past unit 7 is GL_INVALID_ENUM.  glMultiTexCoord never records an
+error: vbo takes the unit as ``target & 7`` (vbo_attrib_tmp.h), so GL_TEXTURE0 + 9 sets
+unit 1's coordinates and an enum that is no texture unit at all sets ``enum & 7``'s
+(measured).
+
+Drawing: with only one unit enabled (a target enabled with a complete texture) the draw
+uses that unit's texture, texgen, matrix and coordinates (``draw_unit``), whichever unit
+is active.  Two or more enabled units are not combined yet: the draw uses the lowest of
+them and a ``MultitextureWarning`` says so (never wrong silently).
+"""
+import warnings
+
+import numpy as np
+
+from .. import constants as C
+from .._coerce import as_array
+from ._common import ctx, gl_error, outside_begin_end
+from . import query as _query
+
+MAX_TEXTURE_UNITS = 8          # ctx->Const.MaxTextureUnits (fixed-function units)
+MAX_TEXTURE_COORDS = 8         # ctx->Const.MaxTextureCoordUnits
+MAX_COMBINED_UNITS = 192       # ctx->Const.MaxCombinedTextureImageUnits (glActiveTexture's limit)
+MAX_TEXTURE_IMAGE_UNITS = 32
+
+TARGET_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)
+GEN_CAPS = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
+# per-unit fields of api/texture.py's TextureState (the objects are shared by all units)
+UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "env_mode", "env_color", "env_lod_bias")
+_DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
+
+
+class MultitextureWarning(UserWarning):
+    """A draw with more texture units enabled than pyfixedgl combines."""
+
+
+class Units:
+    """``Context.texture_units``: the active units and the parked state of the others."""
+    __slots__ = ("active", "coord", "client", "image", "coords", "client_arrays", "current")
+
+    def __init__(self):
+        self.active = 0        # glActiveTexture
+        self.coord = 0         # the unit below MAX_TEXTURE_COORDS whose texgen/matrix are in place
+        self.client = 0        # glClientActiveTexture
+        self.image = {}        # unit -> {field: value} of its TextureState fields and target enables
+        self.coords = {}       # unit -> (texgen state, matrix stack, {gen cap: value})
+        self.client_arrays = {}   # unit -> (array enabled, pointer)
+        self.current = {}      # unit >= 1 -> current texture coordinates (unit 0: current_texcoord)
+
+
+def units(c):
+    u = getattr(c, "texture_units", None)
+    if u is None:
+        u = c.texture_units = Units()
+    return u
+
+
+def _texture():
+    from . import texture
+    return texture
+
+
+def _fresh_image():
+    return {"binding_1d": 0, "binding_2d": 0, "binding_cube": 0, "env_mode": C.GL_MODULATE,
+            "env_color": np.zeros(4, np.float32), "env_lod_bias": np.float32(0.0)}
+
+
+def _fresh_coords():
+    from .texgen import TexGenState
+    from ..matrix import Matrix
+    return TexGenState(), [Matrix()], {}
+
+
+def select_unit(c, unit):
+    """Make ``unit`` the one the context's fields hold (the server side)."""
+    u = units(c)
+    if unit == u.active:
+        return
+    ts = _texture().state(c)
+    u.image[u.active] = dict({f: getattr(ts, f) for f in UNIT_FIELDS},
+                             caps={k: c.caps.get(k, False) for k in TARGET_CAPS})
+    saved = u.image.pop(unit, None) or dict(_fresh_image(), caps={})
+    for k in TARGET_CAPS:
+        c.caps[k] = saved["caps"].get(k, False)
+    for f in UNIT_FIELDS:
+        setattr(ts, f, saved[f])
+    u.active = unit
+    if unit < MAX_TEXTURE_COORDS and unit != u.coord:
+        from . import texgen
+        u.coords[u.coord] = (texgen.state(c), c.stacks[C.GL_TEXTURE], {k: c.caps.get(k, False) for k in GEN_CAPS})
+        c.texgen, c.stacks[C.GL_TEXTURE], gen = u.coords.pop(unit, None) or _fresh_coords()
+        for k in GEN_CAPS:
+            c.caps[k] = gen.get(k, False)
+        u.coord = unit
+
+
+def select_client_unit(c, unit):
+    u = units(c)
+    if unit == u.client:
+        return
+    from .arrays import _state
+    _state(c)
+    u.client_arrays[u.client] = (c.client_state[C.GL_TEXTURE_COORD_ARRAY],
+                                 c.pointers.get(C.GL_TEXTURE_COORD_ARRAY))
+    enabled, pointer = u.client_arrays.pop(unit, (False, None))
+    c.client_state[C.GL_TEXTURE_COORD_ARRAY] = enabled
+    if pointer is None:
+        c.pointers.pop(C.GL_TEXTURE_COORD_ARRAY, None)
+    else:
+        c.pointers[C.GL_TEXTURE_COORD_ARRAY] = pointer
+    u.client = unit
+
+
+def past_coord_units(c):
+    """The active unit has no texgen, matrix or coordinates (unit >= MAX_TEXTURE_COORDS)."""
+    u = getattr(c, "texture_units", None)
+    return u is not None and u.active >= MAX_TEXTURE_COORDS
+
+
+# --------------------------------------------------------------------------- entry points
+def glActiveTexture(texture):
+    c = ctx()
+    unit = int(texture) - C.GL_TEXTURE0
+    if unit == units(c).active and not c.in_begin_end:
+        return         # texstate.c: the same unit, no flush
+    if not outside_begin_end(c, glActiveTexture, (texture,)):
+        return
+    if not 0 <= unit < MAX_COMBINED_UNITS:
+        return gl_error(c, C.GL_INVALID_ENUM, glActiveTexture, (texture,))
+    select_unit(c, unit)
+
+
+def glClientActiveTexture(texture):
+    c = ctx()
+    unit = int(texture) - C.GL_TEXTURE0
+    if not 0 <= unit < MAX_TEXTURE_COORDS:
+        return gl_error(c, C.GL_INVALID_ENUM, glClientActiveTexture, (texture,))
+    c.flush_vertices(reset_format=False)    # (buffered vertices keep the arrays they were given with)
+    select_client_unit(c, unit)
+
+
+def _multi_tex_coord(target, s, t, r, q):
+    from . import begin_end as _be
+    unit = int(target) & 7          # vbo_attrib_tmp.h: (target & 0x7) + VBO_ATTRIB_TEX0
+    if unit == 0:
+        return _be._set_texcoord(s, t, r, q)
+    c = _be._CUR
+    tex = (s, t, r, q)
+    bt = c.batch
+    if bt is not None:
+        runs = bt.unit_tex_runs.setdefault(unit, [(0, units(c).current.get(unit, _DEFAULT_TEX))])
+        runs.append((len(bt.pos) >> 2, tex))
+    units(c).current[unit] = tex
+
+
+def glMultiTexCoord1f(target, s): _multi_tex_coord(target, s, 0.0, 0.0, 1.0)
+def glMultiTexCoord2f(target, s, t): _multi_tex_coord(target, s, t, 0.0, 1.0)
+def glMultiTexCoord3f(target, s, t, r): _multi_tex_coord(target, s, t, r, 1.0)
+def glMultiTexCoord4f(target, s, t, r, q): _multi_tex_coord(target, s, t, r, q)
+
+
+def _vector(n):
+    pad = (0.0, 0.0, 1.0)
+
+    def f(target, v):
+        a = [float(x) for x in as_array(v, np.float64)[:n]]
+        _multi_tex_coord(target, *(a + list(pad[n - 1:] if n < 4 else ())))
+    return f
+
+
+glMultiTexCoord1fv, glMultiTexCoord2fv, glMultiTexCoord3fv, glMultiTexCoord4fv = (_vector(n) for n in (1, 2, 3, 4))
+for _n in (1, 2, 3, 4):
+    for _t in ("s", "i", "d"):
+        globals()[f"glMultiTexCoord{_n}{_t}"] = globals()[f"glMultiTexCoord{_n}f"]
+        globals()[f"glMultiTexCoord{_n}{_t}v"] = globals()[f"glMultiTexCoord{_n}fv"]
+for _name in [n for n in list(globals()) if n.startswith(("glMultiTexCoord", "glActiveTexture",
+                                                          "glClientActiveTexture"))]:
+    globals()[_name + "ARB"] = globals()[_name]
+del _n, _t, _name
+
+__all__ = [n for n in globals() if n.startswith("gl")]
+
+
+# --------------------------------------------------------------------------- drawing
+def enabled_units(c):
+    """The units (< MAX_TEXTURE_UNITS) with a texture target enabled; None when only unit 0's
+    fields are in play (no glActiveTexture was ever made to another unit)."""
+    u = getattr(c, "texture_units", None)
+    if u is None or not u.image:
+        return None
+    out = []
+    for k in range(MAX_TEXTURE_UNITS):
+        caps = c.caps if k == u.active else u.image.get(k, {}).get("caps", {})
+        if any(caps.get(t, False) for t in TARGET_CAPS):
+            out.append(k)
+    return out
+
+
+def draw_unit(c):
+    """The unit a draw textures with (see the module's docstring): the enabled unit with
+    a complete texture, the lowest of several (with a warning), or None (no texturing)."""
+    on = enabled_units(c)
+    if not on:
+        return None
+    complete = [k for k in on if _unit_complete(c, k)]
+    if len(complete) > 1:
+        warnings.warn(f"pyfixedgl: texture units {complete} are enabled; only unit {complete[0]} "
+                      "is drawn (combining several units is not implemented yet)", MultitextureWarning,
+                      stacklevel=4)
+    return complete[0] if complete else None
+
+
+def _unit_complete(c, k):
+    from .texture import stage
+    was = c.texture_units.active
+    select_unit(c, k)
+    try:
+        return stage(c) is not None
+    finally:
+        select_unit(c, was)
+
+
+def with_draw_unit(c, draw, own_tex, unit_tex):
+    """``draw(tex)`` with the state of the unit that textures (``draw_unit``) in place
+    and ``tex`` its per-vertex coordinates: ``own_tex`` for unit 0, ``unit_tex`` (unit ->
+    (n, 4) array) for the others, None for the current ones."""
+    k = draw_unit(c)
+    u = c.texture_units
+    if k is None or (k == 0 and u.active == 0):
+        return draw(own_tex)
+    was, saved_tex = u.active, c.current_texcoord
+    select_unit(c, k)
+    if k:
+        c.current_texcoord = u.current.get(k, _DEFAULT_TEX)
+    c.state_serial += 1
+    c.base_serial += 1
+    try:
+        return draw(own_tex if k == 0 else (unit_tex or {}).get(k))
+    finally:
+        c.current_texcoord = saved_tex
+        select_unit(c, was)
+        c.state_serial += 1
+        c.base_serial += 1
+
+
+# --------------------------------------------------------------------------- queries
+_query._GETTERS.update({
+    C.GL_ACTIVE_TEXTURE: lambda c: [C.GL_TEXTURE0 + units(c).active],
+    C.GL_CLIENT_ACTIVE_TEXTURE: lambda c: [C.GL_TEXTURE0 + units(c).client],
+    C.GL_MAX_TEXTURE_UNITS: lambda c: [MAX_TEXTURE_UNITS],
+    C.GL_MAX_TEXTURE_COORDS: lambda c: [MAX_TEXTURE_COORDS],
+    C.GL_MAX_TEXTURE_IMAGE_UNITS: lambda c: [MAX_TEXTURE_IMAGE_UNITS],
+    C.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda c: [MAX_COMBINED_UNITS],
+    C.GL_MAX_TEXTURE_LOD_BIAS: lambda c: [16.0],
+})
+
+
+def _coord_unit_getter(pname):
+    """get.c: the texture matrix, its stack depth and the current coordinates of a unit
+    past MAX_TEXTURE_COORDS are GL_INVALID_OPERATION (measured)."""
+    inner = _query._GETTERS[pname]
+    return lambda c: _query.INVALID_OPERATION if past_coord_units(c) else inner(c)
+
+
+def _current_coords(c):
+    u = c.texture_units
+    return list(c.current_texcoord if u is None or u.active == 0 else u.current.get(u.active, _DEFAULT_TEX))
+
+
+_query._GETTERS[C.GL_CURRENT_TEXTURE_COORDS] = _current_coords
+for _p in (C.GL_TEXTURE_MATRIX, C.GL_TRANSPOSE_TEXTURE_MATRIX, C.GL_TEXTURE_STACK_DEPTH,
+           C.GL_CURRENT_TEXTURE_COORDS):
+    _query._GETTERS[_p] = _coord_unit_getter(_p)
+
+
+# --------------------------------------------------------------------------- attribute stacks
+# attrib.c saves every unit's state, whichever is active: GL_TEXTURE_BIT the bindings,
+# environments, texgen and the active unit (which glPopAttrib restores, measured);
+# GL_ENABLE_BIT each unit's texture and texgen enables (not the active unit: measured);
+# GL_CURRENT_BIT every unit's current coordinates; GL_CLIENT_VERTEX_ARRAY_BIT every
+# unit's coordinate array and the client active unit.
+def _each_unit(c, fn):
+    """{unit: fn(unit)} with each unit's state in place in turn (the fixed-function units
+    and any other one used)."""
+    u = units(c)
+    was = u.active
+    out = {}
+    for k in sorted(set(range(MAX_TEXTURE_UNITS)) | set(u.image) | {was}):
+        select_unit(c, k)
+        out[k] = fn(k)
+    select_unit(c, was)
+    return out
+
+
+def _restore_each_unit(c, saved, fn):
+    u = units(c)
+    was = u.active
+    for k, v in saved.items():
+        select_unit(c, k)
+        fn(k, v)
+    select_unit(c, was)
+
+
+def save_texture_bit(c):
+    from . import texgen, texture
+    return u_active(c), _each_unit(c, lambda k: (texture.save_texture_bit(c), texgen.save_texture_bit(c)
+                                                 if k < MAX_TEXTURE_COORDS else None))
+
+
+def restore_texture_bit(c, saved):
+    from . import texgen, texture
+    active, per_unit = saved
+
+    def restore(k, v):
+        texture.restore_texture_bit(c, v[0])
+        if v[1] is not None:
+            texgen.restore_texture_bit(c, v[1])
+    _restore_each_unit(c, per_unit, restore)
+    select_unit(c, active)
+
+
+def u_active(c):
+    return units(c).active
+
+
+def save_enables(c):
+    return _each_unit(c, lambda k: {cap: c.caps.get(cap, False) for cap in TARGET_CAPS + GEN_CAPS})
+
+
+def restore_enables(c, saved):
+    def restore(k, caps):
+        for cap, v in caps.items():
+            if cap in TARGET_CAPS or k < MAX_TEXTURE_COORDS:
+                c.caps[cap] = v
+    _restore_each_unit(c, saved, restore)
+    _texture().state(c).serial += 1
+
+
+def save_current(c):
+    return dict(units(c).current)
+
+
+def restore_current(c, saved):
+    units(c).current = dict(saved)
+
+
+def save_client(c):
+    u = units(c)
+    return u.client, dict(u.client_arrays)
+
+
+def restore_client(c, saved):
+    """(before the client active unit's own array state, which attrib.py restores next
+    into the slot of the unit active at the push)"""
+    u = units(c)
+    u.client, u.client_arrays = saved[0], dict(saved[1])
