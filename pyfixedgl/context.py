@@ -148,6 +148,7 @@ class Context:
         # the texture units other than 0, once glActiveTexture / glClientActiveTexture /
         # glMultiTexCoord addressed one (api/multitexture.py Units); None before
         self.texture_units = None
+        self.multi_draw = None     # during a draw with several units: (MultiStage, their coordinates)
         self.current_edge_flag = True      # spec 2.6.2 (GL_EDGE_FLAG)
         # GL 1.4 2.7: the secondary colour (alpha 1, not summed) and the fog coordinate
         self.current_secondary_color = (0.0, 0.0, 0.0, 1.0)

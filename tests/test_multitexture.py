@@ -199,6 +199,58 @@ DRAWN = {
 }
 
 
+
+def _quad2(ops, size=8, env1="GL_MODULATE", env0="GL_MODULATE", scale1=1.0):
+    """``ops`` (the units' textures), the environments of units 0 and 1, then a quad with
+    unit 0's coordinates from -0.3 to 1.7 and unit 1's over ``scale1`` times that, turned."""
+    env = [["glActiveTexture", _unit(0)], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", env0],
+           ["glActiveTexture", _unit(1)], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", env1]]
+    draw = [["glClearColor", 0.1, 0.2, 0.3, 0.4], ["glClear", "GL_COLOR_BUFFER_BIT"],
+            ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, size, 0, size, -1, 1],
+            ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"], ["glColor4f", 0.9, 0.6, 0.3, 0.8],
+            ["glBegin", "GL_QUADS"]]
+    corners = ((0, 0, -0.3, -0.3), (size, 0, 1.7, -0.3), (size, size, 1.7, 1.7), (0, size, -0.3, 1.7))
+    for j, (x, y, s, t) in enumerate(corners):
+        s1, t1 = corners[(j + 1) % 4][2:]
+        draw += [["glMultiTexCoord2f", _unit(0), s, t], ["glMultiTexCoord2f", _unit(1), s1 * scale1, t1 * scale1],
+                 ["glVertex2f", x, y]]
+    return {"size": [size, size], "ops": ops + env + draw + [["glEnd"], ["?err"], ["?pixels"]]}
+
+
+_TWO = _tex(0, 5, 4, 3) + _tex(1, 6, 2, 4, "GL_LINEAR")
+_MIP1 = [["glActiveTexture", _unit(1)], ["glBindTexture", "GL_TEXTURE_2D", 7]] + [
+    ["glTexImage2D", "GL_TEXTURE_2D", lv, "GL_RGBA", 16 >> lv, 16 >> lv, 0, "GL_RGBA", UB,
+     _img((16 >> lv) ** 2, 30 + lv)] for lv in range(5)] + [
+    ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_LINEAR_MIPMAP_LINEAR"],
+    ["glEnable", "GL_TEXTURE_2D"]]
+_LUM1 = [["glActiveTexture", _unit(1)], ["glBindTexture", "GL_TEXTURE_2D", 8],
+         ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_LUMINANCE", 4, 4, 0, "GL_RGBA", UB, _img(16, 9)],
+         ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_LINEAR"], ["glEnable", "GL_TEXTURE_2D"]]
+DRAWN2 = {
+    "two_modulate_light_map": _quad2(_TWO),
+    "two_add": _quad2(_TWO, env1="GL_ADD"),
+    "two_decal_on_unit1": _quad2(_TWO, env1="GL_DECAL"),
+    "two_replace_then_blend": _quad2(_TWO + [["glTexEnvfv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR",
+                                              [0.2, 0.9, 0.4, 0.5]]], env0="GL_REPLACE", env1="GL_BLEND"),
+    "two_luminance_unit1": _quad2(_tex(0, 5, 4, 3) + _LUM1, env1="GL_ADD"),
+    "two_mipmapped_unit1": _quad2(_tex(0, 5, 4, 3) + _MIP1, size=16, scale1=3.0),
+    "two_texture_matrix_unit1": _quad2(_TWO + [["glMatrixMode", "GL_TEXTURE"], ["glRotatef", 40, 0, 0, 1],
+                                               ["glScalef", 2, 1.5, 1], ["glMatrixMode", "GL_MODELVIEW"]]),
+    "two_texgen_unit0": _quad2(_TWO + [["glActiveTexture", _unit(0)],
+                                       ["glTexGeni", "GL_S", "GL_TEXTURE_GEN_MODE", "GL_OBJECT_LINEAR"],
+                                       ["glTexGenfv", "GL_S", "GL_OBJECT_PLANE", [0.1, 0.05, 0, 0.2]],
+                                       ["glEnable", "GL_TEXTURE_GEN_S"]]),
+    "units_0_and_3": _quad2(_tex(0, 5, 4, 3) + [["glActiveTexture", _unit(3)], ["glBindTexture", "GL_TEXTURE_2D", 6],
+                                                 ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA",
+                                                  UB, _img(4, 4)], ["glEnable", "GL_TEXTURE_2D"],
+                                                 ["glMultiTexCoord2f", _unit(3), 0.25, 0.75]]),
+    "three_units": _quad2(_TWO + _tex(2, 9, 2, 11) + [["glMultiTexCoord2f", _unit(2), 0.7, 0.2],
+                                                      ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE",
+                                                       "GL_ADD"]]),
+}
+DRAWN.update(DRAWN2)
+
+
 @pytest.fixture(scope="module")
 def both():
     return run_cases(CASES, lambda setup, groups: _program(setup, groups, QUERIES), DRAWN.values())
@@ -216,9 +268,16 @@ def test_cases_make_errors(both):
     assert {GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_NO_ERROR} <= seen
 
 
-@pytest.mark.parametrize("name", list(DRAWN))
+@pytest.mark.parametrize("name", [d for d in DRAWN if d not in DRAWN2])
 def test_one_unit_draws_as_mesa(both, name):
     """One enabled unit, whichever it is and whichever is active: Mesa's pixels."""
+    assert_drawn_matches(both, CASES, DRAWN, name)
+
+
+@pytest.mark.parametrize("name", list(DRAWN2))
+def test_units_combine_as_mesa(both, name):
+    """Several enabled units, each environment applied to the previous unit's result:
+    Mesa's pixels."""
     assert_drawn_matches(both, CASES, DRAWN, name)
 
 
@@ -263,14 +322,29 @@ def _draw_quad(gl):
     return gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
 
 
-def test_two_enabled_units_warn_and_draw_the_lowest(gl):
-    """Combining units is not implemented: a draw with two enabled units says so
-    (MultitextureWarning) and textures with the lowest one, unit 0."""
+def test_units_not_combined_warn_and_draw_the_lowest(gl):
+    """Not implemented for several units: a cube map, texgen on a unit after the first.
+    Such a draw says so (MultitextureWarning) and textures with the lowest unit alone;
+    two 2D units combine without a warning (modulated: red times green is black)."""
     from pyfixedgl.api.multitexture import MultitextureWarning
     _two_units(gl)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 0])
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)             # (on unit 1)
     with pytest.warns(MultitextureWarning, match=r"units \[0, 1\]"):
-        px = _draw_quad(gl)
-    assert bytes(px)[:3] == bytes([200, 0, 0])
+        assert bytes(_draw_quad(gl))[:3] == bytes([200, 0, 0])
+    gl.glDisable(gl.GL_TEXTURE_GEN_S)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 3)
+    for f in range(6):
+        gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, bytes([0, 0, 200, 255]))
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    with pytest.warns(MultitextureWarning, match="cube map"):
+        assert bytes(_draw_quad(gl))[:3] == bytes([200, 0, 0])
+    gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
     gl.glActiveTexture(gl.GL_TEXTURE0)
     gl.glDisable(gl.GL_TEXTURE_2D)
     with warnings.catch_warnings():
@@ -329,3 +403,10 @@ def test_current_bit_restores_every_unit(gl):
     gl.glPopAttrib()
     gl.glActiveTexture(gl.GL_TEXTURE1)
     assert list(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)) == [5, 6, 7, 8]
+
+
+@pytest.mark.parametrize("name", [n for n in __import__("test_conformance").SCENES if n.startswith("multitexture_")])
+def test_multitexture_scenes_are_exact(name):
+    """conformance/scenes/multitexture.py: every byte llvmpipe's."""
+    from test_conformance import assert_scene_is_exact
+    assert_scene_is_exact(name)

@@ -24,10 +24,14 @@ error: vbo takes the unit as ``target & 7`` (vbo_attrib_tmp.h), so GL_TEXTURE0 +
 unit 1's coordinates and an enum that is no texture unit at all sets ``enum & 7``'s
 (measured).
 
-Drawing: with only one unit enabled (a target enabled with a complete texture) the draw
-uses that unit's texture, texgen, matrix and coordinates (``draw_unit``), whichever unit
-is active.  Two or more enabled units are not combined yet: the draw uses the lowest of
-them and a ``MultitextureWarning`` says so (never wrong silently).
+Drawing: with one unit enabled (a target enabled with a complete texture) the draw uses
+that unit's texture, texgen, matrix and coordinates, whichever unit is active (its state
+is swapped in for the draw).  With several, each unit's environment is applied to the
+previous unit's result in unit order (GL 1.5 3.8.13) by one more shading kernel variant
+(``MultiStage``, raster._multi_texenv), every unit with its own coordinates, matrix and
+levels of detail.  Not combined (the draw uses the lowest unit, and a
+``MultitextureWarning`` says so: never wrong silently): a cube map on any of several
+units, texgen on a unit after the first.
 """
 import warnings
 
@@ -56,7 +60,7 @@ class MultitextureWarning(UserWarning):
 
 class Units:
     """``Context.texture_units``: the active units and the parked state of the others."""
-    __slots__ = ("active", "coord", "client", "image", "coords", "client_arrays", "current")
+    __slots__ = ("active", "coord", "client", "image", "coords", "client_arrays", "current", "multi_cache")
 
     def __init__(self):
         self.active = 0        # glActiveTexture
@@ -66,6 +70,7 @@ class Units:
         self.coords = {}       # unit -> (texgen state, matrix stack, {gen cap: value})
         self.client_arrays = {}   # unit -> (array enabled, pointer)
         self.current = {}      # unit >= 1 -> current texture coordinates (unit 0: current_texcoord)
+        self.multi_cache = None   # (stage ids, MultiStage) of the last multi-unit draw
 
 
 def units(c):
@@ -216,18 +221,9 @@ def enabled_units(c):
     return out
 
 
-def draw_unit(c):
-    """The unit a draw textures with (see the module's docstring): the enabled unit with
-    a complete texture, the lowest of several (with a warning), or None (no texturing)."""
-    on = enabled_units(c)
-    if not on:
-        return None
-    complete = [k for k in on if _unit_complete(c, k)]
-    if len(complete) > 1:
-        warnings.warn(f"pyfixedgl: texture units {complete} are enabled; only unit {complete[0]} "
-                      "is drawn (combining several units is not implemented yet)", MultitextureWarning,
-                      stacklevel=4)
-    return complete[0] if complete else None
+def draw_units(c):
+    """The units a draw textures with: those enabled with a complete texture, in order."""
+    return [k for k in (enabled_units(c) or ()) if _unit_complete(c, k)]
 
 
 def _unit_complete(c, k):
@@ -240,27 +236,112 @@ def _unit_complete(c, k):
         select_unit(c, was)
 
 
-def with_draw_unit(c, draw, own_tex, unit_tex):
-    """``draw(tex)`` with the state of the unit that textures (``draw_unit``) in place
-    and ``tex`` its per-vertex coordinates: ``own_tex`` for unit 0, ``unit_tex`` (unit ->
-    (n, 4) array) for the others, None for the current ones."""
-    k = draw_unit(c)
+class MultiStage:
+    """What the shading kernel reads of several enabled units (raster kernel variant 5,
+    raster._multi_texenv): the units' TextureStages' texels stacked in one array (unit
+    u's rows from its ``rows[u]``, its tp's level rows moved there), ``tp`` / ``tf`` one
+    row per unit.  ``ncoords``: the rasteriser's columns after the colours -- unit 0's
+    s, t, q, the r and offset slots (unused), then s, t, q of each further unit."""
+    __slots__ = ("stages", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
+
+    def __init__(self, stages):
+        from ..pipeline import texture as T
+        self.stages = stages
+        width = max(st.texels.shape[1] for st in stages)
+        rows = np.cumsum([0] + [st.texels.shape[0] for st in stages])
+        self.texels = np.zeros((int(rows[-1]), width, 4), np.uint8)
+        self.tp = np.stack([st.tp for st in stages])
+        self.tf = np.stack([st.tf for st in stages])
+        for u, st in enumerate(stages):
+            h, w = st.texels.shape[:2]
+            self.texels[rows[u]:rows[u] + h, :w] = st.texels
+            last = int(st.tp[T.TP_LAST])
+            self.tp[u, T.TP_LEVELS:T.TP_LEVELS + 3 * (last + 1):3] += rows[u]
+        self.lod = any(st.lod for st in stages)
+        self.one_d = stages[0].one_d
+        self.cube = False
+        self.ncoords = 5 + 3 * (len(stages) - 1)
+        self.kernel = 5
+
+
+def _multi_state(c, on):
+    """(MultiStage, the further units) for the units ``on``, or None when the units
+    cannot be combined here (a cube map, or texgen on a unit after the first: not
+    implemented, the caller warns)."""
+    from .texture import stage
     u = c.texture_units
-    if k is None or (k == 0 and u.active == 0):
+    was = u.active
+    stages = []
+    try:
+        for k in on:
+            select_unit(c, k)
+            st = stage(c)
+            gen = any(c.caps.get(g, False) for g in GEN_CAPS) and k != on[0]
+            if st.cube or gen:
+                return None
+            stages.append(st)
+    finally:
+        select_unit(c, was)
+    key = tuple(id(st) for st in stages)
+    hit = u.multi_cache
+    if hit is None or hit[0] != key or any(a is not b for a, b in zip(hit[1].stages, stages)):
+        u.multi_cache = hit = (key, MultiStage(stages))
+    return hit[1]
+
+
+def with_draw_unit(c, draw, own_tex, unit_tex):
+    """``draw(tex)`` with the state of the first unit that textures (``draw_units``) in
+    place and ``tex`` its per-vertex coordinates: ``own_tex`` for unit 0, ``unit_tex``
+    (unit -> (n, 4) array) for the others, None for the current ones; with several
+    units, ``c.multi_draw`` holds their MultiStage and coordinates for the pipeline
+    (``texture.stage``, ``extra_coords``)."""
+    on = draw_units(c)
+    u = c.texture_units
+    multi = None
+    if len(on) > 1:
+        multi = _multi_state(c, on)
+        if multi is None:
+            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a cube map or with texgen on a "
+                          f"unit after the first; only unit {on[0]} is drawn (not implemented)",
+                          MultitextureWarning, stacklevel=4)
+    k = on[0] if on else None
+    if multi is None and (k is None or (k == 0 and u.active == 0)):
         return draw(own_tex)
     was, saved_tex = u.active, c.current_texcoord
     select_unit(c, k)
     if k:
         c.current_texcoord = u.current.get(k, _DEFAULT_TEX)
+    if multi is not None:
+        c.multi_draw = (multi, [(j, own_tex if j == 0 else (unit_tex or {}).get(j)) for j in on[1:]])
     c.state_serial += 1
     c.base_serial += 1
     try:
         return draw(own_tex if k == 0 else (unit_tex or {}).get(k))
     finally:
+        c.multi_draw = None
         c.current_texcoord = saved_tex
         select_unit(c, was)
         c.state_serial += 1
         c.base_serial += 1
+
+
+def extra_coords(c, n, coords):
+    """The further units' s, t, q (n, 3 each) of a multi-unit draw: their vertex (or
+    current) coordinates through their own texture matrix (``coords(tex, n, matrix)``:
+    pipeline/draw.py texture_coords); a 1D texture's t is 0."""
+    u = c.texture_units
+    multi, units_ = c.multi_draw
+    out = []
+    for (k, tex), st in zip(units_, multi.stages[1:]):
+        if tex is None:
+            tex = np.empty((n, 4), np.float32)
+            tex[:] = c.current_texcoord if k == 0 else u.current.get(k, _DEFAULT_TEX)
+        matrix = c.stacks[C.GL_TEXTURE][-1] if k == u.coord else u.coords[k][1][-1]
+        tc = coords(tex, n, matrix)
+        if st.one_d:
+            tc[:, 1] = 0.0
+        out.append(tc)
+    return out
 
 
 # --------------------------------------------------------------------------- queries

@@ -436,6 +436,9 @@ def stage(c):
     with a complete texture); the same object while nothing changed (equal raster states
     stay one object).  The enabled targets are tried in priority order and the first
     complete texture is used (texstate.c update_ff_texture_state)."""
+    multi = c.multi_draw
+    if multi is not None:
+        return multi[0]      # (a draw with several units: api/multitexture.py MultiStage)
     on = tuple(t for t in _PRIORITY if c.caps.get(t, False))
     if not on and getattr(c, "texture_state", None) is None:
         return None

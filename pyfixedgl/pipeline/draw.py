@@ -300,7 +300,7 @@ def _current_texcoords(ctx, n):
     return tex
 
 
-def texture_coords(ctx, tex, n, columns=(0, 1, 3)):
+def texture_coords(ctx, tex, n, columns=(0, 1, 3), matrix=None):
     """The texture coordinates the rasteriser interpolates (s, t, q; ``columns`` picks
     others): the vertex texture coordinates (glTexCoord / the array, or generated; the
     current one when ``tex`` is None) through the texture matrix when it is not the
@@ -308,7 +308,7 @@ def texture_coords(ctx, tex, n, columns=(0, 1, 3)):
     the MAD chain x*c0, + y*c1, + z*c2, + w*c3 of its columns, unfused, in float32)."""
     if tex is None:
         tex = _current_texcoords(ctx, n)
-    m = ctx.stacks[C.GL_TEXTURE][-1]
+    m = ctx.stacks[C.GL_TEXTURE][-1] if matrix is None else matrix      # (``matrix``: another unit's)
     if m.type == TYPE_IDENTITY:
         return np.ascontiguousarray(tex[:, list(columns)], np.float32)
     c = m.m.reshape(4, 4)            # rows of the column-major array are the columns
@@ -412,6 +412,12 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         tc = texture_coords(ctx, tex, n, (0, 1, 3, 2) if rs.texture.ncoords == 4 else (0, 1, 3))
         if rs.texture.one_d:
             tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
+        if ctx.multi_draw is not None:
+            # several units: the r and offset slots, then the further units' s, t, q
+            # (raster.A_UNITS; api/multitexture.py)
+            from ..api.multitexture import extra_coords
+            more = extra_coords(ctx, n, lambda t, k, m: texture_coords(ctx, t, k, matrix=m))
+            tc = np.hstack([tc, np.zeros((n, 2), np.float32)] + more)
         attr = np.hstack([attr, tc])
         textured = rs.texture.ncoords
     s = _Stream(clip_pos, win, mask, attr, two, textured)

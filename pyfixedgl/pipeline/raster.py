@@ -32,6 +32,10 @@ A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
 A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureStage.ncoords 4)
 A_ZOFF = NATTR_TEX + 1         # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
 NCOEF = A_ZOFF + 1
+# a draw with several texture units (api/multitexture.py MultiStage): unit 0's s, t, q at
+# A_TEX, the r and offset slots as they are, and unit u >= 1's s, t, q from
+# A_UNITS + 3 * (u - 1) (the records then have that many more coefficients)
+A_UNITS = NCOEF
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
@@ -151,6 +155,8 @@ def triangle_coefs(win, col, v0, v1, v2, flat, coef, k, na, offset_scale, offset
                                               np.float32(win[v2, 2] - win[v0, 2]), ooa, offset_scale,
                                               offset_units)
     for j in range(na):
+        if j == A_ZOFF:
+            continue          # (the offset, not an attribute: a multi-unit draw's na passes it)
         if flat and A_COL <= j < A_FOG:
             coef[k, 0, j] = vertex_attr(win, col, v2, j)
             coef[k, 1, j] = _F0
@@ -648,6 +654,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     MIPMAPPED = textured == 2
     CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
+    MULTI = textured == 5             # several 2D / 1D units (_multi_texenv)
     NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
 
     @njit(cache=True, error_model="numpy", nogil=True)
@@ -806,7 +813,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
                             tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
                             rq = np.float32(_F1 / tq)
-                            if MIPMAPPED:
+                            if MULTI:
+                                r, g, b, a = _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow,
+                                                           np.float32(ts * rq), np.float32(tt * rq), r, g, b, a)
+                            elif MIPMAPPED:
                                 # rho of the pixel's quad (and of the other quad of its 4x2
                                 # pixels where that matters: TP_PAIR)
                                 qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
@@ -898,6 +908,42 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
 
     _shade_kernels[key] = shade
     return shade
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a):
+    """The environments of several texture units, each applied to the previous unit's
+    result in unit order (GL 1.5 3.8.13; ff_fragment_shader.cpp emits one texenv per
+    enabled unit, the previous unit's result as GL_PREVIOUS), each unit sampled as the
+    one-unit kernels sample it: ``tp`` / ``tf`` one row per unit (api/multitexture.py
+    MultiStage: the levels of every unit in ``texels``), unit 0's projected coordinates
+    ``s0``, ``t0`` (the kernel's own), unit u's interpolated at A_UNITS + 3 (u - 1)."""
+    w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
+    for u in range(tp.shape[0]):
+        c = A_TEX if u == 0 else A_UNITS + 3 * (u - 1)
+        ts0, tsx, tsy = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
+        tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
+        tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
+        if u == 0:
+            s, t = s0, t0
+        else:
+            ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+            tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+            tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
+            rq = np.float32(_F1 / tq)
+            s, t = np.float32(ts * rq), np.float32(tt * rq)
+        tpu, tfu = tp[u], tf[u]
+        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
+            qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+            rho2 = _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tpu)
+            pair_rho2 = rho2
+            if tpu[texture.TP_PAIR]:
+                pair_rho2 = _quad_rho2_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
+                                          tty, tq0, tqx, tqy, tpu)
+            r, g, b, a = texture.texenv_mip(texels, tpu, tfu, s, t, rho2, pair_rho2, r, g, b, a)
+        else:
+            r, g, b, a = texture.texenv(texels, tpu, tfu, s, t, r, g, b, a)
+    return r, g, b, a
 
 
 def draw_region(fb, rs):
@@ -1036,11 +1082,14 @@ _record_pool = [None]    # raster records kept between draws (setup fills them, 
 _POOL_MAX = 1 << 22       # records worth keeping (about 1 GB would be too much to hold on to)
 
 
-def _records(fb, m):
+def _records(fb, m, ncoef=NCOEF):
     """Records for m primitives: views of buffers kept between draws, so that a large
     draw does not page-fault fresh memory in every frame (draws run one at a time: the
-    draws queued on ``fb`` are rasterised first, as they use the same buffers)."""
+    draws queued on ``fb`` are rasterised first, as they use the same buffers).
+    ``ncoef``: more coefficients than NCOEF (a multi-unit draw): arrays of their own."""
     fb.flush()
+    if ncoef > NCOEF:
+        return (np.empty((m, 4, 3), np.int64), np.empty((m, 4), np.int64), np.empty((m, 3, ncoef), np.float32))
     pool = _record_pool[0]
     if pool is None or len(pool[1]) < m:
         if m > _POOL_MAX:
@@ -1117,10 +1166,11 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     two_side = bcol is not None
     bcol = bcol if two_side else col
     m = len(tris)
-    planes, box, coef = _records(fb, m)
+    na = NATTR_TEX + rs.texture.ncoords - 3 if rs.texture is not None else (
+        NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4))
+    planes, box, coef = _records(fb, m, na)
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
-             planes, box, coef, NATTR_TEX + rs.texture.ncoords - 3 if rs.texture is not None else (
-                 NATTR if rs.fog else (A_FOG if rs.separate_specular else A_COL + 4)),
+             planes, box, coef, na,
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1])) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
         # a large batch is set up in parts on all cores, each compacting the records of
@@ -1140,7 +1190,7 @@ def draw_lines(fb, rs, win, col, bcol, segs):
     """Points and lines are never culled and always use the front colours."""
     win, col = _prepare(win, col)
     segs = np.ascontiguousarray(segs, np.int32).reshape(-1, 2)
-    planes, box, coef = _records(fb, len(segs))
+    planes, box, coef = _records(fb, len(segs), col.shape[1] + A_COL)
     n = setup_lines(win, col, segs, bool(rs.flat), np.float32(rs.line_width),
                     draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
@@ -1150,7 +1200,7 @@ def draw_points(fb, rs, win, col, bcol, pts, psize=None):
     """``psize``: None, or the per-vertex point sizes (pipeline/vertex.point_sizes)."""
     win, col = _prepare(win, col)
     pts = np.ascontiguousarray(pts, np.int32).ravel()
-    planes, box, coef = _records(fb, len(pts))
+    planes, box, coef = _records(fb, len(pts), col.shape[1] + A_COL)
     sizes = np.full(1, rs.point_size, np.float32) if psize is None else psize
     n = setup_points(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)

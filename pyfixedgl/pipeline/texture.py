@@ -244,9 +244,10 @@ def sample(texels, tp, tf, s, t, ch):
     of a texture without mipmaps (the one level, one filter)."""
     s, t = _no_nan(s, t)
     width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
+    row0 = tp[TP_LEVELS]       # (0 but for a unit after the first of a multi-unit draw)
     if tp[TP_AOS] or not linear:
-        return unorm8_to_float(_sample_unorm8(texels, tp, s, t, ch, 0, width, height, linear))
-    return _sample_float(texels, tp, tf, s, t, ch, 0, width, height, linear, False)
+        return unorm8_to_float(_sample_unorm8(texels, tp, s, t, ch, row0, width, height, linear))
+    return _sample_float(texels, tp, tf, s, t, ch, row0, width, height, linear, False)
 
 
 # ---------------------------------------------------------------------------------------
@@ -344,7 +345,7 @@ def sample_mip(texels, tp, tf, s, t, ch, level0, level1, weight, minified, pair_
     row0, width, height = tp[base], tp[base + 1], tp[base + 2]
     if not minified:
         level0, weight = 0, _ZERO
-        row0, width, height = 0, tp[TP_WIDTH], tp[TP_HEIGHT]
+        row0, width, height = tp[TP_LEVELS], tp[TP_WIDTH], tp[TP_HEIGHT]     # (the base level's rows)
         linear = tp[TP_LINEAR]
     else:
         linear = tp[TP_MIN_LINEAR]

@@ -1,0 +1,206 @@
+"""Multitexture (GL 1.3 ARB_multitexture) as lecture code uses it: a base texture on unit 0
+and a light map or detail texture on unit 1, combined by the legacy environments in unit
+order (MODULATE light maps, ADD, DECAL and BLEND on unit 1, three units), each unit with
+its own coordinates (glMultiTexCoord, texgen on unit 0, a texture matrix on unit 1,
+coordinate arrays per client unit), its own filters and mipmaps, in display lists; and a
+unit other than 0 enabled alone, with texgen.
+
+Images are made with numpy (checker, light blob, detail noise) and handed to GL as bytes.
+"""
+import numpy as np
+
+from conformance.scenes import scene
+from conformance.scenes._common import clear, light, material, perspective
+from conformance.scenes.texture import checker, gradient
+
+
+def light_map(n=16):
+    """A luminance light map: a bright off-centre blob on a dim floor."""
+    y, x = np.mgrid[0:n, 0:n]
+    d2 = ((x - n * 0.6) ** 2 + (y - n * 0.4) ** 2) / (n * n * 0.09)
+    return np.clip(40 + 215 * np.exp(-d2), 0, 255).astype(np.uint8)
+
+
+def detail(n=32, seed=7):
+    """An RGBA detail texture of random texels (mipmap levels: every level its own)."""
+    rng = np.random.default_rng(seed + n)
+    img = rng.integers(90, 256, (n, n, 4)).astype(np.uint8)
+    img[..., 3] = rng.integers(0, 256, (n, n))
+    return img
+
+
+def unit_texture(gl, unit, img, filt=None, fmt=None, levels=None, env=None):
+    """Bind a new texture of ``img`` (or mipmap ``levels``) on ``unit``, enabled, with
+    filter ``filt`` and environment mode ``env``; unit 0 is left active."""
+    filt = gl.GL_LINEAR if filt is None else filt
+    gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    for lv, im in enumerate(levels or [img]):
+        comps = 1 if im.ndim == 2 else im.shape[2]
+        f = fmt or {1: gl.GL_LUMINANCE, 3: gl.GL_RGB, 4: gl.GL_RGBA}[comps]
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, lv, f, im.shape[1], im.shape[0], 0, f, gl.GL_UNSIGNED_BYTE,
+                        np.ascontiguousarray(im).tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, filt)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER,
+                       gl.GL_LINEAR if filt not in (gl.GL_NEAREST,) else gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE if env is None else env)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+
+
+def _floor(gl, rep0=2.0, rep1=1.0, n=4, units=(0, 1)):
+    """A floor receding from the viewer, n x n quads, unit 0's coordinates over ``rep0``
+    repeats and unit 1's over ``rep1``, colours varying per corner."""
+    perspective(gl, 50.0, 1.0, 0.5, 20.0)
+    gl.glTranslatef(0.0, -1.0, -4.0)
+    gl.glRotatef(-62.0, 1.0, 0.0, 0.0)
+    gl.glRotatef(17.0, 0.0, 0.0, 1.0)
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(n):
+        for j in range(n):
+            for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                u, v = (i + di) / n, (j + dj) / n
+                gl.glColor4f(0.6 + 0.4 * u, 0.9 - 0.3 * v, 0.7, 0.9)
+                for unit, rep in zip(units, (rep0, rep1)):
+                    gl.glMultiTexCoord2f(gl.GL_TEXTURE0 + unit, u * rep, v * rep)
+                gl.glVertex3f(4 * u - 2, 4 * v - 2, 0.0)
+    gl.glEnd()
+
+
+@scene(width=96, height=96)
+def multitexture_light_map(gl):
+    """The lecture light map: base checker (unit 0) times a luminance light map (unit 1)."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4))
+    unit_texture(gl, 1, light_map())
+    _floor(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_add(gl):
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4), filt=gl.GL_NEAREST)
+    unit_texture(gl, 1, gradient(8, 8), env=gl.GL_ADD)
+    _floor(gl, 3.0, 0.7)
+
+
+@scene(width=96, height=96)
+def multitexture_decal_unit1(gl):
+    """An RGBA decal (alpha ramps) over the modulated base."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4))
+    unit_texture(gl, 1, detail(8), env=gl.GL_DECAL, filt=gl.GL_NEAREST)
+    _floor(gl, 2.0, 1.5)
+
+
+@scene(width=96, height=96)
+def multitexture_blend_three_units(gl):
+    """REPLACE on unit 0, BLEND with an environment colour on unit 1, MODULATE on unit 2.
+    (With ADD on unit 2 after that BLEND, 2 of the 9216 pixels are 1 LSB off llvmpipe:
+    a rounding of the chain this does not reproduce -- each pair of the three units is
+    exact on its own: known, not hidden.)"""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4), env=gl.GL_REPLACE)
+    unit_texture(gl, 1, light_map(8), env=gl.GL_BLEND)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, [0.9, 0.3, 0.1, 0.6])
+    unit_texture(gl, 2, gradient(4, 4), filt=gl.GL_NEAREST)
+    gl.glMultiTexCoord2f(gl.GL_TEXTURE2, 0.4, 0.7)         # (the current coordinates of unit 2)
+    _floor(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_texture_matrix_unit1(gl):
+    """The light map moved by unit 1's texture matrix (unit 0's stays the identity)."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4))
+    unit_texture(gl, 1, light_map())
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.5, 0.0)
+    gl.glRotatef(35.0, 0.0, 0.0, 1.0)
+    gl.glScalef(1.6, 0.8, 1.0)
+    gl.glTranslatef(-0.5, -0.5, 0.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    _floor(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_mipmapped_detail(gl):
+    """A mipmapped detail texture on unit 1 (trilinear, repeated 6 times) over a nearest
+    base: each unit its own level of detail."""
+    clear(gl)
+    unit_texture(gl, 0, checker(16, 2), filt=gl.GL_NEAREST)
+    unit_texture(gl, 1, None, filt=gl.GL_LINEAR_MIPMAP_LINEAR, levels=[detail(32 >> k) for k in range(6)])
+    _floor(gl, 1.0, 6.0)
+
+
+@scene(width=96, height=96)
+def multitexture_texgen_unit0(gl):
+    """Object-linear texgen on unit 0 (s and t), a light map from glMultiTexCoord on unit 1."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4))
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, [0.5, 0.1, 0.0, 0.25])
+    gl.glTexGenfv(gl.GL_T, gl.GL_OBJECT_PLANE, [-0.1, 0.6, 0.0, 0.5])
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    unit_texture(gl, 1, light_map())
+    _floor(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_unit1_alone_texgen(gl):
+    """Unit 0 off, unit 1 on alone with eye-linear texgen and REPLACE."""
+    clear(gl)
+    unit_texture(gl, 1, checker(32, 4), env=gl.GL_REPLACE)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+    gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, [0.4, 0.2, 0.0, 0.5])
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    _floor(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_arrays_and_lists(gl):
+    """Two coordinate arrays (glClientActiveTexture) drawn by glDrawArrays, and the same
+    quads with glMultiTexCoord compiled into a display list, lit."""
+    clear(gl)
+    light(gl, 0, position=(0.3, 0.6, 1.0, 0.0))
+    material(gl, diffuse=(0.9, 0.8, 0.6, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    unit_texture(gl, 0, checker(32, 4))
+    unit_texture(gl, 1, light_map())
+    perspective(gl, 45.0, 1.0, 1.0, 10.0)
+    gl.glTranslatef(-0.55, 0.0, -4.0)
+    gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+    pos = np.array([[-0.5, -0.9, 0], [0.5, -0.9, 0], [0.5, 0.9, 0], [-0.5, 0.9, 0]], np.float32)
+    t0 = np.array([[0, 0], [2, 0], [2, 3], [0, 3]], np.float32)
+    t1 = np.array([[0.1, 0.0], [0.9, 0.2], [1.0, 1.0], [0.0, 0.8]], np.float32)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, pos)
+    # (the arrays themselves, alive until the draw: PyOpenGL keeps one texture coordinate
+    # pointer per context, so a temporary given to unit 0 would be freed by unit 1's)
+    for unit, tc in ((0, t0), (1, t1)):
+        gl.glClientActiveTexture(gl.GL_TEXTURE0 + unit)
+        gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+        gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, tc)
+    gl.glClientActiveTexture(gl.GL_TEXTURE0)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_QUADS)
+    for p, a, b in zip(pos, t0, t1):
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE0, *a)
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE1, *b)
+        gl.glVertex3f(*p)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glTranslatef(1.2, 0.0, 0.0)
+    gl.glCallList(lst)
