@@ -68,13 +68,22 @@ def _floor(gl, rep0=2.0, rep1=1.0, n=4, units=(0, 1)):
     gl.glEnd()
 
 
+def _light_mapped_floor(gl, unit0=None, unit1=None):
+    """The floor with a checker on unit 0 and the light map on unit 1, ``unit0`` /
+    ``unit1`` (functions of gl) called with that unit active after its texture is made."""
+    clear(gl)
+    for unit, img, more in ((0, checker(32, 4), unit0), (1, light_map(), unit1)):
+        unit_texture(gl, unit, img)
+        gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+        if more is not None:
+            more(gl)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    _floor(gl)
+
+
 @scene(width=96, height=96)
 def multitexture_light_map(gl):
-    """The lecture light map: base checker (unit 0) times a luminance light map (unit 1)."""
-    clear(gl)
-    unit_texture(gl, 0, checker(32, 4))
-    unit_texture(gl, 1, light_map())
-    _floor(gl)
+    _light_mapped_floor(gl)        # (the lecture light map: base checker times a luminance light map)
 
 
 @scene(width=96, height=96)
@@ -113,18 +122,14 @@ def multitexture_blend_three_units(gl):
 @scene(width=96, height=96)
 def multitexture_texture_matrix_unit1(gl):
     """The light map moved by unit 1's texture matrix (unit 0's stays the identity)."""
-    clear(gl)
-    unit_texture(gl, 0, checker(32, 4))
-    unit_texture(gl, 1, light_map())
-    gl.glActiveTexture(gl.GL_TEXTURE1)
-    gl.glMatrixMode(gl.GL_TEXTURE)
-    gl.glTranslatef(0.5, 0.5, 0.0)
-    gl.glRotatef(35.0, 0.0, 0.0, 1.0)
-    gl.glScalef(1.6, 0.8, 1.0)
-    gl.glTranslatef(-0.5, -0.5, 0.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    _floor(gl)
+    def matrix(gl):
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glTranslatef(0.5, 0.5, 0.0)
+        gl.glRotatef(35.0, 0.0, 0.0, 1.0)
+        gl.glScalef(1.6, 0.8, 1.0)
+        gl.glTranslatef(-0.5, -0.5, 0.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+    _light_mapped_floor(gl, unit1=matrix)
 
 
 @scene(width=96, height=96)
@@ -140,16 +145,13 @@ def multitexture_mipmapped_detail(gl):
 @scene(width=96, height=96)
 def multitexture_texgen_unit0(gl):
     """Object-linear texgen on unit 0 (s and t), a light map from glMultiTexCoord on unit 1."""
-    clear(gl)
-    unit_texture(gl, 0, checker(32, 4))
-    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
-    gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
-    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, [0.5, 0.1, 0.0, 0.25])
-    gl.glTexGenfv(gl.GL_T, gl.GL_OBJECT_PLANE, [-0.1, 0.6, 0.0, 0.5])
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)
-    gl.glEnable(gl.GL_TEXTURE_GEN_T)
-    unit_texture(gl, 1, light_map())
-    _floor(gl)
+    def texgen(gl):
+        for coord, plane in ((gl.GL_S, [0.5, 0.1, 0.0, 0.25]), (gl.GL_T, [-0.1, 0.6, 0.0, 0.5])):
+            gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+            gl.glTexGenfv(coord, gl.GL_OBJECT_PLANE, plane)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glEnable(gl.GL_TEXTURE_GEN_T)
+    _light_mapped_floor(gl, unit0=texgen)
 
 
 @scene(width=96, height=96)
