@@ -244,6 +244,15 @@ DRAWN2 = {
                                                  ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 0, "GL_RGBA",
                                                   UB, _img(4, 4)], ["glEnable", "GL_TEXTURE_2D"],
                                                  ["glMultiTexCoord2f", _unit(3), 0.25, 0.75]]),
+    "two_texgen_unit1": _quad2(_TWO + [["glActiveTexture", _unit(1)],
+                                       ["glTexGeni", "GL_T", "GL_TEXTURE_GEN_MODE", "GL_EYE_LINEAR"],
+                                       ["glTexGenfv", "GL_T", "GL_EYE_PLANE", [0.05, 0.2, 0, 0.1]],
+                                       ["glEnable", "GL_TEXTURE_GEN_T"], ["glMatrixMode", "GL_TEXTURE"],
+                                       ["glScalef", 1.5, 1, 1], ["glMatrixMode", "GL_MODELVIEW"]]),
+    "three_units_texgen_unit2": _quad2(_TWO + _tex(2, 9, 2, 11) + [
+        ["glTexGeni", "GL_S", "GL_TEXTURE_GEN_MODE", "GL_OBJECT_LINEAR"], ["glEnable", "GL_TEXTURE_GEN_S"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_DECAL"], ["glActiveTexture", _unit(0)],
+        ["glMatrixMode", "GL_TEXTURE"], ["glTranslatef", 0.3, 0.1, 0], ["glMatrixMode", "GL_MODELVIEW"]]),
     "three_units": _quad2(_TWO + _tex(2, 9, 2, 11) + [["glMultiTexCoord2f", _unit(2), 0.7, 0.2],
                                                       ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE",
                                                        "GL_ADD"]]),
@@ -323,7 +332,7 @@ def _draw_quad(gl):
 
 
 def test_units_not_combined_warn_and_draw_the_lowest(gl):
-    """Not implemented for several units: a cube map, texgen on a unit after the first.
+    """Not implemented for several units: a cube map, texgen on more than one unit.
     Such a draw says so (MultitextureWarning) and textures with the lowest unit alone;
     two 2D units combine without a warning (modulated: red times green is black)."""
     from pyfixedgl.api.multitexture import MultitextureWarning
@@ -332,9 +341,16 @@ def test_units_not_combined_warn_and_draw_the_lowest(gl):
         warnings.simplefilter("error")
         assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 0])
     gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)             # (on unit 1)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)             # (on unit 1: combined)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 0])
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)             # (and on unit 0)
     with pytest.warns(MultitextureWarning, match=r"units \[0, 1\]"):
         assert bytes(_draw_quad(gl))[:3] == bytes([200, 0, 0])
+    gl.glDisable(gl.GL_TEXTURE_GEN_S)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
     gl.glDisable(gl.GL_TEXTURE_GEN_S)
     gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 3)
     for f in range(6):

@@ -1,7 +1,7 @@
 """Multitexture (GL 1.3 ARB_multitexture) as lecture code uses it: a base texture on unit 0
 and a light map or detail texture on unit 1, combined by the legacy environments in unit
 order (MODULATE light maps, ADD, DECAL and BLEND on unit 1, three units), each unit with
-its own coordinates (glMultiTexCoord, texgen on unit 0, a texture matrix on unit 1,
+its own coordinates (glMultiTexCoord, texgen on unit 0 or 1, a texture matrix on unit 1,
 coordinate arrays per client unit), its own filters and mipmaps, in display lists; and a
 unit other than 0 enabled alone, with texgen.
 
@@ -206,3 +206,19 @@ def multitexture_arrays_and_lists(gl):
     gl.glEndList()
     gl.glTranslatef(1.2, 0.0, 0.0)
     gl.glCallList(lst)
+
+
+@scene(width=96, height=96)
+def multitexture_texgen_unit1(gl):
+    """The light map projected by eye-linear texgen on unit 1 (s and t), scaled by unit
+    1's texture matrix, over unit 0's glMultiTexCoord checker."""
+    def texgen(gl):
+        for coord, plane in ((gl.GL_S, [0.3, 0.05, 0.0, 0.5]), (gl.GL_T, [0.0, 0.35, 0.1, 0.6])):
+            gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+            gl.glTexGenfv(coord, gl.GL_EYE_PLANE, plane)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glEnable(gl.GL_TEXTURE_GEN_T)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glScalef(1.3, 1.1, 1.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+    _light_mapped_floor(gl, unit1=texgen)

@@ -29,9 +29,11 @@ that unit's texture, texgen, matrix and coordinates, whichever unit is active (i
 is swapped in for the draw).  With several, each unit's environment is applied to the
 previous unit's result in unit order (GL 1.5 3.8.13) by one more shading kernel variant
 (``MultiStage``, raster._multi_texenv), every unit with its own coordinates, matrix and
-levels of detail.  Not combined (the draw uses the lowest unit, and a
+levels of detail; the vertex stage runs with the state of the unit that has texgen on
+(its coordinates are generated there), the others' coordinates go through their texture
+matrices in numpy.  Not combined (the draw uses the lowest unit, and a
 ``MultitextureWarning`` says so: never wrong silently): a cube map on any of several
-units, texgen on a unit after the first.
+units, texgen on more than one of them.
 """
 import warnings
 
@@ -238,15 +240,17 @@ def _unit_complete(c, k):
 
 class MultiStage:
     """What the shading kernel reads of several enabled units (raster kernel variant 5,
-    raster._multi_texenv): the units' TextureStages' texels stacked in one array (unit
-    u's rows from its ``rows[u]``, its tp's level rows moved there), ``tp`` / ``tf`` one
-    row per unit.  ``ncoords``: the rasteriser's columns after the colours -- unit 0's
-    s, t, q, the r and offset slots (unused), then s, t, q of each further unit."""
-    __slots__ = ("stages", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
+    raster._multi_texenv): the units' TextureStages' texels stacked in one array (each
+    unit's tp level rows moved to its own), ``tp`` / ``tf`` one row per unit in unit
+    order, and each unit's coordinate slot (TP_SLOT: ``lead``, the unit whose state the
+    vertex stage runs with -- its texgen, its 1D t -- is slot 0, the others follow in unit
+    order).  ``ncoords``: the rasteriser's columns after the colours: slot 0's s, t, q,
+    the r and offset slots (unused), then s, t, q of each further slot."""
+    __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
 
-    def __init__(self, stages):
+    def __init__(self, stages, lead):
         from ..pipeline import texture as T
-        self.stages = stages
+        self.stages, self.lead = stages, lead
         width = max(st.texels.shape[1] for st in stages)
         rows = np.cumsum([0] + [st.texels.shape[0] for st in stages])
         self.texels = np.zeros((int(rows[-1]), width, 4), np.uint8)
@@ -257,62 +261,76 @@ class MultiStage:
             self.texels[rows[u]:rows[u] + h, :w] = st.texels
             last = int(st.tp[T.TP_LAST])
             self.tp[u, T.TP_LEVELS:T.TP_LEVELS + 3 * (last + 1):3] += rows[u]
+            self.tp[u, T.TP_SLOT] = 0 if u == lead else (u + 1 if u < lead else u)
         self.lod = any(st.lod for st in stages)
-        self.one_d = stages[0].one_d
+        self.one_d = stages[lead].one_d
         self.cube = False
         self.ncoords = 5 + 3 * (len(stages) - 1)
         self.kernel = 5
 
+    def others(self):
+        """The stage indices of slots 1, 2, ... in order."""
+        return [u for u in range(len(self.stages)) if u != self.lead]
+
 
 def _multi_state(c, on):
-    """(MultiStage, the further units) for the units ``on``, or None when the units
-    cannot be combined here (a cube map, or texgen on a unit after the first: not
-    implemented, the caller warns)."""
+    """(MultiStage, the unit in slot 0) for the units ``on``, or (None, None) when the
+    units cannot be combined here (a cube map, or texgen on more than one unit: not
+    implemented, the caller warns).  The unit with texgen, if any, runs the vertex stage
+    (slot 0), else the first."""
     from .texture import stage
     u = c.texture_units
     was = u.active
-    stages = []
+    stages, gens = [], []
     try:
         for k in on:
             select_unit(c, k)
             st = stage(c)
-            gen = any(c.caps.get(g, False) for g in GEN_CAPS) and k != on[0]
-            if st.cube or gen:
-                return None
+            if st.cube:
+                return None, None
+            if any(c.caps.get(g, False) for g in GEN_CAPS):
+                gens.append(k)
             stages.append(st)
     finally:
         select_unit(c, was)
-    key = tuple(id(st) for st in stages)
+    if len(gens) > 1:
+        return None, None
+    lead = on.index(gens[0]) if gens else 0
+    key = (tuple(id(st) for st in stages), lead)
     hit = u.multi_cache
     if hit is None or hit[0] != key or any(a is not b for a, b in zip(hit[1].stages, stages)):
-        u.multi_cache = hit = (key, MultiStage(stages))
-    return hit[1]
+        u.multi_cache = hit = (key, MultiStage(stages, lead))
+    return hit[1], on[lead]
 
 
 def with_draw_unit(c, draw, own_tex, unit_tex):
-    """``draw(tex)`` with the state of the first unit that textures (``draw_units``) in
-    place and ``tex`` its per-vertex coordinates: ``own_tex`` for unit 0, ``unit_tex``
-    (unit -> (n, 4) array) for the others, None for the current ones; with several
-    units, ``c.multi_draw`` holds their MultiStage and coordinates for the pipeline
-    (``texture.stage``, ``extra_coords``)."""
+    """``draw(tex)`` with the state of the unit that runs the vertex stage in place (the
+    one enabled unit, or a multi-unit draw's slot 0) and ``tex`` its per-vertex
+    coordinates: ``own_tex`` for unit 0, ``unit_tex`` (unit -> (n, 4) array) for the
+    others, None for the current ones; with several units, ``c.multi_draw`` holds their
+    MultiStage and the other units' coordinates for the pipeline (``texture.stage``,
+    ``extra_coords``)."""
     on = draw_units(c)
     u = c.texture_units
-    multi = None
+    multi, k = None, (on[0] if on else None)
     if len(on) > 1:
-        multi = _multi_state(c, on)
+        multi, lead = _multi_state(c, on)
         if multi is None:
-            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a cube map or with texgen on a "
-                          f"unit after the first; only unit {on[0]} is drawn (not implemented)",
+            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a cube map or with texgen on "
+                          f"more than one of them; only unit {on[0]} is drawn (not implemented)",
                           MultitextureWarning, stacklevel=4)
-    k = on[0] if on else None
+        else:
+            k = lead
     if multi is None and (k is None or (k == 0 and u.active == 0)):
         return draw(own_tex)
     was, saved_tex = u.active, c.current_texcoord
+    c.multi_saved_tex = saved_tex
     select_unit(c, k)
     if k:
         c.current_texcoord = u.current.get(k, _DEFAULT_TEX)
     if multi is not None:
-        c.multi_draw = (multi, [(j, own_tex if j == 0 else (unit_tex or {}).get(j)) for j in on[1:]])
+        c.multi_draw = (multi, [(on[j], own_tex if on[j] == 0 else (unit_tex or {}).get(on[j]), multi.stages[j])
+                                for j in multi.others()])
     c.state_serial += 1
     c.base_serial += 1
     try:
@@ -326,22 +344,27 @@ def with_draw_unit(c, draw, own_tex, unit_tex):
 
 
 def extra_coords(c, n, coords):
-    """The further units' s, t, q (n, 3 each) of a multi-unit draw: their vertex (or
-    current) coordinates through their own texture matrix (``coords(tex, n, matrix)``:
-    pipeline/draw.py texture_coords); a 1D texture's t is 0."""
+    """The further slots' s, t, q (n, 3 each) of a multi-unit draw: their units' vertex
+    (or current) coordinates through their own texture matrix (``coords(tex, n,
+    matrix)``: pipeline/draw.py texture_coords); a 1D texture's t is 0."""
     u = c.texture_units
-    multi, units_ = c.multi_draw
     out = []
-    for (k, tex), st in zip(units_, multi.stages[1:]):
+    for k, tex, st in c.multi_draw[1]:
         if tex is None:
             tex = np.empty((n, 4), np.float32)
-            tex[:] = c.current_texcoord if k == 0 else u.current.get(k, _DEFAULT_TEX)
+            tex[:] = saved_current(c, k)
         matrix = c.stacks[C.GL_TEXTURE][-1] if k == u.coord else u.coords[k][1][-1]
         tc = coords(tex, n, matrix)
         if st.one_d:
             tc[:, 1] = 0.0
         out.append(tc)
     return out
+
+
+def saved_current(c, k):
+    """Unit k's current coordinates during a draw (unit 0's are parked while another
+    unit's are in ``current_texcoord``)."""
+    return c.multi_saved_tex if k == 0 else c.texture_units.current.get(k, _DEFAULT_TEX)
 
 
 # --------------------------------------------------------------------------- queries

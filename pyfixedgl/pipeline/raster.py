@@ -916,15 +916,18 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     result in unit order (GL 1.5 3.8.13; ff_fragment_shader.cpp emits one texenv per
     enabled unit, the previous unit's result as GL_PREVIOUS), each unit sampled as the
     one-unit kernels sample it: ``tp`` / ``tf`` one row per unit (api/multitexture.py
-    MultiStage: the levels of every unit in ``texels``), unit 0's projected coordinates
-    ``s0``, ``t0`` (the kernel's own), unit u's interpolated at A_UNITS + 3 (u - 1)."""
+    MultiStage: the levels of every unit in ``texels``), the projected coordinates of
+    the unit in coordinate slot 0 (TP_SLOT: the unit whose state was in place for the
+    vertex stage) ``s0``, ``t0`` (the kernel's own), slot j's interpolated at
+    A_UNITS + 3 (j - 1)."""
     w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
     for u in range(tp.shape[0]):
-        c = A_TEX if u == 0 else A_UNITS + 3 * (u - 1)
+        slot = tp[u, texture.TP_SLOT]
+        c = A_TEX if slot == 0 else A_UNITS + 3 * (slot - 1)
         ts0, tsx, tsy = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
         tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
         tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
-        if u == 0:
+        if slot == 0:
             s, t = s0, t0
         else:
             ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)

@@ -50,6 +50,7 @@ TP_WIDTH, TP_HEIGHT, TP_LINEAR, TP_WRAP_S, TP_WRAP_T, TP_AOS, TP_MODE_RGB, TP_MO
 # float path with different min and mag filters: sample_mip), then per level its first
 # row in the stacked texels, width, height
 TP_MIN_LINEAR, TP_MIP, TP_LAST, TP_POT_S, TP_POT_T, TP_LOD_FLAGS, TP_PAIR = range(8, 15)
+TP_SLOT = 15       # a multi-unit draw: which of the rasteriser's coordinate slots is the unit's
 TP_LEVELS = 16
 MAX_LEVELS = 15
 TP_SIZE = TP_LEVELS + 3 * MAX_LEVELS
