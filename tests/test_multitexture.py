@@ -257,6 +257,16 @@ DRAWN2 = {
                                                       ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE",
                                                        "GL_ADD"]]),
 }
+# a floor clipped by the frustum's sides with one colour: the raster state is flat, and the
+# clipper's new vertices keep every unit's coordinates (clip.py _copy_flat's colour columns)
+_FLOOR = [["glBegin", "GL_QUADS"]]
+for (_x, _z), (_u, _v) in zip(((-2, 1), (2, 1), (2, -3), (-2, -3)), ((0, 0), (1, 0), (1, 1), (0, 1))):
+    _FLOOR += [["glMultiTexCoord2f", _unit(0), _u * 3, _v * 3], ["glMultiTexCoord2f", _unit(1), _u, _v],
+               ["glVertex3f", _x, -1, _z]]
+DRAWN2["two_units_clipped_floor"] = {"size": [32, 32], "ops": _TWO + [
+    ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glFrustum", -0.3, 0.3, -0.3, 0.3, 0.5, 30],
+    ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"], ["glTranslatef", 0, -0.5, -4]] + _FLOOR + [
+    ["glEnd"], ["?err"], ["?pixels"]]}
 DRAWN.update(DRAWN2)
 
 

@@ -49,18 +49,20 @@ def _copy_rows(src, dst, n):
 
 
 @njit(cache=True, error_model="numpy")
-def _copy_flat(attr, dst, provoking, other):
+def _copy_flat(attr, dst, provoking, other, ncolor):
     """Vertex ``dst`` takes the colours of ``provoking`` and the rest from ``other``:
     colours are 8 columns per face, the fog coordinate (each face's 8th) and the texture
-    coordinates (after the colour columns) are not flat attributes."""
-    ncol = (attr.shape[1] >> 3) << 3
+    coordinates (after the colour columns) are not flat attributes.  ``ncolor``: how many
+    colour columns there are (8 or 16), or -1: the multiple of 8 below the width (fewer
+    than 8 texture columns; a multi-unit draw has more and says)."""
+    ncol = (attr.shape[1] >> 3) << 3 if ncolor < 0 else ncolor
     for c in range(attr.shape[1]):
         src = provoking if (c < ncol and (c & 7) != 7) else other
         attr[dst, c] = attr[src, c]
 
 
 @njit(cache=True, error_model="numpy")
-def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
+def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat, ncolor=-1):
     """Clip ``tris`` (m,3). Returns (tris, edges, clip, attr, win, vertex_edgeflag) with new
     vertices appended.  A new vertex on a frustum plane gets edgeflag false, one on a
     user plane true, one coming back in its predecessor's (draw_pipe_clip.c): the unfilled
@@ -155,7 +157,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
             # copy the provoking vertex's (constant) colours to a duplicate of v[0]
             for c4 in range(4):
                 clip[nv, c4] = clip[inl[0], c4]; win[nv, c4] = win[inl[0], c4]
-            _copy_flat(attr, nv, tris[k, 2], inl[0])
+            _copy_flat(attr, nv, tris[k, 2], inl[0], ncolor)
             vflag[nv] = vflag[inl[0]]
             inl[0] = nv; nv += 1
         for i in range(2, cnt):
@@ -176,7 +178,7 @@ def clip_triangles(tris, edges, clipmask, clip_in, attr_in, win_in, planes, vp_s
 
 
 @njit(cache=True, error_model="numpy")
-def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat):
+def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_trans, flat, ncolor=-1):
     """draw_pipe_clip.c do_clip_line: parametric clipping of each segment.  Returns the
     segments that remain, the vertex arrays with the new vertices, and for each remaining
     segment the index of the segment it came from (the line stipple's reset flags follow it)."""
@@ -227,12 +229,12 @@ def clip_lines(segs, clipmask, clip_in, attr_in, win_in, planes, vp_scale, vp_tr
         if a:
             _interp(t0, i0, i1, clip, attr, win, nv, vp_scale, vp_trans)
             if flat:   # copy_flat: constant colours from the provoking (second) vertex
-                _copy_flat(attr, nv, i1, nv)
+                _copy_flat(attr, nv, i1, nv, ncolor)
             j0 = nv; nv += 1
         if b:
             _interp(t1, i1, i0, clip, attr, win, nv, vp_scale, vp_trans)
             if flat:   # (the new end vertex too: it is the provoking one, with v1's colours)
-                _copy_flat(attr, nv, i1, nv)
+                _copy_flat(attr, nv, i1, nv, ncolor)
             j1 = nv; nv += 1
         out[ns, 0] = j0; out[ns, 1] = j1; src[ns] = k; ns += 1
     return out[:ns], clip[:nv], attr[:nv], win[:nv], src[:ns]

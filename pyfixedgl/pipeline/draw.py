@@ -594,7 +594,8 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         resets = _line_resets(group, indices) if stippled else None
         if any(flags):
             segs, s.clip, s.attr, s.win, src = clip.clip_lines(segs, s.mask, s.clip, s.attr, s.win,
-                                                                *_clip_params(planes, scale, trans), rs.flat)
+                                                                *_clip_params(planes, scale, trans), rs.flat,
+                                                                16 if s.two else 8)
             if stippled:
                 resets = resets[src]
         if stippled:       # draw_pipe_stipple.c runs after the clipper, on window positions
@@ -616,7 +617,8 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
     if any(flags):
         # the clipper passes unclipped triangles through untouched, so one call serves all
         tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr,
-                                                                         s.win, *_clip_params(planes, scale, trans), rs.flat)
+                                                                         s.win, *_clip_params(planes, scale, trans), rs.flat,
+                                                                         16 if s.two else 8)
         edges = clip.drawn_edges(edges, tris, vflag)
         s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
     win = s.win
