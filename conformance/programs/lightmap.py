@@ -34,22 +34,17 @@ def init():
     checker, light = make_images()
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
     textures = glGenTextures(2)
-    glActiveTexture(GL_TEXTURE0)
-    glBindTexture(GL_TEXTURE_2D, textures[0])
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 32, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker)
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
-    glEnable(GL_TEXTURE_2D)
-    glActiveTexture(GL_TEXTURE1)
-    glBindTexture(GL_TEXTURE_2D, textures[1])
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE)
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE)
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, light)
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
-    glEnable(GL_TEXTURE_2D)
+    for unit, name, size, fmt, filt, wrap, pixels in (
+            (GL_TEXTURE0, textures[0], 32, GL_RGBA, GL_NEAREST, GL_REPEAT, checker),
+            (GL_TEXTURE1, textures[1], 16, GL_LUMINANCE, GL_LINEAR, GL_CLAMP_TO_EDGE, light)):
+        glActiveTexture(unit)
+        glBindTexture(GL_TEXTURE_2D, name)
+        for pname, value in ((GL_TEXTURE_MIN_FILTER, filt), (GL_TEXTURE_MAG_FILTER, filt),
+                             (GL_TEXTURE_WRAP_S, wrap), (GL_TEXTURE_WRAP_T, wrap)):
+            glTexParameteri(GL_TEXTURE_2D, pname, value)
+        glTexImage2D(GL_TEXTURE_2D, 0, fmt, size, size, 0, fmt, GL_UNSIGNED_BYTE, pixels)
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+        glEnable(GL_TEXTURE_2D)
     glActiveTexture(GL_TEXTURE0)
 
 
@@ -64,6 +59,13 @@ def panel(corners, rep):
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    # (the camera set every frame, from the window's size)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(55.0, glutGet(GLUT_WINDOW_WIDTH) / glutGet(GLUT_WINDOW_HEIGHT), 0.5, 30.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    gluLookAt(0.0, 1.2, 3.5, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0)
     glActiveTexture(GL_TEXTURE1)
     glMatrixMode(GL_TEXTURE)
     glLoadIdentity()
@@ -77,16 +79,6 @@ def display():
     panel(((-2, -1, -3), (2, -1, -3), (2, 2, -3), (-2, 2, -3)), 2.0)        # wall
     glPopMatrix()
     glutSwapBuffers()
-
-
-def reshape(w, h):
-    glViewport(0, 0, w, h)
-    glMatrixMode(GL_PROJECTION)
-    glLoadIdentity()
-    gluPerspective(55.0, w / h, 0.5, 30.0)
-    glMatrixMode(GL_MODELVIEW)
-    glLoadIdentity()
-    gluLookAt(0.0, 1.2, 3.5, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0)
 
 
 def idle():
@@ -107,13 +99,13 @@ def keyboard(key, x, y):
         sys.exit(0)
 
 
-glutInit(sys.argv)
-glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH)
-glutInitWindowSize(200, 200)
-glutCreateWindow(b"lightmap")
-init()
-glutDisplayFunc(display)
-glutReshapeFunc(reshape)
-glutKeyboardFunc(keyboard)
-glutIdleFunc(idle)
-glutMainLoop()
+if __name__ == "__main__":
+    glutInit(sys.argv)
+    glutInitWindowSize(200, 200)
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH)
+    glutCreateWindow(b"lightmap")
+    init()
+    glutIdleFunc(idle)
+    glutKeyboardFunc(keyboard)
+    glutDisplayFunc(display)
+    glutMainLoop()
