@@ -3,8 +3,9 @@ glMultiTexCoord*, the per-unit state (bindings, environment, enables, texgen, te
 matrix stack, current coordinates, coordinate arrays), its queries, errors, attribute
 stacks and display lists, checked against real Mesa with the call programs of
 test_gl_errors.py (one Mesa subprocess for this file); drawings with one enabled unit
-other than 0 compared pixel-exact with llvmpipe; and on pyfixedgl what a draw with two
-enabled units does (not combined yet: a warning)."""
+(whichever) and with two or three combined units compared pixel-exact with llvmpipe;
+on pyfixedgl, what a draw whose units are not combined does (a warning); and the
+conformance scenes of conformance/scenes/multitexture.py held byte-exact."""
 import warnings
 
 import numpy as np
