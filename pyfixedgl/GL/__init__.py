@@ -47,6 +47,8 @@ from ..api.typed import *  # noqa: F401,F403
 from ..api.imaging import *  # noqa: F401,F403
 from ..api.compressed import *  # noqa: F401,F403
 from ..api import color_index as _ci, typed as _typed, imaging as _img, compressed as _cmp
+from ..api.multitexture import *  # noqa: F401,F403
+from ..api import multitexture as _mt
 
 # the ctypes names PyOpenGL's star-import leaks (scripts use them without importing)
 GLfloat = ctypes.c_float
@@ -83,7 +85,7 @@ __all__ = sorted(set(
        "GLclampd", "GLvoid", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3",
        "GLdouble_4", "GLint_2", "GLint_3", "GLint_4", "GLubyte_3", "ctypes"]))
 __all__ = sorted(set(__all__ + _public(_px) + _public(_sel) + _public(_tx) + _public(_tg) + _public(_acc) + _public(_cb) + _public(_ptr)
-                      + [n for n in _public(_buf) + _public(_occ) if not n.endswith("ARB")]
+                      + [n for n in _public(_buf) + _public(_occ) + _public(_mt) if not n.endswith("ARB")]
                       + _public(_ci) + _typed.__all__ + _img.__all__ + _cmp.__all__))   # (ARB names: GL.ARB.vertex_buffer_object)
 
 
@@ -100,6 +102,7 @@ _NOT_COMPILED = {
 _NOT_COMPILED.update(("glPushClientAttrib", "glPopClientAttrib", "glGetMapfv", "glGetMapdv", "glGetMapiv"))
 _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glPolygonStipple"))   # record themselves (api/pixels.py)
 _NOT_COMPILED.update(("glPixelMapfv", "glPixelMapuiv", "glPixelMapusv"))   # record themselves (api/pixel_transfer.py)
+_NOT_COMPILED.update(("glClientActiveTexture", "glClientActiveTextureARB"))   # client state (GL 1.5 5.4)
 _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
 # the typed aliases call entry points that record themselves or are not compiled; the
 # imaging entry points do not exist (api/imaging.py); residency and the version checks
