@@ -438,7 +438,8 @@ class Context:
                   self.fill_offset(), int(self.logic_op) if logic else None,
                   self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None,
                   self.blend_src_alpha, self.blend_dst_alpha, self.blend_equation_rgb, self.blend_equation_alpha,
-                  tuple(self.blend_color), self.point_attenuation_params(), self.sample_queries)
+                  tuple(self.blend_color), self.point_attenuation_params(), self.sample_queries,
+                  bool(self.caps.get(C.GL_POINT_SMOOTH)), bool(self.caps.get(C.GL_LINE_SMOOTH)))
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
@@ -450,7 +451,7 @@ class Context:
                 blend_src_alpha=fields[27], blend_dst_alpha=fields[28], blend_equation_rgb=fields[29],
                 blend_equation_alpha=fields[30], blend_color=fields[31],
                 point_attenuation=None if fields[32] is None else np.array(fields[32], np.float32),
-                sample_queries=fields[33])
+                sample_queries=fields[33], point_smooth=fields[34], line_smooth=fields[35])
         return rs
 
     def clamped_point_size(self):

@@ -594,7 +594,7 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         if stippled:       # draw_pipe_stipple.c runs after the clipper, on window positions
             segs, s.win, s.attr, ctx.line_stipple_counter = stipple.stipple_lines(
                 segs, resets, s.win, s.attr, 16 if s.two else 8, ctx.line_stipple[1], ctx.line_stipple[0],
-                bool(rs.flat), ctx.line_stipple_counter)
+                bool(rs.flat), ctx.line_stipple_counter, rs.line_smooth)
         if not all_finite_xy(s.win):
             segs = segs[np.isfinite(s.win[:, :2]).all(axis=1)[segs].all(axis=1)]
         f, b = s.colors()
@@ -730,7 +730,7 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
             segs, win, col, ctx.line_stipple_counter = stipple.stipple_lines(
                 segs, np.array(resets, np.bool_), np.ascontiguousarray(win, np.float32),
                 np.ascontiguousarray(col, np.float32), 8, ctx.line_stipple[1], ctx.line_stipple[0],
-                bool(rs.flat), ctx.line_stipple_counter)
+                bool(rs.flat), ctx.line_stipple_counter, rs.line_smooth)
         raster.draw_lines(fb, rs_lines, win, col, None, segs)
     if pts:
         raster.draw_points(fb, rs_lines, win, col, None, np.array(pts, np.int32))

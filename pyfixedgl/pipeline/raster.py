@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from .. import _vector_width
-from . import compile_ahead, fragment, texture, threads
+from . import compile_ahead, fragment, smooth, texture, threads
 from .arith import fma32
 
 FIXED_ORDER = 8
@@ -30,7 +30,8 @@ NATTR = 10                     # z, w, r, g, b, a, sr, sg, sb, fog
 NATTR_TEX = 13                 # ... and s, t, q when texturing (the colour array has 11 columns)
 A_Z, A_W, A_COL, A_FOG, A_TEX = 0, 1, 2, 9, 10
 A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureStage.ncoords 4)
-A_ZOFF = NATTR_TEX + 1         # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
+A_AA = NATTR_TEX + 1           # 4 more for an antialiased point's or line's quad (pipeline/smooth.py)
+A_ZOFF = A_AA + 4              # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
 NCOEF = A_ZOFF + 1
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
@@ -578,7 +579,8 @@ def _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx,
     return False
 
 
-def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False):
+def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False,
+                  smooth=0):
     """The per-pixel kernel for one state key (closure constants, memoised).
     ``blend``: False, or the (source, destination) glBlendFunc factors: compiled in (as
     llvmpipe compiles the blend state into its fragment function, so that the factor
@@ -622,6 +624,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     (GL 1.5 4.1.6: after the alpha test, stipple and scissor too) into
     ``xflags[X_COUNT + 1 + band]``: ``xflags`` is longer than X_COUNT only then
     (counting_flags).
+    ``smooth``: the triangles are an antialiased point's (SMOOTH_POINT) or line's
+    (SMOOTH_LINE) quad (pipeline/smooth.py): the aa attribute (A_AA) gives a coverage that
+    multiplies the alpha after the colour clamp (_aa_point_coverage, _aa_line_coverage).
     So the closure constants -- the variant selectors -- are the fields whose code is
     costly per pixel or makes the span loop vectorise differently: flat/perspective
     colours, separate specular, alpha and depth test, the blend pair, the fog mode,
@@ -638,7 +643,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
-    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, extras)
+    key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, extras, smooth)
     if key in _shade_kernels:
         return _shade_kernels[key]
     SFACTOR, DFACTOR = blend if blend else (1, 0)
@@ -648,7 +653,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     MIPMAPPED = textured == 2
     CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
-    NEED_W = PERSPECTIVE or fog != 0 or textured  # fog and texture coordinates are perspective
+    SMOOTH = smooth
+    # fog, texture coordinates and the aa attribute are perspective
+    NEED_W = PERSPECTIVE or fog != 0 or textured or smooth != 0
 
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
@@ -710,6 +717,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     tq0, tqx, tqy = coef[k, 0, A_TEX + 2], coef[k, 1, A_TEX + 2], coef[k, 2, A_TEX + 2]
                     if CUBE:
                         tr0, trx, try_ = coef[k, 0, A_TEX_R], coef[k, 1, A_TEX_R], coef[k, 2, A_TEX_R]
+                if SMOOTH:
+                    c0, cx, cy = coef[k, 0, A_AA], coef[k, 1, A_AA], coef[k, 2, A_AA]
+                    d0, dx, dy = coef[k, 0, A_AA + 1], coef[k, 1, A_AA + 1], coef[k, 2, A_AA + 1]
+                    e0, ex, ey = coef[k, 0, A_AA + 2], coef[k, 1, A_AA + 2], coef[k, 2, A_AA + 2]
+                    h0, hx, hy = coef[k, 0, A_AA + 3], coef[k, 1, A_AA + 3], coef[k, 2, A_AA + 3]
                 # The span of a row inside all four edges: c - dcdx*X + dcdy*Y > 0 solved
                 # for X exactly in integers (lp_rast_tri_tmp.h masks c - 1 >= 0), i.e.
                 # X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (a lower bound for
@@ -857,6 +869,19 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         r, g = fragment.clamp01(r), fragment.clamp01(g)
                         b, a = fragment.clamp01(b), fragment.clamp01(a)
                         ok = (X >= xlo) & (X <= xhi)
+                        if SMOOTH:
+                            # the aa lowering rewrites the shader's final colour store, after
+                            # the colour clamp (st's, at shader creation)
+                            aa_x = np.float32(fma32(cy, py, fma32(cx, px, c0)) * oow)
+                            aa_y = np.float32(fma32(dy, py, fma32(dx, px, d0)) * oow)
+                            aa_z = np.float32(fma32(ey, py, fma32(ex, px, e0)) * oow)
+                            aa_w = np.float32(fma32(hy, py, fma32(hx, px, h0)) * oow)
+                            if SMOOTH == SMOOTH_POINT:
+                                cov, inside = _aa_point_coverage(aa_x, aa_y, aa_z, aa_w)
+                                ok = ok & inside
+                            else:
+                                cov = _aa_line_coverage(aa_x, aa_y, aa_z, aa_w)
+                            a = fragment.clamp01(np.float32(a * cov))
                         if extras:
                             ok = ok & (((srow >> (31 - (X & 31))) & 1) != 0)
                         if alpha_test:
@@ -900,6 +925,36 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     return shade
 
 
+SMOOTH_POINT, SMOOTH_LINE = 1, 2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _aa_point_coverage(x, y, k, one):
+    """nir_lower_aapoint_fs (Mesa 22.3): d = x*x + y*y, the fragment killed when
+    one < d; coverage (1 - d) * (1 / (1 - k)) -- but selected where k >= d, and 1 beyond
+    (the select is the other way round from the TGSI version it was ported from, so
+    the disc's inside gets the ramp, up to 1/(1-k) > 1 at the centre, and its rim full
+    alpha: measured on libosmesa6 with a float buffer, alpha 0.25 gives 0.51 at the
+    centre of a size-7 point and 0.25 at its rim).  ``one`` is the interpolated 1."""
+    d = np.float32(np.float32(x * x) + np.float32(y * y))
+    cov = np.float32(np.float32(_F1 / np.float32(one - k)) * np.float32(one - d))
+    sel = cov if k >= d else one
+    return sel, not (one < d)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _aa_line_coverage(x, hw, z, hl):
+    """nir_lower_aaline_fs: sat(hw - |x|) * min(sat(hl - |z|), 2 * hl - 1): a pixel's
+    ramp across the line (hw - |x|: 1 within hw - 1 of the centre line) times the ramp
+    at the ends, which a line shorter than a pixel (2 * hl - 1 = its length) caps."""
+    across = fragment.clamp01(np.float32(hw - abs(x)))
+    along = fragment.clamp01(np.float32(hl - abs(z)))
+    length = np.float32(np.float32(hl * np.float32(2.0)) - _F1)
+    if length < _F1:
+        along = np.float32(along * np.float32(length / hl))
+    return np.float32(across * along)
+
+
 def draw_region(fb, rs):
     """Framebuffer intersected with the scissor, inclusive, gallium rows (y down)."""
     x0, y0, x1, y1 = 0, 0, fb.width - 1, fb.height - 1
@@ -910,7 +965,7 @@ def draw_region(fb, rs):
     return np.array([x0, y0, x1, y1], np.int64)
 
 
-def shade_key(rs, flat=None, triangles=True):
+def shade_key(rs, flat=None, triangles=True, smooth=0):
     """The _shade_kernel key for raster state ``rs`` (``flat``: the primitive's own
     flatness when it is not rs.flat: points and lines, which have no polygon offset)."""
     blend = False
@@ -922,16 +977,16 @@ def shade_key(rs, flat=None, triangles=True):
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0),
-            False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS)
+            False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS, smooth)
 
 
-def _shade(fb, rs, planes, box, coef, n, flat, triangles=False):
+def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     if n == 0:
         return
     fog = int(rs.fog or 0)
     parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
     tex = rs.texture
-    kernel = _shade_kernel(*shade_key(rs, flat, triangles))
+    kernel = _shade_kernel(*shade_key(rs, flat, triangles, smooth))
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
@@ -1140,6 +1195,9 @@ def draw_lines(fb, rs, win, col, bcol, segs):
     """Points and lines are never culled and always use the front colours."""
     win, col = _prepare(win, col)
     segs = np.ascontiguousarray(segs, np.int32).reshape(-1, 2)
+    if rs.line_smooth:
+        _draw_smooth(fb, rs, *smooth.line_quads(win, col, segs, rs.line_width, rs.flat), SMOOTH_LINE)
+        return
     planes, box, coef = _records(fb, len(segs))
     n = setup_lines(win, col, segs, bool(rs.flat), np.float32(rs.line_width),
                     draw_region(fb, rs), planes, box, coef)
@@ -1150,7 +1208,28 @@ def draw_points(fb, rs, win, col, bcol, pts, psize=None):
     """``psize``: None, or the per-vertex point sizes (pipeline/vertex.point_sizes)."""
     win, col = _prepare(win, col)
     pts = np.ascontiguousarray(pts, np.int32).ravel()
+    if rs.point_smooth:
+        _draw_smooth(fb, rs, *smooth.point_quads(win, col, pts, rs.point_size, psize), SMOOTH_POINT)
+        return
     planes, box, coef = _records(fb, len(pts))
     sizes = np.full(1, rs.point_size, np.float32) if psize is None else psize
     n = setup_points(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
+
+
+def _draw_smooth(fb, rs, win, col, tris, kind):
+    """The quads of antialiased points or lines (pipeline/smooth.py) through llvmpipe's
+    triangle setup -- the draw module binds a rasterizer state without culling, offset or
+    stipple for them (draw_get_rasterizer_no_cull), one-sided: the twoside stage ran
+    before -- and shaded with the coverage of ``kind`` (SMOOTH_POINT / SMOOTH_LINE).
+    Colours are flat from each triangle's last vertex when flat-shaded (all of a quad's
+    vertices have the same ones, draw_pipe_flatshade.c having run before)."""
+    if compile_ahead._jobs:
+        compile_ahead.wait(rs)
+    m = len(tris)
+    if m == 0:
+        return
+    planes, box, coef = _records(fb, m)
+    n = setup_triangle_range(win, col, col, False, tris, 0, m, bool(rs.flat), True, False, False,
+                             draw_region(fb, rs), planes, box, coef, A_AA + 4, _F0, _F0)
+    _shade(fb, rs, planes, box, coef, n, rs.flat, False, kind)

@@ -60,3 +60,6 @@ class RasterState:
     # --- occlusion queries (GL 1.5 4.1.6) ---
     sample_queries: tuple = None    # the active GL_SAMPLES_PASSED / GL_ANY_SAMPLES_PASSED query
                                     # objects (api/occlusion.py), counted into by the fragments
+    # --- antialiasing (GL 1.5 3.3.2, 3.4.2) ---
+    point_smooth: bool = False      # GL_POINT_SMOOTH: points drawn as the draw module's aapoint quads
+    line_smooth: bool = False       # GL_LINE_SMOOTH: lines drawn as its aaline quads (pipeline/smooth.py)

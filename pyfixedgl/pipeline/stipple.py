@@ -2,7 +2,9 @@
 (draw_pipe_stipple.c), after clipping and before rasterisation, cuts every line into the
 pieces its pattern leaves on, and the rasteriser draws the pieces as ordinary lines.
 
-For each segment: length = max(|dx|, |dy|) in float window coordinates, and pixel i
+For each segment: length = max(|dx|, |dy|) in float window coordinates -- the Euclidean
+length sqrt(dx*dx + dy*dy) for smooth lines, which st marks line_rectangular
+(st_atom_rasterizer.c; the stage's ``rectangular``) -- and pixel i
 (0 .. ceil(length) - 1) is on when bit ((counter + i) / factor) mod 16 of the pattern is
 set.  An "on" run from pixel a to b becomes a line from t = a / length to b / length of
 the segment (the last run ends at t = 1), its new end vertices interpolated linearly in
@@ -20,12 +22,17 @@ _F1 = np.float32(1.0)
 
 
 @njit(cache=True, error_model="numpy")
-def _runs(x0, y0, x1, y1, counter, pattern, factor, starts, ends):
+def _runs(x0, y0, x1, y1, counter, pattern, factor, rectangular, starts, ends):
     """The "on" runs of one segment as (t0, t1) in starts/ends (when given room);
     returns (number of runs, pixels walked)."""
-    dx = x0 - x1 if x0 > x1 else x1 - x0
-    dy = y0 - y1 if y0 > y1 else y1 - y0
-    length = dx if dx > dy else dy
+    if rectangular:
+        ex = np.float32(x1 - x0)
+        ey = np.float32(y1 - y0)
+        length = np.float32(np.sqrt(np.float32(np.float32(ex * ex) + np.float32(ey * ey))))
+    else:
+        dx = x0 - x1 if x0 > x1 else x1 - x0
+        dy = y0 - y1 if y0 > y1 else y1 - y0
+        length = dx if dx > dy else dy
     intlength = 0 if not np.isfinite(length) else int(np.ceil(length))
     state = False
     start = _F0
@@ -64,10 +71,11 @@ def _interp(win, attr, nv, t, i0, i1, flat, ncolor):
 
 
 @njit(cache=True, error_model="numpy")
-def stipple_lines(segs, resets, win_in, attr_in, ncolor, pattern, factor, flat, counter):
+def stipple_lines(segs, resets, win_in, attr_in, ncolor, pattern, factor, flat, counter, rectangular=False):
     """The pieces of segments ``segs`` (m, 2) left on by the stipple: (pieces (k, 2),
     win, attr with the new vertices appended, the counter after the last segment).
-    ``resets[k]``: segment k restarts the counter; ``ncolor``: attr's colour columns."""
+    ``resets[k]``: segment k restarts the counter; ``ncolor``: attr's colour columns;
+    ``rectangular``: smooth lines (Euclidean lengths)."""
     m = segs.shape[0]
     none = np.empty(0, np.float32)
     # first pass: how many pieces, and so how many new vertices at most
@@ -79,7 +87,7 @@ def stipple_lines(segs, resets, win_in, attr_in, ncolor, pattern, factor, flat, 
         i0 = segs[k, 0]
         i1 = segs[k, 1]
         nruns, walked = _runs(win_in[i0, 0], win_in[i0, 1], win_in[i1, 0], win_in[i1, 1], c, pattern,
-                              factor, none, none)
+                              factor, rectangular, none, none)
         total += nruns
         c += walked
     n = win_in.shape[0]
@@ -98,7 +106,7 @@ def stipple_lines(segs, resets, win_in, attr_in, ncolor, pattern, factor, flat, 
         i0 = segs[k, 0]
         i1 = segs[k, 1]
         nruns, walked = _runs(win[i0, 0], win[i0, 1], win[i1, 0], win[i1, 1], counter, pattern, factor,
-                              starts, ends)
+                              rectangular, starts, ends)
         counter += walked
         for r in range(nruns):
             j0 = i0
