@@ -1,0 +1,165 @@
+"""Antialiased points and lines (GL_POINT_SMOOTH, GL_LINE_SMOOTH) pixel for pixel against
+Mesa's llvmpipe, with the call programs of test_gl_errors.py (one Mesa subprocess for the
+file): round points of sizes 1 to 12, thin, wide and sub-pixel lines at many angles, flat
+and smooth colours, blending, the alpha and depth tests, line stipple, perspective,
+clipping, polygon modes GL_LINE / GL_POINT, point-size attenuation, texturing and the
+smooth hints; plus the aliased paths left as they were when the enables are off."""
+import math
+
+import numpy as np
+import pytest
+
+from conformance.scenes import all_scenes
+from test_conformance import assert_scene_is_exact
+from test_gl_errors import run_on_mesa, run_on_ours
+
+W = H = 32
+_ORTHO = [["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, W, 0, H, -1, 1],
+          ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"]]
+_BLEND = [["glEnable", "GL_BLEND"], ["glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"]]
+_POINTS = [["glEnable", "GL_POINT_SMOOTH"]]
+_LINES = [["glEnable", "GL_LINE_SMOOTH"]]
+
+
+def _prim(mode, vertices, colors=None, vertex="glVertex2f"):
+    ops = [["glBegin", mode]]
+    for i, v in enumerate(vertices):
+        if colors:
+            ops.append(["glColor4f", *colors[i % len(colors)]])
+        ops.append([vertex, *v])
+    return ops + [["glEnd"]]
+
+
+def _star(n=16, r=13.0, phase=0.05):
+    vs = []
+    for i in range(n):
+        t = i * math.pi / (n / 2) + phase
+        vs += [(16, 16), (16 + (r + 1) * math.cos(t), 16 + r * math.sin(t))]
+    return vs
+
+
+def _short_lines(seed, count=12):
+    """Lines of 0.05 to 1.2 pixels in any direction (the length ramp of the aaline quad)."""
+    rng = np.random.default_rng(seed)
+    vs = []
+    for _ in range(count):
+        x, y = rng.uniform(2, 30, 2)
+        length, t = rng.uniform(0.05, 1.2), rng.uniform(0, 2 * math.pi)
+        vs += [(float(x), float(y)), (float(x + length * math.cos(t)), float(y + length * math.sin(t)))]
+    return vs
+
+
+_TWO = [(1, 0, 0, 1), (0, 1, 0.5, 0.8)]
+_SPOTS = [(5.3, 5.6), (16, 16), (25.5, 8.25), (9.75, 24.1)]
+_TRI = [(3, 3), (29, 6), (14, 28)]
+_RGB = [(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1)]
+_TEXTURE = [["glBindTexture", "GL_TEXTURE_2D", 1],
+            ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 4, 4, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+             {"np": np.random.default_rng(5).integers(0, 256, 64).tolist(), "dtype": "uint8"}],
+            ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"],
+            ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"],
+            ["glEnable", "GL_TEXTURE_2D"]]
+
+DRAWN = {}
+for _size in (1, 2, 3, 4, 4.5, 5, 6, 7, 8, 10, 12):
+    DRAWN[f"point_size_{_size}"] = _POINTS + [["glPointSize", _size], ["glColor4f", 1, 0.5, 0.2, 0.7]] + \
+        _prim("GL_POINTS", _SPOTS)
+DRAWN.update({
+    # (the coverage of a point may exceed 1 inside its disc: alpha below 1 shows it)
+    "point_alpha_quarter": _POINTS + [["glPointSize", 7], ["glColor4f", 0.3, 0.9, 0.6, 0.25]]
+    + _prim("GL_POINTS", _SPOTS),
+    "point_flat": [["glShadeModel", "GL_FLAT"]] + _POINTS + [["glPointSize", 3.5]] + _prim("GL_POINTS", _SPOTS, _TWO),
+    "point_attenuated": _POINTS + [["glPointSize", 9], ["glPointParameterfv", "GL_POINT_DISTANCE_ATTENUATION",
+                                                       [1, 0.5, 0.1]]]
+    + _prim("GL_POINTS", [(8, 8, 0), (20, 10, 0.5), (16, 24, -1.0)], vertex="glVertex3f"),
+    "point_hint_fastest": [["glHint", "GL_POINT_SMOOTH_HINT", "GL_FASTEST"]] + _POINTS + [["glPointSize", 5]]
+    + _prim("GL_POINTS", _SPOTS, _TWO),
+    "point_textured": _TEXTURE + _POINTS + [["glPointSize", 6], ["glTexCoord2f", 0.4, 0.6]]
+    + _prim("GL_POINTS", _SPOTS),
+    "line_width_1": _LINES + _prim("GL_LINES", _star(), _TWO),
+    "line_width_1_5": _LINES + [["glLineWidth", 1.5]] + _prim("GL_LINES", _star(12, 12, 0.3), _TWO),
+    "line_width_3_3": _LINES + [["glLineWidth", 3.3]] + _prim("GL_LINES", _star(), [(1, 1, 0, 1), (0, 0.5, 1, 0.6)]),
+    "line_width_0_5": _LINES + [["glLineWidth", 0.5]] + _prim("GL_LINE_STRIP", _star(6), _TWO),
+    "line_short_1": _LINES + _prim("GL_LINES", _short_lines(1), _TWO),
+    "line_short_2": _LINES + [["glLineWidth", 2.5]] + _prim("GL_LINES", _short_lines(2), _TWO),
+    "line_flat": [["glShadeModel", "GL_FLAT"]] + _LINES + [["glLineWidth", 1.5]] + _prim("GL_LINES", _star(), _TWO),
+    "line_blend_nicest": [["glHint", "GL_LINE_SMOOTH_HINT", "GL_NICEST"], ["glClearColor", 0.2, 0.3, 0.4, 1],
+                          ["glClear", "GL_COLOR_BUFFER_BIT"]] + _BLEND + _LINES
+    + _prim("GL_LINES", _star(), [(1, 1, 0, 1), (0, 0.5, 1, 1)]),
+    "line_strip_loop": _LINES + [["glLineWidth", 2]] + _prim("GL_LINE_LOOP", [(3, 3), (28, 5), (25, 27), (6, 20)], _RGB),
+    "line_stipple": _LINES + [["glEnable", "GL_LINE_STIPPLE"], ["glLineStipple", 2, 0x33CF], ["glLineWidth", 2]]
+    + _prim("GL_LINE_STRIP", [(2, 2), (30, 9), (3, 29), (28, 28)], _TWO),
+    "line_textured": _TEXTURE + _LINES + [["glLineWidth", 2], ["glBegin", "GL_LINES"], ["glTexCoord2f", 0, 0],
+                                          ["glVertex2f", 3, 4], ["glTexCoord2f", 1, 1], ["glVertex2f", 29, 26],
+                                          ["glEnd"]],
+    "alpha_test": [["glEnable", "GL_ALPHA_TEST"], ["glAlphaFunc", "GL_GREATER", 0.4]] + _LINES + _POINTS
+    + [["glLineWidth", 3.3], ["glPointSize", 7]] + _prim("GL_LINES", _star(8), _TWO)
+    + _prim("GL_POINTS", _SPOTS),
+    "depth_test": [["glEnable", "GL_DEPTH_TEST"], ["glClear", "GL_DEPTH_BUFFER_BIT"]] + _LINES + _POINTS
+    + [["glPointSize", 6], ["glLineWidth", 2]]
+    + _prim("GL_TRIANGLES", [(0, 0, 0.5), (32, 0, -0.5), (16, 32, 0)], [(0.2, 0.2, 0.8, 1)], "glVertex3f")
+    + _prim("GL_LINES", [(2, 16, -0.9), (30, 18, 0.9)], [(1, 0, 0, 1)], "glVertex3f")
+    + _prim("GL_POINTS", [(8, 8, 0.6), (24, 8, -0.6)], [(0, 1, 0, 1)], "glVertex3f"),
+    "perspective": [["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glFrustum", -1, 1, -1, 1, 1, 10],
+                    ["glMatrixMode", "GL_MODELVIEW"], ["glTranslatef", 0, 0, -3], ["glRotatef", 60, 1, 0.3, 0]]
+    + _LINES + _POINTS + [["glPointSize", 5], ["glLineWidth", 2.2]]
+    + _prim("GL_LINE_LOOP", [(-1, -1), (1, -1), (1, 1), (-1, 1)], [(1, 0, 0, 1), (0, 1, 0, 0.5), (0, 0, 1, 1)])
+    + _prim("GL_POINTS", [(-0.5, -0.5), (0.5, 0.5), (0, 0)], [(1, 1, 1, 0.7)]),
+    "clipped": _LINES + _POINTS + [["glPointSize", 4], ["glLineWidth", 1.5]]
+    + _prim("GL_LINES", [(-5, 3), (40, 20), (10, -4), (20, 40)], _TWO)
+    + _prim("GL_POINTS", [(0.5, 10), (31.8, 20), (-0.2, 5)]),
+    "polygon_mode_line": _LINES + [["glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE"]]
+    + _prim("GL_TRIANGLES", _TRI, _RGB),
+    "polygon_mode_point": _POINTS + [["glPointSize", 4], ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_POINT"]]
+    + _prim("GL_TRIANGLES", _TRI, _RGB),
+    # the enables off again: the aliased paths
+    "aliased_after_disable": _LINES + _POINTS + [["glDisable", "GL_LINE_SMOOTH"], ["glDisable", "GL_POINT_SMOOTH"],
+                                                 ["glPointSize", 5], ["glLineWidth", 2]]
+    + _prim("GL_LINES", _star(8), _TWO) + _prim("GL_POINTS", _SPOTS),
+})
+
+
+def _program(ops):
+    return {"size": [W, H], "ops": _ORTHO + ops + [["?err"], ["?pixels"]]}
+
+
+@pytest.fixture(scope="module")
+def both():
+    programs = [_program(ops) for ops in DRAWN.values()]
+    return dict(zip(DRAWN, zip(run_on_mesa(programs), run_on_ours(programs))))
+
+
+def _pixels(records):
+    return np.array(records[-1]["pixels"], np.int32).reshape(H, W, 4)
+
+
+@pytest.mark.parametrize("name", list(DRAWN))
+def test_drawn_matches_mesa(both, name):
+    """No exception or GL error, and exactly Mesa's pixels."""
+    mesa, ours = both[name]
+    assert not [r for r in ours if "exc" in r], [r for r in ours if "exc" in r]
+    assert ours[-2] == mesa[-2] == {"err": 0}
+    m, o = _pixels(mesa), _pixels(ours)
+    bad = np.argwhere((m != o).any(axis=2))[:, ::-1]
+    assert not len(bad), f"{name}: {len(bad)} pixels differ, e.g. (x, y) {bad[:6].tolist()}: " \
+                         f"Mesa {[m[y, x].tolist() for x, y in bad[:3]]}, ours {[o[y, x].tolist() for x, y in bad[:3]]}"
+
+
+def test_smooth_differs_from_aliased(both):
+    """The comparisons are not vacuous: Mesa's smooth lines have partly covered pixels
+    (alpha strictly between 0 and the colour's), its smooth points alphas above the
+    colour's inside the disc (alpha 0.7: 178) and no pixel at the corners of their
+    squares, which its aliased ones have not."""
+    smooth = _pixels(both["line_width_3_3"][0])[..., 3]
+    assert ((smooth > 0) & (smooth < 150)).sum() > 50
+    point = _pixels(both["point_size_12"][0])[..., 3]
+    assert (point > 178).sum() > 8
+    assert point[10, 10] == 0 and point[15, 15] == 255     # (the point at (16, 16), radius 6)
+    aliased = _pixels(both["aliased_after_disable"][0])[..., 3]
+    assert aliased[aliased > 0].min() >= 204
+
+
+@pytest.mark.parametrize("name", [n for n, s in all_scenes().items() if s.family == "smooth"])
+def test_smooth_scene_is_exact(name):
+    """conformance/scenes/smooth.py: every byte and the coverage of llvmpipe's image."""
+    assert_scene_is_exact(name)
