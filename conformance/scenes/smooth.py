@@ -25,6 +25,13 @@ def _smooth_blend(gl, points=True, lines=True):
     gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
 
 
+def _pixel_scene(gl, width, height, background=_DARK, points=True, lines=True):
+    """A cleared pixel-aligned scene (no depth) with the lecture's antialiasing set up."""
+    clear(gl, background, depth=False)
+    pixel_ortho(gl, width, height)
+    _smooth_blend(gl, points, lines)
+
+
 def _star(gl, cx, cy, r, n, phase=0.0, colors=((1.0, 0.9, 0.2, 1.0), (0.2, 0.5, 1.0, 0.9))):
     gl.glBegin(gl.GL_LINES)
     for i in range(n):
@@ -39,9 +46,7 @@ def _star(gl, cx, cy, r, n, phase=0.0, colors=((1.0, 0.9, 0.2, 1.0), (0.2, 0.5, 
 @scene(width=160, height=48)
 def smooth_points_sizes(gl):
     """Sizes 1, 2, ... 12 (and 1.5 .. 11.5 below), at positions off the pixel grid."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 160, 48)
-    _smooth_blend(gl, lines=False)
+    _pixel_scene(gl, 160, 48, lines=False)
     x = 5.3
     for k in range(12):
         for row, (y, extra) in enumerate(((34.6, 0.0), (12.2, 0.5))):
@@ -82,18 +87,14 @@ def smooth_points_alpha(gl):
 @scene(width=96, height=96)
 def smooth_lines_thin_angles(gl):
     """36 width-1 lines from the centre at 10 degree steps, colours along them, blended."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 96, 96)
-    _smooth_blend(gl, points=False)
+    _pixel_scene(gl, 96, 96, points=False)
     _star(gl, 48.3, 47.8, 44.0, 36, 0.02)
 
 
 @scene(width=96, height=96)
 def smooth_lines_wide_angles(gl):
     """Widths 2.5 (outer) and 4 (inner) at 15 degree steps."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 96, 96)
-    _smooth_blend(gl, points=False)
+    _pixel_scene(gl, 96, 96, points=False)
     gl.glLineWidth(2.5)
     _star(gl, 48.0, 48.0, 45.0, 24, 0.1, ((0.9, 0.2, 0.2, 1.0), (0.9, 0.9, 0.3, 0.7)))
     gl.glLineWidth(4.0)
@@ -103,9 +104,7 @@ def smooth_lines_wide_angles(gl):
 @scene(width=128, height=64)
 def smooth_lines_widths(gl):
     """Widths 0.5 to 6 in quarter steps, nearly horizontal and nearly vertical."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 128, 64)
-    _smooth_blend(gl, points=False)
+    _pixel_scene(gl, 128, 64, points=False)
     for k in range(12):
         gl.glLineWidth(0.5 + 0.5 * k)
         gl.glBegin(gl.GL_LINES)
@@ -123,9 +122,7 @@ def smooth_lines_widths(gl):
 def smooth_lines_short(gl):
     """Lines shorter than a pixel up to a few pixels long (the quad's length ramp), and
     smooth points between them."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 80, 80)
-    _smooth_blend(gl)
+    _pixel_scene(gl, 80, 80)
     gl.glBegin(gl.GL_LINES)
     for k in range(64):
         x, y = 5.0 + 9.7 * (k % 8), 5.0 + 9.6 * (k // 8)
@@ -179,9 +176,7 @@ def smooth_lines_depth(gl):
 def smooth_lines_stipple(gl):
     """Stippled smooth strips and loops (the stipple cuts the lines first, measured along
     their length), widths 1 to 3, factors 1 to 3."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 96, 96)
-    _smooth_blend(gl, points=False)
+    _pixel_scene(gl, 96, 96, points=False)
     gl.glEnable(gl.GL_LINE_STIPPLE)
     for k, (factor, pattern, width) in enumerate(((1, 0x0F0F, 1.0), (2, 0x33CF, 2.0), (3, 0x5555, 1.5),
                                                   (1, 0xFF00, 3.0))):
@@ -199,9 +194,7 @@ def smooth_lines_stipple(gl):
 def smooth_lines_flat(gl):
     """Flat-shaded smooth line strips (each piece in its last vertex's colour) next to
     smooth-shaded ones, and flat smooth points."""
-    clear(gl, _DARK, depth=False)
-    pixel_ortho(gl, 96, 80)
-    _smooth_blend(gl)
+    _pixel_scene(gl, 96, 80)
     gl.glLineWidth(1.75)
     for k, model in enumerate((gl.GL_FLAT, gl.GL_SMOOTH)):
         gl.glShadeModel(model)
@@ -224,9 +217,7 @@ def smooth_lines_polygon_outline(gl):
     """The lecture's antialiased wireframe: polygons in GL_LINE mode with smooth lines and
     blending (the outline's lines go through the aaline stage too), a lit-looking fan and
     a rotated quad strip, and GL_POINT mode with smooth points."""
-    clear(gl, (1.0, 1.0, 1.0, 1.0), depth=False)
-    pixel_ortho(gl, 96, 96)
-    _smooth_blend(gl)
+    _pixel_scene(gl, 96, 96, (1.0, 1.0, 1.0, 1.0))
     gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
     gl.glColor4f(0.1, 0.1, 0.3, 1.0)
     gl.glBegin(gl.GL_TRIANGLE_FAN)
