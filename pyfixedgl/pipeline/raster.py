@@ -965,7 +965,7 @@ def draw_region(fb, rs):
     return np.array([x0, y0, x1, y1], np.int64)
 
 
-def shade_key(rs, flat=None, triangles=True, smooth=0):
+def shade_key(rs, flat=None, triangles=True):
     """The _shade_kernel key for raster state ``rs`` (``flat``: the primitive's own
     flatness when it is not rs.flat: points and lines, which have no polygon offset)."""
     blend = False
@@ -977,7 +977,7 @@ def shade_key(rs, flat=None, triangles=True, smooth=0):
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
             bool(rs.depth_test), blend, int(rs.fog or 0),
-            False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS, smooth)
+            False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
@@ -986,7 +986,7 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     fog = int(rs.fog or 0)
     parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
     tex = rs.texture
-    kernel = _shade_kernel(*shade_key(rs, flat, triangles, smooth))
+    kernel = _shade_kernel(*shade_key(rs, flat, triangles), smooth)
     fogp = np.zeros(7, np.float32)
     if fog:
         fogp[:] = rs.fog_params
