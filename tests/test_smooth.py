@@ -2,8 +2,10 @@
 Mesa's llvmpipe, with the call programs of test_gl_errors.py (one Mesa subprocess for the
 file): round points of sizes 1 to 12, thin, wide and sub-pixel lines at many angles, flat
 and smooth colours, blending, the alpha and depth tests, line stipple, perspective,
-clipping, polygon modes GL_LINE / GL_POINT, point-size attenuation, texturing and the
-smooth hints; plus the aliased paths left as they were when the enables are off."""
+clipping, polygon modes GL_LINE / GL_POINT, point-size attenuation, texturing, fog,
+lighting (separate specular, two-sided outlines), the scissor, display lists, vertex
+arrays and the smooth hints; plus the aliased paths left as they were when the enables
+are off.  Then the smooth conformance scenes, held exact."""
 import math
 
 import numpy as np
@@ -112,6 +114,33 @@ DRAWN.update({
     + _prim("GL_TRIANGLES", _TRI, _RGB),
     "polygon_mode_point": _POINTS + [["glPointSize", 4], ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_POINT"]]
     + _prim("GL_TRIANGLES", _TRI, _RGB),
+    "fog": [["glEnable", "GL_FOG"], ["glFogi", "GL_FOG_MODE", "GL_LINEAR"], ["glFogf", "GL_FOG_START", -1.0],
+            ["glFogf", "GL_FOG_END", 1.0], ["glFogfv", "GL_FOG_COLOR", [0.2, 0.4, 0.9, 1]]] + _LINES + _POINTS
+    + [["glLineWidth", 2], ["glPointSize", 6]]
+    + _prim("GL_LINES", [(2, 3, 0.9), (30, 28, -0.9)], [(1, 0, 0, 1)], "glVertex3f")
+    + _prim("GL_POINTS", [(8, 20, 0.5), (24, 10, -0.5)], vertex="glVertex3f"),
+    "lit_separate_specular": [["glEnable", "GL_LIGHTING"], ["glEnable", "GL_LIGHT0"],
+                              ["glLightModeli", "GL_LIGHT_MODEL_COLOR_CONTROL", "GL_SEPARATE_SPECULAR_COLOR"],
+                              ["glMaterialfv", "GL_FRONT_AND_BACK", "GL_SPECULAR", [1, 1, 1, 1]],
+                              ["glMaterialf", "GL_FRONT_AND_BACK", "GL_SHININESS", 10],
+                              ["glLightfv", "GL_LIGHT0", "GL_POSITION", [0.3, 0.2, 1, 0]]] + _LINES
+    + [["glLineWidth", 2.5], ["glBegin", "GL_LINES"]]
+    + [op for n, v in zip([(0, 0, 1), (0.5, 0.3, 0.8), (-0.4, 0.2, 0.9), (0.1, 0.7, 0.7)],
+                          [(3, 3), (29, 25), (3, 28), (28, 4)]) for op in (["glNormal3f", *n], ["glVertex2f", *v])]
+    + [["glEnd"]],
+    "two_sided_outline": [["glEnable", "GL_LIGHTING"], ["glEnable", "GL_LIGHT0"],
+                          ["glLightModeli", "GL_LIGHT_MODEL_TWO_SIDE", 1],
+                          ["glMaterialfv", "GL_BACK", "GL_DIFFUSE", [0.1, 0.9, 0.2, 1]]] + _LINES
+    + [["glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE"], ["glNormal3f", 0, 0, 1]]
+    + _prim("GL_TRIANGLES", [(3, 3), (14, 28), (29, 6), (3, 3), (29, 6), (30, 30)]),
+    "display_list": [["glNewList", 1, "GL_COMPILE"]] + _LINES + [["glLineWidth", 3.3]]
+    + _prim("GL_LINES", _star(), _TWO) + [["glEndList"], ["glDisable", "GL_LINE_SMOOTH"], ["glCallList", 1]],
+    "scissor": [["glEnable", "GL_SCISSOR_TEST"], ["glScissor", 5, 7, 18, 15]] + _LINES + _POINTS
+    + [["glLineWidth", 3.3], ["glPointSize", 12]] + _prim("GL_LINES", _star(), _TWO) + _prim("GL_POINTS", _SPOTS),
+    "vertex_array": _LINES + [["glEnableClientState", "GL_VERTEX_ARRAY"],
+                              ["glVertexPointer", 2, "GL_FLOAT", 0,
+                               {"np": [float(c) for p in _star() for c in p], "dtype": "float32"}],
+                              ["glDrawArrays", "GL_LINES", 0, 32]],
     # the enables off again: the aliased paths
     "aliased_after_disable": _LINES + _POINTS + [["glDisable", "GL_LINE_SMOOTH"], ["glDisable", "GL_POINT_SMOOTH"],
                                                  ["glPointSize", 5], ["glLineWidth", 2]]
