@@ -782,6 +782,8 @@ GL_BLEND_EQUATION_RGB = 0x8009
 GL_BLEND_EQUATION_ALPHA = 0x883D
 # GL 2.0's point sprite origin (glPointParameter accepts it on Mesa's GL 2.0+ contexts)
 GL_POINT_SPRITE_COORD_ORIGIN = 0x8CA0
+GL_POINT_SPRITE = 0x8861          # GL 2.0 / ARB_point_sprite: the enable, glTexEnv target
+GL_COORD_REPLACE = 0x8862         # ... and its glTexEnv parameter
 GL_LOWER_LEFT = 0x8CA1
 GL_UPPER_LEFT = 0x8CA2
 GL_COLOR_ATTACHMENT0 = 0x8CE0     # (GL 3.0; glDrawBuffer/glReadBuffer refuse it in a window: api/color_buffers.py)

@@ -201,6 +201,7 @@ class Context:
         self.point_fade_threshold = 1.0
         self.point_attenuation = (1.0, 0.0, 0.0)
         self.point_sprite_coord_origin = C.GL_UPPER_LEFT
+        self.point_coord_replace = False   # glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE) of the unit
         self.color_mask = (True, True, True, True)
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
         self.clear_depth = 1.0
@@ -427,6 +428,10 @@ class Context:
         logic_on = bool(self.caps.get(C.GL_COLOR_LOGIC_OP))
         logic = logic_on and self.logic_op != C.GL_COPY
         fog_mode, fog_params = _fog.raster_fog(self)   # fragment fog mode (0 off) and parameters
+        # st_atom_rasterizer.c: point_smooth = SmoothFlag && !PointSprite; sprites are
+        # rasterised as quads (point_quad_rasterization), their coordinates replaced
+        # for the units with GL_COORD_REPLACE
+        sprite = bool(self.caps.get(C.GL_POINT_SPRITE))
         fields = (self.shade_model == C.GL_FLAT, self.two_side_lighting(), self.front_face == C.GL_CCW,
                   cull and self.cull_face_mode in (C.GL_FRONT, C.GL_FRONT_AND_BACK),
                   cull and self.cull_face_mode in (C.GL_BACK, C.GL_FRONT_AND_BACK),
@@ -439,7 +444,9 @@ class Context:
                   self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None,
                   self.blend_src_alpha, self.blend_dst_alpha, self.blend_equation_rgb, self.blend_equation_alpha,
                   tuple(self.blend_color), self.point_attenuation_params(), self.sample_queries,
-                  bool(self.caps.get(C.GL_POINT_SMOOTH)), bool(self.caps.get(C.GL_LINE_SMOOTH)))
+                  bool(self.caps.get(C.GL_POINT_SMOOTH)) and not sprite, bool(self.caps.get(C.GL_LINE_SMOOTH)),
+                  sprite, sprite and self.point_coord_replace,
+                  self.point_sprite_coord_origin == C.GL_LOWER_LEFT)
         rs = _raster_states.get(fields)
         if rs is None:
             if len(_raster_states) > 256:
@@ -451,7 +458,8 @@ class Context:
                 blend_src_alpha=fields[27], blend_dst_alpha=fields[28], blend_equation_rgb=fields[29],
                 blend_equation_alpha=fields[30], blend_color=fields[31],
                 point_attenuation=None if fields[32] is None else np.array(fields[32], np.float32),
-                sample_queries=fields[33], point_smooth=fields[34], line_smooth=fields[35])
+                sample_queries=fields[33], point_smooth=fields[34], line_smooth=fields[35],
+                point_sprite=fields[36], sprite_replace=fields[37], sprite_lower_left=fields[38])
         return rs
 
     def clamped_point_size(self):

@@ -1212,6 +1212,14 @@ def _tex_env(func, target, pname, values):
     args = (target, pname, values)
     if not _command(c, func, args):
         return
+    if target == C.GL_POINT_SPRITE:
+        # texenv.c: GL_COORD_REPLACE only, GL_TRUE or GL_FALSE (else GL_INVALID_VALUE)
+        if pname != C.GL_COORD_REPLACE:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        if values[0] not in (0, 1):
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        c.point_coord_replace = bool(values[0])
+        return _changed(c)
     if target != C.GL_TEXTURE_ENV:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     ts = state(c)
@@ -1237,6 +1245,8 @@ def _get_tex_env(func, target, pname):
     if not outside_begin_end(c, func, (target, pname), changes_state=False):
         return None
     ts = state(c)
+    if target == C.GL_POINT_SPRITE and pname == C.GL_COORD_REPLACE:
+        return np.asarray([float(c.point_coord_replace)], np.float64)
     if target != C.GL_TEXTURE_ENV or pname not in (C.GL_TEXTURE_ENV_MODE, C.GL_TEXTURE_ENV_COLOR):
         return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
     if pname == C.GL_TEXTURE_ENV_MODE:

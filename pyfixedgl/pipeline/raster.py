@@ -460,6 +460,57 @@ def setup_points(win, col, pts, flat, sizes, region, planes, box, coef):
     return n
 
 
+@njit(cache=True, error_model="numpy")
+def setup_sprites(win, col, pts, flat, sizes, region, replace, lower_left, planes, box, coef):
+    """Point sprites (GL_POINT_SPRITE on: st's point_quad_rasterization, so not
+    legacy_points): try_setup_point's quad, ``size`` wide in 24.8 (at least one pixel,
+    not rounded to whole pixels), centred on the snapped position less the pixel offset,
+    with the fill rule's left and bottom edges in (lp_setup_point.c).  Colours as for
+    points (setup_points).  ``replace`` (GL_COORD_REPLACE, with a texture): texcoord_coef,
+    s and t 0 -> 1 across the quad, t downwards in gallium rows (GL_UPPER_LEFT) or upwards
+    (``lower_left``), r 0, q 1, premultiplied by w (the texture coordinates are
+    perspective); the vertex's coordinates unused."""
+    n = 0
+    for p in range(pts.shape[0]):
+        v = pts[p]
+        point_size = sizes[v] if sizes.shape[0] > 1 else sizes[0]
+        fixed_width = max(FIXED_ONE, subpixel_snap(point_size))
+        x0 = subpixel_snap(np.float32(win[v, 0] - _HALF)) - fixed_width // 2
+        y0 = subpixel_snap(np.float32(win[v, 1] - _HALF)) - fixed_width // 2
+        x1, y1 = x0 + fixed_width, y0 + fixed_width
+        if not set_box(box, n, x0 >> FIXED_ORDER, (y0 + 1) >> FIXED_ORDER,
+                       ((x1 + FIXED_ONE - 1) >> FIXED_ORDER) - 1, ((y1 + FIXED_ONE) >> FIXED_ORDER) - 1, region):
+            continue
+        # the four edges, clamped to the (clipped) box; left and bottom (adj = 1) inclusive
+        planes[n, 0, 0], planes[n, 0, 1], planes[n, 0, 2] = -max(x0, box[n, 0] << FIXED_ORDER) + 1, -FIXED_ONE, 0
+        planes[n, 1, 0], planes[n, 1, 1], planes[n, 1, 2] = min(x1, (box[n, 2] + 1) << FIXED_ORDER), FIXED_ONE, 0
+        planes[n, 2, 0], planes[n, 2, 1], planes[n, 2, 2] = -max(y0, (box[n, 1] << FIXED_ORDER) - 1), 0, FIXED_ONE
+        planes[n, 3, 0], planes[n, 3, 1], planes[n, 3, 2] = min(y1, (box[n, 3] + 1) << FIXED_ORDER) + 1, 0, -FIXED_ONE
+        w0 = win[v, 3]
+        for j in range(col.shape[1] + A_COL):
+            if j == A_Z or j == A_W:
+                a = win[v, 2 + j]
+            elif flat and j < A_FOG:
+                a = col[v, j - A_COL]
+            else:
+                a = np.float32(col[v, j - A_COL] * w0)
+            coef[n, 0, j], coef[n, 1, j], coef[n, 2, j] = a, _F0, _F0
+        if replace:
+            step = np.float32(_F256 / np.float32(fixed_width))
+            xc = np.float32(win[v, 0] - _HALF)
+            yc = np.float32(win[v, 1] - _HALF)
+            dt = -step if lower_left else step
+            coef[n, 0, A_TEX] = np.float32(np.float32(_HALF - np.float32(step * xc)) * w0)
+            coef[n, 1, A_TEX] = np.float32(step * w0)
+            coef[n, 0, A_TEX + 1] = np.float32(np.float32(_HALF - np.float32(dt * yc)) * w0)
+            coef[n, 2, A_TEX + 1] = np.float32(dt * w0)
+            coef[n, 0, A_TEX + 2] = w0
+            if col.shape[1] + A_COL > A_TEX_R:
+                coef[n, 0, A_TEX_R] = _F0
+        n += 1
+    return n
+
+
 # ---------------------------------------------------------------------------------------
 # shading: coverage, interpolation (lp_bld_interp.c), fragment operations
 # ---------------------------------------------------------------------------------------
@@ -1213,6 +1264,11 @@ def draw_points(fb, rs, win, col, bcol, pts, psize=None):
         return
     planes, box, coef = _records(fb, len(pts))
     sizes = np.full(1, rs.point_size, np.float32) if psize is None else psize
+    if rs.point_sprite:
+        n = setup_sprites(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs),
+                          rs.sprite_replace and rs.texture is not None, rs.sprite_lower_left, planes, box, coef)
+        _shade(fb, rs, planes, box, coef, n, rs.flat)
+        return
     n = setup_points(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
 

@@ -63,3 +63,7 @@ class RasterState:
     # --- antialiasing (GL 1.5 3.3.2, 3.4.2) ---
     point_smooth: bool = False      # GL_POINT_SMOOTH: points drawn as the draw module's aapoint quads
     line_smooth: bool = False       # GL_LINE_SMOOTH: lines drawn as its aaline quads (pipeline/smooth.py)
+    # --- point sprites (GL 2.0 3.3.1, ARB_point_sprite) ---
+    point_sprite: bool = False      # GL_POINT_SPRITE: points rasterised as quads (not the legacy rule)
+    sprite_replace: bool = False    # GL_COORD_REPLACE: texture coordinates (0..1) across the sprite
+    sprite_lower_left: bool = False  # GL_POINT_SPRITE_COORD_ORIGIN GL_LOWER_LEFT (t grows upwards)
