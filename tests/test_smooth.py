@@ -52,7 +52,7 @@ def _short_lines(seed, count=12):
 
 
 _TWO = [(1, 0, 0, 1), (0, 1, 0.5, 0.8)]
-_SPOTS = [(5.3, 5.6), (16, 16), (25.5, 8.25), (9.75, 24.1)]
+_SPOTS = [(5.3, 5.6), (16, 16), (25.5, 8.25), (9.75, 24.1), (20.5, 25.5)]
 _TRI = [(3, 3), (29, 6), (14, 28)]
 _RGB = [(1, 0, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1)]
 _TEXTURE = [["glBindTexture", "GL_TEXTURE_2D", 1],
@@ -141,6 +141,27 @@ DRAWN.update({
                               ["glVertexPointer", 2, "GL_FLOAT", 0,
                                {"np": [float(c) for p in _star() for c in p], "dtype": "float32"}],
                               ["glDrawArrays", "GL_LINES", 0, 32]],
+    # point sprites: quads of the unrounded size, coordinates replaced with GL_COORD_REPLACE
+    **{f"sprite_size_{size}": [["glEnable", "GL_POINT_SPRITE"], ["glPointSize", size]] + _prim("GL_POINTS", _SPOTS, _TWO)
+       for size in (1, 2.5, 4, 7.3, 10)},
+    **{f"sprite_replace_{size}": _TEXTURE + [["glEnable", "GL_POINT_SPRITE"],
+                                             ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1],
+                                             ["glPointSize", size]] + _prim("GL_POINTS", _SPOTS)
+       for size in (2.5, 4, 7.3, 10)},
+    "sprite_origin_lower_left": _TEXTURE + [["glEnable", "GL_POINT_SPRITE"],
+                                            ["glPointParameteri", "GL_POINT_SPRITE_COORD_ORIGIN", "GL_LOWER_LEFT"],
+                                            ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1],
+                                            ["glPointSize", 8]] + _prim("GL_POINTS", _SPOTS),
+    "sprite_over_smooth_linear": _TEXTURE + [["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_LINEAR"]]
+    + _POINTS + [["glEnable", "GL_POINT_SPRITE"], ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1],
+                 ["glPointSize", 9]] + _prim("GL_POINTS", _SPOTS),
+    "sprite_perspective": _TEXTURE + [["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"],
+                                      ["glFrustum", -1, 1, -1, 1, 1, 10], ["glMatrixMode", "GL_MODELVIEW"],
+                                      ["glEnable", "GL_POINT_SPRITE"],
+                                      ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1], ["glPointSize", 7]]
+    + _prim("GL_POINTS", [(-1, -1, -3), (0.5, 0.2, -2), (2, 1.5, -6)], vertex="glVertex3f"),
+    "sprite_without_replace": _TEXTURE + [["glEnable", "GL_POINT_SPRITE"], ["glPointSize", 5],
+                                          ["glTexCoord2f", 0.6, 0.3]] + _prim("GL_POINTS", _SPOTS),
     # the enables off again: the aliased paths
     "aliased_after_disable": _LINES + _POINTS + [["glDisable", "GL_LINE_SMOOTH"], ["glDisable", "GL_POINT_SMOOTH"],
                                                  ["glPointSize", 5], ["glLineWidth", 2]]
@@ -192,3 +213,36 @@ def test_smooth_differs_from_aliased(both):
 def test_smooth_scene_is_exact(name):
     """conformance/scenes/smooth.py: every byte and the coverage of llvmpipe's image."""
     assert_scene_is_exact(name)
+
+
+# glTexEnv / glGetTexEnv of GL_POINT_SPRITE, glIsEnabled and GL_POINT_BIT: Mesa's errors and values
+_SPRITE_STATE = [["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1], ["?err"],
+                 ["=glGetTexEnviv", "GL_POINT_SPRITE", "GL_COORD_REPLACE"],
+                 ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 2], ["?err"],
+                 ["glTexEnvi", "GL_POINT_SPRITE", "GL_TEXTURE_ENV_MODE", "GL_REPLACE"], ["?err"],
+                 ["=glGetTexEnviv", "GL_POINT_SPRITE", "GL_COORD_REPLACE"], ["?err"],
+                 ["glEnable", "GL_POINT_SPRITE"], ["?err"], ["=glIsEnabled", "GL_POINT_SPRITE"],
+                 ["glPushAttrib", "GL_POINT_BIT"], ["glDisable", "GL_POINT_SPRITE"],
+                 ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 0],
+                 ["=glGetTexEnviv", "GL_POINT_SPRITE", "GL_COORD_REPLACE"], ["=glIsEnabled", "GL_POINT_SPRITE"],
+                 ["glPopAttrib"], ["?err"], ["=glIsEnabled", "GL_POINT_SPRITE"],
+                 ["=glGetTexEnviv", "GL_POINT_SPRITE", "GL_COORD_REPLACE"],
+                 ["=glIsEnabled", "GL_POINT_SMOOTH"], ["glEnable", "GL_POINT_SMOOTH"],
+                 ["=glIsEnabled", "GL_POINT_SMOOTH"], ["?err"]]
+
+
+def test_sprite_state_matches_mesa():
+    mesa, ours = (r[0] for r in (run_on_mesa([{"size": [4, 4], "ops": _SPRITE_STATE}]),
+                                 run_on_ours([{"size": [4, 4], "ops": _SPRITE_STATE}])))
+    assert not [r for r in ours if "exc" in r], [r for r in ours if "exc" in r]
+    assert [r.get("err") for r in mesa] == [r.get("err") for r in ours]
+    assert [r.get("value") for r in mesa] == [r.get("value") for r in ours]
+    assert {r["err"] for r in mesa if "err" in r} == {0, 0x0500, 0x0501}    # not vacuous
+
+
+def test_sprite_coordinates_are_replaced(both):
+    """Mesa's sprites with GL_COORD_REPLACE show several texels each, without it one."""
+    replaced = _pixels(both["sprite_replace_10"][0])[11:21, 11:21]
+    plain = _pixels(both["sprite_without_replace"][0])[13:18, 13:18]
+    assert len(np.unique(replaced.reshape(-1, 4), axis=0)) >= 4
+    assert len(np.unique(plain.reshape(-1, 4), axis=0)) == 1

@@ -4,7 +4,8 @@ thin, wide and fractional-width smooth lines at many angles, sub-pixel lines, bl
 lecture code sets it up (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_NICEST hints), the
 depth test, line stipple, flat and smooth colours, perspective, and smooth outlines of
 polygons in GL_LINE mode.  llvmpipe draws them as the draw module's aapoint / aaline
-quads (pipeline/smooth.py)."""
+quads (pipeline/smooth.py).  Then point sprites (GL_POINT_SPRITE, GL_COORD_REPLACE, both
+origins, attenuated in perspective), which llvmpipe rasterises as quads itself."""
 import math
 
 from conformance.scenes import scene
@@ -242,3 +243,72 @@ def smooth_lines_polygon_outline(gl):
         gl.glVertex2f(x + 0.3, y + 0.6)
     gl.glEnd()
     gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+
+
+def _sprite_texture(gl):
+    """An 8x8 texture of distinct texels (a ramp in s and t, a dark corner at texel (0, 0))
+    so that the sprites' replaced coordinates, their origin and filtering show."""
+    texels = []
+    for t in range(8):
+        for s in range(8):
+            texels += [30 * s + 20, 30 * t + 15, 255 - 25 * s, 255] if (s, t) != (0, 0) else [0, 0, 0, 255]
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 8, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(texels))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+@scene(width=128, height=64)
+def smooth_point_sprites(gl):
+    """Point sprites (GL_POINT_SPRITE) of sizes 1.5 to 15 with GL_COORD_REPLACE: the top
+    row with the default upper-left origin, the middle one with GL_LOWER_LEFT, the
+    bottom one linear-filtered and blended without replacement (one texel, quad rule)."""
+    clear(gl, _DARK, depth=False)
+    pixel_ortho(gl, 128, 64)
+    _sprite_texture(gl)
+    gl.glEnable(gl.GL_POINT_SPRITE)
+    gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE)
+    for y, origin in ((52.3, gl.GL_UPPER_LEFT), (32.6, gl.GL_LOWER_LEFT)):
+        gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, origin)
+        x = 4.0
+        for k in range(8):
+            size = 1.5 + 1.9 * k
+            gl.glPointSize(size)
+            gl.glBegin(gl.GL_POINTS)
+            gl.glColor4f(1.0, 1.0 - 0.05 * k, 0.8, 1.0)
+            gl.glVertex2f(x + 0.17 * k, y)
+            gl.glEnd()
+            x += size + 2.5
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_FALSE)
+    _smooth_blend(gl, lines=False)       # (smooth points are off while sprites are on)
+    gl.glPointSize(9.5)
+    gl.glBegin(gl.GL_POINTS)
+    for k in range(6):
+        gl.glTexCoord2f(0.1 + 0.15 * k, 0.8 - 0.1 * k)
+        gl.glColor4f(1.0, 1.0, 1.0, 0.4 + 0.1 * k)
+        gl.glVertex2f(8.3 + 20.0 * k, 10.7)
+    gl.glEnd()
+
+
+@scene(width=96, height=96)
+def smooth_point_sprites_perspective(gl):
+    """Sprites in perspective with the depth test, attenuated sizes (GL 1.4 point
+    parameters) and replaced coordinates: a grid of them receding into the scene."""
+    clear(gl, _DARK)
+    perspective(gl, 50.0, 1.0, 1.0, 30.0)
+    _sprite_texture(gl)
+    gl.glEnable(gl.GL_POINT_SPRITE)
+    gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE)
+    gl.glPointSize(24.0)
+    gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.3, 0.02))
+    gl.glRotatef(-55.0, 1.0, 0.0, 0.0)
+    gl.glTranslatef(0.0, 6.0, -4.0)
+    gl.glBegin(gl.GL_POINTS)
+    for i in range(6):
+        for j in range(6):
+            gl.glColor4f(0.5 + 0.1 * i, 1.0 - 0.1 * j, 1.0, 1.0)
+            gl.glVertex3f(-2.5 + i, -2.5 + 1.3 * j, 0.3 * ((i + j) % 3))
+    gl.glEnd()

@@ -448,16 +448,23 @@ def setup_points(win, col, pts, flat, sizes, region, planes, box, coef):
             continue
         for i in range(4):
             planes[n, i, 0], planes[n, i, 1], planes[n, i, 2] = _ALWAYS_PLANE
-        for j in range(col.shape[1] + A_COL):
-            if j == A_Z or j == A_W:
-                a = win[v, 2 + j]
-            elif flat and j < A_FOG:
-                a = col[v, j - A_COL]
-            else:
-                a = np.float32(col[v, j - A_COL] * win[v, 3])
-            coef[n, 0, j], coef[n, 1, j], coef[n, 2, j] = a, _F0, _F0
+        point_coefs(win, col, v, flat, coef, n)
         n += 1
     return n
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def point_coefs(win, col, v, flat, coef, n):
+    """A point's coefficients: constants, premultiplied by w when perspective
+    (point_persp_coeff), flat colours as they are (constant_coef)."""
+    for j in range(col.shape[1] + A_COL):
+        if j == A_Z or j == A_W:
+            a = win[v, 2 + j]
+        elif flat and j < A_FOG:
+            a = col[v, j - A_COL]
+        else:
+            a = np.float32(col[v, j - A_COL] * win[v, 3])
+        coef[n, 0, j], coef[n, 1, j], coef[n, 2, j] = a, _F0, _F0
 
 
 @njit(cache=True, error_model="numpy")
@@ -486,16 +493,9 @@ def setup_sprites(win, col, pts, flat, sizes, region, replace, lower_left, plane
         planes[n, 1, 0], planes[n, 1, 1], planes[n, 1, 2] = min(x1, (box[n, 2] + 1) << FIXED_ORDER), FIXED_ONE, 0
         planes[n, 2, 0], planes[n, 2, 1], planes[n, 2, 2] = -max(y0, (box[n, 1] << FIXED_ORDER) - 1), 0, FIXED_ONE
         planes[n, 3, 0], planes[n, 3, 1], planes[n, 3, 2] = min(y1, (box[n, 3] + 1) << FIXED_ORDER) + 1, 0, -FIXED_ONE
-        w0 = win[v, 3]
-        for j in range(col.shape[1] + A_COL):
-            if j == A_Z or j == A_W:
-                a = win[v, 2 + j]
-            elif flat and j < A_FOG:
-                a = col[v, j - A_COL]
-            else:
-                a = np.float32(col[v, j - A_COL] * w0)
-            coef[n, 0, j], coef[n, 1, j], coef[n, 2, j] = a, _F0, _F0
+        point_coefs(win, col, v, flat, coef, n)
         if replace:
+            w0 = win[v, 3]
             step = np.float32(_F256 / np.float32(fixed_width))
             xc = np.float32(win[v, 0] - _HALF)
             yc = np.float32(win[v, 1] - _HALF)
