@@ -1324,6 +1324,14 @@ def _tex_env(func, target, pname, values):
     if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
         ts.env_lod_bias = f32(values[0])       # (GL 1.4 3.8.8; texenv.c: not clamped when set)
         return _changed(c)
+    if target == C.GL_POINT_SPRITE:
+        # texenv.c: GL_COORD_REPLACE only, GL_TRUE or GL_FALSE (else GL_INVALID_VALUE)
+        if pname != C.GL_COORD_REPLACE:
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        if values[0] not in (0, 1):
+            return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        c.point_coord_replace = bool(values[0])
+        return _changed(c)
     if target != C.GL_TEXTURE_ENV:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     if _mt.past_coord_units(c):
@@ -1352,6 +1360,8 @@ def _get_tex_env(func, target, pname):
     ts = state(c)
     if target == C.GL_TEXTURE_FILTER_CONTROL and pname == C.GL_TEXTURE_LOD_BIAS:
         return np.asarray([ts.env_lod_bias], np.float64)
+    if target == C.GL_POINT_SPRITE and pname == C.GL_COORD_REPLACE:
+        return np.asarray([float(c.point_coord_replace)], np.float64)
     if target != C.GL_TEXTURE_ENV or pname not in (C.GL_TEXTURE_ENV_MODE, C.GL_TEXTURE_ENV_COLOR):
         return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
     if _mt.past_coord_units(c):      # (nothing written: the zeros PyOpenGL's output array holds)

@@ -60,6 +60,13 @@ class RasterState:
     # --- occlusion queries (GL 1.5 4.1.6) ---
     sample_queries: tuple = None    # the active GL_SAMPLES_PASSED / GL_ANY_SAMPLES_PASSED query
                                     # objects (api/occlusion.py), counted into by the fragments
+    # --- antialiasing (GL 1.5 3.3.2, 3.4.2) ---
+    point_smooth: bool = False      # GL_POINT_SMOOTH: points drawn as the draw module's aapoint quads
+    line_smooth: bool = False       # GL_LINE_SMOOTH: lines drawn as its aaline quads (pipeline/smooth.py)
+    # --- point sprites (GL 2.0 3.3.1, ARB_point_sprite) ---
+    point_sprite: bool = False      # GL_POINT_SPRITE: points rasterised as quads (not the legacy rule)
+    sprite_replace: bool = False    # GL_COORD_REPLACE: texture coordinates (0..1) across the sprite
+    sprite_lower_left: bool = False  # GL_POINT_SPRITE_COORD_ORIGIN GL_LOWER_LEFT (t grows upwards)
     # --- the depth buffer: 24 (OSMesa, a GLUT_STENCIL window) or 32 bits (a GLUT window
     # without GLUT_STENCIL); depth_test is off without a depth buffer ---
     depth_bits: int = 24
