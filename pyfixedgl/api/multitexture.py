@@ -245,7 +245,8 @@ class MultiStage:
     order, and each unit's coordinate slot (TP_SLOT: ``lead``, the unit whose state the
     vertex stage runs with -- its texgen, its 1D t -- is slot 0, the others follow in unit
     order).  ``ncoords``: the rasteriser's columns after the colours: slot 0's s, t, q,
-    the r and offset slots (unused), then s, t, q of each further slot."""
+    the slots from r to the offset (raster.A_TEX_R .. A_ZOFF, unused), then s, t, q of
+    each further slot."""
     __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
 
     def __init__(self, stages, lead):
@@ -265,7 +266,8 @@ class MultiStage:
         self.lod = any(st.lod for st in stages)
         self.one_d = stages[lead].one_d
         self.cube = False
-        self.ncoords = 5 + 3 * (len(stages) - 1)
+        from ..pipeline import raster as R
+        self.ncoords = 3 + (R.A_UNITS - R.A_TEX_R) + 3 * (len(stages) - 1)
         self.kernel = 5
 
     def others(self):

@@ -413,11 +413,12 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         if rs.texture.one_d:
             tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
         if ctx.multi_draw is not None:
-            # several units: the r and offset slots, then the further units' s, t, q
+            # several units: the slots from r to the offset (A_TEX_R .. A_ZOFF: r, the
+            # antialiasing quad's, the offset), then the further units' s, t, q
             # (raster.A_UNITS; api/multitexture.py)
             from ..api.multitexture import extra_coords
             more = extra_coords(ctx, n, lambda t, k, m: texture_coords(ctx, t, k, matrix=m))
-            tc = np.hstack([tc, np.zeros((n, 2), np.float32)] + more)
+            tc = np.hstack([tc, np.zeros((n, raster.A_UNITS - raster.A_TEX_R), np.float32)] + more)
         attr = np.hstack([attr, tc])
         textured = rs.texture.ncoords
     s = _Stream(clip_pos, win, mask, attr, two, textured)
