@@ -45,6 +45,9 @@ class Framebuffer:
         if depth_bits not in (0, 24, 32):
             raise ValueError("depth_bits must be 0, 24 or 32")
         self.depth_bits = int(depth_bits)
+        # the colour buffer's format is an sRGB one (a GLUT window's GLX visual on Mesa),
+        # which only the accumulation buffer's software path sees (pipeline/accum.py)
+        self.srgb = False
         self._stencil = None
         self._depth = np.full((self.height, self.width), depth_max(self.depth_bits), np.uint32)
         # the colour buffer shown (front of a single-, back of a double-buffered one)

@@ -54,6 +54,7 @@ class Window:
                            depth_bits=window_depth_bits(mode),
                            accum_bits=16 if mode & K.GLUT_ACCUM else 0,
                            double_buffered=bool(mode & K.GLUT_DOUBLE))
+        self.ctx.fb.srgb = True       # (Mesa's GLX visuals: pipeline/accum.py)
         self.callbacks = dict.fromkeys(CALLBACKS)
         self.needs_reshape = True
         self.needs_display = True
@@ -69,8 +70,10 @@ class Window:
         ctx = self.ctx
         ctx.flush_vertices()
         ctx.width, ctx.height = self.width, self.height = int(w), int(h)
+        srgb = ctx.fb.srgb
         ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits, ctx.fb.double_buffered,
                              ctx.fb.depth_bits)
+        ctx.fb.srgb = srgb
         ctx.apply_color_buffers()
         ctx.state_serial += 1      # the viewport transform's y flip follows the height
         ctx.base_serial += 1

@@ -92,14 +92,16 @@ def glAccum(op, value):
     if x0 >= x1 or y0 >= y1:
         return
     fb, mask = c.fb, np.array(c.color_mask, np.bool_)
+    # (an sRGB colour buffer, a GLUT window's: pipeline/accum.py)
+    formats = (fb.srgb, A.SRGB8_TO_LINEAR, A.LINEAR_TO_SRGB8_LINES)
     if code == A.RETURN:       # accum_return: into every draw buffer
-        fb.each_draw_buffer(lambda: A.accum_kernel(code, v, _buffer(c), fb.color, x0, y0, x1, y1, mask))
+        fb.each_draw_buffer(lambda: A.accum_kernel(code, v, _buffer(c), fb.color, x0, y0, x1, y1, mask, *formats))
         return
     # GL_LOAD / GL_ACCUM read the read buffer (accum_or_load: fb->_ColorReadBuffer, none:
     # nothing happens); GL_ADD / GL_MULT read no colour buffer
     color = fb.read_color if code in (A.LOAD, A.ACCUM) else fb.color
     if color is not None:
-        A.accum_kernel(code, v, _buffer(c), color, x0, y0, x1, y1, mask)
+        A.accum_kernel(code, v, _buffer(c), color, x0, y0, x1, y1, mask, *formats)
 
 
 _query._GETTERS.update({
