@@ -52,7 +52,7 @@ MAX_TEXTURE_IMAGE_UNITS = 32
 TARGET_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)
 GEN_CAPS = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
 # per-unit fields of api/texture.py's TextureState (the objects are shared by all units)
-UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "env_mode", "env_color", "env_lod_bias")
+UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "env_mode", "env_color", "env_lod_bias", "env_combine")
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 
 
@@ -89,7 +89,13 @@ def _texture():
 
 def _fresh_image():
     return {"binding_1d": 0, "binding_2d": 0, "binding_cube": 0, "env_mode": C.GL_MODULATE,
-            "env_color": np.zeros(4, np.float32), "env_lod_bias": np.float32(0.0)}
+            "env_color": np.zeros(4, np.float32), "env_lod_bias": np.float32(0.0),
+            "env_combine": _combine().DEFAULT}
+
+
+def _combine():
+    from . import combine
+    return combine
 
 
 def _fresh_coords():
@@ -249,7 +255,7 @@ class MultiStage:
     each further slot."""
     __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
 
-    def __init__(self, stages, lead):
+    def __init__(self, stages, lead, units=None):
         from ..pipeline import texture as T
         self.stages, self.lead = stages, lead
         width = max(st.texels.shape[1] for st in stages)
@@ -263,6 +269,10 @@ class MultiStage:
             last = int(st.tp[T.TP_LAST])
             self.tp[u, T.TP_LEVELS:T.TP_LEVELS + 3 * (last + 1):3] += rows[u]
             self.tp[u, T.TP_SLOT] = 0 if u == lead else (u + 1 if u < lead else u)
+            if st.combine is not None:
+                # a crossbar source names a drawn unit's row (or reads 0: api/combine.py)
+                if _combine().write_codes(self.tp[u], st.combine, units[u], rows=list(units)):
+                    self.tp[0, T.TP_CROSSBAR] = 1       # (_multi_texenv samples every unit first)
         self.lod = any(st.lod for st in stages)
         self.one_d = stages[lead].one_d
         self.cube = False
@@ -298,10 +308,10 @@ def _multi_state(c, on):
     if len(gens) > 1:
         return None, None
     lead = on.index(gens[0]) if gens else 0
-    key = (tuple(id(st) for st in stages), lead)
+    key = (tuple(id(st) for st in stages), lead, tuple(on))
     hit = u.multi_cache
     if hit is None or hit[0] != key or any(a is not b for a, b in zip(hit[1].stages, stages)):
-        u.multi_cache = hit = (key, MultiStage(stages, lead))
+        u.multi_cache = hit = (key, MultiStage(stages, lead, on))
     return hit[1], on[lead]
 
 

@@ -73,6 +73,7 @@ from ._common import ctx, gl_error, outside_begin_end
 from . import pbo as _pbo
 from . import proxy as _proxy
 from . import query as _query
+from . import combine as _combine
 from . import multitexture as _mt
 
 f32 = np.float32
@@ -118,7 +119,7 @@ _MAG_FILTERS = (C.GL_NEAREST, C.GL_LINEAR)
 _MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
                 C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 _WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE}
-_ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD)
+_ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD, C.GL_COMBINE)
 # the six cube map faces, in PIPE_TEX_FACE order (POSITIVE_X, NEGATIVE_X, ... NEGATIVE_Z)
 FACES = tuple(range(C.GL_TEXTURE_CUBE_MAP_POSITIVE_X, C.GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6))
 _TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)      # of parameters
@@ -257,9 +258,9 @@ class TextureStage:
     rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).  ``kernel``: the
     shading kernel's texture variant (raster.shade_key): True, 2 with a level of
     detail, 3 for a cube map, 4 for one with a level of detail."""
-    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
+    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel", "combine", "unit")
 
-    def __init__(self, obj, env_mode, env_color, one_d=False, env_lod_bias=0.0):
+    def __init__(self, obj, env_mode, env_color, one_d=False, env_lod_bias=0.0, combine=None, unit=0):
         self.cube = obj.faces is not None
         levels = obj.cube_levels() if self.cube else obj.levels()
         faces = obj.faces if self.cube else [obj.images]
@@ -304,7 +305,13 @@ class TextureStage:
             # one LOD per pixel (a cube map with a mip filter) and two filters: no AoS
             # (lp_build_sample_soa_code: num_lods > num_quads and min != mag)
             tp[T.TP_AOS] = 0
-        tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
+        # ``combine``: the unit's GL_COMBINE state when that is its mode (a multi-unit draw
+        # writes its codes again with the crossbar's rows: api/multitexture.py MultiStage)
+        self.combine, self.unit = (combine if env_mode == C.GL_COMBINE else None), unit
+        if self.combine is not None:
+            _combine.write_codes(tp, combine, unit)
+        else:
+            tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
         tf = np.zeros(T.TF_SIZE, f32)
         tf[:4] = env_color
         tf[4:8] = border_texel(obj.border_color, img.base_format)
@@ -392,6 +399,7 @@ class TextureState:
         self.env_mode = C.GL_MODULATE
         self.env_color = np.zeros(4, f32)
         self.env_lod_bias = f32(0.0)     # GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS (GL 1.4)
+        self.env_combine = _combine.DEFAULT      # (replaced, never changed in place)
         self.serial = 0
         # unit -> (key, stage): api/multitexture.py swaps the units' fields in and out
         # without a change of ``serial``
@@ -453,7 +461,7 @@ def stage(c):
         obj = ts.bound(target)
         if obj.is_complete():
             st = TextureStage(obj, ts.env_mode, ts.env_color, one_d=target == C.GL_TEXTURE_1D,
-                              env_lod_bias=ts.env_lod_bias)
+                              env_lod_bias=ts.env_lod_bias, combine=ts.env_combine, unit=unit)
             break
     ts.stage_cache[unit] = (key, st)
     return st
@@ -1345,6 +1353,11 @@ def _tex_env(func, target, pname, values):
         if len(values) < 4:
             return gl_error(c, C.GL_INVALID_ENUM, func, args)
         ts.env_color = np.clip(np.asarray(values[:4], f32), 0.0, 1.0).astype(f32)   # texenv.c: EnvColor clamped
+    elif _combine.is_pname(pname):
+        err = _combine.check(pname, values[0])
+        if err is not None:
+            return gl_error(c, err, func, args)
+        ts.env_combine = {**ts.env_combine, pname: _combine.stored(pname, values[0])}
     else:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     _changed(c)
@@ -1362,12 +1375,15 @@ def _get_tex_env(func, target, pname):
         return np.asarray([ts.env_lod_bias], np.float64)
     if target == C.GL_POINT_SPRITE and pname == C.GL_COORD_REPLACE:
         return np.asarray([float(c.point_coord_replace)], np.float64)
-    if target != C.GL_TEXTURE_ENV or pname not in (C.GL_TEXTURE_ENV_MODE, C.GL_TEXTURE_ENV_COLOR):
+    if target != C.GL_TEXTURE_ENV or not (pname in (C.GL_TEXTURE_ENV_MODE, C.GL_TEXTURE_ENV_COLOR)
+                                          or _combine.is_pname(pname)):
         return gl_error(c, C.GL_INVALID_ENUM, func, (target, pname))
     if _mt.past_coord_units(c):      # (nothing written: the zeros PyOpenGL's output array holds)
-        return np.zeros(1 if pname == C.GL_TEXTURE_ENV_MODE else 4, np.float64)
+        return np.zeros(4 if pname == C.GL_TEXTURE_ENV_COLOR else 1, np.float64)
     if pname == C.GL_TEXTURE_ENV_MODE:
         return np.asarray([ts.env_mode], np.float64)
+    if pname != C.GL_TEXTURE_ENV_COLOR:
+        return np.asarray([ts.env_combine[pname]], np.float64)
     return np.asarray(ts.env_color, np.float64)
 
 
@@ -1386,12 +1402,12 @@ def save_texture_bit(c):
     target, the environment and the bound objects' sampler parameters)."""
     ts = state(c)
     bound = {t: (ts.binding(t), ts.bound(t).params()) for t in _PRIORITY}
-    return bound, ts.env_mode, ts.env_color.copy(), ts.env_lod_bias
+    return bound, ts.env_mode, ts.env_color.copy(), ts.env_lod_bias, ts.env_combine
 
 
 def restore_texture_bit(c, saved):
     ts = state(c)
-    bound, mode, color, ts.env_lod_bias = saved
+    bound, mode, color, ts.env_lod_bias, ts.env_combine = saved
     for target, (binding, params) in bound.items():
         if binding == 0 or binding in ts.objects:     # (a texture deleted meanwhile stays deleted)
             ts.bind(target, binding)

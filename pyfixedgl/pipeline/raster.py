@@ -738,6 +738,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
             slt, seq, sgt = fragment.compare_bits(sten[0])
             sref, svm, swm, sop_fail, sop_zfail, sop_zpass = sten[1], sten[2], sten[3], sten[4], sten[5], sten[6]
             counting = xflags.shape[0] > X_COUNT and xflags[X_COUNT] != 0   # (counting_flags)
+        if MULTI:     # the units' texels of a pixel, for a crossbar (_multi_texenv)
+            xt = np.zeros((tp.shape[0], 4), np.float32)
         for band in range(band_first, band_end):
             if extras:
                 samples = np.int64(0)             # this band's fragments that passed
@@ -878,7 +880,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             rq = np.float32(_F1 / tq)
                             if MULTI:
                                 r, g, b, a = _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow,
-                                                           np.float32(ts * rq), np.float32(tt * rq), r, g, b, a)
+                                                           np.float32(ts * rq), np.float32(tt * rq), r, g, b, a,
+                                                           xt)
                             elif MIPMAPPED:
                                 # rho of the pixel's quad (and of the other quad of its 4x2
                                 # pixels where that matters: TP_PAIR)
@@ -987,7 +990,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a):
+def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt):
     """The environments of several texture units, each applied to the previous unit's
     result in unit order (GL 1.5 3.8.13; ff_fragment_shader.cpp emits one texenv per
     enabled unit, the previous unit's result as GL_PREVIOUS), each unit sampled as the
@@ -995,34 +998,55 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     MultiStage: the levels of every unit in ``texels``), the projected coordinates of
     the unit in coordinate slot 0 (TP_SLOT: the unit whose state was in place for the
     vertex stage) ``s0``, ``t0`` (the kernel's own), slot j's interpolated at
-    A_UNITS + 3 (j - 1)."""
-    w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
+    A_UNITS + 3 (j - 1).  GL_COMBINE units (texture.combine_env) read the primary colour
+    as well; with a crossbar source (TP_CROSSBAR) every unit's texel is sampled first into
+    ``xt`` (a row per unit), as the program's texture loads come before its texenvs."""
+    crossbar = tp[0, texture.TP_CROSSBAR] != 0
+    if crossbar:
+        for u in range(tp.shape[0]):
+            xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3] = _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow,
+                                                                 s0, t0, u)
+    prim = (r, g, b, a)
     for u in range(tp.shape[0]):
-        slot = tp[u, texture.TP_SLOT]
-        c = A_TEX if slot == 0 else A_UNITS + 3 * (slot - 1)
-        ts0, tsx, tsy = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
-        tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
-        tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
-        if slot == 0:
-            s, t = s0, t0
+        if crossbar:
+            tex = (xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3])
         else:
-            ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
-            tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
-            tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
-            rq = np.float32(_F1 / tq)
-            s, t = np.float32(ts * rq), np.float32(tt * rq)
+            tex = _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u)
         tpu, tfu = tp[u], tf[u]
-        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
-            qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
-            rho2 = _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tpu)
-            pair_rho2 = rho2
-            if tpu[texture.TP_PAIR]:
-                pair_rho2 = _quad_rho2_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
-                                          tty, tq0, tqx, tqy, tpu)
-            r, g, b, a = texture.texenv_mip(texels, tpu, tfu, s, t, rho2, pair_rho2, r, g, b, a)
+        if tpu[texture.TP_MODE_RGB] == texture.ENV_COMBINE:
+            r, g, b, a = texture.combine_env(tpu, tfu, tex, prim, (r, g, b, a), xt)
         else:
-            r, g, b, a = texture.texenv(texels, tpu, tfu, s, t, r, g, b, a)
+            r, g, b, a = texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
     return r, g, b, a
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u):
+    """Row ``u``'s texel at the pixel, sampled as the one-unit kernels sample it."""
+    w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
+    slot = tp[u, texture.TP_SLOT]
+    c = A_TEX if slot == 0 else A_UNITS + 3 * (slot - 1)
+    ts0, tsx, tsy = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
+    tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
+    tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
+    if slot == 0:
+        s, t = s0, t0
+    else:
+        ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+        tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+        tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
+        rq = np.float32(_F1 / tq)
+        s, t = np.float32(ts * rq), np.float32(tt * rq)
+    tpu, tfu = tp[u], tf[u]
+    if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
+        qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+        rho2 = _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tpu)
+        pair_rho2 = rho2
+        if tpu[texture.TP_PAIR]:
+            pair_rho2 = _quad_rho2_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
+                                      tty, tq0, tqx, tqy, tpu)
+        return texture.texel_mip(texels, tpu, tfu, s, t, rho2, pair_rho2)
+    return texture.texel(texels, tpu, tfu, s, t)
 
 
 SMOOTH_POINT, SMOOTH_LINE = 1, 2

@@ -53,7 +53,15 @@ TP_MIN_LINEAR, TP_MIP, TP_LAST, TP_POT_S, TP_POT_T, TP_LOD_FLAGS, TP_PAIR = rang
 TP_SLOT = 15       # a multi-unit draw: which of the rasteriser's coordinate slots is the unit's
 TP_LEVELS = 16
 MAX_LEVELS = 15
-TP_SIZE = TP_LEVELS + 3 * MAX_LEVELS
+# a GL_COMBINE environment (tp[TP_MODE_RGB] == ENV_COMBINE; api/texture.py combine_codes):
+# the RGB and alpha functions (CM_*), their scales as the shifts Mesa emits them
+# (ff_fragment_shader.cpp emit_texenv: 0 for the EXT dot3 functions' ignored scales), then
+# the three RGB sources (SRC_*) and operands (OP_*), then the three alpha ones
+TP_COMB = TP_LEVELS + 3 * MAX_LEVELS
+TP_CM_RGB, TP_CM_A, TP_SHIFT_RGB, TP_SHIFT_A = TP_COMB, TP_COMB + 1, TP_COMB + 2, TP_COMB + 3
+TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 7, TP_COMB + 10, TP_COMB + 13
+TP_CROSSBAR = TP_COMB + 16     # some source names another unit's texture (a multi-unit draw)
+TP_SIZE = TP_COMB + 17
 # tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
 TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
 TF_SIZE = 11
@@ -67,10 +75,21 @@ WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE = 0, 1, 2
 # lrp(Cf, Ct, At) (GL_DECAL on RGBA), lrp(Cf, Cc, Ct) (GL_BLEND), lrp(Af, Ac, At) (GL_BLEND
 # alpha of an intensity texture), their sum (GL_ADD, saturated as emit_texenv saturates)
 ENV_PREVIOUS, ENV_TEXTURE, ENV_MODULATE, ENV_DECAL, ENV_BLEND, ENV_ADD = range(6)
+ENV_COMBINE = 6        # GL_COMBINE: the TP_COMB codes (combine_env)
+# combine functions (GL 1.5 table 3.20; ATI_texture_env_combine3's three)
+(CM_REPLACE, CM_MODULATE, CM_ADD, CM_ADD_SIGNED, CM_INTERPOLATE, CM_SUBTRACT, CM_DOT3_RGB, CM_DOT3_RGBA,
+ CM_MODULATE_ADD, CM_MODULATE_SIGNED_ADD, CM_MODULATE_SUBTRACT) = range(11)
+# combine sources: the unit's texture, its environment colour, the primary colour, the
+# previous unit's result, GL_ZERO, GL_ONE, a crossbar source naming a unit that is not
+# drawn (SRC_NONE: _rgb_arg), then SRC_UNIT + i: row i of a multi-unit draw (the
+# crossbar, GL 1.5 table 3.21)
+SRC_TEXTURE, SRC_CONSTANT, SRC_PRIMARY, SRC_PREVIOUS, SRC_ZERO, SRC_ONE, SRC_NONE, SRC_UNIT = range(8)
+OP_COLOR, OP_ONE_MINUS_COLOR, OP_ALPHA, OP_ONE_MINUS_ALPHA = range(4)
 
 _ONE = np.float32(1.0)
 _ZERO = np.float32(0.0)
 _HALF = np.float32(0.5)
+_TWO = np.float32(2.0)
 _INV255 = np.float32(1.0 / 255.0)
 _F256 = np.float32(256.0)
 _BELOW_ONE = np.float32(0.99999994)     # lp_build_fract_safe: the largest float below 1
@@ -392,11 +411,140 @@ def _combine(mode, cf, ct, cc, at):
 
 
 @njit(cache=True, error_model="numpy")
+def _source(src, tex, cc, prim, prev, xt):
+    """The RGBA of a combine source (ff_fragment_shader.cpp get_source)."""
+    if src == SRC_TEXTURE:
+        return tex
+    if src == SRC_CONSTANT:
+        return cc
+    if src == SRC_PRIMARY:
+        return prim
+    if src == SRC_PREVIOUS:
+        return prev
+    if src == SRC_ZERO or src == SRC_NONE:
+        return (_ZERO, _ZERO, _ZERO, _ZERO)
+    if src == SRC_ONE:
+        return (_ONE, _ONE, _ONE, _ONE)
+    i = src - SRC_UNIT          # the crossbar: another drawn unit's texel
+    return (xt[i, 0], xt[i, 1], xt[i, 2], xt[i, 3])
+
+
+@njit(cache=True, error_model="numpy")
+def _rgb_arg(tp, j, tex, cc, prim, prev, xt):
+    """RGB argument j: its source through its operand (emit_combine_source: 1 - x, the
+    alpha smeared).  A unit that is not drawn is ff_fragment_shader.cpp's scalar constant
+    0 in place of its texture: 1 - that is the scalar 1, which the RGB functions read as
+    (1, 0, 0) (measured on libosmesa6: REPLACE, ADD, MODULATE, SUBTRACT and ADD_SIGNED
+    change red alone) -- unless an alpha argument reads the same unit's alpha, when it is
+    (1, 1, 1) (measured; api/combine.py gives that source SRC_ZERO)."""
+    src = tp[TP_SRC_RGB + j]
+    c = _source(src, tex, cc, prim, prev, xt)
+    op = tp[TP_OP_RGB + j]
+    if op == OP_COLOR:
+        return c[0], c[1], c[2]
+    if op == OP_ONE_MINUS_COLOR and src == SRC_NONE:
+        return _ONE, _ZERO, _ZERO
+    if op == OP_ONE_MINUS_COLOR:
+        return np.float32(_ONE - c[0]), np.float32(_ONE - c[1]), np.float32(_ONE - c[2])
+    if op == OP_ALPHA:
+        return c[3], c[3], c[3]
+    x = np.float32(_ONE - c[3])
+    return x, x, x
+
+
+@njit(cache=True, error_model="numpy")
+def _alpha_arg(tp, j, tex, cc, prim, prev, xt):
+    a = _source(tp[TP_SRC_A + j], tex, cc, prim, prev, xt)[3]
+    return a if tp[TP_OP_A + j] == OP_ALPHA else np.float32(_ONE - a)
+
+
+@njit(cache=True, error_model="numpy")
+def _function(mode, x0, x1, x2):
+    """One channel of a combine function as emit_combine writes it (unfused float32:
+    INTERPOLATE x0*x2 + x1*(1-x2) is _lrp, ADD_SIGNED (x0 + x1) + -0.5)."""
+    if mode == CM_REPLACE:
+        return x0
+    if mode == CM_MODULATE:
+        return np.float32(x0 * x1)
+    if mode == CM_ADD:
+        return np.float32(x0 + x1)
+    if mode == CM_ADD_SIGNED:
+        return np.float32(np.float32(x0 + x1) - _HALF)
+    if mode == CM_INTERPOLATE:
+        return _lrp(x1, x0, x2)
+    if mode == CM_SUBTRACT:
+        return np.float32(x0 - x1)
+    if mode == CM_MODULATE_ADD:
+        return np.float32(np.float32(x0 * x2) + x1)
+    if mode == CM_MODULATE_SIGNED_ADD:
+        return np.float32(np.float32(np.float32(x0 * x2) + x1) - _HALF)
+    return np.float32(np.float32(x0 * x2) - x1)         # CM_MODULATE_SUBTRACT
+
+
+@njit(cache=True, error_model="numpy")
+def _dot3(u, v):
+    """emit_combine's DOT3: dot(2u - 1, 2v - 1) over RGB, summed z + y then + x
+    (matched on libosmesa6 with a float colour buffer: 4096 random texel pairs exact; the
+    x + y + z order missed 584)."""
+    return np.float32(np.float32(_signed_product(u[2], v[2]) + _signed_product(u[1], v[1]))
+                      + _signed_product(u[0], v[0]))
+
+
+@njit(cache=True, error_model="numpy")
+def _signed_product(x, y):
+    return np.float32(np.float32(np.float32(_TWO * x) - _ONE) * np.float32(np.float32(_TWO * y) - _ONE))
+
+
+@njit(cache=True, error_model="numpy")
+def _scaled(v, shift, clamp):
+    """The result's scale (emit_texenv: saturate(v * 2^shift) when a scale is set; with
+    none, saturated where need_saturate says the function can leave [0, 1])."""
+    if shift:
+        v = np.float32(v * np.float32(1 << shift))
+    return min(max(v, _ZERO), _ONE) if clamp else v
+
+
+@njit(cache=True, error_model="numpy")
+def combine_env(tp, tf, tex, prim, prev, xt):
+    """GL_COMBINE (GL 1.5 3.8.13, tables 3.19-3.21) as ff_fragment_shader.cpp emit_texenv
+    emits it: the RGB and alpha functions of their arguments, then the scales.  ``tex``
+    the unit's texel, ``prim`` the primary colour, ``prev`` the previous unit's result (or
+    the primary colour), ``xt`` the drawn units' texels (read for SRC_UNIT sources only)."""
+    cc = (tf[0], tf[1], tf[2], tf[3])
+    mr, ma = tp[TP_CM_RGB], tp[TP_CM_A]
+    sr, sa = tp[TP_SHIFT_RGB], tp[TP_SHIFT_A]
+    any_shift = sr != 0 or sa != 0
+    x0 = _rgb_arg(tp, 0, tex, cc, prim, prev, xt)
+    x1 = _rgb_arg(tp, 1, tex, cc, prim, prev, xt)
+    # need_saturate: REPLACE, MODULATE and INTERPOLATE keep [0, 1]
+    clamp_rgb = any_shift or not (mr == CM_REPLACE or mr == CM_MODULATE or mr == CM_INTERPOLATE)
+    if mr == CM_DOT3_RGB or mr == CM_DOT3_RGBA:
+        d = _scaled(_dot3(x0, x1), sr, clamp_rgb)
+        if mr == CM_DOT3_RGBA:   # (the dot smeared into alpha too, with alpha's scale)
+            return d, d, d, _scaled(_dot3(x0, x1), sa, True)
+        r = g = b = d
+    else:
+        x2 = _rgb_arg(tp, 2, tex, cc, prim, prev, xt)
+        r = _scaled(_function(mr, x0[0], x1[0], x2[0]), sr, clamp_rgb)
+        g = _scaled(_function(mr, x0[1], x1[1], x2[1]), sr, clamp_rgb)
+        b = _scaled(_function(mr, x0[2], x1[2], x2[2]), sr, clamp_rgb)
+    a = _function(ma, _alpha_arg(tp, 0, tex, cc, prim, prev, xt), _alpha_arg(tp, 1, tex, cc, prim, prev, xt),
+                  _alpha_arg(tp, 2, tex, cc, prim, prev, xt))
+    clamp_a = any_shift or not (ma == CM_REPLACE or ma == CM_MODULATE or ma == CM_INTERPOLATE)
+    return r, g, b, _scaled(a, sa, clamp_a)
+
+
+@njit(cache=True, error_model="numpy")
 def _env(tp, tf, tr, tg, tb, ta, r, g, b, a):
     """The fragment colour after the texture environment (ff_fragment_shader.cpp
     emit_texenv; the results of [0, 1] inputs stay in [0, 1], so its saturate changes
-    nothing)."""
+    nothing).  On one unit the previous colour is the primary one, and a crossbar source
+    is this unit's texture or 0 (api/texture.py combine_codes), so ``xt`` is never read:
+    tf's first eight floats stand in for it."""
     m = tp[TP_MODE_RGB]
+    if m == ENV_COMBINE:
+        c = (r, g, b, a)
+        return combine_env(tp, tf, (tr, tg, tb, ta), c, c, tf[:8].reshape(2, 4))
     r2 = _combine(m, r, tr, tf[0], ta)
     g2 = _combine(m, g, tg, tf[1], ta)
     b2 = _combine(m, b, tb, tf[2], ta)
@@ -409,12 +557,36 @@ def _env(tp, tf, tr, tg, tb, ta, r, g, b, a):
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
+def env(tp, tf, tr, tg, tb, ta, r, g, b, a):
+    """_env for a multi-unit draw's legacy units (raster._multi_texenv)."""
+    return _env(tp, tf, tr, tg, tb, ta, r, g, b, a)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texel(texels, tp, tf, s, t):
+    """The RGBA texel at (s, t) of a texture without mipmaps (a multi-unit draw's)."""
+    return (sample(texels, tp, tf, s, t, 0), sample(texels, tp, tf, s, t, 1),
+            sample(texels, tp, tf, s, t, 2), sample(texels, tp, tf, s, t, 3))
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texel_mip(texels, tp, tf, s, t, rho2, pair_rho2):
+    """The RGBA texel at (s, t) with the level of detail of texenv_mip."""
+    l0, l1, w, minified = lod_levels(tp, tf, rho2)
+    pm = lod_levels(tp, tf, pair_rho2)[3]
+    return (sample_mip(texels, tp, tf, s, t, 0, l0, l1, w, minified, pm),
+            sample_mip(texels, tp, tf, s, t, 1, l0, l1, w, minified, pm),
+            sample_mip(texels, tp, tf, s, t, 2, l0, l1, w, minified, pm),
+            sample_mip(texels, tp, tf, s, t, 3, l0, l1, w, minified, pm))
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
 def texenv(texels, tp, tf, s, t, r, g, b, a):
     """The environment applied to the texel at (s, t) of a texture without mipmaps.
     (A function of its own, not inlined into the shading kernels: four inlined samplers
     made every textured kernel take about two minutes to compile.)"""
-    return _env(tp, tf, sample(texels, tp, tf, s, t, 0), sample(texels, tp, tf, s, t, 1),
-                sample(texels, tp, tf, s, t, 2), sample(texels, tp, tf, s, t, 3), r, g, b, a)
+    c = texel(texels, tp, tf, s, t)
+    return _env(tp, tf, c[0], c[1], c[2], c[3], r, g, b, a)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -424,12 +596,8 @@ def texenv_mip(texels, tp, tf, s, t, rho2, pair_rho2, r, g, b, a):
     4x2 pixels, read only by the float path with different min and mag filters)."""
     # (not inlined into the shading kernel, nor sample_mip into this: Numba's inlining
     # of four copies of the two-level sampler took minutes to compile)
-    l0, l1, w, minified = lod_levels(tp, tf, rho2)
-    pm = lod_levels(tp, tf, pair_rho2)[3]
-    return _env(tp, tf, sample_mip(texels, tp, tf, s, t, 0, l0, l1, w, minified, pm),
-                sample_mip(texels, tp, tf, s, t, 1, l0, l1, w, minified, pm),
-                sample_mip(texels, tp, tf, s, t, 2, l0, l1, w, minified, pm),
-                sample_mip(texels, tp, tf, s, t, 3, l0, l1, w, minified, pm), r, g, b, a)
+    c = texel_mip(texels, tp, tf, s, t, rho2, pair_rho2)
+    return _env(tp, tf, c[0], c[1], c[2], c[3], r, g, b, a)
 
 
 
