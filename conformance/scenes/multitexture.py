@@ -222,3 +222,128 @@ def multitexture_texgen_unit1(gl):
         gl.glScalef(1.3, 1.1, 1.0)
         gl.glMatrixMode(gl.GL_MODELVIEW)
     _light_mapped_floor(gl, unit1=texgen)
+
+
+# --------------------------------------------------------------------------- GL_COMBINE
+def normal_map(n=16):
+    """An RGB normal map of a field of bumps: each normal encoded as 0.5 + 0.5 n."""
+    y, x = np.mgrid[0:n, 0:n] * (2 * np.pi / n)
+    nx, ny = -0.6 * np.cos(2 * x) * np.sin(y), -0.6 * np.sin(2 * x) * np.cos(y)
+    norm = np.sqrt(nx * nx + ny * ny + 1.0)
+    rgb = np.stack([nx / norm, ny / norm, 1.0 / norm], -1)
+    return np.clip(np.rint((0.5 + 0.5 * rgb) * 255), 0, 255).astype(np.uint8)
+
+
+def combine(gl, rgb, alpha=None, sources=(), operands=(), rgb_scale=1.0, alpha_scale=1.0):
+    """The active unit's environment GL_COMBINE with functions ``rgb`` / ``alpha``,
+    ``sources`` and ``operands`` as (pname, value) pairs, and the scales."""
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, rgb)
+    if alpha is not None:
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_ALPHA, alpha)
+    for pname, value in tuple(sources) + tuple(operands):
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, pname, value)
+    gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, rgb_scale)
+    gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_ALPHA_SCALE, alpha_scale)
+
+
+@scene(width=96, height=96)
+def multitexture_combine_modulate_2x(gl):
+    """The light map as lecture code brightens it: MODULATE with GL_RGB_SCALE 2."""
+    _light_mapped_floor(gl, unit1=lambda gl: combine(gl, gl.GL_MODULATE, rgb_scale=2.0))
+
+
+@scene(width=96, height=96)
+def multitexture_combine_dot3_bump(gl):
+    """DOT3 bump mapping: unit 0's normal map dotted with the light vector in the primary
+    colour, unit 1 modulating the base checker by it (scale 2)."""
+    clear(gl)
+    unit_texture(gl, 0, normal_map(), filt=gl.GL_NEAREST)
+    combine(gl, gl.GL_DOT3_RGB, sources=((gl.GL_SOURCE1_RGB, gl.GL_PRIMARY_COLOR),))
+    unit_texture(gl, 1, checker(32, 4))
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    combine(gl, gl.GL_MODULATE, sources=((gl.GL_SOURCE1_RGB, gl.GL_PREVIOUS),), rgb_scale=2.0)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    _floor(gl, 2.0, 1.0)
+
+
+@scene(width=96, height=96)
+def multitexture_combine_crossbar_interpolate(gl):
+    """The crossbar: unit 1 blends unit 0's checker and its own light map by the
+    environment colour's alpha, ignoring the previous unit's result."""
+    _light_mapped_floor(gl, unit1=lambda gl: (
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, [0.3, 0.6, 0.9, 0.35]),
+        combine(gl, gl.GL_INTERPOLATE, gl.GL_SUBTRACT,
+                sources=((gl.GL_SOURCE0_RGB, gl.GL_TEXTURE0), (gl.GL_SOURCE1_RGB, gl.GL_TEXTURE1),
+                         (gl.GL_SOURCE2_RGB, gl.GL_CONSTANT), (gl.GL_SOURCE0_ALPHA, gl.GL_PRIMARY_COLOR),
+                         (gl.GL_SOURCE1_ALPHA, gl.GL_TEXTURE0)))))
+
+
+@scene(width=96, height=96)
+def multitexture_combine_add_signed_detail(gl):
+    """A detail texture ADD_SIGNED over the base (scale 2), alpha modulated."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4), filt=gl.GL_NEAREST)
+    unit_texture(gl, 1, detail(16))
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    combine(gl, gl.GL_ADD_SIGNED, gl.GL_MODULATE, rgb_scale=2.0)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    _floor(gl, 2.0, 5.0)
+
+
+@scene(width=96, height=96)
+def multitexture_combine_subtract_scale_4(gl):
+    """SUBTRACT of the light map from the modulated base, scaled by 4, alpha scaled by 2."""
+    _light_mapped_floor(gl, unit1=lambda gl: combine(
+        gl, gl.GL_SUBTRACT, gl.GL_ADD, sources=((gl.GL_SOURCE0_RGB, gl.GL_PREVIOUS), (gl.GL_SOURCE1_RGB, gl.GL_TEXTURE)),
+        operands=((gl.GL_OPERAND1_RGB, gl.GL_ONE_MINUS_SRC_COLOR),), rgb_scale=4.0, alpha_scale=2.0))
+
+
+@scene(width=96, height=96)
+def multitexture_combine_one_unit_interpolate(gl):
+    """One unit: the checker INTERPOLATEd with the environment colour by the primary
+    colour, alpha from one minus the texture's."""
+    clear(gl)
+    unit_texture(gl, 0, detail(32))
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, [0.9, 0.2, 0.1, 0.6])
+    combine(gl, gl.GL_INTERPOLATE, gl.GL_REPLACE,
+            sources=((gl.GL_SOURCE1_RGB, gl.GL_CONSTANT), (gl.GL_SOURCE2_RGB, gl.GL_PRIMARY_COLOR)),
+            operands=((gl.GL_OPERAND2_RGB, gl.GL_SRC_COLOR), (gl.GL_OPERAND0_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)))
+    _floor(gl, 1.5, 1.0, units=(0,))
+
+
+@scene(width=96, height=96)
+def multitexture_combine_dot3_rgba_lit(gl):
+    """One unit, lit: DOT3_RGBA of the normal map and the lit colour, blended."""
+    clear(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    light(gl, position=(0.3, 0.5, 1.0, 0.0))
+    material(gl, diffuse=(0.9, 0.7, 0.5, 0.8))
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    unit_texture(gl, 0, normal_map(32))
+    combine(gl, gl.GL_DOT3_RGBA, sources=((gl.GL_SOURCE1_RGB, gl.GL_PRIMARY_COLOR),), alpha_scale=2.0)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    _floor(gl, 1.0, 1.0, units=(0,))
+
+
+@scene(width=96, height=96)
+def multitexture_combine_three_units_list(gl):
+    """Three units in a display list: unit 2 adds unit 0's texture (crossbar) to the
+    previous result, with ATI's MODULATE_ADD on unit 1."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4), filt=gl.GL_NEAREST)
+    unit_texture(gl, 1, light_map())
+    unit_texture(gl, 2, gradient(8, 8))
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    combine(gl, 0x8744, sources=((gl.GL_SOURCE1_RGB, gl.GL_PRIMARY_COLOR), (gl.GL_SOURCE2_RGB, gl.GL_PREVIOUS)),
+            operands=((gl.GL_OPERAND2_RGB, gl.GL_SRC_COLOR),))      # (GL_MODULATE_ADD_ATI)
+    gl.glActiveTexture(gl.GL_TEXTURE2)
+    combine(gl, gl.GL_ADD, sources=((gl.GL_SOURCE0_RGB, gl.GL_TEXTURE0), (gl.GL_SOURCE1_RGB, gl.GL_PREVIOUS)),
+            operands=((gl.GL_OPERAND0_RGB, gl.GL_SRC_ALPHA),))
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    gl.glEndList()
+    gl.glCallList(lst)
+    _floor(gl, 2.0, 1.0)
