@@ -6,6 +6,8 @@ against real Mesa with the call programs of test_gl_errors.py (one Mesa subproce
 this file); and drawings with a combine on one unit (the one-unit kernels, no kernel
 variant of their own) and on two units (the multi-unit kernel, with crossbar sources)
 compared pixel-exact with llvmpipe."""
+import functools
+
 import numpy as np
 import pytest
 
@@ -227,7 +229,14 @@ DRAWN = {**DRAWN1, **DRAWN2}
 
 @pytest.fixture(scope="module")
 def both():
-    return run_cases(CASES, lambda setup, groups: _program(setup, groups, QUERIES), DRAWN.values())
+    return run_cases(CASES, functools.partial(_program, queries=QUERIES), DRAWN.values())
+
+
+@pytest.mark.parametrize("name", list(DRAWN))
+def test_combine_draws_as_mesa(both, name):
+    """A combine on one unit (DRAWN1: the one-unit kernels) or on two (DRAWN2: the
+    multi-unit kernel, crossbar sources among them): Mesa's pixels."""
+    assert_drawn_matches(both, CASES, DRAWN, name)
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
@@ -236,30 +245,13 @@ def test_state_and_errors_match_mesa(both, name):
     assert_case_matches(both, CASES, name)
 
 
-def test_cases_make_errors(both):
-    """The cases make each error on Mesa's side (the comparisons are not vacuous)."""
-    seen = {e for rec in both[0][:len(CASES)] for e in _errors(rec)}
-    assert {GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_NO_ERROR} <= seen
-
-
-@pytest.mark.parametrize("name", list(DRAWN1))
-def test_one_unit_combine_draws_as_mesa(both, name):
-    """A combine on one unit (the one-unit kernels): Mesa's pixels."""
-    assert_drawn_matches(both, CASES, DRAWN, name)
-
-
-@pytest.mark.parametrize("name", list(DRAWN2))
-def test_two_unit_combine_draws_as_mesa(both, name):
-    """Combines on two units (the multi-unit kernel), crossbar sources among them."""
-    assert_drawn_matches(both, CASES, DRAWN, name)
-
-
-def test_drawings_are_not_flat(both):
-    """(not vacuous: each drawing shows many colours)"""
-    for name in DRAWN:
-        k = len(CASES) + list(DRAWN).index(name)
+def test_cases_are_not_vacuous(both):
+    """Each drawing shows many colours, and the cases make each error on Mesa's side."""
+    for k, name in enumerate(DRAWN, len(CASES)):
         px = np.reshape(both[0][k][-1]["pixels"], (-1, 4))
         assert len(set(map(tuple, px))) > 12, name
+    seen = {e for rec in both[0][:len(CASES)] for e in _errors(rec)}
+    assert {GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_NO_ERROR} <= seen
 
 
 # --------------------------------------------------------------------------- pyfixedgl only
