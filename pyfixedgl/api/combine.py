@@ -110,6 +110,7 @@ def write_codes(tp, state, unit, rows=None):
     tp[T.TP_CM_A] = _MODES[state[C.GL_COMBINE_ALPHA]]
     tp[T.TP_SHIFT_RGB], tp[T.TP_SHIFT_A] = shift_rgb, shift_a
     crossbar = False
+    tp[T.TP_FOLD_RGB] = tp[T.TP_FOLD_A] = 0
     for j in range(3):
         for srcs, ops, at, op_at, table in ((SOURCES_RGB, OPERANDS_RGB, T.TP_SRC_RGB, T.TP_OP_RGB, _RGB_OPERANDS),
                                            (SOURCES_A, OPERANDS_A, T.TP_SRC_A, T.TP_OP_A, _ALPHA_OPERANDS)):
@@ -119,5 +120,8 @@ def write_codes(tp, state, unit, rows=None):
                 code = T.SRC_ZERO      # (its alpha read too: 1 - 0 is (1, 1, 1), measured)
             crossbar |= code >= T.SRC_UNIT
             tp[at + j] = code
+            fold = T.TP_FOLD_RGB if at == T.TP_SRC_RGB else T.TP_FOLD_A
+            if j < 2 and code in (T.SRC_ZERO, T.SRC_ONE, T.SRC_NONE) and not tp[fold]:
+                tp[fold] = 1 + j      # (a constant argument: pipeline/texture.py _function)
             tp[op_at + j] = table[state[ops[j]]]
     return crossbar

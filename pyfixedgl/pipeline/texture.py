@@ -61,7 +61,10 @@ TP_COMB = TP_LEVELS + 3 * MAX_LEVELS
 TP_CM_RGB, TP_CM_A, TP_SHIFT_RGB, TP_SHIFT_A = TP_COMB, TP_COMB + 1, TP_COMB + 2, TP_COMB + 3
 TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 7, TP_COMB + 10, TP_COMB + 13
 TP_CROSSBAR = TP_COMB + 16     # some source names another unit's texture (a multi-unit draw)
-TP_SIZE = TP_COMB + 17
+# ADD_SIGNED with argument 0 or 1 a compile-time constant (GL_ZERO, GL_ONE, a unit not
+# drawn): 1 + that argument, else 0, for RGB and alpha (_function)
+TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 17, TP_COMB + 18
+TP_SIZE = TP_COMB + 19
 # tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
 TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
 TF_SIZE = 11
@@ -459,9 +462,14 @@ def _alpha_arg(tp, j, tex, cc, prim, prev, xt):
 
 
 @njit(cache=True, error_model="numpy")
-def _function(mode, x0, x1, x2):
+def _function(mode, x0, x1, x2, fold):
     """One channel of a combine function as emit_combine writes it (unfused float32:
-    INTERPOLATE x0*x2 + x1*(1-x2) is _lrp, ADD_SIGNED (x0 + x1) + -0.5)."""
+    INTERPOLATE x0*x2 + x1*(1-x2) is _lrp, ADD_SIGNED (x0 + x1) + -0.5 -- but with a
+    constant argument c (``fold`` 1 + its index) NIR's algebraic pass reassociates the
+    constants, x + (c - 0.5): measured, 1 LSB apart on libosmesa6)."""
+    if mode == CM_ADD_SIGNED and fold:
+        c, x = (x0, x1) if fold == 1 else (x1, x0)
+        return np.float32(x + np.float32(c - _HALF))
     if mode == CM_REPLACE:
         return x0
     if mode == CM_MODULATE:
@@ -525,11 +533,12 @@ def combine_env(tp, tf, tex, prim, prev, xt):
         r = g = b = d
     else:
         x2 = _rgb_arg(tp, 2, tex, cc, prim, prev, xt)
-        r = _scaled(_function(mr, x0[0], x1[0], x2[0]), sr, clamp_rgb)
-        g = _scaled(_function(mr, x0[1], x1[1], x2[1]), sr, clamp_rgb)
-        b = _scaled(_function(mr, x0[2], x1[2], x2[2]), sr, clamp_rgb)
+        fr = tp[TP_FOLD_RGB]
+        r = _scaled(_function(mr, x0[0], x1[0], x2[0], fr), sr, clamp_rgb)
+        g = _scaled(_function(mr, x0[1], x1[1], x2[1], fr), sr, clamp_rgb)
+        b = _scaled(_function(mr, x0[2], x1[2], x2[2], fr), sr, clamp_rgb)
     a = _function(ma, _alpha_arg(tp, 0, tex, cc, prim, prev, xt), _alpha_arg(tp, 1, tex, cc, prim, prev, xt),
-                  _alpha_arg(tp, 2, tex, cc, prim, prev, xt))
+                  _alpha_arg(tp, 2, tex, cc, prim, prev, xt), tp[TP_FOLD_A])
     clamp_a = any_shift or not (ma == CM_REPLACE or ma == CM_MODULATE or ma == CM_INTERPOLATE)
     return r, g, b, _scaled(a, sa, clamp_a)
 
