@@ -22,6 +22,7 @@ PNAMES = ["GL_COMBINE_RGB", "GL_COMBINE_ALPHA", "GL_SOURCE0_RGB", "GL_SOURCE1_RG
           0x8583, 0x858B, 0x8593, 0x859B]          # NV_texture_env_combine4's fourth argument
 GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI, GL_MODULATE_SUBTRACT_ATI = 0x8744, 0x8745, 0x8746
 GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT = 0x8740, 0x8741
+GL_COMBINE4_NV, GL_SOURCE3_RGB_NV, GL_SOURCE3_ALPHA_NV, GL_OPERAND3_RGB_NV = 0x8503, 0x8583, 0x858B, 0x8593
 
 
 def _unit(u):
@@ -44,6 +45,14 @@ def _env(**params):
         pname = "GL_" + p
         ops.append(["glTexEnvf", ENV, pname, float(v)] if p.endswith("SCALE") else ["glTexEnvi", ENV, pname, v])
     return ops
+
+
+def _env4(**params):
+    """_env with GL_COMBINE4_NV's mode, then (SOURCE3_RGB, SOURCE3_ALPHA, OPERAND3_RGB)."""
+    s3, a3, o3 = params.pop("arg3")
+    return _env(**params) + [["glTexEnvi", ENV, "GL_TEXTURE_ENV_MODE", GL_COMBINE4_NV],
+                             ["glTexEnvi", ENV, GL_SOURCE3_RGB_NV, s3], ["glTexEnvi", ENV, GL_SOURCE3_ALPHA_NV, a3],
+                             ["glTexEnvi", ENV, GL_OPERAND3_RGB_NV, o3]]
 
 
 def _set(p, v, f="glTexEnvi"):
@@ -86,7 +95,7 @@ CASES = [
                                                                              "GL_PREVIOUS"]]]),
     ("nv_fourth_argument", [], [
         _set(0x8583, "GL_ZERO"), _set(0x858B, "GL_TEXTURE0+2"), _set(0x8593, "GL_SRC_ALPHA"),
-        _set(0x859B, "GL_SRC_COLOR"), _set(0x8583, "GL_TEXTURE0+8")]),
+        _set(0x859B, "GL_SRC_COLOR"), _set(0x8583, "GL_TEXTURE0+8"), _set("GL_TEXTURE_ENV_MODE", GL_COMBINE4_NV)]),
     ("wrong_target_and_begin_end", [], [
         [["glTexEnvi", "GL_TEXTURE_FILTER_CONTROL", "GL_COMBINE_RGB", "GL_ADD"]],
         [["glTexEnvi", "GL_POINT_SPRITE", "GL_COMBINE_RGB", "GL_ADD"]],
@@ -192,6 +201,13 @@ DRAWN1 = {
     "add_signed_disabled_unit": _draw(_T0 + _env(COMBINE_RGB="GL_ADD_SIGNED", SOURCE1_RGB="GL_TEXTURE0+3",
                                                  OPERAND1_RGB="GL_ONE_MINUS_SRC_COLOR", SOURCE0_RGB="GL_TEXTURE",
                                                  COMBINE_ALPHA="GL_ADD", SOURCE0_ALPHA="GL_TEXTURE0+3")),
+    # NV_texture_env_combine4: ADD and ADD_SIGNED of two products, others as GL_COMBINE's
+    "combine4_add_products": _draw(_T0 + _env4(COMBINE_RGB="GL_ADD", SOURCE1_RGB="GL_PRIMARY_COLOR",
+                                               SOURCE2_RGB="GL_CONSTANT", COMBINE_ALPHA="GL_ADD",
+                                               arg3=("GL_TEXTURE", "GL_PRIMARY_COLOR", "GL_ONE_MINUS_SRC_COLOR"))),
+    "combine4_add_products_signed": _draw(_T0 + _env4(COMBINE_RGB="GL_ADD_SIGNED", SOURCE1_RGB="GL_PRIMARY_COLOR",
+                                                      COMBINE_ALPHA="GL_MODULATE",
+                                                      arg3=("GL_PRIMARY_COLOR", "GL_TEXTURE", "GL_SRC_ALPHA"))),
     "unit1_alone_crossbar": _draw(_tex(1, 6, 3) + _env(COMBINE_RGB="GL_SUBTRACT", SOURCE0_RGB="GL_TEXTURE0+1",
                                                        SOURCE1_RGB="GL_TEXTURE0")),
     "luminance_texture": _draw(_tex(0, 5, 4, fmt="GL_LUMINANCE") + _env(COMBINE_RGB="GL_ADD_SIGNED",
@@ -229,6 +245,10 @@ DRAWN2 = {
     "dot3_bump_map": _draw(_TWO + [["glActiveTexture", _unit(0)]] + _env(
         COMBINE_RGB="GL_DOT3_RGB", SOURCE1_RGB="GL_CONSTANT") + [["glActiveTexture", _unit(1)]] + _env(
         COMBINE_RGB="GL_MODULATE", SOURCE1_RGB="GL_PREVIOUS", RGB_SCALE=4)),
+    "combine4_crossbar_on_unit1": _draw(_TWO + _env4(COMBINE_RGB="GL_ADD_SIGNED", SOURCE0_RGB="GL_TEXTURE0",
+                                                     SOURCE1_RGB="GL_PREVIOUS", SOURCE2_RGB="GL_TEXTURE",
+                                                     COMBINE_ALPHA="GL_ADD", SOURCE2_ALPHA="GL_TEXTURE0",
+                                                     arg3=("GL_PRIMARY_COLOR", "GL_TEXTURE", "GL_SRC_COLOR"))),
     "dot3_rgba_crossbar_mipmapped": _draw(_MIP + _T1 + _env(COMBINE_RGB="GL_DOT3_RGBA", SOURCE0_RGB="GL_TEXTURE0",
                                                             SOURCE1_RGB="GL_TEXTURE"), size=32, scale1=2.0),
 }

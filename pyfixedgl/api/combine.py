@@ -12,8 +12,9 @@ is GL_TEXTURE, GL_TEXTURE0..7, CONSTANT, PRIMARY_COLOR, PREVIOUS, ZERO or ONE
 (GL_TEXTURE8 is GL_INVALID_ENUM); an RGB operand one of the four colour / alpha ones, an
 alpha operand SRC_ALPHA or ONE_MINUS_SRC_ALPHA; a scale exactly 1, 2 or 4, else
 GL_INVALID_VALUE; an enum given as a float is truncated (260.5 is GL_ADD).  The fourth
-argument of NV_texture_env_combine4 (GL_SOURCE3_RGB_NV ...) is kept and queried, but its
-GL_COMBINE4_NV mode is not implemented (glTexEnv rejects it, GL_INVALID_ENUM).
+argument of NV_texture_env_combine4 (GL_SOURCE3_RGB_NV ...) is read by its mode
+GL_COMBINE4_NV's ADD and ADD_SIGNED (arg0 * arg1 + arg2 * arg3, texstate.c 4 arguments);
+its other functions are GL_COMBINE's.
 """
 from .. import constants as C
 from ..pipeline import texture as T
@@ -21,6 +22,10 @@ from ..pipeline import texture as T
 GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT = 0x8740, 0x8741
 GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI, GL_MODULATE_SUBTRACT_ATI = 0x8744, 0x8745, 0x8746
 GL_SOURCE3_RGB_NV, GL_SOURCE3_ALPHA_NV, GL_OPERAND3_RGB_NV, GL_OPERAND3_ALPHA_NV = 0x8583, 0x858B, 0x8593, 0x859B
+GL_COMBINE4_NV = 0x8503
+ENV_MODES = (C.GL_COMBINE, GL_COMBINE4_NV)
+# GL_COMBINE4_NV's functions of four arguments (ff_fragment_shader.cpp translate_mode)
+_PRODUCTS = {C.GL_ADD: T.CM_ADD_PRODUCTS, C.GL_ADD_SIGNED: T.CM_ADD_PRODUCTS_SIGNED}
 
 _MODES = {C.GL_REPLACE: T.CM_REPLACE, C.GL_MODULATE: T.CM_MODULATE, C.GL_ADD: T.CM_ADD,
           C.GL_ADD_SIGNED: T.CM_ADD_SIGNED, C.GL_INTERPOLATE: T.CM_INTERPOLATE, C.GL_SUBTRACT: T.CM_SUBTRACT,
@@ -94,9 +99,10 @@ def _source_code(src, unit, rows):
     return T.SRC_UNIT + rows.index(n) if n in rows else T.SRC_NONE
 
 
-def write_codes(tp, state, unit, rows=None):
+def write_codes(tp, state, unit, rows=None, four=False):
     """Set tp's combine codes from the unit's combine ``state``; ``rows``: the units of a
-    multi-unit draw in row order (None: the unit is drawn alone)."""
+    multi-unit draw in row order (None: the unit is drawn alone); ``four``: the mode is
+    GL_COMBINE4_NV."""
     tp[T.TP_MODE_RGB] = tp[T.TP_MODE_A] = T.ENV_COMBINE
     mode_rgb = state[C.GL_COMBINE_RGB]
     shift_rgb = {1.0: 0, 2.0: 1, 4.0: 2}[state[C.GL_RGB_SCALE]]
@@ -108,20 +114,23 @@ def write_codes(tp, state, unit, rows=None):
             shift_a = 0
     tp[T.TP_CM_RGB] = _DOT3.get(mode_rgb, _MODES.get(mode_rgb))
     tp[T.TP_CM_A] = _MODES[state[C.GL_COMBINE_ALPHA]]
+    if four:
+        tp[T.TP_CM_RGB] = _PRODUCTS.get(mode_rgb, tp[T.TP_CM_RGB])
+        tp[T.TP_CM_A] = _PRODUCTS.get(state[C.GL_COMBINE_ALPHA], tp[T.TP_CM_A])
     tp[T.TP_SHIFT_RGB], tp[T.TP_SHIFT_A] = shift_rgb, shift_a
     crossbar = False
     tp[T.TP_FOLD_RGB] = tp[T.TP_FOLD_A] = 0
-    for j in range(3):
+    for j in range(4):
         for srcs, ops, at, op_at, table in ((SOURCES_RGB, OPERANDS_RGB, T.TP_SRC_RGB, T.TP_OP_RGB, _RGB_OPERANDS),
                                            (SOURCES_A, OPERANDS_A, T.TP_SRC_A, T.TP_OP_A, _ALPHA_OPERANDS)):
             code = _source_code(state[srcs[j]], unit, rows)
             if code == T.SRC_NONE and any(state[SOURCES_A[i]] == state[srcs[j]] and
-                                          state[OPERANDS_A[i]] == C.GL_SRC_ALPHA for i in range(3)):
+                                          state[OPERANDS_A[i]] == C.GL_SRC_ALPHA for i in range(3 + four)):
                 code = T.SRC_ZERO      # (its alpha read too: 1 - 0 is (1, 1, 1), measured)
             crossbar |= code >= T.SRC_UNIT
             tp[at + j] = code
             fold = T.TP_FOLD_RGB if at == T.TP_SRC_RGB else T.TP_FOLD_A
-            if j < 2 and code in (T.SRC_ZERO, T.SRC_ONE, T.SRC_NONE) and not tp[fold]:
+            if j < 2 and code in (T.SRC_ZERO, T.SRC_ONE, T.SRC_NONE) and not tp[fold] and not four:
                 tp[fold] = 1 + j      # (a constant argument: pipeline/texture.py _function)
             tp[op_at + j] = table[state[ops[j]]]
     return crossbar

@@ -271,7 +271,7 @@ class MultiStage:
             self.tp[u, T.TP_SLOT] = 0 if u == lead else (u + 1 if u < lead else u)
             if st.combine is not None:
                 # a crossbar source names a drawn unit's row (or reads 0: api/combine.py)
-                if _combine().write_codes(self.tp[u], st.combine, units[u], rows=list(units)):
+                if _combine().write_codes(self.tp[u], st.combine, units[u], rows=list(units), four=st.combine4):
                     self.tp[0, T.TP_CROSSBAR] = 1       # (_multi_texenv samples every unit first)
         self.lod = any(st.lod for st in stages)
         self.one_d = stages[lead].one_d

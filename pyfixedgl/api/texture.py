@@ -119,7 +119,7 @@ _MAG_FILTERS = (C.GL_NEAREST, C.GL_LINEAR)
 _MIN_FILTERS = (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_NEAREST, C.GL_LINEAR_MIPMAP_NEAREST,
                 C.GL_NEAREST_MIPMAP_LINEAR, C.GL_LINEAR_MIPMAP_LINEAR)
 _WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE}
-_ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD, C.GL_COMBINE)
+_ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD) + _combine.ENV_MODES
 # the six cube map faces, in PIPE_TEX_FACE order (POSITIVE_X, NEGATIVE_X, ... NEGATIVE_Z)
 FACES = tuple(range(C.GL_TEXTURE_CUBE_MAP_POSITIVE_X, C.GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6))
 _TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)      # of parameters
@@ -258,7 +258,7 @@ class TextureStage:
     rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).  ``kernel``: the
     shading kernel's texture variant (raster.shade_key): True, 2 with a level of
     detail, 3 for a cube map, 4 for one with a level of detail."""
-    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel", "combine", "unit")
+    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel", "combine", "combine4", "unit")
 
     def __init__(self, obj, env_mode, env_color, one_d=False, env_lod_bias=0.0, combine=None, unit=0):
         self.cube = obj.faces is not None
@@ -307,9 +307,10 @@ class TextureStage:
             tp[T.TP_AOS] = 0
         # ``combine``: the unit's GL_COMBINE state when that is its mode (a multi-unit draw
         # writes its codes again with the crossbar's rows: api/multitexture.py MultiStage)
-        self.combine, self.unit = (combine if env_mode == C.GL_COMBINE else None), unit
+        self.combine, self.unit = (combine if env_mode in _combine.ENV_MODES else None), unit
+        self.combine4 = env_mode == _combine.GL_COMBINE4_NV
         if self.combine is not None:
-            _combine.write_codes(tp, combine, unit)
+            _combine.write_codes(tp, combine, unit, four=self.combine4)
         else:
             tp[T.TP_MODE_RGB], tp[T.TP_MODE_A] = env_codes(env_mode, img.base_format)
         tf = np.zeros(T.TF_SIZE, f32)

@@ -56,15 +56,16 @@ MAX_LEVELS = 15
 # a GL_COMBINE environment (tp[TP_MODE_RGB] == ENV_COMBINE; api/texture.py combine_codes):
 # the RGB and alpha functions (CM_*), their scales as the shifts Mesa emits them
 # (ff_fragment_shader.cpp emit_texenv: 0 for the EXT dot3 functions' ignored scales), then
-# the three RGB sources (SRC_*) and operands (OP_*), then the three alpha ones
+# the four RGB sources (SRC_*) and operands (OP_*), then the four alpha ones (the fourth:
+# NV_texture_env_combine4's, read by the ADD_PRODUCTS functions only)
 TP_COMB = TP_LEVELS + 3 * MAX_LEVELS
 TP_CM_RGB, TP_CM_A, TP_SHIFT_RGB, TP_SHIFT_A = TP_COMB, TP_COMB + 1, TP_COMB + 2, TP_COMB + 3
-TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 7, TP_COMB + 10, TP_COMB + 13
-TP_CROSSBAR = TP_COMB + 16     # some source names another unit's texture (a multi-unit draw)
+TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 8, TP_COMB + 12, TP_COMB + 16
+TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a multi-unit draw)
 # ADD_SIGNED with argument 0 or 1 a compile-time constant (GL_ZERO, GL_ONE, a unit not
 # drawn): 1 + that argument, else 0, for RGB and alpha (_function)
-TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 17, TP_COMB + 18
-TP_SIZE = TP_COMB + 19
+TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 21, TP_COMB + 22
+TP_SIZE = TP_COMB + 23
 # tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
 TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
 TF_SIZE = 11
@@ -79,9 +80,10 @@ WRAP_REPEAT, WRAP_CLAMP, WRAP_CLAMP_TO_EDGE = 0, 1, 2
 # alpha of an intensity texture), their sum (GL_ADD, saturated as emit_texenv saturates)
 ENV_PREVIOUS, ENV_TEXTURE, ENV_MODULATE, ENV_DECAL, ENV_BLEND, ENV_ADD = range(6)
 ENV_COMBINE = 6        # GL_COMBINE: the TP_COMB codes (combine_env)
-# combine functions (GL 1.5 table 3.20; ATI_texture_env_combine3's three)
+# combine functions (GL 1.5 table 3.20; ATI_texture_env_combine3's three; GL_COMBINE4_NV's
+# ADD and ADD_SIGNED of two products)
 (CM_REPLACE, CM_MODULATE, CM_ADD, CM_ADD_SIGNED, CM_INTERPOLATE, CM_SUBTRACT, CM_DOT3_RGB, CM_DOT3_RGBA,
- CM_MODULATE_ADD, CM_MODULATE_SIGNED_ADD, CM_MODULATE_SUBTRACT) = range(11)
+ CM_MODULATE_ADD, CM_MODULATE_SIGNED_ADD, CM_MODULATE_SUBTRACT, CM_ADD_PRODUCTS, CM_ADD_PRODUCTS_SIGNED) = range(13)
 # combine sources: the unit's texture, its environment colour, the primary colour, the
 # previous unit's result, GL_ZERO, GL_ONE, a crossbar source naming a unit that is not
 # drawn (SRC_NONE: _rgb_arg), then SRC_UNIT + i: row i of a multi-unit draw (the
@@ -462,7 +464,7 @@ def _alpha_arg(tp, j, tex, cc, prim, prev, xt):
 
 
 @njit(cache=True, error_model="numpy")
-def _function(mode, x0, x1, x2, fold):
+def _function(mode, x0, x1, x2, x3, fold):
     """One channel of a combine function as emit_combine writes it (unfused float32:
     INTERPOLATE x0*x2 + x1*(1-x2) is _lrp, ADD_SIGNED (x0 + x1) + -0.5 -- but with a
     constant argument c (``fold`` 1 + its index) NIR's algebraic pass reassociates the
@@ -486,6 +488,10 @@ def _function(mode, x0, x1, x2, fold):
         return np.float32(np.float32(x0 * x2) + x1)
     if mode == CM_MODULATE_SIGNED_ADD:
         return np.float32(np.float32(np.float32(x0 * x2) + x1) - _HALF)
+    if mode == CM_ADD_PRODUCTS:
+        return np.float32(np.float32(x0 * x1) + np.float32(x2 * x3))
+    if mode == CM_ADD_PRODUCTS_SIGNED:
+        return np.float32(np.float32(np.float32(x0 * x1) + np.float32(x2 * x3)) - _HALF)
     return np.float32(np.float32(x0 * x2) - x1)         # CM_MODULATE_SUBTRACT
 
 
@@ -533,12 +539,14 @@ def combine_env(tp, tf, tex, prim, prev, xt):
         r = g = b = d
     else:
         x2 = _rgb_arg(tp, 2, tex, cc, prim, prev, xt)
+        x3 = _rgb_arg(tp, 3, tex, cc, prim, prev, xt) if mr >= CM_ADD_PRODUCTS else x2
         fr = tp[TP_FOLD_RGB]
-        r = _scaled(_function(mr, x0[0], x1[0], x2[0], fr), sr, clamp_rgb)
-        g = _scaled(_function(mr, x0[1], x1[1], x2[1], fr), sr, clamp_rgb)
-        b = _scaled(_function(mr, x0[2], x1[2], x2[2], fr), sr, clamp_rgb)
+        r = _scaled(_function(mr, x0[0], x1[0], x2[0], x3[0], fr), sr, clamp_rgb)
+        g = _scaled(_function(mr, x0[1], x1[1], x2[1], x3[1], fr), sr, clamp_rgb)
+        b = _scaled(_function(mr, x0[2], x1[2], x2[2], x3[2], fr), sr, clamp_rgb)
+    a2 = _alpha_arg(tp, 2, tex, cc, prim, prev, xt)
     a = _function(ma, _alpha_arg(tp, 0, tex, cc, prim, prev, xt), _alpha_arg(tp, 1, tex, cc, prim, prev, xt),
-                  _alpha_arg(tp, 2, tex, cc, prim, prev, xt), tp[TP_FOLD_A])
+                  a2, _alpha_arg(tp, 3, tex, cc, prim, prev, xt) if ma >= CM_ADD_PRODUCTS else a2, tp[TP_FOLD_A])
     clamp_a = any_shift or not (ma == CM_REPLACE or ma == CM_MODULATE or ma == CM_INTERPOLATE)
     return r, g, b, _scaled(a, sa, clamp_a)
 
