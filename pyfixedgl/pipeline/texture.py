@@ -60,7 +60,7 @@ MAX_LEVELS = 15
 # NV_texture_env_combine4's, read by the ADD_PRODUCTS functions only)
 TP_COMB = TP_LEVELS + 3 * MAX_LEVELS
 TP_CM_RGB, TP_CM_A, TP_SHIFT_RGB, TP_SHIFT_A = TP_COMB, TP_COMB + 1, TP_COMB + 2, TP_COMB + 3
-TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 8, TP_COMB + 12, TP_COMB + 16
+TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 8, TP_COMB + 12, TP_COMB + 16   # (_arg: op at src + 4)
 TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a multi-unit draw)
 # ADD_SIGNED with argument 0 or 1 a compile-time constant (GL_ZERO, GL_ONE, a unit not
 # drawn): 1 + that argument, else 0, for RGB and alpha (_function)
@@ -416,35 +416,26 @@ def _combine(mode, cf, ct, cc, at):
 
 
 @njit(cache=True, error_model="numpy")
-def _source(src, tex, cc, prim, prev, xt):
-    """The RGBA of a combine source (ff_fragment_shader.cpp get_source)."""
-    if src == SRC_TEXTURE:
-        return tex
-    if src == SRC_CONSTANT:
-        return cc
-    if src == SRC_PRIMARY:
-        return prim
-    if src == SRC_PREVIOUS:
-        return prev
-    if src == SRC_ZERO or src == SRC_NONE:
-        return (_ZERO, _ZERO, _ZERO, _ZERO)
-    if src == SRC_ONE:
-        return (_ONE, _ONE, _ONE, _ONE)
-    i = src - SRC_UNIT          # the crossbar: another drawn unit's texel
-    return (xt[i, 0], xt[i, 1], xt[i, 2], xt[i, 3])
-
-
-@njit(cache=True, error_model="numpy")
-def _rgb_arg(tp, j, tex, cc, prim, prev, xt):
-    """RGB argument j: its source through its operand (emit_combine_source: 1 - x, the
-    alpha smeared).  A unit that is not drawn is ff_fragment_shader.cpp's scalar constant
-    0 in place of its texture: 1 - that is the scalar 1, which the RGB functions read as
-    (1, 0, 0) (measured on libosmesa6: REPLACE, ADD, MODULATE, SUBTRACT and ADD_SIGNED
-    change red alone) -- unless an alpha argument reads the same unit's alpha, when it is
-    (1, 1, 1) (measured; api/combine.py gives that source SRC_ZERO)."""
-    src = tp[TP_SRC_RGB + j]
-    c = _source(src, tex, cc, prim, prev, xt)
-    op = tp[TP_OP_RGB + j]
+def _arg(tp, at, j, tex, cc, prim, prev, xt):
+    """Argument j of the RGB (``at`` TP_SRC_RGB) or alpha (TP_SRC_A) function: its source
+    (ff_fragment_shader.cpp get_source) through its operand (emit_combine_source: 1 - x,
+    the alpha smeared), as RGB (an alpha argument is its first).  A unit that is not
+    drawn is ff_fragment_shader.cpp's scalar constant 0 in place of its texture: 1 - that
+    is the scalar 1, which the RGB functions read as (1, 0, 0) (measured on libosmesa6:
+    REPLACE, ADD, MODULATE, SUBTRACT and ADD_SIGNED change red alone) -- unless an alpha
+    argument reads the same unit's alpha, when it is (1, 1, 1) (measured; api/combine.py
+    gives that source SRC_ZERO).  (One function for all of it: each Numba function costs
+    its own compile.)"""
+    src, op = tp[at + j], tp[at + 4 + j]
+    if src >= SRC_UNIT:         # the crossbar: another drawn unit's texel
+        i = src - SRC_UNIT
+        c = (xt[i, 0], xt[i, 1], xt[i, 2], xt[i, 3])
+    elif src == SRC_ONE:
+        c = (_ONE, _ONE, _ONE, _ONE)
+    elif src >= SRC_ZERO:       # (or SRC_NONE)
+        c = (_ZERO, _ZERO, _ZERO, _ZERO)
+    else:                       # SRC_TEXTURE, SRC_CONSTANT, SRC_PRIMARY, SRC_PREVIOUS
+        c = (tex, cc, prim, prev)[src]
     if op == OP_COLOR:
         return c[0], c[1], c[2]
     if op == OP_ONE_MINUS_COLOR and src == SRC_NONE:
@@ -458,41 +449,42 @@ def _rgb_arg(tp, j, tex, cc, prim, prev, xt):
 
 
 @njit(cache=True, error_model="numpy")
-def _alpha_arg(tp, j, tex, cc, prim, prev, xt):
-    a = _source(tp[TP_SRC_A + j], tex, cc, prim, prev, xt)[3]
-    return a if tp[TP_OP_A + j] == OP_ALPHA else np.float32(_ONE - a)
-
-
-@njit(cache=True, error_model="numpy")
-def _function(mode, x0, x1, x2, x3, fold):
+def _function(mode, x0, x1, x2, x3, fold, shift, clamp):
     """One channel of a combine function as emit_combine writes it (unfused float32:
     INTERPOLATE x0*x2 + x1*(1-x2) is _lrp, ADD_SIGNED (x0 + x1) + -0.5 -- but with a
     constant argument c (``fold`` 1 + its index) NIR's algebraic pass reassociates the
-    constants, x + (c - 0.5): measured, 1 LSB apart on libosmesa6)."""
+    constants, x + (c - 0.5): measured, 1 LSB apart on libosmesa6; DOT3 (x0, x1 the dot
+    product already) as it is), then the scale (emit_texenv: saturate(v * 2^shift) when
+    a scale is set; with none, saturated where need_saturate says the function can leave
+    [0, 1]: ``clamp``)."""
     if mode == CM_ADD_SIGNED and fold:
         c, x = (x0, x1) if fold == 1 else (x1, x0)
-        return np.float32(x + np.float32(c - _HALF))
-    if mode == CM_REPLACE:
-        return x0
-    if mode == CM_MODULATE:
-        return np.float32(x0 * x1)
-    if mode == CM_ADD:
-        return np.float32(x0 + x1)
-    if mode == CM_ADD_SIGNED:
-        return np.float32(np.float32(x0 + x1) - _HALF)
-    if mode == CM_INTERPOLATE:
-        return _lrp(x1, x0, x2)
-    if mode == CM_SUBTRACT:
-        return np.float32(x0 - x1)
-    if mode == CM_MODULATE_ADD:
-        return np.float32(np.float32(x0 * x2) + x1)
-    if mode == CM_MODULATE_SIGNED_ADD:
-        return np.float32(np.float32(np.float32(x0 * x2) + x1) - _HALF)
-    if mode == CM_ADD_PRODUCTS:
-        return np.float32(np.float32(x0 * x1) + np.float32(x2 * x3))
-    if mode == CM_ADD_PRODUCTS_SIGNED:
-        return np.float32(np.float32(np.float32(x0 * x1) + np.float32(x2 * x3)) - _HALF)
-    return np.float32(np.float32(x0 * x2) - x1)         # CM_MODULATE_SUBTRACT
+        v = np.float32(x + np.float32(c - _HALF))
+    elif mode == CM_REPLACE or mode == CM_DOT3_RGB or mode == CM_DOT3_RGBA:
+        v = x0
+    elif mode == CM_MODULATE:
+        v = np.float32(x0 * x1)
+    elif mode == CM_ADD:
+        v = np.float32(x0 + x1)
+    elif mode == CM_ADD_SIGNED:
+        v = np.float32(np.float32(x0 + x1) - _HALF)
+    elif mode == CM_INTERPOLATE:
+        v = _lrp(x1, x0, x2)
+    elif mode == CM_SUBTRACT:
+        v = np.float32(x0 - x1)
+    elif mode == CM_MODULATE_ADD:
+        v = np.float32(np.float32(x0 * x2) + x1)
+    elif mode == CM_MODULATE_SIGNED_ADD:
+        v = np.float32(np.float32(np.float32(x0 * x2) + x1) - _HALF)
+    elif mode == CM_ADD_PRODUCTS:
+        v = np.float32(np.float32(x0 * x1) + np.float32(x2 * x3))
+    elif mode == CM_ADD_PRODUCTS_SIGNED:
+        v = np.float32(np.float32(np.float32(x0 * x1) + np.float32(x2 * x3)) - _HALF)
+    else:                                               # CM_MODULATE_SUBTRACT
+        v = np.float32(np.float32(x0 * x2) - x1)
+    if shift:
+        v = np.float32(v * np.float32(1 << shift))
+    return min(max(v, _ZERO), _ONE) if clamp else v
 
 
 @njit(cache=True, error_model="numpy")
@@ -500,22 +492,10 @@ def _dot3(u, v):
     """emit_combine's DOT3: dot(2u - 1, 2v - 1) over RGB, summed z + y then + x
     (matched on libosmesa6 with a float colour buffer: 4096 random texel pairs exact; the
     x + y + z order missed 584)."""
-    return np.float32(np.float32(_signed_product(u[2], v[2]) + _signed_product(u[1], v[1]))
-                      + _signed_product(u[0], v[0]))
-
-
-@njit(cache=True, error_model="numpy")
-def _signed_product(x, y):
-    return np.float32(np.float32(np.float32(_TWO * x) - _ONE) * np.float32(np.float32(_TWO * y) - _ONE))
-
-
-@njit(cache=True, error_model="numpy")
-def _scaled(v, shift, clamp):
-    """The result's scale (emit_texenv: saturate(v * 2^shift) when a scale is set; with
-    none, saturated where need_saturate says the function can leave [0, 1])."""
-    if shift:
-        v = np.float32(v * np.float32(1 << shift))
-    return min(max(v, _ZERO), _ONE) if clamp else v
+    p0 = np.float32(np.float32(np.float32(_TWO * u[0]) - _ONE) * np.float32(np.float32(_TWO * v[0]) - _ONE))
+    p1 = np.float32(np.float32(np.float32(_TWO * u[1]) - _ONE) * np.float32(np.float32(_TWO * v[1]) - _ONE))
+    p2 = np.float32(np.float32(np.float32(_TWO * u[2]) - _ONE) * np.float32(np.float32(_TWO * v[2]) - _ONE))
+    return np.float32(np.float32(p2 + p1) + p0)
 
 
 @njit(cache=True, error_model="numpy")
@@ -528,27 +508,28 @@ def combine_env(tp, tf, tex, prim, prev, xt):
     mr, ma = tp[TP_CM_RGB], tp[TP_CM_A]
     sr, sa = tp[TP_SHIFT_RGB], tp[TP_SHIFT_A]
     any_shift = sr != 0 or sa != 0
-    x0 = _rgb_arg(tp, 0, tex, cc, prim, prev, xt)
-    x1 = _rgb_arg(tp, 1, tex, cc, prim, prev, xt)
     # need_saturate: REPLACE, MODULATE and INTERPOLATE keep [0, 1]
     clamp_rgb = any_shift or not (mr == CM_REPLACE or mr == CM_MODULATE or mr == CM_INTERPOLATE)
-    if mr == CM_DOT3_RGB or mr == CM_DOT3_RGBA:
-        d = _scaled(_dot3(x0, x1), sr, clamp_rgb)
-        if mr == CM_DOT3_RGBA:   # (the dot smeared into alpha too, with alpha's scale)
-            return d, d, d, _scaled(_dot3(x0, x1), sa, True)
-        r = g = b = d
-    else:
-        x2 = _rgb_arg(tp, 2, tex, cc, prim, prev, xt)
-        x3 = _rgb_arg(tp, 3, tex, cc, prim, prev, xt) if mr >= CM_ADD_PRODUCTS else x2
-        fr = tp[TP_FOLD_RGB]
-        r = _scaled(_function(mr, x0[0], x1[0], x2[0], x3[0], fr), sr, clamp_rgb)
-        g = _scaled(_function(mr, x0[1], x1[1], x2[1], x3[1], fr), sr, clamp_rgb)
-        b = _scaled(_function(mr, x0[2], x1[2], x2[2], x3[2], fr), sr, clamp_rgb)
-    a2 = _alpha_arg(tp, 2, tex, cc, prim, prev, xt)
-    a = _function(ma, _alpha_arg(tp, 0, tex, cc, prim, prev, xt), _alpha_arg(tp, 1, tex, cc, prim, prev, xt),
-                  a2, _alpha_arg(tp, 3, tex, cc, prim, prev, xt) if ma >= CM_ADD_PRODUCTS else a2, tp[TP_FOLD_A])
     clamp_a = any_shift or not (ma == CM_REPLACE or ma == CM_MODULATE or ma == CM_INTERPOLATE)
-    return r, g, b, _scaled(a, sa, clamp_a)
+    x0 = _arg(tp, TP_SRC_RGB, 0, tex, cc, prim, prev, xt)
+    x1 = _arg(tp, TP_SRC_RGB, 1, tex, cc, prim, prev, xt)
+    x2 = _arg(tp, TP_SRC_RGB, 2, tex, cc, prim, prev, xt)
+    x3 = _arg(tp, TP_SRC_RGB, 3, tex, cc, prim, prev, xt) if mr >= CM_ADD_PRODUCTS else x2
+    if mr == CM_DOT3_RGB or mr == CM_DOT3_RGBA:
+        d = _dot3(x0, x1)
+        x0 = (d, d, d)
+        if mr == CM_DOT3_RGBA:   # (the dot smeared into alpha too, with alpha's scale)
+            v = _function(mr, d, d, d, d, 0, sr, clamp_rgb)
+            return v, v, v, _function(mr, d, d, d, d, 0, sa, True)
+    fr = tp[TP_FOLD_RGB]
+    r = _function(mr, x0[0], x1[0], x2[0], x3[0], fr, sr, clamp_rgb)
+    g = _function(mr, x0[1], x1[1], x2[1], x3[1], fr, sr, clamp_rgb)
+    b = _function(mr, x0[2], x1[2], x2[2], x3[2], fr, sr, clamp_rgb)
+    a0 = _arg(tp, TP_SRC_A, 0, tex, cc, prim, prev, xt)[0]
+    a1 = _arg(tp, TP_SRC_A, 1, tex, cc, prim, prev, xt)[0]
+    a2 = _arg(tp, TP_SRC_A, 2, tex, cc, prim, prev, xt)[0]
+    a3 = _arg(tp, TP_SRC_A, 3, tex, cc, prim, prev, xt)[0] if ma >= CM_ADD_PRODUCTS else a2
+    return r, g, b, _function(ma, a0, a1, a2, a3, tp[TP_FOLD_A], sa, clamp_a)
 
 
 @njit(cache=True, error_model="numpy")
