@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from test_gl_errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE, GL_NO_ERROR
+from test_cubemap import CUBE as _CUBE_FACES, _NEAREST as _CUBE_NEAREST, _drawn as _cube_drawn
 from test_texture import _errors, _program, assert_case_matches, assert_drawn_matches, gl, run_cases  # noqa: F401
 
 UB = "GL_UNSIGNED_BYTE"
@@ -220,6 +221,12 @@ DRAWN1 = {
         ["glEndList"], ["glTexEnvi", ENV, "GL_TEXTURE_ENV_MODE", "GL_MODULATE"], ["glCallList", 2],
         ["?err"], ["?pixels"]]},
 }
+# a cube map (the one-unit cube kernel): test_cubemap's six faces, then a combine
+_CUBE = _cube_drawn(_CUBE_FACES + _CUBE_NEAREST)
+_AT = next(k for k, op in enumerate(_CUBE["ops"]) if op[-1] == "GL_REPLACE") + 1      # (after its GL_REPLACE)
+_CUBE["ops"][_AT:_AT] = _env(RGB_SCALE=2, SOURCE1_RGB="GL_CONSTANT", COMBINE_ALPHA="GL_ADD_SIGNED") + [
+    ["glTexEnvfv", ENV, "GL_TEXTURE_ENV_COLOR", [0.8, 0.3, 0.6, 0.9]]]
+DRAWN1["cube_map"] = _CUBE
 _TWO = _T0 + _T1
 DRAWN2 = {
     "legacy_then_combine_interpolate": _draw(_TWO + _env(COMBINE_RGB="GL_INTERPOLATE", SOURCE0_RGB="GL_PREVIOUS",
@@ -277,7 +284,7 @@ def test_cases_are_not_vacuous(both):
     """Each drawing shows many colours, and the cases make each error on Mesa's side."""
     for k, name in enumerate(DRAWN, len(CASES)):
         px = np.reshape(both[0][k][-1]["pixels"], (-1, 4))
-        assert len(set(map(tuple, px))) > 12, name
+        assert len(set(map(tuple, px))) > (6 if name == "cube_map" else 12), name     # (the cube: 6 faces)
     seen = {e for rec in both[0][:len(CASES)] for e in _errors(rec)}
     assert {GL_INVALID_ENUM, GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_NO_ERROR} <= seen
 

@@ -451,10 +451,12 @@ def _arg(tp, at, j, tex, cc, prim, prev, xt):
 @njit(cache=True, error_model="numpy")
 def _function(mode, x0, x1, x2, x3, fold, shift, clamp):
     """One channel of a combine function as emit_combine writes it (unfused float32:
-    INTERPOLATE x0*x2 + x1*(1-x2) is _lrp, ADD_SIGNED (x0 + x1) + -0.5 -- but with a
-    constant argument c (``fold`` 1 + its index) NIR's algebraic pass reassociates the
-    constants, x + (c - 0.5): measured, 1 LSB apart on libosmesa6; DOT3 (x0, x1 the dot
-    product already) as it is), then the scale (emit_texenv: saturate(v * 2^shift) when
+    INTERPOLATE x0*x2 + x1*(1-x2) is _lrp; DOT3 (x0, x1 the dot product already) as it
+    is; emit_combine's ADD_SIGNED (x0 + x1) + -0.5 is reassociated by NIR's algebraic
+    pass to (x0 + -0.5) + x1, the signed ATI and NV functions likewise (measured on
+    libosmesa6 with a float colour buffer: 4096 texels against a varying colour exact,
+    the written order missed 1437), and with a constant argument c (``fold`` 1 + its
+    index) to x + (c - 0.5)), then the scale (emit_texenv: saturate(v * 2^shift) when
     a scale is set; with none, saturated where need_saturate says the function can leave
     [0, 1]: ``clamp``)."""
     if mode == CM_ADD_SIGNED and fold:
@@ -467,7 +469,7 @@ def _function(mode, x0, x1, x2, x3, fold, shift, clamp):
     elif mode == CM_ADD:
         v = np.float32(x0 + x1)
     elif mode == CM_ADD_SIGNED:
-        v = np.float32(np.float32(x0 + x1) - _HALF)
+        v = np.float32(np.float32(x0 - _HALF) + x1)
     elif mode == CM_INTERPOLATE:
         v = _lrp(x1, x0, x2)
     elif mode == CM_SUBTRACT:
@@ -475,11 +477,11 @@ def _function(mode, x0, x1, x2, x3, fold, shift, clamp):
     elif mode == CM_MODULATE_ADD:
         v = np.float32(np.float32(x0 * x2) + x1)
     elif mode == CM_MODULATE_SIGNED_ADD:
-        v = np.float32(np.float32(np.float32(x0 * x2) + x1) - _HALF)
+        v = np.float32(np.float32(np.float32(x0 * x2) - _HALF) + x1)
     elif mode == CM_ADD_PRODUCTS:
         v = np.float32(np.float32(x0 * x1) + np.float32(x2 * x3))
     elif mode == CM_ADD_PRODUCTS_SIGNED:
-        v = np.float32(np.float32(np.float32(x0 * x1) + np.float32(x2 * x3)) - _HALF)
+        v = np.float32(np.float32(np.float32(x0 * x1) - _HALF) + np.float32(x2 * x3))
     else:                                               # CM_MODULATE_SUBTRACT
         v = np.float32(np.float32(x0 * x2) - x1)
     if shift:
