@@ -295,7 +295,8 @@ def multitexture_combine_add_signed_detail(gl):
 def multitexture_combine_subtract_scale_4(gl):
     """SUBTRACT of the light map from the modulated base, scaled by 4, alpha scaled by 2."""
     _light_mapped_floor(gl, unit1=lambda gl: combine(
-        gl, gl.GL_SUBTRACT, gl.GL_ADD, sources=((gl.GL_SOURCE0_RGB, gl.GL_PREVIOUS), (gl.GL_SOURCE1_RGB, gl.GL_TEXTURE)),
+        gl, gl.GL_SUBTRACT, gl.GL_ADD,
+        sources=((gl.GL_SOURCE0_RGB, gl.GL_PREVIOUS), (gl.GL_SOURCE1_RGB, gl.GL_TEXTURE)),
         operands=((gl.GL_OPERAND1_RGB, gl.GL_ONE_MINUS_SRC_COLOR),), rgb_scale=4.0, alpha_scale=2.0))
 
 

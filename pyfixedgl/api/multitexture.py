@@ -270,6 +270,7 @@ class MultiStage:
             self.tp[u, T.TP_LEVELS:T.TP_LEVELS + 3 * (last + 1):3] += rows[u]
             self.tp[u, T.TP_SLOT] = 0 if u == lead else (u + 1 if u < lead else u)
             if st.combine is not None:
+                self.tp[0, T.TP_MULTI_COMBINE] = 1     # (raster._multi_combine draws it)
                 # a crossbar source names a drawn unit's row (or reads 0: api/combine.py)
                 if _combine().write_codes(self.tp[u], st.combine, units[u], rows=list(units), four=st.combine4):
                     self.tp[0, T.TP_CROSSBAR] = 1       # (_multi_texenv samples every unit first)

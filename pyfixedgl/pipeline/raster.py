@@ -1001,19 +1001,34 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     A_UNITS + 3 (j - 1).  GL_COMBINE units (texture.combine_env) read the primary colour
     as well; with a crossbar source (TP_CROSSBAR) every unit's texel is sampled first into
     ``xt`` (a row per unit), as the program's texture loads come before its texenvs."""
+    if tp[0, texture.TP_MULTI_COMBINE]:
+        return _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt)
+    for u in range(tp.shape[0]):
+        r, g, b, a = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, False)
+    return r, g, b, a
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt):
+    """_multi_texenv with a GL_COMBINE unit (a function of its own: in _multi_texenv's
+    loop the combine code made every multi-unit draw about 13 % slower)."""
     crossbar = tp[0, texture.TP_CROSSBAR] != 0
     if crossbar:
         for u in range(tp.shape[0]):
-            xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3] = _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow,
-                                                                 s0, t0, u)
+            xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3] = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow,
+                                                                  s0, t0, u, r, g, b, a, True)
     prim = (r, g, b, a)
     for u in range(tp.shape[0]):
+        tpu, tfu = tp[u], tf[u]
+        combine = tpu[texture.TP_MODE_RGB] == texture.ENV_COMBINE
+        if not (crossbar or combine):   # (a legacy environment: sampled and applied as before)
+            r, g, b, a = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, False)
+            continue
         if crossbar:
             tex = (xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3])
         else:
-            tex = _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u)
-        tpu, tfu = tp[u], tf[u]
-        if tpu[texture.TP_MODE_RGB] == texture.ENV_COMBINE:
+            tex = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, True)
+        if combine:
             r, g, b, a = texture.combine_env(tpu, tfu, tex, prim, (r, g, b, a), xt)
         else:
             r, g, b, a = texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
@@ -1021,8 +1036,9 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u):
-    """Row ``u``'s texel at the pixel, sampled as the one-unit kernels sample it."""
+def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, raw):
+    """Row ``u``'s texel at the pixel (``raw``), or its legacy environment applied to
+    (r, g, b, a), sampled as the one-unit kernels sample it."""
     w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
     slot = tp[u, texture.TP_SLOT]
     c = A_TEX if slot == 0 else A_UNITS + 3 * (slot - 1)
@@ -1045,8 +1061,12 @@ def _unit_texel(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u):
         if tpu[texture.TP_PAIR]:
             pair_rho2 = _quad_rho2_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
                                       tty, tq0, tqx, tqy, tpu)
-        return texture.texel_mip(texels, tpu, tfu, s, t, rho2, pair_rho2)
-    return texture.texel(texels, tpu, tfu, s, t)
+        if raw:
+            return texture.texel_mip(texels, tpu, tfu, s, t, rho2, pair_rho2)
+        return texture.texenv_mip(texels, tpu, tfu, s, t, rho2, pair_rho2, r, g, b, a)
+    if raw:
+        return texture.texel(texels, tpu, tfu, s, t)
+    return texture.texenv(texels, tpu, tfu, s, t, r, g, b, a)
 
 
 SMOOTH_POINT, SMOOTH_LINE = 1, 2

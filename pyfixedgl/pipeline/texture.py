@@ -35,6 +35,9 @@ The environment (texstate.c calculate_derived_texenv: each legacy mode becomes a
 mode per base format; a combine whose first source is the incoming colour is a plain
 copy) is two small codes, ``tp[TP_MODE_RGB]`` and ``tp[TP_MODE_A]`` (ENV_* below), set up
 by ``api/texture.py``; INTERPOLATE is GLSL's lrp lowered by NIR as ``x*(1-a) + y*a``.
+A GL_COMBINE environment is ENV_COMBINE with its functions, sources, operands and scales
+in ``tp[TP_COMB:]`` (api/combine.py), computed by ``combine_env`` as the fixed-function
+program does (one_unit_combine on one unit, raster._multi_combine on several).
 """
 import numpy as np
 from numba import njit
@@ -60,12 +63,14 @@ MAX_LEVELS = 15
 # NV_texture_env_combine4's, read by the ADD_PRODUCTS functions only)
 TP_COMB = TP_LEVELS + 3 * MAX_LEVELS
 TP_CM_RGB, TP_CM_A, TP_SHIFT_RGB, TP_SHIFT_A = TP_COMB, TP_COMB + 1, TP_COMB + 2, TP_COMB + 3
-TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 8, TP_COMB + 12, TP_COMB + 16   # (_arg: op at src + 4)
+# (_arg: an operand 4 after its source)
+TP_SRC_RGB, TP_OP_RGB, TP_SRC_A, TP_OP_A = TP_COMB + 4, TP_COMB + 8, TP_COMB + 12, TP_COMB + 16
 TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a multi-unit draw)
 # ADD_SIGNED with argument 0 or 1 a compile-time constant (GL_ZERO, GL_ONE, a unit not
 # drawn): 1 + that argument, else 0, for RGB and alpha (_function)
 TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 21, TP_COMB + 22
-TP_SIZE = TP_COMB + 23
+TP_MULTI_COMBINE = TP_COMB + 23  # (row 0 of a multi-unit draw) some unit is GL_COMBINE
+TP_SIZE = TP_COMB + 24
 # tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
 TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
 TF_SIZE = 11
@@ -534,17 +539,31 @@ def combine_env(tp, tf, tex, prim, prev, xt):
     return r, g, b, _function(ma, a0, a1, a2, a3, tp[TP_FOLD_A], sa, clamp_a)
 
 
+@njit(cache=True, error_model="numpy", nogil=True)
+def one_unit_combine(tp, tf, tr, tg, tb, ta, r, g, b, a):
+    """combine_env on one unit: the previous colour is the primary one, and a crossbar
+    source is this unit's texture or 0 (api/combine.py), so ``xt`` is never read (tf's
+    first eight floats stand in for it).  (Called by the texenv functions before _env,
+    not from it: inside _env the combine made every plain textured draw about 15 %
+    slower.)"""
+    c = (r, g, b, a)
+    return combine_env(tp, tf, (tr, tg, tb, ta), c, c, tf[:8].reshape(2, 4))
+
+
+@njit(cache=True, error_model="numpy")
+def _cube_env(tp, tf, tr, tg, tb, ta, r, g, b, a):
+    """_env or one_unit_combine, for the cube map functions."""
+    if tp[TP_MODE_RGB] == ENV_COMBINE:
+        return one_unit_combine(tp, tf, tr, tg, tb, ta, r, g, b, a)
+    return _env(tp, tf, tr, tg, tb, ta, r, g, b, a)
+
+
 @njit(cache=True, error_model="numpy")
 def _env(tp, tf, tr, tg, tb, ta, r, g, b, a):
     """The fragment colour after the texture environment (ff_fragment_shader.cpp
     emit_texenv; the results of [0, 1] inputs stay in [0, 1], so its saturate changes
-    nothing).  On one unit the previous colour is the primary one, and a crossbar source
-    is this unit's texture or 0 (api/texture.py combine_codes), so ``xt`` is never read:
-    tf's first eight floats stand in for it."""
+    nothing).  (GL_COMBINE: one_unit_combine.)"""
     m = tp[TP_MODE_RGB]
-    if m == ENV_COMBINE:
-        c = (r, g, b, a)
-        return combine_env(tp, tf, (tr, tg, tb, ta), c, c, tf[:8].reshape(2, 4))
     r2 = _combine(m, r, tr, tf[0], ta)
     g2 = _combine(m, g, tg, tf[1], ta)
     b2 = _combine(m, b, tb, tf[2], ta)
@@ -585,8 +604,11 @@ def texenv(texels, tp, tf, s, t, r, g, b, a):
     """The environment applied to the texel at (s, t) of a texture without mipmaps.
     (A function of its own, not inlined into the shading kernels: four inlined samplers
     made every textured kernel take about two minutes to compile.)"""
-    c = texel(texels, tp, tf, s, t)
-    return _env(tp, tf, c[0], c[1], c[2], c[3], r, g, b, a)
+    if tp[TP_MODE_RGB] == ENV_COMBINE:
+        c = texel(texels, tp, tf, s, t)
+        return one_unit_combine(tp, tf, c[0], c[1], c[2], c[3], r, g, b, a)
+    return _env(tp, tf, sample(texels, tp, tf, s, t, 0), sample(texels, tp, tf, s, t, 1),
+                sample(texels, tp, tf, s, t, 2), sample(texels, tp, tf, s, t, 3), r, g, b, a)
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
@@ -597,6 +619,8 @@ def texenv_mip(texels, tp, tf, s, t, rho2, pair_rho2, r, g, b, a):
     # (not inlined into the shading kernel, nor sample_mip into this: Numba's inlining
     # of four copies of the two-level sampler took minutes to compile)
     c = texel_mip(texels, tp, tf, s, t, rho2, pair_rho2)
+    if tp[TP_MODE_RGB] == ENV_COMBINE:
+        return one_unit_combine(tp, tf, c[0], c[1], c[2], c[3], r, g, b, a)
     return _env(tp, tf, c[0], c[1], c[2], c[3], r, g, b, a)
 
 
@@ -653,7 +677,7 @@ def texenv_cube(texels, tp, tf, s, t, r, cr, cg, cb, ca):
     fs, ft = _no_nan(fs, ft)
     width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
     row0 = face * height
-    return _env(tp, tf, unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 0, row0, width, height, linear)),
+    return _cube_env(tp, tf, unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 0, row0, width, height, linear)),
                 unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 1, row0, width, height, linear)),
                 unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 2, row0, width, height, linear)),
                 unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 3, row0, width, height, linear)),
@@ -748,12 +772,13 @@ def texenv_cube_mip(texels, tp, tf, s, t, r, rho2, block_linear, cr, cg, cb, ca)
     fs, ft = _no_nan(fs, ft)
     l0, l1, w, minified = lod_levels(tp, tf, rho2)
     if tp[TP_PAIR]:
-        return _env(tp, tf, _cube_mip_float(texels, tp, tf, fs, ft, 0, face, l0, l1, w, minified, block_linear),
+        return _cube_env(tp, tf, _cube_mip_float(texels, tp, tf, fs, ft, 0, face, l0, l1, w, minified,
+                                                  block_linear),
                     _cube_mip_float(texels, tp, tf, fs, ft, 1, face, l0, l1, w, minified, block_linear),
                     _cube_mip_float(texels, tp, tf, fs, ft, 2, face, l0, l1, w, minified, block_linear),
                     _cube_mip_float(texels, tp, tf, fs, ft, 3, face, l0, l1, w, minified, block_linear),
                     cr, cg, cb, ca)
-    return _env(tp, tf, unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 0, face, l0, l1, w, minified)),
+    return _cube_env(tp, tf, unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 0, face, l0, l1, w, minified)),
                 unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 1, face, l0, l1, w, minified)),
                 unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 2, face, l0, l1, w, minified)),
                 unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 3, face, l0, l1, w, minified)),
