@@ -268,6 +268,31 @@ DRAWN2["two_units_clipped_floor"] = {"size": [32, 32], "ops": _TWO + [
     ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glFrustum", -0.3, 0.3, -0.3, 0.3, 0.5, 30],
     ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"], ["glTranslatef", 0, -0.5, -4]] + _FLOOR + [
     ["glEnd"], ["?err"], ["?pixels"]]}
+
+
+def _prims2(mode, state, size=16):
+    """Lines or points with two units' coordinates per vertex, after ``state``: the raster
+    records of a multi-unit draw are wider than the one-unit ones for these too."""
+    verts = ((1, 2, 0.0, 0.1), (14, 5, 1.2, 0.9), (3, 13, 0.4, 1.6), (12, 14, 1.9, 0.2), (7, 1, 0.8, 1.1),
+             (2, 9, 1.5, 0.3))
+    ops = [["glClearColor", 0.1, 0.2, 0.3, 0.4], ["glClear", "GL_COLOR_BUFFER_BIT"],
+           ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, size, 0, size, -1, 1],
+           ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"], ["glColor4f", 0.9, 0.6, 0.3, 0.8]] + state
+    ops.append(["glBegin", mode])
+    for x, y, s, t in verts:
+        ops += [["glMultiTexCoord2f", _unit(0), s, t], ["glMultiTexCoord2f", _unit(1), t, s],
+                ["glVertex2f", x + 0.3, y + 0.6]]
+    return {"size": [size, size], "ops": _TWO + ops + [["glEnd"], ["?err"], ["?pixels"]]}
+
+
+DRAWN2["two_units_wide_lines"] = _prims2("GL_LINE_STRIP", [["glLineWidth", 2.0]])
+DRAWN2["two_units_points"] = _prims2("GL_POINTS", [["glPointSize", 3.0]])
+DRAWN2["two_units_smooth_lines"] = _prims2("GL_LINES", [
+    ["glEnable", "GL_LINE_SMOOTH"], ["glEnable", "GL_BLEND"],
+    ["glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"], ["glLineWidth", 1.5]])
+DRAWN2["two_units_smooth_points"] = _prims2("GL_POINTS", [
+    ["glEnable", "GL_POINT_SMOOTH"], ["glEnable", "GL_BLEND"],
+    ["glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"], ["glPointSize", 4.0]])
 DRAWN.update(DRAWN2)
 
 

@@ -1343,13 +1343,10 @@ def draw_lines(fb, rs, win, col, bcol, segs):
     """Points and lines are never culled and always use the front colours."""
     win, col = _prepare(win, col)
     segs = np.ascontiguousarray(segs, np.int32).reshape(-1, 2)
-    planes, box, coef = _records(fb, len(segs), col.shape[1] + A_COL)
-
-
     if rs.line_smooth:
         _draw_smooth(fb, rs, *smooth.line_quads(win, col, segs, rs.line_width, rs.flat), SMOOTH_LINE)
         return
-    planes, box, coef = _records(fb, len(segs))
+    planes, box, coef = _records(fb, len(segs), col.shape[1] + A_COL)
     n = setup_lines(win, col, segs, bool(rs.flat), np.float32(rs.line_width),
                     draw_region(fb, rs), planes, box, coef)
     _shade(fb, rs, planes, box, coef, n, rs.flat)
@@ -1359,13 +1356,10 @@ def draw_points(fb, rs, win, col, bcol, pts, psize=None):
     """``psize``: None, or the per-vertex point sizes (pipeline/vertex.point_sizes)."""
     win, col = _prepare(win, col)
     pts = np.ascontiguousarray(pts, np.int32).ravel()
-    planes, box, coef = _records(fb, len(pts), col.shape[1] + A_COL)
-
-
     if rs.point_smooth:
         _draw_smooth(fb, rs, *smooth.point_quads(win, col, pts, rs.point_size, psize), SMOOTH_POINT)
         return
-    planes, box, coef = _records(fb, len(pts))
+    planes, box, coef = _records(fb, len(pts), col.shape[1] + A_COL)
     sizes = np.full(1, rs.point_size, np.float32) if psize is None else psize
     if rs.point_sprite:
         n = setup_sprites(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs),
@@ -1388,7 +1382,8 @@ def _draw_smooth(fb, rs, win, col, tris, kind):
     m = len(tris)
     if m == 0:
         return
-    planes, box, coef = _records(fb, m)
+    na = col.shape[1] + A_COL      # (A_AA + 4, or a multi-unit draw's further coordinates)
+    planes, box, coef = _records(fb, m, na)
     n = setup_triangle_range(win, col, col, False, tris, 0, m, bool(rs.flat), True, False, False,
-                             draw_region(fb, rs), planes, box, coef, A_AA + 4, _F0, _F0)
+                             draw_region(fb, rs), planes, box, coef, na, _F0, _F0)
     _shade(fb, rs, planes, box, coef, n, rs.flat, False, kind)

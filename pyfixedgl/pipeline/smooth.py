@@ -24,12 +24,13 @@ _FLAT_COLS = 7        # primary rgba and secondary rgb: the attributes the flats
 
 def _expanded(col, src, aa, flat_src=None):
     """The colour array of the quad vertices: vertex ``src[i]``'s attributes (dup_vert),
-    its colours from vertex ``flat_src[i]`` if given, and the aa attribute ``aa[i]``."""
-    out = np.zeros((len(src), _COLS), np.float32)
+    its colours from vertex ``flat_src[i]`` if given, and the aa attribute ``aa[i]``
+    (a multi-unit draw's columns go on past it: its aa slots are zeros until here)."""
+    out = np.zeros((len(src), max(_COLS, col.shape[1])), np.float32)
     out[:, :col.shape[1]] = col[src]
     if flat_src is not None:
         out[:, :_FLAT_COLS] = col[flat_src, :_FLAT_COLS]
-    out[:, _AA_COL:] = aa
+    out[:, _AA_COL:_COLS] = aa
     return out
 
 
