@@ -213,3 +213,46 @@ def test_thread_pool_works_in_a_forked_child():
             raise AssertionError("the forked child hung in run_parts")
         time.sleep(0.05)
     assert sorted(done) == [0, 1] and os.waitstatus_to_exitcode(status) == 0
+
+
+def test_tiled_shading_gives_mesas_pixels_and_those_of_untiled(monkeypatch):
+    """A large window drawn over several times is shaded a block of rows at a time
+    (raster.TILE_MIN_OVERDRAW, _tile_bins): Mesa's pixels and depths, and the same as
+    primitive-by-primitive shading, serial and on two cores, with depth, blending and a
+    scissor (blocks cut by it), triangles of many sizes in an order that matters."""
+    from pyfixedgl.pipeline import raster, threads
+    from _mesa_window_space import ours_render
+    W, H = 640, 450                              # 288 000 pixels >= TILE_MIN_PIXELS
+    assert W * H >= raster.TILE_MIN_PIXELS
+    rng = np.random.default_rng(33)
+    big = random_vertices(rng, W, H, 60, None, True)                 # 20 large triangles
+    small = random_vertices(rng, W, H, 201, 4, False, zrange=0.5)    # and 67 more
+    cases = [case(W, H, draw_op(rng, "triangles", big + small, {"depth": [0x0201]})),
+             case(W, H, draw_op(rng, "triangles", big, {"blend": [0x0302, 0x0303], "scissor": [37, 21, 500, 333]})),
+             case(W, H, draw_op(rng, "triangles", small + big, {"depth": [0x0203], "blend": [1, 1]}))]
+    tiled = []
+    real = raster._shade_kernel
+
+    def spy(*key):
+        kernel = real(*key)
+        return lambda *a: tiled.append(a[-1]) or kernel(*a)
+    monkeypatch.setattr(raster, "_shade_kernel", spy)
+    assert_identical(cases, "tiled")
+    assert tiled and all(tiled)                 # every draw went the tiled way
+    images = {}
+    for name, threads_, min_pixels in (("tiled, 2 cores", 2, raster.TILE_MIN_PIXELS),
+                                       ("tiled, serial", 1, raster.TILE_MIN_PIXELS),
+                                       ("untiled, 2 cores", 2, 10 ** 12), ("untiled, serial", 1, 10 ** 12)):
+        monkeypatch.setattr(threads, "THREADS", threads_)
+        monkeypatch.setattr(raster, "TILE_MIN_PIXELS", min_pixels)
+        tiled.clear()
+        fbs = [ours_render(c) for c in cases]
+        for fb in fbs:
+            fb.flush()
+        assert all(tiled) == name.startswith("tiled") and any(tiled) == name.startswith("tiled")
+        images[name] = [(np.asarray(fb.color32).copy(), np.asarray(fb.depth).copy()) for fb in fbs]
+    first = images["tiled, 2 cores"]
+    assert np.count_nonzero(first[0][0]) > W * H // 2
+    for name, got in images.items():
+        for (c0, d0), (c1, d1) in zip(first, got):
+            assert np.array_equal(c0, c1) and np.array_equal(d0, d1), name

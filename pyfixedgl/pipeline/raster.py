@@ -536,6 +536,16 @@ COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_
 # the parallel shading kernel deals rows out to the cores in blocks of 2**BAND_SHIFT rows
 BAND_SHIFT = 4
 BAND_MASK = (1 << BAND_SHIFT) - 1
+# Tiled shading (the kernel's ``tiled``): a draw whose bounding boxes cover the window
+# TILE_MIN_OVERDRAW times or more, in a window of at least TILE_MIN_PIXELS (whose colour
+# and depth buffers no longer fit in the core's cache), of at most TILE_MAX_PRIMITIVES
+# (binned per block of rows: _tile_bins), is shaded a block of rows at a time: two dozen
+# full-window quads at 2048x2048 otherwise stream 32 MB of buffers through memory per
+# quad, and the time per pixel grew with the window size.  The same fragments in the same
+# order per pixel: the same pixels.
+TILE_MIN_PIXELS = 1 << 18
+TILE_MIN_OVERDRAW = 2
+TILE_MAX_PRIMITIVES = 1 << 16
 # spans of up to this many pixels are not widened to whole vectors (below: LLVM's
 # vectorised loop runs spans of fewer than 4 in its scalar loop, of 4 in a 4-lane one)
 NARROW_SPAN = 4
@@ -554,6 +564,37 @@ def floor_div(v, den):
     elif r >= den:
         q += 1
     return q
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _tile_bins(box, n, row0, row1, nbands, band):
+    """The work of band ``band`` in tiled order: (primitive, block) pairs for each of its
+    blocks of 2**BAND_SHIFT rows in turn (block b is band b % nbands's, as the interleaved
+    bands share rows out), with the primitives whose rows reach that block in their
+    order -- so each pixel still sees the primitives in GL order."""
+    nblocks = ((row1 + BAND_MASK) >> BAND_SHIFT) + 1
+    start = np.zeros(nblocks + 1, np.int64)
+    for k in range(n):
+        y0, yend = max(box[k, 1], row0), min(box[k, 3] + 1, row1)
+        if y0 >= yend or box[k, 0] > box[k, 2]:
+            continue
+        for block in range(y0 >> BAND_SHIFT, ((yend - 1) >> BAND_SHIFT) + 1):
+            if block % nbands == band:
+                start[block + 1] += 1
+    for block in range(nblocks):
+        start[block + 1] += start[block]
+    work_prim = np.empty(start[nblocks], np.int64)
+    work_block = np.empty(start[nblocks], np.int64)
+    for k in range(n):
+        y0, yend = max(box[k, 1], row0), min(box[k, 3] + 1, row1)
+        if y0 >= yend or box[k, 0] > box[k, 2]:
+            continue
+        for block in range(y0 >> BAND_SHIFT, ((yend - 1) >> BAND_SHIFT) + 1):
+            if block % nbands == band:
+                work_prim[start[block]] = k
+                work_block[start[block]] = block
+                start[block] += 1
+    return work_prim, work_block
 
 
 @njit(cache=True, error_model="numpy")
@@ -693,6 +734,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
     call walks the primitives in order, so each pixel sees them in GL order (same output).
+    ``tiled`` (a large window drawn over several times: TILE_MIN_OVERDRAW) reorders a
+    call's work block by block of rows, each block's primitives still in order
+    (_tile_bins), so that the block's buffers stay in the cache.
 
     The span loop has no branches: every fragment of the span is interpolated, the alpha
     and depth tests give a mask, and the colour and depth stores write the old value where
@@ -718,7 +762,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, blendp, cmask, fogp, texels, tp, tf, stencil, sten,
-              lmask, pstip, xflags, nbands, band_first, band_end):
+              lmask, pstip, xflags, nbands, band_first, band_end, tiled):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -748,13 +792,29 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
             step_quot = np.zeros(4, np.int64)     # and the divisor |dcdx|
             step_rem = np.zeros(4, np.int64)
             divisor = np.ones(4, np.int64)
-            for k in range(n):
-                y0 = max(box[k, 1], row0)
-                yend = min(box[k, 3] + 1, row1)
+            # tiled: this band's blocks of rows one after the other, each with the
+            # primitives that reach it in order (_tile_bins), so that a block's colour and
+            # depth rows stay in the cache while every primitive is drawn into them;
+            # else every primitive's rows in turn (interleaved: only this band's)
+            nwork = n
+            if tiled:
+                work_prim, work_block = _tile_bins(box, n, row0, row1, nbands, band)
+                nwork = work_prim.shape[0]
+            interleaved = nbands > 1 and not tiled
+            for kk in range(nwork):
+                if tiled:
+                    k = work_prim[kk]
+                    block = work_block[kk]
+                    y0 = max(box[k, 1], row0, block << BAND_SHIFT)
+                    yend = min(box[k, 3] + 1, row1, (block + 1) << BAND_SHIFT)
+                else:
+                    k = kk
+                    y0 = max(box[k, 1], row0)
+                    yend = min(box[k, 3] + 1, row1)
                 if y0 >= yend or box[k, 0] > box[k, 2]:
                     continue      # nothing to draw (or a primitive setup dropped)
                 owner = band      # the thread whose block of rows row Y is in
-                if nbands > 1:
+                if interleaved:
                     owner = (y0 >> BAND_SHIFT) % nbands
                     if owner != band and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT):
                         continue      # all its rows in another band's block
@@ -793,12 +853,12 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 # block: a division per row cost as much as the span of a thin primitive.)
                 incremental = yend - y0 > 3
                 for Y in range(y0, yend):
-                    if nbands > 1:
+                    if interleaved:
                         if (Y & BAND_MASK) == 0 and Y != y0:
                             owner = owner + 1 if owner + 1 < nbands else 0
                         if owner != band:
                             continue      # another thread's row
-                    if incremental and (Y == y0 or (nbands > 1 and (Y & BAND_MASK) == 0)):
+                    if incremental and (Y == y0 or (interleaved and (Y & BAND_MASK) == 0)):
                         for i in range(4):
                             dcdx = planes[k, i, 1]
                             if dcdx != 0:
@@ -1128,7 +1188,12 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     if n == 0:
         return
     fog = int(rs.fog or 0)
-    parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
+    pixels = fb.width * fb.height
+    tileable = pixels >= TILE_MIN_PIXELS and n <= TILE_MAX_PRIMITIVES
+    enough = max(PARALLEL_MIN_PIXELS, TILE_MIN_OVERDRAW * pixels) if tileable else PARALLEL_MIN_PIXELS
+    covered = box_pixels(box, n, enough)
+    parallel = threads.THREADS > 1 and covered >= PARALLEL_MIN_PIXELS
+    tiled = tileable and covered >= TILE_MIN_OVERDRAW * pixels
     tex = rs.texture
     kernel = _shade_kernel(*shade_key(rs, flat, triangles), smooth)
     fogp = np.zeros(7, np.float32)
@@ -1146,9 +1211,9 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
         a = (fb.color32,) + args[1:]
         if parallel:
             nbands = threads.THREADS
-            threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1), nbands)
+            threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1, tiled), nbands)
         else:
-            kernel(*a, 1, 0, 1)
+            kernel(*a, 1, 0, 1, tiled)
         if len(xflags) > X_COUNT and xflags[X_COUNT]:
             count_samples(rs, int(xflags[X_COUNT + 1:].sum()))
             xflags[X_COUNT] = 0     # (a second draw buffer sees the same fragments: counted once)
