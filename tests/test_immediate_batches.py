@@ -105,3 +105,39 @@ def test_material_changes_between_batches_give_each_batch_its_snapshot():
     assert len(prim.mats) == 2                  # two distinct diffuse values
     assert prim.mat_index.tolist() == [0] * 4 + [1] * 4 + [0] * 4 + [1] * 4
     assert prim.mats[0, 0, M_DIF, 0] == 0.0 and prim.mats[1, 0, M_DIF, 0] == np.float32(0.25)
+
+
+def _object_ops(rng, k, mode, verts):
+    """One buffered object: a material, a push / translate / rotate, a glBegin of ``mode``
+    with ``verts`` vertices of a small shape, the pop."""
+    ops = [["glMaterialfv", "GL_FRONT", "GL_DIFFUSE", [float(v) for v in rng.uniform(0.2, 1.0, 4)]],
+           ["glPushMatrix"],
+           ["glTranslatef", float(rng.uniform(-1.3, 1.3)), float(rng.uniform(-1.3, 1.3)), 0.0],
+           ["glRotatef", 17.0 * k, 1.0, 1.0, 0.0], ["glBegin", mode]]
+    for j in range(verts):
+        a = 2.0 * np.pi * j / verts
+        ops += [["glNormal3f", float(np.cos(a)), float(np.sin(a)), 0.6],
+                ["glVertex3f", float(0.3 * np.cos(a)), float(0.3 * np.sin(a)), float(0.1 * (j % 3))]]
+    return ops + [["glEnd"], ["glPopMatrix"]]
+
+
+def test_buffered_objects_draw_as_mesa_draws_them():
+    """Objects buffered together (Context.close_segment) become one draw whose adjacent
+    whole quads / triangles / lines / points are assembled in one go
+    (pipeline/draw.py _coalesced): objects partly outside the window (clipped) between
+    unclipped ones, a quads object with a vertex count that is no multiple of four (its
+    extra vertices dropped), and changes of mode must still give Mesa's pixels."""
+    from test_gl_errors import assert_same_drawing, run_drawings
+    rng = np.random.default_rng(5)
+    prefix = [["glEnable", "GL_LIGHTING"], ["glEnable", "GL_LIGHT0"], ["glEnable", "GL_DEPTH_TEST"],
+              ["glClear", 0x4100], ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"],
+              ["glOrtho", -1.0, 1.0, -1.0, 1.0, -2.0, 2.0], ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"]]
+    objects = {"quads": [("GL_QUADS", 8)] * 12,
+               "quads, one of 6 vertices": [("GL_QUADS", 8)] * 4 + [("GL_QUADS", 6)] + [("GL_QUADS", 8)] * 4,
+               "mixed modes": [("GL_TRIANGLES", 9), ("GL_QUADS", 8), ("GL_TRIANGLES", 6), ("GL_LINES", 8),
+                               ("GL_LINES", 6), ("GL_POINTS", 5), ("GL_POINTS", 7), ("GL_TRIANGLES", 3)] * 2}
+    cases = {name: [op for k, (mode, n) in enumerate(objs) for op in _object_ops(rng, k, mode, n)]
+             for name, objs in objects.items()}
+    size = (64, 48)
+    for name, (mesa, ours) in run_drawings(size, prefix, cases).items():
+        assert_same_drawing(mesa, ours, size, name, lsb=0)

@@ -6,6 +6,8 @@ waits for glEnd); glEnd turns the lists into numpy arrays and hands them to
 following vertices index (Mesa stores such materials as per-vertex attributes).
 """
 
+import struct
+
 import numpy as np
 
 from .. import constants as C
@@ -191,6 +193,18 @@ def unique_materials(mats, mat_index):
     return mats[np.unique(rank, return_index=True)[1]], index
 
 
+def float32_array(values):
+    """A flat list of numbers (what glVertex / glNormal append) as float32: packed as C
+    doubles by struct (each item's __float__, in one C loop), then rounded to float32 by
+    numpy -- the same values as np.fromiter(values, np.float32), at 2.5 times the speed
+    (a frame of 200 immediate-mode cubes converts 34 000 numbers)."""
+    try:
+        packed = struct.pack("%dd" % len(values), *values)
+    except (struct.error, TypeError):     # (what is no number: as numpy converts it)
+        return np.fromiter(values, np.float32, len(values))
+    return np.frombuffer(packed, np.float64).astype(np.float32)
+
+
 def _expand(runs, n):
     """Per-vertex values from (first vertex, value) runs."""
     starts = np.array([s for s, _ in runs] + [n])
@@ -303,10 +317,8 @@ class Primitive:
             col[:] = b.col_runs[0][1]
         else:
             col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
-        # np.fromiter converts each Python float to float32 as np.array does, at half the
-        # cost on a list of tuples
-        pos = np.fromiter(b.pos, np.float32, 4 * n).reshape(-1, 4)
-        nrm = np.fromiter(b.nrm, np.float32, 3 * n).reshape(-1, 3)
+        pos = float32_array(b.pos).reshape(-1, 4)
+        nrm = float32_array(b.nrm).reshape(-1, 3)
         tex_varies = len(b.tex_runs) > 1
         if tex_varies:
             tex = _expand(b.tex_runs, n).astype(np.float32).reshape(-1, 4)
