@@ -182,9 +182,10 @@ def unique_materials(mats, mat_index):
     np.unique(axis=0) sorted 200 snapshots in a millisecond."""
     if len(mats) == 1:
         return mats, mat_index
-    first, rank = {}, np.empty(len(mats), np.int32)
-    for k, m in enumerate((mats + np.float32(0.0)).reshape(len(mats), -1)):
-        rank[k] = first.setdefault(m.tobytes(), len(first))
+    rows = np.ascontiguousarray(mats + np.float32(0.0)).reshape(len(mats), -1)
+    first = {}
+    rank = np.array([first.setdefault(r, len(first))        # (each row's bytes, in one call)
+                     for r in rows.view(np.dtype((np.void, rows.shape[1] * 4))).ravel().tolist()], np.int32)
     index = rank[mat_index]
     if index.max() == 0:
         return mats[:1], np.zeros_like(index)
