@@ -115,15 +115,16 @@ class Context:
     ``double_buffered``: a back and a front colour buffer, as GLUT_DOUBLE gives (OSMesa's
     is single-buffered: GL_DOUBLEBUFFER false, GL_BACK then names the front buffer);
     ``depth_bits`` 32: a Z32 depth buffer, as a GLUT window without GLUT_STENCIL has on
-    Mesa's GLX, 0: none (framebuffer.py)."""
+    Mesa's GLX, 0: none; ``alpha_bits`` 0: a colour buffer without alpha, as a GLUT window
+    without GLUT_ALPHA has there (framebuffer.py)."""
 
     def __init__(self, width=256, height=256, mode="mesa", stencil_bits=8, accum_bits=0,
-                 double_buffered=False, depth_bits=24):
+                 double_buffered=False, depth_bits=24, alpha_bits=8):
         if mode not in ("mesa", "exact", "fast"):
             raise ValueError("mode must be 'mesa', 'exact' or 'fast'")
         self.mode = mode
         self.width, self.height = int(width), int(height)
-        self.fb = Framebuffer(self.width, self.height, stencil_bits, double_buffered, depth_bits)
+        self.fb = Framebuffer(self.width, self.height, stencil_bits, double_buffered, depth_bits, alpha_bits)
         # glDrawBuffer / glReadBuffer (GL 1.5 4.2.1, 4.3.2): GL_BACK in a double-buffered
         # context, GL_FRONT in a single-buffered one (Mesa's _mesa_initialize_window_framebuffer)
         initial = C.GL_BACK if double_buffered else C.GL_FRONT
@@ -453,7 +454,7 @@ class Context:
                   float(min(max(self.alpha_ref, 0.0), 1.0)), self.depth_test and self.fb.depth_bits > 0,
                   self.depth_func,
                   self.depth_mask, self.blend and not logic_on, self.blend_src, self.blend_dst,
-                  tuple(self.color_mask), fog_mode, fog_params, _texture.stage(self), self.stencil_state(),
+                  self.fb.write_mask(self.color_mask), fog_mode, fog_params, _texture.stage(self), self.stencil_state(),
                   self.fill_offset(), int(self.logic_op) if logic else None,
                   self.stipple_rows() if self.caps.get(C.GL_POLYGON_STIPPLE) else None,
                   self.blend_src_alpha, self.blend_dst_alpha, self.blend_equation_rgb, self.blend_equation_alpha,

@@ -1,5 +1,9 @@
 """The framebuffer: an RGBA8 colour buffer, a 24-bit (or 32-bit, or no) depth buffer and an
 8-bit stencil buffer.
+With ``alpha_bits=0`` the colour buffer has no alpha (the X8 of the B8G8R8X8 visual Mesa's
+GLX gives a GLUT window without GLUT_ALPHA, measured: GL_ALPHA_BITS 0): every pixel's
+alpha reads 1 -- for blending with GL_DST_ALPHA, glReadPixels, copies -- which storing
+255 there and never writing it (Framebuffer.write_mask) gives.
 
 Storage follows llvmpipe's orientation for OSMesa's window-system framebuffer: row 0
 is the *top* row (gallium y grows downwards), so ``color`` is already the image a
@@ -37,8 +41,11 @@ class Framebuffer:
     TriangleQueue): small draws are rasterised together, and whoever reads or writes the
     pixels sees every draw made before."""
 
-    def __init__(self, width, height, stencil_bits=8, double_buffered=False, depth_bits=24):
+    def __init__(self, width, height, stencil_bits=8, double_buffered=False, depth_bits=24, alpha_bits=8):
         self.width = int(width)
+        if alpha_bits not in (0, 8):
+            raise ValueError("alpha_bits must be 0 or 8")
+        self.alpha_bits = int(alpha_bits)
         self.height = int(height)
         self.stencil_bits = int(stencil_bits)
         self.double_buffered = bool(double_buffered)
@@ -59,7 +66,16 @@ class Framebuffer:
         self.pending = None
 
     def _new_color(self):
-        return np.zeros((self.height, self.width, 4), np.uint8)
+        color = np.zeros((self.height, self.width, 4), np.uint8)
+        if not self.alpha_bits:
+            color[..., 3] = 255        # (an X8 channel reads as 1)
+        return color
+
+    def write_mask(self, color_mask):
+        """The channels a write with glColorMask ``color_mask`` changes: without alpha
+        bits, never alpha."""
+        r, g, b, a = color_mask
+        return (bool(r), bool(g), bool(b), bool(a) and self.alpha_bits > 0)
 
     def _array(self, which):
         if which == SHOWN:

@@ -180,3 +180,64 @@ def test_plain_python_script_writes_frames(tmp_path):
                        text=True, timeout=120)
     assert p.returncode == 0, p.stderr
     assert len(list((tmp_path / "frames").iterdir())) == 3
+
+
+_VISUAL_PROBE = '''# pyfixedgl-compare: frames=1
+import json, os, sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+glutInit(sys.argv)
+out = {}
+modes = {"rgb": GLUT_RGB, "double_depth": GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH,
+         "stencil": GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH | GLUT_STENCIL,
+         "alpha": GLUT_RGBA | GLUT_ALPHA | GLUT_DEPTH, "accum": GLUT_RGB | GLUT_DEPTH | GLUT_ACCUM,
+         "stencil_only": GLUT_RGB | GLUT_STENCIL}
+keys = ["GLUT_WINDOW_BUFFER_SIZE", "GLUT_WINDOW_DEPTH_SIZE", "GLUT_WINDOW_STENCIL_SIZE",
+        "GLUT_WINDOW_RED_SIZE", "GLUT_WINDOW_ALPHA_SIZE", "GLUT_WINDOW_ACCUM_RED_SIZE",
+        "GLUT_WINDOW_ACCUM_ALPHA_SIZE", "GLUT_WINDOW_DOUBLEBUFFER", "GLUT_WINDOW_RGBA",
+        "GLUT_SCREEN_WIDTH", "GLUT_SCREEN_HEIGHT", "GLUT_SCREEN_WIDTH_MM", "GLUT_SCREEN_HEIGHT_MM"]
+gl_keys = ["GL_ALPHA_BITS", "GL_DEPTH_BITS", "GL_STENCIL_BITS", "GL_RED_BITS", "GL_DOUBLEBUFFER"]
+g = globals()
+for name, mode in modes.items():
+    glutInitDisplayMode(mode)
+    glutInitWindowSize(64, 48)
+    w = glutCreateWindow(name.encode())
+    out[name] = {k: int(glutGet(g[k])) for k in keys}
+    out[name].update({k: int(glGetIntegerv(g[k])) for k in gl_keys})
+    # destination alpha: a cleared alpha of 0.25 read back (1 without alpha bits)
+    glClearColor(0.5, 0.5, 0.5, 0.25)
+    glClear(GL_COLOR_BUFFER_BIT)
+    out[name]["read_alpha"] = bytearray(glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE))[3]
+    if name != "stencil_only":
+        glutDestroyWindow(w)
+with open(os.environ["VISUAL_PROBE_OUT"], "w") as f:
+    json.dump(out, f)
+glutDisplayFunc(lambda: (glClear(GL_COLOR_BUFFER_BIT), glFlush()))
+glutMainLoop()
+'''
+
+
+def test_window_visuals_are_mesas(tmp_path, monkeypatch):
+    """What a GLUT window's visual has, per display mode, as glutGet and glGet report it on
+    Mesa's GLX under Xvfb (freeglut 3, llvmpipe) and as pyfixedgl's windows have it: no
+    alpha bits without GLUT_ALPHA (a cleared alpha reads back as 1), 32 depth bits with
+    GLUT_DEPTH alone, 24 + 8 with GLUT_STENCIL, the screen size of the reference server."""
+    import json
+    from conformance import whole_program as wp
+    from pyfixedgl.__main__ import run
+    script = tmp_path / "visual_probe.py"
+    script.write_text(_VISUAL_PROBE)
+    prog = wp.program(script)
+    monkeypatch.setenv("VISUAL_PROBE_OUT", str(tmp_path / "mesa.json"))
+    with wp.Xvfb() as x:
+        mesa_run = wp._run_one(prog, x, 120)
+    assert mesa_run.status == 0, mesa_run.stderr
+    monkeypatch.setenv("VISUAL_PROBE_OUT", str(tmp_path / "ours.json"))
+    r = run(str(script), frames=1, out=str(tmp_path / "frames"))
+    assert r.status == 0
+    mesa = json.loads((tmp_path / "mesa.json").read_text())
+    ours = json.loads((tmp_path / "ours.json").read_text())
+    assert mesa["rgb"]["GL_ALPHA_BITS"] == 0 and mesa["rgb"]["read_alpha"] == 255
+    for mode in mesa:
+        for k in mesa[mode]:
+            assert ours[mode][k] == mesa[mode][k], (mode, k, ours[mode][k], mesa[mode][k])

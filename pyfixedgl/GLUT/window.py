@@ -15,7 +15,11 @@ import sys
 from . import _constants as K
 from ..compat.session import current_session, warn
 
-SCREEN = (1920, 1080)
+# the screen of the reference X server (conformance/whole_program.py's Xvfb -screen 0
+# 1280x1024x24; freeglut reports 325 x 260 mm for it): glutGet(GLUT_SCREEN_*), and the
+# size glutFullScreen gives
+SCREEN = (1280, 1024)
+SCREEN_MM = (325, 260)
 SPECIAL_CODES = {name: getattr(K, "GLUT_KEY_" + name) for name in (
     "F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8", "F9", "F10", "F11", "F12", "LEFT", "UP",
     "RIGHT", "DOWN", "PAGE_UP", "PAGE_DOWN", "HOME", "END", "INSERT")}
@@ -53,6 +57,7 @@ class Window:
                            stencil_bits=8 if mode & K.GLUT_STENCIL else NO_STENCIL_BITS,
                            depth_bits=window_depth_bits(mode),
                            accum_bits=16 if mode & K.GLUT_ACCUM else 0,
+                           alpha_bits=8 if mode & K.GLUT_ALPHA else 0,
                            double_buffered=bool(mode & K.GLUT_DOUBLE))
         self.ctx.fb.srgb = True       # (Mesa's GLX visuals: pipeline/accum.py)
         self.callbacks = dict.fromkeys(CALLBACKS)
@@ -72,7 +77,7 @@ class Window:
         ctx.width, ctx.height = self.width, self.height = int(w), int(h)
         srgb = ctx.fb.srgb
         ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits, ctx.fb.double_buffered,
-                             ctx.fb.depth_bits)
+                             ctx.fb.depth_bits, ctx.fb.alpha_bits)
         ctx.fb.srgb = srgb
         ctx.apply_color_buffers()
         ctx.state_serial += 1      # the viewport transform's y flip follows the height
@@ -303,14 +308,17 @@ def glutGet(what):
         K.GLUT_WINDOW_WIDTH: size[0], K.GLUT_WINDOW_HEIGHT: size[1],
         K.GLUT_WINDOW_X: pos[0], K.GLUT_WINDOW_Y: pos[1],
         K.GLUT_SCREEN_WIDTH: SCREEN[0], K.GLUT_SCREEN_HEIGHT: SCREEN[1],
-        K.GLUT_SCREEN_WIDTH_MM: 508, K.GLUT_SCREEN_HEIGHT_MM: 286,
+        K.GLUT_SCREEN_WIDTH_MM: SCREEN_MM[0], K.GLUT_SCREEN_HEIGHT_MM: SCREEN_MM[1],
         K.GLUT_INIT_WINDOW_WIDTH: state.init_size[0], K.GLUT_INIT_WINDOW_HEIGHT: state.init_size[1],
         K.GLUT_INIT_WINDOW_X: state.init_position[0], K.GLUT_INIT_WINDOW_Y: state.init_position[1],
         K.GLUT_INIT_DISPLAY_MODE: state.display_mode, K.GLUT_INIT_STATE: int(state.initialized),
         K.GLUT_WINDOW_DOUBLEBUFFER: int(bool(w and w.double_buffered)),
-        K.GLUT_WINDOW_RGBA: 1, K.GLUT_WINDOW_BUFFER_SIZE: 32, K.GLUT_WINDOW_DEPTH_SIZE: 24,
+        # the GLX visual's sizes (measured under Xvfb for each display mode)
+        K.GLUT_WINDOW_RGBA: 1, K.GLUT_WINDOW_BUFFER_SIZE: 24 + (w.ctx.fb.alpha_bits if w else 0),
+        K.GLUT_WINDOW_DEPTH_SIZE: w.ctx.fb.depth_bits if w else 0,
         K.GLUT_WINDOW_RED_SIZE: 8, K.GLUT_WINDOW_GREEN_SIZE: 8, K.GLUT_WINDOW_BLUE_SIZE: 8,
-        K.GLUT_WINDOW_ALPHA_SIZE: 8, K.GLUT_WINDOW_STENCIL_SIZE: 0, K.GLUT_WINDOW_NUM_SAMPLES: 0,
+        K.GLUT_WINDOW_ALPHA_SIZE: w.ctx.fb.alpha_bits if w else 0,
+        K.GLUT_WINDOW_STENCIL_SIZE: w.ctx.fb.stencil_bits if w else 0, K.GLUT_WINDOW_NUM_SAMPLES: 0,
         # GLUT_ACCUM: Mesa's 16-bit signed accumulation channels (api/accum.py)
         **dict.fromkeys((K.GLUT_WINDOW_ACCUM_RED_SIZE, K.GLUT_WINDOW_ACCUM_GREEN_SIZE, K.GLUT_WINDOW_ACCUM_BLUE_SIZE,
                          K.GLUT_WINDOW_ACCUM_ALPHA_SIZE), 16 if w and w.ctx.accum_bits else 0),

@@ -91,7 +91,7 @@ def glAccum(op, value):
     x0, y0, x1, y1 = _bounds(c)
     if x0 >= x1 or y0 >= y1:
         return
-    fb, mask = c.fb, np.array(c.color_mask, np.bool_)
+    fb, mask = c.fb, np.array(c.fb.write_mask(c.color_mask), np.bool_)
     # (an sRGB colour buffer, a GLUT window's: pipeline/accum.py)
     formats = (fb.srgb, A.SRGB8_TO_LINEAR, A.LINEAR_TO_SRGB8_LINES)
     if code == A.RETURN:       # accum_return: into every draw buffer

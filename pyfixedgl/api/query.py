@@ -75,7 +75,7 @@ _GETTERS = {
     C.GL_PACK_ALIGNMENT: lambda c: [c.pack_alignment],
     C.GL_UNPACK_ALIGNMENT: lambda c: [c.unpack_alignment],
     C.GL_RED_BITS: lambda c: [8], C.GL_GREEN_BITS: lambda c: [8], C.GL_BLUE_BITS: lambda c: [8],
-    C.GL_ALPHA_BITS: lambda c: [8], C.GL_DEPTH_BITS: lambda c: [c.fb.depth_bits],
+    C.GL_ALPHA_BITS: lambda c: [c.fb.alpha_bits], C.GL_DEPTH_BITS: lambda c: [c.fb.depth_bits],
     C.GL_STENCIL_BITS: lambda c: [c.fb.stencil_bits],
     # stencil state (Mesa get.c: the masks are GLuint, so ~0 reads INT_MAX as an integer
     # and 2^32 as a float; the reference reads clamped, _mesa_get_stencil_ref)

@@ -368,7 +368,7 @@ def glClear(mask):
         clear_accum(c)
     if color is None and depth is None and stencil is None:
         return
-    c.fb.clear(color, depth, scissor, c.color_mask, stencil, c.stencil_writemask)
+    c.fb.clear(color, depth, scissor, c.fb.write_mask(c.color_mask), stencil, c.stencil_writemask)
 
 
 def glFlush():

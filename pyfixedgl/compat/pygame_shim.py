@@ -19,6 +19,7 @@ import os
 import sys
 import types
 
+from ..GLUT.window import SCREEN as _SCREEN     # (the reference X server's screen)
 from .session import current_session
 
 PREFIX = "pygame"
@@ -274,8 +275,8 @@ def functions(shim):
                         get_init=lambda: True, gl_set_attribute=shim.gl_set_attribute,
                         gl_get_attribute=shim.gl_get_attribute, set_icon=_ignore,
                         toggle_fullscreen=lambda: 0, iconify=lambda: False,
-                        get_driver=lambda: "pyfixedgl", list_modes=lambda *a, **k: [(1920, 1080)],
-                        Info=lambda: types.SimpleNamespace(current_w=1920, current_h=1080,
+                        get_driver=lambda: "pyfixedgl", list_modes=lambda *a, **k: [_SCREEN],
+                        Info=lambda: types.SimpleNamespace(current_w=_SCREEN[0], current_h=_SCREEN[1],
                                                            hw=False, wm=True, bitsize=32),
                         get_active=lambda: True),
         "event": dict(get=shim.get, poll=shim.poll, wait=shim.wait, pump=shim.pump, peek=shim.peek,
