@@ -27,7 +27,7 @@ GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP1_VERTEX_3 = 0x0DB7, 0x0DB8, 0x0D97
 GLU_PARAMETRIC_TOLERANCE, GLU_PARAMETRIC_ERROR = 100202, 100216
 GLU_OBJECT_PARAMETRIC_ERROR, GLU_OBJECT_PATH_LENGTH = 100208, 100209
 GLU_CULLING = 100201
-GLU_MAP1_TRIM_2 = 100210
+GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3 = 100210, 100211
 
 # -- geometry -----------------------------------------------------------------------------
 HILL = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
@@ -71,6 +71,13 @@ RECT_NURBS_LOOP = [(K_SQUARE, RECT_LOOP[0])]
 MIXED_LOOP = [([0, 0, 1, 1], [[0.1, 0.3], [0.7, 0.3]]), [[0.7, 0.3], [0.7, 0.9], [0.1, 0.9]],
               ([0, 0, 1, 1], [[0.1, 0.9], [0.1, 0.3]])]
 NET_LOOP = [[[3.5, 0.5], [5.5, 0.5], [5.5, 2.25], [3.5, 2.25], [3.5, 0.5]]]  # over 6 patches
+# holes (clockwise loops inside EDGE_LOOP), which libGLU triangulates with nurbtess:
+# trim.c's (an order-4 GLU_MAP1_TRIM_2 curve and a pwl curve end to end), a rational circle
+# (GLU_MAP1_TRIM_3, radius .25) and a pwl triangle
+TRIMC_HOLE = [([0, 0, 0, 0, 1, 1, 1, 1], [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]),
+              [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]]
+CIRCLE_HOLE = [(CIRCLE_K, [[(0.5 + 0.25 * x) * w, (0.5 - 0.25 * y) * w, w] for x, y, w in _CIRCLE])]
+TRIANGLE_HOLE = [[[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]]
 CASES = {
     'hill-tol25': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 25.0)]),
     'hill-default': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, []),
@@ -142,6 +149,9 @@ CASES = {
                                   [(GLU_SAMPLING_TOLERANCE, 25.0)], trims=[RECT_NURBS_LOOP]),
     'hill-trim-mixed-tol5': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
                                   [(GLU_SAMPLING_TOLERANCE, 5.0)], trims=[MIXED_LOOP]),
+    # trim.c: its outer pwl square and its hole (an order-4 curve and a pwl curve)
+    'hill-trim-c-hole': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                              [(GLU_SAMPLING_TOLERANCE, 25.0)], trims=[EDGE_LOOP, TRIMC_HOLE]),
     'bspline-trim-rect': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
                                [(GLU_SAMPLING_TOLERANCE, 10.0)], trims=[NET_LOOP]),
     'curve-default': _curve([]),
@@ -154,17 +164,23 @@ CASES = {
     'curve-tol5': _curve([(GLU_SAMPLING_TOLERANCE, 5.0)]),
     'curve-subdivided': _curve([(GLU_SAMPLING_TOLERANCE, 0.5)]),
 }
-XFAIL = {}
+XFAIL = {
+    'hill-trim-c-hole': "trim.c's hole: libGLU triangulates it with nurbtess (Subdivider::"
+                        "findIrregularS/T + monosplit, Slicer::slice_new's sampleMonoPoly), "
+                        "not reproduced: drawn untrimmed (87.8 % of pixels exact)",
+}
 
 
 def trim(glu, nurb, loops):
     """One gluBeginTrim ... gluEndTrim per loop, a gluPwlCurve per list of points in it,
-    a gluNurbsCurve per (knots, points)."""
+    a gluNurbsCurve per (knots, points): GLU_MAP1_TRIM_3 for 3-coordinate points."""
     for loop in loops:
         glu.gluBeginTrim(nurb)
         for curve in loop:
             if isinstance(curve, tuple):
-                glu.gluNurbsCurve(nurb, curve[0], np.array(curve[1], np.float32), GLU_MAP1_TRIM_2)
+                pts = np.array(curve[1], np.float32)
+                glu.gluNurbsCurve(nurb, curve[0], pts,
+                                  GLU_MAP1_TRIM_3 if pts.shape[1] == 3 else GLU_MAP1_TRIM_2)
             else:
                 glu.gluPwlCurve(nurb, np.array(curve, np.float32), GLU_MAP1_TRIM_2)
         glu.gluEndTrim(nurb)
@@ -445,10 +461,12 @@ def test_culling_at_the_clip_planes_matches_libglu():
     assert all((pieces > 0) == on_plane for on_plane, pieces in decisions), decisions
 
 
-@pytest.mark.parametrize('name', [n for n in CASES if CASES[n]['kind'] == 'surface'])
+@pytest.mark.parametrize('name', [n for n in CASES
+                                  if CASES[n]['kind'] == 'surface' and n not in XFAIL])
 def test_cases_are_reproduced_not_approximated(name):
-    """Every case above is one pyfixedgl.GLU.nurbs claims to reproduce: nurb.unsupported
-    stays None.  trim.c's hole is not (libGLU's nurbtess triangulation), and says so."""
+    """Every case above but the XFAIL ones is one pyfixedgl.GLU.nurbs claims to
+    reproduce: nurb.unsupported stays None.  Holes are not (libGLU's nurbtess
+    triangulation), and say so."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
@@ -463,18 +481,23 @@ def test_cases_are_reproduced_not_approximated(name):
     assert made[0].unsupported is None
 
 
-def test_trim_with_a_hole_is_flagged():
-    """An outer square and a hole (trim.c's, here all pwl): not reproduced, flagged."""
+@pytest.mark.parametrize('hole', [
+    [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]], [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]],
+    TRIMC_HOLE, CIRCLE_HOLE, TRIANGLE_HOLE], ids=['trim.c-pwl', 'trim.c', 'circle', 'triangle'])
+def test_trim_with_a_hole_is_flagged(hole):
+    """An outer square and a hole (trim.c's, also all pwl; a rational circle; a pwl
+    triangle): not reproduced, flagged, drawn untrimmed without a GL error."""
     import pyfixedgl
+    import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
     pyfixedgl.Context(8, 8)
     nurb = GLU.gluNewNurbsRenderer()
     GLU.gluBeginSurface(nurb)
     GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32), GL_MAP2_VERTEX_3)
-    trim(GLU, nurb, [EDGE_LOOP, [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
-                                 [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]]])
+    trim(GLU, nurb, [EDGE_LOOP, hole])
     GLU.gluEndSurface(nurb)
     assert 'trimming' in nurb.unsupported
+    assert GL.glGetError() == 0
 
 
 def test_properties_and_errors():

@@ -25,7 +25,7 @@ from test_glu_nurbs import (CIRCLE_K, CURVE, CURVE_K, HILL, HILL_VIEW, K8, NET, 
                             GLU_OUTLINE_PATCH, GLU_OUTLINE_POLYGON, GLU_DOMAIN_DISTANCE,
                             GLU_PARAMETRIC_ERROR, GLU_CULLING, EDGE_LOOP, RECT_LOOP,
                             SIDES_LOOP, NET_LOOP, run_reference, trim, RECT_NURBS_LOOP,
-                            K_SQUARE, view)
+                            K_SQUARE, view, TRIMC_HOLE, CIRCLE_HOLE, TRIANGLE_HOLE)
 
 GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR = 100160, 100161
 BEGIN, VERTEX, NORMAL, COLOR, TEXCOORD, END = 100164, 100165, 100166, 100167, 100168, 100169
@@ -151,6 +151,29 @@ CASES = {
                                     [(GLU_SAMPLING_TOLERANCE, 10.0)]),
 }
 
+# holes: libGLU's nurbtess triangulation is not reproduced (these surfaces are drawn
+# untrimmed, nurb.unsupported says so), but the trim curves are tessellated as libGLU does
+# (the boundary points below), and loops that are all holes draw nothing, as in libGLU
+HOLE_CASES = {
+    'trimc-hole-tol25': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                              trims=[EDGE_LOOP, TRIMC_HOLE]),
+    'trimc-hole-default': _surf(HILL_VIEW, [HILLMAP], [], (BEGIN, VERTEX, END),
+                                trims=[EDGE_LOOP, TRIMC_HOLE]),
+    'trimc-hole-tol5': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)],
+                             (BEGIN, VERTEX, END), trims=[EDGE_LOOP, TRIMC_HOLE]),
+    'circle-hole-tol25': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                               trims=[EDGE_LOOP, CIRCLE_HOLE]),
+    'circle-hole-tol5': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 5.0)],
+                              (BEGIN, VERTEX, END), trims=[EDGE_LOOP, CIRCLE_HOLE]),
+    'triangle-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                           trims=[EDGE_LOOP, TRIANGLE_HOLE]),
+    # only holes
+    'lone-trimc-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[TRIMC_HOLE]),
+    'lone-circle': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[CIRCLE_HOLE]),
+    'lone-triangle-and-circle': _surf(HILL_VIEW, [HILLMAP], [], trims=[TRIANGLE_HOLE, CIRCLE_HOLE]),
+}
+HOLE = 'hole:'
+
 
 def _floats(a, n):
     return [float(np.float32(a[i])) for i in range(n)]
@@ -208,7 +231,7 @@ def _worker(out_path):
     assert os.environ.get('PYOPENGL_PLATFORM') == 'osmesa'
     from OpenGL import GL, GLU, arrays, osmesa
     results = {}
-    for name, case in CASES.items():
+    for name, case in list(CASES.items()) + [(HOLE + n, c) for n, c in HOLE_CASES.items()]:
         w, h = case['size']
         ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
         buf = arrays.GLubyteArray.zeros((h, w, 4))
@@ -219,19 +242,94 @@ def _worker(out_path):
 
 
 @pytest.fixture(scope='module')
-def libglu(tmp_path_factory):
+def reference(tmp_path_factory):
     out = tmp_path_factory.mktemp('nurbs_tess') / 'libglu.json'
     run_reference(__file__, out)
     return json.loads(out.read_text())
 
 
-def ours(name):
+@pytest.fixture(scope='module')
+def libglu(reference):
+    return {n: r for n, r in reference.items() if not n.startswith(HOLE)}
+
+
+@pytest.fixture(scope='module')
+def libglu_holes(reference):
+    return {n[len(HOLE):]: r for n, r in reference.items() if n.startswith(HOLE)}
+
+
+def ours(name, cases=CASES):
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
-    case = CASES[name]
+    case = cases[name]
     pyfixedgl.Context(*case['size'])
     return json.loads(json.dumps(run_case(GL, GLU, case, True)))
+
+
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES if n.startswith('lone')])
+def test_only_holes_draw_nothing(libglu_holes, name):
+    """Trims that are all clockwise loops (holes without an outer boundary): libGLU draws
+    nothing and posts no error, whatever the curves (pwl, nurbs, rational)."""
+    theirs, mine = libglu_holes[name], ours(name, HOLE_CASES)
+    assert [e for e in theirs['log'] if e[0] != 'error'] == []     # (the gluEndCurve error
+    assert mine == theirs                                           # run_case provokes)
+
+
+def _boundary_points(case):
+    """Our tessellation of each trim loop of ``case`` (pyfixedgl.GLU.nurbs._loop_points),
+    evaluated on the case's single Bezier patch the way the vertex callback gets it."""
+    import pyfixedgl
+    import pyfixedgl.GL as GL
+    import pyfixedgl.GLU as GLU
+    from pyfixedgl.GLU import nurbs
+    pyfixedgl.Context(*case['size'])
+    GL.glViewport(0, 0, *case['size'])
+    view(GL, GLU, case)
+    nurb = GLU.gluNewNurbsRenderer()
+    for prop, value in case['props']:
+        GLU.gluNurbsProperty(nurb, prop, float(value))
+    nurbs._autoload(nurb, GL)
+    sk, tk, ctl, type_ = case['maps'][0]
+    q = nurbs._to_bezier([np.asarray(sk, np.float32), np.asarray(tk, np.float32)], [4, 4],
+                         np.asarray(ctl, np.float32), type_)
+    geo = nurbs._geo_stepsize(nurb, [q], nurbs._range([q], 0)[2], nurbs._range([q], 1)[2])
+    GLU.gluBeginSurface(nurb)
+    trim(GLU, nurb, case['trims'])
+    loops = nurb._loops
+    machine = nurbs._EvalMachine((0.0, 0.0), (1.0, 1.0), q.patch((0, 0)))
+    return [[_floats(machine.point(u, v), 3) for u, v in nurbs._loop_points(loop, geo)]
+            for loop in loops]
+
+
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES if not n.startswith('lone')])
+def test_trim_curves_tessellated_as_libglu(libglu_holes, name):
+    """trim.c's order-4 curve and pwl, a rational GLU_MAP1_TRIM_3 circle, a pwl triangle:
+    every point our arc tessellation (arctess.cc tessellateNonlinear at Quilt::findRates'
+    step) puts on the hole's boundary is, evaluated, bit for bit a vertex libGLU emits;
+    and as many: a different step would miss some.  (The triangulation between them,
+    libGLU's nurbtess, is not reproduced: these surfaces are drawn untrimmed.)"""
+    theirs = {tuple(e[1:4]) for e in libglu_holes[name]['log'] if e[0] == str(VERTEX)}
+    outer, hole = _boundary_points(HOLE_CASES[name])
+    assert len(hole) >= 4 and len(theirs) > 10 * len(hole)
+    missing = [p for p in hole if tuple(p) not in theirs]
+    assert not missing, f'{len(missing)} of {len(hole)} boundary points are not libGLU\'s'
+    assert all(tuple(p) in theirs for p in outer)
+
+
+def test_holes_are_drawn_untrimmed_and_flagged():
+    """What is not reproduced keeps its behaviour: the surface drawn as with no trim at
+    all (test_glu_nurbs checks nurb.unsupported names the reason), no GL error."""
+    import pyfixedgl
+    import pyfixedgl.GL as GL
+    import pyfixedgl.GLU as GLU
+    for name in ('trimc-hole-tol25', 'circle-hole-tol25', 'triangle-hole'):
+        case = dict(HOLE_CASES[name], trims=[])
+        pyfixedgl.Context(*case['size'])
+        untrimmed = run_case(GL, GLU, case, True)['log']
+        pyfixedgl.Context(*case['size'])
+        assert run_case(GL, GLU, HOLE_CASES[name], True)['log'] == untrimmed
+        assert GL.glGetError() == 0
 
 
 def _first_difference(a, b):

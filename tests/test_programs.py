@@ -20,7 +20,13 @@ PROGRAMS = wp.corpus()
 # Programs that do not match Mesa yet, each with the precise reason (none at present:
 # the four found while writing the corpus -- display-list colours, colour material after
 # Begin/End, glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
-KNOWN = {}
+KNOWN = {
+    "nurbs_trim_hole": "trim.c's hole (and the circle and triangle holes): libGLU "
+                          "triangulates a trimmed region with nurbtess (Subdivider::"
+                          "findIrregularS/T + monosplit, Slicer::slice_new, sampleMonoPoly), "
+                          "which pyfixedgl.GLU.nurbs does not reproduce: the surface is drawn "
+                          "untrimmed",
+}
 
 
 def test_corpus_size():

@@ -59,12 +59,24 @@ geometric step; after Subdivider::monotonize: four arcs) is drawn by slicer.cc's
 rectangle path, cut at breakpoints (also the domain's, for a trim reaching beyond it)
 and by subdivision as above; patches outside it load no maps.
 
-Not reproduced (see nurb.unsupported): any other trim -- holes (trim.c's inner loop),
-nurbs trim curves of order > 2 or GLU_MAP1_TRIM_3, GLU_MAP1_TRIM_3 pwl, other shapes, a
-rectangle side on an interior breakpoint -- which libGLU triangulates with nurbtess
-(sampleMonoPoly, monoTriangulation); those surfaces are drawn untrimmed and
-``nurb.unsupported`` names the reason.  As libGLU: a lone clockwise rectangle draws
-nothing, and misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
+Trim curves of any order, GLU_MAP1_TRIM_2 or rational GLU_MAP1_TRIM_3, are tessellated
+to libGLU's points (Subdivider::decompose/tessellate, ArcTessellator::tessellateNonlinear:
+equal parameter steps, the count from the control points' bounding box over the geometric
+step times 1/velocity, Horner over the power basis in float); checked vertex for vertex
+against libGLU for trim.c's hole, a rational circle and a pwl triangle.  A trim made only
+of clockwise loops (holes without an outer boundary) draws nothing and posts no error, as
+in libGLU, which does stop part way: glPushAttrib(GL_EVAL_BIT) and the GL_FILL polygon
+mode are left in place (no endsurf), and when the loops lie inside one Bezier patch that
+patch's maps are loaded and enabled.
+
+Not reproduced (see nurb.unsupported): any other trim -- holes inside an outer loop
+(trim.c's inner loop, circles, triangles), other shapes, a rectangle side on an interior
+breakpoint -- which libGLU splits into monotone regions (Subdivider::findIrregularS/T,
+monosplitInS/T, split.cc / intersect.cc) and triangulates with nurbtess (Slicer::
+slice_new: a grid per region, sampleMonoPoly's boundary fans and glEvalMesh2 rect
+blocks, monoTriangulation); those surfaces are drawn untrimmed (no GL error) and
+``nurb.unsupported`` names the reason: about 87-90 % of pixels then match libGLU's (the
+hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
 import numpy as np
 
@@ -1192,6 +1204,125 @@ def _linear_trim_arcs(curve, geo_step):
     return arcs
 
 
+def _power_matrix(order):
+    """arctess.cc gl_Bernstein[order-1]: row r holds the coefficients of t^(order-1-r)
+    of each Bernstein polynomial (exact small integers)."""
+    from math import comb
+    n = order - 1
+    return [[f32(comb(n, m) * comb(n - m, (n - r) - m) * (-1) ** ((n - r - m) % 2))
+             if m <= n - r else ZERO32 for m in range(order)] for r in range(order)]
+
+
+def _trim_power_coeffs(cpts, coord):
+    """ArcTessellator::trim_power_coeffs: power-basis coefficients (highest power first)
+    of one coordinate of a Bezier trim arc, float sums in control point order."""
+    out = []
+    for row in _power_matrix(len(cpts)):
+        acc = ZERO32
+        for m, c in zip(row, cpts):
+            acc = f32(acc + f32(m * c[coord]))
+        out.append(acc)
+    return out
+
+
+def _trim_velocity(cpts, rational):
+    """Mapdesc::calcVelocityRational / calcVelocityNonrational with partial 1, range 1
+    over the two inhomogeneous coordinates of a trim arc (projected by w if rational;
+    Mapdesc::project's sign check changes nothing here, the velocity is taken anyway)."""
+    pts = np.array([[f32(c[0] / c[2]), f32(c[1] / c[2])] if rational else [c[0], c[1]]
+                    for c in cpts], f32)
+    best = ZERO32
+    for j in range(len(pts) - 1):
+        d = pts[j + 1] - pts[j]
+        m = f32(d[0] * d[0]) + f32(d[1] * d[1])
+        if m > best:
+            best = m
+    return f32(len(pts) - 1) * np.sqrt(best)
+
+
+def _nonlinear_trim_arc(cpts, rational, geo_step):
+    """Subdivider::tessellate + ArcTessellator::tessellateNonlinear: one Bezier segment
+    of a trim curve of order > 2 sampled at equal parameter steps, nsteps = (bounding box
+    size of the control points) / (geo_step * arc_step), arc_step = 1 / velocity when the
+    velocity exceeds 1; the points by Horner in float over the power basis, the ends
+    exact.  (NOELIMINATION is defined: no points are dropped.)"""
+    vmax = _trim_velocity(cpts, rational)
+    arc_step = f32(1.0 / float(vmax)) if vmax > 1.0 else ONE32
+    step = f32(geo_step * arc_step)
+    us, vs = [c[0] for c in cpts], [c[1] for c in cpts]
+    size = max(f32(max(us) - min(us)), f32(max(vs) - min(vs)))
+    nsteps = max(int(f32(size / step)), 1)
+    dp = f32(1.0 / nsteps)
+    coeffs = [_trim_power_coeffs(cpts, k) for k in range(3 if rational else 2)]
+    first, last = cpts[0], cpts[-1]
+    pts = [(f32(first[0] / first[2]), f32(first[1] / first[2])) if rational
+           else (first[0], first[1])]
+    for n in range(1, nsteps):
+        x = f32(dp * f32(n))
+        vals = [c[0] for c in coeffs]
+        for i in range(1, len(cpts)):
+            vals = [f32(f32(v * x) + c[i]) for v, c in zip(vals, coeffs)]
+        pts.append((f32(vals[0] / vals[2]), f32(vals[1] / vals[2])) if rational
+                   else (vals[0], vals[1]))
+    pts.append((f32(last[0] / last[2]), f32(last[1] / last[2])) if rational
+               else (last[0], last[1]))
+    return pts
+
+
+def _trim_curve_points(curve, type_, geo_step):
+    """A gluNurbsCurve trim (GLU_MAP1_TRIM_2 or _3, any order) as libGLU tessellates it
+    (Subdivider::decompose): its Bezier segments (tobezier), each sampled by
+    _nonlinear_trim_arc, or for order 2 by tessellateLinear (None for a diagonal
+    segment, ArcTessellator::pwl, not reproduced); returned as one pwl point list."""
+    knots, ctl, order = curve
+    rational = type_ == GLU_MAP1_TRIM_3
+    if (order < 2 or order > 8 or len(knots) != len(ctl) + order
+            or ctl.shape[-1] != (3 if rational else 2)
+            or any(knots[i] > knots[i + 1] for i in range(len(knots) - 1))):
+        return None                      # (libGLU's knot errors are not reproduced here)
+    if order == 2:
+        if rational:
+            return None
+        arcs = _linear_trim_arcs(curve, geo_step)
+        if arcs is None:
+            return None
+    else:
+        q = _to_bezier([knots], [order], ctl, type_)
+        arcs = [_nonlinear_trim_arc([tuple(f32(x) for x in p) for p in q.patch((j,))],
+                                    rational, geo_step)
+                for j in range(len(q.breakpoints(0)) - 1)]
+    pts = list(arcs[0])
+    for arc in arcs[1:]:
+        pts += list(arc[1:])
+    return pts
+
+
+def _loop_points(loop, geo_step):
+    """One trim loop as the closed polyline libGLU tessellates it to (pwl curves as given,
+    GLU_MAP1_TRIM_3 pwl points divided by w; nurbs curves by _trim_curve_points), or None
+    where that tessellation is not reproduced."""
+    pts = []
+    for kind, data, type_ in loop:
+        if kind == 'nurbs':
+            piece = _trim_curve_points(data, type_, geo_step)
+            if piece is None:
+                return None
+        elif type_ == GLU_MAP1_TRIM_3:
+            piece = [(f32(p[0] / p[2]), f32(p[1] / p[2])) for p in data]
+        else:
+            piece = [(f32(p[0]), f32(p[1])) for p in data]
+        pts += piece if not pts else piece[1:]
+    return pts
+
+
+def _signed_area(pts):
+    """Twice the signed area of a closed polyline (positive: counter-clockwise)."""
+    area = 0.0
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1]):
+        area += float(x0) * float(y1) - float(x1) * float(y0)
+    return area
+
+
 def _geo_stepsize(nurb, quilts, sb, tb):
     """Quilt::findRates / findSampleRates: the step for trim curves, the smallest patch
     step over an edge length of at most 1, starting from DEF_PATCH_STEPSIZE (.4) of the
@@ -1268,8 +1399,12 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
     trim = None
     if loops:
         nurbs_trims = any(kind == 'nurbs' for loop in loops for kind, _, _ in loop)
-        trim = _rectangle_trim(loops, _geo_stepsize(nurb, quilts, sb, tb) if nurbs_trims
-                               else None)
+        geo_step = _geo_stepsize(nurb, quilts, sb, tb) if nurbs_trims else None
+        polygons = [_loop_points(loop, geo_step) for loop in loops]
+        if all(p is not None and _signed_area(p) < 0.0 for p in polygons):
+            _only_holes(nurb, gl, quilts, polygons, sb, tb)
+            return
+        trim = _rectangle_trim(loops, geo_step)
         if trim == 'clockwise':
             return                       # a lone hole: libGLU draws nothing, no error
         # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
@@ -1297,16 +1432,7 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
             leaf = bins.get((i, j))
             if leaf is None:
                 continue          # splitInS/splitInT: an empty bin loads no maps
-            patches = []
-            for q in quilts:
-                js = (q.segment(0, a[0], b[0]), q.segment(1, a[1], b[1]))
-                cp = q.patch(js)
-                qa = (q.breakpoints(0)[js[0]], q.breakpoints(1)[js[1]])
-                qb = (q.breakpoints(0)[js[0] + 1], q.breakpoints(1)[js[1] + 1])
-                if qa != a or qb != b:
-                    nurb._unsupported('maps with different breakpoints are not implemented')
-                out.map2(q.type, qa, qb, cp[:, :, :q.ncoords])
-                patches.append((q, cp))
+            patches = _download(nurb, out, quilts, a, b)
             srange, trange = f32(b[0] - a[0]), f32(b[1] - a[1])
             if optimize:
                 nu = int(nurb.s_steps * srange)
@@ -1315,6 +1441,45 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
                 continue
             _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode, leaf)
     out.end_surface()
+
+
+def _download(nurb, out, quilts, a, b):
+    """Quilt::downloadAll: each map's Bezier patch over [a, b] to GL (glMap2f + glEnable),
+    in quilt order; returns [(quilt, control points)]."""
+    patches = []
+    for q in quilts:
+        js = (q.segment(0, a[0], b[0]), q.segment(1, a[1], b[1]))
+        cp = q.patch(js)
+        qa = (q.breakpoints(0)[js[0]], q.breakpoints(1)[js[1]])
+        qb = (q.breakpoints(0)[js[0] + 1], q.breakpoints(1)[js[1] + 1])
+        if qa != a or qb != b:
+            nurb._unsupported('maps with different breakpoints are not implemented')
+        out.map2(q.type, qa, qb, cp[:, :, :q.ncoords])
+        patches.append((q, cp))
+    return patches
+
+
+def _only_holes(nurb, gl, quilts, polygons, sb, tb):
+    """A trim of clockwise loops only: libGLU draws nothing and posts no error, but its
+    tessellation stops part way, after Backend::bgnsurf and before endsurf (measured on
+    libGLU 9.0: the glPushAttrib(GL_EVAL_BIT) is never popped, the polygon modes stay
+    GL_FILL / GL_LINE), and when every loop lies strictly inside one Bezier patch the
+    first such patch's maps are loaded and enabled (Quilt::downloadAll in splitInT)
+    before it stops; a loop on or across a breakpoint stops it before any map."""
+    out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
+    out.begin_surface(nurb.display != GLU_FILL)
+    cells = []
+    for poly in polygons:
+        cell = []
+        for k, bpts in enumerate((sb, tb)):
+            lo, hi = min(p[k] for p in poly), max(p[k] for p in poly)
+            inside = [i for i in range(len(bpts) - 1) if bpts[i] < lo and hi < bpts[i + 1]]
+            if not inside:
+                return
+            cell.append(inside[0])
+        cells.append(tuple(cell))
+    i, j = min(cells)
+    _download(nurb, out, quilts, (sb[i], tb[j]), (sb[i + 1], tb[j + 1]))
 
 
 def _draw_patch(nurb, out, patches, a, b, srange, trange, mesh_mode, leaf):

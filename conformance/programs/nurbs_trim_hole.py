@@ -1,0 +1,107 @@
+# pyfixedgl-compare: frames=3 keys=1:c,2:c size=300x300
+"""trim.c (Red Book): surface.c's lit hill trimmed by an outer counter-clockwise pwl square
+and an inner clockwise loop, a GLU_MAP1_TRIM_2 nurbs curve of order 4 and a pwl curve
+joined end to end, which cuts a hole; 'c' cycles the hole to a rational circle
+(GLU_MAP1_TRIM_3, order 3) and to a pwl triangle."""
+import math
+
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+
+ctlpoints = [[[2.0 * (u - 1.5), 2.0 * (v - 1.5), 3.0 if (u in (1, 2) and v in (1, 2)) else -3.0]
+              for v in range(4)] for u in range(4)]
+knots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+edgePt = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]]
+curvePt = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
+curveKnots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+pwlPt = [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]
+# a circle of radius .3 about (.5, .5), run clockwise: nine homogeneous points
+r2 = math.sqrt(0.5)
+circleKnots = [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]
+circlePt = [[(0.5 + 0.3 * x) * w, (0.5 - 0.3 * y) * w, w]
+            for x, y, w in [(1, 0, 1), (r2, r2, r2), (0, 1, 1), (-r2, r2, r2), (-1, 0, 1),
+                            (-r2, -r2, r2), (0, -1, 1), (r2, -r2, r2), (1, 0, 1)]]
+trianglePt = [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]
+theNurb = None
+hole = 0
+
+
+def nurbsError(errorCode):
+    print("Nurbs Error: %s" % gluErrorString(errorCode))
+
+
+def init():
+    global theNurb
+    glClearColor(0.0, 0.0, 0.0, 0.0)
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, [0.7, 0.7, 0.7, 1.0])
+    glMaterialfv(GL_FRONT, GL_SPECULAR, [1.0, 1.0, 1.0, 1.0])
+    glMaterialfv(GL_FRONT, GL_SHININESS, [100.0])
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glEnable(GL_DEPTH_TEST)
+    glEnable(GL_AUTO_NORMAL)
+    glEnable(GL_NORMALIZE)
+    theNurb = gluNewNurbsRenderer()
+    gluNurbsProperty(theNurb, GLU_SAMPLING_TOLERANCE, 25.0)
+    gluNurbsProperty(theNurb, GLU_DISPLAY_MODE, GLU_FILL)
+    gluNurbsCallback(theNurb, GLU_ERROR, nurbsError)
+
+
+def display():
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glPushMatrix()
+    glRotatef(330.0, 1.0, 0.0, 0.0)
+    glScalef(0.5, 0.5, 0.5)
+    gluBeginSurface(theNurb)
+    gluNurbsSurface(theNurb, knots, knots, ctlpoints, GL_MAP2_VERTEX_3)
+    gluBeginTrim(theNurb)
+    gluPwlCurve(theNurb, edgePt, GLU_MAP1_TRIM_2)
+    gluEndTrim(theNurb)
+    gluBeginTrim(theNurb)
+    if hole == 0:
+        gluNurbsCurve(theNurb, curveKnots, curvePt, GLU_MAP1_TRIM_2)
+        gluPwlCurve(theNurb, pwlPt, GLU_MAP1_TRIM_2)
+    elif hole == 1:
+        gluNurbsCurve(theNurb, circleKnots, circlePt, GLU_MAP1_TRIM_3)
+    else:
+        gluPwlCurve(theNurb, trianglePt, GLU_MAP1_TRIM_2)
+    gluEndTrim(theNurb)
+    gluEndSurface(theNurb)
+    glPopMatrix()
+    glutSwapBuffers()
+
+
+def reshape(w, h):
+    glViewport(0, 0, w, h)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(45.0, w / h, 3.0, 8.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0.0, 0.0, -5.0)
+
+
+def keyboard(key, x, y):
+    global hole
+    if key == b'c':
+        hole = (hole + 1) % 3
+    elif key == b'\x1b':
+        raise SystemExit(0)
+    glutPostRedisplay()
+
+
+def main():
+    glutInit()
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH)
+    glutInitWindowSize(300, 300)
+    glutCreateWindow(b"nurbs trim hole")
+    init()
+    glutReshapeFunc(reshape)
+    glutDisplayFunc(display)
+    glutKeyboardFunc(keyboard)
+    glutMainLoop()
+
+
+if __name__ == "__main__":
+    main()
