@@ -136,6 +136,10 @@ CASES = {
     'wide-trim-nurbs-tol8': _surf(HILL_VIEW, [([0, 0, 0, 0, 3, 3, 3, 3],) * 2 + HILLMAP[2:]],
                                   [(GLU_SAMPLING_TOLERANCE, 8.0)],
                                   trims=[[(K_SQUARE, [[3 * x, 3 * y] for x, y in RECT_NURBS_LOOP[0][1]])]]),
+    # the same rectangle as a rational (GLU_MAP1_TRIM_3) order-2 curve, weights 2
+    'hill-trim-rational-rect-tol8': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 8.0)],
+                                          trims=[[(K_SQUARE, [[2 * x, 2 * y, 2] for x, y in
+                                                              RECT_NURBS_LOOP[0][1]])]]),
     'bspline-trim-nurbs': _surf(HILL_VIEW, [NETMAP], TOL25,
                                 trims=[[(K_SQUARE, NET_LOOP[0][:4] + [NET_LOOP[0][0]])]]),
     'bspline-trim-rect-tol4': _surf(HILL_VIEW, [NETMAP], [(GLU_SAMPLING_TOLERANCE, 4.0)],

@@ -54,7 +54,7 @@ cuts, which draw a degenerate triangle over each split edge, in the order libGLU
 lists the arcs (_CUT_ORDERS; the breakpoint splits reorder them too).
 
 Trimming: a trim that is one counter-clockwise axis-aligned rectangle of pwl curves
-and/or order-2 GLU_MAP1_TRIM_2 nurbs curves (these tessellated at Quilt::findRates'
+and/or order-2 GLU_MAP1_TRIM_2 / _3 nurbs curves (these tessellated at Quilt::findRates'
 geometric step; after Subdivider::monotonize: four arcs) is drawn by slicer.cc's
 rectangle path, cut at breakpoints (also the domain's, for a trim reaching beyond it)
 and by subdivision as above; patches outside it load no maps.
@@ -1182,15 +1182,18 @@ def _monotone_arcs(pts):
     return arcs
 
 
-def _linear_trim_arcs(curve, geo_step):
-    """A GLU_MAP1_TRIM_2 gluNurbsCurve of order 2: its Bezier segments, each an arc
-    tessellated by ArcTessellator::tessellateLinear (pwl_bottom/right/top/left at the
-    geometric step); None for a diagonal segment (ArcTessellator::pwl, not reproduced)."""
+def _linear_trim_arcs(curve, geo_step, rational=False):
+    """A gluNurbsCurve trim of order 2: its Bezier segments, each an arc tessellated by
+    ArcTessellator::tessellateLinear (pwl_bottom/right/top/left at the geometric step;
+    GLU_MAP1_TRIM_3's end points divided by w first, which libGLU shows to give the
+    GLU_MAP1_TRIM_2 curve's arcs); None for a diagonal segment (ArcTessellator::pwl, not
+    reproduced)."""
     knots, ctl, order = curve
-    q = _to_bezier([knots], [order], ctl, GLU_MAP1_TRIM_2)
+    q = _to_bezier([knots], [order], ctl, GLU_MAP1_TRIM_3 if rational else GLU_MAP1_TRIM_2)
     arcs = []
     for j in range(len(q.breakpoints(0)) - 1):
-        (s1, t1), (s2, t2) = [(f32(p[0]), f32(p[1])) for p in q.patch((j,))]
+        (s1, t1), (s2, t2) = [(f32(p[0] / p[2]), f32(p[1] / p[2])) if rational
+                              else (f32(p[0]), f32(p[1])) for p in q.patch((j,))]
         if s1 == s2:
             lo, hi = min(t1, t2), max(t1, t2)
             right, left = _border(s1, s1, lo, hi, geo_step, geo_step, geo_step, geo_step)[1::2]
@@ -1281,9 +1284,7 @@ def _trim_curve_points(curve, type_, geo_step):
             or any(knots[i] > knots[i + 1] for i in range(len(knots) - 1))):
         return None                      # (libGLU's knot errors are not reproduced here)
     if order == 2:
-        if rational:
-            return None
-        arcs = _linear_trim_arcs(curve, geo_step)
+        arcs = _linear_trim_arcs(curve, geo_step, rational)
         if arcs is None:
             return None
     else:
@@ -1350,13 +1351,13 @@ def _rectangle_trim(loops, geo_step=None):
     four monotone arcs, axis-aligned, counter-clockwise.
     Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists), 'clockwise' for
     the same rectangle run the other way round, or None."""
-    if len(loops) != 1 or any(type_ != GLU_MAP1_TRIM_2 or (kind == 'nurbs' and data[2] != 2)
-                              for kind, data, type_ in loops[0]):
+    if len(loops) != 1 or any((kind == 'pwl' and type_ != GLU_MAP1_TRIM_2)
+                              or (kind == 'nurbs' and data[2] != 2) for kind, data, type_ in loops[0]):
         return None
     arcs = []
-    for kind, data, _ in loops[0]:
+    for kind, data, type_ in loops[0]:
         if kind == 'nurbs':
-            pieces = _linear_trim_arcs(data, geo_step)
+            pieces = _linear_trim_arcs(data, geo_step, type_ == GLU_MAP1_TRIM_3)
             if pieces is None:
                 return None
         else:
