@@ -152,6 +152,16 @@ CASES = {
     # trim.c: its outer pwl square and its hole (an order-4 curve and a pwl curve)
     'hill-trim-c-hole': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
                               [(GLU_SAMPLING_TOLERANCE, 25.0)], trims=[EDGE_LOOP, TRIMC_HOLE]),
+    # GLU_OUTLINE_PATCH outlines the loops, holes too (reproduced)
+    'hill-trim-c-hole-outline': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                      [(GLU_SAMPLING_TOLERANCE, 25.0),
+                                       (GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                      trims=[EDGE_LOOP, TRIMC_HOLE]),
+    'hill-trim-circle-outline': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3,
+                                      [(GLU_SAMPLING_TOLERANCE, 10.0),
+                                       (GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                      trims=[EDGE_LOOP, CIRCLE_HOLE,
+                                             [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]]),
     'bspline-trim-rect': _surf(HILL_VIEW, NET, NET_SK, NET_TK, GL_MAP2_VERTEX_3,
                                [(GLU_SAMPLING_TOLERANCE, 10.0)], trims=[NET_LOOP]),
     'curve-default': _curve([]),

@@ -158,6 +158,8 @@ CASES = {
 # holes: libGLU's nurbtess triangulation is not reproduced (these surfaces are drawn
 # untrimmed, nurb.unsupported says so), but the trim curves are tessellated as libGLU does
 # (the boundary points below), and loops that are all holes draw nothing, as in libGLU
+SMALL_TRIANGLE = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]
+INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]], [[0.95, 0.05], [0.95, 0.95], [0.05, 0.95], [0.05, 0.05]]]
 HOLE_CASES = {
     'trimc-hole-tol25': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                               trims=[EDGE_LOOP, TRIMC_HOLE]),
@@ -171,6 +173,23 @@ HOLE_CASES = {
                               (BEGIN, VERTEX, END), trims=[EDGE_LOOP, CIRCLE_HOLE]),
     'triangle-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                            trims=[EDGE_LOOP, TRIANGLE_HOLE]),
+    # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
+    'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP], TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                trims=[EDGE_LOOP, TRIMC_HOLE]),
+    'circle-hole-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 10.0),
+                                                        (GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                 trims=[EDGE_LOOP, CIRCLE_HOLE]),
+    'two-holes-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                               trims=[SMALL_TRIANGLE, INNER_LOOP, TRIMC_HOLE]),
+    'hole-first-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                trims=[TRIMC_HOLE, EDGE_LOOP]),
+    'holes-in-edge-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                   trims=[EDGE_LOOP, SMALL_TRIANGLE, CIRCLE_HOLE]),
+    'triangle-outer-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                                    trims=[[[[0.05, 0.05], [0.95, 0.05], [0.5, 0.95], [0.05, 0.05]]],
+                                           SMALL_TRIANGLE]),
+    'lone-hole-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+                               trims=[CIRCLE_HOLE]),
     # only holes
     'lone-trimc-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[TRIMC_HOLE]),
     'lone-circle': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[CIRCLE_HOLE]),
@@ -271,13 +290,24 @@ def ours(name, cases=CASES):
     return json.loads(json.dumps(run_case(GL, GLU, case, True)))
 
 
-@pytest.mark.parametrize('name', [n for n in HOLE_CASES if n.startswith('lone')])
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES
+                                  if n.startswith('lone') and 'outline' not in n])
 def test_only_holes_draw_nothing(libglu_holes, name):
     """Trims that are all clockwise loops (holes without an outer boundary): libGLU draws
     nothing and posts no error, whatever the curves (pwl, nurbs, rational)."""
     theirs, mine = libglu_holes[name], ours(name, HOLE_CASES)
     assert [e for e in theirs['log'] if e[0] != 'error'] == []     # (the gluEndCurve error
     assert mine == theirs                                           # run_case provokes)
+
+
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES if 'outline' in n])
+def test_outlined_holes_match_libglu(libglu_holes, name):
+    """GLU_OUTLINE_PATCH with holes: the loops' monotone arcs as line strips, in
+    libGLU's Bin order, call for call."""
+    theirs, mine = libglu_holes[name], ours(name, HOLE_CASES)
+    assert len(theirs['log']) > 10
+    assert mine['log'] == theirs['log'], _first_difference(theirs['log'], mine['log'])
+    assert mine['state'] == theirs['state']
 
 
 def _boundary_points(case):
@@ -306,7 +336,8 @@ def _boundary_points(case):
             for loop in loops]
 
 
-@pytest.mark.parametrize('name', [n for n in HOLE_CASES if not n.startswith('lone')])
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES
+                                  if not n.startswith('lone') and 'outline' not in n])
 def test_trim_curves_tessellated_as_libglu(libglu_holes, name):
     """trim.c's order-4 curve and pwl, a rational GLU_MAP1_TRIM_3 circle, a pwl triangle:
     every point our arc tessellation (arctess.cc tessellateNonlinear at Quilt::findRates'

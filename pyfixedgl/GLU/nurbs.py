@@ -69,6 +69,11 @@ in libGLU, which does stop part way: glPushAttrib(GL_EVAL_BIT) and the GL_FILL p
 mode are left in place (no endsurf), and when the loops lie inside one Bezier patch that
 patch's maps are loaded and enabled.
 
+GLU_OUTLINE_PATCH on a one-patch surface outlines any loops, holes, circles and lone
+holes too (Subdivider::outline: each loop walked backwards from its first arc in libGLU's
+Bin order, a line strip per monotone arc; _outline_loops), where no loop but one
+counter-clockwise rectangle touches the domain's sides.
+
 Not reproduced (see nurb.unsupported): any other trim -- holes inside an outer loop
 (trim.c's inner loop, circles, triangles), other shapes, a rectangle side on an interior
 breakpoint -- which libGLU splits into monotone regions (Subdivider::findIrregularS/T,
@@ -1273,10 +1278,21 @@ def _nonlinear_trim_arc(cpts, rational, geo_step):
 
 
 def _trim_curve_points(curve, type_, geo_step):
+    """_trim_curve_arcs joined into one pwl point list (None if not reproduced)."""
+    arcs = _trim_curve_arcs(curve, type_, geo_step)
+    if arcs is None:
+        return None
+    pts = list(arcs[0])
+    for arc in arcs[1:]:
+        pts += list(arc[1:])
+    return pts
+
+
+def _trim_curve_arcs(curve, type_, geo_step):
     """A gluNurbsCurve trim (GLU_MAP1_TRIM_2 or _3, any order) as libGLU tessellates it
-    (Subdivider::decompose): its Bezier segments (tobezier), each sampled by
-    _nonlinear_trim_arc, or for order 2 by tessellateLinear (None for a diagonal
-    segment, ArcTessellator::pwl, not reproduced); returned as one pwl point list."""
+    (Subdivider::decompose): its Bezier segments (tobezier, one arc each), each sampled
+    by _nonlinear_trim_arc, or for order 2 by tessellateLinear (None for a diagonal
+    segment, ArcTessellator::pwl, not reproduced): a list of point lists."""
     knots, ctl, order = curve
     rational = type_ == GLU_MAP1_TRIM_3
     if (order < 2 or order > 8 or len(knots) != len(ctl) + order
@@ -1292,10 +1308,66 @@ def _trim_curve_points(curve, type_, geo_step):
         arcs = [_nonlinear_trim_arc([tuple(f32(x) for x in p) for p in q.patch((j,))],
                                     rational, geo_step)
                 for j in range(len(q.breakpoints(0)) - 1)]
-    pts = list(arcs[0])
-    for arc in arcs[1:]:
-        pts += list(arc[1:])
-    return pts
+    return arcs
+
+
+def _outline_loops(nurb, loops, geo_step, sb, tb):
+    """GLU_OUTLINE_PATCH of trim loops on a one-patch surface, holes and all: the line
+    strips in libGLU's order, or None where that is not reproduced (a loop touching or
+    crossing the domain's sides other than a counter-clockwise rectangle, culling).
+    Subdivider::outline walks each loop backwards (arc->prev) from its first arc in Bin
+    order, each monotone arc a line strip of its points reversed.  The Bin order:
+    Subdivider::addArc puts each curve (a pwl curve, a nurbs curve's Bezier segment) at
+    the head, so they sit last first; monotonize keeps a curve's first monotone piece in
+    its place and puts the others at the head one after the other; the four splits along
+    the domain's sides re-add every arc they do not touch twice per direction, which
+    leaves the order (and put a loop along the sides first).  Checked against libGLU for
+    trim.c's hole, a circle, a triangle and several loops, in either call order."""
+    if len(sb) != 2 or len(tb) != 2 or nurb.culling:
+        return None
+    curves = []                        # (loop, monotone pieces) in call order
+    strips = []
+    for li, loop in enumerate(loops):
+        pts = _loop_points(loop, geo_step)
+        if pts is None:
+            return None
+        if not all(sb[0] < p[0] < sb[1] and tb[0] < p[1] < tb[1] for p in pts):
+            # on the domain's sides: the splits classify its arcs and put them ahead of
+            # all others; reproduced for one counter-clockwise rectangle (its left side
+            # first, as on the rectangle path)
+            rect = _rectangle_trim([loop], geo_step)
+            if strips or not isinstance(rect, tuple):
+                return None
+            bottom, right, top, left = rect[2]
+            strips = [list(reversed(side)) for side in (left, top, right, bottom)]
+            continue
+        for kind, data, type_ in loop:
+            if kind == 'nurbs':
+                segments = _trim_curve_arcs(data, type_, geo_step)
+            elif type_ == GLU_MAP1_TRIM_3:
+                segments = [[(f32(p[0] / p[2]), f32(p[1] / p[2])) for p in data]]
+            else:
+                segments = [[(f32(p[0]), f32(p[1])) for p in data]]
+            for seg in segments:
+                curves.append((li, _monotone_arcs(seg)))
+    head, stay = [], []
+    for li, pieces in reversed(curves):
+        if pieces:
+            stay.append((li, pieces[0]))
+            head += [(li, p) for p in pieces[1:]]
+    rings = {li: [] for li in range(len(loops))}      # each loop's arcs, forward
+    for li, pieces in curves:
+        rings[li] += [list(p) for p in pieces]
+    seen = set()
+    for li, piece in list(reversed(head)) + stay:
+        if li in seen:
+            continue
+        seen.add(li)
+        ring = rings[li]
+        start = ring.index(list(piece))
+        for m in range(len(ring)):
+            strips.append(list(reversed(ring[(start - m) % len(ring)])))
+    return strips
 
 
 def _loop_points(loop, geo_step):
@@ -1401,11 +1473,23 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
     if loops:
         nurbs_trims = any(kind == 'nurbs' for loop in loops for kind, _, _ in loop)
         geo_step = _geo_stepsize(nurb, quilts, sb, tb) if nurbs_trims else None
+        trim = _rectangle_trim(loops, geo_step)
+        strips = None
+        if trim is None and nurb.display == GLU_OUTLINE_PATCH:
+            strips = _outline_loops(nurb, loops, geo_step, sb, tb)
         polygons = [_loop_points(loop, geo_step) for loop in loops]
-        if all(p is not None and _signed_area(p) < 0.0 for p in polygons):
+        if (strips is None and nurb.display != GLU_OUTLINE_PATCH
+                and all(p is not None and _signed_area(p) < 0.0 for p in polygons)):
             _only_holes(nurb, gl, quilts, polygons, sb, tb)
             return
-        trim = _rectangle_trim(loops, geo_step)
+        if strips is not None:
+            out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
+            out.begin_surface(True)
+            _download(nurb, out, quilts, (sb[0], tb[0]), (sb[1], tb[1]))
+            for strip in strips:
+                out.strip(GL_LINE_STRIP, strip)
+            out.end_surface()
+            return
         if trim == 'clockwise':
             return                       # a lone hole: libGLU draws nothing, no error
         # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
@@ -1461,7 +1545,8 @@ def _download(nurb, out, quilts, a, b):
 
 
 def _only_holes(nurb, gl, quilts, polygons, sb, tb):
-    """A trim of clockwise loops only: libGLU draws nothing and posts no error, but its
+    """A trim of clockwise loops only (not with GLU_OUTLINE_PATCH, which outlines them:
+    _outline_loops): libGLU draws nothing and posts no error, but its
     tessellation stops part way, after Backend::bgnsurf and before endsurf (measured on
     libGLU 9.0: the glPushAttrib(GL_EVAL_BIT) is never popped, the polygon modes stay
     GL_FILL / GL_LINE), and when every loop lies strictly inside one Bezier patch the
