@@ -76,7 +76,7 @@ NET_LOOP = [[[3.5, 0.5], [5.5, 0.5], [5.5, 2.25], [3.5, 2.25], [3.5, 0.5]]]  # o
 # (GLU_MAP1_TRIM_3, radius .25) and a pwl triangle
 TRIMC_HOLE = [([0, 0, 0, 0, 1, 1, 1, 1], [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]),
               [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]]
-CIRCLE_HOLE = [(CIRCLE_K, [[(0.5 + 0.25 * x) * w, (0.5 - 0.25 * y) * w, w] for x, y, w in _CIRCLE])]
+CIRCLE_HOLE = [(CIRCLE_K, [[0.5 * w + 0.25 * x, 0.5 * w - 0.25 * y, w] for x, y, w in _CIRCLE])]
 TRIANGLE_HOLE = [[[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]]
 CASES = {
     'hill-tol25': _surf(HILL_VIEW, HILL, K8, K8, GL_MAP2_VERTEX_3, [(GLU_SAMPLING_TOLERANCE, 25.0)]),

@@ -160,6 +160,7 @@ CASES = {
 # (the boundary points below), and loops that are all holes draw nothing, as in libGLU
 SMALL_TRIANGLE = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]
 INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]], [[0.95, 0.05], [0.95, 0.95], [0.05, 0.95], [0.05, 0.05]]]
+CIRCLE4_XYW = [(x, y, w) for x, y, _, w in CIRCLE4]
 HOLE_CASES = {
     'trimc-hole-tol25': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                               trims=[EDGE_LOOP, TRIMC_HOLE]),
@@ -193,6 +194,10 @@ HOLE_CASES = {
     # only holes
     'lone-trimc-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[TRIMC_HOLE]),
     'lone-circle': _surf(HILL_VIEW, [HILLMAP], TOL25, trims=[CIRCLE_HOLE]),
+    'lone-circles-bspline': _surf(HILL_VIEW, [NETMAP], TOL25,
+                                  trims=[[(CIRCLE_K, [[cx * w + 0.2 * x, cy * w - 0.2 * y, w]
+                                                      for x, y, w in CIRCLE4_XYW])]
+                                         for cx, cy in ((3.5, 2.5), (4.5, 0.5))]),
     'lone-triangle-and-circle': _surf(HILL_VIEW, [HILLMAP], [], trims=[TRIANGLE_HOLE, CIRCLE_HOLE]),
 }
 HOLE = 'hole:'

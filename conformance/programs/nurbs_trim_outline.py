@@ -18,9 +18,10 @@ curvePt = [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]]
 curveKnots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
 pwlPt = [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]
 # a circle of radius .3 about (.5, .5), run clockwise: nine homogeneous points
+# (x, y already times the weight w)
 r2 = math.sqrt(0.5)
 circleKnots = [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0, 4.0]
-circlePt = [[(0.5 + 0.3 * x) * w, (0.5 - 0.3 * y) * w, w]
+circlePt = [[0.5 * w + 0.3 * x, 0.5 * w - 0.3 * y, w]
             for x, y, w in [(1, 0, 1), (r2, r2, r2), (0, 1, 1), (-r2, r2, r2), (-1, 0, 1),
                             (-r2, -r2, r2), (0, -1, 1), (r2, -r2, r2), (1, 0, 1)]]
 trianglePt = [[0.3, 0.3], [0.5, 0.7], [0.7, 0.3], [0.3, 0.3]]

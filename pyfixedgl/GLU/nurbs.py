@@ -80,7 +80,7 @@ breakpoint -- which libGLU splits into monotone regions (Subdivider::findIrregul
 monosplitInS/T, split.cc / intersect.cc) and triangulates with nurbtess (Slicer::
 slice_new: a grid per region, sampleMonoPoly's boundary fans and glEvalMesh2 rect
 blocks, monoTriangulation); those surfaces are drawn untrimmed (no GL error) and
-``nurb.unsupported`` names the reason: about 87-90 % of pixels then match libGLU's (the
+``nurb.unsupported`` names the reason: about 85-91 % of pixels then match libGLU's (the
 hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
 import numpy as np
