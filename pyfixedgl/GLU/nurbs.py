@@ -1336,8 +1336,9 @@ def _outline_loops(nurb, loops, geo_step, sb, tb):
             # all others; reproduced for one counter-clockwise rectangle (its left side
             # first, as on the rectangle path)
             rect = _rectangle_trim([loop], geo_step)
-            if strips or not isinstance(rect, tuple):
-                return None
+            if (strips or not isinstance(rect, tuple) or rect[0][0] < sb[0] or rect[0][1] < tb[0]
+                    or rect[1][0] > sb[1] or rect[1][1] > tb[1]):
+                return None            # (beyond the domain it would be cut)
             bottom, right, top, left = rect[2]
             strips = [list(reversed(side)) for side in (left, top, right, bottom)]
             continue
