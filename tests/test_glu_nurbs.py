@@ -492,7 +492,8 @@ def test_cases_are_reproduced_not_approximated(name):
 
 
 @pytest.mark.parametrize('hole', [
-    [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]], [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]],
+    [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
+     [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]],
     TRIMC_HOLE, CIRCLE_HOLE, TRIANGLE_HOLE], ids=['trim.c-pwl', 'trim.c', 'circle', 'triangle'])
 def test_trim_with_a_hole_is_flagged(hole):
     """An outer square and a hole (trim.c's, also all pwl; a rational circle; a pwl

@@ -159,7 +159,8 @@ CASES = {
 # untrimmed, nurb.unsupported says so), but the trim curves are tessellated as libGLU does
 # (the boundary points below), and loops that are all holes draw nothing, as in libGLU
 SMALL_TRIANGLE = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]
-INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]], [[0.95, 0.05], [0.95, 0.95], [0.05, 0.95], [0.05, 0.05]]]
+INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]],
+              [[0.95, 0.05], [0.95, 0.95], [0.05, 0.95], [0.05, 0.05]]]
 CIRCLE4_XYW = [(x, y, w) for x, y, _, w in CIRCLE4]
 HOLE_CASES = {
     'trimc-hole-tol25': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
@@ -175,7 +176,8 @@ HOLE_CASES = {
     'triangle-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                            trims=[EDGE_LOOP, TRIANGLE_HOLE]),
     # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
-    'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP], TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
+    'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP],
+                                TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
                                 trims=[EDGE_LOOP, TRIMC_HOLE]),
     'circle-hole-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 10.0),
                                                         (GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
@@ -187,8 +189,8 @@ HOLE_CASES = {
     'holes-in-edge-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
                                    trims=[EDGE_LOOP, SMALL_TRIANGLE, CIRCLE_HOLE]),
     'triangle-outer-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
-                                    trims=[[[[0.05, 0.05], [0.95, 0.05], [0.5, 0.95], [0.05, 0.05]]],
-                                           SMALL_TRIANGLE]),
+                                    trims=[[[[0.05, 0.05], [0.95, 0.05], [0.5, 0.95],
+                                             [0.05, 0.05]]], SMALL_TRIANGLE]),
     'lone-hole-outline': _surf(HILL_VIEW, [HILLMAP], [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
                                trims=[CIRCLE_HOLE]),
     # only holes

@@ -1425,7 +1425,8 @@ def _rectangle_trim(loops, geo_step=None):
     Returns ((s0, t0), (s1, t1), [bottom, right, top, left] point lists), 'clockwise' for
     the same rectangle run the other way round, or None."""
     if len(loops) != 1 or any((kind == 'pwl' and type_ != GLU_MAP1_TRIM_2)
-                              or (kind == 'nurbs' and data[2] != 2) for kind, data, type_ in loops[0]):
+                              or (kind == 'nurbs' and data[2] != 2)
+                              for kind, data, type_ in loops[0]):
         return None
     arcs = []
     for kind, data, type_ in loops[0]:
