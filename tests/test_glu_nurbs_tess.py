@@ -257,6 +257,45 @@ def run_case(GL, GLU, case, ours):
     return {'log': log, 'state': state}
 
 
+# renderer mode, trims of holes only: what GL state libGLU leaves (it stops before endsurf)
+RENDER_HOLES = {
+    'fill-in-patch': ('lone-circle', []),
+    'outline-polygon-in-patch': ('lone-triangle-and-circle', [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)]),
+    'bspline-across-breakpoints': ('lone-circles-bspline', []),
+    'bspline-in-patches': ('lone-circles-bspline', []),
+}
+RENDER = 'render:'
+
+
+def render_state(GL, GLU, name, ours):
+    """Draw RENDER_HOLES[name] in GLU_NURBS_RENDERER mode after glPolygonMode(GL_FRONT,
+    GL_POINT); return the attribute stack growth, the polygon modes, GL_MAP2_VERTEX_3."""
+    base, props = RENDER_HOLES[name]
+    case = HOLE_CASES[base]
+    trims = case['trims']
+    if name == 'bspline-across-breakpoints':     # circles over s = 4 and t = 1
+        trims = [[(CIRCLE_K, [[cx * w + 0.3 * x, cy * w - 0.3 * y, w] for x, y, w in CIRCLE4_XYW])]
+                 for cx, cy in ((4.0, 1.0),)]
+    GL.glViewport(0, 0, *case['size'])
+    view(GL, GLU, case)
+    GL.glPolygonMode(GL.GL_FRONT, GL.GL_POINT)
+    depth = int(GL.glGetIntegerv(GL.GL_ATTRIB_STACK_DEPTH))
+    nurb = GLU.gluNewNurbsRenderer()
+    for prop, value in list(case['props']) + props:
+        GLU.gluNurbsProperty(nurb, prop, float(value))
+    GLU.gluBeginSurface(nurb)
+    for sk, tk, ctl, type_ in case['maps']:
+        GLU.gluNurbsSurface(nurb, sk, tk, np.array(ctl, np.float32), type_)
+    trim(GLU, nurb, trims)
+    GLU.gluEndSurface(nurb, GL) if ours else GLU.gluEndSurface(nurb)
+    state = {'pushed': int(GL.glGetIntegerv(GL.GL_ATTRIB_STACK_DEPTH)) - depth,
+             'modes': [int(m) for m in np.asarray(GL.glGetIntegerv(GL.GL_POLYGON_MODE)).ravel()],
+             'map2': bool(GL.glIsEnabled(GL.GL_MAP2_VERTEX_3)), 'error': int(GL.glGetError())}
+    for _ in range(state['pushed']):     # (Mesa 22.3's OSMesaDestroyContext can crash on a
+        GL.glPopAttrib()                 # context left with a pushed GL_EVAL_BIT)
+    return state
+
+
 def _worker(out_path):
     assert os.environ.get('PYOPENGL_PLATFORM') == 'osmesa'
     from OpenGL import GL, GLU, arrays, osmesa
@@ -267,6 +306,12 @@ def _worker(out_path):
         buf = arrays.GLubyteArray.zeros((h, w, 4))
         assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
         results[name] = run_case(GL, GLU, case, False)
+        osmesa.OSMesaDestroyContext(ctx)
+    for name in RENDER_HOLES:
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        buf = arrays.GLubyteArray.zeros((200, 200, 4))
+        assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 200, 200)
+        results[RENDER + name] = render_state(GL, GLU, name, False)
         osmesa.OSMesaDestroyContext(ctx)
     Path(out_path).write_text(json.dumps(results))
 
@@ -280,7 +325,7 @@ def reference(tmp_path_factory):
 
 @pytest.fixture(scope='module')
 def libglu(reference):
-    return {n: r for n, r in reference.items() if not n.startswith(HOLE)}
+    return {n: r for n, r in reference.items() if not n.startswith((HOLE, RENDER))}
 
 
 @pytest.fixture(scope='module')
@@ -315,6 +360,21 @@ def test_outlined_holes_match_libglu(libglu_holes, name):
     assert len(theirs['log']) > 10
     assert mine['log'] == theirs['log'], _first_difference(theirs['log'], mine['log'])
     assert mine['state'] == theirs['state']
+
+
+@pytest.mark.parametrize('name', list(RENDER_HOLES))
+def test_only_holes_leave_libglus_gl_state(reference, name):
+    """libGLU stops drawing a trim of holes only after Backend::bgnsurf: the
+    glPushAttrib(GL_EVAL_BIT) stays pushed, both polygon modes stay GL_FILL (GL_LINE for
+    GLU_OUTLINE_POLYGON), and the patch holding the holes has its map enabled (none when
+    a hole crosses a breakpoint)."""
+    import pyfixedgl
+    import pyfixedgl.GL as GL
+    import pyfixedgl.GLU as GLU
+    pyfixedgl.Context(200, 200)
+    theirs = reference[RENDER + name]
+    assert theirs['pushed'] == 1
+    assert render_state(GL, GLU, name, True) == theirs
 
 
 def _boundary_points(case):
