@@ -260,7 +260,8 @@ def run_case(GL, GLU, case, ours):
 # renderer mode, trims of holes only: what GL state libGLU leaves (it stops before endsurf)
 RENDER_HOLES = {
     'fill-in-patch': ('lone-circle', []),
-    'outline-polygon-in-patch': ('lone-triangle-and-circle', [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)]),
+    'outline-polygon-in-patch': ('lone-triangle-and-circle',
+                                 [(GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON)]),
     'bspline-across-breakpoints': ('lone-circles-bspline', []),
     'bspline-in-patches': ('lone-circles-bspline', []),
 }
