@@ -17,9 +17,9 @@ PROGRAMS = wp.corpus()
 
 # Known pyfixedgl defects, each found by one of these programs and checked with a minimal
 # script on both sides (see conformance/programs/README.md).
-# Programs that do not match Mesa yet, each with the precise reason (none at present:
-# the four found while writing the corpus -- display-list colours, colour material after
-# Begin/End, glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
+# Programs that do not match Mesa yet, each with the precise reason (the four found while
+# writing the corpus -- display-list colours, colour material after Begin/End,
+# glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
 KNOWN = {
     "nurbs_trim_hole": "trim.c's hole (and the circle and triangle holes): libGLU "
                           "triangulates a trimmed region with nurbtess (Subdivider::"
