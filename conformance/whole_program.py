@@ -114,9 +114,34 @@ def corpus():
     return [program(p) for p in sorted(PROGRAMS.glob("*.py")) if not p.name.startswith("_")]
 
 
+def pack_frames(np, frames):
+    """Frames (a list of (H, W, 3) uint8, top row first) as one array for an .npz: padded
+    to the largest size, with each frame's (H, W) -- a window resized between frames
+    (glutReshapeWindow, glutFullScreen) gives frames of several sizes."""
+    shapes = np.array([f.shape[:2] for f in frames], np.int64).reshape(-1, 2)
+    h, w = (shapes.max(axis=0) if len(frames) else (0, 0))
+    out = np.zeros((len(frames), h, w, 3), np.uint8)
+    for k, f in enumerate(frames):
+        out[k, :f.shape[0], :f.shape[1]] = f
+    return {"frames": out, "shapes": shapes}
+
+
+def unpack_frames(f):
+    """pack_frames' frames from an opened .npz: (N, H, W, 3) when they share one size,
+    else a list of arrays (files written before the shapes were stored: as they are)."""
+    frames = f["frames"]
+    if "shapes" not in f:
+        return frames
+    shapes = f["shapes"]
+    if len(shapes) == 0 or (shapes == shapes[0]).all() and tuple(shapes[0]) == frames.shape[1:3]:
+        return frames
+    return [frames[k, :h, :w] for k, (h, w) in enumerate(shapes)]
+
+
 @dataclass
 class MesaRun:
-    """The frames Mesa drew: ``frames`` (N, H, W, 3) uint8 top row first; ``backgrounds``
+    """The frames Mesa drew: ``frames`` (N, H, W, 3) uint8 top row first (a list when the
+    window changed size between frames: unpack_frames); ``backgrounds``
     (N, 3) uint8 (the last glClearColor before each frame); the script's exit status."""
     frames: object
     backgrounds: object
@@ -227,7 +252,7 @@ def _load_cached(prog, key):
         with np.load(_cache_path(prog)) as f:
             if str(f["key"]) == key:
                 meta = json.loads(str(f["meta"]))
-                return MesaRun(f["frames"], f["backgrounds"], meta["status"], meta["renderer"],
+                return MesaRun(unpack_frames(f), f["backgrounds"], meta["status"], meta["renderer"],
                                meta.get("stderr", ""), cached=True)
     except (OSError, KeyError, ValueError):
         pass
@@ -282,7 +307,7 @@ def _run_one(prog, xvfb, timeout):
             meta = json.loads(str(f["meta"]))
             if meta.get("unavailable"):
                 raise MesaUnavailable(f"{INSTALL_HINT}\n({meta['unavailable']})")
-            return MesaRun(f["frames"], f["backgrounds"], meta["status"], meta["renderer"],
+            return MesaRun(unpack_frames(f), f["backgrounds"], meta["status"], meta["renderer"],
                            proc.stderr[-3000:])
 
 
@@ -326,7 +351,7 @@ def _render(programs, cache, jobs, timeout):
                     path = _cache_path(prog)
                     path.parent.mkdir(parents=True, exist_ok=True)
                     tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
-                    np.savez_compressed(tmp, key=key, frames=run.frames,
+                    np.savez_compressed(tmp, key=key, **pack_frames(np, list(run.frames)),
                                         backgrounds=run.backgrounds,
                                         meta=json.dumps({"status": run.status,
                                                          "renderer": run.renderer,
@@ -496,14 +521,33 @@ def _patch_gl(run):
     GL.glClearColor, GL.glFlush, GL.glFinish = glClearColor, glFlush, glFinish
 
 
+def _no_display():
+    pass
+
+
+def _no_reshape(w, h):
+    pass
+
+
 def _patch_glut(run):
     """Keep the program's callbacks and run freeglut's loop order on the virtual clock."""
     from OpenGL import GLUT, GL
     real = {n: getattr(GLUT, n) for n in ("glutInitWindowSize", "glutCreateWindow",
                                           "glutSwapBuffers", "glutGet", "glutInitDisplayMode",
-                                          "glutSetOption", "glutReshapeWindow")}
+                                          "glutSetOption", "glutReshapeWindow", "glutFullScreen",
+                                          "glutFullScreenToggle", "glutDisplayFunc", "glutReshapeFunc",
+                                          "glutMainLoopEvent")}
+    # Window geometry as freeglut 3 and Mesa's drisw handle it (measured with freeglut's own
+    # main loop under Xvfb; pyfixedgl/GLUT/window.py Window.resize_async): ``size`` is the X
+    # window's (glutGet), ``drawable`` the GL drawable's, which takes the window's size at
+    # the first display after a swap; reshape callbacks queue in ``reshapes``, a change of
+    # geometry's after the next display started after it (``reshapes_after``), leaving full
+    # screen one display later still (``resizes_after``).  freeglut's own event processing
+    # (glutMainLoopEvent, with no-op callbacks of its own) runs at each tick so that the X
+    # server really resizes the window.
     st = dict(size=(300, 300), mode=GLUT.GLUT_RGBA | GLUT.GLUT_SINGLE | GLUT.GLUT_DEPTH,
-              win=None, cb={}, idle=None, timers=[], seq=0, leave=False, reshape=True,
+              win=None, cb={}, idle=None, timers=[], seq=0, leave=False, reshapes=[], drawable=(300, 300),
+              reshapes_after=[], resizes_after=[], displays=0, frames_ended=0, saved=None,
               display=True, visible=True, on_close=GLUT.GLUT_ACTION_EXIT)
     special = {n: getattr(GLUT, "GLUT_KEY_" + n) for n in _SPECIAL}
 
@@ -520,17 +564,41 @@ def _patch_glut(run):
             real["glutInitWindowSize"](*run.size)
             st["size"] = run.size
         st["win"] = real["glutCreateWindow"](title)
-        st.update(reshape=True, display=True, visible=True)
+        real["glutDisplayFunc"](_no_display)        # (freeglut's own loop: glutMainLoopEvent)
+        real["glutReshapeFunc"](_no_reshape)
+        st.update(reshapes=[st["size"]], drawable=st["size"], display=True, visible=True)
         return st["win"]
 
+    def resize(size):
+        if size != st["size"]:
+            st["size"] = size
+            st["display"] = True
+            st["reshapes_after"].append((size, st["displays"]))
+
     def glutReshapeWindow(w, h):
-        if (int(w), int(h)) != st["size"]:
-            st["size"] = (int(w), int(h))
-            real["glutReshapeWindow"](w, h)
-            st["reshape"] = st["display"] = True
+        size = (int(w), int(h))
+        if st["saved"] is not None:          # (freeglut leaves full screen, to the old size)
+            size, st["saved"] = st["saved"], None
+        real["glutReshapeWindow"](*size)
+        resize(size)
+
+    def glutFullScreen():
+        if st["saved"] is None:
+            st["saved"] = st["size"]
+            real["glutFullScreen"]()
+            resize(run.size or (real["glutGet"](GLUT.GLUT_SCREEN_WIDTH), real["glutGet"](GLUT.GLUT_SCREEN_HEIGHT)))
+
+    def glutFullScreenToggle():
+        if st["saved"] is None:
+            glutFullScreen()
+            return
+        real["glutFullScreenToggle"]()
+        st["resizes_after"].append((st["saved"], st["displays"]))
+        st["saved"] = None
 
     def glutSwapBuffers():
-        run.capture(*st["size"])
+        st["frames_ended"] += 1
+        run.capture(*st["drawable"])
         real["glutSwapBuffers"]()
 
     def glutGet(what):
@@ -588,6 +656,9 @@ def _patch_glut(run):
 
     def display():
         st["display"] = False
+        st["displays"] += 1
+        if st["frames_ended"]:
+            st["drawable"] = st["size"]
         if st["cb"].get("Display") is None:
             sys.stderr.write("freeglut: ERROR:  No display callback registered for window\n")
             raise SystemExit(1)
@@ -595,7 +666,8 @@ def _patch_glut(run):
         st["cb"]["Display"]()
         if not (st["mode"] & GLUT.GLUT_DOUBLE) and len(run.frames) == frames and not run.done \
                 and run.flushes != flushes:
-            run.capture(*st["size"])
+            st["frames_ended"] += 1
+            run.capture(*st["drawable"])
 
     def tick():
         for key in run.due_keys():
@@ -609,16 +681,27 @@ def _patch_glut(run):
             t[2](t[3])
             if stopping():
                 return
-        if st["reshape"]:
-            st["reshape"] = False
-            if not call("Reshape", *st["size"]):
-                GL.glViewport(0, 0, *st["size"])
+        if st["reshapes"]:
+            size = st["reshapes"].pop(0)
+            if not call("Reshape", *size):
+                GL.glViewport(0, 0, *size)
         if st["visible"]:
             st["visible"] = False
             call("Visibility", GLUT.GLUT_VISIBLE)
             call("WindowStatus", GLUT.GLUT_FULLY_RETAINED)
+        # freeglut's window work -- the geometry requests of this tick's callbacks (and of
+        # the last display) -- before the display, as fghProcessWork does: the X server
+        # really resizes the window
+        real["glutMainLoopEvent"]()
         if st["display"] and not stopping():
             display()
+        if st["resizes_after"] and st["resizes_after"][0][1] < st["displays"]:
+            resize(st["resizes_after"].pop(0)[0])
+        due = [size for size, asked in st["reshapes_after"] if asked < st["displays"]]
+        if due:
+            st["reshapes"] += due
+            st["reshapes_after"] = [r for r in st["reshapes_after"] if r[1] >= st["displays"]]
+            st["display"] = True
         if st["idle"] is not None and not stopping():
             st["idle"]()
 
@@ -660,6 +743,7 @@ def _patch_glut(run):
 
     patches = dict(glutInitWindowSize=glutInitWindowSize, glutInitDisplayMode=glutInitDisplayMode,
                    glutCreateWindow=glutCreateWindow, glutReshapeWindow=glutReshapeWindow,
+                   glutFullScreen=glutFullScreen, glutFullScreenToggle=glutFullScreenToggle,
                    glutSwapBuffers=glutSwapBuffers, glutGet=glutGet, glutSetOption=glutSetOption,
                    glutIdleFunc=glutIdleFunc, glutTimerFunc=glutTimerFunc,
                    glutPostRedisplay=glutPostRedisplay, glutLeaveMainLoop=glutLeaveMainLoop,
@@ -867,8 +951,7 @@ def _bootstrap(script, out, frames, keys, size):
         os._exit = real_exit
         meta["renderer"] = run.renderer
     np = run.np
-    shape = run.frames[0].shape if run.frames else (0, 0, 3)
-    np.savez(out, frames=np.array(run.frames, np.uint8).reshape((len(run.frames),) + shape),
+    np.savez(out, **pack_frames(np, [np.asarray(f, np.uint8) for f in run.frames]),
              backgrounds=np.array(run.backgrounds, np.uint8).reshape(-1, 3),
              meta=json.dumps(meta))
     sys.stdout.flush()

@@ -52,6 +52,7 @@ class ProgramResult:
     ours: object                      # (M, H, W, 3) uint8
     backgrounds: object               # (N, 3) uint8
     comparisons: list = field(default_factory=list)
+    frame_index: list = field(default_factory=list)   # the frame each comparison is of
     mesa_status: int = 0
     ours_status: int = 0
     problems: list = field(default_factory=list)
@@ -105,6 +106,7 @@ def compare_run(name, mesa_run, ours, ours_status=0):
             continue
         c = figures.compare(ref, cand, mesa_run.backgrounds[i])
         res.comparisons.append(c)
+        res.frame_index.append(i)
         if c.pct_over_1 > OVER_1_MAX_PCT:
             res.problems.append(f"frame {i}: {c.pct_over_1:.3f} % of pixels off by >1 LSB "
                                 f"(> {OVER_1_MAX_PCT} %): {c.where()}")
@@ -134,7 +136,7 @@ def write_report(res, out_dir, scale=2):
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = []
-    for i, c in enumerate(res.comparisons):
+    for i, c in zip(res.frame_index, res.comparisons):
         ref, cand = res.mesa[i], res.ours[i]
         for tag, img in (("mesa", ref), ("ours", cand)):
             Image.fromarray(np.ascontiguousarray(img)).save(out_dir / f"{tag}_{i:04d}.png")
@@ -153,7 +155,7 @@ def write_report(res, out_dir, scale=2):
         f"<figcaption>pyfixedgl</figcaption></figure>"
         f"<figure><img src='diff_{i:04d}.png' width={res.mesa[i].shape[1] * scale}>"
         f"<figcaption>difference</figcaption></figure></div>"
-        for i, c in enumerate(res.comparisons))
+        for i, c in zip(res.frame_index, res.comparisons))
     problems = "".join(f"<li><pre>{html.escape(p)}</pre></li>" for p in res.problems)
     page = f"""<!doctype html><html><head><meta charset=utf-8>
 <title>pyfixedgl vs Mesa: {html.escape(res.name)}</title><style>

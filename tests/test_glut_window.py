@@ -241,3 +241,62 @@ def test_window_visuals_are_mesas(tmp_path, monkeypatch):
     for mode in mesa:
         for k in mesa[mode]:
             assert ours[mode][k] == mesa[mode][k], (mode, k, ours[mode][k], mesa[mode][k])
+
+
+_GAME_MODE_PROBE = '''# pyfixedgl-compare: frames=1
+import json, os, sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+glutInit(sys.argv)
+keys = [GLUT_GAME_MODE_WIDTH, GLUT_GAME_MODE_HEIGHT, GLUT_GAME_MODE_PIXEL_DEPTH, GLUT_GAME_MODE_REFRESH_RATE]
+out = [["initial", [glutGameModeGet(k) for k in keys]]]
+for s in ["640x480:32@60", "800x600", "1024x768:16", "640x480@75", ":24", "@50", "garbage", " 320 x 200",
+          "320x200:16@60extra", "0x10x020", ":8@0", "-5x7"]:
+    glutGameModeString(s.encode())
+    out.append([s, [glutGameModeGet(k) for k in keys]])
+with open(os.environ["GAME_MODE_PROBE_OUT"], "w") as f:
+    json.dump(out, f)
+glutCreateWindow(b"probe")
+glutDisplayFunc(lambda: (glClear(GL_COLOR_BUFFER_BIT), glFlush()))
+glutMainLoop()
+'''
+
+
+def test_game_mode_strings_parse_as_freeglut_does(tmp_path, monkeypatch):
+    """glutGameModeString's fields as freeglut 3 reads them (sscanf's formats in turn, the
+    fields matched kept, %i's hex and octal), on Mesa's side and ours; entering the game
+    mode cannot be compared (freeglut cannot change the reference Xvfb's mode)."""
+    import json
+    from conformance import whole_program as wp
+    from pyfixedgl.__main__ import run
+    script = tmp_path / "game_mode_probe.py"
+    script.write_text(_GAME_MODE_PROBE)
+    monkeypatch.setenv("GAME_MODE_PROBE_OUT", str(tmp_path / "mesa.json"))
+    with wp.Xvfb() as x:
+        mesa_run = wp._run_one(wp.program(script), x, 120)
+    assert mesa_run.status == 0, mesa_run.stderr
+    monkeypatch.setenv("GAME_MODE_PROBE_OUT", str(tmp_path / "ours.json"))
+    assert run(str(script), frames=1, out=str(tmp_path / "frames")).status == 0
+    mesa = json.loads((tmp_path / "mesa.json").read_text())
+    assert json.loads((tmp_path / "ours.json").read_text()) == mesa
+    assert ["800x600", [800, 600, -1, -1]] in mesa
+
+
+def test_game_mode_window(glut):
+    """glutEnterGameMode: a window of the game mode's size, current, ACTIVE; its frames are
+    written; glutLeaveGameMode destroys it."""
+    G.glutGameModeString(b"48x32:32@60")
+    assert G.glutGameModeGet(G.GLUT_GAME_MODE_POSSIBLE) == 1
+    win = G.glutEnterGameMode()
+    assert win and G.glutGetWindow() == win and G.glutGameModeGet(G.GLUT_GAME_MODE_ACTIVE) == 1
+    assert (G.glutGet(G.GLUT_WINDOW_WIDTH), G.glutGet(G.GLUT_WINDOW_HEIGHT)) == (48, 32)
+
+    def display():
+        clear_and_swap()
+        G.glutLeaveGameMode()
+    G.glutDisplayFunc(display)
+    glut.max_frames = 1
+    G.glutMainLoop()
+    from PIL import Image
+    assert [Image.open(p).size for p in glut.paths] == [(48, 32)]
+    assert G.glutGameModeGet(G.GLUT_GAME_MODE_ACTIVE) == 0

@@ -61,9 +61,17 @@ class Window:
                            double_buffered=bool(mode & K.GLUT_DOUBLE))
         self.ctx.fb.srgb = True       # (Mesa's GLX visuals: pipeline/accum.py)
         self.callbacks = dict.fromkeys(CALLBACKS)
-        self.needs_reshape = True
+        # the reshape callbacks still to deliver, with their sizes: the window's first,
+        # then one per change of its geometry (resize_async)
+        self.reshapes = [(self.width, self.height)]
+        self.reshapes_after_display = []     # [(size, displays started when asked)]
+        self.resizes_after_display = []      # glutFullScreenToggle's way back: [(size, displays)]
+        self.displays = 0                    # display callbacks started
+        self.frames_ended = 0                # frames this window ended (swaps)
         self.needs_display = True
         self.needs_visibility = True
+        self.saved_size = None        # the size before glutFullScreen (None: not full screen)
+        self.game_mode = False
 
     @property
     def double_buffered(self):
@@ -71,10 +79,18 @@ class Window:
 
     def resize(self, w, h):
         """Give the context a new framebuffer of the new size (GL state is kept)."""
+        self.width, self.height = int(w), int(h)
+        self.sync_drawable()
+        self.needs_display = True
+
+    def sync_drawable(self):
+        """The GL drawable takes the window's size, if it differs."""
         from ..framebuffer import Framebuffer
         ctx = self.ctx
+        if (ctx.width, ctx.height) == (self.width, self.height):
+            return
         ctx.flush_vertices()
-        ctx.width, ctx.height = self.width, self.height = int(w), int(h)
+        ctx.width, ctx.height = self.width, self.height
         srgb = ctx.fb.srgb
         ctx.fb = Framebuffer(self.width, self.height, ctx.fb.stencil_bits, ctx.fb.double_buffered,
                              ctx.fb.depth_bits, ctx.fb.alpha_bits)
@@ -82,7 +98,23 @@ class Window:
         ctx.apply_color_buffers()
         ctx.state_serial += 1      # the viewport transform's y flip follows the height
         ctx.base_serial += 1
-        self.needs_reshape = self.needs_display = True
+
+    def resize_async(self, w, h):
+        """glutReshapeWindow / glutFullScreen: freeglut asks the X server, which resizes the
+        window at once (glutGet sees the new size), but its ConfigureNotify is handled
+        after the next redisplay, and Mesa's drawable (drisw) takes the new size only at the
+        first draw after a buffer swap (a swap invalidates it; glXMakeCurrent in
+        glutCreateWindow sized it).  Measured under Xvfb: the next display callback draws
+        with the old viewport (into the new size if a frame ended since), then the reshape
+        callback comes, then another display (a change asked for inside a display callback
+        waits for the display after that one); a reshape still pending from before (the
+        window's first, when glutFullScreen is called before glutMainLoop) keeps its old
+        size and comes first."""
+        if (int(w), int(h)) == (self.width, self.height):
+            return
+        self.width, self.height = int(w), int(h)
+        self.needs_display = True
+        self.reshapes_after_display.append(((self.width, self.height), self.displays))
 
 
 class State:
@@ -104,6 +136,8 @@ class State:
         self.action_on_close = K.GLUT_ACTION_EXIT
         self.modifiers = 0
         self.mouse = (0, 0)
+        self.game_mode = (-1, -1, -1, -1)    # glutGameModeString: width, height, bpp, rate
+        self.game_window = None
 
 
 state = State()
@@ -244,8 +278,39 @@ glutSetIconTitle = glutSetWindowTitle
 
 def glutReshapeWindow(width, height):
     w = _window()
-    if (int(width), int(height)) != (w.width, w.height):
-        w.resize(width, height)
+    if w.saved_size is not None:
+        # freeglut leaves full screen first, back to the size before it (measured: a
+        # glutReshapeWindow of a full-screen window gives that size, not the one asked)
+        width, height = w.saved_size
+        w.saved_size = None
+    w.resize_async(width, height)
+
+
+def glutFullScreen():
+    """The window takes the whole screen (the reference X server's: SCREEN, or the
+    runner's --size), as freeglut does without a window manager; reshape as
+    Window.resize_async."""
+    w = _window()
+    if w.saved_size is None:
+        w.saved_size = (w.width, w.height)
+        w.resize_async(*current_session().window_size(*SCREEN))
+
+
+def glutLeaveFullScreen():
+    """Back to the size before glutFullScreen -- one display later than going full screen
+    (measured with glutFullScreenToggle under Xvfb: the display after the call still has
+    the full size, the one after that the old size with the old viewport, then the reshape)."""
+    w = _window()
+    if w.saved_size is not None:
+        size, w.saved_size = w.saved_size, None
+        w.resizes_after_display.append((size, w.displays))
+
+
+def glutFullScreenToggle():
+    if _window().saved_size is None:
+        glutFullScreen()
+    else:
+        glutLeaveFullScreen()
 
 
 def glutPositionWindow(x, y):
@@ -264,7 +329,6 @@ def glutPostWindowRedisplay(window):
         w.needs_display = True
 
 
-glutFullScreen = glutFullScreenToggle = glutLeaveFullScreen = _ignore
 glutShowWindow = glutHideWindow = glutIconifyWindow = glutPopWindow = glutPushWindow = _ignore
 glutSetCursor = glutWarpPointer = glutIgnoreKeyRepeat = glutSetKeyRepeat = _ignore
 glutReportErrors = glutAttachMenu = glutDetachMenu = glutAddMenuEntry = glutAddSubMenu = _ignore
@@ -280,9 +344,100 @@ def glutGetMenu():
     return 1
 
 
+# -- game mode ------------------------------------------------------------------------
+# freeglut's glutGameModeString: sscanf with these formats in turn until one matches all
+# its fields; each writes the fields it matched on the way (they stay; the others are -1)
+_GAME_MODE_FORMATS = (("w", "x", "h", ":", "bpp", "@", "hz"), ("w", "x", "h", ":", "bpp"),
+                      ("w", "x", "h", "@", "hz"), ("w", "x", "h"), (":", "bpp", "@", "hz"),
+                      (":", "bpp"), ("@", "hz"))
+
+
+def _scan_int(text, pos):
+    """sscanf's %i at ``pos``: (value, end) or None (white space, a sign, 0x hex, 0 octal)."""
+    import re
+    m = re.compile(r"\s*([+-]?)(0[xX][0-9a-fA-F]+|0[0-7]*|[1-9][0-9]*)").match(text, pos)
+    if not m:
+        return None
+    digits = m.group(2)
+    base = 16 if digits[:2].lower() == "0x" else (8 if digits.startswith("0") and len(digits) > 1 else 10)
+    value = int(digits, base)
+    return (-value if m.group(1) == "-" else value), m.end()
+
+
+def _parse_game_mode(text):
+    values = dict.fromkeys(("w", "h", "bpp", "hz"), -1)
+    complete = False
+    for fields in _GAME_MODE_FORMATS:
+        pos, complete = 0, True
+        for f in fields:
+            if f in values:
+                got = _scan_int(text, pos)
+                if got is None:
+                    complete = False
+                    break
+                values[f], pos = got
+            elif text.startswith(f, pos):
+                pos += len(f)
+            else:
+                complete = False
+                break
+        if complete:
+            break
+    return values, complete
+
+
+def glutGameModeString(string):
+    """Record the game mode's width x height : bits per pixel @ refresh rate (any of them
+    may be left out), parsed as freeglut parses it (measured: "800x600" leaves the depth
+    and rate at -1; a string it cannot parse says so and keeps what sscanf had matched:
+    " 320 x 200" gives the width 320)."""
+    text = _title(string)
+    values, complete = _parse_game_mode(text)
+    if not complete:
+        sys.stderr.write(f"freeglut ({sys.argv[0] if sys.argv else ''}): unable to parse game mode "
+                         f"string `{text}'\n")
+    state.game_mode = tuple(values[k] for k in ("w", "h", "bpp", "hz"))
+
+
+def glutGameModeGet(what):
+    """The recorded game mode (-1 for what was not given), and whether it is possible and
+    active.  A headless screen can take any mode, so it is always possible here (freeglut
+    under the reference Xvfb cannot change the screen's mode: POSSIBLE 0 there, and
+    glutEnterGameMode fails, so game-mode programs cannot be compared with Mesa)."""
+    w, h, bpp, hz = state.game_mode
+    win = state.windows.get(state.game_window)
+    return {K.GLUT_GAME_MODE_WIDTH: w, K.GLUT_GAME_MODE_HEIGHT: h, K.GLUT_GAME_MODE_PIXEL_DEPTH: bpp,
+            K.GLUT_GAME_MODE_REFRESH_RATE: hz, K.GLUT_GAME_MODE_POSSIBLE: 1,
+            K.GLUT_GAME_MODE_ACTIVE: int(win is not None),
+            K.GLUT_GAME_MODE_DISPLAY_CHANGED: int(win is not None)}.get(int(what), -1)
+
+
+def glutEnterGameMode():
+    """A full-screen window of the game mode's size (the screen's where none was given),
+    made current, as freeglut makes it on a display that can change its mode; its id."""
+    glutLeaveGameMode()
+    w, h = state.game_mode[:2]
+    saved = state.init_size
+    state.init_size = (w if w > 0 else SCREEN[0], h if h > 0 else SCREEN[1])
+    try:
+        state.game_window = glutCreateWindow(b"FREEGLUT")
+    finally:
+        state.init_size = saved
+    state.windows[state.game_window].game_mode = True
+    return state.game_window
+
+
+def glutLeaveGameMode():
+    if state.game_window is not None:
+        glutDestroyWindow(state.game_window)
+        state.game_window = None
+
+
 def glutSwapBuffers():
     """A frame ends: the session writes the current window's pixels."""
-    current_session().end_frame(_window().ctx)
+    w = _window()
+    w.frames_ended += 1
+    current_session().end_frame(w.ctx)
 
 
 def glutSetOption(what, value):
@@ -408,6 +563,9 @@ def _fire_timers(now):
 
 def _display(win):
     win.needs_display = False
+    win.displays += 1
+    if win.frames_ended:            # (Window.resize_async: the drawable follows after a swap)
+        win.sync_drawable()
     if win.callbacks["Display"] is None:
         sys.stderr.write(f"freeglut ({sys.argv[0] if sys.argv else ''}): ERROR:  No display "
                          f"callback registered for window {win.id}\n")
@@ -417,6 +575,7 @@ def _display(win):
     _call(win, "Display")
     if not win.double_buffered and s.frames_taken == frames and not s.done \
             and (s.flushes != flushes or not s.track_flush):
+        win.frames_ended += 1
         s.end_frame(win.ctx)
 
 
@@ -437,17 +596,26 @@ def _tick(s):
     for win in list(state.windows.values()):
         if _stopping():
             return
-        if win.needs_reshape:
-            win.needs_reshape = False
-            if not _call(win, "Reshape", win.width, win.height):
+        if win.reshapes:
+            width, height = win.reshapes.pop(0)
+            if not _call(win, "Reshape", width, height):
                 from .. import GL
-                GL.glViewport(0, 0, win.width, win.height)
+                GL.glViewport(0, 0, width, height)
         if win.needs_visibility:
             win.needs_visibility = False
             _call(win, "Visibility", K.GLUT_VISIBLE)
             _call(win, "WindowStatus", K.GLUT_FULLY_RETAINED)
         if win.needs_display and win.id in state.windows:
             _display(win)
+        if win.resizes_after_display and win.resizes_after_display[0][1] < win.displays:
+            size = win.resizes_after_display.pop(0)[0]      # (glutLeaveFullScreen)
+            win.resize_async(*size)
+        if win.reshapes_after_display:       # (Window.resize_async)
+            due = [size for size, asked in win.reshapes_after_display if asked < win.displays]
+            if due:
+                win.reshapes += due
+                win.reshapes_after_display = [r for r in win.reshapes_after_display if r[1] >= win.displays]
+                win.needs_display = True
     if state.idle is not None and not _stopping():
         state.idle()
 
