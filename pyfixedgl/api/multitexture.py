@@ -253,11 +253,12 @@ class MultiStage:
     order).  ``ncoords``: the rasteriser's columns after the colours: slot 0's s, t, q,
     the slots from r to the offset (raster.A_TEX_R .. A_ZOFF, unused), then s, t, q of
     each further slot."""
-    __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
+    __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel", "gens")
 
-    def __init__(self, stages, lead, units=None):
+    def __init__(self, stages, lead, units=None, gens=()):
         from ..pipeline import texture as T
         self.stages, self.lead = stages, lead
+        self.gens = tuple(gens)     # the stage indices after the lead's that generate, in slot order
         width = max(st.texels.shape[1] for st in stages)
         rows = np.cumsum([0] + [st.texels.shape[0] for st in stages])
         self.texels = np.zeros((int(rows[-1]), width, 4), np.uint8)
@@ -276,9 +277,9 @@ class MultiStage:
                     self.tp[0, T.TP_CROSSBAR] = 1       # (_multi_texenv samples every unit first)
         self.lod = any(st.lod for st in stages)
         self.one_d = stages[lead].one_d
-        self.cube = False
+        self.cube = any(st.cube for st in stages)
         from ..pipeline import raster as R
-        self.ncoords = 3 + (R.A_UNITS - R.A_TEX_R) + 3 * (len(stages) - 1)
+        self.ncoords = (R.A_UNITS - R.A_TEX) + R.UNIT_COORDS * (len(stages) - 1)
         self.kernel = 5
 
     def others(self):
@@ -287,33 +288,56 @@ class MultiStage:
 
 
 def _multi_state(c, on):
-    """(MultiStage, the unit in slot 0) for the units ``on``, or (None, None) when the
-    units cannot be combined here (a cube map, or texgen on more than one unit: not
-    implemented, the caller warns).  The unit with texgen, if any, runs the vertex stage
-    (slot 0), else the first."""
+    """(MultiStage, the unit in slot 0) for the units ``on`` (every target combines: each
+    unit's row has its own TP_CUBE, raster._unit_sample; (None, None) would make the
+    caller warn and draw the lowest unit alone).  The
+    first unit with texgen, if any, runs the vertex stage (slot 0), else the first; the
+    other units with texgen generate in the same vertex kernel (pipeline/vertex.py: the
+    key's ``texgen`` holds every generating unit's modes, ``gen_units``)."""
     from .texture import stage
     u = c.texture_units
     was = u.active
     stages, gens = [], []
     try:
-        for k in on:
+        for j, k in enumerate(on):
             select_unit(c, k)
             st = stage(c)
-            if st.cube:
-                return None, None
             if any(c.caps.get(g, False) for g in GEN_CAPS):
-                gens.append(k)
+                gens.append(j)
             stages.append(st)
     finally:
         select_unit(c, was)
-    if len(gens) > 1:
-        return None, None
-    lead = on.index(gens[0]) if gens else 0
-    key = (tuple(id(st) for st in stages), lead, tuple(on))
+    lead = gens[0] if gens else 0
+    key = (tuple(id(st) for st in stages), lead, tuple(on), tuple(gens))
     hit = u.multi_cache
     if hit is None or hit[0] != key or any(a is not b for a, b in zip(hit[1].stages, stages)):
-        u.multi_cache = hit = (key, MultiStage(stages, lead, on))
+        u.multi_cache = hit = (key, MultiStage(stages, lead, on, gens[1:]))
     return hit[1], on[lead]
+
+
+def gen_units(c):
+    """During a multi-unit draw: ({GL_TEXTURE_GEN_*: enabled}, TexGenState) of each unit
+    after the lead's (which is in the context's fields) that generates, in slot order
+    (api/texgen.py vertex_key)."""
+    coords = c.texture_units.coords      # unit -> (TexGenState, matrix stack, gen enables)
+    return [(coords[k][2], coords[k][0]) for k, _tex, _st, g in c.multi_draw[1] if g is not None]
+
+
+def gen_inputs(c, n):
+    """The texgen planes (8, 4) and vertex coordinates (n, 4) of each unit of
+    ``gen_units`` (their own, or their current ones), for the vertex kernel."""
+    planes, texs = [], []
+    for k, tex, _st, g in c.multi_draw[1]:
+        if g is not None:
+            planes.append(c.texture_units.coords[k][0].planes)
+            texs.append(tex if tex is not None else _current(c, k, n))
+    return planes, texs
+
+
+def _current(c, k, n):
+    tex = np.empty((n, 4), np.float32)
+    tex[:] = saved_current(c, k)
+    return tex
 
 
 def with_draw_unit(c, draw, own_tex, unit_tex):
@@ -329,8 +353,8 @@ def with_draw_unit(c, draw, own_tex, unit_tex):
     if len(on) > 1:
         multi, lead = _multi_state(c, on)
         if multi is None:
-            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a cube map or with texgen on "
-                          f"more than one of them; only unit {on[0]} is drawn (not implemented)",
+            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a texture target not combined "
+                          f"here; only unit {on[0]} is drawn (not implemented)",
                           MultitextureWarning, stacklevel=4)
         else:
             k = lead
@@ -342,7 +366,8 @@ def with_draw_unit(c, draw, own_tex, unit_tex):
     if k:
         c.current_texcoord = u.current.get(k, _DEFAULT_TEX)
     if multi is not None:
-        c.multi_draw = (multi, [(on[j], own_tex if on[j] == 0 else (unit_tex or {}).get(on[j]), multi.stages[j])
+        c.multi_draw = (multi, [(on[j], own_tex if on[j] == 0 else (unit_tex or {}).get(on[j]), multi.stages[j],
+                                 1 + multi.gens.index(j) if j in multi.gens else None)
                                 for j in multi.others()])
     c.state_serial += 1
     c.base_serial += 1
@@ -356,16 +381,19 @@ def with_draw_unit(c, draw, own_tex, unit_tex):
         c.base_serial += 1
 
 
-def extra_coords(c, n, coords):
+def extra_coords(c, n, coords, generated=None):
     """The further slots' s, t, q (n, 3 each) of a multi-unit draw: their units' vertex
-    (or current) coordinates through their own texture matrix (``coords(tex, n,
-    matrix)``: pipeline/draw.py texture_coords); a 1D texture's t is 0."""
+    (or current) coordinates, or those the vertex kernel generated (``generated``: the
+    lead's then each gen_units unit's, four columns each), through their own texture
+    matrix (``coords(tex, n, matrix)``: pipeline/draw.py texture_coords); a 1D
+    texture's t is 0."""
     u = c.texture_units
     out = []
-    for k, tex, st in c.multi_draw[1]:
-        if tex is None:
-            tex = np.empty((n, 4), np.float32)
-            tex[:] = saved_current(c, k)
+    for k, tex, st, g in c.multi_draw[1]:
+        if g is not None:
+            tex = generated[:, 4 * g:4 * g + 4]
+        elif tex is None:
+            tex = _current(c, k, n)
         matrix = c.stacks[C.GL_TEXTURE][-1] if k == u.coord else u.coords[k][1][-1]
         tc = coords(tex, n, matrix)
         if st.one_d:

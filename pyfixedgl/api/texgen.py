@@ -70,11 +70,22 @@ def vertex_key(c):
     """The vertex kernel's ``texgen`` field: 0 when nothing is generated, else the
     TXG_* code of S, T, R and Q (ffvertex_prog.c make_state_key); only for a unit enabled
     with a complete texture (texstate.c update_texgen)."""
-    caps = c.caps
-    if not (caps.get(C.GL_TEXTURE_GEN_S) or caps.get(C.GL_TEXTURE_GEN_T) or caps.get(C.GL_TEXTURE_GEN_R)
-            or caps.get(C.GL_TEXTURE_GEN_Q)) or _texture.stage(c) is None:
+    key = unit_key(c.caps, state(c).modes)
+    if not key or _texture.stage(c) is None:
         return 0
-    modes = state(c).modes
+    if c.multi_draw is not None:
+        # several units: those after the first that generate follow (each unit's own modes:
+        # ffvertex_prog.c make_state_key's unit[i].texgen_mode*, api/multitexture.py gen_units)
+        for caps, tg in _mt.gen_units(c):
+            key += unit_key(caps, tg.modes)
+    return key
+
+
+def unit_key(caps, modes):
+    """One unit's part of ``vertex_key`` (``caps``: its GL_TEXTURE_GEN_* enables, a
+    dict), () when it generates nothing."""
+    if not any(caps.get(e) for e in ENABLES):
+        return ()
     return tuple(_TXG[modes[k]] if caps.get(ENABLES[k]) else TXG_NONE for k in range(4))
 
 

@@ -321,6 +321,7 @@ class TextureStage:
         tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
         self.tp, self.tf = tp, tf
         self.ncoords = 4 if self.cube else 3
+        tp[T.TP_CUBE] = int(self.cube)
         self.kernel = (4 if self.lod else 3) if self.cube else (2 if self.lod else True)
 
 

@@ -166,10 +166,18 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
     gen_planes = _NO_GEN_PLANES
     if gen:
         dtype = np.float64 if key[-1] == EXACT else np.float32
-        gen_planes = np.asarray(ctx.texgen.planes, dtype)     # (api/texgen.py)
+        gen_planes = ctx.texgen.planes     # (api/texgen.py)
         tex_in = _current_texcoords(ctx, n) if tex is None else tex
+        if len(key[KEY_TEXGEN]) > 4:
+            # further units generate too (a multi-unit draw): their planes and coordinates
+            # after the lead's, four columns each (out_tex likewise: extra_coords reads them)
+            from ..api.multitexture import gen_inputs
+            more_planes, more_tex = gen_inputs(ctx, n)
+            gen_planes = np.vstack([gen_planes] + more_planes)
+            tex_in = np.hstack([tex_in] + more_tex)
+        gen_planes = np.asarray(gen_planes, dtype)
         tex_in = np.ascontiguousarray(tex_in, dtype)
-        tex = tex_out = np.empty((n, 4), np.float32)
+        tex = tex_out = np.empty((n, len(key[KEY_TEXGEN])), np.float32)
     inputs = (pos, nrm, col, tex_in, mat_index, mats, lm_amb)
     for group in groups:
         _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out))
@@ -409,16 +417,17 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         return
     if textured:
         # s, t, q, and r after them for a cube map (raster.A_TEX_R)
-        tc = texture_coords(ctx, tex, n, (0, 1, 3, 2) if rs.texture.ncoords == 4 else (0, 1, 3))
+        multi = ctx.multi_draw is not None
+        tc = texture_coords(ctx, tex, n, (0, 1, 3, 2) if rs.texture.ncoords == 4 or multi else (0, 1, 3))
         if rs.texture.one_d:
             tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
-        if ctx.multi_draw is not None:
-            # several units: the slots from r to the offset (A_TEX_R .. A_ZOFF: r, the
-            # antialiasing quad's, the offset), then the further units' s, t, q
+        if multi:
+            # several units: slot 0's s, t, q, r, the slots from the antialiasing quad's
+            # to the offset (A_TEX_R + 1 .. A_ZOFF), then the further units' s, t, q, r
             # (raster.A_UNITS; api/multitexture.py)
             from ..api.multitexture import extra_coords
-            more = extra_coords(ctx, n, lambda t, k, m: texture_coords(ctx, t, k, matrix=m))
-            tc = np.hstack([tc, np.zeros((n, raster.A_UNITS - raster.A_TEX_R), np.float32)] + more)
+            more = extra_coords(ctx, n, lambda t, k, m: texture_coords(ctx, t, k, (0, 1, 3, 2), matrix=m), tex)
+            tc = np.hstack([tc, np.zeros((n, raster.A_UNITS - raster.A_TEX_R - 1), np.float32)] + more)
         attr = np.hstack([attr, tc])
         textured = rs.texture.ncoords
     s = _Stream(clip_pos, win, mask, attr, two, textured)

@@ -33,10 +33,12 @@ A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureSta
 A_AA = NATTR_TEX + 1           # 4 more for an antialiased point's or line's quad (pipeline/smooth.py)
 A_ZOFF = A_AA + 4              # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
 NCOEF = A_ZOFF + 1
-# a draw with several texture units (api/multitexture.py MultiStage): unit 0's s, t, q at
-# A_TEX, the r and offset slots as they are, and unit u >= 1's s, t, q from
-# A_UNITS + 3 * (u - 1) (the records then have that many more coefficients)
+# a draw with several texture units (api/multitexture.py MultiStage): coordinate slot 0's
+# s, t, q at A_TEX and its r at A_TEX_R, the aa and offset slots as they are, and slot
+# j >= 1's s, t, q, r from A_UNITS + UNIT_COORDS * (j - 1) (the records then have that
+# many more coefficients; r is read only for a cube map)
 A_UNITS = NCOEF
+UNIT_COORDS = 4
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
@@ -635,6 +637,20 @@ def _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx,
     return False
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp, tf):
+    """(rho squared, the 4x2 vector's linear filter: _cube_block_linear) of pixel (X, Y)
+    of a cube map with a level of detail: one LOD per pixel with a mip filter, else the
+    quad's top-left pixel's (lp_build_rho: rho_per_quad)."""
+    lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
+    rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp)
+    block_linear = False
+    if tp[texture.TP_PAIR]:
+        block_linear = _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                          tq0, tqx, tqy, tp, tf)
+    return rho2, block_linear
+
+
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False,
                   smooth=0):
     """The per-pixel kernel for one state key (closure constants, memoised).
@@ -709,7 +725,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     MIPMAPPED = textured == 2
     CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
-    MULTI = textured == 5             # several 2D / 1D units (_multi_texenv)
+    MULTI = textured == 5             # several units (_multi_texenv)
     SMOOTH = smooth
     # fog, texture coordinates and the aa attribute are perspective
     NEED_W = PERSPECTIVE or fog != 0 or textured or smooth != 0
@@ -897,15 +913,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                                                 r, g, b, a)
                             elif CUBE_LOD:
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
-                                # one LOD per pixel with a mip filter, else the quad's
-                                # top-left pixel's (lp_build_rho: rho_per_quad)
-                                lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
-                                rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx,
-                                                          tsy, tt0, ttx, tty, tr0, trx, try_, tq0, tqx, tqy, tp)
-                                block_linear = False
-                                if tp[texture.TP_PAIR]:
-                                    block_linear = _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
-                                                                      tty, tr0, trx, try_, tq0, tqx, tqy, tp, tf)
+                                rho2, block_linear = _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                                               tr0, trx, try_, tq0, tqx, tqy, tp, tf)
                                 r, g, b, a = texture.texenv_cube_mip(texels, tp, tf, np.float32(ts * rq),
                                                                      np.float32(tt * rq), np.float32(tr * rq), rho2,
                                                                      block_linear, r, g, b, a)
@@ -998,7 +1007,7 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     MultiStage: the levels of every unit in ``texels``), the projected coordinates of
     the unit in coordinate slot 0 (TP_SLOT: the unit whose state was in place for the
     vertex stage) ``s0``, ``t0`` (the kernel's own), slot j's interpolated at
-    A_UNITS + 3 (j - 1).  GL_COMBINE units (texture.combine_env) read the primary colour
+    A_UNITS + UNIT_COORDS (j - 1); a cube map unit (TP_CUBE) reads its r too.  GL_COMBINE units (texture.combine_env) read the primary colour
     as well; with a crossbar source (TP_CROSSBAR) every unit's texel is sampled first into
     ``xt`` (a row per unit), as the program's texture loads come before its texenvs."""
     if tp[0, texture.TP_MULTI_COMBINE]:
@@ -1041,10 +1050,26 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
     (r, g, b, a), sampled as the one-unit kernels sample it."""
     w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
     slot = tp[u, texture.TP_SLOT]
-    c = A_TEX if slot == 0 else A_UNITS + 3 * (slot - 1)
+    c = A_TEX if slot == 0 else A_UNITS + UNIT_COORDS * (slot - 1)
     ts0, tsx, tsy = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
     tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
     tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
+    tpu, tfu = tp[u], tf[u]
+    if tpu[texture.TP_CUBE]:
+        # a cube map: s, t, r over q as the one-unit cube kernels interpolate them (r at
+        # A_TEX_R for slot 0, after q for the others), its face and LOD as theirs
+        c = A_TEX_R if slot == 0 else c + 3
+        tr0, trx, tr_y = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
+        cs, ct, cr = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
+            rho2, block_linear = _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                           tq0, tqx, tqy, tpu, tfu)
+            tex = texture.cube_texel_mip(texels, tpu, tfu, cs, ct, cr, rho2, block_linear)
+        else:
+            tex = texture.cube_texel(texels, tpu, tfu, cs, ct, cr)
+        if raw:
+            return tex
+        return texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
     if slot == 0:
         s, t = s0, t0
     else:
@@ -1053,7 +1078,6 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
         tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
         rq = np.float32(_F1 / tq)
         s, t = np.float32(ts * rq), np.float32(tt * rq)
-    tpu, tfu = tp[u], tf[u]
     if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
         qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
         rho2 = _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tpu)

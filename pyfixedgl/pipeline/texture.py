@@ -70,7 +70,8 @@ TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a mul
 # drawn): 1 + that argument, else 0, for RGB and alpha (_function)
 TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 21, TP_COMB + 22
 TP_MULTI_COMBINE = TP_COMB + 23  # (row 0 of a multi-unit draw) some unit is GL_COMBINE
-TP_SIZE = TP_COMB + 24
+TP_CUBE = TP_COMB + 24         # a cube map (read by a multi-unit draw: raster._unit_sample)
+TP_SIZE = TP_COMB + 25
 # tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
 TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
 TF_SIZE = 11
@@ -668,20 +669,27 @@ def cube_coords(s, t, r, derivs=False):
 @njit(cache=True, error_model="numpy", nogil=True)
 def texenv_cube(texels, tp, tf, s, t, r, cr, cg, cb, ca):
     """The environment applied to the texel of a cube map (no level of detail: one
-    level, one filter) in direction (s, t, r): the face's image (faces stacked, face f
-    at rows f * height) sampled as a 2D texture at (s', t') of ``cube_coords``.  The
-    8-bit (AoS) path: llvmpipe forces CLAMP_TO_EDGE on a cube sampler
-    (lp_build_sample_soa_code) and, with GL_TEXTURE_CUBE_MAP_SEAMLESS off (a legacy
-    context's default), keeps the AoS path for linear filters too."""
+    level, one filter) in direction (s, t, r): cube_texel."""
+    tr, tg, tb, ta = cube_texel(texels, tp, tf, s, t, r)
+    return _cube_env(tp, tf, tr, tg, tb, ta, cr, cg, cb, ca)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def cube_texel(texels, tp, tf, s, t, r):
+    """The RGBA texel of a cube map (one level, one filter) in direction (s, t, r): the
+    face's image (faces stacked, face f at rows row0 + f * height, row0 0 but for a unit
+    after the first of a multi-unit draw) sampled as a 2D texture at (s', t') of
+    ``cube_coords``.  The 8-bit (AoS) path: llvmpipe forces CLAMP_TO_EDGE on a cube
+    sampler (lp_build_sample_soa_code) and, with GL_TEXTURE_CUBE_MAP_SEAMLESS off (a
+    legacy context's default), keeps the AoS path for linear filters too."""
     face, fs, ft = cube_coords(s, t, r)
     fs, ft = _no_nan(fs, ft)
     width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
-    row0 = face * height
-    return _cube_env(tp, tf, unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 0, row0, width, height, linear)),
-                unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 1, row0, width, height, linear)),
-                unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 2, row0, width, height, linear)),
-                unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 3, row0, width, height, linear)),
-                cr, cg, cb, ca)
+    row0 = tp[TP_LEVELS] + face * height
+    return (unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 0, row0, width, height, linear)),
+            unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 1, row0, width, height, linear)),
+            unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 2, row0, width, height, linear)),
+            unorm8_to_float(_sample_unorm8(texels, tp, fs, ft, 3, row0, width, height, linear)))
 
 
 
@@ -732,7 +740,7 @@ def _cube_mip_unorm8(texels, tp, s, t, ch, face, level0, level1, weight, minifie
     faces one after the other from its first row)."""
     if not minified:
         h = tp[TP_HEIGHT]
-        return _level_unorm8(texels, tp, s, t, ch, face * h, tp[TP_WIDTH], h, tp[TP_LINEAR])
+        return _level_unorm8(texels, tp, s, t, ch, tp[TP_LEVELS] + face * h, tp[TP_WIDTH], h, tp[TP_LINEAR])
     b0, b1 = TP_LEVELS + 3 * level0, TP_LEVELS + 3 * level1
     linear = tp[TP_MIN_LINEAR]
     c0 = _level_unorm8(texels, tp, s, t, ch, tp[b0] + face * tp[b0 + 2], tp[b0 + 1], tp[b0 + 2], linear)
@@ -768,21 +776,25 @@ def texenv_cube_mip(texels, tp, tf, s, t, r, rho2, block_linear, cr, cg, cb, ca)
     ``rho2``: cube_rho2_fine): the levels and weight as for a 2D texture (lod_levels),
     on the 8-bit path (still AoS when the minification and magnification filters are
     the same), else (TP_PAIR) the float one (``block_linear``: _cube_mip_float)."""
+    tr, tg, tb, ta = cube_texel_mip(texels, tp, tf, s, t, r, rho2, block_linear)
+    return _cube_env(tp, tf, tr, tg, tb, ta, cr, cg, cb, ca)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def cube_texel_mip(texels, tp, tf, s, t, r, rho2, block_linear):
+    """The RGBA texel of texenv_cube_mip."""
     face, fs, ft = cube_coords(s, t, r, True)
     fs, ft = _no_nan(fs, ft)
     l0, l1, w, minified = lod_levels(tp, tf, rho2)
     if tp[TP_PAIR]:
-        return _cube_env(tp, tf, _cube_mip_float(texels, tp, tf, fs, ft, 0, face, l0, l1, w, minified,
-                                                  block_linear),
-                    _cube_mip_float(texels, tp, tf, fs, ft, 1, face, l0, l1, w, minified, block_linear),
-                    _cube_mip_float(texels, tp, tf, fs, ft, 2, face, l0, l1, w, minified, block_linear),
-                    _cube_mip_float(texels, tp, tf, fs, ft, 3, face, l0, l1, w, minified, block_linear),
-                    cr, cg, cb, ca)
-    return _cube_env(tp, tf, unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 0, face, l0, l1, w, minified)),
-                unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 1, face, l0, l1, w, minified)),
-                unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 2, face, l0, l1, w, minified)),
-                unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 3, face, l0, l1, w, minified)),
-                cr, cg, cb, ca)
+        return (_cube_mip_float(texels, tp, tf, fs, ft, 0, face, l0, l1, w, minified, block_linear),
+                _cube_mip_float(texels, tp, tf, fs, ft, 1, face, l0, l1, w, minified, block_linear),
+                _cube_mip_float(texels, tp, tf, fs, ft, 2, face, l0, l1, w, minified, block_linear),
+                _cube_mip_float(texels, tp, tf, fs, ft, 3, face, l0, l1, w, minified, block_linear))
+    return (unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 0, face, l0, l1, w, minified)),
+            unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 1, face, l0, l1, w, minified)),
+            unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 2, face, l0, l1, w, minified)),
+            unorm8_to_float(_cube_mip_unorm8(texels, tp, fs, ft, 3, face, l0, l1, w, minified)))
 
 
 
