@@ -421,7 +421,7 @@ class Context:
         if self.lighting and self.lighting_needs_eye_coords(
                 self.enabled_lights() if enabled is None else enabled):
             return True
-        if _texgen.needs(_texgen.vertex_key(self))[0]:
+        if _texgen.needs_eye_any_unit(self):
             return True
         return not self.modelview.is_length_preserving()
 

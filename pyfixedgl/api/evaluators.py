@@ -13,8 +13,10 @@ current attributes before each EvalCoord and restores them after.  The arithmeti
 ``pipeline/evaluate.py``.
 
 A glEvalMesh evaluates all its vertices in one kernel call per map; they enter the
-glBegin/glEnd batch through ``api/begin_end.py``'s glColor4f/glNormal3f/glVertex4f.  Texture-coordinate and index maps are validated and stored (and queried), but
-pyfixedgl does not texture, so they change no pixel.  GL_AUTO_NORMAL with a map order
+glBegin/glEnd batch through ``api/begin_end.py``'s glColor4f/glNormal3f/glTexCoord4f/glVertex4f.
+Texture-coordinate maps feed unit 0 (vbo_exec_eval.c VBO_ATTRIB_TEX0), whichever unit is
+active; the other units keep their current coordinates.  Index maps are validated and
+stored (and queried), and change no pixel.  GL_AUTO_NORMAL with a map order
 of 1 in u or v (Mesa reads outside the control net there) gives the normal (0, 0, 0).
 """
 import numpy as np
@@ -25,6 +27,7 @@ from ..pipeline import evaluate as E
 from . import begin_end as _be
 from ._common import ctx, gl_error, outside_begin_end
 from . import query as _query
+from . import multitexture as _mt
 
 f32 = np.float32
 MAX_EVAL_ORDER = 30
@@ -91,6 +94,10 @@ def _map(func, target, args, two_d, u1, u2, ustride, uorder, v1, v2, vstride, vo
     dim = table[target][0]
     if ustride < dim or (two_d and vstride < dim):
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if _mt.units(c).active != 0:
+        # eval.c map1 / map2 (GL 1.2.1 spec F.2.13): any target, with another unit active
+        # (measured on libosmesa6: GL_MAP1_VERTEX_3 with unit 1 or 9 active)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
     p = as_array(points, np.float64).astype(f32)       # GLdouble points: (GLfloat) each
     if two_d:
         idx = (np.arange(uorder)[:, None, None] * ustride + np.arange(vorder)[None, :, None] * vstride
@@ -162,7 +169,9 @@ glMapGrid2d = glMapGrid2f
 
 # ------------------------------------------------------------------ evaluation
 def _active(c, two_d):
-    """vbo_exec_eval_update: (vertex map, normal map, colour map) or None each."""
+    """vbo_exec_eval_update: (vertex map, normal map, colour map, texture map) or None
+    each (the texture map of the most components that is enabled: it feeds unit 0's
+    coordinates, VBO_ATTRIB_TEX0, whichever unit is active)."""
     base = C.GL_MAP2_COLOR_4 - C.GL_MAP1_COLOR_4 if two_d else 0
     maps = state(c).maps
 
@@ -172,7 +181,8 @@ def _active(c, two_d):
                 return maps[t + base]
         return None
     return (pick(C.GL_MAP1_VERTEX_4, C.GL_MAP1_VERTEX_3), pick(C.GL_MAP1_NORMAL),
-            pick(C.GL_MAP1_COLOR_4))
+            pick(C.GL_MAP1_COLOR_4), pick(C.GL_MAP1_TEXTURE_COORD_4, C.GL_MAP1_TEXTURE_COORD_3,
+                                          C.GL_MAP1_TEXTURE_COORD_2, C.GL_MAP1_TEXTURE_COORD_1))
 
 
 def _filled(n, dim_init):
@@ -184,7 +194,7 @@ def _filled(n, dim_init):
 def _evaluate(c, us, vs=None):
     """Evaluate every active map at the parameters; append the vertices to the batch."""
     two_d = vs is not None
-    vmap, nmap, cmap = _active(c, two_d)
+    vmap, nmap, cmap, tmap = _active(c, two_d)
     b = c.batch
     n = len(us)
     if b is None or n == 0:
@@ -206,6 +216,9 @@ def _evaluate(c, us, vs=None):
         b.color_varies = True
     if nmap is not None:
         nrm = run(nmap, _filled(n, (0, 0, 0, 1)))[:, :3]
+    tex = None
+    if tmap is not None:      # (the components past the map's: 0, 0, 1 as vbo_exec_eval.c's data)
+        tex = run(tmap, _filled(n, (0, 0, 0, 1)))
     if vmap is None:
         return           # no vertex map: EvalCoord makes no vertex
     pos = _filled(n, (0, 0, 0, 1))
@@ -220,18 +233,23 @@ def _evaluate(c, us, vs=None):
         run(vmap, pos)
     # through begin_end's own entry points; the current colour and normal are put back
     # afterwards (vbo_exec_EvalCoord saves and restores the current vertex)
-    saved_color, saved_normal = c.current_color, c.current_normal
+    saved_color, saved_normal, saved_tex = c.current_color, c.current_normal, c.current_texcoord
     pos = pos.tolist()
     nrm = None if nrm is None else nrm.tolist()
     col = None if col is None else col.tolist()
+    tex = None if tex is None else tex.tolist()
     for k in range(n):
         if col is not None:
             _be.glColor4f(*col[k])
         if nrm is not None:
             _be.glNormal3f(*nrm[k])
+        if tex is not None:
+            _be.glTexCoord4f(*tex[k])
         _be.glVertex4f(*pos[k])
     if col is not None:
         _be.glColor4f(*saved_color)
+    if tex is not None:
+        _be.glTexCoord4f(*saved_tex)
     c.current_normal = saved_normal
 
 

@@ -61,6 +61,7 @@ from . import query as _query
 from . import state as _state
 from ._common import INT_MIN, c_floor, ctx, gl_error, outside_begin_end
 from . import pbo as _pbo
+from . import multitexture as _mt
 
 f32 = np.float32
 _EPS = f32(0.0001)
@@ -76,7 +77,9 @@ class RasterPosState:
         self.color = np.array([1, 1, 1, 1], f32)
         self.secondary = np.array([0, 0, 0, 1], f32)
         self.distance = f32(0.0)
-        self.texcoord = np.array([0, 0, 0, 1], f32)
+        self.texcoord = np.array([0, 0, 0, 1], f32)     # unit 0's (feedback reports these)
+        # every coordinate unit's (GL_CURRENT_RASTER_TEXTURE_COORDS of the active one)
+        self.texcoords = [self.texcoord] * _mt.MAX_TEXTURE_COORDS
 
 
 @dataclasses.dataclass(frozen=True)
@@ -251,17 +254,59 @@ def _set_raster_pos(func, x, y, z, w):
     scale, trans = _viewport_xform(c)
     rp.position = np.array([*(ndc * scale + trans).astype(f32), cw], f32)
     rp.distance = sqrtf(_dot3(eye, eye))
+    # the transformed normal, for lighting or texgen (rastpos.c: eye space with _NeedEyeCoords)
+    objn = np.array(c.current_normal, f32)
+    norm = _transform_normal(objn, c.modelview.inv) if c.need_eye_coords() else objn
     if c.lighting:
-        objn = np.array(c.current_normal, f32)
-        norm = _transform_normal(objn, c.modelview.inv) if c.need_eye_coords() else objn
         rp.color, rp.secondary = _shade_rastpos(c, v, norm)
     else:
         rp.color = np.array(c.current_color, f32)
         rp.secondary = np.array([0, 0, 0, 1], f32)
-    rp.texcoord = _tp(c.stacks[C.GL_TEXTURE][-1].m, np.array(c.current_texcoord, f32))
+    # every coordinate unit's, enabled or not: its texgen when on, then its texture matrix
+    rp.texcoords = [_tp(matrix.m, _rastpos_texgen(tc, gen, v, eye, norm))
+                    for tc, gen, matrix in _mt.each_coord_unit(c)]
+    rp.texcoord = rp.texcoords[0]
     rp.valid = True
     if c.render_mode == C.GL_SELECT:
         _select.raster_pos_hit(c)
+
+
+def _dot4(a, b):
+    """DOT4 (macros.h): left to right in C float."""
+    return f32(f32(f32(f32(a[0] * b[0]) + f32(a[1] * b[1])) + f32(a[2] * b[2])) + f32(a[3] * b[3]))
+
+
+def _rastpos_texgen(tc, gen, obj, eye, normal):
+    """rastpos.c compute_texgen: the coordinates of ``tc`` whose generation is on
+    (``gen``: (enables S..Q, TexGenState) or None) replaced, in C float: the plane DOT4s,
+    or from u = normalize(eye.xyz), two_nu = 2 n.u, r = u - n two_nu, m = rx^2 + ry^2 +
+    (rz + 1)^2, the sphere map r * (0.5 * (1 / sqrtf(m))) + 0.5 (0 for m <= 0), the
+    reflection vector or the normal."""
+    tc = np.array(tc, f32)
+    if gen is None:
+        return tc
+    enables, tg = gen
+    u = _normalize3(np.array(eye[:3], f32))
+    two_nu = f32(f32(2.0) * _dot3(normal, u))
+    r = np.array([f32(u[j] - f32(normal[j] * two_nu)) for j in range(3)], f32)
+    rz1 = f32(r[2] + f32(1.0))
+    m = f32(f32(f32(r[0] * r[0]) + f32(r[1] * r[1])) + f32(rz1 * rz1))
+    m_inv = f32(f32(0.5) * f32(f32(1.0) / sqrtf(m))) if m > 0 else f32(0.0)
+    for j, on in enumerate(enables):
+        if not on:
+            continue
+        mode = tg.modes[j]
+        if mode == C.GL_OBJECT_LINEAR:
+            tc[j] = _dot4(obj, tg.planes[j])
+        elif mode == C.GL_EYE_LINEAR:
+            tc[j] = _dot4(eye, tg.planes[4 + j])
+        elif mode == C.GL_SPHERE_MAP:
+            tc[j] = f32(f32(r[j] * m_inv) + f32(0.5))
+        elif mode == C.GL_REFLECTION_MAP:
+            tc[j] = r[j]
+        elif mode == C.GL_NORMAL_MAP:
+            tc[j] = normal[j]
+    return tc
 
 
 def _set_window_pos(func, x, y, z):
@@ -276,7 +321,8 @@ def _set_window_pos(func, x, y, z):
     rp.distance = f32(0.0)
     rp.color = np.clip(np.array(c.current_color, f32), 0, 1).astype(f32)
     rp.secondary = np.array([0, 0, 0, 1], f32)
-    rp.texcoord = np.array(c.current_texcoord, f32)
+    rp.texcoords = [np.array(tc, f32) for tc, _gen, _matrix in _mt.each_coord_unit(c)]   # (as they are)
+    rp.texcoord = rp.texcoords[0]
     if c.render_mode == C.GL_SELECT:
         _select.raster_pos_hit(c)
 
@@ -1023,7 +1069,10 @@ _query._GETTERS.update({
     C.GL_CURRENT_RASTER_POSITION_VALID: lambda c: [int(c.raster_pos.valid)],
     C.GL_CURRENT_RASTER_COLOR: lambda c: _color_query(c.raster_pos.color),
     C.GL_CURRENT_RASTER_DISTANCE: lambda c: [float(c.raster_pos.distance)],
-    C.GL_CURRENT_RASTER_TEXTURE_COORDS: lambda c: _color_query(c.raster_pos.texcoord),
+    # (the active unit's: get.c, GL_INVALID_OPERATION past the coordinate units as the
+    # other per-unit coordinate state, api/multitexture.py)
+    C.GL_CURRENT_RASTER_TEXTURE_COORDS: lambda c: _query.INVALID_OPERATION if _mt.past_coord_units(c) else
+    _color_query(_rp(c).texcoords[_mt.coord_unit(c)]),
     C.GL_CURRENT_RASTER_INDEX: lambda c: [1],
     C.GL_ZOOM_X: lambda c: [c.pixel_zoom[0]],
     C.GL_ZOOM_Y: lambda c: [c.pixel_zoom[1]],

@@ -89,6 +89,19 @@ def unit_key(caps, modes):
     return tuple(_TXG[modes[k]] if caps.get(ENABLES[k]) else TXG_NONE for k in range(4))
 
 
+def needs_eye_any_unit(c):
+    """TEXGEN_NEED_EYE_COORD of any unit enabled with a complete texture (texstate.c
+    update_texgen ORs their _GenFlags), outside a draw (glRasterPos)."""
+    if c.multi_draw is not None or getattr(c, "texture_units", None) is None or not c.texture_units.image:
+        return needs(vertex_key(c))[0]
+    per_unit = _mt.each_coord_unit(c)
+    for k in _mt.draw_units(c):
+        gen = per_unit[k][1] if k < _mt.MAX_TEXTURE_COORDS else None
+        if gen is not None and needs(unit_key(dict(zip(ENABLES, gen[0])), gen[1].modes))[0]:
+            return True
+    return False
+
+
 def needs(key):
     """(eye coordinates, normals) that the generation of a ``vertex_key`` reads
     (TEXGEN_NEED_EYE_COORD, TEXGEN_NEED_NORMALS): eye coordinates also make Mesa light in

@@ -404,8 +404,15 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         # feedback reports s, t, r, q: through the texture matrix only for an enabled
         # unit (ffvertex_prog.c: texmat_enabled needs _EnabledCoordUnits), else as given
         if ctx.render_mode == C.GL_FEEDBACK:
-            tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
-                (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
+            units = ctx.texture_units
+            if textured and units is not None and units.active != 0:
+                # (another unit's state in place: unit 0's coordinates all the same,
+                # st_cb_feedback.c reads VARYING_SLOT_TEX0)
+                from ..api.multitexture import feedback_coords
+                tex4 = feedback_coords(ctx, n, tex, lambda t, m: texture_coords(ctx, t, n, (0, 1, 2, 3), m))
+            else:
+                tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
+                    (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
             attr = np.hstack([attr, tex4])
         # per-vertex edge flags do not reach feedback's draw module: measured on libosmesa6,
         # a GL_LINE / GL_POINT triangle with flags (set or not) given per vertex feeds back
