@@ -4,8 +4,10 @@ matrix stack, current coordinates, coordinate arrays), its queries, errors, attr
 stacks and display lists, checked against real Mesa with the call programs of
 test_gl_errors.py (one Mesa subprocess for this file); drawings with one enabled unit
 (whichever) and with two or three combined units compared pixel-exact with llvmpipe;
-on pyfixedgl, what a draw whose units are not combined does (a warning); and the
-conformance scenes of conformance/scenes/multitexture.py held byte-exact."""
+texgen on several units, cube maps among several units, evaluated texture coordinates
+(unit 0's), every unit's raster texture coordinates, feedback's unit 0 coordinates and
+glMap's error with another unit active, all against Mesa; and the conformance scenes of
+conformance/scenes/multitexture.py held byte-exact."""
 import warnings
 
 import numpy as np
@@ -293,12 +295,192 @@ DRAWN2["two_units_smooth_lines"] = _prims2("GL_LINES", [
 DRAWN2["two_units_smooth_points"] = _prims2("GL_POINTS", [
     ["glEnable", "GL_POINT_SMOOTH"], ["glEnable", "GL_BLEND"],
     ["glBlendFunc", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA"], ["glPointSize", 4.0]])
+
+
+# --------------------------------------------------------------------------- texgen, cube maps
+def _mesh(state, size=24, lit=False):
+    """``state``, then a bumpy 5x5-quad patch in perspective with a normal and unit 0's and
+    unit 1's coordinates per vertex (the texgen modes reading eye positions and normals
+    see them vary), lit with ``lit``."""
+    ops = [["glClearColor", 0.1, 0.2, 0.3, 0.4], ["glClear", "GL_COLOR_BUFFER_BIT"],
+           ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glFrustum", -0.5, 0.5, -0.5, 0.5, 1, 10],
+           ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"], ["glTranslatef", 0.1, -0.05, -2.2],
+           ["glRotatef", 25, 1, 0.3, 0], ["glColor4f", 0.9, 0.7, 0.5, 0.8]]
+    if lit:
+        ops += [["glEnable", "GL_LIGHTING"], ["glEnable", "GL_LIGHT0"], ["glEnable", "GL_NORMALIZE"]]
+    ops.append(["glBegin", "GL_QUADS"])
+    n = 5
+    for i in range(n):
+        for j in range(n):
+            for a, b in ((i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)):
+                x, y = -1 + 2 * a / n, -1 + 2 * b / n
+                ops += [["glNormal3f", -0.4 * np.cos(2 * x) * np.cos(1.5 * y), 0.3 * np.sin(2 * x) * np.sin(1.5 * y), 1],
+                        ["glMultiTexCoord2f", _unit(0), a / n, b / n], ["glMultiTexCoord2f", _unit(1), 2 * b / n, a / n],
+                        ["glVertex3f", x, y, 0.2 * np.sin(2 * x) * np.cos(1.5 * y)]]
+    return {"size": [size, size], "ops": state + ops + [["glEnd"], ["?err"], ["?pixels"]]}
+
+
+def _gen(unit, coord, mode, plane=None, pname="GL_OBJECT_PLANE"):
+    ops = [["glActiveTexture", _unit(unit)], ["glTexGeni", coord, "GL_TEXTURE_GEN_MODE", mode]]
+    if plane is not None:
+        ops.append(["glTexGenfv", coord, pname, plane])
+    return ops + [["glEnable", "GL_TEXTURE_GEN_" + coord[-1]]]
+
+
+_CUBE_FACES = ["GL_TEXTURE_CUBE_MAP_" + f for f in ("POSITIVE_X", "NEGATIVE_X", "POSITIVE_Y", "NEGATIVE_Y",
+                                                    "POSITIVE_Z", "NEGATIVE_Z")]
+
+
+def _cube(unit, name=11, size=4, mip=False, min_filter="GL_NEAREST", mag="GL_NEAREST"):
+    ops = [["glActiveTexture", _unit(unit)], ["glBindTexture", "GL_TEXTURE_CUBE_MAP", name]]
+    for lv in range(size.bit_length() if mip else 1):
+        n = size >> lv
+        ops += [["glTexImage2D", f, lv, "GL_RGBA", n, n, 0, "GL_RGBA", UB, _img(n * n, 40 + k + 7 * lv)]
+                for k, f in enumerate(_CUBE_FACES)]
+    return ops + [["glTexParameteri", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_MIN_FILTER", min_filter],
+                  ["glTexParameteri", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_MAG_FILTER", mag],
+                  ["glEnable", "GL_TEXTURE_CUBE_MAP"]]
+
+
+def _env(unit, mode):
+    return [["glActiveTexture", _unit(unit)], ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", mode]]
+
+
+_MAT1 = [["glActiveTexture", _unit(1)], ["glMatrixMode", "GL_TEXTURE"], ["glRotatef", 30, 0, 0, 1],
+         ["glScalef", 2, 1.5, 1], ["glMatrixMode", "GL_MODELVIEW"]]
+_LINEAR2 = (_TWO + _gen(0, "GL_S", "GL_OBJECT_LINEAR", [0.5, 0.1, 0, 0.5])
+            + _gen(1, "GL_T", "GL_EYE_LINEAR", [0.2, 0.6, 0.1, 0.3], "GL_EYE_PLANE")
+            + _gen(1, "GL_S", "GL_OBJECT_LINEAR", [0.3, -0.4, 0.2, 0.1]))
+_SPHERE0 = _gen(0, "GL_S", "GL_SPHERE_MAP") + _gen(0, "GL_T", "GL_SPHERE_MAP")
+_REFLECT1 = [op for c in ("GL_S", "GL_T", "GL_R") for op in _gen(1, c, "GL_REFLECTION_MAP")]
+_NORMAL0 = [op for c in ("GL_S", "GL_T", "GL_R") for op in _gen(0, c, "GL_NORMAL_MAP")]
+_T0 = _tex(0, 5, 4, 3)
+DRAWN_GEN = {
+    # texgen on several units, each with its own modes, planes and matrix
+    "texgen_two_units_linear": _mesh(_LINEAR2 + _MAT1),
+    "texgen_two_units_linear_lit": _mesh(_LINEAR2, lit=True),
+    "texgen_sphere_and_object": _mesh(_TWO + _SPHERE0 + _gen(1, "GL_S", "GL_OBJECT_LINEAR", [1.5, 0.2, 0, 0])),
+    "texgen_sphere_and_reflection_lit": _mesh(_TWO + _SPHERE0 + _REFLECT1, lit=True),
+    "texgen_eye_and_normal_map": _mesh(_TWO + _gen(0, "GL_S", "GL_EYE_LINEAR", [0.5, 0.1, 0, 0.5], "GL_EYE_PLANE")
+                                       + _gen(1, "GL_S", "GL_NORMAL_MAP") + _gen(1, "GL_T", "GL_NORMAL_MAP") + _MAT1),
+    "texgen_three_units_lit": _mesh(_TWO + _tex(2, 9, 2, 11) + _env(2, "GL_ADD") + _gen(2, "GL_T", "GL_SPHERE_MAP")
+                                    + _gen(0, "GL_T", "GL_OBJECT_LINEAR", [0.1, 0.9, 0.3, 0.2])
+                                    + _gen(1, "GL_S", "GL_SPHERE_MAP"), lit=True),
+    "texgen_unit1_sphere_lights_unit0_in_eye_space": _mesh(_TWO + _gen(1, "GL_S", "GL_SPHERE_MAP"), lit=True),
+    # a cube map among several units
+    "cube_reflection_decal_over_2d": _mesh(_T0 + _cube(1) + _REFLECT1 + _env(1, "GL_DECAL"), lit=True),
+    "cube_reflection_linear_modulate": _mesh(_T0 + _cube(1, min_filter="GL_LINEAR", mag="GL_LINEAR") + _REFLECT1),
+    "cube_mipmapped_add": _mesh(_T0 + _cube(1, size=8, mip=True, min_filter="GL_LINEAR_MIPMAP_LINEAR",
+                                            mag="GL_LINEAR") + _REFLECT1 + _env(1, "GL_ADD"), size=32),
+    "cube_mipmapped_two_filters": _mesh(_T0 + _cube(1, size=8, mip=True, min_filter="GL_NEAREST_MIPMAP_LINEAR",
+                                                    mag="GL_LINEAR") + _REFLECT1, size=32),
+    "cube_in_slot_1": _mesh(_T0 + _gen(0, "GL_S", "GL_OBJECT_LINEAR", [0.5, 0.2, 0, 0.5])
+                            + _cube(1, size=8, mip=True, min_filter="GL_LINEAR_MIPMAP_NEAREST", mag="GL_LINEAR")
+                            + _REFLECT1, size=32),
+    "cube_unit0_normal_map_2d_unit1": _mesh(_cube(0, min_filter="GL_LINEAR", mag="GL_LINEAR") + _NORMAL0
+                                            + _tex(1, 6, 2, 4, "GL_LINEAR") + _env(1, "GL_ADD")),
+    "cube_unit0_coordinates_2d_unit1": _mesh(_cube(0) + _tex(1, 6, 2, 4, "GL_LINEAR")),
+    "two_cube_maps": _mesh(_cube(0, 12, size=2) + _NORMAL0 + _cube(1) + _REFLECT1 + _env(1, "GL_ADD")),
+    "cube_combine_interpolate_unit0": _mesh(_T0 + _cube(1) + _REFLECT1 + [
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_COMBINE"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_INTERPOLATE"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE2_RGB", "GL_TEXTURE0"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_OPERAND2_RGB", "GL_SRC_ALPHA"]]),
+    "cube_between_two_2d_units": _mesh(_T0 + _cube(1) + _REFLECT1 + _tex(2, 9, 2, 11) + _env(2, "GL_ADD")
+                                       + [["glMultiTexCoord2f", _unit(2), 0.7, 0.2]]),
+}
+
+
+def _eval_mesh(state, active=0):
+    """``state``, then a 6x6 evaluated mesh with a GL_MAP2_TEXTURE_COORD_2 map (set with
+    unit 0 active: glMap with another is GL_INVALID_OPERATION), drawn with ``active``
+    active and unit 1's current coordinates (0.3, 0.7)."""
+    pts = [[[-0.8, -0.8, 0], [-0.8, 0.8, 0.2]], [[0.8, -0.8, -0.1], [0.8, 0.8, 0.3]]]
+    tex = [[[0, 0], [0, 1.5]], [[1.5, 0], [1.2, 1.4]]]
+    return {"size": [16, 16], "ops": state + [
+        ["glActiveTexture", _unit(0)], ["glClearColor", 0.1, 0.2, 0.3, 0.4], ["glClear", "GL_COLOR_BUFFER_BIT"],
+        ["glMap2f", "GL_MAP2_VERTEX_3", 0, 1, 0, 1, pts], ["glMap2f", "GL_MAP2_TEXTURE_COORD_2", 0, 1, 0, 1, tex],
+        ["glEnable", "GL_MAP2_VERTEX_3"], ["glEnable", "GL_MAP2_TEXTURE_COORD_2"], ["glMapGrid2f", 6, 0, 1, 6, 0, 1],
+        ["glMultiTexCoord2f", _unit(1), 0.3, 0.7], ["glActiveTexture", _unit(active)],
+        ["glColor4f", 0.9, 0.7, 0.5, 0.8], ["glEvalMesh2", "GL_FILL", 0, 6, 0, 6], ["?err"], ["?pixels"]]}
+
+
+DRAWN_GEN.update({
+    # the evaluators feed unit 0 (vbo_exec_eval.c VBO_ATTRIB_TEX0), whichever unit is active
+    "eval_texture_map_unit0": _eval_mesh(_T0),
+    "eval_texture_map_unit0_unit1_active": _eval_mesh(_T0, 1),
+    "eval_texture_map_unit1_alone": _eval_mesh(_tex(1, 6, 4, 4), 1),
+    "eval_texture_map_two_units": _eval_mesh(_T0 + _tex(1, 6, 2, 4, "GL_LINEAR"), 1),
+})
+DRAWN2.update(DRAWN_GEN)
 DRAWN.update(DRAWN2)
+
+# programs whose records (queries, feedback buffers, errors) are compared with Mesa's
+_RASTER_Q = [op for u in (0, 1, 2, 3) for op in (["glActiveTexture", _unit(u)],
+                                                 ["=glGetFloatv", "GL_CURRENT_RASTER_TEXTURE_COORDS"])]
+_RASTER_STATE = [["glMultiTexCoord4f", _unit(0), 0.3, 0.6, 0.2, 1.0], ["glMultiTexCoord4f", _unit(1), 0.7, 0.1, 0.5, 2],
+                 ["glMultiTexCoord2f", _unit(3), 0.25, 0.75], ["glNormal3f", 0.3, 0.5, 0.8],
+                 ["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glFrustum", -0.5, 0.5, -0.5, 0.5, 1, 10],
+                 ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"], ["glTranslatef", 0.1, -0.05, -2.2],
+                 ["glRotatef", 25, 1, 0.3, 0]]
+_RASTER_GEN = (_gen(0, "GL_S", "GL_OBJECT_LINEAR", [0.5, 0.1, 0, 0.5])
+               + _gen(1, "GL_T", "GL_EYE_LINEAR", [0.2, 0.6, 0.1, 0.3], "GL_EYE_PLANE") + _gen(1, "GL_S", "GL_SPHERE_MAP")
+               + _gen(3, "GL_R", "GL_REFLECTION_MAP") + _gen(3, "GL_S", "GL_NORMAL_MAP"))
+
+
+def _raster_pos(state, pos=("glRasterPos3f", 0.2, 0.3, 0.1)):
+    return {"size": [8, 8], "ops": state + _RASTER_STATE + [list(pos)] + _RASTER_Q + [["?err"]]}
+
+
+_FEEDBACK_TRI = [["glBegin", "GL_TRIANGLES"]]
+for (_x, _y), (_s, _t) in zip(((-0.5, -0.5), (0.5, -0.4), (0.1, 0.6)), ((0, 0), (1, 0.2), (0.4, 1))):
+    _FEEDBACK_TRI += [["glMultiTexCoord4f", _unit(0), _s, _t, 0.5, 1], ["glMultiTexCoord4f", _unit(1), _t + 2, _s + 3, 0.25, 2],
+                      ["glVertex3f", _x, _y, 0.2]]
+_FEEDBACK_TRI += [["glEnd"], ["glRasterPos2f", 0.1, 0.1]]
+_TEXMAT = [["glMatrixMode", "GL_TEXTURE"], ["glTranslatef", 0.5, 0.25, 0], ["glMatrixMode", "GL_MODELVIEW"]]
+
+
+def _feedback(state, type_="GL_4D_COLOR_TEXTURE"):
+    return {"size": [8, 8], "ops": state + [["=glFeedbackBuffer", 512, type_], ["=glRenderMode", "GL_FEEDBACK"]]
+            + _FEEDBACK_TRI + [["~glRenderMode", "GL_RENDER"], ["?buffer"], ["?err"]]}
+
+
+_T1 = _tex(1, 6, 2, 4)
+RECORDED = {
+    # every coordinate unit's raster coordinates: its texgen (enabled texture or not), its matrix
+    "raster_pos_current_coordinates": _raster_pos([]),
+    "raster_pos_texture_matrix": _raster_pos(_MAT1),
+    "raster_pos_texgen_units_disabled": _raster_pos(_RASTER_GEN + _MAT1),
+    "raster_pos_texgen_units_enabled": _raster_pos(_TWO + _RASTER_GEN + _MAT1),
+    "raster_pos_texgen_lit": _raster_pos(_TWO + _RASTER_GEN + _MAT1 + [["glEnable", "GL_LIGHTING"],
+                                                                      ["glEnable", "GL_LIGHT0"]]),
+    "window_pos_current_coordinates": _raster_pos(_MAT1, ("glWindowPos2f", 2, 3)),
+    # feedback reports unit 0's coordinates (through its matrix only when it is enabled)
+    "feedback_unit1_alone": _feedback(_T1 + _TEXMAT + [["glActiveTexture", _unit(0)]] + _TEXMAT),
+    "feedback_unit1_alone_active": _feedback([["glActiveTexture", _unit(0)]] + _TEXMAT + _T1 + _TEXMAT),
+    "feedback_two_units": _feedback(_TWO + _TEXMAT + [["glActiveTexture", _unit(0)], ["glMatrixMode", "GL_TEXTURE"],
+                                                      ["glScalef", 2, 2, 2], ["glMatrixMode", "GL_MODELVIEW"]]),
+    "feedback_two_units_texgen_unit1": _feedback(_TWO + _gen(1, "GL_S", "GL_OBJECT_LINEAR", [1, 2, 3, 4])
+                                                 + [["glActiveTexture", _unit(0)]] + _TEXMAT, "GL_3D_COLOR_TEXTURE"),
+    "feedback_two_units_texgen_both": _feedback(_TWO + _gen(1, "GL_S", "GL_OBJECT_LINEAR", [1, 2, 3, 4])
+                                                + _gen(0, "GL_T", "GL_OBJECT_LINEAR", [0.5, 0, 1, 0]) + _TEXMAT),
+    "feedback_texgen_on_disabled_unit0": _feedback(_T1 + _gen(0, "GL_T", "GL_OBJECT_LINEAR", [0.5, 0, 1, 0]) + _TEXMAT),
+    # glMap1 / glMap2 with another unit active: GL_INVALID_OPERATION, after the enum and value checks
+    "map_with_unit1_active": {"size": [4, 4], "ops": [["glActiveTexture", _unit(1)]] + [
+        op for call in (["glMap2f", "GL_MAP2_VERTEX_3", 0, 1, 0, 1, [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]]],
+                        ["glMap1f", "GL_MAP1_TEXTURE_COORD_2", 0, 1, [[0, 0], [1, 1]]],
+                        ["glMap1f", 0x1234, 0, 1, [[0, 0, 0], [1, 1, 1]]],
+                        ["glMap1f", "GL_MAP1_TEXTURE_COORD_2", 1, 1, [[0, 0], [1, 1]]],
+                        ["glActiveTexture", _unit(9)], ["glMap1f", "GL_MAP1_COLOR_4", 0, 1, [[0, 0, 0, 1], [1, 1, 1, 1]]],
+                        ["glActiveTexture", _unit(0)], ["glMap1f", "GL_MAP1_COLOR_4", 0, 1, [[0, 0, 0, 1], [1, 1, 1, 1]]])
+        for op in (call, ["?err"])]},
+}
 
 
 @pytest.fixture(scope="module")
 def both():
-    return run_cases(CASES, lambda setup, groups: _program(setup, groups, QUERIES), DRAWN.values())
+    return run_cases(CASES, lambda setup, groups: _program(setup, groups, QUERIES),
+                     list(DRAWN.values()) + list(RECORDED.values()))
 
 
 @pytest.mark.parametrize("name", [c[0] for c in CASES])
@@ -324,6 +506,26 @@ def test_units_combine_as_mesa(both, name):
     """Several enabled units, each environment applied to the previous unit's result:
     Mesa's pixels."""
     assert_drawn_matches(both, CASES, DRAWN, name)
+
+
+@pytest.mark.parametrize("name", list(RECORDED))
+def test_unit_records_match_mesa(both, name):
+    """Raster texture coordinates of every unit, feedback's unit 0 coordinates, glMap's
+    errors with another unit active: Mesa's records (values, buffers, errors)."""
+    k = len(CASES) + len(DRAWN) + list(RECORDED).index(name)
+    mesa, ours = both[0][k], both[1][k]
+    assert not [r for r in ours if "exc" in r]
+    assert ours == mesa, name
+
+
+def test_recorded_programs_are_not_vacuous(both):
+    """(the raster coordinates differ between the units, the feedback buffers hold
+    texture coordinates, and the glMap program makes GL_INVALID_OPERATION on Mesa)"""
+    base = len(CASES) + len(DRAWN)
+    names = list(RECORDED)
+    rp = [r["value"] for r in both[0][base + names.index("raster_pos_texgen_units_enabled")] if "value" in r]
+    assert len({tuple(v) for v in rp if isinstance(v, list) and len(v) == 4}) >= 4
+    assert GL_INVALID_OPERATION in _errors(both[0][base + names.index("map_with_unit1_active")])
 
 
 def test_drawn_units_are_textured(both):
@@ -367,41 +569,27 @@ def _draw_quad(gl):
     return gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
 
 
-def test_units_not_combined_warn_and_draw_the_lowest(gl):
-    """Not implemented for several units: a cube map, texgen on more than one unit.
-    Such a draw says so (MultitextureWarning) and textures with the lowest unit alone;
-    two 2D units combine without a warning (modulated: red times green is black)."""
-    from pyfixedgl.api.multitexture import MultitextureWarning
+def test_texgen_and_cube_units_combine_without_warning(gl):
+    """Texgen on several units and a cube map among several units are combined (no
+    MultitextureWarning; their pixels: test_units_combine_as_mesa): unit 0 red, unit 1 a
+    cube map in blue, modulated, with texgen on both units, draws black."""
     _two_units(gl)
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 0])
-    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)             # (on unit 1: combined)
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 0])
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    gl.glEnable(gl.GL_TEXTURE_GEN_S)             # (and on unit 0)
-    with pytest.warns(MultitextureWarning, match=r"units \[0, 1\]"):
-        assert bytes(_draw_quad(gl))[:3] == bytes([200, 0, 0])
-    gl.glDisable(gl.GL_TEXTURE_GEN_S)
-    gl.glActiveTexture(gl.GL_TEXTURE1)
-    gl.glDisable(gl.GL_TEXTURE_GEN_S)
+    for unit in (gl.GL_TEXTURE0, gl.GL_TEXTURE1):
+        gl.glActiveTexture(unit)
+        gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
     gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 3)
     for f in range(6):
         gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA,
                         gl.GL_UNSIGNED_BYTE, bytes([0, 0, 200, 255]))
     gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
     gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
-    with pytest.warns(MultitextureWarning, match="cube map"):
-        assert bytes(_draw_quad(gl))[:3] == bytes([200, 0, 0])
-    gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    gl.glDisable(gl.GL_TEXTURE_2D)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        assert bytes(_draw_quad(gl))[:3] == bytes([0, 200, 0])      # unit 1 alone: no warning
+        assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 0])
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        assert bytes(_draw_quad(gl))[:3] == bytes([0, 0, 200])      # the cube map alone
 
 
 def test_one_unit_draws_use_the_one_unit_kernels(gl):
