@@ -2,8 +2,9 @@
 and a light map or detail texture on unit 1, combined by the legacy environments in unit
 order (MODULATE light maps, ADD, DECAL and BLEND on unit 1, three units), each unit with
 its own coordinates (glMultiTexCoord, texgen on unit 0 or 1, a texture matrix on unit 1,
-coordinate arrays per client unit), its own filters and mipmaps, in display lists; and a
-unit other than 0 enabled alone, with texgen.
+coordinate arrays per client unit), its own filters and mipmaps, in display lists; a
+unit other than 0 enabled alone, with texgen; texgen on two units at once, a cube map
+reflection over a base texture, and an evaluated patch (its texture map feeds unit 0).
 
 Images are made with numpy (checker, light blob, detail noise) and handed to GL as bytes.
 """
@@ -348,3 +349,85 @@ def multitexture_combine_three_units_list(gl):
     gl.glEndList()
     gl.glCallList(lst)
     _floor(gl, 2.0, 1.0)
+
+
+# --------------------------------------------------------------------------- texgen and cube maps on several units
+def _sphere_scene(gl):
+    from conformance.scenes._geometry import draw_rings, sphere_rings
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    gl.glTranslatef(0.0, 0.0, -3.6)
+    gl.glRotatef(30.0, 1.0, 0.4, 0.0)
+    pos, nrm = sphere_rings(1.0, 24, 16)
+    draw_rings(gl, pos, nrm)
+
+
+def _texgen(gl, unit, mode, coords, planes=None, pname=None):
+    """``mode`` texgen on ``unit``'s ``coords`` (GL_S ...), with their ``planes``."""
+    gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+    for k, coord in enumerate(coords):
+        gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, mode)
+        if planes is not None:
+            gl.glTexGenfv(coord, pname, planes[k])
+        gl.glEnable(gl.GL_TEXTURE_GEN_S + (coord - gl.GL_S))
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+
+
+@scene(width=96, height=96)
+def multitexture_texgen_two_units_lit(gl):
+    """Texgen on two units at once, lit: a checker by object-linear s, t on unit 0 and a
+    contour-line light map by eye-linear s, t on unit 1, each with its own planes."""
+    clear(gl)
+    light(gl, 0, position=(0.3, 0.6, 1.0, 0.0))
+    material(gl, diffuse=(0.9, 0.8, 0.6, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    unit_texture(gl, 0, checker(32, 4), filt=gl.GL_NEAREST)
+    unit_texture(gl, 1, light_map())
+    _texgen(gl, 0, gl.GL_OBJECT_LINEAR, (gl.GL_S, gl.GL_T), ([1.0, 0.2, 0.0, 0.5], [0.0, 1.0, 0.3, 0.5]),
+            gl.GL_OBJECT_PLANE)
+    _texgen(gl, 1, gl.GL_EYE_LINEAR, (gl.GL_S, gl.GL_T), ([0.4, 0.1, 0.0, 0.5], [0.0, 0.5, 0.2, 0.5]),
+            gl.GL_EYE_PLANE)
+    _sphere_scene(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_cube_reflection_over_base(gl):
+    """The reflective ball with a base texture: unit 0 a sphere-mapped checker (DECAL
+    under the lighting), unit 1 a linear cube map by GL_REFLECTION_MAP s, t, r, ADD."""
+    from conformance.scenes.cubemap import cube_texture
+    clear(gl)
+    light(gl, 0, position=(0.3, 0.6, 1.0, 0.0))
+    material(gl, diffuse=(0.6, 0.6, 0.6, 1.0))
+    gl.glEnable(gl.GL_LIGHTING)
+    unit_texture(gl, 0, checker(16, 2), filt=gl.GL_NEAREST)
+    _texgen(gl, 0, gl.GL_SPHERE_MAP, (gl.GL_S, gl.GL_T))
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    cube_texture(gl, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_ADD)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    _texgen(gl, 1, gl.GL_REFLECTION_MAP, (gl.GL_S, gl.GL_T, gl.GL_R))
+    _sphere_scene(gl)
+
+
+@scene(width=96, height=96)
+def multitexture_evaluated_patch(gl):
+    """An evaluated patch (GL_MAP2_TEXTURE_COORD_2: unit 0's coordinates) with a checker
+    on unit 0 and a light map on unit 1 at its current coordinates, unit 1 active."""
+    clear(gl)
+    unit_texture(gl, 0, checker(32, 4), filt=gl.GL_NEAREST)
+    unit_texture(gl, 1, light_map(), env=gl.GL_ADD)
+    perspective(gl, 45.0, 1.0, 1.0, 10.0)
+    gl.glTranslatef(0.0, 0.0, -3.0)
+    gl.glRotatef(-50.0, 1.0, 0.0, 0.0)
+    pts = [[[-1.0, -1.0, 0.0], [-1.0, 0.0, 0.6], [-1.0, 1.0, 0.0]],
+           [[0.0, -1.0, 0.5], [0.0, 0.0, -0.4], [0.0, 1.0, 0.5]],
+           [[1.0, -1.0, 0.0], [1.0, 0.0, 0.6], [1.0, 1.0, 0.0]]]
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, pts)
+    gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0.0, 1.0, 0.0, 1.0, [[[0, 0], [0, 2]], [[2, 0], [2, 2]]])
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
+    gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.55, 0.45)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glColor3f(0.6, 0.5, 0.4)
+    gl.glMapGrid2f(12, 0.0, 1.0, 12, 0.0, 1.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 12, 0, 12)
+    gl.glActiveTexture(gl.GL_TEXTURE0)

@@ -31,7 +31,9 @@ key field               selects
                         4 |fog coordinate| (GL_FOG_COORD_SRC = GL_FOG_COORD: ``col[:, 7]``)
 ``texgen``              0: no texture coordinate generation (``out_tex`` is not written);
                         else the TXG_* mode of s, t, r, q (api/texgen.py), generated into
-                        ``out_tex`` (ffvertex_prog.c build_texture_transform)
+                        ``out_tex`` (ffvertex_prog.c build_texture_transform); four more
+                        per further unit that generates (a multi-unit draw), each from its
+                        own columns of ``tex`` and rows of the planes
 ======================  ===================================================================
 
 A directional light costs no divide or sqrt per vertex, a light without spot or
