@@ -445,8 +445,23 @@ def _feedback(state, type_="GL_4D_COLOR_TEXTURE"):
             + _FEEDBACK_TRI + [["~glRenderMode", "GL_RENDER"], ["?buffer"], ["?err"]]}
 
 
+def _mesh_feedback(state):
+    """_mesh's patch fed back (GL_4D_COLOR_TEXTURE: unit 0's s, t, r, q as the vertex
+    program made them, to the last bit)."""
+    ops = _mesh(state)["ops"][:-3]
+    k = ops.index(["glBegin", "GL_QUADS"])
+    return {"size": [24, 24], "ops": ops[:k] + [["=glFeedbackBuffer", 20000, "GL_4D_COLOR_TEXTURE"],
+                                                ["=glRenderMode", "GL_FEEDBACK"]] + ops[k:]
+            + [["glEnd"], ["~glRenderMode", "GL_RENDER"], ["?buffer"], ["?err"]]}
+
+
 _T1 = _tex(1, 6, 2, 4)
 RECORDED = {
+    # the sphere map's 1/m takes the form of its own unit's R (a reflection map on R: rz + 1
+    # as written, else NIR's folded sum), not another unit's
+    "feedback_sphere_unit0_reflection_on_unit1": _mesh_feedback(_TWO + _SPHERE0 + _REFLECT1),
+    "feedback_sphere_and_reflection_r_unit0": _mesh_feedback(_TWO + _SPHERE0 + _gen(0, "GL_R", "GL_REFLECTION_MAP")
+                                                             + _gen(1, "GL_S", "GL_SPHERE_MAP")),
     # every coordinate unit's raster coordinates: its texgen (enabled texture or not), its matrix
     "raster_pos_current_coordinates": _raster_pos([]),
     "raster_pos_texture_matrix": _raster_pos(_MAT1),

@@ -381,10 +381,14 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     # (the modes' legal coordinates, texgen.c: sphere for S, T; reflection, normal for S, T, R)
     GEN_EYE = TXG_EYE_LINEAR in GEN
     GEN_REFLECT = TXG_SPHERE_MAP in GEN or TXG_REFLECTION_MAP in GEN
-    GEN_SPHERE = TXG_SPHERE_MAP in GEN
-    # r_z read as it is (some unit's R is its reflection map): the shader's units share
-    # one reflection vector (NIR's CSE), so that decides the sphere map's form for all
-    R_READ = TXG_REFLECTION_MAP in GEN[2::4]
+    # the sphere map's 1/m in its two forms (below): the plain one for a unit whose own R is
+    # its reflection map, the folded one for the others -- each unit's own R decides, not
+    # another unit's (measured on llvmpipe through feedback: unit 0's sphere-mapped s, t
+    # are the same with or without unit 1's GL_REFLECTION_MAP on R)
+    SPHERE_R = tuple(TXG_SPHERE_MAP in GEN[4 * u:4 * u + 2] and GEN[4 * u + 2] == TXG_REFLECTION_MAP
+                     for u in range(NU))
+    SPHERE_PLAIN = any(SPHERE_R)
+    SPHERE_FOLDED = any(TXG_SPHERE_MAP in GEN[4 * u:4 * u + 2] and not SPHERE_R[u] for u in range(NU))
     # the transformed normal (get_transformed_normal): for lighting and the texgen modes
     # that read it
     NORMALS = lighting or GEN_REFLECT or TXG_NORMAL_MAP in GEN
@@ -478,7 +482,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     vw = ZERO
                     if GEN_EYE:
                         vw = ((x * mv[3] + y * mv[7]) + z * mv[11]) + w * mv[15]
-                    rx = ZERO; ry = ZERO; rz = ZERO; sphere_m = ZERO
+                    rx = ZERO; ry = ZERO; rz = ZERO; sphere_f = ZERO; sphere_p = ZERO
                     if GEN_REFLECT:
                         # build_reflect_texgen / build_sphere_texgen: u = normalize(eye) (DP3,
                         # RSQ, MUL), t = 2 n.u as ADD(t, t), r = MAD(-t, n, u)
@@ -487,13 +491,17 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                         t = dp3(nx, ny, nz, ux, uy, uz)
                         t = t + t
                         rx = -t * nx + ux; ry = -t * ny + uy; rz = -t * nz + uz
-                        if GEN_SPHERE:
-                            # 1/m = RSQ(rx^2 + ry^2 + (rz+1)^2) * 0.5 (the DP3 sums z, y, x);
-                            # NIR moves the constant 1 of rz + 1 inside the MAD's add when
-                            # nothing else reads rz: ((-t*nz) + 1) + uz (measured on llvmpipe:
-                            # the unmoved sum is 1-6 ulp off in 1/m for 17 % of vertices)
-                            hz = rz + ONE if R_READ else (-t * nz + ONE) + uz
-                            sphere_m = rsq(dp3(rx, ry, hz, rx, ry, hz)) * HALF
+                        # 1/m = RSQ(rx^2 + ry^2 + (rz+1)^2) * 0.5 (the DP3 sums z, y, x);
+                        # NIR moves the constant 1 of rz + 1 inside the MAD's add when
+                        # nothing else of the unit reads rz: ((-t*nz) + 1) + uz (measured on
+                        # llvmpipe: the unmoved sum is 1-6 ulp off in 1/m for 17 % of vertices)
+                        if SPHERE_PLAIN:
+                            hz = rz + ONE
+                            sphere_p = rsq(dp3(rx, ry, hz, rx, ry, hz)) * HALF
+                        if SPHERE_FOLDED:
+                            hz = (-t * nz + ONE) + uz
+                            sphere_f = rsq(dp3(rx, ry, hz, rx, ry, hz)) * HALF
+                    sphere_m = sphere_p if SPHERE_R[0] else sphere_f
                     out_tex[i, 0] = texgen_coord(G_S, 0, tex[i, 0], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
                                                  rx, ry, rz, sphere_m, nx, ny, nz)
                     out_tex[i, 1] = texgen_coord(G_T, 1, tex[i, 1], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
@@ -503,6 +511,7 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     out_tex[i, 3] = texgen_coord(G_Q, 3, tex[i, 3], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
                                                  rx, ry, rz, sphere_m, nx, ny, nz)
                     for u in range(1, NU):     # (the further units: modes read from GEN)
+                        sphere_m = sphere_p if SPHERE_R[u] else sphere_f
                         for j in range(4):
                             q = 4 * u + j
                             out_tex[i, q] = texgen_coord(GEN[q], j, tex[i, q], x, y, z, w, vx, vy, vz, vw,
