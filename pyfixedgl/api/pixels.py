@@ -254,17 +254,19 @@ def _set_raster_pos(func, x, y, z, w):
     scale, trans = _viewport_xform(c)
     rp.position = np.array([*(ndc * scale + trans).astype(f32), cw], f32)
     rp.distance = sqrtf(_dot3(eye, eye))
-    # the transformed normal, for lighting or texgen (rastpos.c: eye space with _NeedEyeCoords)
-    objn = np.array(c.current_normal, f32)
-    norm = _transform_normal(objn, c.modelview.inv) if c.need_eye_coords() else objn
+    units = _mt.each_coord_unit(c)
+    norm = None
+    if c.lighting or any(gen is not None for _tc, gen, _m in units):
+        # the transformed normal, for lighting or texgen (rastpos.c: eye space with _NeedEyeCoords)
+        objn = np.array(c.current_normal, f32)
+        norm = _transform_normal(objn, c.modelview.inv) if c.need_eye_coords() else objn
     if c.lighting:
         rp.color, rp.secondary = _shade_rastpos(c, v, norm)
     else:
         rp.color = np.array(c.current_color, f32)
         rp.secondary = np.array([0, 0, 0, 1], f32)
     # every coordinate unit's, enabled or not: its texgen when on, then its texture matrix
-    rp.texcoords = [_tp(matrix.m, _rastpos_texgen(tc, gen, v, eye, norm))
-                    for tc, gen, matrix in _mt.each_coord_unit(c)]
+    rp.texcoords = [_tp(matrix.m, _rastpos_texgen(tc, gen, v, eye, norm)) for tc, gen, matrix in units]
     rp.texcoord = rp.texcoords[0]
     rp.valid = True
     if c.render_mode == C.GL_SELECT:
