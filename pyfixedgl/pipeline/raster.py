@@ -568,6 +568,16 @@ def floor_div(v, den):
     return q
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _block_span(box, k, row0, row1):
+    """(first, end): the blocks of 2**BAND_SHIFT rows that primitive k's rows in
+    row0 .. row1 - 1 reach (none: first == end)."""
+    y0, yend = max(box[k, 1], row0), min(box[k, 3] + 1, row1)
+    if y0 >= yend or box[k, 0] > box[k, 2]:
+        return 0, 0
+    return y0 >> BAND_SHIFT, ((yend - 1) >> BAND_SHIFT) + 1
+
+
 @njit(cache=True, error_model="numpy", nogil=True)
 def _tile_bins(box, n, row0, row1, nbands, band):
     """The work of band ``band`` in tiled order: (primitive, block) pairs for each of its
@@ -576,22 +586,17 @@ def _tile_bins(box, n, row0, row1, nbands, band):
     order -- so each pixel still sees the primitives in GL order."""
     nblocks = ((row1 + BAND_MASK) >> BAND_SHIFT) + 1
     start = np.zeros(nblocks + 1, np.int64)
-    for k in range(n):
-        y0, yend = max(box[k, 1], row0), min(box[k, 3] + 1, row1)
-        if y0 >= yend or box[k, 0] > box[k, 2]:
-            continue
-        for block in range(y0 >> BAND_SHIFT, ((yend - 1) >> BAND_SHIFT) + 1):
-            if block % nbands == band:
-                start[block + 1] += 1
+    for k in range(n):                       # count, then place
+        first, end = _block_span(box, k, row0, row1)
+        for block in range(first, end):
+            start[block + 1] += block % nbands == band
     for block in range(nblocks):
         start[block + 1] += start[block]
     work_prim = np.empty(start[nblocks], np.int64)
     work_block = np.empty(start[nblocks], np.int64)
     for k in range(n):
-        y0, yend = max(box[k, 1], row0), min(box[k, 3] + 1, row1)
-        if y0 >= yend or box[k, 0] > box[k, 2]:
-            continue
-        for block in range(y0 >> BAND_SHIFT, ((yend - 1) >> BAND_SHIFT) + 1):
+        first, end = _block_span(box, k, row0, row1)
+        for block in range(first, end):
             if block % nbands == band:
                 work_prim[start[block]] = k
                 work_block[start[block]] = block
