@@ -300,3 +300,52 @@ def test_game_mode_window(glut):
     from PIL import Image
     assert [Image.open(p).size for p in glut.paths] == [(48, 32)]
     assert G.glutGameModeGet(G.GLUT_GAME_MODE_ACTIVE) == 0
+
+
+_PYGAME_PROBE = '''# pyfixedgl-compare: frames=1
+import json, os, sys
+import pygame
+from pygame.locals import *
+from OpenGL.GL import *
+pygame.init()
+out = {"info_before": [pygame.display.Info().current_w, pygame.display.Info().current_h],
+       "modes": [list(m) for m in pygame.display.list_modes()[:1]]}
+if os.environ.get("PROBE_ALPHA"):
+    pygame.display.gl_set_attribute(pygame.GL_ALPHA_SIZE, 8)
+pygame.display.set_mode((64, 48), DOUBLEBUF | OPENGL)
+out["info_after"] = [pygame.display.Info().current_w, pygame.display.Info().current_h]
+out["attributes"] = [pygame.display.gl_get_attribute(a) for a in (pygame.GL_ALPHA_SIZE, pygame.GL_DEPTH_SIZE)]
+out["bits"] = [int(glGetIntegerv(k)) for k in (GL_ALPHA_BITS, GL_DEPTH_BITS, GL_STENCIL_BITS)]
+glClearColor(0.5, 0.5, 0.5, 0.25)
+glClear(GL_COLOR_BUFFER_BIT)
+out["read_alpha"] = bytearray(glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE))[3]
+with open(os.environ["PYGAME_PROBE_OUT"], "w") as f:
+    json.dump(out, f)
+while True:
+    for e in pygame.event.get():
+        if e.type == QUIT:
+            sys.exit(0)
+    pygame.display.flip()
+'''
+
+
+@pytest.mark.parametrize("alpha", ["", "1"])
+def test_pygame_window_visual_is_mesas(tmp_path, monkeypatch, alpha):
+    """A pygame window's visual on Mesa's GLX (the real pygame, SDL's x11 driver): no
+    alpha bits unless GL_ALPHA_SIZE is asked for, 32 depth bits, no stencil;
+    display.Info() the screen's size before set_mode and the window's after."""
+    import json
+    from conformance import whole_program as wp
+    from pyfixedgl.__main__ import run
+    script = tmp_path / "pygame_probe.py"
+    script.write_text(_PYGAME_PROBE)
+    monkeypatch.setenv("PROBE_ALPHA", alpha)
+    monkeypatch.setenv("PYGAME_PROBE_OUT", str(tmp_path / "mesa.json"))
+    with wp.Xvfb() as x:
+        mesa_run = wp._run_one(wp.program(script), x, 120)
+    assert mesa_run.status == 0, mesa_run.stderr
+    monkeypatch.setenv("PYGAME_PROBE_OUT", str(tmp_path / "ours.json"))
+    assert run(str(script), frames=1, out=str(tmp_path / "frames")).status == 0
+    mesa = json.loads((tmp_path / "mesa.json").read_text())
+    assert json.loads((tmp_path / "ours.json").read_text()) == mesa
+    assert mesa["read_alpha"] == (64 if alpha else 255)

@@ -118,10 +118,13 @@ class Shim:
         if self.ctx is None or (self.ctx.width, self.ctx.height) != (w, h):
             # (SDL's GL attribute SDL_GL_DOUBLEBUFFER follows the DOUBLEBUF flag.)  The visual
             # Mesa's GLX gives SDL (measured under Xvfb): no stencil buffer and a 32-bit depth
-            # buffer unless GL_STENCIL_SIZE is asked for, then 8 bits of stencil and 24 of depth
+            # buffer unless GL_STENCIL_SIZE is asked for, then 8 bits of stencil and 24 of depth;
+            # no alpha bits unless GL_ALPHA_SIZE is asked for (alpha then reads 1)
             stencil = self.gl_attributes.get(FLAGS["GL_STENCIL_SIZE"], 0) > 0
+            alpha = self.gl_attributes.get(FLAGS["GL_ALPHA_SIZE"], 0) > 0
             self.ctx = Context(w, h, mode=s.mode, double_buffered=bool(flags & 0x40000000),
-                               stencil_bits=8 if stencil else 0, depth_bits=24 if stencil else 32)
+                               stencil_bits=8 if stencil else 0, depth_bits=24 if stencil else 32,
+                               alpha_bits=8 if alpha else 0)
         self.ctx.make_current()
         self.surface = Surface((w, h))
         return self.surface
@@ -130,7 +133,17 @@ class Shim:
         self.gl_attributes[int(attr)] = int(value)
 
     def gl_get_attribute(self, attr):
-        return self.gl_attributes.get(int(attr), 0)
+        """What was asked for; after set_mode the window's own alpha, depth and stencil
+        sizes (SDL reads them back from the visual: measured, GL_DEPTH_SIZE is 32 there)."""
+        fb = None if self.ctx is None else self.ctx.fb
+        actual = {} if fb is None else {FLAGS["GL_ALPHA_SIZE"]: fb.alpha_bits, FLAGS["GL_DEPTH_SIZE"]: fb.depth_bits,
+                                        FLAGS["GL_STENCIL_SIZE"]: fb.stencil_bits}
+        return actual.get(int(attr), self.gl_attributes.get(int(attr), 0))
+
+    def info(self):
+        """display.Info(): the screen's size, the window's once set_mode made one."""
+        w, h = _SCREEN if self.ctx is None else (self.ctx.width, self.ctx.height)
+        return types.SimpleNamespace(current_w=w, current_h=h, hw=False, wm=True, bitsize=32)
 
     def flip(self, *args):
         if self.ctx is None:
@@ -276,8 +289,7 @@ def functions(shim):
                         gl_get_attribute=shim.gl_get_attribute, set_icon=_ignore,
                         toggle_fullscreen=lambda: 0, iconify=lambda: False,
                         get_driver=lambda: "pyfixedgl", list_modes=lambda *a, **k: [_SCREEN],
-                        Info=lambda: types.SimpleNamespace(current_w=_SCREEN[0], current_h=_SCREEN[1],
-                                                           hw=False, wm=True, bitsize=32),
+                        Info=shim.info,
                         get_active=lambda: True),
         "event": dict(get=shim.get, poll=shim.poll, wait=shim.wait, pump=shim.pump, peek=shim.peek,
                       post=shim.post, clear=shim.clear, set_grab=_ignore, get_grab=lambda: False,
