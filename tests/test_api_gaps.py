@@ -400,14 +400,14 @@ def test_drawing_matches_mesa(results, name):
     assert any(mesa[-1]["pixels"]), name        # (the program draws something)
 
 
-def test_no_lecture_function_is_missing_but_multitexture_and_3d():
-    """Every GL function PyOpenGL's namespace has is in pyfixedgl's, but multitexture and 3D
-    textures (other work)."""
+def test_no_lecture_function_is_missing_but_multitexture_and_compressed_3d():
+    """Every GL function PyOpenGL's namespace has is in pyfixedgl's, but multitexture and
+    compressed 3D textures (other work)."""
     import pyfixedgl.GL as G
     from pyfixedgl.compat import _pyopengl_names as names
     missing = [f for f in names.GL_FUNCTIONS if not hasattr(G, f)]
-    elsewhere = ("glActiveTexture", "glClientActiveTexture", "glMultiTexCoord", "glTexImage3D",
-                 "glTexSubImage3D", "glCopyTexSubImage3D", "glCompressedTexImage3D", "glCompressedTexSubImage3D")
+    elsewhere = ("glActiveTexture", "glClientActiveTexture", "glMultiTexCoord", "glCompressedTexImage3D",
+                 "glCompressedTexSubImage3D")
     assert [f for f in missing if not f.startswith(elsewhere)] == []
 
 

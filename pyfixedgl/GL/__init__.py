@@ -112,7 +112,8 @@ _NOT_COMPILED.add("glGetCompressedTexImage")
 # GL 1.5 spec 5.4: glRenderMode, glSelectBuffer and glFeedbackBuffer execute immediately
 # (the name-stack commands and glPassThrough are compiled)
 _NOT_COMPILED.update(("glRenderMode", "glSelectBuffer", "glFeedbackBuffer"))
-_NOT_COMPILED.update(("glTexImage1D", "glTexSubImage1D", "glTexImage2D", "glTexSubImage2D"))  # record themselves (api/texture.py)
+_NOT_COMPILED.update(("glTexImage1D", "glTexSubImage1D", "glTexImage2D", "glTexSubImage2D", "glTexImage3D",
+                      "glTexSubImage3D", "glTexImage3DEXT", "glTexSubImage3DEXT"))  # record themselves (api/texture.py)
 _NOT_COMPILED.update(("glGenTextures", "glDeleteTextures", "glIsTexture"))   # executed at once (GL 1.5 5.4)
 _NOT_COMPILED.update(n for n in _public(_buf))
 _NOT_COMPILED.update(("glGenQueries", "glDeleteQueries", "glIsQuery"))   # (glBeginQuery/glEndQuery are compiled: dlist.c save_BeginQuery)     # buffer object commands: executed at once (GL 1.5 5.4)

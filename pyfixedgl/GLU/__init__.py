@@ -1,8 +1,8 @@
 """pyfixedgl.GLU: libGLU 9.0's matrix helpers, quadrics, NURBS, polygon tessellator,
-gluScaleImage and 1D / 2D mipmap builders (every type libGLU takes).
+gluScaleImage and 1D / 2D mipmap builders (every type libGLU takes), the 3D ones
+(mipmap3d.py: every type but the packed ones).
 
-Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types)
-but for the 3D mipmap builders.  Every drawing or matrix function takes an optional
+Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types).  Every drawing or matrix function takes an optional
 ``gl=`` namespace (default ``pyfixedgl.GL``); the tessellator draws only through the
 callbacks it is given (tess.py).
 """
@@ -13,6 +13,7 @@ from .quadrics import *                         # noqa: F401,F403
 from .nurbs import *                            # noqa: F401,F403
 from .tess import *                             # noqa: F401,F403
 from .mipmap import *                           # noqa: F401,F403
+from .mipmap3d import *                         # noqa: F401,F403
 from .images import *                           # noqa: F401,F403
 from . import _constants, projection, quadrics
 

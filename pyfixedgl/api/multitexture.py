@@ -49,10 +49,10 @@ MAX_TEXTURE_COORDS = 8         # ctx->Const.MaxTextureCoordUnits
 MAX_COMBINED_UNITS = 192       # ctx->Const.MaxCombinedTextureImageUnits (glActiveTexture's limit)
 MAX_TEXTURE_IMAGE_UNITS = 32
 
-TARGET_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)
+TARGET_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D)
 GEN_CAPS = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
 # per-unit fields of api/texture.py's TextureState (the objects are shared by all units)
-UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "env_mode", "env_color", "env_lod_bias", "env_combine")
+UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "binding_3d", "env_mode", "env_color", "env_lod_bias", "env_combine")
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 
 
@@ -88,7 +88,7 @@ def _texture():
 
 
 def _fresh_image():
-    return {"binding_1d": 0, "binding_2d": 0, "binding_cube": 0, "env_mode": C.GL_MODULATE,
+    return {"binding_1d": 0, "binding_2d": 0, "binding_cube": 0, "binding_3d": 0, "env_mode": C.GL_MODULATE,
             "env_color": np.zeros(4, np.float32), "env_lod_bias": np.float32(0.0),
             "env_combine": _combine().DEFAULT}
 
@@ -253,7 +253,7 @@ class MultiStage:
     order).  ``ncoords``: the rasteriser's columns after the colours: slot 0's s, t, q,
     the slots from r to the offset (raster.A_TEX_R .. A_ZOFF, unused), then s, t, q of
     each further slot."""
-    __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel")
+    __slots__ = ("stages", "lead", "texels", "tp", "tf", "lod", "one_d", "cube", "three_d", "ncoords", "kernel")
 
     def __init__(self, stages, lead, units=None):
         from ..pipeline import texture as T
@@ -276,7 +276,7 @@ class MultiStage:
                     self.tp[0, T.TP_CROSSBAR] = 1       # (_multi_texenv samples every unit first)
         self.lod = any(st.lod for st in stages)
         self.one_d = stages[lead].one_d
-        self.cube = False
+        self.cube = self.three_d = False
         from ..pipeline import raster as R
         self.ncoords = 3 + (R.A_UNITS - R.A_TEX_R) + 3 * (len(stages) - 1)
         self.kernel = 5
@@ -288,7 +288,7 @@ class MultiStage:
 
 def _multi_state(c, on):
     """(MultiStage, the unit in slot 0) for the units ``on``, or (None, None) when the
-    units cannot be combined here (a cube map, or texgen on more than one unit: not
+    units cannot be combined here (a cube map or a 3D texture, or texgen on more than one unit: not
     implemented, the caller warns).  The unit with texgen, if any, runs the vertex stage
     (slot 0), else the first."""
     from .texture import stage
@@ -299,7 +299,7 @@ def _multi_state(c, on):
         for k in on:
             select_unit(c, k)
             st = stage(c)
-            if st.cube:
+            if st.cube or st.three_d:
                 return None, None
             if any(c.caps.get(g, False) for g in GEN_CAPS):
                 gens.append(k)
@@ -329,7 +329,7 @@ def with_draw_unit(c, draw, own_tex, unit_tex):
     if len(on) > 1:
         multi, lead = _multi_state(c, on)
         if multi is None:
-            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a cube map or with texgen on "
+            warnings.warn(f"pyfixedgl: texture units {on} are enabled with a cube map, a 3D texture or with texgen on "
                           f"more than one of them; only unit {on[0]} is drawn (not implemented)",
                           MultitextureWarning, stacklevel=4)
         else:

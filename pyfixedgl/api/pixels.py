@@ -89,14 +89,18 @@ class UnpackState:
     row_length: int = 0
     skip_rows: int = 0
     skip_pixels: int = 0
+    image_height: int = 0        # GL 1.2: the rows of each image of a 3D image (0: its height)
+    skip_images: int = 0
 
 
 _UNPACK_FIELDS = {C.GL_UNPACK_SWAP_BYTES: "swap_bytes", C.GL_UNPACK_LSB_FIRST: "lsb_first",
                   C.GL_UNPACK_ROW_LENGTH: "row_length", C.GL_UNPACK_SKIP_ROWS: "skip_rows",
-                  C.GL_UNPACK_SKIP_PIXELS: "skip_pixels"}
+                  C.GL_UNPACK_SKIP_PIXELS: "skip_pixels", C.GL_UNPACK_IMAGE_HEIGHT: "image_height",
+                  C.GL_UNPACK_SKIP_IMAGES: "skip_images"}
 _PACK_FIELDS = {C.GL_PACK_SWAP_BYTES: "swap_bytes", C.GL_PACK_LSB_FIRST: "lsb_first",
                 C.GL_PACK_ROW_LENGTH: "row_length", C.GL_PACK_SKIP_ROWS: "skip_rows",
-                C.GL_PACK_SKIP_PIXELS: "skip_pixels"}
+                C.GL_PACK_SKIP_PIXELS: "skip_pixels", C.GL_PACK_IMAGE_HEIGHT: "image_height",
+                C.GL_PACK_SKIP_IMAGES: "skip_images"}
 
 
 def _rp(c):
@@ -1037,6 +1041,10 @@ _query._GETTERS.update({
     C.GL_PACK_ROW_LENGTH: lambda c: [c.pack_store.row_length],
     C.GL_PACK_SKIP_ROWS: lambda c: [c.pack_store.skip_rows],
     C.GL_PACK_SKIP_PIXELS: lambda c: [c.pack_store.skip_pixels],
+    C.GL_UNPACK_IMAGE_HEIGHT: lambda c: [c.unpack_store.image_height],
+    C.GL_UNPACK_SKIP_IMAGES: lambda c: [c.unpack_store.skip_images],
+    C.GL_PACK_IMAGE_HEIGHT: lambda c: [c.pack_store.image_height],
+    C.GL_PACK_SKIP_IMAGES: lambda c: [c.pack_store.skip_images],
     C.GL_POLYGON_STIPPLE: lambda c: [int(bool(c.caps.get(C.GL_POLYGON_STIPPLE)))],
 })
 # glGetIntegerv maps colours linearly (1.0 -> INT_MAX)

@@ -13,13 +13,13 @@ _CAP_ATTRS = {
     C.GL_STENCIL_TEST: "stencil_test",
 }
 # capabilities GL 1.x knows that do not change pixels here yet (state is kept and queried)
-_UNIT_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T,
+_UNIT_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T,
               C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
 MAX_TEXTURE_UNITS = 8      # (api/multitexture.py)
 _OTHER_CAPS = (
     C.GL_DITHER, C.GL_POINT_SMOOTH, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_LINE_STIPPLE,
     C.GL_POLYGON_STIPPLE, C.GL_POLYGON_OFFSET_FILL, C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT,
-    C.GL_FOG, C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_COLOR_LOGIC_OP,
+    C.GL_FOG, C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_COLOR_LOGIC_OP,
     C.GL_INDEX_LOGIC_OP, C.GL_AUTO_NORMAL, C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_VERTEX_3,
     C.GL_MAP2_VERTEX_4, C.GL_MAP1_COLOR_4, C.GL_MAP2_COLOR_4, C.GL_MAP1_NORMAL, C.GL_MAP2_NORMAL,
     C.GL_MAP1_TEXTURE_COORD_1, C.GL_MAP1_TEXTURE_COORD_2, C.GL_MAP1_TEXTURE_COORD_3,
@@ -53,7 +53,7 @@ def _set_cap(func, cap, value):
     if cap in _UNIT_CAPS and c.texture_units is not None and c.texture_units.active >= MAX_TEXTURE_UNITS:
         # enable.c on a unit past the fixed-function ones (measured): a texture target is
         # ignored without an error, a texgen enable is GL_INVALID_OPERATION
-        if cap in _UNIT_CAPS[3:]:
+        if cap in _UNIT_CAPS[4:]:
             gl_error(c, C.GL_INVALID_OPERATION, func, (cap,))
         return
     if _cap_known(cap) and _cap_value(c, cap) == value:
@@ -336,7 +336,8 @@ def glPixelStorei(pname, param):
             return 0 if p in (C.GL_PACK_ROW_LENGTH, C.GL_UNPACK_ROW_LENGTH, C.GL_PACK_SWAP_BYTES,
                               C.GL_UNPACK_SWAP_BYTES, C.GL_PACK_LSB_FIRST, C.GL_UNPACK_LSB_FIRST,
                               C.GL_PACK_SKIP_ROWS, C.GL_PACK_SKIP_PIXELS, C.GL_UNPACK_SKIP_ROWS,
-                              C.GL_UNPACK_SKIP_PIXELS) else C.GL_INVALID_ENUM
+                              C.GL_UNPACK_SKIP_PIXELS, C.GL_PACK_IMAGE_HEIGHT, C.GL_PACK_SKIP_IMAGES,
+                              C.GL_UNPACK_IMAGE_HEIGHT, C.GL_UNPACK_SKIP_IMAGES) else C.GL_INVALID_ENUM
         return 0 if int(v) in (1, 2, 4, 8) else C.GL_INVALID_VALUE
 
     def apply(c, p, v):

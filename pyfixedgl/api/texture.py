@@ -122,19 +122,23 @@ _WRAPS = {C.GL_REPEAT: T.WRAP_REPEAT, C.GL_CLAMP: T.WRAP_CLAMP, C.GL_CLAMP_TO_ED
 _ENV_MODES = (C.GL_MODULATE, C.GL_DECAL, C.GL_BLEND, C.GL_REPLACE, C.GL_ADD) + _combine.ENV_MODES
 # the six cube map faces, in PIPE_TEX_FACE order (POSITIVE_X, NEGATIVE_X, ... NEGATIVE_Z)
 FACES = tuple(range(C.GL_TEXTURE_CUBE_MAP_POSITIVE_X, C.GL_TEXTURE_CUBE_MAP_POSITIVE_X + 6))
-_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP)      # of parameters
-_LEVEL_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D) + FACES              # of level queries
+_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D)      # of parameters
+_LEVEL_TARGETS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_3D) + FACES              # of level queries
+MAX_3D_TEXTURE_SIZE = 2048          # llvmpipe (measured): 2**(LP_MAX_TEXTURE_3D_LEVELS - 1)
 _LOD_PARAMS = {C.GL_TEXTURE_MIN_LOD: "min_lod", C.GL_TEXTURE_MAX_LOD: "max_lod",
                C.GL_TEXTURE_LOD_BIAS: "lod_bias"}      # (GL 1.2, GL 1.4)
 
 
 class TextureImage:
     """One mipmap level: RGBA8 texels (height, width, 4), rows bottom first (height 1
-    for a 1D texture)."""
-    __slots__ = ("texels", "internal_format", "base_format")
+    for a 1D texture); a 3D texture's level has ``depth`` images (slices) stacked, slice
+    k at rows k * height .. (depth * height, width, 4)."""
+    __slots__ = ("texels", "internal_format", "base_format", "depth", "empty_height")
 
-    def __init__(self, texels, internal_format, base_format):
+    def __init__(self, texels, internal_format, base_format, depth=1, empty_height=0):
         self.texels, self.internal_format, self.base_format = texels, internal_format, base_format
+        self.depth = depth
+        self.empty_height = empty_height     # (the height of an image of depth 0)
 
     @property
     def width(self):
@@ -142,7 +146,7 @@ class TextureImage:
 
     @property
     def height(self):
-        return self.texels.shape[0]
+        return self.texels.shape[0] // self.depth if self.depth else self.empty_height
 
 
 class TextureObject:
@@ -217,19 +221,21 @@ class TextureObject:
         images = self.images if images is None else images
         base_level = self.base_level
         base = images.get(base_level) if base_level < MAX_TEXTURE_LEVELS else None
-        if base is None or base.width == 0 or base.height == 0:
+        if base is None or base.width == 0 or base.height == 0 or base.depth == 0:
             return None
         if not self.mipmapped():
             return [base_level]
         if self.max_level < base_level:
             return None
-        last = min(self.max_level, base_level + max(base.width, base.height).bit_length() - 1,
+        # (a 3D texture: its depth halves too, and counts in the number of levels)
+        last = min(self.max_level, base_level + max(base.width, base.height, base.depth).bit_length() - 1,
                    MAX_TEXTURE_LEVELS - 1)
-        w, h = base.width, base.height
+        w, h, d = base.width, base.height, base.depth
         for level in range(base_level + 1, last + 1):
-            w, h = max(w // 2, 1), max(h // 2, 1)
+            w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
             img = images.get(level)
-            if img is None or img.width != w or img.height != h or img.internal_format != base.internal_format:
+            if (img is None or img.width != w or img.height != h or img.depth != d
+                    or img.internal_format != base.internal_format):
                 return None
         return list(range(base_level, last + 1))
 
@@ -258,10 +264,12 @@ class TextureStage:
     rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).  ``kernel``: the
     shading kernel's texture variant (raster.shade_key): True, 2 with a level of
     detail, 3 for a cube map, 4 for one with a level of detail."""
-    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "ncoords", "kernel", "combine", "combine4", "unit")
+    __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "three_d", "ncoords", "kernel", "combine",
+                 "combine4", "unit")
 
     def __init__(self, obj, env_mode, env_color, one_d=False, env_lod_bias=0.0, combine=None, unit=0):
         self.cube = obj.faces is not None
+        self.three_d = obj.target == C.GL_TEXTURE_3D
         levels = obj.cube_levels() if self.cube else obj.levels()
         faces = obj.faces if self.cube else [obj.images]
         imgs = [obj.images[level] for level in levels]
@@ -271,6 +279,7 @@ class TextureStage:
         wrap_s, wrap_t = obj.wrap_s, C.GL_REPEAT if one_d else obj.wrap_t
         if self.cube:
             wrap_s = wrap_t = C.GL_CLAMP_TO_EDGE
+        wrap_r = obj.wrap_r if self.three_d else C.GL_REPEAT
         tp = np.zeros(T.TP_SIZE, np.int64)
         tp[T.TP_WIDTH], tp[T.TP_HEIGHT] = img.width, img.height
         tp[T.TP_LINEAR] = int(obj.mag_filter == C.GL_LINEAR)
@@ -285,10 +294,14 @@ class TextureStage:
         # lp_sampler_static_texture_state: pot_width / pot_height of the texture's level 0
         tp[T.TP_POT_S] = int(img.width & (img.width - 1) == 0)
         tp[T.TP_POT_T] = int(img.height & (img.height - 1) == 0)
+        if self.three_d:
+            tp[T.TP_3D], tp[T.TP_DEPTH], tp[T.TP_WRAP_R] = 1, img.depth, _WRAPS[wrap_r]
+            tp[T.TP_POT_R] = int(img.depth & (img.depth - 1) == 0)
         row = 0
         for k, im in enumerate(imgs):
             tp[T.TP_LEVELS + 3 * k:T.TP_LEVELS + 3 * k + 3] = row, im.width, im.height
-            row += im.height * len(faces)
+            tp[T.TP_DEPTHS + k] = im.depth
+            row += im.texels.shape[0] * len(faces)
         if len(imgs) == 1 and not self.cube:
             self.texels = img.texels
         else:
@@ -297,10 +310,12 @@ class TextureStage:
                 r0 = tp[T.TP_LEVELS + 3 * k]
                 for f, images in enumerate(faces):
                     im = images[level]
-                    self.texels[r0 + f * im.height:r0 + (f + 1) * im.height, :im.width] = im.texels
+                    n = im.texels.shape[0]          # (a 3D level: all its slices)
+                    self.texels[r0 + f * n:r0 + (f + 1) * n, :im.width] = im.texels
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
-        tp[T.TP_AOS] = int(wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP)   # (dims > 1 for t)
+        tp[T.TP_AOS] = int(wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP   # (dims > 1 for t, > 2 for r)
+                           and wrap_r != C.GL_CLAMP)
         if self.cube and tp[T.TP_MIP] != T.MIP_NONE and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR]:
             # one LOD per pixel (a cube map with a mip filter) and two filters: no AoS
             # (lp_build_sample_soa_code: num_lods > num_quads and min != mag)
@@ -320,8 +335,10 @@ class TextureStage:
         # the float path shades two quads' filters together when min and mag differ
         tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
         self.tp, self.tf = tp, tf
-        self.ncoords = 4 if self.cube else 3
-        self.kernel = (4 if self.lod else 3) if self.cube else (2 if self.lod else True)
+        # a 3D texture is drawn by the cube map kernels (they interpolate r), which switch
+        # to its sampler on TP_3D at run time
+        self.ncoords = 4 if self.cube or self.three_d else 3
+        self.kernel = (4 if self.lod else 3) if self.cube or self.three_d else (2 if self.lod else True)
 
 
 def lod_flags(obj, tf, env_lod_bias=0.0):
@@ -394,6 +411,8 @@ class TextureState:
         self.default_1d = _default_object(C.GL_TEXTURE_1D)
         self.default_cube = _default_object(C.GL_TEXTURE_CUBE_MAP)
         self.default_cube.make_cube()
+        self.default_3d = _default_object(C.GL_TEXTURE_3D)
+        self.binding_3d = 0
         self.binding_2d = 0
         self.binding_1d = 0
         self.binding_cube = 0
@@ -413,11 +432,15 @@ class TextureState:
             return self.objects[self.binding_1d] if self.binding_1d else self.default_1d
         if target == C.GL_TEXTURE_CUBE_MAP or target in FACES:
             return self.objects[self.binding_cube] if self.binding_cube else self.default_cube
+        if target == C.GL_TEXTURE_3D:
+            return self.objects[self.binding_3d] if self.binding_3d else self.default_3d
         return self.objects[self.binding_2d]
 
     def binding(self, target):
         if target == C.GL_TEXTURE_CUBE_MAP:
             return self.binding_cube
+        if target == C.GL_TEXTURE_3D:
+            return self.binding_3d
         return self.binding_1d if target == C.GL_TEXTURE_1D else self.binding_2d
 
     def bind(self, target, name):
@@ -425,6 +448,8 @@ class TextureState:
             self.binding_1d = name
         elif target == C.GL_TEXTURE_CUBE_MAP:
             self.binding_cube = name
+        elif target == C.GL_TEXTURE_3D:
+            self.binding_3d = name
         else:
             self.binding_2d = name
 
@@ -437,7 +462,7 @@ def state(c):
 
 
 # the fixed-function targets from the highest priority down (GL 1.5 3.8.15)
-_PRIORITY = (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
+_PRIORITY = (C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_2D, C.GL_TEXTURE_1D)
 
 
 def stage(c):
@@ -526,6 +551,8 @@ def glDeleteTextures(textures, n=None):
             ts.binding_1d = 0
         if ts.binding_cube == name:
             ts.binding_cube = 0
+        if ts.binding_3d == name:
+            ts.binding_3d = 0
     _changed(c)
 
 
@@ -669,12 +696,12 @@ def _record(c, fn, args, image):
     return c.list_execute
 
 
-def _unpacked_or_none(c, width, height, format, type, pixels):
+def _unpacked_or_none(c, width, height, format, type, pixels, rows_max=MAX_TEXTURE_SIZE + 2):
     """The unpacked image when the arguments allow one (errors come later, at execution);
     pbo.BAD when it lies outside the pixel unpack buffer bound (api/pbo.py)."""
     # (+ 2: the largest image with a border, proxy.legal_size)
     if (_format_type_error(format, type) is None and 0 < width <= MAX_TEXTURE_SIZE + 2
-            and 0 < height <= MAX_TEXTURE_SIZE + 2):
+            and 0 < height <= rows_max):
         if _pbo.bound(c):
             elem = PACKED_TYPES[type][0] if type in PACKED_TYPES else _pbo.type_size(type)
             comps = 1 if type in PACKED_TYPES else _COMPONENTS.get(format, 1)
@@ -697,14 +724,20 @@ def _unpack_error(c, func, args, image):
     return False
 
 
-def _image_call(impl, args, width, height, format, type, pixels):
-    """glTexImage2D / glTexSubImage2D: unpack the image now (the unpack state of the call),
-    record it in a display list being compiled, run ``impl`` unless only compiling."""
+def _image_call(impl, args, width, height, format, type, pixels, depth=None):
+    """glTexImage2D / glTexSubImage2D (and the 3D ones, ``depth`` images): unpack the
+    image now (the unpack state of the call), record it in a display list being compiled,
+    run ``impl`` unless only compiling."""
     _pbo.refuse_int(pixels, len(args) + 1)
     c = ctx()
     c.pack_alignment = 1     # PyOpenGL's image input converter sets the pack state first (images.py)
     proxy = args[0] in _PROXIES.values()       # (reads no image)
-    image = None if proxy else _unpacked_or_none(c, width, height, format, type, pixels)
+    if proxy:
+        image = None
+    elif depth is not None:
+        image = _unpack_3d(c, width, height, depth, format, type, pixels)
+    else:
+        image = _unpacked_or_none(c, width, height, format, type, pixels)
     if _record(c, impl, args, image):
         impl(*args, image)
 
@@ -743,7 +776,8 @@ def _tex_image_2d(target, level, internalformat, width, height, border, format, 
                level, internalformat, width, height, border, format, type, image)
 
 
-_PROXIES = {C.GL_TEXTURE_1D: C.GL_PROXY_TEXTURE_1D, C.GL_TEXTURE_2D: C.GL_PROXY_TEXTURE_2D}
+_PROXIES = {C.GL_TEXTURE_1D: C.GL_PROXY_TEXTURE_1D, C.GL_TEXTURE_2D: C.GL_PROXY_TEXTURE_2D,
+            C.GL_TEXTURE_3D: C.GL_PROXY_TEXTURE_3D}
 
 
 def _tex_image(func, image_target, args, level, internalformat, width, height, border, format, type, image):
@@ -853,6 +887,138 @@ def _tex_sub_image(func, image_target, args, level, xoffset, yoffset, width, hei
     _write_texels(c, img, int(xoffset), int(yoffset),
                   _store_texels(image, int(width), int(height), img.base_format))
     _check_gen_mipmap(state(c).bound(args[0]), level, args[0])
+
+
+# --------------------------------------------------------------------------- 3D images (GL 1.2)
+def _unpack_3d(c, width, height, depth, format, type, pixels):
+    """The ``depth`` images of a 3D image unpacked, stacked (depth * height, width, 4);
+    None or pbo.BAD as _unpacked_or_none.  GL 1.5 3.6.4 / 3.8.1: image k starts
+    SKIP_IMAGES + k images of IMAGE_HEIGHT rows (its height when 0) after the first row,
+    so the images are the rows k * image_height .. of one 2D image of
+    (depth - 1) * image_height + height rows unpacked SKIP_IMAGES images further
+    (_mesa_image_address3d)."""
+    if not (0 < depth <= MAX_3D_TEXTURE_SIZE + 2 and 0 < height <= MAX_3D_TEXTURE_SIZE + 2):
+        return None
+    import dataclasses
+    u = c.unpack_store
+    ih = u.image_height if u.image_height > 0 else int(height)
+    rows = (int(depth) - 1) * ih + int(height)
+    c.unpack_store = dataclasses.replace(u, skip_rows=u.skip_rows + u.skip_images * ih)
+    try:
+        image = _unpacked_or_none(c, width, rows, format, type, pixels, rows_max=rows)
+    finally:
+        c.unpack_store = u
+    if image is None or image is _pbo.BAD:
+        return image
+    return np.concatenate([image[k * ih:k * ih + int(height)] for k in range(int(depth))])
+
+
+def glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels=None):
+    """A 3D image (GL 1.2; GL 1.5 3.8.1): ``depth`` 2D images of width x height, stored
+    slice after slice (TextureImage)."""
+    _image_call(_tex_image_3d, (target, level, internalformat, width, height, depth, border, format, type),
+                width, height, format, type, pixels, depth=depth)
+
+
+glTexImage3DEXT = glTexImage3D
+
+
+def _tex_image_3d(target, level, internalformat, width, height, depth, border, format, type, image):
+    """teximage.c teximage with dims 3: the target (GL_INVALID_ENUM), the level, the sizes
+    (each 2 * border .. 2 * border + (2048 >> level), any size: non-power-of-two sizes
+    are GL 2.0's, measured) and the border (GL_INVALID_VALUE), the format and type, the
+    internal format (GL_INVALID_VALUE), as for 2D."""
+    c = ctx()
+    func, args = glTexImage3D, (target, level, internalformat, width, height, depth, border, format, type)
+    proxy = target == C.GL_PROXY_TEXTURE_3D
+    if not _target_level_ok(c, func, args, C.GL_TEXTURE_3D if proxy else target, level, C.GL_TEXTURE_3D):
+        return
+    legal = _proxy.legal_size_3d(width, height, depth, border, MAX_3D_TEXTURE_SIZE >> int(level))
+    if (_proxy.size_error(width, height, border) or depth < 0) if proxy else not legal:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    err = _format_type_error(format, type)
+    if err:
+        return gl_error(c, err, func, args)
+    base = _BASE_FORMATS.get(internalformat)
+    if base is None:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    if proxy:
+        return _proxy.tex_image_3d(c, level, internalformat, base, width, height, depth, border,
+                                   MAX_3D_TEXTURE_SIZE)
+    if _unpack_error(c, func, args, image):
+        return
+    width, height, depth, border = int(width), int(height), int(depth), int(border)
+    if border:      # (strip_texture_border: one image off each end of the stack too)
+        width, height, depth = width - 2, height - 2, depth - 2
+        if image is not None:
+            h = height + 2
+            image = (np.concatenate([image[k * h + 1:k * h + 1 + height, 1:1 + width] for k in range(1, depth + 1)])
+                     if width and height and depth else None)
+    texels = _store_texels(image, width, height * depth, base)
+    obj = state(c).bound(C.GL_TEXTURE_3D)
+    obj.images[int(level)] = TextureImage(texels, internalformat, base, depth, height)
+    _check_gen_mipmap(obj, level, C.GL_TEXTURE_3D)
+    _changed(c)
+
+
+def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels):
+    _image_call(_tex_sub_image_3d, (target, level, xoffset, yoffset, zoffset, width, height, depth, format, type),
+                width, height, format, type, pixels, depth=depth)
+
+
+glTexSubImage3DEXT = glTexSubImage3D
+
+
+def _sub_image_3d(c, func, args, level, xoffset, yoffset, zoffset, width, height, depth):
+    """_sub_image_target with z: the 3D image at ``level`` after the checks, or None."""
+    img = state(c).bound(C.GL_TEXTURE_3D).images.get(int(level))
+    if img is None:
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)
+        return None
+    if (width < 0 or height < 0 or depth < 0 or xoffset < 0 or yoffset < 0 or zoffset < 0
+            or xoffset + width > img.width or yoffset + height > img.height or zoffset + depth > img.depth):
+        gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return None
+    return img
+
+
+def _tex_sub_image_3d(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, image):
+    c = ctx()
+    func = glTexSubImage3D
+    args = (target, level, xoffset, yoffset, zoffset, width, height, depth, format, type)
+    if not _target_level_ok(c, func, args, target, level, C.GL_TEXTURE_3D):
+        return
+    err = _format_type_error(format, type)
+    if err:
+        return gl_error(c, err, func, args)
+    img = _sub_image_3d(c, func, args, level, xoffset, yoffset, zoffset, width, height, depth)
+    if img is None or width == 0 or height == 0 or depth == 0 or _unpack_error(c, func, args, image):
+        return
+    texels = _store_texels(image, int(width), int(height) * int(depth), img.base_format)
+    for k in range(int(depth)):       # (slice zoffset + k at rows (zoffset + k) * height ..)
+        _write_texels(c, img, int(xoffset), (int(zoffset) + k) * img.height + int(yoffset),
+                      texels[k * int(height):(k + 1) * int(height)])
+    _check_gen_mipmap(state(c).bound(C.GL_TEXTURE_3D), level, C.GL_TEXTURE_3D)
+
+
+def glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height):
+    """The framebuffer rectangle at window (x, y) into slice ``zoffset`` of a 3D image
+    (GL 1.5 3.8.2), clipped as glCopyTexSubImage2D."""
+    c = ctx()
+    args = (target, level, xoffset, yoffset, zoffset, x, y, width, height)
+    func = glCopyTexSubImage3D
+    if not _target_level_ok(c, func, args, target, level, C.GL_TEXTURE_3D):
+        return
+    img = _sub_image_3d(c, func, args, level, xoffset, yoffset, zoffset, width, height, 1)
+    if img is not None and c.fb.read_color is None:
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    if img is not None:
+        _copy_into(c, img, int(xoffset), int(zoffset) * img.height + int(yoffset), int(x), int(y),
+                   int(width), int(height))
+        _check_gen_mipmap(state(c).bound(C.GL_TEXTURE_3D), level, C.GL_TEXTURE_3D)
+
+
+glCopyTexSubImage3DEXT = glCopyTexSubImage3D
 
 
 # --------------------------------------------------------------------------- copies
@@ -984,16 +1150,22 @@ def _generate_mipmap(obj, images):
     a face of another size, or without a base image, gets face 0's level sizes; the
     texels of a face without a base are zeros here)."""
     base = (obj.faces[0] if obj.faces is not None else images).get(obj.base_level)
-    if base is None or base.width == 0 or base.height == 0:
+    if base is None or base.width == 0 or base.height == 0 or base.depth == 0:
         return
-    last = min(obj.max_level, obj.base_level + max(base.width, base.height).bit_length() - 1,
+    last = min(obj.max_level, obj.base_level + max(base.width, base.height, base.depth).bit_length() - 1,
                MAX_TEXTURE_LEVELS - 1)
     img = images.get(obj.base_level)
-    w, h = base.width, base.height
+    w, h, d = base.width, base.height, base.depth
+    three_d = obj.target == C.GL_TEXTURE_3D
     for level in range(obj.base_level + 1, last + 1):
-        w, h = max(w // 2, 1), max(h // 2, 1)
-        texels = np.zeros((h, w, 4), np.uint8) if img is None else T.generate_level(img.texels, w, h)
-        images[level] = TextureImage(texels, base.internal_format, base.base_format)
+        w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+        if img is None:
+            texels = np.zeros((d * h, w, 4), np.uint8)
+        elif three_d:       # (the blit through a 3D sampler: generate_level_3d)
+            texels = T.generate_level_3d(img.texels, w, h, d, img.depth)
+        else:
+            texels = T.generate_level(img.texels, w, h)
+        images[level] = TextureImage(texels, base.internal_format, base.base_format, d)
         img = None if img is None else images[level]
 
 
@@ -1168,7 +1340,7 @@ def _tex_level_parameter(func, dtype, target, level, pname):
     table = {C.GL_TEXTURE_WIDTH: lambda: img.width if img else 0,
              C.GL_TEXTURE_HEIGHT: lambda: img.height if img else 0,
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
-             C.GL_TEXTURE_DEPTH: lambda: 1 if img else 0,
+             C.GL_TEXTURE_DEPTH: lambda: img.depth if img else 0,
              C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0),
              C.GL_TEXTURE_COMPRESSED: lambda: int(getattr(img, "compressed", None) is not None)}
     if pname == C.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
@@ -1268,6 +1440,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     r = _get_tex_image(c, target, level, format, type, args)
     img = state(c).bound(target).face_images(target).get(int(level)) \
         if isinstance(r, bytes) and target in _LEVEL_TARGETS else None
+    if img is not None and target == C.GL_TEXTURE_3D and outputType is not bytes and r:
+        return np.frombuffer(r, np.uint8).reshape(img.width, img.height, img.depth, -1).copy()   # (measured)
     return r if img is None else _query.shaped_output(r, outputType, img.width, img.height)
 
 
@@ -1284,7 +1458,8 @@ def _get_tex_image(c, target, level, format, type, args):
     img = state(c).bound(target).face_images(target).get(int(level))
     comps = _GET_FORMATS[format]
     if img is None:
-        return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros((0, 0, len(comps))[:2 if len(comps) == 1 else 3],
+        empty = (0, 0, 0) if target == C.GL_TEXTURE_3D else (0, 0)      # (PyOpenGL's, measured)
+        return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros(empty + ((len(comps),) if len(comps) > 1 else ()),
                                                                 _GET_TYPES[type])
     tex = img.texels.astype(np.int64)
     chans = [tex[..., k] if not isinstance(k, str) else np.full(tex.shape[:2], 255 * int(k), np.int64)
@@ -1295,7 +1470,8 @@ def _get_tex_image(c, target, level, format, type, args):
     out = _convert_unorm8(u8, type, format)
     # (PyOpenGL sizes the array of a target other than 1D / 2D, a cube map face, with
     # GL_TEXTURE_DEPTH as a third dimension)
-    shape = (img.width, img.height) + ((1,) if target in FACES else ()) + ((len(comps),) if len(comps) > 1 else ())
+    shape = ((img.width, img.height) + ((1,) if target in FACES else ((img.depth,) if target == C.GL_TEXTURE_3D else ()))
+             + ((len(comps),) if len(comps) > 1 else ()))
     return out.reshape(shape)
 
 
@@ -1423,4 +1599,6 @@ _query._GETTERS.update({
     C.GL_MAX_TEXTURE_SIZE: lambda c: [MAX_TEXTURE_SIZE],
     C.GL_TEXTURE_BINDING_CUBE_MAP: lambda c: [state(c).binding_cube],
     C.GL_MAX_CUBE_MAP_TEXTURE_SIZE: lambda c: [MAX_TEXTURE_SIZE],     # (llvmpipe: the same 16384)
+    C.GL_TEXTURE_BINDING_3D: lambda c: [state(c).binding_3d],
+    C.GL_MAX_3D_TEXTURE_SIZE: lambda c: [MAX_3D_TEXTURE_SIZE],
 })

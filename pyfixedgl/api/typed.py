@@ -16,6 +16,8 @@ generate, measured with PyOpenGL on Mesa 22.3):
   pixels)``, ``glDrawPixels<s>(format, pixels)``: width and height are the array's first
   and second dimensions (PyOpenGL's ``dimensions(array)[0]`` and ``[1]``: a numpy array
   shaped (h, w, 4) is taken as h wide, measured);
+* ``glTexImage3D<s>`` and ``glTexSubImage3D<s>``: glTexImage3D and glTexSubImage3D
+  themselves;
 * reads ``glReadPixels<s>(x, y, width, height, format, type=<s>, array=None)`` and
   ``glGetTexImage<s>(target, level, format, type=<s>, array=None)``: the generic read
   with a default type.
@@ -158,5 +160,8 @@ def _named_errors(fn):
 
 
 TYPED = _table()
+# PyOpenGL 3.1's glTexImage3D<s> / glTexSubImage3D<s> are the plain entry points under
+# another name (every argument, the type too; errors name glTexImage3D: measured)
+TYPED.update({f"{n}{s}": getattr(_tx, n) for n in ("glTexImage3D", "glTexSubImage3D") for s in _IMAGE_SUFFIXES})
 globals().update(TYPED)
 __all__ = sorted(TYPED)

@@ -603,6 +603,17 @@ def _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, t
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _quad_rho2_3d_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp):
+    """_quad_rho2_at for a 3D texture (texture.quad_rho2_3d: r too)."""
+    qx1, qy1 = np.float32(qx + _F1), np.float32(qy + _F1)
+    s00, t00, r00 = _cube_coord_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    s10, t10, r10 = _cube_coord_at(qx1, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    s01, t01, r01 = _cube_coord_at(qx, qy1, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+    return texture.quad_rho2_3d(s00, t00, r00, s10, t10, r10, s01, t01, r01, tp[texture.TP_WIDTH],
+                                tp[texture.TP_HEIGHT], tp[texture.TP_DEPTH])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _cube_fine_rho2_at(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp):
     """texture.cube_rho2_fine of pixel (X, Y): the differences along its row and column
     of its 2x2 quad."""
@@ -707,7 +718,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     TEXTURED = bool(textured)
     MIPMAPPED = textured == 2
-    CUBE = textured >= 3              # a cube map: s, t, r (and q) interpolated
+    CUBE = textured >= 3              # a cube map or a 3D texture (TP_3D): s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
     MULTI = textured == 5             # several 2D / 1D units (_multi_texenv)
     SMOOTH = smooth
@@ -895,6 +906,21 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 r, g, b, a = texture.texenv_mip(texels, tp, tf, np.float32(ts * rq),
                                                                 np.float32(tt * rq), rho2, pair_rho2,
                                                                 r, g, b, a)
+                            elif CUBE_LOD and tp[texture.TP_3D]:
+                                # a 3D texture (the cube map kernels' run-time switch): one
+                                # LOD per quad, as texenv_mip's, with r
+                                tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
+                                qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+                                rho2 = _quad_rho2_3d_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                                        tr0, trx, try_, tq0, tqx, tqy, tp)
+                                pair_rho2 = rho2
+                                if tp[texture.TP_PAIR]:
+                                    pair_rho2 = _quad_rho2_3d_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0,
+                                                                 tsx, tsy, tt0, ttx, tty, tr0, trx, try_,
+                                                                 tq0, tqx, tqy, tp)
+                                r, g, b, a = texture.texenv_3d_mip(texels, tp, tf, np.float32(ts * rq),
+                                                                   np.float32(tt * rq), np.float32(tr * rq),
+                                                                   rho2, pair_rho2, r, g, b, a)
                             elif CUBE_LOD:
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
                                 # one LOD per pixel with a mip filter, else the quad's
@@ -912,9 +938,14 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             elif CUBE:
                                 # (TXP on a cube map: s, t and r times 1/q)
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
-                                r, g, b, a = texture.texenv_cube(texels, tp, tf, np.float32(ts * rq),
-                                                                 np.float32(tt * rq), np.float32(tr * rq),
-                                                                 r, g, b, a)
+                                if tp[texture.TP_3D]:      # (a 3D texture: texenv_3d)
+                                    r, g, b, a = texture.texenv_3d(texels, tp, tf, np.float32(ts * rq),
+                                                                   np.float32(tt * rq), np.float32(tr * rq),
+                                                                   r, g, b, a)
+                                else:
+                                    r, g, b, a = texture.texenv_cube(texels, tp, tf, np.float32(ts * rq),
+                                                                     np.float32(tt * rq), np.float32(tr * rq),
+                                                                     r, g, b, a)
                             else:
                                 r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
                                                             np.float32(tt * rq), r, g, b, a)

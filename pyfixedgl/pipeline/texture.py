@@ -70,7 +70,14 @@ TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a mul
 # drawn): 1 + that argument, else 0, for RGB and alpha (_function)
 TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 21, TP_COMB + 22
 TP_MULTI_COMBINE = TP_COMB + 23  # (row 0 of a multi-unit draw) some unit is GL_COMBINE
-TP_SIZE = TP_COMB + 24
+# a 3D texture (GL 1.2; read by the cube map kernels, which switch on TP_3D at run time:
+# texenv_3d): the base level's depth, the r wrap, whether the depth is a power of two
+# (pot_depth), then each level's depth (its slices one after the other from its first
+# row, slice k at rows row0 + k * height)
+TP_3D = TP_COMB + 24
+TP_DEPTH, TP_WRAP_R, TP_POT_R = TP_COMB + 25, TP_COMB + 26, TP_COMB + 27
+TP_DEPTHS = TP_COMB + 28
+TP_SIZE = TP_DEPTHS + MAX_LEVELS
 # tf: environment colour, border colour, then min_lod, max_lod, lod_bias (st_convert_sampler)
 TF_MIN_LOD, TF_MAX_LOD, TF_LOD_BIAS = 8, 9, 10
 TF_SIZE = 11
@@ -819,4 +826,189 @@ def generate_level(src, width, height):
                 lo = _lerp8(ws, np.int64(src[j0, i0, ch]), np.int64(src[j0, i1, ch]))
                 hi = _lerp8(ws, np.int64(src[j1, i0, ch]), np.int64(src[j1, i1, ch]))
                 out[j, i, ch] = _lerp8(wt, lo, hi)
+    return out
+
+
+# ---------------------------------------------------------------------------------------
+# 3D textures (GL 1.2, GL 1.5 3.8.8: trilinear filtering; lp_bld_sample_aos.c and
+# lp_bld_sample_soa.c with dims = 3)
+# ---------------------------------------------------------------------------------------
+
+@njit(cache=True, error_model="numpy")
+def _sample3_unorm8(texels, tp, s, t, r, ch, row0, width, height, depth, linear):
+    """The 8-bit (AoS) filtered texel of one level of a 3D texture (its slices one after
+    the other from row0): nearest, or the trilinear filter of lp_build_sample_image_linear
+    -- each axis's index and 8-bit weight as in 2D (the r axis with block length 1 like
+    s), then lp_build_lerp_3d: the bilinear lerp of slice k0, of slice k1, and a lerp of
+    the two by the r weight, each rounded (_lerp8)."""
+    if not linear:
+        i = _wrap_nearest(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+        j = _wrap_nearest(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+        k = _wrap_nearest(r, depth, tp[TP_WRAP_R], tp[TP_POT_R])
+        return np.int64(texels[row0 + k * height + j, i, ch])
+    i0, i1, ws = _wrap_linear_int(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+    j0, j1, wt = _wrap_linear_int(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+    k0, k1, wr = _wrap_linear_int(r, depth, tp[TP_WRAP_R], tp[TP_POT_R])
+    a, b = row0 + k0 * height, row0 + k1 * height
+    lo = _lerp8(ws, np.int64(texels[a + j0, i0, ch]), np.int64(texels[a + j0, i1, ch]))
+    hi = _lerp8(ws, np.int64(texels[a + j1, i0, ch]), np.int64(texels[a + j1, i1, ch]))
+    v0 = _lerp8(wt, lo, hi)
+    lo = _lerp8(ws, np.int64(texels[b + j0, i0, ch]), np.int64(texels[b + j0, i1, ch]))
+    hi = _lerp8(ws, np.int64(texels[b + j1, i0, ch]), np.int64(texels[b + j1, i1, ch]))
+    return _lerp8(wr, v0, _lerp8(wt, lo, hi))
+
+
+@njit(cache=True, error_model="numpy")
+def _texel3_float(texels, tf, i, j, k, ch, row0, width, height, depth):
+    """A texel of a 3D level as float, the border colour outside it (GL_CLAMP)."""
+    if k < 0 or k >= depth:
+        return tf[4 + ch]
+    return _texel_float(texels, tf, i, j, ch, row0 + k * height, width, height)
+
+
+@njit(cache=True, error_model="numpy")
+def _sample3_float(texels, tp, tf, s, t, r, ch, row0, width, height, depth, linear, as_nearest):
+    """The float (SoA) filtered texel of one level of a 3D texture: _sample_float with
+    the r axis, lerped last (lp_build_lerp_3d, fused multiply-adds)."""
+    if not linear:
+        return unorm8_to_float(_sample3_unorm8(texels, tp, s, t, r, ch, row0, width, height, depth, False))
+    i0, i1, ws = _wrap_linear_float(s, width, tp[TP_WRAP_S], tp[TP_POT_S])
+    j0, j1, wt = _wrap_linear_float(t, height, tp[TP_WRAP_T], tp[TP_POT_T])
+    k0, k1, wr = _wrap_linear_float(r, depth, tp[TP_WRAP_R], tp[TP_POT_R])
+    if as_nearest:
+        ws = _ONE if ws > _HALF else _ZERO
+        wt = _ONE if wt > _HALF else _ZERO
+        wr = _ONE if wr > _HALF else _ZERO
+    v = _ZERO
+    for n in range(2):
+        k = k0 if n == 0 else k1
+        v00 = _texel3_float(texels, tf, i0, j0, k, ch, row0, width, height, depth)
+        v01 = _texel3_float(texels, tf, i1, j0, k, ch, row0, width, height, depth)
+        v10 = _texel3_float(texels, tf, i0, j1, k, ch, row0, width, height, depth)
+        v11 = _texel3_float(texels, tf, i1, j1, k, ch, row0, width, height, depth)
+        lo = fma32(ws, np.float32(v01 - v00), v00)
+        hi = fma32(ws, np.float32(v11 - v10), v10)
+        c = fma32(wt, np.float32(hi - lo), lo)
+        v = c if n == 0 else fma32(wr, np.float32(c - v), v)
+    return v
+
+
+@njit(cache=True, error_model="numpy")
+def _no_nan3(s, t, r):
+    s, t = _no_nan(s, t)
+    return s, t, (r if r == r else _ZERO)
+
+
+@njit(cache=True, error_model="numpy")
+def _sample3(texels, tp, tf, s, t, r, ch):
+    """``sample`` for a 3D texture without mipmaps."""
+    width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
+    if tp[TP_AOS] or not linear:
+        return unorm8_to_float(_sample3_unorm8(texels, tp, s, t, r, ch, 0, width, height, tp[TP_DEPTH], linear))
+    return _sample3_float(texels, tp, tf, s, t, r, ch, 0, width, height, tp[TP_DEPTH], linear, False)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texenv_3d(texels, tp, tf, s, t, r, cr, cg, cb, ca):
+    """The environment applied to the texel at (s, t, r) of a 3D texture without a level
+    of detail (the cube map kernel's run-time switch, TP_3D)."""
+    s, t, r = _no_nan3(s, t, r)
+    return _cube_env(tp, tf, _sample3(texels, tp, tf, s, t, r, 0), _sample3(texels, tp, tf, s, t, r, 1),
+                     _sample3(texels, tp, tf, s, t, r, 2), _sample3(texels, tp, tf, s, t, r, 3), cr, cg, cb, ca)
+
+
+@njit(cache=True, error_model="numpy")
+def quad_rho2_3d(s00, t00, r00, s10, t10, r10, s01, t01, r01, width, height, depth):
+    """quad_rho2 with r (lp_build_rho, dims 3, no_rho_opt: the r difference scaled by the
+    depth, squared, added after s + t per screen direction)."""
+    fd = np.float32(depth)
+    drdx = np.float32(np.float32(r10 - r00) * fd)
+    drdy = np.float32(np.float32(r01 - r00) * fd)
+    fw, fh = np.float32(width), np.float32(height)
+    dsdx = np.float32(np.float32(s10 - s00) * fw)
+    dsdy = np.float32(np.float32(s01 - s00) * fw)
+    dtdx = np.float32(np.float32(t10 - t00) * fh)
+    dtdy = np.float32(np.float32(t01 - t00) * fh)
+    rx = np.float32(np.float32(np.float32(dsdx * dsdx) + np.float32(dtdx * dtdx)) + np.float32(drdx * drdx))
+    ry = np.float32(np.float32(np.float32(dsdy * dsdy) + np.float32(dtdy * dtdy)) + np.float32(drdy * drdy))
+    return rx if rx > ry else ry
+
+
+@njit(cache=True, error_model="numpy")
+def _sample3_mip(texels, tp, tf, s, t, r, ch, level0, level1, weight, minified, pair_minified):
+    """sample_mip for a 3D texture (each level's depth at TP_DEPTHS)."""
+    base = TP_LEVELS + 3 * level0
+    row0, width, height, depth = tp[base], tp[base + 1], tp[base + 2], tp[TP_DEPTHS + level0]
+    if not minified:
+        weight = _ZERO
+        row0, width, height, depth = tp[TP_LEVELS], tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_DEPTH]
+        linear = tp[TP_LINEAR]
+    else:
+        linear = tp[TP_MIN_LINEAR]
+    b1 = TP_LEVELS + 3 * level1
+    d1 = tp[TP_DEPTHS + level1]
+    if tp[TP_AOS]:
+        c0 = _sample3_unorm8(texels, tp, s, t, r, ch, row0, width, height, depth, linear)
+        w8 = np.int64(np.float32(weight * _F256))
+        if w8 > 0:
+            c1 = _sample3_unorm8(texels, tp, s, t, r, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], d1, linear)
+            c0 = _lerp8(w8, c0, c1)
+        return unorm8_to_float(c0)
+    as_nearest = False
+    if tp[TP_PAIR] and linear == 0:
+        pair_linear = tp[TP_MIN_LINEAR] if pair_minified else tp[TP_LINEAR]
+        as_nearest = pair_linear != 0
+        linear = pair_linear
+    c0 = _sample3_float(texels, tp, tf, s, t, r, ch, row0, width, height, depth, linear, as_nearest)
+    if weight > _ZERO:
+        c1 = _sample3_float(texels, tp, tf, s, t, r, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], d1, linear, as_nearest)
+        c0 = fma32(weight, np.float32(c1 - c0), c0)
+    return c0
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texenv_3d_mip(texels, tp, tf, s, t, r, rho2, pair_rho2, cr, cg, cb, ca):
+    """texenv_mip for a 3D texture: one LOD per 2x2 quad (quad_rho2_3d; a 3D sampler,
+    unlike a cube map's, keeps rho per quad)."""
+    s, t, r = _no_nan3(s, t, r)
+    l0, l1, w, minified = lod_levels(tp, tf, rho2)
+    pm = lod_levels(tp, tf, pair_rho2)[3]
+    return _cube_env(tp, tf, _sample3_mip(texels, tp, tf, s, t, r, 0, l0, l1, w, minified, pm),
+                     _sample3_mip(texels, tp, tf, s, t, r, 1, l0, l1, w, minified, pm),
+                     _sample3_mip(texels, tp, tf, s, t, r, 2, l0, l1, w, minified, pm),
+                     _sample3_mip(texels, tp, tf, s, t, r, 3, l0, l1, w, minified, pm), cr, cg, cb, ca)
+
+
+@njit(cache=True, error_model="numpy")
+def generate_level_3d(src, width, height, depth, src_depth):
+    """The next mipmap level (``width`` x ``height`` x ``depth``, slices stacked) of a 3D
+    texture: util_gen_mipmap blits each slice of the new level from the level above
+    through a linear, clamp-to-edge 3D sampler at r = the slice's centre, so each texel
+    is the trilinear 8-bit filter at the texel's centre (generate_level's coordinates,
+    along r as well)."""
+    h0, w0 = src.shape[0] // src_depth, src.shape[1]
+    out = np.empty((depth * height, width, 4), np.uint8)
+    tab = np.empty((3, max(width, height, depth), 3), np.int64)
+    for axis in range(3):
+        n = (width, height, depth)[axis]
+        n_src = (w0, h0, src_depth)[axis]
+        d = np.float32(np.float32(1.0) / np.float32(n))
+        half = np.float32(_HALF * d)
+        for i in range(n):
+            s = np.float32(np.float32(d * np.float32(i)) + half)
+            i0, i1, w = _wrap_linear_int(s, n_src, WRAP_CLAMP_TO_EDGE, False)
+            tab[axis, i, 0], tab[axis, i, 1], tab[axis, i, 2] = i0, i1, w
+    for k in range(depth):
+        a, b, wr = tab[2, k, 0] * h0, tab[2, k, 1] * h0, tab[2, k, 2]
+        for j in range(height):
+            j0, j1, wt = tab[1, j, 0], tab[1, j, 1], tab[1, j, 2]
+            for i in range(width):
+                i0, i1, ws = tab[0, i, 0], tab[0, i, 1], tab[0, i, 2]
+                for ch in range(4):
+                    lo = _lerp8(ws, np.int64(src[a + j0, i0, ch]), np.int64(src[a + j0, i1, ch]))
+                    hi = _lerp8(ws, np.int64(src[a + j1, i0, ch]), np.int64(src[a + j1, i1, ch]))
+                    v0 = _lerp8(wt, lo, hi)
+                    lo = _lerp8(ws, np.int64(src[b + j0, i0, ch]), np.int64(src[b + j0, i1, ch]))
+                    hi = _lerp8(ws, np.int64(src[b + j1, i0, ch]), np.int64(src[b + j1, i1, ch]))
+                    out[k * height + j, i, ch] = _lerp8(wr, v0, _lerp8(wt, lo, hi))
     return out

@@ -1,0 +1,306 @@
+"""gluBuild3DMipmaps and gluBuild3DMipmapLevels as libGLU 9.0 builds them
+(src/libutil/mipmap.c gluBuild3DMipmapLevelsCore), in the caller's element type:
+
+* the size (gluBuild3DMipmaps): each side to libGLU's nearest power of two, all three
+  halved together while a proxy texture refuses level 1 of them (closestFit3D asks
+  GL_PROXY_TEXTURE_3D itself: llvmpipe's proxy, api/proxy.py);
+* the caller's image is addressed with GL_UNPACK_ROW_LENGTH, ALIGNMENT, SKIP_ROWS,
+  SKIP_PIXELS, SKIP_IMAGES and IMAGE_HEIGHT (its bytes never swapped for the filters:
+  libGLU's swap macros read little-endian, a no-op on x86); libGLU then sets the unpack skips, row
+  length and image height to 0 but leaves the alignment (and, until the first level is
+  loaded, the byte swapping), so the levels it passes are read by GL at the caller's
+  alignment;
+* a power-of-two image is level userLevel as it is; an image of another size is
+  rescaled by gluScaleImage3D: through unsigned shorts (fill_image), a 3D box filter in
+  float32 (scaleInternal3D: the covered volume of each texel, (sum + 0.5) / volume in
+  double, truncated) and back through the GL_PACK_* state (empty_image);
+* every next level is halveImage3D while the depth is above 1 -- the mean of a 2x2x2
+  box in double, of 2x1x2 / 1x2x2 boxes once the width or height is 1
+  (halveImageSlice), of pairs along the depth at 1x1 -- truncated into the type (no
+  rounding: (GLubyte)(sum / 8.0)), and the 2D halveImage_* (mipmap.halve) once the depth
+  is 1.
+Packed pixel types (halveImagePackedPixel3D) are not implemented (NotImplementedError).
+"""
+import numpy as np
+from numba import njit
+
+from .. import constants as C
+from ._constants import GLU_INVALID_ENUM, GLU_INVALID_VALUE
+from .images import PACKED, PLAIN_TYPES, as_bytes, elements_per_group, empty_image, fill_image, padded
+from .mipmap import _KINDS, _args_error, _compute_log, _gl, _legal_levels, _log2, halve, nearest_power
+
+__all__ = ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
+
+_UNPACK = ("ALIGNMENT", "SKIP_ROWS", "SKIP_PIXELS", "ROW_LENGTH", "SWAP_BYTES", "SKIP_IMAGES", "IMAGE_HEIGHT")
+_PACK = ("ALIGNMENT", "SKIP_ROWS", "SKIP_PIXELS", "ROW_LENGTH", "SWAP_BYTES")
+
+
+def _modes(gl):
+    """retrieveStoreModes3D (the unpack state, and the pack state emptyImage3D writes
+    with), plus GL_PACK_ALIGNMENT to restore (our glTexImage3D sets it as PyOpenGL's image
+    converter does; libGLU's C calls leave it)."""
+    unpack = {p: int(gl.glGetIntegerv(getattr(gl, "GL_UNPACK_" + p))) for p in _UNPACK}
+    pack = {p: int(gl.glGetIntegerv(getattr(gl, "GL_PACK_" + p))) for p in _PACK}
+    return unpack, pack
+
+
+def _restore(gl, unpack, pack):
+    for p, v in unpack.items():
+        gl.glPixelStorei(getattr(gl, "GL_UNPACK_" + p), v)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, pack["ALIGNMENT"])
+
+
+def closest_fit_3d(gl, width, height, depth, internal, format, type):
+    """closestFit3D: the three nearest powers of two, halved together while the proxy
+    texture of their level 1 has width 0 (1x1x1 always fits)."""
+    w, h, d = nearest_power(width), nearest_power(height), nearest_power(depth)
+    while True:
+        w1, h1, d1 = (w >> 1 if w > 1 else w), (h >> 1 if h > 1 else h), (d >> 1 if d > 1 else d)
+        gl.glTexImage3D(C.GL_PROXY_TEXTURE_3D, 1, internal, w1, h1, d1, 0, format, type, None)
+        if int(gl.glGetTexLevelParameteriv(C.GL_PROXY_TEXTURE_3D, 1, C.GL_TEXTURE_WIDTH)) != 0:
+            return w, h, d
+        if w == h == d == 1:
+            return 1, 1, 1
+        w, h, d = w1, h1, d1
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _shove(v, is_float):
+    """shoveUbyte ... shoveFloat: the double into the type (truncated; a float rounded)."""
+    return np.float64(np.float32(v)) if is_float else np.trunc(v)
+
+
+@njit(cache=True, error_model="numpy")
+def halve_3d(src, comps, width, height, depth, row, image, is_float):
+    """halveImage3D / halveImageSlice on the elements ``src`` (float64 holding the type's
+    values), walking them as libGLU walks its byte pointer: ``row`` and ``image`` are its
+    row and image strides in elements (rowPadBytes and imagePadBytes skipped as it skips
+    them).  Each output element the double mean of its box, in libGLU's order."""
+    hw, hh, hd = width // 2, height // 2, depth // 2
+    row_pad = row - width * comps
+    image_pad = image - width * height * comps
+    s = 0
+    o = 0
+    if width == 1 and height == 1:             # a 1-pixel column: pairs along the depth
+        out = np.empty(hd * comps)
+        for _ in range(hd):
+            for _c in range(comps):
+                out[o] = _shove((0.0 + src[s] + src[s + image]) / 2.0, is_float)
+                o += 1
+                s += 1
+            s += row
+        return out
+    if height == 1:                             # a horizontal slice: 2x1x2 boxes
+        out = np.empty(hw * hd * comps)
+        for _ in range(hd):
+            for _j in range(hw):
+                for _c in range(comps):
+                    t = 0.0 + src[s] + src[s + comps] + src[s + image] + src[s + image + comps]
+                    out[o] = _shove(t / 4.0, is_float)
+                    o += 1
+                    s += 1
+                s += comps
+            s += row_pad + row
+        return out
+    if width == 1:                              # a vertical slice: 1x2x2 boxes
+        out = np.empty(hh * hd * comps)
+        for _ in range(hd):
+            for _j in range(hh):
+                for _c in range(comps):
+                    t = 0.0 + src[s] + src[s + row] + src[s + image] + src[s + image + row]
+                    out[o] = _shove(t / 4.0, is_float)
+                    o += 1
+                    s += 1
+                s += row_pad + row
+            s += image_pad + image
+        return out
+    out = np.empty(hw * hh * hd * comps)
+    for _ in range(hd):
+        for _i in range(hh):
+            for _j in range(hw):
+                for _c in range(comps):
+                    t = 0.0 + src[s] + src[s + comps] + src[s + row] + src[s + row + comps]
+                    t = t + src[s + image] + src[s + comps + image] + src[s + row + image]
+                    t = t + src[s + row + comps + image]
+                    out[o] = _shove(t / 8.0, is_float)
+                    o += 1
+                    s += 1
+                s += comps
+            s += row_pad + row
+        s += image_pad + image
+    return out
+
+
+@njit(cache=True, error_model="numpy")
+def scale_internal_3d(src, comps, win, hin, din, wout, hout, dout):
+    """scaleInternal3D on unsigned shorts (din * hin, win * comps): each output element
+    the box of the input its footprint covers (a 1-texel box along an axis that grows),
+    centred on it, wrapping at the edges, every covered texel weighted by the covered
+    volume (x * y, then * z, in float32), summed in float32; (sum + 0.5) / volume in
+    double, truncated."""
+    out = np.empty((dout * hout, wout * comps), np.uint16)
+    convz = np.float32(np.float32(din) / np.float32(dout))
+    convy = np.float32(np.float32(hin) / np.float32(hout))
+    convx = np.float32(np.float32(win) / np.float32(wout))
+    halfx, halfy, halfz = convx / np.float32(2.0), convy / np.float32(2.0), convz / np.float32(2.0)
+    totals = np.zeros(4, np.float32)
+    for d in range(dout):
+        z = np.float32(np.float64(convz) * (d + 0.5))
+        lowz, highz = ((np.float32(z - halfz), np.float32(z + halfz)) if din > dout else
+                       (np.float32(np.float64(z) - 0.5), np.float32(np.float64(z) + 0.5)))
+        for i in range(hout):
+            y = np.float32(np.float64(convy) * (i + 0.5))
+            lowy, highy = ((np.float32(y - halfy), np.float32(y + halfy)) if hin > hout else
+                           (np.float32(np.float64(y) - 0.5), np.float32(np.float64(y) + 0.5)))
+            for j in range(wout):
+                x = np.float32(np.float64(convx) * (j + 0.5))
+                lowx, highx = ((np.float32(x - halfx), np.float32(x + halfx)) if win > wout else
+                               (np.float32(np.float64(x) - 0.5), np.float32(np.float64(x) + 0.5)))
+                totals[:] = 0
+                volume = np.float32(0.0)
+                z = lowz
+                zint = int(np.floor(np.float64(z)))
+                while z < highz:
+                    zindex = (zint + din) % din
+                    zp = np.float32(highz - z) if highz < np.float32(zint + 1) else np.float32(np.float32(zint + 1) - z)
+                    y = lowy
+                    yint = int(np.floor(np.float64(y)))
+                    while y < highy:
+                        yindex = (yint + hin) % hin
+                        yp = (np.float32(highy - y) if highy < np.float32(yint + 1)
+                              else np.float32(np.float32(yint + 1) - y))
+                        x = lowx
+                        xint = int(np.floor(np.float64(x)))
+                        while x < highx:
+                            xindex = (xint + win) % win
+                            xp = (np.float32(highx - x) if highx < np.float32(xint + 1)
+                                  else np.float32(np.float32(xint + 1) - x))
+                            percent = np.float32(np.float32(xp * yp) * zp)
+                            volume = np.float32(volume + percent)
+                            r = zindex * hin + yindex
+                            for k in range(comps):
+                                totals[k] = np.float32(totals[k] + np.float32(np.float32(src[r, xindex * comps + k])
+                                                                              * percent))
+                            xint += 1
+                            x = np.float32(xint)
+                        yint += 1
+                        y = np.float32(yint)
+                    zint += 1
+                    z = np.float32(zint)
+                for k in range(comps):
+                    out[d * hout + i, j * comps + k] = np.int64((np.float64(totals[k]) + 0.5)
+                                                                / np.float64(volume)) & 0xFFFF
+    return out
+
+
+def _elements(raw, dtype, swap, count):
+    """The first ``count`` elements of the bytes ``raw`` as float64 (zeros past its end)."""
+    item = np.dtype(dtype).itemsize
+    raw = padded(raw, count * item)[:count * item]
+    dt = np.dtype(dtype).newbyteorder("S") if swap and item > 1 else np.dtype(dtype)
+    return np.frombuffer(raw.tobytes(), dt).astype(np.float64)
+
+
+def _halved(src, comps, w, h, d, row, image, kind, is_float):
+    """One halving of a level (elements ``src`` at strides ``row`` / ``image``): 3D while
+    the depth is above 1, else halveImage_* of the one image."""
+    if d > 1:
+        return halve_3d(src, comps, w, h, d, row, image, is_float)
+    rows = np.stack([src[r * row:r * row + w * comps] for r in range(h)])
+    return halve(np.ascontiguousarray(rows), comps, kind).reshape(-1)
+
+
+def _build_3d(gl, target, internal, width, height, depth, wpot, hpot, dpot, format, type, user_level,
+              base_level, max_level, data, modes):
+    """gluBuild3DMipmapLevelsCore."""
+    if type in PACKED:
+        raise NotImplementedError("pyfixedgl: gluBuild3DMipmaps of packed pixel types (halveImagePackedPixel3D)")
+    unpack, pack = modes
+    dtype = PLAIN_TYPES[type]
+    item = np.dtype(dtype).itemsize
+    kind = _KINDS[type]
+    is_float = type == C.GL_FLOAT
+    comps = elements_per_group(format, type)
+    # (computeLog: -1 for a side not a power of two, gluBuild3DMipmapLevels's sizes)
+    levels = max(_compute_log(wpot), _compute_log(hpot), _compute_log(dpot)) + user_level
+    group = item * comps
+    row_size = (unpack["ROW_LENGTH"] or width) * group
+    if row_size % unpack["ALIGNMENT"]:
+        row_size += unpack["ALIGNMENT"] - row_size % unpack["ALIGNMENT"]
+    image_size = (unpack["IMAGE_HEIGHT"] or height) * row_size
+    start = unpack["SKIP_ROWS"] * row_size + unpack["SKIP_PIXELS"] * group + unpack["SKIP_IMAGES"] * image_size
+    raw = as_bytes(data, dtype)
+    users = padded(raw, start)[start:]
+    # (extractUshort ... "swap" with __GLU_SWAP_*_BYTES, which assemble the bytes
+    # little-endian: no swap on x86, as in the 2D builders; GL swaps the user's level)
+    swap = False
+    for p in ("SKIP_ROWS", "SKIP_PIXELS", "ROW_LENGTH", "SKIP_IMAGES", "IMAGE_HEIGHT"):
+        gl.glPixelStorei(getattr(gl, "GL_UNPACK_" + p), 0)
+
+    def load(level, w, h, d, pixels):
+        if base_level <= level <= max_level:
+            gl.glTexImage3D(target, level, internal, w, h, d, 0, format, type, pixels)
+    try:
+        level = user_level
+        if (width, height, depth) == (wpot, hpot, dpot):
+            load(level, width, height, depth, users.tobytes())
+            if levels == 0:
+                return 0
+            count = (depth - 1) * (image_size // item) + (height - 1) * (row_size // item) + width * comps
+            src = _halved(_elements(users, dtype, swap, count + image_size // item + row_size // item), comps,
+                          width, height, depth, row_size // item, image_size // item, kind, is_float)
+            w, h, d = max(width // 2, 1), max(height // 2, 1), max(depth // 2, 1)
+            level += 1
+        else:
+            # gluScaleImage3D: read with the unpack state left (the alignment, the swap),
+            # written through the pack state, then taken as tightly packed
+            store = {"ALIGNMENT": unpack["ALIGNMENT"], "ROW_LENGTH": 0, "SKIP_ROWS": 0, "SKIP_PIXELS": 0,
+                     "SWAP_BYTES": unpack["SWAP_BYTES"], "LSB_FIRST": 0}
+            shorts = fill_image(store, width, height * depth, format, type, users)
+            scaled = scale_internal_3d(np.ascontiguousarray(shorts, np.uint16), comps, width, height, depth,
+                                       wpot, hpot, dpot)
+            out = np.zeros((wpot * group + 8) * hpot * dpot + 64, np.uint8)
+            empty_image(dict(pack, LSB_FIRST=0), wpot, hpot * dpot, format, type, scaled, out)
+            src = _elements(out, dtype, False, wpot * hpot * dpot * comps)
+            w, h, d = wpot, hpot, dpot
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 0)
+        load(level, w, h, d, src.astype(dtype).tobytes())
+        for level in range(level + 1, levels + 1):
+            src = _halved(src, comps, w, h, d, w * comps, w * comps * h, kind, is_float)
+            w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+            load(level, w, h, d, src.astype(dtype).tobytes())
+    finally:
+        _restore(gl, unpack, pack)
+    return 0
+
+
+def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type, data, gl=None):
+    """Levels 0 .. log2(longest side) of ``data`` rescaled to libGLU's powers of two."""
+    gl = _gl(gl)
+    rc = _args_error(format, type, width, height, depth)
+    if rc:
+        return rc
+    if type == C.GL_BITMAP:
+        return GLU_INVALID_ENUM
+    modes = _modes(gl)
+    wpot, hpot, dpot = closest_fit_3d(gl, int(width), int(height), int(depth), internalFormat, format, type)
+    levels = max(_log2(wpot), _log2(hpot), _log2(dpot))
+    return _build_3d(gl, target, internalFormat, int(width), int(height), int(depth), wpot, hpot, dpot, format,
+                     type, 0, 0, levels, data, modes)
+
+
+def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format, type, userLevel, baseLevel,
+                           maxLevel, data, gl=None):
+    """Levels ``userLevel`` .. of an image taken at its size, loading ``baseLevel`` ..
+    ``maxLevel`` (isLegalLevels checks them)."""
+    gl = _gl(gl)
+    rc = _args_error(format, type, width, height, depth)
+    if rc:
+        return rc
+    if type == C.GL_BITMAP:
+        return GLU_INVALID_ENUM
+    levels = max(_compute_log(width), _compute_log(height), _compute_log(depth)) + userLevel
+    if not _legal_levels(userLevel, baseLevel, maxLevel, levels):
+        return GLU_INVALID_VALUE
+    return _build_3d(gl, target, internalFormat, int(width), int(height), int(depth), int(width), int(height),
+                     int(depth), format, type, userLevel, baseLevel, maxLevel, data, _modes(gl))
