@@ -298,9 +298,10 @@ def test_display_list_keeps_the_image_of_compile_time(gl):
     assert gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, 0, gl.GL_TEXTURE_DEPTH) == 2
 
 
-def test_3d_texture_uses_the_cube_kernels(gl):
-    """A 3D texture is drawn by the cube map kernels (3, 4 with a level of detail: r is
-    interpolated there) switched at run time, so it adds no kernel variant."""
+def test_3d_texture_kernels(gl):
+    """A 3D texture selects its own kernel variants (6, 7 with a level of detail; r
+    interpolated as for a cube map), so that the cube map kernels do not compile its
+    samplers."""
     from pyfixedgl.api import texture as T
     from pyfixedgl.pipeline import texture as PT
     c = __import__("pyfixedgl").context.current()
@@ -309,9 +310,9 @@ def test_3d_texture_uses_the_cube_kernels(gl):
     assert T.stage(c) is None                                  # mipmap-incomplete
     gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
     st = T.stage(c)
-    assert st.kernel == 3 and st.ncoords == 4 and st.tp[PT.TP_3D] == 1 and st.tp[PT.TP_DEPTH] == 2
+    assert st.kernel == 6 and st.ncoords == 4 and st.tp[PT.TP_3D] == 1 and st.tp[PT.TP_DEPTH] == 2
     gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-    assert T.stage(c).kernel == 4
+    assert T.stage(c).kernel == 7
 
 
 def test_3d_texture_among_several_units_warns_and_draws_the_lowest(gl):

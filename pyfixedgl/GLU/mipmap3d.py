@@ -26,7 +26,8 @@ from numba import njit
 
 from .. import constants as C
 from ._constants import GLU_INVALID_ENUM, GLU_INVALID_VALUE
-from .images import PACKED, PLAIN_TYPES, as_bytes, elements_per_group, empty_image, fill_image, padded
+from .images import PACKED, PLAIN_TYPES, _box_ends, _covered, as_bytes, elements_per_group, empty_image, fill_image, \
+    padded
 from .mipmap import _KINDS, _args_error, _compute_log, _gl, _legal_levels, _log2, halve, nearest_power
 
 __all__ = ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
@@ -90,29 +91,21 @@ def halve_3d(src, comps, width, height, depth, row, image, is_float):
                 s += 1
             s += row
         return out
-    if height == 1:                             # a horizontal slice: 2x1x2 boxes
-        out = np.empty(hw * hd * comps)
+    if width == 1 or height == 1:
+        # a horizontal slice (2x1x2 boxes: the next pixel, two rows on per slice) or a
+        # vertical one (1x2x2 boxes: the next row, two images on per slice)
+        n, step, after_pair, after_slice = ((hw, comps, comps, row_pad + row) if height == 1 else
+                                            (hh, row, row_pad + row, image_pad + image))
+        out = np.empty(n * hd * comps)
         for _ in range(hd):
-            for _j in range(hw):
+            for _j in range(n):
                 for _c in range(comps):
-                    t = 0.0 + src[s] + src[s + comps] + src[s + image] + src[s + image + comps]
+                    t = 0.0 + src[s] + src[s + step] + src[s + image] + src[s + image + step]
                     out[o] = _shove(t / 4.0, is_float)
                     o += 1
                     s += 1
-                s += comps
-            s += row_pad + row
-        return out
-    if width == 1:                              # a vertical slice: 1x2x2 boxes
-        out = np.empty(hh * hd * comps)
-        for _ in range(hd):
-            for _j in range(hh):
-                for _c in range(comps):
-                    t = 0.0 + src[s] + src[s + row] + src[s + image] + src[s + image + row]
-                    out[o] = _shove(t / 4.0, is_float)
-                    o += 1
-                    s += 1
-                s += row_pad + row
-            s += image_pad + image
+                s += after_pair
+            s += after_slice
         return out
     out = np.empty(hw * hh * hd * comps)
     for _ in range(hd):
@@ -142,39 +135,30 @@ def scale_internal_3d(src, comps, win, hin, din, wout, hout, dout):
     convz = np.float32(np.float32(din) / np.float32(dout))
     convy = np.float32(np.float32(hin) / np.float32(hout))
     convx = np.float32(np.float32(win) / np.float32(wout))
-    halfx, halfy, halfz = convx / np.float32(2.0), convy / np.float32(2.0), convz / np.float32(2.0)
     totals = np.zeros(4, np.float32)
     for d in range(dout):
-        z = np.float32(np.float64(convz) * (d + 0.5))
-        lowz, highz = ((np.float32(z - halfz), np.float32(z + halfz)) if din > dout else
-                       (np.float32(np.float64(z) - 0.5), np.float32(np.float64(z) + 0.5)))
+        lowz, highz = _box_ends(convz, d, din > dout)       # (scale_internal's boxes, in 3D)
         for i in range(hout):
-            y = np.float32(np.float64(convy) * (i + 0.5))
-            lowy, highy = ((np.float32(y - halfy), np.float32(y + halfy)) if hin > hout else
-                           (np.float32(np.float64(y) - 0.5), np.float32(np.float64(y) + 0.5)))
+            lowy, highy = _box_ends(convy, i, hin > hout)
             for j in range(wout):
-                x = np.float32(np.float64(convx) * (j + 0.5))
-                lowx, highx = ((np.float32(x - halfx), np.float32(x + halfx)) if win > wout else
-                               (np.float32(np.float64(x) - 0.5), np.float32(np.float64(x) + 0.5)))
+                lowx, highx = _box_ends(convx, j, win > wout)
                 totals[:] = 0
                 volume = np.float32(0.0)
                 z = lowz
                 zint = int(np.floor(np.float64(z)))
                 while z < highz:
                     zindex = (zint + din) % din
-                    zp = np.float32(highz - z) if highz < np.float32(zint + 1) else np.float32(np.float32(zint + 1) - z)
+                    zp = _covered(z, zint, highz)
                     y = lowy
                     yint = int(np.floor(np.float64(y)))
                     while y < highy:
                         yindex = (yint + hin) % hin
-                        yp = (np.float32(highy - y) if highy < np.float32(yint + 1)
-                              else np.float32(np.float32(yint + 1) - y))
+                        yp = _covered(y, yint, highy)
                         x = lowx
                         xint = int(np.floor(np.float64(x)))
                         while x < highx:
                             xindex = (xint + win) % win
-                            xp = (np.float32(highx - x) if highx < np.float32(xint + 1)
-                                  else np.float32(np.float32(xint + 1) - x))
+                            xp = _covered(x, xint, highx)
                             percent = np.float32(np.float32(xp * yp) * zp)
                             volume = np.float32(volume + percent)
                             r = zindex * hin + yindex

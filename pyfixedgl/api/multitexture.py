@@ -32,8 +32,8 @@ previous unit's result in unit order (GL 1.5 3.8.13) by one more shading kernel 
 levels of detail; the vertex stage runs with the state of the unit that has texgen on
 (its coordinates are generated there), the others' coordinates go through their texture
 matrices in numpy.  Not combined (the draw uses the lowest unit, and a
-``MultitextureWarning`` says so: never wrong silently): a cube map on any of several
-units, texgen on more than one of them.
+``MultitextureWarning`` says so: never wrong silently): a cube map or a 3D texture on
+any of several units, texgen on more than one of them.
 """
 import warnings
 

@@ -1,4 +1,4 @@
-"""1D and 2D texturing (GL 1.5 spec 3.8): texture objects, images, copies from the
+"""1D, 2D, 3D and cube map texturing (GL 1.5 spec 3.8): texture objects, images, copies from the
 framebuffer, parameters, the environment.
 
 Validation and defaults as Mesa's ``src/mesa/main/texobj.c``, ``teximage.c``,
@@ -59,10 +59,24 @@ texenv_cube / texenv_cube_mip.  Levels that GL_GENERATE_MIPMAP / glGenerateMipma
 for a face are the 2D filter's: Mesa's blit samples them through a cube sampler at
 interpolated directions, which can be 1 LSB away.
 
+3D textures (GL 1.2): glTexImage3D / glTexSubImage3D / glCopyTexSubImage3D on
+GL_TEXTURE_3D (GL_PROXY_TEXTURE_3D: api/proxy.py), whose levels hold their ``depth``
+slices stacked (``TextureImage``), read through GL_UNPACK_IMAGE_HEIGHT and
+GL_UNPACK_SKIP_IMAGES (``_unpack_3d``); any size up to GL_MAX_3D_TEXTURE_SIZE (2048 on
+llvmpipe) >> level, powers of two or not (GL 2.0, measured); a border of 1 is stripped
+from all three sides.  GL_TEXTURE_3D comes after the cube map and before 2D in the
+enable priority (GL 1.5 3.8.15); completeness halves the depth with the other sides; the
+stage stacks every level's slices and the rasteriser draws it with kernels of its own
+(pipeline/texture.py texenv_3d, texenv_3d_mip).  GL_GENERATE_MIPMAP / glGenerateMipmap
+make a 3D texture's levels as Mesa's blit does, through a trilinear sampler
+(pipeline/texture.py generate_level_3d: checked on libosmesa6, every texel of 8x4x4 and
+5x3x7 chains).  glGetTexImage returns PyOpenGL's (width, height, depth[, n]) arrays.
+
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
-value): 3D textures, proxy images (a proxy call is checked, nothing kept), texture
-borders in glTexImage (border = 1), internal formats with fewer than 8 bits per channel
-and depth textures (also for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS.
+value): internal formats with fewer than 8 bits per channel and depth textures (also
+for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed 3D images; GL_PACK_IMAGE_HEIGHT
+and GL_PACK_SKIP_IMAGES are kept and queried but glGetTexImage of a 3D level packs its
+slices one after the other.
 """
 import numpy as np
 
@@ -261,9 +275,14 @@ class TextureStage:
     ``cube``: a cube map: each level's rows hold its six faces one after the other
     (face f at rows row0 + f * height), its wrap modes are CLAMP_TO_EDGE (llvmpipe's
     lp_build_sample_soa_code forces them on a cube sampler, whatever GL says), and the
-    rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).  ``kernel``: the
-    shading kernel's texture variant (raster.shade_key): True, 2 with a level of
-    detail, 3 for a cube map, 4 for one with a level of detail."""
+    rasteriser interpolates r as well (``ncoords`` 4: s, t, q, r).
+
+    ``three_d``: a 3D texture: each level's slices one after the other from its first
+    row (tp TP_3D, TP_DEPTH, TP_WRAP_R, TP_POT_R, TP_DEPTHS), r interpolated too.
+
+    ``kernel``: the shading kernel's texture variant (raster.shade_key): True, 2 with a
+    level of detail, 3 for a cube map, 4 for one with a level of detail, 6 for a 3D
+    texture, 7 for one with a level of detail."""
     __slots__ = ("texels", "tp", "tf", "lod", "one_d", "cube", "three_d", "ncoords", "kernel", "combine",
                  "combine4", "unit")
 
@@ -335,10 +354,12 @@ class TextureStage:
         # the float path shades two quads' filters together when min and mag differ
         tp[T.TP_PAIR] = int(not tp[T.TP_AOS] and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR])
         self.tp, self.tf = tp, tf
-        # a 3D texture is drawn by the cube map kernels (they interpolate r), which switch
-        # to its sampler on TP_3D at run time
+        # (a 3D texture: kernels of its own, 6 and 7, with r interpolated as for a cube map)
         self.ncoords = 4 if self.cube or self.three_d else 3
-        self.kernel = (4 if self.lod else 3) if self.cube or self.three_d else (2 if self.lod else True)
+        if self.three_d:
+            self.kernel = 7 if self.lod else 6
+        else:
+            self.kernel = (4 if self.lod else 3) if self.cube else (2 if self.lod else True)
 
 
 def lod_flags(obj, tf, env_lod_bias=0.0):
@@ -793,12 +814,9 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     if args[0] in FACES and width != height:      # teximage.c: cube map faces are square
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
-    err = _format_type_error(format, type)
-    if err:
-        return gl_error(c, err, func, args)
-    base = _BASE_FORMATS.get(internalformat)
+    base = _checked_base(c, func, args, format, type, internalformat)
     if base is None:
-        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return
     if proxy:       # (no storage: api/proxy.py)
         return _proxy.tex_image(c, args[0], level, internalformat, base, width, height, border, MAX_TEXTURE_SIZE)
     if _unpack_error(c, func, args, image):
@@ -809,6 +827,19 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     obj.face_images(args[0])[int(level)] = TextureImage(texels, internalformat, base)
     _check_gen_mipmap(obj, level, args[0])
     _changed(c)
+
+
+def _checked_base(c, func, args, format, type, internalformat):
+    """The base format of ``internalformat`` after the format and type checks (teximage.c
+    texture_error_check's order: the format / type error, then an unknown internal
+    format GL_INVALID_VALUE), or None with the error recorded."""
+    err = _format_type_error(format, type)
+    if err:
+        return gl_error(c, err, func, args)
+    base = _BASE_FORMATS.get(internalformat)
+    if base is None:
+        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+    return base
 
 
 def _strip_border(image_target, width, height, border, image):
@@ -936,12 +967,9 @@ def _tex_image_3d(target, level, internalformat, width, height, depth, border, f
     legal = _proxy.legal_size_3d(width, height, depth, border, MAX_3D_TEXTURE_SIZE >> int(level))
     if (_proxy.size_error(width, height, border) or depth < 0) if proxy else not legal:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
-    err = _format_type_error(format, type)
-    if err:
-        return gl_error(c, err, func, args)
-    base = _BASE_FORMATS.get(internalformat)
+    base = _checked_base(c, func, args, format, type, internalformat)
     if base is None:
-        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        return
     if proxy:
         return _proxy.tex_image_3d(c, level, internalformat, base, width, height, depth, border,
                                    MAX_3D_TEXTURE_SIZE)
@@ -1430,7 +1458,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     if _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
         def dims():
             img = state(c).bound(target).images.get(int(level))
-            return (0, 0) if img is None else (img.width, img.height)
+            return (0, 0) if img is None else (img.width, img.height * img.depth)   # (3D: its slices' rows)
 
         def read():
             return _get_tex_image(c, target, level, format, type, args)

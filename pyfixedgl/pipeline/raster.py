@@ -665,7 +665,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     minification and magnification filters): the pixel's 2x2 quad's top-left, top-right
     and bottom-left texture coordinates are interpolated as llvmpipe interpolates them
     for those pixels (``_quad_rho2_at``), and their differences give rho; only these
-    kernels pay for it.
+    kernels pay for it.  3 and 4: a cube map without and with a level of detail; 5: a
+    multi-unit draw; 6 and 7: a 3D texture without and with one (texture.texenv_3d,
+    texenv_3d_mip: r interpolated as for a cube map).
     ``extras``: any of the four rarely used stages below is on.  One kernel per key has
     them all compiled in and switches each at run time (``xflags``, extra_flags), so that
     they add one variant to a key, not up to sixteen (each a kernel compilation of
@@ -718,9 +720,15 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     PERSPECTIVE = not flat            # colours divided by the interpolated w
     TEXTURED = bool(textured)
     MIPMAPPED = textured == 2
-    CUBE = textured >= 3              # a cube map or a 3D texture (TP_3D): s, t, r (and q) interpolated
+    CUBE = textured == 3 or textured == 4     # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
     MULTI = textured == 5             # several 2D / 1D units (_multi_texenv)
+    # a 3D texture (s, t, r, q), 7 with a level of detail: kernels of their own (in the
+    # cube map kernels behind a run-time switch, the 3D samplers made every cube map
+    # kernel take ~8 s longer to compile, measured)
+    TEX3D = textured == 6 or textured == 7
+    TEX3D_LOD = textured == 7
+    WITH_R = textured >= 3            # r interpolated (a cube map, a 3D texture; a multi-unit draw's slot)
     SMOOTH = smooth
     # fog, texture coordinates and the aa attribute are perspective
     NEED_W = PERSPECTIVE or fog != 0 or textured or smooth != 0
@@ -786,7 +794,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                     ts0, tsx, tsy = coef[k, 0, A_TEX], coef[k, 1, A_TEX], coef[k, 2, A_TEX]
                     tt0, ttx, tty = coef[k, 0, A_TEX + 1], coef[k, 1, A_TEX + 1], coef[k, 2, A_TEX + 1]
                     tq0, tqx, tqy = coef[k, 0, A_TEX + 2], coef[k, 1, A_TEX + 2], coef[k, 2, A_TEX + 2]
-                    if CUBE:
+                    if WITH_R:
                         tr0, trx, try_ = coef[k, 0, A_TEX_R], coef[k, 1, A_TEX_R], coef[k, 2, A_TEX_R]
                 if SMOOTH:
                     c0, cx, cy = coef[k, 0, A_AA], coef[k, 1, A_AA], coef[k, 2, A_AA]
@@ -906,9 +914,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 r, g, b, a = texture.texenv_mip(texels, tp, tf, np.float32(ts * rq),
                                                                 np.float32(tt * rq), rho2, pair_rho2,
                                                                 r, g, b, a)
-                            elif CUBE_LOD and tp[texture.TP_3D]:
-                                # a 3D texture (the cube map kernels' run-time switch): one
-                                # LOD per quad, as texenv_mip's, with r
+                            elif TEX3D_LOD:
+                                # a 3D texture with a level of detail: one LOD per quad, as
+                                # texenv_mip's, with r
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
                                 qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
                                 rho2 = _quad_rho2_3d_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
@@ -921,6 +929,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 r, g, b, a = texture.texenv_3d_mip(texels, tp, tf, np.float32(ts * rq),
                                                                    np.float32(tt * rq), np.float32(tr * rq),
                                                                    rho2, pair_rho2, r, g, b, a)
+                            elif TEX3D:
+                                tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
+                                r, g, b, a = texture.texenv_3d(texels, tp, tf, np.float32(ts * rq),
+                                                               np.float32(tt * rq), np.float32(tr * rq),
+                                                               r, g, b, a)
                             elif CUBE_LOD:
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
                                 # one LOD per pixel with a mip filter, else the quad's
@@ -938,14 +951,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             elif CUBE:
                                 # (TXP on a cube map: s, t and r times 1/q)
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
-                                if tp[texture.TP_3D]:      # (a 3D texture: texenv_3d)
-                                    r, g, b, a = texture.texenv_3d(texels, tp, tf, np.float32(ts * rq),
-                                                                   np.float32(tt * rq), np.float32(tr * rq),
-                                                                   r, g, b, a)
-                                else:
-                                    r, g, b, a = texture.texenv_cube(texels, tp, tf, np.float32(ts * rq),
-                                                                     np.float32(tt * rq), np.float32(tr * rq),
-                                                                     r, g, b, a)
+                                r, g, b, a = texture.texenv_cube(texels, tp, tf, np.float32(ts * rq),
+                                                                 np.float32(tt * rq), np.float32(tr * rq),
+                                                                 r, g, b, a)
                             else:
                                 r, g, b, a = texture.texenv(texels, tp, tf, np.float32(ts * rq),
                                                             np.float32(tt * rq), r, g, b, a)

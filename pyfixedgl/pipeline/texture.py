@@ -31,6 +31,14 @@ CLAMP_TO_EDGE (non-seamless, the legacy default); with a level of detail, one pe
 from the quad's per-pixel derivatives through the lookup's quotient rule (a mip filter)
 or the quad's top-left pixel's (none).
 
+3D textures (``texenv_3d``, ``texenv_3d_mip``): each level's slices stacked; nearest, or
+the trilinear filter of lp_bld_sample_aos.c / lp_bld_sample_soa.c with dims = 3 (the
+bilinear lerp of slice k0, of slice k1, then the lerp of the two by the r weight, in
+8-bit fixed point on the AoS path, fused in float on the SoA one, which GL_CLAMP on any
+axis chooses); the level of detail one per quad from the 3D rho (lp_build_rho: the r
+difference times the depth, squared, added after s and t).  Checked on libosmesa6:
+every filter pair, wrap and border of tests/test_texture3d.py exact.
+
 The environment (texstate.c calculate_derived_texenv: each legacy mode becomes a combine
 mode per base format; a combine whose first source is the incoming colour is a plain
 copy) is two small codes, ``tp[TP_MODE_RGB]`` and ``tp[TP_MODE_A]`` (ENV_* below), set up
@@ -70,8 +78,8 @@ TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a mul
 # drawn): 1 + that argument, else 0, for RGB and alpha (_function)
 TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 21, TP_COMB + 22
 TP_MULTI_COMBINE = TP_COMB + 23  # (row 0 of a multi-unit draw) some unit is GL_COMBINE
-# a 3D texture (GL 1.2; read by the cube map kernels, which switch on TP_3D at run time:
-# texenv_3d): the base level's depth, the r wrap, whether the depth is a power of two
+# a 3D texture (GL 1.2; raster's kernels 6 and 7: texenv_3d, texenv_3d_mip): a flag, the
+# base level's depth, the r wrap, whether the depth is a power of two
 # (pot_depth), then each level's depth (its slices one after the other from its first
 # row, slice k at rows row0 + k * height)
 TP_3D = TP_COMB + 24
@@ -365,6 +373,17 @@ _level_unorm8 = _sample_unorm8
 _level_float = _sample_float
 
 
+@njit(cache=True, error_model="numpy")
+def _pair_filter(tp, linear, pair_minified):
+    """(filter, as_nearest) of the float path when two quads are shaded together
+    (TP_PAIR: sample_mip): a nearest quad whose pair wants the linear filter is
+    filtered linearly with its weights rounded."""
+    if tp[TP_PAIR] and linear == 0:
+        pair_linear = tp[TP_MIN_LINEAR] if pair_minified else tp[TP_LINEAR]
+        return pair_linear, pair_linear != 0
+    return linear, False
+
+
 @njit(cache=True, error_model="numpy", nogil=True)
 def sample_mip(texels, tp, tf, s, t, ch, level0, level1, weight, minified, pair_minified):
     """Channel ``ch`` of a texture sampled with a level of detail: the minification
@@ -394,11 +413,7 @@ def sample_mip(texels, tp, tf, s, t, ch, level0, level1, weight, minified, pair_
             c1 = _level_unorm8(texels, tp, s, t, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], linear)
             c0 = _lerp8(w8, c0, c1)
         return unorm8_to_float(c0)
-    as_nearest = False
-    if tp[TP_PAIR] and linear == 0:
-        pair_linear = tp[TP_MIN_LINEAR] if pair_minified else tp[TP_LINEAR]
-        as_nearest = pair_linear != 0
-        linear = pair_linear
+    linear, as_nearest = _pair_filter(tp, linear, pair_minified)
     c0 = _level_float(texels, tp, tf, s, t, ch, row0, width, height, linear, as_nearest)
     if weight > _ZERO:
         c1 = _level_float(texels, tp, tf, s, t, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], linear, as_nearest)
@@ -911,7 +926,7 @@ def _sample3(texels, tp, tf, s, t, r, ch):
 @njit(cache=True, error_model="numpy", nogil=True)
 def texenv_3d(texels, tp, tf, s, t, r, cr, cg, cb, ca):
     """The environment applied to the texel at (s, t, r) of a 3D texture without a level
-    of detail (the cube map kernel's run-time switch, TP_3D)."""
+    of detail (raster's kernel 6)."""
     s, t, r = _no_nan3(s, t, r)
     return _cube_env(tp, tf, _sample3(texels, tp, tf, s, t, r, 0), _sample3(texels, tp, tf, s, t, r, 1),
                      _sample3(texels, tp, tf, s, t, r, 2), _sample3(texels, tp, tf, s, t, r, 3), cr, cg, cb, ca)
@@ -954,11 +969,7 @@ def _sample3_mip(texels, tp, tf, s, t, r, ch, level0, level1, weight, minified, 
             c1 = _sample3_unorm8(texels, tp, s, t, r, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], d1, linear)
             c0 = _lerp8(w8, c0, c1)
         return unorm8_to_float(c0)
-    as_nearest = False
-    if tp[TP_PAIR] and linear == 0:
-        pair_linear = tp[TP_MIN_LINEAR] if pair_minified else tp[TP_LINEAR]
-        as_nearest = pair_linear != 0
-        linear = pair_linear
+    linear, as_nearest = _pair_filter(tp, linear, pair_minified)
     c0 = _sample3_float(texels, tp, tf, s, t, r, ch, row0, width, height, depth, linear, as_nearest)
     if weight > _ZERO:
         c1 = _sample3_float(texels, tp, tf, s, t, r, ch, tp[b1], tp[b1 + 1], tp[b1 + 2], d1, linear, as_nearest)
