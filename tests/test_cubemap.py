@@ -182,24 +182,30 @@ def test_glerror_names_the_function(gl):
     assert gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_CUBE_MAP) == 3
 
 
-def test_push_pop_texture_and_enable_bits_keep_the_cube_map(gl):
+def assert_push_pop_keeps(gl, target, binding):
+    """GL_TEXTURE_BIT restores ``target``'s binding (query ``binding``) and its object's
+    GL_TEXTURE_WRAP_R; GL_TEXTURE_BIT and GL_ENABLE_BIT its enable (test_texture3d too)."""
     a, b = gl.glGenTextures(2)
-    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, a)
-    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_WRAP_R, gl.GL_CLAMP)
-    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glBindTexture(target, a)
+    gl.glTexParameteri(target, gl.GL_TEXTURE_WRAP_R, gl.GL_CLAMP)
+    gl.glEnable(target)
     gl.glPushAttrib(gl.GL_TEXTURE_BIT)
-    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_WRAP_R, gl.GL_REPEAT)
-    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, b)
-    gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glTexParameteri(target, gl.GL_TEXTURE_WRAP_R, gl.GL_REPEAT)
+    gl.glBindTexture(target, b)
+    gl.glDisable(target)
     gl.glPopAttrib()
-    assert gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_CUBE_MAP) == a
-    assert gl.glGetTexParameteriv(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_WRAP_R) == gl.GL_CLAMP
-    assert gl.glIsEnabled(gl.GL_TEXTURE_CUBE_MAP)
+    assert gl.glGetIntegerv(binding) == a
+    assert gl.glGetTexParameteriv(target, gl.GL_TEXTURE_WRAP_R) == gl.GL_CLAMP
+    assert gl.glIsEnabled(target)
     gl.glPushAttrib(gl.GL_ENABLE_BIT)
-    gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
-    assert not gl.glIsEnabled(gl.GL_TEXTURE_CUBE_MAP)
+    gl.glDisable(target)
+    assert not gl.glIsEnabled(target)
     gl.glPopAttrib()
-    assert gl.glIsEnabled(gl.GL_TEXTURE_CUBE_MAP)
+    assert gl.glIsEnabled(target)
+
+
+def test_push_pop_texture_and_enable_bits_keep_the_cube_map(gl):
+    assert_push_pop_keeps(gl, gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_BINDING_CUBE_MAP)
 
 
 def test_display_list_keeps_the_face_image_of_compile_time(gl):

@@ -57,7 +57,8 @@ _GET = [["=glGetTexImage", T3, k, f, t] for k in (0, 1) for f, t in (("GL_RGBA",
 CASES = [
     ("image_and_queries", TEX, [[], _GET]),
     ("image_errors", TEX, [
-        [_image(4, 2, -1)], [["glTexImage3D", T3, 0, "GL_RGBA", 4, 2, 4000, 0, "GL_RGBA", UB, None]], [_image(4, 2, 2, border=2)], [_image(4, 2, 2, level=-1)],
+        [_image(4, 2, -1)], [["glTexImage3D", T3, 0, "GL_RGBA", 4, 2, 4000, 0, "GL_RGBA", UB, None]],
+        [_image(4, 2, 2, border=2)], [_image(4, 2, 2, level=-1)],
         [_image(4, 2, 2, level=12)], [_image(4, 2, 2, internal=5)], [_image(4, 2, 2, internal=0x1234)],
         [["glTexImage3D", "GL_TEXTURE_2D", 0, "GL_RGBA", 2, 2, 2, 0, "GL_RGBA", UB, _img(8, 1)]],
         [["glTexImage3D", T3, 0, "GL_RGBA", 2, 2, 2, 0, 0x1234, UB, _img(8, 1)]],
@@ -199,6 +200,27 @@ DRAWN = {
     "generated_mipmaps": _drawn(_TEX + [["glTexParameteri", T3, "GL_GENERATE_MIPMAP", 1], _image(8, 8, 8, seed=50)]
                                 + _filters("GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR"), draw=_PERSPECTIVE),
     "texgen_r": _drawn(_NPOT + _LINEAR + _TEXGEN),
+    "alpha_decal_blend": _drawn(_TEX + [["glTexImage3D", T3, 0, "GL_LUMINANCE_ALPHA", 4, 4, 2, 0,
+                                         "GL_LUMINANCE_ALPHA", UB, _img(32, 24, 2)],
+                                        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_BLEND"],
+                                        ["glTexEnvfv", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR", [0.9, 0.3, 0.1, 0.6]]]
+                                + _LINEAR + _wraps("GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_REPEAT") + _BORDER),
+    "combine": _drawn(_NPOT + _LINEAR + [
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_COMBINE"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_ADD_SIGNED"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE1_RGB", "GL_PRIMARY_COLOR"]]),
+    "border_image": _drawn(_TEX + [_image(6, 4, 4, border=1, seed=25)] + _LINEAR + _BORDER
+                           + _wraps("GL_CLAMP", "GL_CLAMP", "GL_CLAMP")),
+    "mip_nearest_clamp_to_edge_npot": _drawn(_MIPS_NPOT + _filters("GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR")
+                                             + _wraps("GL_CLAMP_TO_EDGE", "GL_CLAMP", "GL_CLAMP_TO_EDGE")
+                                             + _BORDER, draw=_PERSPECTIVE),
+    "mip_large_window": _drawn(_MIPS + _filters("GL_LINEAR_MIPMAP_LINEAR", "GL_NEAREST"), draw=_PERSPECTIVE,
+                               size=48),
+    "q_not_one": _drawn(_POT + _LINEAR, draw=[["glBegin", "GL_QUADS"]] + [
+        op for (x, y), (s, t, r), q in zip(((0, 0), (16, 0), (16, 16), (0, 16)),
+                                           ((-0.3, -0.2, 0.1), (1.3, -0.1, 0.4), (1.2, 1.25, 1.3), (-0.2, 1.1, 0.7)),
+                                           (1.0, 2.0, 0.5, 1.5))
+        for op in (["glTexCoord4f", s * q, t * q, r * q, q], ["glVertex2f", x, y])] + [["glEnd"]]),
     "sub_image_and_copy": _drawn(_POT + _NEAREST + [
         ["glTexSubImage3D", T3, 0, 1, 1, 1, 2, 2, 2, "GL_RGBA", UB, _img(8, 60)],
         ["glClearColor", 0.9, 0.1, 0.4, 1.0], ["glClear", "GL_COLOR_BUFFER_BIT"],
@@ -259,23 +281,8 @@ def test_glerror_names_the_function(gl):
 
 
 def test_push_pop_texture_and_enable_bits_keep_the_3d_texture(gl):
-    a, b = gl.glGenTextures(2)
-    gl.glBindTexture(gl.GL_TEXTURE_3D, a)
-    gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_WRAP_R, gl.GL_CLAMP)
-    gl.glEnable(gl.GL_TEXTURE_3D)
-    gl.glPushAttrib(gl.GL_TEXTURE_BIT)
-    gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_WRAP_R, gl.GL_REPEAT)
-    gl.glBindTexture(gl.GL_TEXTURE_3D, b)
-    gl.glDisable(gl.GL_TEXTURE_3D)
-    gl.glPopAttrib()
-    assert gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_3D) == a
-    assert gl.glGetTexParameteriv(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_WRAP_R) == gl.GL_CLAMP
-    assert gl.glIsEnabled(gl.GL_TEXTURE_3D)
-    gl.glPushAttrib(gl.GL_ENABLE_BIT)
-    gl.glDisable(gl.GL_TEXTURE_3D)
-    assert not gl.glIsEnabled(gl.GL_TEXTURE_3D)
-    gl.glPopAttrib()
-    assert gl.glIsEnabled(gl.GL_TEXTURE_3D)
+    from test_cubemap import assert_push_pop_keeps
+    assert_push_pop_keeps(gl, gl.GL_TEXTURE_3D, gl.GL_TEXTURE_BINDING_3D)
 
 
 def test_display_list_keeps_the_image_of_compile_time(gl):

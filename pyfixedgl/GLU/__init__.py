@@ -2,9 +2,9 @@
 gluScaleImage and 1D / 2D mipmap builders (every type libGLU takes), the 3D ones
 (mipmap3d.py: every type but the packed ones).
 
-Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types).  Every drawing or matrix function takes an optional
-``gl=`` namespace (default ``pyfixedgl.GL``); the tessellator draws only through the
-callbacks it is given (tess.py).
+Drop-in for PyOpenGL's ``OpenGL.GLU`` (same names, constants and return types).  Every
+drawing or matrix function takes an optional ``gl=`` namespace (default ``pyfixedgl.GL``);
+the tessellator draws only through the callbacks it is given (tess.py).
 """
 from ._constants import *                       # noqa: F401,F403
 from ._constants import GLU_VERSION, GLU_EXTENSIONS

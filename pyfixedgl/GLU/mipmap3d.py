@@ -258,14 +258,18 @@ def _build_3d(gl, target, internal, width, height, depth, wpot, hpot, dpot, form
     return 0
 
 
+def _args_error_3d(format, type, width, height, depth):
+    """The 3D builders' checks: checkMipmapArgs, a side below 1, then GL_BITMAP
+    (GLU_INVALID_ENUM: no 3D bitmaps)."""
+    return _args_error(format, type, width, height, depth) or (GLU_INVALID_ENUM if type == C.GL_BITMAP else 0)
+
+
 def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type, data, gl=None):
     """Levels 0 .. log2(longest side) of ``data`` rescaled to libGLU's powers of two."""
     gl = _gl(gl)
-    rc = _args_error(format, type, width, height, depth)
+    rc = _args_error_3d(format, type, width, height, depth)
     if rc:
         return rc
-    if type == C.GL_BITMAP:
-        return GLU_INVALID_ENUM
     modes = _modes(gl)
     wpot, hpot, dpot = closest_fit_3d(gl, int(width), int(height), int(depth), internalFormat, format, type)
     levels = max(_log2(wpot), _log2(hpot), _log2(dpot))
@@ -278,11 +282,9 @@ def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format,
     """Levels ``userLevel`` .. of an image taken at its size, loading ``baseLevel`` ..
     ``maxLevel`` (isLegalLevels checks them)."""
     gl = _gl(gl)
-    rc = _args_error(format, type, width, height, depth)
+    rc = _args_error_3d(format, type, width, height, depth)
     if rc:
         return rc
-    if type == C.GL_BITMAP:
-        return GLU_INVALID_ENUM
     levels = max(_compute_log(width), _compute_log(height), _compute_log(depth)) + userLevel
     if not _legal_levels(userLevel, baseLevel, maxLevel, levels):
         return GLU_INVALID_VALUE

@@ -52,7 +52,8 @@ MAX_TEXTURE_IMAGE_UNITS = 32
 TARGET_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D)
 GEN_CAPS = (C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
 # per-unit fields of api/texture.py's TextureState (the objects are shared by all units)
-UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "binding_3d", "env_mode", "env_color", "env_lod_bias", "env_combine")
+UNIT_FIELDS = ("binding_1d", "binding_2d", "binding_cube", "binding_3d", "env_mode", "env_color", "env_lod_bias",
+               "env_combine")
 _DEFAULT_TEX = (0.0, 0.0, 0.0, 1.0)
 
 

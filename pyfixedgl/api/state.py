@@ -13,7 +13,8 @@ _CAP_ATTRS = {
     C.GL_STENCIL_TEST: "stencil_test",
 }
 # capabilities GL 1.x knows that do not change pixels here yet (state is kept and queried)
-_UNIT_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T,
+_UNIT_CAPS = (C.GL_TEXTURE_1D, C.GL_TEXTURE_2D, C.GL_TEXTURE_CUBE_MAP, C.GL_TEXTURE_3D, C.GL_TEXTURE_GEN_S,
+              C.GL_TEXTURE_GEN_T,
               C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q)
 MAX_TEXTURE_UNITS = 8      # (api/multitexture.py)
 _OTHER_CAPS = (

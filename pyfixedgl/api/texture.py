@@ -1498,8 +1498,8 @@ def _get_tex_image(c, target, level, format, type, args):
     out = _convert_unorm8(u8, type, format)
     # (PyOpenGL sizes the array of a target other than 1D / 2D, a cube map face, with
     # GL_TEXTURE_DEPTH as a third dimension)
-    shape = ((img.width, img.height) + ((1,) if target in FACES else ((img.depth,) if target == C.GL_TEXTURE_3D else ()))
-             + ((len(comps),) if len(comps) > 1 else ()))
+    third = (1,) if target in FACES else ((img.depth,) if target == C.GL_TEXTURE_3D else ())
+    shape = (img.width, img.height) + third + ((len(comps),) if len(comps) > 1 else ())
     return out.reshape(shape)
 
 
