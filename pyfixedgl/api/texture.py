@@ -356,6 +356,7 @@ class TextureStage:
         self.tp, self.tf = tp, tf
         # (a 3D texture: kernels of its own, 6 and 7, with r interpolated as for a cube map)
         self.ncoords = 4 if self.cube or self.three_d else 3
+        tp[T.TP_CUBE] = int(self.cube)
         if self.three_d:
             self.kernel = 7 if self.lod else 6
         else:

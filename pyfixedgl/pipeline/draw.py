@@ -166,10 +166,18 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
     gen_planes = _NO_GEN_PLANES
     if gen:
         dtype = np.float64 if key[-1] == EXACT else np.float32
-        gen_planes = np.asarray(ctx.texgen.planes, dtype)     # (api/texgen.py)
+        gen_planes = ctx.texgen.planes     # (api/texgen.py)
         tex_in = _current_texcoords(ctx, n) if tex is None else tex
+        if len(key[KEY_TEXGEN]) > 4:
+            # further units generate too (a multi-unit draw): their planes and coordinates
+            # after the lead's, four columns each (out_tex likewise: extra_coords reads them)
+            from ..api.multitexture import gen_inputs
+            more_planes, more_tex = gen_inputs(ctx, n)
+            gen_planes = np.vstack([gen_planes] + more_planes)
+            tex_in = np.hstack([tex_in] + more_tex)
+        gen_planes = np.asarray(gen_planes, dtype)
         tex_in = np.ascontiguousarray(tex_in, dtype)
-        tex = tex_out = np.empty((n, 4), np.float32)
+        tex = tex_out = np.empty((n, len(key[KEY_TEXGEN])), np.float32)
     inputs = (pos, nrm, col, tex_in, mat_index, mats, lm_amb)
     for group in groups:
         _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out))
@@ -396,8 +404,15 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         # feedback reports s, t, r, q: through the texture matrix only for an enabled
         # unit (ffvertex_prog.c: texmat_enabled needs _EnabledCoordUnits), else as given
         if ctx.render_mode == C.GL_FEEDBACK:
-            tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
-                (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
+            units = ctx.texture_units
+            if textured and units is not None and units.active != 0:
+                # (another unit's state in place: unit 0's coordinates all the same,
+                # st_cb_feedback.c reads VARYING_SLOT_TEX0)
+                from ..api.multitexture import feedback_coords
+                tex4 = feedback_coords(ctx, n, tex, lambda t, m: texture_coords(ctx, t, n, (0, 1, 2, 3), m))
+            else:
+                tex4 = texture_coords(ctx, tex, n, (0, 1, 2, 3)) if textured else \
+                    (_current_texcoords(ctx, n) if tex is None else np.asarray(tex, np.float32))
             attr = np.hstack([attr, tex4])
         # per-vertex edge flags do not reach feedback's draw module: measured on libosmesa6,
         # a GL_LINE / GL_POINT triangle with flags (set or not) given per vertex feeds back
@@ -409,16 +424,17 @@ def draw(ctx, mode, pos, nrm, col, mat_index, mats, color_varies=False, indices=
         return
     if textured:
         # s, t, q, and r after them for a cube map (raster.A_TEX_R)
-        tc = texture_coords(ctx, tex, n, (0, 1, 3, 2) if rs.texture.ncoords == 4 else (0, 1, 3))
+        multi = ctx.multi_draw is not None
+        tc = texture_coords(ctx, tex, n, (0, 1, 3, 2) if rs.texture.ncoords == 4 or multi else (0, 1, 3))
         if rs.texture.one_d:
             tc[:, 1] = 0.0       # a 1D texture is sampled at t = 0 (api/texture.py)
-        if ctx.multi_draw is not None:
-            # several units: the slots from r to the offset (A_TEX_R .. A_ZOFF: r, the
-            # antialiasing quad's, the offset), then the further units' s, t, q
+        if multi:
+            # several units: slot 0's s, t, q, r, the slots from the antialiasing quad's
+            # to the offset (A_TEX_R + 1 .. A_ZOFF), then the further units' s, t, q, r
             # (raster.A_UNITS; api/multitexture.py)
             from ..api.multitexture import extra_coords
-            more = extra_coords(ctx, n, lambda t, k, m: texture_coords(ctx, t, k, matrix=m))
-            tc = np.hstack([tc, np.zeros((n, raster.A_UNITS - raster.A_TEX_R), np.float32)] + more)
+            more = extra_coords(ctx, n, lambda t, k, m: texture_coords(ctx, t, k, (0, 1, 3, 2), matrix=m), tex)
+            tc = np.hstack([tc, np.zeros((n, raster.A_UNITS - raster.A_TEX_R - 1), np.float32)] + more)
         attr = np.hstack([attr, tc])
         textured = rs.texture.ncoords
     s = _Stream(clip_pos, win, mask, attr, two, textured)
@@ -533,11 +549,36 @@ def _triangles(mode, first, count, flat, pipeline, indexed):
     return t, e
 
 
+# independent primitives and their vertex counts: a run of whole ones assembles as one
+_INDEPENDENT = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
+
+
+def _coalesced(group, flags):
+    """(group, flags) with each run of consecutive, adjacent sub-primitives of one
+    independent mode (each a whole number of primitives) and one clipping path joined into
+    one: the same triangles in the same order as assembling each (a quad's two triangles
+    do not depend on its neighbours), without a Python step per object -- 200 buffered
+    cubes are 200 sub-primitives (Context.close_segment)."""
+    out, out_flags = [], []
+    for (mode, first, count), pipeline in zip(group, flags):
+        unit = _INDEPENDENT.get(mode)
+        if out and unit and count % unit == 0:
+            m, f, c = out[-1]
+            if m == mode and f + c == first and out_flags[-1] == pipeline and c % unit == 0:
+                out[-1] = (m, f, c + count)
+                continue
+        out.append((mode, first, count))
+        out_flags.append(pipeline)
+    return out, out_flags
+
+
 def _assemble(group, indices, flat, flags, cache, indexed=False):
     key = (group[0][1], flat, flags)      # groups of one primitive are told apart by their start
     if cache is not None and key in cache:
         return cache[key]
     parts, edges = [], []
+    if indices is None and len(group) > 1:
+        group, flags = _coalesced(group, flags)
     for (mode, first, count), pipeline in zip(group, flags):
         kind = _kind(mode)
         if kind == 0:

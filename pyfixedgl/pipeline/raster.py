@@ -33,10 +33,12 @@ A_TEX_R = NATTR_TEX            # ... and r after them for a cube map (TextureSta
 A_AA = NATTR_TEX + 1           # 4 more for an antialiased point's or line's quad (pipeline/smooth.py)
 A_ZOFF = A_AA + 4              # coef[k, 0, A_ZOFF]: a triangle's polygon offset (not interpolated)
 NCOEF = A_ZOFF + 1
-# a draw with several texture units (api/multitexture.py MultiStage): unit 0's s, t, q at
-# A_TEX, the r and offset slots as they are, and unit u >= 1's s, t, q from
-# A_UNITS + 3 * (u - 1) (the records then have that many more coefficients)
+# a draw with several texture units (api/multitexture.py MultiStage): coordinate slot 0's
+# s, t, q at A_TEX and its r at A_TEX_R, the aa and offset slots as they are, and slot
+# j >= 1's s, t, q, r from A_UNITS + UNIT_COORDS * (j - 1) (the records then have that
+# many more coefficients; r is read only for a cube map)
 A_UNITS = NCOEF
+UNIT_COORDS = 4
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
 _EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
@@ -536,6 +538,16 @@ COMPILED_BLEND_FUNCS = frozenset({(fragment.GL_SRC_ALPHA, fragment.GL_ONE_MINUS_
 # the parallel shading kernel deals rows out to the cores in blocks of 2**BAND_SHIFT rows
 BAND_SHIFT = 4
 BAND_MASK = (1 << BAND_SHIFT) - 1
+# Tiled shading (the kernel's ``tiled``): a draw whose bounding boxes cover the window
+# TILE_MIN_OVERDRAW times or more, in a window of at least TILE_MIN_PIXELS (whose colour
+# and depth buffers no longer fit in the core's cache), of at most TILE_MAX_PRIMITIVES
+# (binned per block of rows: _tile_bins), is shaded a block of rows at a time: two dozen
+# full-window quads at 2048x2048 otherwise stream 32 MB of buffers through memory per
+# quad, and the time per pixel grew with the window size.  The same fragments in the same
+# order per pixel: the same pixels.
+TILE_MIN_PIXELS = 1 << 18
+TILE_MIN_OVERDRAW = 2
+TILE_MAX_PRIMITIVES = 1 << 16
 # spans of up to this many pixels are not widened to whole vectors (below: LLVM's
 # vectorised loop runs spans of fewer than 4 in its scalar loop, of 4 in a 4-lane one)
 NARROW_SPAN = 4
@@ -554,6 +566,42 @@ def floor_div(v, den):
     elif r >= den:
         q += 1
     return q
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _block_span(box, k, row0, row1):
+    """(first, end): the blocks of 2**BAND_SHIFT rows that primitive k's rows in
+    row0 .. row1 - 1 reach (none: first == end)."""
+    y0, yend = max(box[k, 1], row0), min(box[k, 3] + 1, row1)
+    if y0 >= yend or box[k, 0] > box[k, 2]:
+        return 0, 0
+    return y0 >> BAND_SHIFT, ((yend - 1) >> BAND_SHIFT) + 1
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _tile_bins(box, n, row0, row1, nbands, band):
+    """The work of band ``band`` in tiled order: (primitive, block) pairs for each of its
+    blocks of 2**BAND_SHIFT rows in turn (block b is band b % nbands's, as the interleaved
+    bands share rows out), with the primitives whose rows reach that block in their
+    order -- so each pixel still sees the primitives in GL order."""
+    nblocks = ((row1 + BAND_MASK) >> BAND_SHIFT) + 1
+    start = np.zeros(nblocks + 1, np.int64)
+    for k in range(n):                       # count, then place
+        first, end = _block_span(box, k, row0, row1)
+        for block in range(first, end):
+            start[block + 1] += block % nbands == band
+    for block in range(nblocks):
+        start[block + 1] += start[block]
+    work_prim = np.empty(start[nblocks], np.int64)
+    work_block = np.empty(start[nblocks], np.int64)
+    for k in range(n):
+        first, end = _block_span(box, k, row0, row1)
+        for block in range(first, end):
+            if block % nbands == band:
+                work_prim[start[block]] = k
+                work_block[start[block]] = block
+                start[block] += 1
+    return work_prim, work_block
 
 
 @njit(cache=True, error_model="numpy")
@@ -646,6 +694,20 @@ def _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx,
     return False
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp, tf):
+    """(rho squared, the 4x2 vector's linear filter: _cube_block_linear) of pixel (X, Y)
+    of a cube map with a level of detail: one LOD per pixel with a mip filter, else the
+    quad's top-left pixel's (lp_build_rho: rho_per_quad)."""
+    lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
+    rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tp)
+    block_linear = False
+    if tp[texture.TP_PAIR]:
+        block_linear = _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                          tq0, tqx, tqy, tp, tf)
+    return rho2, block_linear
+
+
 def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0, textured=False, extras=False,
                   smooth=0):
     """The per-pixel kernel for one state key (closure constants, memoised).
@@ -706,6 +768,9 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
     call walks the primitives in order, so each pixel sees them in GL order (same output).
+    ``tiled`` (a large window drawn over several times: TILE_MIN_OVERDRAW) reorders a
+    call's work block by block of rows, each block's primitives still in order
+    (_tile_bins), so that the block's buffers stay in the cache.
 
     The span loop has no branches: every fragment of the span is interpolated, the alpha
     and depth tests give a mask, and the colour and depth stores write the old value where
@@ -722,7 +787,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     MIPMAPPED = textured == 2
     CUBE = textured == 3 or textured == 4     # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
-    MULTI = textured == 5             # several 2D / 1D units (_multi_texenv)
+    MULTI = textured == 5             # several units (_multi_texenv)
     # a 3D texture (s, t, r, q), 7 with a level of detail: kernels of their own (in the
     # cube map kernels behind a run-time switch, the 3D samplers made every cube map
     # kernel take ~8 s longer to compile, measured)
@@ -737,7 +802,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, blendp, cmask, fogp, texels, tp, tf, stencil, sten,
-              lmask, pstip, xflags, nbands, band_first, band_end):
+              lmask, pstip, xflags, nbands, band_first, band_end, tiled):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
@@ -767,13 +832,29 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
             step_quot = np.zeros(4, np.int64)     # and the divisor |dcdx|
             step_rem = np.zeros(4, np.int64)
             divisor = np.ones(4, np.int64)
-            for k in range(n):
-                y0 = max(box[k, 1], row0)
-                yend = min(box[k, 3] + 1, row1)
+            # tiled: this band's blocks of rows one after the other, each with the
+            # primitives that reach it in order (_tile_bins), so that a block's colour and
+            # depth rows stay in the cache while every primitive is drawn into them;
+            # else every primitive's rows in turn (interleaved: only this band's)
+            nwork = n
+            if tiled:
+                work_prim, work_block = _tile_bins(box, n, row0, row1, nbands, band)
+                nwork = work_prim.shape[0]
+            interleaved = nbands > 1 and not tiled
+            for kk in range(nwork):
+                if tiled:
+                    k = work_prim[kk]
+                    block = work_block[kk]
+                    y0 = max(box[k, 1], row0, block << BAND_SHIFT)
+                    yend = min(box[k, 3] + 1, row1, (block + 1) << BAND_SHIFT)
+                else:
+                    k = kk
+                    y0 = max(box[k, 1], row0)
+                    yend = min(box[k, 3] + 1, row1)
                 if y0 >= yend or box[k, 0] > box[k, 2]:
                     continue      # nothing to draw (or a primitive setup dropped)
                 owner = band      # the thread whose block of rows row Y is in
-                if nbands > 1:
+                if interleaved:
                     owner = (y0 >> BAND_SHIFT) % nbands
                     if owner != band and (y0 >> BAND_SHIFT) == ((yend - 1) >> BAND_SHIFT):
                         continue      # all its rows in another band's block
@@ -812,12 +893,12 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 # block: a division per row cost as much as the span of a thin primitive.)
                 incremental = yend - y0 > 3
                 for Y in range(y0, yend):
-                    if nbands > 1:
+                    if interleaved:
                         if (Y & BAND_MASK) == 0 and Y != y0:
                             owner = owner + 1 if owner + 1 < nbands else 0
                         if owner != band:
                             continue      # another thread's row
-                    if incremental and (Y == y0 or (nbands > 1 and (Y & BAND_MASK) == 0)):
+                    if incremental and (Y == y0 or (interleaved and (Y & BAND_MASK) == 0)):
                         for i in range(4):
                             dcdx = planes[k, i, 1]
                             if dcdx != 0:
@@ -936,15 +1017,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                                                r, g, b, a)
                             elif CUBE_LOD:
                                 tr = np.float32(fma32(try_, py, fma32(trx, px, tr0)) * oow)
-                                # one LOD per pixel with a mip filter, else the quad's
-                                # top-left pixel's (lp_build_rho: rho_per_quad)
-                                lx, ly = (X, Y) if tp[texture.TP_MIP] != texture.MIP_NONE else (X & ~1, Y & ~1)
-                                rho2 = _cube_fine_rho2_at(lx, ly, w0, wx, wy, ts0, tsx,
-                                                          tsy, tt0, ttx, tty, tr0, trx, try_, tq0, tqx, tqy, tp)
-                                block_linear = False
-                                if tp[texture.TP_PAIR]:
-                                    block_linear = _cube_block_linear(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
-                                                                      tty, tr0, trx, try_, tq0, tqx, tqy, tp, tf)
+                                rho2, block_linear = _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                                               tr0, trx, try_, tq0, tqx, tqy, tp, tf)
                                 r, g, b, a = texture.texenv_cube_mip(texels, tp, tf, np.float32(ts * rq),
                                                                      np.float32(tt * rq), np.float32(tr * rq), rho2,
                                                                      block_linear, r, g, b, a)
@@ -1037,7 +1111,7 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     MultiStage: the levels of every unit in ``texels``), the projected coordinates of
     the unit in coordinate slot 0 (TP_SLOT: the unit whose state was in place for the
     vertex stage) ``s0``, ``t0`` (the kernel's own), slot j's interpolated at
-    A_UNITS + 3 (j - 1).  GL_COMBINE units (texture.combine_env) read the primary colour
+    A_UNITS + UNIT_COORDS (j - 1); a cube map unit (TP_CUBE) reads its r too.  GL_COMBINE units (texture.combine_env) read the primary colour
     as well; with a crossbar source (TP_CROSSBAR) every unit's texel is sampled first into
     ``xt`` (a row per unit), as the program's texture loads come before its texenvs."""
     if tp[0, texture.TP_MULTI_COMBINE]:
@@ -1080,10 +1154,26 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
     (r, g, b, a), sampled as the one-unit kernels sample it."""
     w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
     slot = tp[u, texture.TP_SLOT]
-    c = A_TEX if slot == 0 else A_UNITS + 3 * (slot - 1)
+    c = A_TEX if slot == 0 else A_UNITS + UNIT_COORDS * (slot - 1)
     ts0, tsx, tsy = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
     tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
     tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
+    tpu, tfu = tp[u], tf[u]
+    if tpu[texture.TP_CUBE]:
+        # a cube map: s, t, r over q as the one-unit cube kernels interpolate them (r at
+        # A_TEX_R for slot 0, after q for the others), its face and LOD as theirs
+        c = A_TEX_R if slot == 0 else c + 3
+        tr0, trx, tr_y = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
+        cs, ct, cr = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
+        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
+            rho2, block_linear = _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                           tq0, tqx, tqy, tpu, tfu)
+            tex = texture.cube_texel_mip(texels, tpu, tfu, cs, ct, cr, rho2, block_linear)
+        else:
+            tex = texture.cube_texel(texels, tpu, tfu, cs, ct, cr)
+        if raw:
+            return tex
+        return texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
     if slot == 0:
         s, t = s0, t0
     else:
@@ -1092,7 +1182,6 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
         tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
         rq = np.float32(_F1 / tq)
         s, t = np.float32(ts * rq), np.float32(tt * rq)
-    tpu, tfu = tp[u], tf[u]
     if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
         qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
         rho2 = _quad_rho2_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tq0, tqx, tqy, tpu)
@@ -1167,7 +1256,12 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     if n == 0:
         return
     fog = int(rs.fog or 0)
-    parallel = threads.THREADS > 1 and box_pixels(box, n, PARALLEL_MIN_PIXELS) >= PARALLEL_MIN_PIXELS
+    pixels = fb.width * fb.height
+    tileable = pixels >= TILE_MIN_PIXELS and n <= TILE_MAX_PRIMITIVES
+    enough = max(PARALLEL_MIN_PIXELS, TILE_MIN_OVERDRAW * pixels) if tileable else PARALLEL_MIN_PIXELS
+    covered = box_pixels(box, n, enough)
+    parallel = threads.THREADS > 1 and covered >= PARALLEL_MIN_PIXELS
+    tiled = tileable and covered >= TILE_MIN_OVERDRAW * pixels
     tex = rs.texture
     kernel = _shade_kernel(*shade_key(rs, flat, triangles), smooth)
     fogp = np.zeros(7, np.float32)
@@ -1185,9 +1279,9 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
         a = (fb.color32,) + args[1:]
         if parallel:
             nbands = threads.THREADS
-            threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1), nbands)
+            threads.run_parts(lambda k: kernel(*a, nbands, k, k + 1, tiled), nbands)
         else:
-            kernel(*a, 1, 0, 1)
+            kernel(*a, 1, 0, 1, tiled)
         if len(xflags) > X_COUNT and xflags[X_COUNT]:
             count_samples(rs, int(xflags[X_COUNT + 1:].sum()))
             xflags[X_COUNT] = 0     # (a second draw buffer sees the same fragments: counted once)
