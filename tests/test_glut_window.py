@@ -182,6 +182,23 @@ def test_plain_python_script_writes_frames(tmp_path):
     assert len(list((tmp_path / "frames").iterdir())) == 3
 
 
+def _probe_both(tmp_path, monkeypatch, source):
+    """Run the probe script ``source`` on Mesa's GLX under Xvfb (whole_program's harness)
+    and on pyfixedgl's runner; each writes its JSON to $PROBE_OUT: (Mesa's, ours)."""
+    import json
+    from conformance import whole_program as wp
+    from pyfixedgl.__main__ import run
+    script = tmp_path / "probe.py"
+    script.write_text(source)
+    monkeypatch.setenv("PROBE_OUT", str(tmp_path / "mesa.json"))
+    with wp.Xvfb() as x:
+        mesa_run = wp._run_one(wp.program(script), x, 120)
+    assert mesa_run.status == 0, mesa_run.stderr
+    monkeypatch.setenv("PROBE_OUT", str(tmp_path / "ours.json"))
+    assert run(str(script), frames=1, out=str(tmp_path / "frames")).status == 0
+    return tuple(json.loads((tmp_path / f"{side}.json").read_text()) for side in ("mesa", "ours"))
+
+
 _VISUAL_PROBE = '''# pyfixedgl-compare: frames=1
 import json, os, sys
 from OpenGL.GL import *
@@ -210,7 +227,7 @@ for name, mode in modes.items():
     out[name]["read_alpha"] = bytearray(glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE))[3]
     if name != "stencil_only":
         glutDestroyWindow(w)
-with open(os.environ["VISUAL_PROBE_OUT"], "w") as f:
+with open(os.environ["PROBE_OUT"], "w") as f:
     json.dump(out, f)
 glutDisplayFunc(lambda: (glClear(GL_COLOR_BUFFER_BIT), glFlush()))
 glutMainLoop()
@@ -222,21 +239,7 @@ def test_window_visuals_are_mesas(tmp_path, monkeypatch):
     Mesa's GLX under Xvfb (freeglut 3, llvmpipe) and as pyfixedgl's windows have it: no
     alpha bits without GLUT_ALPHA (a cleared alpha reads back as 1), 32 depth bits with
     GLUT_DEPTH alone, 24 + 8 with GLUT_STENCIL, the screen size of the reference server."""
-    import json
-    from conformance import whole_program as wp
-    from pyfixedgl.__main__ import run
-    script = tmp_path / "visual_probe.py"
-    script.write_text(_VISUAL_PROBE)
-    prog = wp.program(script)
-    monkeypatch.setenv("VISUAL_PROBE_OUT", str(tmp_path / "mesa.json"))
-    with wp.Xvfb() as x:
-        mesa_run = wp._run_one(prog, x, 120)
-    assert mesa_run.status == 0, mesa_run.stderr
-    monkeypatch.setenv("VISUAL_PROBE_OUT", str(tmp_path / "ours.json"))
-    r = run(str(script), frames=1, out=str(tmp_path / "frames"))
-    assert r.status == 0
-    mesa = json.loads((tmp_path / "mesa.json").read_text())
-    ours = json.loads((tmp_path / "ours.json").read_text())
+    mesa, ours = _probe_both(tmp_path, monkeypatch, _VISUAL_PROBE)
     assert mesa["rgb"]["GL_ALPHA_BITS"] == 0 and mesa["rgb"]["read_alpha"] == 255
     for mode in mesa:
         for k in mesa[mode]:
@@ -254,7 +257,7 @@ for s in ["640x480:32@60", "800x600", "1024x768:16", "640x480@75", ":24", "@50",
           "320x200:16@60extra", "0x10x020", ":8@0", "-5x7"]:
     glutGameModeString(s.encode())
     out.append([s, [glutGameModeGet(k) for k in keys]])
-with open(os.environ["GAME_MODE_PROBE_OUT"], "w") as f:
+with open(os.environ["PROBE_OUT"], "w") as f:
     json.dump(out, f)
 glutCreateWindow(b"probe")
 glutDisplayFunc(lambda: (glClear(GL_COLOR_BUFFER_BIT), glFlush()))
@@ -266,19 +269,8 @@ def test_game_mode_strings_parse_as_freeglut_does(tmp_path, monkeypatch):
     """glutGameModeString's fields as freeglut 3 reads them (sscanf's formats in turn, the
     fields matched kept, %i's hex and octal), on Mesa's side and ours; entering the game
     mode cannot be compared (freeglut cannot change the reference Xvfb's mode)."""
-    import json
-    from conformance import whole_program as wp
-    from pyfixedgl.__main__ import run
-    script = tmp_path / "game_mode_probe.py"
-    script.write_text(_GAME_MODE_PROBE)
-    monkeypatch.setenv("GAME_MODE_PROBE_OUT", str(tmp_path / "mesa.json"))
-    with wp.Xvfb() as x:
-        mesa_run = wp._run_one(wp.program(script), x, 120)
-    assert mesa_run.status == 0, mesa_run.stderr
-    monkeypatch.setenv("GAME_MODE_PROBE_OUT", str(tmp_path / "ours.json"))
-    assert run(str(script), frames=1, out=str(tmp_path / "frames")).status == 0
-    mesa = json.loads((tmp_path / "mesa.json").read_text())
-    assert json.loads((tmp_path / "ours.json").read_text()) == mesa
+    mesa, ours = _probe_both(tmp_path, monkeypatch, _GAME_MODE_PROBE)
+    assert ours == mesa
     assert ["800x600", [800, 600, -1, -1]] in mesa
 
 
@@ -319,7 +311,7 @@ out["bits"] = [int(glGetIntegerv(k)) for k in (GL_ALPHA_BITS, GL_DEPTH_BITS, GL_
 glClearColor(0.5, 0.5, 0.5, 0.25)
 glClear(GL_COLOR_BUFFER_BIT)
 out["read_alpha"] = bytearray(glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE))[3]
-with open(os.environ["PYGAME_PROBE_OUT"], "w") as f:
+with open(os.environ["PROBE_OUT"], "w") as f:
     json.dump(out, f)
 while True:
     for e in pygame.event.get():
@@ -334,18 +326,7 @@ def test_pygame_window_visual_is_mesas(tmp_path, monkeypatch, alpha):
     """A pygame window's visual on Mesa's GLX (the real pygame, SDL's x11 driver): no
     alpha bits unless GL_ALPHA_SIZE is asked for, 32 depth bits, no stencil;
     display.Info() the screen's size before set_mode and the window's after."""
-    import json
-    from conformance import whole_program as wp
-    from pyfixedgl.__main__ import run
-    script = tmp_path / "pygame_probe.py"
-    script.write_text(_PYGAME_PROBE)
     monkeypatch.setenv("PROBE_ALPHA", alpha)
-    monkeypatch.setenv("PYGAME_PROBE_OUT", str(tmp_path / "mesa.json"))
-    with wp.Xvfb() as x:
-        mesa_run = wp._run_one(wp.program(script), x, 120)
-    assert mesa_run.status == 0, mesa_run.stderr
-    monkeypatch.setenv("PYGAME_PROBE_OUT", str(tmp_path / "ours.json"))
-    assert run(str(script), frames=1, out=str(tmp_path / "frames")).status == 0
-    mesa = json.loads((tmp_path / "mesa.json").read_text())
-    assert json.loads((tmp_path / "ours.json").read_text()) == mesa
+    mesa, ours = _probe_both(tmp_path, monkeypatch, _PYGAME_PROBE)
+    assert ours == mesa
     assert mesa["read_alpha"] == (64 if alpha else 255)

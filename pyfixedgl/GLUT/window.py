@@ -10,6 +10,7 @@ status 0; ``glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_GLUTMAINLOOP_
 makes it return instead.  A program whose windows will never change again (no idle, no
 timer, no redisplay, no key left to press) ends there too.
 """
+import re
 import sys
 
 from . import _constants as K
@@ -71,20 +72,14 @@ class Window:
         self.needs_display = True
         self.needs_visibility = True
         self.saved_size = None        # the size before glutFullScreen (None: not full screen)
-        self.game_mode = False
 
     @property
     def double_buffered(self):
         return bool(self.mode & K.GLUT_DOUBLE)
 
-    def resize(self, w, h):
-        """Give the context a new framebuffer of the new size (GL state is kept)."""
-        self.width, self.height = int(w), int(h)
-        self.sync_drawable()
-        self.needs_display = True
-
     def sync_drawable(self):
-        """The GL drawable takes the window's size, if it differs."""
+        """The GL drawable takes the window's size, if it differs: the context gets a new
+        framebuffer of that size (GL state is kept)."""
         from ..framebuffer import Framebuffer
         ctx = self.ctx
         if (ctx.width, ctx.height) == (self.width, self.height):
@@ -352,10 +347,12 @@ _GAME_MODE_FORMATS = (("w", "x", "h", ":", "bpp", "@", "hz"), ("w", "x", "h", ":
                       (":", "bpp"), ("@", "hz"))
 
 
+_SCANF_INT = re.compile(r"\s*([+-]?)(0[xX][0-9a-fA-F]+|0[0-7]*|[1-9][0-9]*)")
+
+
 def _scan_int(text, pos):
     """sscanf's %i at ``pos``: (value, end) or None (white space, a sign, 0x hex, 0 octal)."""
-    import re
-    m = re.compile(r"\s*([+-]?)(0[xX][0-9a-fA-F]+|0[0-7]*|[1-9][0-9]*)").match(text, pos)
+    m = _SCANF_INT.match(text, pos)
     if not m:
         return None
     digits = m.group(2)
@@ -423,7 +420,6 @@ def glutEnterGameMode():
         state.game_window = glutCreateWindow(b"FREEGLUT")
     finally:
         state.init_size = saved
-    state.windows[state.game_window].game_mode = True
     return state.game_window
 
 
