@@ -11,7 +11,7 @@ import struct
 import numpy as np
 
 from .. import constants as C
-from ..pipeline import draw as _draw
+from ..pipeline import assemble as _assemble, draw as _draw
 from ._common import ctx, gl_error, check, outside_begin_end
 from .._coerce import as_array
 from ..errors import ErrorChecking
@@ -112,21 +112,14 @@ class _NormalObjects(list):
         list.extend(self, normal)
 
 
-# vbo_merge_draws: modes whose consecutive batches merge, and the vertex count that
-# makes a batch a whole number of primitives
-_MERGEABLE = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
-
-
 def add_prim(prims, mode, first, count):
     """vbo_exec_End / vbo_save: append a primitive to a vertex buffer's list, merged into
-    the previous one when vbo_merge_draws allows (same independent-primitive mode, the
-    previous one whole)."""
-    if prims:
+    the previous one when vbo_merge_draws allows (assemble.continues: same independent
+    mode, the previous one whole)."""
+    if prims and _assemble.continues(prims[-1], mode, first):
         lm, lf, lc = prims[-1]
-        unit = _MERGEABLE.get(mode)
-        if lm == mode and unit and lc % unit == 0 and lf + lc == first:
-            prims[-1] = (lm, lf, lc + count)
-            return
+        prims[-1] = (lm, lf, lc + count)
+        return
     prims.append((mode, first, count))
 
 

@@ -24,6 +24,20 @@ from .. import constants as C
 ALL_EDGES = 7
 RESET_STIPPLE = 8
 
+# independent primitives and the vertex count of one (vbo_merge_draws: the modes whose
+# consecutive draws merge)
+INDEPENDENT = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
+
+
+def continues(prev, mode, first):
+    """Does a primitive of ``mode`` starting at vertex ``first`` continue ``prev``
+    (mode, first, count) -- the same independent mode, right after a whole number of its
+    primitives -- so that both assemble as one (the same primitives in the same order:
+    an independent primitive does not depend on its neighbours)?"""
+    pm, pf, pc = prev
+    unit = INDEPENDENT.get(mode)
+    return pm == mode and unit is not None and pc % unit == 0 and pf + pc == first
+
 
 def _quad_tris(n, smooth_split):
     q = np.arange(0, n - n % 4, 4, dtype=np.int32)[:, None]

@@ -549,24 +549,17 @@ def _triangles(mode, first, count, flat, pipeline, indexed):
     return t, e
 
 
-# independent primitives and their vertex counts: a run of whole ones assembles as one
-_INDEPENDENT = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
-
-
 def _coalesced(group, flags):
-    """(group, flags) with each run of consecutive, adjacent sub-primitives of one
-    independent mode (each a whole number of primitives) and one clipping path joined into
-    one: the same triangles in the same order as assembling each (a quad's two triangles
-    do not depend on its neighbours), without a Python step per object -- 200 buffered
-    cubes are 200 sub-primitives (Context.close_segment)."""
+    """(group, flags) with each sub-primitive that continues the one before it
+    (assemble.continues) on the same clipping path joined to it: the same triangles in the
+    same order as assembling each, without a Python step per object -- 200 buffered cubes
+    are 200 sub-primitives (Context.close_segment)."""
     out, out_flags = [], []
     for (mode, first, count), pipeline in zip(group, flags):
-        unit = _INDEPENDENT.get(mode)
-        if out and unit and count % unit == 0:
+        if out and out_flags[-1] == pipeline and assemble.continues(out[-1], mode, first):
             m, f, c = out[-1]
-            if m == mode and f + c == first and out_flags[-1] == pipeline and c % unit == 0:
-                out[-1] = (m, f, c + count)
-                continue
+            out[-1] = (m, f, c + count)
+            continue
         out.append((mode, first, count))
         out_flags.append(pipeline)
     return out, out_flags
