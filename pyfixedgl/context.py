@@ -291,13 +291,13 @@ class Context:
         if getattr(self, "_bitmap_cache", None) is not None and not self._bitmap_cache.empty:
             from .api.pixels import flush_bitmap_cache   # a draw flushes glBitmap's cache first
             flush_bitmap_cache(self)
-        if b is not None:
+        if b is not None and b is not self.batch:     # (not while a glBegin adds to it)
             self.pending = None
             _begin_end.draw_batch(self, b)
         if reset_format:
             self.vertex_format = set()
 
-    def close_segment(self):
+    def close_segment(self, modelview=None):
         """FLUSH_VERTICES for a change of only the modelview or the material, made while
         vertices are buffered.  Mesa draws them there; here they stay buffered, as a
         *segment* that remembers its modelview (its materials are in the batch already),
@@ -314,7 +314,9 @@ class Context:
         if len(b.segments) >= MAX_SEGMENTS:
             self.flush_vertices()
             return
-        b.segments.append((n, self.modelview.snapshot()))
+        # (``modelview``: the matrix glPopMatrix is taking off the stack, which nothing
+        # changes after that, so it needs no copy)
+        b.segments.append((n, self.modelview.snapshot() if modelview is None else modelview))
         self.flush_current()
         self.vertex_format = set()
 

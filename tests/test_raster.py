@@ -215,6 +215,41 @@ def test_thread_pool_works_in_a_forked_child():
     assert sorted(done) == [0, 1] and os.waitstatus_to_exitcode(status) == 0
 
 
+def test_small_primitives_are_not_tiled(monkeypatch):
+    """Two layers of small cells over a large window (their boxes cover it twice) are
+    shaded primitive by primitive (raster.TILE_MIN_MEAN_BOX: binning small primitives
+    costs more than it saves), and tiling them would give the same pixels."""
+    from pyfixedgl.pipeline import raster
+    from _mesa_window_space import ours_render
+    W, H, cell = 640, 450, 16
+    rng = np.random.default_rng(34)
+    verts = []
+    for z in (0.5, -0.5):
+        for y in range(0, H - cell, cell):
+            for x in range(0, W - cell, cell):
+                quad = [(x, y), (x + cell, y), (x + cell, y + cell), (x, y), (x + cell, y + cell), (x, y + cell)]
+                verts += [[2 * a / W - 1, 2 * b / H - 1, z, 1.0] for a, b in quad]
+    cases = [case(W, H, draw_op(rng, "triangles", verts, {"depth": [0x0201]}))]
+    assert len(verts) // 3 <= raster.TILE_MAX_PRIMITIVES       # (with TILE_MIN_MEAN_BOX 0: the old rule, tiled)
+    tiled = []
+    real = raster._shade_kernel
+
+    def spy(*key):
+        kernel = real(*key)
+        return lambda *a: tiled.append(a[-1]) or kernel(*a)
+    monkeypatch.setattr(raster, "_shade_kernel", spy)
+    images = []
+    for mean_box in (raster.TILE_MIN_MEAN_BOX, 0):
+        monkeypatch.setattr(raster, "TILE_MIN_MEAN_BOX", mean_box)
+        tiled.clear()
+        fb = ours_render(cases[0])
+        fb.flush()
+        assert tiled and all(tiled) == (mean_box == 0) and any(tiled) == (mean_box == 0)
+        images.append((np.asarray(fb.color32).copy(), np.asarray(fb.depth).copy()))
+    assert np.count_nonzero(images[0][0]) > W * H // 2
+    assert np.array_equal(images[0][0], images[1][0]) and np.array_equal(images[0][1], images[1][1])
+
+
 def test_tiled_shading_gives_mesas_pixels_and_those_of_untiled(monkeypatch):
     """A large window drawn over several times is shaded a block of rows at a time
     (raster.TILE_MIN_OVERDRAW, _tile_bins): Mesa's pixels and depths, and the same as

@@ -171,6 +171,7 @@ def test_batch_keeps_each_vertex_value():
     GL.glEnd()
     assert prim.sec[:, :3].tolist() == np.float32([[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]).tolist()
     assert prim.fogc.tolist() == [0.0, 2.0]
+    GL.glFlush()      # (else the next glBegin adds to the buffered batch: begin_end._open_part)
     GL.glBegin(GL.GL_POINTS)
     GL.glVertex2f(0, 0)
     prim = Primitive.from_batch(c.batch)

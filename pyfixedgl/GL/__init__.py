@@ -104,6 +104,9 @@ _NOT_COMPILED.update(("glBitmap", "glDrawPixels", "glPolygonStipple"))   # recor
 _NOT_COMPILED.update(("glPixelMapfv", "glPixelMapuiv", "glPixelMapusv"))   # record themselves (api/pixel_transfer.py)
 _NOT_COMPILED.update(("glClientActiveTexture", "glClientActiveTextureARB"))   # client state (GL 1.5 5.4)
 _NOT_COMPILED.add("glPointParameteriv")     # records itself (api/state.py)
+_NOT_COMPILED.update(("glRotatef", "glTranslatef", "glScalef", "glPushMatrix", "glPopMatrix",
+                      "glRotated", "glTranslated", "glScaled", "glRotate", "glTranslate", "glScale",
+                      "glMaterialfv", "glMaterial"))  # (api/transform.py, api/lighting.py)
 # the typed aliases call entry points that record themselves or are not compiled; the
 # imaging entry points do not exist (api/imaging.py); residency and the version checks
 # are queries; glIndexPointer is client state

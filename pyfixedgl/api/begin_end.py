@@ -32,7 +32,7 @@ class Batch:
     secondary colours and the fog coordinates."""
     __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
                  "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given", "sec_runs", "fog_runs",
-                 "unit_tex_runs")
+                 "unit_tex_runs", "part")
 
     def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True):
         self.mode = mode
@@ -61,6 +61,9 @@ class Batch:
         # while buffered (Context.pending): [(end vertex, modelview)] of the segments closed
         # by a modelview or material change (Context.close_segment)
         self.segments = []
+        # while a glBegin/glEnd adds its vertices to this buffered batch directly: what the
+        # batch was at that glBegin (_open_part), else None
+        self.part = None
 
     def vertex_count(self):
         return len(self.pos) >> 2
@@ -91,6 +94,9 @@ def glBegin(mode):
         from .lists import _sync_current
         _sync_current(c)      # current attributes set outside Begin/End since the last record
     c.in_begin_end = True
+    p = c.pending
+    if p is not None and not compiling and not p.unit_tex_runs:
+        return _open_part(c, p, mode)
     b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag)
     b.begin_normal = c.current_normal
     if compiling:
@@ -165,6 +171,104 @@ def _append_runs(runs, more, n):
         runs.extend((s + n, v) for s, v in more)
 
 
+def _continue_run(runs, value, n):
+    """The value current at vertex ``n`` onwards: a run, unless it is the very object of
+    the last run (the attribute unchanged since: the run goes on, as in _append_runs)."""
+    if value is not runs[-1][1]:
+        runs.append((n, value))
+
+
+def _open_part(c, p, mode):
+    """glBegin with vertices buffered (Context.pending) and no state change since but the
+    modelview's and the material's: the new vertices go straight into the buffered batch,
+    after its own, with the attributes current at this glBegin continuing its runs -- what
+    _merge does with a batch of their own at glEnd, without building that batch and
+    copying its lists (200 small objects a frame each paid for both).  ``p.part`` keeps
+    what the batch was, for glEnd (_close_part)."""
+    n0 = len(p.pos) >> 2
+    p.part = (mode, n0, len(p.col_runs), len(p.tex_runs), len(p.edge_runs), len(p.mats), len(p.mat_runs),
+              None if p.sec_runs is None else len(p.sec_runs), None if p.fog_runs is None else len(p.fog_runs),
+              p.color_varies, p.edge_given)
+    _continue_run(p.col_runs, c.current_color, n0)
+    _continue_run(p.tex_runs, c.current_texcoord, n0)
+    _continue_run(p.edge_runs, c.current_edge_flag, n0)
+    if p.sec_runs is not None:
+        _continue_run(p.sec_runs, c.current_secondary_color, n0)
+    if p.fog_runs is not None:
+        _continue_run(p.fog_runs, c.current_fog_coord, n0)
+    p.mat_runs.append((n0, len(p.mats)))
+    p.mats.append(c.material.copy())
+    p.color_varies = False        # (the part's own, until glEnd)
+    p.begin_normal = c.current_normal
+    c.batch = p
+
+
+def _close_part(c, p):
+    """glEnd of a part opened by _open_part: its primitive joins the batch's as _merge
+    would join it; a part with no vertex leaves nothing; a part _merge would not have
+    taken (other units' coordinates, or another vertex format among segments) becomes a
+    batch of its own, after the buffered one is drawn.  Returns the part's color_varies."""
+    part, p.part = p.part, None
+    mode, n0 = part[0], part[1]
+    old_varies, old_edge_given = part[9], part[10]
+    varies = p.color_varies
+    n = len(p.pos) >> 2
+    if n == n0:
+        _split_off(p, part)
+        p.color_varies, p.edge_given, p.unit_tex_runs = old_varies, old_edge_given, {}
+        return varies
+    if p.unit_tex_runs or (old_varies != varies and p.segments):
+        b = _split_off(p, part)
+        b.mode, b.color_varies, b.edge_given = mode, varies, p.edge_given
+        p.color_varies, p.edge_given = old_varies, old_edge_given
+        c.flush_vertices(reset_format=False)
+        b.prims = [(mode, 0, n - n0)]
+        c.pending = b
+    else:
+        if p.segments and p.segments[-1][0] == n0:
+            p.prims.append((mode, n0, n - n0))    # a draw of its own (Context.close_segment)
+        else:
+            add_prim(p.prims, mode, n0, n - n0)
+        p.color_varies = old_varies or varies
+    if varies:
+        c.vertex_format.add("color")
+    return varies
+
+
+def _split_runs(runs, k, n0):
+    """(the runs of the vertices from n0 on, rebased to 0; those before): ``runs[k:]``
+    were added from vertex n0 on."""
+    return [(0, runs[k - 1][1])] + [(s - n0, v) for s, v in runs[k:]], runs[:k]
+
+
+def _split_off(p, part):
+    """Take the vertices of an open part off the buffered batch ``p``: returned as a
+    Batch of their own (its mode, prims and flags for the caller to set), ``p`` left
+    as it was at the part's glBegin."""
+    _, n0, ncol, ntex, nedge, nmats, nmatr, nsec, nfog = part[:9]
+    b = Batch.__new__(Batch)
+    b.prims, b.begin_normal, b.segments, b.part = None, p.begin_normal, [], None
+    b.pos, p.pos = p.pos[4 * n0:], p.pos[:4 * n0]
+    b.nrm, p.nrm = p.nrm[3 * n0:], p.nrm[:3 * n0]
+    b.col_runs, p.col_runs = _split_runs(p.col_runs, ncol, n0)
+    b.tex_runs, p.tex_runs = _split_runs(p.tex_runs, ntex, n0)
+    b.edge_runs, p.edge_runs = _split_runs(p.edge_runs, nedge, n0)
+    b.mats, p.mats = p.mats[nmats:], p.mats[:nmats]
+    b.mat_runs, p.mat_runs = [(s - n0, m - nmats) for s, m in p.mat_runs[nmatr:]], p.mat_runs[:nmatr]
+    b.sec_runs = b.fog_runs = None
+    if p.sec_runs is not None:
+        b.sec_runs, p.sec_runs = _split_runs(p.sec_runs, nsec or 1, n0)
+        if nsec is None:
+            p.sec_runs = None
+    if p.fog_runs is not None:
+        b.fog_runs, p.fog_runs = _split_runs(p.fog_runs, nfog or 1, n0)
+        if nfog is None:
+            p.fog_runs = None
+    b.unit_tex_runs = {u: _split_runs(runs, 1, n0)[0] for u, runs in p.unit_tex_runs.items()}
+    p.unit_tex_runs = {}
+    return b
+
+
 def unique_materials(mats, mat_index):
     """Drop repeated material snapshots (merged batches each bring one): a batch whose
     vertices all have the material of glBegin is not a per-vertex-material batch, which
@@ -223,6 +327,13 @@ def glEnd():
     b = c.batch
     c.in_begin_end = False
     c.batch = None
+    if b.part is not None:
+        varies = _close_part(c, b)
+        if varies and c.color_material:
+            c.apply_color_material(np.array(c.current_color, np.float32))     # (as below)
+        if ErrorChecking.enabled:
+            check(c, glEnd)
+        return
     if b.pos and c.list_ops is not None:
         from .lists import record_primitive
         b.prims = [(b.mode, 0, b.vertex_count())]

@@ -11,7 +11,9 @@ import numpy as np
 from .. import constants as C
 from ..pipeline import vertex as V
 from .._coerce import as_array, as_float4
+from .. import context as _context
 from ._common import ctx, gl_error, outside_begin_end
+from . import lists as _lists
 
 f32 = np.float32
 _COLOR_PNAMES = {C.GL_AMBIENT: "ambient", C.GL_DIFFUSE: "diffuse", C.GL_SPECULAR: "specular"}
@@ -171,14 +173,50 @@ def _set_material(func, face, pname, params, scalar_only):
                 c.pending_material[(f, attr)] = value
 
 
-def glMaterialfv(face, pname, params): _set_material(glMaterialfv, face, pname, params, False)
+def _materialfv(face, pname, params): _set_material(glMaterialfv, face, pname, params, False)
+
+
+_materialfv.__name__ = _materialfv.__qualname__ = "glMaterialfv"
+_MATERIALFV = _lists.compiled(_materialfv)       # (recorded while a list is compiled)
+# (face, colour pname) -> the (face, attribute) slots it sets
+_COLOR_SLOTS = {(face, pname): tuple((f, a) for f in _FACES[face] for a in _MATERIAL_ATTRS[pname])
+                for face in _FACES for pname in (C.GL_AMBIENT, C.GL_DIFFUSE, C.GL_SPECULAR, C.GL_EMISSION,
+                                                 C.GL_AMBIENT_AND_DIFFUSE)}
+
+
+def glMaterialfv(face, pname, params):
+    """The common case written out (lecture code sets a colour between every two
+    objects): a colour pname given four floats as a list, tuple or float32 array, outside
+    Begin/End, no list compiled, no GL_COLOR_MATERIAL; the rest is _set_material's.
+    This records itself (GL/__init__.py _NOT_COMPILED)."""
+    c = _context._current
+    slots = _COLOR_SLOTS.get((face, pname))
+    if slots is None or c is None or c.batch is not None or c.list_ops is not None or c.color_material:
+        return _MATERIALFV(face, pname, params)
+    t = type(params)
+    if (t is list or t is tuple) and len(params) == 4:
+        try:
+            value = np.fromiter(params, f32, 4)
+        except (TypeError, ValueError):
+            return _MATERIALFV(face, pname, params)
+    elif t is np.ndarray and params.dtype == f32 and params.shape == (4,):
+        value = params.copy()
+    else:
+        return _MATERIALFV(face, pname, params)
+    if c.pending is not None:
+        c.close_segment()
+    c.state_serial += 1
+    material, pending = c.material, c.pending_material
+    for slot in slots:
+        material[slot] = value
+        pending[slot] = value
 def glMaterialf(face, pname, param): _set_material(glMaterialf, face, pname, param, True)
 def glMaterialiv(face, pname, params): _set_material(glMaterialiv, face, pname, params, False)
 def glMateriali(face, pname, param): _set_material(glMateriali, face, pname, param, True)
 
 
 def glMaterial(face, pname, *args):
-    """PyOpenGL's glMaterial: f for one number, fv otherwise."""
+    """PyOpenGL's glMaterial: f for one number, fv otherwise (recorded by glMaterialfv)."""
     if len(args) == 1:
         return glMaterialfv(face, pname, args[0])
     return glMaterialfv(face, pname, args)

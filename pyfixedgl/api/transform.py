@@ -7,10 +7,13 @@ import numpy as np
 
 from .. import constants as C
 from .. import context as _context
+from .. import matrix as _matrix
 from .._coerce import as_array
 from ._common import MODELVIEW_ONLY, ctx, gl_error, outside_begin_end
+from . import lists as _lists
 
 MATRIX_MODES = (C.GL_MODELVIEW, C.GL_PROJECTION, C.GL_TEXTURE)
+_MODELVIEW = C.GL_MODELVIEW
 
 
 def glMatrixMode(mode):
@@ -87,22 +90,68 @@ def glMultTransposeMatrixf(m16):
         m.mul_floats(_transposed(m16))
 
 
-def glRotatef(angle, x, y, z):
+def _rotate(angle, x, y, z):
     m = _current(glRotatef, (angle, x, y, z))
     if m is not None:
         m.rotate(angle, x, y, z)
 
 
-def glTranslatef(x, y, z):
+def _translate(x, y, z):
     m = _current(glTranslatef, (x, y, z))
     if m is not None:
         m.translate(x, y, z)
 
 
-def glScalef(x, y, z):
+def _scale(x, y, z):
     m = _current(glScalef, (x, y, z))
     if m is not None:
         m.scale(x, y, z)
+
+
+_rotate.__name__ = _rotate.__qualname__ = "glRotatef"
+_translate.__name__ = _translate.__qualname__ = "glTranslatef"
+_scale.__name__ = _scale.__qualname__ = "glScalef"
+# The general forms, recorded while a display list is compiled (lists.compiled).
+_ROTATE, _TRANSLATE, _SCALE = (_lists.compiled(f) for f in (_rotate, _translate, _scale))
+
+
+# The modelview commands lecture code calls between every two objects (push, translate,
+# rotate, draw, pop, 200 times a frame): the common case -- the modelview, outside
+# Begin/End, no list being compiled -- written out in one function each, without the
+# layers of the general form (the display-list wrapper, _current, _stack, the Matrix
+# method), which cost more than the matrix arithmetic.  Anything else takes the general
+# form.  These record themselves (GL/__init__.py _NOT_COMPILED).
+def glRotatef(angle, x, y, z):
+    c = _context._current
+    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+        return _ROTATE(angle, x, y, z)
+    if c.pending is not None:
+        c.close_segment()
+    c.state_serial += 1
+    c.stacks[_MODELVIEW][-1].rotate(angle, x, y, z)
+
+
+def glTranslatef(x, y, z):
+    c = _context._current
+    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+        return _TRANSLATE(x, y, z)
+    if c.pending is not None:
+        c.close_segment()
+    c.state_serial += 1
+    m = c.stacks[_MODELVIEW][-1]
+    _matrix.translate_in_place(m.m, float(x), float(y), float(z))
+    m.flags |= _matrix.FLAG_TRANSLATION
+    m._type = m._inv = None        # (Matrix._changed)
+
+
+def glScalef(x, y, z):
+    c = _context._current
+    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+        return _SCALE(x, y, z)
+    if c.pending is not None:
+        c.close_segment()
+    c.state_serial += 1
+    c.stacks[_MODELVIEW][-1].scale(x, y, z)
 
 
 def glFrustum(left, right, bottom, top, near, far):
@@ -128,7 +177,7 @@ def glOrtho(left, right, bottom, top, near, far):
     m.ortho(l, r, b, t, n, f)
 
 
-def glPushMatrix():
+def _push():
     stack = _stack(glPushMatrix, ())
     if stack is None:
         return
@@ -138,12 +187,45 @@ def glPushMatrix():
     stack.append(stack[-1].copy())
 
 
-def glPopMatrix():
+def _pop():
     stack = _stack(glPopMatrix, ())
     if stack is None:
         return
     if len(stack) <= 1:
         return gl_error(ctx(), C.GL_STACK_UNDERFLOW, glPopMatrix)
+    stack.pop()
+
+
+_push.__name__ = _push.__qualname__ = "glPushMatrix"
+_pop.__name__ = _pop.__qualname__ = "glPopMatrix"
+_PUSH, _POP = _lists.compiled(_push), _lists.compiled(_pop)
+
+
+def glPushMatrix():
+    c = _context._current
+    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+        return _PUSH()
+    stack = c.stacks[_MODELVIEW]
+    if len(stack) >= c.stack_depth_max[_MODELVIEW]:
+        return _PUSH()        # (the overflow error)
+    if c.pending is not None:
+        c.close_segment()
+    c.state_serial += 1
+    stack.append(stack[-1].copy())
+
+
+def glPopMatrix():
+    c = _context._current
+    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+        return _POP()
+    stack = c.stacks[_MODELVIEW]
+    if len(stack) <= 1:
+        return _POP()         # (the underflow error)
+    if c.pending is not None:
+        # the matrix popped is the modelview of the vertices given since the last segment
+        # closed, and nothing changes it any more: the segment takes it as it is
+        c.close_segment(stack[-1])
+    c.state_serial += 1
     stack.pop()
 
 

@@ -545,9 +545,15 @@ BAND_MASK = (1 << BAND_SHIFT) - 1
 # full-window quads at 2048x2048 otherwise stream 32 MB of buffers through memory per
 # quad, and the time per pixel grew with the window size.  The same fragments in the same
 # order per pixel: the same pixels.
+# ... and whose primitives' bounding boxes are on average at least TILE_MIN_MEAN_BOX pixels:
+# small primitives are near one another in the order they come, and binning them and
+# starting each again in every block cost more than the cache saves (measured on the
+# benchmark's scenes, kernel CPU time: 32 768 cells of a 512x512 grid 2.3 ms untiled,
+# 4.0 tiled; 10 000 lines 4.6 and 11.3; 200 small cubes the same both ways)
 TILE_MIN_PIXELS = 1 << 18
 TILE_MIN_OVERDRAW = 2
 TILE_MAX_PRIMITIVES = 1 << 16
+TILE_MIN_MEAN_BOX = 4096
 # spans of up to this many pixels are not widened to whole vectors (below: LLVM's
 # vectorised loop runs spans of fewer than 4 in its scalar loop, of 4 in a 4-lane one)
 NARROW_SPAN = 4
@@ -569,6 +575,46 @@ def floor_div(v, den):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _edge_start(c, dcdx, dcdy, Y):
+    """An edge's floor quotient at row Y, its remainder, and the per-row steps of both
+    (the divisor is |dcdx|); zeros for an edge with dcdx == 0, which _edge_clip tests
+    directly."""
+    if dcdx == 0:
+        return np.int64(0), np.int64(0), np.int64(0), np.int64(0)
+    den = dcdx if dcdx > 0 else -dcdx
+    v = c + dcdy * Y - 1
+    q = floor_div(v, den)
+    sq = floor_div(dcdy, den)
+    return q, v - q * den, sq, dcdy - sq * den
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _edge_clip(c, dcdx, dcdy, Y, incremental, q, r, sq, sr, xlo, xhi):
+    """Row Y's span [xlo, xhi] clipped to one edge: c - dcdx*X + dcdy*Y > 0, i.e.
+    X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (X >= -floor(...) / -dcdx for
+    dcdx < 0); ``incremental``: the floor quotient ``q`` and remainder ``r`` carried from
+    row to row (_edge_start), returned stepped on to row Y + 1 without a branch."""
+    if dcdx == 0:
+        if c + dcdy * Y <= 0:
+            xhi = xlo - 1
+        return q, r, xlo, xhi
+    den = dcdx if dcdx > 0 else -dcdx
+    if incremental:
+        bound = q
+        r += sr
+        wrap = np.int64(r >= den)
+        r -= wrap * den
+        q += sq + wrap
+    else:
+        bound = floor_div(c + dcdy * Y - 1, den)
+    if dcdx > 0:
+        xhi = min(xhi, bound)
+    else:
+        xlo = max(xlo, -bound)
+    return q, r, xlo, xhi
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _block_span(box, k, row0, row1):
     """(first, end): the blocks of 2**BAND_SHIFT rows that primitive k's rows in
     row0 .. row1 - 1 reach (none: first == end)."""
@@ -585,11 +631,16 @@ def _tile_bins(box, n, row0, row1, nbands, band):
     bands share rows out), with the primitives whose rows reach that block in their
     order -- so each pixel still sees the primitives in GL order."""
     nblocks = ((row1 + BAND_MASK) >> BAND_SHIFT) + 1
+    # whether each block is this band's (a table: an integer modulo per primitive and
+    # block made the binning of 32 768 small triangles cost as much as shading them)
+    mine = np.zeros(nblocks, np.int64)
+    for block in range(band, nblocks, nbands):
+        mine[block] = 1
     start = np.zeros(nblocks + 1, np.int64)
     for k in range(n):                       # count, then place
         first, end = _block_span(box, k, row0, row1)
         for block in range(first, end):
-            start[block + 1] += block % nbands == band
+            start[block + 1] += mine[block]
     for block in range(nblocks):
         start[block + 1] += start[block]
     work_prim = np.empty(start[nblocks], np.int64)
@@ -597,7 +648,7 @@ def _tile_bins(box, n, row0, row1, nbands, band):
     for k in range(n):
         first, end = _block_span(box, k, row0, row1)
         for block in range(first, end):
-            if block % nbands == band:
+            if mine[block]:
                 work_prim[start[block]] = k
                 work_block[start[block]] = block
                 start[block] += 1
@@ -768,9 +819,10 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
     thread (nogil: pipeline/threads.py), so a small primitive is mostly one core's; every
     call walks the primitives in order, so each pixel sees them in GL order (same output).
-    ``tiled`` (a large window drawn over several times: TILE_MIN_OVERDRAW) reorders a
-    call's work block by block of rows, each block's primitives still in order
-    (_tile_bins), so that the block's buffers stay in the cache.
+    ``tiled`` (a large window drawn over several times by large primitives:
+    TILE_MIN_OVERDRAW, TILE_MIN_MEAN_BOX) reorders a call's work block by block of rows,
+    each block's primitives still in order (_tile_bins), so that the block's buffers stay
+    in the cache.
 
     The span loop has no branches: every fragment of the span is interpolated, the alpha
     and depth tests give a mask, and the colour and depth stores write the old value where
@@ -827,11 +879,6 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
         for band in range(band_first, band_end):
             if extras:
                 samples = np.int64(0)             # this band's fragments that passed
-            quot = np.zeros(4, np.int64)          # per edge: floor quotient for this row,
-            rem = np.zeros(4, np.int64)           # its remainder, the per-row step of both,
-            step_quot = np.zeros(4, np.int64)     # and the divisor |dcdx|
-            step_rem = np.zeros(4, np.int64)
-            divisor = np.ones(4, np.int64)
             # tiled: this band's blocks of rows one after the other, each with the
             # primitives that reach it in order (_tile_bins), so that a block's colour and
             # depth rows stay in the cache while every primitive is drawn into them;
@@ -892,6 +939,15 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                 # at each.  (The owner of the row's block is counted on from block to
                 # block: a division per row cost as much as the span of a thin primitive.)
                 incremental = yend - y0 > 3
+                # the four edges' planes, and their quotient / remainder state, as scalars
+                # (registers: kept in arrays they were loads and stores with a branch on the
+                # remainder every row, more than half of a small triangle's time)
+                ca, xa, ya = planes[k, 0, 0], planes[k, 0, 1], planes[k, 0, 2]
+                cb, xb, yb = planes[k, 1, 0], planes[k, 1, 1], planes[k, 1, 2]
+                cc, xc, yc = planes[k, 2, 0], planes[k, 2, 1], planes[k, 2, 2]
+                cd, xd, yd = planes[k, 3, 0], planes[k, 3, 1], planes[k, 3, 2]
+                qa = ra = sqa = sra = qb = rb = sqb = srb = np.int64(0)
+                qc = rc = sqc = src = qd = rd = sqd = srd = np.int64(0)
                 for Y in range(y0, yend):
                     if interleaved:
                         if (Y & BAND_MASK) == 0 and Y != y0:
@@ -899,38 +955,16 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                         if owner != band:
                             continue      # another thread's row
                     if incremental and (Y == y0 or (interleaved and (Y & BAND_MASK) == 0)):
-                        for i in range(4):
-                            dcdx = planes[k, i, 1]
-                            if dcdx != 0:
-                                den = dcdx if dcdx > 0 else -dcdx
-                                v = planes[k, i, 0] + planes[k, i, 2] * Y - 1
-                                quot[i] = floor_div(v, den)
-                                rem[i] = v - quot[i] * den
-                                step = planes[k, i, 2]
-                                step_quot[i] = floor_div(step, den)
-                                step_rem[i] = step - step_quot[i] * den
-                                divisor[i] = den
+                        qa, ra, sqa, sra = _edge_start(ca, xa, ya, Y)
+                        qb, rb, sqb, srb = _edge_start(cb, xb, yb, Y)
+                        qc, rc, sqc, src = _edge_start(cc, xc, yc, Y)
+                        qd, rd, sqd, srd = _edge_start(cd, xd, yd, Y)
                     xlo = box[k, 0]
                     xhi = box[k, 2]
-                    for i in range(4):
-                        dcdx = planes[k, i, 1]
-                        if dcdx == 0:
-                            if planes[k, i, 0] + planes[k, i, 2] * Y <= 0:
-                                xhi = xlo - 1
-                            continue
-                        if incremental:
-                            q = quot[i]
-                            quot[i] += step_quot[i]     # on to row Y + 1
-                            rem[i] += step_rem[i]
-                            if rem[i] >= divisor[i]:
-                                rem[i] -= divisor[i]
-                                quot[i] += 1
-                        else:
-                            q = floor_div(planes[k, i, 0] + planes[k, i, 2] * Y - 1, dcdx if dcdx > 0 else -dcdx)
-                        if dcdx > 0:
-                            xhi = min(xhi, q)
-                        else:
-                            xlo = max(xlo, -q)
+                    qa, ra, xlo, xhi = _edge_clip(ca, xa, ya, Y, incremental, qa, ra, sqa, sra, xlo, xhi)
+                    qb, rb, xlo, xhi = _edge_clip(cb, xb, yb, Y, incremental, qb, rb, sqb, srb, xlo, xhi)
+                    qc, rc, xlo, xhi = _edge_clip(cc, xc, yc, Y, incremental, qc, rc, sqc, src, xlo, xhi)
+                    qd, rd, xlo, xhi = _edge_clip(cd, xd, yd, Y, incremental, qd, rd, sqd, srd, xlo, xhi)
                     py = np.float32(Y)
                     if xhi < xlo:
                         continue
@@ -1258,10 +1292,10 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     fog = int(rs.fog or 0)
     pixels = fb.width * fb.height
     tileable = pixels >= TILE_MIN_PIXELS and n <= TILE_MAX_PRIMITIVES
-    enough = max(PARALLEL_MIN_PIXELS, TILE_MIN_OVERDRAW * pixels) if tileable else PARALLEL_MIN_PIXELS
-    covered = box_pixels(box, n, enough)
+    tile_min = max(TILE_MIN_OVERDRAW * pixels, TILE_MIN_MEAN_BOX * n)
+    covered = box_pixels(box, n, max(PARALLEL_MIN_PIXELS, tile_min) if tileable else PARALLEL_MIN_PIXELS)
     parallel = threads.THREADS > 1 and covered >= PARALLEL_MIN_PIXELS
-    tiled = tileable and covered >= TILE_MIN_OVERDRAW * pixels
+    tiled = tileable and covered >= tile_min
     tex = rs.texture
     kernel = _shade_kernel(*shade_key(rs, flat, triangles), smooth)
     fogp = np.zeros(7, np.float32)
