@@ -215,6 +215,19 @@ def test_thread_pool_works_in_a_forked_child():
     assert sorted(done) == [0, 1] and os.waitstatus_to_exitcode(status) == 0
 
 
+def _record_tiled(monkeypatch):
+    """The ``tiled`` argument of every shading kernel call from now on, in a list."""
+    from pyfixedgl.pipeline import raster
+    tiled = []
+    real = raster._shade_kernel
+
+    def spy(*key):
+        kernel = real(*key)
+        return lambda *a: tiled.append(a[-1]) or kernel(*a)
+    monkeypatch.setattr(raster, "_shade_kernel", spy)
+    return tiled
+
+
 def test_small_primitives_are_not_tiled(monkeypatch):
     """Two layers of small cells over a large window (their boxes cover it twice) are
     shaded primitive by primitive (raster.TILE_MIN_MEAN_BOX: binning small primitives
@@ -231,13 +244,7 @@ def test_small_primitives_are_not_tiled(monkeypatch):
                 verts += [[2 * a / W - 1, 2 * b / H - 1, z, 1.0] for a, b in quad]
     cases = [case(W, H, draw_op(rng, "triangles", verts, {"depth": [0x0201]}))]
     assert len(verts) // 3 <= raster.TILE_MAX_PRIMITIVES       # (with TILE_MIN_MEAN_BOX 0: the old rule, tiled)
-    tiled = []
-    real = raster._shade_kernel
-
-    def spy(*key):
-        kernel = real(*key)
-        return lambda *a: tiled.append(a[-1]) or kernel(*a)
-    monkeypatch.setattr(raster, "_shade_kernel", spy)
+    tiled = _record_tiled(monkeypatch)
     images = []
     for mean_box in (raster.TILE_MIN_MEAN_BOX, 0):
         monkeypatch.setattr(raster, "TILE_MIN_MEAN_BOX", mean_box)
@@ -265,13 +272,7 @@ def test_tiled_shading_gives_mesas_pixels_and_those_of_untiled(monkeypatch):
     cases = [case(W, H, draw_op(rng, "triangles", big + small, {"depth": [0x0201]})),
              case(W, H, draw_op(rng, "triangles", big, {"blend": [0x0302, 0x0303], "scissor": [37, 21, 500, 333]})),
              case(W, H, draw_op(rng, "triangles", small + big, {"depth": [0x0203], "blend": [1, 1]}))]
-    tiled = []
-    real = raster._shade_kernel
-
-    def spy(*key):
-        kernel = real(*key)
-        return lambda *a: tiled.append(a[-1]) or kernel(*a)
-    monkeypatch.setattr(raster, "_shade_kernel", spy)
+    tiled = _record_tiled(monkeypatch)
     assert_identical(cases, "tiled")
     assert tiled and all(tiled)                 # every draw went the tiled way
     images = {}

@@ -121,37 +121,39 @@ _ROTATE, _TRANSLATE, _SCALE = (_lists.compiled(f) for f in (_rotate, _translate,
 # layers of the general form (the display-list wrapper, _current, _stack, the Matrix
 # method), which cost more than the matrix arithmetic.  Anything else takes the general
 # form.  These record themselves (GL/__init__.py _NOT_COMPILED).
-def glRotatef(angle, x, y, z):
+def _modelview_top():
+    """The modelview matrix a modelview command changes, in the common case, after what a
+    change of it does to buffered vertices (Context.close_segment); None: the general form."""
     c = _context._current
     if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
-        return _ROTATE(angle, x, y, z)
+        return None
     if c.pending is not None:
         c.close_segment()
     c.state_serial += 1
-    c.stacks[_MODELVIEW][-1].rotate(angle, x, y, z)
+    return c.stacks[_MODELVIEW][-1]
+
+
+def glRotatef(angle, x, y, z):
+    m = _modelview_top()
+    if m is None:
+        return _ROTATE(angle, x, y, z)
+    m.rotate(angle, x, y, z)
 
 
 def glTranslatef(x, y, z):
-    c = _context._current
-    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+    m = _modelview_top()
+    if m is None:
         return _TRANSLATE(x, y, z)
-    if c.pending is not None:
-        c.close_segment()
-    c.state_serial += 1
-    m = c.stacks[_MODELVIEW][-1]
-    _matrix.translate_in_place(m.m, float(x), float(y), float(z))
+    _matrix.translate_in_place(m.m, float(x), float(y), float(z))     # (Matrix.translate, inline)
     m.flags |= _matrix.FLAG_TRANSLATION
-    m._type = m._inv = None        # (Matrix._changed)
+    m._type = m._inv = None
 
 
 def glScalef(x, y, z):
-    c = _context._current
-    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+    m = _modelview_top()
+    if m is None:
         return _SCALE(x, y, z)
-    if c.pending is not None:
-        c.close_segment()
-    c.state_serial += 1
-    c.stacks[_MODELVIEW][-1].scale(x, y, z)
+    m.scale(x, y, z)
 
 
 def glFrustum(left, right, bottom, top, near, far):
