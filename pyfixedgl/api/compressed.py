@@ -23,6 +23,7 @@ from .. import constants as C
 from ._common import ctx, gl_error
 from . import proxy as _proxy
 from . import texture as _tx
+from ..pipeline import s3tc_encode as S3TC_ENCODE
 
 DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
 # format -> (bytes per 4x4 block, base format)
@@ -33,12 +34,78 @@ LISTED = (DXT1_RGB, DXT3, DXT5)
 
 
 class CompressedImage(_tx.TextureImage):
-    """A level given compressed: the decoded texels and the bytes as given."""
+    """A compressed level: the decoded texels and the bytes (as given, or Mesa's encoding)."""
     __slots__ = ("compressed",)
 
     def __init__(self, texels, internal_format, base_format, compressed):
         super().__init__(texels, internal_format, base_format)
         self.compressed = compressed
+
+    def block_error(self, x, y, width, height):
+        """True when a sub-image rectangle is not whole blocks (but at the right and top
+        edges): GL_INVALID_OPERATION (teximage.c error_check_subtexture_block_alignment)."""
+        return bool(x % 4 or y % 4 or (width % 4 and x + width != self.width)
+                    or (height % 4 and y + height != self.height))
+
+    @staticmethod
+    def halve(texels, width, height):
+        """The next level of a compressed texture's GL_GENERATE_MIPMAP / glGenerateMipmap
+        (mipmap.c generate_mipmap_compressed -> _mesa_generate_mipmap_level, do_row of
+        unsigned bytes): the truncated mean of 2x2 texels, (a + b + c + d) / 4, a side
+        that stays 1 pairing each texel with itself, an odd side's last texel left out
+        (measured: the bytes of every level of 8x8 DXT1 / DXT5 chains equal)."""
+        t = texels.astype(np.int32)
+        cols = (np.arange(width) * 2, np.arange(width) * 2 + 1) if t.shape[1] > width else (np.arange(width),) * 2
+        rows = (np.arange(height) * 2, np.arange(height) * 2 + 1) if t.shape[0] > height else (np.arange(height),) * 2
+        total = sum(t[r][:, c] for r in rows for c in cols)
+        return (total // 4).astype(np.uint8)
+
+    def write(self, x, y, texels):
+        """glTexSubImage2D / glCopyTexSubImage2D: the RGBA8 ``texels`` (of the base format)
+        encoded as the blocks they cover (texstore of the sub-image alone, the blocks'
+        bytes as they were for what the encoder leaves alone), then decoded again.  (A
+        rectangle off the block grid -- only a copy clipped by the window makes one --
+        re-encodes the whole image with the texels written into it.)"""
+        h, w = texels.shape[:2]
+        fmt = self.internal_format
+        if self.block_error(x, y, w, h):
+            full = self.texels.copy()
+            full[y:y + h, x:x + w] = texels
+            self.compressed = S3TC_ENCODE.compress(full, fmt, self.compressed)
+        else:
+            size = S3TC[fmt][0]
+            grid = self.compressed.reshape(-1, (self.width + 3) // 4, size)
+            rows, cols = slice(y // 4, y // 4 + (h + 3) // 4), slice(x // 4, x // 4 + (w + 3) // 4)
+            blocks = S3TC_ENCODE.compress(texels, fmt, grid[rows, cols].reshape(-1))
+            grid[rows, cols] = blocks.reshape(grid[rows, cols].shape)
+        self.texels = _tx._base_texels(decode(fmt, self.compressed, self.width, self.height), self.base_format)
+
+
+class _Encoded:
+    """glTexImage2D of a compressed internal format (texcompress_s3tc.c): the texels
+    encoded as Mesa encodes them (pipeline/s3tc_encode.py), kept decoded as llvmpipe
+    samples them; ``stored``: the format Mesa chooses (GL_TEXTURE_INTERNAL_FORMAT)."""
+
+    def __init__(self, stored):
+        self.stored, self.base = stored, S3TC[stored][1]
+
+    def image(self, texels):
+        h, w = texels.shape[:2]
+        raw = S3TC_ENCODE.compress(texels, self.stored)
+        return CompressedImage(_tx._base_texels(decode(self.stored, raw, w, h), self.base), self.stored,
+                               self.base, raw)
+
+
+class _Uncompressed:
+    """A generic compressed format Mesa stores uncompressed (st_format.c finds no
+    compressed format for it): GL_TEXTURE_COMPRESSED 0, GL_TEXTURE_INTERNAL_FORMAT the
+    base format (texparam.c: the generic format's base when the storage is not compressed)."""
+
+    def __init__(self, base):
+        self.base = base
+
+    def image(self, texels):
+        return _tx.TextureImage(texels, self.base, self.base)
 
 
 def image_size(fmt, width, height):
@@ -231,6 +298,15 @@ def glGetCompressedTexImage(target, level, img=None):
         out[:image.compressed.size] = image.compressed[:out.size]
     return None          # (PyOpenGL 3.1 returns what the C function returns: nothing)
 
+
+# glTexImage2D / glCopyTexImage2D internal formats (measured on libosmesa6 22.3, with
+# GL_TEXTURE_COMPRESSED and GL_TEXTURE_INTERNAL_FORMAT): the S3TC ones encoded; the generic
+# GL_COMPRESSED_RGB as DXT1 RGB and GL_COMPRESSED_RGBA as DXT5 (st_format.c's table);
+# GL_COMPRESSED_ALPHA and GL_COMPRESSED_INTENSITY uncompressed
+_tx.COMPRESSORS.update({f: _Encoded(f) for f in S3TC})
+_tx.COMPRESSORS.update({C.GL_COMPRESSED_RGB: _Encoded(DXT1_RGB), C.GL_COMPRESSED_RGBA: _Encoded(DXT5),
+                        C.GL_COMPRESSED_ALPHA: _Uncompressed(C.GL_ALPHA),
+                        C.GL_COMPRESSED_INTENSITY: _Uncompressed(C.GL_INTENSITY)})
 
 _query_getters = {
     C.GL_NUM_COMPRESSED_TEXTURE_FORMATS: lambda c: [len(LISTED)],

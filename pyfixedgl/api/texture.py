@@ -103,6 +103,10 @@ _BASE_FORMATS = {
     C.GL_INTENSITY: C.GL_INTENSITY, C.GL_INTENSITY8: C.GL_INTENSITY,
     C.GL_RGB: C.GL_RGB, C.GL_RGB8: C.GL_RGB, C.GL_RGBA: C.GL_RGBA, C.GL_RGBA8: C.GL_RGBA,
 }
+# compressed internal formats glTexImage2D / glCopyTexImage2D take (api/compressed.py fills
+# it): internal format -> an object with ``base`` (the base format) and ``image(texels)``
+# (the TextureImage Mesa stores for RGBA8 texels of that base format)
+COMPRESSORS = {}
 _FORMATS = (C.GL_RGBA, C.GL_RGB, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPHA, C.GL_RED,
             C.GL_GREEN, C.GL_BLUE)
 _TYPES = (C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT,
@@ -825,7 +829,7 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     width, height, image = _strip_border(image_target, int(width), int(height), int(border), image)
     texels = _store_texels(image, width, height, base)
     obj = state(c).bound(args[0])
-    obj.face_images(args[0])[int(level)] = TextureImage(texels, internalformat, base)
+    obj.face_images(args[0])[int(level)] = _new_image(texels, internalformat, base)
     _check_gen_mipmap(obj, level, args[0])
     _changed(c)
 
@@ -838,9 +842,19 @@ def _checked_base(c, func, args, format, type, internalformat):
     if err:
         return gl_error(c, err, func, args)
     base = _BASE_FORMATS.get(internalformat)
+    if base is None and internalformat in COMPRESSORS and func is not glTexImage1D:
+        base = COMPRESSORS[internalformat].base
     if base is None:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     return base
+
+
+def _new_image(texels, internalformat, base):
+    """The level stored for RGBA8 ``texels`` of base format ``base`` (a compressed format's
+    encoded and decoded again: api/compressed.py)."""
+    if internalformat in COMPRESSORS:
+        return COMPRESSORS[internalformat].image(texels)
+    return TextureImage(texels, internalformat, base)
 
 
 def _strip_border(image_target, width, height, border, image):
@@ -892,13 +906,21 @@ def _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, widt
             or xoffset + width > img.width or yoffset + height > img.height):
         gl_error(c, C.GL_INVALID_VALUE, func, args)
         return None
+    if hasattr(img, "block_error") and img.block_error(xoffset, yoffset, width, height):
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)      # (a compressed level: whole blocks)
+        return None
     return img
 
 
 def _write_texels(c, img, x, y, texels):
-    """Texels into an image at (x, y) (a stage built before keeps the old array)."""
+    """Texels into an image at (x, y) (a stage built before keeps the old array; a
+    compressed image encodes them: api/compressed.py)."""
     h, w = texels.shape[:2]
     if w == 0 or h == 0:
+        return
+    if hasattr(img, "write"):
+        img.write(x, y, texels)
+        _changed(c)
         return
     out = img.texels.copy()
     out[y:y + h, x:x + w] = texels
@@ -1110,6 +1132,8 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     if border not in (0, 1):
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     base = _COPY_FORMATS.get(internalformat)
+    if base is None and internalformat in COMPRESSORS and image_target == C.GL_TEXTURE_2D:
+        base = COMPRESSORS[internalformat].base
     if base is None:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     if c.fb.read_color is None:
@@ -1126,9 +1150,10 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     obj = state(c).bound(args[0])
     images = obj.face_images(args[0])
     img = images.get(level)
-    if img is None or img.width != width or img.height != height or img.base_format != base:
+    if (img is None or img.width != width or img.height != height or img.base_format != base
+            or internalformat in COMPRESSORS or hasattr(img, "write")):
         # new storage (zeros: llvmpipe clears what it allocates)
-        img = images[level] = TextureImage(np.zeros((height, width, 4), np.uint8), internalformat, base)
+        img = images[level] = _new_image(np.zeros((height, width, 4), np.uint8), internalformat, base)
     else:
         img.internal_format = internalformat
     _changed(c)
@@ -1186,15 +1211,22 @@ def _generate_mipmap(obj, images):
     img = images.get(obj.base_level)
     w, h, d = base.width, base.height, base.depth
     three_d = obj.target == C.GL_TEXTURE_3D
+    # a compressed level: Mesa's software path (mipmap.c generate_mipmap_compressed): the
+    # base decoded, each level the box filter of the one above *before* its encoding
+    halve = getattr(img, "halve", None)
+    texels = None if img is None else img.texels
     for level in range(obj.base_level + 1, last + 1):
         w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
         if img is None:
             texels = np.zeros((d * h, w, 4), np.uint8)
+        elif halve is not None:
+            texels = halve(texels, w, h)
         elif three_d:       # (the blit through a 3D sampler: generate_level_3d)
             texels = T.generate_level_3d(img.texels, w, h, d, img.depth)
         else:
             texels = T.generate_level(img.texels, w, h)
-        images[level] = TextureImage(texels, base.internal_format, base.base_format, d)
+        images[level] = (_new_image(texels, base.internal_format, base.base_format) if d == 1
+                         else TextureImage(texels, base.internal_format, base.base_format, d))
         img = None if img is None else images[level]
 
 
