@@ -86,6 +86,8 @@ class _Encoded:
     encoded as Mesa encodes them (pipeline/s3tc_encode.py), kept decoded as llvmpipe
     samples them; ``stored``: the format Mesa chooses (GL_TEXTURE_INTERNAL_FORMAT)."""
 
+    compressed = True
+
     def __init__(self, stored):
         self.stored, self.base = stored, S3TC[stored][1]
 
@@ -101,8 +103,10 @@ class _Uncompressed:
     compressed format for it): GL_TEXTURE_COMPRESSED 0, GL_TEXTURE_INTERNAL_FORMAT the
     base format (texparam.c: the generic format's base when the storage is not compressed)."""
 
+    compressed = False
+
     def __init__(self, base):
-        self.base = base
+        self.base = self.stored = base
 
     def image(self, texels):
         return _tx.TextureImage(texels, self.base, self.base)

@@ -107,6 +107,12 @@ _BASE_FORMATS = {
 # it): internal format -> an object with ``base`` (the base format) and ``image(texels)``
 # (the TextureImage Mesa stores for RGBA8 texels of that base format)
 COMPRESSORS = {}
+# ARB_texture_compression's generic formats -> their base formats (teximage.c
+# _mesa_gl_compressed_format_base_format: what GL_TEXTURE_INTERNAL_FORMAT reads when
+# Mesa stores the image uncompressed)
+GENERIC_COMPRESSED = {C.GL_COMPRESSED_RGB: C.GL_RGB, C.GL_COMPRESSED_RGBA: C.GL_RGBA, C.GL_COMPRESSED_ALPHA: C.GL_ALPHA,
+                      C.GL_COMPRESSED_LUMINANCE: C.GL_LUMINANCE, C.GL_COMPRESSED_LUMINANCE_ALPHA: C.GL_LUMINANCE_ALPHA,
+                      C.GL_COMPRESSED_INTENSITY: C.GL_INTENSITY}
 _FORMATS = (C.GL_RGBA, C.GL_RGB, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPHA, C.GL_RED,
             C.GL_GREEN, C.GL_BLUE)
 _TYPES = (C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT,
@@ -822,14 +828,22 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     base = _checked_base(c, func, args, format, type, internalformat)
     if base is None:
         return
-    if proxy:       # (no storage: api/proxy.py)
-        return _proxy.tex_image(c, args[0], level, internalformat, base, width, height, border, MAX_TEXTURE_SIZE)
+    compressor = COMPRESSORS.get(internalformat) if func is glTexImage2D else None
+    if compressor is not None and internalformat not in GENERIC_COMPRESSED and border:
+        # (teximage.c: a specific compressed format takes no border; a generic one's is
+        # stripped, then the inner image compressed -- measured)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    if proxy:       # (no storage: api/proxy.py; the level reads the format Mesa chooses)
+        return _proxy.tex_image(c, args[0], level, compressor.stored if compressor else internalformat, base,
+                                width, height, border, MAX_TEXTURE_SIZE)
     if _unpack_error(c, func, args, image):
         return
     width, height, image = _strip_border(image_target, int(width), int(height), int(border), image)
     texels = _store_texels(image, width, height, base)
     obj = state(c).bound(args[0])
-    obj.face_images(args[0])[int(level)] = _new_image(texels, internalformat, base)
+    obj.face_images(args[0])[int(level)] = (compressor.image(texels) if compressor else
+                                            TextureImage(texels, GENERIC_COMPRESSED.get(internalformat, internalformat),
+                                                         base))
     _check_gen_mipmap(obj, level, args[0])
     _changed(c)
 
@@ -842,10 +856,13 @@ def _checked_base(c, func, args, format, type, internalformat):
     if err:
         return gl_error(c, err, func, args)
     base = _BASE_FORMATS.get(internalformat)
-    if base is None and internalformat in COMPRESSORS and func is not glTexImage1D:
+    if base is None and internalformat in COMPRESSORS and func is glTexImage2D:
         base = COMPRESSORS[internalformat].base
+    if base is None and func is glTexImage1D and internalformat in GENERIC_COMPRESSED:
+        base = GENERIC_COMPRESSED[internalformat]   # (no 1D format compresses: stored as the base format)
     if base is None:
-        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        # (a specific compressed format of another dimension: GL_INVALID_ENUM, measured)
+        return gl_error(c, C.GL_INVALID_ENUM if internalformat in COMPRESSORS else C.GL_INVALID_VALUE, func, args)
     return base
 
 
@@ -1403,7 +1420,9 @@ def _tex_level_parameter(func, dtype, target, level, pname):
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
              C.GL_TEXTURE_DEPTH: lambda: img.depth if img else 0,
              C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0),
-             C.GL_TEXTURE_COMPRESSED: lambda: int(getattr(img, "compressed", None) is not None)}
+             C.GL_TEXTURE_COMPRESSED: lambda: int(getattr(img, "compressed", None) is not None
+                                                  or getattr(COMPRESSORS.get(getattr(img, "internal_format", None)),
+                                                             "compressed", False))}
     if pname == C.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
         # (of an uncompressed level GL_INVALID_OPERATION, measured: api/compressed.py)
         if getattr(img, "compressed", None) is None:
