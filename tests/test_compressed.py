@@ -15,7 +15,11 @@ import pytest
 from test_gl_errors import assert_same_drawing, assert_same_results, run_on_mesa, run_on_ours
 
 DXT1, DXT1A, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
-GENERIC = ("GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA", "GL_COMPRESSED_ALPHA", "GL_COMPRESSED_INTENSITY")
+LATC1, LATC2 = 0x8C70, 0x8C72
+GENERIC = ("GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA", "GL_COMPRESSED_ALPHA", "GL_COMPRESSED_INTENSITY",
+           "GL_COMPRESSED_LUMINANCE", "GL_COMPRESSED_LUMINANCE_ALPHA")
+# (the formats whose blocks narrower than 4 texels Mesa leaves undefined: the module docstring)
+_CHANNEL_CODED = (DXT5, "GL_COMPRESSED_RGBA", "GL_COMPRESSED_LUMINANCE", "GL_COMPRESSED_LUMINANCE_ALPHA")
 _RNG = np.random.RandomState(11)
 
 
@@ -36,7 +40,8 @@ def _smooth(w, h):
 
 
 def _stored(fmt):
-    return {"GL_COMPRESSED_RGB": DXT1, "GL_COMPRESSED_RGBA": DXT5}.get(fmt, fmt)
+    return {"GL_COMPRESSED_RGB": DXT1, "GL_COMPRESSED_RGBA": DXT5, "GL_COMPRESSED_LUMINANCE": LATC1,
+            "GL_COMPRESSED_LUMINANCE_ALPHA": LATC2}.get(fmt, fmt)
 
 
 def _level(level=0, texels=True):
@@ -50,7 +55,7 @@ def _bytes(fmt, w, h, level=0):
     """glGetCompressedTexImage into a ctypes array of the level's size, then its bytes."""
     if isinstance(_stored(fmt), str):
         return [["glGetCompressedTexImage", "GL_TEXTURE_2D", level, {"ct": "GLubyte", "v": [0] * 8}], ["?err"]]
-    n = ((w + 3) // 4) * ((h + 3) // 4) * (8 if _stored(fmt) in (DXT1, DXT1A) else 16)
+    n = ((w + 3) // 4) * ((h + 3) // 4) * (8 if _stored(fmt) in (DXT1, DXT1A, LATC1) else 16)
     return [["glGetCompressedTexImage", "GL_TEXTURE_2D", level, {"ct": "GLubyte", "v": [0] * n}], ["?ct"],
             ["?err"]]
 
@@ -66,7 +71,7 @@ def _program(name, ops, cts=()):
 for _fmt in (DXT1, DXT1A, DXT3, DXT5) + GENERIC:
     for _kind, _w, _h in (("random", 8, 8), ("smooth", 16, 12), ("random", 5, 7), ("smooth", 6, 3),
                           ("random", 8, 5), ("random", 1, 1)):
-        if _fmt in (DXT5, "GL_COMPRESSED_RGBA") and _w % 4:
+        if _fmt in _CHANNEL_CODED and _w % 4:
             continue            # (Mesa's bytes are undefined: the module docstring)
         _img = (_random if _kind == "random" else _smooth)(_w, _h)
         _ops = [["glBindTexture", "GL_TEXTURE_2D", 1],
@@ -184,7 +189,8 @@ _TEX = _random(8, 8)
 DRAWINGS = {
     **{f"draw_{fmt}_{filt[3:].lower()}": _draw(
         [["glTexImage2D", "GL_TEXTURE_2D", 0, fmt, 8, 8, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", _np(_TEX.tolist())]], filt)
-       for fmt in (DXT1A, DXT5, "GL_COMPRESSED_RGB", "GL_COMPRESSED_INTENSITY") for filt in ("GL_NEAREST", "GL_LINEAR")},
+       for fmt in (DXT1A, DXT5, "GL_COMPRESSED_RGB", "GL_COMPRESSED_INTENSITY", "GL_COMPRESSED_LUMINANCE_ALPHA")
+       for filt in ("GL_NEAREST", "GL_LINEAR")},
     "draw_generated_mipmaps": _draw(
         [["glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1],
          ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_COMPRESSED_RGB", 16, 8, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
@@ -194,12 +200,18 @@ DRAWINGS = {
 
 def _masked(value, fmt, w, h):
     """The bytes of a ?ct record with the bits of texels outside the image cleared."""
-    size = 8 if fmt in (DXT1, DXT1A) else 16
+    size = 8 if fmt in (DXT1, DXT1A, LATC1) else 16
     bw, bh = (w + 3) // 4, (h + 3) // 4
     data = np.array(value, np.uint8).reshape(bh, bw, size).copy()
     for by in range(bh):
         for bx in range(bw):
             inside = [bx * 4 + k % 4 < w and by * 4 + k // 4 < h for k in range(16)]
+            codes = sum(7 << (3 * k) for k in range(16) if inside[k])
+            codes = np.array([(codes >> (8 * k)) & 0xFF for k in range(6)], np.uint8)
+            if fmt in (LATC1, LATC2):
+                data[by, bx, 2:8] &= codes
+                data[by, bx, 10:16] &= codes if fmt == LATC2 else 255
+                continue
             colour = sum(3 << (2 * k) for k in range(16) if inside[k])
             data[by, bx, -4:] &= np.array([(colour >> (8 * k)) & 0xFF for k in range(4)], np.uint8)
             if fmt == DXT3:

@@ -26,8 +26,12 @@ from . import texture as _tx
 from ..pipeline import s3tc_encode as S3TC_ENCODE
 
 DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+LATC1, LATC2 = 0x8C70, 0x8C72      # EXT_texture_compression_latc (GL_COMPRESSED_LUMINANCE_(ALPHA_)LATC*)
 # format -> (bytes per 4x4 block, base format)
-S3TC = {DXT1_RGB: (8, C.GL_RGB), DXT1_RGBA: (8, C.GL_RGBA), DXT3: (16, C.GL_RGBA), DXT5: (16, C.GL_RGBA)}
+BLOCKS = {DXT1_RGB: (8, C.GL_RGB), DXT1_RGBA: (8, C.GL_RGBA), DXT3: (16, C.GL_RGBA), DXT5: (16, C.GL_RGBA),
+          LATC1: (8, C.GL_LUMINANCE), LATC2: (16, C.GL_LUMINANCE_ALPHA)}
+# the formats Mesa's texstore encodes (glTexImage2D of them): pipeline/s3tc_encode.py
+ENCODED = (DXT1_RGB, DXT1_RGBA, DXT3, DXT5, LATC1, LATC2)
 # what glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS) lists (the S3TC ones pyfixedgl decodes,
 # in Mesa's order; Mesa adds FXT1 and ETC2/EAC)
 LISTED = (DXT1_RGB, DXT3, DXT5)
@@ -46,6 +50,16 @@ class CompressedImage(_tx.TextureImage):
         edges): GL_INVALID_OPERATION (teximage.c error_check_subtexture_block_alignment)."""
         return bool(x % 4 or y % 4 or (width % 4 and x + width != self.width)
                     or (height % 4 and y + height != self.height))
+
+    @property
+    def readback(self):
+        """What glGetTexImage reads: the texels as sampled, but for LATC2, which
+        st_GetTexSubImage decodes in software (u_format_rgtc fetch_texel_rgtc, truncating
+        divisions: measured, where LATC1's readback is the blit's, llvmpipe's decode)."""
+        if self.internal_format != LATC2:
+            return self.texels
+        return _tx._base_texels(decode(LATC2, self.compressed, self.width, self.height, _rgtc_channel),
+                                self.base_format)
 
     @staticmethod
     def halve(texels, width, height):
@@ -73,7 +87,7 @@ class CompressedImage(_tx.TextureImage):
             full[y:y + h, x:x + w] = texels
             self.compressed = S3TC_ENCODE.compress(full, fmt, self.compressed)
         else:
-            size = S3TC[fmt][0]
+            size = BLOCKS[fmt][0]
             grid = self.compressed.reshape(-1, (self.width + 3) // 4, size)
             rows, cols = slice(y // 4, y // 4 + (h + 3) // 4), slice(x // 4, x // 4 + (w + 3) // 4)
             blocks = S3TC_ENCODE.compress(texels, fmt, grid[rows, cols].reshape(-1))
@@ -89,7 +103,7 @@ class _Encoded:
     compressed = True
 
     def __init__(self, stored):
-        self.stored, self.base = stored, S3TC[stored][1]
+        self.stored, self.base = stored, BLOCKS[stored][1]
 
     def image(self, texels):
         h, w = texels.shape[:2]
@@ -113,7 +127,7 @@ class _Uncompressed:
 
 
 def image_size(fmt, width, height):
-    return ((width + 3) // 4) * ((height + 3) // 4) * S3TC[fmt][0]
+    return ((width + 3) // 4) * ((height + 3) // 4) * BLOCKS[fmt][0]
 
 
 def _as_bytes(data):
@@ -187,13 +201,35 @@ def _dxt5_alpha(blocks):
     return np.where(~sevenths & (codes == 7), 255, alpha)
 
 
-def decode(fmt, data, width, height):
+def _rgtc_channel(blocks):
+    """(n, 8) RGTC / LATC channel blocks -> (n, 16) 8-bit values as llvmpipe fetches them
+    (texcompress_rgtc_tmp.h fetch_texel_rgtc: codes 0 / 1 the ends, the others
+    (a0 (8 - code) + a1 (code - 1)) / 7 when a0 > a1, else (a0 (6 - code) + a1 (code - 1)) / 5
+    with codes 6 / 7 giving 0 / 255, divisions truncated)."""
+    a0, a1 = blocks[:, 0].astype(np.int64)[:, None], blocks[:, 1].astype(np.int64)[:, None]
+    bits = np.zeros(len(blocks), np.int64)
+    for k in range(6):
+        bits |= blocks[:, 2 + k].astype(np.int64) << (8 * k)
+    codes = (bits[:, None] >> (3 * np.arange(16))) & 7
+    sevenths = (a0 * (8 - codes) + a1 * (codes - 1)) // 7
+    fifths = np.where(codes == 6, 0, np.where(codes == 7, 255, (a0 * (6 - codes) + a1 * (codes - 1)) // 5))
+    v = np.where(a0 > a1, sevenths, fifths)
+    return np.where(codes == 0, a0, np.where(codes == 1, a1, v))
+
+
+def decode(fmt, data, width, height, channel=None):
     """The (height, width, 4) uint8 texels of S3TC ``data`` (rows bottom first, as GL
     stores an image: the first block row is the image's first row)."""
-    size, _ = S3TC[fmt]
+    size, _ = BLOCKS[fmt]
     bw, bh = (width + 3) // 4, (height + 3) // 4
     blocks = data[:bw * bh * size].reshape(bw * bh, size)
-    if fmt in (DXT1_RGB, DXT1_RGBA):
+    if fmt in (LATC1, LATC2):
+        # (llvmpipe decodes an RGTC channel as DXT5's alpha: lp_bld_format_s3tc.c)
+        channel = channel or _dxt5_alpha
+        lum = channel(blocks[:, :8])
+        alpha = channel(blocks[:, 8:]) if fmt == LATC2 else np.full_like(lum, 255)
+        rgba = np.stack([lum, lum, lum, alpha], axis=-1)
+    elif fmt in (DXT1_RGB, DXT1_RGBA):
         rgba = _color_blocks(blocks, False, fmt == DXT1_RGBA)
     else:
         rgba = _color_blocks(blocks[:, 8:], True, False)
@@ -209,7 +245,7 @@ def _image_checks(c, func, args, target, level, fmt, width, height, border, data
         return None
     if target != C.GL_TEXTURE_2D and target not in _tx.FACES and (sub or target != C.GL_PROXY_TEXTURE_2D):
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
-    if fmt not in S3TC:
+    if fmt not in BLOCKS:
         return gl_error(c, C.GL_INVALID_OPERATION if sub else C.GL_INVALID_ENUM, func, args)
     if not _tx._level_ok(level) or width < 0 or height < 0 or max(width, height) > _tx.MAX_TEXTURE_SIZE >> level:
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
@@ -229,13 +265,13 @@ def glCompressedTexImage2D(target, level, internalformat, width, height, border,
     if raw is None:
         return
     if target == C.GL_PROXY_TEXTURE_2D:         # (no storage: api/proxy.py)
-        return _proxy.tex_image(c, target, level, internalformat, S3TC[internalformat][1], width, height, 0,
+        return _proxy.tex_image(c, target, level, internalformat, BLOCKS[internalformat][1], width, height, 0,
                                 _tx.MAX_TEXTURE_SIZE)
     if target in _tx.FACES and width != height:
         return gl_error(c, C.GL_INVALID_VALUE, glCompressedTexImage2D, args)
-    texels = _tx._base_texels(decode(internalformat, raw, int(width), int(height)), S3TC[internalformat][1])
+    texels = _tx._base_texels(decode(internalformat, raw, int(width), int(height)), BLOCKS[internalformat][1])
     obj = _tx.state(c).bound(target)
-    obj.face_images(target)[int(level)] = CompressedImage(texels, internalformat, S3TC[internalformat][1],
+    obj.face_images(target)[int(level)] = CompressedImage(texels, internalformat, BLOCKS[internalformat][1],
                                                           raw.copy())
     _tx._check_gen_mipmap(obj, level, target)
     _tx._changed(c)
@@ -264,7 +300,7 @@ def glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, fo
 
 
 def _replace_blocks(img, fmt, xoffset, yoffset, width, height, raw):
-    size = S3TC[fmt][0]
+    size = BLOCKS[fmt][0]
     bw = (img.width + 3) // 4
     grid = img.compressed.reshape(-1, bw, size)
     sub_w, sub_h = (width + 3) // 4, (height + 3) // 4
@@ -307,8 +343,9 @@ def glGetCompressedTexImage(target, level, img=None):
 # GL_TEXTURE_COMPRESSED and GL_TEXTURE_INTERNAL_FORMAT): the S3TC ones encoded; the generic
 # GL_COMPRESSED_RGB as DXT1 RGB and GL_COMPRESSED_RGBA as DXT5 (st_format.c's table);
 # GL_COMPRESSED_ALPHA and GL_COMPRESSED_INTENSITY uncompressed
-_tx.COMPRESSORS.update({f: _Encoded(f) for f in S3TC})
+_tx.COMPRESSORS.update({f: _Encoded(f) for f in ENCODED})
 _tx.COMPRESSORS.update({C.GL_COMPRESSED_RGB: _Encoded(DXT1_RGB), C.GL_COMPRESSED_RGBA: _Encoded(DXT5),
+                        C.GL_COMPRESSED_LUMINANCE: _Encoded(LATC1), C.GL_COMPRESSED_LUMINANCE_ALPHA: _Encoded(LATC2),
                         C.GL_COMPRESSED_ALPHA: _Uncompressed(C.GL_ALPHA),
                         C.GL_COMPRESSED_INTENSITY: _Uncompressed(C.GL_INTENSITY)})
 

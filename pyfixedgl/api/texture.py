@@ -1541,7 +1541,7 @@ def _get_tex_image(c, target, level, format, type, args):
         empty = (0, 0, 0) if target == C.GL_TEXTURE_3D else (0, 0)      # (PyOpenGL's, measured)
         return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros(empty + ((len(comps),) if len(comps) > 1 else ()),
                                                                 _GET_TYPES[type])
-    tex = img.texels.astype(np.int64)
+    tex = getattr(img, "readback", img.texels).astype(np.int64)     # (api/compressed.py)
     chans = [tex[..., k] if not isinstance(k, str) else np.full(tex.shape[:2], 255 * int(k), np.int64)
              for k in _GET_COMPONENTS[img.base_format]]
     u8 = np.stack([chans[k] for k in comps], axis=-1)             # (height, width, n)

@@ -1,4 +1,4 @@
-"""The S3TC (DXT1 / DXT3 / DXT5) encoder of Mesa 22.3: what glTexImage2D,
+"""The S3TC (DXT1 / DXT3 / DXT5) and LATC encoders of Mesa 22.3: what glTexImage2D,
 glTexSubImage2D and glCopyTexImage2D with a compressed internal format store
 (texcompress_s3tc.c _mesa_texstore_rgb_dxt1 & co -> texcompress_s3tc_tmp.h
 tx_compress_dxtn, the integrated libtxc_dxtn encoder).  A texture-upload cost: one
@@ -26,12 +26,18 @@ top edge of an image whose side is no multiple of 4 has fewer):
   alpha (0 and 255 when present), five steps between the inner extremes with codes 6 / 7
   for 0 / 255, and the five-step one with the ends refined by the mean error.
 
+LATC (what Mesa chooses for GL_COMPRESSED_LUMINANCE / _LUMINANCE_ALPHA:
+texcompress_rgtc.c -> texcompress_rgtc_tmp.h encode_rgtc_ubyte) is the DXT5 alpha
+encoder on the luminance (and then the alpha) channel, with one more shortcut: a block of
+a single value other than 0 and 255 is that value, byte 1 left as it was.
+
 Texel codes of texels outside the image are undefined on Mesa (libtxc_dxtn leaves the
 arrays they come from uninitialised); they are 0 here."""
 import numpy as np
 from numba import njit
 
 DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
+LATC1, LATC2 = 0x8C70, 0x8C72          # EXT_texture_compression_latc (unsigned)
 _RW, _GW, _BW = 4, 16, 1
 _ALPHACUT = 127
 
@@ -235,7 +241,7 @@ def _write_alpha_block(out, o, a0, a1, enc):
 
 
 @njit(cache=True)
-def _five_step_codes(src, nx, ny, lo, hi, enc, zero_one_ends):
+def _five_step_codes(src, nx, ny, ch, lo, hi, enc, zero_one_ends):
     """The five-step DXT5 alpha codes between ``lo`` and ``hi`` and their squared error;
     ``zero_one_ends`` (the refined encoding): texels near 0 / 255 take codes 6 / 7 by
     the halfway tests, else (the plain one) exactly 0 / 255 do."""
@@ -245,7 +251,7 @@ def _five_step_codes(src, nx, ny, lo, hi, enc, zero_one_ends):
     err = 0
     for j in range(ny):
         for i in range(nx):
-            v = src[j, i, 3]
+            v = src[j, i, ch]
             if zero_one_ends and v <= _cdiv(lo, 2):
                 code, dist = 6, v
             elif zero_one_ends and v > _cdiv(255 + hi, 2):
@@ -273,13 +279,16 @@ def _five_step_codes(src, nx, ny, lo, hi, enc, zero_one_ends):
 
 
 @njit(cache=True)
-def _dxt5_alpha(out, o, src, nx, ny):
-    """encodedxt5alpha: the 8 alpha bytes at out[o:o + 8]."""
+def _channel_block(out, o, src, nx, ny, ch, rgtc):
+    """encodedxt5alpha (DXT5's alpha, ``ch`` 3) or texcompress_rgtc_tmp.h
+    encode_rgtc_ubyte (``rgtc``: LATC's luminance and alpha, the same but for one more
+    shortcut, a block of a single value other than 0 and 255): the 8 bytes of channel
+    ``ch`` at out[o:o + 8]."""
     base0, base1 = 0xFF, 0
     absmin = absmax = False
     for j in range(ny):
         for i in range(nx):
-            v = src[j, i, 3]
+            v = src[j, i, ch]
             if v == 0:
                 absmin = True
             elif v == 255:
@@ -287,9 +296,9 @@ def _dxt5_alpha(out, o, src, nx, ny):
             else:
                 base1 = max(base1, v)
                 base0 = min(base0, v)
-    if base0 > base1 and not (absmin and absmax):
+    if (base0 > base1 and not (absmin and absmax)) or (rgtc and base0 == base1 and not absmin and not absmax):
         # only 0s or only 255s: byte 1 is left as it was
-        out[o] = src[0, 0, 3]
+        out[o] = src[0, 0, ch]
         for k in range(2, 8):
             out[o + k] = 0
         return
@@ -304,7 +313,7 @@ def _dxt5_alpha(out, o, src, nx, ny):
     err1 = 0
     for j in range(ny):
         for i in range(nx):
-            v = src[j, i, 3]
+            v = src[j, i, ch]
             code, step = 1, 0          # step: sevenths of use1 (7 = use1, 0 = use0)
             for a in range(7):
                 if v > cut[a]:
@@ -316,13 +325,13 @@ def _dxt5_alpha(out, o, src, nx, ny):
     err2 = err3 = 0xFFFFFFFF
     t0 = t1 = 0
     if err1 >= 32:
-        err2 = _five_step_codes(src, nx, ny, base0, base1, enc2, False)
+        err2 = _five_step_codes(src, nx, ny, ch, base0, base1, enc2, False)
         if err2 > 96 and err1 > 96:
             t0, t1 = 0xFF, 0
             spread = (base1 - base0) // 28
             for j in range(ny):
                 for i in range(nx):
-                    v = src[j, i, 3]
+                    v = src[j, i, ch]
                     if v > t1 and v < 255 - spread:
                         t1 = v
                     if v < t0 and v > spread:
@@ -336,7 +345,7 @@ def _dxt5_alpha(out, o, src, nx, ny):
             n_low = n_high = 0
             for j in range(ny):
                 for i in range(nx):
-                    v = src[j, i, 3]
+                    v = src[j, i, ch]
                     if v <= t0 // 2 or v > (255 + t1) // 2:
                         continue
                     if v <= cut5[0]:
@@ -356,7 +365,7 @@ def _dxt5_alpha(out, o, src, nx, ny):
             n_high = max(n_high, 1)
             t0 = max(t0 + _cdiv(lin1, n_low), 0)
             t1 = min(t1 + _cdiv(lin2, n_high), 255)
-            err3 = _five_step_codes(src, nx, ny, t0, t1, enc3, True)
+            err3 = _five_step_codes(src, nx, ny, ch, t0, t1, enc3, True)
     if err1 <= err2 and err1 <= err3:
         _write_alpha_block(out, o, use1, use0, enc1)
     elif err2 <= err3:
@@ -368,7 +377,7 @@ def _dxt5_alpha(out, o, src, nx, ny):
 @njit(cache=True)
 def _compress(texels, fmt, out):
     height, width = texels.shape[0], texels.shape[1]
-    size = 8 if fmt == DXT1_RGB or fmt == DXT1_RGBA else 16
+    size = 8 if fmt == DXT1_RGB or fmt == DXT1_RGBA or fmt == LATC1 else 16
     src = np.zeros((4, 4, 4), np.int64)
     o = 0
     for y in range(0, height, 4):
@@ -387,8 +396,13 @@ def _compress(texels, fmt, out):
                         out[o + 2 * j + i // 2] = (a0 >> 4) | (a1 & 0xF0)
                 _colour_block(out, o + 8, src, nx, ny, fmt)
             elif fmt == DXT5:
-                _dxt5_alpha(out, o, src, nx, ny)
+                _channel_block(out, o, src, nx, ny, 3, False)
                 _colour_block(out, o + 8, src, nx, ny, fmt)
+            elif fmt == LATC1:
+                _channel_block(out, o, src, nx, ny, 0, True)
+            elif fmt == LATC2:
+                _channel_block(out, o, src, nx, ny, 0, True)
+                _channel_block(out, o + 8, src, nx, ny, 3, True)
             else:
                 _colour_block(out, o, src, nx, ny, fmt)
             o += size
@@ -399,7 +413,7 @@ def compress(texels, fmt, previous=None):
     uint8 bytes; ``previous``: the bytes the storage held (what a DXT5 block of only 0 or
     only 255 alpha keeps in its byte 1), zeros when None."""
     h, w = texels.shape[:2]
-    n = ((w + 3) // 4) * ((h + 3) // 4) * (8 if fmt in (DXT1_RGB, DXT1_RGBA) else 16)
+    n = ((w + 3) // 4) * ((h + 3) // 4) * (8 if fmt in (DXT1_RGB, DXT1_RGBA, LATC1) else 16)
     out = np.zeros(n, np.uint8) if previous is None else previous.copy()
     if n:
         _compress(np.ascontiguousarray(texels, np.uint8), fmt, out)
