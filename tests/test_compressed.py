@@ -198,6 +198,25 @@ DRAWINGS = {
 }
 
 
+# -- glCompressedTexImage2D of the other formats Mesa lists: ETC2 / EAC (decoded at upload)
+ETC2_FORMATS = {"GL_COMPRESSED_RGB8_ETC2": 8, "GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2": 8,
+                "GL_COMPRESSED_RGBA8_ETC2_EAC": 16, "GL_COMPRESSED_R11_EAC": 8, "GL_COMPRESSED_RG11_EAC": 16}
+
+
+def _given(fmt, w, h, size):
+    n = ((w + 3) // 4) * ((h + 3) // 4) * size
+    return ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, fmt, w, h, 0, _np(_RNG.randint(0, 256, n).tolist())]
+
+
+for _fmt, _size in ETC2_FORMATS.items():
+    for _w, _h in ((16, 16), (6, 5)):
+        _n = ((_w + 3) // 4) * ((_h + 3) // 4) * _size
+        PROGRAMS[f"compressed_{_fmt[14:].lower()}_{_w}x{_h}"] = ([
+            _given(_fmt, _w, _h, _size), ["?err"], *_level(),
+            ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * _n}], ["?ct"], ["?err"]], [])
+    DRAWINGS[f"draw_{_fmt[14:].lower()}"] = _draw([_given(_fmt, 8, 8, _size)], "GL_NEAREST")
+
+
 def _masked(value, fmt, w, h):
     """The bytes of a ?ct record with the bits of texels outside the image cleared."""
     size = 8 if fmt in (DXT1, DXT1A, LATC1) else 16
