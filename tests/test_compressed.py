@@ -200,7 +200,8 @@ DRAWINGS = {
 
 # -- glCompressedTexImage2D of the other formats Mesa lists: ETC2 / EAC (decoded at upload)
 ETC2_FORMATS = {"GL_COMPRESSED_RGB8_ETC2": 8, "GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2": 8,
-                "GL_COMPRESSED_RGBA8_ETC2_EAC": 16, "GL_COMPRESSED_R11_EAC": 8, "GL_COMPRESSED_RG11_EAC": 16}
+                "GL_COMPRESSED_RGBA8_ETC2_EAC": 16, "GL_COMPRESSED_R11_EAC": 8, "GL_COMPRESSED_RG11_EAC": 16,
+                "GL_COMPRESSED_SIGNED_R11_EAC": 8, "GL_COMPRESSED_SIGNED_RG11_EAC": 16}
 
 
 def _given(fmt, w, h, size):
@@ -215,6 +216,12 @@ for _fmt, _size in ETC2_FORMATS.items():
             _given(_fmt, _w, _h, _size), ["?err"], *_level(),
             ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * _n}], ["?ct"], ["?err"]], [])
     DRAWINGS[f"draw_{_fmt[14:].lower()}"] = _draw([_given(_fmt, 8, 8, _size)], "GL_NEAREST")
+    if "SIGNED" not in _fmt:
+        # (not the signed ones: their negative values filter into the positive ones on
+        # Mesa, pyfixedgl keeps them as 0 -- up to 104 LSB apart, api/compressed.py)
+        DRAWINGS[f"draw_{_fmt[14:].lower()}_linear"] = _draw([_given(_fmt, 8, 8, _size)], "GL_LINEAR")
+# (R11 / RG11 are 16-bit channels on Mesa, 8-bit texels here: filtered, within 1 LSB)
+_LSB = {"draw_r11_eac_linear": 1, "draw_rg11_eac_linear": 1}
 
 
 def _masked(value, fmt, w, h):
@@ -265,4 +272,4 @@ def test_program_matches_mesa(results, name):
 @pytest.mark.parametrize("name", list(DRAWINGS))
 def test_drawing_matches_mesa(results, name):
     mesa, ours = results[1][name]
-    assert_same_drawing(mesa, ours, _DRAW_SIZE, name, lsb=0)
+    assert_same_drawing(mesa, ours, _DRAW_SIZE, name, lsb=_LSB.get(name, 0))

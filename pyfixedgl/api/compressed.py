@@ -34,7 +34,8 @@ BLOCKS = {DXT1_RGB: (8, C.GL_RGB), DXT1_RGBA: (8, C.GL_RGBA), DXT3: (16, C.GL_RG
 # ETC2 / EAC (GL 4.3, ARB_ES3_compatibility): decoded at upload (pipeline/etc_decode.py);
 # R11 / RG11 kept as RGB texels (R, 0, 0) / (R, G, 0) of the 16-bit channels rounded to 8 bits
 BLOCKS.update({ETC.RGB8_ETC2: (8, C.GL_RGB), ETC.RGB8_PUNCHTHROUGH: (8, C.GL_RGBA), ETC.RGBA8_ETC2_EAC: (16, C.GL_RGBA),
-               ETC.R11_EAC: (8, C.GL_RGB), ETC.RG11_EAC: (16, C.GL_RGB)})
+               ETC.R11_EAC: (8, C.GL_RGB), ETC.RG11_EAC: (16, C.GL_RGB), ETC.SIGNED_R11_EAC: (8, C.GL_RGB),
+               ETC.SIGNED_RG11_EAC: (16, C.GL_RGB)})
 # the formats Mesa's texstore encodes (glTexImage2D of them): pipeline/s3tc_encode.py
 ENCODED = (DXT1_RGB, DXT1_RGBA, DXT3, DXT5, LATC1, LATC2)
 # what glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS) lists (the S3TC ones pyfixedgl decodes,
@@ -226,9 +227,14 @@ def decode(fmt, data, width, height, channel=None):
     """The (height, width, 4) uint8 texels of S3TC ``data`` (rows bottom first, as GL
     stores an image: the first block row is the image's first row)."""
     size, _ = BLOCKS[fmt]
-    if fmt in (ETC.R11_EAC, ETC.RG11_EAC):
+    if fmt in (ETC.R11_EAC, ETC.RG11_EAC, ETC.SIGNED_R11_EAC, ETC.SIGNED_RG11_EAC):
         rg = ETC.decode(fmt, data, width, height).astype(np.int64)
-        rg8 = (rg * 255 + 32767) // 65535          # (the 16-bit channels as 8-bit texels: a gap)
+        # (the 16-bit channels as 8-bit texels, a signed one's negative values 0, as the
+        # fixed-function colour clamps them: a gap for filtering and GL_ADD)
+        if fmt in (ETC.SIGNED_R11_EAC, ETC.SIGNED_RG11_EAC):
+            rg8 = (np.maximum(rg, 0) * 255 + 16383) // 32767
+        else:
+            rg8 = (rg * 255 + 32767) // 65535
         return np.concatenate([rg8, np.zeros((height, width, 1), np.int64),
                                np.full((height, width, 1), 255, np.int64)], axis=-1).astype(np.uint8)
     if fmt in (ETC.RGB8_ETC2, ETC.RGB8_PUNCHTHROUGH, ETC.RGBA8_ETC2_EAC):

@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 RGB8_ETC2, RGB8_PUNCHTHROUGH, RGBA8_ETC2_EAC = 0x9274, 0x9276, 0x9278
-R11_EAC, RG11_EAC = 0x9270, 0x9272
+R11_EAC, SIGNED_R11_EAC, RG11_EAC, SIGNED_RG11_EAC = 0x9270, 0x9271, 0x9272, 0x9273
 
 _DISTANCE = np.array([3, 6, 11, 16, 23, 32, 41, 64], np.int64)
 _ETC1_MODIFIERS = np.array([[2, 8, -2, -8], [5, 17, -5, -17], [9, 29, -9, -29], [13, 42, -13, -42],
@@ -159,10 +159,15 @@ def _rgb_block(b, o, punch, out, y0, x0, height, width):
 
 
 @njit(cache=True)
-def _eac_block(b, o, r11, out, ch, y0, x0, height, width):
+def _eac_block(b, o, r11, out, ch, y0, x0, height, width, signed=False):
     """One EAC block (8 bytes at b[o:]): channel ``ch`` of out, 8-bit alpha (RGBA8_ETC2_EAC)
-    or, ``r11``, the 11-bit value widened to 16 bits (out uint16)."""
+    or, ``r11``, the 11-bit value widened to 16 bits (out int32; ``signed``:
+    etc2_signed_r11_fetch_texel, the base codeword as a signed byte, -128 read as -127,
+    clamped to -1023 .. 1023, the magnitude widened)."""
     base = np.int64(b[o])
+    if signed:
+        base = base - 256 if base > 127 else base
+        base = max(base, -127)
     mult = (np.int64(b[o + 1]) >> 4) & 0xF
     table = np.int64(b[o + 1]) & 0xF
     bits = np.int64(0)
@@ -174,7 +179,13 @@ def _eac_block(b, o, r11, out, ch, y0, x0, height, width):
                 continue
             idx = (bits >> (((3 - y) + (3 - x) * 4) * 3)) & 7
             m = _EAC_MODIFIERS[table, idx]
-            if r11:
+            if signed:
+                v = (base << 3) + ((m * mult) << 3 if mult != 0 else m)
+                v = -1023 if v < -1023 else (1023 if v > 1023 else v)
+                mag = abs(v)
+                mag = (mag << 5) | (mag >> 5)
+                out[y0 + y, x0 + x, ch] = mag if v >= 0 else -mag
+            elif r11:
                 v = _clamp(((base << 3) | 4) + ((m * mult) << 3 if mult != 0 else m), 2047)
                 out[y0 + y, x0 + x, ch] = (v << 5) | (v >> 6)
             else:
@@ -184,7 +195,7 @@ def _eac_block(b, o, r11, out, ch, y0, x0, height, width):
 @njit(cache=True)
 def _decode(fmt, data, width, height, out):
     bw = (width + 3) // 4
-    size = 16 if fmt == RGBA8_ETC2_EAC or fmt == RG11_EAC else 8
+    size = 16 if fmt == RGBA8_ETC2_EAC or fmt == RG11_EAC or fmt == SIGNED_RG11_EAC else 8
     for by in range((height + 3) // 4):
         for bx in range(bw):
             o = (by * bw + bx) * size
@@ -192,18 +203,20 @@ def _decode(fmt, data, width, height, out):
             if fmt == RGBA8_ETC2_EAC:
                 _rgb_block(data, o + 8, False, out, y0, x0, height, width)
                 _eac_block(data, o, False, out, 3, y0, x0, height, width)
-            elif fmt == R11_EAC or fmt == RG11_EAC:
-                _eac_block(data, o, True, out, 0, y0, x0, height, width)
-                if fmt == RG11_EAC:
-                    _eac_block(data, o + 8, True, out, 1, y0, x0, height, width)
+            elif fmt == R11_EAC or fmt == RG11_EAC or fmt == SIGNED_R11_EAC or fmt == SIGNED_RG11_EAC:
+                signed = fmt == SIGNED_R11_EAC or fmt == SIGNED_RG11_EAC
+                _eac_block(data, o, True, out, 0, y0, x0, height, width, signed)
+                if fmt == RG11_EAC or fmt == SIGNED_RG11_EAC:
+                    _eac_block(data, o + 8, True, out, 1, y0, x0, height, width, signed)
             else:
                 _rgb_block(data, o, fmt == RGB8_PUNCHTHROUGH, out, y0, x0, height, width)
 
 
 def decode(fmt, data, width, height):
     """The texels of ETC2 / EAC ``data``: (height, width, 4) uint8 RGBA for the colour
-    formats, (height, width, 2) uint16 for R11 / RG11 (green 0 for R11)."""
-    r11 = fmt in (R11_EAC, RG11_EAC)
-    out = np.zeros((height, width, 2 if r11 else 4), np.uint16 if r11 else np.uint8)
+    formats, (height, width, 2) int32 16-bit unorm / snorm values for (SIGNED_) R11 / RG11
+    (green 0 for R11)."""
+    r11 = fmt in (R11_EAC, RG11_EAC, SIGNED_R11_EAC, SIGNED_RG11_EAC)
+    out = np.zeros((height, width, 2 if r11 else 4), np.int32 if r11 else np.uint8)
     _decode(fmt, np.ascontiguousarray(data, np.uint8), width, height, out)
     return out
