@@ -165,6 +165,13 @@ _program("errors", [
      _np(_random(4, 4).tolist())], ["?err"],
     ["=glGetTexLevelParameteriv", "GL_TEXTURE_CUBE_MAP_POSITIVE_Y", 0, "GL_TEXTURE_COMPRESSED"], ["?err"]])
 
+# the formats listed, and some Mesa takes that pyfixedgl does not (ETC1 is a GLES one: not here)
+_program("formats", [["=glGetIntegerv", "GL_NUM_COMPRESSED_TEXTURE_FORMATS"], ["?err"],
+                     ["=glGetIntegerv", "GL_COMPRESSED_TEXTURE_FORMATS"], ["?err"],
+                     ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, 0x8D64, 4, 4, 0, _np([7] * 8)], ["?err"],
+                     ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_COMPRESSED_RGB8_ETC2", 4, 4, 0, "GL_RGBA",
+                      "GL_UNSIGNED_BYTE", _np([7] * 64)], ["?err"]])
+
 # drawn: a 12x12 window, an orthographic projection, a textured quad over it
 _DRAW_SIZE = (12, 12)
 _DRAW_PREFIX = [["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glOrtho", 0, 12, 0, 12, -1, 1],
@@ -199,27 +206,35 @@ DRAWINGS = {
 
 
 # -- glCompressedTexImage2D of the other formats Mesa lists: ETC2 / EAC (decoded at upload)
+def _block_w(fmt):
+    return 8 if fmt in (0x86B0, 0x86B1) else 4
+
+
+# FXT1 (8x4 blocks), LATC1 / LATC2, then ETC2 / EAC
+GIVEN_FORMATS = {0x86B0: 16, 0x86B1: 16, LATC1: 8, LATC2: 16}
 ETC2_FORMATS = {"GL_COMPRESSED_RGB8_ETC2": 8, "GL_COMPRESSED_RGB8_PUNCHTHROUGH_ALPHA1_ETC2": 8,
                 "GL_COMPRESSED_RGBA8_ETC2_EAC": 16, "GL_COMPRESSED_R11_EAC": 8, "GL_COMPRESSED_RG11_EAC": 16,
                 "GL_COMPRESSED_SIGNED_R11_EAC": 8, "GL_COMPRESSED_SIGNED_RG11_EAC": 16}
 
 
 def _given(fmt, w, h, size):
-    n = ((w + 3) // 4) * ((h + 3) // 4) * size
+    n = ((w + _block_w(fmt) - 1) // _block_w(fmt)) * ((h + 3) // 4) * size
     return ["glCompressedTexImage2D", "GL_TEXTURE_2D", 0, fmt, w, h, 0, _np(_RNG.randint(0, 256, n).tolist())]
 
 
-for _fmt, _size in ETC2_FORMATS.items():
+GIVEN_FORMATS.update(ETC2_FORMATS)
+for _fmt, _size in GIVEN_FORMATS.items():
+    _name = _fmt[14:].lower() if isinstance(_fmt, str) else hex(_fmt)
     for _w, _h in ((16, 16), (6, 5)):
-        _n = ((_w + 3) // 4) * ((_h + 3) // 4) * _size
-        PROGRAMS[f"compressed_{_fmt[14:].lower()}_{_w}x{_h}"] = ([
+        _n = ((_w + _block_w(_fmt) - 1) // _block_w(_fmt)) * ((_h + 3) // 4) * _size
+        PROGRAMS[f"compressed_{_name}_{_w}x{_h}"] = ([
             _given(_fmt, _w, _h, _size), ["?err"], *_level(),
             ["glGetCompressedTexImage", "GL_TEXTURE_2D", 0, {"ct": "GLubyte", "v": [0] * _n}], ["?ct"], ["?err"]], [])
-    DRAWINGS[f"draw_{_fmt[14:].lower()}"] = _draw([_given(_fmt, 8, 8, _size)], "GL_NEAREST")
-    if "SIGNED" not in _fmt:
+    DRAWINGS[f"draw_{_name}"] = _draw([_given(_fmt, 8, 8, _size)], "GL_NEAREST")
+    if "SIGNED" not in str(_fmt):
         # (not the signed ones: their negative values filter into the positive ones on
         # Mesa, pyfixedgl keeps them as 0 -- up to 104 LSB apart, api/compressed.py)
-        DRAWINGS[f"draw_{_fmt[14:].lower()}_linear"] = _draw([_given(_fmt, 8, 8, _size)], "GL_LINEAR")
+        DRAWINGS[f"draw_{_name}_linear"] = _draw([_given(_fmt, 8, 8, _size)], "GL_LINEAR")
 # (R11 / RG11 are 16-bit channels on Mesa, 8-bit texels here: filtered, within 1 LSB)
 _LSB = {"draw_r11_eac_linear": 1, "draw_rg11_eac_linear": 1}
 

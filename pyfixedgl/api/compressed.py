@@ -24,6 +24,7 @@ from ._common import ctx, gl_error
 from . import proxy as _proxy
 from . import texture as _tx
 from ..pipeline import etc_decode as ETC
+from ..pipeline import fxt1_decode as FXT1
 from ..pipeline import s3tc_encode as S3TC_ENCODE
 
 DXT1_RGB, DXT1_RGBA, DXT3, DXT5 = 0x83F0, 0x83F1, 0x83F2, 0x83F3
@@ -36,11 +37,14 @@ BLOCKS = {DXT1_RGB: (8, C.GL_RGB), DXT1_RGBA: (8, C.GL_RGBA), DXT3: (16, C.GL_RG
 BLOCKS.update({ETC.RGB8_ETC2: (8, C.GL_RGB), ETC.RGB8_PUNCHTHROUGH: (8, C.GL_RGBA), ETC.RGBA8_ETC2_EAC: (16, C.GL_RGBA),
                ETC.R11_EAC: (8, C.GL_RGB), ETC.RG11_EAC: (16, C.GL_RGB), ETC.SIGNED_R11_EAC: (8, C.GL_RGB),
                ETC.SIGNED_RG11_EAC: (16, C.GL_RGB)})
+# FXT1 (3DFX_texture_compression_FXT1): 8x4 blocks of 16 bytes (pipeline/fxt1_decode.py)
+BLOCKS.update({FXT1.FXT1_RGB: (16, C.GL_RGB), FXT1.FXT1_RGBA: (16, C.GL_RGBA)})
 # the formats Mesa's texstore encodes (glTexImage2D of them): pipeline/s3tc_encode.py
 ENCODED = (DXT1_RGB, DXT1_RGBA, DXT3, DXT5, LATC1, LATC2)
-# what glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS) lists (the S3TC ones pyfixedgl decodes,
-# in Mesa's order; Mesa adds FXT1 and ETC2/EAC)
-LISTED = (DXT1_RGB, DXT3, DXT5)
+# what glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS) lists: Mesa's twelve, in its order
+# (measured; not DXT1 RGBA, LATC, nor the sRGB ones)
+LISTED = (FXT1.FXT1_RGB, FXT1.FXT1_RGBA, DXT1_RGB, DXT3, DXT5, ETC.RGB8_ETC2, ETC.RGBA8_ETC2_EAC, ETC.R11_EAC,
+          ETC.RG11_EAC, ETC.SIGNED_R11_EAC, ETC.SIGNED_RG11_EAC, ETC.RGB8_PUNCHTHROUGH)
 
 
 class CompressedImage(_tx.TextureImage):
@@ -51,10 +55,19 @@ class CompressedImage(_tx.TextureImage):
         super().__init__(texels, internal_format, base_format)
         self.compressed = compressed
 
+    @property
+    def float_sampling(self):
+        """llvmpipe samples FXT1 and the R16 / R16G16 R11 / RG11 decode to on its float
+        path (lp_bld_sample_soa.c: no AoS for a format util_format_fits_8unorm refuses;
+        measured: FXT1's linear filtering exact so, R11 / RG11 within 1 LSB of the
+        16-bit values' filter)."""
+        return self.internal_format in (FXT1.FXT1_RGB, FXT1.FXT1_RGBA, ETC.R11_EAC, ETC.RG11_EAC)
+
     def block_error(self, x, y, width, height):
         """True when a sub-image rectangle is not whole blocks (but at the right and top
         edges): GL_INVALID_OPERATION (teximage.c error_check_subtexture_block_alignment)."""
-        return bool(x % 4 or y % 4 or (width % 4 and x + width != self.width)
+        bw = _block_width(self.internal_format)
+        return bool(x % bw or y % 4 or (width % bw and x + width != self.width)
                     or (height % 4 and y + height != self.height))
 
     @property
@@ -88,16 +101,17 @@ class CompressedImage(_tx.TextureImage):
         re-encodes the whole image with the texels written into it.)"""
         h, w = texels.shape[:2]
         fmt = self.internal_format
+        if fmt not in ENCODED:
+            # (FXT1 and ETC2 have no encoder here: the texels as given, the bytes kept -- a gap)
+            self.texels = self.texels.copy()
+            self.texels[y:y + h, x:x + w] = texels
+            return
         if self.block_error(x, y, w, h):
             full = self.texels.copy()
             full[y:y + h, x:x + w] = texels
             self.compressed = S3TC_ENCODE.compress(full, fmt, self.compressed)
         else:
-            size = BLOCKS[fmt][0]
-            grid = self.compressed.reshape(-1, (self.width + 3) // 4, size)
-            rows, cols = slice(y // 4, y // 4 + (h + 3) // 4), slice(x // 4, x // 4 + (w + 3) // 4)
-            blocks = S3TC_ENCODE.compress(texels, fmt, grid[rows, cols].reshape(-1))
-            grid[rows, cols] = blocks.reshape(grid[rows, cols].shape)
+            _replace_blocks(self, fmt, x, y, w, h, lambda previous: S3TC_ENCODE.compress(texels, fmt, previous))
         self.texels = _tx._base_texels(decode(fmt, self.compressed, self.width, self.height), self.base_format)
 
 
@@ -133,7 +147,12 @@ class _Uncompressed:
 
 
 def image_size(fmt, width, height):
-    return ((width + 3) // 4) * ((height + 3) // 4) * BLOCKS[fmt][0]
+    bw = _block_width(fmt)
+    return ((width + bw - 1) // bw) * ((height + 3) // 4) * BLOCKS[fmt][0]
+
+
+def _block_width(fmt):
+    return 8 if fmt in (FXT1.FXT1_RGB, FXT1.FXT1_RGBA) else 4
 
 
 def _as_bytes(data):
@@ -239,6 +258,8 @@ def decode(fmt, data, width, height, channel=None):
                                np.full((height, width, 1), 255, np.int64)], axis=-1).astype(np.uint8)
     if fmt in (ETC.RGB8_ETC2, ETC.RGB8_PUNCHTHROUGH, ETC.RGBA8_ETC2_EAC):
         return ETC.decode(fmt, data, width, height)
+    if fmt in (FXT1.FXT1_RGB, FXT1.FXT1_RGBA):
+        return FXT1.decode(fmt, data, width, height)
     bw, bh = (width + 3) // 4, (height + 3) // 4
     blocks = data[:bw * bh * size].reshape(bw * bh, size)
     if fmt in (LATC1, LATC2):
@@ -308,21 +329,23 @@ def glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, fo
     if xoffset < 0 or yoffset < 0 or xoffset + width > img.width or yoffset + height > img.height:
         return gl_error(c, C.GL_INVALID_VALUE, glCompressedTexSubImage2D, args)
     # (GL 1.3 3.8.3 / S3TC: the region is whole blocks, but for the image's right and top edges)
-    if xoffset % 4 or yoffset % 4 or (width % 4 and xoffset + width != img.width) \
-            or (height % 4 and yoffset + height != img.height):
+    if img.block_error(xoffset, yoffset, width, height):
         return gl_error(c, C.GL_INVALID_OPERATION, glCompressedTexSubImage2D, args)
+    img.texels = img.texels.copy()
     img.texels[yoffset:yoffset + height, xoffset:xoffset + width] = _tx._base_texels(
         decode(format, raw, int(width), int(height)), img.base_format)
-    _replace_blocks(img, format, xoffset, yoffset, width, height, raw)
+    _replace_blocks(img, format, xoffset, yoffset, width, height, lambda previous: raw)
     _tx._changed(c)
 
 
-def _replace_blocks(img, fmt, xoffset, yoffset, width, height, raw):
-    size = BLOCKS[fmt][0]
-    bw = (img.width + 3) // 4
-    grid = img.compressed.reshape(-1, bw, size)
-    sub_w, sub_h = (width + 3) // 4, (height + 3) // 4
-    grid[yoffset // 4:yoffset // 4 + sub_h, xoffset // 4:xoffset // 4 + sub_w] = raw.reshape(sub_h, sub_w, size)
+def _replace_blocks(img, fmt, xoffset, yoffset, width, height, new_blocks):
+    """The blocks of the rectangle (whole blocks but at the right and top edges) replaced by
+    ``new_blocks(their bytes as they were)``."""
+    size, bw = BLOCKS[fmt][0], _block_width(fmt)
+    grid = img.compressed.reshape(-1, (img.width + bw - 1) // bw, size)
+    rows = slice(yoffset // 4, yoffset // 4 + (height + 3) // 4)
+    cols = slice(xoffset // bw, xoffset // bw + (width + bw - 1) // bw)
+    grid[rows, cols] = new_blocks(grid[rows, cols].reshape(-1)).reshape(grid[rows, cols].shape)
 
 
 def _no_1d(name):

@@ -343,8 +343,10 @@ class TextureStage:
                     self.texels[r0 + f * n:r0 + (f + 1) * n, :im.width] = im.texels
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
+        # and for formats that fit 8-bit unorm (util_format_fits_8unorm: not FXT1's layout,
+        # api/compressed.py ``float_sampling``)
         tp[T.TP_AOS] = int(wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP   # (dims > 1 for t, > 2 for r)
-                           and wrap_r != C.GL_CLAMP)
+                           and wrap_r != C.GL_CLAMP and not getattr(img, "float_sampling", False))
         if self.cube and tp[T.TP_MIP] != T.MIP_NONE and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR]:
             # one LOD per pixel (a cube map with a mip filter) and two filters: no AoS
             # (lp_build_sample_soa_code: num_lods > num_quads and min != mag)
@@ -860,6 +862,10 @@ def _checked_base(c, func, args, format, type, internalformat):
         base = COMPRESSORS[internalformat].base
     if base is None and func is glTexImage1D and internalformat in GENERIC_COMPRESSED:
         base = GENERIC_COMPRESSED[internalformat]   # (no 1D format compresses: stored as the base format)
+    if base is None and C.GL_COMPRESSED_R11_EAC <= internalformat <= C.GL_COMPRESSED_SRGB8_ALPHA8_ETC2_EAC:
+        # (teximage.c compressedteximage_only_format: ETC2 / EAC only through
+        # glCompressedTexImage2D, measured)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
     if base is None:
         # (a specific compressed format of another dimension: GL_INVALID_ENUM, measured)
         return gl_error(c, C.GL_INVALID_ENUM if internalformat in COMPRESSORS else C.GL_INVALID_VALUE, func, args)
