@@ -1,21 +1,49 @@
-"""Compressed textures (GL 1.3 3.8.3): glCompressedTexImage1D/2D, glCompressedTexSubImage1D/2D,
-glGetCompressedTexImage, with PyOpenGL's signatures (the image size is the data's byte
-count: ``glCompressedTexImage2D(target, level, internalformat, width, height, border,
-data)``; ``glGetCompressedTexImage(target, level, img=None)`` writes ``img`` and returns
-None, as PyOpenGL 3.1 does).
+"""Compressed textures (GL 1.3 3.8.3, ARB_texture_compression): glCompressedTexImage1D/2D,
+glCompressedTexSubImage1D/2D, glGetCompressedTexImage with PyOpenGL's signatures (the
+image size is the data's byte count: ``glCompressedTexImage2D(target, level,
+internalformat, width, height, border, data)``; ``glGetCompressedTexImage(target, level,
+img=None)`` writes ``img`` and returns None, as PyOpenGL 3.1 does), and the compressed
+internal formats of glTexImage2D / glTexSubImage2D / glCopyTexImage2D /
+glCopyTexSubImage2D (so gluBuild2DMipmaps, GL_GENERATE_MIPMAP and glGenerateMipmap too).
 
-Mesa 22.3's llvmpipe lists twelve formats in GL_COMPRESSED_TEXTURE_FORMATS (FXT1, the
-three S3TC DXT1 RGB / DXT3 / DXT5, eight ETC2/EAC) and takes DXT1 RGBA too.  pyfixedgl
-decodes the S3TC ones (EXT_texture_compression_s3tc) into the RGBA8 texels every
-texture keeps, the compressed bytes kept for glGetCompressedTexImage.  The other Mesa
-formats are reported as GL_INVALID_ENUM (not decoded: a known gap).
+Every level keeps the RGBA8 texels the pipeline samples (``CompressedImage.texels``) and
+the bytes (``compressed``: as given, or as Mesa encodes them).
 
-Measured on libosmesa6: no 1D target takes a compressed format (every 1D call is
-GL_INVALID_ENUM); a generic GL_COMPRESSED_RGB(A) is GL_INVALID_ENUM here; a border is
-GL_INVALID_OPERATION; a wrong image size GL_INVALID_VALUE; a sub-image of another format
-than the level's, or into an uncompressed or missing level, GL_INVALID_OPERATION;
-glGetCompressedTexImage of a missing level GL_INVALID_VALUE, of an uncompressed one
-GL_INVALID_OPERATION.
+glCompressedTexImage2D takes what Mesa 22.3's llvmpipe takes and decodes it as llvmpipe
+samples it: S3TC DXT1 RGB / RGBA, DXT3, DXT5 (lp_bld_format_s3tc.c's lerps, below), LATC1 /
+LATC2 (RGTC channels decoded as DXT5's alpha), FXT1 RGB / RGBA (pipeline/fxt1_decode.py,
+sampled on llvmpipe's float path) and ETC2 / EAC RGB8, RGB8 punchthrough alpha, RGBA8,
+R11, RG11, signed R11 / RG11, which Mesa decodes at upload (pipeline/etc_decode.py;
+R11 / RG11 are 16-bit channels there, 8-bit texels here: filtered within 1 LSB; a signed
+channel's negative values are 0 here, where Mesa filters them into the positive ones).
+GL_COMPRESSED_TEXTURE_FORMATS lists Mesa's twelve (FXT1 x2, DXT1 RGB, DXT3, DXT5, the
+seven non-sRGB ETC2 / EAC) in its order.
+
+glTexImage2D with a compressed internal format (texcompress_s3tc.c, texcompress_rgtc.c):
+the texels encoded by Mesa's libtxc_dxtn encoder (pipeline/s3tc_encode.py, bit-exact but
+for the codes of texels outside the image, which Mesa leaves undefined), then decoded;
+the generic formats as Mesa chooses (st_format.c, measured with GL_TEXTURE_COMPRESSED and
+GL_TEXTURE_INTERNAL_FORMAT): GL_COMPRESSED_RGB -> DXT1 RGB, _RGBA -> DXT5, _LUMINANCE ->
+LATC1, _LUMINANCE_ALPHA -> LATC2, _ALPHA and _INTENSITY uncompressed (the query reads
+the base format).  Sub-images and copies encode the blocks they cover alone (a DXT5 / LATC
+block of one value keeps its byte 1 as it was); GL_GENERATE_MIPMAP of a compressed level
+is mipmap.c's software path (``CompressedImage.halve``).
+
+Measured on libosmesa6: no 1D target takes a specific compressed format (GL_INVALID_ENUM;
+glTexImage1D of a generic one stores its base format); a border is GL_INVALID_OPERATION for
+a specific format, stripped for a generic one; a wrong image size GL_INVALID_VALUE; a
+sub-image off the block grid (but at the right / top edge), of another format than the
+level's, or into an uncompressed or missing level, GL_INVALID_OPERATION; glTexImage2D of
+ETC2 / EAC GL_INVALID_OPERATION; glGetCompressedTexImage of a missing level
+GL_INVALID_VALUE, of an uncompressed one GL_INVALID_OPERATION.
+
+Not implemented (a known gap): the sRGB formats (S3TC sRGB, SRGB8 ETC2, GL_COMPRESSED_SRGB*:
+sRGB decoding at sampling; GL_INVALID_ENUM / GL_INVALID_VALUE here), RGTC (GL_RED / GL_RG
+textures), glTexImage2D of FXT1 (Mesa's FXT1 encoder; GL_INVALID_VALUE here) and
+glTexSubImage2D into an FXT1 / ETC2 level (texels replaced, bytes kept), compressed 3D
+images.  glGetTexImage of a compressed level Mesa reads back through its software
+decoder -- an S3TC level 0 left outside the object's storage by a later level of another
+image (gluBuild2DMipmaps) decodes the thirds as (2 c0 + c1) / 3 there, here as sampled.
 """
 import numpy as np
 

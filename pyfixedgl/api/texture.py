@@ -74,7 +74,8 @@ make a 3D texture's levels as Mesa's blit does, through a trilinear sampler
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): internal formats with fewer than 8 bits per channel and depth textures (also
-for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed 3D images; GL_PACK_IMAGE_HEIGHT
+for copies; compressed formats: api/compressed.py), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed
+3D images; GL_PACK_IMAGE_HEIGHT
 and GL_PACK_SKIP_IMAGES are kept and queried but glGetTexImage of a 3D level packs its
 slices one after the other.
 """

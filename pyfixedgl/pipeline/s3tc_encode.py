@@ -55,6 +55,35 @@ def _pack565_trunc(c):
 
 
 @njit(cache=True)
+def _four_colours(c0, c1):
+    """The four-colour palette of two 8-bit colours: the ends, then the thirds (truncated)."""
+    cv = np.empty((4, 3), np.int64)
+    for i in range(3):
+        cv[0, i] = c0[i]
+        cv[1, i] = c1[i]
+        cv[2, i] = (c0[i] * 2 + c1[i]) // 3
+        cv[3, i] = (c0[i] + c1[i] * 2) // 3
+    return cv
+
+
+@njit(cache=True)
+def _nearest(src, j, i, cv, n):
+    """(index, error) of the first of the ``n`` palette colours nearest texel (j, i) by
+    the weighted squared distance 4 dr^2 + 16 dg^2 + db^2."""
+    best_err = 0xFFFFFFFF
+    enc = 0
+    for k in range(n):
+        dr = src[j, i, 0] - cv[k, 0]
+        dg = src[j, i, 1] - cv[k, 1]
+        db = src[j, i, 2] - cv[k, 2]
+        e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
+        if e < best_err:
+            best_err = e
+            enc = k
+    return enc, best_err
+
+
+@njit(cache=True)
 def _fancy_base_colour_search(src, nx, ny, best):
     """fancybasecolorsearch: ``best`` (2, 3) int64 refined in place."""
     test = np.empty((2, 3), np.int64)
@@ -64,33 +93,17 @@ def _fancy_base_colour_search(src, nx, ny, best):
     else:
         test[0, :] = best[1]
         test[1, :] = best[0]
-    cv = np.empty((4, 3), np.int64)
-    for i in range(3):
-        cv[0, i] = test[0, i]
-        cv[1, i] = test[1, i]
-        cv[2, i] = (test[0, i] * 2 + test[1, i]) // 3
-        cv[3, i] = (test[0, i] + test[1, i] * 2) // 3
+    cv = _four_colours(test[0], test[1])
     errlin = np.zeros((2, 3), np.int64)
     nr = np.zeros(2, np.int64)
-    errbest = np.zeros(3, np.int64)
-    enc = 0
     for j in range(ny):
         for i in range(nx):
-            best_err = 0xFFFFFFFF
-            for k in range(4):
-                dr = src[j, i, 0] - cv[k, 0]
-                dg = src[j, i, 1] - cv[k, 1]
-                db = src[j, i, 2] - cv[k, 2]
-                e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
-                if e < best_err:
-                    enc = k
-                    best_err = e
-                    errbest[0], errbest[1], errbest[2] = dr, dg, db
+            enc = _nearest(src, j, i, cv, 4)[0]
             # the weights of the texel's error on each base colour (3 for an end, 2 / 1 between)
             w0 = (3, 0, 2, 1)[enc]
             for z in range(3):
-                errlin[0, z] += w0 * errbest[z]
-                errlin[1, z] += (3 - w0) * errbest[z]
+                errlin[0, z] += w0 * (src[j, i, z] - cv[enc, z])
+                errlin[1, z] += (3 - w0) * (src[j, i, z] - cv[enc, z])
             nr[0] += w0
             nr[1] += 3 - w0
     for k in range(2):
@@ -141,26 +154,12 @@ def _store_encoded_block(out, o, src, nx, ny, best, fmt, have_alpha):
     if color0 < color1:
         color0, color1 = color1, color0
         b0, b1 = b1, b0
-    cv = np.empty((4, 3), np.int64)
-    for i in range(3):
-        cv[0, i] = b0[i]
-        cv[1, i] = b1[i]
-        cv[2, i] = (b0[i] * 2 + b1[i]) // 3
-        cv[3, i] = (b0[i] + b1[i] * 2) // 3
+    cv = _four_colours(b0, b1)
     err = 0
     bits = 0
     for j in range(ny):
         for i in range(nx):
-            best_err = 0xFFFFFFFF
-            enc = 0
-            for k in range(4):
-                dr = src[j, i, 0] - cv[k, 0]
-                dg = src[j, i, 1] - cv[k, 1]
-                db = src[j, i, 2] - cv[k, 2]
-                e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
-                if e < best_err:
-                    best_err = e
-                    enc = k
+            enc, best_err = _nearest(src, j, i, cv, 4)
             err += best_err
             bits |= enc << (2 * (j * 4 + i))
     err2 = 0xFFFFFFFF
@@ -172,20 +171,11 @@ def _store_encoded_block(out, o, src, nx, ny, best, fmt, have_alpha):
         err2 = 0
         for j in range(ny):
             for i in range(nx):
-                best_err = 0xFFFFFFFF
-                enc = 0
                 if fmt == DXT1_RGBA and src[j, i, 3] <= _ALPHACUT:
-                    enc = 3
-                    best_err = 0
+                    enc, best_err = 3, 0
                 else:
-                    for k in range(3):
-                        dr = src[j, i, 0] - cv[k, 0]
-                        dg = src[j, i, 1] - cv[k, 1]
-                        db = src[j, i, 2] - cv[k, 2]
-                        e = dr * dr * _RW + dg * dg * _GW + db * db * _BW
-                        if e < best_err:
-                            best_err = e
-                            enc = k if k > 1 else k ^ 1      # (the colours are exchanged)
+                    enc, best_err = _nearest(src, j, i, cv, 3)
+                    enc = enc if enc > 1 else enc ^ 1      # (the colours are exchanged)
                 err2 += best_err
                 bits2 |= enc << (2 * (j * 4 + i))
     if err > err2 or have_alpha:
