@@ -165,6 +165,21 @@ _program("errors", [
      _np(_random(4, 4).tolist())], ["?err"],
     ["=glGetTexLevelParameteriv", "GL_TEXTURE_CUBE_MAP_POSITIVE_Y", 0, "GL_TEXTURE_COMPRESSED"], ["?err"]])
 
+# no data, an empty image, a display list, glGenerateMipmap, a copy clipped by the window
+_program("edges", [
+    ["glTexImage2D", "GL_TEXTURE_2D", 0, DXT5, 8, 4, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None], ["?err"],
+    *_level(), *_bytes(DXT5, 8, 4),
+    ["glTexImage2D", "GL_TEXTURE_2D", 0, DXT1, 0, 0, 0, "GL_RGBA", "GL_UNSIGNED_BYTE", None], ["?err"], *_level(),
+    ["glNewList", 1, "GL_COMPILE"],
+    ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_COMPRESSED_RGBA", 8, 8, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+     _np(_random(8, 8).tolist())], ["glEndList"], ["glCallList", 1], ["?err"], *_level(), *_bytes(DXT5, 8, 8),
+    ["glGenerateMipmap", "GL_TEXTURE_2D"], ["?err"], *_level(1), *_bytes(DXT5, 4, 4, 1),
+    ["glDrawPixels", 8, 8, "GL_RGBA", "GL_UNSIGNED_BYTE", _np(_random(8, 8).tolist())],
+    ["glCopyTexImage2D", "GL_TEXTURE_2D", 0, DXT1, 8, 8, 8, 8, 0], ["?err"], *_level(), *_bytes(DXT1, 8, 8),
+    ["glCopyTexImage2D", "GL_TEXTURE_2D", 0, DXT1, -2, -1, 8, 8, 0], ["?err"], *_bytes(DXT1, 8, 8)])
+PROGRAMS["edges"][1].extend(zip([i for i, op in enumerate(PROGRAMS["edges"][0]) if op == ["?ct"]],
+                                (DXT5, DXT5, DXT5, DXT1, DXT1), (8, 8, 4, 8, 8), (4, 8, 4, 8, 8)))
+
 # the formats listed, and some Mesa takes that pyfixedgl does not (ETC1 is a GLES one: not here)
 _program("formats", [["=glGetIntegerv", "GL_NUM_COMPRESSED_TEXTURE_FORMATS"], ["?err"],
                      ["=glGetIntegerv", "GL_COMPRESSED_TEXTURE_FORMATS"], ["?err"],

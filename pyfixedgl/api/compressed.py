@@ -123,10 +123,11 @@ class CompressedImage(_tx.TextureImage):
 
     def write(self, x, y, texels):
         """glTexSubImage2D / glCopyTexSubImage2D: the RGBA8 ``texels`` (of the base format)
-        encoded as the blocks they cover (texstore of the sub-image alone, the blocks'
-        bytes as they were for what the encoder leaves alone), then decoded again.  (A
-        rectangle off the block grid -- only a copy clipped by the window makes one --
-        re-encodes the whole image with the texels written into it.)"""
+        encoded alone as the blocks they cover (texstore of the sub-image, the blocks'
+        bytes as they were for what the encoder leaves alone), then decoded again.  A
+        rectangle off the block grid (only a copy clipped by the window makes one) is
+        encoded as from the corner of the block it starts in, as Mesa's texstore
+        addresses it (measured: glCopyTexImage2D from (-2, -1))."""
         h, w = texels.shape[:2]
         fmt = self.internal_format
         if fmt not in ENCODED:
@@ -134,12 +135,7 @@ class CompressedImage(_tx.TextureImage):
             self.texels = self.texels.copy()
             self.texels[y:y + h, x:x + w] = texels
             return
-        if self.block_error(x, y, w, h):
-            full = self.texels.copy()
-            full[y:y + h, x:x + w] = texels
-            self.compressed = S3TC_ENCODE.compress(full, fmt, self.compressed)
-        else:
-            _replace_blocks(self, fmt, x, y, w, h, lambda previous: S3TC_ENCODE.compress(texels, fmt, previous))
+        _replace_blocks(self, fmt, x, y, w, h, lambda previous: S3TC_ENCODE.compress(texels, fmt, previous))
         self.texels = _tx._base_texels(decode(fmt, self.compressed, self.width, self.height), self.base_format)
 
 
@@ -367,13 +363,17 @@ def glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, fo
 
 
 def _replace_blocks(img, fmt, xoffset, yoffset, width, height, new_blocks):
-    """The blocks of the rectangle (whole blocks but at the right and top edges) replaced by
-    ``new_blocks(their bytes as they were)``."""
+    """The blocks of a width x height rectangle from the block holding (xoffset, yoffset)
+    replaced by ``new_blocks(their bytes as they were)`` (those inside the image)."""
     size, bw = BLOCKS[fmt][0], _block_width(fmt)
     grid = img.compressed.reshape(-1, (img.width + bw - 1) // bw, size)
-    rows = slice(yoffset // 4, yoffset // 4 + (height + 3) // 4)
-    cols = slice(xoffset // bw, xoffset // bw + (width + bw - 1) // bw)
-    grid[rows, cols] = new_blocks(grid[rows, cols].reshape(-1)).reshape(grid[rows, cols].shape)
+    n_rows, n_cols = (height + 3) // 4, (width + bw - 1) // bw
+    old = np.zeros((n_rows, n_cols, size), np.uint8)
+    rows = slice(yoffset // 4, min(yoffset // 4 + n_rows, grid.shape[0]))
+    cols = slice(xoffset // bw, min(xoffset // bw + n_cols, grid.shape[1]))
+    inside = (rows.stop - rows.start, cols.stop - cols.start)
+    old[:inside[0], :inside[1]] = grid[rows, cols]
+    grid[rows, cols] = new_blocks(old.reshape(-1)).reshape(old.shape)[:inside[0], :inside[1]]
 
 
 def _no_1d(name):
