@@ -131,6 +131,15 @@ for _fmt in (DXT1, "GL_COMPRESSED_RGB", DXT3):
         _cts.append((len(_ops) + 1, _stored(_fmt), _w, _h))
         _ops += _bytes(_fmt, _w, _h, _l)
     _program(f"generate_mipmap_{_fmt}", _ops, _cts)
+_ops = [["glTexParameteri", "GL_TEXTURE_2D", "GL_GENERATE_MIPMAP", 1],
+        ["glTexImage2D", "GL_TEXTURE_2D", 0, DXT1A, 13, 10, 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+         _np(_random(13, 10).tolist())]]
+_cts = []
+for _l, (_w, _h) in enumerate(((13, 10), (6, 5), (3, 2), (1, 1))):     # (odd sides: the last texel left out)
+    _ops += _level(_l)
+    _cts.append((len(_ops) + 1, DXT1A, _w, _h))
+    _ops += _bytes(DXT1A, _w, _h, _l)
+_program("generate_mipmap_odd_sizes", _ops, _cts)
 _ops = [["gluBuild2DMipmaps", "GL_TEXTURE_2D", "GL_COMPRESSED_RGB", 12, 6, "GL_RGBA", "GL_UNSIGNED_BYTE",
          _np(_random(12, 6).tolist())], ["?err"]]
 _cts = []
