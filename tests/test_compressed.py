@@ -144,11 +144,29 @@ _ops = [["gluBuild2DMipmaps", "GL_TEXTURE_2D", "GL_COMPRESSED_RGB", 12, 6, "GL_R
          _np(_random(12, 6).tolist())], ["?err"]]
 _cts = []
 for _l, (_w, _h) in enumerate(((16, 8), (8, 4), (4, 2), (2, 1), (1, 1))):    # (libGLU scales 12x6 to 16x8)
-    # (not glGetTexImage of level 0: Mesa decodes it in software there, api/compressed.py)
-    _ops += _level(_l, texels=_l > 0)
+    _ops += _level(_l)
     _cts.append((len(_ops) + 1, DXT1, _w, _h))
     _ops += _bytes("GL_COMPRESSED_RGB", _w, _h, _l)
 _program("glu_build_2d_mipmaps", _ops, _cts)
+
+# glGetTexImage of a level Mesa keeps outside the object's storage decodes in software
+# (api/texture.py _store_level): levels given one by one, with and without a draw
+_SIZES = ((16, 8), (8, 4), (4, 2), (2, 1), (1, 1))
+for _name, _levels, _params, _drawn in (("0", (0,), (), False), ("01", (0, 1), (), False),
+                                       ("01_nearest", (0, 1), (("GL_TEXTURE_MIN_FILTER", "GL_NEAREST"),), False),
+                                       ("10", (1, 0), (), False), ("01_max1", (0, 1), (("GL_TEXTURE_MAX_LEVEL", 1),), False),
+                                       ("02_drawn", (0, 2), (), True), ("all_drawn", (0, 1, 2, 3, 4), (), True),
+                                       ("0_latc1_01", (0, 1), (), False)):
+    _f = LATC1 if "latc" in _name else DXT1
+    _ops = [["glTexParameteri", "GL_TEXTURE_2D", p, v] for p, v in _params]
+    for _l in _levels:
+        _ops.append(["glTexImage2D", "GL_TEXTURE_2D", _l, _f, *_SIZES[_l], 0, "GL_RGBA", "GL_UNSIGNED_BYTE",
+                     _np(_random(*_SIZES[_l]).tolist())])
+    if _drawn:
+        _ops += [["glEnable", "GL_TEXTURE_2D"], ["glBegin", "GL_TRIANGLES"], ["glVertex2f", 0, 0], ["glVertex2f", 1, 0],
+                 ["glVertex2f", 0, 1], ["glEnd"], ["glDisable", "GL_TEXTURE_2D"]]
+    _program(f"readback_{_name}", _ops + [["=glGetTexImage", "GL_TEXTURE_2D", _l, "GL_RGBA", "GL_UNSIGNED_BYTE"]
+                                          for _l in _levels] + [["?err"]])
 
 # errors
 _program("errors", [

@@ -37,13 +37,16 @@ level's, or into an uncompressed or missing level, GL_INVALID_OPERATION; glTexIm
 ETC2 / EAC GL_INVALID_OPERATION; glGetCompressedTexImage of a missing level
 GL_INVALID_VALUE, of an uncompressed one GL_INVALID_OPERATION.
 
+glGetTexImage of a compressed level reads the texels as sampled, but where Mesa decodes
+in software (``CompressedImage.readback``): LATC2 always, and a level outside the object's
+storage (texture.py _store_level, as st_AllocTextureImageBuffer places levels: level 0
+of gluBuild2DMipmaps' levels until a draw, measured).
+
 Not implemented (a known gap): the sRGB formats (S3TC sRGB, SRGB8 ETC2, GL_COMPRESSED_SRGB*:
 sRGB decoding at sampling; GL_INVALID_ENUM / GL_INVALID_VALUE here), RGTC (GL_RED / GL_RG
 textures), glTexImage2D of FXT1 (Mesa's FXT1 encoder; GL_INVALID_VALUE here) and
 glTexSubImage2D into an FXT1 / ETC2 level (texels replaced, bytes kept), compressed 3D
-images.  glGetTexImage of a compressed level Mesa reads back through its software
-decoder -- an S3TC level 0 left outside the object's storage by a later level of another
-image (gluBuild2DMipmaps) decodes the thirds as (2 c0 + c1) / 3 there, here as sampled.
+images, the storage model for cube map faces (their readback is always as sampled).
 """
 import numpy as np
 
@@ -100,12 +103,16 @@ class CompressedImage(_tx.TextureImage):
 
     @property
     def readback(self):
-        """What glGetTexImage reads: the texels as sampled, but for LATC2, which
-        st_GetTexSubImage decodes in software (u_format_rgtc fetch_texel_rgtc, truncating
-        divisions: measured, where LATC1's readback is the blit's, llvmpipe's decode)."""
-        if self.internal_format != LATC2:
+        """What glGetTexImage reads: the texels as sampled (st_GetTexSubImage's blit
+        through llvmpipe), but where Mesa decodes in software (u_format_s3tc /
+        u_format_rgtc fetches: the thirds (2 c0 + c1) / 3, the DXT1 average truncated,
+        the alpha and RGTC steps with truncating divisions): LATC2 always, the other
+        encoded formats for a level outside the object's storage (texture.py
+        _store_level: e.g. level 0 of gluBuild2DMipmaps' levels, until a draw)."""
+        fmt = self.internal_format
+        if fmt != LATC2 and (self.in_storage or fmt not in ENCODED):
             return self.texels
-        return _tx._base_texels(decode(LATC2, self.compressed, self.width, self.height, _rgtc_channel),
+        return _tx._base_texels(decode(fmt, self.compressed, self.width, self.height, _rgtc_channel, software=True),
                                 self.base_format)
 
     @staticmethod
@@ -203,7 +210,7 @@ def _lerp_thirds(v0, v1):
     return (v0 + (product >> 8)) & 0xFF, (v0 + ((product >> 7) & 0xFF)) & 0xFF
 
 
-def _color_blocks(blocks, four_colour_always, transparent_black):
+def _color_blocks(blocks, four_colour_always, transparent_black, software=False):
     """(n, 8) colour blocks -> (n, 16, 4) RGBA texels, texel k = row k // 4, column k % 4:
     the 5/6-bit endpoints widened by repeating their top bits; codes 2 and 3 the thirds
     between them, or (DXT1 with c0 <= c1) their average rounded up (pavgb) and black,
@@ -214,8 +221,11 @@ def _color_blocks(blocks, four_colour_always, transparent_black):
             | (blocks[:, 6].astype(np.int64) << 16) | (blocks[:, 7].astype(np.int64) << 24))
     e0, e1 = _expand565(c0), _expand565(c1)
     four = (c0 > c1) | four_colour_always
-    one_third, two_thirds = _lerp_thirds(e0, e1)
-    third = np.where(four[:, None], one_third, (e0 + e1 + 1) >> 1)
+    if software:        # (texcompress_s3tc_tmp.h dxt135_decode_imageblock)
+        one_third, two_thirds, average = (2 * e0 + e1) // 3, (e0 + 2 * e1) // 3, (e0 + e1) >> 1
+    else:
+        (one_third, two_thirds), average = _lerp_thirds(e0, e1), (e0 + e1 + 1) >> 1
+    third = np.where(four[:, None], one_third, average)
     last = np.where(four[:, None], two_thirds, 0)
     palette = np.stack([e0, e1, third, last], axis=1)                      # (n, 4, 3)
     alpha = np.full((len(blocks), 4), 255, np.int64)
@@ -266,7 +276,7 @@ def _rgtc_channel(blocks):
     return np.where(codes == 0, a0, np.where(codes == 1, a1, v))
 
 
-def decode(fmt, data, width, height, channel=None):
+def decode(fmt, data, width, height, channel=None, software=False):
     """The (height, width, 4) uint8 texels of S3TC ``data`` (rows bottom first, as GL
     stores an image: the first block row is the image's first row)."""
     size, _ = BLOCKS[fmt]
@@ -293,10 +303,10 @@ def decode(fmt, data, width, height, channel=None):
         alpha = channel(blocks[:, 8:]) if fmt == LATC2 else np.full_like(lum, 255)
         rgba = np.stack([lum, lum, lum, alpha], axis=-1)
     elif fmt in (DXT1_RGB, DXT1_RGBA):
-        rgba = _color_blocks(blocks, False, fmt == DXT1_RGBA)
+        rgba = _color_blocks(blocks, False, fmt == DXT1_RGBA, software)
     else:
-        rgba = _color_blocks(blocks[:, 8:], True, False)
-        rgba[..., 3] = _dxt3_alpha(blocks) if fmt == DXT3 else _dxt5_alpha(blocks)
+        rgba = _color_blocks(blocks[:, 8:], True, False, software)
+        rgba[..., 3] = _dxt3_alpha(blocks) if fmt == DXT3 else (channel or _dxt5_alpha)(blocks)
     full = rgba.reshape(bh, bw, 4, 4, 4).transpose(0, 2, 1, 3, 4).reshape(bh * 4, bw * 4, 4)
     return np.ascontiguousarray(full[:height, :width]).astype(np.uint8)
 
@@ -334,8 +344,8 @@ def glCompressedTexImage2D(target, level, internalformat, width, height, border,
         return gl_error(c, C.GL_INVALID_VALUE, glCompressedTexImage2D, args)
     texels = _tx._base_texels(decode(internalformat, raw, int(width), int(height)), BLOCKS[internalformat][1])
     obj = _tx.state(c).bound(target)
-    obj.face_images(target)[int(level)] = CompressedImage(texels, internalformat, BLOCKS[internalformat][1],
-                                                          raw.copy())
+    _tx._store_level(obj, target, level, CompressedImage(texels, internalformat, BLOCKS[internalformat][1],
+                                                         raw.copy()))
     _tx._check_gen_mipmap(obj, level, target)
     _tx._changed(c)
 

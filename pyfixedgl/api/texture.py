@@ -158,11 +158,12 @@ class TextureImage:
     """One mipmap level: RGBA8 texels (height, width, 4), rows bottom first (height 1
     for a 1D texture); a 3D texture's level has ``depth`` images (slices) stacked, slice
     k at rows k * height .. (depth * height, width, 4)."""
-    __slots__ = ("texels", "internal_format", "base_format", "depth", "empty_height")
+    __slots__ = ("texels", "internal_format", "base_format", "depth", "empty_height", "in_storage")
 
     def __init__(self, texels, internal_format, base_format, depth=1, empty_height=0):
         self.texels, self.internal_format, self.base_format = texels, internal_format, base_format
         self.depth = depth
+        self.in_storage = True      # (in the object's storage: ``_store_level``)
         self.empty_height = empty_height     # (the height of an image of depth 0)
 
     @property
@@ -195,6 +196,7 @@ class TextureObject:
         self.max_lod = f32(1000.0)
         self.lod_bias = f32(0.0)
         self.generate_mipmap = False
+        self.storage = None            # (width0, height0, last level, format) of st's pt: _store_level
 
     PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color", "priority", "base_level",
               "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap")
@@ -304,6 +306,8 @@ class TextureStage:
         faces = obj.faces if self.cube else [obj.images]
         imgs = [obj.images[level] for level in levels]
         img = imgs[0]
+        if obj.target == C.GL_TEXTURE_2D and not self.cube:
+            _finalize(obj, levels)
         self.one_d = bool(one_d)
         # a 1D sampler has no t: its wrap mode neither wraps nor decides the sampling path
         wrap_s, wrap_t = obj.wrap_s, C.GL_REPEAT if one_d else obj.wrap_t
@@ -844,9 +848,8 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     width, height, image = _strip_border(image_target, int(width), int(height), int(border), image)
     texels = _store_texels(image, width, height, base)
     obj = state(c).bound(args[0])
-    obj.face_images(args[0])[int(level)] = (compressor.image(texels) if compressor else
-                                            TextureImage(texels, GENERIC_COMPRESSED.get(internalformat, internalformat),
-                                                         base))
+    _store_level(obj, args[0], level, compressor.image(texels) if compressor else
+                 TextureImage(texels, GENERIC_COMPRESSED.get(internalformat, internalformat), base))
     _check_gen_mipmap(obj, level, args[0])
     _changed(c)
 
@@ -1177,7 +1180,8 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     if (img is None or img.width != width or img.height != height or img.base_format != base
             or internalformat in COMPRESSORS or hasattr(img, "write")):
         # new storage (zeros: llvmpipe clears what it allocates)
-        img = images[level] = _new_image(np.zeros((height, width, 4), np.uint8), internalformat, base)
+        img = _new_image(np.zeros((height, width, 4), np.uint8), internalformat, base)
+        _store_level(obj, args[0], level, img)
     else:
         img.internal_format = internalformat
     _changed(c)
@@ -1208,6 +1212,69 @@ def _copy_tex_sub_image(func, image_target, args, level, xoffset, yoffset, x, y,
 
 
 # --------------------------------------------------------------------------- mipmap generation
+# --------------------------------------------------------------------------- storage
+def _store_level(obj, target, level, img):
+    """The new image of a level put in place, and whether it lives in the object's storage
+    (the pipe resource st_AllocTextureImageBuffer gives it, st_cb_texture.c) or in one of
+    its own -- which only glGetTexImage of a compressed level tells apart (Mesa's
+    st_GetTexSubImage decodes a level outside the object's storage in software:
+    api/compressed.py ``readback``).  2D textures only (the others: always inside)."""
+    level = int(level)
+    if target is not None:
+        obj.face_images(target)[level] = img
+    if target != C.GL_TEXTURE_2D:
+        return
+    if obj.storage is None or obj.storage[2] == 0 or level == 0:
+        if not _fits(obj.storage, level, img):
+            obj.storage = _guess_storage(obj, level, img)
+            for other in obj.images.values():
+                other.in_storage = False
+    img.in_storage = _fits(obj.storage, level, img)
+
+
+def _storage_format(img):
+    return img.internal_format if getattr(img, "compressed", None) is not None else img.base_format
+
+
+def _fits(storage, level, img):
+    """st_texture_match_image: the level's size and the format of the storage."""
+    return (storage is not None and level <= storage[2] and max(storage[0] >> level, 1) == img.width
+            and max(storage[1] >> level, 1) == img.height and storage[3] == _storage_format(img))
+
+
+def _guess_storage(obj, level, img):
+    """guess_and_alloc_texture: the level-0 size from the base image when this level is
+    its minified size, else from this one doubled (none for a side of 1); every level
+    when allocate_full_mipmap says so (a level above 0, GL_GENERATE_MIPMAP, a
+    GL_TEXTURE_MAX_LEVEL set above the base, or a mipmap filter other than the default
+    GL_NEAREST_MIPMAP_LINEAR), else level 0 only."""
+    base = obj.images.get(obj.base_level)
+    w0 = h0 = None
+    if base is not None and base.width and base.height:
+        w0, h0 = base.width << obj.base_level, base.height << obj.base_level
+        if (max(w0 >> level, 1), max(h0 >> level, 1)) != (img.width, img.height):
+            w0 = h0 = None
+    if w0 is None:
+        if level and (img.width == 1 or img.height == 1):
+            return None
+        w0, h0 = img.width << level, img.height << level
+    full = (level > 0 or obj.generate_mipmap
+            or (obj.max_level < MAX_TEXTURE_LEVELS and obj.max_level - obj.base_level > 0)
+            or not (obj.base_level == 0 and obj.max_level == 0)
+            and obj.min_filter not in (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_LINEAR))
+    return w0, h0, max(w0, h0, 1).bit_length() - 1 if full else 0, _storage_format(img)
+
+
+def _finalize(obj, levels):
+    """st_finalize_texture (a draw with the complete texture): every level sampled copied
+    into one storage holding them all."""
+    base = obj.images[levels[0]]
+    last = max(levels[-1], obj.storage[2] if obj.storage else 0)
+    obj.storage = (base.width << levels[0], base.height << levels[0], last, _storage_format(base))
+    for level in levels:
+        obj.images[level].in_storage = True
+
+
 def _check_gen_mipmap(obj, level, target):
     """teximage.c check_gen_mipmap: with GL_GENERATE_MIPMAP on, a new image for the base
     level (glTexImage*, glTexSubImage*, glCopyTexImage*, glCopyTexSubImage*) regenerates
@@ -1249,8 +1316,11 @@ def _generate_mipmap(obj, images):
             texels = T.generate_level_3d(img.texels, w, h, d, img.depth)
         else:
             texels = T.generate_level(img.texels, w, h)
-        images[level] = (_new_image(texels, base.internal_format, base.base_format) if d == 1
-                         else TextureImage(texels, base.internal_format, base.base_format, d))
+        new = (_new_image(texels, base.internal_format, base.base_format) if d == 1
+               else TextureImage(texels, base.internal_format, base.base_format, d))
+        if images is obj.images:
+            _store_level(obj, C.GL_TEXTURE_2D if obj.target == C.GL_TEXTURE_2D else None, level, new)
+        images[level] = new
         img = None if img is None else images[level]
 
 
