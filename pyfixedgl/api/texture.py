@@ -74,7 +74,8 @@ make a 3D texture's levels as Mesa's blit does, through a trilinear sampler
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): internal formats with fewer than 8 bits per channel and depth textures (also
-for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed 3D images; GL_PACK_IMAGE_HEIGHT
+for copies; compressed formats: api/compressed.py), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed
+3D images; GL_PACK_IMAGE_HEIGHT
 and GL_PACK_SKIP_IMAGES are kept and queried but glGetTexImage of a 3D level packs its
 slices one after the other.
 """
@@ -103,6 +104,16 @@ _BASE_FORMATS = {
     C.GL_INTENSITY: C.GL_INTENSITY, C.GL_INTENSITY8: C.GL_INTENSITY,
     C.GL_RGB: C.GL_RGB, C.GL_RGB8: C.GL_RGB, C.GL_RGBA: C.GL_RGBA, C.GL_RGBA8: C.GL_RGBA,
 }
+# compressed internal formats glTexImage2D / glCopyTexImage2D take (api/compressed.py fills
+# it): internal format -> an object with ``base`` (the base format) and ``image(texels)``
+# (the TextureImage Mesa stores for RGBA8 texels of that base format)
+COMPRESSORS = {}
+# ARB_texture_compression's generic formats -> their base formats (teximage.c
+# _mesa_gl_compressed_format_base_format: what GL_TEXTURE_INTERNAL_FORMAT reads when
+# Mesa stores the image uncompressed)
+GENERIC_COMPRESSED = {C.GL_COMPRESSED_RGB: C.GL_RGB, C.GL_COMPRESSED_RGBA: C.GL_RGBA, C.GL_COMPRESSED_ALPHA: C.GL_ALPHA,
+                      C.GL_COMPRESSED_LUMINANCE: C.GL_LUMINANCE, C.GL_COMPRESSED_LUMINANCE_ALPHA: C.GL_LUMINANCE_ALPHA,
+                      C.GL_COMPRESSED_INTENSITY: C.GL_INTENSITY}
 _FORMATS = (C.GL_RGBA, C.GL_RGB, C.GL_LUMINANCE, C.GL_LUMINANCE_ALPHA, C.GL_ALPHA, C.GL_RED,
             C.GL_GREEN, C.GL_BLUE)
 _TYPES = (C.GL_UNSIGNED_BYTE, C.GL_BYTE, C.GL_UNSIGNED_SHORT, C.GL_SHORT, C.GL_UNSIGNED_INT,
@@ -147,11 +158,12 @@ class TextureImage:
     """One mipmap level: RGBA8 texels (height, width, 4), rows bottom first (height 1
     for a 1D texture); a 3D texture's level has ``depth`` images (slices) stacked, slice
     k at rows k * height .. (depth * height, width, 4)."""
-    __slots__ = ("texels", "internal_format", "base_format", "depth", "empty_height")
+    __slots__ = ("texels", "internal_format", "base_format", "depth", "empty_height", "in_storage")
 
     def __init__(self, texels, internal_format, base_format, depth=1, empty_height=0):
         self.texels, self.internal_format, self.base_format = texels, internal_format, base_format
         self.depth = depth
+        self.in_storage = True      # (in the object's storage: ``_store_level``)
         self.empty_height = empty_height     # (the height of an image of depth 0)
 
     @property
@@ -184,6 +196,7 @@ class TextureObject:
         self.max_lod = f32(1000.0)
         self.lod_bias = f32(0.0)
         self.generate_mipmap = False
+        self.storage = None            # (width0, height0, last level, format) of st's pt: _store_level
 
     PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color", "priority", "base_level",
               "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap")
@@ -293,6 +306,8 @@ class TextureStage:
         faces = obj.faces if self.cube else [obj.images]
         imgs = [obj.images[level] for level in levels]
         img = imgs[0]
+        if obj.target == C.GL_TEXTURE_2D and not self.cube:
+            _finalize(obj, levels)
         self.one_d = bool(one_d)
         # a 1D sampler has no t: its wrap mode neither wraps nor decides the sampling path
         wrap_s, wrap_t = obj.wrap_s, C.GL_REPEAT if one_d else obj.wrap_t
@@ -333,8 +348,10 @@ class TextureStage:
                     self.texels[r0 + f * n:r0 + (f + 1) * n, :im.width] = im.texels
         # lp_bld_sample_soa.c: the 8-bit AoS path only for the wraps it has (REPEAT,
         # CLAMP_TO_EDGE: lp_is_simple_wrap_mode) on both axes
+        # and for formats that fit 8-bit unorm (util_format_fits_8unorm: not FXT1's layout,
+        # api/compressed.py ``float_sampling``)
         tp[T.TP_AOS] = int(wrap_s != C.GL_CLAMP and wrap_t != C.GL_CLAMP   # (dims > 1 for t, > 2 for r)
-                           and wrap_r != C.GL_CLAMP)
+                           and wrap_r != C.GL_CLAMP and not getattr(img, "float_sampling", False))
         if self.cube and tp[T.TP_MIP] != T.MIP_NONE and tp[T.TP_MIN_LINEAR] != tp[T.TP_LINEAR]:
             # one LOD per pixel (a cube map with a mip filter) and two filters: no AoS
             # (lp_build_sample_soa_code: num_lods > num_quads and min != mag)
@@ -818,14 +835,21 @@ def _tex_image(func, image_target, args, level, internalformat, width, height, b
     base = _checked_base(c, func, args, format, type, internalformat)
     if base is None:
         return
-    if proxy:       # (no storage: api/proxy.py)
-        return _proxy.tex_image(c, args[0], level, internalformat, base, width, height, border, MAX_TEXTURE_SIZE)
+    compressor = COMPRESSORS.get(internalformat) if func is glTexImage2D else None
+    if compressor is not None and internalformat not in GENERIC_COMPRESSED and border:
+        # (teximage.c: a specific compressed format takes no border; a generic one's is
+        # stripped, then the inner image compressed -- measured)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
+    if proxy:       # (no storage: api/proxy.py; the level reads the format Mesa chooses)
+        return _proxy.tex_image(c, args[0], level, compressor.stored if compressor else internalformat, base,
+                                width, height, border, MAX_TEXTURE_SIZE)
     if _unpack_error(c, func, args, image):
         return
     width, height, image = _strip_border(image_target, int(width), int(height), int(border), image)
     texels = _store_texels(image, width, height, base)
     obj = state(c).bound(args[0])
-    obj.face_images(args[0])[int(level)] = TextureImage(texels, internalformat, base)
+    _store_level(obj, args[0], level, compressor.image(texels) if compressor else
+                 TextureImage(texels, GENERIC_COMPRESSED.get(internalformat, internalformat), base))
     _check_gen_mipmap(obj, level, args[0])
     _changed(c)
 
@@ -838,9 +862,26 @@ def _checked_base(c, func, args, format, type, internalformat):
     if err:
         return gl_error(c, err, func, args)
     base = _BASE_FORMATS.get(internalformat)
+    if base is None and internalformat in COMPRESSORS and func is glTexImage2D:
+        base = COMPRESSORS[internalformat].base
+    if base is None and func is glTexImage1D and internalformat in GENERIC_COMPRESSED:
+        base = GENERIC_COMPRESSED[internalformat]   # (no 1D format compresses: stored as the base format)
+    if base is None and C.GL_COMPRESSED_R11_EAC <= internalformat <= C.GL_COMPRESSED_SRGB8_ALPHA8_ETC2_EAC:
+        # (teximage.c compressedteximage_only_format: ETC2 / EAC only through
+        # glCompressedTexImage2D, measured)
+        return gl_error(c, C.GL_INVALID_OPERATION, func, args)
     if base is None:
-        return gl_error(c, C.GL_INVALID_VALUE, func, args)
+        # (a specific compressed format of another dimension: GL_INVALID_ENUM, measured)
+        return gl_error(c, C.GL_INVALID_ENUM if internalformat in COMPRESSORS else C.GL_INVALID_VALUE, func, args)
     return base
+
+
+def _new_image(texels, internalformat, base):
+    """The level stored for RGBA8 ``texels`` of base format ``base`` (a compressed format's
+    encoded and decoded again: api/compressed.py)."""
+    if internalformat in COMPRESSORS:
+        return COMPRESSORS[internalformat].image(texels)
+    return TextureImage(texels, internalformat, base)
 
 
 def _strip_border(image_target, width, height, border, image):
@@ -892,13 +933,21 @@ def _sub_image_target(c, func, args, image_target, level, xoffset, yoffset, widt
             or xoffset + width > img.width or yoffset + height > img.height):
         gl_error(c, C.GL_INVALID_VALUE, func, args)
         return None
+    if hasattr(img, "block_error") and img.block_error(xoffset, yoffset, width, height):
+        gl_error(c, C.GL_INVALID_OPERATION, func, args)      # (a compressed level: whole blocks)
+        return None
     return img
 
 
 def _write_texels(c, img, x, y, texels):
-    """Texels into an image at (x, y) (a stage built before keeps the old array)."""
+    """Texels into an image at (x, y) (a stage built before keeps the old array; a
+    compressed image encodes them: api/compressed.py)."""
     h, w = texels.shape[:2]
     if w == 0 or h == 0:
+        return
+    if hasattr(img, "write"):
+        img.write(x, y, texels)
+        _changed(c)
         return
     out = img.texels.copy()
     out[y:y + h, x:x + w] = texels
@@ -1110,6 +1159,8 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     if border not in (0, 1):
         return gl_error(c, C.GL_INVALID_VALUE, func, args)
     base = _COPY_FORMATS.get(internalformat)
+    if base is None and internalformat in COMPRESSORS and image_target == C.GL_TEXTURE_2D:
+        base = COMPRESSORS[internalformat].base
     if base is None:
         return gl_error(c, C.GL_INVALID_ENUM, func, args)
     if c.fb.read_color is None:
@@ -1126,9 +1177,11 @@ def _copy_tex_image(func, image_target, args, level, internalformat, x, y, width
     obj = state(c).bound(args[0])
     images = obj.face_images(args[0])
     img = images.get(level)
-    if img is None or img.width != width or img.height != height or img.base_format != base:
+    if (img is None or img.width != width or img.height != height or img.base_format != base
+            or internalformat in COMPRESSORS or hasattr(img, "write")):
         # new storage (zeros: llvmpipe clears what it allocates)
-        img = images[level] = TextureImage(np.zeros((height, width, 4), np.uint8), internalformat, base)
+        img = _new_image(np.zeros((height, width, 4), np.uint8), internalformat, base)
+        _store_level(obj, args[0], level, img)
     else:
         img.internal_format = internalformat
     _changed(c)
@@ -1159,6 +1212,69 @@ def _copy_tex_sub_image(func, image_target, args, level, xoffset, yoffset, x, y,
 
 
 # --------------------------------------------------------------------------- mipmap generation
+# --------------------------------------------------------------------------- storage
+def _store_level(obj, target, level, img):
+    """The new image of a level put in place, and whether it lives in the object's storage
+    (the pipe resource st_AllocTextureImageBuffer gives it, st_cb_texture.c) or in one of
+    its own -- which only glGetTexImage of a compressed level tells apart (Mesa's
+    st_GetTexSubImage decodes a level outside the object's storage in software:
+    api/compressed.py ``readback``).  2D textures only (the others: always inside)."""
+    level = int(level)
+    if target is not None:
+        obj.face_images(target)[level] = img
+    if target != C.GL_TEXTURE_2D:
+        return
+    if obj.storage is None or obj.storage[2] == 0 or level == 0:
+        if not _fits(obj.storage, level, img):
+            obj.storage = _guess_storage(obj, level, img)
+            for other in obj.images.values():
+                other.in_storage = False
+    img.in_storage = _fits(obj.storage, level, img)
+
+
+def _storage_format(img):
+    return img.internal_format if getattr(img, "compressed", None) is not None else img.base_format
+
+
+def _fits(storage, level, img):
+    """st_texture_match_image: the level's size and the format of the storage."""
+    return (storage is not None and level <= storage[2] and max(storage[0] >> level, 1) == img.width
+            and max(storage[1] >> level, 1) == img.height and storage[3] == _storage_format(img))
+
+
+def _guess_storage(obj, level, img):
+    """guess_and_alloc_texture: the level-0 size from the base image when this level is
+    its minified size, else from this one doubled (none for a side of 1); every level
+    when allocate_full_mipmap says so (a level above 0, GL_GENERATE_MIPMAP, a
+    GL_TEXTURE_MAX_LEVEL set above the base, or a mipmap filter other than the default
+    GL_NEAREST_MIPMAP_LINEAR), else level 0 only."""
+    base = obj.images.get(obj.base_level)
+    w0 = h0 = None
+    if base is not None and base.width and base.height:
+        w0, h0 = base.width << obj.base_level, base.height << obj.base_level
+        if (max(w0 >> level, 1), max(h0 >> level, 1)) != (img.width, img.height):
+            w0 = h0 = None
+    if w0 is None:
+        if level and (img.width == 1 or img.height == 1):
+            return None
+        w0, h0 = img.width << level, img.height << level
+    full = (level > 0 or obj.generate_mipmap
+            or (obj.max_level < MAX_TEXTURE_LEVELS and obj.max_level - obj.base_level > 0)
+            or not (obj.base_level == 0 and obj.max_level == 0)
+            and obj.min_filter not in (C.GL_NEAREST, C.GL_LINEAR, C.GL_NEAREST_MIPMAP_LINEAR))
+    return w0, h0, max(w0, h0, 1).bit_length() - 1 if full else 0, _storage_format(img)
+
+
+def _finalize(obj, levels):
+    """st_finalize_texture (a draw with the complete texture): every level sampled copied
+    into one storage holding them all."""
+    base = obj.images[levels[0]]
+    last = max(levels[-1], obj.storage[2] if obj.storage else 0)
+    obj.storage = (base.width << levels[0], base.height << levels[0], last, _storage_format(base))
+    for level in levels:
+        obj.images[level].in_storage = True
+
+
 def _check_gen_mipmap(obj, level, target):
     """teximage.c check_gen_mipmap: with GL_GENERATE_MIPMAP on, a new image for the base
     level (glTexImage*, glTexSubImage*, glCopyTexImage*, glCopyTexSubImage*) regenerates
@@ -1186,15 +1302,25 @@ def _generate_mipmap(obj, images):
     img = images.get(obj.base_level)
     w, h, d = base.width, base.height, base.depth
     three_d = obj.target == C.GL_TEXTURE_3D
+    # a compressed level: Mesa's software path (mipmap.c generate_mipmap_compressed): the
+    # base decoded, each level the box filter of the one above *before* its encoding
+    halve = getattr(img, "halve", None)
+    texels = None if img is None else img.texels
     for level in range(obj.base_level + 1, last + 1):
         w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
         if img is None:
             texels = np.zeros((d * h, w, 4), np.uint8)
+        elif halve is not None:
+            texels = halve(texels, w, h)
         elif three_d:       # (the blit through a 3D sampler: generate_level_3d)
             texels = T.generate_level_3d(img.texels, w, h, d, img.depth)
         else:
             texels = T.generate_level(img.texels, w, h)
-        images[level] = TextureImage(texels, base.internal_format, base.base_format, d)
+        new = (_new_image(texels, base.internal_format, base.base_format) if d == 1
+               else TextureImage(texels, base.internal_format, base.base_format, d))
+        if images is obj.images:
+            _store_level(obj, C.GL_TEXTURE_2D if obj.target == C.GL_TEXTURE_2D else None, level, new)
+        images[level] = new
         img = None if img is None else images[level]
 
 
@@ -1371,7 +1497,9 @@ def _tex_level_parameter(func, dtype, target, level, pname):
              C.GL_TEXTURE_INTERNAL_FORMAT: lambda: img.internal_format if img else C.GL_RGBA,   # (Mesa)
              C.GL_TEXTURE_DEPTH: lambda: img.depth if img else 0,
              C.GL_TEXTURE_BORDER: lambda: getattr(img, "border", 0),
-             C.GL_TEXTURE_COMPRESSED: lambda: int(getattr(img, "compressed", None) is not None)}
+             C.GL_TEXTURE_COMPRESSED: lambda: int(getattr(img, "compressed", None) is not None
+                                                  or getattr(COMPRESSORS.get(getattr(img, "internal_format", None)),
+                                                             "compressed", False))}
     if pname == C.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
         # (of an uncompressed level GL_INVALID_OPERATION, measured: api/compressed.py)
         if getattr(img, "compressed", None) is None:
@@ -1490,7 +1618,7 @@ def _get_tex_image(c, target, level, format, type, args):
         empty = (0, 0, 0) if target == C.GL_TEXTURE_3D else (0, 0)      # (PyOpenGL's, measured)
         return b"" if type == C.GL_UNSIGNED_BYTE else np.zeros(empty + ((len(comps),) if len(comps) > 1 else ()),
                                                                 _GET_TYPES[type])
-    tex = img.texels.astype(np.int64)
+    tex = getattr(img, "readback", img.texels).astype(np.int64)     # (api/compressed.py)
     chans = [tex[..., k] if not isinstance(k, str) else np.full(tex.shape[:2], 255 * int(k), np.int64)
              for k in _GET_COMPONENTS[img.base_format]]
     u8 = np.stack([chans[k] for k in comps], axis=-1)             # (height, width, n)
