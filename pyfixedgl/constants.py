@@ -808,6 +808,10 @@ GL_ANY_SAMPLES_PASSED = 0x8C2F
 GL_ANY_SAMPLES_PASSED_CONSERVATIVE = 0x8D6A
 GL_QUERY_TARGET = 0x82EA
 GL_QUERY_RESULT_NO_WAIT = 0x9194
+# GL 3.3 / ARB_timer_query and GL 3.0's primitive query (api/occlusion.py)
+GL_TIME_ELAPSED = 0x88BF
+GL_TIMESTAMP = 0x8E28
+GL_PRIMITIVES_GENERATED = 0x8C87
 
 # ARB_imaging (GL 1.2 imaging subset; Mesa 22.3 lacks it: api/imaging.py)
 GL_COLOR_MATRIX = 0x80B1

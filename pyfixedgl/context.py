@@ -189,6 +189,7 @@ class Context:
         self.polygon_stipple = (0xFFFFFFFF,) * 32
         self._stipple_rows = None
         self.sample_queries = None   # the active occlusion queries (api/occlusion.py), or None
+        self.primitive_query = None  # the active GL_PRIMITIVES_GENERATED query, or None
         self.caps = {}   # other glEnable-able capabilities that have no effect yet
         # per-fragment operations (spec 4.1)
         self.scissor_test = False

@@ -1,8 +1,12 @@
-"""Occlusion queries (api/occlusion.py), checked against real Mesa: the same call programs
+"""Query objects (api/occlusion.py), checked against real Mesa: the same call programs
 (test_gl_errors.py) run on llvmpipe and on pyfixedgl, and every error, return value and
-sample count must be the same.  The count scenes draw each primitive kind under one
+count must be the same.  The occlusion scenes draw each primitive kind under one
 query, with the per-fragment tests that decide the count (depth, stencil, alpha,
-scissor, stipple), so a fragment counted by one side and not the other fails."""
+scissor, stipple), so a fragment counted by one side and not the other fails.  The
+timer programs compare errors, query states and the types of the results; the times
+themselves only for plausibility (real nanoseconds, never equal between two runs).  The
+GL_PRIMITIVES_GENERATED programs count every mode through glBegin, arrays and display
+lists, clipped, culled, in each polygon mode, and the pixel paths that draw st's quad."""
 import numpy as np
 import pytest
 
@@ -107,18 +111,128 @@ LIST_OPS = [["glGenQueries", 1], ["glNewList", 3, "GL_COMPILE"], ["glBeginQuery"
     ["glScalef", 0.5, 0.5, 1.0], ["glCallList", 3], [R, 1, "GL_QUERY_RESULT"], ["=glIsQuery", 1]]
 
 
+# GL_TIME_ELAPSED, glQueryCounter and GL_TIMESTAMP: errors and states as Mesa; "T" marks
+# the records whose value is a time (compared for plausibility only)
+T = "T"
+U64, I64 = "=glGetQueryObjectui64v", "=glGetQueryObjecti64v"
+TIMER_OPS = [
+    ["glGenQueries", 6], [T, "=glGetInteger64v", "GL_TIMESTAMP"], ["=glGetIntegerv", "GL_TIMESTAMP"],
+    [T, "=glGetDoublev", "GL_TIMESTAMP"], ["=glGetBooleanv", "GL_TIMESTAMP"], ["=glGetInteger64v", "GL_VIEWPORT"],
+    ["=glGetInteger64v", "GL_CURRENT_COLOR"], ["=glGetInteger64v", "GL_TEXTURE_2D"], ["?err"],
+    ["glBeginQuery", "GL_TIME_ELAPSED", 1], ["?err"], ["=glGetQueryiv", "GL_TIME_ELAPSED", "GL_CURRENT_QUERY"],
+    ["glBeginQuery", "GL_SAMPLES_PASSED", 2], ["?err"],          # (a binding of its own)
+    ["glBeginQuery", "GL_PRIMITIVES_GENERATED", 3], ["?err"],
+    ["glBeginQuery", "GL_TIME_ELAPSED", 4], ["?err"],            # one timer at a time
+    ["glQueryCounter", 1, "GL_TIMESTAMP"], ["?err"],             # an active query
+    ["glQueryCounter", 4, "GL_TIMESTAMP"], ["?err"],             # while the timer runs: fine
+    ["=glGetQueryObjectiv", 1, "GL_QUERY_RESULT"], ["?err"],
+    ["glRectf", -0.5, -0.5, 0.5, 0.5],
+    ["glEndQuery", "GL_SAMPLES_PASSED"], ["glEndQuery", "GL_PRIMITIVES_GENERATED"], ["glEndQuery", "GL_TIME_ELAPSED"],
+    ["?err"], ["glEndQuery", "GL_TIME_ELAPSED"], ["?err"],
+    [T, U64, 1, "GL_QUERY_RESULT"], [T, I64, 1, "GL_QUERY_RESULT"], [U64, 1, "GL_QUERY_TARGET"],
+    ["=glGetQueryObjectuiv", 1, "GL_QUERY_TARGET"], [U64, 2, "GL_QUERY_RESULT"], [I64, 3, "GL_QUERY_RESULT"],
+    [U64, 3, "GL_QUERY_TARGET"], [T, U64, 4, "GL_QUERY_RESULT"], [U64, 4, "GL_QUERY_TARGET"], ["?err"],
+    [U64, 5, "GL_QUERY_RESULT"], ["?err"], [I64, 0, "GL_QUERY_RESULT"], ["?err"], [U64, 1, "GL_TEXTURE_2D"], ["?err"],
+    ["glQueryCounter", 5, "GL_TIME_ELAPSED"], ["?err"], ["glQueryCounter", 0, "GL_TIMESTAMP"], ["?err"],
+    ["glQueryCounter", 1, "GL_TIMESTAMP"], ["?err"],             # a timer query's name
+    ["glBeginQuery", "GL_TIME_ELAPSED", 4], ["?err"],            # a timestamp query's name
+    ["glBeginQuery", "GL_TIMESTAMP", 5], ["?err"],               # not a glBeginQuery target
+    ["glBegin", "GL_POINTS"], ["glQueryCounter", 5, "GL_TIMESTAMP"], ["glEnd"], ["?err"], ["=glIsQuery", 5],
+    ["glQueryCounter", 77, "GL_TIMESTAMP"], ["?err"], ["=glIsQuery", 77],
+    [T, "=glGetInteger64v", "GL_TIMESTAMP"],
+    ["=glGetQueryiv", "GL_TIMESTAMP", "GL_CURRENT_QUERY"], ["=glGetQueryiv", "GL_TIMESTAMP", "GL_QUERY_RESULT"], ["?err"],
+] + [["=glGetQueryiv", t, "GL_QUERY_COUNTER_BITS"] for t in (
+    "GL_SAMPLES_PASSED", "GL_ANY_SAMPLES_PASSED", "GL_ANY_SAMPLES_PASSED_CONSERVATIVE", "GL_TIME_ELAPSED",
+    "GL_TIMESTAMP", "GL_PRIMITIVES_GENERATED")] + [
+    ["glBeginQuery", "GL_TIME_ELAPSED", 6], ["glDeleteQueries", 1, [6]], ["?err"],     # deleting ends it
+    ["=glGetQueryiv", "GL_TIME_ELAPSED", "GL_CURRENT_QUERY"], ["glEndQuery", "GL_TIME_ELAPSED"], ["?err"]]
+
+# GL_PRIMITIVES_GENERATED: one program of counted draws; each "?n" records the count
+FAN7 = [[round(0.8 * np.cos(a), 4), round(0.8 * np.sin(a), 4)] for a in np.linspace(0, 6, 9)]
+MODES = ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES", "GL_TRIANGLE_STRIP",
+         "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
+
+
+def _begin(mode, points):
+    return [["glBegin", mode]] + [["glVertex2f", *p] for p in points] + [["glEnd"]]
+
+
+def _prims_counted(ops):
+    return [["glBeginQuery", "GL_PRIMITIVES_GENERATED", 1]] + ops + [
+        ["glEndQuery", "GL_PRIMITIVES_GENERATED"], ["=glGetQueryObjectuiv", 1, "GL_QUERY_RESULT"]]
+
+
+OUTSIDE = [[-3, -3], [3, -3], [3, 3], [-3, 3]]
+CW = [[0, 0], [0, 0.8], [0.8, 0.8], [0.8, 0]]
+BITMAP = {"np": [0xFF] * 8, "dtype": "uint8"}
+PRIM_OPS = [["glGenQueries", 1], ["glPixelStorei", "GL_UNPACK_ALIGNMENT", 1]] + [
+    op for mode in MODES for n in (1, 5, 8, 9) for op in _prims_counted(_begin(mode, FAN7[:n]))] + [
+    ["glEnableClientState", "GL_VERTEX_ARRAY"], ["glVertexPointer", 2, "GL_FLOAT", 0, {"np": FAN7, "dtype": "float32"}]] + [
+    op for mode in MODES for op in _prims_counted([["glDrawArrays", mode, 0, 7]])] + [
+    op for mode in ("GL_TRIANGLES", "GL_QUADS", "GL_LINE_LOOP") for op in _prims_counted(
+        [["glDrawElements", mode, 8, "GL_UNSIGNED_INT", {"np": [0, 1, 2, 3, 4, 5, 6, 2], "dtype": "uint32"}]])] + [
+    ["glDisableClientState", "GL_VERTEX_ARRAY"], ["glNewList", 5, "GL_COMPILE"]] + [
+    op for mode in MODES for op in _begin(mode, FAN7[:7])] + [["glEndList"]] + _prims_counted([["glCallList", 5]]) + [
+    *_prims_counted(_begin("GL_QUADS", OUTSIDE) + _begin("GL_POLYGON", OUTSIDE)),                 # clipped
+    *_prims_counted(_begin("GL_TRIANGLES", [[2, 2], [3, 2], [3, 3]]) + [["glRectf", -2, -2, 2, 2]]),  # out of view
+    ["glEnable", "GL_CULL_FACE"], *_prims_counted(_begin("GL_QUADS", CW) + _begin("GL_TRIANGLES", CW[:3])),
+    ["glDisable", "GL_CULL_FACE"], *_prims_counted(_begin("GL_TRIANGLES", [[0, 0]] * 3)),         # zero area
+    ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_LINE"], *_prims_counted(_begin("GL_QUAD_STRIP", FAN7[:8])),
+    ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_POINT"], *_prims_counted(_begin("GL_TRIANGLE_FAN", FAN7[:8])),
+    ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_FILL"],
+    ["glMap1f", "GL_MAP1_VERTEX_3", 0, 1, [[-1, -1, 0], [0, 1, 0], [1, -1, 0]]], ["glEnable", "GL_MAP1_VERTEX_3"],
+    ["glMapGrid1f", 5, 0, 1], *_prims_counted([["glEvalMesh1", "GL_LINE", 0, 5], ["glEvalMesh1", "GL_POINT", 1, 4]]),
+    ["glRasterPos2f", 0, 0], *_prims_counted([["glBitmap", 8, 8, 0, 0, 1, 1, BITMAP]] * 2),    # one cache flush
+    *_prims_counted([["glBitmap", 8, 8, 0, 0, 1, 1, BITMAP], ["glColor3f", 1, 0, 0], ["glRasterPos2f", 0, 0],
+                     ["glBitmap", 8, 8, 0, 0, 1, 1, BITMAP], ["glFlush"]]),
+    *_prims_counted([["glDrawPixels", 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", {"np": [1, 2, 3, 4], "dtype": "uint8"}],
+                     ["glDrawPixels", 1, 1, "GL_STENCIL_INDEX", "GL_UNSIGNED_BYTE", {"np": [1], "dtype": "uint8"}],
+                     ["glDrawPixels", 1, 1, "GL_DEPTH_COMPONENT", "GL_FLOAT", {"np": [0.5], "dtype": "float32"}]]),
+    *_prims_counted([["glCopyPixels", 0, 0, 2, 2, "GL_COLOR"]]),          # a blit: no quad
+    *_prims_counted([["glCopyPixels", 0, 0, 2, 2, "GL_DEPTH"], ["glCopyPixels", 0, 0, 2, 2, "GL_STENCIL"],
+                     ["glPixelZoom", 2, 2], ["glCopyPixels", 0, 0, 2, 2, "GL_COLOR"], ["glPixelZoom", 1, 1]]),
+    *_prims_counted([["glRasterPos2f", 5, 5], ["glBitmap", 8, 8, 0, 0, 1, 1, BITMAP],          # invalid position
+                     ["glDrawPixels", 1, 1, "GL_RGBA", "GL_UNSIGNED_BYTE", {"np": [1, 2, 3, 4], "dtype": "uint8"}]]),
+    *_prims_counted([["glClear", "GL_COLOR_BUFFER_BIT"], ["glColorMask", 0, 0, 0, 0], ["glRectf", 0, 0, 1, 1],
+                     ["glColorMask", 1, 1, 1, 1]]),
+    ["=glSelectBuffer", 16], ["glRenderMode", "GL_SELECT"], *_prims_counted([["glRectf", 0, 0, 1, 1]]),
+    ["glRenderMode", "GL_RENDER"], ["?err"]]
+
+
 @pytest.fixture(scope="module")
 def both():
     progs = [{"size": SIZE, "ops": _counted(ops)} for ops in COUNT_CASES.values()]
     progs += [{"size": SIZE, "ops": _counted(ops, "GL_ANY_SAMPLES_PASSED")} for ops in ANY_CASES.values()]
     progs += [{"size": SIZE, "ops": LIST_OPS}, {"size": SIZE, "ops": ERROR_OPS}]
+    progs += [{"size": SIZE, "ops": [op[1:] if op[0] == T else op for op in TIMER_OPS]},
+              {"size": SIZE, "ops": PRIM_OPS}]
     return run_on_mesa(progs), run_on_ours(progs)
+
+
+def test_timer_queries_match_mesa(both):
+    """Errors, states and result types as Mesa's; the times real nanoseconds of one
+    monotonic clock (Mesa's and ours are CLOCK_MONOTONIC: a Mesa run earlier reads less)."""
+    mesa, ours = (r[-2] for r in both)
+    times = [k for k, op in enumerate(TIMER_OPS) if op[0] == T]
+    blank = [dict(r, value=None) if k in times else r for k, r in enumerate(mesa)]
+    assert_same_results(blank, [dict(r, value=None) if k in times else r for k, r in enumerate(ours)], "timer")
+    t = [ours[k]["value"][0] for k in times]
+    ts0, ts0d, elapsed, elapsed64, stamp, ts1 = t
+    assert 0 < ts0 <= ts1 and abs(ts0d - ts0) < 1e9 and ts0 <= stamp <= ts1
+    assert 0 <= elapsed == elapsed64 < ts1 - ts0, "the timer ran between the two timestamps"
+    assert all(mesa[k]["value"][0] <= ts0 for k in times[:2])      # (the same clock: Mesa ran first)
+
+
+def test_primitives_generated_match_mesa(both):
+    mesa, ours = (r[-1] for r in both)
+    assert_same_results(mesa, ours, "primitives generated")
+    assert sum(r.get("value", [0])[0] or 0 for r in ours if r.get("type") == "uint32") > 100
 
 
 def test_queries_in_display_lists_match_mesa(both):
     mesa, ours = both
-    assert_same_results(mesa[-2], ours[-2], "display list")
-    assert ours[-2][-2]["value"][0] > 0
+    assert_same_results(mesa[-4], ours[-4], "display list")
+    assert ours[-4][-2]["value"][0] > 0
 
 
 @pytest.mark.parametrize("k, name", enumerate(list(COUNT_CASES) + list(ANY_CASES)))
@@ -134,7 +248,7 @@ def test_sample_count_matches_mesa(both, k, name):
 
 def test_query_errors_and_returns_match_mesa(both):
     mesa, ours = both
-    assert_same_results(mesa[-1], ours[-1], "errors")
+    assert_same_results(mesa[-3], ours[-3], "errors")
 
 
 def test_no_query_keeps_the_plain_kernel_and_counting_selects_extras():

@@ -1,5 +1,6 @@
 """What every entry point shares: the current context and GL error reporting."""
 import math
+import time
 
 from .. import constants as C
 from .. import context as _context
@@ -56,6 +57,12 @@ def outside_begin_end(c, func, args=(), changes_state=True):
 
 
 INT_MIN = -2 ** 31
+
+
+def gl_time():
+    """The GL time (GL_TIMESTAMP) in nanoseconds: llvmpipe_get_timestamp reads
+    os_time_get_nano, CLOCK_MONOTONIC."""
+    return time.monotonic_ns()
 
 
 def c_floor(v):

@@ -339,6 +339,12 @@ class Primitive:
         changed = self.mats != self.mats[:1]
         return np.where(changed, self.mats, material[None])
 
+    def primitive_count(self):
+        """The primitives of this draw as GL_PRIMITIVES_GENERATED counts them."""
+        if self.indices is not None:
+            return _assemble.primitive_count(self.mode, len(self.indices))
+        return sum(_assemble.primitive_count(m, n) for m, _, n in self.prims)
+
     def draw(self, c, material=None):
         """Draw now; ``material`` (display-list replay) rebases the snapshots, and the
         replay draws indexed, as Mesa's compiled vertex lists do."""
@@ -359,6 +365,8 @@ class Primitive:
                        self.indices, self.prims if self.indices is None else None, self.cache,
                        indexed=material is not None, tex=tex, segments=self.segments, edgeflags=self.edge,
                        sec=self.sec, fogc=self.fogc)
+        if c.primitive_query is not None and c.render_mode == C.GL_RENDER:
+            _occlusion.count_primitives(c, self.primitive_count())
         if c.texture_units is None:
             draw(tex)
         else:         # (glActiveTexture was called: the unit that textures may be another one)
@@ -722,3 +730,4 @@ glRectd = glRecti = glRects = glRectf
 glRectdv = glRectiv = glRectsv = glRectfv
 
 from . import multitexture as _multitexture  # noqa: E402  (it reads this module's current context)
+from . import occlusion as _occlusion  # noqa: E402

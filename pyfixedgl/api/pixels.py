@@ -58,6 +58,7 @@ from ..pipeline import pixels as _px
 from ..pipeline import select as _select
 from . import attrib as _attrib
 from . import query as _query
+from . import occlusion as _occlusion
 from . import state as _state
 from ._common import INT_MIN, c_floor, ctx, gl_error, outside_begin_end
 from . import pbo as _pbo
@@ -628,6 +629,13 @@ def flush_bitmap_cache(c, rs=None):
     cache.empty = True
     _px.draw_rect(c.fb, rs, cache.xpos, cache.ypos, cache.W, cache.H, 1.0, 1.0, cache.zpos,
                   mask=mask, const=np.clip(cache.color, 0, 1).astype(f32))
+    _quad_drawn(c)
+
+
+def _quad_drawn(c):
+    """st draws glBitmap's, glDrawPixels' and a non-blit glCopyPixels' image as a quad:
+    two triangles for GL_PRIMITIVES_GENERATED (measured on libosmesa6)."""
+    _occlusion.count_primitives(c, 2)
 
 
 def _accumulate(c, rs, x, y, width, height, mask):
@@ -671,6 +679,7 @@ def _bitmap(width, height, xorig, yorig, xmove, ymove, mask, from_list=False):
             const = np.clip(rp.color, 0, 1).astype(f32)
             _px.draw_rect(c.fb, rs, x, y, width, height, 1.0, 1.0, rp.position[2], mask=mask,
                           const=const)
+            _quad_drawn(c)
     p = rp.position.copy()
     p[0] = f32(p[0] + f32(xmove))
     p[1] = f32(p[1] + f32(ymove))
@@ -847,6 +856,7 @@ def _draw_pixels(width, height, img):
     x, y = _lround(rp.position[0]), _lround(rp.position[1])
     flush_bitmap_cache(c)
     zx, zy = c.pixel_zoom
+    _quad_drawn(c)      # (every format: llvmpipe exports stencil from the shader)
     if isinstance(img, _DepthImage):
         # GL 1.5 4.3.1: depth fragments with the raster colour (st_cb_drawpixels.c
         # draw_textured_quad writing depth from the texture)
@@ -982,6 +992,8 @@ def glCopyPixels(x, y, width, height, type):
     dx, dy = _lround(rp.position[0]), _lround(rp.position[1])
     zx, zy = c.pixel_zoom
     rs = validate(c)
+    if type != C.GL_COLOR:
+        _quad_drawn(c)
     if type == C.GL_STENCIL:
         src = np.where(inside, fb.stencil[rows][:, cols], 0).astype(np.uint8)
         _px.draw_stencil_rect(fb, rs, dx, dy, width, height, zx, zy, src, c.stencil_writemask, copy=True)
@@ -1008,6 +1020,8 @@ def glCopyPixels(x, y, width, height, type):
             and not _copy_overlaps(fb, rs, x, y, width, height, dx, dy))
     if blit:       # (a stencil test whose ops all keep does not stop the blit, nor apply)
         rs = dataclasses.replace(rs, stencil=None)
+    else:
+        _quad_drawn(c)
     mask = None
     if not inside.all():
         if blit:

@@ -9,7 +9,7 @@ import numpy as np
 from .. import constants as C
 from ..framebuffer import depth_max
 from ..pipeline import pixel_transfer as _PT
-from ._common import ctx, gl_error, outside_begin_end
+from ._common import ctx, gl_error, gl_time, outside_begin_end
 from .state import _CAP_ATTRS, _OTHER_CAPS, glIsEnabled
 
 VENDOR = b"pyfixedgl"
@@ -106,6 +106,9 @@ _ATTR_PNAMES = {
     C.GL_POINT_SPRITE_COORD_ORIGIN: "point_sprite_coord_origin",
 }
 _GETTERS.update({p: (lambda name: lambda c: list(np.atleast_1d(getattr(c, name))))(a) for p, a in _ATTR_PNAMES.items()})
+# GL 3.3 6.1.12: the GL time now, in nanoseconds (api/occlusion.py); glGetIntegerv reads
+# INT_MAX (get.c TYPE_INT64 clamped), glGetInteger64v the whole of it
+_GETTERS[C.GL_TIMESTAMP] = lambda c: [gl_time()]
 _COLOR_PNAMES = (C.GL_CURRENT_COLOR, C.GL_LIGHT_MODEL_AMBIENT, C.GL_COLOR_CLEAR_VALUE)
 # colours get.c converts with FLOAT_TO_INT, (GLint)(2147483647.0 * f): truncated
 # (measured: 0.5 reads 1073741823; an unclamped secondary colour of 1.5 or -1.5 reads
@@ -151,7 +154,25 @@ def glGetFloatv(pname):
 
 
 def glGetIntegerv(pname):
-    v = _values(glGetIntegerv, pname)
+    v = _integers(glGetIntegerv, pname)
+    # (a GLuint above INT_MAX reads INT_MAX: get.c TYPE_UINT)
+    return None if v is None else _shape(np.clip(v, -2147483648, 2147483647).astype(np.int32))
+
+
+def glGetInteger64v(pname):
+    """GL 3.2: glGetIntegerv's values as PyOpenGL's GLint64 (numpy longlong; an array of
+    them for several), unclamped: GL_TIMESTAMP's nanoseconds (measured on libosmesa6:
+    colours as glGetIntegerv reads them)."""
+    v = _integers(glGetInteger64v, pname)
+    if v is None:
+        return None
+    v = v.astype(np.longlong)
+    return v[0] if v.size == 1 else v
+
+
+def _integers(func, pname):
+    """The state's values converted to integers as get.c does, as float64 (None: an error)."""
+    v = _values(func, pname)
     if v is None:
         return None
     if pname in _COLOR_PNAMES:
@@ -164,8 +185,9 @@ def glGetIntegerv(pname):
         # get.c IROUND of a float state: half away from zero (measured: a distance
         # attenuation of 0.5 reads 1)
         v = np.where(v >= 0, np.floor(v + 0.5), np.ceil(v - 0.5))
-    # (a GLuint above INT_MAX reads INT_MAX: get.c TYPE_UINT)
-    return _shape(np.clip(np.round(v), -2147483648, 2147483647).astype(np.int32))
+    if pname == C.GL_TIMESTAMP:
+        return np.array([gl_time()], np.int64)   # (every nanosecond: not through a float64)
+    return np.round(v)
 
 
 def glGetBooleanv(pname):

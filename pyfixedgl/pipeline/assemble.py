@@ -29,6 +29,23 @@ RESET_STIPPLE = 8
 INDEPENDENT = {C.GL_POINTS: 1, C.GL_LINES: 2, C.GL_TRIANGLES: 3, C.GL_QUADS: 4}
 
 
+def primitive_count(mode, n):
+    """How many primitives ``n`` vertices of ``mode`` make, as GL_PRIMITIVES_GENERATED
+    counts them (u_prim.h u_decomposed_prims_for_vertices; measured on libosmesa6): a quad
+    and a polygon are one each, an incomplete primitive none."""
+    if mode in INDEPENDENT:
+        return n // INDEPENDENT[mode]
+    if mode == C.GL_LINE_STRIP:
+        return max(n - 1, 0)
+    if mode == C.GL_LINE_LOOP:
+        return n if n >= 2 else 0
+    if mode in (C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN):
+        return max(n - 2, 0)
+    if mode == C.GL_QUAD_STRIP:
+        return (n - 2) // 2 if n >= 4 else 0
+    return int(n >= 3)       # GL_POLYGON
+
+
 def continues(prev, mode, first):
     """Does a primitive of ``mode`` starting at vertex ``first`` continue ``prev``
     (mode, first, count) -- the same independent mode, right after a whole number of its
