@@ -62,6 +62,12 @@ _TEXTURE = [["glBindTexture", "GL_TEXTURE_2D", 1],
             ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MAG_FILTER", "GL_NEAREST"],
             ["glEnable", "GL_TEXTURE_2D"]]
 
+# triangles in GL_POINT mode at three depths (ortho: d = |z_eye|), sizes attenuated
+_POLY_POINT_ATT = [["glPointSize", 9], ["glPointParameterfv", "GL_POINT_DISTANCE_ATTENUATION", [1, 0.5, 0.1]],
+                   ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_POINT"]] + _prim(
+    "GL_TRIANGLES", [(6, 6, 0), (26, 8, 0.5), (14, 26, -1.0), (20, 18, 0.9), (28, 28, 0.2), (4, 20, -0.4)], _RGB,
+    "glVertex3f")
+
 DRAWN = {}
 for _size in (1, 2, 3, 4, 4.5, 5, 6, 7, 8, 10, 12):
     DRAWN[f"point_size_{_size}"] = _POINTS + [["glPointSize", _size], ["glColor4f", 1, 0.5, 0.2, 0.7]] + \
@@ -162,6 +168,28 @@ DRAWN.update({
     + _prim("GL_POINTS", [(-1, -1, -3), (0.5, 0.2, -2), (2, 1.5, -6)], vertex="glVertex3f"),
     "sprite_without_replace": _TEXTURE + [["glEnable", "GL_POINT_SPRITE"], ["glPointSize", 5],
                                           ["glTexCoord2f", 0.6, 0.3]] + _prim("GL_POINTS", _SPOTS),
+    # glPolygonMode(GL_POINT) with point parameters: the vertices' attenuated sizes (the
+    # vertex stage's, clip-made vertices interpolate them), clamped, each kind of point
+    **{f"polygon_point_attenuated_{kind}": ops + _POLY_POINT_ATT for kind, ops in (
+        ("aliased", []), ("smooth", _POINTS), ("sprite", [["glEnable", "GL_POINT_SPRITE"]]),
+        ("sprite_replace", _TEXTURE + [["glEnable", "GL_POINT_SPRITE"],
+                                       ["glTexEnvi", "GL_POINT_SPRITE", "GL_COORD_REPLACE", 1]]))},
+    "polygon_point_size_limits": [["glPointParameterf", "GL_POINT_SIZE_MIN", 3.5],
+                                  ["glPointParameterf", "GL_POINT_SIZE_MAX", 6.0],
+                                  ["glPointParameterf", "GL_POINT_FADE_THRESHOLD_SIZE", 5.0]] + _POLY_POINT_ATT,
+    "polygon_point_clipped": [["glPointSize", 7], ["glPointParameterfv", "GL_POINT_DISTANCE_ATTENUATION", [0.5, 0.2, 0.05]],
+                              ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_POINT"]]
+    + _prim("GL_TRIANGLES", [(-6, 4, 2.0), (40, 12, -3.0), (12, 26, 0.5)], _RGB, "glVertex3f"),
+    "polygon_point_back_line_front": [["glPointSize", 6], ["glPointParameterfv", "GL_POINT_DISTANCE_ATTENUATION", [1, 0.3, 0]],
+                                      ["glPolygonMode", "GL_BACK", "GL_POINT"], ["glPolygonMode", "GL_FRONT", "GL_LINE"]]
+    + _prim("GL_QUADS", [(3, 3, 0.5), (14, 3, -0.5), (14, 14, 0.9), (3, 14, 0), (28, 18, 0.3), (18, 18, -0.7),
+                         (18, 29, 0.9), (28, 29, 0)], _RGB, "glVertex3f"),
+    "polygon_point_list_array": [["glPointSize", 8], ["glPointParameterfv", "GL_POINT_DISTANCE_ATTENUATION", [0.2, 0.4, 0]],
+                                 ["glPolygonMode", "GL_FRONT_AND_BACK", "GL_POINT"], ["glNewList", 1, "GL_COMPILE"]]
+    + _prim("GL_TRIANGLE_FAN", [(16, 16, 0), (28, 10, 1), (24, 26, 2), (8, 28, 0.5)], _TWO, "glVertex3f")
+    + [["glEndList"], ["glCallList", 1], ["glEnableClientState", "GL_VERTEX_ARRAY"],
+       ["glVertexPointer", 3, "GL_FLOAT", 0, {"np": [2, 2, 1.5, 10, 3, 0, 5, 10, 2.5], "dtype": "float32"}],
+       ["glDrawArrays", "GL_TRIANGLES", 0, 3]],
     # the enables off again: the aliased paths
     "aliased_after_disable": _LINES + _POINTS + [["glDisable", "GL_LINE_SMOOTH"], ["glDisable", "GL_POINT_SMOOTH"],
                                                  ["glPointSize", 5], ["glLineWidth", 2]]

@@ -182,8 +182,11 @@ def shade(ctx, pos, nrm, col, mat_index, mats, color_varies=False, prims=(), tex
     for group in groups:
         _run_kernel(*group, inputs, (planes, gen_planes, scale, trans), (clip_pos, win, mask, front, back, tex_out))
     psize = None
-    if rs.point_attenuation is not None and any(_kind(p[0]) == 0 for p in prims):
+    if rs.point_attenuation is not None and any(
+            _kind(p[0]) == 0 or (_kind(p[0]) == 2 and C.GL_POINT in ctx.polygon_mode) for p in prims):
         # per-vertex point sizes (GL 1.4 3.3), only for points with a distance attenuation
+        # (GL_POINTS, or polygons drawn as points: the vertex program writes the size of
+        # every vertex, ffvertex_prog.c build_pointsize)
         psize = np.empty(n, np.float32)
         for _, _, lo, hi, seg_start, records in groups:
             point_sizes(pos, seg_start, records[2], rs.point_attenuation, psize, lo, hi)
@@ -650,10 +653,14 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         # the edge it lies on, one on a user plane starts an edge that is drawn)
         edges = clip.drawn_edges(edges, tris, eflags)
     if any(flags):
-        # the clipper passes unclipped triangles through untouched, so one call serves all
-        tris, edges, s.clip, s.attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, s.attr,
-                                                                         s.win, *_clip_params(planes, scale, trans), rs.flat,
-                                                                         16 if s.two else 8)
+        # the clipper passes unclipped triangles through untouched, so one call serves all;
+        # a point size rides along as a last attribute: a new vertex interpolates it
+        # (draw_pipe_clip.c interp: every vertex output)
+        attr = s.attr if s.psize is None else np.hstack([s.attr, s.psize[:, None]])
+        tris, edges, s.clip, attr, s.win, vflag = clip.clip_triangles(tris, edges, s.mask, s.clip, attr,
+                                                                       s.win, *_clip_params(planes, scale, trans), rs.flat,
+                                                                       16 if s.two else 8)
+        s.attr, s.psize = (attr, None) if s.psize is None else (attr[:, :-1], np.ascontiguousarray(attr[:, -1]))
         edges = clip.drawn_edges(edges, tris, vflag)
         s.mask = np.concatenate([s.mask, np.zeros(len(s.win) - len(s.mask), np.int32)])
     win = s.win
@@ -667,7 +674,7 @@ def _draw_group(ctx, rs, s, group, indices, planes, scale, trans, cache, indexed
         return
     # (with polygon stipple, llvmpipe leaves two-sided colours, and culling too, to the draw
     # module's float determinant: lp_state_rasterizer.c need_pipeline)
-    _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges)
+    _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges, s.psize)
 
 
 def _offset_stage(ctx, win, col, tris, det, keep, front):
@@ -702,8 +709,13 @@ def _offset_stage(ctx, win, col, tris, det, keep, front):
     return win, col, tris
 
 
-def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
-    """draw_pipe_unfilled.c after draw_pipe_cull.c / draw_pipe_twoside.c (float determinant)."""
+def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges, psize=None):
+    """draw_pipe_unfilled.c after draw_pipe_cull.c / draw_pipe_twoside.c (float determinant).
+    ``psize``: the vertices' attenuated point sizes, for the GL_POINT faces' points (they
+    follow the vertices through the stages as a last colour column)."""
+    if psize is not None:
+        f = np.hstack([f, psize[:, None]])
+        b = None if b is None else np.hstack([b, psize[:, None]])
     det = assemble.facing_det(win, tris)
     ccw = det < 0
     front = ccw == rs.front_ccw
@@ -733,6 +745,8 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
             win = np.vstack([win, win[extra]])
     if _draw_offset(ctx):
         win, col, tris = _offset_stage(ctx, win, col, tris, det, keep, front)
+    if psize is not None:
+        col, psize = np.ascontiguousarray(col[:, :-1]), np.ascontiguousarray(col[:, -1])
     front_mode, back_mode = ctx.polygon_mode
     if front_mode == C.GL_FILL and back_mode == C.GL_FILL:    # (stipple or offset only): one draw
         raster.draw_triangles(fb, rs, win, col, None, tris[keep])
@@ -743,6 +757,7 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
         # of one colour (measured on libosmesa6: a flat red-green-blue triangle in GL_LINE
         # mode is all blue); each triangle gets its own vertices for that
         col = col[np.repeat(tris[:, 2], 3)]
+        psize = None if psize is None else psize[tris.ravel()]     # (each vertex its own size)
         win = win[tris.ravel()]
         tris = np.arange(3 * len(tris), dtype=np.int32).reshape(-1, 3)
     rs_lines = dataclasses.replace(rs, cull_front=False, cull_back=False, two_side=False)
@@ -776,4 +791,4 @@ def _draw_unfilled(ctx, rs, fb, win, f, b, tris, edges):
                 bool(rs.flat), ctx.line_stipple_counter, rs.line_smooth)
         raster.draw_lines(fb, rs_lines, win, col, None, segs)
     if pts:
-        raster.draw_points(fb, rs_lines, win, col, None, np.array(pts, np.int32))
+        raster.draw_points(fb, rs_lines, win, col, None, np.array(pts, np.int32), psize)
