@@ -228,6 +228,46 @@ DRAWN = {
 }
 
 
+# a 3D texture among several units (raster._unit_sample's TP_3D row): unit 0's and unit 1's
+# own coordinates (glMultiTexCoord), the 3D unit before or after a 2D one, two 3D units
+def _unit(k, ops):
+    return [["glActiveTexture", f"GL_TEXTURE0+{k}"]] + ops
+
+
+def _multi_quad(coords0, coords1, z=None):
+    ops = [["glBegin", "GL_QUADS"]]
+    for j, (x, y) in enumerate(((0, 0), (16, 0), (16, 16), (0, 16))):
+        ops += [["glMultiTexCoord3f", "GL_TEXTURE0", *coords0[j]], ["glMultiTexCoord3f", "GL_TEXTURE1", *coords1[j]],
+                ["glVertex3f", x, y, 0] if z is None else ["glVertex3f", x / 8 - 1, y / 8 - 1, z[j]]]
+    return ops + [["glEnd"]]
+
+
+_MODULATE = [["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_MODULATE"]]
+_TEX2D_4 = [["glBindTexture", "GL_TEXTURE_2D", 6],
+            ["glTexImage2D", "GL_TEXTURE_2D", 0, "GL_RGBA", 4, 4, 0, "GL_RGBA", UB, _img(16, 98)],
+            ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_LINEAR"], ["glEnable", "GL_TEXTURE_2D"]]
+_REVERSED = tuple((1.1 - s, t * 0.8 + 0.1, 1.2 - r) for s, t, r in _COORDS)
+_RECEDING = [["glMatrixMode", "GL_PROJECTION"], ["glLoadIdentity"], ["glFrustum", -1, 1, -1, 1, 1, 20],
+             ["glMatrixMode", "GL_MODELVIEW"], ["glLoadIdentity"]]
+DRAWN.update({
+    "unit1_3d_over_unit0_2d": _drawn(_TEX2D_4 + _unit(1, _POT + _LINEAR + [["glEnable", T3]] + _MODULATE)
+                                     + _unit(0, []),
+                                     draw=_multi_quad(_REVERSED, _COORDS)),
+    "unit0_3d_under_unit1_2d_combine": _drawn(_NPOT + _NEAREST + _unit(1, _TEX2D_4 + [
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", "GL_COMBINE"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_COMBINE_RGB", "GL_INTERPOLATE"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE0_RGB", "GL_TEXTURE0"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE1_RGB", "GL_PREVIOUS"],
+        ["glTexEnvi", "GL_TEXTURE_ENV", "GL_SOURCE2_RGB", "GL_TEXTURE"]]) + _unit(0, []),
+        draw=_multi_quad(_COORDS, _REVERSED)),
+    "two_3d_units_mip_perspective_texgen": _drawn(
+        _MIPS + _filters("GL_LINEAR_MIPMAP_LINEAR", "GL_LINEAR") + _unit(1, [
+            ["glBindTexture", T3, 7], _image(5, 3, 6, seed=61)] + _filters("GL_LINEAR", "GL_LINEAR")
+            + [["glEnable", T3]] + _MODULATE + _TEXGEN) + _unit(0, []),
+        draw=_RECEDING + _multi_quad(_COORDS, _COORDS, z=(-1.2, -1.2, -15, -15))),
+})
+
+
 @pytest.fixture(scope="module")
 def both():
     return run_cases(CASES, _program, DRAWN.values())
@@ -322,30 +362,6 @@ def test_3d_texture_kernels(gl):
     assert T.stage(c).kernel == 7
 
 
-def test_3d_texture_among_several_units_warns_and_draws_the_lowest(gl):
-    from pyfixedgl.api.multitexture import MultitextureWarning
-    _texture(gl)
-    gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-    gl.glEnable(gl.GL_TEXTURE_3D)
-    gl.glActiveTexture(gl.GL_TEXTURE1)
-    gl.glBindTexture(gl.GL_TEXTURE_2D, 9)
-    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes([9, 9, 9, 9]))
-    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-    gl.glEnable(gl.GL_TEXTURE_2D)
-    gl.glActiveTexture(gl.GL_TEXTURE0)
-    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
-    with warnings.catch_warnings(record=True) as w:
-        warnings.simplefilter("always")
-        gl.glBegin(gl.GL_QUADS)
-        for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
-            gl.glTexCoord3f(0.25, 0.25, 0.25)
-            gl.glVertex2f(x, y)
-        gl.glEnd()
-        px = np.frombuffer(gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
-    assert any(issubclass(x.category, MultitextureWarning) for x in w)
-    assert tuple(px) == (0, 1, 2, 3)           # texel (0, 0, 0) of unit 0's 3D texture
-
-
 # --------------------------------------------------------------------------- gluBuild3DMipmaps
 # (against the real libGLU 9.0: PyOpenGL's GLU in the Mesa subprocess)
 _rng = np.random.default_rng(20261225)
@@ -411,14 +427,87 @@ GLU_BUILDS = {
     "bad_format": _build3d(0x1234, UB, 4, 4, 4),
     "zero_depth": _build3d("GL_RGBA", UB, 4, 4, 0),
     "bitmap": _build3d("GL_COLOR_INDEX", "GL_BITMAP", 4, 4, 4),
+    # packed pixel types (halveImagePackedPixel3D / Slice, the 2D halving at depth 1,
+    # gluScaleImage3D of an image of another size), read back from Mesa's RGBA8 levels
+    "packed_332_pot": _build3d("GL_RGB", "GL_UNSIGNED_BYTE_3_3_2", 4, 4, 4, store=_glu_store(alignment=1)),
+    # (alignments that make GL read no level's rows past libGLU's buffer: a narrow
+    # level is loaded tightly packed under the caller's alignment)
+    "packed_233rev_slices": _build3d("GL_RGB", "GL_UNSIGNED_BYTE_2_3_3_REV", 2, 4, 8, store=_glu_store(alignment=1)),
+    "packed_565_columns": _build3d("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5", 2, 1, 8, store=_glu_store(alignment=2)),
+    # (the vertical and horizontal slices' walks read past the image: the caller's bytes)
+    "packed_565rev_vertical": _build3d("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5_REV", 1, 4, 4, store=_glu_store(alignment=2)),
+    "packed_4444_horizontal": _build3d("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4", 8, 1, 2, store=_glu_store(alignment=2)),
+    "packed_4444_flat": _build3d("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4", 8, 4, 1),
+    "packed_4444rev_npot": _build3d("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4_REV", 5, 3, 6, store=_glu_store(alignment=2)),
+    "packed_5551_skips": _build3d("GL_RGBA", "GL_UNSIGNED_SHORT_5_5_5_1", 4, 2, 4, store=_glu_store(4, 6, 1, 2, 1, 3)),
+    "packed_1555rev_bgra": _build3d("GL_BGRA", "GL_UNSIGNED_SHORT_1_5_5_5_REV", 4, 4, 2),
+    "packed_8888": _build3d("GL_RGBA", "GL_UNSIGNED_INT_8_8_8_8", 4, 4, 8),
+    "packed_8888rev_npot_skips": _build3d("GL_BGRA", "GL_UNSIGNED_INT_8_8_8_8_REV", 3, 2, 3,
+                                          store=_glu_store(8, 5, 1, 1, 2, 4)),
+    "packed_1010102_levels": _build3d("GL_RGBA", "GL_UNSIGNED_INT_10_10_10_2", 8, 4, 2, levels=(1, 2, 3)),
+    "packed_2101010rev_depth_first": _build3d("GL_RGBA", "GL_UNSIGNED_INT_2_10_10_10_REV", 1, 4, 16),
+    "packed_bad_format": _build3d("GL_RGBA", "GL_UNSIGNED_BYTE_3_3_2", 4, 4, 4),
+}
+
+
+# glGetTexImage of a 3D level into a pack buffer through GL_PACK_IMAGE_HEIGHT /
+# GL_PACK_SKIP_IMAGES (and the 2D pack state), then the buffer's bytes; ours also without a
+# buffer (PyOpenGL's array: the first bytes of that layout; not run on Mesa, which writes
+# the rest past the array's end)
+_PACK = "GL_PIXEL_PACK_BUFFER"
+
+
+def _pack_read(image_height=0, skip_images=0, skip_rows=0, skip_pixels=0, row_length=0, alignment=4,
+               fmt="GL_RGBA", type=UB):
+    store = [["glPixelStorei", f"GL_PACK_{p}", v] for p, v in (
+        ("IMAGE_HEIGHT", image_height), ("SKIP_IMAGES", skip_images), ("SKIP_ROWS", skip_rows),
+        ("SKIP_PIXELS", skip_pixels), ("ROW_LENGTH", row_length), ("ALIGNMENT", alignment))]
+    return {"size": [4, 4], "ops": [["glBindTexture", T3, 3], ["glPixelStorei", "GL_UNPACK_ALIGNMENT", 1],
+                                    _image(3, 2, 3, seed=70)] + store + [
+        ["glGenBuffers", 1], ["glBindBuffer", _PACK, 1], ["glBufferData", _PACK, 1024, None, "GL_STREAM_READ"],
+        ["glGetTexImage", T3, 0, fmt, type, 4], ["?err"], ["=glGetBufferSubData", _PACK, 0, 1024],
+        ["glBufferData", _PACK, 64, None, "GL_STREAM_READ"],
+        ["glGetTexImage", T3, 0, fmt, type, 4], ["?err"],       # (past the buffer's end)
+        ["glBindBuffer", _PACK, 0]]}
+
+
+PACK_READS = {
+    "tight": _pack_read(),
+    "image_height": _pack_read(image_height=3),
+    "skip_images": _pack_read(skip_images=2),
+    "image_height_skip_images_rows_pixels": _pack_read(4, 1, 1, 2, 5, alignment=8),
+    "float_rgb": _pack_read(3, 1, fmt="GL_RGB", type="GL_FLOAT"),
 }
 
 
 @pytest.fixture(scope="module")
 def glu_both():
     from test_gl_errors import run_on_mesa, run_on_ours
-    programs = list(GLU_BUILDS.values())
-    return dict(zip(GLU_BUILDS, zip(run_on_mesa(programs), run_on_ours(programs))))
+    programs = list(GLU_BUILDS.values()) + list(PACK_READS.values())
+    out = dict(zip(list(GLU_BUILDS) + list(PACK_READS), zip(run_on_mesa(programs), run_on_ours(programs))))
+    return out
+
+
+@pytest.mark.parametrize("name", list(PACK_READS))
+def test_get_tex_image_3d_packs_images_as_mesa(glu_both, name):
+    """The pack buffer's bytes and the errors are Mesa's; without a buffer our return is
+    the first bytes of the same layout."""
+    mesa, ours = glu_both[name]
+    assert mesa == ours, [(i, m, o) for i, (m, o) in enumerate(zip(mesa, ours)) if m != o][:2]
+    laid = np.array(mesa[-5]["value"], np.uint8)        # (the layout from offset 4)
+    assert laid.any()
+    import pyfixedgl
+    import pyfixedgl.GL as G
+    pyfixedgl.Context(4, 4)
+    ops = [op for op in PACK_READS[name]["ops"] if op[0] == "glPixelStorei" or op[0] == "glBindTexture"
+           or op[0] == "glTexImage3D"]
+    from test_gl_errors import _decode
+    for op in ops:
+        getattr(G, op[0])(*[_decode(G, a) for a in op[1:]])
+    fmt, typ = (_decode(G, a) for a in PACK_READS[name]["ops"][-7][3:5])
+    r = G.glGetTexImage(G.GL_TEXTURE_3D, 0, fmt, typ)
+    raw = np.frombuffer(bytes(r) if isinstance(r, bytes) else np.ascontiguousarray(r).tobytes(), np.uint8)
+    assert (raw == laid[4:4 + raw.size]).all()
 
 
 @pytest.mark.parametrize("name", list(GLU_BUILDS))

@@ -19,16 +19,22 @@
   (halveImageSlice), of pairs along the depth at 1x1 -- truncated into the type (no
   rounding: (GLubyte)(sum / 8.0)), and the 2D halveImage_* (mipmap.halve) once the depth
   is 1.
-Packed pixel types (halveImagePackedPixel3D) are not implemented (NotImplementedError).
+Packed pixel types (GL_UNSIGNED_BYTE_3_3_2 ... GL_UNSIGNED_INT_2_10_10_10_REV) go the same
+way in their packed words, each halving on the pixels' float components (extract332 ...,
+images.extract_packed) and packed again (shove332 ...): halveImagePackedPixel3D, its 2x2x2
+box summed in float32 in libGLU's order and divided by 8.0f (2x1x2 / 1x2x2 boxes by 4.0f
+and depth pairs by 2.0f: halveImagePackedPixelSlice, whose pointer walk reads past the
+first slice: ``halve_3d_packed``), the 2D halveImagePackedPixel once the depth is 1
+(mipmap.halve in float); gluScaleImage3D scales their format's components.
 """
 import numpy as np
 from numba import njit
 
 from .. import constants as C
 from ._constants import GLU_INVALID_ENUM, GLU_INVALID_VALUE
-from .images import PACKED, PLAIN_TYPES, _box_ends, _covered, as_bytes, elements_per_group, empty_image, fill_image, \
-    padded
-from .mipmap import _KINDS, _args_error, _compute_log, _gl, _legal_levels, _log2, halve, nearest_power
+from .images import PACKED, PLAIN_TYPES, _box_ends, _covered, as_bytes, elements_per_group, empty_image, \
+    extract_packed, fill_image, format_components, padded, shove_packed
+from .mipmap import KIND_FLOAT, _KINDS, _args_error, _compute_log, _gl, _legal_levels, _log2, halve, nearest_power
 
 __all__ = ["gluBuild3DMipmaps", "gluBuild3DMipmapLevels"]
 
@@ -124,6 +130,64 @@ def halve_3d(src, comps, width, height, depth, row, image, is_float):
     return out
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _px(px, i, k):
+    """Component k of pixel i, 0 past the end (libGLU reads on into whatever follows)."""
+    return px[i, k] if i < px.shape[0] else np.float32(0.0)
+
+
+@njit(cache=True, error_model="numpy")
+def halve_3d_packed(px, width, height, depth, row, image):
+    """halveImagePackedPixel3D / halveImagePackedPixelSlice on the float32 components ``px``
+    (pixels, n) of packed pixels (``row`` and ``image``: libGLU's strides, in pixels): each
+    output pixel's components the float32 sum of its box in libGLU's order (totals = 0,
+    += each pixel's) divided by the box's size in float, the boxes where libGLU's pointer
+    walk puts them, which is not always where they belong (measured against libGLU 9.0):
+    the 2x2x2 walk steps one image on after each slice's rows, without the image padding
+    (IMAGE_HEIGHT above the height); the slices step two images on after every box
+    (a 2x1x2 or 1x2x2 box), so past the first slice they read the next images' boxes and
+    then past the image: what follows it is read (the caller's buffer at the first
+    halving, zeros here past it)."""
+    n = px.shape[1]
+    hw, hh, hd = width // 2, height // 2, depth // 2
+    zero = np.float32(0.0)
+    s = 0
+    if width == 1 or height == 1:
+        # a 1-pixel column (pairs along the depth), a horizontal (2x1x2) or vertical
+        # (1x2x2) slice; every box two images after the one before
+        m = hd * (1 if width == height else (hw if height == 1 else hh))
+        step = 0 if width == height else (1 if height == 1 else row)
+        div = np.float32(2.0 if width == height else 4.0)
+        out = np.empty((m, n), np.float32)
+        for o in range(m):
+            for k in range(n):
+                t = np.float32(zero + _px(px, s, k))
+                if step:
+                    t = np.float32(t + _px(px, s + step, k))
+                t = np.float32(t + _px(px, s + image, k))
+                if step:
+                    t = np.float32(t + _px(px, s + image + step, k))
+                out[o, k] = np.float32(t / div)
+            s += 2 * image
+        return out
+    out = np.empty((hw * hh * hd, n), np.float32)
+    o = 0
+    for _ in range(hd):
+        for _i in range(hh):
+            for _j in range(hw):
+                for k in range(n):
+                    t = np.float32(zero + _px(px, s, k))
+                    for q in (s + 1, s + row, s + row + 1, s + image, s + 1 + image, s + row + image,
+                              s + row + 1 + image):
+                        t = np.float32(t + _px(px, q, k))
+                    out[o, k] = np.float32(t / np.float32(8.0))
+                o += 1
+                s += 2
+            s += row - 2 * hw + row        # (padBytes, then the second row of the pair)
+        s += image
+    return out
+
+
 @njit(cache=True, error_model="numpy")
 def scale_internal_3d(src, comps, win, hin, din, wout, hout, dout):
     """scaleInternal3D on unsigned shorts (din * hin, win * comps): each output element
@@ -185,9 +249,19 @@ def _elements(raw, dtype, swap, count):
     return np.frombuffer(raw.tobytes(), dt).astype(np.float64)
 
 
-def _halved(src, comps, w, h, d, row, image, kind, is_float):
+def _halved(src, comps, w, h, d, row, image, kind, is_float, type):
     """One halving of a level (elements ``src`` at strides ``row`` / ``image``): 3D while
-    the depth is above 1, else halveImage_* of the one image."""
+    the depth is above 1, else halveImage_* of the one image; a packed ``type``'s words
+    through their float components (halveImagePackedPixel3D)."""
+    if type in PACKED:
+        px = extract_packed(src.astype(np.int64), type)
+        if d > 1:
+            out = halve_3d_packed(np.ascontiguousarray(px, np.float32), w, h, d, row, image)
+        else:
+            n = px.shape[1]
+            rows = np.stack([px[r * row:r * row + w].reshape(-1) for r in range(h)]).astype(np.float64)
+            out = halve(np.ascontiguousarray(rows), n, KIND_FLOAT).reshape(-1, n).astype(np.float32)
+        return shove_packed(out, type).astype(np.float64)
     if d > 1:
         return halve_3d(src, comps, w, h, d, row, image, is_float)
     rows = np.stack([src[r * row:r * row + w * comps] for r in range(h)])
@@ -197,14 +271,13 @@ def _halved(src, comps, w, h, d, row, image, kind, is_float):
 def _build_3d(gl, target, internal, width, height, depth, wpot, hpot, dpot, format, type, user_level,
               base_level, max_level, data, modes):
     """gluBuild3DMipmapLevelsCore."""
-    if type in PACKED:
-        raise NotImplementedError("pyfixedgl: gluBuild3DMipmaps of packed pixel types (halveImagePackedPixel3D)")
     unpack, pack = modes
-    dtype = PLAIN_TYPES[type]
+    packed = type in PACKED
+    dtype = {1: np.uint8, 2: np.uint16, 4: np.uint32}[PACKED[type][0]] if packed else PLAIN_TYPES[type]
     item = np.dtype(dtype).itemsize
-    kind = _KINDS[type]
+    kind = KIND_FLOAT if packed else _KINDS[type]
     is_float = type == C.GL_FLOAT
-    comps = elements_per_group(format, type)
+    comps = elements_per_group(format, type)      # (1 for a packed type: one word a pixel)
     # (computeLog: -1 for a side not a power of two, gluBuild3DMipmapLevels's sizes)
     levels = max(_compute_log(wpot), _compute_log(hpot), _compute_log(dpot)) + user_level
     group = item * comps
@@ -231,8 +304,10 @@ def _build_3d(gl, target, internal, width, height, depth, wpot, hpot, dpot, form
             if levels == 0:
                 return 0
             count = (depth - 1) * (image_size // item) + (height - 1) * (row_size // item) + width * comps
-            src = _halved(_elements(users, dtype, swap, count + image_size // item + row_size // item), comps,
-                          width, height, depth, row_size // item, image_size // item, kind, is_float)
+            # (a packed slice's walk reads on past the image: the caller's bytes after it)
+            count = len(users) // item if packed else count + image_size // item + row_size // item
+            src = _halved(_elements(users, dtype, swap, count), comps,
+                          width, height, depth, row_size // item, image_size // item, kind, is_float, type)
             w, h, d = max(width // 2, 1), max(height // 2, 1), max(depth // 2, 1)
             level += 1
         else:
@@ -241,17 +316,30 @@ def _build_3d(gl, target, internal, width, height, depth, wpot, hpot, dpot, form
             store = {"ALIGNMENT": unpack["ALIGNMENT"], "ROW_LENGTH": 0, "SKIP_ROWS": 0, "SKIP_PIXELS": 0,
                      "SWAP_BYTES": unpack["SWAP_BYTES"], "LSB_FIRST": 0}
             shorts = fill_image(store, width, height * depth, format, type, users)
-            scaled = scale_internal_3d(np.ascontiguousarray(shorts, np.uint16), comps, width, height, depth,
-                                       wpot, hpot, dpot)
+            scaled = scale_internal_3d(np.ascontiguousarray(shorts, np.uint16), format_components(format),
+                                       width, height, depth, wpot, hpot, dpot)   # (elements_per_group(format, 0))
             out = np.zeros((wpot * group + 8) * hpot * dpot + 64, np.uint8)
             empty_image(dict(pack, LSB_FIRST=0), wpot, hpot * dpot, format, type, scaled, out)
             src = _elements(out, dtype, False, wpot * hpot * dpot * comps)
             w, h, d = wpot, hpot, dpot
         gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 0)
         load(level, w, h, d, src.astype(dtype).tobytes())
+        row, image = w * comps, w * comps * h
         for level in range(level + 1, levels + 1):
-            src = _halved(src, comps, w, h, d, w * comps, w * comps * h, kind, is_float)
-            w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+            src = _halved(src, comps, w, h, d, row, image, kind, is_float, type)
+            # libGLU's strides after each halving: the image size is recomputed only when the
+            # height halves, so once the height is 1 a halving width leaves it twice the
+            # row (a packed slice then reads every other image: halve_3d_packed reads past
+            # the level as zeros; the plain types keep the true size, their halve_3d has no
+            # such guard)
+            if w > 1:
+                w, row = w // 2, row // 2
+            if h > 1:
+                h = h // 2
+                image = row * h
+            d = max(d // 2, 1)
+            if not packed:
+                image = row * h
             load(level, w, h, d, src.astype(dtype).tobytes())
     finally:
         _restore(gl, unpack, pack)

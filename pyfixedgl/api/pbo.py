@@ -16,6 +16,8 @@ glGetTexImage return the pointer argument they were given when it is one.
 """
 import ctypes
 
+import dataclasses
+
 import numpy as np
 
 from .. import constants as C
@@ -30,6 +32,31 @@ def image_layout(store, align, width, height, bpp):
     stride = -(-(row_len * bpp) // align) * align
     start = store.skip_rows * stride + store.skip_pixels * bpp
     return start, stride, start + (height - 1) * stride + width * bpp
+
+
+def volume_layout(store, align, width, height, depth, bpp):
+    """image_layout of a 3D image (_mesa_image_address with dimensions 3): (offset of the
+    first pixel, row stride, image stride, offset just after the last pixel); an image is
+    GL_*_IMAGE_HEIGHT rows (0: the height), GL_*_SKIP_IMAGES of them skipped first."""
+    start, stride, _ = image_layout(store, align, width, height, bpp)
+    image = (store.image_height if store.image_height > 0 else height) * stride
+    start += store.skip_images * image
+    return start, stride, image, start + (depth - 1) * image + (height - 1) * stride + width * bpp
+
+
+def pack_volume(store, align, raw, width, height, depth, elem, out, base=0):
+    """Write the tightly packed ``raw`` bytes of a width x height x depth image into
+    ``out`` (uint8) at ``base`` through the pack state (volume_layout; swapped in
+    ``elem``-byte units with GL_PACK_SWAP_BYTES)."""
+    row = raw.size // (height * depth)
+    start, stride, image, _ = volume_layout(store, align, width, height, depth, row // width)
+    rows = raw.reshape(height * depth, row)
+    if store.swap_bytes and elem > 1:
+        rows = rows.reshape(height * depth, -1, elem)[:, :, ::-1].reshape(height * depth, row)
+    for k in range(depth):
+        for r in range(height):
+            at = base + start + k * image + r * stride
+            out[at:at + row] = rows[k * height + r]
 
 
 def _bitmap_end(store, align, width, height):
@@ -132,7 +159,9 @@ def pack_into_buffer(c, func, args, pointer, dims, elem, read):
     as the command hands it back with no buffer (None after its own error); its rows go
     into the buffer at the pointer's offset through the pack state (alignment, row length,
     skips; bytes swapped in ``elem``-byte units with GL_PACK_SWAP_BYTES).  Returns
-    ``pointer``, as PyOpenGL does.  ``dims()``: the image's (width, height)."""
+    ``pointer``, as PyOpenGL does.  ``dims()``: the image's (width, height), or (width,
+    height, depth) for a 3D image (its images through GL_PACK_IMAGE_HEIGHT and
+    GL_PACK_SKIP_IMAGES: volume_layout)."""
     saved = c.pack_alignment          # (the command's PyOpenGL emulation sets it to 1: not here)
     try:
         image, failed = _checked_read(c, read)
@@ -140,25 +169,21 @@ def pack_into_buffer(c, func, args, pointer, dims, elem, read):
         c.pack_alignment = saved
     if failed or image is None:
         return pointer
-    width, height = dims()
-    if width <= 0 or height <= 0:
+    width, height, depth = (tuple(dims()) + (1,))[:3]
+    if width <= 0 or height <= 0 or depth <= 0:
         return pointer
     raw = np.frombuffer(image, np.uint8) if isinstance(image, bytes) else \
         np.ascontiguousarray(image).reshape(-1).view(np.uint8)
-    row = raw.size // height
     store = c.pack_store
-    start, stride, end = image_layout(store, c.pack_alignment, width, height, row // width)
+    if depth == 1:       # (2D: no image stride, GL_PACK_SKIP_IMAGES unread)
+        store = dataclasses.replace(store, image_height=0, skip_images=0)
+    end = volume_layout(store, c.pack_alignment, width, height, depth, raw.size // (height * depth) // width)[3]
     buf = _buffers.bound(c, C.GL_PIXEL_PACK_BUFFER)
     offset = _offset(buf, pointer, end, elem)
     if offset is None:
         gl_error(c, C.GL_INVALID_OPERATION, func, args)
         return pointer
-    rows = raw.reshape(height, row)
-    if store.swap_bytes and elem > 1:
-        rows = rows.reshape(height, -1, elem)[:, :, ::-1].reshape(height, row)
-    base = offset + start
-    for r in range(height):
-        buf.data[base + r * stride: base + r * stride + row] = rows[r]
+    pack_volume(store, c.pack_alignment, raw, width, height, depth, elem, buf.data, offset)
     return pointer
 
 

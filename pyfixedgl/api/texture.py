@@ -74,9 +74,9 @@ make a 3D texture's levels as Mesa's blit does, through a trilinear sampler
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): internal formats with fewer than 8 bits per channel and depth textures (also
-for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed 3D images; GL_PACK_IMAGE_HEIGHT
-and GL_PACK_SKIP_IMAGES are kept and queried but glGetTexImage of a 3D level packs its
-slices one after the other.
+for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed 3D images.  glGetTexImage of a 3D
+level packs through GL_PACK_IMAGE_HEIGHT and GL_PACK_SKIP_IMAGES too (pbo.volume_layout:
+into a pack buffer, or the first bytes of that layout into PyOpenGL's own array).
 """
 import numpy as np
 
@@ -1459,7 +1459,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     if _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
         def dims():
             img = state(c).bound(target).images.get(int(level))
-            return (0, 0) if img is None else (img.width, img.height * img.depth)   # (3D: its slices' rows)
+            return (0, 0) if img is None else (img.width, img.height, img.depth)   # (3D: pbo.volume_layout)
 
         def read():
             return _get_tex_image(c, target, level, format, type, args)
@@ -1467,11 +1467,31 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
             return _pbo.own_array_with_pack_buffer(c, glGetTexImage, args, read)
         return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type), read)
     r = _get_tex_image(c, target, level, format, type, args)
+    if target == C.GL_TEXTURE_3D and r is not None and len(r):
+        r = _packed_prefix(c, r, state(c).bound(target).images[int(level)], type)
     img = state(c).bound(target).face_images(target).get(int(level)) \
         if isinstance(r, bytes) and target in _LEVEL_TARGETS else None
     if img is not None and target == C.GL_TEXTURE_3D and outputType is not bytes and r:
         return np.frombuffer(r, np.uint8).reshape(img.width, img.height, img.depth, -1).copy()   # (measured)
     return r if img is None else _query.shaped_output(r, outputType, img.width, img.height)
+
+
+def _packed_prefix(c, r, img, type):
+    """A 3D level laid out through the pack state (GL_PACK_ROW_LENGTH, skips, alignment,
+    GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES: pbo.volume_layout), cut to the size of
+    ``r``: what PyOpenGL's array, allocated for the tightly packed level, receives (on
+    libosmesa6 GL writes the rest past its end; measured).  ``r`` unchanged when the state
+    packs it tightly."""
+    store = c.pack_store
+    raw = np.frombuffer(r, np.uint8) if isinstance(r, bytes) else np.ascontiguousarray(r).reshape(-1).view(np.uint8)
+    bpp = raw.size // (img.width * img.height * img.depth)
+    end = _pbo.volume_layout(store, 1, img.width, img.height, img.depth, bpp)[3]
+    if end == raw.size and not store.swap_bytes:
+        return r
+    out = np.zeros(max(end, raw.size), np.uint8)
+    _pbo.pack_volume(store, 1, raw, img.width, img.height, img.depth, _pbo.type_size(type), out)
+    out = out[:raw.size]
+    return out.tobytes() if isinstance(r, bytes) else out.view(r.dtype).reshape(r.shape)
 
 
 def _get_tex_image(c, target, level, format, type, args):

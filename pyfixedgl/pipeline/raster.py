@@ -1111,7 +1111,7 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     MultiStage: the levels of every unit in ``texels``), the projected coordinates of
     the unit in coordinate slot 0 (TP_SLOT: the unit whose state was in place for the
     vertex stage) ``s0``, ``t0`` (the kernel's own), slot j's interpolated at
-    A_UNITS + UNIT_COORDS (j - 1); a cube map unit (TP_CUBE) reads its r too.  GL_COMBINE units (texture.combine_env) read the primary colour
+    A_UNITS + UNIT_COORDS (j - 1); a cube map (TP_CUBE) or 3D (TP_3D) unit reads its r too.  GL_COMBINE units (texture.combine_env) read the primary colour
     as well; with a crossbar source (TP_CROSSBAR) every unit's texel is sampled first into
     ``xt`` (a row per unit), as the program's texture loads come before its texenvs."""
     if tp[0, texture.TP_MULTI_COMBINE]:
@@ -1171,6 +1171,31 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
             tex = texture.cube_texel_mip(texels, tpu, tfu, cs, ct, cr, rho2, block_linear)
         else:
             tex = texture.cube_texel(texels, tpu, tfu, cs, ct, cr)
+        if raw:
+            return tex
+        return texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
+    if tpu[texture.TP_3D]:
+        # a 3D texture: s, t, r over q as the one-unit 3D kernels (6, 7) interpolate them
+        # (r where a cube map's is), one LOD per quad as theirs
+        c = A_TEX_R if slot == 0 else c + 3
+        tr0, trx, tr_y = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
+        ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+        tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+        tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
+        tr = np.float32(fma32(tr_y, py, fma32(trx, px, tr0)) * oow)
+        rq = np.float32(_F1 / tq)
+        s, t, q3 = np.float32(ts * rq), np.float32(tt * rq), np.float32(tr * rq)
+        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
+            qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+            rho2 = _quad_rho2_3d_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                    tq0, tqx, tqy, tpu)
+            pair_rho2 = rho2
+            if tpu[texture.TP_PAIR]:
+                pair_rho2 = _quad_rho2_3d_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
+                                             tty, tr0, trx, tr_y, tq0, tqx, tqy, tpu)
+            tex = texture.texel_3d_mip(texels, tpu, tfu, s, t, q3, rho2, pair_rho2)
+        else:
+            tex = texture.texel_3d(texels, tpu, tfu, s, t, q3)
         if raw:
             return tex
         return texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)

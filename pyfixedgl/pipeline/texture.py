@@ -79,7 +79,8 @@ TP_CROSSBAR = TP_COMB + 20     # some source names another unit's texture (a mul
 TP_FOLD_RGB, TP_FOLD_A = TP_COMB + 21, TP_COMB + 22
 TP_MULTI_COMBINE = TP_COMB + 23  # (row 0 of a multi-unit draw) some unit is GL_COMBINE
 TP_CUBE = TP_COMB + 24         # a cube map (read by a multi-unit draw: raster._unit_sample)
-# a 3D texture (GL 1.2; raster's kernels 6 and 7: texenv_3d, texenv_3d_mip): a flag, the
+# a 3D texture (GL 1.2; raster's kernels 6 and 7: texenv_3d, texenv_3d_mip; a multi-unit
+# draw's row: raster._unit_sample, texel_3d, texel_3d_mip): a flag, the
 # base level's depth, the r wrap, whether the depth is a power of two
 # (pot_depth), then each level's depth (its slices one after the other from its first
 # row, slice k at rows row0 + k * height)
@@ -930,18 +931,27 @@ def _no_nan3(s, t, r):
 def _sample3(texels, tp, tf, s, t, r, ch):
     """``sample`` for a 3D texture without mipmaps."""
     width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
+    row0 = tp[TP_LEVELS]       # (0 but for a unit after the first of a multi-unit draw)
     if tp[TP_AOS] or not linear:
-        return unorm8_to_float(_sample3_unorm8(texels, tp, s, t, r, ch, 0, width, height, tp[TP_DEPTH], linear))
-    return _sample3_float(texels, tp, tf, s, t, r, ch, 0, width, height, tp[TP_DEPTH], linear, False)
+        return unorm8_to_float(_sample3_unorm8(texels, tp, s, t, r, ch, row0, width, height, tp[TP_DEPTH], linear))
+    return _sample3_float(texels, tp, tf, s, t, r, ch, row0, width, height, tp[TP_DEPTH], linear, False)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texel_3d(texels, tp, tf, s, t, r):
+    """The RGBA texel at (s, t, r) of a 3D texture without a level of detail (a
+    multi-unit draw's, raster._unit_sample; texenv_3d's)."""
+    s, t, r = _no_nan3(s, t, r)
+    return (_sample3(texels, tp, tf, s, t, r, 0), _sample3(texels, tp, tf, s, t, r, 1),
+            _sample3(texels, tp, tf, s, t, r, 2), _sample3(texels, tp, tf, s, t, r, 3))
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
 def texenv_3d(texels, tp, tf, s, t, r, cr, cg, cb, ca):
     """The environment applied to the texel at (s, t, r) of a 3D texture without a level
     of detail (raster's kernel 6)."""
-    s, t, r = _no_nan3(s, t, r)
-    return _cube_env(tp, tf, _sample3(texels, tp, tf, s, t, r, 0), _sample3(texels, tp, tf, s, t, r, 1),
-                     _sample3(texels, tp, tf, s, t, r, 2), _sample3(texels, tp, tf, s, t, r, 3), cr, cg, cb, ca)
+    c = texel_3d(texels, tp, tf, s, t, r)
+    return _cube_env(tp, tf, c[0], c[1], c[2], c[3], cr, cg, cb, ca)
 
 
 @njit(cache=True, error_model="numpy")
@@ -990,16 +1000,24 @@ def _sample3_mip(texels, tp, tf, s, t, r, ch, level0, level1, weight, minified, 
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def texenv_3d_mip(texels, tp, tf, s, t, r, rho2, pair_rho2, cr, cg, cb, ca):
-    """texenv_mip for a 3D texture: one LOD per 2x2 quad (quad_rho2_3d; a 3D sampler,
-    unlike a cube map's, keeps rho per quad)."""
+def texel_3d_mip(texels, tp, tf, s, t, r, rho2, pair_rho2):
+    """The RGBA texel at (s, t, r) of a 3D texture with the level of detail of
+    texenv_3d_mip."""
     s, t, r = _no_nan3(s, t, r)
     l0, l1, w, minified = lod_levels(tp, tf, rho2)
     pm = lod_levels(tp, tf, pair_rho2)[3]
-    return _cube_env(tp, tf, _sample3_mip(texels, tp, tf, s, t, r, 0, l0, l1, w, minified, pm),
-                     _sample3_mip(texels, tp, tf, s, t, r, 1, l0, l1, w, minified, pm),
-                     _sample3_mip(texels, tp, tf, s, t, r, 2, l0, l1, w, minified, pm),
-                     _sample3_mip(texels, tp, tf, s, t, r, 3, l0, l1, w, minified, pm), cr, cg, cb, ca)
+    return (_sample3_mip(texels, tp, tf, s, t, r, 0, l0, l1, w, minified, pm),
+            _sample3_mip(texels, tp, tf, s, t, r, 1, l0, l1, w, minified, pm),
+            _sample3_mip(texels, tp, tf, s, t, r, 2, l0, l1, w, minified, pm),
+            _sample3_mip(texels, tp, tf, s, t, r, 3, l0, l1, w, minified, pm))
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def texenv_3d_mip(texels, tp, tf, s, t, r, rho2, pair_rho2, cr, cg, cb, ca):
+    """texenv_mip for a 3D texture: one LOD per 2x2 quad (quad_rho2_3d; a 3D sampler,
+    unlike a cube map's, keeps rho per quad)."""
+    c = texel_3d_mip(texels, tp, tf, s, t, r, rho2, pair_rho2)
+    return _cube_env(tp, tf, c[0], c[1], c[2], c[3], cr, cg, cb, ca)
 
 
 @njit(cache=True, error_model="numpy")
