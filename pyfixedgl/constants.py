@@ -812,6 +812,8 @@ GL_QUERY_RESULT_NO_WAIT = 0x9194
 GL_TIME_ELAPSED = 0x88BF
 GL_TIMESTAMP = 0x8E28
 GL_PRIMITIVES_GENERATED = 0x8C87
+# GL 3.2 / ARB_seamless_cube_map (the enable), ARB_seamless_cubemap_per_texture (the parameter)
+GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
 
 # ARB_imaging (GL 1.2 imaging subset; Mesa 22.3 lacks it: api/imaging.py)
 GL_COLOR_MATRIX = 0x80B1

@@ -42,6 +42,9 @@ QUERIES = [
     *[["=glGetTexLevelParameteriv", f, k, p] for f in (FACES[0], FACES[3], FACES[5]) for k in (0, 1)
       for p in _LEVEL],
     ["=glIsEnabled", "GL_TEXTURE_CUBE_MAP"], ["=glIsEnabled", "GL_TEXTURE_2D"], ["=glIsTexture", 5],
+    ["=glIsEnabled", "GL_TEXTURE_CUBE_MAP_SEAMLESS"], ["=glGetIntegerv", "GL_TEXTURE_CUBE_MAP_SEAMLESS"],
+    ["=glGetTexParameteriv", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_CUBE_MAP_SEAMLESS"],
+    ["=glGetTexParameterfv", "GL_TEXTURE_2D", "GL_TEXTURE_CUBE_MAP_SEAMLESS"],
 ]
 
 
@@ -50,8 +53,18 @@ def _program(setup, groups):
 
 
 # (name, setup, [call group, ...]): each group is followed by glGetError and QUERIES
+S = "GL_TEXTURE_CUBE_MAP_SEAMLESS"
 CASES = [
     ("cube_faces_and_queries", CUBE, [[]]),
+    # GL 3.2's enable and ARB_seamless_cubemap_per_texture's parameter (state only: no
+    # attribute group saves the enable; the parameter takes GL_TRUE / GL_FALSE on any target)
+    ("seamless", CUBE, [[["glEnable", S]], [["glDisable", S]],
+                        [["glPushAttrib", "GL_ALL_ATTRIB_BITS"], ["glEnable", S], ["glPopAttrib"]],
+                        [["glPushAttrib", "GL_ENABLE_BIT"], ["glDisable", S], ["glPopAttrib"]],
+                        [["glTexParameteri", "GL_TEXTURE_CUBE_MAP", S, 1]], [["glTexParameteri", "GL_TEXTURE_CUBE_MAP", S, 2]],
+                        [["glTexParameterf", "GL_TEXTURE_2D", S, 0.5]], [["glTexParameteri", "GL_TEXTURE_2D", S, -1]],
+                        [["glNewList", 1, "GL_COMPILE"], ["glEnable", S], ["glEndList"]], [["glCallList", 1]],
+                        [["glBegin", "GL_POINTS"], ["glDisable", S], ["glEnd"]]]),
     ("bind_then_other_target", CUBE, [[["glBindTexture", "GL_TEXTURE_2D", 5]],
                                       [["glBindTexture", "GL_TEXTURE_CUBE_MAP", 0]],
                                       [["glBindTexture", "GL_TEXTURE_CUBE_MAP", 5]]]),
@@ -121,6 +134,7 @@ _TEX2D = [["glBindTexture", "GL_TEXTURE_2D", 6],
           ["glTexParameteri", "GL_TEXTURE_2D", "GL_TEXTURE_MIN_FILTER", "GL_NEAREST"], ["glEnable", "GL_TEXTURE_2D"]]
 DRAWN = {
     "complete": _drawn(CUBE + _NEAREST),
+    "seamless_nearest": _drawn(CUBE + _NEAREST + [["glEnable", "GL_TEXTURE_CUBE_MAP_SEAMLESS"]]),
     "over_2d": _drawn(_TEX2D + CUBE + _NEAREST),
     "face_missing_uses_2d": _drawn(_TEX2D + CUBE[:-1] + _NEAREST),
     "face_size_differs": _drawn(CUBE[:-1] + [_face(5, 4)] + _NEAREST),

@@ -41,7 +41,9 @@ _COLOR_CAPS = (C.GL_DITHER, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP)
 
 # (capabilities no group saves: see above; and the texture units' enables, which
 # api/multitexture.py saves for every unit: "unit_enables")
-_UNSAVED_CAPS = (C.GL_COLOR_SUM,) + _mt.TARGET_CAPS + _mt.GEN_CAPS
+# (GL_TEXTURE_CUBE_MAP_SEAMLESS neither: measured, GL_ENABLE_BIT, GL_TEXTURE_BIT and
+# GL_ALL_ATTRIB_BITS leave it as it is at the pop)
+_UNSAVED_CAPS = (C.GL_COLOR_SUM, C.GL_TEXTURE_CUBE_MAP_SEAMLESS) + _mt.TARGET_CAPS + _mt.GEN_CAPS
 # group bit -> (context attributes, ctx.caps capabilities)
 GROUPS = {
     C.GL_CURRENT_BIT: (("current_color", "current_normal", "current_texcoord", "current_edge_flag",

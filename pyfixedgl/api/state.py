@@ -29,6 +29,9 @@ _OTHER_CAPS = (
     C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R, C.GL_TEXTURE_GEN_Q, C.GL_MULTISAMPLE,
     C.GL_SAMPLE_ALPHA_TO_COVERAGE, C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE, C.GL_COLOR_SUM,
     C.GL_POINT_SPRITE,
+    # GL 3.2 seamless cube map filtering: llvmpipe filters cube maps across faces with it
+    # on or off (measured on libosmesa6: the same pixels), so it is state only
+    C.GL_TEXTURE_CUBE_MAP_SEAMLESS,
 )
 _CLIENT_STATES = (C.GL_VERTEX_ARRAY, C.GL_NORMAL_ARRAY, C.GL_COLOR_ARRAY, C.GL_INDEX_ARRAY,
                   C.GL_TEXTURE_COORD_ARRAY, C.GL_EDGE_FLAG_ARRAY, C.GL_SECONDARY_COLOR_ARRAY,

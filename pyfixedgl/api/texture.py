@@ -74,10 +74,13 @@ make a 3D texture's levels as Mesa's blit does, through a trilinear sampler
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): internal formats with fewer than 8 bits per channel and depth textures (also
-for copies), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed 3D images.  glGetTexImage of a 3D
+for copies), compressed 3D images.  GL_TEXTURE_CUBE_MAP_SEAMLESS (the enable and the
+per-texture parameter) is state only: llvmpipe filters cube maps across faces either way.  glGetTexImage of a 3D
 level packs through GL_PACK_IMAGE_HEIGHT and GL_PACK_SKIP_IMAGES too (pbo.volume_layout:
 into a pack buffer, or the first bytes of that layout into PyOpenGL's own array).
 """
+import math
+
 import numpy as np
 
 from .. import constants as C
@@ -184,9 +187,10 @@ class TextureObject:
         self.max_lod = f32(1000.0)
         self.lod_bias = f32(0.0)
         self.generate_mipmap = False
+        self.cube_map_seamless = False   # (ARB_seamless_cubemap_per_texture: state only, as the enable)
 
     PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color", "priority", "base_level",
-              "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap")
+              "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap", "cube_map_seamless")
 
     def params(self):
         return {p: (getattr(self, p).copy() if p == "border_color" else getattr(self, p)) for p in self.PARAMS}
@@ -1248,6 +1252,13 @@ def _tex_parameter(func, target, pname, values):
         setattr(obj, _LOD_PARAMS[pname], f32(v))
     elif pname == C.GL_GENERATE_MIPMAP:
         obj.generate_mipmap = bool(v)
+    elif pname == C.GL_TEXTURE_CUBE_MAP_SEAMLESS:
+        # texparam.c: GL_TRUE or GL_FALSE, else GL_INVALID_ENUM, on any target (measured:
+        # glTexParameterf of 0.5 sets it: the float rounded)
+        flag = math.floor(float(v) + 0.5)
+        if flag not in (0, 1):
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        obj.cube_map_seamless = bool(flag)
     else:
         table = {C.GL_TEXTURE_MIN_FILTER: ("min_filter", _MIN_FILTERS),
                  C.GL_TEXTURE_MAG_FILTER: ("mag_filter", _MAG_FILTERS),
@@ -1314,7 +1325,8 @@ def _get_tex_parameter(func, target, pname):
              C.GL_TEXTURE_BORDER_COLOR: lambda: list(obj.border_color),
              C.GL_TEXTURE_PRIORITY: lambda: [obj.priority], C.GL_TEXTURE_RESIDENT: lambda: [1],
              C.GL_TEXTURE_BASE_LEVEL: lambda: [obj.base_level], C.GL_TEXTURE_MAX_LEVEL: lambda: [obj.max_level],
-             C.GL_GENERATE_MIPMAP: lambda: [int(obj.generate_mipmap)]}
+             C.GL_GENERATE_MIPMAP: lambda: [int(obj.generate_mipmap)],
+             C.GL_TEXTURE_CUBE_MAP_SEAMLESS: lambda: [int(obj.cube_map_seamless)]}
     for p, attr in _LOD_PARAMS.items():
         table[p] = lambda attr=attr: [getattr(obj, attr)]
     if pname not in table:

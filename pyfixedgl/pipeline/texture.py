@@ -703,8 +703,11 @@ def cube_texel(texels, tp, tf, s, t, r):
     face's image (faces stacked, face f at rows row0 + f * height, row0 0 but for a unit
     after the first of a multi-unit draw) sampled as a 2D texture at (s', t') of
     ``cube_coords``.  The 8-bit (AoS) path: llvmpipe forces CLAMP_TO_EDGE on a cube
-    sampler (lp_build_sample_soa_code) and, with GL_TEXTURE_CUBE_MAP_SEAMLESS off (a
-    legacy context's default), keeps the AoS path for linear filters too."""
+    sampler (lp_build_sample_soa_code).  Not llvmpipe's own filter for GL_LINEAR:
+    measured on libosmesa6, it filters across the faces' edges (an all-red face next to an
+    all-blue one blends within half a texel of the edge) with GL_TEXTURE_CUBE_MAP_SEAMLESS
+    on or off alike, and its texels inside a face can be 1 LSB from these (a float
+    filter); this clamps each face to its own edge."""
     face, fs, ft = cube_coords(s, t, r)
     fs, ft = _no_nan(fs, ft)
     width, height, linear = tp[TP_WIDTH], tp[TP_HEIGHT], tp[TP_LINEAR]
