@@ -1159,43 +1159,25 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
     tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
     tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
     tpu, tfu = tp[u], tf[u]
-    if tpu[texture.TP_CUBE]:
-        # a cube map: s, t, r over q as the one-unit cube kernels interpolate them (r at
-        # A_TEX_R for slot 0, after q for the others), its face and LOD as theirs
+    if tpu[texture.TP_CUBE] or tpu[texture.TP_3D]:
+        # a cube map or a 3D texture: s, t, r over q as the one-unit cube and 3D kernels
+        # interpolate them (r at A_TEX_R for slot 0, after q for the others), its face or
+        # slices and LOD as theirs
         c = A_TEX_R if slot == 0 else c + 3
         tr0, trx, tr_y = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
-        cs, ct, cr = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy)
-        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
-            rho2, block_linear = _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
-                                           tq0, tqx, tqy, tpu, tfu)
-            tex = texture.cube_texel_mip(texels, tpu, tfu, cs, ct, cr, rho2, block_linear)
+        lod = tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]
+        if tpu[texture.TP_3D]:
+            tex = _unit_texel_3d(texels, tpu, tfu, X, Y, px, py, oow, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                 tr0, trx, tr_y, tq0, tqx, tqy, lod)
         else:
-            tex = texture.cube_texel(texels, tpu, tfu, cs, ct, cr)
-        if raw:
-            return tex
-        return texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
-    if tpu[texture.TP_3D]:
-        # a 3D texture: s, t, r over q as the one-unit 3D kernels (6, 7) interpolate them
-        # (r where a cube map's is), one LOD per quad as theirs
-        c = A_TEX_R if slot == 0 else c + 3
-        tr0, trx, tr_y = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
-        ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
-        tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
-        tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
-        tr = np.float32(fma32(tr_y, py, fma32(trx, px, tr0)) * oow)
-        rq = np.float32(_F1 / tq)
-        s, t, q3 = np.float32(ts * rq), np.float32(tt * rq), np.float32(tr * rq)
-        if tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]:
-            qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
-            rho2 = _quad_rho2_3d_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
-                                    tq0, tqx, tqy, tpu)
-            pair_rho2 = rho2
-            if tpu[texture.TP_PAIR]:
-                pair_rho2 = _quad_rho2_3d_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
-                                             tty, tr0, trx, tr_y, tq0, tqx, tqy, tpu)
-            tex = texture.texel_3d_mip(texels, tpu, tfu, s, t, q3, rho2, pair_rho2)
-        else:
-            tex = texture.texel_3d(texels, tpu, tfu, s, t, q3)
+            cs, ct, cr = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                        tq0, tqx, tqy)
+            if lod:
+                rho2, block_linear = _cube_lod(X, Y, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                                               tq0, tqx, tqy, tpu, tfu)
+                tex = texture.cube_texel_mip(texels, tpu, tfu, cs, ct, cr, rho2, block_linear)
+            else:
+                tex = texture.cube_texel(texels, tpu, tfu, cs, ct, cr)
         if raw:
             return tex
         return texture.env(tpu, tfu, tex[0], tex[1], tex[2], tex[3], r, g, b, a)
@@ -1220,6 +1202,28 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
     if raw:
         return texture.texel(texels, tpu, tfu, s, t)
     return texture.texenv(texels, tpu, tfu, s, t, r, g, b, a)
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _unit_texel_3d(texels, tpu, tfu, X, Y, px, py, oow, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
+                   tq0, tqx, tqy, lod):
+    """A 3D unit's texel in a multi-unit draw: s, t, r over q as kernels 6 and 7
+    interpolate them, one LOD per quad as theirs (``lod``: texel_3d_mip)."""
+    ts = np.float32(fma32(tsy, py, fma32(tsx, px, ts0)) * oow)
+    tt = np.float32(fma32(tty, py, fma32(ttx, px, tt0)) * oow)
+    tq = np.float32(fma32(tqy, py, fma32(tqx, px, tq0)) * oow)
+    tr = np.float32(fma32(tr_y, py, fma32(trx, px, tr0)) * oow)
+    rq = np.float32(_F1 / tq)
+    s, t, q3 = np.float32(ts * rq), np.float32(tt * rq), np.float32(tr * rq)
+    if not lod:
+        return texture.texel_3d(texels, tpu, tfu, s, t, q3)
+    qx, qy = np.float32(X & ~1), np.float32(Y & ~1)
+    rho2 = _quad_rho2_3d_at(qx, qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y, tq0, tqx, tqy, tpu)
+    pair_rho2 = rho2
+    if tpu[texture.TP_PAIR]:
+        pair_rho2 = _quad_rho2_3d_at(np.float32((X & ~1) ^ 2), qy, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
+                                     tr0, trx, tr_y, tq0, tqx, tqy, tpu)
+    return texture.texel_3d_mip(texels, tpu, tfu, s, t, q3, rho2, pair_rho2)
 
 
 SMOOTH_POINT, SMOOTH_LINE = 1, 2
