@@ -74,11 +74,14 @@ make a 3D texture's levels as Mesa's blit does, through a trilinear sampler
 
 Not implemented (the calls record GL_INVALID_ENUM / GL_INVALID_VALUE as for an unknown
 value): internal formats with fewer than 8 bits per channel and depth textures (also
-for copies; compressed formats: api/compressed.py), GL_TEXTURE_CUBE_MAP_SEAMLESS, compressed
-3D images; GL_PACK_IMAGE_HEIGHT
-and GL_PACK_SKIP_IMAGES are kept and queried but glGetTexImage of a 3D level packs its
-slices one after the other.
+for copies; compressed formats: api/compressed.py), compressed 3D images.
+GL_TEXTURE_CUBE_MAP_SEAMLESS (the enable and the per-texture parameter) is state only:
+llvmpipe filters cube maps across faces either way.  glGetTexImage of a 3D level packs
+through GL_PACK_IMAGE_HEIGHT and GL_PACK_SKIP_IMAGES too (pbo.volume_layout: into a pack
+buffer, or the first bytes of that layout into PyOpenGL's own array).
 """
+import math
+
 import numpy as np
 
 from .. import constants as C
@@ -197,9 +200,10 @@ class TextureObject:
         self.lod_bias = f32(0.0)
         self.generate_mipmap = False
         self.storage = None            # (width0, height0, last level, format) of st's pt: _store_level
+        self.cube_map_seamless = False   # (ARB_seamless_cubemap_per_texture: state only, as the enable)
 
     PARAMS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color", "priority", "base_level",
-              "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap")
+              "max_level", "min_lod", "max_lod", "lod_bias", "generate_mipmap", "cube_map_seamless")
 
     def params(self):
         return {p: (getattr(self, p).copy() if p == "border_color" else getattr(self, p)) for p in self.PARAMS}
@@ -1374,6 +1378,13 @@ def _tex_parameter(func, target, pname, values):
         setattr(obj, _LOD_PARAMS[pname], f32(v))
     elif pname == C.GL_GENERATE_MIPMAP:
         obj.generate_mipmap = bool(v)
+    elif pname == C.GL_TEXTURE_CUBE_MAP_SEAMLESS:
+        # texparam.c: GL_TRUE or GL_FALSE, else GL_INVALID_ENUM, on any target (measured:
+        # glTexParameterf of 0.5 sets it: the float rounded)
+        flag = math.floor(float(v) + 0.5)
+        if flag not in (0, 1):
+            return gl_error(c, C.GL_INVALID_ENUM, func, args)
+        obj.cube_map_seamless = bool(flag)
     else:
         table = {C.GL_TEXTURE_MIN_FILTER: ("min_filter", _MIN_FILTERS),
                  C.GL_TEXTURE_MAG_FILTER: ("mag_filter", _MAG_FILTERS),
@@ -1440,7 +1451,8 @@ def _get_tex_parameter(func, target, pname):
              C.GL_TEXTURE_BORDER_COLOR: lambda: list(obj.border_color),
              C.GL_TEXTURE_PRIORITY: lambda: [obj.priority], C.GL_TEXTURE_RESIDENT: lambda: [1],
              C.GL_TEXTURE_BASE_LEVEL: lambda: [obj.base_level], C.GL_TEXTURE_MAX_LEVEL: lambda: [obj.max_level],
-             C.GL_GENERATE_MIPMAP: lambda: [int(obj.generate_mipmap)]}
+             C.GL_GENERATE_MIPMAP: lambda: [int(obj.generate_mipmap)],
+             C.GL_TEXTURE_CUBE_MAP_SEAMLESS: lambda: [int(obj.cube_map_seamless)]}
     for p, attr in _LOD_PARAMS.items():
         table[p] = lambda attr=attr: [getattr(obj, attr)]
     if pname not in table:
@@ -1587,7 +1599,7 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     if _pbo.pack_bound(c):     # GL 2.1: into the pack buffer at offset ``array``
         def dims():
             img = state(c).bound(target).images.get(int(level))
-            return (0, 0) if img is None else (img.width, img.height * img.depth)   # (3D: its slices' rows)
+            return (0, 0) if img is None else (img.width, img.height, img.depth)   # (3D: pbo.volume_layout)
 
         def read():
             return _get_tex_image(c, target, level, format, type, args)
@@ -1595,11 +1607,31 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
             return _pbo.own_array_with_pack_buffer(c, glGetTexImage, args, read)
         return _pbo.pack_into_buffer(c, glGetTexImage, args, array, dims, _pbo.type_size(type), read)
     r = _get_tex_image(c, target, level, format, type, args)
+    if target == C.GL_TEXTURE_3D and r is not None and len(r):
+        r = _packed_prefix(c, r, state(c).bound(target).images[int(level)], type)
     img = state(c).bound(target).face_images(target).get(int(level)) \
         if isinstance(r, bytes) and target in _LEVEL_TARGETS else None
     if img is not None and target == C.GL_TEXTURE_3D and outputType is not bytes and r:
         return np.frombuffer(r, np.uint8).reshape(img.width, img.height, img.depth, -1).copy()   # (measured)
     return r if img is None else _query.shaped_output(r, outputType, img.width, img.height)
+
+
+def _packed_prefix(c, r, img, type):
+    """A 3D level laid out through the pack state (GL_PACK_ROW_LENGTH, skips, alignment,
+    GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES: pbo.volume_layout), cut to the size of
+    ``r``: what PyOpenGL's array, allocated for the tightly packed level, receives (on
+    libosmesa6 GL writes the rest past its end; measured).  ``r`` unchanged when the state
+    packs it tightly."""
+    store = c.pack_store
+    raw = np.frombuffer(r, np.uint8) if isinstance(r, bytes) else np.ascontiguousarray(r).reshape(-1).view(np.uint8)
+    bpp = raw.size // (img.width * img.height * img.depth)
+    end = _pbo.volume_layout(store, 1, img.width, img.height, img.depth, bpp)[3]
+    if end == raw.size and not store.swap_bytes:
+        return r
+    out = np.zeros(max(end, raw.size), np.uint8)
+    _pbo.pack_volume(store, 1, raw, img.width, img.height, img.depth, _pbo.type_size(type), out)
+    out = out[:raw.size]
+    return out.tobytes() if isinstance(r, bytes) else out.view(r.dtype).reshape(r.shape)
 
 
 def _get_tex_image(c, target, level, format, type, args):
