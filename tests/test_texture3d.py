@@ -362,6 +362,27 @@ def test_3d_texture_kernels(gl):
     assert T.stage(c).kernel == 7
 
 
+def test_multi_unit_kernel_compiles_3d_sampling_only_with_a_3d_unit(gl):
+    """A draw with several units selects kernel 8 when one of them is a 3D texture and 5
+    otherwise: raster._unit_sample then gets ``unit3d`` None, which prunes its 3D
+    sampling (it made every multi-unit kernel's compilation 14-27 s longer)."""
+    from pyfixedgl.api import multitexture as M
+    c = __import__("pyfixedgl").context.current()
+    _texture(gl)
+    gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 5)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(16)))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    gl.glEnable(gl.GL_TEXTURE_2D)            # (unit 0: its 2D target is incomplete, 3D off)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 5)
+    assert M._multi_state(c, (0, 1))[0].kernel == 5
+    gl.glEnable(gl.GL_TEXTURE_3D)            # (unit 0 now samples its 3D texture)
+    assert M._multi_state(c, (0, 1))[0].kernel == 8
+
+
 # --------------------------------------------------------------------------- gluBuild3DMipmaps
 # (against the real libGLU 9.0: PyOpenGL's GLU in the Mesa subprocess)
 _rng = np.random.default_rng(20261225)

@@ -299,7 +299,8 @@ class MultiStage:
         self.three_d = False
         from ..pipeline import raster as R
         self.ncoords = (R.A_UNITS - R.A_TEX) + R.UNIT_COORDS * (len(stages) - 1)
-        self.kernel = 5
+        # (raster._shade_kernel: 8 compiles the 3D sampling in, 5 leaves it out)
+        self.kernel = 8 if any(st.three_d for st in stages) else 5
 
     def others(self):
         """The stage indices of slots 1, 2, ... in order."""

@@ -839,7 +839,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     MIPMAPPED = textured == 2
     CUBE = textured == 3 or textured == 4     # a cube map: s, t, r (and q) interpolated
     CUBE_LOD = textured == 4          # ... with a level of detail
-    MULTI = textured == 5             # several units (_multi_texenv)
+    MULTI = textured == 5 or textured == 8      # several units (_multi_texenv)
+    # 8: ... one of them a 3D texture.  The 3D sampling is compiled only into these kernels
+    # (an argument of None prunes it from _unit_sample: it made every multi-unit kernel's
+    # compilation 14-27 s longer)
+    UNIT3D = True if textured == 8 else None
     # a 3D texture (s, t, r, q), 7 with a level of detail: kernels of their own (in the
     # cube map kernels behind a run-time switch, the 3D samplers made every cube map
     # kernel take ~8 s longer to compile, measured)
@@ -1015,7 +1019,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             if MULTI:
                                 r, g, b, a = _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow,
                                                            np.float32(ts * rq), np.float32(tt * rq), r, g, b, a,
-                                                           xt)
+                                                           xt, UNIT3D)
                             elif MIPMAPPED:
                                 # rho of the pixel's quad (and of the other quad of its 4x2
                                 # pixels where that matters: TP_PAIR)
@@ -1137,7 +1141,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt):
+def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt, unit3d):
     """The environments of several texture units, each applied to the previous unit's
     result in unit order (GL 1.5 3.8.13; ff_fragment_shader.cpp emits one texenv per
     enabled unit, the previous unit's result as GL_PREVIOUS), each unit sampled as the
@@ -1149,32 +1153,32 @@ def _multi_texenv(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a
     as well; with a crossbar source (TP_CROSSBAR) every unit's texel is sampled first into
     ``xt`` (a row per unit), as the program's texture loads come before its texenvs."""
     if tp[0, texture.TP_MULTI_COMBINE]:
-        return _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt)
+        return _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt, unit3d)
     for u in range(tp.shape[0]):
-        r, g, b, a = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, False)
+        r, g, b, a = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, False, unit3d)
     return r, g, b, a
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt):
+def _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, a, xt, unit3d):
     """_multi_texenv with a GL_COMBINE unit (a function of its own: in _multi_texenv's
     loop the combine code made every multi-unit draw about 13 % slower)."""
     crossbar = tp[0, texture.TP_CROSSBAR] != 0
     if crossbar:
         for u in range(tp.shape[0]):
             xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3] = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow,
-                                                                  s0, t0, u, r, g, b, a, True)
+                                                                  s0, t0, u, r, g, b, a, True, unit3d)
     prim = (r, g, b, a)
     for u in range(tp.shape[0]):
         tpu, tfu = tp[u], tf[u]
         combine = tpu[texture.TP_MODE_RGB] == texture.ENV_COMBINE
         if not (crossbar or combine):   # (a legacy environment: sampled and applied as before)
-            r, g, b, a = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, False)
+            r, g, b, a = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, False, unit3d)
             continue
         if crossbar:
             tex = (xt[u, 0], xt[u, 1], xt[u, 2], xt[u, 3])
         else:
-            tex = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, True)
+            tex = _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, True, unit3d)
         if combine:
             r, g, b, a = texture.combine_env(tpu, tfu, tex, prim, (r, g, b, a), xt)
         else:
@@ -1183,7 +1187,7 @@ def _multi_combine(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, r, g, b, 
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, raw):
+def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b, a, raw, unit3d):
     """Row ``u``'s texel at the pixel (``raw``), or its legacy environment applied to
     (r, g, b, a), sampled as the one-unit kernels sample it."""
     w0, wx, wy = coef[k, 0, A_W], coef[k, 1, A_W], coef[k, 2, A_W]
@@ -1193,17 +1197,20 @@ def _unit_sample(texels, tp, tf, coef, k, X, Y, px, py, oow, s0, t0, u, r, g, b,
     tt0, ttx, tty = coef[k, 0, c + 1], coef[k, 1, c + 1], coef[k, 2, c + 1]
     tq0, tqx, tqy = coef[k, 0, c + 2], coef[k, 1, c + 2], coef[k, 2, c + 2]
     tpu, tfu = tp[u], tf[u]
-    if tpu[texture.TP_CUBE] or tpu[texture.TP_3D]:
+    if tpu[texture.TP_CUBE] or (unit3d is not None and tpu[texture.TP_3D]):
         # a cube map or a 3D texture: s, t, r over q as the one-unit cube and 3D kernels
         # interpolate them (r at A_TEX_R for slot 0, after q for the others), its face or
-        # slices and LOD as theirs
+        # slices and LOD as theirs (``unit3d`` None: no 3D unit, its code pruned)
         c = A_TEX_R if slot == 0 else c + 3
         tr0, trx, tr_y = coef[k, 0, c], coef[k, 1, c], coef[k, 2, c]
         lod = tpu[texture.TP_MIP] != texture.MIP_NONE or tpu[texture.TP_MIN_LINEAR] != tpu[texture.TP_LINEAR]
-        if tpu[texture.TP_3D]:
-            tex = _unit_texel_3d(texels, tpu, tfu, X, Y, px, py, oow, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty,
-                                 tr0, trx, tr_y, tq0, tqx, tqy, lod)
-        else:
+        three_d = False
+        if unit3d is not None:
+            if tpu[texture.TP_3D]:
+                tex = _unit_texel_3d(texels, tpu, tfu, X, Y, px, py, oow, w0, wx, wy, ts0, tsx, tsy, tt0, ttx,
+                                     tty, tr0, trx, tr_y, tq0, tqx, tqy, lod)
+                three_d = True
+        if not three_d:
             cs, ct, cr = _cube_coord_at(px, py, w0, wx, wy, ts0, tsx, tsy, tt0, ttx, tty, tr0, trx, tr_y,
                                         tq0, tqx, tqy)
             if lod:
