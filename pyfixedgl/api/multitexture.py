@@ -36,9 +36,9 @@ The vertex stage runs with the state of the first unit that has texgen on (slot 
 other units with texgen generate in the same vertex kernel (its key's ``texgen`` holds
 every generating unit's modes: pipeline/vertex.py, ``gen_units``), as Mesa's one program
 shares the eye position, normal and reflection vector between them; each unit's
-coordinates then go through its own texture matrix (pipeline/draw.py texture_coords).  The
-``MultitextureWarning`` (the draw uses the lowest unit) is left for a target that is not
-combined here: a 3D texture on any of several units (its sampler is a kernel of its own).
+coordinates then go through its own texture matrix (pipeline/draw.py texture_coords).
+Every target combines (a draw with a 3D unit takes kernel 8, whose _unit_sample has the 3D
+samplers compiled in; the others, kernel 5, have them pruned).
 
 Units other than 0 elsewhere, as Mesa: evaluator texture maps feed unit 0 (vbo_exec_eval.c
 VBO_ATTRIB_TEX0; api/evaluators.py), glRasterPos gives every coordinate unit its raster
