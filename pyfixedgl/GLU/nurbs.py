@@ -964,9 +964,15 @@ class _Out:
         gl.glEnd()
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        self.mapgrid2(nu, u0, u1, nv, v0, v1)
+        self.mesh2(mode, 0, nu, 0, nv)
+
+    def mapgrid2(self, nu, u0, u1, nv, v0, v1):
         grid = getattr(self.gl, 'glMapGrid2d', None) or self.gl.glMapGrid2f
         grid(int(nu), float(u0), float(u1), int(nv), float(v0), float(v1))
-        self.gl.glEvalMesh2(mode, 0, int(nu), 0, int(nv))
+
+    def mesh2(self, mode, i0, i1, j0, j1):
+        self.gl.glEvalMesh2(mode, int(i0), int(i1), int(j0), int(j1))
 
 
 class _Swapped:
@@ -1494,6 +1500,17 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
             return
         if trim == 'clockwise':
             return                       # a lone hole: libGLU draws nothing, no error
+        if (trim is None and len(sb) == 2 and len(tb) == 2 and not nurb.culling
+                and nurb.display != GLU_OUTLINE_PATCH and all(p is not None for p in polygons)
+                and any(_signed_area(p) < 0.0 for p in polygons)):
+            out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
+            if _draw_holes(nurb, out, quilts, [_closed(p) for p in polygons],
+                           (sb[0], tb[0]), (sb[1], tb[1]),
+                           GL_LINE if nurb.display != GLU_FILL else GL_FILL):
+                nurb._unsupported('trimming with holes: libGLU\'s monotone regions and grids, '
+                                  'the triangulation between grid and trim curves not '
+                                  'libGLU\'s (nurbtess sampleMonoPoly)')
+                return
         # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
         if trim is None or any(x in (trim[0][k], trim[1][k]) for k in (0, 1)
                                for x in (sb, tb)[k][1:-1]):
@@ -1739,6 +1756,325 @@ def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode
                             mesh_mode, linear)
         return
     _slice(out, tuple(sides), ps.step, pt.step, linear[0], linear[1], mesh_mode)
+
+
+# ----------------------------------------------------------------------------- holes
+# An outer loop with holes (GLU_FILL / GLU_OUTLINE_POLYGON, one Bezier patch, no sampling
+# subdivision): libGLU's regions and grids, but not its triangulation between them.
+def _area3(a, b, c):
+    """polyUtil.cc area(): twice the signed area of (a, b, c), counter-clockwise > 0."""
+    return ((float(b[0]) - float(a[0])) * (float(c[1]) - float(a[1]))
+            - (float(c[0]) - float(a[0])) * (float(b[1]) - float(a[1])))
+
+
+def _closed(pts):
+    """A loop's points without the closing repeat of the first."""
+    pts = [(f32(p[0]), f32(p[1])) for p in pts]
+    while len(pts) > 1 and pts[-1] == pts[0]:
+        pts.pop()
+    return pts
+
+
+def _junctions(poly):
+    """(a, b, c) at each junction of the loop's monotone arcs (Subdivider::monotonize):
+    b the junction, a the previous arc's tail, c this arc's head."""
+    ring = poly + poly[:1]
+    arcs = _monotone_arcs(ring)
+    return [(arcs[k - 1][0], arcs[k][0], arcs[k][-1]) for k in range(len(arcs))]
+
+
+def _irregular(polys, k):
+    """Subdivider::findIrregularS (k = 0: the s values of reflex local t extrema, where
+    the region is not t-monotone) and findIrregularT (k = 1: reflex local s extrema next
+    to an arc parallel to the s axis), filtered (sorted, distinct)."""
+    o = 1 - k
+    found = set()
+    for poly in polys:
+        for a, b, c in _junctions(poly):
+            if b[o] == a[o] and b[o] == c[o]:
+                continue
+            if not ((b[o] <= a[o] and b[o] <= c[o]) or (b[o] >= a[o] and b[o] >= c[o])):
+                continue
+            if k == 1 and a[1] != b[1] and b[1] != c[1]:
+                continue
+            if _area3(a, b, c) < 0.0:
+                found.add(float(b[k]))
+    return [f32(x) for x in sorted(found)]
+
+
+def _cut_join(s, t_from, t_to, rate):
+    """The pwl arc join_s puts along the cut s = const (ArcTessellator::pwl_right going
+    up, pwl_left going down), without its first point."""
+    lo, hi = min(t_from, t_to), max(t_from, t_to)
+    _, right, _, left = _border(s, s, lo, hi, rate, rate, rate, rate)
+    return (right if t_to > t_from else left)[1:]
+
+
+def _split_s(polys, c, rate):
+    """Subdivider::split of closed loops at s = c: (loops left of it, loops right of it),
+    the crossings joined along the cut by pwl arcs at the t step ``rate``."""
+    sides = ([], [])
+    chains = ([], [])                   # (entry t, exit t, points) per side
+    for poly in polys:
+        ring = []
+        n = len(poly)
+        for i in range(n):
+            p, q = poly[i], poly[(i + 1) % n]
+            ring.append(p)
+            if (p[0] - c) * (q[0] - c) < 0.0:
+                t = f32(p[1] + f32(f32(c - p[0]) / f32(q[0] - p[0])) * f32(q[1] - p[1]))
+                ring.append((f32(c), t))
+        where = [0 if p[0] < c else 1 if p[0] > c else None for p in ring]
+        for side in (0, 1):
+            if all(w in (side, None) for w in where):
+                if any(w == side for w in where):
+                    sides[side].append(ring)
+                continue
+            # runs of points on this side, each from an on-cut point to the next one
+            m = len(ring)
+            start = next(i for i in range(m) if where[i] not in (side, None))
+            i = start
+            while True:
+                i = (i + 1) % m
+                if i == start:
+                    break
+                if where[i] is None and where[(i + 1) % m] == side:
+                    chain = [ring[i]]
+                    j = (i + 1) % m
+                    while where[j] == side:
+                        chain.append(ring[j])
+                        j = (j + 1) % m
+                    chain.append(ring[j])
+                    chains[side].append(chain)
+    for side in (0, 1):
+        todo = list(chains[side])
+        while todo:
+            first = todo.pop(0)
+            loop, chain = [], first
+            while True:
+                loop += chain
+                t_exit = chain[-1][1]
+                # the left piece goes up the cut to the next entry, the right one down
+                cands = [ch for ch in todo + [first]
+                         if (ch[0][1] > t_exit if side == 0 else ch[0][1] < t_exit)]
+                if not cands:
+                    return None
+                nxt = (min if side == 0 else max)(cands, key=lambda ch: ch[0][1])
+                loop += _cut_join(f32(c), t_exit, nxt[0][1], rate)[:-1]
+                if nxt is first:
+                    break
+                todo.remove(nxt)
+                chain = nxt
+            sides[side].append(_dedupe(loop))
+    return sides
+
+
+def _dedupe(pts):
+    out = []
+    for p in pts:
+        if not out or out[-1] != p:
+            out.append(p)
+    while len(out) > 1 and out[-1] == out[0]:
+        out.pop()
+    return out
+
+
+def _hole_regions(polys, lo, hi, rate):
+    """The monotone regions libGLU slices (findIrregularS + monosplitInS; None where a
+    t split would be needed, not reproduced): counter-clockwise loops."""
+    if _irregular(polys, 1):
+        return None
+    cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
+    done, rest = [], polys
+    for c in cuts:
+        split = _split_s(rest, c, rate)
+        if split is None:
+            return None
+        done += split[0]
+        rest = split[1]
+    done += rest
+    if any(len(p) < 3 or _signed_area(p) <= 0.0 for p in done):
+        return None
+    return done
+
+
+def _clip(poly, k, value, keep_above):
+    """Sutherland-Hodgman: ``poly`` cut to coordinate k >= value (or <= value)."""
+    out = []
+    n = len(poly)
+    inside = [(p[k] >= value) if keep_above else (p[k] <= value) for p in poly]
+    for i in range(n):
+        p, q = poly[i], poly[(i + 1) % n]
+        if inside[i]:
+            out.append(p)
+        if inside[i] != inside[(i + 1) % n] and p[k] != value and q[k] != value:
+            f = f32(f32(value - p[k]) / f32(q[k] - p[k]))
+            o = f32(p[1 - k] + f * f32(q[1 - k] - p[1 - k]))
+            out.append((f32(value), o) if k == 0 else (o, f32(value)))
+    return _dedupe(out)
+
+
+def _ear_clip(poly):
+    """Triangles (counter-clockwise) of a simple counter-clockwise polygon."""
+    pts = list(poly)
+    tris = []
+    guard = 0
+    while len(pts) > 3 and guard < 10000:
+        guard += 1
+        n = len(pts)
+        for i in range(n):
+            a, b, c = pts[i - 1], pts[i], pts[(i + 1) % n]
+            if _area3(a, b, c) <= 0.0:
+                continue
+            if any(p not in (a, b, c) and _area3(a, b, p) >= 0.0 and _area3(b, c, p) >= 0.0
+                   and _area3(c, a, p) >= 0.0 for p in pts):
+                continue
+            tris.append([a, b, c])
+            del pts[i]
+            break
+        else:
+            break
+    if len(pts) == 3 and _area3(*pts) > 0.0:
+        tris.append(pts)
+    return tris
+
+
+def _with_grid_points(poly, values, k, lines):
+    """Grid points (coordinate 1-k from ``values``) put on the polygon's edges that lie
+    along one of ``lines`` (coordinate k), so that neighbouring pieces share them."""
+    out = []
+    n = len(poly)
+    for i in range(n):
+        p, q = poly[i], poly[(i + 1) % n]
+        out.append(p)
+        if p[k] == q[k] and p[k] in lines:
+            lo, hi = sorted((p[1 - k], q[1 - k]))
+            inner = [x for x in values if lo < x < hi]
+            if q[1 - k] < p[1 - k]:
+                inner.reverse()
+            out += [(x, p[k]) if k == 1 else (p[k], x) for x in inner]
+    return out
+
+
+def _grid_values(n, lo, hi):
+    """gridWrap: n lines from lo to hi by accumulated float steps, the last set to hi."""
+    d = f32(f32(hi - lo) / f32(n - 1))
+    vals, x = [lo], lo
+    for _ in range(1, n):
+        x = f32(x + d)
+        vals.append(x)
+    vals[-1] = hi
+    return vals
+
+
+def _grid_index(x, lo, hi, n, left):
+    """sampleMonoPoly.cc findLeft/RightGridIndices: the grid column just right of
+    (``left``) or just left of u = x, by the float formula."""
+    f = f32(f32(f32(x - lo) / f32(hi - lo)) * f32(n - 1))
+    return int(f) + 1 if left else int(np.ceil(f)) - 1
+
+
+def _rect_blocks(poly, u_vals, v_vals, u_min, u_max, v_min, v_max):
+    """sampleMonoPoly's rectangle blocks: {j: (first, last column)} for the grid rows
+    between lines j and j+1 whose inner columns (right of the left chain, left of the
+    right chain, between the two lines and on them: findLeftGridIndices /
+    findRightGridIndices' inner indices) leave at least one cell."""
+    n_u, n_v = len(u_vals), len(v_vals)
+    n = len(poly)
+    top = max(range(n), key=lambda i: (poly[i][1], poly[i][0]))     # compV2InY
+    bot = min(range(n), key=lambda i: (poly[i][1], poly[i][0]))
+    left = [poly[(top + k) % n] for k in range((bot - top) % n + 1)]
+    right = [poly[(top - k) % n] for k in range((top - bot) % n + 1)]
+    first = int(f32(f32(f32(poly[top][1] - v_min) / f32(v_max - v_min)) * f32(n_v - 1)))
+    last = int(f32(f32(f32(poly[bot][1] - v_min) / f32(v_max - v_min)) * f32(n_v - 1))) + 1
+    lines = {}
+    for side, chain in ((0, left), (1, right)):
+        k, extreme = 0, u_min if side == 0 else u_max
+        for j in range(first, last - 1, -1):
+            v = v_vals[j]
+            while k + 1 < len(chain) - 1 and chain[k + 1][1] > v:
+                k += 1
+                extreme = max(extreme, chain[k][0]) if side == 0 else min(extreme, chain[k][0])
+            p, q = chain[k], chain[min(k + 1, len(chain) - 1)]
+            if side == 1:
+                while q[1] == v and k + 2 < len(chain):
+                    k += 1
+                    p, q = chain[k], chain[k + 1]
+            if abs(float(p[1]) - float(q[1])) < 0.00001:
+                x = max(p[0], q[0]) if side == 0 else min(p[0], q[0])
+            else:
+                x = f32(f32(f32(p[0] - q[0]) / f32(p[1] - q[1])) * f32(v - q[1]) + q[0])
+            x = min(max(x, u_min), u_max)
+            extreme = max(extreme, x) if side == 0 else min(extreme, x)
+            if side == 0:
+                idx = n_u - 1 if x == u_max else min(_grid_index(x, u_min, u_max, n_u, True), n_u - 1)
+            else:
+                idx = 0 if x == u_min else _grid_index(x, u_min, u_max, n_u, False)
+            inner = _grid_index(extreme, u_min, u_max, n_u, side == 0)
+            lines.setdefault(j, [None] * 4)[side::2] = [idx, inner]
+            extreme = x
+    blocks = {}
+    for j in range(last, first):
+        lo, up = lines.get(j), lines.get(j + 1)
+        if lo is None or up is None or lo[0] > lo[1] or up[0] > up[1]:
+            continue
+        if lo[2] < lo[3]:
+            blocks[j] = (lo[2], lo[3])
+    return blocks
+
+
+def _slice_region(out, poly, du, dv, mesh_mode):
+    """Slicer::slice_new's grid for one monotone region (its bounding box, the interior
+    sampling steps) with its rectangle blocks as glEvalMesh2 rows (evalRBArray); the
+    rest between the grid and the boundary is triangulated here band by band (ear
+    clipping, not sampleMonoPoly's fans), after them as in evalStream first."""
+    us, vs = [p[0] for p in poly], [p[1] for p in poly]
+    u_min, u_max, v_min, v_max = min(us), max(us), min(vs), max(vs)
+    if u_max == u_min:
+        return
+    mydu, mydv = abs(du), abs(dv)
+    n_u = 2 if mydu > f32(u_max - u_min) else 3 + int(f32(u_max - u_min) / mydu)
+    n_v = 2 if mydv >= f32(v_max - v_min) else 2 + int(f32(v_max - v_min) / mydv)
+    u_vals, v_vals = _grid_values(n_u, u_min, u_max), _grid_values(n_v, v_min, v_max)
+    blocks = _rect_blocks(poly, u_vals, v_vals, u_min, u_max, v_min, v_max)
+    lines = set(v_vals[1:-1])
+    edges = [v_min] + v_vals[1:-1] + [v_max]
+    for j in range(len(edges) - 2, -1, -1):          # bands from the top down
+        band = _clip(_clip(poly, 1, edges[j], True), 1, edges[j + 1], False)
+        if len(band) < 3:
+            continue
+        if j in blocks:
+            a, b = blocks[j]
+            parts = [_clip(band, 0, u_vals[a], False), _clip(band, 0, u_vals[b], True)]
+        else:
+            parts = [band]
+        for part in parts:
+            if len(part) < 3:
+                continue
+            for tri in _ear_clip(_with_grid_points(part, u_vals, 1, lines)):
+                out.fan(tri)
+    out.mapgrid2(n_u - 1, u_min, u_max, n_v - 1, v_max, v_min)
+    for j in sorted(blocks, reverse=True):
+        a, b = blocks[j]
+        out.mesh2(mesh_mode, a, b, n_v - 2 - j, n_v - 1 - j)
+
+
+def _draw_holes(nurb, out, quilts, polys, a, b, mesh_mode):
+    """One patch [a, b] trimmed by an outer loop with holes: False (before any GL call)
+    where this is not done (sampling subdivision, a t split)."""
+    items = [(q, _sample_image(nurb, q, q.patch((0, 0))), None) for q in quilts]
+    ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
+    if need:
+        return False
+    regions = _hole_regions(polys, a, b, pt.step)
+    if regions is None:
+        return False
+    out.begin_surface(nurb.display != GLU_FILL)
+    _download(nurb, out, quilts, a, b)
+    for poly in regions:
+        _slice_region(out, poly, ps.step, pt.step, mesh_mode)
+    out.end_surface()
+    return True
 
 
 # ----------------------------------------------------------------------------- curves
@@ -2089,9 +2425,17 @@ class _TessSurface:
         self.strip(GL_TRIANGLE_FAN, coords)
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
-        """mapgrid2f + mapmesh2f: quad strips along the longer grid direction."""
-        nu, nv = int(nu), int(nv)
-        u0, u1, v0, v1 = f32(u0), f32(u1), f32(v0), f32(v1)
+        """mapgrid2f + mapmesh2f over the whole grid."""
+        self.mapgrid2(nu, u0, u1, nv, v0, v1)
+        self.mesh2(mode, 0, nu, 0, nv)
+
+    def mapgrid2(self, nu, u0, u1, nv, v0, v1):
+        self.grid = (int(nu), f32(u0), f32(u1), int(nv), f32(v0), f32(v1))
+
+    def mesh2(self, mode, i0, i1, j0, j1):
+        """inMapMesh2f: quad strips along the grid's longer direction (the whole grid's,
+        not the mesh's: a row of a tall grid is one strip along u)."""
+        nu, u0, u1, nv, v0, v1 = self.grid
         if nu == 0 or nv == 0:
             return
         du = f32(f32(u1 - u0) / f32(nu))
@@ -2100,19 +2444,22 @@ class _TessSurface:
         def at(i, n, lo, hi, d):
             return hi if i == n else f32(lo + f32(i) * d)
 
-        # the strips run across the longer direction: (i, j) index (outer, inner)
-        outer = ((nu, u0, u1, du), (nv, v0, v1, dv))
-        if nu < nv:
-            outer = outer[::-1]
-        (n_o, lo_o, hi_o, d_o), (n_i, lo_i, hi_i, d_i) = outer
-        for i in range(n_o):
-            a0, a1 = at(i, n_o, lo_o, hi_o, d_o), at(i + 1, n_o, lo_o, hi_o, d_o)
-            coords = []
-            for j in range(n_i, -1, -1):
-                x = at(j, n_i, lo_i, hi_i, d_i)
-                # u strips: (u_i, v), (u_i+1, v); v strips: (u, v_i+1), (u, v_i)
-                coords += [(a0, x), (a1, x)] if nu >= nv else [(x, a1), (x, a0)]
-            self.strip(GL_QUAD_STRIP, coords)
+        if nu >= nv:                     # u strips: (u_i, v), (u_i+1, v), v downwards
+            for i in range(i0, i1):
+                a0, a1 = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+                coords = []
+                for j in range(j1, j0 - 1, -1):
+                    x = at(j, nv, v0, v1, dv)
+                    coords += [(a0, x), (a1, x)]
+                self.strip(GL_QUAD_STRIP, coords)
+        else:                            # v strips: (u, v_j+1), (u, v_j), u downwards
+            for j in range(j0, j1):
+                a0, a1 = at(j, nv, v0, v1, dv), at(j + 1, nv, v0, v1, dv)
+                coords = []
+                for i in range(i1, i0 - 1, -1):
+                    x = at(i, nu, u0, u1, du)
+                    coords += [(x, a1), (x, a0)]
+                self.strip(GL_QUAD_STRIP, coords)
 
     def end_surface(self):
         """endmap2f: inBPMListEvalEM, then glPopAttrib."""
