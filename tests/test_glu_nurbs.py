@@ -175,9 +175,9 @@ CASES = {
     'curve-subdivided': _curve([(GLU_SAMPLING_TOLERANCE, 0.5)]),
 }
 XFAIL = {
-    'hill-trim-c-hole': "trim.c's hole: libGLU triangulates it with nurbtess (Subdivider::"
-                        "findIrregularS/T + monosplit, Slicer::slice_new's sampleMonoPoly), "
-                        "not reproduced: drawn untrimmed (87.8 % of pixels exact)",
+    'hill-trim-c-hole': "trim.c's hole: libGLU's monotone regions, grids, vertices and grid "
+                        "blocks are reproduced, but not sampleMonoPoly's fans between grid and "
+                        "trim curves (ear clipping instead): 98.2 % of pixels exact",
 }
 
 
@@ -497,7 +497,8 @@ def test_cases_are_reproduced_not_approximated(name):
     TRIMC_HOLE, CIRCLE_HOLE, TRIANGLE_HOLE], ids=['trim.c-pwl', 'trim.c', 'circle', 'triangle'])
 def test_trim_with_a_hole_is_flagged(hole):
     """An outer square and a hole (trim.c's, also all pwl; a rational circle; a pwl
-    triangle): not reproduced, flagged, drawn untrimmed without a GL error."""
+    triangle): not libGLU's triangulation (trim.c's and the circle's only in part, the
+    triangle's t split not at all), so flagged, without a GL error."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU

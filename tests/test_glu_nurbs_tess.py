@@ -33,6 +33,7 @@ DATA = 6
 GLU_NURBS_ERROR = 100103
 GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_NORMAL = 0x0DB7, 0x0DB8, 0x0DB2
 GL_MAP2_COLOR_4, GL_MAP2_TEXTURE_COORD_2 = 0x0DB0, 0x0DB4
+GL_QUAD_STRIP = 0x0008
 GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_COLOR_4, GL_MAP1_NORMAL = 0x0D97, 0x0D98, 0x0D90, 0x0D92
 _QUERIED = ('GL_MAP1_VERTEX_3', 'GL_MAP1_VERTEX_4', 'GL_MAP1_COLOR_4', 'GL_MAP1_NORMAL',
             'GL_MAP2_VERTEX_3', 'GL_MAP2_VERTEX_4', 'GL_MAP2_NORMAL')
@@ -155,8 +156,8 @@ CASES = {
                                     [(GLU_SAMPLING_TOLERANCE, 10.0)]),
 }
 
-# holes: libGLU's nurbtess triangulation is not reproduced (these surfaces are drawn
-# untrimmed, nurb.unsupported says so), but the trim curves are tessellated as libGLU does
+# holes: libGLU's regions, grids and vertices are reproduced but not all of its nurbtess
+# triangulation (nurb.unsupported says so); the trim curves are tessellated as libGLU does
 # (the boundary points below), and loops that are all holes draw nothing, as in libGLU
 SMALL_TRIANGLE = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]
 INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]],
@@ -420,13 +421,36 @@ def test_trim_curves_tessellated_as_libglu(libglu_holes, name):
     assert all(tuple(p) in theirs for p in outer)
 
 
-def test_holes_are_drawn_untrimmed_and_flagged():
-    """What is not reproduced keeps its behaviour: the surface drawn as with no trim at
-    all (test_glu_nurbs checks nurb.unsupported names the reason), no GL error."""
+def _prims(log):
+    out = []
+    for e in log:
+        if e[0] == str(BEGIN):
+            out.append((e[1], []))
+        elif e[0] == str(VERTEX):
+            out[-1][1].append(tuple(e[1:4]))
+    return out
+
+
+@pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25'])
+def test_holes_have_libglus_vertices_and_grid_blocks(libglu_holes, name):
+    """An outer loop with a hole: libGLU's monotone regions and their grids, so exactly
+    libGLU's set of vertices, and its rectangle blocks (the GL_QUAD_STRIPs) in order; the
+    fans between grid and trim curves are not libGLU's (ear clipping, not sampleMonoPoly),
+    which nurb.unsupported says (test_glu_nurbs)."""
+    theirs, mine = _prims(libglu_holes[name]['log']), _prims(ours(name, HOLE_CASES)['log'])
+    assert {v for _, p in mine for v in p} == {v for _, p in theirs for v in p}
+    strips = [[p for m, p in prims if m == GL_QUAD_STRIP] for prims in (theirs, mine)]
+    assert len(strips[0]) > 10 and strips[1] == strips[0]
+
+
+def test_holes_not_reproduced_are_drawn_untrimmed():
+    """What is not reproduced keeps its behaviour: a hole needing a t split (the
+    triangle's horizontal side) or sampling subdivision (tolerance 5) is drawn as with no
+    trim at all, no GL error."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
-    for name in ('trimc-hole-tol25', 'circle-hole-tol25', 'triangle-hole'):
+    for name in ('triangle-hole', 'trimc-hole-tol5'):
         case = dict(HOLE_CASES[name], trims=[])
         pyfixedgl.Context(*case['size'])
         untrimmed = run_case(GL, GLU, case, True)['log']

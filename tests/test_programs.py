@@ -21,11 +21,10 @@ PROGRAMS = wp.corpus()
 # writing the corpus -- display-list colours, colour material after Begin/End,
 # glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
 KNOWN = {
-    "nurbs_trim_hole": "trim.c's hole (and the circle and triangle holes): libGLU "
-                          "triangulates a trimmed region with nurbtess (Subdivider::"
-                          "findIrregularS/T + monosplit, Slicer::slice_new, sampleMonoPoly), "
-                          "which pyfixedgl.GLU.nurbs does not reproduce: the surface is drawn "
-                          "untrimmed",
+    "nurbs_trim_hole": "trim.c's hole: pyfixedgl.GLU.nurbs reproduces libGLU's monotone "
+                          "regions, grids, vertices and grid blocks but not nurbtess's "
+                          "sampleMonoPoly fans between grid and trim curves (Subdivider::"
+                          "monosplitInS, Slicer::slice_new): the triangles differ",
 }
 
 

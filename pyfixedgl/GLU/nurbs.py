@@ -74,12 +74,25 @@ holes too (Subdivider::outline: each loop walked backwards from its first arc in
 Bin order, a line strip per monotone arc; _outline_loops), where no loop but one
 counter-clockwise rectangle touches the domain's sides.
 
-Not reproduced (see nurb.unsupported): any other trim -- holes inside an outer loop
-(trim.c's inner loop, circles, triangles), other shapes, a rectangle side on an interior
-breakpoint -- which libGLU splits into monotone regions (Subdivider::findIrregularS/T,
-monosplitInS/T, split.cc / intersect.cc) and triangulates with nurbtess (Slicer::
-slice_new: a grid per region, sampleMonoPoly's boundary fans and glEvalMesh2 rect
-blocks, monoTriangulation); those surfaces are drawn untrimmed (no GL error) and
+An outer counter-clockwise loop with holes (trim.c; GLU_FILL / GLU_OUTLINE_POLYGON, a
+one-patch surface that needs no sampling subdivision, no GLU_CULLING) is cut into
+libGLU's monotone regions (Subdivider::findIrregularS + monosplitInS: an s cut through
+every reflex local t extremum of the loops, the cut joined by pwl arcs at the t step, as
+join_s does), and each region gets slice_new's grid (its bounding box, the interior steps,
+gridWrap's accumulated values) and sampleMonoPoly's rectangle blocks (inner indices by
+findLeft/RightGridIndices' float formulas) drawn as one glMapGrid2d + a glEvalMesh2 row
+each (evalRBArray).  Checked in GLU_NURBS_TESSELLATOR mode for trim.c's hole (tolerance 25
+and default) and a rational circle: libGLU's vertex set exactly, and its quad strips in
+order.  The rest of each region (between the grid and the trim points) is triangulated
+from the same vertices, band by band between grid lines, by ear clipping -- not
+sampleMonoPoly's / monoTriangulation's fans, so the triangles (and their order, and the
+degenerate triangles libGLU draws over the cuts) differ: trim.c's hole then matches 98.2 %
+of libGLU's pixels (87.8 % untrimmed), and ``nurb.unsupported`` stays set to say so.
+
+Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
+sampling subdivision, loops needing a t split (findIrregularT: a reflex s extremum next to
+an arc parallel to s, e.g. a triangle with a horizontal side), other shapes, a rectangle
+side on an interior breakpoint; those surfaces are drawn untrimmed (no GL error) and
 ``nurb.unsupported`` names the reason: about 85-91 % of pixels then match libGLU's (the
 hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
@@ -2020,7 +2033,46 @@ def _rect_blocks(poly, u_vals, v_vals, u_min, u_max, v_min, v_max):
             continue
         if lo[2] < lo[3]:
             blocks[j] = (lo[2], lo[3])
-    return blocks
+    valid = [j for j in range(first, last - 1, -1) if j in lines and lines[j][0] <= lines[j][1]]
+    return blocks, {j: lines[j] for j in valid}, valid, left, right
+
+
+def _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
+    """The region outside the rectangle blocks as polygons of libGLU's vertices only (trim
+    points and the grid points of each line between the chains): above the first grid
+    line, between consecutive lines (left and right of a block), below the last; each
+    line joined to the last chain vertex on or above it."""
+    if not valid:
+        return [poly]
+
+    def above(chain, v):
+        return max(k for k in range(len(chain)) if chain[k][1] >= v)
+
+    def row(j, i0, i1):
+        return [(u_vals[i], v_vals[j]) for i in range(i0, i1 + 1)]
+
+    parts = []
+    j = valid[0]
+    kl, kr = above(left, v_vals[j]), above(right, v_vals[j])
+    parts.append(left[:kl + 1] + row(j, lines[j][0], lines[j][1])
+                 + [right[k] for k in range(kr, 0, -1)])
+    for hi, lo in zip(valid, valid[1:]):
+        klh, kll = above(left, v_vals[hi]), above(left, v_vals[lo])
+        krh, krl = above(right, v_vals[hi]), above(right, v_vals[lo])
+        chain_l = left[klh:kll + 1]
+        chain_r = [right[k] for k in range(krl, krh - 1, -1)]
+        if hi == lo + 1 and lo in blocks:
+            a, b = blocks[lo]
+            parts.append(chain_l + row(lo, lines[lo][0], a) + row(hi, lines[hi][0], a)[::-1])
+            parts.append(row(lo, b, lines[lo][1]) + chain_r + row(hi, b, lines[hi][1])[::-1])
+        else:
+            parts.append(chain_l + row(lo, lines[lo][0], lines[lo][1]) + chain_r
+                         + row(hi, lines[hi][0], lines[hi][1])[::-1])
+    j = valid[-1]
+    kl, kr = above(left, v_vals[j]), above(right, v_vals[j])
+    parts.append(left[kl:] + [right[k] for k in range(len(right) - 2, kr - 1, -1)]
+                 + row(j, lines[j][0], lines[j][1])[::-1])
+    return parts
 
 
 def _slice_region(out, poly, du, dv, mesh_mode):
@@ -2036,23 +2088,11 @@ def _slice_region(out, poly, du, dv, mesh_mode):
     n_u = 2 if mydu > f32(u_max - u_min) else 3 + int(f32(u_max - u_min) / mydu)
     n_v = 2 if mydv >= f32(v_max - v_min) else 2 + int(f32(v_max - v_min) / mydv)
     u_vals, v_vals = _grid_values(n_u, u_min, u_max), _grid_values(n_v, v_min, v_max)
-    blocks = _rect_blocks(poly, u_vals, v_vals, u_min, u_max, v_min, v_max)
-    lines = set(v_vals[1:-1])
-    edges = [v_min] + v_vals[1:-1] + [v_max]
-    for j in range(len(edges) - 2, -1, -1):          # bands from the top down
-        band = _clip(_clip(poly, 1, edges[j], True), 1, edges[j + 1], False)
-        if len(band) < 3:
-            continue
-        if j in blocks:
-            a, b = blocks[j]
-            parts = [_clip(band, 0, u_vals[a], False), _clip(band, 0, u_vals[b], True)]
-        else:
-            parts = [band]
-        for part in parts:
-            if len(part) < 3:
-                continue
-            for tri in _ear_clip(_with_grid_points(part, u_vals, 1, lines)):
-                out.fan(tri)
+    blocks, lines, valid, left, right = _rect_blocks(poly, u_vals, v_vals, u_min, u_max,
+                                                     v_min, v_max)
+    for part in _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
+        for tri in _ear_clip(_dedupe(part)):
+            out.fan(tri)
     out.mapgrid2(n_u - 1, u_min, u_max, n_v - 1, v_max, v_min)
     for j in sorted(blocks, reverse=True):
         a, b = blocks[j]
