@@ -177,7 +177,7 @@ CASES = {
 XFAIL = {
     'hill-trim-c-hole': "trim.c's hole: libGLU's monotone regions, grids, vertices and grid "
                         "blocks are reproduced, but not sampleMonoPoly's fans between grid and "
-                        "trim curves (ear clipping instead): 98.2 % of pixels exact",
+                        "trim curves (ear clipping instead): 97.7 % of pixels exact",
 }
 
 

@@ -83,11 +83,12 @@ gridWrap's accumulated values) and sampleMonoPoly's rectangle blocks (inner indi
 findLeft/RightGridIndices' float formulas) drawn as one glMapGrid2d + a glEvalMesh2 row
 each (evalRBArray).  Checked in GLU_NURBS_TESSELLATOR mode for trim.c's hole (tolerance 25
 and default) and a rational circle: libGLU's vertex set exactly, and its quad strips in
-order.  The rest of each region (between the grid and the trim points) is triangulated
-from the same vertices, band by band between grid lines, by ear clipping -- not
-sampleMonoPoly's / monoTriangulation's fans, so the triangles (and their order, and the
-degenerate triangles libGLU draws over the cuts) differ: trim.c's hole then matches 98.2 %
-of libGLU's pixels (87.8 % untrimmed), and ``nurb.unsupported`` stays set to say so.
+order.  The rest of each region (the region less its blocks, between the grid and the
+trim points) is triangulated from the same vertices by ear clipping, covering the same
+area -- not sampleMonoPoly's / monoTriangulation's fans, so the triangles (and their
+order, and the degenerate triangles libGLU draws over the cuts) differ: against libGLU,
+97.7 % of trim.c's pixels are exact (87.8 % drawn untrimmed), 97.6 % for the circle,
+96.1 % for trim.c at the default tolerance, and ``nurb.unsupported`` stays set to say so.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
 sampling subdivision, loops needing a t split (findIrregularT: a reflex s extremum next to
@@ -1515,7 +1516,9 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
             return                       # a lone hole: libGLU draws nothing, no error
         if (trim is None and len(sb) == 2 and len(tb) == 2 and not nurb.culling
                 and nurb.display != GLU_OUTLINE_PATCH and all(p is not None for p in polygons)
-                and any(_signed_area(p) < 0.0 for p in polygons)):
+                and any(_signed_area(p) < 0.0 for p in polygons)
+                and all(sb[0] <= q[0] <= sb[1] and tb[0] <= q[1] <= tb[1]
+                        for p in polygons for q in p)):
             out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
             if _draw_holes(nurb, out, quilts, [_closed(p) for p in polygons],
                            (sb[0], tb[0]), (sb[1], tb[1]),
@@ -1892,81 +1895,155 @@ def _dedupe(pts):
     return out
 
 
-def _hole_regions(polys, lo, hi, rate):
-    """The monotone regions libGLU slices (findIrregularS + monosplitInS; None where a
-    t split would be needed, not reproduced): counter-clockwise loops."""
-    if _irregular(polys, 1):
-        return None
-    cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
-    done, rest = [], polys
-    for c in cuts:
-        split = _split_s(rest, c, rate)
+def _hole_regions(polys, lo, hi, t_rate):
+    """The monotone regions libGLU slices (Subdivider::monosplitInS: the loops cut at
+    findIrregularS's s values strictly inside the patch, each cut joined at the t step):
+    counter-clockwise loops, or None where that is not reproduced (a piece that
+    monosplitInT would cut again, findIrregularT; a degenerate cut)."""
+    pieces, rest = [], polys
+    for c in [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]:
+        split = _split_s(rest, c, t_rate)
         if split is None:
             return None
-        done += split[0]
+        pieces.append(split[0])
         rest = split[1]
-    done += rest
+    pieces.append(rest)
+    if any(_irregular(piece, 1) for piece in pieces):
+        return None
+    done = [loop for piece in pieces for loop in piece]
     if any(len(p) < 3 or _signed_area(p) <= 0.0 for p in done):
         return None
     return done
 
 
-def _clip(poly, k, value, keep_above):
-    """Sutherland-Hodgman: ``poly`` cut to coordinate k >= value (or <= value)."""
-    out = []
-    n = len(poly)
-    inside = [(p[k] >= value) if keep_above else (p[k] <= value) for p in poly]
-    for i in range(n):
-        p, q = poly[i], poly[(i + 1) % n]
-        if inside[i]:
-            out.append(p)
-        if inside[i] != inside[(i + 1) % n] and p[k] != value and q[k] != value:
-            f = f32(f32(value - p[k]) / f32(q[k] - p[k]))
-            o = f32(p[1 - k] + f * f32(q[1 - k] - p[1 - k]))
-            out.append((f32(value), o) if k == 0 else (o, f32(value)))
-    return _dedupe(out)
-
-
 def _ear_clip(poly):
-    """Triangles (counter-clockwise) of a simple counter-clockwise polygon."""
+    """Triangles (counter-clockwise) of a simple counter-clockwise polygon (a polygon with
+    its holes bridged in may repeat vertices): ears cut round the loop from where the
+    last one was found; a vertex inside or on a candidate ear forbids it."""
     pts = list(poly)
+    n = len(pts)
+    nxt = [(i + 1) % n for i in range(n)]
+    prv = [(i - 1) % n for i in range(n)]
+    alive = n
     tris = []
-    guard = 0
-    while len(pts) > 3 and guard < 10000:
-        guard += 1
-        n = len(pts)
-        for i in range(n):
-            a, b, c = pts[i - 1], pts[i], pts[(i + 1) % n]
-            if _area3(a, b, c) <= 0.0:
-                continue
-            if any(p not in (a, b, c) and _area3(a, b, p) >= 0.0 and _area3(b, c, p) >= 0.0
-                   and _area3(c, a, p) >= 0.0 for p in pts):
-                continue
+    i, misses = 0, 0
+    while alive > 3 and misses <= alive:
+        a, b, c = pts[prv[i]], pts[i], pts[nxt[i]]
+        ear = _area3(a, b, c) > 0.0
+        if ear:
+            lo_u, hi_u = min(a[0], b[0], c[0]), max(a[0], b[0], c[0])
+            lo_v, hi_v = min(a[1], b[1], c[1]), max(a[1], b[1], c[1])
+            k = nxt[nxt[i]]
+            while k != prv[i]:
+                p = pts[k]
+                if (lo_u <= p[0] <= hi_u and lo_v <= p[1] <= hi_v and p != a and p != b
+                        and p != c and _area3(a, b, p) >= 0.0 and _area3(b, c, p) >= 0.0
+                        and _area3(c, a, p) >= 0.0):
+                    ear = False
+                    break
+                k = nxt[k]
+        if ear:
             tris.append([a, b, c])
-            del pts[i]
-            break
+            nxt[prv[i]], prv[nxt[i]] = nxt[i], prv[i]
+            alive -= 1
+            i, misses = prv[i], 0
         else:
-            break
-    if len(pts) == 3 and _area3(*pts) > 0.0:
-        tris.append(pts)
+            i, misses = nxt[i], misses + 1
+    if alive == 3 and _area3(pts[prv[i]], pts[i], pts[nxt[i]]) > 0.0:
+        tris.append([pts[prv[i]], pts[i], pts[nxt[i]]])
     return tris
 
 
-def _with_grid_points(poly, values, k, lines):
-    """Grid points (coordinate 1-k from ``values``) put on the polygon's edges that lie
-    along one of ``lines`` (coordinate k), so that neighbouring pieces share them."""
-    out = []
-    n = len(poly)
-    for i in range(n):
-        p, q = poly[i], poly[(i + 1) % n]
-        out.append(p)
-        if p[k] == q[k] and p[k] in lines:
-            lo, hi = sorted((p[1 - k], q[1 - k]))
-            inner = [x for x in values if lo < x < hi]
-            if q[1 - k] < p[1 - k]:
-                inner.reverse()
-            out += [(x, p[k]) if k == 1 else (p[k], x) for x in inner]
-    return out
+def _block_loops(blocks, u_vals, v_vals):
+    """The boundary of the rectangle blocks' union, counter-clockwise loops through every
+    grid point on it (the meshes' vertices, so that the fans around them meet them)."""
+    edges = {}
+    for j, (a, b) in blocks.items():
+        for i in range(a, b):
+            c = [(u_vals[i], v_vals[j]), (u_vals[i + 1], v_vals[j]),
+                 (u_vals[i + 1], v_vals[j + 1]), (u_vals[i], v_vals[j + 1])]
+            for e in zip(c, c[1:] + c[:1]):
+                if (e[1], e[0]) in edges:
+                    del edges[(e[1], e[0])]
+                else:
+                    edges[e] = True
+    outs = {}
+    for p, q in edges:
+        outs.setdefault(p, []).append(q)
+    loops = []
+    while outs:
+        start = next(iter(outs))
+        loop, prev, cur = [start], None, start
+        while True:
+            cands = outs[cur]
+            if len(cands) > 1 and prev is not None:      # a corner shared by two blocks:
+                cands.sort(key=lambda q: _area3(prev, cur, q))   # turn right first
+            q = cands.pop(0)
+            if not cands:
+                del outs[cur]
+            if q == start:
+                break
+            loop.append(q)
+            prev, cur = cur, q
+        loops.append(loop)
+    return loops
+
+
+def _crosses(p, q, a, b):
+    """Whether segment p-q meets segment a-b other than at a shared end point."""
+    if p in (a, b) or q in (a, b):
+        return False
+    d1, d2 = _area3(p, q, a), _area3(p, q, b)
+    d3, d4 = _area3(a, b, p), _area3(a, b, q)
+    if ((d1 > 0) != (d2 > 0) and d1 != 0 and d2 != 0
+            and (d3 > 0) != (d4 > 0) and d3 != 0 and d4 != 0):
+        return True
+
+    def on(x, y, z):
+        return (min(x[0], y[0]) <= z[0] <= max(x[0], y[0])
+                and min(x[1], y[1]) <= z[1] <= max(x[1], y[1]))
+    return ((d1 == 0 and on(p, q, a)) or (d2 == 0 and on(p, q, b))
+            or (d3 == 0 and on(a, b, p)) or (d4 == 0 and on(a, b, q)))
+
+
+def _inside(poly, pt):
+    """Even-odd point in polygon."""
+    x, y = float(pt[0]), float(pt[1])
+    inside = False
+    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
+        x0, y0, x1, y1 = float(x0), float(y0), float(x1), float(y1)
+        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
+            inside = not inside
+    return inside
+
+
+def _bridge_holes(outer, holes):
+    """One loop: each (clockwise) hole joined to the outer loop by a cut to a vertex it
+    sees; None if none is found."""
+    outer = list(outer)
+    for h, hole in enumerate(holes):
+        others = [e for g in holes[h + 1:] for e in zip(g, g[1:] + g[:1])]
+        edges = list(zip(outer, outer[1:] + outer[:1])) + list(zip(hole, hole[1:] + hole[:1]))
+        done = False
+        for hi in sorted(range(len(hole)), key=lambda i: (hole[i][1], hole[i][0]), reverse=True):
+            hv = hole[hi]
+            near = sorted(range(len(outer)), key=lambda k: (float(outer[k][0]) - float(hv[0])) ** 2
+                          + (float(outer[k][1]) - float(hv[1])) ** 2)
+            for k in near[:40]:
+                ov = outer[k]
+                if ov == hv or any(_crosses(hv, ov, a, b) for a, b in edges + others):
+                    continue
+                mid = (f32((hv[0] + ov[0]) * f32(0.5)), f32((hv[1] + ov[1]) * f32(0.5)))
+                if not _inside(outer, mid) or _inside(hole, mid):
+                    continue
+                outer = outer[:k + 1] + hole[hi:] + hole[:hi + 1] + outer[k:]
+                done = True
+                break
+            if done:
+                break
+        if not done:
+            return None
+    return outer
 
 
 def _grid_values(n, lo, hi):
@@ -2077,9 +2154,11 @@ def _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
 
 def _slice_region(out, poly, du, dv, mesh_mode):
     """Slicer::slice_new's grid for one monotone region (its bounding box, the interior
-    sampling steps) with its rectangle blocks as glEvalMesh2 rows (evalRBArray); the
-    rest between the grid and the boundary is triangulated here band by band (ear
-    clipping, not sampleMonoPoly's fans), after them as in evalStream first."""
+    sampling steps) with its rectangle blocks as glEvalMesh2 rows (evalRBArray), after
+    the rest as in evalStream: the region less the blocks (their outlines through every
+    grid point bridged in as holes) ear-clipped from libGLU's vertices, not triangulated
+    by sampleMonoPoly's fans.  (Should no bridge be found, band by band between grid
+    lines instead, which is exact only for chains of vertical edges.)"""
     us, vs = [p[0] for p in poly], [p[1] for p in poly]
     u_min, u_max, v_min, v_max = min(us), max(us), min(vs), max(vs)
     if u_max == u_min:
@@ -2090,7 +2169,11 @@ def _slice_region(out, poly, du, dv, mesh_mode):
     u_vals, v_vals = _grid_values(n_u, u_min, u_max), _grid_values(n_v, v_min, v_max)
     blocks, lines, valid, left, right = _rect_blocks(poly, u_vals, v_vals, u_min, u_max,
                                                      v_min, v_max)
-    for part in _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
+    holes = [loop[::-1] for loop in _block_loops(blocks, u_vals, v_vals)]
+    merged = _bridge_holes(poly, holes) if all(_signed_area(h) < 0.0 for h in holes) else None
+    parts = [merged] if merged is not None else _band_polygons(
+        lines, valid, blocks, left, right, u_vals, v_vals, poly)
+    for part in parts:
         for tri in _ear_clip(_dedupe(part)):
             out.fan(tri)
     out.mapgrid2(n_u - 1, u_min, u_max, n_v - 1, v_max, v_min)
@@ -2484,22 +2567,19 @@ class _TessSurface:
         def at(i, n, lo, hi, d):
             return hi if i == n else f32(lo + f32(i) * d)
 
-        if nu >= nv:                     # u strips: (u_i, v), (u_i+1, v), v downwards
-            for i in range(i0, i1):
-                a0, a1 = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
-                coords = []
-                for j in range(j1, j0 - 1, -1):
-                    x = at(j, nv, v0, v1, dv)
-                    coords += [(a0, x), (a1, x)]
-                self.strip(GL_QUAD_STRIP, coords)
-        else:                            # v strips: (u, v_j+1), (u, v_j), u downwards
-            for j in range(j0, j1):
-                a0, a1 = at(j, nv, v0, v1, dv), at(j + 1, nv, v0, v1, dv)
-                coords = []
-                for i in range(i1, i0 - 1, -1):
-                    x = at(i, nu, u0, u1, du)
-                    coords += [(x, a1), (x, a0)]
-                self.strip(GL_QUAD_STRIP, coords)
+        # u strips (u_i, v), (u_i+1, v) with v going down, or v strips (u, v_j+1), (u, v_j)
+        # with u going down
+        o = 0 if nu >= nv else 1
+        axes = ((nu, u0, u1, du), (nv, v0, v1, dv))
+        (n_o, lo_o, hi_o, d_o), (n_i, lo_i, hi_i, d_i) = axes[o], axes[1 - o]
+        (o0, o1), (k0, k1) = ((i0, i1), (j0, j1))[o], ((i0, i1), (j0, j1))[1 - o]
+        for i in range(o0, o1):
+            a0, a1 = at(i, n_o, lo_o, hi_o, d_o), at(i + 1, n_o, lo_o, hi_o, d_o)
+            coords = []
+            for j in range(k1, k0 - 1, -1):
+                x = at(j, n_i, lo_i, hi_i, d_i)
+                coords += [(a0, x), (a1, x)] if o == 0 else [(x, a1), (x, a0)]
+            self.strip(GL_QUAD_STRIP, coords)
 
     def end_surface(self):
         """endmap2f: inBPMListEvalEM, then glPopAttrib."""
