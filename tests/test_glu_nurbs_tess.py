@@ -176,6 +176,11 @@ HOLE_CASES = {
                               (BEGIN, VERTEX, END), trims=[EDGE_LOOP, CIRCLE_HOLE]),
     'triangle-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                            trims=[EDGE_LOOP, TRIANGLE_HOLE]),
+    # a pwl hole whose leftmost point is its lowest: the cut there touches it, and
+    # libGLU breaks the cut's pwl arcs (both sides') at that point
+    'quad-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                       trims=[EDGE_LOOP, [[[0.238, 0.35], [0.258, 0.392], [0.505, 0.398],
+                                           [0.506, 0.391], [0.238, 0.35]]]]),
     # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
     'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP],
                                 TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
@@ -431,7 +436,8 @@ def _prims(log):
     return out
 
 
-@pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25'])
+@pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
+                                  'quad-hole'])
 def test_holes_have_libglus_vertices_and_grid_blocks(libglu_holes, name):
     """An outer loop with a hole: libGLU's monotone regions and their grids, so exactly
     libGLU's set of vertices, and its rectangle blocks (the GL_QUAD_STRIPs) in order; the

@@ -82,8 +82,10 @@ join_s does), and each region gets slice_new's grid (its bounding box, the inter
 gridWrap's accumulated values) and sampleMonoPoly's rectangle blocks (inner indices by
 findLeft/RightGridIndices' float formulas) drawn as one glMapGrid2d + a glEvalMesh2 row
 each (evalRBArray).  Checked in GLU_NURBS_TESSELLATOR mode for trim.c's hole (tolerance 25
-and default) and a rational circle: libGLU's vertex set exactly, and its quad strips in
-order.  The rest of each region (the region less its blocks, between the grid and the
+and default), a rational circle and random pwl polygons (6 of 8; the other two miss one
+grid point that only libGLU's fans use): libGLU's vertex set exactly, and its quad strips
+(zero-width rows too) in order.  A loop that touches a cut at a point breaks the cut's
+pwl arcs there, on both sides, as libGLU does; a region pinched at such a point is two.  The rest of each region (the region less its blocks, between the grid and the
 trim points) is triangulated from the same vertices by ear clipping, covering the same
 area -- not sampleMonoPoly's / monoTriangulation's fans, so the triangles (and their
 order, and the degenerate triangles libGLU draws over the cuts) differ: against libGLU,
@@ -91,8 +93,8 @@ order, and the degenerate triangles libGLU draws over the cuts) differ: against 
 96.1 % for trim.c at the default tolerance, and ``nurb.unsupported`` stays set to say so.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
-sampling subdivision, loops needing a t split (findIrregularT: a reflex s extremum next to
-an arc parallel to s, e.g. a triangle with a horizontal side), other shapes, a rectangle
+sampling subdivision, holes with an edge parallel to the s axis (findIrregularT's t
+splits, e.g. a triangle with a horizontal side) or along a cut, other shapes, a rectangle
 side on an interior breakpoint; those surfaces are drawn untrimmed (no GL error) and
 ``nurb.unsupported`` names the reason: about 85-91 % of pixels then match libGLU's (the
 hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
@@ -1831,6 +1833,7 @@ def _split_s(polys, c, rate):
     the crossings joined along the cut by pwl arcs at the t step ``rate``."""
     sides = ([], [])
     chains = ([], [])                   # (entry t, exit t, points) per side
+    stops = set()                       # t of every loop point on the cut
     for poly in polys:
         ring = []
         n = len(poly)
@@ -1841,19 +1844,16 @@ def _split_s(polys, c, rate):
                 t = f32(p[1] + f32(f32(c - p[0]) / f32(q[0] - p[0])) * f32(q[1] - p[1]))
                 ring.append((f32(c), t))
         where = [0 if p[0] < c else 1 if p[0] > c else None for p in ring]
+        stops.update(p[1] for p, w in zip(ring, where) if w is None)
+        m = len(ring)
         for side in (0, 1):
-            if all(w in (side, None) for w in where):
-                if any(w == side for w in where):
+            if None not in where or all(w is None for w in where):
+                if side in where:        # not on the cut: wholly on one side
                     sides[side].append(ring)
                 continue
-            # runs of points on this side, each from an on-cut point to the next one
-            m = len(ring)
-            start = next(i for i in range(m) if where[i] not in (side, None))
-            i = start
-            while True:
-                i = (i + 1) % m
-                if i == start:
-                    break
+            # runs of points on this side, each from an on-cut point to the next one (the
+            # same one for a loop touching the cut at a point)
+            for i in range(m):
                 if where[i] is None and where[(i + 1) % m] == side:
                     chain = [ring[i]]
                     j = (i + 1) % m
@@ -1876,7 +1876,13 @@ def _split_s(polys, c, rate):
                 if not cands:
                     return None
                 nxt = (min if side == 0 else max)(cands, key=lambda ch: ch[0][1])
-                loop += _cut_join(f32(c), t_exit, nxt[0][1], rate)[:-1]
+                # (a loop touching the cut from the other side splits the join there)
+                t_to = nxt[0][1]
+                between = sorted(t for t in stops if min(t_exit, t_to) < t < max(t_exit, t_to))
+                marks = [t_exit] + (between if t_to > t_exit else between[::-1]) + [t_to]
+                for t0, t1 in zip(marks, marks[1:]):
+                    loop += _cut_join(f32(c), t0, t1, rate)
+                loop.pop()
                 if nxt is first:
                     break
                 todo.remove(nxt)
@@ -1895,13 +1901,34 @@ def _dedupe(pts):
     return out
 
 
+def _unpinch(loop):
+    """A loop that passes twice through a point (a hole touching a cut at a vertex)
+    as the loops either side of that point."""
+    seen = {}
+    for i, p in enumerate(loop):
+        if p in seen:
+            j = seen[p]
+            parts = [loop[j:i], loop[i:] + loop[:j]]
+            if all(len(q) > 2 and _signed_area(q) > 0.0 for q in parts):
+                return _unpinch(parts[0]) + _unpinch(parts[1])
+        seen[p] = i
+    return [loop]
+
+
 def _hole_regions(polys, lo, hi, t_rate):
     """The monotone regions libGLU slices (Subdivider::monosplitInS: the loops cut at
     findIrregularS's s values strictly inside the patch, each cut joined at the t step):
     counter-clockwise loops, or None where that is not reproduced (a piece that
     monosplitInT would cut again, findIrregularT; a degenerate cut)."""
+    cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
+    # an edge along t = const inside the patch (findIrregularT's case, and cuts along it)
+    # or along a cut is not reproduced
+    for poly in polys:
+        for p, q in zip(poly, poly[1:] + poly[:1]):
+            if (p[1] == q[1] and lo[1] < p[1] < hi[1]) or (p[0] == q[0] and p[0] in cuts):
+                return None
     pieces, rest = [], polys
-    for c in [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]:
+    for c in cuts:
         split = _split_s(rest, c, t_rate)
         if split is None:
             return None
@@ -1910,7 +1937,7 @@ def _hole_regions(polys, lo, hi, t_rate):
     pieces.append(rest)
     if any(_irregular(piece, 1) for piece in pieces):
         return None
-    done = [loop for piece in pieces for loop in piece]
+    done = [part for piece in pieces for loop in piece for part in _unpinch(loop)]
     if any(len(p) < 3 or _signed_area(p) <= 0.0 for p in done):
         return None
     return done
@@ -2108,7 +2135,7 @@ def _rect_blocks(poly, u_vals, v_vals, u_min, u_max, v_min, v_max):
         lo, up = lines.get(j), lines.get(j + 1)
         if lo is None or up is None or lo[0] > lo[1] or up[0] > up[1]:
             continue
-        if lo[2] < lo[3]:
+        if lo[2] <= lo[3]:           # (a row of no width too: a strip of two points)
             blocks[j] = (lo[2], lo[3])
     valid = [j for j in range(first, last - 1, -1) if j in lines and lines[j][0] <= lines[j][1]]
     return blocks, {j: lines[j] for j in valid}, valid, left, right
