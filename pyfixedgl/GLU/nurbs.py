@@ -2211,7 +2211,7 @@ def _slice_region(out, poly, du, dv, mesh_mode):
 
 def _draw_holes(nurb, out, quilts, polys, a, b, mesh_mode):
     """One patch [a, b] trimmed by an outer loop with holes: False (before any GL call)
-    where this is not done (sampling subdivision, a t split)."""
+    where this is not done (sampling subdivision, cuts _hole_regions does not make)."""
     items = [(q, _sample_image(nurb, q, q.patch((0, 0))), None) for q in quilts]
     ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
     if need:
