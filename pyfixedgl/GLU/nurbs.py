@@ -101,6 +101,7 @@ hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 
 """
 import numpy as np
 
+from . import _nurbtess
 from ._constants import (GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_SAMPLING_TOLERANCE,
                          GLU_DISPLAY_MODE, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
                          GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, GLU_NURBS_RENDERER,
@@ -2179,39 +2180,40 @@ def _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
     return parts
 
 
-def _slice_region(out, poly, du, dv, mesh_mode):
-    """Slicer::slice_new's grid for one monotone region (its bounding box, the interior
-    sampling steps) with its rectangle blocks as glEvalMesh2 rows (evalRBArray), after
-    the rest as in evalStream: the region less the blocks (their outlines through every
-    grid point bridged in as holes) ear-clipped from libGLU's vertices, not triangulated
-    by sampleMonoPoly's fans.  (Should no bridge be found, band by band between grid
-    lines instead, which is exact only for chains of vertical edges.)"""
+def _slice_region(poly, du, dv, linear):
+    """Slicer::slice_new for one monotone region: its grid (bounding box, the interior
+    sampling steps) and nurbtess's triangulation of it (_nurbtess.slice_region: the fans
+    between grid and trim points, the rectangle blocks); None for a region left empty.
+    Raises _nurbtess.NotReproduced where that is not ported."""
     us, vs = [p[0] for p in poly], [p[1] for p in poly]
     u_min, u_max, v_min, v_max = min(us), max(us), min(vs), max(vs)
     if u_max == u_min:
-        return
+        return None
     mydu, mydv = abs(du), abs(dv)
     n_u = 2 if mydu > f32(u_max - u_min) else 3 + int(f32(u_max - u_min) / mydu)
     n_v = 2 if mydv >= f32(v_max - v_min) else 2 + int(f32(v_max - v_min) / mydv)
     u_vals, v_vals = _grid_values(n_u, u_min, u_max), _grid_values(n_v, v_min, v_max)
-    blocks, lines, valid, left, right = _rect_blocks(poly, u_vals, v_vals, u_min, u_max,
-                                                     v_min, v_max)
-    holes = [loop[::-1] for loop in _block_loops(blocks, u_vals, v_vals)]
-    merged = _bridge_holes(poly, holes) if all(_signed_area(h) < 0.0 for h in holes) else None
-    parts = [merged] if merged is not None else _band_polygons(
-        lines, valid, blocks, left, right, u_vals, v_vals, poly)
-    for part in parts:
-        for tri in _ear_clip(_dedupe(part)):
-            out.fan(tri)
-    out.mapgrid2(n_u - 1, u_min, u_max, n_v - 1, v_max, v_min)
-    for j in sorted(blocks, reverse=True):
-        a, b = blocks[j]
-        out.mesh2(mesh_mode, a, b, n_v - 2 - j, n_v - 1 - j)
+    fans, blocks = _nurbtess.slice_region(poly, u_vals, v_vals, *linear)
+    return (n_u - 1, u_min, u_max, n_v - 1, v_max, v_min), fans, blocks
+
+
+def _draw_region(out, region, mesh_mode):
+    """evalStream (each fan a triangle fan), then evalRBArray: glMapGrid2 over the
+    region's grid and a glEvalMesh2 row per block row (the lower line's inner indices)."""
+    grid, fans, blocks = region
+    for fan in fans:
+        out.fan(fan)
+    out.mapgrid2(*grid)
+    n_v = grid[3] + 1
+    for up, low, lefts, rights in blocks:
+        for k, i in enumerate(range(up, low, -1)):
+            out.mesh2(mesh_mode, lefts[k + 1], rights[k + 1], n_v - 1 - i, n_v - i)
 
 
 def _draw_holes(nurb, out, quilts, polys, a, b, mesh_mode):
     """One patch [a, b] trimmed by an outer loop with holes: False (before any GL call)
-    where this is not done (sampling subdivision, cuts _hole_regions does not make)."""
+    where this is not done (sampling subdivision, cuts _hole_regions does not make, a
+    triangulation _nurbtess does not port)."""
     items = [(q, _sample_image(nurb, q, q.patch((0, 0))), None) for q in quilts]
     ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
     if need:
@@ -2219,10 +2221,17 @@ def _draw_holes(nurb, out, quilts, polys, a, b, mesh_mode):
     regions = _hole_regions(polys, a, b, pt.step)
     if regions is None:
         return False
+    # ulinear / vlinear: the order of the first map (Patchlist::get_uorder)
+    linear = (quilts[0].specs[0].order == 2, quilts[0].specs[1].order == 2)
+    try:
+        drawn = [_slice_region(poly, ps.step, pt.step, linear) for poly in regions]
+    except _nurbtess.NotReproduced:
+        return False
     out.begin_surface(nurb.display != GLU_FILL)
     _download(nurb, out, quilts, a, b)
-    for poly in regions:
-        _slice_region(out, poly, ps.step, pt.step, mesh_mode)
+    for region in drawn:
+        if region is not None:
+            _draw_region(out, region, mesh_mode)
     out.end_surface()
     return True
 
