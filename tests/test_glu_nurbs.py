@@ -174,11 +174,7 @@ CASES = {
     'curve-tol5': _curve([(GLU_SAMPLING_TOLERANCE, 5.0)]),
     'curve-subdivided': _curve([(GLU_SAMPLING_TOLERANCE, 0.5)]),
 }
-XFAIL = {
-    'hill-trim-c-hole': "trim.c's hole: libGLU's monotone regions, grids, vertices and grid "
-                        "blocks are reproduced, but not sampleMonoPoly's fans between grid and "
-                        "trim curves (ear clipping instead): 97.7 % of pixels exact",
-}
+XFAIL = {}
 
 
 def trim(glu, nurb, loops):
@@ -475,8 +471,7 @@ def test_culling_at_the_clip_planes_matches_libglu():
                                   if CASES[n]['kind'] == 'surface' and n not in XFAIL])
 def test_cases_are_reproduced_not_approximated(name):
     """Every case above but the XFAIL ones is one pyfixedgl.GLU.nurbs claims to
-    reproduce: nurb.unsupported stays None.  Holes are not (libGLU's nurbtess
-    triangulation), and say so."""
+    reproduce: nurb.unsupported stays None (trim.c's hole too)."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
@@ -491,14 +486,10 @@ def test_cases_are_reproduced_not_approximated(name):
     assert made[0].unsupported is None
 
 
-@pytest.mark.parametrize('hole', [
-    [[[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]],
-     [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]]],
-    TRIMC_HOLE, CIRCLE_HOLE, TRIANGLE_HOLE], ids=['trim.c-pwl', 'trim.c', 'circle', 'triangle'])
-def test_trim_with_a_hole_is_flagged(hole):
-    """An outer square and a hole (trim.c's, also all pwl; a rational circle; a pwl
-    triangle): not libGLU's triangulation (trim.c's and the circle's only in part, the
-    triangle's t split not at all), so flagged, without a GL error."""
+def test_hole_needing_a_t_split_is_flagged():
+    """A hole with an edge parallel to the s axis (a pwl triangle: findIrregularT's t
+    split, not reproduced) is drawn untrimmed and flagged, without a GL error; trim.c's
+    hole is reproduced (test_cases_are_reproduced_not_approximated)."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
@@ -506,7 +497,7 @@ def test_trim_with_a_hole_is_flagged(hole):
     nurb = GLU.gluNewNurbsRenderer()
     GLU.gluBeginSurface(nurb)
     GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32), GL_MAP2_VERTEX_3)
-    trim(GLU, nurb, [EDGE_LOOP, hole])
+    trim(GLU, nurb, [EDGE_LOOP, TRIANGLE_HOLE])
     GLU.gluEndSurface(nurb)
     assert 'trimming' in nurb.unsupported
     assert GL.glGetError() == 0

@@ -156,8 +156,9 @@ CASES = {
                                     [(GLU_SAMPLING_TOLERANCE, 10.0)]),
 }
 
-# holes: libGLU's regions, grids and vertices are reproduced but not all of its nurbtess
-# triangulation (nurb.unsupported says so); the trim curves are tessellated as libGLU does
+# holes: libGLU's regions, grids and nurbtess triangulation are reproduced (not a t split,
+# nor sampling subdivision: those are drawn untrimmed); the trim curves are tessellated as
+# libGLU does
 # (the boundary points below), and loops that are all holes draw nothing, as in libGLU
 SMALL_TRIANGLE = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]
 INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]],
@@ -181,6 +182,21 @@ HOLE_CASES = {
     'quad-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                        trims=[EDGE_LOOP, [[[0.238, 0.35], [0.258, 0.392], [0.505, 0.398],
                                            [0.506, 0.391], [0.238, 0.35]]]]),
+    # a pwl hole cut three times (its arcs split by Mesa's arc_split: the crossing
+    # pieces go through the intersections, ahead of the bottom side in the next split)
+    'pwl-hole-3-cuts': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                             trims=[EDGE_LOOP, [[[0.745, 0.539], [0.675, 0.5], [0.596, 0.484],
+                                                 [0.549, 0.602], [0.617, 0.718], [0.665, 0.705],
+                                                 [0.689, 0.744], [0.771, 0.67], [0.745, 0.539]]]]),
+    # two pwl holes: a piece between cuts holds two loops, sliced in Bin order
+    'two-pwl-holes': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 50.0)],
+                           (BEGIN, VERTEX, END),
+                           trims=[EDGE_LOOP, [[[0.45, 0.467], [0.239, 0.329], [0.23, 0.4],
+                                               [0.102, 0.476], [0.195, 0.528], [0.159, 0.535],
+                                               [0.219, 0.62], [0.308, 0.605], [0.309, 0.619],
+                                               [0.45, 0.467]]],
+                                  [[[0.735, 0.541], [0.566, 0.624], [0.758, 0.729], [0.78, 0.726],
+                                    [0.809, 0.699], [0.834, 0.676], [0.735, 0.541]]]]),
     # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
     'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP],
                                 TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
@@ -410,14 +426,14 @@ def _boundary_points(case):
             for loop in loops]
 
 
-@pytest.mark.parametrize('name', [n for n in HOLE_CASES
-                                  if not n.startswith('lone') and 'outline' not in n])
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES if not n.startswith('lone')
+                                  and 'outline' not in n and len(HOLE_CASES[n]['trims']) == 2])
 def test_trim_curves_tessellated_as_libglu(libglu_holes, name):
     """trim.c's order-4 curve and pwl, a rational GLU_MAP1_TRIM_3 circle, a pwl triangle:
     every point our arc tessellation (arctess.cc tessellateNonlinear at Quilt::findRates'
     step) puts on the hole's boundary is, evaluated, bit for bit a vertex libGLU emits;
-    and as many: a different step would miss some.  (The triangulation between them,
-    libGLU's nurbtess, is not reproduced: these surfaces are drawn untrimmed.)"""
+    and as many: a different step would miss some (also where the triangulation is not
+    reproduced and the surface is drawn untrimmed)."""
     theirs = {tuple(e[1:4]) for e in libglu_holes[name]['log'] if e[0] == str(VERTEX)}
     outer, hole = _boundary_points(HOLE_CASES[name])
     assert len(hole) >= 4 and len(theirs) > 10 * len(hole)
@@ -437,16 +453,14 @@ def _prims(log):
 
 
 @pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
-                                  'quad-hole'])
-def test_holes_have_libglus_vertices_and_grid_blocks(libglu_holes, name):
-    """An outer loop with a hole: libGLU's monotone regions and their grids, so exactly
-    libGLU's set of vertices, and its rectangle blocks (the GL_QUAD_STRIPs) in order; the
-    fans between grid and trim curves are not libGLU's (ear clipping, not sampleMonoPoly),
-    which nurb.unsupported says (test_glu_nurbs)."""
-    theirs, mine = _prims(libglu_holes[name]['log']), _prims(ours(name, HOLE_CASES)['log'])
-    assert {v for _, p in mine for v in p} == {v for _, p in theirs for v in p}
-    strips = [[p for m, p in prims if m == GL_QUAD_STRIP] for prims in (theirs, mine)]
-    assert len(strips[0]) > 10 and strips[1] == strips[0]
+                                  'quad-hole', 'pwl-hole-3-cuts', 'two-pwl-holes'])
+def test_holes_match_libglu(libglu_holes, name):
+    """An outer loop with holes: libGLU's monotone regions and grids, nurbtess's fans
+    (sampleMonoPoly) and quad strips per region, and the degenerate triangles monosplitInS
+    draws over the split edges, in libGLU's order: the identical stream."""
+    theirs, mine = libglu_holes[name], ours(name, HOLE_CASES)
+    assert sum(e[0] == str(BEGIN) for e in theirs['log']) > 100
+    assert mine['log'] == theirs['log'], _first_difference(theirs['log'], mine['log'])
 
 
 def test_holes_not_reproduced_are_drawn_untrimmed():

@@ -21,10 +21,10 @@ PROGRAMS = wp.corpus()
 # writing the corpus -- display-list colours, colour material after Begin/End,
 # glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
 KNOWN = {
-    "nurbs_trim_hole": "trim.c's hole: pyfixedgl.GLU.nurbs reproduces libGLU's monotone "
-                          "regions, grids, vertices and grid blocks but not nurbtess's "
-                          "sampleMonoPoly fans between grid and trim curves (Subdivider::"
-                          "monosplitInS, Slicer::slice_new): the triangles differ",
+    "nurbs_trim_hole": "trim.c's third hole, a pwl triangle with a side parallel to s: "
+                       "libGLU cuts it in t too (Subdivider::findIrregularT / monosplitInT), "
+                       "which pyfixedgl.GLU.nurbs does not, so it is drawn untrimmed (the "
+                       "order-4 curve and circle frames are exact)",
 }
 
 

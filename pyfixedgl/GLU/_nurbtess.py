@@ -410,6 +410,39 @@ def strip_of_fan_right(chain, large, small, grid, vline, ulo, uhi, out, grid_up)
         triangulate_xy_mono(trim, pts, out)
 
 
+def _both_corners(left, ls, le, right, rs, re, i1, i2, lgp, rgp, up):
+    """findUpCorners / findDownCorners where both chains have a point beyond the grid
+    line: the nearer one is one corner; the other is the chain's extreme point up to the
+    other chain's point, unless the grid point would see past it."""
+    beyond = (lambda a, b: a > b) if up else (lambda a, b: a < b)
+
+    def scan(chain, i, s, e):
+        return range(i - 1, s - 1, -1) if up else range(i + 1, e + 1)
+    if (left[i1][1] <= right[i2][1]) if up else (left[i1][1] >= right[i2][1]):
+        tmax, ti = left[i1][0], i1
+        for i in scan(left, i1, ls, le):
+            if beyond(left[i][1], right[i2][1]):
+                break
+            if left[i][0] > tmax:
+                ti, tmax = i, left[i][0]
+        if intersect_chain(left, ls, le, rgp, right[i2]):
+            return 0, i1, 0, i1
+        if tmax >= right[i2][0] or tmax >= rgp[0]:
+            return 0, i1, 0, ti
+        return 0, i1, 2, i2
+    tmin, ti = right[i2][0], i2
+    for i in scan(right, i2, rs, re):
+        if beyond(right[i][1], left[i1][1]):
+            break
+        if right[i][0] < tmin:
+            ti, tmin = i, right[i][0]
+    if intersect_chain(right, rs, re, lgp, left[i1]):
+        return 2, i2, 2, i2
+    if tmin <= left[i1][0] or tmin <= lgp[0]:
+        return 2, ti, 2, i2
+    return 0, i1, 2, i2
+
+
 def find_up_corners(top, left, ls, le, right, rs, re, v, uleft, uright):
     """findUpCorners: (left where, left index, right where, right index); where 0 left
     chain, 1 top vertex, 2 right chain."""
@@ -445,34 +478,8 @@ def find_up_corners(top, left, ls, le, right, rs, re, v, uleft, uright):
             rw = 1
         else:
             rw, ri = 0, ti
-    elif left[i1][1] <= right[i2][1]:
-        lw, li = 0, i1
-        tmax, ti = left[i1][0], i1
-        for i in range(i1 - 1, ls - 1, -1):
-            if left[i][1] > right[i2][1]:
-                break
-            if left[i][0] > tmax:
-                ti, tmax = i, left[i][0]
-        if intersect_chain(left, ls, le, rgp, right[i2]):
-            rw, ri = 0, i1
-        elif tmax >= right[i2][0] or tmax >= uright:
-            rw, ri = 0, ti
-        else:
-            rw, ri = 2, i2
     else:
-        rw, ri = 2, i2
-        tmin, ti = right[i2][0], i2
-        for i in range(i2 - 1, rs - 1, -1):
-            if right[i][1] > left[i1][1]:
-                break
-            if right[i][0] < tmin:
-                ti, tmin = i, right[i][0]
-        if intersect_chain(right, rs, re, lgp, left[i1]):
-            lw, li = 2, i2
-        elif tmin <= left[i1][0] or tmin <= uleft:
-            lw, li = 2, ti
-        else:
-            lw, li = 0, i1
+        lw, li, rw, ri = _both_corners(left, ls, le, right, rs, re, i1, i2, lgp, rgp, True)
     return lw, li, rw, ri
 
 
@@ -516,34 +523,8 @@ def find_down_corners(bot, left, ls, le, right, rs, re, v, uleft, uright):
                 rw = 1
             else:
                 rw, ri = 0, ti
-    elif left[i1][1] >= right[i2][1]:
-        lw, li = 0, i1
-        ti, tmax = i1, left[i1][0]
-        for i in range(i1 + 1, le + 1):
-            if left[i][1] < right[i2][1]:
-                break
-            if left[i][0] > tmax:
-                ti, tmax = i, left[i][0]
-        if intersect_chain(left, ls, le, rgp, right[i2]):
-            rw, ri = 0, i1
-        elif tmax >= right[i2][0] or tmax >= uright:
-            rw, ri = 0, ti
-        else:
-            rw, ri = 2, i2
     else:
-        rw, ri = 2, i2
-        ti, tmin = i2, right[i2][0]
-        for i in range(i2 + 1, re + 1):
-            if right[i][1] < left[i1][1]:
-                break
-            if right[i][0] < tmin:
-                ti, tmin = i, right[i][0]
-        if intersect_chain(right, rs, re, lgp, left[i1]):
-            lw, li = 2, i2
-        elif tmin <= left[i1][0] or tmin <= uleft:
-            lw, li = 2, ti
-        else:
-            lw, li = 0, i1
+        lw, li, rw, ri = _both_corners(left, ls, le, right, rs, re, i1, i2, lgp, rgp, False)
     return lw, li, rw, ri
 
 
@@ -650,46 +631,30 @@ def grid_indices(loop, top, first, last, grid):
 
 
 # ------------------------------------------------------------- sampleComp*.cc
-def left_single_trim_edge_region_gen(top, bot, left, ls, le, gc, g0, g1, right,
-                                     ru0, ru1, rd0, rd1, out):
-    """sampleLeftSingleTrimEdgeRegionGen."""
-    arr = [right[i] for i in range(ru0, ru1 + 1)]
+def single_trim_edge_region_gen(top, bot, chain, cs, ce, gc, g0, g1, other,
+                                u0, u1, d0, d1, out, left):
+    """sampleLeftSingleTrimEdgeRegionGen (``left``) / sampleRightSingleTrimEdgeRegionGen:
+    the chain against the grid chain's end points (their stair-case fans first) and the
+    other chain's up and down sections."""
+    arr = [other[i] for i in range(u0, u1 + 1)]
     arr.append(gc.verts[g0])
     for i in range(g0 + 1, g1 + 1):
         arr.append(gc.verts[i])
-        gc.left_end_fan(i, out)
-    arr += [right[i] for i in range(rd0, rd1 + 1)]
-    rec_gen(top, bot, left, ls, le, arr, 0, len(arr) - 1, out)
+        (gc.left_end_fan if left else gc.right_end_fan)(i, out)
+    arr += [other[i] for i in range(d0, d1 + 1)]
+    if left:
+        rec_gen(top, bot, chain, cs, ce, arr, 0, len(arr) - 1, out)
+    else:
+        rec_gen(top, bot, arr, 0, len(arr) - 1, chain, cs, ce, out)
 
 
-def right_single_trim_edge_region_gen(top, bot, right, rs, re, gc, g0, g1, left,
-                                      lu0, lu1, ld0, ld1, out):
-    """sampleRightSingleTrimEdgeRegionGen."""
-    arr = [left[i] for i in range(lu0, lu1 + 1)]
-    arr.append(gc.verts[g0])
-    for i in range(g0 + 1, g1 + 1):
-        arr.append(gc.verts[i])
-        gc.right_end_fan(i, out)
-    arr += [left[i] for i in range(ld0, ld1 + 1)]
-    rec_gen(top, bot, arr, 0, len(arr) - 1, right, rs, re, out)
-
-
-def left_single_trim_edge_region(upper, lower, gc, b, e, out):
-    """sampleLeftSingleTrimEdgeRegion."""
+def single_trim_edge_region(upper, lower, gc, b, e, out, left):
+    """sampleLeftSingleTrimEdgeRegion / sampleRightSingleTrimEdgeRegion."""
     arr = [gc.verts[b]]
     for i in range(b + 1, e + 1):
         arr.append(gc.verts[i])
-        gc.left_end_fan(i, out)
-    mono2(upper, lower, arr, 0, e - b, 0, out)
-
-
-def right_single_trim_edge_region(upper, lower, gc, b, e, out):
-    """sampleRightSingleTrimEdgeRegion."""
-    arr = [gc.verts[b]]
-    for i in range(b + 1, e + 1):
-        arr.append(gc.verts[i])
-        gc.right_end_fan(i, out)
-    mono2(upper, lower, arr, 0, e - b, 1, out)
+        (gc.left_end_fan if left else gc.right_end_fan)(i, out)
+    mono2(upper, lower, arr, 0, e - b, 0 if left else 1, out)
 
 
 def _check_middle(chain, b, e, vup, vbelow):
@@ -749,7 +714,7 @@ def left_strip_rec_f(left, tl, bl, gc, gs, ge, out):
                 if i2 > ge:
                     break
             i2 -= 1
-            left_single_trim_edge_region(upper, lower, gc, gs + 1, i2, out)
+            single_trim_edge_region(upper, lower, gc, gs + 1, i2, out, True)
             tl, gs = i1 + 1, i2
             continue
         return
@@ -779,107 +744,71 @@ def right_strip_rec_f(right, tr, br, gc, gs, ge, out):
                 if i2 > ge:
                     break
             i2 -= 1
-            right_single_trim_edge_region(upper, lower, gc, gs + 1, i2, out)
+            single_trim_edge_region(upper, lower, gc, gs + 1, i2, out, False)
             tr, gs = i1 + 1, i2
             continue
         return
 
 
-def comp_left(top, bot, left, ls, le, right, rs, re, gc, g1, g2, uw, ui, dw, di, out):
-    """sampleCompLeft."""
-    mid1 = below_gen(left, gc.v(g1), ls, le)
+def comp_side(top, bot, left, ls, le, right, rs, re, gc, g1, g2, uw, ui, dw, di, out,
+              is_left):
+    """sampleCompLeft (``is_left``: the left chain against the left grid chain) /
+    sampleCompRight: the corners read, then one region between the corners, or two and
+    the strip between them where a trim vertex lies between the component's lines."""
+    own, chain, s, e = (0, left, ls, le) if is_left else (2, right, rs, re)
+    other, os_, oe = (right, rs, re) if is_left else (left, ls, le)
+    mid1 = below_gen(chain, gc.v(g1), s, e)
     mid2 = -1
     gm1 = gm2 = 0
-    if mid1 <= le and g1 < g2 and left[mid1][1] >= gc.v(g2):
-        mid2 = above_gen(left, gc.v(g2), mid1, le)
-        gm1 = gc.lookfor(left[mid1][1], g1, g2)
-        gm2 = 1 + gc.lookfor(left[mid2][1], gm1, g2)
-    if uw == 0:
-        ctop, cls, crue = left[ui], ui + 1, -1
-    elif uw == 1:
-        ctop, cls, crue = top, ls, -1
+    if mid1 <= e and g1 < g2 and chain[mid1][1] >= gc.v(g2):
+        mid2 = above_gen(chain, gc.v(g2), mid1, e)
+        if is_left:
+            gm1 = gc.lookfor(chain[mid1][1], g1, g2)
+            gm2 = 1 + gc.lookfor(chain[mid2][1], gm1, g2)
+        else:
+            t = chain[mid1][1]
+            gm1 = g1
+            if gc.v(g1) != t:
+                while gc.v(gm1) > t:
+                    gm1 += 1
+                gm1 -= 1
+            t = chain[mid2][1]
+            gm2 = gm1 + 1
+            while gm2 <= g2 and not gc.v(gm2) <= t:
+                gm2 += 1
+    if uw == own:
+        ctop, cs, oue = chain[ui], ui + 1, -1
     else:
-        ctop, cls, crue = top, ls, ui
-    if dw == 0:
-        cbot, cle, crds = left[di], di - 1, re + 1
-    elif dw == 1:
-        cbot, cle, crds = bot, le, re + 1
+        ctop, cs, oue = top, s, (-1 if uw == 1 else ui)
+    if dw == own:
+        cbot, ce, ods = chain[di], di - 1, oe + 1
     else:
-        cbot, cle, crds = bot, le, di
+        cbot, ce, ods = bot, e, (oe + 1 if dw == 1 else di)
     if mid2 >= 0:
-        left_single_trim_edge_region_gen(ctop, left[mid1], left, cls, mid1 - 1, gc, g1, gm1,
-                                         right, rs, crue, 0, -1, out)
-        left_single_trim_edge_region_gen(left[mid2], cbot, left, mid2 + 1, cle, gc, gm2, g2,
-                                         right, 0, -1, crds, re, out)
-        left_strip_rec_f(left, mid1, mid2, gc, gm1, gm2, out)
+        single_trim_edge_region_gen(ctop, chain[mid1], chain, cs, mid1 - 1, gc, g1, gm1,
+                                    other, os_, oue, 0, -1, out, is_left)
+        single_trim_edge_region_gen(chain[mid2], cbot, chain, mid2 + 1, ce, gc, gm2, g2,
+                                    other, 0, -1, ods, oe, out, is_left)
+        (left_strip_rec_f if is_left else right_strip_rec_f)(chain, mid1, mid2, gc, gm1, gm2,
+                                                             out)
     else:
-        left_single_trim_edge_region_gen(ctop, cbot, left, cls, cle, gc, g1, g2,
-                                         right, rs, crue, crds, re, out)
+        single_trim_edge_region_gen(ctop, cbot, chain, cs, ce, gc, g1, g2,
+                                    other, os_, oue, ods, oe, out, is_left)
 
 
-def comp_right(top, bot, left, ls, le, right, rs, re, gc, g1, g2, uw, ui, dw, di, out):
-    """sampleCompRight."""
-    mid1 = below_gen(right, gc.v(g1), rs, re)
-    mid2 = -1
-    gm1 = gm2 = 0
-    if mid1 <= re and g1 < g2 and right[mid1][1] >= gc.v(g2):
-        mid2 = above_gen(right, gc.v(g2), mid1, re)
-        t = right[mid1][1]
-        gm1 = g1
-        if gc.v(g1) != t:
-            while gc.v(gm1) > t:
-                gm1 += 1
-            gm1 -= 1
-        t = right[mid2][1]
-        gm2 = gm1 + 1
-        while gm2 <= g2 and not gc.v(gm2) <= t:
-            gm2 += 1
-    if uw == 2:
-        ctop, crs, clue = right[ui], ui + 1, -1
-    elif uw == 1:
-        ctop, crs, clue = top, rs, -1
-    else:
-        ctop, crs, clue = top, rs, ui
-    if dw == 2:
-        cbot, cre, clds = right[di], di - 1, le + 1
-    elif dw == 1:
-        cbot, cre, clds = bot, re, le + 1
-    else:
-        cbot, cre, clds = bot, re, di
-    if mid2 >= 0:
-        right_single_trim_edge_region_gen(ctop, right[mid1], right, crs, mid1 - 1, gc, g1, gm1,
-                                          left, ls, clue, 0, -1, out)
-        right_single_trim_edge_region_gen(right[mid2], cbot, right, mid2 + 1, cre, gc, gm2, g2,
-                                          left, 0, -1, clds, le, out)
-        right_strip_rec_f(right, mid1, mid2, gc, gm1, gm2, out)
-    else:
-        right_single_trim_edge_region_gen(ctop, cbot, right, crs, cre, gc, g1, g2,
-                                          left, ls, clue, clds, le, out)
-
-
-def _top_right_segment(chain, s, e, u):
-    """findTopRightSegment: (small, large)."""
+def _top_segment(chain, s, e, u, left):
+    """findTopLeftSegment (``left``) / findTopRightSegment: (small, large), large the last
+    point at or beyond u (right of it for the left chain), [small, large] strictly
+    u-monotone."""
+    def beyond(x, y):
+        return x >= y if left else x <= y
     i = e
-    while i >= s and not chain[i][0] <= u:
+    while i >= s and not beyond(chain[i][0], u):
         i -= 1
     large, small = i, None
     if large >= s:
         i = large
-        while i > s and not chain[i - 1][0] >= chain[i][0]:
-            i -= 1
-        small = i
-    return small, large
-
-
-def _top_left_segment(chain, s, e, u):
-    """findTopLeftSegment: (small, large)."""
-    i = e
-    while i >= s and not chain[i][0] >= u:
-        i -= 1
-    large, small = i, None
-    if large >= s:
-        i = large
-        while i > s and not chain[i - 1][0] <= chain[i][0]:
+        while i > s and not beyond(chain[i][0], chain[i - 1][0]):
             i -= 1
         small = i
     return small, large
@@ -890,7 +819,7 @@ def top_right_with_grid_line(top, right, rs, re, grid, gv, lu, ru, out):
     if re < rs:
         grid.fan_with_point(gv, lu, ru, top, out)
         return
-    small, large = _top_right_segment(right, rs, re, grid.u[ru])
+    small, large = _top_segment(right, rs, re, grid.u[ru], False)
     if large < re:
         ttop = right[large] if large >= rs else top
         rec_gen_opt(ttop, (grid.u[ru], grid.v[gv]), [], 1, 0, right, large + 1, re, out)
@@ -985,29 +914,18 @@ def comp_top(top, left, ls, right, rs, lgc, rgc, g1, uw, ui, rw, ri, out):
         comp_top_simple(top, left, ls, right, rs, lgc, rgc, g1, uw, ui, rw, ri, out)
 
 
-def _bot_left_segment(chain, e, corner, u):
-    """findBotLeftSegment: (mono, pass)."""
+def _bot_segment(chain, e, corner, u, left):
+    """findBotLeftSegment (``left``) / findBotRightSegment: (mono, pass), pass the first
+    point at or beyond u, [pass, mono] strictly u-monotone."""
+    def beyond(x, y):
+        return x >= y if left else x <= y
     i = corner
-    while i <= e and not chain[i][0] >= u:
+    while i <= e and not beyond(chain[i][0], u):
         i += 1
     pas, mono = i, None
     if pas <= e:
         i = pas
-        while i < e and not chain[i + 1][0] <= chain[i][0]:
-            i += 1
-        mono = i
-    return mono, pas
-
-
-def _bot_right_segment(chain, e, corner, u):
-    """findBotRightSegment: (mono, pass)."""
-    i = corner
-    while i <= e and not chain[i][0] <= u:
-        i += 1
-    pas, mono = i, None
-    if pas <= e:
-        i = pas
-        while i < e and not chain[i + 1][0] >= chain[i][0]:
+        while i < e and not beyond(chain[i][0], chain[i + 1][0]):
             i += 1
         mono = i
     return mono, pas
@@ -1018,7 +936,7 @@ def bot_right_with_grid_line(bot, right, re, corner, grid, gv, lu, ru, out):
     if re < corner:
         grid.fan_with_point(gv, lu, ru, bot, out)
         return
-    mono, pas = _bot_right_segment(right, re, corner, grid.u[ru])
+    mono, pas = _bot_segment(right, re, corner, grid.u[ru], False)
     if pas > corner:
         tbot = right[pas] if pas <= re else bot
         mono2((grid.u[ru], grid.v[gv]), tbot, right, corner, pas - 1, 0, out)
@@ -1047,7 +965,7 @@ def bot_left_with_grid_line(bot, left, le, corner, grid, gv, lu, ru, out):
     if le < corner:
         grid.fan_with_point(gv, lu, ru, bot, out)
         return
-    mono, pas = _bot_left_segment(left, le, corner, grid.u[lu])
+    mono, pas = _bot_segment(left, le, corner, grid.u[lu], True)
     if pas > corner:
         tbot = left[pas] if pas <= le else bot
         mono2((grid.u[lu], grid.v[gv]), tbot, left, corner, pas - 1, 1, out)
@@ -1148,8 +1066,9 @@ def mono_poly_rec(top, bot, left, ls, right, rs, lgc, rgc, gs, out, blocks):
         dw, di, drw, dri = find_down_corners(tbot, left, ls, bl, right, rs, br,
                                              lgc.v(i2), lgc.u(i2), rgc.u(i2))
         # sampleConnectedComp
-        comp_left(top, tbot, left, ls, bl, right, rs, br, lgc, i1, i2, uw, ui, dw, di, out)
-        comp_right(top, tbot, left, ls, bl, right, rs, br, rgc, i1, i2, urw, uri, drw, dri, out)
+        comp_side(top, tbot, left, ls, bl, right, rs, br, lgc, i1, i2, uw, ui, dw, di, out, True)
+        comp_side(top, tbot, left, ls, bl, right, rs, br, rgc, i1, i2, urw, uri, drw, dri, out,
+                  False)
         comp_top(top, left, ls, right, rs, lgc, rgc, i1, uw, ui, urw, uri, out)
         comp_bot(tbot, left, bl, right, br, lgc, rgc, i2, dw, di, drw, dri, out)
         blocks.append((lgc.vline(i1), lgc.vline(i2), lgc.inner[i1:i2 + 1], rgc.inner[i1:i2 + 1]))

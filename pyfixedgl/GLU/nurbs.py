@@ -78,30 +78,33 @@ An outer counter-clockwise loop with holes (trim.c; GLU_FILL / GLU_OUTLINE_POLYG
 one-patch surface that needs no sampling subdivision, no GLU_CULLING) is cut into
 libGLU's monotone regions (Subdivider::findIrregularS + monosplitInS: an s cut through
 every reflex local t extremum of the loops, the cut joined by pwl arcs at the t step, as
-join_s does), and each region gets slice_new's grid (its bounding box, the interior steps,
-gridWrap's accumulated values) and sampleMonoPoly's rectangle blocks (inner indices by
-findLeft/RightGridIndices' float formulas) drawn as one glMapGrid2d + a glEvalMesh2 row
-each (evalRBArray).  Checked in GLU_NURBS_TESSELLATOR mode for trim.c's hole (tolerance 25
-and default), a rational circle and random pwl polygons (6 of 8; the other two miss one
-grid point that only libGLU's fans use): libGLU's vertex set exactly, and its quad strips
-(zero-width rows too) in order.  A loop that touches a cut at a point breaks the cut's
-pwl arcs there, on both sides, as libGLU does; a region pinched at such a point is two.  The rest of each region (the region less its blocks, between the grid and the
-trim points) is triangulated from the same vertices by ear clipping, covering the same
-area -- not sampleMonoPoly's / monoTriangulation's fans, so the triangles (and their
-order, and the degenerate triangles libGLU draws over the cuts) differ: against libGLU,
-97.7 % of trim.c's pixels are exact (87.8 % drawn untrimmed), 97.6 % for the circle,
-96.1 % for trim.c at the default tolerance, and ``nurb.unsupported`` stays set to say so.
+join_s does; a loop that touches a cut at a point breaks the cut's pwl arcs there, on
+both sides, and a region pinched there is two), and each region is sliced as
+Slicer::slice_new does: its grid (bounding box, the interior steps, gridWrap's
+accumulated values) and nurbtess's triangulation of it (_nurbtess: sampleMonoPoly's
+connected components of grid lines, sampleCompLeft / Right / Top / Bot's fans between
+grid and trim points, monoTriangulation's reflex chains, the u-cusp split), the fans
+drawn first (evalStream), then the rectangle blocks as a glMapGrid2d + a glEvalMesh2 row
+each (evalRBArray).  The degenerate triangles Mesa's arc_split draws over each edge a cut
+splits come in libGLU's order, found by running the trim arcs through the Bin of
+Subdivider::split (_bins: partition, classify_*, ccwTurn_s*, ArcSdirSorter, join_s,
+adopt, after the splits at the patch's sides), which also gives the order the loops of
+one piece are sliced in.  Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the
+identical callback stream for trim.c's hole (tolerance 25 and default), a rational
+circle and pwl holes (one cut three times, two holes), and 45 of 46 random pwl holes
+(the other: one point of a cut's pwl join differs in t); trim.c's pixels are libGLU's.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
 sampling subdivision, holes with an edge parallel to the s axis (findIrregularT's t
-splits, e.g. a triangle with a horizontal side) or along a cut, other shapes, a rectangle
-side on an interior breakpoint; those surfaces are drawn untrimmed (no GL error) and
-``nurb.unsupported`` names the reason: about 85-91 % of pixels then match libGLU's (the
-hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
+splits, e.g. a triangle with a horizontal side) or along a cut, sampleMonoPoly on a grid
+of two lines (its convex / u-direction special cases) and monoPolyPart (more than one u
+cusp in monoTriangulationRecGenOpt), other shapes, a rectangle side on an interior
+breakpoint; those surfaces are drawn untrimmed (no GL error) and ``nurb.unsupported``
+names the reason: about 85-91 % of pixels then match libGLU's (the hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
 import numpy as np
 
-from . import _nurbtess
+from . import _bins, _nurbtess
 from ._constants import (GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_SAMPLING_TOLERANCE,
                          GLU_DISPLAY_MODE, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
                          GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, GLU_NURBS_RENDERER,
@@ -1334,6 +1337,21 @@ def _trim_curve_arcs(curve, type_, geo_step):
     return arcs
 
 
+def _curve_pieces(loop, geo_step):
+    """The arcs Subdivider::addArc makes of a trim loop (a pwl curve, each Bezier segment
+    of a nurbs curve), in call order, each as its monotone pieces (monotonize)."""
+    out = []
+    for kind, data, type_ in loop:
+        if kind == 'nurbs':
+            segments = _trim_curve_arcs(data, type_, geo_step)
+        elif type_ == GLU_MAP1_TRIM_3:
+            segments = [[(f32(p[0] / p[2]), f32(p[1] / p[2])) for p in data]]
+        else:
+            segments = [[(f32(p[0]), f32(p[1])) for p in data]]
+        out += [_monotone_arcs(seg) for seg in segments]
+    return out
+
+
 def _outline_loops(nurb, loops, geo_step, sb, tb):
     """GLU_OUTLINE_PATCH of trim loops on a one-patch surface, holes and all: the line
     strips in libGLU's order, or None where that is not reproduced (a loop touching or
@@ -1365,15 +1383,7 @@ def _outline_loops(nurb, loops, geo_step, sb, tb):
             bottom, right, top, left = rect[2]
             strips = [list(reversed(side)) for side in (left, top, right, bottom)]
             continue
-        for kind, data, type_ in loop:
-            if kind == 'nurbs':
-                segments = _trim_curve_arcs(data, type_, geo_step)
-            elif type_ == GLU_MAP1_TRIM_3:
-                segments = [[(f32(p[0] / p[2]), f32(p[1] / p[2])) for p in data]]
-            else:
-                segments = [[(f32(p[0]), f32(p[1])) for p in data]]
-            for seg in segments:
-                curves.append((li, _monotone_arcs(seg)))
+        curves += [(li, pieces) for pieces in _curve_pieces(loop, geo_step)]
     head, stay = [], []
     for li, pieces in reversed(curves):
         if pieces:
@@ -1524,11 +1534,10 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
                         for p in polygons for q in p)):
             out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
             if _draw_holes(nurb, out, quilts, [_closed(p) for p in polygons],
+                           [(li, pieces) for li, loop in enumerate(loops)
+                            for pieces in _curve_pieces(loop, geo_step)],
                            (sb[0], tb[0]), (sb[1], tb[1]),
                            GL_LINE if nurb.display != GLU_FILL else GL_FILL):
-                nurb._unsupported('trimming with holes: libGLU\'s monotone regions and grids, '
-                                  'the triangulation between grid and trim curves not '
-                                  'libGLU\'s (nurbtess sampleMonoPoly)')
                 return
         # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
         if trim is None or any(x in (trim[0][k], trim[1][k]) for k in (0, 1)
@@ -1842,7 +1851,11 @@ def _split_s(polys, c, rate):
             p, q = poly[i], poly[(i + 1) % n]
             ring.append(p)
             if (p[0] - c) * (q[0] - c) < 0.0:
-                t = f32(p[1] + f32(f32(c - p[0]) / f32(q[0] - p[0])) * f32(q[1] - p[1]))
+                # vert_interp: from the end below the cut
+                lo_, hi_ = (p, q) if p[0] < q[0] else (q, p)
+                t = lo_[1] if lo_[1] == hi_[1] else f32(
+                    lo_[1] + f32(f32(f32(c - lo_[0]) / f32(hi_[0] - lo_[0]))
+                                 * f32(hi_[1] - lo_[1])))
                 ring.append((f32(c), t))
         where = [0 if p[0] < c else 1 if p[0] > c else None for p in ring]
         stops.update(p[1] for p, w in zip(ring, where) if w is None)
@@ -1919,7 +1932,7 @@ def _unpinch(loop):
 def _hole_regions(polys, lo, hi, t_rate):
     """The monotone regions libGLU slices (Subdivider::monosplitInS: the loops cut at
     findIrregularS's s values strictly inside the patch, each cut joined at the t step):
-    counter-clockwise loops, or None where that is not reproduced (a piece that
+    (the cuts, per piece between cuts its counter-clockwise loops), or None where that is not reproduced (a piece that
     monosplitInT would cut again, findIrregularT; a degenerate cut)."""
     cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
     # an edge along t = const inside the patch (findIrregularT's case, and cuts along it)
@@ -1938,10 +1951,10 @@ def _hole_regions(polys, lo, hi, t_rate):
     pieces.append(rest)
     if any(_irregular(piece, 1) for piece in pieces):
         return None
-    done = [part for piece in pieces for loop in piece for part in _unpinch(loop)]
-    if any(len(p) < 3 or _signed_area(p) <= 0.0 for p in done):
+    done = [[part for loop in piece for part in _unpinch(loop)] for piece in pieces]
+    if any(len(p) < 3 or _signed_area(p) <= 0.0 for piece in done for p in piece):
         return None
-    return done
+    return cuts, done
 
 
 def _ear_clip(poly):
@@ -2210,28 +2223,56 @@ def _draw_region(out, region, mesh_mode):
             out.mesh2(mesh_mode, lefts[k + 1], rights[k + 1], n_v - 1 - i, n_v - i)
 
 
-def _draw_holes(nurb, out, quilts, polys, a, b, mesh_mode):
+def _slicing_order(regions, loops):
+    """The regions of one piece in the order libGLU slices its loops (``loops``: their
+    points in Bin order, from _bins), each region matched to the loop sharing most of
+    its points; as found without that."""
+    order = []
+    for pts in loops or ():
+        pts = set(pts)
+        best = max((k for k in range(len(regions)) if k not in order),
+                   key=lambda k: len(pts.intersection(regions[k])), default=None)
+        if best is not None and pts.intersection(regions[best]):
+            order.append(best)
+    return order + [k for k in range(len(regions)) if k not in order]
+
+
+def _draw_holes(nurb, out, quilts, polys, curves, a, b, mesh_mode):
     """One patch [a, b] trimmed by an outer loop with holes: False (before any GL call)
     where this is not done (sampling subdivision, cuts _hole_regions does not make, a
-    triangulation _nurbtess does not port)."""
+    triangulation _nurbtess does not port).  ``curves``: the trim's arcs as
+    _curve_pieces gives them, loop by loop, for the order of the degenerate triangles
+    monosplitInS draws over the edges its cuts split (_bins)."""
     items = [(q, _sample_image(nurb, q, q.patch((0, 0))), None) for q in quilts]
     ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
     if need:
         return False
-    regions = _hole_regions(polys, a, b, pt.step)
-    if regions is None:
+    found = _hole_regions(polys, a, b, pt.step)
+    if found is None:
         return False
+    cuts, pieces = found
     # ulinear / vlinear: the order of the first map (Patchlist::get_uorder)
     linear = (quilts[0].specs[0].order == 2, quilts[0].specs[1].order == 2)
     try:
-        drawn = [_slice_region(poly, ps.step, pt.step, linear) for poly in regions]
+        drawn = [[_slice_region(poly, ps.step, pt.step, linear) for poly in piece]
+                 for piece in pieces]
     except _nurbtess.NotReproduced:
         return False
+    try:
+        events = _bins.monosplit_events(curves, (a[0], b[0]), (a[1], b[1]), cuts)
+    except (_bins.NotReproduced, ValueError, IndexError, AttributeError, TypeError):
+        events = [('leaf', k, None) for k in range(len(pieces))]
+        nurb._unsupported('trimming with holes: the degenerate triangles libGLU draws '
+                          'over the edges its monotone cuts split are left out')
     out.begin_surface(nurb.display != GLU_FILL)
     _download(nurb, out, quilts, a, b)
-    for region in drawn:
-        if region is not None:
-            _draw_region(out, region, mesh_mode)
+    for event in events:
+        if event[0] == 'tri':
+            out.fan(event[1])
+            continue
+        for k in _slicing_order(pieces[event[1]], event[2]):
+            if drawn[event[1]][k] is not None:
+                _draw_region(out, drawn[event[1]][k], mesh_mode)
     out.end_surface()
     return True
 
