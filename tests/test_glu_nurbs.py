@@ -486,18 +486,21 @@ def test_cases_are_reproduced_not_approximated(name):
     assert made[0].unsupported is None
 
 
-def test_hole_needing_a_t_split_is_flagged():
-    """A hole with an edge parallel to the s axis (a pwl triangle: findIrregularT's t
-    split, not reproduced) is drawn untrimmed and flagged, without a GL error; trim.c's
-    hole is reproduced (test_cases_are_reproduced_not_approximated)."""
+def test_hole_with_an_edge_along_a_cut_is_flagged():
+    """A square hole: its sides parallel to t lie on libGLU's monotone cuts (Bin::adopt
+    of arcs on the line, not reproduced), so it is drawn untrimmed and flagged, without a
+    GL error; trim.c's hole is reproduced (test_cases_are_reproduced_not_approximated)."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
-    pyfixedgl.Context(8, 8)
+    case = CASES['hill-trim-c-hole']
+    pyfixedgl.Context(*case['size'])
+    view(GL, GLU, case)
     nurb = GLU.gluNewNurbsRenderer()
+    GLU.gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 25.0)
     GLU.gluBeginSurface(nurb)
     GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32), GL_MAP2_VERTEX_3)
-    trim(GLU, nurb, [EDGE_LOOP, TRIANGLE_HOLE])
+    trim(GLU, nurb, [EDGE_LOOP, [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]]])
     GLU.gluEndSurface(nurb)
     assert 'trimming' in nurb.unsupported
     assert GL.glGetError() == 0

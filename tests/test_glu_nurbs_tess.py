@@ -453,7 +453,8 @@ def _prims(log):
 
 
 @pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
-                                  'quad-hole', 'pwl-hole-3-cuts', 'two-pwl-holes'])
+                                  'triangle-hole', 'quad-hole', 'pwl-hole-3-cuts',
+                                  'two-pwl-holes'])
 def test_holes_match_libglu(libglu_holes, name):
     """An outer loop with holes: libGLU's monotone regions and grids, nurbtess's fans
     (sampleMonoPoly) and quad strips per region, and the degenerate triangles monosplitInS
@@ -464,19 +465,17 @@ def test_holes_match_libglu(libglu_holes, name):
 
 
 def test_holes_not_reproduced_are_drawn_untrimmed():
-    """What is not reproduced keeps its behaviour: a hole needing a t split (the
-    triangle's horizontal side) or sampling subdivision (tolerance 5) is drawn as with no
-    trim at all, no GL error."""
+    """What is not reproduced keeps its behaviour: a hole needing sampling subdivision
+    (tolerance 5) is drawn as with no trim at all, no GL error."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
-    for name in ('triangle-hole', 'trimc-hole-tol5'):
-        case = dict(HOLE_CASES[name], trims=[])
-        pyfixedgl.Context(*case['size'])
-        untrimmed = run_case(GL, GLU, case, True)['log']
-        pyfixedgl.Context(*case['size'])
-        assert run_case(GL, GLU, HOLE_CASES[name], True)['log'] == untrimmed
-        assert GL.glGetError() == 0
+    case = dict(HOLE_CASES['trimc-hole-tol5'], trims=[])
+    pyfixedgl.Context(*case['size'])
+    untrimmed = run_case(GL, GLU, case, True)['log']
+    pyfixedgl.Context(*case['size'])
+    assert run_case(GL, GLU, HOLE_CASES['trimc-hole-tol5'], True)['log'] == untrimmed
+    assert GL.glGetError() == 0
 
 
 def _first_difference(a, b):

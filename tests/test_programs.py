@@ -19,13 +19,9 @@ PROGRAMS = wp.corpus()
 # script on both sides (see conformance/programs/README.md).
 # Programs that do not match Mesa yet, each with the precise reason (the four found while
 # writing the corpus -- display-list colours, colour material after Begin/End,
-# glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed).
-KNOWN = {
-    "nurbs_trim_hole": "trim.c's third hole, a pwl triangle with a side parallel to s: "
-                       "libGLU cuts it in t too (Subdivider::findIrregularT / monosplitInT), "
-                       "which pyfixedgl.GLU.nurbs does not, so it is drawn untrimmed (the "
-                       "order-4 curve and circle frames are exact)",
-}
+# glEnable(GL_COLOR_MATERIAL), clip-generated edges in GL_LINE mode -- are fixed, and so is
+# nurbs_trim_hole's libGLU nurbtess triangulation of trimmed regions).
+KNOWN = {}
 
 
 def test_corpus_size():

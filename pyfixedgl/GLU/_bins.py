@@ -312,20 +312,20 @@ def split(bin_, p, val, tris):
 
 
 def _loops(bin_):
-    """Subdivider::render's slicing order: each loop (its points) at its first arc in
-    the bin."""
+    """Subdivider::render's slicing order: each loop at its first arc in the bin, as the
+    list of its arcs' points (the joins along cuts by their end points only)."""
     seen, out = set(), []
     for arc in bin_.arcs:
         if id(arc) in seen:
             continue
-        pts, a = [], arc
+        arcs, a = [], arc
         while True:
             seen.add(id(a))
-            pts += a.pts[:-1]
+            arcs.append(a.pts)
             a = a.next
             if a is arc:
                 break
-        out.append(pts)
+        out.append(arcs)
     return out
 
 

@@ -79,9 +79,11 @@ one-patch surface that needs no sampling subdivision, no GLU_CULLING) is cut int
 libGLU's monotone regions (Subdivider::findIrregularS + monosplitInS: an s cut through
 every reflex local t extremum of the loops, the cut joined by pwl arcs at the t step, as
 join_s does; a loop that touches a cut at a point breaks the cut's pwl arcs there, on
-both sides, and a region pinched there is two), and each region is sliced as
-Slicer::slice_new does: its grid (bounding box, the interior steps, gridWrap's
-accumulated values) and nurbtess's triangulation of it (_nurbtess: sampleMonoPoly's
+both sides, and a region pinched there is two; the middle cut first, as the crossings of
+an edge several cuts split depend on it), and each region is sliced as Slicer::slice_new
+does: a rectangle of four arcs (is_rect; a triangle's side parallel to s gives some) by
+the rectangle path above, any other by its grid (bounding box, the interior steps,
+gridWrap's accumulated values) and nurbtess's triangulation of it (_nurbtess: sampleMonoPoly's
 connected components of grid lines, sampleCompLeft / Right / Top / Bot's fans between
 grid and trim points, monoTriangulation's reflex chains, the u-cusp split), the fans
 drawn first (evalStream), then the rectangle blocks as a glMapGrid2d + a glEvalMesh2 row
@@ -91,12 +93,13 @@ Subdivider::split (_bins: partition, classify_*, ccwTurn_s*, ArcSdirSorter, join
 adopt, after the splits at the patch's sides), which also gives the order the loops of
 one piece are sliced in.  Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the
 identical callback stream for trim.c's hole (tolerance 25 and default), a rational
-circle and pwl holes (one cut three times, two holes), and 45 of 46 random pwl holes
-(the other: one point of a cut's pwl join differs in t); trim.c's pixels are libGLU's.
+circle, a pwl triangle and other pwl holes (one cut three times, two holes), and 48 of
+48 random pwl holes; the pixels of trim.c's three holes (program nurbs_trim_hole) are
+libGLU's.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
-sampling subdivision, holes with an edge parallel to the s axis (findIrregularT's t
-splits, e.g. a triangle with a horizontal side) or along a cut, sampleMonoPoly on a grid
+sampling subdivision, holes that findIrregularT would cut in t (monosplitInT) or with
+an edge along a cut (e.g. a square hole: Bin::adopt of arcs on the line), sampleMonoPoly on a grid
 of two lines (its convex / u-direction special cases) and monoPolyPart (more than one u
 cusp in monoTriangulationRecGenOpt), other shapes, a rectangle side on an interior
 breakpoint; those surfaces are drawn untrimmed (no GL error) and ``nurb.unsupported``
@@ -1932,23 +1935,29 @@ def _unpinch(loop):
 def _hole_regions(polys, lo, hi, t_rate):
     """The monotone regions libGLU slices (Subdivider::monosplitInS: the loops cut at
     findIrregularS's s values strictly inside the patch, each cut joined at the t step):
-    (the cuts, per piece between cuts its counter-clockwise loops), or None where that is not reproduced (a piece that
-    monosplitInT would cut again, findIrregularT; a degenerate cut)."""
+    (the cuts, per piece between cuts its counter-clockwise loops), or None where that
+    is not reproduced (a piece that monosplitInT would cut again, findIrregularT; a
+    degenerate cut)."""
     cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
-    # an edge along t = const inside the patch (findIrregularT's case, and cuts along it)
-    # or along a cut is not reproduced
+    # an edge along a cut is not reproduced
     for poly in polys:
         for p, q in zip(poly, poly[1:] + poly[:1]):
-            if (p[1] == q[1] and lo[1] < p[1] < hi[1]) or (p[0] == q[0] and p[0] in cuts):
+            if p[0] == q[0] and p[0] in cuts:
                 return None
-    pieces, rest = [], polys
-    for c in cuts:
-        split = _split_s(rest, c, t_rate)
+    def mono(loops, start, end):
+        """monosplitInS's order: the middle cut first (it decides the interpolated
+        crossings of an edge that several cuts split)."""
+        if start == end:
+            return [loops]
+        i = start + (end - start) // 2
+        split = _split_s(loops, cuts[i], t_rate)
         if split is None:
-            return None
-        pieces.append(split[0])
-        rest = split[1]
-    pieces.append(rest)
+            raise ValueError
+        return mono(split[0], start, i) + mono(split[1], i + 1, end)
+    try:
+        pieces = mono(polys, 0, len(cuts))
+    except ValueError:
+        return None
     if any(_irregular(piece, 1) for piece in pieces):
         return None
     done = [[part for loop in piece for part in _unpinch(loop)] for piece in pieces]
@@ -2224,17 +2233,44 @@ def _draw_region(out, region, mesh_mode):
 
 
 def _slicing_order(regions, loops):
-    """The regions of one piece in the order libGLU slices its loops (``loops``: their
-    points in Bin order, from _bins), each region matched to the loop sharing most of
-    its points; as found without that."""
+    """The regions of one piece in the order libGLU slices its loops (``loops``: each
+    loop's arcs in Bin order, from _bins), each region matched to the loop sharing most
+    of its points, with that loop's arcs (None where not matched); as found without."""
     order = []
-    for pts in loops or ():
-        pts = set(pts)
-        best = max((k for k in range(len(regions)) if k not in order),
+    for arcs in loops or ():
+        pts = {p for arc in arcs for p in arc}
+        best = max((k for k in range(len(regions)) if k not in [o for o, _ in order]),
                    key=lambda k: len(pts.intersection(regions[k])), default=None)
         if best is not None and pts.intersection(regions[best]):
-            order.append(best)
-    return order + [k for k in range(len(regions)) if k not in order]
+            order.append((best, arcs))
+    done = [o for o, _ in order]
+    return order + [(k, None) for k in range(len(regions)) if k not in done]
+
+
+def _rect_sides(poly, arcs):
+    """Slicer's is_rect for a region: its (bottom, right, top, left) sides when it is
+    four axis-aligned arcs (``arcs``, the loop's arcs as _bins holds them; without them,
+    any loop on its bounding box), else None."""
+    if arcs is not None:
+        ends = [(a[0], a[-1]) for a in arcs]
+        flat = [abs(float(f32(p[k] - q[k]))) <= 0.00001 for p, q in ends for k in (0, 1)]
+        if len(arcs) != 4 or not all(flat[2 * i] or flat[2 * i + 1] for i in range(4)):
+            return None
+    us, vs = [p[0] for p in poly], [p[1] for p in poly]
+    lo, hi = (min(us), min(vs)), (max(us), max(vs))
+    if any(lo[0] < p[0] < hi[0] and lo[1] < p[1] < hi[1] for p in poly):
+        return None
+    corners = [lo, (hi[0], lo[1]), hi, (lo[0], hi[1])]
+    if not all(c in poly for c in corners):
+        return None
+    n = len(poly)
+    k = poly.index(lo)
+    ring = poly[k:] + poly[:k] + [lo]
+    cuts = [ring.index(c) for c in corners[1:]] + [n]
+    starts = [0] + cuts[:-1]
+    if cuts != sorted(cuts):
+        return None
+    return tuple(ring[a:b + 1] for a, b in zip(starts, cuts))
 
 
 def _draw_holes(nurb, out, quilts, polys, curves, a, b, mesh_mode):
@@ -2254,25 +2290,35 @@ def _draw_holes(nurb, out, quilts, polys, curves, a, b, mesh_mode):
     # ulinear / vlinear: the order of the first map (Patchlist::get_uorder)
     linear = (quilts[0].specs[0].order == 2, quilts[0].specs[1].order == 2)
     try:
-        drawn = [[_slice_region(poly, ps.step, pt.step, linear) for poly in piece]
-                 for piece in pieces]
-    except _nurbtess.NotReproduced:
-        return False
-    try:
         events = _bins.monosplit_events(curves, (a[0], b[0]), (a[1], b[1]), cuts)
     except (_bins.NotReproduced, ValueError, IndexError, AttributeError, TypeError):
         events = [('leaf', k, None) for k in range(len(pieces))]
         nurb._unsupported('trimming with holes: the degenerate triangles libGLU draws '
                           'over the edges its monotone cuts split are left out')
+    # each piece's loops in slicing order, a rectangle (is_rect) by its sides, any other
+    # region by nurbtess's triangulation
+    todo = []
+    try:
+        for event in events:
+            if event[0] == 'leaf':
+                for k, arcs in _slicing_order(pieces[event[1]], event[2]):
+                    poly = pieces[event[1]][k]
+                    sides = _rect_sides(poly, arcs)
+                    todo.append(('rect', sides) if sides is not None else
+                                ('region', _slice_region(poly, ps.step, pt.step, linear)))
+            else:
+                todo.append(event)
+    except _nurbtess.NotReproduced:
+        return False
     out.begin_surface(nurb.display != GLU_FILL)
     _download(nurb, out, quilts, a, b)
-    for event in events:
-        if event[0] == 'tri':
-            out.fan(event[1])
-            continue
-        for k in _slicing_order(pieces[event[1]], event[2]):
-            if drawn[event[1]][k] is not None:
-                _draw_region(out, drawn[event[1]][k], mesh_mode)
+    for kind, what in todo:
+        if kind == 'tri':
+            out.fan(what)
+        elif kind == 'rect':
+            _slice(out, what, ps.step, pt.step, linear[0], linear[1], mesh_mode)
+        elif what is not None:
+            _draw_region(out, what, mesh_mode)
     out.end_surface()
     return True
 
