@@ -197,6 +197,13 @@ HOLE_CASES = {
                                                [0.45, 0.467]]],
                                   [[[0.735, 0.541], [0.566, 0.624], [0.758, 0.729], [0.78, 0.726],
                                     [0.809, 0.699], [0.834, 0.676], [0.735, 0.541]]]]),
+    # a pwl hole whose thin regions get grids of two lines (sampleMonoPoly's cases for them)
+    'thin-regions-hole': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 40.0)],
+                               (BEGIN, VERTEX, END),
+                               trims=[EDGE_LOOP, [[[0.354, 0.288], [0.312, 0.259], [0.226, 0.317],
+                                                   [0.279, 0.379], [0.277, 0.378], [0.326, 0.405],
+                                                   [0.374, 0.369], [0.378, 0.344], [0.419, 0.334],
+                                                   [0.354, 0.288]]]]),
     # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
     'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP],
                                 TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
@@ -454,7 +461,7 @@ def _prims(log):
 
 @pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
                                   'triangle-hole', 'quad-hole', 'pwl-hole-3-cuts',
-                                  'two-pwl-holes'])
+                                  'two-pwl-holes', 'thin-regions-hole'])
 def test_holes_match_libglu(libglu_holes, name):
     """An outer loop with holes: libGLU's monotone regions and grids, nurbtess's fans
     (sampleMonoPoly) and quad strips per region, and the degenerate triangles monosplitInS

@@ -24,12 +24,12 @@ class NotReproduced(Exception):
 
 class Arc:
     """An Arc with its PwlArc points: tail() its first point, head() the next arc's."""
-    __slots__ = ('pts', 'next', 'prev', 'itail', 'mark', 'bin')
+    __slots__ = ('pts', 'next', 'prev', 'itail', 'mark', 'bin', 'join')
 
     def __init__(self, pts):
         self.pts = list(pts)
         self.next = self.prev = self.bin = None
-        self.itail = self.mark = False
+        self.itail = self.mark = self.join = False
 
     def tail(self):
         return self.pts[0]
@@ -297,6 +297,7 @@ def split(bin_, p, val, tris):
             a.prev.next = a
         else:
             up, down = Arc([(s, t1), (s, t2)]), Arc([(s, t2), (s, t1)])
+            up.join = down.join = True
             up.next, down.next = b, a
             up.prev, down.prev = a.prev, b.prev
             down.next.prev = down
@@ -313,7 +314,8 @@ def split(bin_, p, val, tris):
 
 def _loops(bin_):
     """Subdivider::render's slicing order: each loop at its first arc in the bin, as the
-    list of its arcs' points (the joins along cuts by their end points only)."""
+    list of its arcs: (points, whether a join along a cut, these by their end points
+    only)."""
     seen, out = set(), []
     for arc in bin_.arcs:
         if id(arc) in seen:
@@ -321,7 +323,7 @@ def _loops(bin_):
         arcs, a = [], arc
         while True:
             seen.add(id(a))
-            arcs.append(a.pts)
+            arcs.append((a.pts, a.join))
             a = a.next
             if a is arc:
                 break

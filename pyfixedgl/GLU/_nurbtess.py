@@ -1098,8 +1098,119 @@ def sample_mono_poly(loop, u_vals, v_vals, ulinear=False, vlinear=False):
     return fans, blocks
 
 
-def slice_region(loop, u_vals, v_vals, ulinear=False, vlinear=False):
-    """Slicer::slice_new's choice for a region that is not a rectangle: (fans, blocks)."""
+def is_convex(dlines):
+    """polyDBG.cc DBG_isConvex on directedLines."""
+    n = len(dlines)
+    return not any(area(d[0], d[-1], dlines[(k + 1) % n][-1]) < 0.0
+                   for k, d in enumerate(dlines))
+
+
+def is_u_direction(dlines):
+    """DBG_is_U_direction: more points on the lines running in u than in v."""
+    u = v = 0
+    for d in dlines:
+        if abs(float(f32(d[0][0] - d[-1][0]))) <= abs(float(f32(d[0][1] - d[-1][1]))):
+            v += len(d)
+        else:
+            u += len(d)
+    return u > v
+
+
+def triangulate_xy_mono_tb(left, right, out):
+    """monoTriangulation.cc triangulateXYMonoTB: two v-monotone chains, top to bottom
+    (with libGLU's repeat of right[j] where the left chain runs out)."""
+    nl, nr = len(left), len(right)
+    if left[0][1] >= right[0][1]:
+        i, j, top = 1, 0, left[0]
+    else:
+        i, j, top = 0, 1, right[0]
+    while True:
+        if i >= nl:
+            if j < nr - 1:
+                out.append([top] + [right[j]] * (nr - j))
+            return
+        if j >= nr:
+            if i < nl - 1:
+                out.append([top] + left[i:])
+            return
+        if left[i][1] >= right[j][1]:
+            k = i
+            while k < nl and not left[k][1] < right[j][1]:
+                k += 1
+            k -= 1
+            out.append([right[j], top] + left[i:k + 1])
+            i, top = k + 1, left[k]
+        else:
+            k = j
+            while k < nr and not right[k][1] <= left[i][1]:
+                k += 1
+            k -= 1
+            out.append([left[i]] + right[j:k + 1][::-1] + [top])
+            j, top = k + 1, right[k]
+
+
+def triangulate_convex_poly(dlines, ulinear, vlinear, out):
+    """sampleMonoPoly.cc triangulateConvexPoly: a convex region on a two-line grid, in
+    strips between its two chains (u-monotone ones or v-monotone ones)."""
+    n = len(dlines)
+    heads = [d[0] for d in dlines]
+    t = b = 0
+    for k in range(1, n):
+        if comp_y(heads[t], heads[k]) < 0:
+            t = k
+        if comp_y(heads[b], heads[k]) > 0:
+            b = k
+
+    def walk(k, stop, test):
+        while k != stop and not test(dlines[k]):
+            k = (k + 1) % n
+        return k
+    lv = walk(t, b, lambda d: d[-1][0] >= d[0][0])
+    rv = walk(b, t, lambda d: d[-1][0] <= d[0][0])
+    if vlinear or (not ulinear and is_u_direction(dlines)):
+        lower, upper, k = [], [], lv
+        while k != rv:
+            lower += dlines[k]
+            k = (k + 1) % n
+        k = (lv - 1) % n
+        while k != (rv - 1) % n:
+            upper += dlines[k][::-1]
+            k = (k - 1) % n
+        triangulate_xy_mono(upper, lower, out)
+    else:
+        left, right, k = [], [], t
+        while k != b:
+            left += dlines[k][1:]
+            k = (k + 1) % n
+        k = (t - 1) % n
+        while k != (b - 1) % n:
+            right += dlines[k][::-1][:-1]
+            k = (k - 1) % n
+        triangulate_xy_mono_tb(left, right, out)
+
+
+def two_line_grid(loop, dlines, n_u, ulinear, vlinear, out):
+    """sampleMonoPoly's cases for a grid of two lines in u or v: True where one of them
+    triangulated the region, False to go on to the general path."""
+    if ulinear and n_u == 2:
+        mono_fun(loop, comp_y, out)
+        return True
+    if is_convex(dlines) and len(dlines) >= 4:
+        triangulate_convex_poly(dlines, ulinear, vlinear, out)
+        return True
+    if vlinear or is_u_direction(dlines):
+        cusps = interior_cusps_x(loop)
+        if not cusps or (len(cusps) == 1 and not _split_at_cusp(loop, cusps[0], out)):
+            mono_fun(loop, comp_x, out)
+            return True
+        return len(cusps) == 1
+    return False
+
+
+def slice_region(loop, u_vals, v_vals, ulinear=False, vlinear=False, dlines=None):
+    """Slicer::slice_new's choice for a region that is not a rectangle: (fans, blocks).
+    ``dlines``: the region as arcLoopToDLineLoop's lines, for sampleMonoPoly's two-line
+    grid cases."""
     n_u, n_v = len(u_vals), len(v_vals)
     if ((n_u <= 2 or n_v <= 2) and ulinear) or (not ulinear and not vlinear
                                                  and n_u == 2 and n_v > 2):
@@ -1107,5 +1218,9 @@ def slice_region(loop, u_vals, v_vals, ulinear=False, vlinear=False):
         mono_fun(loop, comp_y, fans)              # monoTriangulationFunBackend
         return fans, []
     if n_u == 2 or n_v == 2:
-        raise NotReproduced('sampleMonoPoly with a two-line grid')
+        if dlines is None:
+            raise NotReproduced('sampleMonoPoly with a two-line grid')
+        fans = []
+        if two_line_grid(loop, dlines, n_u, ulinear, vlinear, fans):
+            return fans, []
     return sample_mono_poly(loop, u_vals, v_vals, ulinear, vlinear)

@@ -83,7 +83,8 @@ both sides, and a region pinched there is two; the middle cut first, as the cros
 an edge several cuts split depend on it), and each region is sliced as Slicer::slice_new
 does: a rectangle of four arcs (is_rect; a triangle's side parallel to s gives some) by
 the rectangle path above, any other by its grid (bounding box, the interior steps,
-gridWrap's accumulated values) and nurbtess's triangulation of it (_nurbtess: sampleMonoPoly's
+gridWrap's accumulated values) and nurbtess's triangulation of it (on a grid of two
+lines sampleMonoPoly's own cases, which look at the region as arcLoopToDLineLoop's lines) (_nurbtess: sampleMonoPoly's
 connected components of grid lines, sampleCompLeft / Right / Top / Bot's fans between
 grid and trim points, monoTriangulation's reflex chains, the u-cusp split), the fans
 drawn first (evalStream), then the rectangle blocks as a glMapGrid2d + a glEvalMesh2 row
@@ -93,15 +94,14 @@ Subdivider::split (_bins: partition, classify_*, ccwTurn_s*, ArcSdirSorter, join
 adopt, after the splits at the patch's sides), which also gives the order the loops of
 one piece are sliced in.  Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the
 identical callback stream for trim.c's hole (tolerance 25 and default), a rational
-circle, a pwl triangle and other pwl holes (one cut three times, two holes), and 48 of
-48 random pwl holes; the pixels of trim.c's three holes (program nurbs_trim_hole) are
-libGLU's.
+circle, a pwl triangle and other pwl holes (one cut three times, two holes, thin
+regions), and all 61 of 104 random pwl holes that are not flagged as below; the pixels
+of trim.c's three holes (program nurbs_trim_hole) are libGLU's.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
 sampling subdivision, holes that findIrregularT would cut in t (monosplitInT) or with
-an edge along a cut (e.g. a square hole: Bin::adopt of arcs on the line), sampleMonoPoly on a grid
-of two lines (its convex / u-direction special cases) and monoPolyPart (more than one u
-cusp in monoTriangulationRecGenOpt), other shapes, a rectangle side on an interior
+an edge along a cut (e.g. a square hole: Bin::adopt of arcs on the line), monoPolyPart
+(more than one u cusp in monoTriangulationRecGenOpt), other shapes, a rectangle side on an interior
 breakpoint; those surfaces are drawn untrimmed (no GL error) and ``nurb.unsupported``
 names the reason: about 85-91 % of pixels then match libGLU's (the hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
 """
@@ -2202,7 +2202,7 @@ def _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
     return parts
 
 
-def _slice_region(poly, du, dv, linear):
+def _slice_region(poly, du, dv, linear, dlines=None):
     """Slicer::slice_new for one monotone region: its grid (bounding box, the interior
     sampling steps) and nurbtess's triangulation of it (_nurbtess.slice_region: the fans
     between grid and trim points, the rectangle blocks); None for a region left empty.
@@ -2215,7 +2215,7 @@ def _slice_region(poly, du, dv, linear):
     n_u = 2 if mydu > f32(u_max - u_min) else 3 + int(f32(u_max - u_min) / mydu)
     n_v = 2 if mydv >= f32(v_max - v_min) else 2 + int(f32(v_max - v_min) / mydv)
     u_vals, v_vals = _grid_values(n_u, u_min, u_max), _grid_values(n_v, v_min, v_max)
-    fans, blocks = _nurbtess.slice_region(poly, u_vals, v_vals, *linear)
+    fans, blocks = _nurbtess.slice_region(poly, u_vals, v_vals, *linear, dlines=dlines)
     return (n_u - 1, u_min, u_max, n_v - 1, v_max, v_min), fans, blocks
 
 
@@ -2238,7 +2238,7 @@ def _slicing_order(regions, loops):
     of its points, with that loop's arcs (None where not matched); as found without."""
     order = []
     for arcs in loops or ():
-        pts = {p for arc in arcs for p in arc}
+        pts = {p for arc, _ in arcs for p in arc}
         best = max((k for k in range(len(regions)) if k not in [o for o, _ in order]),
                    key=lambda k: len(pts.intersection(regions[k])), default=None)
         if best is not None and pts.intersection(regions[best]):
@@ -2247,12 +2247,44 @@ def _slicing_order(regions, loops):
     return order + [(k, None) for k in range(len(regions)) if k not in done]
 
 
+def _dlines(poly, arcs):
+    """arcLoopToDLineLoop for a region: its points as directedLines (lists of points, each
+    ending where the next starts), one per linear arc (a join along a cut, two points,
+    or collinear first, second and last points), one per segment of any other; from the
+    loop's arcs as _bins holds them, or without them every segment a line but runs along
+    a vertical line merged."""
+    n = len(poly)
+    if arcs is not None:
+        starts = [a[0] for a, _ in arcs]
+        if all(p in poly for p in starts):
+            k0 = poly.index(starts[0])
+            ring = poly[k0:] + poly[:k0]
+            where = [ring.index(p) for p in starts] + [n]
+            if where == sorted(where):
+                out = []
+                for (arc, join), a, b in zip(arcs, where, where[1:]):
+                    pts = (ring + ring[:1])[a:b + 1]
+                    if join or len(pts) == 2 or _nurbtess.area(pts[0], pts[1], pts[-1]) == 0.0:
+                        out.append(pts)
+                    else:
+                        out += [pts[i:i + 2] for i in range(len(pts) - 1)]
+                return out
+    out = []
+    for i in range(n):
+        seg = [poly[i], poly[(i + 1) % n]]
+        if out and seg[0][0] == seg[1][0] == out[-1][0][0] == out[-1][-1][0]:
+            out[-1].append(seg[1])
+        else:
+            out.append(seg)
+    return out
+
+
 def _rect_sides(poly, arcs):
     """Slicer's is_rect for a region: its (bottom, right, top, left) sides when it is
     four axis-aligned arcs (``arcs``, the loop's arcs as _bins holds them; without them,
     any loop on its bounding box), else None."""
     if arcs is not None:
-        ends = [(a[0], a[-1]) for a in arcs]
+        ends = [(a[0], a[-1]) for a, _ in arcs]
         flat = [abs(float(f32(p[k] - q[k]))) <= 0.00001 for p, q in ends for k in (0, 1)]
         if len(arcs) != 4 or not all(flat[2 * i] or flat[2 * i + 1] for i in range(4)):
             return None
@@ -2305,7 +2337,8 @@ def _draw_holes(nurb, out, quilts, polys, curves, a, b, mesh_mode):
                     poly = pieces[event[1]][k]
                     sides = _rect_sides(poly, arcs)
                     todo.append(('rect', sides) if sides is not None else
-                                ('region', _slice_region(poly, ps.step, pt.step, linear)))
+                                ('region', _slice_region(poly, ps.step, pt.step, linear,
+                                                         _dlines(poly, arcs))))
             else:
                 todo.append(event)
     except _nurbtess.NotReproduced:
