@@ -486,10 +486,10 @@ def test_cases_are_reproduced_not_approximated(name):
     assert made[0].unsupported is None
 
 
-def test_hole_with_an_edge_along_a_cut_is_flagged():
-    """A square hole: its sides parallel to t lie on libGLU's monotone cuts (Bin::adopt
-    of arcs on the line, not reproduced), so it is drawn untrimmed and flagged, without a
-    GL error; trim.c's hole is reproduced (test_cases_are_reproduced_not_approximated)."""
+def test_hole_needing_sampling_subdivision_is_flagged():
+    """trim.c's hole at tolerance 5, where libGLU subdivides the patch for sampling (not
+    reproduced with holes): drawn untrimmed and flagged, without a GL error; at 25 it is
+    reproduced (test_cases_are_reproduced_not_approximated)."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
@@ -497,10 +497,10 @@ def test_hole_with_an_edge_along_a_cut_is_flagged():
     pyfixedgl.Context(*case['size'])
     view(GL, GLU, case)
     nurb = GLU.gluNewNurbsRenderer()
-    GLU.gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 25.0)
+    GLU.gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 5.0)
     GLU.gluBeginSurface(nurb)
     GLU.gluNurbsSurface(nurb, K8, K8, np.array(HILL, np.float32), GL_MAP2_VERTEX_3)
-    trim(GLU, nurb, [EDGE_LOOP, [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3], [0.3, 0.3]]]])
+    trim(GLU, nurb, [EDGE_LOOP, TRIMC_HOLE])
     GLU.gluEndSurface(nurb)
     assert 'trimming' in nurb.unsupported
     assert GL.glGetError() == 0

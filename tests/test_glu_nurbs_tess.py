@@ -204,6 +204,10 @@ HOLE_CASES = {
                                                    [0.279, 0.379], [0.277, 0.378], [0.326, 0.405],
                                                    [0.374, 0.369], [0.378, 0.344], [0.419, 0.334],
                                                    [0.354, 0.288]]]]),
+    # a square hole: its sides parallel to t lie on the cuts (partition's unknown arcs)
+    'square-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                         trims=[EDGE_LOOP, [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3],
+                                             [0.3, 0.3]]]]),
     # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
     'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP],
                                 TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
@@ -461,7 +465,7 @@ def _prims(log):
 
 @pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
                                   'triangle-hole', 'quad-hole', 'pwl-hole-3-cuts',
-                                  'two-pwl-holes', 'thin-regions-hole'])
+                                  'two-pwl-holes', 'thin-regions-hole', 'square-hole'])
 def test_holes_match_libglu(libglu_holes, name):
     """An outer loop with holes: libGLU's monotone regions and grids, nurbtess's fans
     (sampleMonoPoly) and quad strips per region, and the degenerate triangles monosplitInS

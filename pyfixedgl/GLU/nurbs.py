@@ -79,7 +79,8 @@ one-patch surface that needs no sampling subdivision, no GLU_CULLING) is cut int
 libGLU's monotone regions (Subdivider::findIrregularS + monosplitInS: an s cut through
 every reflex local t extremum of the loops, the cut joined by pwl arcs at the t step, as
 join_s does; a loop that touches a cut at a point breaks the cut's pwl arcs there, on
-both sides, and a region pinched there is two; the middle cut first, as the crossings of
+both sides, and a region pinched there is two; a loop's edge along a cut (a square
+hole's sides) is the piece's boundary there in place of a join; the middle cut first, as the crossings of
 an edge several cuts split depend on it), and each region is sliced as Slicer::slice_new
 does: a rectangle of four arcs (is_rect; a triangle's side parallel to s gives some) by
 the rectangle path above, any other by its grid (bounding box, the interior steps,
@@ -94,13 +95,13 @@ Subdivider::split (_bins: partition, classify_*, ccwTurn_s*, ArcSdirSorter, join
 adopt, after the splits at the patch's sides), which also gives the order the loops of
 one piece are sliced in.  Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the
 identical callback stream for trim.c's hole (tolerance 25 and default), a rational
-circle, a pwl triangle and other pwl holes (one cut three times, two holes, thin
-regions), and all 61 of 104 random pwl holes that are not flagged as below; the pixels
+circle, a pwl triangle, a square and other pwl holes (one cut three times, two holes,
+thin regions), and 92 of the 93 of 104 random pwl holes that are not flagged as below
+(the other retraces an edge: libGLU posts a NURBS error and draws nothing); the pixels
 of trim.c's three holes (program nurbs_trim_hole) are libGLU's.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
-sampling subdivision, holes that findIrregularT would cut in t (monosplitInT) or with
-an edge along a cut (e.g. a square hole: Bin::adopt of arcs on the line), monoPolyPart
+sampling subdivision, holes that findIrregularT would cut in t (monosplitInT), monoPolyPart
 (more than one u cusp in monoTriangulationRecGenOpt), other shapes, a rectangle side on an interior
 breakpoint; those surfaces are drawn untrimmed (no GL error) and ``nurb.unsupported``
 names the reason: about 85-91 % of pixels then match libGLU's (the hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
@@ -1847,6 +1848,10 @@ def _split_s(polys, c, rate):
     sides = ([], [])
     chains = ([], [])                   # (entry t, exit t, points) per side
     stops = set()                       # t of every loop point on the cut
+    # a loop's edge along the cut (Subdivider::partition's "unknown" arc, which Bin::adopt
+    # gives to the piece that runs along it): used there instead of a pwl join
+    along = {(p[1], q[1]): [q] for poly in polys
+             for p, q in zip(poly, poly[1:] + poly[:1]) if p[0] == c and q[0] == c}
     for poly in polys:
         ring = []
         n = len(poly)
@@ -1898,7 +1903,7 @@ def _split_s(polys, c, rate):
                 between = sorted(t for t in stops if min(t_exit, t_to) < t < max(t_exit, t_to))
                 marks = [t_exit] + (between if t_to > t_exit else between[::-1]) + [t_to]
                 for t0, t1 in zip(marks, marks[1:]):
-                    loop += _cut_join(f32(c), t0, t1, rate)
+                    loop += along.get((t0, t1)) or _cut_join(f32(c), t0, t1, rate)
                 loop.pop()
                 if nxt is first:
                     break
@@ -1939,11 +1944,6 @@ def _hole_regions(polys, lo, hi, t_rate):
     is not reproduced (a piece that monosplitInT would cut again, findIrregularT; a
     degenerate cut)."""
     cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
-    # an edge along a cut is not reproduced
-    for poly in polys:
-        for p, q in zip(poly, poly[1:] + poly[:1]):
-            if p[0] == q[0] and p[0] in cuts:
-                return None
     def mono(loops, start, end):
         """monosplitInS's order: the middle cut first (it decides the interpolated
         crossings of an edge that several cuts split)."""
