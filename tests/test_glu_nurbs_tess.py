@@ -204,6 +204,12 @@ HOLE_CASES = {
                                                    [0.279, 0.379], [0.277, 0.378], [0.326, 0.405],
                                                    [0.374, 0.369], [0.378, 0.344], [0.419, 0.334],
                                                    [0.354, 0.288]]]]),
+    # a pwl hole where monoTriangulationRecGenOpt meets two u cusps (monoPolyPart)
+    'cusps-hole': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 50.0)],
+                        (BEGIN, VERTEX, END),
+                        trims=[EDGE_LOOP, [[[0.767, 0.519], [0.777, 0.487], [0.742, 0.472],
+                                            [0.653, 0.444], [0.569, 0.578], [0.603, 0.608],
+                                            [0.551, 0.676], [0.747, 0.627], [0.767, 0.519]]]]),
     # a square hole: its sides parallel to t lie on the cuts (partition's unknown arcs)
     'square-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                          trims=[EDGE_LOOP, [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3],
@@ -465,7 +471,8 @@ def _prims(log):
 
 @pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
                                   'triangle-hole', 'quad-hole', 'pwl-hole-3-cuts',
-                                  'two-pwl-holes', 'thin-regions-hole', 'square-hole'])
+                                  'two-pwl-holes', 'thin-regions-hole', 'square-hole',
+                                  'cusps-hole'])
 def test_holes_match_libglu(libglu_holes, name):
     """An outer loop with holes: libGLU's monotone regions and grids, nurbtess's fans
     (sampleMonoPoly) and quad strips per region, and the degenerate triangles monosplitInS

@@ -7,9 +7,9 @@ the order of the degenerate triangles arc_split draws over each edge a cut cross
 ``monosplit_events(curves, sb, tb, cuts)``: ``curves`` the trim curves in call order as
 (loop index, monotone pieces) -- the initial Bin after Subdivider::decompose /
 monotonize -- the patch's breakpoints and the irregular s values; returns the triangles
-(after vertex, new vertex, before vertex) and the slicing of the pieces in drawing order, or raises NotReproduced
-where code not ported here would be needed (a t split with intersections,
-ArcTdirSorter).  Arcs are rings of pwl point lists; REAL is float.
+(after vertex, new vertex, before vertex) and the slicing of the pieces in drawing
+order, or raises NotReproduced where code not ported here would be needed (a t split
+with intersections, ArcTdirSorter).  Arcs are rings of pwl point lists; REAL is float.
 """
 import functools
 

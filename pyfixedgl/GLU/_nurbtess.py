@@ -9,8 +9,7 @@ counter-clockwise list of (u, v) float32 points and the grid's line values and r
 (fans, blocks): the fans as lists of points in libGLU's primStream order (evalStream
 draws each as a triangle fan), the blocks as rectBlock's (upper line, lower line, left
 inner indices, right inner indices).  Real is float in libnurbs: the arithmetic is float32
-in the same order.  What libGLU does with more than one interior u cusp in
-monoTriangulationRecGenOpt (monoPolyPart) is not ported: NotReproduced is raised.
+in the same order.
 
 Names follow libGLU's functions; a chain is a Python list of points and a range of it
 (start, end inclusive) as in vertexArray; a polygon of 2-point directedLines is the list
@@ -340,7 +339,134 @@ def rec_gen_opt(top, bot, inc, ic, ie, dec, dc, de, out):
     if not cusps or (len(cusps) == 1 and not _split_at_cusp(loop, cusps[0], out)):
         mono_fun(loop, comp_x, out)
     elif len(cusps) > 1:
-        raise NotReproduced('monoPolyPart')
+        for part in mono_poly_part(loop):
+            mono_fun(part, comp_x, out)
+
+
+class _Line:
+    """A 2-point directedLine of a ring: its head and the ring links."""
+    __slots__ = ('head', 'next', 'prev')
+
+    def __init__(self, head):
+        self.head = head
+        self.next = self.prev = self
+
+
+def _ring(loop):
+    lines = [_Line(p) for p in loop]
+    for a, b in zip(lines, lines[1:] + lines[:1]):
+        a.next, b.prev = b, a
+    return lines[0]
+
+
+def _heads(line):
+    out, a = [], line
+    while True:
+        out.append(a.head)
+        a = a.next
+        if a is line:
+            return out
+
+
+def _diagonal(v1, v2):
+    """directedLine::connectDiagonal_2slines: (the ring from v2's head on through v1, the
+    ring from v1's head on through v2)."""
+    dec, inc = _Line(v2.head), _Line(v1.head)
+    v1p, v2p = v1.prev, v2.prev
+    v1.prev, v2p.next, dec.next, dec.prev = dec, dec, v1, v2p
+    v2.prev, v1p.next, inc.next, inc.prev = inc, inc, v2, v1p
+    return dec, inc
+
+
+def mono_poly_part(loop):
+    """monoPolyPart.cc monoPolyPart (Zicheng Liu's linear partition of a v-monotone
+    polygon into uv-monotone ones): the parts' vertex loops in libGLU's list order."""
+    poly = _ring(loop)
+    if poly.prev is poly or poly.prev is poly.next or poly.prev.prev is poly.next:
+        return [loop]
+    top = bot = poly
+    a = poly.next
+    while a is not poly:
+        if comp_y(top.head, a.head) < 0:
+            top = a
+        if comp_y(bot.head, a.head) > 0:
+            bot = a
+        a = a.next
+
+    def u_max(v):
+        return comp_x(v.prev.head, v.head) == -1 and comp_x(v.next.head, v.head) == -1
+
+    def u_min(v):
+        return comp_x(v.prev.head, v.head) == 1 and comp_x(v.next.head, v.head) == 1
+
+    def next_extreme(start, forward, is_extreme, better):
+        """The next u-extreme vertex from ``start`` (or bot) and the extreme one met."""
+        ext, v = start, start.next if forward else start.prev
+        while v is not bot:
+            if better(v.head[0], ext.head[0]):
+                ext = v
+            if is_extreme(v):
+                return v, ext
+            v = v.next if forward else v.prev
+        if better(bot.head[0], ext.head[0]):
+            ext = bot
+        return bot, ext
+
+    A, C = next_extreme(top, True, u_max, lambda x, y: x < y)
+    B, D = next_extreme(top, False, u_min, lambda x, y: x > y)
+    if C.head[0] >= D.head[0]:
+        return [loop]
+
+    def above(v, w, forward):
+        while comp_y(v.head, w.head) == 1:
+            v = v.next if forward else v.prev
+        return v.prev if forward else v.next
+    G = above(top, B, True)
+    H = above(top, A, False)
+    parts, current = [], poly
+    while True:
+        if A is bot and B is bot:
+            parts.insert(0, current)
+            return [_heads(p) for p in parts]
+        if comp_y(A.head, B.head) == 1:
+            E, v = None, C
+            while v is not D:
+                if v.head[0] >= A.head[0]:
+                    E = v
+                    break
+                v = v.prev
+            E = D if E is None else E
+            if E.head[0] > H.head[0]:
+                E = H
+            p1, p2 = _diagonal(A, E)
+            parts.insert(0, p2)
+            current = p1
+            if E is D:
+                D = p1
+            if E is H:
+                H = p1
+            if G.head[1] >= A.head[1]:
+                G = A
+            A, C = next_extreme(A, True, u_max, lambda x, y: x < y)
+            H = bot if A is bot else above(H, A, False)
+        else:
+            F, v = None, D
+            while v is not C:
+                if v.head[0] <= B.head[0]:
+                    F = v
+                    break
+                v = v.next
+            F = C if F is None else F
+            if F.head[0] < G.head[0]:
+                F = G
+            p1, p2 = _diagonal(F, B)
+            parts.insert(0, p2)
+            current = p1
+            B = p1
+            if H.head[1] >= B.head[1]:
+                H = p1
+            B, D = next_extreme(B, False, u_min, lambda x, y: x > y)
+            G = bot if B is bot else above(G, B, True)
 
 
 # ------------------------------------------------------------------ sampleMonoPoly.cc

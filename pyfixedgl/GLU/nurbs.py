@@ -77,34 +77,36 @@ counter-clockwise rectangle touches the domain's sides.
 An outer counter-clockwise loop with holes (trim.c; GLU_FILL / GLU_OUTLINE_POLYGON, a
 one-patch surface that needs no sampling subdivision, no GLU_CULLING) is cut into
 libGLU's monotone regions (Subdivider::findIrregularS + monosplitInS: an s cut through
-every reflex local t extremum of the loops, the cut joined by pwl arcs at the t step, as
+every reflex local t extremum of the loops, the middle cut first, as the crossings of an
+edge that several cuts split depend on it; each cut joined by pwl arcs at the t step, as
 join_s does; a loop that touches a cut at a point breaks the cut's pwl arcs there, on
-both sides, and a region pinched there is two; a loop's edge along a cut (a square
-hole's sides) is the piece's boundary there in place of a join; the middle cut first, as the crossings of
-an edge several cuts split depend on it), and each region is sliced as Slicer::slice_new
-does: a rectangle of four arcs (is_rect; a triangle's side parallel to s gives some) by
-the rectangle path above, any other by its grid (bounding box, the interior steps,
-gridWrap's accumulated values) and nurbtess's triangulation of it (on a grid of two
-lines sampleMonoPoly's own cases, which look at the region as arcLoopToDLineLoop's lines) (_nurbtess: sampleMonoPoly's
-connected components of grid lines, sampleCompLeft / Right / Top / Bot's fans between
-grid and trim points, monoTriangulation's reflex chains, the u-cusp split), the fans
-drawn first (evalStream), then the rectangle blocks as a glMapGrid2d + a glEvalMesh2 row
-each (evalRBArray).  The degenerate triangles Mesa's arc_split draws over each edge a cut
-splits come in libGLU's order, found by running the trim arcs through the Bin of
-Subdivider::split (_bins: partition, classify_*, ccwTurn_s*, ArcSdirSorter, join_s,
-adopt, after the splits at the patch's sides), which also gives the order the loops of
-one piece are sliced in.  Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the
-identical callback stream for trim.c's hole (tolerance 25 and default), a rational
-circle, a pwl triangle, a square and other pwl holes (one cut three times, two holes,
-thin regions), and 92 of the 93 of 104 random pwl holes that are not flagged as below
-(the other retraces an edge: libGLU posts a NURBS error and draws nothing); the pixels
-of trim.c's three holes (program nurbs_trim_hole) are libGLU's.
+both sides, and a region pinched there is two; a loop's edge along a cut, such as a
+square hole's side, is the piece's boundary there instead of a join).  Each region is
+sliced as Slicer::slice_new does: a rectangle of four arcs (is_rect; a triangle's side
+parallel to s makes some) by the rectangle path above, any other by its grid (bounding
+box, the interior steps, gridWrap's accumulated values) and nurbtess's triangulation
+(_nurbtess: sampleMonoPoly's connected components of grid lines, sampleCompLeft / Right
+/ Top / Bot's fans between grid and trim points, monoTriangulation's reflex chains, the
+u-cusp split, monoPolyPart, and on a grid of two lines sampleMonoPoly's own cases, which
+see the region as arcLoopToDLineLoop's lines): the fans first (evalStream), then the
+rectangle blocks as a glMapGrid2d + a glEvalMesh2 row each (evalRBArray).  The
+degenerate triangles Mesa's arc_split draws over each edge a cut splits come in libGLU's
+order, found by running the trim arcs through the Bin of Subdivider::split (_bins:
+partition, classify_*, ccwTurn_s*, ArcSdirSorter, join_s, adopt, after the splits at the
+patch's sides), which also gives the order the loops of one piece are sliced in.
+Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the identical callback stream for
+trim.c's hole (tolerance 25 and default), a rational circle, a pwl triangle, a square
+and other pwl holes (one cut three times, two holes, thin regions, two u cusps), and for
+93 of the 94 (of 104) random pwl holes not flagged as below (the other retraces an
+edge: libGLU posts a NURBS error and draws nothing); the pixels of trim.c's three holes
+(program nurbs_trim_hole) are libGLU's.
 
 Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
-sampling subdivision, holes that findIrregularT would cut in t (monosplitInT), monoPolyPart
-(more than one u cusp in monoTriangulationRecGenOpt), other shapes, a rectangle side on an interior
-breakpoint; those surfaces are drawn untrimmed (no GL error) and ``nurb.unsupported``
-names the reason: about 85-91 % of pixels then match libGLU's (the hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
+sampling subdivision, holes that findIrregularT would cut in t (monosplitInT), other
+shapes, a rectangle side on an interior breakpoint; those surfaces are drawn untrimmed
+(no GL error) and ``nurb.unsupported`` names the reason: about 85-91 % of pixels then
+match libGLU's (the hole is filled).  As libGLU: misplaced trim calls post NURBS errors
+12, 15, 17, 18 and 19.
 """
 import numpy as np
 
@@ -1966,136 +1968,6 @@ def _hole_regions(polys, lo, hi, t_rate):
     return cuts, done
 
 
-def _ear_clip(poly):
-    """Triangles (counter-clockwise) of a simple counter-clockwise polygon (a polygon with
-    its holes bridged in may repeat vertices): ears cut round the loop from where the
-    last one was found; a vertex inside or on a candidate ear forbids it."""
-    pts = list(poly)
-    n = len(pts)
-    nxt = [(i + 1) % n for i in range(n)]
-    prv = [(i - 1) % n for i in range(n)]
-    alive = n
-    tris = []
-    i, misses = 0, 0
-    while alive > 3 and misses <= alive:
-        a, b, c = pts[prv[i]], pts[i], pts[nxt[i]]
-        ear = _area3(a, b, c) > 0.0
-        if ear:
-            lo_u, hi_u = min(a[0], b[0], c[0]), max(a[0], b[0], c[0])
-            lo_v, hi_v = min(a[1], b[1], c[1]), max(a[1], b[1], c[1])
-            k = nxt[nxt[i]]
-            while k != prv[i]:
-                p = pts[k]
-                if (lo_u <= p[0] <= hi_u and lo_v <= p[1] <= hi_v and p != a and p != b
-                        and p != c and _area3(a, b, p) >= 0.0 and _area3(b, c, p) >= 0.0
-                        and _area3(c, a, p) >= 0.0):
-                    ear = False
-                    break
-                k = nxt[k]
-        if ear:
-            tris.append([a, b, c])
-            nxt[prv[i]], prv[nxt[i]] = nxt[i], prv[i]
-            alive -= 1
-            i, misses = prv[i], 0
-        else:
-            i, misses = nxt[i], misses + 1
-    if alive == 3 and _area3(pts[prv[i]], pts[i], pts[nxt[i]]) > 0.0:
-        tris.append([pts[prv[i]], pts[i], pts[nxt[i]]])
-    return tris
-
-
-def _block_loops(blocks, u_vals, v_vals):
-    """The boundary of the rectangle blocks' union, counter-clockwise loops through every
-    grid point on it (the meshes' vertices, so that the fans around them meet them)."""
-    edges = {}
-    for j, (a, b) in blocks.items():
-        for i in range(a, b):
-            c = [(u_vals[i], v_vals[j]), (u_vals[i + 1], v_vals[j]),
-                 (u_vals[i + 1], v_vals[j + 1]), (u_vals[i], v_vals[j + 1])]
-            for e in zip(c, c[1:] + c[:1]):
-                if (e[1], e[0]) in edges:
-                    del edges[(e[1], e[0])]
-                else:
-                    edges[e] = True
-    outs = {}
-    for p, q in edges:
-        outs.setdefault(p, []).append(q)
-    loops = []
-    while outs:
-        start = next(iter(outs))
-        loop, prev, cur = [start], None, start
-        while True:
-            cands = outs[cur]
-            if len(cands) > 1 and prev is not None:      # a corner shared by two blocks:
-                cands.sort(key=lambda q: _area3(prev, cur, q))   # turn right first
-            q = cands.pop(0)
-            if not cands:
-                del outs[cur]
-            if q == start:
-                break
-            loop.append(q)
-            prev, cur = cur, q
-        loops.append(loop)
-    return loops
-
-
-def _crosses(p, q, a, b):
-    """Whether segment p-q meets segment a-b other than at a shared end point."""
-    if p in (a, b) or q in (a, b):
-        return False
-    d1, d2 = _area3(p, q, a), _area3(p, q, b)
-    d3, d4 = _area3(a, b, p), _area3(a, b, q)
-    if ((d1 > 0) != (d2 > 0) and d1 != 0 and d2 != 0
-            and (d3 > 0) != (d4 > 0) and d3 != 0 and d4 != 0):
-        return True
-
-    def on(x, y, z):
-        return (min(x[0], y[0]) <= z[0] <= max(x[0], y[0])
-                and min(x[1], y[1]) <= z[1] <= max(x[1], y[1]))
-    return ((d1 == 0 and on(p, q, a)) or (d2 == 0 and on(p, q, b))
-            or (d3 == 0 and on(a, b, p)) or (d4 == 0 and on(a, b, q)))
-
-
-def _inside(poly, pt):
-    """Even-odd point in polygon."""
-    x, y = float(pt[0]), float(pt[1])
-    inside = False
-    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
-        x0, y0, x1, y1 = float(x0), float(y0), float(x1), float(y1)
-        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
-            inside = not inside
-    return inside
-
-
-def _bridge_holes(outer, holes):
-    """One loop: each (clockwise) hole joined to the outer loop by a cut to a vertex it
-    sees; None if none is found."""
-    outer = list(outer)
-    for h, hole in enumerate(holes):
-        others = [e for g in holes[h + 1:] for e in zip(g, g[1:] + g[:1])]
-        edges = list(zip(outer, outer[1:] + outer[:1])) + list(zip(hole, hole[1:] + hole[:1]))
-        done = False
-        for hi in sorted(range(len(hole)), key=lambda i: (hole[i][1], hole[i][0]), reverse=True):
-            hv = hole[hi]
-            near = sorted(range(len(outer)), key=lambda k: (float(outer[k][0]) - float(hv[0])) ** 2
-                          + (float(outer[k][1]) - float(hv[1])) ** 2)
-            for k in near[:40]:
-                ov = outer[k]
-                if ov == hv or any(_crosses(hv, ov, a, b) for a, b in edges + others):
-                    continue
-                mid = (f32((hv[0] + ov[0]) * f32(0.5)), f32((hv[1] + ov[1]) * f32(0.5)))
-                if not _inside(outer, mid) or _inside(hole, mid):
-                    continue
-                outer = outer[:k + 1] + hole[hi:] + hole[:hi + 1] + outer[k:]
-                done = True
-                break
-            if done:
-                break
-        if not done:
-            return None
-    return outer
-
-
 def _grid_values(n, lo, hi):
     """gridWrap: n lines from lo to hi by accumulated float steps, the last set to hi."""
     d = f32(f32(hi - lo) / f32(n - 1))
@@ -2105,101 +1977,6 @@ def _grid_values(n, lo, hi):
         vals.append(x)
     vals[-1] = hi
     return vals
-
-
-def _grid_index(x, lo, hi, n, left):
-    """sampleMonoPoly.cc findLeft/RightGridIndices: the grid column just right of
-    (``left``) or just left of u = x, by the float formula."""
-    f = f32(f32(f32(x - lo) / f32(hi - lo)) * f32(n - 1))
-    return int(f) + 1 if left else int(np.ceil(f)) - 1
-
-
-def _rect_blocks(poly, u_vals, v_vals, u_min, u_max, v_min, v_max):
-    """sampleMonoPoly's rectangle blocks: {j: (first, last column)} for the grid rows
-    between lines j and j+1 whose inner columns (right of the left chain, left of the
-    right chain, between the two lines and on them: findLeftGridIndices /
-    findRightGridIndices' inner indices) leave at least one cell."""
-    n_u, n_v = len(u_vals), len(v_vals)
-    n = len(poly)
-    top = max(range(n), key=lambda i: (poly[i][1], poly[i][0]))     # compV2InY
-    bot = min(range(n), key=lambda i: (poly[i][1], poly[i][0]))
-    left = [poly[(top + k) % n] for k in range((bot - top) % n + 1)]
-    right = [poly[(top - k) % n] for k in range((top - bot) % n + 1)]
-    first = int(f32(f32(f32(poly[top][1] - v_min) / f32(v_max - v_min)) * f32(n_v - 1)))
-    last = int(f32(f32(f32(poly[bot][1] - v_min) / f32(v_max - v_min)) * f32(n_v - 1))) + 1
-    lines = {}
-    for side, chain in ((0, left), (1, right)):
-        k, extreme = 0, u_min if side == 0 else u_max
-        for j in range(first, last - 1, -1):
-            v = v_vals[j]
-            while k + 1 < len(chain) - 1 and chain[k + 1][1] > v:
-                k += 1
-                extreme = max(extreme, chain[k][0]) if side == 0 else min(extreme, chain[k][0])
-            p, q = chain[k], chain[min(k + 1, len(chain) - 1)]
-            if side == 1:
-                while q[1] == v and k + 2 < len(chain):
-                    k += 1
-                    p, q = chain[k], chain[k + 1]
-            if abs(float(p[1]) - float(q[1])) < 0.00001:
-                x = max(p[0], q[0]) if side == 0 else min(p[0], q[0])
-            else:
-                x = f32(f32(f32(p[0] - q[0]) / f32(p[1] - q[1])) * f32(v - q[1]) + q[0])
-            x = min(max(x, u_min), u_max)
-            extreme = max(extreme, x) if side == 0 else min(extreme, x)
-            if side == 0:
-                idx = n_u - 1 if x == u_max else min(_grid_index(x, u_min, u_max, n_u, True), n_u - 1)
-            else:
-                idx = 0 if x == u_min else _grid_index(x, u_min, u_max, n_u, False)
-            inner = _grid_index(extreme, u_min, u_max, n_u, side == 0)
-            lines.setdefault(j, [None] * 4)[side::2] = [idx, inner]
-            extreme = x
-    blocks = {}
-    for j in range(last, first):
-        lo, up = lines.get(j), lines.get(j + 1)
-        if lo is None or up is None or lo[0] > lo[1] or up[0] > up[1]:
-            continue
-        if lo[2] <= lo[3]:           # (a row of no width too: a strip of two points)
-            blocks[j] = (lo[2], lo[3])
-    valid = [j for j in range(first, last - 1, -1) if j in lines and lines[j][0] <= lines[j][1]]
-    return blocks, {j: lines[j] for j in valid}, valid, left, right
-
-
-def _band_polygons(lines, valid, blocks, left, right, u_vals, v_vals, poly):
-    """The region outside the rectangle blocks as polygons of libGLU's vertices only (trim
-    points and the grid points of each line between the chains): above the first grid
-    line, between consecutive lines (left and right of a block), below the last; each
-    line joined to the last chain vertex on or above it."""
-    if not valid:
-        return [poly]
-
-    def above(chain, v):
-        return max(k for k in range(len(chain)) if chain[k][1] >= v)
-
-    def row(j, i0, i1):
-        return [(u_vals[i], v_vals[j]) for i in range(i0, i1 + 1)]
-
-    parts = []
-    j = valid[0]
-    kl, kr = above(left, v_vals[j]), above(right, v_vals[j])
-    parts.append(left[:kl + 1] + row(j, lines[j][0], lines[j][1])
-                 + [right[k] for k in range(kr, 0, -1)])
-    for hi, lo in zip(valid, valid[1:]):
-        klh, kll = above(left, v_vals[hi]), above(left, v_vals[lo])
-        krh, krl = above(right, v_vals[hi]), above(right, v_vals[lo])
-        chain_l = left[klh:kll + 1]
-        chain_r = [right[k] for k in range(krl, krh - 1, -1)]
-        if hi == lo + 1 and lo in blocks:
-            a, b = blocks[lo]
-            parts.append(chain_l + row(lo, lines[lo][0], a) + row(hi, lines[hi][0], a)[::-1])
-            parts.append(row(lo, b, lines[lo][1]) + chain_r + row(hi, b, lines[hi][1])[::-1])
-        else:
-            parts.append(chain_l + row(lo, lines[lo][0], lines[lo][1]) + chain_r
-                         + row(hi, lines[hi][0], lines[hi][1])[::-1])
-    j = valid[-1]
-    kl, kr = above(left, v_vals[j]), above(right, v_vals[j])
-    parts.append(left[kl:] + [right[k] for k in range(len(right) - 2, kr - 1, -1)]
-                 + row(j, lines[j][0], lines[j][1])[::-1])
-    return parts
 
 
 def _slice_region(poly, du, dv, linear, dlines=None):
