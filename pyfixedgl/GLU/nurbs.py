@@ -2118,8 +2118,8 @@ def _draw_holes(nurb, out, quilts, polys, curves, a, b, mesh_mode):
                                                          _dlines(poly, arcs))))
             else:
                 todo.append(event)
-    except _nurbtess.NotReproduced:
-        return False
+    except (_nurbtess.NotReproduced, IndexError, ValueError, ZeroDivisionError):
+        return False             # (a port's assumption broken by odd loops: untrimmed)
     out.begin_surface(nurb.display != GLU_FILL)
     _download(nurb, out, quilts, a, b)
     for kind, what in todo:
