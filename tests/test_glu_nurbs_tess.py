@@ -33,6 +33,7 @@ DATA = 6
 GLU_NURBS_ERROR = 100103
 GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_NORMAL = 0x0DB7, 0x0DB8, 0x0DB2
 GL_MAP2_COLOR_4, GL_MAP2_TEXTURE_COORD_2 = 0x0DB0, 0x0DB4
+GL_QUAD_STRIP = 0x0008
 GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_COLOR_4, GL_MAP1_NORMAL = 0x0D97, 0x0D98, 0x0D90, 0x0D92
 _QUERIED = ('GL_MAP1_VERTEX_3', 'GL_MAP1_VERTEX_4', 'GL_MAP1_COLOR_4', 'GL_MAP1_NORMAL',
             'GL_MAP2_VERTEX_3', 'GL_MAP2_VERTEX_4', 'GL_MAP2_NORMAL')
@@ -155,8 +156,9 @@ CASES = {
                                     [(GLU_SAMPLING_TOLERANCE, 10.0)]),
 }
 
-# holes: libGLU's nurbtess triangulation is not reproduced (these surfaces are drawn
-# untrimmed, nurb.unsupported says so), but the trim curves are tessellated as libGLU does
+# holes: libGLU's regions, grids and nurbtess triangulation are reproduced (not a t split,
+# nor sampling subdivision: those are drawn untrimmed); the trim curves are tessellated as
+# libGLU does
 # (the boundary points below), and loops that are all holes draw nothing, as in libGLU
 SMALL_TRIANGLE = [[[0.1, 0.1], [0.15, 0.3], [0.3, 0.1], [0.1, 0.1]]]
 INNER_LOOP = [[[0.05, 0.05], [0.95, 0.05]],
@@ -175,6 +177,43 @@ HOLE_CASES = {
                               (BEGIN, VERTEX, END), trims=[EDGE_LOOP, CIRCLE_HOLE]),
     'triangle-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
                            trims=[EDGE_LOOP, TRIANGLE_HOLE]),
+    # a pwl hole whose leftmost point is its lowest: the cut there touches it, and
+    # libGLU breaks the cut's pwl arcs (both sides') at that point
+    'quad-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                       trims=[EDGE_LOOP, [[[0.238, 0.35], [0.258, 0.392], [0.505, 0.398],
+                                           [0.506, 0.391], [0.238, 0.35]]]]),
+    # a pwl hole cut three times (its arcs split by Mesa's arc_split: the crossing
+    # pieces go through the intersections, ahead of the bottom side in the next split)
+    'pwl-hole-3-cuts': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                             trims=[EDGE_LOOP, [[[0.745, 0.539], [0.675, 0.5], [0.596, 0.484],
+                                                 [0.549, 0.602], [0.617, 0.718], [0.665, 0.705],
+                                                 [0.689, 0.744], [0.771, 0.67], [0.745, 0.539]]]]),
+    # two pwl holes: a piece between cuts holds two loops, sliced in Bin order
+    'two-pwl-holes': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 50.0)],
+                           (BEGIN, VERTEX, END),
+                           trims=[EDGE_LOOP, [[[0.45, 0.467], [0.239, 0.329], [0.23, 0.4],
+                                               [0.102, 0.476], [0.195, 0.528], [0.159, 0.535],
+                                               [0.219, 0.62], [0.308, 0.605], [0.309, 0.619],
+                                               [0.45, 0.467]]],
+                                  [[[0.735, 0.541], [0.566, 0.624], [0.758, 0.729], [0.78, 0.726],
+                                    [0.809, 0.699], [0.834, 0.676], [0.735, 0.541]]]]),
+    # a pwl hole whose thin regions get grids of two lines (sampleMonoPoly's cases for them)
+    'thin-regions-hole': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 40.0)],
+                               (BEGIN, VERTEX, END),
+                               trims=[EDGE_LOOP, [[[0.354, 0.288], [0.312, 0.259], [0.226, 0.317],
+                                                   [0.279, 0.379], [0.277, 0.378], [0.326, 0.405],
+                                                   [0.374, 0.369], [0.378, 0.344], [0.419, 0.334],
+                                                   [0.354, 0.288]]]]),
+    # a pwl hole where monoTriangulationRecGenOpt meets two u cusps (monoPolyPart)
+    'cusps-hole': _surf(HILL_VIEW, [HILLMAP], [(GLU_SAMPLING_TOLERANCE, 50.0)],
+                        (BEGIN, VERTEX, END),
+                        trims=[EDGE_LOOP, [[[0.767, 0.519], [0.777, 0.487], [0.742, 0.472],
+                                            [0.653, 0.444], [0.569, 0.578], [0.603, 0.608],
+                                            [0.551, 0.676], [0.747, 0.627], [0.767, 0.519]]]]),
+    # a square hole: its sides parallel to t lie on the cuts (partition's unknown arcs)
+    'square-hole': _surf(HILL_VIEW, [HILLMAP], TOL25, (BEGIN, VERTEX, END),
+                         trims=[EDGE_LOOP, [[[0.3, 0.3], [0.3, 0.6], [0.6, 0.6], [0.6, 0.3],
+                                             [0.3, 0.3]]]]),
     # GLU_OUTLINE_PATCH draws the loops (Subdivider::outline), holes too: reproduced
     'trimc-hole-outline': _surf(HILL_VIEW, [HILLMAP],
                                 TOL25 + [(GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)],
@@ -404,14 +443,14 @@ def _boundary_points(case):
             for loop in loops]
 
 
-@pytest.mark.parametrize('name', [n for n in HOLE_CASES
-                                  if not n.startswith('lone') and 'outline' not in n])
+@pytest.mark.parametrize('name', [n for n in HOLE_CASES if not n.startswith('lone')
+                                  and 'outline' not in n and len(HOLE_CASES[n]['trims']) == 2])
 def test_trim_curves_tessellated_as_libglu(libglu_holes, name):
     """trim.c's order-4 curve and pwl, a rational GLU_MAP1_TRIM_3 circle, a pwl triangle:
     every point our arc tessellation (arctess.cc tessellateNonlinear at Quilt::findRates'
     step) puts on the hole's boundary is, evaluated, bit for bit a vertex libGLU emits;
-    and as many: a different step would miss some.  (The triangulation between them,
-    libGLU's nurbtess, is not reproduced: these surfaces are drawn untrimmed.)"""
+    and as many: a different step would miss some (also where the triangulation is not
+    reproduced and the surface is drawn untrimmed)."""
     theirs = {tuple(e[1:4]) for e in libglu_holes[name]['log'] if e[0] == str(VERTEX)}
     outer, hole = _boundary_points(HOLE_CASES[name])
     assert len(hole) >= 4 and len(theirs) > 10 * len(hole)
@@ -420,19 +459,41 @@ def test_trim_curves_tessellated_as_libglu(libglu_holes, name):
     assert all(tuple(p) in theirs for p in outer)
 
 
-def test_holes_are_drawn_untrimmed_and_flagged():
-    """What is not reproduced keeps its behaviour: the surface drawn as with no trim at
-    all (test_glu_nurbs checks nurb.unsupported names the reason), no GL error."""
+def _prims(log):
+    out = []
+    for e in log:
+        if e[0] == str(BEGIN):
+            out.append((e[1], []))
+        elif e[0] == str(VERTEX):
+            out[-1][1].append(tuple(e[1:4]))
+    return out
+
+
+@pytest.mark.parametrize('name', ['trimc-hole-tol25', 'trimc-hole-default', 'circle-hole-tol25',
+                                  'triangle-hole', 'quad-hole', 'pwl-hole-3-cuts',
+                                  'two-pwl-holes', 'thin-regions-hole', 'square-hole',
+                                  'cusps-hole'])
+def test_holes_match_libglu(libglu_holes, name):
+    """An outer loop with holes: libGLU's monotone regions and grids, nurbtess's fans
+    (sampleMonoPoly) and quad strips per region, and the degenerate triangles monosplitInS
+    draws over the split edges, in libGLU's order: the identical stream."""
+    theirs, mine = libglu_holes[name], ours(name, HOLE_CASES)
+    assert sum(e[0] == str(BEGIN) for e in theirs['log']) > 100
+    assert mine['log'] == theirs['log'], _first_difference(theirs['log'], mine['log'])
+
+
+def test_holes_not_reproduced_are_drawn_untrimmed():
+    """What is not reproduced keeps its behaviour: a hole needing sampling subdivision
+    (tolerance 5) is drawn as with no trim at all, no GL error."""
     import pyfixedgl
     import pyfixedgl.GL as GL
     import pyfixedgl.GLU as GLU
-    for name in ('trimc-hole-tol25', 'circle-hole-tol25', 'triangle-hole'):
-        case = dict(HOLE_CASES[name], trims=[])
-        pyfixedgl.Context(*case['size'])
-        untrimmed = run_case(GL, GLU, case, True)['log']
-        pyfixedgl.Context(*case['size'])
-        assert run_case(GL, GLU, HOLE_CASES[name], True)['log'] == untrimmed
-        assert GL.glGetError() == 0
+    case = dict(HOLE_CASES['trimc-hole-tol5'], trims=[])
+    pyfixedgl.Context(*case['size'])
+    untrimmed = run_case(GL, GLU, case, True)['log']
+    pyfixedgl.Context(*case['size'])
+    assert run_case(GL, GLU, HOLE_CASES['trimc-hole-tol5'], True)['log'] == untrimmed
+    assert GL.glGetError() == 0
 
 
 def _first_difference(a, b):

@@ -74,17 +74,43 @@ holes too (Subdivider::outline: each loop walked backwards from its first arc in
 Bin order, a line strip per monotone arc; _outline_loops), where no loop but one
 counter-clockwise rectangle touches the domain's sides.
 
-Not reproduced (see nurb.unsupported): any other trim -- holes inside an outer loop
-(trim.c's inner loop, circles, triangles), other shapes, a rectangle side on an interior
-breakpoint -- which libGLU splits into monotone regions (Subdivider::findIrregularS/T,
-monosplitInS/T, split.cc / intersect.cc) and triangulates with nurbtess (Slicer::
-slice_new: a grid per region, sampleMonoPoly's boundary fans and glEvalMesh2 rect
-blocks, monoTriangulation); those surfaces are drawn untrimmed (no GL error) and
-``nurb.unsupported`` names the reason: about 85-91 % of pixels then match libGLU's (the
-hole is filled).  As libGLU: misplaced trim calls post NURBS errors 12, 15, 17, 18 and 19.
+An outer counter-clockwise loop with holes (trim.c; GLU_FILL / GLU_OUTLINE_POLYGON, a
+one-patch surface that needs no sampling subdivision, no GLU_CULLING) is cut into
+libGLU's monotone regions (Subdivider::findIrregularS + monosplitInS: an s cut through
+every reflex local t extremum of the loops, the middle cut first, as the crossings of an
+edge that several cuts split depend on it; each cut joined by pwl arcs at the t step, as
+join_s does; a loop that touches a cut at a point breaks the cut's pwl arcs there, on
+both sides, and a region pinched there is two; a loop's edge along a cut, such as a
+square hole's side, is the piece's boundary there instead of a join).  Each region is
+sliced as Slicer::slice_new does: a rectangle of four arcs (is_rect; a triangle's side
+parallel to s makes some) by the rectangle path above, any other by its grid (bounding
+box, the interior steps, gridWrap's accumulated values) and nurbtess's triangulation
+(_nurbtess: sampleMonoPoly's connected components of grid lines, sampleCompLeft / Right
+/ Top / Bot's fans between grid and trim points, monoTriangulation's reflex chains, the
+u-cusp split, monoPolyPart, and on a grid of two lines sampleMonoPoly's own cases, which
+see the region as arcLoopToDLineLoop's lines): the fans first (evalStream), then the
+rectangle blocks as a glMapGrid2d + a glEvalMesh2 row each (evalRBArray).  The
+degenerate triangles Mesa's arc_split draws over each edge a cut splits come in libGLU's
+order, found by running the trim arcs through the Bin of Subdivider::split (_bins:
+partition, classify_*, ccwTurn_s*, ArcSdirSorter, join_s, adopt, after the splits at the
+patch's sides), which also gives the order the loops of one piece are sliced in.
+Checked in GLU_NURBS_TESSELLATOR mode against libGLU: the identical callback stream for
+trim.c's hole (tolerance 25 and default), a rational circle, a pwl triangle, a square
+and other pwl holes (one cut three times, two holes, thin regions, two u cusps), and for
+93 of the 94 (of 104) random pwl holes not flagged as below (the other retraces an
+edge: libGLU posts a NURBS error and draws nothing); the pixels of trim.c's three holes
+(program nurbs_trim_hole) are libGLU's.
+
+Not reproduced (see nurb.unsupported): holes on surfaces of several patches or that need
+sampling subdivision, holes that findIrregularT would cut in t (monosplitInT), other
+shapes, a rectangle side on an interior breakpoint; those surfaces are drawn untrimmed
+(no GL error) and ``nurb.unsupported`` names the reason: about 85-91 % of pixels then
+match libGLU's (the hole is filled).  As libGLU: misplaced trim calls post NURBS errors
+12, 15, 17, 18 and 19.
 """
 import numpy as np
 
+from . import _bins, _nurbtess
 from ._constants import (GLU_AUTO_LOAD_MATRIX, GLU_CULLING, GLU_SAMPLING_TOLERANCE,
                          GLU_DISPLAY_MODE, GLU_PARAMETRIC_TOLERANCE, GLU_SAMPLING_METHOD,
                          GLU_U_STEP, GLU_V_STEP, GLU_NURBS_MODE, GLU_NURBS_RENDERER,
@@ -964,9 +990,15 @@ class _Out:
         gl.glEnd()
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
+        self.mapgrid2(nu, u0, u1, nv, v0, v1)
+        self.mesh2(mode, 0, nu, 0, nv)
+
+    def mapgrid2(self, nu, u0, u1, nv, v0, v1):
         grid = getattr(self.gl, 'glMapGrid2d', None) or self.gl.glMapGrid2f
         grid(int(nu), float(u0), float(u1), int(nv), float(v0), float(v1))
-        self.gl.glEvalMesh2(mode, 0, int(nu), 0, int(nv))
+
+    def mesh2(self, mode, i0, i1, j0, j1):
+        self.gl.glEvalMesh2(mode, int(i0), int(i1), int(j0), int(j1))
 
 
 class _Swapped:
@@ -1311,6 +1343,21 @@ def _trim_curve_arcs(curve, type_, geo_step):
     return arcs
 
 
+def _curve_pieces(loop, geo_step):
+    """The arcs Subdivider::addArc makes of a trim loop (a pwl curve, each Bezier segment
+    of a nurbs curve), in call order, each as its monotone pieces (monotonize)."""
+    out = []
+    for kind, data, type_ in loop:
+        if kind == 'nurbs':
+            segments = _trim_curve_arcs(data, type_, geo_step)
+        elif type_ == GLU_MAP1_TRIM_3:
+            segments = [[(f32(p[0] / p[2]), f32(p[1] / p[2])) for p in data]]
+        else:
+            segments = [[(f32(p[0]), f32(p[1])) for p in data]]
+        out += [_monotone_arcs(seg) for seg in segments]
+    return out
+
+
 def _outline_loops(nurb, loops, geo_step, sb, tb):
     """GLU_OUTLINE_PATCH of trim loops on a one-patch surface, holes and all: the line
     strips in libGLU's order, or None where that is not reproduced (a loop touching or
@@ -1342,15 +1389,7 @@ def _outline_loops(nurb, loops, geo_step, sb, tb):
             bottom, right, top, left = rect[2]
             strips = [list(reversed(side)) for side in (left, top, right, bottom)]
             continue
-        for kind, data, type_ in loop:
-            if kind == 'nurbs':
-                segments = _trim_curve_arcs(data, type_, geo_step)
-            elif type_ == GLU_MAP1_TRIM_3:
-                segments = [[(f32(p[0] / p[2]), f32(p[1] / p[2])) for p in data]]
-            else:
-                segments = [[(f32(p[0]), f32(p[1])) for p in data]]
-            for seg in segments:
-                curves.append((li, _monotone_arcs(seg)))
+        curves += [(li, pieces) for pieces in _curve_pieces(loop, geo_step)]
     head, stay = [], []
     for li, pieces in reversed(curves):
         if pieces:
@@ -1494,6 +1533,18 @@ def _draw_surface(nurb, surfaces, gl, loops=()):
             return
         if trim == 'clockwise':
             return                       # a lone hole: libGLU draws nothing, no error
+        if (trim is None and len(sb) == 2 and len(tb) == 2 and not nurb.culling
+                and nurb.display != GLU_OUTLINE_PATCH and all(p is not None for p in polygons)
+                and any(_signed_area(p) < 0.0 for p in polygons)
+                and all(sb[0] <= q[0] <= sb[1] and tb[0] <= q[1] <= tb[1]
+                        for p in polygons for q in p)):
+            out = _TessSurface(nurb, gl) if nurb.mode == GLU_NURBS_TESSELLATOR else _Out(gl)
+            if _draw_holes(nurb, out, quilts, [_closed(p) for p in polygons],
+                           [(li, pieces) for li, loop in enumerate(loops)
+                            for pieces in _curve_pieces(loop, geo_step)],
+                           (sb[0], tb[0]), (sb[1], tb[1]),
+                           GL_LINE if nurb.display != GLU_FILL else GL_FILL):
+                return
         # a side along a breakpoint (libGLU's "unknown" arcs) is not reproduced
         if trim is None or any(x in (trim[0][k], trim[1][k]) for k in (0, 1)
                                for x in (sb, tb)[k][1:-1]):
@@ -1739,6 +1790,347 @@ def _sampling_split(nurb, out, items, a, b, leaf, subdivisions, param, mesh_mode
                             mesh_mode, linear)
         return
     _slice(out, tuple(sides), ps.step, pt.step, linear[0], linear[1], mesh_mode)
+
+
+# ----------------------------------------------------------------------------- holes
+# An outer loop with holes (GLU_FILL / GLU_OUTLINE_POLYGON, one Bezier patch, no sampling
+# subdivision): libGLU's regions and grids, but not its triangulation between them.
+def _area3(a, b, c):
+    """polyUtil.cc area(): twice the signed area of (a, b, c), counter-clockwise > 0."""
+    return ((float(b[0]) - float(a[0])) * (float(c[1]) - float(a[1]))
+            - (float(c[0]) - float(a[0])) * (float(b[1]) - float(a[1])))
+
+
+def _closed(pts):
+    """A loop's points without the closing repeat of the first."""
+    pts = [(f32(p[0]), f32(p[1])) for p in pts]
+    while len(pts) > 1 and pts[-1] == pts[0]:
+        pts.pop()
+    return pts
+
+
+def _junctions(poly):
+    """(a, b, c) at each junction of the loop's monotone arcs (Subdivider::monotonize):
+    b the junction, a the previous arc's tail, c this arc's head."""
+    ring = poly + poly[:1]
+    arcs = _monotone_arcs(ring)
+    return [(arcs[k - 1][0], arcs[k][0], arcs[k][-1]) for k in range(len(arcs))]
+
+
+def _irregular(polys, k):
+    """Subdivider::findIrregularS (k = 0: the s values of reflex local t extrema, where
+    the region is not t-monotone) and findIrregularT (k = 1: reflex local s extrema next
+    to an arc parallel to the s axis), filtered (sorted, distinct)."""
+    o = 1 - k
+    found = set()
+    for poly in polys:
+        for a, b, c in _junctions(poly):
+            if b[o] == a[o] and b[o] == c[o]:
+                continue
+            if not ((b[o] <= a[o] and b[o] <= c[o]) or (b[o] >= a[o] and b[o] >= c[o])):
+                continue
+            if k == 1 and a[1] != b[1] and b[1] != c[1]:
+                continue
+            if _area3(a, b, c) < 0.0:
+                found.add(float(b[k]))
+    return [f32(x) for x in sorted(found)]
+
+
+def _cut_join(s, t_from, t_to, rate):
+    """The pwl arc join_s puts along the cut s = const (ArcTessellator::pwl_right going
+    up, pwl_left going down), without its first point."""
+    lo, hi = min(t_from, t_to), max(t_from, t_to)
+    _, right, _, left = _border(s, s, lo, hi, rate, rate, rate, rate)
+    return (right if t_to > t_from else left)[1:]
+
+
+def _split_s(polys, c, rate):
+    """Subdivider::split of closed loops at s = c: (loops left of it, loops right of it),
+    the crossings joined along the cut by pwl arcs at the t step ``rate``."""
+    sides = ([], [])
+    chains = ([], [])                   # (entry t, exit t, points) per side
+    stops = set()                       # t of every loop point on the cut
+    # a loop's edge along the cut (Subdivider::partition's "unknown" arc, which Bin::adopt
+    # gives to the piece that runs along it): used there instead of a pwl join
+    along = {(p[1], q[1]): [q] for poly in polys
+             for p, q in zip(poly, poly[1:] + poly[:1]) if p[0] == c and q[0] == c}
+    for poly in polys:
+        ring = []
+        n = len(poly)
+        for i in range(n):
+            p, q = poly[i], poly[(i + 1) % n]
+            ring.append(p)
+            if (p[0] - c) * (q[0] - c) < 0.0:
+                # vert_interp: from the end below the cut
+                lo_, hi_ = (p, q) if p[0] < q[0] else (q, p)
+                t = lo_[1] if lo_[1] == hi_[1] else f32(
+                    lo_[1] + f32(f32(f32(c - lo_[0]) / f32(hi_[0] - lo_[0]))
+                                 * f32(hi_[1] - lo_[1])))
+                ring.append((f32(c), t))
+        where = [0 if p[0] < c else 1 if p[0] > c else None for p in ring]
+        stops.update(p[1] for p, w in zip(ring, where) if w is None)
+        m = len(ring)
+        for side in (0, 1):
+            if None not in where or all(w is None for w in where):
+                if side in where:        # not on the cut: wholly on one side
+                    sides[side].append(ring)
+                continue
+            # runs of points on this side, each from an on-cut point to the next one (the
+            # same one for a loop touching the cut at a point)
+            for i in range(m):
+                if where[i] is None and where[(i + 1) % m] == side:
+                    chain = [ring[i]]
+                    j = (i + 1) % m
+                    while where[j] == side:
+                        chain.append(ring[j])
+                        j = (j + 1) % m
+                    chain.append(ring[j])
+                    chains[side].append(chain)
+    for side in (0, 1):
+        todo = list(chains[side])
+        while todo:
+            first = todo.pop(0)
+            loop, chain = [], first
+            while True:
+                loop += chain
+                t_exit = chain[-1][1]
+                # the left piece goes up the cut to the next entry, the right one down
+                cands = [ch for ch in todo + [first]
+                         if (ch[0][1] > t_exit if side == 0 else ch[0][1] < t_exit)]
+                if not cands:
+                    return None
+                nxt = (min if side == 0 else max)(cands, key=lambda ch: ch[0][1])
+                # (a loop touching the cut from the other side splits the join there)
+                t_to = nxt[0][1]
+                between = sorted(t for t in stops if min(t_exit, t_to) < t < max(t_exit, t_to))
+                marks = [t_exit] + (between if t_to > t_exit else between[::-1]) + [t_to]
+                for t0, t1 in zip(marks, marks[1:]):
+                    loop += along.get((t0, t1)) or _cut_join(f32(c), t0, t1, rate)
+                loop.pop()
+                if nxt is first:
+                    break
+                todo.remove(nxt)
+                chain = nxt
+            sides[side].append(_dedupe(loop))
+    return sides
+
+
+def _dedupe(pts):
+    out = []
+    for p in pts:
+        if not out or out[-1] != p:
+            out.append(p)
+    while len(out) > 1 and out[-1] == out[0]:
+        out.pop()
+    return out
+
+
+def _unpinch(loop):
+    """A loop that passes twice through a point (a hole touching a cut at a vertex)
+    as the loops either side of that point."""
+    seen = {}
+    for i, p in enumerate(loop):
+        if p in seen:
+            j = seen[p]
+            parts = [loop[j:i], loop[i:] + loop[:j]]
+            if all(len(q) > 2 and _signed_area(q) > 0.0 for q in parts):
+                return _unpinch(parts[0]) + _unpinch(parts[1])
+        seen[p] = i
+    return [loop]
+
+
+def _hole_regions(polys, lo, hi, t_rate):
+    """The monotone regions libGLU slices (Subdivider::monosplitInS: the loops cut at
+    findIrregularS's s values strictly inside the patch, each cut joined at the t step):
+    (the cuts, per piece between cuts its counter-clockwise loops), or None where that
+    is not reproduced (a piece that monosplitInT would cut again, findIrregularT; a
+    degenerate cut)."""
+    cuts = [x for x in _irregular(polys, 0) if lo[0] < x < hi[0]]
+    def mono(loops, start, end):
+        """monosplitInS's order: the middle cut first (it decides the interpolated
+        crossings of an edge that several cuts split)."""
+        if start == end:
+            return [loops]
+        i = start + (end - start) // 2
+        split = _split_s(loops, cuts[i], t_rate)
+        if split is None:
+            raise ValueError
+        return mono(split[0], start, i) + mono(split[1], i + 1, end)
+    try:
+        pieces = mono(polys, 0, len(cuts))
+    except ValueError:
+        return None
+    if any(_irregular(piece, 1) for piece in pieces):
+        return None
+    done = [[part for loop in piece for part in _unpinch(loop)] for piece in pieces]
+    if any(len(p) < 3 or _signed_area(p) <= 0.0 for piece in done for p in piece):
+        return None
+    return cuts, done
+
+
+def _grid_values(n, lo, hi):
+    """gridWrap: n lines from lo to hi by accumulated float steps, the last set to hi."""
+    d = f32(f32(hi - lo) / f32(n - 1))
+    vals, x = [lo], lo
+    for _ in range(1, n):
+        x = f32(x + d)
+        vals.append(x)
+    vals[-1] = hi
+    return vals
+
+
+def _slice_region(poly, du, dv, linear, dlines=None):
+    """Slicer::slice_new for one monotone region: its grid (bounding box, the interior
+    sampling steps) and nurbtess's triangulation of it (_nurbtess.slice_region: the fans
+    between grid and trim points, the rectangle blocks); None for a region left empty.
+    Raises _nurbtess.NotReproduced where that is not ported."""
+    us, vs = [p[0] for p in poly], [p[1] for p in poly]
+    u_min, u_max, v_min, v_max = min(us), max(us), min(vs), max(vs)
+    if u_max == u_min:
+        return None
+    mydu, mydv = abs(du), abs(dv)
+    n_u = 2 if mydu > f32(u_max - u_min) else 3 + int(f32(u_max - u_min) / mydu)
+    n_v = 2 if mydv >= f32(v_max - v_min) else 2 + int(f32(v_max - v_min) / mydv)
+    u_vals, v_vals = _grid_values(n_u, u_min, u_max), _grid_values(n_v, v_min, v_max)
+    fans, blocks = _nurbtess.slice_region(poly, u_vals, v_vals, *linear, dlines=dlines)
+    return (n_u - 1, u_min, u_max, n_v - 1, v_max, v_min), fans, blocks
+
+
+def _draw_region(out, region, mesh_mode):
+    """evalStream (each fan a triangle fan), then evalRBArray: glMapGrid2 over the
+    region's grid and a glEvalMesh2 row per block row (the lower line's inner indices)."""
+    grid, fans, blocks = region
+    for fan in fans:
+        out.fan(fan)
+    out.mapgrid2(*grid)
+    n_v = grid[3] + 1
+    for up, low, lefts, rights in blocks:
+        for k, i in enumerate(range(up, low, -1)):
+            out.mesh2(mesh_mode, lefts[k + 1], rights[k + 1], n_v - 1 - i, n_v - i)
+
+
+def _slicing_order(regions, loops):
+    """The regions of one piece in the order libGLU slices its loops (``loops``: each
+    loop's arcs in Bin order, from _bins), each region matched to the loop sharing most
+    of its points, with that loop's arcs (None where not matched); as found without."""
+    order = []
+    for arcs in loops or ():
+        pts = {p for arc, _ in arcs for p in arc}
+        best = max((k for k in range(len(regions)) if k not in [o for o, _ in order]),
+                   key=lambda k: len(pts.intersection(regions[k])), default=None)
+        if best is not None and pts.intersection(regions[best]):
+            order.append((best, arcs))
+    done = [o for o, _ in order]
+    return order + [(k, None) for k in range(len(regions)) if k not in done]
+
+
+def _dlines(poly, arcs):
+    """arcLoopToDLineLoop for a region: its points as directedLines (lists of points, each
+    ending where the next starts), one per linear arc (a join along a cut, two points,
+    or collinear first, second and last points), one per segment of any other; from the
+    loop's arcs as _bins holds them, or without them every segment a line but runs along
+    a vertical line merged."""
+    n = len(poly)
+    if arcs is not None:
+        starts = [a[0] for a, _ in arcs]
+        if all(p in poly for p in starts):
+            k0 = poly.index(starts[0])
+            ring = poly[k0:] + poly[:k0]
+            where = [ring.index(p) for p in starts] + [n]
+            if where == sorted(where):
+                out = []
+                for (arc, join), a, b in zip(arcs, where, where[1:]):
+                    pts = (ring + ring[:1])[a:b + 1]
+                    if join or len(pts) == 2 or _nurbtess.area(pts[0], pts[1], pts[-1]) == 0.0:
+                        out.append(pts)
+                    else:
+                        out += [pts[i:i + 2] for i in range(len(pts) - 1)]
+                return out
+    out = []
+    for i in range(n):
+        seg = [poly[i], poly[(i + 1) % n]]
+        if out and seg[0][0] == seg[1][0] == out[-1][0][0] == out[-1][-1][0]:
+            out[-1].append(seg[1])
+        else:
+            out.append(seg)
+    return out
+
+
+def _rect_sides(poly, arcs):
+    """Slicer's is_rect for a region: its (bottom, right, top, left) sides when it is
+    four axis-aligned arcs (``arcs``, the loop's arcs as _bins holds them; without them,
+    any loop on its bounding box), else None."""
+    if arcs is not None:
+        ends = [(a[0], a[-1]) for a, _ in arcs]
+        flat = [abs(float(f32(p[k] - q[k]))) <= 0.00001 for p, q in ends for k in (0, 1)]
+        if len(arcs) != 4 or not all(flat[2 * i] or flat[2 * i + 1] for i in range(4)):
+            return None
+    us, vs = [p[0] for p in poly], [p[1] for p in poly]
+    lo, hi = (min(us), min(vs)), (max(us), max(vs))
+    if any(lo[0] < p[0] < hi[0] and lo[1] < p[1] < hi[1] for p in poly):
+        return None
+    corners = [lo, (hi[0], lo[1]), hi, (lo[0], hi[1])]
+    if not all(c in poly for c in corners):
+        return None
+    n = len(poly)
+    k = poly.index(lo)
+    ring = poly[k:] + poly[:k] + [lo]
+    cuts = [ring.index(c) for c in corners[1:]] + [n]
+    starts = [0] + cuts[:-1]
+    if cuts != sorted(cuts):
+        return None
+    return tuple(ring[a:b + 1] for a, b in zip(starts, cuts))
+
+
+def _draw_holes(nurb, out, quilts, polys, curves, a, b, mesh_mode):
+    """One patch [a, b] trimmed by an outer loop with holes: False (before any GL call)
+    where this is not done (sampling subdivision, cuts _hole_regions does not make, a
+    triangulation _nurbtess does not port).  ``curves``: the trim's arcs as
+    _curve_pieces gives them, loop by loop, for the order of the degenerate triangles
+    monosplitInS draws over the edges its cuts split (_bins)."""
+    items = [(q, _sample_image(nurb, q, q.patch((0, 0))), None) for q in quilts]
+    ps, pt, need = _combined_steps(nurb, items, f32(b[0] - a[0]), f32(b[1] - a[1]))
+    if need:
+        return False
+    found = _hole_regions(polys, a, b, pt.step)
+    if found is None:
+        return False
+    cuts, pieces = found
+    # ulinear / vlinear: the order of the first map (Patchlist::get_uorder)
+    linear = (quilts[0].specs[0].order == 2, quilts[0].specs[1].order == 2)
+    try:
+        events = _bins.monosplit_events(curves, (a[0], b[0]), (a[1], b[1]), cuts)
+    except (_bins.NotReproduced, ValueError, IndexError, AttributeError, TypeError):
+        events = [('leaf', k, None) for k in range(len(pieces))]
+        nurb._unsupported('trimming with holes: the degenerate triangles libGLU draws '
+                          'over the edges its monotone cuts split are left out')
+    # each piece's loops in slicing order, a rectangle (is_rect) by its sides, any other
+    # region by nurbtess's triangulation
+    todo = []
+    try:
+        for event in events:
+            if event[0] == 'leaf':
+                for k, arcs in _slicing_order(pieces[event[1]], event[2]):
+                    poly = pieces[event[1]][k]
+                    sides = _rect_sides(poly, arcs)
+                    todo.append(('rect', sides) if sides is not None else
+                                ('region', _slice_region(poly, ps.step, pt.step, linear,
+                                                         _dlines(poly, arcs))))
+            else:
+                todo.append(event)
+    except (_nurbtess.NotReproduced, IndexError, ValueError, ZeroDivisionError):
+        return False             # (a port's assumption broken by odd loops: untrimmed)
+    out.begin_surface(nurb.display != GLU_FILL)
+    _download(nurb, out, quilts, a, b)
+    for kind, what in todo:
+        if kind == 'tri':
+            out.fan(what)
+        elif kind == 'rect':
+            _slice(out, what, ps.step, pt.step, linear[0], linear[1], mesh_mode)
+        elif what is not None:
+            _draw_region(out, what, mesh_mode)
+    out.end_surface()
+    return True
 
 
 # ----------------------------------------------------------------------------- curves
@@ -2089,9 +2481,17 @@ class _TessSurface:
         self.strip(GL_TRIANGLE_FAN, coords)
 
     def grid2(self, nu, u0, u1, nv, v0, v1, mode):
-        """mapgrid2f + mapmesh2f: quad strips along the longer grid direction."""
-        nu, nv = int(nu), int(nv)
-        u0, u1, v0, v1 = f32(u0), f32(u1), f32(v0), f32(v1)
+        """mapgrid2f + mapmesh2f over the whole grid."""
+        self.mapgrid2(nu, u0, u1, nv, v0, v1)
+        self.mesh2(mode, 0, nu, 0, nv)
+
+    def mapgrid2(self, nu, u0, u1, nv, v0, v1):
+        self.grid = (int(nu), f32(u0), f32(u1), int(nv), f32(v0), f32(v1))
+
+    def mesh2(self, mode, i0, i1, j0, j1):
+        """inMapMesh2f: quad strips along the grid's longer direction (the whole grid's,
+        not the mesh's: a row of a tall grid is one strip along u)."""
+        nu, u0, u1, nv, v0, v1 = self.grid
         if nu == 0 or nv == 0:
             return
         du = f32(f32(u1 - u0) / f32(nu))
@@ -2100,18 +2500,18 @@ class _TessSurface:
         def at(i, n, lo, hi, d):
             return hi if i == n else f32(lo + f32(i) * d)
 
-        # the strips run across the longer direction: (i, j) index (outer, inner)
-        outer = ((nu, u0, u1, du), (nv, v0, v1, dv))
-        if nu < nv:
-            outer = outer[::-1]
-        (n_o, lo_o, hi_o, d_o), (n_i, lo_i, hi_i, d_i) = outer
-        for i in range(n_o):
+        # u strips (u_i, v), (u_i+1, v) with v going down, or v strips (u, v_j+1), (u, v_j)
+        # with u going down
+        o = 0 if nu >= nv else 1
+        axes = ((nu, u0, u1, du), (nv, v0, v1, dv))
+        (n_o, lo_o, hi_o, d_o), (n_i, lo_i, hi_i, d_i) = axes[o], axes[1 - o]
+        (o0, o1), (k0, k1) = ((i0, i1), (j0, j1))[o], ((i0, i1), (j0, j1))[1 - o]
+        for i in range(o0, o1):
             a0, a1 = at(i, n_o, lo_o, hi_o, d_o), at(i + 1, n_o, lo_o, hi_o, d_o)
             coords = []
-            for j in range(n_i, -1, -1):
+            for j in range(k1, k0 - 1, -1):
                 x = at(j, n_i, lo_i, hi_i, d_i)
-                # u strips: (u_i, v), (u_i+1, v); v strips: (u, v_i+1), (u, v_i)
-                coords += [(a0, x), (a1, x)] if nu >= nv else [(x, a1), (x, a0)]
+                coords += [(a0, x), (a1, x)] if o == 0 else [(x, a1), (x, a0)]
             self.strip(GL_QUAD_STRIP, coords)
 
     def end_surface(self):
