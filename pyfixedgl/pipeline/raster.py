@@ -574,7 +574,7 @@ def floor_div(v, den):
     return q
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", nogil=True)
 def _edge_start(c, dcdx, dcdy, Y):
     """An edge's floor quotient at row Y, its remainder, and the per-row steps of both
     (the divisor is |dcdx|); zeros for an edge with dcdx == 0, which _edge_clip tests
@@ -588,7 +588,7 @@ def _edge_start(c, dcdx, dcdy, Y):
     return q, v - q * den, sq, dcdy - sq * den
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy", nogil=True)
 def _edge_clip(c, dcdx, dcdy, Y, incremental, q, r, sq, sr, xlo, xhi):
     """Row Y's span [xlo, xhi] clipped to one edge: c - dcdx*X + dcdy*Y > 0, i.e.
     X <= floor((c + dcdy*Y - 1) / dcdx) for dcdx > 0 (X >= -floor(...) / -dcdx for
