@@ -129,14 +129,20 @@ def add_prim(prims, mode, first, count):
     prims.append((mode, first, count))
 
 
+def _join_prim(a, mode, first, count):
+    """A primitive of ``count`` vertices from ``first`` into the buffered batch ``a``: a draw
+    of its own right after a segment closed (Context.close_segment), else add_prim's."""
+    if a.segments and a.segments[-1][0] == first:
+        a.prims.append((mode, first, count))
+    else:
+        add_prim(a.prims, mode, first, count)
+
+
 def _merge(a, b):
     """Append batch ``b`` to the pending batch ``a``: vbo buffers the vertices of
     consecutive glBegin/glEnd pairs until a state change, then draws them in one go."""
     n, off = len(a.pos) >> 2, len(a.mats)
-    if a.segments and a.segments[-1][0] == n:
-        a.prims.append((b.mode, n, len(b.pos) >> 2))    # a draw of its own (Context.close_segment)
-    else:
-        add_prim(a.prims, b.mode, n, b.vertex_count())
+    _join_prim(a, b.mode, n, b.vertex_count())
     a.pos.extend(b.pos); a.nrm.extend(b.nrm)
     _append_runs(a.col_runs, b.col_runs, n)
     if len(b.mat_runs) == 1:
@@ -214,8 +220,8 @@ def _close_part(c, p):
     varies = p.color_varies
     n = len(p.pos) >> 2
     if n == n0:
-        _split_off(p, part)
-        p.color_varies, p.edge_given, p.unit_tex_runs = old_varies, old_edge_given, {}
+        _split_off(p, part)      # (left as it was at glBegin)
+        p.color_varies, p.edge_given = old_varies, old_edge_given
         return varies
     if p.unit_tex_runs or (old_varies != varies and p.segments):
         b = _split_off(p, part)
@@ -225,10 +231,7 @@ def _close_part(c, p):
         b.prims = [(mode, 0, n - n0)]
         c.pending = b
     else:
-        if p.segments and p.segments[-1][0] == n0:
-            p.prims.append((mode, n0, n - n0))    # a draw of its own (Context.close_segment)
-        else:
-            add_prim(p.prims, mode, n0, n - n0)
+        _join_prim(p, mode, n0, n - n0)
         p.color_varies = old_varies or varies
     if varies:
         c.vertex_format.add("color")
@@ -327,13 +330,20 @@ def glEnd():
     b = c.batch
     c.in_begin_end = False
     c.batch = None
-    if b.part is not None:
-        varies = _close_part(c, b)
-        if varies and c.color_material:
-            c.apply_color_material(np.array(c.current_color, np.float32))     # (as below)
-        if ErrorChecking.enabled:
-            check(c, glEnd)
-        return
+    varies = _close_part(c, b) if b.part is not None else _end_batch(c, b)
+    if varies and c.color_material:
+        # vbo_exec_copy_to_current: the last colour becomes current and, with colour
+        # material on, the tracked material attributes
+        c.apply_color_material(np.array(c.current_color, np.float32))
+    # PyOpenGL checks for errors after glEnd: errors made inside Begin/End surface here
+    if ErrorChecking.enabled:
+        check(c, glEnd)
+
+
+def _end_batch(c, b):
+    """glEnd of a batch of its own: recorded into the list being compiled, and/or buffered
+    (joined to the buffered batch where _merge can, else buffered itself).  Returns its
+    color_varies."""
     if b.pos and c.list_ops is not None:
         from .lists import record_primitive
         b.prims = [(b.mode, 0, b.vertex_count())]
@@ -364,13 +374,7 @@ def glEnd():
             c.pending = b
         if b.color_varies:
             c.vertex_format.add("color")
-    if b.color_varies and c.color_material:
-        # vbo_exec_copy_to_current: the last colour becomes current and, with colour
-        # material on, the tracked material attributes
-        c.apply_color_material(np.array(c.current_color, np.float32))
-    # PyOpenGL checks for errors after glEnd: errors made inside Begin/End surface here
-    if ErrorChecking.enabled:
-        check(c, glEnd)
+    return b.color_varies
 
 
 class Primitive:

@@ -7,7 +7,6 @@ import numpy as np
 
 from .. import constants as C
 from .. import context as _context
-from .. import matrix as _matrix
 from .._coerce import as_array
 from ._common import MODELVIEW_ONLY, ctx, gl_error, outside_begin_end
 from . import lists as _lists
@@ -121,11 +120,16 @@ _ROTATE, _TRANSLATE, _SCALE = (_lists.compiled(f) for f in (_rotate, _translate,
 # layers of the general form (the display-list wrapper, _current, _stack, the Matrix
 # method), which cost more than the matrix arithmetic.  Anything else takes the general
 # form.  These record themselves (GL/__init__.py _NOT_COMPILED).
+def _common_case(c):
+    """Whether a matrix command on context ``c`` is the common case written out here."""
+    return c is not None and c.matrix_mode == _MODELVIEW and not c.in_begin_end and c.list_ops is None
+
+
 def _modelview_top():
     """The modelview matrix a modelview command changes, in the common case, after what a
     change of it does to buffered vertices (Context.close_segment); None: the general form."""
     c = _context._current
-    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+    if not _common_case(c):
         return None
     if c.pending is not None:
         c.close_segment()
@@ -144,9 +148,7 @@ def glTranslatef(x, y, z):
     m = _modelview_top()
     if m is None:
         return _TRANSLATE(x, y, z)
-    _matrix.translate_in_place(m.m, float(x), float(y), float(z))     # (Matrix.translate, inline)
-    m.flags |= _matrix.FLAG_TRANSLATION
-    m._type = m._inv = None
+    m.translate(x, y, z)
 
 
 def glScalef(x, y, z):
@@ -205,7 +207,7 @@ _PUSH, _POP = _lists.compiled(_push), _lists.compiled(_pop)
 
 def glPushMatrix():
     c = _context._current
-    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+    if not _common_case(c):
         return _PUSH()
     stack = c.stacks[_MODELVIEW]
     if len(stack) >= c.stack_depth_max[_MODELVIEW]:
@@ -218,7 +220,7 @@ def glPushMatrix():
 
 def glPopMatrix():
     c = _context._current
-    if c is None or c.matrix_mode != _MODELVIEW or c.in_begin_end or c.list_ops is not None:
+    if not _common_case(c):
         return _POP()
     stack = c.stacks[_MODELVIEW]
     if len(stack) <= 1:
