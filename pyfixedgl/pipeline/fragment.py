@@ -338,17 +338,6 @@ def blend_equation(eq, s, d):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _blend8(shift, src, dst, sa, da, sat, const, sm, dm, eq):
-    sc = np.int32((src >> shift) & 0xFF)
-    dc = np.int32((dst >> shift) & 0xFF)
-    cc = np.int32((const >> shift) & 0xFF)
-    ca = np.int32(const >> 24)
-    s = _mul_norm8_i32(sc, _masked_factor(sm, sc, dc, sa, da, sat, cc, ca))
-    d = _mul_norm8_i32(dc, _masked_factor(dm, sc, dc, sa, da, sat, cc, ca))
-    return np.uint32(np.uint32(blend_equation(eq, s, d)) << shift)
-
-
-@njit(cache=True, error_model="numpy", inline="always")
 def blend_packed(src, dst, s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, const):
     """lp_bld_blend.c lp_build_blend, unorm8 path, on all four channels of packed pixels:
     ``func(src * sf, dst * df)`` with each product a lp_build_mul_norm.  (llvmpipe's lerp
@@ -356,14 +345,27 @@ def blend_packed(src, dst, s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, con
     src == dst factors, so it never applies to unorm8; with GL_MIN/GL_MAX the factors are
     ONE, set by blend_params as st_atom_blend.c does, and mul_norm(x, 255) = x.)  The
     alpha channel takes the alpha factors and equation (glBlendFuncSeparate,
-    glBlendEquationSeparate); the masks come from ``factor_masks``."""
+    glBlendEquationSeparate); the masks come from ``factor_masks``.  The channels are a
+    loop (LLVM unrolls it): Numba inlines this function's helpers once, not once per
+    channel -- 6 inlined calls in every blending kernel where a helper per channel made
+    25, each typed and lowered again (2.1-2.6 s of a blending kernel's compilation)."""
     sa = np.int32(src >> 24)
     da = np.int32(dst >> 24)
     sat = min(sa, np.int32(255 - da))
-    return (_blend8(0, src, dst, sa, da, sat, const, s_rgb, d_rgb, eq_rgb)
-            | _blend8(8, src, dst, sa, da, sat, const, s_rgb, d_rgb, eq_rgb)
-            | _blend8(16, src, dst, sa, da, sat, const, s_rgb, d_rgb, eq_rgb)
-            | _blend8(24, src, dst, sa, da, sat, const, s_alpha, d_alpha, eq_alpha))
+    ca = np.int32(const >> 24)
+    out = np.uint32(0)
+    for ch in range(4):
+        shift = 8 * ch
+        alpha = ch == 3
+        sm = s_alpha if alpha else s_rgb
+        dm = d_alpha if alpha else d_rgb
+        sc = np.int32((src >> shift) & 0xFF)
+        dc = np.int32((dst >> shift) & 0xFF)
+        cc = np.int32((const >> shift) & 0xFF)
+        s = _mul_norm8_i32(sc, _masked_factor(sm, sc, dc, sa, da, sat, cc, ca))
+        d = _mul_norm8_i32(dc, _masked_factor(dm, sc, dc, sa, da, sat, cc, ca))
+        out |= np.uint32(np.uint32(blend_equation(eq_alpha if alpha else eq_rgb, s, d)) << shift)
+    return out
 
 
 def blend_params(rs):
