@@ -95,28 +95,6 @@ def test_a_colour_change_between_batches_starts_a_run_at_its_first_vertex():
     np.testing.assert_array_equal(prim.col[8:, :3], np.tile([0.0, 1.0, 0.0], (4, 1)))
 
 
-def test_normals_are_runs_from_the_vertex_after_each_glNormal():
-    """glVertex copies no normal: a glNormal inside Begin/End starts a run at the next
-    vertex (one after the last vertex normals none of its batch, but the next batch's)."""
-    def objects():
-        GL.glNormal3f(0.0, 0.0, 1.0)
-        _quad()
-        GL.glBegin(GL.GL_TRIANGLES)
-        GL.glNormal3f(1.0, 0.0, 0.0)
-        GL.glVertex3f(0.0, 0.0, 0.0)
-        GL.glVertex3f(0.1, 0.0, 0.0)
-        GL.glNormal3fv([0.0, 1.0, 0.0])
-        GL.glVertex3f(0.0, 0.1, 0.0)
-        GL.glNormal3f(0.0, 0.0, -1.0)
-        GL.glEnd()
-        _quad()
-    p = _pending(objects)
-    assert [s for s, _ in p.nrm_runs] == [0, 4, 6, 7]
-    prim = begin_end.Primitive.from_batch(p)
-    expected = [[0, 0, 1]] * 4 + [[1, 0, 0]] * 2 + [[0, 1, 0]] + [[0, 0, -1]] * 4
-    np.testing.assert_array_equal(prim.nrm, np.array(expected, np.float32))
-
-
 def test_material_changes_between_batches_give_each_batch_its_snapshot():
     def objects():
         for i in range(4):

@@ -536,7 +536,7 @@ def glArrayElement(i):
     c = _state(ctx())
     pos, nrm, col, varies = gather(c, int(i), 1)
     if c.client_state[C.GL_NORMAL_ARRAY] and C.GL_NORMAL_ARRAY in c.pointers:
-        _be.set_normal(c, tuple(float(x) for x in nrm[0]))
+        c.current_normal = tuple(float(x) for x in nrm[0])
     if varies:
         _be._set_color(*(float(x) for x in col[0]))
     tex, tex_varies = gather_tex(c, int(i), 1)

@@ -7,8 +7,6 @@ following vertices index (Mesa stores such materials as per-vertex attributes).
 """
 
 import struct
-from itertools import chain
-from operator import itemgetter
 
 import numpy as np
 
@@ -22,27 +20,26 @@ PRIMITIVE_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP, C.G
                    C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_QUADS, C.GL_QUAD_STRIP, C.GL_POLYGON)
 
 
-_FIRST, _VALUE = itemgetter(0), itemgetter(1)     # (of a (first vertex, value) run)
 _CUR = None      # the current Context (set by Context.make_current): one global lookup per call
 
 
 class Batch:
-    """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex: one
-    conversion to float32 at glEnd), and the normal, colour and material as *runs* (first
-    vertex, value), since they change less often than vertices (lecture code gives a
-    normal per face or per vertex, glVertex copying none of it: glNormal inside Begin/End
-    adds a run); so are the texture coordinates (a run per glTexCoord inside Begin/End),
-    the secondary colours and the fog coordinates."""
-    __slots__ = ("mode", "pos", "nrm_runs", "col_runs", "mat_runs", "mats", "color_varies", "prims",
+    """Vertices of one glBegin/glEnd: positions as a flat list (4 floats a vertex), the
+    normal of each vertex as a flat list (3 floats a vertex: one conversion to float32 at
+    glEnd, no per-normal tuple to unpack), and the colour and material as *runs* (first
+    vertex, value), since they change far less often than vertices; so are the texture
+    coordinates (a run per glTexCoord inside Begin/End: glVertex stays as it is), the
+    secondary colours and the fog coordinates."""
+    __slots__ = ("mode", "pos", "nrm", "col_runs", "mat_runs", "mats", "color_varies", "prims",
                  "begin_normal", "tex_runs", "segments", "edge_runs", "edge_given", "sec_runs", "fog_runs",
                  "unit_tex_runs", "part")
 
-    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True, normal=(0.0, 0.0, 1.0)):
+    def __init__(self, mode, material, color, tex=(0.0, 0.0, 0.0, 1.0), edge=True):
         self.mode = mode
         self.prims = None     # [(mode, first, count)] once ended
-        self.begin_normal = normal
+        self.begin_normal = None
         self.pos = []
-        self.nrm_runs = [(0, normal)]
+        self.nrm = []
         self.col_runs = [(0, color)]
         self.mat_runs = [(0, 0)]
         self.mats = [material.copy()]
@@ -100,8 +97,25 @@ def glBegin(mode):
     p = c.pending
     if p is not None and not compiling and not p.unit_tex_runs:
         return _open_part(c, p, mode)
-    c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag,
-                    c.current_normal)
+    b = c.batch = Batch(mode, c.material, c.current_color, c.current_texcoord, c.current_edge_flag)
+    b.begin_normal = c.current_normal
+    if compiling:
+        b.nrm = _NormalObjects()
+
+
+class _NormalObjects(list):
+    """A batch's normal list while a display list is compiled: it also keeps the normal
+    objects the vertices took, so that glEnd can tell whether glNormal was called inside
+    Begin/End (the list then keeps its normals) even when the value was the same."""
+    __slots__ = ("objects",)
+
+    def __init__(self):
+        super().__init__()
+        self.objects = []
+
+    def extend(self, normal):
+        self.objects.append(normal)
+        list.extend(self, normal)
 
 
 def add_prim(prims, mode, first, count):
@@ -129,8 +143,7 @@ def _merge(a, b):
     consecutive glBegin/glEnd pairs until a state change, then draws them in one go."""
     n, off = len(a.pos) >> 2, len(a.mats)
     _join_prim(a, b.mode, n, b.vertex_count())
-    a.pos.extend(b.pos)
-    _append_runs(a.nrm_runs, b.nrm_runs, n)
+    a.pos.extend(b.pos); a.nrm.extend(b.nrm)
     _append_runs(a.col_runs, b.col_runs, n)
     if len(b.mat_runs) == 1:
         a.mat_runs.append((n, off))
@@ -181,8 +194,7 @@ def _open_part(c, p, mode):
     n0 = len(p.pos) >> 2
     p.part = (mode, n0, len(p.col_runs), len(p.tex_runs), len(p.edge_runs), len(p.mats), len(p.mat_runs),
               None if p.sec_runs is None else len(p.sec_runs), None if p.fog_runs is None else len(p.fog_runs),
-              p.color_varies, p.edge_given, len(p.nrm_runs))
-    _continue_run(p.nrm_runs, c.current_normal, n0)
+              p.color_varies, p.edge_given)
     _continue_run(p.col_runs, c.current_color, n0)
     _continue_run(p.tex_runs, c.current_texcoord, n0)
     _continue_run(p.edge_runs, c.current_edge_flag, n0)
@@ -240,7 +252,7 @@ def _split_off(p, part):
     b = Batch.__new__(Batch)
     b.prims, b.begin_normal, b.segments, b.part = None, p.begin_normal, [], None
     b.pos, p.pos = p.pos[4 * n0:], p.pos[:4 * n0]
-    b.nrm_runs, p.nrm_runs = _split_runs(p.nrm_runs, part[11], n0)
+    b.nrm, p.nrm = p.nrm[3 * n0:], p.nrm[:3 * n0]
     b.col_runs, p.col_runs = _split_runs(p.col_runs, ncol, n0)
     b.tex_runs, p.tex_runs = _split_runs(p.tex_runs, ntex, n0)
     b.edge_runs, p.edge_runs = _split_runs(p.edge_runs, nedge, n0)
@@ -342,10 +354,8 @@ def _end_batch(c, b):
                             c.current_fog_coord if b.fog_runs is None else b.fog_runs[0][1])
         # vbo_save keeps only the attributes given inside Begin/End: the others are read
         # from the current values when the list is called
-        # (a glNormal inside Begin/End is a run even with the same value: a new object;
-        # one after the last vertex normals no vertex)
-        bn, n = b.begin_normal, b.vertex_count()
-        prim.normal_varies = any(nv is not bn for s, nv in b.nrm_runs if s < n)
+        bn = b.begin_normal
+        prim.normal_varies = any(nv is not bn for nv in b.nrm.objects)
         record_primitive(c, prim)
         if not c.list_execute:
             b.pos = []
@@ -417,14 +427,7 @@ class Primitive:
         else:
             col = _expand(b.col_runs, n).astype(np.float32).reshape(-1, 4)
         pos = float32_array(b.pos).reshape(-1, 4)
-        runs = b.nrm_runs
-        if len(runs) == 1:
-            nrm = np.empty((n, 3), np.float32)
-            nrm[:] = runs[0][1]
-        else:
-            values = float32_array(list(chain.from_iterable(map(_VALUE, runs)))).reshape(-1, 3)
-            starts = np.fromiter(map(_FIRST, runs), np.int64, len(runs))
-            nrm = np.repeat(values, np.diff(starts, append=n), axis=0)
+        nrm = float32_array(b.nrm).reshape(-1, 3)
         tex_varies = len(b.tex_runs) > 1
         if tex_varies:
             tex = _expand(b.tex_runs, n).astype(np.float32).reshape(-1, 4)
@@ -502,30 +505,42 @@ def submit(c, prim):
 
 
 def _vertex(x, y, z, w):
+    c = _CUR
     try:
-        _CUR.batch.pos.extend((x, y, z, w))
+        b = c.batch
+        b.pos.extend((x, y, z, w))
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass    # outside Begin/End: undefined in GL 1.x, Mesa ignores it
 
 
 # glVertex*: the hot path of immediate mode; each is written out (no inner call)
 def glVertex2f(x, y):
+    c = _CUR
     try:
-        _CUR.batch.pos.extend((x, y, 0.0, 1.0))
+        b = c.batch
+        b.pos.extend((x, y, 0.0, 1.0))
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass
 
 
 def glVertex3f(x, y, z):
+    c = _CUR
     try:
-        _CUR.batch.pos.extend((x, y, z, 1.0))
+        b = c.batch
+        b.pos.extend((x, y, z, 1.0))
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass
 
 
 def glVertex4f(x, y, z, w):
+    c = _CUR
     try:
-        _CUR.batch.pos.extend((x, y, z, w))
+        b = c.batch
+        b.pos.extend((x, y, z, w))
+        b.nrm.extend(c.current_normal)
     except AttributeError:
         pass
 
@@ -556,24 +571,11 @@ def glVertex(*args):
 
 
 def glNormal3f(x, y, z):
-    c = _CUR
-    n = c.current_normal = (x, y, z)
-    b = c.batch
-    if b is not None:     # inside Begin/End: the vertices from here on have it (Batch)
-        b.nrm_runs.append((len(b.pos) >> 2, n))
+    _CUR.current_normal = (x, y, z)
 
 
 def glNormal3fv(v):
-    glNormal3f(v[0], v[1], v[2])
-
-
-def set_normal(c, normal):
-    """The current normal set by another command (glArrayElement, an evaluator, a display
-    list's replay): inside Begin/End the following vertices take it, as after glNormal."""
-    c.current_normal = normal
-    b = c.batch
-    if b is not None:
-        b.nrm_runs.append((len(b.pos) >> 2, normal))
+    _CUR.current_normal = (v[0], v[1], v[2])
 
 
 def glNormal(*args):

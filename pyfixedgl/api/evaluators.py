@@ -250,7 +250,7 @@ def _evaluate(c, us, vs=None):
         _be.glColor4f(*saved_color)
     if tex is not None:
         _be.glTexCoord4f(*saved_tex)
-    _be.set_normal(c, saved_normal)
+    c.current_normal = saved_normal
 
 
 def glEvalCoord1f(u):

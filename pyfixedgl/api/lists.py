@@ -180,7 +180,7 @@ def _execute(c, list_):
     ops = c.display_lists.get(list_)
     if not ops or c.list_nesting >= MAX_LIST_NESTING:
         return
-    from .begin_end import _set_color, set_normal
+    from .begin_end import _set_color
     c.list_nesting += 1
     try:
         for op in ops:
@@ -197,8 +197,7 @@ def _execute(c, list_):
                     color, normal, tex = prim.end_current
                     if prim.color_varies:
                         _set_color(*color)
-                    set_normal(c, normal)
-                    c.current_texcoord = tex
+                    c.current_normal, c.current_texcoord = normal, tex
                     if prim.edge is not None:
                         c.current_edge_flag = bool(prim.edge[-1])
                 if prim.end_extra is not None:
@@ -210,7 +209,7 @@ def _execute(c, list_):
             elif kind == "current":
                 color, normal, tex = op[1]
                 _set_color(*color)
-                set_normal(c, normal)
+                c.current_normal = normal
                 c.current_texcoord = tex
             else:
                 op[1](*op[2])
