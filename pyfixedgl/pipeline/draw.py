@@ -15,7 +15,7 @@ from .. import constants as C
 from . import assemble, clip, compile_ahead, raster, select, stipple, threads
 from ..matrix import TYPE_IDENTITY
 from .vertex import CM_SPECULAR, EXACT, FOG_FROM_COORD, KEY_FOG, KEY_SEPARATE_SPECULAR, KEY_TEXGEN, \
-    LIGHT_PARAMS, MODES, point_sizes, segment_records, transform_kernel
+    LIGHT_PARAMS, MODES, point_sizes, runtime_fields, segment_records, transform_kernel
 
 # batches of at least this much work are shaded in parts on all cores (pipeline/threads.py);
 # below it handing the parts out costs more than it saves.  The work of a vertex is
@@ -102,7 +102,7 @@ def _run_kernel(key, kern, n_lo, n_hi, seg_start, records, inputs, params, outpu
     part is large (counted in vertices times 1 + lights: see PARALLEL_MIN_WORK).
     ``inputs``: the vertex arrays and materials; ``records``: the segments' records;
     ``params``: clip planes, texgen planes, viewport."""
-    args = inputs + (seg_start,) + records + params + outputs
+    args = inputs + (seg_start,) + records + params + outputs + (runtime_fields(key),)
     n = n_hi - n_lo
     work = n * (1 + records[0].shape[1]) if key[0] and key[6] else n      # (records[0]: the light records)
     if work >= PARALLEL_MIN_WORK and threads.THREADS > 1:

@@ -769,7 +769,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     alpha factors, other equations, constant-colour factors), which is then read at run
     time from ``blendp`` (fragment.blend_params: one kernel serves them all, so that a
     program trying many pairs or equations does not compile one kernel each).
-    ``fog``: 0 off, else the fog mode (api/fog.py FOG_LINEAR/EXP/EXP2).
+    ``fog``: fog on or off; its mode (api/fog.py FOG_LINEAR/EXP/EXP2) is read at run
+    time (``fog_mode``: fragment.fog_blend computes each mode's arithmetic as selects, so
+    the span loop still vectorises), as the kind of ``smooth`` coverage: with them
+    compiled in, the test suite compiled ~20 more per-pixel kernels, ~95 s (the pytest
+    plugin of vertex.compiled_key).
     ``textured``: GL_TEXTURE_2D on with a complete texture: the texture environment
     (pipeline/texture.py) between the interpolated colour and the secondary colour sum
     (GL 1.5 3.9; ff_fragment_shader.cpp); its filter, wraps and modes are read at run
@@ -806,14 +810,15 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     (GL 1.5 4.1.6: after the alpha test, stipple and scissor too) into
     ``xflags[X_COUNT + 1 + band]``: ``xflags`` is longer than X_COUNT only then
     (counting_flags).
-    ``smooth``: the triangles are an antialiased point's (SMOOTH_POINT) or line's
-    (SMOOTH_LINE) quad (pipeline/smooth.py): the aa attribute (A_AA) gives a coverage that
-    multiplies the alpha after the colour clamp (_aa_point_coverage, _aa_line_coverage).
+    ``smooth``: the triangles are an antialiased point's or line's quad
+    (pipeline/smooth.py; which one, SMOOTH_POINT or SMOOTH_LINE, is ``aa_kind``, read at
+    run time): the aa attribute (A_AA) gives a coverage that multiplies the alpha after
+    the colour clamp (_aa_point_coverage, _aa_line_coverage).
     So the closure constants -- the variant selectors -- are the fields whose code is
     costly per pixel or makes the span loop vectorise differently: flat/perspective
-    colours, separate specular, alpha and depth test, the blend pair, the fog mode,
+    colours, separate specular, alpha and depth test, the blend pair, fog,
     texturing and its level of detail, ``extras``.  Everything else (depth/alpha/stencil
-    functions, masks, fog and texture parameters, the run-time blend state, the extras
+    functions, masks, fog mode and parameters, texture parameters, the run-time blend state, the extras
     flags) is read at run time from the arguments.
     On all cores, rows are shared out in interleaved blocks of 2**BAND_SHIFT rows, the
     ``nbands`` bands: each call shades the bands band_first .. band_end - 1, one call per
@@ -829,6 +834,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     the mask is off -- so LLVM vectorises it (AVX2/AVX-512 lanes along the row), as
     llvmpipe shades whole 4x4 blocks and masks the result.  The arithmetic per fragment is
     the scalar code's, so the pixels are the same."""
+    fog, smooth = bool(fog), bool(smooth)
     key = (flat, separate_specular, alpha_test, depth_test, blend, fog, textured, extras, smooth)
     if key in _shade_kernels:
         return _shade_kernels[key]
@@ -852,18 +858,19 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     WITH_R = textured >= 3            # r interpolated (a cube map, a 3D texture; a multi-unit draw's slot)
     SMOOTH = smooth
     # fog, texture coordinates and the aa attribute are perspective
-    NEED_W = PERSPECTIVE or fog != 0 or textured or smooth != 0
+    NEED_W = PERSPECTIVE or fog or textured or smooth
     Z32 = depth_test == 32            # a 32-bit depth buffer (True: Z24)
 
     @njit(cache=True, error_model="numpy", nogil=True)
     def shade(color, depth, planes, box, coef, n, row0, row1, depth_func, depth_write,
               alpha_func, alpha_ref, blendp, cmask, fogp, texels, tp, tf, stencil, sten,
-              lmask, pstip, xflags, nbands, band_first, band_end, tiled):
+              lmask, pstip, xflags, fog_mode, aa_kind, nbands, band_first, band_end, tiled):
         zlt, zeq, zgt = fragment.compare_bits(depth_func)
         alt, aeq, agt = fragment.compare_bits(alpha_func)
         ref8 = fragment.float_to_unorm8_magic(fragment.clamp01(alpha_ref))
         keep = ~cmask
         width = color.shape[1]
+        aa_line = aa_kind == SMOOTH_LINE
         # the blend state compiled in (GL_FUNC_ADD, no constant colour), or read at run time
         if SFACTOR >= 0:
             s_rgb, d_rgb, s_alpha, d_alpha, eq_rgb, eq_alpha, bconst = (
@@ -1081,7 +1088,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                                 b = np.float32(b + u0)
                         if fog:                 # emit_fog_instructions, before the clamp
                             fc = np.float32(fma32(fy, py, fma32(fx, px, f0)) * oow)
-                            r, g, b = fragment.fog_blend(fog, fc, r, g, b, fogp)
+                            r, g, b = fragment.fog_blend(fog_mode, fc, r, g, b, fogp)
                         r, g = fragment.clamp01(r), fragment.clamp01(g)
                         b, a = fragment.clamp01(b), fragment.clamp01(a)
                         ok = (X >= xlo) & (X <= xhi)
@@ -1092,11 +1099,11 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
                             aa_y = np.float32(fma32(dy, py, fma32(dx, px, d0)) * oow)
                             aa_z = np.float32(fma32(ey, py, fma32(ex, px, e0)) * oow)
                             aa_w = np.float32(fma32(hy, py, fma32(hx, px, h0)) * oow)
-                            if SMOOTH == SMOOTH_POINT:
-                                cov, inside = _aa_point_coverage(aa_x, aa_y, aa_z, aa_w)
-                                ok = ok & inside
-                            else:
-                                cov = _aa_line_coverage(aa_x, aa_y, aa_z, aa_w)
+                            # both coverages, one selected (no branch in the span loop)
+                            cov_p, inside = _aa_point_coverage(aa_x, aa_y, aa_z, aa_w)
+                            cov_l = _aa_line_coverage(aa_x, aa_y, aa_z, aa_w)
+                            ok = ok & (inside | aa_line)
+                            cov = cov_l if aa_line else cov_p
                             a = fragment.clamp01(np.float32(a * cov))
                         if extras:
                             ok = ok & (((srow >> (31 - (X & 31))) & 1) != 0)
@@ -1319,14 +1326,13 @@ def shade_key(rs, flat=None, triangles=True):
             blend = (-1, -1)
     tex = rs.texture
     return (bool(rs.flat if flat is None else flat), bool(rs.separate_specular), bool(rs.alpha_test),
-            (32 if rs.depth_bits == 32 else True) if rs.depth_test else False, blend, int(rs.fog or 0),
+            (32 if rs.depth_bits == 32 else True) if rs.depth_test else False, blend, bool(rs.fog),
             False if tex is None else tex.kernel, extra_flags(rs, triangles) is not _NO_EXTRAS)
 
 
 def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     if n == 0:
         return
-    fog = int(rs.fog or 0)
     pixels = fb.width * fb.height
     tileable = pixels >= TILE_MIN_PIXELS and n <= TILE_MAX_PRIMITIVES
     tile_min = max(TILE_MIN_OVERDRAW * pixels, TILE_MIN_MEAN_BOX * n)
@@ -1335,16 +1341,16 @@ def _shade(fb, rs, planes, box, coef, n, flat, triangles=False, smooth=0):
     tiled = tileable and covered >= tile_min
     tex = rs.texture
     kernel = _shade_kernel(*shade_key(rs, flat, triangles), smooth)
-    fogp = np.zeros(7, np.float32)
-    if fog:
-        fogp[:] = rs.fog_params
+    fogp = _NO_FOG
+    if rs.fog:
+        fogp = np.asarray(rs.fog_params, np.float32)
     xflags = extra_flags(rs, triangles)
     args = (None, fb.depth, planes, box, coef, n, 0, fb.height,
             int(rs.depth_func), bool(rs.depth_mask), int(rs.alpha_func),
             np.float32(rs.alpha_ref), fragment.blend_params(rs),
             fragment.color_mask_bits(rs.color_mask), fogp,
             *((tex.texels, tex.tp, tex.tf) if tex is not None else _NO_TEXTURE), *stencil_buffers(fb, rs),
-            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE, xflags)
+            logic_masks(rs), stipple_rows(rs) if triangles else _NO_STIPPLE, xflags, int(rs.fog or 0), smooth)
 
     def shade():      # (into each draw buffer: Framebuffer.each_draw_buffer)
         a = (fb.color32,) + args[1:]
@@ -1369,6 +1375,7 @@ def count_samples(rs, n):
 _NO_TEXTURE = (np.zeros((1, 1, 4), np.uint8), np.zeros(texture.TP_SIZE, np.int64),
                np.zeros(texture.TF_SIZE, np.float32))
 _NO_STENCIL = (np.zeros((1, 1), np.uint8), np.zeros(7, np.int32))
+_NO_FOG = np.zeros(7, np.float32)
 _NO_STIPPLE = np.full(32, 0xFFFFFFFF, np.int64)
 # extra_flags: which of the stages the ``extras`` kernels switch at run time are on
 X_STENCIL, X_LOGIC, X_OFFSET, X_STIPPLE, X_COUNT = range(5)

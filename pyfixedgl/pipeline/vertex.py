@@ -13,6 +13,7 @@ key field               selects
 ``lighting``            lighting code at all; off: the vertex colour is passed through
 ``need_eye``            eye-space (transform normals, eye position) or object-space lighting
 ``normal_mode``         0 raw normals, 1 GL_NORMALIZE, 2 multiply by the normal scale
+                        (read at run time (*))
 ``two_side``            back-face colours (BFC0/BFC1)
 ``separate_specular``   specular into COL1 instead of COL0; with lighting off (GL_COLOR_SUM):
                         the secondary colour, ``col[:, 4:7]``, passes through to COL1
@@ -29,12 +30,19 @@ key field               selects
 ``fog``                 fog coordinate written to out[i, 7] (ffvertex_prog.c build_fog):
                         0 none (out[i, 7] = 1), 1 |z_eye|, 2 z_eye, 3 sqrt(|eye.eye|),
                         4 |fog coordinate| (GL_FOG_COORD_SRC = GL_FOG_COORD: ``col[:, 7]``)
+                        (compiled in: none, radial or another; which other: at run time (*))
 ``texgen``              0: no texture coordinate generation (``out_tex`` is not written);
                         else the TXG_* mode of s, t, r, q (api/texgen.py), generated into
                         ``out_tex`` (ffvertex_prog.c build_texture_transform); four more
                         per further unit that generates (a multi-unit draw), each from its
-                        own columns of ``tex`` and rows of the planes
+                        own columns of ``tex`` and rows of the planes (compiled in: the
+                        number of units and which inputs the modes read; the modes: at run
+                        time (*))
 ======================  ===================================================================
+
+(*) compiled_key takes these out of the key a kernel is compiled for, runtime_fields gives
+them to the kernel in an array: a branch per vertex on a loop-invariant value costs less
+than the kernels they made (see compiled_key).
 
 A directional light costs no divide or sqrt per vertex, a light without spot or
 attenuation none of that math, a zero specular product no ``pow``: each light's own
@@ -353,15 +361,69 @@ def texgen_coord(g, j, tin, x, y, z, w, vx, vy, vz, vw, planes, p0, rx, ry, rz, 
 
 
 def transform_kernel(key):
-    """The vertex kernel for ``key`` (a tuple of the fields above), compiled once and cached on disk."""
+    """The vertex kernel for ``key`` (a tuple of the fields above), compiled once and cached
+    on disk.  Keys that differ only in fields the kernel reads at run time (compiled_key,
+    runtime_fields) share one kernel."""
     k = _kernels.get(key)
     if k is None:
-        k = _kernels[key] = _make_kernel(*key)
+        ck = compiled_key(key)
+        k = _compiled.get(ck)
+        if k is None:
+            k = _compiled[ck] = _make_kernel(*ck)
+        _kernels[key] = k
     return k
+
+
+_compiled = {}     # compiled_key -> kernel
+_runtime = {}      # key -> its runtime_fields array
+
+
+def compiled_key(key):
+    """``key`` with the fields read at run time taken out (runtime_fields has them): the
+    normal mode, which of the plane distances or the fog coordinate the fog uses, and the
+    texgen modes (the key keeps what decides which code is compiled in: the eye-space
+    position a radial fog distance or texgen needs, the normals, the reflection vector,
+    the sphere map, the number of generating units).  Each of these costs a branch per
+    vertex at run time, on a loop-invariant value; compiled in, the test suite's ~110 vertex
+    kernels were ~25 more, about 110 s of compilation (measured: a pytest plugin logging
+    Numba's compilations with their closure values)."""
+    (lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer, light_kinds, color_material,
+     cm_faces, user_planes, fog, texgen, mode) = key
+    fog = 0 if not fog else (FOG_EYE_RADIAL if fog == FOG_EYE_RADIAL else FOG_RUNTIME)
+    if texgen:
+        gen = tuple(texgen)
+        texgen = (len(gen) // 4, TXG_EYE_LINEAR in gen, TXG_SPHERE_MAP in gen,
+                  TXG_REFLECTION_MAP in gen, TXG_NORMAL_MAP in gen)
+    return (lighting, need_eye, 0, two_side, separate_specular, local_viewer, light_kinds, color_material,
+            cm_faces, user_planes, fog, texgen, mode)
+
+
+def runtime_fields(key):
+    """The int64 array ``rt`` the kernel of compiled_key(key) reads: RT_NORMAL_MODE,
+    RT_FOG, then the texgen mode of every generated coordinate (RT_GEN + 4 u + j) and
+    after them, per unit, whether its sphere map takes the plain form of 1/m: a unit whose
+    own R is its reflection map gets the plain one, the others the folded one (see the
+    kernel) -- each unit's own R decides, not another unit's (measured on llvmpipe through
+    feedback: unit 0's sphere-mapped s, t are the same with or without unit 1's
+    GL_REFLECTION_MAP on R)."""
+    rt = _runtime.get(key)
+    if rt is None:
+        normal_mode, fog, texgen = key[2], key[KEY_FOG], key[KEY_TEXGEN]
+        gen = tuple(texgen) if texgen else ()
+        nu = len(gen) // 4
+        plain = [int(TXG_SPHERE_MAP in gen[4 * u:4 * u + 2] and gen[4 * u + 2] == TXG_REFLECTION_MAP)
+                 for u in range(nu)]
+        rt = _runtime[key] = np.array([normal_mode, fog, *gen, *plain], np.int64)
+    return rt
+
+
+RT_NORMAL_MODE, RT_FOG, RT_GEN = 0, 1, 2
+FOG_RUNTIME = FOG_EYE_PLANE     # compiled_key's fog field for the modes chosen at run time
 
 
 def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
                  light_kinds, color_material, cm_faces, user_planes, fog=0, texgen=0, mode=MESA):
+    """The kernel of a compiled_key (``normal_mode`` is always 0 there: read at run time)."""
     MODE = mode
     # the branches any enabled light takes (pruned by Numba when none does)
     HAS_LIGHTS = bool(light_kinds & LIGHTS)
@@ -370,33 +432,21 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     ANY_ATTENUATED = bool(light_kinds & ATTENUATED)
     ANY_SHININESS = bool(light_kinds & SHININESS)
     KIND_MASK = light_kinds & (POSITIONAL | SPOT | ATTENUATED | SPECULAR | SHININESS)
-    # texture coordinate generation (build_texture_transform): the mode of s, t, r, q
-    # of the first unit; ``texgen`` holds four more per further unit that generates (a
-    # draw with several texture units: api/multitexture.py), read at GEN[4 u + j] and
-    # generated into out_tex[:, 4 u + j] from tex[:, 4 u + j] and the planes at rows 8 u ..
+    # texture coordinate generation (build_texture_transform) on NU units: the modes of
+    # s, t, r, q of unit u are read at run time (rt[RT_GEN + 4 u + j]) and generated into
+    # out_tex[:, 4 u + j] from tex[:, 4 u + j] and the planes at rows 8 u ..; the key
+    # says which inputs any of them reads (compiled_key)
     TEXGEN = bool(texgen)
-    GEN = tuple(texgen) if texgen else (TXG_NONE,) * 4
-    G_S, G_T, G_R, G_Q = GEN[:4]
-    NU = len(GEN) // 4
-    # (the modes' legal coordinates, texgen.c: sphere for S, T; reflection, normal for S, T, R)
-    GEN_EYE = TXG_EYE_LINEAR in GEN
-    GEN_REFLECT = TXG_SPHERE_MAP in GEN or TXG_REFLECTION_MAP in GEN
-    # the sphere map's 1/m in its two forms (below): the plain one for a unit whose own R is
-    # its reflection map, the folded one for the others -- each unit's own R decides, not
-    # another unit's (measured on llvmpipe through feedback: unit 0's sphere-mapped s, t
-    # are the same with or without unit 1's GL_REFLECTION_MAP on R)
-    SPHERE_R = tuple(TXG_SPHERE_MAP in GEN[4 * u:4 * u + 2] and GEN[4 * u + 2] == TXG_REFLECTION_MAP
-                     for u in range(NU))
-    SPHERE_PLAIN = any(SPHERE_R)
-    SPHERE_FOLDED = any(TXG_SPHERE_MAP in GEN[4 * u:4 * u + 2] and not SPHERE_R[u] for u in range(NU))
+    NU, GEN_EYE, GEN_SPHERE, GEN_REFLECTION, GEN_NORMAL = texgen if texgen else (0, False, False, False, False)
+    GEN_REFLECT = GEN_SPHERE or GEN_REFLECTION
     # the transformed normal (get_transformed_normal): for lighting and the texgen modes
     # that read it
-    NORMALS = lighting or GEN_REFLECT or TXG_NORMAL_MAP in GEN
+    NORMALS = lighting or GEN_REFLECT or GEN_NORMAL
     # get_eye_position (MUL/MAD chain): for lighting, the radial fog distance and texgen;
     # the plane fog distances reuse its z when lighting made it (texgen comes after fog),
     # else get_eye_position_z's DP4 (w, z, y, x order)
     LIT_V = lighting and (local_viewer or ANY_POSITIONAL)
-    NEED_V = LIT_V or fog == 3 or GEN_EYE or GEN_REFLECT
+    NEED_V = LIT_V or fog == FOG_EYE_RADIAL or GEN_EYE or GEN_REFLECT
     NFACES = 2 if two_side else 1
 
     # Vertices are independent: a large batch is shaded in parts on all cores, each part
@@ -412,7 +462,9 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
     @njit(cache=True, error_model="numpy", nogil=True)
     def kernel(pos, nrm, col, tex, mat_index, mats, lm_ambient, seg_start, seg_lights, seg_mvp, seg_mv,
                seg_invt, seg_nscale, planes, gen_planes, vp_scale, vp_trans, clip, win, clipmask, out_front,
-               out_back, out_tex, lo, hi):
+               out_back, out_tex, rt, lo, hi):
+        normal_mode = rt[RT_NORMAL_MODE]
+        fog_mode = rt[RT_FOG]
         for s in range(seg_start.shape[0] - 1):
             i0 = max(seg_start[s], lo)
             i1 = min(seg_start[s + 1], hi)
@@ -454,13 +506,14 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                     vz = ((x * mv[2] + y * mv[6]) + z * mv[10]) + w * mv[14]
                 # fog coordinate (build_fog); out[i, 7] is not a colour, so it is not clamped
                 fogc = ONE
-                if fog == 4:
-                    fogc = abs(col[i, 7])       # build_fog from the fog coordinate attribute
-                elif fog == 3:
+                if fog == FOG_EYE_RADIAL:
                     fogc = np.sqrt(abs(dp3(vx, vy, vz, vx, vy, vz)))   # NIR: rcp(rsq(a)) -> sqrt(a)
                 elif fog:
-                    ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
-                    fogc = abs(ez) if fog == 1 else ez
+                    if fog_mode == FOG_FROM_COORD:
+                        fogc = abs(col[i, 7])       # build_fog from the fog coordinate attribute
+                    else:
+                        ez = vz if LIT_V else ((w * mv[14] + z * mv[10]) + y * mv[6]) + x * mv[2]
+                        fogc = abs(ez) if fog_mode == FOG_EYE_PLANE_ABS else ez
 
                 # normal (ffvertex_prog.c get_transformed_normal)
                 nx = ZERO; ny = ZERO; nz = ZERO
@@ -495,26 +548,18 @@ def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, l
                         # NIR moves the constant 1 of rz + 1 inside the MAD's add when
                         # nothing else of the unit reads rz: ((-t*nz) + 1) + uz (measured on
                         # llvmpipe: the unmoved sum is 1-6 ulp off in 1/m for 17 % of vertices)
-                        if SPHERE_PLAIN:
+                        # (both forms when a sphere map is generated: which one a unit
+                        # takes is read at run time)
+                        if GEN_SPHERE:
                             hz = rz + ONE
                             sphere_p = rsq(dp3(rx, ry, hz, rx, ry, hz)) * HALF
-                        if SPHERE_FOLDED:
                             hz = (-t * nz + ONE) + uz
                             sphere_f = rsq(dp3(rx, ry, hz, rx, ry, hz)) * HALF
-                    sphere_m = sphere_p if SPHERE_R[0] else sphere_f
-                    out_tex[i, 0] = texgen_coord(G_S, 0, tex[i, 0], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
-                                                 rx, ry, rz, sphere_m, nx, ny, nz)
-                    out_tex[i, 1] = texgen_coord(G_T, 1, tex[i, 1], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
-                                                 rx, ry, rz, sphere_m, nx, ny, nz)
-                    out_tex[i, 2] = texgen_coord(G_R, 2, tex[i, 2], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
-                                                 rx, ry, rz, sphere_m, nx, ny, nz)
-                    out_tex[i, 3] = texgen_coord(G_Q, 3, tex[i, 3], x, y, z, w, vx, vy, vz, vw, gen_planes, 0,
-                                                 rx, ry, rz, sphere_m, nx, ny, nz)
-                    for u in range(1, NU):     # (the further units: modes read from GEN)
-                        sphere_m = sphere_p if SPHERE_R[u] else sphere_f
+                    for u in range(NU):
+                        sphere_m = sphere_p if rt[RT_GEN + 4 * NU + u] else sphere_f
                         for j in range(4):
                             q = 4 * u + j
-                            out_tex[i, q] = texgen_coord(GEN[q], j, tex[i, q], x, y, z, w, vx, vy, vz, vw,
+                            out_tex[i, q] = texgen_coord(rt[RT_GEN + q], j, tex[i, q], x, y, z, w, vx, vy, vz, vw,
                                                          gen_planes, 8 * u, rx, ry, rz, sphere_m, nx, ny, nz)
 
                 if not lighting:
