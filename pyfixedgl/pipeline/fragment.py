@@ -119,12 +119,17 @@ def fog_blend(mode, z, r, g, b, p):
     2 EXP ``exp2(-(z*p2))``, 3 EXP2 ``exp2(-(t*t))`` with ``t = z*p3`` (lp_build_exp2;
     no FMA: llvmpipe lowers ffma); then f = saturate(f) and
     ``rgb = fogcolor*(1-f) + rgb*f`` (two products and a sum).  ``mode`` is a run-time
-    value (the kernels are not compiled per fog mode): each mode's arithmetic, selected
-    without a branch, so that a span loop with fog still vectorises."""
-    linear = np.float32(np.float32(z * p[0]) + p[1])
-    t = np.float32(z * (p[2] if mode == 2 else p[3]))
-    e = exp2(-(t if mode == 2 else np.float32(t * t)))
-    f = linear if mode == 1 else e
+    value (the kernels are not compiled per fog mode), the same for the whole draw: LLVM
+    unswitches the span loop on it, each copy vectorised (measured, 800x600 of fogged
+    quads: GL_LINEAR 18-22 ms a frame as when the mode was compiled in, 28-31 ms with the
+    three modes computed and one selected)."""
+    if mode == 1:
+        f = np.float32(np.float32(z * p[0]) + p[1])
+    elif mode == 2:
+        f = exp2(-np.float32(z * p[2]))
+    else:
+        t = np.float32(z * p[3])
+        f = exp2(-np.float32(t * t))
     f = clamp01(f)
     omf = np.float32(_ONE - f)
     return (np.float32(np.float32(p[4] * omf) + np.float32(r * f)),

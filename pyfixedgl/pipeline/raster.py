@@ -770,8 +770,7 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     time from ``blendp`` (fragment.blend_params: one kernel serves them all, so that a
     program trying many pairs or equations does not compile one kernel each).
     ``fog``: fog on or off; its mode (api/fog.py FOG_LINEAR/EXP/EXP2) is read at run
-    time (``fog_mode``: fragment.fog_blend computes each mode's arithmetic as selects, so
-    the span loop still vectorises), as the kind of ``smooth`` coverage: with them
+    time (``fog_mode``: fragment.fog_blend), as the kind of ``smooth`` coverage: with them
     compiled in, the test suite compiled ~20 more per-pixel kernels, ~95 s (the pytest
     plugin of vertex.compiled_key).
     ``textured``: GL_TEXTURE_2D on with a complete texture: the texture environment
