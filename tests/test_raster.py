@@ -154,6 +154,7 @@ def _big_lit_mesh():
     i = np.arange(119 * 199).reshape(119, 199) + np.arange(119)[:, None]
     quads = np.stack([i, i + 1, i + 201, i, i + 201, i + 200], -1).reshape(-1).astype(np.uint32)
     GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glEnable(GL.GL_CULL_FACE)      # (each part of the setup keeps only some of its triangles)
     GL.glEnable(GL.GL_LIGHTING)
     GL.glEnable(GL.GL_LIGHT0)
     GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 2.0, 3.0, 1.0])
@@ -169,17 +170,20 @@ def _big_lit_mesh():
 
 
 def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
-    """The vertex stage, triangle setup and shading of a large draw run in parts on all
-    cores (pipeline/threads.py); the pixels and depths must be those of single calls."""
+    """The vertex fetch, vertex stage, triangle setup and shading of a large draw run in
+    parts on all cores (pipeline/threads.py; the setup's parts, each compacted, shaded one
+    after the other); the pixels and depths must be those of single calls."""
+    from pyfixedgl.api import arrays
     from pyfixedgl.pipeline import draw, raster, threads
     calls = []
     real = threads.run_parts
     monkeypatch.setattr(threads, "THREADS", 2)     # (also on a one-core machine)
     monkeypatch.setattr(threads, "run_parts", lambda call, parts=None: calls.append(call) or real(call, parts))
+    monkeypatch.setattr(arrays, "PARALLEL_MIN_ROWS", 1000)
     parallel = _big_lit_mesh()
-    assert len(calls) >= 3       # vertex stage, setup and shading each went in parts
+    assert len(calls) >= 6       # fetch (2 arrays), vertex stage, setup and shading (2 parts) in parts
     for name, mod in (("PARALLEL_MIN_WORK", draw), ("PARALLEL_MIN_TRIANGLES", raster),
-                      ("PARALLEL_MIN_PIXELS", raster)):
+                      ("PARALLEL_MIN_PIXELS", raster), ("PARALLEL_MIN_ROWS", arrays)):
         monkeypatch.setattr(mod, name, 10 ** 12)
     calls.clear()
     serial = _big_lit_mesh()

@@ -40,3 +40,17 @@ def test_offset_and_stipple_are_for_triangles_only():
     rs = RasterState(**STAGES["offset"], **STAGES["stipple"])
     assert raster.shade_key(rs, flat=True, triangles=False)[-1] is False
     assert raster.extra_flags(rs, triangles=False) is raster._NO_EXTRAS
+
+
+def test_fog_modes_and_smooth_kinds_share_a_kernel():
+    """The fog mode and whether an antialiased quad is a point's or a line's are read at
+    run time: one per-pixel kernel for GL_LINEAR, GL_EXP and GL_EXP2, one for smooth
+    points and lines; fog on or off, smooth or not, are still kernels of their own.
+    (Their pixels: tests/test_fog.py, tests/test_smooth.py and the fog scenes.)"""
+    keys = {raster.shade_key(RasterState(depth_test=True, fog=m, fog_params=(0.0,) * 7)) for m in (1, 2, 3)}
+    assert len(keys) == 1
+    (fogged,) = keys
+    plain = raster.shade_key(RasterState(depth_test=True))
+    assert fogged != plain
+    assert raster._shade_kernel(*plain, raster.SMOOTH_POINT) is raster._shade_kernel(*plain, raster.SMOOTH_LINE)
+    assert raster._shade_kernel(*plain, raster.SMOOTH_POINT) is not raster._shade_kernel(*plain)

@@ -468,3 +468,38 @@ def test_light_counts_and_orders_with_the_same_kinds_share_one_kernel():
     assert a[6] & V.LIGHTS and a[6] & V.POSITIONAL and not a[6] & V.SPOT
     assert d != a and d[6] & V.SPOT
     assert none[6] == 0
+
+
+def test_modes_read_at_run_time_share_one_kernel():
+    """The normal mode, the fog distance other than the radial one and the texgen modes
+    are read at run time (vertex.compiled_key / runtime_fields): keys that differ only in
+    them give one kernel, with the values in its ``rt`` array; what changes the code
+    compiled in (a radial fog distance, eye-linear or sphere-map generation, another
+    unit) gives another.  (Their pixels: the fog, normals and texgen scenes against Mesa.)"""
+    from pyfixedgl.pipeline import vertex as V
+    base = list(_vertex_key_of(lambda: _light(0, 1.0)) + (V.MESA,))
+
+    def key(normal_mode=0, fog=0, texgen=0):
+        k = list(base)
+        k[2], k[V.KEY_FOG], k[V.KEY_TEXGEN] = normal_mode, fog, texgen
+        return tuple(k)
+
+    same = [key(), key(normal_mode=1), key(normal_mode=2)]
+    assert len({V.transform_kernel(k) for k in same}) == 1
+    assert [int(V.runtime_fields(k)[V.RT_NORMAL_MODE]) for k in same] == [0, 1, 2]
+    fogs = [key(fog=m) for m in (V.FOG_EYE_PLANE_ABS, V.FOG_EYE_PLANE, V.FOG_FROM_COORD)]
+    assert len({V.transform_kernel(k) for k in fogs}) == 1
+    assert [int(V.runtime_fields(k)[V.RT_FOG]) for k in fogs] == [1, 2, 4]
+    assert V.transform_kernel(key(fog=V.FOG_EYE_RADIAL)) is not V.transform_kernel(fogs[0])
+    assert V.transform_kernel(key()) is not V.transform_kernel(fogs[0])
+    obj = V.TXG_OBJ_LINEAR
+    gens = [key(texgen=(obj, 0, 0, 0)), key(texgen=(obj, obj, 0, 0)), key(texgen=(0, 0, 0, obj))]
+    assert len({V.transform_kernel(k) for k in gens}) == 1
+    assert V.runtime_fields(gens[1])[V.RT_GEN:V.RT_GEN + 4].tolist() == [obj, obj, 0, 0]
+    others = [key(texgen=(V.TXG_EYE_LINEAR, 0, 0, 0)), key(texgen=(V.TXG_SPHERE_MAP, V.TXG_SPHERE_MAP, 0, 0)),
+              key(texgen=(obj, 0, 0, 0, obj, 0, 0, 0))]
+    assert len({V.transform_kernel(k) for k in others + gens[:1]}) == 4
+    # the sphere map's form per unit: plain where the unit's own R is its reflection map
+    sphere = V.TXG_SPHERE_MAP, V.TXG_SPHERE_MAP
+    rt = V.runtime_fields(key(texgen=sphere + (V.TXG_REFLECTION_MAP, 0) + sphere + (0, 0)))
+    assert rt[V.RT_GEN + 8:].tolist() == [1, 0]

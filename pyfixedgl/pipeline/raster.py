@@ -40,7 +40,6 @@ NCOEF = A_ZOFF + 1
 A_UNITS = NCOEF
 UNIT_COORDS = 4
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
-_EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
 
 _HALF = np.float32(0.5)
 _F0 = np.float32(0.0)
@@ -1537,16 +1536,17 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1], rs.depth_bits)) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
         # a large batch is set up in parts on all cores, each compacting the records of
-        # its triangles that draw something at the start of its own range; the rest of
-        # each range gets empty boxes (the shading loop skips them), so the records stay
-        # in triangle order and the pixels are the same
+        # its triangles that draw something at the start of its own range; the ranges'
+        # records are then shaded one range after the other, so the triangles are drawn
+        # in order and the pixels are the same.  (Filling the rest of each range with
+        # empty boxes for one shading call, as before, cost a 1M-triangle sphere with
+        # its back faces culled ~7 ms a frame in the fill and the shading loop's skips.)
         for lo, hi, count in threads.run_ranges(
                 lambda lo, hi: setup_triangle_range(win, col, bcol, two_side, tris, lo, hi, *state), m):
-            box[lo + count:hi] = _EMPTY_BOX
-            n = lo + count
+            _shade(fb, rs, planes[lo:], box[lo:], coef[lo:], count, rs.flat, True)
     else:     # the records of the triangles that draw something, compacted
         n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state)
-    _shade(fb, rs, planes, box, coef, n, rs.flat, True)
+        _shade(fb, rs, planes, box, coef, n, rs.flat, True)
 
 
 def draw_lines(fb, rs, win, col, bcol, segs):
