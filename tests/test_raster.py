@@ -172,7 +172,8 @@ def _big_lit_mesh():
 def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
     """The vertex fetch, vertex stage, triangle setup and shading of a large draw run in
     parts on all cores (pipeline/threads.py; the setup's parts, each compacted, shaded one
-    after the other); the pixels and depths must be those of single calls."""
+    after the other or with the gaps between them filled); the pixels and depths must be
+    those of single calls."""
     from pyfixedgl.api import arrays
     from pyfixedgl.pipeline import draw, raster, threads
     calls = []
@@ -180,8 +181,13 @@ def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
     monkeypatch.setattr(threads, "THREADS", 2)     # (also on a one-core machine)
     monkeypatch.setattr(threads, "run_parts", lambda call, parts=None: calls.append(call) or real(call, parts))
     monkeypatch.setattr(arrays, "PARALLEL_MIN_ROWS", 1000)
+    monkeypatch.setattr(raster, "FILL_TAIL_MAX", -1)        # each setup part shaded on its own
     parallel = _big_lit_mesh()
     assert len(calls) >= 6       # fetch (2 arrays), vertex stage, setup and shading (2 parts) in parts
+    monkeypatch.setattr(raster, "FILL_TAIL_MAX", 10 ** 9)   # the parts' tails filled, one shading
+    calls.clear()
+    filled = _big_lit_mesh()
+    assert len(calls) == 5
     for name, mod in (("PARALLEL_MIN_WORK", draw), ("PARALLEL_MIN_TRIANGLES", raster),
                       ("PARALLEL_MIN_PIXELS", raster), ("PARALLEL_MIN_ROWS", arrays)):
         monkeypatch.setattr(mod, name, 10 ** 12)
@@ -189,7 +195,8 @@ def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
     serial = _big_lit_mesh()
     assert not calls
     assert np.count_nonzero(serial[0][..., :3]) > 10000
-    assert np.array_equal(parallel[0], serial[0]) and np.array_equal(parallel[1], serial[1])
+    for p in (parallel, filled):
+        assert np.array_equal(p[0], serial[0]) and np.array_equal(p[1], serial[1])
 
 
 def test_thread_pool_works_in_a_forked_child():

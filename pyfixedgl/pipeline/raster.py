@@ -40,6 +40,8 @@ NCOEF = A_ZOFF + 1
 A_UNITS = NCOEF
 UNIT_COORDS = 4
 _ALWAYS_PLANE = (1, 0, 0)      # c = 1, no gradient: always inside
+_EMPTY_BOX = np.array([1, 1, 0, 0], np.int64)   # x0 > x1: no pixel (what the shading loop skips)
+FILL_TAIL_MAX = 1 << 14        # a parallel setup's unused records filled with empty boxes (at most)
 
 _HALF = np.float32(0.5)
 _F0 = np.float32(0.0)
@@ -1536,14 +1538,23 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1], rs.depth_bits)) if rs.offset else (_F0, _F0)))
     if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
         # a large batch is set up in parts on all cores, each compacting the records of
-        # its triangles that draw something at the start of its own range; the ranges'
-        # records are then shaded one range after the other, so the triangles are drawn
-        # in order and the pixels are the same.  (Filling the rest of each range with
-        # empty boxes for one shading call, as before, cost a 1M-triangle sphere with
-        # its back faces culled ~7 ms a frame in the fill and the shading loop's skips.)
+        # its triangles that draw something at the start of its own range; a range's
+        # unused tail is given empty boxes (the shading loop skips them) when it is short,
+        # else the records before it are shaded first and the next range's after them --
+        # the triangles drawn in order either way, so the pixels are the same.  (Filling
+        # every tail, as before, cost a 1M-triangle sphere with its back faces culled ~5 ms
+        # a frame, filling and skipping ~250k records a range; a second shading call costs
+        # a wake-up of the other thread, ~0.1-0.25 ms here: about what filling 16k costs.)
+        first = end = 0
         for lo, hi, count in threads.run_ranges(
                 lambda lo, hi: setup_triangle_range(win, col, bcol, two_side, tris, lo, hi, *state), m):
-            _shade(fb, rs, planes[lo:], box[lo:], coef[lo:], count, rs.flat, True)
+            if lo - end > FILL_TAIL_MAX:
+                _shade(fb, rs, planes[first:], box[first:], coef[first:], end - first, rs.flat, True)
+                first = lo
+            else:
+                box[end:lo] = _EMPTY_BOX
+            end = lo + count
+        _shade(fb, rs, planes[first:], box[first:], coef[first:], end - first, rs.flat, True)
     else:     # the records of the triangles that draw something, compacted
         n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state)
         _shade(fb, rs, planes, box, coef, n, rs.flat, True)
