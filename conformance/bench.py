@@ -13,7 +13,9 @@ made by ``conformance.mesa._make_current``.  The scenes are ``conformance.bench_
 Per scene and renderer (a fresh process per scene in the full set; one process per renderer
 in the quick set, so its first-frame figures are "first frame of that scene in the process"):
 - warm frame time: the median of the frames after the first (``draw`` + ``glFinish``), run
-  until both a minimum number of frames and a minimum time are reached;
+  until both a minimum number of frames and a minimum time are reached; in the full set
+  pyfixedgl mesa and llvmpipe run in three alternating rounds of a third of that time each,
+  their figures over all three rounds' frames (run_scenes: this machine's speed swings);
 - first frame: in a fresh process with the Numba cache warm (default cache) and with an empty
   one (``NUMBA_CACHE_DIR`` a new temporary directory), also from process start to first PNG;
 - peak memory (``ru_maxrss`` of the process);
@@ -48,9 +50,10 @@ REFERENCE = "llvmpipe"
 EXACT = "pyfixedgl-exact"
 OURS = "pyfixedgl-mesa"
 
-# frames: (min warm frames, min warm seconds, max warm frames)
-FULL = dict(frames=(5, 1.5, 300), scaling_frames=(3, 0.4, 50), micro=(30_000, 9))
-QUICK = dict(frames=(3, 0.3, 60), scaling_frames=(2, 0.15, 20), micro=(20_000, 5))
+# frames: (min warm frames, min warm seconds, max warm frames); rounds: the goals' pair
+# (pyfixedgl mesa, llvmpipe) runs in this many rounds, alternating (run_scenes)
+FULL = dict(frames=(5, 1.5, 300), scaling_frames=(3, 0.4, 50), micro=(30_000, 9), rounds=3)
+QUICK = dict(frames=(3, 0.3, 60), scaling_frames=(2, 0.15, 20), micro=(20_000, 5), rounds=1)
 
 
 def log(msg):
@@ -159,13 +162,17 @@ def _run_scene(renderer, run, frames, spawn_time, image_path=None, png_path=None
         renderer.finish()
         times.append(time.perf_counter() - t)
     if times:
-        res.update(warm_median_ms=1e3 * float(np.median(times)),
-                   warm_min_ms=1e3 * float(np.min(times)),
-                   warm_mean_ms=1e3 * float(np.mean(times)), warm_frames=len(times))
+        res["warm_times_ms"] = [1e3 * t for t in times]
+        res.update(_warm_stats(res["warm_times_ms"]))
     if image_path:
         np.savez(image_path, image=renderer.image(), background=gl.background())
     res["peak_rss_mb"] = _peak_mb()
     return res
+
+
+def _warm_stats(times_ms):
+    return dict(warm_median_ms=float(np.median(times_ms)), warm_min_ms=float(np.min(times_ms)),
+                warm_mean_ms=float(np.mean(times_ms)), warm_frames=len(times_ms))
 
 
 def _micro(renderer, n_pairs, repeats):
@@ -346,8 +353,15 @@ def _describe(res):
     return s + f", first {res['first_frame_s']:.2f} s, peak {res['peak_rss_mb']:.0f} MB"
 
 
-def run_scenes(names, backends, frames, shared, img_dir, steps):
-    """{scene: {backend: result}} plus errors; images in ``img_dir``."""
+def run_scenes(names, backends, frames, shared, img_dir, steps, rounds=1):
+    """{scene: {backend: result}} plus errors; images in ``img_dir``.
+
+    With ``rounds`` > 1 (fresh processes only) pyfixedgl mesa and llvmpipe -- the pair the
+    goals compare -- each run ``rounds`` times per scene, alternating (mesa, llvmpipe,
+    llvmpipe, mesa, ...), each for 1/rounds of the minimum time, and their warm figures
+    are over all their rounds' frames together: these machines' speed swings by up to 3x
+    within minutes, and one renderer timed after the other could land on different phases
+    (each round's median is kept in ``round_medians_ms``).  The other renderers run once."""
     from conformance import bench_scenes
     out = {n: {} for n in names}
     errors = []
@@ -365,12 +379,25 @@ def run_scenes(names, backends, frames, shared, img_dir, steps):
                 for b in members:
                     log(f"      {n:20s} {b:16s} {_describe(out[n].get(b))}")
     else:               # a fresh process per scene and renderer, scene-major
+        paired = [b for b in (OURS, REFERENCE) if b in backends] if rounds > 1 else []
+        part = (frames[0], frames[1] / rounds, frames[2]) if len(paired) == 2 else frames
         for n in names:
-            for b in order:
-                steps.tick(f"{n} on {b}")
-                _collect(spawn(b, [dict(scene=n, frames=frames, tag=n,
-                                        image=str(img_dir / f"{n}.{b}.npz"))]), out, errors)
-                log(f"      {_describe(out[n].get(b))}")
+            runs = [(b, 0) for b in order if b not in paired or len(paired) < 2]
+            if len(paired) == 2:
+                for k in range(rounds):
+                    pair = paired if k % 2 == 0 else paired[::-1]
+                    runs += [(b, k) for b in pair]
+            for b, k in runs:
+                steps.tick(f"{n} on {b}" + (f" (round {k + 1} of {rounds})" if b in paired and len(paired) == 2
+                                            else ""))
+                single = {}
+                _collect(spawn(b, [dict(scene=n, frames=part if b in paired else frames, tag=n,
+                                        image=str(img_dir / f"{n}.{b}.npz") if k == 0 else None)]),
+                         single, errors)
+                r = single.get(n, {}).get(b)
+                if r is not None:
+                    _merge_round(out[n], b, r)
+                log(f"      {_describe(r)}")
     for n in names:
         imgs = {b: _load_image(img_dir / f"{n}.{b}.npz") for b in backends}
         sc = bench_scenes.SCENES[n]
@@ -380,6 +407,21 @@ def run_scenes(names, backends, frames, shared, img_dir, steps):
                 if imgs.get(ref_name) is not None and imgs.get(b) is not None:
                     r[key] = _cmp_dict(imgs[ref_name], imgs[b])
     return out, errors
+
+
+def _merge_round(results, backend, r):
+    """Add round ``r`` of ``backend`` to ``results``: the first round's result keeps its
+    first-frame and memory figures; the warm ones become those of all rounds' frames."""
+    first = results.get(backend)
+    if first is None:
+        r["round_medians_ms"] = [r.get("warm_median_ms")]
+        results[backend] = r
+        return
+    first["round_medians_ms"].append(r.get("warm_median_ms"))
+    first["warm_times_ms"] = first.get("warm_times_ms", []) + r.get("warm_times_ms", [])
+    if first["warm_times_ms"]:
+        first.update(_warm_stats(first["warm_times_ms"]))
+    first["peak_rss_mb"] = max(first.get("peak_rss_mb", 0), r.get("peak_rss_mb", 0))
 
 
 def _collect(res, out, errors):
@@ -829,7 +871,11 @@ def markdown(report):
                 if meta["git"]["pyfixedgl_dirty"] else "") + ". "
              f"Mesa: {meta.get('mesa_version', 'not run')}. PyOpenGL error checking "
              f"{meta.get('pyopengl_error_checking', 'n/a')} (its default).", "",
-             "Warm = median frame time (draw + glFinish) after the first frame. First frame "
+             "Warm = median frame time (draw + glFinish) after the first frame"
+             + (f" (pyfixedgl mesa and llvmpipe: over the frames of {meta['rounds']} alternating rounds, "
+                "a fresh process each, mesa / llvmpipe / llvmpipe / mesa ...; each round's median in "
+                "bench.json's round_medians_ms)" if meta.get("rounds", 1) > 1 else "")
+             + ". First frame "
              + ("= that scene's first frame in a process shared by all scenes of the renderer "
                 "(pyfixedgl mesa's first frame column comes from the cold-start runs where "
                 "there are any)" if meta["shared_process"] else "= in a fresh process per scene")
@@ -1003,7 +1049,8 @@ def main(argv=None):
     micro_backends = [] if args.no_micro else [b for b in (OURS, REFERENCE) if b in backends]
 
     n_groups = len({"pyfixedgl" if b.startswith("pyfixedgl-") else b for b in backends})
-    total = ((n_groups if shared else len(names) * len(backends)) + 2 * len(cold_names)
+    rounds = 1 if shared or args.frames is not None or not {OURS, REFERENCE} <= set(backends) else cfg["rounds"]
+    total = ((n_groups if shared else len(names) * (len(backends) + 2 * (rounds - 1))) + 2 * len(cold_names)
              + (2 if "lightmaterial" in cold_names else 0)
              + len(micro_backends) + len(scaling_kinds) * len(scaling_backends))
     steps = _Steps(total)
@@ -1013,14 +1060,15 @@ def main(argv=None):
             "cpu": _cpu_model(), "vector_lanes": _vector_lanes(),
             "cpus": os.cpu_count(), "python": platform.python_version(),
             "load_start": " ".join(f"{v:.2f}" for v in os.getloadavg()),
-            "backends": backends, "frames": frames, "shared_process": shared,
+            "backends": backends, "frames": frames, "shared_process": shared, "rounds": rounds,
             "git": _git_state(),
             "argv": sys.argv[1:] if argv is None else list(argv)}
     log(f"bench: {len(names)} scenes x {len(backends)} renderers, "
         f"{'shared' if shared else 'fresh'} processes, frames {frames}; {total} steps")
     with tempfile.TemporaryDirectory(prefix="bench-images-") as tmp:
         img_dir = Path(tmp)
-        scenes, errors = run_scenes(names, backends, frames, shared, img_dir, steps)
+        scenes, errors = run_scenes(names, backends, frames, shared, img_dir, steps,
+                                    rounds=rounds)
         cold = run_cold(cold_names, steps, tmp) if cold_names else {}
     micro = run_micro(micro_backends, *cfg["micro"], steps) if micro_backends else {}
     scaling = run_scaling(scaling_kinds, scaling_backends, args.quick,
