@@ -199,6 +199,50 @@ def test_parts_on_each_core_give_the_pixels_of_one_call(monkeypatch):
         assert np.array_equal(p[0], serial[0]) and np.array_equal(p[1], serial[1])
 
 
+def _lines_and_points():
+    import pyfixedgl
+    from pyfixedgl import GL
+    ctx = pyfixedgl.Context(128, 96)
+    rng = np.random.default_rng(3)
+    a = rng.uniform(-0.05, 1.05, (3000, 2))
+    b = a + rng.uniform(-0.2, 0.2, (3000, 2))
+    lines = np.stack([a, b], 1).reshape(-1, 2).astype(np.float32)
+    lines[::97] = lines[1::97][:len(lines[::97])]      # (some of zero length: not drawn)
+    pts = rng.uniform(-0.05, 1.05, (3000, 2)).astype(np.float32)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glOrtho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, lines)
+    GL.glColorPointer(3, GL.GL_FLOAT, 0, rng.uniform(0.2, 1.0, (len(lines), 3)).astype(np.float32))
+    GL.glDrawArrays(GL.GL_LINES, 0, len(lines))
+    GL.glPointSize(2.0)
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, pts)
+    GL.glColorPointer(3, GL.GL_FLOAT, 0, rng.uniform(0.2, 1.0, (len(pts), 3)).astype(np.float32))
+    GL.glDrawArrays(GL.GL_POINTS, 0, len(pts))
+    return ctx.pixels()
+
+
+def test_lines_and_points_set_up_in_parts_give_the_pixels_of_one_call(monkeypatch):
+    """Many lines and points are set up in parts on all cores (raster._set_up_and_shade,
+    as triangles are), each part's records shaded after the previous part's or with the
+    gap filled: the pixels of one call each."""
+    from pyfixedgl.pipeline import raster, threads
+    monkeypatch.setattr(threads, "THREADS", 2)
+    monkeypatch.setattr(raster, "PARALLEL_MIN_LINES_POINTS", 10 ** 12)
+    serial = _lines_and_points()
+    assert np.count_nonzero(serial[..., :3].any(-1)) > 3000
+    calls = []
+    real = threads.run_ranges
+    monkeypatch.setattr(threads, "run_ranges", lambda call, n: calls.append(n) or real(call, n))
+    monkeypatch.setattr(raster, "PARALLEL_MIN_LINES_POINTS", 1000)
+    for tail in (-1, 10 ** 9):            # each part shaded on its own / the gaps filled
+        monkeypatch.setattr(raster, "FILL_TAIL_MAX", tail)
+        calls.clear()
+        assert np.array_equal(_lines_and_points(), serial)
+        assert len(calls) == 2 and min(calls) > 2000     # the lines' and the points' setup, in parts
+
+
 def test_thread_pool_works_in_a_forked_child():
     """A program that forks after drawing (multiprocessing's default on Linux) must not
     hang in the child on the parent's pool, whose threads the child does not have."""

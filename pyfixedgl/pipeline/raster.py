@@ -397,13 +397,15 @@ def line_coefs(win, col, v1, v2, info_dx, info_dy, ooa, flat, coef, k):
         coef[k, 2, j] = dady
 
 
-@njit(cache=True, error_model="numpy")
-def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
+@njit(cache=True, error_model="numpy", nogil=True)
+def setup_lines(win, col, segs, s0, s1, flat, line_width, region, planes, box, coef):
+    """Segments s0 .. s1 - 1 (lp_setup_line.c); the records of those that draw something
+    go to s0, s0 + 1, ... (returns how many)."""
     fixed_width = util_iround(max(_F1, line_width)) * FIXED_ONE
     xs = np.empty(4, np.int64)
     ys = np.empty(4, np.int64)
-    n = 0
-    for s in range(segs.shape[0]):
+    n = s0
+    for s in range(s0, s1):
         v1, v2 = segs[s, 0], segs[s, 1]
         dx = np.float32(win[v1, 0] - win[v2, 0])
         dy = np.float32(win[v1, 1] - win[v2, 1])
@@ -422,22 +424,23 @@ def setup_lines(win, col, segs, flat, line_width, region, planes, box, coef):
             set_plane(planes, n, i, xs[i], ys[i], xs[(i + 1) % 4], ys[(i + 1) % 4])
         line_coefs(win, col, v1, v2, info_dx, info_dy, np.float32(_F1 / area), flat, coef, n)
         n += 1
-    return n
+    return n - s0
 
 
 # ---------------------------------------------------------------------------------------
 # points (lp_setup_point.c, legacy GL points: no sprites, no MSAA)
 # ---------------------------------------------------------------------------------------
 
-@njit(cache=True, error_model="numpy")
-def setup_points(win, col, pts, flat, sizes, region, planes, box, coef):
+@njit(cache=True, error_model="numpy", nogil=True)
+def setup_points(win, col, pts, p0, p1, flat, sizes, region, planes, box, coef):
     """GL 2.1 3.3.1 via try_setup_point: integer size, odd sizes centred on the pixel of
     the snapped position, even sizes on the nearest pixel corner.  Colours: constant
     coefficients, premultiplied by w when perspective (point_persp_coeff).  ``sizes``:
     one size for all points, or one per vertex (the vertex program's point size output,
-    which llvmpipe reads per point: GL 1.4 distance attenuation)."""
-    n = 0
-    for p in range(pts.shape[0]):
+    which llvmpipe reads per point: GL 1.4 distance attenuation).  Points p0 .. p1 - 1;
+    the records of those that draw something go to p0, p0 + 1, ... (returns how many)."""
+    n = p0
+    for p in range(p0, p1):
         v = pts[p]
         point_size = sizes[v] if sizes.shape[0] > 1 else sizes[0]
         fixed_width = max(FIXED_ONE, (subpixel_snap(point_size) + FIXED_ONE // 2 - 1) & ~(FIXED_ONE - 1))
@@ -458,7 +461,7 @@ def setup_points(win, col, pts, flat, sizes, region, planes, box, coef):
             planes[n, i, 0], planes[n, i, 1], planes[n, i, 2] = _ALWAYS_PLANE
         point_coefs(win, col, v, flat, coef, n)
         n += 1
-    return n
+    return n - p0
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -528,6 +531,7 @@ _shade_kernels = {}
 PARALLEL_MIN_PIXELS = 16384
 # batches of at least this many triangles are set up on all cores
 PARALLEL_MIN_TRIANGLES = 20000
+PARALLEL_MIN_LINES_POINTS = 8192     # (10 000 lines: 1.5 ms of setup on one core)
 # spans are shaded in whole vectors of this many pixels (8 float32 lanes with AVX2, 16
 # with AVX-512: see pyfixedgl/_vector_width.py)
 LANES = _vector_width.LANES
@@ -1536,28 +1540,33 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
              planes, box, coef, na,
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1], rs.depth_bits)) if rs.offset else (_F0, _F0)))
-    if m >= PARALLEL_MIN_TRIANGLES and threads.THREADS > 1:
-        # a large batch is set up in parts on all cores, each compacting the records of
-        # its triangles that draw something at the start of its own range; a range's
-        # unused tail is given empty boxes (the shading loop skips them) when it is short,
-        # else the records before it are shaded first and the next range's after them --
-        # the triangles drawn in order either way, so the pixels are the same.  (Filling
-        # every tail, as before, cost a 1M-triangle sphere with its back faces culled ~5 ms
-        # a frame, filling and skipping ~250k records a range; a second shading call costs
-        # a wake-up of the other thread, ~0.1-0.25 ms here: about what filling 16k costs.)
-        first = end = 0
-        for lo, hi, count in threads.run_ranges(
-                lambda lo, hi: setup_triangle_range(win, col, bcol, two_side, tris, lo, hi, *state), m):
-            if lo - end > FILL_TAIL_MAX:
-                _shade(fb, rs, planes[first:], box[first:], coef[first:], end - first, rs.flat, True)
-                first = lo
-            else:
-                box[end:lo] = _EMPTY_BOX
-            end = lo + count
-        _shade(fb, rs, planes[first:], box[first:], coef[first:], end - first, rs.flat, True)
-    else:     # the records of the triangles that draw something, compacted
-        n = setup_triangle_range(win, col, bcol, two_side, tris, 0, m, *state)
-        _shade(fb, rs, planes, box, coef, n, rs.flat, True)
+    _set_up_and_shade(fb, rs, m, PARALLEL_MIN_TRIANGLES, (planes, box, coef), rs.flat, True,
+                      lambda lo, hi: setup_triangle_range(win, col, bcol, two_side, tris, lo, hi, *state))
+
+
+def _set_up_and_shade(fb, rs, m, parallel_min, records, flat, triangles, setup):
+    """Set up primitives 0 .. m - 1 (``setup(lo, hi)``: the records of those of lo .. hi - 1
+    that draw something, compacted at lo, lo + 1, ...; returns how many) and shade them.
+    From ``parallel_min`` primitives on, the setup runs in parts on all cores; a part's
+    unused tail is given empty boxes (the shading loop skips them) when it is short, else
+    the records before it are shaded first and the next part's after them -- the
+    primitives drawn in order either way, so the pixels are the same.  (Filling every
+    tail, as before, cost a 1M-triangle sphere with its back faces culled ~5 ms a frame,
+    filling and skipping ~250k records a part; a second shading call costs a wake-up of
+    the other thread, ~0.1-0.25 ms here: about what filling 16k costs.)"""
+    planes, box, coef = records
+    if m < parallel_min or threads.THREADS <= 1:
+        _shade(fb, rs, planes, box, coef, setup(0, m), flat, triangles)
+        return
+    first = end = 0
+    for lo, hi, count in threads.run_ranges(setup, m):
+        if lo - end > FILL_TAIL_MAX:
+            _shade(fb, rs, planes[first:], box[first:], coef[first:], end - first, flat, triangles)
+            first = lo
+        else:
+            box[end:lo] = _EMPTY_BOX
+        end = lo + count
+    _shade(fb, rs, planes[first:], box[first:], coef[first:], end - first, flat, triangles)
 
 
 def draw_lines(fb, rs, win, col, bcol, segs):
@@ -1567,10 +1576,10 @@ def draw_lines(fb, rs, win, col, bcol, segs):
     if rs.line_smooth:
         _draw_smooth(fb, rs, *smooth.line_quads(win, col, segs, rs.line_width, rs.flat), SMOOTH_LINE)
         return
-    planes, box, coef = _records(fb, len(segs), col.shape[1] + A_COL)
-    n = setup_lines(win, col, segs, bool(rs.flat), np.float32(rs.line_width),
-                    draw_region(fb, rs), planes, box, coef)
-    _shade(fb, rs, planes, box, coef, n, rs.flat)
+    records = _records(fb, len(segs), col.shape[1] + A_COL)
+    flat, width, region = bool(rs.flat), np.float32(rs.line_width), draw_region(fb, rs)
+    _set_up_and_shade(fb, rs, len(segs), PARALLEL_MIN_LINES_POINTS, records, rs.flat, False,
+                      lambda lo, hi: setup_lines(win, col, segs, lo, hi, flat, width, region, *records))
 
 
 def draw_points(fb, rs, win, col, bcol, pts, psize=None):
@@ -1587,8 +1596,9 @@ def draw_points(fb, rs, win, col, bcol, pts, psize=None):
                           rs.sprite_replace and rs.texture is not None, rs.sprite_lower_left, planes, box, coef)
         _shade(fb, rs, planes, box, coef, n, rs.flat)
         return
-    n = setup_points(win, col, pts, bool(rs.flat), sizes, draw_region(fb, rs), planes, box, coef)
-    _shade(fb, rs, planes, box, coef, n, rs.flat)
+    flat, region = bool(rs.flat), draw_region(fb, rs)
+    _set_up_and_shade(fb, rs, len(pts), PARALLEL_MIN_LINES_POINTS, (planes, box, coef), rs.flat, False,
+                      lambda lo, hi: setup_points(win, col, pts, lo, hi, flat, sizes, region, planes, box, coef))
 
 
 def _draw_smooth(fb, rs, win, col, tris, kind):
