@@ -776,8 +776,8 @@ def _shade_kernel(flat, separate_specular, alpha_test, depth_test, blend, fog=0,
     program trying many pairs or equations does not compile one kernel each).
     ``fog``: fog on or off; its mode (api/fog.py FOG_LINEAR/EXP/EXP2) is read at run
     time (``fog_mode``: fragment.fog_blend), as the kind of ``smooth`` coverage: with them
-    compiled in, the test suite compiled ~20 more per-pixel kernels, ~95 s (the pytest
-    plugin of vertex.compiled_key).
+    compiled in, a cold test run compiled ~20 more per-pixel kernels, ~95 s of CPU (the
+    pytest plugin of vertex.compiled_key).
     ``textured``: GL_TEXTURE_2D on with a complete texture: the texture environment
     (pipeline/texture.py) between the interpolated colour and the secondary colour sum
     (GL 1.5 3.9; ff_fragment_shader.cpp); its filter, wraps and modes are read at run

@@ -384,9 +384,11 @@ def compiled_key(key):
     texgen modes (the key keeps what decides which code is compiled in: the eye-space
     position a radial fog distance or texgen needs, the normals, the reflection vector,
     the sphere map, the number of generating units).  Each of these costs a branch per
-    vertex at run time, on a loop-invariant value; compiled in, the test suite's ~110 vertex
-    kernels were ~25 more, about 110 s of compilation (measured: a pytest plugin logging
-    Numba's compilations with their closure values)."""
+    vertex at run time, on a value the draw does not change.  Compiled in, they made about
+    a third of the test suite's vertex kernels: a cold run compiled 112 (430 s of CPU)
+    before, 76 (250 s) after (a pytest plugin logging Numba's compilations with their
+    closure values); a 256x128 gluSphere shades as fast either way (vertex kernel
+    time within this machine's noise, with GL_NORMALIZE and with sphere-map texgen)."""
     (lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer, light_kinds, color_material,
      cm_faces, user_planes, fog, texgen, mode) = key
     fog = 0 if not fog else (FOG_EYE_RADIAL if fog == FOG_EYE_RADIAL else FOG_RUNTIME)
