@@ -1540,11 +1540,11 @@ def _draw_triangles_now(fb, rs, win, col, bcol, tris):
     state = (bool(rs.flat), bool(rs.front_ccw), bool(rs.cull_front), bool(rs.cull_back), draw_region(fb, rs),
              planes, box, coef, na,
              *((np.float32(rs.offset[0]), offset_units(rs.offset[1], rs.depth_bits)) if rs.offset else (_F0, _F0)))
-    _set_up_and_shade(fb, rs, m, PARALLEL_MIN_TRIANGLES, (planes, box, coef), rs.flat, True,
+    _set_up_and_shade(fb, rs, m, PARALLEL_MIN_TRIANGLES, (planes, box, coef), True,
                       lambda lo, hi: setup_triangle_range(win, col, bcol, two_side, tris, lo, hi, *state))
 
 
-def _set_up_and_shade(fb, rs, m, parallel_min, records, flat, triangles, setup):
+def _set_up_and_shade(fb, rs, m, parallel_min, records, triangles, setup):
     """Set up primitives 0 .. m - 1 (``setup(lo, hi)``: the records of those of lo .. hi - 1
     that draw something, compacted at lo, lo + 1, ...; returns how many) and shade them.
     From ``parallel_min`` primitives on, the setup runs in parts on all cores; a part's
@@ -1555,6 +1555,7 @@ def _set_up_and_shade(fb, rs, m, parallel_min, records, flat, triangles, setup):
     filling and skipping ~250k records a part; a second shading call costs a wake-up of
     the other thread, ~0.1-0.25 ms here: about what filling 16k costs.)"""
     planes, box, coef = records
+    flat = rs.flat
     if m < parallel_min or threads.THREADS <= 1:
         _shade(fb, rs, planes, box, coef, setup(0, m), flat, triangles)
         return
@@ -1578,7 +1579,7 @@ def draw_lines(fb, rs, win, col, bcol, segs):
         return
     records = _records(fb, len(segs), col.shape[1] + A_COL)
     flat, width, region = bool(rs.flat), np.float32(rs.line_width), draw_region(fb, rs)
-    _set_up_and_shade(fb, rs, len(segs), PARALLEL_MIN_LINES_POINTS, records, rs.flat, False,
+    _set_up_and_shade(fb, rs, len(segs), PARALLEL_MIN_LINES_POINTS, records, False,
                       lambda lo, hi: setup_lines(win, col, segs, lo, hi, flat, width, region, *records))
 
 
@@ -1597,7 +1598,7 @@ def draw_points(fb, rs, win, col, bcol, pts, psize=None):
         _shade(fb, rs, planes, box, coef, n, rs.flat)
         return
     flat, region = bool(rs.flat), draw_region(fb, rs)
-    _set_up_and_shade(fb, rs, len(pts), PARALLEL_MIN_LINES_POINTS, (planes, box, coef), rs.flat, False,
+    _set_up_and_shade(fb, rs, len(pts), PARALLEL_MIN_LINES_POINTS, (planes, box, coef), False,
                       lambda lo, hi: setup_points(win, col, pts, lo, hi, flat, sizes, region, planes, box, coef))
 
 

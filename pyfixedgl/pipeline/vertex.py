@@ -396,7 +396,7 @@ def compiled_key(key):
         gen = tuple(texgen)
         texgen = (len(gen) // 4, TXG_EYE_LINEAR in gen, TXG_SPHERE_MAP in gen,
                   TXG_REFLECTION_MAP in gen, TXG_NORMAL_MAP in gen)
-    return (lighting, need_eye, 0, two_side, separate_specular, local_viewer, light_kinds, color_material,
+    return (lighting, need_eye, two_side, separate_specular, local_viewer, light_kinds, color_material,
             cm_faces, user_planes, fog, texgen, mode)
 
 
@@ -423,9 +423,9 @@ RT_NORMAL_MODE, RT_FOG, RT_GEN = 0, 1, 2
 FOG_RUNTIME = FOG_EYE_PLANE     # compiled_key's fog field for the modes chosen at run time
 
 
-def _make_kernel(lighting, need_eye, normal_mode, two_side, separate_specular, local_viewer,
+def _make_kernel(lighting, need_eye, two_side, separate_specular, local_viewer,
                  light_kinds, color_material, cm_faces, user_planes, fog=0, texgen=0, mode=MESA):
-    """The kernel of a compiled_key (``normal_mode`` is always 0 there: read at run time)."""
+    """The kernel of a compiled_key (the key without the normal mode: read at run time)."""
     MODE = mode
     # the branches any enabled light takes (pruned by Numba when none does)
     HAS_LIGHTS = bool(light_kinds & LIGHTS)
