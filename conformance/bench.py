@@ -379,17 +379,14 @@ def run_scenes(names, backends, frames, shared, img_dir, steps, rounds=1):
                 for b in members:
                     log(f"      {n:20s} {b:16s} {_describe(out[n].get(b))}")
     else:               # a fresh process per scene and renderer, scene-major
-        paired = [b for b in (OURS, REFERENCE) if b in backends] if rounds > 1 else []
-        part = (frames[0], frames[1] / rounds, frames[2]) if len(paired) == 2 else frames
+        paired = (OURS, REFERENCE) if rounds > 1 and {OURS, REFERENCE} <= set(backends) else ()
+        part = (frames[0], frames[1] / rounds, frames[2])
         for n in names:
-            runs = [(b, 0) for b in order if b not in paired or len(paired) < 2]
-            if len(paired) == 2:
-                for k in range(rounds):
-                    pair = paired if k % 2 == 0 else paired[::-1]
-                    runs += [(b, k) for b in pair]
+            runs = [(b, 0) for b in order if b not in paired]
+            for k in range(rounds if paired else 0):
+                runs += [(b, k) for b in (paired if k % 2 == 0 else paired[::-1])]
             for b, k in runs:
-                steps.tick(f"{n} on {b}" + (f" (round {k + 1} of {rounds})" if b in paired and len(paired) == 2
-                                            else ""))
+                steps.tick(f"{n} on {b}" + (f" (round {k + 1} of {rounds})" if b in paired else ""))
                 single = {}
                 _collect(spawn(b, [dict(scene=n, frames=part if b in paired else frames, tag=n,
                                         image=str(img_dir / f"{n}.{b}.npz") if k == 0 else None)]),
